@@ -1,0 +1,3 @@
+file(GLOB HEXPROOF_GENERATOR_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_library(hexproof_generators ${HEXPROOF_GENERATOR_SOURCES})
+target_link_libraries(hexproof_generators PUBLIC hexproof_reference PRIVATE hexproof_warnings)

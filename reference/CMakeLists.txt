@@ -1,0 +1,10 @@
+# The core: mesh model and connectivity (no third-party dependency).
+file(GLOB HEXPROOF_CORE_SOURCES CONFIGURE_DEPENDS mesh/*.cpp topology/*.cpp)
+add_library(hexproof_reference ${HEXPROOF_CORE_SOURCES})
+target_include_directories(hexproof_reference PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hexproof_reference PRIVATE hexproof_warnings)
+
+# Readers and writers.
+file(GLOB HEXPROOF_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
+add_library(hexproof_io ${HEXPROOF_IO_SOURCES})
+target_link_libraries(hexproof_io PUBLIC hexproof_reference PRIVATE hexproof_warnings ZLIB::ZLIB)

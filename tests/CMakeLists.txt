@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+
+# One test executable per source folder, tests mirroring sources one to one.
+function(hexproof_test_suite name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} support/test_meshes.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} hexproof_warnings hexproof_paths GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+endfunction()
+
+hexproof_test_suite(reference_tests reference hexproof_reference hexproof_generators)
+hexproof_test_suite(io_tests io hexproof_io hexproof_generators)
+hexproof_test_suite(validator_tests validators hexproof_validators hexproof_io hexproof_generators)
+hexproof_test_suite(property_tests properties hexproof_properties hexproof_io rapidcheck rapidcheck_gtest)
+hexproof_test_suite(cli_tests cli hexproof_io hexproof_generators)
+if(TARGET cli_tests)
+  target_compile_definitions(cli_tests PRIVATE HEXPROOF_BINARY="$<TARGET_FILE:hexproof>")
+  add_dependencies(cli_tests hexproof)
+endif()
+
+# Independent readers (Debian's python3-meshio) read our output and we read theirs.
+find_program(HEXPROOF_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(HEXPROOF_SYSTEM_PYTHON)
+  add_test(NAME meshio_interop
+    COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interop/meshio_interop.py
+      $<TARGET_FILE:hexproof> ${CMAKE_SOURCE_DIR}/corpus)
+  set_tests_properties(meshio_interop PROPERTIES LABELS interop)
+endif()
