@@ -1,0 +1,22 @@
+// The `hexproof` subcommands. Each registers itself on the CLI11 app and returns the exit
+// code from its run function: 0 success / valid, 1 mesh read but invalid, 2 unreadable input
+// or bad usage (exceptions carrying those cases are mapped in main.cpp).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace hexproof::cli {
+
+// A registered subcommand and what it runs once parsing succeeded.
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Command add_validate_command(CLI::App& app);
+Command add_convert_command(CLI::App& app);
+Command add_generate_command(CLI::App& app);
+
+}  // namespace hexproof::cli

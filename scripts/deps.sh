@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hexproof builds and tests with, skipping those already present.
+# Sourced or run by scripts/quickstart.sh and scripts/test.sh; needs root (or sudo) on Debian 12.
+set -euo pipefail
+
+HEXPROOF_PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  clang libclang-rt-14-dev            # libFuzzer harnesses
+  libcgal-dev libgmp-dev libmpfr-dev  # exact predicates
+  libtet1.5-dev                       # TetGen (tet-split generator)
+  librapidcheck-dev libgtest-dev libgmock-dev
+  nlohmann-json3-dev libcli11-dev libtbb-dev zlib1g-dev libeigen3-dev
+  python3 python3-meshio python3-vtk9  # independent readers for interoperability tests
+  librsvg2-bin                         # PNG copies of the SVG pictures
+)
+
+missing=()
+for p in "${HEXPROOF_PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "hexproof: installing ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

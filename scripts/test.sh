@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds hexproof with its tests (warnings are errors) and runs the
+# whole suite with ctest.
+#
+#   scripts/test.sh               Release build in build/, every test
+#   scripts/test.sh --sanitize    AddressSanitizer + UndefinedBehaviorSanitizer build in build-asan/
+#   scripts/test.sh --fuzz [S]    clang libFuzzer build in build-fuzz/, each reader fuzzed S s (60)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=release
+fuzz_seconds=60
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --sanitize) mode=sanitize ;;
+    --fuzz) mode=fuzz; if [ $# -gt 1 ] && [[ "$2" =~ ^[0-9]+$ ]]; then fuzz_seconds=$2; shift; fi ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) echo "scripts/test.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+bash scripts/deps.sh
+jobs=$(nproc)
+case "$mode" in
+  release)
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON
+    cmake --build build -j "$jobs"
+    ctest --test-dir build --output-on-failure -j "$jobs" -LE fuzz
+    ;;
+  sanitize)
+    cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXPROOF_WERROR=ON \
+      -DHEXPROOF_SANITIZE=ON -DHEXPROOF_TESTS=ON
+    cmake --build build-asan -j "$jobs"
+    export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
+    export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'fuzz|interop'
+    ;;
+  fuzz)
+    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DHEXPROOF_WERROR=ON -DHEXPROOF_FUZZ=ON -DHEXPROOF_TESTS=OFF -DHEXPROOF_FUZZ_SECONDS="$fuzz_seconds"
+    cmake --build build-fuzz -j "$jobs"
+    ctest --test-dir build-fuzz --output-on-failure -L fuzz
+    ;;
+esac
