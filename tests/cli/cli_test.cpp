@@ -1,0 +1,102 @@
+// The hexproof command as a user meets it: exit codes, messages, JSON on stdout.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+#include "generators/grid.h"
+#include "reference/io/mesh_io.h"
+#include "support/test_meshes.h"
+
+namespace hexproof {
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string output;  // stdout (and stderr when merged)
+};
+
+Run run(const std::string& args, bool merge_stderr = true) {
+  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, ""};
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(Cli, HelpListsSubcommandsAndExitsZero) {
+  const Run r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* sub : {"validate", "convert", "generate"}) EXPECT_NE(r.output.find(sub), std::string::npos) << sub;
+}
+
+TEST(Cli, NoSubcommandIsUsageErrorTwo) { EXPECT_EQ(run("").exit_code, 2); }
+TEST(Cli, UnknownOptionIsUsageErrorTwo) { EXPECT_EQ(run("validate --bogus x.mesh").exit_code, 2); }
+
+TEST(Cli, MissingFileIsTwoAndNamesTheFile) {
+  const Run r = run("validate /nonexistent/dir/none.mesh");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/dir/none.mesh"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ParseErrorNamesFileAndLine) {
+  const auto path = testing::write_temp("cli_bad.mesh",
+                                        "MeshVersionFormatted 1\nDimension 3\nVertices\n1\n0 0 0 0\n"
+                                        "Hexahedra\n1\n1 2 3 4 5 6 7 9 0\nEnd\n");
+  const Run r = run("validate " + path.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(path.string() + ":8"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ValidGridValidatesWithJsonOnStdout) {
+  const auto path = testing::write_temp("cli_grid.vtu", "");
+  write_mesh(make_grid(3, 2, 2), path);
+  const Run r = run("validate " + path.string() + " --json -", /*merge_stderr=*/false);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto doc = nlohmann::json::parse(r.output);  // nothing but JSON on stdout
+  EXPECT_EQ(doc["mesh"]["hexes"], 12);
+  EXPECT_EQ(doc["mesh"]["vertices"], 4 * 3 * 3);
+  EXPECT_EQ(doc["valid"], true);
+  EXPECT_TRUE(doc["checks"].is_array());
+  EXPECT_GT(doc["quality"]["min_scaled_jacobian"].get<double>(), 0.99);
+  EXPECT_EQ(doc["quality"]["inverted"], 0);
+}
+
+TEST(Cli, InvertedHexExitsOne) {
+  HexMesh m = testing::single_hex();
+  m.coords[3 * 6 + 2] = -2.0;  // push corner 6 far below the bottom face
+  const auto path = testing::write_temp("cli_inverted.mesh", "");
+  write_mesh(m, path);
+  const Run r = run("validate " + path.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("invalid"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ConvertAndGenerateRoundTrip) {
+  const auto dir = testing::write_temp("cli_marker", "").parent_path();
+  const std::string grid = (dir / "cli_gen.mesh").string();
+  ASSERT_EQ(run("generate grid 2 3 4 -o " + grid).exit_code, 0);
+  const std::string vtk = (dir / "cli_gen.vtk.gz").string();
+  ASSERT_EQ(run("convert " + grid + " " + vtk).exit_code, 0);
+  EXPECT_EQ(read_mesh(vtk).mesh, read_mesh(grid).mesh);
+  EXPECT_EQ(read_mesh(grid).mesh, make_grid(2, 3, 4));
+}
+
+TEST(Cli, ConvertRefusesUnknownOutputExtension) {
+  const auto dir = testing::write_temp("cli_marker2", "").parent_path();
+  const std::string grid = (dir / "cli_gen2.mesh").string();
+  ASSERT_EQ(run("generate grid 1 1 1 -o " + grid).exit_code, 0);
+  const Run r = run("convert " + grid + " " + (dir / "out.xyz").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown mesh format"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace hexproof
