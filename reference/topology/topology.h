@@ -50,6 +50,9 @@ class Topology {
   std::size_t edge_count() const { return edge_offsets_.size() - 1; }
 
   // --- hexes -------------------------------------------------------------------------------
+  std::span<const std::uint32_t, 8> hex_vertices(HexId h) const {
+    return std::span<const std::uint32_t, 8>(hex_vertices_.data() + 8 * std::size_t{h.value}, 8);
+  }
   FaceId hex_face(HexId h, int local_face) const { return FaceId(hex_faces_[6 * h.value + local_face]); }
   EdgeId hex_edge(HexId h, int local_edge) const { return EdgeId(hex_edges_[12 * h.value + local_edge]); }
   std::span<const std::uint32_t> hex_faces() const { return hex_faces_; }

@@ -1,0 +1,311 @@
+#include "reference/base_complex/base_complex.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "reference/common/edge_chains.h"
+#include "reference/common/union_find.h"
+
+namespace hexproof {
+namespace {
+
+using u32 = std::uint32_t;
+constexpr u32 kNone = BaseComplex::kNone;
+
+// The faces around an edge in fan order: k on a closed fan, k + 1 on an open one.
+void faces_around(const Topology& topo, EdgeId e, std::vector<u32>& out) {
+  out.clear();
+  const auto fan = topo.edge_fan(e);
+  if (!topo.edge_fan_closed(e)) out.push_back(topo.fan_face_before(fan.front()).value);
+  for (FanSlot s : fan) out.push_back(topo.fan_face_after(s).value);
+}
+
+// Separation faces: interior faces around irregular edges, continued straight across regular
+// interior edges (to the face opposite in the valence-4 fan).
+std::vector<std::uint8_t> trace_separation_faces(const Topology& topo, const SingularityGraph& sing) {
+  std::vector<std::uint8_t> separation(topo.face_count(), 0);
+  std::vector<u32> queue, around;
+  auto mark = [&](u32 f) {
+    if (!separation[f] && !topo.face_on_boundary(FaceId(f))) {
+      separation[f] = 1;
+      queue.push_back(f);
+    }
+  };
+  for (EdgeId e : sing.irregular_edges()) {
+    faces_around(topo, e, around);
+    for (u32 f : around) mark(f);
+  }
+  while (!queue.empty()) {
+    const u32 f = queue.back();
+    queue.pop_back();
+    for (EdgeId e : topo.face_edges(FaceId(f))) {
+      if (sing.edge_irregular(e) || topo.edge_on_boundary(e)) continue;
+      const auto fan = topo.edge_fan(e);  // regular interior: a closed fan of 4
+      for (std::size_t i = 0; i < fan.size(); ++i) {
+        if (topo.fan_face_after(fan[i]).value == f) mark(topo.fan_face_after(fan[(i + 2) % fan.size()]).value);
+      }
+    }
+  }
+  return separation;
+}
+
+bool share_a_face(const Topology& topo, EdgeId a, EdgeId b) {
+  const auto bv = topo.edge_vertices(b);
+  std::vector<u32> around;
+  faces_around(topo, a, around);
+  for (u32 f : around) {
+    const auto fv = topo.face_vertices(FaceId(f));
+    const bool has0 = std::find(fv.begin(), fv.end(), bv[0]) != fv.end();
+    const bool has1 = std::find(fv.begin(), fv.end(), bv[1]) != fv.end();
+    if (has0 && has1) return true;
+  }
+  return false;
+}
+
+// Sorted, duplicate-free copy of `v` appended as one CSR row.
+void push_unique_row(Csr<u32>& csr, std::vector<u32>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  for (u32 x : v) csr.push_row_item(x);
+  csr.close_row();
+}
+
+}  // namespace
+
+const char* component_kind_name(ComponentKind k) {
+  switch (k) {
+    case ComponentKind::kCube: return "cube";
+    case ComponentKind::kRing: return "ring";
+    case ComponentKind::kOther: return "other";
+  }
+  return "other";
+}
+
+BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sing) {
+  BaseComplex bc;
+  const std::size_t nv = topo.vertex_count(), ne = topo.edge_count(), nf = topo.face_count(),
+                    nh = topo.hex_count();
+
+  // Faces of the complex.
+  bc.separation_ = trace_separation_faces(topo, sing);
+  std::vector<std::uint8_t> in_complex(nf, 0);
+  for (u32 f = 0; f < nf; ++f) {
+    in_complex[f] = bc.separation_[f] || topo.face_on_boundary(FaceId(f));
+    bc.separation_face_count_ += bc.separation_[f];
+  }
+
+  // Edges of the complex.
+  std::vector<EdgeId> complex_edges;
+  std::vector<u32> around;
+  for (u32 e = 0; e < ne; ++e) {
+    bool member = sing.edge_irregular(EdgeId(e));
+    if (!member) {
+      faces_around(topo, EdgeId(e), around);
+      const auto n = std::count_if(around.begin(), around.end(), [&](u32 f) { return in_complex[f] != 0; });
+      member = n != 0 && n != 2;
+    }
+    if (member) complex_edges.push_back(EdgeId(e));
+  }
+
+  // Corners.
+  const Csr<EdgeId> edges_at = Csr<EdgeId>::build(nv, [&](auto emit) {
+    for (EdgeId e : complex_edges) {
+      for (VertexId v : topo.edge_vertices(e)) emit(v.value, e);
+    }
+  });
+  bc.corner_.assign(nv, 0);
+  for (u32 v = 0; v < nv; ++v) {
+    const auto at = edges_at[v];
+    bool corner = sing.vertex_singular(VertexId(v));
+    if (!corner && !at.empty()) corner = at.size() != 2 || share_a_face(topo, at[0], at[1]);
+    if (corner) {
+      bc.corner_[v] = 1;
+      bc.corners_.push_back(VertexId(v));
+    }
+  }
+
+  // Links: chains of complex edges through non-corner vertices.
+  EdgeChains chains = trace_edge_chains(topo, complex_edges, bc.corner_);
+  for (const EdgeChain& c : chains.chains) bc.links_.push_back({c.closed, c.front, c.back});
+  bc.link_of_edge_ = std::move(chains.chain_of_edge);
+  bc.link_edges_ = std::move(chains.edges);
+
+  // Components: hexes joined across faces outside the complex.
+  {
+    UnionFind uf(nh);
+    for (u32 f = 0; f < nf; ++f) {
+      if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
+      const auto hf = topo.face_halffaces(FaceId(f));
+      uf.unite(hf[0].hex().value, hf[1].hex().value);
+    }
+    const u32 count = uf.dense_ids(bc.component_of_hex_, [](u32) { return true; });
+    bc.components_.resize(count);
+    bc.component_hexes_ = Csr<HexId>::build(count, [&](auto emit) {
+      for (u32 h = 0; h < nh; ++h) emit(bc.component_of_hex_[h], HexId(h));
+    });
+  }
+
+  // Patches: complex faces joined across edges outside the complex.
+  {
+    UnionFind uf(nf);
+    for (u32 e = 0; e < ne; ++e) {
+      if (bc.link_of_edge_[e] != kNone) continue;
+      faces_around(topo, EdgeId(e), around);
+      u32 first = kNone;
+      for (u32 f : around) {
+        if (!in_complex[f]) continue;
+        if (first == kNone) {
+          first = f;
+        } else {
+          uf.unite(first, f);
+        }
+      }
+    }
+    const u32 count = uf.dense_ids(bc.patch_of_face_, [&](u32 f) { return in_complex[f] != 0; });
+    bc.patch_faces_ = Csr<FaceId>::build(count, [&](auto emit) {
+      for (u32 f = 0; f < nf; ++f) {
+        if (bc.patch_of_face_[f] != kNone) emit(bc.patch_of_face_[f], FaceId(f));
+      }
+    });
+  }
+
+  // Patch sides, checked on every face of the patch.
+  const std::size_t np = bc.patch_faces_.size();
+  bc.patch_sides_.resize(np);
+  for (u32 p = 0; p < np; ++p) {
+    for (std::size_t i = 0; i < bc.patch_faces_[p].size(); ++i) {
+      const auto hf = topo.face_halffaces(bc.patch_faces_[p][i]);
+      std::array<u32, 2> sides = {bc.component_of_hex_[hf[0].hex().value],
+                                  hf.size() == 2 ? bc.component_of_hex_[hf[1].hex().value] : kBoundarySide};
+      if (sides[1] < sides[0]) std::swap(sides[0], sides[1]);
+      if (i == 0) {
+        bc.patch_sides_[p] = sides;
+      } else if (sides != bc.patch_sides_[p]) {
+        throw std::logic_error("base complex: patch " + std::to_string(p) + " separates different components " +
+                               "along its faces");
+      }
+    }
+    if (bc.patch_sides_[p][0] == bc.patch_sides_[p][1]) bc.components_[bc.patch_sides_[p][0]].touches_itself = true;
+  }
+
+  // Patch -> links, component -> patches, component -> links.
+  std::vector<u32> scratch;
+  for (u32 p = 0; p < np; ++p) {
+    scratch.clear();
+    for (FaceId f : bc.patch_faces_[p]) {
+      for (EdgeId e : topo.face_edges(f)) {
+        if (bc.link_of_edge_[e.value] != kNone) scratch.push_back(bc.link_of_edge_[e.value]);
+      }
+    }
+    push_unique_row(bc.patch_links_, scratch);
+  }
+  const std::size_t nc = bc.components_.size();
+  bc.component_patches_ = Csr<u32>::build(nc, [&](auto emit) {
+    for (u32 p = 0; p < np; ++p) {
+      const auto s = bc.patch_sides_[p];
+      emit(s[0], p);
+      if (s[1] != kBoundarySide && s[1] != s[0]) emit(s[1], p);
+    }
+  });
+  for (u32 c = 0; c < nc; ++c) {
+    scratch.clear();
+    for (u32 p : bc.component_patches_[c]) {
+      for (u32 l : bc.patch_links_[p]) scratch.push_back(l);
+    }
+    push_unique_row(bc.component_links_, scratch);
+  }
+
+  // Corners per component.
+  {
+    std::vector<u32> stamp(nv, kNone);
+    for (u32 c = 0; c < nc; ++c) {
+      u32 count = 0;
+      for (HexId h : bc.component_hexes_[c]) {
+        for (u32 v : topo.hex_vertices(h)) {
+          if (bc.corner_[v] && stamp[v] != c) {
+            stamp[v] = c;
+            ++count;
+          }
+        }
+      }
+      bc.components_[c].corners = count;
+    }
+  }
+
+  // Parameter directions: (hex, axis) slots joined across faces inside a component.
+  {
+    UnionFind uf(3 * nh);
+    for (u32 f = 0; f < nf; ++f) {
+      if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
+      const auto hf = topo.face_halffaces(FaceId(f));
+      const u32 h1 = hf[0].hex().value, h2 = hf[1].hex().value;
+      const int f1 = hf[0].local(), f2 = hf[1].local();
+      uf.unite(3 * h1 + cell::face_axis(f1), 3 * h2 + cell::face_axis(f2));
+      for (int side = 0; side < 2; ++side) {
+        const int le1 = cell::kFaceEdges[f1][side];
+        const EdgeId e = topo.hex_edge(HexId(h1), le1);
+        for (int le2 = 0; le2 < 12; ++le2) {
+          if (topo.hex_edge(HexId(h2), le2) == e) uf.unite(3 * h1 + cell::edge_axis(le1), 3 * h2 + cell::edge_axis(le2));
+        }
+      }
+    }
+    bc.direction_of_slot_.assign(3 * nh, kNone);
+    std::vector<u32> local_of_root(3 * nh, kNone);
+    for (u32 c = 0; c < nc; ++c) {
+      u32 next = 0;
+      for (HexId h : bc.component_hexes_[c]) {
+        for (u32 a = 0; a < 3; ++a) {
+          const u32 r = uf.find(3 * h.value + a);
+          if (local_of_root[r] == kNone) local_of_root[r] = next++;
+          bc.direction_of_slot_[3 * h.value + a] = local_of_root[r];
+        }
+      }
+      bc.components_[c].directions = next;
+    }
+  }
+  bc.component_direction_links_ = Csr<u32>::build(3 * nc, [&](auto emit) {
+    for (u32 c = 0; c < nc; ++c) {
+      for (u32 l : bc.component_links_[c]) {
+        u32 seen_mask = 0;
+        for (FanSlot s : topo.edge_fan(bc.link_edges_[l][0])) {
+          if (bc.component_of_hex_[s.hex().value] != c) continue;
+          const u32 d = bc.direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
+          if (d < 3 && !(seen_mask & (1u << d))) {
+            seen_mask |= 1u << d;
+            emit(3 * c + d, l);
+          }
+        }
+      }
+    }
+  });
+
+  // Kinds.
+  for (u32 c = 0; c < nc; ++c) {
+    ComponentInfo& info = bc.components_[c];
+    const std::size_t l0 = bc.component_direction_links_[3 * c].size(),
+                      l1 = bc.component_direction_links_[3 * c + 1].size(),
+                      l2 = bc.component_direction_links_[3 * c + 2].size();
+    if (info.corners == 8 && info.directions == 3 && l0 == 4 && l1 == 4 && l2 == 4) {
+      info.kind = ComponentKind::kCube;
+    } else if (info.corners == 0) {
+      info.kind = ComponentKind::kRing;
+    } else {
+      info.kind = ComponentKind::kOther;
+      info.reason = std::to_string(info.corners) + " corners, " + std::to_string(info.directions) +
+                    " directions, links per direction " + std::to_string(l0) + "/" + std::to_string(l1) + "/" +
+                    std::to_string(l2);
+    }
+  }
+  return bc;
+}
+
+std::uint32_t BaseComplex::edge_direction(const Topology& topo, EdgeId e, std::uint32_t c) const {
+  for (FanSlot s : topo.edge_fan(e)) {
+    if (component_of_hex_[s.hex().value] == c) {
+      return direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
+    }
+  }
+  return kNone;
+}
+
+}  // namespace hexproof

@@ -1,0 +1,115 @@
+// The base complex (seed 000 sections 3.1 and 4.2): separation surfaces traced from every
+// singular edge split the volume into hexahedral components H_B, bounded by patches F_B,
+// whose sides are links E_B meeting at corners V_B.
+//
+// Definitions pinned here (docs/definitions.md, "Base complex"):
+// - separation faces: interior faces reached from the interior faces around an irregular
+//   edge by crossing regular interior edges to the opposite face of the valence-4 fan; a
+//   trace stops at irregular edges and at the boundary. Complex faces = separation faces plus
+//   boundary faces.
+// - complex edges: irregular edges, and edges around which the number of complex faces is
+//   neither 0 nor 2 (surfaces crossing, or a surface meeting the boundary).
+// - corners: singular vertices, vertices with a number of complex edges other than 0 or 2,
+//   and vertices where exactly two complex edges meet at a bend (they share a mesh face).
+// Every id (component, patch, link, corner) is numbered by its smallest member.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "reference/common/csr.h"
+#include "reference/mesh/ids.h"
+#include "reference/singularity/singularity_graph.h"
+#include "reference/topology/topology.h"
+
+namespace hexproof {
+
+struct Link {
+  bool closed = false;
+  VertexId front, back;  // corner ends; on a closed link both are its first vertex
+};
+
+enum class ComponentKind { kCube, kRing, kOther };
+
+struct ComponentInfo {
+  std::uint32_t corners = 0;     // |V_g|: distinct base-complex corners among its vertices
+  std::uint32_t directions = 0;  // parameter directions found (3 for a block or plain ring)
+  bool touches_itself = false;   // some patch has this component on both sides
+  ComponentKind kind = ComponentKind::kOther;
+  std::string reason;            // why kind is kOther
+};
+
+class BaseComplex {
+ public:
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kBoundarySide = 0xFFFFFFFEu;  // a patch side with no component
+
+  // Requires a manifold topology (see require_analysable).
+  static BaseComplex build(const Topology& topo, const SingularityGraph& sing);
+
+  // --- fine-level membership ---------------------------------------------------------------
+  bool face_in_complex(FaceId f) const { return patch_of_face_[f.value] != kNone; }
+  bool face_separating(FaceId f) const { return separation_[f.value] != 0; }
+  bool edge_in_complex(EdgeId e) const { return link_of_edge_[e.value] != kNone; }
+  bool vertex_is_corner(VertexId v) const { return corner_[v.value] != 0; }
+
+  // --- counts ------------------------------------------------------------------------------
+  std::size_t corner_count() const { return corners_.size(); }
+  std::size_t link_count() const { return links_.size(); }
+  std::size_t patch_count() const { return patch_faces_.size(); }
+  std::size_t component_count() const { return components_.size(); }
+  std::size_t separation_face_count() const { return separation_face_count_; }
+  std::size_t complex_face_count() const { return patch_faces_.total(); }
+  std::size_t complex_edge_count() const { return link_edges_.total(); }
+
+  // --- entities ----------------------------------------------------------------------------
+  std::span<const VertexId> corners() const { return corners_; }
+  std::uint32_t component_of_hex(HexId h) const { return component_of_hex_[h.value]; }
+  std::uint32_t patch_of_face(FaceId f) const { return patch_of_face_[f.value]; }
+  std::uint32_t link_of_edge(EdgeId e) const { return link_of_edge_[e.value]; }
+  std::span<const HexId> component_hexes(std::uint32_t c) const { return component_hexes_[c]; }
+  std::span<const FaceId> patch_faces(std::uint32_t p) const { return patch_faces_[p]; }
+  std::span<const EdgeId> link_edges(std::uint32_t l) const { return link_edges_[l]; }  // in order
+  const Link& link(std::uint32_t l) const { return links_[l]; }
+  const ComponentInfo& component(std::uint32_t c) const { return components_[c]; }
+
+  // --- relations ---------------------------------------------------------------------------
+  // The components on the two sides of a patch, smaller first; kBoundarySide for the outside.
+  std::array<std::uint32_t, 2> patch_components(std::uint32_t p) const { return patch_sides_[p]; }
+  std::span<const std::uint32_t> patch_links(std::uint32_t p) const { return patch_links_[p]; }
+  std::span<const std::uint32_t> component_patches(std::uint32_t c) const { return component_patches_[c]; }
+  std::span<const std::uint32_t> component_links(std::uint32_t c) const { return component_links_[c]; }
+
+  // --- parameter directions ----------------------------------------------------------------
+  // Component-local direction (0..directions-1) of local axis `axis` (0,1,2) of hex h.
+  std::uint32_t hex_direction(HexId h, int axis) const { return direction_of_slot_[3 * h.value + axis]; }
+  // Direction of component c along which fine edge e runs, or kNone if no hex of c has e.
+  std::uint32_t edge_direction(const Topology& topo, EdgeId e, std::uint32_t c) const;
+  // The links of component c running along its direction d (4 each for a cube-like block).
+  std::span<const std::uint32_t> component_direction_links(std::uint32_t c, std::uint32_t d) const {
+    return component_direction_links_[3 * c + d];
+  }
+
+ private:
+  std::vector<std::uint8_t> separation_;
+  std::vector<std::uint8_t> corner_;
+  std::vector<VertexId> corners_;
+  std::size_t separation_face_count_ = 0;
+  std::vector<std::uint32_t> component_of_hex_, patch_of_face_, link_of_edge_;
+  Csr<HexId> component_hexes_;
+  Csr<FaceId> patch_faces_;
+  Csr<EdgeId> link_edges_;
+  std::vector<Link> links_;
+  std::vector<ComponentInfo> components_;
+  std::vector<std::array<std::uint32_t, 2>> patch_sides_;
+  Csr<std::uint32_t> patch_links_, component_patches_, component_links_;
+  std::vector<std::uint32_t> direction_of_slot_;  // 3 per hex
+  Csr<std::uint32_t> component_direction_links_;  // rows 3*c + d
+};
+
+const char* component_kind_name(ComponentKind k);
+
+}  // namespace hexproof
