@@ -15,6 +15,7 @@ struct Command {
   std::function<int()> run;
 };
 
+Command add_analyze_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);
 Command add_generate_command(CLI::App& app);

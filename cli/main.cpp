@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hexproof 0.1.0");
   app.require_subcommand(1);
   const hexproof::cli::Command commands[] = {
+      hexproof::cli::add_analyze_command(app),
       hexproof::cli::add_validate_command(app),
       hexproof::cli::add_convert_command(app),
       hexproof::cli::add_generate_command(app),

@@ -1,4 +1,4 @@
-# The core: mesh model and connectivity (no third-party dependency).
+# The core: mesh model, connectivity and the analysis stages (no third-party dependency).
 file(GLOB HEXPROOF_CORE_SOURCES CONFIGURE_DEPENDS mesh/*.cpp topology/*.cpp common/*.cpp
   singularity/*.cpp base_complex/*.cpp)
 add_library(hexproof_reference ${HEXPROOF_CORE_SOURCES})
@@ -9,3 +9,9 @@ target_link_libraries(hexproof_reference PRIVATE hexproof_warnings)
 file(GLOB HEXPROOF_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(hexproof_io ${HEXPROOF_IO_SOURCES})
 target_link_libraries(hexproof_io PUBLIC hexproof_reference PRIVATE hexproof_warnings ZLIB::ZLIB)
+
+# JSON reports and ParaView files of the analysis stages.
+file(GLOB HEXPROOF_REPORT_SOURCES CONFIGURE_DEPENDS report/*.cpp export/*.cpp)
+add_library(hexproof_report ${HEXPROOF_REPORT_SOURCES})
+target_link_libraries(hexproof_report PUBLIC hexproof_reference hexproof_io nlohmann_json::nlohmann_json
+  PRIVATE hexproof_warnings)

@@ -1,0 +1,68 @@
+// hexproof analyze MESH [--json FILE|-] [--out DIR]: the structure of a mesh: singularity
+// graph and base complex (the sheet analysis joins here as it lands).
+#include <iostream>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/output.h"
+#include "cli/progress.h"
+#include "reference/base_complex/base_complex.h"
+#include "reference/export/structure_export.h"
+#include "reference/io/mesh_io.h"
+#include "reference/report/structure_report.h"
+#include "reference/singularity/singularity_graph.h"
+#include "reference/topology/analysable.h"
+#include "reference/topology/topology.h"
+
+namespace hexproof::cli {
+
+Command add_analyze_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("analyze", "Structure of a hex mesh: singular edges, vertices and curves, and the "
+                                            "base complex (corners, links, patches, components)");
+  struct Args {
+    std::string mesh, json, out;
+    bool progress = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
+  cmd->add_option("--out", a->out, "Write ParaView files (base_complex.vtu, singularities.vtu) into DIR");
+  cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
+  return {cmd, [a]() {
+    Progress progress(a->progress);
+    progress.begin("read " + a->mesh);
+    const ReadResult r = read_mesh(a->mesh);
+    progress.end();
+    progress.begin("topology");
+    const Topology topo = Topology::build(r.mesh);
+    require_analysable(r.mesh, topo);
+    progress.end();
+    progress.begin("singularities");
+    const SingularityGraph sing = SingularityGraph::build(topo);
+    progress.end();
+    progress.begin("base complex");
+    const BaseComplex bc = BaseComplex::build(topo, sing);
+    progress.end();
+    if (!a->out.empty()) {
+      progress.begin("write " + a->out);
+      write_structure_files(r.mesh, topo, sing, bc, a->out);
+      progress.end();
+    }
+    if (!a->json.empty()) {
+      nlohmann::json doc;
+      doc["file"] = a->mesh;
+      doc["mesh"] = {{"vertices", r.mesh.vertex_count()}, {"hexes", r.mesh.hex_count()},
+                     {"faces", topo.face_count()}, {"edges", topo.edge_count()}};
+      doc["singularities"] = singularities_json(topo, sing);
+      doc["base_complex"] = base_complex_json(topo, bc);
+      write_json(doc, a->json);
+    }
+    if (a->json != "-") {
+      std::cout << "file: " << a->mesh << "\nmesh: " << r.mesh.vertex_count() << " vertices, " << r.mesh.hex_count()
+                << " hexes\n" << structure_summary(topo, sing, bc) << std::flush;
+    }
+    return 0;
+  }};
+}
+
+}  // namespace hexproof::cli

@@ -1,0 +1,70 @@
+#include "reference/export/polyline_vtu.h"
+
+#include <charconv>
+#include <fstream>
+#include <stdexcept>
+
+namespace hexproof {
+namespace {
+
+void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+void append_number(std::string& out, std::int64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+template <class T>
+void append_array(std::string& out, const char* type, const std::string& name, int components, const std::vector<T>& values) {
+  out += "        <DataArray type=\"";
+  out += type;
+  out += "\" Name=\"" + name + "\"";
+  if (components != 1) out += " NumberOfComponents=\"" + std::to_string(components) + "\"";
+  out += " format=\"ascii\">\n          ";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out += (i % 12 == 0) ? "\n          " : " ";
+    if constexpr (std::is_floating_point_v<T>) {
+      append_number(out, static_cast<double>(values[i]));
+    } else {
+      append_number(out, static_cast<std::int64_t>(values[i]));
+    }
+  }
+  out += "\n        </DataArray>\n";
+}
+
+}  // namespace
+
+std::string polylines_vtu(const Polylines& lines) {
+  const std::size_t np = lines.points.size() / 3, nl = lines.line_count();
+  std::string out;
+  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n";
+  out += "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" + std::to_string(np) + "\" NumberOfCells=\"" +
+         std::to_string(nl) + "\">\n";
+  out += "      <Points>\n";
+  append_array(out, "Float64", "Points", 3, lines.points);
+  out += "      </Points>\n      <Cells>\n";
+  append_array(out, "Int64", "connectivity", 1, lines.point_ids);
+  append_array(out, "Int64", "offsets", 1, std::vector<std::uint32_t>(lines.offsets.begin() + 1, lines.offsets.end()));
+  append_array(out, "UInt8", "types", 1, std::vector<std::int64_t>(nl, 4));  // VTK_POLY_LINE
+  out += "      </Cells>\n      <CellData>\n";
+  for (const auto& [name, values] : lines.cell_ints) {
+    if (values.size() != nl) throw std::invalid_argument("polyline cell array " + name + " has the wrong length");
+    append_array(out, "Int64", name, 1, values);
+  }
+  out += "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  return out;
+}
+
+void write_polylines_vtu(const Polylines& lines, const std::filesystem::path& path) {
+  const std::string text = polylines_vtu(lines);
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace hexproof

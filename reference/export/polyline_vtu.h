@@ -1,0 +1,28 @@
+// VTK XML (.vtu) files of polylines, for curves people look at in ParaView: singular curves,
+// base-complex links, chord skeletons. ASCII data, deterministic bytes.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "reference/mesh/hex_mesh.h"
+
+namespace hexproof {
+
+struct Polylines {
+  std::vector<double> points;                  // 3 per point
+  std::vector<std::uint32_t> offsets{0};       // per line, CSR into `point_ids`
+  std::vector<std::uint32_t> point_ids;
+  // Integer cell arrays, one value per line.
+  std::vector<std::pair<std::string, std::vector<std::int64_t>>> cell_ints;
+
+  std::size_t line_count() const { return offsets.size() - 1; }
+};
+
+std::string polylines_vtu(const Polylines& lines);
+// Throws std::runtime_error naming the path when it cannot be written.
+void write_polylines_vtu(const Polylines& lines, const std::filesystem::path& path);
+
+}  // namespace hexproof

@@ -1,0 +1,22 @@
+// JSON sections and the people's summary for the structure of a mesh: `singularities` and
+// `base_complex` (docs/report.schema.json). Counts are integers under fixed keys; per-entity
+// lists use vertex ids (which another tool can match) next to hexproof's own edge/face ids.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reference/base_complex/base_complex.h"
+#include "reference/singularity/singularity_graph.h"
+#include "reference/topology/topology.h"
+
+namespace hexproof {
+
+nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing);
+nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc);
+
+// A few lines for people: singular edges by valence, curves, V_B, E_B, F_B, H_B, sizes.
+std::string structure_summary(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc);
+
+}  // namespace hexproof
