@@ -10,17 +10,24 @@ namespace {
 
 using u32 = std::uint32_t;
 
-// Counting sort of `item_count` items into buckets by key: returns offsets (keys + 1) and the
-// items in bucket order, stable in item order. `key_of(i)` must be < key_count.
-template <class KeyOf>
-void bucket_by_key(std::size_t key_count, std::size_t item_count, KeyOf key_of,
-                   std::vector<u32>& offsets, std::vector<u32>& items) {
+// Counting sort of `item_count` items into buckets by key: fills offsets (keys + 1) and the
+// items, made by `make(i)`, in bucket order, stable in item order. `key_of(i)` < key_count.
+template <class Item, class KeyOf, class Make>
+void bucket_by_key(std::size_t key_count, std::size_t item_count, KeyOf key_of, Make make,
+                   Buffer<u32>& offsets, Buffer<Item>& items) {
   offsets.assign(key_count + 1, 0);
   for (std::size_t i = 0; i < item_count; ++i) ++offsets[key_of(i) + 1];
   for (std::size_t k = 0; k < key_count; ++k) offsets[k + 1] += offsets[k];
   items.resize(item_count);
-  std::vector<u32> cursor(offsets.begin(), offsets.end() - 1);
-  for (std::size_t i = 0; i < item_count; ++i) items[cursor[key_of(i)]++] = static_cast<u32>(i);
+  // Use offsets[k] as the cursor of bucket k, then shift back by one bucket.
+  for (std::size_t i = 0; i < item_count; ++i) items[offsets[key_of(i)]++] = make(i);
+  for (std::size_t k = key_count; k > 0; --k) offsets[k] = offsets[k - 1];
+  offsets[0] = 0;
+}
+
+u32 min_face_vertex(const u32* hex, int f) {
+  const auto& fv = cell::kFaceVertices[f];
+  return std::min(std::min(hex[fv[0]], hex[fv[1]]), std::min(hex[fv[2]], hex[fv[3]]));
 }
 
 struct FaceKey {
@@ -46,7 +53,7 @@ std::array<u32, 4> sorted_face(const u32* hex, int f) {
 // around the edge do not form a single chain or cycle.
 class FanOrderer {
  public:
-  bool order(std::span<FanSlot> slots, const std::vector<u32>& hex_faces,
+  bool order(std::span<FanSlot> slots, std::span<const u32> hex_faces,
              std::span<const u32> hex_vertices, bool& closed, bool& has_free_face) {
     const std::size_t k = slots.size();
     links_.clear();
@@ -177,49 +184,51 @@ Topology Topology::build(const HexMesh& mesh) {
       }
       return true;
     };
-    t.vertex_hex_offsets_.assign(nv + 1, 0);
+    Buffer<u32>& off = t.vertex_hex_offsets_;
+    off.assign(nv + 1, 0);
     for (std::size_t h = 0; h < nh; ++h) {
       for (int i = 0; i < 8; ++i) {
-        if (distinct_at(h, i)) ++t.vertex_hex_offsets_[hv[8 * h + i] + 1];
+        if (distinct_at(h, i)) ++off[hv[8 * h + i] + 1];
       }
     }
-    for (std::size_t v = 0; v < nv; ++v) t.vertex_hex_offsets_[v + 1] += t.vertex_hex_offsets_[v];
-    t.vertex_hex_items_.resize(t.vertex_hex_offsets_[nv]);
-    std::vector<u32> cursor(t.vertex_hex_offsets_.begin(), t.vertex_hex_offsets_.end() - 1);
+    for (std::size_t v = 0; v < nv; ++v) off[v + 1] += off[v];
+    t.vertex_hex_items_.resize(off[nv]);
     for (std::size_t h = 0; h < nh; ++h) {
       for (int i = 0; i < 8; ++i) {
-        if (distinct_at(h, i)) t.vertex_hex_items_[cursor[hv[8 * h + i]]++] = static_cast<u32>(h);
+        if (distinct_at(h, i)) t.vertex_hex_items_[off[hv[8 * h + i]]++] = static_cast<u32>(h);
       }
     }
+    for (std::size_t v = nv; v > 0; --v) off[v] = off[v - 1];
+    off[0] = 0;
   }
 
-  // Faces: bucket half-faces by their smallest vertex, sort each bucket by the full key.
+  // Faces: bucket half-faces by their smallest vertex, sort each bucket by the full key. The
+  // sorted buckets are the face -> half-face lists.
   {
-    std::vector<u32> offsets, items;
-    bucket_by_key(nv, 6 * nh, [&](std::size_t hf) {
-      return sorted_face(hv + 8 * (hf / 6), static_cast<int>(hf % 6))[0];
-    }, offsets, items);
-    t.hex_faces_.assign(6 * nh, 0);
+    Buffer<u32> offsets;
+    bucket_by_key(
+        nv, 6 * nh, [&](std::size_t hf) { return min_face_vertex(hv + 8 * (hf / 6), static_cast<int>(hf % 6)); },
+        [](std::size_t hf) { return HalfFace{static_cast<u32>(hf)}; }, offsets, t.face_items_);
+    t.hex_faces_.resize(6 * nh);
     t.face_offsets_.clear();
-    t.face_offsets_.reserve(3 * nh + 2);
+    t.face_offsets_.reserve(3 * nh + 8);
     std::vector<FaceKey> scratch;
     for (std::size_t v = 0; v < nv; ++v) {
       scratch.clear();
       for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) {
-        scratch.push_back({sorted_face(hv + 8 * (items[i] / 6), static_cast<int>(items[i] % 6)), items[i]});
+        const u32 hf = t.face_items_[i].id;
+        scratch.push_back({sorted_face(hv + 8 * (hf / 6), static_cast<int>(hf % 6)), hf});
       }
       std::sort(scratch.begin(), scratch.end());
       for (std::size_t i = 0; i < scratch.size(); ++i) {
         if (i == 0 || scratch[i].sorted != scratch[i - 1].sorted) {
           t.face_offsets_.push_back(offsets[v] + static_cast<u32>(i));
         }
-        items[offsets[v] + i] = scratch[i].halfface;
+        t.face_items_[offsets[v] + i] = HalfFace{scratch[i].halfface};
         t.hex_faces_[scratch[i].halfface] = static_cast<u32>(t.face_offsets_.size() - 1);
       }
     }
     t.face_offsets_.push_back(static_cast<u32>(6 * nh));
-    t.face_items_.resize(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) t.face_items_[i] = HalfFace{items[i]};
   }
   const std::size_t nf = t.face_offsets_.size() - 1;
   t.vertex_boundary_.assign(nv, 0);
@@ -232,34 +241,38 @@ Topology Topology::build(const HexMesh& mesh) {
     }
   }
 
-  // Edges: bucket half-edges by their smaller vertex, sort each bucket by the larger one.
+  // Edges: bucket half-edges by their smaller vertex, sort each bucket by the larger one. The
+  // sorted buckets become the fans once ordered.
   {
-    std::vector<u32> offsets, items;
     auto ends = [&](std::size_t he) {
       const u32* hex = hv + 8 * (he / 12);
       const auto& ev = cell::kEdgeVertices[he % 12];
       return std::pair{std::min(hex[ev[0]], hex[ev[1]]), std::max(hex[ev[0]], hex[ev[1]])};
     };
-    bucket_by_key(nv, 12 * nh, [&](std::size_t he) { return ends(he).first; }, offsets, items);
-    t.hex_edges_.assign(12 * nh, 0);
+    Buffer<u32> offsets;
+    bucket_by_key(
+        nv, 12 * nh, [&](std::size_t he) { return ends(he).first; },
+        [](std::size_t he) { return FanSlot{static_cast<u32>(he) * 2}; }, offsets, t.fan_items_);
+    t.hex_edges_.resize(12 * nh);
     t.edge_offsets_.clear();
-    t.edge_offsets_.reserve(3 * nh + 2);
+    t.edge_offsets_.reserve(3 * nh + 8);
     std::vector<EdgeKey> scratch;
     for (std::size_t v = 0; v < nv; ++v) {
       scratch.clear();
-      for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) scratch.push_back({ends(items[i]).second, items[i]});
+      for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) {
+        const u32 he = t.fan_items_[i].packed / 2;
+        scratch.push_back({ends(he).second, he});
+      }
       std::sort(scratch.begin(), scratch.end());
       for (std::size_t i = 0; i < scratch.size(); ++i) {
         if (i == 0 || scratch[i].other != scratch[i - 1].other) {
           t.edge_offsets_.push_back(offsets[v] + static_cast<u32>(i));
         }
-        items[offsets[v] + i] = scratch[i].halfedge;
+        t.fan_items_[offsets[v] + i] = FanSlot{scratch[i].halfedge * 2};
         t.hex_edges_[scratch[i].halfedge] = static_cast<u32>(t.edge_offsets_.size() - 1);
       }
     }
     t.edge_offsets_.push_back(static_cast<u32>(12 * nh));
-    t.fan_items_.resize(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) t.fan_items_[i] = FanSlot{items[i] * 2};
   }
   const std::size_t ne = t.edge_offsets_.size() - 1;
   t.edge_flags_.assign(ne, 0);

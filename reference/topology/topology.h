@@ -14,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "reference/common/buffer.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/mesh/ids.h"
 #include "reference/mesh/reference_cell.h"
@@ -108,16 +109,16 @@ class Topology {
  private:
   static constexpr std::uint8_t kBoundary = 1, kNonManifold = 2, kClosed = 4;
 
-  std::vector<std::uint32_t> hex_faces_;       // 6 per hex
-  std::vector<std::uint32_t> hex_edges_;       // 12 per hex
-  std::vector<std::uint32_t> face_offsets_;    // face -> half-faces (CSR)
-  std::vector<HalfFace> face_items_;
-  std::vector<std::uint32_t> edge_offsets_;    // edge -> fan slots (CSR)
-  std::vector<FanSlot> fan_items_;
-  std::vector<std::uint8_t> edge_flags_;
-  std::vector<std::uint32_t> vertex_hex_offsets_;  // vertex -> hexes (CSR)
-  std::vector<std::uint32_t> vertex_hex_items_;
-  std::vector<std::uint8_t> vertex_boundary_;
+  Buffer<std::uint32_t> hex_faces_;       // 6 per hex
+  Buffer<std::uint32_t> hex_edges_;       // 12 per hex
+  Buffer<std::uint32_t> face_offsets_;    // face -> half-faces (CSR)
+  Buffer<HalfFace> face_items_;
+  Buffer<std::uint32_t> edge_offsets_;    // edge -> fan slots (CSR)
+  Buffer<FanSlot> fan_items_;
+  Buffer<std::uint8_t> edge_flags_;
+  Buffer<std::uint32_t> vertex_hex_offsets_;  // vertex -> hexes (CSR)
+  Buffer<std::uint32_t> vertex_hex_items_;
+  Buffer<std::uint8_t> vertex_boundary_;
   std::vector<FaceId> overused_faces_;
   std::vector<EdgeId> non_manifold_edges_;
   std::size_t boundary_face_count_ = 0;
