@@ -29,7 +29,7 @@ MeshFormat format_from_name(const std::filesystem::path& path, bool* gzipped) {
   if (ends_with(".mesh")) return MeshFormat::kMedit;
   if (ends_with(".vtk")) return MeshFormat::kVtkLegacy;
   if (ends_with(".vtu")) return MeshFormat::kVtu;
-  if (ends_with(".ovm")) return MeshFormat::kOvm;
+  if (ends_with(".ovm") || ends_with(".ovmb")) return MeshFormat::kOvm;
   throw ParseError::in_file(path.string(),
                             "unknown mesh format (expected .mesh, .vtk, .vtu or .ovm, optionally .gz)");
 }

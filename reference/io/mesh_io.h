@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,12 +34,28 @@ struct ReadResult {
   ReadInfo info;
 };
 
-// Reads a mesh file. Throws ParseError.
-ReadResult read_mesh(const std::filesystem::path& path);
+// Default cap on the decompressed size of gzip data (whole .gz files and zlib-compressed .vtu
+// arrays): 2 GiB. Larger data is refused with a ParseError instead of exhausting memory.
+inline constexpr std::uint64_t kDefaultMaxDecompressedBytes = std::uint64_t{2} << 30;
 
-// Reads from bytes already in memory; `name` is used for the format and in messages.
-// This is what the fuzz harnesses call. Throws ParseError.
-ReadResult read_mesh_bytes(std::string_view bytes, const std::string& name, MeshFormat format);
+struct ReadOptions {
+  std::uint64_t max_decompressed_bytes = kDefaultMaxDecompressedBytes;
+};
+
+// Reads a mesh file. The format comes from the extension (format_from_name); when the extension
+// is unknown, from the first bytes (sniff_format). gzip data is recognised by its magic bytes
+// whatever the name. Throws ParseError (also when the file cannot be opened).
+ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
+
+// Reads from bytes already in memory; `name` is used in messages. gzip data (magic 1f 8b) is
+// decompressed first, then parsed as `format`. This is what the fuzz harnesses call.
+// Throws ParseError.
+ReadResult read_mesh_bytes(std::string_view bytes, const std::string& name, MeshFormat format,
+                           const ReadOptions& options = {});
+
+// The format the first bytes announce ("MeshVersionFormatted", "# vtk DataFile", "<?xml" /
+// "<VTKFile", "OVM ASCII" / "OVMB"), or nullopt. Does not look inside gzip data.
+std::optional<MeshFormat> sniff_format(std::string_view bytes);
 
 // A named array attached to points or cells when writing .vtu (and .vtk).
 struct DataArray {
@@ -57,10 +74,17 @@ struct MeshFields {
 };
 
 // Writes a mesh; format from the extension (.mesh, .vtk = binary legacy, .vtu; + .gz).
-// Throws std::runtime_error (with the path) on I/O failure.
+// Output is deterministic: the same mesh and fields give the same bytes. Medit files carry no
+// fields. Throws ParseError for an unknown extension (format_from_name), std::invalid_argument
+// for .ovm (not writable), a non-finite coordinate or a field array of the wrong length, and
+// std::runtime_error (with the path) on I/O failure.
 void write_mesh(const HexMesh& mesh, const std::filesystem::path& path, const MeshFields& fields = {});
 
-// Format from a file name, or throws ParseError naming the unknown extension.
+// The bytes write_mesh would write. Throws as write_mesh does, except for I/O.
+std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzipped, const MeshFields& fields = {});
+
+// Format from a file name (.mesh, .vtk, .vtu, .ovm, and .ovmb, which the OVM reader refuses
+// with a clear message), or throws ParseError naming the unknown extension.
 MeshFormat format_from_name(const std::filesystem::path& path, bool* gzipped = nullptr);
 
 const char* format_name(MeshFormat f);

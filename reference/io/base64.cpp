@@ -1,0 +1,105 @@
+#include "reference/io/base64.h"
+
+#include <array>
+#include <cstdint>
+
+namespace hexproof::io {
+namespace {
+
+constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+constexpr std::array<std::int8_t, 256> make_decode_table() {
+  std::array<std::int8_t, 256> t{};
+  for (auto& v : t) v = -1;
+  for (int i = 0; i < 64; ++i) t[static_cast<unsigned char>(kAlphabet[i])] = static_cast<std::int8_t>(i);
+  return t;
+}
+constexpr auto kDecode = make_decode_table();
+
+constexpr bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+}  // namespace
+
+std::string base64_encode(std::string_view bytes) {
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  const auto at = [&](std::size_t k) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k])); };
+  for (; i + 3 <= bytes.size(); i += 3) {
+    const std::uint32_t v = at(i) << 16 | at(i + 1) << 8 | at(i + 2);
+    out += kAlphabet[v >> 18 & 63];
+    out += kAlphabet[v >> 12 & 63];
+    out += kAlphabet[v >> 6 & 63];
+    out += kAlphabet[v & 63];
+  }
+  const std::size_t rest = bytes.size() - i;
+  if (rest > 0) {
+    const std::uint32_t v = at(i) << 16 | (rest == 2 ? at(i + 1) << 8 : 0);
+    out += kAlphabet[v >> 18 & 63];
+    out += kAlphabet[v >> 12 & 63];
+    out += rest == 2 ? kAlphabet[v >> 6 & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+bool Base64Reader::decode_group() {
+  int values[4];
+  int count = 0, padding = 0;
+  while (count < 4) {
+    while (pos_ < text_.size() && is_space(text_[pos_])) ++pos_;
+    if (pos_ >= text_.size()) {
+      error_offset_ = pos_;
+      return false;
+    }
+    const char c = text_[pos_];
+    if (c == '=') {
+      // Padding only in the last two places of a group, after at least two characters.
+      if (count < 2) {
+        error_offset_ = pos_;
+        return false;
+      }
+      ++padding;
+      values[count++] = 0;
+    } else {
+      const int v = kDecode[static_cast<unsigned char>(c)];
+      if (v < 0 || padding > 0) {
+        error_offset_ = pos_;
+        return false;
+      }
+      values[count++] = v;
+    }
+    ++pos_;
+  }
+  const std::uint32_t v = static_cast<std::uint32_t>(values[0]) << 18 | static_cast<std::uint32_t>(values[1]) << 12 |
+                          static_cast<std::uint32_t>(values[2]) << 6 | static_cast<std::uint32_t>(values[3]);
+  pending_[0] = static_cast<unsigned char>(v >> 16);
+  pending_[1] = static_cast<unsigned char>(v >> 8);
+  pending_[2] = static_cast<unsigned char>(v);
+  pending_size_ = 3 - static_cast<std::size_t>(padding);
+  pending_pos_ = 0;
+  return true;
+}
+
+bool Base64Reader::read(std::size_t n, std::string& out) {
+  if (n > max_bytes_left()) {
+    error_offset_ = text_.size();
+    return false;
+  }
+  const std::size_t start = out.size();
+  std::size_t at = start;
+  out.resize(start + n);
+  while (n > 0) {
+    if (pending_pos_ == pending_size_ && !decode_group()) {
+      out.resize(start);
+      return false;
+    }
+    while (n > 0 && pending_pos_ < pending_size_) {
+      out[at++] = static_cast<char>(pending_[pending_pos_++]);
+      --n;
+    }
+  }
+  return true;
+}
+
+}  // namespace hexproof::io

@@ -1,0 +1,185 @@
+#include "reference/io/gzip.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <stdexcept>
+
+#include "reference/mesh/errors.h"
+
+namespace hexproof::io {
+namespace {
+
+// zlib counts in uInt; feed it at most this much at a time.
+constexpr std::size_t kChunk = std::size_t{1} << 30;
+
+class Inflater {
+ public:
+  Inflater() {
+    if (inflateInit2(&z_, 15 + 16) != Z_OK) throw std::bad_alloc();
+  }
+  ~Inflater() { inflateEnd(&z_); }
+  Inflater(const Inflater&) = delete;
+  Inflater& operator=(const Inflater&) = delete;
+  z_stream* operator->() { return &z_; }
+  z_stream* get() { return &z_; }
+
+ private:
+  z_stream z_{};
+};
+
+std::string zlib_message(const z_stream& z, int code) {
+  if (z.msg != nullptr) return z.msg;
+  return "zlib error " + std::to_string(code);
+}
+
+// Inflates every gzip member of `in`. With `out` null, only counts the bytes; otherwise writes
+// exactly `out_size` bytes to out. Returns the decompressed size.
+std::uint64_t inflate_members(std::string_view in, const std::string& path, std::uint64_t max_bytes,
+                              unsigned char* out, std::uint64_t out_size) {
+  std::array<unsigned char, 1 << 16> scratch;
+  std::uint64_t total = 0;
+  std::size_t pos = 0;  // start of the current member in `in`
+  while (true) {
+    Inflater z;
+    std::size_t consumed = 0;  // bytes of this member handed to zlib so far
+    int code = Z_OK;
+    while (code != Z_STREAM_END) {
+      if (z->avail_in == 0) {
+        const std::size_t give = std::min(kChunk, in.size() - pos - consumed);
+        if (give == 0) {
+          throw ParseError::at_byte(path, in.size(), "gzip data is truncated (the stream ends before its trailer)");
+        }
+        z->next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data() + pos + consumed));
+        z->avail_in = static_cast<uInt>(give);
+        consumed += give;
+      }
+      unsigned char* dst = scratch.data();
+      std::size_t room = scratch.size();
+      if (out != nullptr) {
+        dst = out + total;
+        room = static_cast<std::size_t>(std::min<std::uint64_t>(out_size - total, kChunk));
+        if (room == 0) {  // more data than the counting pass saw: cannot happen, but stay bounded
+          dst = scratch.data();
+          room = scratch.size();
+        }
+      }
+      z->next_out = dst;
+      z->avail_out = static_cast<uInt>(room);
+      code = inflate(z.get(), Z_NO_FLUSH);
+      const std::size_t produced = room - z->avail_out;
+      if (code != Z_OK && code != Z_STREAM_END && code != Z_BUF_ERROR) {
+        const std::size_t at = pos + consumed - z->avail_in;
+        throw ParseError::at_byte(path, at, "corrupt gzip data: " + zlib_message(*z.get(), code));
+      }
+      if (out != nullptr && dst == scratch.data() && produced > 0) {
+        throw ParseError::at_byte(path, pos + consumed - z->avail_in, "gzip data changed size between passes");
+      }
+      total += produced;
+      if (total > max_bytes) {
+        throw ParseError::at_byte(path, pos + consumed - z->avail_in,
+                                  "decompressed size exceeds the limit of " + std::to_string(max_bytes) +
+                                      " bytes (a decompression bomb, or raise ReadOptions::max_decompressed_bytes)");
+      }
+    }
+    pos += consumed - z->avail_in;
+    // Another member may follow; anything else after the last member is an error, except
+    // zero padding, which some tools append.
+    if (pos >= in.size()) break;
+    const std::string_view rest = in.substr(pos);
+    if (std::all_of(rest.begin(), rest.end(), [](char c) { return c == '\0'; })) break;
+    if (!is_gzip(rest)) throw ParseError::at_byte(path, pos, "trailing garbage after the gzip data");
+  }
+  return total;
+}
+
+}  // namespace
+
+bool is_gzip(std::string_view bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+         static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+std::string gunzip(std::string_view compressed, const std::string& path, std::uint64_t max_bytes) {
+  const std::uint64_t size = inflate_members(compressed, path, max_bytes, nullptr, 0);
+  if (size > std::numeric_limits<std::size_t>::max() / 2) {
+    throw ParseError::in_file(path, "decompressed data too large for this machine");
+  }
+  std::string out(static_cast<std::size_t>(size), '\0');
+  if (size > 0) {
+    inflate_members(compressed, path, max_bytes, reinterpret_cast<unsigned char*>(out.data()), size);
+  }
+  return out;
+}
+
+bool zlib_inflate_exact(std::string_view compressed, unsigned char* out, std::size_t size) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw std::bad_alloc();
+  std::size_t in_pos = 0, out_pos = 0;
+  int code = Z_OK;
+  std::array<unsigned char, 64> overflow;
+  bool ok = true;
+  while (code != Z_STREAM_END) {
+    if (z.avail_in == 0) {
+      const std::size_t give = std::min(kChunk, compressed.size() - in_pos);
+      if (give == 0) {
+        ok = false;
+        break;
+      }
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data() + in_pos));
+      z.avail_in = static_cast<uInt>(give);
+      in_pos += give;
+    }
+    const std::size_t room = std::min(kChunk, size - out_pos);
+    // With no room left, inflate into a small overflow buffer to detect extra output.
+    z.next_out = room > 0 ? out + out_pos : overflow.data();
+    z.avail_out = static_cast<uInt>(room > 0 ? room : overflow.size());
+    const uInt before = z.avail_out;
+    code = inflate(&z, Z_NO_FLUSH);
+    const std::size_t produced = before - z.avail_out;
+    if (room == 0 && produced > 0) {
+      ok = false;
+      break;
+    }
+    out_pos += produced;
+    if (code != Z_OK && code != Z_STREAM_END && code != Z_BUF_ERROR) {
+      ok = false;
+      break;
+    }
+  }
+  inflateEnd(&z);
+  return ok && out_pos == size;
+}
+
+std::string gzip(std::string_view data) {
+  z_stream z{};
+  if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+    throw std::bad_alloc();
+  }
+  std::string out;
+  std::array<unsigned char, 1 << 16> buffer;
+  std::size_t in_pos = 0;
+  int code = Z_OK;
+  while (code != Z_STREAM_END) {
+    if (z.avail_in == 0 && in_pos < data.size()) {
+      const std::size_t give = std::min(kChunk, data.size() - in_pos);
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data() + in_pos));
+      z.avail_in = static_cast<uInt>(give);
+      in_pos += give;
+    }
+    z.next_out = buffer.data();
+    z.avail_out = static_cast<uInt>(buffer.size());
+    code = deflate(&z, in_pos == data.size() && z.avail_in == 0 ? Z_FINISH : Z_NO_FLUSH);
+    if (code == Z_STREAM_ERROR) {
+      deflateEnd(&z);
+      throw std::runtime_error("gzip compression failed");
+    }
+    out.append(reinterpret_cast<const char*>(buffer.data()), buffer.size() - z.avail_out);
+  }
+  deflateEnd(&z);
+  return out;
+}
+
+}  // namespace hexproof::io

@@ -1,0 +1,544 @@
+#include "reference/io/vtu_reader.h"
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "reference/io/base64.h"
+#include "reference/io/binary_values.h"
+#include "reference/io/gzip.h"
+#include "reference/io/line_reader.h"
+#include "reference/io/vtk_cell_types.h"
+#include "reference/io/xml_scanner.h"
+#include "reference/mesh/errors.h"
+
+namespace hexproof::io {
+namespace {
+
+enum class ArrayFormat { kAscii, kBinary, kAppended };
+
+struct ArrayRef {
+  std::string name;
+  ScalarType type = ScalarType::kFloat32;
+  std::uint64_t components = 1;
+  ArrayFormat format = ArrayFormat::kAscii;
+  std::uint64_t offset = 0;              // appended: offset into the appended data
+  std::vector<std::string_view> pieces;  // inline: the text directly inside the element
+  std::size_t tag_offset = 0;
+  bool present = false;
+};
+
+struct File {
+  std::string_view bytes;
+  std::string path;
+  const ReadOptions* options = nullptr;
+  bool big_endian = false;
+  std::size_t header_size = 4;
+  bool compressed = false;
+  bool appended_raw = false;
+  std::size_t appended_start = std::string_view::npos;  // just past the '_'
+  std::size_t appended_end = 0;
+
+  std::uint64_t line(std::size_t offset) const { return line_of_offset(bytes, offset); }
+  [[noreturn]] void fail_array(const ArrayRef& a, const std::string& message) const {
+    throw ParseError::at_line(path, line(a.tag_offset), "DataArray '" + a.name + "': " + message);
+  }
+  [[noreturn]] void fail_byte(std::size_t offset, const ArrayRef& a, const std::string& message) const {
+    throw ParseError::at_byte(path, offset, "DataArray '" + a.name + "': " + message);
+  }
+};
+
+// Raw bytes after the '_' of raw appended data, or decoded base64 (inline or appended).
+class ByteSource {
+ public:
+  ByteSource(std::string_view raw, std::size_t file_offset) : raw_(raw), base_(file_offset), is_raw_(true), b64_({}) {}
+  ByteSource(std::string_view base64, std::size_t file_offset, bool) : base_(file_offset), is_raw_(false), b64_(base64) {}
+
+  std::size_t max_left() const { return is_raw_ ? raw_.size() - pos_ : b64_.max_bytes_left(); }
+  std::size_t file_offset() const { return base_ + (is_raw_ ? pos_ : b64_.position()); }
+
+  bool read(std::size_t n, std::string& out) {
+    if (is_raw_) {
+      if (n > raw_.size() - pos_) return false;
+      out.append(raw_.substr(pos_, n));
+      pos_ += n;
+      return true;
+    }
+    return b64_.read(n, out);
+  }
+  std::size_t error_offset() const { return is_raw_ ? base_ + raw_.size() : base_ + b64_.error_offset(); }
+
+ private:
+  std::string_view raw_;
+  std::size_t base_;
+  std::size_t pos_ = 0;
+  bool is_raw_;
+  Base64Reader b64_;
+};
+
+std::uint64_t read_header_value(const File& f, const ArrayRef& a, ByteSource& src) {
+  std::string h;
+  const std::size_t at = src.file_offset();
+  if (!src.read(f.header_size, h)) f.fail_byte(src.error_offset(), a, "truncated or invalid binary header");
+  (void)at;
+  return load_uint(reinterpret_cast<const unsigned char*>(h.data()), f.header_size, f.big_endian);
+}
+
+// The array's binary data, exactly `expected_bytes` long, from inline base64 or appended data,
+// decompressing zlib blocks if the file says so.
+std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expected_bytes) {
+  std::string joined;
+  std::optional<ByteSource> src;
+  if (a.format == ArrayFormat::kBinary) {
+    std::size_t non_blank = 0;
+    std::string_view only;
+    for (auto p : a.pieces) {
+      if (p.find_first_not_of(" \t\r\n") != std::string_view::npos) {
+        ++non_blank;
+        only = p;
+      }
+    }
+    if (non_blank > 1) {
+      for (auto p : a.pieces) joined.append(p);
+      only = joined;
+    }
+    const std::size_t file_offset = only.empty() || non_blank > 1 ? a.tag_offset
+                                                                  : static_cast<std::size_t>(only.data() - f.bytes.data());
+    src.emplace(only, file_offset, true);
+  } else {
+    if (f.appended_start == std::string_view::npos) f.fail_array(a, "format=\"appended\" but the file has no AppendedData");
+    const std::size_t size = f.appended_end - f.appended_start;
+    if (a.offset > size) {
+      f.fail_array(a, "offset " + std::to_string(a.offset) + " is beyond the " + std::to_string(size) +
+                          " bytes of AppendedData");
+    }
+    const std::string_view data = f.bytes.substr(f.appended_start + a.offset, size - a.offset);
+    if (f.appended_raw) {
+      src.emplace(data, f.appended_start + a.offset);
+    } else {
+      src.emplace(data, f.appended_start + a.offset, true);
+    }
+  }
+
+  std::string out;
+  if (!f.compressed) {
+    const std::uint64_t n = read_header_value(f, a, *src);
+    if (n != expected_bytes) {
+      f.fail_array(a, "holds " + std::to_string(n) + " bytes, expected " + std::to_string(expected_bytes));
+    }
+    if (n > src->max_left()) {
+      f.fail_byte(src->file_offset(), a, "declares " + std::to_string(n) + " bytes but at most " +
+                                             std::to_string(src->max_left()) + " are left");
+    }
+    if (!src->read(static_cast<std::size_t>(n), out)) f.fail_byte(src->error_offset(), a, "truncated or invalid data");
+    return out;
+  }
+
+  // vtkZLibDataCompressor: [blocks, block size, last block size, compressed sizes...].
+  const std::uint64_t blocks = read_header_value(f, a, *src);
+  const std::uint64_t block_size = read_header_value(f, a, *src);
+  const std::uint64_t last_size = read_header_value(f, a, *src);
+  if (blocks > src->max_left() / f.header_size) {
+    f.fail_byte(src->file_offset(), a, "compressed header declares " + std::to_string(blocks) +
+                                           " blocks, more than the data left can hold");
+  }
+  const std::uint64_t limit = f.options->max_decompressed_bytes;
+  std::uint64_t total = 0;
+  if (blocks > 0) {
+    const std::uint64_t last = last_size != 0 ? last_size : block_size;
+    if (block_size > limit || last > block_size ||
+        (blocks - 1 > 0 && block_size > 0 && blocks - 1 > (limit - last) / block_size)) {
+      f.fail_array(a, "compressed blocks declare more than the decompression limit of " + std::to_string(limit) +
+                          " bytes (or are inconsistent)");
+    }
+    total = (blocks - 1) * block_size + last;
+  }
+  if (total != expected_bytes) {
+    f.fail_array(a, "holds " + std::to_string(total) + " bytes, expected " + std::to_string(expected_bytes));
+  }
+  std::vector<std::uint64_t> compressed_sizes(static_cast<std::size_t>(blocks));
+  for (auto& c : compressed_sizes) c = read_header_value(f, a, *src);
+  out.resize(static_cast<std::size_t>(total));
+  std::size_t written = 0;
+  std::string block;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t csize = compressed_sizes[b];
+    const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
+    if (csize > src->max_left()) {
+      f.fail_byte(src->file_offset(), a, "compressed block " + std::to_string(b) + " of " + std::to_string(csize) +
+                                             " bytes is truncated");
+    }
+    if (usize > max_inflated_size(csize)) {
+      f.fail_array(a, "compressed block " + std::to_string(b) + " claims " + std::to_string(usize) +
+                          " bytes from " + std::to_string(csize) + ", more than zlib can produce");
+    }
+    const std::size_t at = src->file_offset();
+    block.clear();
+    if (!src->read(static_cast<std::size_t>(csize), block)) {
+      f.fail_byte(src->error_offset(), a, "truncated or invalid compressed data");
+    }
+    if (!zlib_inflate_exact(block, reinterpret_cast<unsigned char*>(out.data()) + written,
+                            static_cast<std::size_t>(usize))) {
+      f.fail_byte(at, a, "compressed block " + std::to_string(b) + " is corrupt or not " + std::to_string(usize) +
+                             " bytes long");
+    }
+    written += static_cast<std::size_t>(usize);
+  }
+  return out;
+}
+
+// Calls visit(i, token) for the `count` whitespace-separated values of an ascii array;
+// more or fewer values is an error.
+template <class Prepare, class Visit>
+void visit_ascii(const File& f, const ArrayRef& a, std::uint64_t count, Prepare prepare, Visit visit) {
+  std::uint64_t text_bytes = 0;
+  for (auto p : a.pieces) text_bytes += p.size();
+  if (count > (text_bytes + 1) / 2) {
+    f.fail_array(a, "needs " + std::to_string(count) + " values but its text has only " +
+                        std::to_string(text_bytes) + " bytes");
+  }
+  prepare();
+  std::uint64_t i = 0;
+  for (auto p : a.pieces) {
+    const std::size_t begin = static_cast<std::size_t>(p.data() - f.bytes.data());
+    LineReader in(f.bytes.substr(0, begin + p.size()), f.path);
+    in.seek(begin);
+    while (!in.at_end()) {
+      const std::string_view token = in.next("value");
+      if (i >= count) in.fail("DataArray '" + a.name + "' has more than the " + std::to_string(count) + " values expected");
+      visit(i, token, in);
+      ++i;
+    }
+  }
+  if (i != count) {
+    f.fail_array(a, "has " + std::to_string(i) + " values, expected " + std::to_string(count));
+  }
+}
+
+// Calls prepare() once the array is known to hold `count` values (so the caller allocates only
+// then), and visit(i, value) for each.
+template <class Prepare, class Visit>
+void visit_ints(const File& f, const ArrayRef& a, std::uint64_t count, Prepare prepare, Visit visit) {
+  if (a.format == ArrayFormat::kAscii) {
+    visit_ascii(f, a, count, prepare, [&](std::uint64_t i, std::string_view token, LineReader& in) {
+      std::int64_t v = 0;
+      if (!parse_int64(token, v)) {
+        double d = 0;
+        if (!is_floating(a.type) || parse_double(token, d) != DoubleParse::kOk || std::trunc(d) != d ||
+            !(std::abs(d) < 9e15)) {
+          in.fail("DataArray '" + a.name + "': expected an integer, found " + quoted(token));
+        }
+        v = static_cast<std::int64_t>(d);
+      }
+      visit(i, v);
+    });
+    return;
+  }
+  const std::size_t size = scalar_size(a.type);
+  if (f.compressed && count > f.options->max_decompressed_bytes / size) {
+    f.fail_array(a, std::to_string(count) + " values exceed the decompression limit of " +
+                        std::to_string(f.options->max_decompressed_bytes) + " bytes");
+  }
+  const std::string data = binary_bytes(f, a, count * size);
+  prepare();
+  const auto* p = reinterpret_cast<const unsigned char*>(data.data());
+  for (std::uint64_t i = 0; i < count; ++i) {
+    std::int64_t v = 0;
+    if (!load_as_int(p + i * size, a.type, f.big_endian, v)) {
+      f.fail_array(a, "value " + std::to_string(i) + " is not an integer in range");
+    }
+    visit(i, v);
+  }
+}
+
+// Calls prepare() once the array is known to hold `count` values (so the caller allocates only
+// then), and visit(i, value) for each.
+template <class Prepare, class Visit>
+void visit_doubles(const File& f, const ArrayRef& a, std::uint64_t count, Prepare prepare, Visit visit) {
+  if (a.format == ArrayFormat::kAscii) {
+    visit_ascii(f, a, count, prepare, [&](std::uint64_t i, std::string_view token, LineReader& in) {
+      double d = 0;
+      if (parse_double(token, d) != DoubleParse::kOk) {
+        in.fail("DataArray '" + a.name + "': expected a number, found " + quoted(token));
+      }
+      if (!std::isfinite(d)) {
+        in.fail("DataArray '" + a.name + "': value " + quoted(token) +
+                " is not finite; NaN and infinite coordinates are refused");
+      }
+      visit(i, d);
+    });
+    return;
+  }
+  const std::size_t size = scalar_size(a.type);
+  if (f.compressed && count > f.options->max_decompressed_bytes / size) {
+    f.fail_array(a, std::to_string(count) + " values exceed the decompression limit of " +
+                        std::to_string(f.options->max_decompressed_bytes) + " bytes");
+  }
+  const std::string data = binary_bytes(f, a, count * size);
+  prepare();
+  const auto* p = reinterpret_cast<const unsigned char*>(data.data());
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const double d = load_as_double(p + i * size, a.type, f.big_endian);
+    if (!std::isfinite(d)) {
+      f.fail_array(a, "value " + std::to_string(i) + " is not finite; NaN and infinite coordinates are refused");
+    }
+    visit(i, d);
+  }
+}
+
+std::uint64_t count_attribute(const XmlScanner& xml, const XmlTag& tag, std::string_view name, std::uint64_t max) {
+  const auto value = tag.attribute(name);
+  if (!value) xml.fail(tag.begin, "<" + std::string(tag.name) + "> has no " + std::string(name) + " attribute");
+  std::int64_t v = 0;
+  if (!parse_int64(*value, v) || v < 0) {
+    xml.fail(tag.begin, std::string(name) + "=" + quoted(*value) + " is not a non-negative integer");
+  }
+  if (static_cast<std::uint64_t>(v) > max) {
+    xml.fail(tag.begin, std::string(name) + "=" + std::to_string(v) + " exceeds the limit of " + std::to_string(max));
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+ArrayRef parse_array_tag(const XmlScanner& xml, const XmlTag& tag) {
+  ArrayRef a;
+  a.present = true;
+  a.tag_offset = tag.begin;
+  a.name = std::string(tag.attribute("Name").value_or(""));
+  const auto type = tag.attribute("type");
+  if (!type) xml.fail(tag.begin, "DataArray '" + a.name + "' has no type attribute");
+  const auto scalar = vtu_scalar_type(*type);
+  if (!scalar) xml.fail(tag.begin, "DataArray '" + a.name + "' has unsupported type " + quoted(*type));
+  a.type = *scalar;
+  if (tag.attribute("NumberOfComponents")) a.components = count_attribute(xml, tag, "NumberOfComponents", 1 << 20);
+  const std::string_view format = tag.attribute("format").value_or("ascii");
+  if (format == "ascii") {
+    a.format = ArrayFormat::kAscii;
+  } else if (format == "binary") {
+    a.format = ArrayFormat::kBinary;
+  } else if (format == "appended") {
+    a.format = ArrayFormat::kAppended;
+    a.offset = count_attribute(xml, tag, "offset", std::uint64_t{1} << 62);
+  } else {
+    xml.fail(tag.begin, "DataArray '" + a.name + "' has unknown format " + quoted(format));
+  }
+  return a;
+}
+
+// After a <DataArray> start tag: collects the text directly inside it and skips child elements
+// (InformationKey and the like) up to the matching </DataArray>.
+void collect_array_text(XmlScanner& xml, const XmlTag& open, ArrayRef* array) {
+  XmlTag tag;
+  int depth = 0;
+  while (true) {
+    if (!xml.next(tag)) xml.fail(open.begin, "<DataArray> is not closed");
+    if (depth == 0 && array != nullptr) array->pieces.push_back(xml.text_before());
+    if (tag.kind == XmlTag::Kind::kStart) {
+      if (++depth > 64) xml.fail(tag.begin, "elements nested too deeply");
+    } else if (tag.kind == XmlTag::Kind::kEnd) {
+      if (depth == 0) {
+        if (tag.name != "DataArray") xml.fail(tag.begin, "</" + std::string(tag.name) + "> closes <DataArray>");
+        return;
+      }
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
+ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadOptions& options) {
+  File f;
+  f.bytes = bytes;
+  f.path = path;
+  f.options = &options;
+  XmlScanner xml(bytes, path);
+  XmlTag tag;
+
+  // The root element.
+  while (true) {
+    if (!xml.next(tag)) throw ParseError::in_file(path, "not a VTK XML file: no <VTKFile> element");
+    if (tag.kind != XmlTag::Kind::kEnd) break;
+  }
+  if (tag.name != "VTKFile") xml.fail(tag.begin, "not a VTK XML file: the root element is <" + std::string(tag.name) + ">");
+  {
+    const std::string_view type = tag.attribute("type").value_or("");
+    if (type != "UnstructuredGrid") {
+      xml.fail(tag.begin, "VTKFile type " + quoted(type) + " is not supported (only UnstructuredGrid)");
+    }
+    const std::string_view order = tag.attribute("byte_order").value_or("LittleEndian");
+    if (order == "BigEndian") {
+      f.big_endian = true;
+    } else if (order != "LittleEndian") {
+      xml.fail(tag.begin, "unknown byte_order " + quoted(order));
+    }
+    const std::string_view header = tag.attribute("header_type").value_or("UInt32");
+    if (header == "UInt64") {
+      f.header_size = 8;
+    } else if (header != "UInt32") {
+      xml.fail(tag.begin, "unsupported header_type " + quoted(header) + " (UInt32 or UInt64)");
+    }
+    if (const auto compressor = tag.attribute("compressor")) {
+      if (*compressor != "vtkZLibDataCompressor") {
+        xml.fail(tag.begin, "compressor " + quoted(*compressor) + " is not supported (only vtkZLibDataCompressor)");
+      }
+      f.compressed = true;
+    }
+  }
+  const std::string version(tag.attribute("version").value_or("?"));
+  if (tag.kind == XmlTag::Kind::kEmpty) xml.fail(tag.begin, "empty <VTKFile>");
+
+  ReadResult result;
+  result.info.format = MeshFormat::kVtu;
+  enum class Section { kNone, kPoints, kCells, kData };
+  Section section = Section::kNone;
+  std::vector<std::string_view> open{"VTKFile"};
+  int pieces = 0;
+  std::uint64_t n_points = 0, n_cells = 0;
+  std::size_t piece_offset = 0;
+  ArrayRef points, connectivity, offsets, types;
+  bool formats_seen[3] = {false, false, false};
+  bool closed = false;
+
+  while (xml.next(tag)) {
+    if (tag.kind == XmlTag::Kind::kEnd) {
+      if (open.empty() || open.back() != tag.name) {
+        xml.fail(tag.begin, "</" + std::string(tag.name) + "> does not close <" +
+                                std::string(open.empty() ? std::string_view("nothing") : open.back()) + ">");
+      }
+      open.pop_back();
+      if (open.empty()) closed = true;
+      if (tag.name == "Points" || tag.name == "Cells" || tag.name == "PointData" || tag.name == "CellData" ||
+          tag.name == "FieldData") {
+        section = Section::kNone;
+      }
+      if (open.empty()) break;
+      continue;
+    }
+    const bool empty = tag.kind == XmlTag::Kind::kEmpty;
+    if (tag.name == "AppendedData") {
+      const std::string_view encoding = tag.attribute("encoding").value_or("raw");
+      if (encoding == "raw") {
+        f.appended_raw = true;
+      } else if (encoding != "base64") {
+        xml.fail(tag.begin, "unknown AppendedData encoding " + quoted(encoding));
+      }
+      std::size_t i = tag.end;
+      while (i < bytes.size() && is_separator(bytes[i])) ++i;
+      if (empty || i >= bytes.size() || bytes[i] != '_') {
+        xml.fail(tag.begin, "AppendedData must start with '_'");
+      }
+      f.appended_start = i + 1;
+      f.appended_end = bytes.size();
+      if (!f.appended_raw) {
+        // Base64 text ends at the closing tag.
+        const std::size_t lt = bytes.find('<', f.appended_start);
+        if (lt != std::string_view::npos) f.appended_end = lt;
+      }
+      break;  // raw data may hold anything: stop scanning here
+    }
+    if (tag.name == "Piece") {
+      if (++pieces > 1) xml.fail(tag.begin, "more than one <Piece> is not supported");
+      n_points = count_attribute(xml, tag, "NumberOfPoints", kMaxVertices);
+      n_cells = count_attribute(xml, tag, "NumberOfCells", kMaxHexes);
+      piece_offset = tag.begin;
+    } else if (tag.name == "Points") {
+      section = Section::kPoints;
+    } else if (tag.name == "Cells") {
+      section = Section::kCells;
+    } else if (tag.name == "PointData" || tag.name == "CellData" || tag.name == "FieldData") {
+      section = Section::kData;
+    } else if (tag.name == "DataArray") {
+      ArrayRef array = parse_array_tag(xml, tag);
+      ArrayRef* target = nullptr;
+      if (section == Section::kPoints) {
+        if (points.present) xml.fail(tag.begin, "second DataArray in <Points>");
+        target = &points;
+      } else if (section == Section::kCells) {
+        if (array.name == "connectivity") target = &connectivity;
+        if (array.name == "offsets") target = &offsets;
+        if (array.name == "types") target = &types;
+        if (array.name == "faces" || array.name == "faceoffsets") {
+          xml.fail(tag.begin, "polyhedral cells (DataArray '" + array.name + "') are not supported");
+        }
+        if (target != nullptr && target->present) xml.fail(tag.begin, "second DataArray '" + array.name + "' in <Cells>");
+      } else {
+        result.info.skipped.push_back(std::string(open.back()) + " array '" + array.name + "'");
+      }
+      if (target != nullptr) {
+        formats_seen[static_cast<int>(array.format)] = true;
+        *target = std::move(array);
+      }
+      if (!empty) collect_array_text(xml, tag, target);
+      continue;
+    }
+    if (!empty) {
+      if (open.size() > 64) xml.fail(tag.begin, "elements nested too deeply");
+      open.push_back(tag.name);
+    }
+  }
+
+  if (!closed && f.appended_start == std::string_view::npos) {
+    throw ParseError::at_byte(path, bytes.size(), "truncated file: <VTKFile> is not closed");
+  }
+  if (pieces == 0) throw ParseError::in_file(path, "no <Piece> element");
+  const auto require = [&](const ArrayRef& a, const char* what) {
+    if (!a.present) throw ParseError::at_line(path, f.line(piece_offset), std::string("no ") + what + " DataArray");
+  };
+  require(points, "Points");
+  require(connectivity, "Cells connectivity");
+  require(offsets, "Cells offsets");
+  require(types, "Cells types");
+  if (points.components != 3) f.fail_array(points, "has " + std::to_string(points.components) + " components, expected 3");
+
+  HexMesh& mesh = result.mesh;
+  visit_doubles(
+      f, points, 3 * n_points, [&] { mesh.coords.resize(3 * n_points); },
+      [&](std::uint64_t i, double d) { mesh.coords[i] = d; });
+
+  // Types first: a non-hex cell is reported by its type, not by its size.
+  std::vector<std::uint8_t> is_voxel;
+  visit_ints(
+      f, types, n_cells, [&] { is_voxel.resize(n_cells); },
+      [&](std::uint64_t c, std::int64_t t) {
+    if (t != kVtkHexahedron && t != kVtkVoxel) {
+      f.fail_array(types, "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
+                              vtk_cell_type_name(t) + "); hexproof reads only hexahedra (12) and voxels (11)");
+    }
+    is_voxel[c] = t == kVtkVoxel;
+  });
+  visit_ints(
+      f, offsets, n_cells, [] {},
+      [&](std::uint64_t c, std::int64_t o) {
+    const std::int64_t start = c == 0 ? 0 : static_cast<std::int64_t>(8 * c);
+    if (o - start != 8) {
+      f.fail_array(offsets, "cell " + std::to_string(c) + " has " + std::to_string(o - start) +
+                                " points (offset " + std::to_string(o) + "), expected 8");
+    }
+  });
+  static constexpr std::array<std::uint64_t, 8> kVoxelToHex = {0, 1, 3, 2, 4, 5, 7, 6};
+  visit_ints(
+      f, connectivity, 8 * n_cells, [&] { mesh.hex_vertices.resize(8 * n_cells); },
+      [&](std::uint64_t i, std::int64_t v) {
+    if (v < 0 || static_cast<std::uint64_t>(v) >= n_points) {
+      f.fail_array(connectivity, "cell " + std::to_string(i / 8) + " references point " + std::to_string(v) +
+                                     " but the Piece has " + std::to_string(n_points) + " points");
+    }
+    const std::uint64_t c = i / 8, k = i % 8;
+    // Voxel corner k goes to hex corner kVoxelToHex[k] (the permutation is its own inverse).
+    mesh.hex_vertices[8 * c + (is_voxel[c] ? kVoxelToHex[k] : k)] = static_cast<std::uint32_t>(v);
+  });
+
+  std::string detail = "vtu " + version;
+  static constexpr const char* kFormatNames[] = {"ascii", "binary", "appended"};
+  for (int k = 0; k < 3; ++k) {
+    if (formats_seen[k]) detail += std::string(" ") + kFormatNames[k];
+  }
+  if (formats_seen[2]) detail += f.appended_raw ? "-raw" : "-base64";
+  if (f.compressed) detail += " zlib";
+  detail += f.header_size == 8 ? " UInt64" : " UInt32";
+  result.info.format_detail = detail;
+  return result;
+}
+
+}  // namespace hexproof::io

@@ -1,0 +1,41 @@
+// write_mesh and write_mesh_bytes: pick the writer, gzip when asked, write the file.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+#include "reference/io/gzip.h"
+#include "reference/io/medit_writer.h"
+#include "reference/io/mesh_io.h"
+#include "reference/io/vtk_writer.h"
+#include "reference/io/vtu_writer.h"
+
+namespace hexproof {
+
+std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzipped, const MeshFields& fields) {
+  std::string bytes;
+  switch (format) {
+    case MeshFormat::kMedit: bytes = io::write_medit(mesh); break;
+    case MeshFormat::kVtkLegacy: bytes = io::write_vtk_legacy(mesh, fields); break;
+    case MeshFormat::kVtu: bytes = io::write_vtu(mesh, fields); break;
+    case MeshFormat::kOvm:
+      throw std::invalid_argument("writing OpenVolumeMesh is not supported; write .mesh, .vtk or .vtu");
+  }
+  return gzipped ? io::gzip(bytes) : bytes;
+}
+
+void write_mesh(const HexMesh& mesh, const std::filesystem::path& path, const MeshFields& fields) {
+  bool gzipped = false;
+  const MeshFormat format = format_from_name(path, &gzipped);
+  const std::string bytes = write_mesh_bytes(mesh, format, gzipped, fields);
+  const std::string name = path.string();
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "wb"), &std::fclose);
+  if (!file) throw std::runtime_error(name + ": cannot open for writing: " + std::strerror(errno));
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
+    throw std::runtime_error(name + ": write failed: " + std::strerror(errno));
+  }
+  if (std::fclose(file.release()) != 0) throw std::runtime_error(name + ": write failed: " + std::strerror(errno));
+}
+
+}  // namespace hexproof

@@ -1,0 +1,114 @@
+#include "reference/io/xml_scanner.h"
+
+#include "reference/io/line_reader.h"
+#include "reference/mesh/errors.h"
+
+namespace hexproof::io {
+namespace {
+
+bool is_name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == ':' ||
+         c == '-' || c == '.';
+}
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+}  // namespace
+
+std::optional<std::string_view> XmlTag::attribute(std::string_view attribute_name) const {
+  for (const auto& a : attributes) {
+    if (a.name == attribute_name) return a.value;
+  }
+  return std::nullopt;
+}
+
+void XmlScanner::fail(std::size_t offset, const std::string& message) const {
+  throw ParseError::at_line(path_, line_of_offset(text_, offset), message);
+}
+
+std::size_t XmlScanner::find(std::string_view what, std::size_t from, std::size_t opened_at,
+                             const char* construct) const {
+  const std::size_t at = text_.find(what, from);
+  if (at == std::string_view::npos) fail(opened_at, std::string("unterminated ") + construct);
+  return at;
+}
+
+bool XmlScanner::next(XmlTag& tag) {
+  const std::size_t text_start = pos_;
+  while (true) {
+    const std::size_t lt = text_.find('<', pos_);
+    if (lt == std::string_view::npos) {
+      text_before_ = text_.substr(text_start);
+      pos_ = text_.size();
+      return false;
+    }
+    const std::string_view rest = text_.substr(lt);
+    if (rest.starts_with("<?")) {
+      pos_ = find("?>", lt + 2, lt, "processing instruction") + 2;
+      continue;
+    }
+    if (rest.starts_with("<!--")) {
+      pos_ = find("-->", lt + 4, lt, "comment") + 3;
+      continue;
+    }
+    if (rest.starts_with("<![CDATA[")) fail(lt, "CDATA sections are not supported in VTK XML files");
+    if (rest.starts_with("<!")) {
+      pos_ = find(">", lt + 2, lt, "DOCTYPE") + 1;
+      continue;
+    }
+    text_before_ = text_.substr(text_start, lt - text_start);
+
+    tag.attributes.clear();
+    tag.begin = lt;
+    std::size_t i = lt + 1;
+    tag.kind = XmlTag::Kind::kStart;
+    if (i < text_.size() && text_[i] == '/') {
+      tag.kind = XmlTag::Kind::kEnd;
+      ++i;
+    }
+    const std::size_t name_start = i;
+    while (i < text_.size() && is_name_char(text_[i])) ++i;
+    if (i == name_start) fail(lt, "malformed tag: expected an element name after '<'");
+    tag.name = text_.substr(name_start, i - name_start);
+    while (true) {
+      while (i < text_.size() && is_space(text_[i])) ++i;
+      if (i >= text_.size()) fail(lt, "unterminated tag <" + std::string(tag.name));
+      const char c = text_[i];
+      if (c == '>') {
+        ++i;
+        break;
+      }
+      if (c == '/' && tag.kind == XmlTag::Kind::kStart) {
+        if (i + 1 >= text_.size() || text_[i + 1] != '>') fail(i, "malformed tag <" + std::string(tag.name) + ">");
+        tag.kind = XmlTag::Kind::kEmpty;
+        i += 2;
+        break;
+      }
+      if (tag.kind == XmlTag::Kind::kEnd) fail(i, "malformed end tag </" + std::string(tag.name) + ">");
+      const std::size_t attr_start = i;
+      while (i < text_.size() && is_name_char(text_[i])) ++i;
+      if (i == attr_start) {
+        fail(i, "malformed attribute in <" + std::string(tag.name) + ">: unexpected " + quoted(text_.substr(i, 1)));
+      }
+      const std::string_view attr_name = text_.substr(attr_start, i - attr_start);
+      while (i < text_.size() && is_space(text_[i])) ++i;
+      if (i >= text_.size() || text_[i] != '=') fail(i, "attribute " + std::string(attr_name) + " has no value");
+      ++i;
+      while (i < text_.size() && is_space(text_[i])) ++i;
+      if (i >= text_.size() || (text_[i] != '"' && text_[i] != '\'')) {
+        fail(i, "attribute " + std::string(attr_name) + " value is not quoted");
+      }
+      const char quote = text_[i];
+      const std::size_t value_start = i + 1;
+      const std::size_t value_end = text_.find(quote, value_start);
+      if (value_end == std::string_view::npos) fail(i, "unterminated value of attribute " + std::string(attr_name));
+      if (tag.attributes.size() >= kMaxAttributes) fail(lt, "too many attributes in <" + std::string(tag.name) + ">");
+      tag.attributes.push_back({attr_name, text_.substr(value_start, value_end - value_start)});
+      i = value_end + 1;
+    }
+    tag.end = i;
+    pos_ = i;
+    return true;
+  }
+}
+
+}  // namespace hexproof::io
