@@ -44,6 +44,8 @@ class Topology {
   // Builds the connectivity. Throws InvalidMeshError only when a vertex id is out of range or
   // the mesh exceeds the 32-bit id limits (the readers reject both earlier).
   static Topology build(const HexMesh& mesh);
+  // The Topology views the mesh's hex array: building from a temporary would dangle.
+  static Topology build(const HexMesh&& mesh) = delete;
 
   std::size_t vertex_count() const { return vertex_hex_offsets_.size() - 1; }
   std::size_t hex_count() const { return hex_faces_.size() / 6; }

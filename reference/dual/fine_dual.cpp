@@ -1,0 +1,192 @@
+#include "reference/dual/fine_dual.h"
+
+#include <algorithm>
+
+#include "reference/common/union_find.h"
+
+namespace hexproof {
+namespace {
+
+using u32 = std::uint32_t;
+
+// Union-find that also keeps the parity of each element relative to its root, to decide
+// whether edge orientations can be chosen consistently (orientability of a sheet).
+class ParityUnionFind {
+ public:
+  explicit ParityUnionFind(std::size_t n) : parent_(n), parity_(n, 0) {
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<u32>(i);
+  }
+  std::pair<u32, std::uint8_t> find(u32 x) {
+    std::uint8_t p = 0;
+    u32 r = x;
+    while (parent_[r] != r) {
+      p ^= parity_[r];
+      r = parent_[r];
+    }
+    // Compress the path, keeping parities relative to the root.
+    std::uint8_t q = p;
+    while (parent_[x] != r) {
+      const u32 next = parent_[x];
+      const std::uint8_t px = parity_[x];
+      parent_[x] = r;
+      parity_[x] = q;
+      q ^= px;
+      x = next;
+    }
+    return {r, p};
+  }
+  // Records parity(a) ^ parity(b) == rel; returns false on a contradiction.
+  bool unite(u32 a, u32 b, std::uint8_t rel) {
+    auto [ra, pa] = find(a);
+    auto [rb, pb] = find(b);
+    if (ra == rb) return (pa ^ pb) == rel;
+    if (rb < ra) std::swap(ra, rb);
+    parent_[rb] = ra;
+    parity_[rb] = pa ^ pb ^ rel;
+    return true;
+  }
+
+ private:
+  std::vector<u32> parent_;
+  std::vector<std::uint8_t> parity_;
+};
+
+}  // namespace
+
+FineDual FineDual::build(const Topology& topo) {
+  FineDual d;
+  const std::size_t nh = topo.hex_count(), ne = topo.edge_count(), nf = topo.face_count();
+  d.sheet_classes_ = parallel_classes(ne, 3 * nh, [&](std::size_t slot, auto emit) {
+    const HexId h(static_cast<u32>(slot / 3));
+    const int axis = static_cast<int>(slot % 3);
+    for (int k = 0; k < 4; ++k) emit(topo.hex_edge(h, 4 * axis + k).value);
+  });
+  d.chord_classes_ = parallel_classes(nf, 3 * nh, [&](std::size_t slot, auto emit) {
+    const HexId h(static_cast<u32>(slot / 3));
+    const int axis = static_cast<int>(slot % 3);
+    emit(topo.hex_face(h, 2 * axis).value);
+    emit(topo.hex_face(h, 2 * axis + 1).value);
+  });
+
+  // --- sheets ------------------------------------------------------------------------------
+  const u32 ns = d.sheet_classes_.class_count;
+  d.sheets_.resize(ns);
+  for (u32 s = 0; s < ns; ++s) {
+    d.sheets_[s].edge_count = static_cast<u32>(d.sheet_classes_.class_elements[s].size());
+    d.sheets_[s].slot_count = static_cast<u32>(d.sheet_classes_.class_slots[s].size());
+  }
+  d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
+    for (u32 h = 0; h < nh; ++h) {
+      const u32* slot = &d.sheet_classes_.class_of_slot[3 * h];
+      for (int a = 0; a < 3; ++a) {
+        bool first = true;
+        for (int b = 0; b < a; ++b) first = first && slot[b] != slot[a];
+        if (first) emit(slot[a], HexId(h));
+      }
+    }
+  });
+  for (u32 h = 0; h < nh; ++h) {
+    const u32* slot = &d.sheet_classes_.class_of_slot[3 * h];
+    if (slot[0] == slot[1] && slot[1] == slot[2]) {
+      ++d.sheets_[slot[0]].hexes_crossed_three_times;
+    } else {
+      for (int a = 0; a < 3; ++a) {
+        if (slot[a] == slot[(a + 1) % 3]) ++d.sheets_[slot[a]].hexes_crossed_twice;
+      }
+    }
+  }
+  for (u32 s = 0; s < ns; ++s) d.sheets_[s].hex_count = static_cast<u32>(d.sheet_hexes_[s].size());
+  // Dual-surface edges: one per opposite pair of sheet edges in a face.
+  std::vector<std::int64_t> dual_edges(ns, 0);
+  UnionFind loops(ne);
+  for (u32 f = 0; f < nf; ++f) {
+    const auto edges = topo.face_edges(FaceId(f));
+    for (int k = 0; k < 2; ++k) {
+      ++dual_edges[d.sheet_classes_.class_of_element[edges[k].value]];
+      if (topo.face_on_boundary(FaceId(f))) loops.unite(edges[k].value, edges[k + 2].value);
+    }
+  }
+  std::vector<u32> loop_root_seen(ne, ParallelClasses::kNone);
+  for (u32 e = 0; e < ne; ++e) {
+    if (!topo.edge_on_boundary(EdgeId(e))) continue;
+    const u32 s = d.sheet_classes_.class_of_element[e];
+    d.sheets_[s].closed = false;
+    const u32 r = loops.find(e);
+    if (loop_root_seen[r] == ParallelClasses::kNone) {
+      loop_root_seen[r] = s;
+      ++d.sheets_[s].boundary_loops;
+    }
+  }
+  for (u32 s = 0; s < ns; ++s) d.sheets_[s].closed = d.sheets_[s].boundary_loops == 0;
+  // Orientability: within a slot the four edges run the same way along the hex axis.
+  ParityUnionFind parity(ne);
+  const auto hv = [&](HexId h) { return topo.hex_vertices(h); };
+  for (u32 h = 0; h < nh; ++h) {
+    const auto vertices = hv(HexId(h));
+    for (int a = 0; a < 3; ++a) {
+      std::uint8_t sign0 = 0;
+      u32 e0 = 0;
+      for (int k = 0; k < 4; ++k) {
+        const int le = 4 * a + k;
+        const std::uint8_t sign = vertices[cell::kEdgeVertices[le][0]] < vertices[cell::kEdgeVertices[le][1]];
+        const u32 e = topo.hex_edge(HexId(h), le).value;
+        if (k == 0) {
+          sign0 = sign;
+          e0 = e;
+        } else if (!parity.unite(e0, e, sign0 ^ sign)) {
+          d.sheets_[d.sheet_classes_.class_of_element[e0]].orientable = false;
+        }
+      }
+    }
+  }
+  for (u32 s = 0; s < ns; ++s) {
+    DualSheet& sh = d.sheets_[s];
+    sh.euler = static_cast<std::int64_t>(sh.edge_count) - dual_edges[s] + static_cast<std::int64_t>(sh.slot_count);
+    sh.ring = sh.orientable && sh.euler == 0 && sh.boundary_loops == 2;
+  }
+
+  // --- chords ------------------------------------------------------------------------------
+  const u32 nc = d.chord_classes_.class_count;
+  d.chords_.resize(nc);
+  for (u32 c = 0; c < nc; ++c) {
+    const auto faces = d.chord_classes_.class_elements[c];
+    u32 start = faces[0];
+    bool open = false;
+    for (u32 f : faces) {
+      if (topo.face_on_boundary(FaceId(f))) {
+        start = f;
+        open = true;
+        break;
+      }
+    }
+    DualChord& ch = d.chords_[c];
+    ch.closed = !open;
+    // Walk: enter a hex through `f`, leave through the opposite face.
+    HalfFace in = topo.face_halffaces(FaceId(start))[0];
+    const std::size_t limit = 3 * nh + 1;
+    for (std::size_t step = 0; step < limit; ++step) {
+      const HexId h = in.hex();
+      d.chord_hexes_.push_row_item(h);
+      ++ch.length;
+      const FaceId out = topo.hex_face(h, cell::opposite_face(in.local()));
+      const auto hfs = topo.face_halffaces(out);
+      if (hfs.size() == 1) break;  // reached the boundary
+      const u32 out_half = 6 * h.value + static_cast<u32>(cell::opposite_face(in.local()));
+      in = hfs[0].id == out_half ? hfs[1] : hfs[0];
+      if (!open && out.value == start) break;
+    }
+    d.chord_hexes_.close_row();
+    const u32 slot0 = d.chord_classes_.class_slots[c][0];
+    const HexId h0(slot0 / 3);
+    const int axis = static_cast<int>(slot0 % 3);
+    std::array<u32, 2> s = {d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 1) % 3],
+                            d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 2) % 3]};
+    if (s[1] < s[0]) std::swap(s[0], s[1]);
+    ch.sheets = s;
+    const auto slots = d.chord_classes_.class_slots[c];
+    for (std::size_t i = 1; i < slots.size(); ++i) ch.self_intersecting |= slots[i] / 3 == slots[i - 1] / 3;
+  }
+  return d;
+}
+
+}  // namespace hexproof
