@@ -153,9 +153,10 @@ bool zlib_inflate_exact(std::string_view compressed, unsigned char* out, std::si
   return ok && out_pos == size;
 }
 
-std::string gzip(std::string_view data) {
+namespace {
+std::string deflate_all(std::string_view data, int window_bits) {
   z_stream z{};
-  if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+  if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
     throw std::bad_alloc();
   }
   std::string out;
@@ -181,5 +182,10 @@ std::string gzip(std::string_view data) {
   deflateEnd(&z);
   return out;
 }
+}  // namespace
+
+std::string gzip(std::string_view data) { return deflate_all(data, 15 + 16); }
+
+std::string zlib_compress(std::string_view data) { return deflate_all(data, 15); }
 
 }  // namespace hexproof::io

@@ -29,6 +29,9 @@ constexpr std::uint64_t max_inflated_size(std::uint64_t compressed_size) {
   return compressed_size * 1032 + 1024;
 }
 
+// One zlib stream (RFC 1950) of `data`, as a vtkZLibDataCompressor block holds.
+std::string zlib_compress(std::string_view data);
+
 // gzip-compresses deterministically: no file name, modification time 0, default level.
 std::string gzip(std::string_view data);
 

@@ -15,7 +15,7 @@ namespace {
 // that way, every hex of the Cylinder.ovm test file comes out with positive volume (see
 // tests/io/ovm_reader_test.cpp). Half-edge 2e runs along edge e, 2e+1 against it; half-face
 // 2f follows face f's half-edge loop, 2f+1 runs it backwards.
-constexpr bool kHalfFacesPointOutward = true;
+constexpr bool kHalfFacesPointOutward = false;
 
 using Quad = std::array<std::uint32_t, 4>;
 
@@ -174,7 +174,7 @@ ReadResult read_ovm(std::string_view text, const std::string& path) {
   }
 
   expect_keyword(in, "Polyhedra");
-  const std::uint64_t np = in.read_count("Polyhedra", 7, kMaxHexes);
+  const std::uint64_t np = in.read_count("Polyhedra", 2, kMaxHexes);
   mesh.hex_vertices.reserve(8 * np);
   for (std::uint64_t p = 0; p < np; ++p) {
     const std::int64_t k = in.read_int("polyhedron face count");
