@@ -38,8 +38,18 @@ nlohmann::json to_json(const ValidationReport& r) {
                       {"count", c.count}, {"examples", c.examples}, {"passed", !c.failed()}});
   }
   j["checks"] = checks;
+  // Derived lists for scripts that only want names.
+  nlohmann::json failed = nlohmann::json::array(), warnings = nlohmann::json::array();
+  for (const CheckResult& c : r.checks) {
+    if (c.failed()) failed.push_back(c.name);
+    if (c.severity != Severity::kError && c.count > 0) warnings.push_back(c.name);
+  }
+  j["failed_checks"] = failed;
+  j["warning_checks"] = warnings;
   const QualityStats& q = r.quality;
-  j["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian},
+  j["quality"] = {{"computed", q.computed},
+                  {"measured_hexes", q.measured_hexes},
+                  {"min_scaled_jacobian", q.min_scaled_jacobian},
                   {"mean_scaled_jacobian", q.mean_scaled_jacobian},
                   {"max_scaled_jacobian", q.max_scaled_jacobian},
                   {"inverted", q.inverted},

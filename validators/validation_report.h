@@ -30,7 +30,11 @@ struct CheckResult {
   bool failed() const { return count > 0 && severity == Severity::kError; }
 };
 
+// Geometric statistics over the hexes whose corners all have finite coordinates. All zero (and
+// `computed` false) when the geometric checks were not run.
 struct QualityStats {
+  bool computed = false;             // the geometric checks ran
+  std::uint64_t measured_hexes = 0;  // hexes that entered the statistics
   double min_scaled_jacobian = 0;
   double mean_scaled_jacobian = 0;
   double max_scaled_jacobian = 0;
@@ -48,7 +52,7 @@ struct ValidationReport {
   std::uint64_t faces = 0;
   std::uint64_t edges = 0;
   std::uint64_t boundary_faces = 0;
-  std::int64_t euler_volume = 0;               // V - E + F - H
+  std::int64_t euler_volume = 0;               // V - E + F - H, V = vertices used by a hex
   std::vector<std::int64_t> euler_boundary;    // V - E + F of each boundary surface component
   std::vector<CheckResult> checks;
   QualityStats quality;

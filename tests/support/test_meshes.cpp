@@ -1,5 +1,6 @@
 #include "support/test_meshes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -46,6 +47,108 @@ HexMesh doublet() {
   m.add_vertex(-1, -1, 1);  // 9
   m.add_hex({2, 1, 8, 3, 6, 5, 9, 7});
   return m;
+}
+
+HexMesh translated(HexMesh m, double dx, double dy, double dz) {
+  for (std::size_t i = 0; i < m.coords.size(); i += 3) {
+    m.coords[i] += dx;
+    m.coords[i + 1] += dy;
+    m.coords[i + 2] += dz;
+  }
+  return m;
+}
+
+HexMesh glued(const HexMesh& a, const HexMesh& b, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& identify) {
+  HexMesh m = a;
+  std::vector<std::uint32_t> map(b.vertex_count(), 0xFFFFFFFFu);
+  for (const auto& [va, vb] : identify) map.at(vb) = va;
+  for (std::size_t v = 0; v < b.vertex_count(); ++v) {
+    if (map[v] != 0xFFFFFFFFu) continue;
+    map[v] = static_cast<std::uint32_t>(m.vertex_count());
+    const Point3 p = b.point(VertexId(static_cast<std::uint32_t>(v)));
+    m.add_vertex(p.x, p.y, p.z);
+  }
+  for (std::uint32_t id : b.hex_vertices) m.hex_vertices.push_back(map[id]);
+  return m;
+}
+
+HexMesh cubes_sharing_vertex() { return glued(single_hex(), translated(single_hex(), 1, 1, 1), {{6, 0}}); }
+
+HexMesh cubes_sharing_edge() { return glued(single_hex(), translated(single_hex(), 1, 1, 0), {{2, 0}, {6, 4}}); }
+
+HexMesh three_hexes_on_one_face() {
+  HexMesh m = single_hex();
+  for (int copy = 0; copy < 2; ++copy) {
+    const std::uint32_t base = static_cast<std::uint32_t>(m.vertex_count());
+    // Bottom square of this copy, in the cube's numbering order 0, 1, 2, 3.
+    const double xy[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (auto& p : xy) m.add_vertex(p[0], p[1], -1.0 - copy);
+    m.add_hex({base + 0, base + 1, base + 2, base + 3, 0, 1, 2, 3});
+  }
+  return m;
+}
+
+HexMesh star_from_link(const std::vector<LinkTriangle>& link) {
+  std::uint32_t link_vertices = 0;
+  for (const LinkTriangle& t : link) {
+    for (std::uint32_t v : t.vertices) link_vertices = std::max(link_vertices, v + 1);
+  }
+  // Mesh vertices: 0 centre, 1.. link vertices, then one per link edge, then one per triangle.
+  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t>> by_ends;  // ends -> mesh vertex
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> by_label;                           // label -> mesh vertex
+  std::uint32_t next = 1 + link_vertices;
+  auto edge_vertex = [&](std::uint32_t a, std::uint32_t b, std::uint32_t label) {
+    if (label == LinkTriangle::kByEnds) {
+      const std::pair<std::uint32_t, std::uint32_t> key{std::min(a, b), std::max(a, b)};
+      for (const auto& [k, v] : by_ends) {
+        if (k == key) return v;
+      }
+      by_ends.push_back({key, next});
+      return next++;
+    }
+    for (const auto& [k, v] : by_label) {
+      if (k == label) return v;
+    }
+    by_label.push_back({label, next});
+    return next++;
+  };
+  HexMesh m;
+  std::vector<std::array<std::uint32_t, 8>> hexes;
+  for (const LinkTriangle& t : link) {
+    const std::uint32_t n0 = 1 + t.vertices[0], n1 = 1 + t.vertices[1], n2 = 1 + t.vertices[2];
+    const std::uint32_t f01 = edge_vertex(t.vertices[0], t.vertices[1], t.edges[0]);
+    const std::uint32_t f12 = edge_vertex(t.vertices[1], t.vertices[2], t.edges[1]);
+    const std::uint32_t f20 = edge_vertex(t.vertices[2], t.vertices[0], t.edges[2]);
+    hexes.push_back({0, n0, f01, n1, n2, f20, 0, f12});  // corner 6 filled below
+  }
+  for (auto& h : hexes) h[6] = next++;
+  for (std::uint32_t v = 0; v < next; ++v) m.add_vertex(0, 0, 0);
+  for (const auto& h : hexes) m.add_hex(h);
+  return m;
+}
+
+std::vector<LinkTriangle> octahedron_link() {
+  // Link vertices: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z; one triangle per octant, outward.
+  std::vector<LinkTriangle> out;
+  for (int sx = 0; sx < 2; ++sx) {
+    for (int sy = 0; sy < 2; ++sy) {
+      for (int sz = 0; sz < 2; ++sz) {
+        const std::uint32_t x = sx, y = 2 + sy, z = 4 + sz;
+        const bool positive = ((sx + sy + sz) % 2) == 0;  // an even number of minus signs
+        out.push_back({positive ? std::array{x, y, z} : std::array{x, z, y}});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<LinkTriangle> torus_link() {
+  std::vector<LinkTriangle> out;
+  for (std::uint32_t i = 0; i < 7; ++i) {
+    out.push_back({{i, (i + 1) % 7, (i + 3) % 7}});
+    out.push_back({{i, (i + 3) % 7, (i + 2) % 7}});
+  }
+  return out;
 }
 
 std::filesystem::path shipped_corpus() { return std::filesystem::path(HEXPROOF_SOURCE_DIR) / "corpus"; }

@@ -1,0 +1,45 @@
+// Small helpers shared by the validator tests: build the topology, validate, and read the set
+// of failing check names (the tests assert the full set, not just one name).
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "reference/mesh/hex_mesh.h"
+#include "reference/topology/topology.h"
+#include "validators/validate.h"
+
+namespace hexproof::testing {
+
+inline ValidationReport validate_mesh(const HexMesh& mesh, bool geometry = true) {
+  const Topology topo = Topology::build(mesh);
+  ValidateOptions options;
+  options.geometry = geometry;
+  return validate(mesh, topo, options);
+}
+
+// Names of the error checks that failed.
+inline std::set<std::string> failed_checks(const ValidationReport& r) {
+  std::set<std::string> out;
+  for (const CheckResult& c : r.checks) {
+    if (c.failed()) out.insert(c.name);
+  }
+  return out;
+}
+
+// Names of the warnings that fired.
+inline std::set<std::string> warnings(const ValidationReport& r) {
+  std::set<std::string> out;
+  for (const CheckResult& c : r.checks) {
+    if (c.severity != Severity::kError && c.count > 0) out.insert(c.name);
+  }
+  return out;
+}
+
+inline const CheckResult& check(const ValidationReport& r, const std::string& name) {
+  const CheckResult* c = r.find(name);
+  if (c == nullptr) throw std::runtime_error("no check named " + name);
+  return *c;
+}
+
+}  // namespace hexproof::testing

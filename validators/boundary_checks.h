@@ -1,0 +1,24 @@
+// Is the boundary of the mesh a closed 2-manifold quad surface? And the Euler characteristic of
+// each of its connected components. Definitions in docs/definitions.md.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "reference/mesh/hex_mesh.h"
+#include "reference/topology/topology.h"
+#include "validators/validation_report.h"
+
+namespace hexproof {
+
+// Appends boundary_edge_not_in_two_faces and boundary_vertex_not_one_cycle, and sets
+// report.euler_boundary.
+void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
+
+// The boundary faces (faces used by one hex) split into components connected through shared
+// edges; for each component, in order of its smallest face id, V - E + F counted over that
+// component's own vertices, edges and faces (a vertex where two components touch counts once in
+// each).
+std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, const Topology& topo);
+
+}  // namespace hexproof

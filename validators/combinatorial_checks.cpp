@@ -1,0 +1,179 @@
+#include "validators/combinatorial_checks.h"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "reference/mesh/reference_cell.h"
+#include "validators/vertex_star.h"
+
+namespace hexproof {
+namespace {
+
+using u32 = std::uint32_t;
+
+CheckResult make_check(const char* name, const char* element, const char* description,
+                       Severity severity = Severity::kError) {
+  CheckResult c;
+  c.name = name;
+  c.element = element;
+  c.description = description;
+  c.severity = severity;
+  return c;
+}
+
+bool has_repeated_vertex(std::span<const u32, 8> hv) {
+  for (int i = 0; i < 8; ++i) {
+    for (int j = i + 1; j < 8; ++j) {
+      if (hv[i] == hv[j]) return true;
+    }
+  }
+  return false;
+}
+
+// Do two cyclic vertex sequences run through the same cycle in opposite directions?
+bool opposite_cycles(const std::array<u32, 4>& s, const std::array<u32, 4>& t) {
+  for (int k = 0; k < 4; ++k) {
+    bool all = true;
+    for (int i = 0; i < 4 && all; ++i) all = t[i] == s[(k - i + 4) % 4];
+    if (all) return true;
+  }
+  return false;
+}
+
+std::array<u32, 4> halfface_cycle(const HexMesh& mesh, HalfFace hf) {
+  const auto hv = mesh.hex(hf.hex());
+  const auto& fv = cell::kFaceVertices[hf.local()];
+  return {hv[fv[0]], hv[fv[1]], hv[fv[2]], hv[fv[3]]};
+}
+
+// Is the link of v (gathered in `star`) a sphere (no boundary) or a disk (with boundary)?
+bool link_is_sphere_or_disk(const validators::VertexStar& star, const Topology& topo,
+                            validators::SmallUnionFind& uf, std::vector<u32>& first_triangle_of_edge) {
+  const auto triangles = star.triangles();
+  const auto edges = star.link_edges();
+  bool has_boundary = false;
+  for (const validators::LinkEdge& le : edges) {
+    if (le.uses > 2) return false;  // a link edge in three triangles: not a surface
+    if (le.uses == 1) has_boundary = true;
+  }
+  for (u32 e : star.link_vertices()) {
+    if (!topo.edge_fan_manifold(EdgeId(e))) return false;  // triangles at a link vertex: not one fan
+  }
+  // Connected: triangles glued along shared link edges.
+  uf.reset(triangles.size());
+  first_triangle_of_edge.assign(edges.size(), 0xFFFFFFFFu);
+  for (u32 t = 0; t < triangles.size(); ++t) {
+    for (u32 le : triangles[t].edges) {
+      if (first_triangle_of_edge[le] == 0xFFFFFFFFu) {
+        first_triangle_of_edge[le] = t;
+      } else {
+        uf.unite(first_triangle_of_edge[le], t);
+      }
+    }
+  }
+  if (uf.components() != 1) return false;
+  const auto chi = static_cast<std::int64_t>(star.link_vertices().size()) - static_cast<std::int64_t>(edges.size()) +
+                   static_cast<std::int64_t>(triangles.size());
+  return chi == (has_boundary ? 1 : 2);
+}
+
+}  // namespace
+
+std::int64_t volume_euler_characteristic(const Topology& topo) {
+  std::int64_t referenced = 0;
+  for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
+    if (!topo.vertex_hexes(VertexId(static_cast<u32>(v))).empty()) ++referenced;
+  }
+  return referenced - static_cast<std::int64_t>(topo.edge_count()) + static_cast<std::int64_t>(topo.face_count()) -
+         static_cast<std::int64_t>(topo.hex_count());
+}
+
+void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
+  CheckResult repeated = make_check("hex_repeated_vertex", "hex", "A hex lists the same vertex at two corners.");
+  CheckResult overused = make_check("face_shared_by_more_than_two_hexes", "face",
+                                    "A face is used by three or more hexes.");
+  CheckResult hex_doublet = make_check("hex_doublet", "hex", "Two hexes share two or more faces.");
+  CheckResult interior_doublet = make_check("interior_face_doublet", "face",
+                                            "Two faces, not both on the boundary, share two or more edges.");
+  CheckResult boundary_doublet = make_check("boundary_face_doublet", "face",
+                                            "Two boundary faces share two or more edges.");
+  CheckResult link = make_check("vertex_link_not_sphere_or_disk", "vertex",
+                                "The link of an interior vertex is not a sphere, or of a boundary vertex not a disk.");
+  CheckResult orientation = make_check("inconsistent_orientation", "face",
+                                       "The two hexes at an interior face do not run through its vertices in "
+                                       "opposite cyclic order.");
+  CheckResult unreferenced = make_check("unreferenced_vertex", "vertex", "A vertex is used by no hex.",
+                                        Severity::kWarning);
+
+  // Hexes: repeated vertices, and neighbours met across two or more faces.
+  std::vector<u32> neighbours;
+  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+    const HexId hid(static_cast<u32>(h));
+    if (has_repeated_vertex(mesh.hex(hid))) repeated.add(h);
+    neighbours.clear();
+    for (int f = 0; f < 6; ++f) {
+      for (HalfFace hf : topo.face_halffaces(topo.hex_face(hid, f))) {
+        if (hf.hex() != hid) neighbours.push_back(hf.hex().value);
+      }
+    }
+    std::sort(neighbours.begin(), neighbours.end());
+    if (std::adjacent_find(neighbours.begin(), neighbours.end()) != neighbours.end()) hex_doublet.add(h);
+  }
+
+  // Faces: overuse (recorded by Topology) and orientation across interior faces.
+  for (FaceId f : topo.overused_faces()) overused.add(f.value);
+  for (std::size_t f = 0; f < topo.face_count(); ++f) {
+    const auto hfs = topo.face_halffaces(FaceId(static_cast<u32>(f)));
+    if (hfs.size() != 2) continue;
+    if (!opposite_cycles(halfface_cycle(mesh, hfs[0]), halfface_cycle(mesh, hfs[1]))) orientation.add(f);
+  }
+
+  // Vertices: links and face doublets (two link edges joining the same two link vertices).
+  validators::VertexStar star;
+  validators::SmallUnionFind uf;
+  std::vector<u32> first_triangle_of_edge;
+  std::vector<u32> interior_doublet_faces, boundary_doublet_faces;
+  std::vector<validators::LinkEdge> by_ends;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const VertexId vid(static_cast<u32>(v));
+    if (topo.vertex_hexes(vid).empty()) {
+      unreferenced.add(v);
+      continue;
+    }
+    if (!star.gather(mesh, topo, vid)) continue;  // hex with a repeated vertex: reported above
+    if (!link_is_sphere_or_disk(star, topo, uf, first_triangle_of_edge)) link.add(v);
+    by_ends.assign(star.link_edges().begin(), star.link_edges().end());
+    std::sort(by_ends.begin(), by_ends.end(), [](const validators::LinkEdge& x, const validators::LinkEdge& y) {
+      return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
+    });
+    for (std::size_t i = 0; i < by_ends.size();) {
+      std::size_t j = i;
+      while (j < by_ends.size() && by_ends[j].a == by_ends[i].a && by_ends[j].b == by_ends[i].b) ++j;
+      for (std::size_t p = i; p < j; ++p) {
+        for (std::size_t q = p + 1; q < j; ++q) {
+          const u32 f = by_ends[p].face, g = by_ends[q].face;
+          const bool both_boundary = topo.face_on_boundary(FaceId(f)) && topo.face_on_boundary(FaceId(g));
+          auto& out = both_boundary ? boundary_doublet_faces : interior_doublet_faces;
+          out.push_back(f);
+          out.push_back(g);
+        }
+      }
+      i = j;
+    }
+  }
+  for (auto* faces : {&interior_doublet_faces, &boundary_doublet_faces}) {
+    std::sort(faces->begin(), faces->end());
+    faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
+  }
+  for (u32 f : interior_doublet_faces) interior_doublet.add(f);
+  for (u32 f : boundary_doublet_faces) boundary_doublet.add(f);
+
+  report.euler_volume = volume_euler_characteristic(topo);
+  for (CheckResult* c : {&repeated, &overused, &hex_doublet, &interior_doublet, &boundary_doublet, &link,
+                         &orientation, &unreferenced}) {
+    report.checks.push_back(std::move(*c));
+  }
+}
+
+}  // namespace hexproof

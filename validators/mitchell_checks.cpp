@@ -1,0 +1,87 @@
+#include "validators/mitchell_checks.h"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "validators/vertex_star.h"
+
+namespace hexproof {
+namespace {
+
+using u32 = std::uint32_t;
+
+CheckResult make_check(const char* name, const char* element, const char* description,
+                       Severity severity = Severity::kError) {
+  CheckResult c;
+  c.name = name;
+  c.element = element;
+  c.description = description;
+  c.severity = severity;
+  return c;
+}
+
+template <std::size_t N>
+bool all_distinct(std::array<u32, N> a) {
+  std::sort(a.begin(), a.end());
+  return std::adjacent_find(a.begin(), a.end()) == a.end();
+}
+
+}  // namespace
+
+void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
+  CheckResult m1 = make_check("mitchell_1_edge_has_two_distinct_vertices", "edge",
+                              "An edge joins a vertex to itself (dual: a 2-cell not between two distinct 3-cells).");
+  CheckResult m2 = make_check("mitchell_2_every_vertex_in_a_hex", "vertex",
+                              "A vertex lies in no hex (dual: a 3-cell containing no 2-cell).", Severity::kWarning);
+  CheckResult m3 = make_check("mitchell_3_interior_face_in_two_distinct_hexes", "face",
+                              "An interior face is not in exactly two distinct hexes (dual: a chord segment "
+                              "without two distinct centroids).");
+  CheckResult m4 = make_check("mitchell_4_boundary_star_is_one_disk", "vertex",
+                              "The boundary faces at a boundary vertex do not form one cycle (dual: a cell "
+                              "containing more than one surface cell of one dimension lower).");
+  CheckResult m5 = make_check("mitchell_5_face_has_four_distinct_edges", "face",
+                              "A face does not have four distinct edges (dual: a chord segment not in four "
+                              "distinct 2-cells).");
+  CheckResult m6 = make_check("mitchell_6_hex_has_six_distinct_faces", "hex",
+                              "A hex does not have six distinct faces (dual: a centroid not in six paired chord "
+                              "segments).");
+  CheckResult m7 = make_check("mitchell_7_vertex_pair_has_one_edge_fan", "edge",
+                              "The hexes around the vertex pair of an edge do not form one fan, so the pair is "
+                              "joined by two or more edges (dual: two 3-cells sharing two or more 2-cells).");
+
+  for (std::size_t e = 0; e < topo.edge_count(); ++e) {
+    const auto ends = topo.edge_vertices(EdgeId(static_cast<u32>(e)));
+    if (ends[0] == ends[1]) m1.add(e);
+  }
+  for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
+    if (topo.vertex_hexes(VertexId(static_cast<u32>(v))).empty()) m2.add(v);
+  }
+  for (std::size_t f = 0; f < topo.face_count(); ++f) {
+    const FaceId fid(static_cast<u32>(f));
+    const auto hfs = topo.face_halffaces(fid);
+    if (hfs.size() >= 2 && (hfs.size() != 2 || hfs[0].hex() == hfs[1].hex())) m3.add(f);
+    const auto edges = topo.face_edges(fid);
+    if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value})) m5.add(f);
+  }
+  {
+    validators::VertexStar star;
+    validators::SmallUnionFind uf;
+    std::vector<u32> degree;
+    for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
+      const VertexId vid(static_cast<u32>(v));
+      if (!topo.vertex_on_boundary(vid) || !star.gather(mesh, topo, vid)) continue;
+      if (!validators::boundary_star_shape(star, topo, uf, degree).one_cycle()) m4.add(v);
+    }
+  }
+  for (std::size_t h = 0; h < topo.hex_count(); ++h) {
+    std::array<u32, 6> faces{};
+    for (int f = 0; f < 6; ++f) faces[f] = topo.hex_face(HexId(static_cast<u32>(h)), f).value;
+    if (!all_distinct(faces)) m6.add(h);
+  }
+  for (EdgeId e : topo.non_manifold_edges()) m7.add(e.value);
+
+  for (CheckResult* c : {&m1, &m2, &m3, &m4, &m5, &m6, &m7}) report.checks.push_back(std::move(*c));
+}
+
+}  // namespace hexproof

@@ -1,0 +1,19 @@
+// Mitchell's seven conditions for an arrangement of sheets to be dual to a hex mesh (seed 001,
+// section 3.1.1), each stated and checked in primal form on the mesh itself. The dictionary is
+// dual centroid <-> hex, chord segment <-> face, 2-cell <-> edge, 3-cell <-> vertex; each check's
+// correspondence and the choices made where the text is ambiguous are in docs/definitions.md.
+#pragma once
+
+#include "reference/mesh/hex_mesh.h"
+#include "reference/topology/topology.h"
+#include "validators/validation_report.h"
+
+namespace hexproof {
+
+// Appends, in order: mitchell_1_edge_has_two_distinct_vertices,
+// mitchell_2_every_vertex_in_a_hex (a warning), mitchell_3_interior_face_in_two_distinct_hexes,
+// mitchell_4_boundary_star_is_one_disk, mitchell_5_face_has_four_distinct_edges,
+// mitchell_6_hex_has_six_distinct_faces, mitchell_7_vertex_pair_has_one_edge_fan.
+void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
+
+}  // namespace hexproof

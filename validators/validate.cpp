@@ -1,0 +1,96 @@
+#include "validators/validate.h"
+
+#include <sstream>
+
+#include "validators/boundary_checks.h"
+#include "validators/combinatorial_checks.h"
+#include "validators/geometric_checks.h"
+#include "validators/mitchell_checks.h"
+
+namespace hexproof {
+namespace {
+
+std::string plural(const std::string& element, std::uint64_t n) {
+  if (n == 1) return element;
+  if (element == "hex") return "hexes";
+  if (element == "vertex") return "vertices";
+  return element + "s";
+}
+
+void print_check(std::ostringstream& out, const CheckResult& c) {
+  out << "  " << c.name << ": " << c.count << ' ' << plural(c.element, c.count) << ", first";
+  for (std::uint64_t id : c.examples) out << ' ' << id;
+  if (c.count > c.examples.size()) out << " ...";
+  out << "\n    " << c.description << '\n';
+}
+
+}  // namespace
+
+ValidationReport validate(const HexMesh& mesh, const Topology& topo, const ValidateOptions& options) {
+  ValidationReport r;
+  r.vertices = mesh.vertex_count();
+  r.hexes = mesh.hex_count();
+  r.faces = topo.face_count();
+  r.edges = topo.edge_count();
+  r.boundary_faces = topo.boundary_face_count();
+  add_combinatorial_checks(mesh, topo, r);
+  add_boundary_checks(mesh, topo, r);
+  add_mitchell_checks(mesh, topo, r);
+  if (options.geometry) add_geometric_checks(mesh, r);
+  return r;
+}
+
+std::string format_summary(const ValidationReport& r) {
+  std::ostringstream out;
+  out << "mesh: " << r.hexes << ' ' << plural("hex", r.hexes) << ", " << r.vertices << ' '
+      << plural("vertex", r.vertices) << ", " << r.faces << ' ' << plural("face", r.faces) << ", " << r.edges
+      << ' ' << plural("edge", r.edges) << ", " << r.boundary_faces << " boundary " << plural("face", r.boundary_faces)
+      << '\n';
+  std::size_t failed = 0, warnings = 0;
+  for (const CheckResult& c : r.checks) {
+    if (c.failed()) ++failed;
+    if (c.severity != Severity::kError && c.count > 0) ++warnings;
+  }
+  out << "result: " << (r.valid() ? "VALID" : "INVALID") << " (" << r.checks.size() << " checks, " << failed
+      << " failed, " << warnings << (warnings == 1 ? " warning" : " warnings") << ")\n";
+  if (failed > 0) {
+    out << "failed:\n";
+    for (const CheckResult& c : r.checks) {
+      if (c.failed()) print_check(out, c);
+    }
+  }
+  if (warnings > 0) {
+    out << "warnings:\n";
+    for (const CheckResult& c : r.checks) {
+      if (c.severity != Severity::kError && c.count > 0) print_check(out, c);
+    }
+  }
+  out << "euler: volume " << r.euler_volume << "; " << r.euler_boundary.size() << " boundary "
+      << (r.euler_boundary.size() == 1 ? "component" : "components");
+  constexpr std::size_t kShown = 10;
+  for (std::size_t i = 0; i < r.euler_boundary.size() && i < kShown; ++i) {
+    out << (i == 0 ? ": " : ", ") << r.euler_boundary[i];
+  }
+  if (r.euler_boundary.size() > kShown) out << ", ...";
+  out << '\n';
+  const QualityStats& q = r.quality;
+  if (!q.computed) {
+    out << "quality: not computed\n";
+    return out.str();
+  }
+  out << "quality (" << q.measured_hexes << ' ' << plural("hex", q.measured_hexes) << "): scaled Jacobian min "
+      << q.min_scaled_jacobian << " mean " << q.mean_scaled_jacobian << " max " << q.max_scaled_jacobian << '\n';
+  out << "  inverted " << q.inverted << ", degenerate " << q.degenerate << ", min corner Jacobian "
+      << q.min_corner_jacobian << ", untangling objective " << q.untangling_objective << '\n';
+  out << "  scaled Jacobian histogram:\n";
+  for (std::size_t i = 0; i < q.histogram.size() && i + 1 < q.histogram_edges.size(); ++i) {
+    std::ostringstream bin;
+    bin << '[' << q.histogram_edges[i] << ", " << q.histogram_edges[i + 1] << (i + 2 == q.histogram_edges.size() ? ']' : ')');
+    out << "    " << bin.str();
+    for (std::size_t pad = bin.str().size(); pad < 14; ++pad) out << ' ';
+    out << q.histogram[i] << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace hexproof
