@@ -1,5 +1,6 @@
 #include "reference/io/vtu_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -159,13 +160,13 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
   }
   std::vector<std::uint64_t> compressed_sizes(static_cast<std::size_t>(blocks));
   for (auto& c : compressed_sizes) c = read_header_value(f, a, *src);
-  out.resize(static_cast<std::size_t>(total));
-  std::size_t written = 0;
-  std::string block;
+  // Check every block against the data left and zlib's ratio before allocating the output.
+  std::uint64_t compressed_total = 0;
   for (std::uint64_t b = 0; b < blocks; ++b) {
     const std::uint64_t csize = compressed_sizes[b];
     const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
-    if (csize > src->max_left()) {
+    compressed_total += std::min<std::uint64_t>(csize, std::uint64_t{1} << 62);
+    if (compressed_total > src->max_left()) {
       f.fail_byte(src->file_offset(), a, "compressed block " + std::to_string(b) + " of " + std::to_string(csize) +
                                              " bytes is truncated");
     }
@@ -173,6 +174,13 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
       f.fail_array(a, "compressed block " + std::to_string(b) + " claims " + std::to_string(usize) +
                           " bytes from " + std::to_string(csize) + ", more than zlib can produce");
     }
+  }
+  out.resize(static_cast<std::size_t>(total));
+  std::size_t written = 0;
+  std::string block;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t csize = compressed_sizes[b];
+    const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
     const std::size_t at = src->file_offset();
     block.clear();
     if (!src->read(static_cast<std::size_t>(csize), block)) {

@@ -1,0 +1,31 @@
+// Pillowing (seed 001 section 3.2.1.1): a new sheet wrapped around a shrink set of hexes. The
+// quads separating the shrink set from the rest (and, optionally, from the outside) are
+// pushed apart: the shrink set gets inner copies of their vertices, and one new hex fills the
+// gap behind each such quad. Pillowing the whole mesh is the padding layer of polycube and
+// octree methods.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "reference/mesh/hex_mesh.h"
+
+namespace hexproof {
+
+struct PillowOptions {
+  // Also pillow the shrink set's quads on the mesh boundary (always true for padding).
+  bool boundary_quads = true;
+  // How far inner copies move towards the centroid of their shrink-set hexes (0..1).
+  double inset = 0.25;
+};
+
+// `shrink` flags the hexes of the shrink set (size = hex count). The result keeps the old hexes
+// in order (shrink-set ones re-pointed at the inner copies) and appends one hex per pillowed
+// quad, in face order; inner copies are appended after the old vertices. Throws
+// std::invalid_argument on a size mismatch or a mesh that is not manifold.
+HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options = {});
+
+// Pillow of the whole mesh: one padding layer under the boundary.
+HexMesh pad(const HexMesh& mesh, double inset = 0.25);
+
+}  // namespace hexproof

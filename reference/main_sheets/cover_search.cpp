@@ -1,0 +1,195 @@
+#include "reference/main_sheets/cover_search.h"
+
+#include <algorithm>
+#include <deque>
+#include <optional>
+
+namespace hexproof {
+namespace {
+
+using u32 = std::uint32_t;
+
+class Coverage {
+ public:
+  Coverage(const CoverSearchInput& in, const std::vector<std::uint8_t>& coverable, std::size_t coverable_count)
+      : in_(in), bits_((in.cell_count + 63) / 64, 0), coverable_(coverable), remaining_(coverable_count) {}
+  void add(u32 c) {
+    for (u32 cell : (*in_.class_cells)[c]) {
+      std::uint64_t& w = bits_[cell / 64];
+      const std::uint64_t bit = std::uint64_t{1} << (cell % 64);
+      if (!(w & bit)) {
+        w |= bit;
+        remaining_ -= coverable_[cell];
+      }
+    }
+  }
+  bool covers_new(u32 c) const {
+    for (u32 cell : (*in_.class_cells)[c]) {
+      if (!(bits_[cell / 64] & (std::uint64_t{1} << (cell % 64)))) return true;
+    }
+    return false;
+  }
+  bool complete() const { return remaining_ == 0; }
+
+ private:
+  const CoverSearchInput& in_;
+  std::vector<std::uint64_t> bits_;
+  const std::vector<std::uint8_t>& coverable_;
+  std::size_t remaining_;
+};
+
+class Search {
+ public:
+  explicit Search(const CoverSearchInput& in) : in_(in) {
+    coverable_.assign(in.cell_count, 0);
+    for (u32 c : in.class_cells->items) coverable_[c] = 1;
+    coverable_count_ = static_cast<std::size_t>(std::count(coverable_.begin(), coverable_.end(), 1));
+  }
+
+  std::vector<u32> dfs(u32 start) {
+    begin(start);
+    std::vector<u32> stack = {start};
+    while (!cov_->complete()) {
+      if (stack.empty()) {
+        const u32 r = restart();
+        take(r);
+        stack.push_back(r);
+        continue;
+      }
+      const auto next = best_neighbours(stack.back(), /*all_ties=*/false);
+      if (next.empty()) {
+        stack.pop_back();
+        continue;
+      }
+      take(next[0]);
+      stack.push_back(next[0]);
+    }
+    return finish();
+  }
+
+  std::vector<u32> bfs(u32 start) {
+    begin(start);
+    std::deque<u32> queue = {start};
+    while (!cov_->complete()) {
+      if (queue.empty()) {
+        const u32 r = restart();
+        take(r);
+        queue.push_back(r);
+        continue;
+      }
+      const u32 cur = queue.front();
+      queue.pop_front();
+      for (u32 n : best_neighbours(cur, /*all_ties=*/true)) {
+        take(n);
+        queue.push_back(n);
+        if (cov_->complete()) break;
+      }
+    }
+    return finish();
+  }
+
+ private:
+  void begin(u32 start) {
+    taken_.assign(in_.class_cells->size(), 0);
+    set_.clear();
+    cov_.emplace(in_, coverable_, coverable_count_);
+    take(start);
+  }
+  void take(u32 c) {
+    taken_[c] = 1;
+    set_.push_back(c);
+    cov_->add(c);
+  }
+  u32 restart() const {
+    for (u32 c = 0; c < in_.class_cells->size(); ++c) {
+      if (!taken_[c] && cov_->covers_new(c)) return c;
+    }
+    return 0;  // unreachable while some coverable cell is uncovered
+  }
+  // Untaken neighbours of `cur` with the least overlap, more cells first, then lower id; only
+  // the first unless `all_ties`.
+  std::vector<u32> best_neighbours(u32 cur, bool all_ties) const {
+    const ClassRelations& rel = *in_.relations;
+    const auto nb = rel.neighbours[cur];
+    const auto idx = rel.neighbour_relation[cur];
+    u32 best_overlap = 0xFFFFFFFFu;
+    for (std::size_t k = 0; k < nb.size(); ++k) {
+      if (!taken_[nb[k]]) best_overlap = std::min(best_overlap, rel.list[idx[k]].shared_cells);
+    }
+    std::vector<u32> out;
+    for (std::size_t k = 0; k < nb.size(); ++k) {
+      if (!taken_[nb[k]] && rel.list[idx[k]].shared_cells == best_overlap) out.push_back(nb[k]);
+    }
+    std::stable_sort(out.begin(), out.end(), [&](u32 a, u32 b) {
+      return (*in_.class_cells)[a].size() > (*in_.class_cells)[b].size();
+    });
+    if (!all_ties && out.size() > 1) out.erase(out.begin() + 1, out.end());
+    return out;
+  }
+  std::vector<u32> finish() {
+    std::vector<u32> s = set_;
+    std::sort(s.begin(), s.end());
+    return s;
+  }
+
+  const CoverSearchInput& in_;
+  std::vector<std::uint8_t> coverable_;
+  std::size_t coverable_count_ = 0;
+  std::vector<std::uint8_t> taken_;
+  std::vector<u32> set_;
+  std::optional<Coverage> cov_;
+};
+
+}  // namespace
+
+std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in) {
+  std::vector<u32> count(in.cell_count, 0);
+  for (u32 c : set) {
+    for (u32 cell : (*in.class_cells)[c]) ++count[cell];
+  }
+  const bool largest_first = in.redundancy == RedundancyOrder::kLargestFirst;
+  std::vector<u32> order = set;
+  std::sort(order.begin(), order.end(), [&](u32 a, u32 b) {
+    const auto sa = (*in.class_cells)[a].size(), sb = (*in.class_cells)[b].size();
+    if (sa != sb) return largest_first ? sa > sb : sa < sb;
+    return a > b;
+  });
+  // One pass suffices: removing a class only lowers counts, so a class kept at its turn can
+  // never become removable later (the released code's repeat-until-stable loop adds nothing).
+  std::vector<std::uint8_t> removed(in.class_cells->size(), 0);
+  for (u32 c : order) {
+    const auto cells = (*in.class_cells)[c];
+    const bool redundant = std::all_of(cells.begin(), cells.end(), [&](u32 cell) { return count[cell] >= 2; });
+    if (redundant) {
+      removed[c] = 1;
+      for (u32 cell : cells) --count[cell];
+    }
+  }
+  std::vector<u32> out;
+  for (u32 c : set) {
+    if (!removed[c]) out.push_back(c);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
+  std::vector<std::vector<u32>> found;
+  if (in.class_cells->size() == 0) return found;
+  Search search(in);
+  std::vector<std::vector<u32>> sorted_seen;
+  auto add = [&](std::vector<u32> s) {
+    s = remove_redundant(std::move(s), in);
+    const auto it = std::lower_bound(sorted_seen.begin(), sorted_seen.end(), s);
+    if (it != sorted_seen.end() && *it == s) return;
+    sorted_seen.insert(it, s);
+    found.push_back(std::move(s));
+  };
+  for (u32 start = 0; start < in.class_cells->size(); ++start) {
+    add(search.dfs(start));
+    add(search.bfs(start));
+  }
+  return found;
+}
+
+}  // namespace hexproof

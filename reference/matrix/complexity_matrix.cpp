@@ -1,0 +1,105 @@
+#include "reference/matrix/complexity_matrix.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hexproof {
+
+const char* profile_name(MetricProfile p) { return p == MetricProfile::kPaper ? "paper" : "xu2018-code"; }
+
+MetricProfile profile_from_name(const std::string& name) {
+  if (name == "paper") return MetricProfile::kPaper;
+  if (name == "xu2018-code") return MetricProfile::kXu2018Code;
+  throw std::invalid_argument("unknown profile '" + name + "' (expected paper or xu2018-code)");
+}
+
+ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
+    : input_(std::move(input)), profile_(profile) {
+  const ClassRelations& rel = *input_.relations;
+  p_.resize(rel.list.size());
+  value_.resize(rel.list.size());
+  std::vector<std::uint32_t> cells;
+  for (std::size_t r = 0; r < rel.list.size(); ++r) {
+    const ClassRelation& x = rel.list[r];
+    double p = 0;
+    if (profile_ == MetricProfile::kPaper) {
+      const double denom = static_cast<double>((*input_.class_sides)[x.a].size() + (*input_.class_sides)[x.b].size());
+      p = denom > 0 ? x.shared_sides / denom : 0.0;
+    } else {
+      cells.clear();
+      for (std::uint32_t side : rel.shared_side_items[r]) {
+        for (std::uint32_t c : (*input_.side_cells)[side]) cells.push_back(c);
+      }
+      std::sort(cells.begin(), cells.end());
+      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+      const double denom = static_cast<double>((*input_.class_cells)[x.a].size() + (*input_.class_cells)[x.b].size());
+      p = denom > 0 ? static_cast<double>(cells.size()) / denom : 0.0;
+    }
+    const double I = x.groups;
+    p_[r] = p;
+    value_[r] = I == 0 ? p : p == 0 ? I : (p + 1) * I;
+  }
+}
+
+double ComplexityMatrix::entry(std::uint32_t i, std::uint32_t j) const {
+  const std::uint32_t r = input_.relations->find(std::min(i, j), std::max(i, j));
+  return r == ClassRelations::kNone ? 0.0 : value_[r];
+}
+
+double ComplexityMatrix::score(std::span<const std::uint32_t> members) const {
+  if (members.empty()) return 0;
+  std::vector<std::uint32_t> sorted(members.begin(), members.end());
+  std::sort(sorted.begin(), sorted.end());
+  const ClassRelations& rel = *input_.relations;
+  double sum = 0;
+  for (std::uint32_t a : sorted) {
+    const auto nb = rel.neighbours[a];
+    const auto idx = rel.neighbour_relation[a];
+    for (std::size_t k = 0; k < nb.size(); ++k) {
+      if (nb[k] > a && std::binary_search(sorted.begin(), sorted.end(), nb[k])) sum += 2 * value_[idx[k]] * value_[idx[k]];
+    }
+  }
+  return std::sqrt(sum) / static_cast<double>(sorted.size());
+}
+
+SubsetMetrics ComplexityMatrix::evaluate(std::span<const std::uint32_t> members) const {
+  SubsetMetrics m;
+  m.members.assign(members.begin(), members.end());
+  std::sort(m.members.begin(), m.members.end());
+  const ClassRelations& rel = *input_.relations;
+  double off = 0, diag = 0;
+  m.diagonal.resize(m.members.size());
+  for (std::size_t i = 0; i < m.members.size(); ++i) {
+    const std::uint32_t a = m.members[i];
+    const auto nb = rel.neighbours[a];
+    const auto idx = rel.neighbour_relation[a];
+    double row_sum = 0;
+    std::size_t nonzero = 0;
+    for (std::size_t k = 0; k < nb.size(); ++k) {
+      if (!std::binary_search(m.members.begin(), m.members.end(), nb[k])) continue;
+      const double v = value_[idx[k]];
+      off += v * v;
+      if (v != 0) {
+        row_sum += std::abs(v);
+        ++nonzero;
+      }
+    }
+    double c;
+    if (profile_ == MetricProfile::kPaper) {
+      const double mean = nonzero ? row_sum / static_cast<double>(nonzero) : 0.0;
+      const double i3 = input_.i3[a];
+      c = mean + input_.i2[a] + (i3 + 1) * (i3 + 1);
+    } else {
+      c = row_sum;
+    }
+    m.diagonal[i] = c;
+    diag += c * c;
+  }
+  m.off_diagonal_frobenius = std::sqrt(off);
+  m.frobenius = std::sqrt(off + diag);
+  m.score = m.members.empty() ? 0.0 : m.off_diagonal_frobenius / static_cast<double>(m.members.size());
+  return m;
+}
+
+}  // namespace hexproof

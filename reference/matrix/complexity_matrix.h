@@ -1,0 +1,71 @@
+// The enhanced adjacency matrix M of a decomposition and its complexity metric (seed 000
+// section 4.4), under a named definition profile (docs/definitions.md, "Matrix profiles"):
+//
+// paper        m_ij = p if I = 0, I if p = 0, (p + 1) I otherwise, p counted in shared side
+//              patches over |dS_i| + |dS_j| (side patches);
+//              c_i  = mean of the nonzero off-diagonal entries of row i + I2 + (I3 + 1)^2.
+// xu2018-code  p counted in component cells: the components on either side of the shared side
+//              patches over the two sheets' component counts; same m_ij formula;
+//              c_i  = sum of |m_ij| over the row.
+// Both: complexity ||M||_F, and candidate sets ranked by ||M - diag(M)||_F / |set|.
+// Rows of a subset's matrix only see the subset: c_i depends on which classes are in it.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "reference/common/csr.h"
+#include "reference/relations/class_relations.h"
+
+namespace hexproof {
+
+enum class MetricProfile { kPaper, kXu2018Code };
+const char* profile_name(MetricProfile p);
+// "paper" or "xu2018-code"; throws std::invalid_argument otherwise.
+MetricProfile profile_from_name(const std::string& name);
+
+struct MatrixInput {
+  const ClassRelations* relations = nullptr;
+  const Csr<std::uint32_t>* class_cells = nullptr;  // per class, its cells
+  const Csr<std::uint32_t>* class_sides = nullptr;  // per class, its side patches
+  const Csr<std::uint32_t>* side_cells = nullptr;   // per side patch, the cells on either side
+  std::vector<std::uint32_t> i2, i3;                // per class
+};
+
+struct SubsetMetrics {
+  std::vector<std::uint32_t> members;   // increasing class ids
+  std::vector<double> diagonal;         // c_i, aligned with members
+  double frobenius = 0;                 // ||M||_F
+  double off_diagonal_frobenius = 0;    // ||M - diag(M)||_F
+  double score = 0;                     // ||M - diag(M)||_F / |members|
+};
+
+class ComplexityMatrix {
+ public:
+  ComplexityMatrix(MatrixInput input, MetricProfile profile);
+
+  MetricProfile profile() const { return profile_; }
+  std::size_t size() const { return input_.class_cells->size(); }
+  // Per relation (aligned with relations->list): p and m_ij.
+  double p(std::uint32_t relation) const { return p_[relation]; }
+  double value(std::uint32_t relation) const { return value_[relation]; }
+  // m_ij for any two classes (0 when unrelated or i == j).
+  double entry(std::uint32_t i, std::uint32_t j) const;
+  const ClassRelations& relations() const { return *input_.relations; }
+  std::uint32_t i2(std::uint32_t c) const { return input_.i2[c]; }
+  std::uint32_t i3(std::uint32_t c) const { return input_.i3[c]; }
+
+  // The matrix restricted to `members` (any order, no duplicates).
+  SubsetMetrics evaluate(std::span<const std::uint32_t> members) const;
+  // Score only (what the candidate ranking needs), without the diagonal.
+  double score(std::span<const std::uint32_t> members) const;
+
+ private:
+  MatrixInput input_;
+  MetricProfile profile_;
+  std::vector<double> p_, value_;
+};
+
+}  // namespace hexproof

@@ -1,0 +1,51 @@
+#include "reference/sheets/base_complex_sheets.h"
+
+#include <algorithm>
+
+namespace hexproof {
+
+BaseComplexSheets BaseComplexSheets::build(const BaseComplex& bc) {
+  BaseComplexSheets out;
+  const std::size_t nc = bc.component_count();
+  out.classes_ = parallel_classes(bc.link_count(), 3 * nc, [&](std::size_t slot, auto emit) {
+    const auto c = static_cast<std::uint32_t>(slot / 3), d = static_cast<std::uint32_t>(slot % 3);
+    if (d >= bc.component(c).directions) return;
+    for (std::uint32_t l : bc.component_direction_links(c, d)) emit(l);
+  });
+  const std::uint32_t ns = out.classes_.class_count;
+  out.i2_.assign(ns, 0);
+  out.i3_.assign(ns, 0);
+  std::vector<std::uint32_t> scratch;
+  for (std::uint32_t s = 0; s < ns; ++s) {
+    // Slots are increasing, so the slots of one component are adjacent.
+    const auto slots = out.classes_.class_slots[s];
+    for (std::size_t i = 0; i < slots.size();) {
+      std::size_t j = i;
+      while (j < slots.size() && slots[j] / 3 == slots[i] / 3) ++j;
+      const auto m = static_cast<std::uint32_t>(j - i);
+      out.visits_.push_row_item({slots[i] / 3, m});
+      out.components_.push_row_item(slots[i] / 3);
+      out.i2_[s] += m == 2;
+      out.i3_[s] += m == 3;
+      i = j;
+    }
+    out.visits_.close_row();
+    out.components_.close_row();
+    scratch.clear();
+    for (std::uint32_t c : out.components_[s]) {
+      for (std::uint32_t p : bc.component_patches(c)) {
+        const auto links = bc.patch_links(p);
+        const bool touches = std::any_of(links.begin(), links.end(),
+                                         [&](std::uint32_t l) { return out.classes_.class_of_element[l] == s; });
+        if (!touches) scratch.push_back(p);
+      }
+    }
+    std::sort(scratch.begin(), scratch.end());
+    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+    for (std::uint32_t p : scratch) out.side_patches_.push_row_item(p);
+    out.side_patches_.close_row();
+  }
+  return out;
+}
+
+}  // namespace hexproof

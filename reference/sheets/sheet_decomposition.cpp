@@ -1,0 +1,75 @@
+#include "reference/sheets/sheet_decomposition.h"
+
+#include <algorithm>
+
+namespace hexproof {
+
+SheetDecomposition::SheetDecomposition(const BaseComplex& bc, MetricProfile profile)
+    : profile_(profile), sheets_(BaseComplexSheets::build(bc)) {
+  const std::size_t ns = sheets_.sheet_count(), nc = bc.component_count(), np = bc.patch_count();
+  for (std::uint32_t s = 0; s < ns; ++s) {
+    for (std::uint32_t c : sheets_.components(s)) components_.push_row_item(c);
+    components_.close_row();
+  }
+  // Components across each patch (one or two), and component neighbours through patches.
+  patch_components_ = Csr<std::uint32_t>::build(np, [&](auto emit) {
+    for (std::uint32_t p = 0; p < np; ++p) {
+      const auto sides = bc.patch_components(p);
+      emit(p, sides[0]);
+      if (sides[1] != BaseComplex::kBoundarySide && sides[1] != sides[0]) emit(p, sides[1]);
+    }
+  });
+  component_neighbours_ = Csr<std::uint32_t>::build(nc, [&](auto emit) {
+    for (std::uint32_t p = 0; p < np; ++p) {
+      const auto sides = bc.patch_components(p);
+      if (sides[1] == BaseComplex::kBoundarySide || sides[1] == sides[0]) continue;
+      emit(sides[0], sides[1]);
+      emit(sides[1], sides[0]);
+    }
+  });
+  std::vector<std::uint8_t> weak(np, 0);
+  if (profile_ == MetricProfile::kPaper) {
+    for (std::uint32_t s = 0; s < ns; ++s) {
+      for (std::uint32_t p : sheets_.side_patches(s)) sides_.push_row_item(p);
+      sides_.close_row();
+    }
+  } else {
+    std::vector<std::uint32_t> scratch;
+    for (std::uint32_t s = 0; s < ns; ++s) {
+      const auto comps = sheets_.components(s);
+      scratch.clear();
+      for (std::uint32_t c : comps) {
+        for (std::uint32_t p : bc.component_patches(c)) {
+          const auto sides = bc.patch_components(p);
+          const bool boundary = sides[1] == BaseComplex::kBoundarySide;
+          const std::uint32_t other = sides[0] == c ? sides[1] : sides[0];
+          if (boundary || !std::binary_search(comps.begin(), comps.end(), other)) scratch.push_back(p);
+        }
+      }
+      std::sort(scratch.begin(), scratch.end());
+      scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+      for (std::uint32_t p : scratch) sides_.push_row_item(p);
+      sides_.close_row();
+    }
+    for (std::uint32_t p = 0; p < np; ++p) weak[p] = bc.patch_components(p)[1] == BaseComplex::kBoundarySide;
+  }
+  relations_ = class_relations(components_, sides_, component_neighbours_, weak);
+  MatrixInput input;
+  input.relations = &relations_;
+  input.class_cells = &components_;
+  input.class_sides = &sides_;
+  input.side_cells = &patch_components_;
+  for (std::uint32_t s = 0; s < ns; ++s) {
+    input.i2.push_back(sheets_.i2(s));
+    input.i3.push_back(sheets_.i3(s));
+  }
+  matrix_.emplace(std::move(input), profile_);
+  CoverSearchInput search;
+  search.class_cells = &components_;
+  search.cell_count = nc;
+  search.relations = &relations_;
+  search.redundancy = profile_ == MetricProfile::kPaper ? RedundancyOrder::kSmallestFirst : RedundancyOrder::kLargestFirst;
+  main_ = select_main(*matrix_, search, /*include_all_set=*/profile_ == MetricProfile::kXu2018Code);
+}
+
+}  // namespace hexproof

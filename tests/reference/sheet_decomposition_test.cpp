@@ -1,0 +1,179 @@
+#include "reference/sheets/sheet_decomposition.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "generators/grid.h"
+#include "generators/pillow.h"
+#include "generators/polycube.h"
+#include "generators/relabel.h"
+#include "support/test_meshes.h"
+
+namespace hexproof {
+namespace {
+
+struct Built {
+  HexMesh mesh;
+  Topology topo;
+  SingularityGraph sing;
+  BaseComplex bc;
+};
+
+Built build(HexMesh m) {
+  Topology t = Topology::build(m);
+  SingularityGraph s = SingularityGraph::build(t);
+  BaseComplex b = BaseComplex::build(t, s);
+  return {std::move(m), std::move(t), std::move(s), std::move(b)};
+}
+
+std::size_t count_kind(const ClassRelations& r, RelationKind k) {
+  return static_cast<std::size_t>(std::count_if(r.list.begin(), r.list.end(), [&](const ClassRelation& x) { return x.kind == k; }));
+}
+
+// Box: three sheets (one per direction), each the single component; every pair shares it
+// (I = 1) and no side patch (p = 0), so m_ij = 1. Diagonal c = mean(1, 1) + 0 + (0 + 1)^2 = 2,
+// ||M||_F = sqrt(3 * 4 + 6 * 1) = sqrt(18). Every candidate is one sheet (score 0); the tie
+// goes to the lowest id; its 1 x 1 matrix is c = 0 + 0 + 1.
+TEST(SheetDecomposition, BoxGridWorkedByHand) {
+  const Built b = build(make_grid(3, 3, 2));
+  const SheetDecomposition d(b.bc, MetricProfile::kPaper);
+  ASSERT_EQ(d.sheets().sheet_count(), 3u);
+  for (std::uint32_t s = 0; s < 3; ++s) {
+    EXPECT_EQ(d.sheets().components(s).size(), 1u);
+    EXPECT_EQ(d.sheets().links(s).size(), 4u);
+    EXPECT_EQ(d.side_patches(s).size(), 2u);
+    EXPECT_TRUE(d.sheets().simple(s));
+  }
+  ASSERT_EQ(d.relations().list.size(), 3u);
+  for (const ClassRelation& r : d.relations().list) {
+    EXPECT_EQ(r.kind, RelationKind::kIntersecting);
+    EXPECT_EQ(r.groups, 1u);
+    EXPECT_EQ(r.shared_sides, 0u);
+  }
+  EXPECT_DOUBLE_EQ(d.main().all_metrics.frobenius, std::sqrt(18.0));
+  for (double c : d.main().all_metrics.diagonal) EXPECT_DOUBLE_EQ(c, 2.0);
+  EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0}));
+  EXPECT_DOUBLE_EQ(d.main().main_metrics.frobenius, 1.0);
+  EXPECT_DOUBLE_EQ(d.main().effectiveness, 1.0 / std::sqrt(18.0));
+}
+
+// Ring: the only links are the 4 closed loops, all in the ring direction: one sheet, whose
+// patches all contain its links (no side patch). 1 x 1 matrix: c = 0 + 0 + 1.
+TEST(SheetDecomposition, RingHasOneSheet) {
+  const Built b = build(testing::hex_ring(6));
+  const SheetDecomposition d(b.bc, MetricProfile::kPaper);
+  ASSERT_EQ(d.sheets().sheet_count(), 1u);
+  EXPECT_EQ(d.sheets().links(0).size(), 4u);
+  EXPECT_EQ(d.side_patches(0).size(), 0u);
+  EXPECT_TRUE(d.relations().list.empty());
+  EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0}));
+  EXPECT_DOUBLE_EQ(d.main().all_metrics.frobenius, 1.0);
+}
+
+// L of cubes A (corner), B (+x), C (+y). z-links pass through all three: one z-sheet {A,B,C}.
+// A and C share x-links (patch y = 1): x-sheets {A,C} and {B}; likewise y-sheets {A,B}, {C}.
+// Relations: the z-sheet intersects the 4 others (I = 1, p = 0: m = 1); {A,C}x meets {A,B}y in
+// A and {C}y in C, {B}x meets {A,B}y in B (m = 1); the two x-sheets share only the patch
+// between A and B (adjacent, p = 1 / (4 + 2)), the two y-sheets likewise. The best-scoring
+// cover is an adjacent pair: ||M - diag||_F / 2 = sqrt(2) / 6 / 2.
+TEST(SheetDecomposition, LShapeWorkedByHand) {
+  const Built b = build(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 2));
+  const SheetDecomposition d(b.bc, MetricProfile::kPaper);
+  ASSERT_EQ(d.sheets().sheet_count(), 5u);
+  std::vector<std::size_t> sizes;
+  for (std::uint32_t s = 0; s < 5; ++s) sizes.push_back(d.sheets().components(s).size());
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 2, 2, 3}));
+  EXPECT_EQ(d.relations().list.size(), 9u);
+  EXPECT_EQ(count_kind(d.relations(), RelationKind::kIntersecting), 7u);
+  EXPECT_EQ(count_kind(d.relations(), RelationKind::kAdjacent), 2u);
+  for (std::size_t r = 0; r < d.relations().list.size(); ++r) {
+    if (d.relations().list[r].kind == RelationKind::kAdjacent) {
+      EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0 / 6.0);
+    }
+  }
+  ASSERT_EQ(d.main().main.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(2.0) / 6.0 / 2.0);
+  const std::uint32_t rel = d.relations().find(d.main().main[0], d.main().main[1]);
+  ASSERT_NE(rel, ClassRelations::kNone);
+  EXPECT_EQ(d.relations().list[rel].kind, RelationKind::kAdjacent);
+}
+
+// Padded box: inner block + 6 slabs = 7 components; sheets x, y, z (inner block and the 4
+// slabs around that axis) and the padding sheet (the 6 slabs through their thickness).
+// |dS_x| = 2 inner faces + 2 diagonal patches on each of 4 slabs = 10; |dS_pad| = 6 inner + 6
+// outer faces = 12. x and y share 3 components (one group) and the 4 diagonal patches between
+// the x- and y-slabs: hybrid, m = (4/20 + 1) * 1 = 1.2. pad and x share the 4 slabs around x
+// (one ring) and the inner block's 2 x-faces: m = (2/22 + 1) * 1 = 12/11.
+TEST(SheetDecomposition, PaddedBoxWorkedByHand) {
+  const Built b = build(pad(make_grid(2, 2, 2)));
+  ASSERT_EQ(b.bc.component_count(), 7u);
+  const SheetDecomposition d(b.bc, MetricProfile::kPaper);
+  ASSERT_EQ(d.sheets().sheet_count(), 4u);
+  std::uint32_t pad_sheet = 0;
+  for (std::uint32_t s = 0; s < 4; ++s) {
+    if (d.sheets().components(s).size() == 6) pad_sheet = s;
+  }
+  EXPECT_EQ(d.side_patches(pad_sheet).size(), 12u);
+  ASSERT_EQ(d.relations().list.size(), 6u);
+  for (std::size_t r = 0; r < 6; ++r) {
+    const ClassRelation& x = d.relations().list[r];
+    EXPECT_EQ(x.kind, RelationKind::kHybrid);
+    EXPECT_EQ(x.groups, 1u);
+    const bool with_pad = x.a == pad_sheet || x.b == pad_sheet;
+    EXPECT_DOUBLE_EQ(d.matrix().value(r), with_pad ? 12.0 / 11.0 : 1.2);
+  }
+  for (std::uint32_t s = 0; s < 4; ++s) {
+    if (s != pad_sheet) {
+      EXPECT_EQ(d.side_patches(s).size(), 10u);
+    }
+  }
+  const double cx = (1.2 + 1.2 + 12.0 / 11.0) / 3 + 1, cpad = 12.0 / 11.0 + 1;
+  const double fro2 = 6 * 1.44 + 6 * (12.0 / 11.0) * (12.0 / 11.0) + 3 * cx * cx + cpad * cpad;
+  EXPECT_NEAR(d.main().all_metrics.frobenius, std::sqrt(fro2), 1e-12);
+  // Best cover: two axis sheets (score sqrt(2 * 1.44) / 2) beat the padding sheet with one
+  // axis sheet (sqrt(2) * 12/11 / 2).
+  ASSERT_EQ(d.main().main.size(), 2u);
+  EXPECT_TRUE(std::find(d.main().main.begin(), d.main().main.end(), pad_sheet) == d.main().main.end());
+  EXPECT_NEAR(d.main().main_metrics.score, std::sqrt(2 * 1.44) / 2, 1e-12);
+}
+
+// The released code's profile on the box: side patches are the patches on the mesh boundary
+// or facing a component outside the sheet, so each sheet has all 6 boundary patches. They
+// are shared but on the boundary, so the relations stay intersecting (I = 1); p counts the
+// components on either side of the shared side patches (the one block) over 1 + 1
+// components: p = 1/2, m = (p + 1) I = 1.5. The diagonal is the row sum, 3. The set of all
+// sheets is a candidate too, and with score sqrt(6 * 1.5^2) / 3 it beats every single sheet
+// (score 0): the released code reports all three as main sheets.
+TEST(SheetDecomposition, Xu2018ProfileOnBox) {
+  const Built b = build(make_grid(2, 2, 2));
+  const SheetDecomposition d(b.bc, MetricProfile::kXu2018Code);
+  ASSERT_EQ(d.relations().list.size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r) {
+    EXPECT_EQ(d.relations().list[r].kind, RelationKind::kIntersecting);
+    EXPECT_DOUBLE_EQ(d.matrix().p(r), 0.5);
+    EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.5);
+  }
+  for (std::uint32_t s = 0; s < 3; ++s) EXPECT_EQ(d.side_patches(s).size(), 6u);
+  for (double c : d.main().all_metrics.diagonal) EXPECT_DOUBLE_EQ(c, 3.0);
+  EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(6 * 1.5 * 1.5) / 3);
+}
+
+// Relabelling changes no sheet statistic and no metric value.
+TEST(SheetDecomposition, RelabellingKeepsMetrics) {
+  const HexMesh m = make_polycube({{1, 1, 0}, {0, 1, 0}, {2, 1, 0}, {1, 0, 0}, {1, 2, 0}}, 1);
+  const Built a = build(m);
+  const SheetDecomposition da(a.bc, MetricProfile::kPaper);
+  const Built b = build(relabel(m, 5));
+  const SheetDecomposition db(b.bc, MetricProfile::kPaper);
+  EXPECT_EQ(da.sheets().sheet_count(), db.sheets().sheet_count());
+  EXPECT_NEAR(da.main().all_metrics.frobenius, db.main().all_metrics.frobenius, 1e-12);
+  EXPECT_NEAR(da.main().main_metrics.frobenius, db.main().main_metrics.frobenius, 1e-12);
+  EXPECT_EQ(da.main().main.size(), db.main().main.size());
+}
+
+}  // namespace
+}  // namespace hexproof
