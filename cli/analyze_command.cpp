@@ -1,5 +1,6 @@
 // hexproof analyze MESH [--json FILE|-] [--out DIR]: the structure of a mesh: singularity
-// graph and base complex (the sheet analysis joins here as it lands).
+// graph, base complex, the dual (sheets and chords), base-complex sheets, their relations, the
+// enhanced adjacency matrix and the main sheets.
 #include <iostream>
 #include <string>
 
@@ -9,7 +10,10 @@
 #include "reference/base_complex/base_complex.h"
 #include "reference/export/structure_export.h"
 #include "reference/io/mesh_io.h"
+#include "reference/dual/fine_dual.h"
+#include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
+#include "reference/sheets/sheet_decomposition.h"
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/analysable.h"
 #include "reference/topology/topology.h"
@@ -20,13 +24,16 @@ Command add_analyze_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("analyze", "Structure of a hex mesh: singular edges, vertices and curves, and the "
                                             "base complex (corners, links, patches, components)");
   struct Args {
-    std::string mesh, json, out;
+    std::string mesh, json, out, profile = "paper";
     bool progress = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_option("--out", a->out, "Write ParaView files (base_complex.vtu, singularities.vtu) into DIR");
+  cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
+      ->check(CLI::IsMember({"paper", "xu2018-code"}))
+      ->capture_default_str();
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
     Progress progress(a->progress);
@@ -43,6 +50,12 @@ Command add_analyze_command(CLI::App& app) {
     progress.begin("base complex");
     const BaseComplex bc = BaseComplex::build(topo, sing);
     progress.end();
+    progress.begin("dual sheets and chords");
+    const FineDual dual = FineDual::build(topo);
+    progress.end();
+    progress.begin("base-complex sheets, relations, main sheets");
+    const SheetDecomposition sheets(bc, profile_from_name(a->profile));
+    progress.end();
     if (!a->out.empty()) {
       progress.begin("write " + a->out);
       write_structure_files(r.mesh, topo, sing, bc, a->out);
@@ -55,11 +68,13 @@ Command add_analyze_command(CLI::App& app) {
                      {"faces", topo.face_count()}, {"edges", topo.edge_count()}};
       doc["singularities"] = singularities_json(topo, sing);
       doc["base_complex"] = base_complex_json(topo, bc);
+      doc["dual"] = dual_json(dual);
+      add_sheet_sections(doc, sheets);
       write_json(doc, a->json);
     }
     if (a->json != "-") {
       std::cout << "file: " << a->mesh << "\nmesh: " << r.mesh.vertex_count() << " vertices, " << r.mesh.hex_count()
-                << " hexes\n" << structure_summary(topo, sing, bc) << std::flush;
+                << " hexes\n" << structure_summary(topo, sing, bc) << sheets_summary(dual, sheets) << std::flush;
     }
     return 0;
   }};

@@ -1,0 +1,19 @@
+// JSON sections and summary lines for the dual and the sheet decomposition: `dual`, `sheets`,
+// `relations`, `matrix`, `main_sheets`, `complexity`, `profile` (docs/report.schema.json).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reference/dual/fine_dual.h"
+#include "reference/sheets/sheet_decomposition.h"
+
+namespace hexproof {
+
+nlohmann::json dual_json(const FineDual& dual);
+// Adds sheets, relations, matrix, main_sheets, complexity and profile to `doc`.
+void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d);
+std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d);
+
+}  // namespace hexproof
