@@ -12,7 +12,9 @@ namespace {
 
 using u32 = std::uint32_t;
 
-// The distinct boundary faces at an edge, in increasing order, read from its fan.
+// The distinct boundary faces at an edge, in increasing order, read from its fan. Callers ask
+// this of every edge rather than only those Topology flags as boundary, so that an edge of a
+// hex with repeated vertices (whose fan may see a boundary face twice) is not missed.
 void boundary_faces_at_edge(const Topology& topo, EdgeId e, std::vector<u32>& out) {
   out.clear();
   for (FanSlot s : topo.edge_fan(e)) {
