@@ -19,7 +19,7 @@ namespace {
 class ValueReader {
  public:
   ValueReader(LineReader& in, bool binary, ScalarType type, std::uint64_t count, const std::string& what)
-      : in_(in), binary_(binary), type_(type), what_(what) {
+      : in_(in), binary_(binary), type_(type), what_(what), left_(count) {
     if (binary_) {
       in_.skip_line();
       start_ = in_.offset();
@@ -38,6 +38,7 @@ class ValueReader {
   }
 
   std::int64_t next_int() {
+    take();
     if (!binary_) return in_.read_int(what_);
     std::int64_t v = 0;
     if (!load_as_int(bytes_at(pos_), type_, true, v)) in_.fail_at_byte(pos_, what_ + ": value is not an integer in range");
@@ -47,6 +48,7 @@ class ValueReader {
   }
 
   double next_double() {
+    take();
     if (!binary_) return in_.read_double(what_);
     const double v = load_as_double(bytes_at(pos_), type_, true);
     if (!std::isfinite(v)) {
@@ -65,6 +67,12 @@ class ValueReader {
   }
 
  private:
+  // Never read past the declared count, whatever the caller's arithmetic.
+  void take() {
+    if (left_ == 0) in_.fail(what_ + ": more values needed than the section declares");
+    --left_;
+  }
+
   const unsigned char* bytes_at(std::size_t pos) const {
     return reinterpret_cast<const unsigned char*>(in_.text().data()) + pos;
   }
@@ -73,6 +81,7 @@ class ValueReader {
   bool binary_;
   ScalarType type_;
   std::string what_;
+  std::uint64_t left_;
   std::size_t start_ = 0, end_ = 0, pos_ = 0, last_ = 0;
 };
 
@@ -141,7 +150,7 @@ void skip_field(LineReader& in, bool binary, std::vector<std::string>& skipped) 
 }
 
 struct Cells {
-  std::uint64_t line = 0;                 // of the CELLS keyword
+  std::size_t offset = 0;                 // of the CELLS keyword
   std::vector<std::int64_t> offsets;      // cell i is connectivity[offsets[i], offsets[i+1])
   std::vector<std::int64_t> connectivity;
   std::vector<std::size_t> where;         // per cell, position of its record for messages
@@ -157,6 +166,10 @@ void read_cells_legacy(LineReader& in, bool binary, std::uint64_t n, std::uint64
   cells.offsets.push_back(0);
   std::uint64_t used = 0;
   for (std::uint64_t i = 0; i < n; ++i) {
+    if (used == size) {
+      in.fail_at_offset(cells.offset, "CELLS declares " + std::to_string(n) + " cells but its " + std::to_string(size) +
+                                      " integers end after cell " + std::to_string(i - 1));
+    }
     const std::int64_t k = values.next_int();
     cells.where.push_back(values.position());
     ++used;
@@ -169,7 +182,7 @@ void read_cells_legacy(LineReader& in, bool binary, std::uint64_t n, std::uint64
     cells.offsets.push_back(static_cast<std::int64_t>(cells.connectivity.size()));
   }
   if (used != size) {
-    in.fail_at_line(cells.line, "CELLS declares " + std::to_string(size) + " integers but its " + std::to_string(n) +
+    in.fail_at_offset(cells.offset, "CELLS declares " + std::to_string(size) + " integers but its " + std::to_string(n) +
                                     " cells hold " + std::to_string(used));
   }
   values.finish();
@@ -201,7 +214,7 @@ void read_cells_offsets(LineReader& in, bool binary, std::uint64_t n_offsets, st
   }
   if (n_offsets == 0) cells.offsets.push_back(0);
   if (static_cast<std::uint64_t>(cells.offsets.back()) != n_connectivity) {
-    in.fail_at_line(cells.line, "the last OFFSETS entry is " + std::to_string(cells.offsets.back()) +
+    in.fail_at_offset(cells.offset, "the last OFFSETS entry is " + std::to_string(cells.offsets.back()) +
                                     " but CELLS declares " + std::to_string(n_connectivity) + " connectivity entries");
   }
   if (!cells.where.empty()) cells.where.pop_back();  // n_offsets - 1 cells
@@ -299,7 +312,7 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
     } else if (iequals(keyword, "CELLS")) {
       if (have_cells) in.fail("second CELLS section");
       have_cells = true;
-      cells.line = in.line();
+      cells.offset = in.token_offset();
       const std::uint64_t a = read_nonnegative(in, "CELLS count", std::uint64_t{1} << 40);
       const std::uint64_t b = read_nonnegative(in, "CELLS size", std::uint64_t{1} << 40);
       // 5.x files put OFFSETS / CONNECTIVITY arrays after CELLS; accept either layout whatever
@@ -352,8 +365,8 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
   if (!have_types) throw ParseError::in_file(path, "no CELL_TYPES section");
   const std::uint64_t n_cells = cells.offsets.size() - 1;
   if (n_cells != types.size()) {
-    throw ParseError::at_line(path, cells.line, "CELLS has " + std::to_string(n_cells) + " cells but CELL_TYPES has " +
-                                                    std::to_string(types.size()));
+    in.fail_at_offset(cells.offset, "CELLS has " + std::to_string(n_cells) + " cells but CELL_TYPES has " +
+                                        std::to_string(types.size()));
   }
 
   const std::uint64_t n_points = mesh.vertex_count();

@@ -243,5 +243,16 @@ TEST(VtkLegacyReader, NanCoordinatesAreRefused) {
   expect_contains(read_error("nan_binary.vtk", b.bytes), {"nan_binary.vtk: byte " + std::to_string(88 + 6 * 8) + ":", "not finite"});
 }
 
+// Fuzzer finding: more cells declared than the CELLS size holds read past the binary block.
+TEST(VtkLegacyReader, MoreCellsThanTheCellsSizeHolds) {
+  BinaryVtk b = binary_header();
+  b.text("POINTS 8 float\n").f32({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1});
+  b.text("\nCELLS 2 9\n").i32({8, 0, 1, 2, 3, 4, 5, 6, 7}).text("\nCELL_TYPES 1\n").i32({12}).text("\n");
+  testing::expect_contains(read_error("cells_binary.vtk", b.bytes),
+                           {"cells_binary.vtk: byte 184:", "CELLS declares 2 cells but its 9 integers end after cell 0"});
+  const std::string text = ascii_cube("3.1", "float", "CELLS 2 9\n8 0 1 2 3 4 5 6 7\n");
+  expect_contains(read_error("cells_ascii.vtk", text), {"cells_ascii.vtk:14:", "CELLS declares 2 cells but its 9 integers"});
+}
+
 }  // namespace
 }  // namespace hexproof
