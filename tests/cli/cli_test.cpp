@@ -14,12 +14,12 @@
 namespace hexproof {
 namespace {
 
-struct Run {
+struct CliRun {
   int exit_code;
   std::string output;  // stdout (and stderr when merged)
 };
 
-Run run(const std::string& args, bool merge_stderr = true) {
+CliRun run(const std::string& args, bool merge_stderr = true) {
   const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {-1, ""};
@@ -32,7 +32,7 @@ Run run(const std::string& args, bool merge_stderr = true) {
 }
 
 TEST(Cli, HelpListsSubcommandsAndExitsZero) {
-  const Run r = run("--help");
+  const CliRun r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* sub : {"validate", "convert", "generate"}) EXPECT_NE(r.output.find(sub), std::string::npos) << sub;
 }
@@ -41,7 +41,7 @@ TEST(Cli, NoSubcommandIsUsageErrorTwo) { EXPECT_EQ(run("").exit_code, 2); }
 TEST(Cli, UnknownOptionIsUsageErrorTwo) { EXPECT_EQ(run("validate --bogus x.mesh").exit_code, 2); }
 
 TEST(Cli, MissingFileIsTwoAndNamesTheFile) {
-  const Run r = run("validate /nonexistent/dir/none.mesh");
+  const CliRun r = run("validate /nonexistent/dir/none.mesh");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/nonexistent/dir/none.mesh"), std::string::npos) << r.output;
 }
@@ -50,7 +50,7 @@ TEST(Cli, ParseErrorNamesFileAndLine) {
   const auto path = testing::write_temp("cli_bad.mesh",
                                         "MeshVersionFormatted 1\nDimension 3\nVertices\n1\n0 0 0 0\n"
                                         "Hexahedra\n1\n1 2 3 4 5 6 7 9 0\nEnd\n");
-  const Run r = run("validate " + path.string());
+  const CliRun r = run("validate " + path.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(path.string() + ":8"), std::string::npos) << r.output;
 }
@@ -58,7 +58,7 @@ TEST(Cli, ParseErrorNamesFileAndLine) {
 TEST(Cli, ValidGridValidatesWithJsonOnStdout) {
   const auto path = testing::write_temp("cli_grid.vtu", "");
   write_mesh(make_grid(3, 2, 2), path);
-  const Run r = run("validate " + path.string() + " --json -", /*merge_stderr=*/false);
+  const CliRun r = run("validate " + path.string() + " --json -", /*merge_stderr=*/false);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto doc = nlohmann::json::parse(r.output);  // nothing but JSON on stdout
   EXPECT_EQ(doc["mesh"]["hexes"], 12);
@@ -74,9 +74,10 @@ TEST(Cli, InvertedHexExitsOne) {
   m.coords[3 * 6 + 2] = -2.0;  // push corner 6 far below the bottom face
   const auto path = testing::write_temp("cli_inverted.mesh", "");
   write_mesh(m, path);
-  const Run r = run("validate " + path.string());
+  const CliRun r = run("validate " + path.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("invalid"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("INVALID"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inverted_hex"), std::string::npos) << r.output;
 }
 
 TEST(Cli, ConvertAndGenerateRoundTrip) {
@@ -93,7 +94,7 @@ TEST(Cli, ConvertRefusesUnknownOutputExtension) {
   const auto dir = testing::write_temp("cli_marker2", "").parent_path();
   const std::string grid = (dir / "cli_gen2.mesh").string();
   ASSERT_EQ(run("generate grid 1 1 1 -o " + grid).exit_code, 0);
-  const Run r = run("convert " + grid + " " + (dir / "out.xyz").string());
+  const CliRun r = run("convert " + grid + " " + (dir / "out.xyz").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown mesh format"), std::string::npos) << r.output;
 }
