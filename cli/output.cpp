@@ -7,7 +7,11 @@
 namespace hexproof::cli {
 
 void write_json(const nlohmann::json& doc, const std::string& target) {
-  const std::string text = doc.dump(2) + "\n";
+  // Indented when small enough to read; past a few megabytes (per-entity lists of a large
+  // mesh) indentation only multiplies the size, so the document is written compact.
+  std::string text = doc.dump();
+  if (text.size() < kIndentLimit) text = doc.dump(2);
+  text += "\n";
   if (target == "-") {
     std::cout << text << std::flush;
     return;

@@ -7,8 +7,11 @@
 
 namespace hexproof::cli {
 
-// Writes `doc` (indented, newline-terminated) to `target`; "-" means stdout. Throws
-// std::runtime_error naming the file when it cannot be written.
+// Documents whose compact form is at least this long are written compact.
+inline constexpr std::size_t kIndentLimit = std::size_t{4} << 20;
+
+// Writes `doc` (indented below kIndentLimit, newline-terminated) to `target`; "-" means
+// stdout. Throws std::runtime_error naming the file when it cannot be written.
 void write_json(const nlohmann::json& doc, const std::string& target);
 
 }  // namespace hexproof::cli
