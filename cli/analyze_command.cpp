@@ -25,7 +25,7 @@ Command add_analyze_command(CLI::App& app) {
                                             "base complex (corners, links, patches, components)");
   struct Args {
     std::string mesh, json, out, profile = "paper";
-    bool progress = false;
+    bool progress = false, no_lists = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
@@ -34,6 +34,7 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
       ->check(CLI::IsMember({"paper", "xu2018-code"}))
       ->capture_default_str();
+  cmd->add_flag("--no-lists", a->no_lists, "JSON with counts and per-sheet summaries only, no per-entity lists");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
     Progress progress(a->progress);
@@ -66,10 +67,11 @@ Command add_analyze_command(CLI::App& app) {
       doc["file"] = a->mesh;
       doc["mesh"] = {{"vertices", r.mesh.vertex_count()}, {"hexes", r.mesh.hex_count()},
                      {"faces", topo.face_count()}, {"edges", topo.edge_count()}};
-      doc["singularities"] = singularities_json(topo, sing);
-      doc["base_complex"] = base_complex_json(topo, bc);
-      doc["dual"] = dual_json(dual);
-      add_sheet_sections(doc, sheets);
+      const bool lists = !a->no_lists;
+      doc["singularities"] = singularities_json(topo, sing, lists);
+      doc["base_complex"] = base_complex_json(topo, bc, lists);
+      doc["dual"] = dual_json(dual, lists);
+      add_sheet_sections(doc, sheets, lists);
       write_json(doc, a->json);
     }
     if (a->json != "-") {

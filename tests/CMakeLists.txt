@@ -33,3 +33,13 @@ if(HEXPROOF_SYSTEM_PYTHON)
       $<TARGET_FILE:hexproof> ${CMAKE_SOURCE_DIR}/corpus)
   set_tests_properties(meshio_interop PROPERTIES LABELS interop)
 endif()
+
+# hexproof's structure counts against the authors' released code on the shared corpus; every
+# difference must be listed (with its reason) in corpus/PEER_DIFFERENCES.tsv. Skipped (77)
+# when the shared corpus is absent.
+if(HEXPROOF_SYSTEM_PYTHON)
+  add_test(NAME peer_counts
+    COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tools/peer_compare.py $<TARGET_FILE:hexproof>
+      ${HEXPROOF_SHARED_CORPUS} --explained ${CMAKE_SOURCE_DIR}/corpus/PEER_DIFFERENCES.tsv)
+  set_tests_properties(peer_counts PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

@@ -6,7 +6,8 @@ usage: peer_compare.py HEXPROOF CORPUS_DIR [--explained FILE] [--markdown]
 Runs `HEXPROOF analyze FILE --json -` on every file listed in CORPUS_DIR/PEER_COUNTS.tsv and
 compares components, sheets, base-complex faces and edges, singular curves and singular
 nodes. Differences listed in --explained (file, column, peer, ours, reason) are expected;
-any other difference fails (exit 1). Prints one row per file and a closing
+a row with column "refused" expects hexproof to refuse the file; any other difference fails
+(exit 1). Prints one row per file and a closing
 'N passed, M failed' line.
 """
 import csv
@@ -40,6 +41,9 @@ def main(argv):
         with open(argv[argv.index("--explained") + 1], newline="") as f:
             for row in csv.DictReader((line for line in f if not line.startswith("#")), delimiter="\t"):
                 explained[(row["file"], row["column"])] = row
+    if not os.path.exists(os.path.join(corpus, "PEER_COUNTS.tsv")):
+        print(f"skipped: no PEER_COUNTS.tsv in {corpus} (the shared corpus is absent)")
+        return 77
     with open(os.path.join(corpus, "PEER_COUNTS.tsv"), newline="") as f:
         rows = list(csv.DictReader(f, delimiter="\t"))
     passed = failed = 0
@@ -50,10 +54,10 @@ def main(argv):
         path = os.path.join(corpus, row["file"])
         if not os.path.exists(path):
             continue
-        run = subprocess.run([binary, "analyze", path, "--json", "-"], capture_output=True, text=True)
+        run = subprocess.run([binary, "analyze", path, "--json", "-", "--no-lists"], capture_output=True, text=True)
         if run.returncode != 0:
             cells = ["refused: " + (run.stderr.strip().splitlines() or ["?"])[-1]]
-            ok = all((row["file"], c) in explained for c in COLUMNS)
+            ok = (row["file"], "refused") in explained
             print(("| " if markdown else "") + row["file"] + (" | " if markdown else "  ") + cells[0])
             passed, failed = (passed + 1, failed) if ok else (passed, failed + 1)
             continue

@@ -18,7 +18,7 @@ nlohmann::json metrics_json(const SubsetMetrics& m) {
 
 }  // namespace
 
-nlohmann::json dual_json(const FineDual& dual) {
+nlohmann::json dual_json(const FineDual& dual, bool lists) {
   nlohmann::json sheets = nlohmann::json::array();
   std::size_t self = 0, closed = 0, non_orientable = 0;
   for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
@@ -26,6 +26,7 @@ nlohmann::json dual_json(const FineDual& dual) {
     self += x.self_intersecting();
     closed += x.closed;
     non_orientable += !x.orientable;
+    if (!lists) continue;
     nlohmann::json hexes = nlohmann::json::array();
     for (HexId h : dual.sheet_hexes(s)) hexes.push_back(h.value);
     sheets.push_back({{"id", s},
@@ -45,6 +46,7 @@ nlohmann::json dual_json(const FineDual& dual) {
   for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
     const DualChord& x = dual.chord(c);
     closed_chords += x.closed;
+    if (!lists) continue;
     nlohmann::json hexes = nlohmann::json::array();
     for (HexId h : dual.chord_hexes(c)) hexes.push_back(h.value);
     chords.push_back({{"id", c},
@@ -54,17 +56,20 @@ nlohmann::json dual_json(const FineDual& dual) {
                       {"sheets", x.sheets},
                       {"hexes", hexes}});
   }
-  return {{"sheets", dual.sheet_count()},
-          {"chords", dual.chord_count()},
-          {"closed_sheets", closed},
-          {"self_intersecting_sheets", self},
-          {"non_orientable_sheets", non_orientable},
-          {"closed_chords", closed_chords},
-          {"sheet_list", sheets},
-          {"chord_list", chords}};
+  nlohmann::json out = {{"sheets", dual.sheet_count()},
+                        {"chords", dual.chord_count()},
+                        {"closed_sheets", closed},
+                        {"self_intersecting_sheets", self},
+                        {"non_orientable_sheets", non_orientable},
+                        {"closed_chords", closed_chords}};
+  if (lists) {
+    out["sheet_list"] = std::move(sheets);
+    out["chord_list"] = std::move(chords);
+  }
+  return out;
 }
 
-void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d) {
+void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists) {
   const BaseComplexSheets& sh = d.sheets();
   nlohmann::json list = nlohmann::json::array();
   std::size_t non_simple = 0;
@@ -82,6 +87,13 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d) {
                     {"side_patches", to_vector(d.side_patches(s))}});
   }
   doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", list}};
+  if (!lists) {
+    for (auto& x : doc["sheets"]["list"]) {
+      x.erase("links");
+      x.erase("side_patches");
+      x.erase("visits");
+    }
+  }
 
   nlohmann::json relations = nlohmann::json::array();
   std::size_t kinds[3] = {0, 0, 0};
@@ -98,11 +110,8 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d) {
                          {"p", d.matrix().p(static_cast<std::uint32_t>(r))},
                          {"m", d.matrix().value(static_cast<std::uint32_t>(r))}});
   }
-  doc["relations"] = {{"count", rel.list.size()},
-                      {"adjacent", kinds[0]},
-                      {"intersecting", kinds[1]},
-                      {"hybrid", kinds[2]},
-                      {"list", relations}};
+  doc["relations"] = {{"count", rel.list.size()}, {"adjacent", kinds[0]}, {"intersecting", kinds[1]}, {"hybrid", kinds[2]}};
+  if (lists) doc["relations"]["list"] = std::move(relations);
   const MainSelection& m = d.main();
   doc["matrix"] = {{"size", sh.sheet_count()},
                    {"diagonal", m.all_metrics.diagonal},

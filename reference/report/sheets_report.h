@@ -11,9 +11,9 @@
 
 namespace hexproof {
 
-nlohmann::json dual_json(const FineDual& dual);
+nlohmann::json dual_json(const FineDual& dual, bool lists = true);
 // Adds sheets, relations, matrix, main_sheets, complexity and profile to `doc`.
-void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d);
+void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists = true);
 std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d);
 
 }  // namespace hexproof

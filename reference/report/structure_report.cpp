@@ -33,12 +33,13 @@ std::map<std::string, std::size_t> valence_histogram(const Topology& topo, const
 
 }  // namespace
 
-nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing) {
+nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists) {
   nlohmann::json curves = nlohmann::json::array();
   std::size_t closed = 0;
   for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
     const SingularCurve& k = sing.curve(c);
     closed += k.closed;
+    if (!lists) continue;
     curves.push_back({{"id", c},
                       {"closed", k.closed},
                       {"boundary", k.on_boundary},
@@ -47,18 +48,21 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
                       {"vertices", ids(sing.curve_vertices(c))},
                       {"edges", ids(sing.curve_edges(c))}});
   }
-  return {{"edges", sing.irregular_edges().size()},
-          {"vertices", sing.singular_vertices().size()},
-          {"edges_by_valence", valence_histogram(topo, sing)},
-          {"curve_count", sing.curve_count()},
-          {"closed_curves", closed},
-          {"open_curves", sing.curve_count() - closed},
-          {"singular_vertex_list", ids(sing.singular_vertices())},
-          {"kind_change_vertices", ids(sing.kind_change_vertices())},
-          {"curves", curves}};
+  nlohmann::json out = {{"edges", sing.irregular_edges().size()},
+                        {"vertices", sing.singular_vertices().size()},
+                        {"edges_by_valence", valence_histogram(topo, sing)},
+                        {"curve_count", sing.curve_count()},
+                        {"closed_curves", closed},
+                        {"open_curves", sing.curve_count() - closed},
+                        {"kind_change_vertices", ids(sing.kind_change_vertices())}};
+  if (lists) {
+    out["singular_vertex_list"] = ids(sing.singular_vertices());
+    out["curves"] = std::move(curves);
+  }
+  return out;
 }
 
-nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc) {
+nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists) {
   nlohmann::json components = nlohmann::json::array();
   std::size_t cubes = 0, rings = 0, others = 0;
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
@@ -66,6 +70,7 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc) {
     cubes += info.kind == ComponentKind::kCube;
     rings += info.kind == ComponentKind::kRing;
     others += info.kind == ComponentKind::kOther;
+    if (!lists) continue;
     nlohmann::json directions = nlohmann::json::array();
     for (std::uint32_t d = 0; d < info.directions && d < 3; ++d) {
       const auto links = bc.component_direction_links(c, d);
@@ -85,7 +90,7 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc) {
     components.push_back(std::move(entry));
   }
   nlohmann::json patches = nlohmann::json::array();
-  for (std::uint32_t p = 0; p < bc.patch_count(); ++p) {
+  for (std::uint32_t p = 0; lists && p < bc.patch_count(); ++p) {
     const auto sides = bc.patch_components(p);
     nlohmann::json side_json = nlohmann::json::array();
     for (std::uint32_t s : sides) side_json.push_back(s == BaseComplex::kBoundarySide ? nlohmann::json("boundary") : nlohmann::json(s));
@@ -99,7 +104,7 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc) {
                        {"quads", quads}});
   }
   nlohmann::json links = nlohmann::json::array();
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+  for (std::uint32_t l = 0; lists && l < bc.link_count(); ++l) {
     const Link& k = bc.link(l);
     links.push_back({{"id", l},
                      {"closed", k.closed},
@@ -113,19 +118,22 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc) {
     smallest = c == 0 ? n : std::min(smallest, n);
     largest = std::max(largest, n);
   }
-  return {{"corners", bc.corner_count()},
-          {"links", bc.link_count()},
-          {"patches", bc.patch_count()},
-          {"components", bc.component_count()},
-          {"separation_faces", bc.separation_face_count()},
-          {"complex_faces", bc.complex_face_count()},
-          {"complex_edges", bc.complex_edge_count()},
-          {"component_kinds", {{"cube", cubes}, {"ring", rings}, {"other", others}}},
-          {"component_size", {{"min", smallest}, {"max", largest}}},
-          {"corner_list", ids(bc.corners())},
-          {"component_list", components},
-          {"patch_list", patches},
-          {"link_list", links}};
+  nlohmann::json out = {{"corners", bc.corner_count()},
+                        {"links", bc.link_count()},
+                        {"patches", bc.patch_count()},
+                        {"components", bc.component_count()},
+                        {"separation_faces", bc.separation_face_count()},
+                        {"complex_faces", bc.complex_face_count()},
+                        {"complex_edges", bc.complex_edge_count()},
+                        {"component_kinds", {{"cube", cubes}, {"ring", rings}, {"other", others}}},
+                        {"component_size", {{"min", smallest}, {"max", largest}}}};
+  if (lists) {
+    out["corner_list"] = ids(bc.corners());
+    out["component_list"] = std::move(components);
+    out["patch_list"] = std::move(patches);
+    out["link_list"] = std::move(links);
+  }
+  return out;
 }
 
 std::string structure_summary(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc) {

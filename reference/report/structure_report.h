@@ -13,8 +13,10 @@
 
 namespace hexproof {
 
-nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing);
-nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc);
+// With `lists` false only the counts are written (the per-entity lists of a large mesh run to
+// tens of megabytes).
+nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists = true);
+nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists = true);
 
 // A few lines for people: singular edges by valence, curves, V_B, E_B, F_B, H_B, sizes.
 std::string structure_summary(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc);
