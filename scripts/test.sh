@@ -22,6 +22,8 @@ done
 
 bash scripts/deps.sh
 jobs=$(nproc)
+# Property tests: a fixed seed and case count unless the caller sets RC_PARAMS.
+export RC_PARAMS="${RC_PARAMS:-seed=20261213 max_success=300}"
 case "$mode" in
   release)
     cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON
