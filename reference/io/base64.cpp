@@ -90,6 +90,23 @@ bool Base64Reader::read(std::size_t n, std::string& out) {
   std::size_t at = start;
   out.resize(start + n);
   while (n > 0) {
+    // Fast path: whole groups of four alphabet characters straight into the output.
+    if (pending_pos_ == pending_size_) {
+      const auto* text = reinterpret_cast<const unsigned char*>(text_.data());
+      while (n >= 3 && pos_ + 4 <= text_.size()) {
+        const int a = kDecode[text[pos_]], b = kDecode[text[pos_ + 1]], c = kDecode[text[pos_ + 2]],
+                  d = kDecode[text[pos_ + 3]];
+        if ((a | b | c | d) < 0) break;
+        const std::uint32_t v = static_cast<std::uint32_t>(a) << 18 | static_cast<std::uint32_t>(b) << 12 |
+                                static_cast<std::uint32_t>(c) << 6 | static_cast<std::uint32_t>(d);
+        out[at++] = static_cast<char>(v >> 16);
+        out[at++] = static_cast<char>(v >> 8);
+        out[at++] = static_cast<char>(v);
+        pos_ += 4;
+        n -= 3;
+      }
+      if (n == 0) break;
+    }
     if (pending_pos_ == pending_size_ && !decode_group()) {
       out.resize(start);
       return false;

@@ -22,9 +22,15 @@ std::string read_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) throw ParseError::in_file(name, "is a directory, not a mesh file");
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
   if (!file) throw ParseError::in_file(name, std::string("cannot open: ") + std::strerror(errno));
+  // One read of the whole file when its size is known (regular files), chunks otherwise.
   std::string bytes;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > 0) {
+    bytes.resize(static_cast<std::size_t>(size));
+    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file.get()));
+  }
   char buffer[1 << 16];
-  while (true) {
+  while (!std::ferror(file.get())) {
     const std::size_t got = std::fread(buffer, 1, sizeof buffer, file.get());
     bytes.append(buffer, got);
     if (got < sizeof buffer) break;

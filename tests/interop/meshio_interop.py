@@ -98,14 +98,18 @@ def grid_medit(path, nx=3, ny=2, nz=2):
 
 
 def sources(corpus, tmp):
-    found = []
+    """The two smallest .mesh and two smallest .vtk files under the corpus folder, and a grid."""
+    by_ext = {".mesh": [], ".vtk": []}
     if os.path.isdir(corpus):
-        for name in sorted(os.listdir(corpus)):
-            path = os.path.join(corpus, name)
-            if name.endswith((".mesh", ".vtk")) and os.path.getsize(path) <= MAX_SOURCE_BYTES:
-                found.append(path)
-    found.sort(key=os.path.getsize)
-    found = found[:MAX_SOURCES]
+        for root, _, names in os.walk(corpus):
+            for name in names:
+                path = os.path.join(root, name)
+                ext = os.path.splitext(name)[1]
+                if ext in by_ext and os.path.getsize(path) <= MAX_SOURCE_BYTES:
+                    by_ext[ext].append(path)
+    found = []
+    for paths in by_ext.values():
+        found += sorted(paths, key=lambda p: (os.path.getsize(p), p))[: MAX_SOURCES // 2]
     if not found:
         print(f"note: no .mesh or .vtk file in {corpus}; using a generated grid")
     generated = os.path.join(tmp, "generated_grid.mesh")

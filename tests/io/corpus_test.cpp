@@ -18,8 +18,8 @@ struct ManifestRow {
   std::string file, format, vertices, hexes;
 };
 
-std::vector<ManifestRow> manifest() {
-  std::ifstream in(testing::shared_corpus() / "MANIFEST.tsv");
+std::vector<ManifestRow> manifest(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "MANIFEST.tsv");
   std::vector<ManifestRow> rows;
   std::string line;
   std::getline(in, line);  // header
@@ -40,7 +40,7 @@ TEST(SharedCorpus, EveryManifestRowReadsWithItsCounts) {
     std::cout << "[ SKIPPED  ] the shared corpus is absent (" << testing::shared_corpus() << "); no corpus file was read\n";
     GTEST_SKIP() << "shared corpus absent at " << testing::shared_corpus();
   }
-  const auto rows = manifest();
+  const auto rows = manifest(testing::shared_corpus());
   ASSERT_GT(rows.size(), 50u);
   int read = 0;
   for (const auto& row : rows) {
@@ -77,22 +77,31 @@ TEST(SharedCorpus, GhostRecordsItsQuadrilaterals) {
   EXPECT_EQ(r.info.format_detail, "medit 1");
 }
 
-TEST(ShippedCorpus, EveryMeshFileReads) {
+TEST(ShippedCorpus, EveryManifestRowReadsWithItsCounts) {
   const auto dir = testing::shipped_corpus();
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shipped corpus at " << dir;
-  int read = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    bool gz = false;
-    try {
-      format_from_name(entry.path(), &gz);
-    } catch (const ParseError&) {
-      continue;  // licences, manifests
-    }
-    SCOPED_TRACE(entry.path().string());
-    EXPECT_NO_THROW(read_mesh(entry.path()));
-    ++read;
+  if (!std::filesystem::exists(dir / "MANIFEST.tsv")) {
+    std::cout << "[ SKIPPED  ] no shipped corpus manifest at " << dir << "\n";
+    GTEST_SKIP() << "no shipped corpus manifest at " << dir;
   }
-  std::cout << "read " << read << " shipped corpus files\n";
+  const auto rows = manifest(dir);
+  ASSERT_FALSE(rows.empty());
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.file);
+    ReadResult r;
+    ASSERT_NO_THROW(r = read_mesh(dir / row.file));
+    EXPECT_EQ(std::to_string(r.mesh.vertex_count()), row.vertices);
+    EXPECT_EQ(std::to_string(r.mesh.hex_count()), row.hexes);
+  }
+  // And no mesh file is left out of the manifest.
+  std::size_t mesh_files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    try {
+      format_from_name(entry.path());
+      ++mesh_files;
+    } catch (const ParseError&) {
+    }
+  }
+  EXPECT_EQ(mesh_files, rows.size());
 }
 
 }  // namespace
