@@ -1,6 +1,7 @@
 // hexproof analyze MESH [--json FILE|-] [--out DIR]: the structure of a mesh: singularity
 // graph, base complex, the dual (sheets and chords), base-complex sheets, their relations, the
 // enhanced adjacency matrix and the main sheets.
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -17,6 +18,8 @@
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/analysable.h"
 #include "reference/topology/topology.h"
+#include "reference/mesh/errors.h"
+#include "validators/validate.h"
 
 namespace hexproof::cli {
 
@@ -43,8 +46,24 @@ Command add_analyze_command(CLI::App& app) {
     progress.end();
     progress.begin("topology");
     const Topology topo = Topology::build(r.mesh);
-    require_analysable(r.mesh, topo);
     progress.end();
+    progress.begin("validate");
+    const ValidationReport validation = validate(r.mesh, topo);
+    progress.end();
+    nlohmann::json doc = to_json(validation);
+    doc["file"] = a->mesh;
+    doc["format"] = r.info.format_detail.empty() ? format_name(r.info.format) : r.info.format_detail;
+    const bool to_stdout = a->json == "-";
+    try {
+      require_analysable(r.mesh, topo);
+    } catch (const InvalidMeshError& e) {
+      // Structure is not defined on this mesh: report why, with the validation that explains it.
+      doc["analysis"] = {{"done", false}, {"reason", e.what()}};
+      if (!a->json.empty()) write_json(doc, a->json);
+      if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(validation) << std::flush;
+      std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), e.what());
+      return 1;
+    }
     progress.begin("singularities");
     const SingularityGraph sing = SingularityGraph::build(topo);
     progress.end();
@@ -63,22 +82,20 @@ Command add_analyze_command(CLI::App& app) {
       progress.end();
     }
     if (!a->json.empty()) {
-      nlohmann::json doc;
-      doc["file"] = a->mesh;
-      doc["mesh"] = {{"vertices", r.mesh.vertex_count()}, {"hexes", r.mesh.hex_count()},
-                     {"faces", topo.face_count()}, {"edges", topo.edge_count()}};
       const bool lists = !a->no_lists;
+      doc["analysis"] = {{"done", true}};
       doc["singularities"] = singularities_json(topo, sing, lists);
       doc["base_complex"] = base_complex_json(topo, bc, lists);
       doc["dual"] = dual_json(dual, lists);
       add_sheet_sections(doc, sheets, lists);
       write_json(doc, a->json);
     }
-    if (a->json != "-") {
+    if (!to_stdout) {
       std::cout << "file: " << a->mesh << "\nmesh: " << r.mesh.vertex_count() << " vertices, " << r.mesh.hex_count()
-                << " hexes\n" << structure_summary(topo, sing, bc) << sheets_summary(dual, sheets) << std::flush;
+                << " hexes, " << (validation.valid() ? "valid" : "INVALID (see hexproof validate)") << "\n"
+                << structure_summary(topo, sing, bc) << sheets_summary(dual, sheets) << std::flush;
     }
-    return 0;
+    return validation.valid() ? 0 : 1;
   }};
 }
 

@@ -55,13 +55,17 @@ def main(argv):
         if not os.path.exists(path):
             continue
         run = subprocess.run([binary, "analyze", path, "--json", "-", "--no-lists"], capture_output=True, text=True)
-        if run.returncode != 0:
+        try:
+            report = json.loads(run.stdout)
+        except ValueError:
+            report = {}
+        if not report.get("analysis", {}).get("done", False):
             cells = ["refused: " + (run.stderr.strip().splitlines() or ["?"])[-1]]
             ok = (row["file"], "refused") in explained
             print(("| " if markdown else "") + row["file"] + (" | " if markdown else "  ") + cells[0])
             passed, failed = (passed + 1, failed) if ok else (passed, failed + 1)
             continue
-        mine = ours(json.loads(run.stdout))
+        mine = ours(report)
         cells, ok = [], True
         for c in COLUMNS:
             peer = int(row[c])
