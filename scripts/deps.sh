@@ -10,7 +10,7 @@ HEXPROOF_PACKAGES=(
   libtet1.5-dev                       # TetGen (tet-split generator)
   librapidcheck-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev zlib1g-dev libeigen3-dev
-  python3 python3-meshio python3-vtk9  # independent readers for interoperability tests
+  python3 python3-meshio python3-vtk9 python3-jsonschema  # independent readers and checkers
   librsvg2-bin                         # PNG copies of the SVG pictures
 )
 

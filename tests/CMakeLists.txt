@@ -43,3 +43,15 @@ if(HEXPROOF_SYSTEM_PYTHON)
       ${HEXPROOF_SHARED_CORPUS} --explained ${CMAKE_SOURCE_DIR}/corpus/PEER_DIFFERENCES.tsv)
   set_tests_properties(peer_counts PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
+
+# analyze's JSON against the schema, byte-identical reruns, and its ParaView files read back by
+# VTK's own reader.
+if(HEXPROOF_SYSTEM_PYTHON)
+  foreach(mesh 2023_Zoccheddu_HexBox/Rocket.mesh 2023_Zoccheddu_HexBox/Torus.mesh OpenVolumeMesh_testdata/Cylinder.ovm)
+    string(REPLACE "/" "_" name ${mesh})
+    add_test(NAME analyze_outputs_${name}
+      COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interop/analyze_outputs.py $<TARGET_FILE:hexproof>
+        ${CMAKE_SOURCE_DIR}/corpus/${mesh} ${CMAKE_SOURCE_DIR}/docs/report.schema.json)
+    set_tests_properties(analyze_outputs_${name} PROPERTIES LABELS interop)
+  endforeach()
+endif()

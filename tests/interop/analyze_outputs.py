@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""Checks `hexproof analyze` outputs with tools hexproof did not write.
+
+usage: analyze_outputs.py HEXPROOF MESH SCHEMA
+
+- the JSON report validates against docs/report.schema.json (python3-jsonschema);
+- two runs give the same bytes (deterministic output);
+- base_complex.vtu and singularities.vtu open with VTK's own XML reader (python3-vtk9), with
+  the counts and arrays the report promises.
+Prints 'N passed, M failed'.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import jsonschema
+import vtk
+
+
+def main(argv):
+    binary, mesh, schema_path = argv[1], argv[2], argv[3]
+    passed = failed = 0
+
+    def check(ok, what):
+        nonlocal passed, failed
+        if ok:
+            passed += 1
+        else:
+            failed += 1
+            print("FAILED:", what)
+
+    schema = json.load(open(schema_path))
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "out")
+        runs = [subprocess.run([binary, "analyze", mesh, "--json", "-", "--out", out], capture_output=True) for _ in range(2)]
+        check(runs[0].returncode == 0, f"analyze exit code {runs[0].returncode}: {runs[0].stderr.decode()}")
+        check(runs[0].stdout == runs[1].stdout, "two runs give different JSON")
+        report = json.loads(runs[0].stdout)
+        try:
+            jsonschema.validate(report, schema)
+            check(True, "")
+        except jsonschema.ValidationError as e:
+            check(False, f"analyze report does not match the schema: {e.message} at {list(e.path)}")
+        validate = subprocess.run([binary, "validate", mesh, "--json", "-"], capture_output=True)
+        try:
+            jsonschema.validate(json.loads(validate.stdout), schema)
+            check(True, "")
+        except jsonschema.ValidationError as e:
+            check(False, f"validate report does not match the schema: {e.message}")
+
+        def read(name):
+            r = vtk.vtkXMLUnstructuredGridReader()
+            r.SetFileName(os.path.join(out, name))
+            r.Update()
+            return r.GetOutput()
+
+        grid = read("base_complex.vtu")
+        check(grid.GetNumberOfCells() == report["mesh"]["hexes"], "base_complex.vtu cell count")
+        check(grid.GetNumberOfPoints() == report["mesh"]["vertices"], "base_complex.vtu point count")
+        comp = grid.GetCellData().GetArray("component")
+        check(comp is not None and grid.GetCellData().GetArray("singular_edge_count") is not None, "base_complex.vtu arrays")
+        if comp is not None:
+            values = {int(comp.GetValue(i)) for i in range(comp.GetNumberOfTuples())}
+            check(len(values) == report["base_complex"]["components"], "component ids in base_complex.vtu")
+        check(all(grid.GetCellType(i) == vtk.VTK_HEXAHEDRON for i in range(grid.GetNumberOfCells())), "hexahedron cells")
+        lines = read("singularities.vtu")
+        check(lines.GetNumberOfCells() == report["singularities"]["curve_count"], "singularities.vtu one polyline per curve")
+        val = lines.GetCellData().GetArray("valence")
+        check(val is not None, "singularities.vtu valence array")
+        if val is not None:
+            want = [c["valence"] for c in report["singularities"]["curves"]]
+            check([int(val.GetValue(i)) for i in range(val.GetNumberOfTuples())] == want, "valence per curve")
+    print(f"{passed} passed, {failed} failed")
+    return 0 if failed == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
