@@ -24,8 +24,8 @@
 namespace hexproof::cli {
 
 Command add_analyze_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("analyze", "Structure of a hex mesh: singular edges, vertices and curves, and the "
-                                            "base complex (corners, links, patches, components)");
+  auto* cmd = app.add_subcommand("analyze", "Structure of a hex mesh: validation, singularity graph, base complex, dual "
+                                            "sheets and chords, base-complex sheets, relations, matrix, main sheets");
   struct Args {
     std::string mesh, json, out, profile = "paper";
     bool progress = false, no_lists = false;
