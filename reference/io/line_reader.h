@@ -39,6 +39,9 @@ class LineReader {
   // ('#' for Medit and OVM), or '\0' for none.
   LineReader(std::string_view text, std::string path, char comment = '\0');
 
+  // For text cut out of a larger file: the line number of its first byte.
+  void set_first_line(std::uint64_t line) { line_ = token_line_ = line; }
+
   const std::string& path() const { return path_; }
   std::string_view text() const { return text_; }
 

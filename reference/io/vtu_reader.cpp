@@ -208,10 +208,16 @@ void visit_ascii(const File& f, const ArrayRef& a, std::uint64_t count, Prepare 
   }
   prepare();
   std::uint64_t i = 0;
+  // Line numbers are counted once over the whole array, not from the file start per piece.
+  std::size_t counted_to = a.tag_offset;
+  std::uint64_t line = f.line(a.tag_offset);
   for (auto p : a.pieces) {
     const std::size_t begin = static_cast<std::size_t>(p.data() - f.bytes.data());
-    LineReader in(f.bytes.substr(0, begin + p.size()), f.path);
-    in.seek(begin);
+    line += static_cast<std::uint64_t>(std::count(f.bytes.begin() + static_cast<std::ptrdiff_t>(counted_to),
+                                                  f.bytes.begin() + static_cast<std::ptrdiff_t>(begin), '\n'));
+    counted_to = begin;
+    LineReader in(p, f.path);
+    in.set_first_line(line);
     while (!in.at_end()) {
       const std::string_view token = in.next("value");
       if (i >= count) in.fail("DataArray '" + a.name + "' has more than the " + std::to_string(count) + " values expected");
@@ -340,7 +346,12 @@ void collect_array_text(XmlScanner& xml, const XmlTag& open, ArrayRef* array) {
   int depth = 0;
   while (true) {
     if (!xml.next(tag)) xml.fail(open.begin, "<DataArray> is not closed");
-    if (depth == 0 && array != nullptr) array->pieces.push_back(xml.text_before());
+    if (depth == 0 && array != nullptr) {
+      for (auto piece : xml.text_before()) {
+        // Blank pieces (indentation around child elements) hold no values.
+        if (piece.find_first_not_of(" \t\r\n") != std::string_view::npos) array->pieces.push_back(piece);
+      }
+    }
     if (tag.kind == XmlTag::Kind::kStart) {
       if (++depth > 64) xml.fail(tag.begin, "elements nested too deeply");
     } else if (tag.kind == XmlTag::Kind::kEnd) {

@@ -33,14 +33,15 @@ std::size_t XmlScanner::find(std::string_view what, std::size_t from, std::size_
 }
 
 bool XmlScanner::next(XmlTag& tag) {
-  const std::size_t text_start = pos_;
+  text_before_.clear();
   while (true) {
     const std::size_t lt = text_.find('<', pos_);
     if (lt == std::string_view::npos) {
-      text_before_ = text_.substr(text_start);
+      if (pos_ < text_.size()) text_before_.push_back(text_.substr(pos_));
       pos_ = text_.size();
       return false;
     }
+    if (lt > pos_) text_before_.push_back(text_.substr(pos_, lt - pos_));
     const std::string_view rest = text_.substr(lt);
     if (rest.starts_with("<?")) {
       pos_ = find("?>", lt + 2, lt, "processing instruction") + 2;
@@ -55,7 +56,6 @@ bool XmlScanner::next(XmlTag& tag) {
       pos_ = find(">", lt + 2, lt, "DOCTYPE") + 1;
       continue;
     }
-    text_before_ = text_.substr(text_start, lt - text_start);
 
     tag.attributes.clear();
     tag.begin = lt;

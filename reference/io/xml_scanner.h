@@ -35,8 +35,9 @@ class XmlScanner {
   // The next start, end or empty-element tag, skipping the XML declaration, processing
   // instructions, comments and DOCTYPE. False at the end of the text.
   bool next(XmlTag& tag);
-  // The text between the previous tag (or the start) and the tag next() returned last.
-  std::string_view text_before() const { return text_before_; }
+  // The text between the previous tag (or the start) and the tag next() returned last, in
+  // pieces: comments and processing instructions in between are left out.
+  const std::vector<std::string_view>& text_before() const { return text_before_; }
 
   std::size_t offset() const { return pos_; }
   std::string_view text() const { return text_; }
@@ -50,7 +51,7 @@ class XmlScanner {
   std::string_view text_;
   std::string path_;
   std::size_t pos_ = 0;
-  std::string_view text_before_;
+  std::vector<std::string_view> text_before_;
 };
 
 }  // namespace hexproof::io

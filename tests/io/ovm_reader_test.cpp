@@ -206,7 +206,7 @@ TEST(OvmReader, IndexErrors) {
   std::string cells = to_ovm(testing::single_hex());
   const auto at = cells.find("Polyhedra\n1\n6 ");
   cells = cells.substr(0, at) + "Polyhedra\n1\n6 0 2 4 6 8 12\n";
-  expect_contains(read_error("half_face.ovm", cells), {"half_face.ovm:", "references half-face 12 but the file has 12 half-faces"});
+  expect_contains(read_error("half_face.ovm", cells), {"half_face.ovm:" + std::to_string(std::count(cells.begin(), cells.end(), '\n')) + ":", "references half-face 12 but the file has 12 half-faces"});
 }
 
 TEST(OvmReader, HeaderCountsAndTruncation) {

@@ -121,6 +121,12 @@ class VtuBuilder {
 
 std::string vtu(const HexMesh& m, const VtuOptions& o = {}) { return VtuBuilder(o).build(m); }
 
+// Line of the first occurrence of `what` in text.
+std::string line_of(const std::string& text, const std::string& what) {
+  const auto at = text.find(what);
+  return std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
 TEST(VtuReader, ReadsEveryLayoutHeaderByteOrderAndCompression) {
   const HexMesh ring = testing::hex_ring(5);
   for (Layout layout : {Layout::kAscii, Layout::kInlineOneStream, Layout::kInlineSeparate, Layout::kAppendedRaw,
@@ -191,10 +197,25 @@ TEST(VtuReader, InformationKeyInsideThePointsArray) {
   EXPECT_EQ(read_text("info.vtu", text).mesh, testing::single_hex());
 }
 
-// Line of the first occurrence of `what` in text.
-std::string line_of(const std::string& text, const std::string& what) {
-  const auto at = text.find(what);
-  return std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+TEST(VtuReader, CommentsInsideAnAsciiArray) {
+  std::string text = vtu(testing::single_hex());
+  const auto c = text.find("Name=\"connectivity\"");
+  const auto at = text.find("0 1 2 3", c);
+  text.replace(at, 7, "0 1 <!-- 9 9 9 --> 2 3");
+  EXPECT_EQ(read_text("comment.vtu", text).mesh, testing::single_hex());
+}
+
+TEST(VtuReader, AsciiErrorNamesTheLineOfTheToken) {
+  std::string text = vtu(testing::single_hex());
+  const auto p = text.find("format=\"ascii\">\n");
+  const auto line_end = text.find('\n', p);
+  // Spread the points over lines, put an InformationKey before them, break the third point.
+  std::string points = "<InformationKey name=\"k\"><Value index=\"0\">0</Value></InformationKey>\n"
+                       "0 0 0\n1 0 0\n1 x 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+  const auto data_end = text.find('\n', line_end + 1);
+  text.replace(line_end + 1, data_end - line_end, points);
+  const std::string line = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("1 x 0")), '\n'));
+  expect_contains(read_error("token_line.vtu", text), {"token_line.vtu:" + line + ":", "expected a number, found 'x'"});
 }
 
 TEST(VtuReader, NonHexCellNamesTheCellAndItsType) {
@@ -219,12 +240,13 @@ TEST(VtuReader, WrongOffsetsAndIndices) {
                                                    "cell 0 references point 8 but the Piece has 8 points"});
   std::string few = vtu(testing::single_hex());
   few.replace(few.find("0 1 2 3 4 5 6 7", few.find("Name=\"connectivity\"")), 15, "0 1 2 3 4 5 6");
-  expect_contains(read_error("few.vtu", few), {"few.vtu:", "DataArray 'connectivity'", "has 7 values, expected 8"});
+  expect_contains(read_error("few.vtu", few), {"few.vtu:" + line_of(few, "Name=\"connectivity\"") + ":", "DataArray 'connectivity'", "has 7 values, expected 8"});
 }
 
 TEST(VtuReader, StructuralErrors) {
   const std::string good = vtu(testing::single_hex());
-  expect_contains(read_error("truncated.vtu", good.substr(0, good.size() / 2)), {"truncated.vtu:"});
+  const std::string half = good.substr(0, good.find("Name=\"offsets\"") + 30);
+  expect_contains(read_error("truncated.vtu", half), {"truncated.vtu:" + line_of(half, "Name=\"offsets\"") + ":", "has no value"});
   expect_contains(read_error("truncated2.vtu", good.substr(0, good.find("</VTKFile>"))),
                   {"truncated2.vtu: byte", "<VTKFile> is not closed"});
   std::string poly = good;
@@ -238,12 +260,12 @@ TEST(VtuReader, StructuralErrors) {
   expect_contains(read_error("nopoints.vtu", no_points), {"nopoints.vtu:5:", "no Points DataArray"});
   std::string mismatched = good;
   mismatched.replace(mismatched.find("</Cells>"), 8, "</Cellz>");
-  expect_contains(read_error("mismatch.vtu", mismatched), {"mismatch.vtu:", "</Cellz> does not close <Cells>"});
+  expect_contains(read_error("mismatch.vtu", mismatched), {"mismatch.vtu:" + line_of(mismatched, "</Cellz>") + ":", "</Cellz> does not close <Cells>"});
   expect_contains(read_error("notxml.vtu", "hello"), {"notxml.vtu:", "no <VTKFile> element"});
   expect_contains(read_error("root.vtu", "<?xml version=\"1.0\"?><Other/>"), {"root.vtu:1:", "root element is <Other>"});
   std::string two = good;
   two.replace(two.find("</Piece>"), 8, "</Piece><Piece NumberOfPoints=\"0\" NumberOfCells=\"0\"></Piece>");
-  expect_contains(read_error("two.vtu", two), {"two.vtu:", "more than one <Piece>"});
+  expect_contains(read_error("two.vtu", two), {"two.vtu:" + line_of(two, "</Piece><Piece") + ":", "more than one <Piece>"});
   std::string attr = good;
   attr.replace(attr.find("NumberOfCells=\"1\""), 17, "NumberOfCells=one");
   expect_contains(read_error("attr.vtu", attr), {"attr.vtu:5:", "not quoted"});
@@ -252,18 +274,18 @@ TEST(VtuReader, StructuralErrors) {
   expect_contains(read_error("negative.vtu", negative), {"negative.vtu:5:", "NumberOfCells='-1' is not a non-negative integer"});
   std::string type = good;
   type.replace(type.find("type=\"Float64\""), 14, "type=\"Float16\"");
-  expect_contains(read_error("type.vtu", type), {"type.vtu:", "unsupported type 'Float16'"});
+  expect_contains(read_error("type.vtu", type), {"type.vtu:" + line_of(type, "Float16") + ":", "unsupported type 'Float16'"});
 }
 
 TEST(VtuReader, HugeDeclaredCountsAreRefusedBeforeAllocating) {
   std::string text = vtu(testing::single_hex());
   text.replace(text.find("NumberOfPoints=\"8\""), 18, "NumberOfPoints=\"4000000000\"");
-  expect_contains(read_error("huge.vtu", text), {"huge.vtu:", "needs 12000000000 values but its text has only"});
+  expect_contains(read_error("huge.vtu", text), {"huge.vtu:" + line_of(text, "Name=\"Points\"") + ":", "needs 12000000000 values but its text has only"});
   VtuOptions o;
   o.layout = Layout::kInlineOneStream;
   std::string binary = vtu(testing::single_hex(), o);
   binary.replace(binary.find("NumberOfPoints=\"8\""), 18, "NumberOfPoints=\"4000000000\"");
-  expect_contains(read_error("huge_binary.vtu", binary), {"huge_binary.vtu:", "holds 192 bytes, expected 96000000000"});
+  expect_contains(read_error("huge_binary.vtu", binary), {"huge_binary.vtu:" + line_of(binary, "Name=\"Points\"") + ":", "holds 192 bytes, expected 96000000000"});
 }
 
 TEST(VtuReader, BinaryHeaderLargerThanTheData) {
@@ -273,10 +295,10 @@ TEST(VtuReader, BinaryHeaderLargerThanTheData) {
   // Make the Points header (UInt32 192 at the start of the appended data) claim 0x7fffffff bytes.
   const auto start = text.find('_', text.find("<AppendedData")) + 1;
   text.replace(start, 4, std::string("\xff\xff\xff\x7f", 4));
-  expect_contains(read_error("header.vtu", text), {"header.vtu:", "holds 2147483647 bytes, expected 192"});
+  expect_contains(read_error("header.vtu", text), {"header.vtu:" + line_of(text, "Name=\"Points\"") + ":", "holds 2147483647 bytes, expected 192"});
   std::string offset = vtu(testing::single_hex(), o);
   offset.replace(offset.find("offset=\"0\""), 10, "offset=\"99999\"");
-  expect_contains(read_error("offset.vtu", offset), {"offset.vtu:", "offset 99999 is beyond"});
+  expect_contains(read_error("offset.vtu", offset), {"offset.vtu:" + line_of(offset, "offset=\"99999\"") + ":", "offset 99999 is beyond"});
 }
 
 TEST(VtuReader, CorruptBase64AndZlib) {
@@ -292,7 +314,7 @@ TEST(VtuReader, CorruptBase64AndZlib) {
   // Corrupt a character deep in the compressed payload of the Points array.
   const auto line_end = z.find('\n', body);
   z[line_end - 8] = z[line_end - 8] == 'A' ? 'B' : 'A';
-  expect_contains(read_error("zlib.vtu", z), {"zlib.vtu:"});
+  expect_contains(read_error("zlib.vtu", z), {"zlib.vtu: byte", "corrupt"});
 }
 
 TEST(VtuReader, ZlibBlockClaimingMoreThanZlibCanProduceIsRefused) {
@@ -312,14 +334,14 @@ TEST(VtuReader, ZlibBlockClaimingMoreThanZlibCanProduceIsRefused) {
 TEST(VtuReader, NanCoordinatesAreRefused) {
   std::string text = vtu(testing::single_hex());
   text.replace(text.find("1 1 0"), 5, "1 nan 0");
-  expect_contains(read_error("nan.vtu", text), {"nan.vtu:", "not finite"});
+  expect_contains(read_error("nan.vtu", text), {"nan.vtu:" + line_of(text, "1 nan 0") + ":", "not finite"});
   VtuOptions o;
   o.layout = Layout::kAppendedRaw;
   HexMesh m = testing::single_hex();
   std::string raw = vtu(m, o);
   const auto start = raw.find('_', raw.find("<AppendedData")) + 1 + 4;  // after the UInt32 header
   raw.replace(start + 8, 8, std::string("\0\0\0\0\0\0\xf8\x7f", 8));
-  expect_contains(read_error("nan_raw.vtu", raw), {"nan_raw.vtu:", "value 1 is not finite"});
+  expect_contains(read_error("nan_raw.vtu", raw), {"nan_raw.vtu:" + line_of(raw, "Name=\"Points\"") + ":", "value 1 is not finite"});
 }
 
 }  // namespace
