@@ -82,13 +82,19 @@ std::string to_ovm(const HexMesh& m, const OvmOptions& o = {}) {
   out += "Faces\n" + std::to_string(faces.size()) + "\n";
   for (const auto& hes : face_half_edges) {
     out += std::to_string(hes.size());
-    for (auto h : hes) out += " " + std::to_string(h);
+    for (auto h : hes) {  // two appends: GCC 12 -O3 warns (-Wrestrict, a false positive) on " " + string
+      out += ' ';
+      out += std::to_string(h);
+    }
     out += "\n";
   }
   out += "Polyhedra\n" + std::to_string(cells.size()) + "\n";
   for (const auto& c : cells) {
     out += std::to_string(c.size());
-    for (auto hf : c) out += " " + std::to_string(hf);
+    for (auto hf : c) {
+      out += ' ';
+      out += std::to_string(hf);
+    }
     out += "\n";
   }
   return out;
