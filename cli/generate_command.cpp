@@ -1,33 +1,166 @@
-// hexproof generate KIND ... -o OUT: synthetic meshes. For now the structured grid; the other
-// generators of the generator issue join here as they land.
+// hexproof generate KIND ... -o OUT: synthetic meshes and sheet operations on a mesh. Each kind
+// is a library function of generators/; the same arguments give the same bytes.
 #include <cstdio>
+#include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
+#include "generators/dice.h"
+#include "generators/extrude.h"
 #include "generators/grid.h"
+#include "generators/pillow.h"
+#include "generators/polycube.h"
+#include "generators/relabel.h"
+#include "generators/revolve.h"
+#include "reference/dual/fine_dual.h"
 #include "reference/io/mesh_io.h"
+#include "reference/mesh/errors.h"
+#include "reference/topology/topology.h"
 
 namespace hexproof::cli {
+namespace {
+
+struct GenerateArgs {
+  std::string kind, input, out;
+  std::uint32_t nx = 1, ny = 1, nz = 1;
+  std::string voxels, hexes, edge;
+  std::uint32_t subdiv = 1, times = 2, steps = 12, cross = 1, quarter_turns = 0, fan = 0, layers = 1;
+  bool pad = false, all = false;
+  std::uint64_t seed = 1;
+};
+
+// "x,y,z;x,y,z;..." -> voxels; throws std::invalid_argument naming the bad item.
+std::vector<Voxel> parse_voxels(const std::string& text) {
+  std::vector<Voxel> out;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ';')) {
+    if (item.empty()) continue;
+    Voxel v{};
+    char c1 = 0, c2 = 0;
+    std::stringstream in(item);
+    if (!(in >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof()) {
+      throw std::invalid_argument("--voxels: cannot read '" + item + "' (expected x,y,z)");
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) throw std::invalid_argument("--voxels: no voxel given");
+  return out;
+}
+
+std::vector<std::uint32_t> parse_ids(const std::string& text, const char* what) {
+  std::vector<std::uint32_t> out;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const unsigned long v = std::stoul(item, &used);
+      if (used != item.size() || v > 0xFFFFFFFEul) throw std::invalid_argument(item);
+      out.push_back(static_cast<std::uint32_t>(v));
+    } catch (const std::exception&) {
+      throw std::invalid_argument(std::string(what) + ": '" + item + "' is not a non-negative integer");
+    }
+  }
+  return out;
+}
+
+HexMesh make(const GenerateArgs& a) {
+  if (a.kind == "grid") return make_grid(a.nx, a.ny, a.nz);
+  if (a.kind == "polycube") {
+    HexMesh m = make_polycube(parse_voxels(a.voxels), a.subdiv);
+    return a.pad ? pad(m) : m;
+  }
+  if (a.kind == "sweep") {
+    if (a.fan >= 3) return extrude(polygon_fan(a.fan), a.layers);
+    return revolve_square(a.cross, a.steps, a.quarter_turns);
+  }
+  const HexMesh in = read_mesh(a.input).mesh;
+  if (a.kind == "relabel") return relabel(in, a.seed);
+  if (a.kind == "pillow") {
+    std::vector<std::uint8_t> shrink(in.hex_count(), a.all ? 1 : 0);
+    if (!a.all) {
+      for (std::uint32_t h : parse_ids(a.hexes, "--hexes")) {
+        if (h >= in.hex_count()) throw std::invalid_argument("--hexes: hex " + std::to_string(h) + " does not exist");
+        shrink[h] = 1;
+      }
+    }
+    return pillow(in, shrink);
+  }
+  if (a.kind == "dice") {
+    if (a.all) return dice(in, a.times);
+    const auto ends = parse_ids(a.edge, "--edge");
+    if (ends.size() != 2) throw std::invalid_argument("--edge takes two vertex ids A,B");
+    const Topology topo = Topology::build(in);
+    std::vector<std::uint8_t> flags(FineDual::build(topo).sheet_count(), 0);
+    flags[sheet_of_edge(in, ends[0], ends[1])] = 1;
+    return dice(in, a.times, flags);
+  }
+  throw std::logic_error("unknown generator " + a.kind);
+}
+
+}  // namespace
 
 Command add_generate_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("generate", "Generate a synthetic hex mesh");
+  auto* cmd = app.add_subcommand("generate", "Generate a synthetic hex mesh, or apply a sheet operation to one");
   cmd->require_subcommand(1);
-  auto* grid = cmd->add_subcommand("grid", "Structured box of NX x NY x NZ unit cubes");
-  struct GridArgs {
-    std::uint32_t nx = 1, ny = 1, nz = 1;
-    std::string out;
+  auto a = std::make_shared<GenerateArgs>();
+  auto output = [&](CLI::App* sub) {
+    sub->add_option("-o,--output", a->out, "File to write (.mesh, .vtk, .vtu, + .gz)")->required();
   };
-  auto args = std::make_shared<GridArgs>();
-  grid->add_option("nx", args->nx, "Cells along x")->required()->check(CLI::Range(1u, 100000u));
-  grid->add_option("ny", args->ny, "Cells along y")->required()->check(CLI::Range(1u, 100000u));
-  grid->add_option("nz", args->nz, "Cells along z")->required()->check(CLI::Range(1u, 100000u));
-  grid->add_option("-o,--output", args->out, "File to write (.mesh, .vtk, .vtu, + .gz)")->required();
-  return {cmd, [args]() {
-    format_from_name(args->out);
-    const HexMesh m = make_grid(args->nx, args->ny, args->nz);
-    write_mesh(m, args->out);
-    std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", args->out.c_str(), m.vertex_count(),
-                 m.hex_count());
+  auto input = [&](CLI::App* sub) { sub->add_option("input", a->input, "Mesh to read")->required(); };
+
+  auto* grid = cmd->add_subcommand("grid", "Structured box of NX x NY x NZ unit cubes");
+  grid->add_option("nx", a->nx, "Cells along x")->required()->check(CLI::Range(1u, 100000u));
+  grid->add_option("ny", a->ny, "Cells along y")->required()->check(CLI::Range(1u, 100000u));
+  grid->add_option("nz", a->nz, "Cells along z")->required()->check(CLI::Range(1u, 100000u));
+  output(grid);
+
+  auto* poly = cmd->add_subcommand("polycube", "Union of unit cubes, each split N x N x N, optionally padded");
+  poly->add_option("--voxels", a->voxels, "Voxels as 'x,y,z;x,y,z;...'")->required();
+  poly->add_option("--subdiv", a->subdiv, "Subdivisions per cube edge")->check(CLI::Range(1u, 64u))->capture_default_str();
+  poly->add_flag("--pad", a->pad, "Add a padding layer under the whole boundary");
+  output(poly);
+
+  auto* sweep = cmd->add_subcommand("sweep", "Revolve an M x M square around the z axis (optionally with quarter turns), "
+                                             "or extrude a K-gon fan (--fan K) along z");
+  sweep->add_option("--cross-section", a->cross, "Cells per side of the square cross-section")->check(CLI::Range(1u, 256u))->capture_default_str();
+  sweep->add_option("--steps", a->steps, "Steps around the loop")->check(CLI::Range(3u, 100000u))->capture_default_str();
+  sweep->add_option("--quarter-turns", a->quarter_turns, "Quarter turns of the cross-section over the loop (1: a "
+                                                         "self-intersecting sheet, 2: Moebius sheets)")->capture_default_str();
+  sweep->add_option("--fan", a->fan, "Extrude a K-gon split into K quads instead (centre valence K)")->check(CLI::Range(3u, 64u));
+  sweep->add_option("--layers", a->layers, "Layers of the extrusion")->check(CLI::Range(1u, 100000u))->capture_default_str();
+  output(sweep);
+
+  auto* pil = cmd->add_subcommand("pillow", "Insert a sheet around a shrink set of hexes (--all: padding)");
+  input(pil);
+  auto* pil_all = pil->add_flag("--all", a->all, "Shrink set = the whole mesh");
+  pil->add_option("--hexes", a->hexes, "Shrink set as hex ids 'a,b,c' (0-based)")->excludes(pil_all);
+  output(pil);
+
+  auto* dic = cmd->add_subcommand("dice", "Split one sheet (--edge A,B) or every sheet (--all) K times");
+  input(dic);
+  auto* dice_all = dic->add_flag("--all", a->all, "Dice every sheet");
+  dic->add_option("--edge", a->edge, "Dice the sheet of the edge between vertices A,B (0-based)")->excludes(dice_all);
+  dic->add_option("--times", a->times, "Copies of each diced sheet")->check(CLI::Range(1u, 64u))->capture_default_str();
+  output(dic);
+
+  auto* rel = cmd->add_subcommand("relabel", "Random renumbering of vertices, hexes and each hex's corners");
+  input(rel);
+  rel->add_option("--seed", a->seed, "Seed (same seed, same bytes)")->capture_default_str();
+  output(rel);
+
+  return {cmd, [a, cmd]() {
+    for (auto* sub : cmd->get_subcommands()) a->kind = sub->get_name();
+    if (a->kind == "pillow" && !a->all && a->hexes.empty()) throw std::invalid_argument("pillow needs --all or --hexes");
+    if (a->kind == "dice" && !a->all && a->edge.empty()) throw std::invalid_argument("dice needs --all or --edge A,B");
+    if (a->kind == "polycube" && a->voxels.empty()) throw std::invalid_argument("polycube needs --voxels");
+    format_from_name(a->out);
+    const HexMesh m = make(*a);
+    write_mesh(m, a->out);
+    std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", a->out.c_str(), m.vertex_count(), m.hex_count());
     return 0;
   }};
 }

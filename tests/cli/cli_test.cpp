@@ -101,3 +101,43 @@ TEST(Cli, ConvertRefusesUnknownOutputExtension) {
 
 }  // namespace
 }  // namespace hexproof
+
+namespace hexproof {
+namespace {
+
+// Every generator kind writes a mesh with the promised counts; same arguments, same bytes.
+TEST(CliGenerate, KindsWriteTheirMeshesDeterministically) {
+  const auto dir = testing::write_temp("gen_marker", "").parent_path();
+  auto file = [&](const std::string& name) { return (dir / name).string(); };
+  ASSERT_EQ(run("generate polycube --voxels '0,0,0;1,0,0;0,1,0' --subdiv 2 -o " + file("l.mesh")).exit_code, 0);
+  EXPECT_EQ(read_mesh(file("l.mesh")).mesh.hex_count(), 3u * 8);
+  ASSERT_EQ(run("generate polycube --voxels '0,0,0;1,0,0;0,1,0' --subdiv 2 --pad -o " + file("lp.mesh")).exit_code, 0);
+  // padding adds one hex per boundary quad: 14 unit faces of 4 quads each
+  EXPECT_EQ(read_mesh(file("lp.mesh")).mesh.hex_count(), 24u + 14 * 4);
+  ASSERT_EQ(run("generate sweep --cross-section 2 --steps 10 --quarter-turns 1 -o " + file("s.vtu")).exit_code, 0);
+  EXPECT_EQ(read_mesh(file("s.vtu")).mesh.hex_count(), 40u);
+  ASSERT_EQ(run("generate sweep --fan 5 --layers 3 -o " + file("f.mesh")).exit_code, 0);
+  EXPECT_EQ(read_mesh(file("f.mesh")).mesh.hex_count(), 15u);
+  ASSERT_EQ(run("generate dice " + file("l.mesh") + " --all --times 3 -o " + file("d.vtk")).exit_code, 0);
+  EXPECT_EQ(read_mesh(file("d.vtk")).mesh.hex_count(), 24u * 27);
+  ASSERT_EQ(run("generate dice " + file("l.mesh") + " --edge 0,1 --times 2 -o " + file("d1.vtk")).exit_code, 0);
+  EXPECT_GT(read_mesh(file("d1.vtk")).mesh.hex_count(), 24u);
+  ASSERT_EQ(run("generate pillow " + file("l.mesh") + " --hexes 0,1 -o " + file("p.mesh")).exit_code, 0);
+  // hexes 0 and 1 share a face: the shrink set has 6 + 6 - 2 boundary quads, one new hex each
+  EXPECT_EQ(read_mesh(file("p.mesh")).mesh.hex_count(), 24u + 10);
+  ASSERT_EQ(run("generate relabel " + file("l.mesh") + " --seed 7 -o " + file("r1.mesh")).exit_code, 0);
+  ASSERT_EQ(run("generate relabel " + file("l.mesh") + " --seed 7 -o " + file("r2.mesh")).exit_code, 0);
+  EXPECT_EQ(read_mesh(file("r1.mesh")).mesh, read_mesh(file("r2.mesh")).mesh);
+  EXPECT_NE(read_mesh(file("r1.mesh")).mesh, read_mesh(file("l.mesh")).mesh);
+}
+
+TEST(CliGenerate, BadArgumentsAreUsageErrors) {
+  const auto dir = testing::write_temp("gen_marker2", "").parent_path();
+  const CliRun r = run("generate polycube --voxels '0,0;1' -o " + (dir / "x.mesh").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("expected x,y,z"), std::string::npos) << r.output;
+  EXPECT_EQ(run("generate dice /nonexistent.mesh --all -o " + (dir / "y.mesh").string()).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace hexproof
