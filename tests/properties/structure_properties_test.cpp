@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "generators/pillow.h"
 #include "generators/polycube.h"
@@ -108,6 +109,27 @@ RC_GTEST_PROP(StructureProperties, InvariantUnderRelabelling, ()) {
   const SheetDecomposition da(a.bc, MetricProfile::kPaper), db(b.bc, MetricProfile::kPaper);
   RC_ASSERT(da.sheets().sheet_count() == db.sheets().sheet_count());
   RC_ASSERT(std::abs(da.main().all_metrics.frobenius - db.main().all_metrics.frobenius) < 1e-9);
+}
+
+// A rigid motion (rotation about a random axis and a translation) changes nothing of the
+// structure: it depends on connectivity only.
+RC_GTEST_PROP(StructureProperties, InvariantUnderRigidMotion, ()) {
+  const PolycubeCase c = *polycube_cases();
+  const HexMesh m = make_case(c);
+  HexMesh moved = m;
+  const double a = static_cast<double>(c.seed % 628) / 100.0, ca = std::cos(a), sa = std::sin(a);
+  for (std::size_t v = 0; v < moved.vertex_count(); ++v) {
+    const double x = m.coords[3 * v], y = m.coords[3 * v + 1], z = m.coords[3 * v + 2];
+    moved.coords[3 * v] = ca * x - sa * z + 3.5;
+    moved.coords[3 * v + 1] = y - 1.25;
+    moved.coords[3 * v + 2] = sa * x + ca * z + 0.5;
+  }
+  const Analysed p = analyse(m);
+  const Analysed q = analyse(moved);
+  const SheetDecomposition dp(p.bc, MetricProfile::kPaper), dq(q.bc, MetricProfile::kPaper);
+  RC_ASSERT(p.bc.component_count() == q.bc.component_count());
+  RC_ASSERT(dp.main().main == dq.main().main);
+  RC_ASSERT(dp.main().all_metrics.frobenius == dq.main().all_metrics.frobenius);
 }
 
 // Padding the whole boundary moves every boundary singularity inside: the padded mesh has no

@@ -80,3 +80,30 @@ TEST(CorpusStructure, SharedMeshesSatisfyEveryProperty) {
 
 }  // namespace
 }  // namespace hexproof
+
+namespace hexproof {
+namespace {
+
+// val3 / val5 (HexBox, seed 000 Fig. 2): a block around one interior singular edge of valence
+// 3 (5): the 3 (5) separation surfaces from it cut the block into 3 (5) components, one hex each.
+TEST(CorpusStructure, Val3AndVal5HaveOneComponentPerHexAroundTheEdge) {
+  for (std::uint32_t k : {3u, 5u}) {
+    const ReadResult r = read_mesh(testing::shipped_corpus() / ("2023_Zoccheddu_HexBox/val" + std::to_string(k) + ".mesh"));
+    const Topology topo = Topology::build(r.mesh);
+    const SingularityGraph sing = SingularityGraph::build(topo);
+    const BaseComplex bc = BaseComplex::build(topo, sing);
+    std::size_t interior = 0;
+    for (EdgeId e : sing.irregular_edges()) {
+      if (!topo.edge_on_boundary(e)) {
+        ++interior;
+        EXPECT_EQ(topo.edge_valence(e), k);
+      }
+    }
+    EXPECT_EQ(interior, 1u);
+    EXPECT_EQ(bc.component_count(), k);
+    for (std::uint32_t c = 0; c < k; ++c) EXPECT_EQ(bc.component(c).kind, ComponentKind::kCube);
+  }
+}
+
+}  // namespace
+}  // namespace hexproof

@@ -9,6 +9,7 @@
 #include "generators/pillow.h"
 #include "generators/polycube.h"
 #include "generators/relabel.h"
+#include "generators/revolve.h"
 #include "support/test_meshes.h"
 
 namespace hexproof {
@@ -173,6 +174,57 @@ TEST(SheetDecomposition, RelabellingKeepsMetrics) {
   EXPECT_NEAR(da.main().all_metrics.frobenius, db.main().all_metrics.frobenius, 1e-12);
   EXPECT_NEAR(da.main().main_metrics.frobenius, db.main().main_metrics.frobenius, 1e-12);
   EXPECT_EQ(da.main().main.size(), db.main().main.size());
+}
+
+}  // namespace
+}  // namespace hexproof
+
+namespace hexproof {
+namespace {
+
+// A self-intersecting base-complex sheet. A ring of 12 hexes whose square cross-section makes a
+// quarter turn over the loop, with hex 0 pillowed: the pillow's singular edges cut the ring into
+// 8 components (hex 0, its 6 pillow hexes, and the arc of the 11 other hexes). Along the arc
+// the two cross-section directions are distinct, but the quarter turn joins them where the
+// arc's two ends meet the pillow: one sheet comes back through the arc in its other
+// cross-section direction, a 2-intersection (I2 > 0). Without the turn every sheet is simple.
+TEST(SheetDecomposition, QuarterTurnRingWithPillowHasA2Intersection) {
+  auto analyse = [](std::uint32_t quarter_turns) {
+    const HexMesh ring = revolve_square(1, 12, quarter_turns);
+    std::vector<std::uint8_t> shrink(ring.hex_count(), 0);
+    shrink[0] = 1;
+    return build(pillow(ring, shrink));
+  };
+  const Built twisted = analyse(1);
+  ASSERT_EQ(twisted.bc.component_count(), 8u);
+  const SheetDecomposition d(twisted.bc, MetricProfile::kPaper);
+  std::uint32_t arc = 0;
+  for (std::uint32_t c = 0; c < 8; ++c) {
+    if (twisted.bc.component_hexes(c).size() == 11) arc = c;
+  }
+  std::size_t non_simple = 0;
+  for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
+    if (d.sheets().simple(s)) continue;
+    ++non_simple;
+    std::uint32_t twice = 0, arc_multiplicity = 0;
+    for (const SheetVisit& v : d.sheets().visits(s)) {
+      twice += v.multiplicity == 2;
+      if (v.component == arc) arc_multiplicity = v.multiplicity;
+    }
+    EXPECT_EQ(d.sheets().i2(s), twice);
+    EXPECT_GT(d.sheets().i2(s), 0u);
+    EXPECT_EQ(arc_multiplicity, 2u);  // the arc is crossed in both cross-section directions
+    // The diagonal entry counts the 2-intersections: c = mean + I2 + (I3 + 1)^2.
+    const auto& all = d.main().all_metrics;
+    const std::size_t row = static_cast<std::size_t>(std::find(all.members.begin(), all.members.end(), s) - all.members.begin());
+    EXPECT_GE(all.diagonal[row], d.sheets().i2(s) + 1.0);
+  }
+  EXPECT_EQ(non_simple, 1u);
+  EXPECT_EQ(d.sheets().i2(0), 4u);  // regression value, reviewed against the JSON report
+
+  const Built plain = analyse(0);
+  const SheetDecomposition dp(plain.bc, MetricProfile::kPaper);
+  for (std::uint32_t s = 0; s < dp.sheets().sheet_count(); ++s) EXPECT_TRUE(dp.sheets().simple(s));
 }
 
 }  // namespace
