@@ -4,7 +4,7 @@
 //
 // --grid N writes an N x N x N grid to a temporary binary .vtk first (default N = 100, i.e.
 // one million hexes). With no MESH, the largest mesh of the shared corpus is used when present.
-// Each mesh is measured in a child process so that peak memory (getrusage max RSS) belongs to
+// Each mesh is measured in a fresh process so that peak memory (getrusage max RSS) belongs to
 // that mesh alone. Targets on the 2-core reference machine: topology of 1M hexes under 1 s, peak
 // memory under 300 bytes per hex.
 #include <sys/resource.h>
@@ -50,20 +50,16 @@ int measure(const std::string& path) {
   return 0;
 }
 
-// Runs `measure` in a child so the parent's memory does not count.
+// Runs `measure` in a fresh process (this binary again, with --measure) so that nothing the
+// parent allocated, such as the generated grid, counts in the peak.
 int measure_in_child(const std::string& path) {
   std::fflush(stdout);
   const pid_t pid = fork();
   if (pid < 0) return measure(path);
   if (pid == 0) {
-    int rc = 1;
-    try {
-      rc = measure(path);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "bench_foundation: %s\n", e.what());
-    }
-    std::fflush(stdout);
-    _exit(rc);
+    const char* args[] = {"/proc/self/exe", "--measure", path.c_str(), nullptr};
+    execv(args[0], const_cast<char* const*>(args));
+    _exit(127);
   }
   int status = 0;
   waitpid(pid, &status, 0);
@@ -75,6 +71,14 @@ int measure_in_child(const std::string& path) {
 int main(int argc, char** argv) {
   std::uint32_t grid = 100;
   std::vector<std::string> meshes;
+  if (argc == 3 && std::string(argv[1]) == "--measure") {
+    try {
+      return measure(argv[2]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_foundation: %s\n", e.what());
+      return 1;
+    }
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--grid" && i + 1 < argc) {

@@ -176,6 +176,58 @@ Topology Topology::build(const HexMesh& mesh) {
   Topology t;
   t.hex_vertices_ = mesh.hex_vertices;
 
+  // Faces: bucket half-faces by their smallest vertex, sort each bucket by the full key; then
+  // pack the sorted runs into two slots per face. Built first, while little else is held.
+  {
+    Buffer<u32> offsets, face_offsets;
+    Buffer<HalfFace> items;
+    bucket_by_key(
+        nv, 6 * nh, [&](std::size_t hf) { return min_face_vertex(hv + 8 * (hf / 6), static_cast<int>(hf % 6)); },
+        [](std::size_t hf) { return HalfFace{static_cast<u32>(hf)}; }, offsets, items);
+    t.hex_faces_.resize(6 * nh);
+    face_offsets.reserve(3 * nh + 8);
+    std::vector<FaceKey> scratch;
+    for (std::size_t v = 0; v < nv; ++v) {
+      scratch.clear();
+      for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) {
+        const u32 hf = items[i].id;
+        scratch.push_back({sorted_face(hv + 8 * (hf / 6), static_cast<int>(hf % 6)), hf});
+      }
+      std::sort(scratch.begin(), scratch.end());
+      for (std::size_t i = 0; i < scratch.size(); ++i) {
+        if (i == 0 || scratch[i].sorted != scratch[i - 1].sorted) face_offsets.push_back(offsets[v] + static_cast<u32>(i));
+        items[offsets[v] + i] = HalfFace{scratch[i].halfface};
+        t.hex_faces_[scratch[i].halfface] = static_cast<u32>(face_offsets.size() - 1);
+      }
+    }
+    face_offsets.push_back(static_cast<u32>(6 * nh));
+    const std::size_t faces = face_offsets.size() - 1;
+    t.face_slots_.resize(2 * faces);
+    for (std::size_t f = 0; f < faces; ++f) {
+      const u32 begin = face_offsets[f], uses = face_offsets[f + 1] - begin;
+      HalfFace* slot = t.face_slots_.data() + 2 * f;
+      if (uses <= 2) {
+        slot[0] = items[begin];
+        slot[1] = uses == 2 ? items[begin + 1] : HalfFace{kNoHalfFace};
+      } else {
+        slot[0] = HalfFace{static_cast<u32>(t.overflow_.size())};
+        slot[1] = HalfFace{kOverused};
+        for (u32 i = 0; i < uses; ++i) t.overflow_.push_row_item(items[begin + i]);
+        t.overflow_.close_row();
+      }
+    }
+  }
+  const std::size_t nf = t.face_count();
+  t.vertex_boundary_.assign(nv, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::size_t uses = t.face_use_count(FaceId(static_cast<u32>(f)));
+    if (uses > 2) t.overused_faces_.push_back(FaceId(static_cast<u32>(f)));
+    if (uses == 1) {
+      ++t.boundary_face_count_;
+      for (VertexId v : t.face_vertices(FaceId(static_cast<u32>(f)))) t.vertex_boundary_[v.value] = 1;
+    }
+  }
+
   // Vertex -> hexes, each hex once per distinct vertex, in increasing hex order.
   {
     auto distinct_at = [&](std::size_t h, int i) {
@@ -200,45 +252,6 @@ Topology Topology::build(const HexMesh& mesh) {
     }
     for (std::size_t v = nv; v > 0; --v) off[v] = off[v - 1];
     off[0] = 0;
-  }
-
-  // Faces: bucket half-faces by their smallest vertex, sort each bucket by the full key. The
-  // sorted buckets are the face -> half-face lists.
-  {
-    Buffer<u32> offsets;
-    bucket_by_key(
-        nv, 6 * nh, [&](std::size_t hf) { return min_face_vertex(hv + 8 * (hf / 6), static_cast<int>(hf % 6)); },
-        [](std::size_t hf) { return HalfFace{static_cast<u32>(hf)}; }, offsets, t.face_items_);
-    t.hex_faces_.resize(6 * nh);
-    t.face_offsets_.clear();
-    t.face_offsets_.reserve(3 * nh + 8);
-    std::vector<FaceKey> scratch;
-    for (std::size_t v = 0; v < nv; ++v) {
-      scratch.clear();
-      for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) {
-        const u32 hf = t.face_items_[i].id;
-        scratch.push_back({sorted_face(hv + 8 * (hf / 6), static_cast<int>(hf % 6)), hf});
-      }
-      std::sort(scratch.begin(), scratch.end());
-      for (std::size_t i = 0; i < scratch.size(); ++i) {
-        if (i == 0 || scratch[i].sorted != scratch[i - 1].sorted) {
-          t.face_offsets_.push_back(offsets[v] + static_cast<u32>(i));
-        }
-        t.face_items_[offsets[v] + i] = HalfFace{scratch[i].halfface};
-        t.hex_faces_[scratch[i].halfface] = static_cast<u32>(t.face_offsets_.size() - 1);
-      }
-    }
-    t.face_offsets_.push_back(static_cast<u32>(6 * nh));
-  }
-  const std::size_t nf = t.face_offsets_.size() - 1;
-  t.vertex_boundary_.assign(nv, 0);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const std::size_t uses = t.face_offsets_[f + 1] - t.face_offsets_[f];
-    if (uses > 2) t.overused_faces_.push_back(FaceId(static_cast<u32>(f)));
-    if (uses == 1) {
-      ++t.boundary_face_count_;
-      for (VertexId v : t.face_vertices(FaceId(static_cast<u32>(f)))) t.vertex_boundary_[v.value] = 1;
-    }
   }
 
   // Edges: bucket half-edges by their smaller vertex, sort each bucket by the larger one. The
@@ -295,7 +308,7 @@ Topology Topology::build(const HexMesh& mesh) {
 }
 
 std::array<VertexId, 4> Topology::face_vertices(FaceId f) const {
-  const HalfFace hf = face_items_[face_offsets_[f.value]];
+  const HalfFace hf = face_halffaces(f)[0];
   const u32* hex = hex_vertices_.data() + 8 * std::size_t{hf.hex().value};
   std::array<VertexId, 4> out;
   for (int i = 0; i < 4; ++i) out[i] = VertexId(hex[cell::kFaceVertices[hf.local()][i]]);
@@ -303,7 +316,7 @@ std::array<VertexId, 4> Topology::face_vertices(FaceId f) const {
 }
 
 std::array<EdgeId, 4> Topology::face_edges(FaceId f) const {
-  const HalfFace hf = face_items_[face_offsets_[f.value]];
+  const HalfFace hf = face_halffaces(f)[0];
   std::array<EdgeId, 4> out;
   for (int i = 0; i < 4; ++i) out[i] = hex_edge(hf.hex(), cell::kFaceEdges[hf.local()][i]);
   return out;
@@ -319,7 +332,7 @@ std::array<VertexId, 2> Topology::edge_vertices(EdgeId e) const {
 
 std::size_t Topology::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(hex_faces_) + bytes(hex_edges_) + bytes(face_offsets_) + bytes(face_items_) +
+  return bytes(hex_faces_) + bytes(hex_edges_) + bytes(face_slots_) + bytes(overflow_.offsets) + bytes(overflow_.items) +
          bytes(edge_offsets_) + bytes(fan_items_) + bytes(edge_flags_) + bytes(vertex_hex_offsets_) +
          bytes(vertex_hex_items_) + bytes(vertex_boundary_) + bytes(overused_faces_) +
          bytes(non_manifold_edges_);

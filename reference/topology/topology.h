@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "reference/common/buffer.h"
+#include "reference/common/csr.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/mesh/ids.h"
 #include "reference/mesh/reference_cell.h"
@@ -49,7 +50,7 @@ class Topology {
 
   std::size_t vertex_count() const { return vertex_hex_offsets_.size() - 1; }
   std::size_t hex_count() const { return hex_faces_.size() / 6; }
-  std::size_t face_count() const { return face_offsets_.size() - 1; }
+  std::size_t face_count() const { return face_slots_.size() / 2; }
   std::size_t edge_count() const { return edge_offsets_.size() - 1; }
 
   // --- hexes -------------------------------------------------------------------------------
@@ -65,9 +66,11 @@ class Topology {
   // The half-faces of a face in increasing id order: 1 on the boundary, 2 inside, more on a
   // non-manifold mesh.
   std::span<const HalfFace> face_halffaces(FaceId f) const {
-    return {face_items_.data() + face_offsets_[f.value], face_items_.data() + face_offsets_[f.value + 1]};
+    const HalfFace* slot = face_slots_.data() + 2 * std::size_t{f.value};
+    if (slot[1].id == kOverused) return overflow_[slot[0].id];
+    return {slot, slot[1].id == kNoHalfFace ? 1u : 2u};
   }
-  std::size_t face_use_count(FaceId f) const { return face_offsets_[f.value + 1] - face_offsets_[f.value]; }
+  std::size_t face_use_count(FaceId f) const { return face_halffaces(f).size(); }
   bool face_on_boundary(FaceId f) const { return face_use_count(f) == 1; }
   // Vertices of the face in the (outward) order of its first half-face.
   std::array<VertexId, 4> face_vertices(FaceId f) const;
@@ -113,8 +116,11 @@ class Topology {
 
   Buffer<std::uint32_t> hex_faces_;       // 6 per hex
   Buffer<std::uint32_t> hex_edges_;       // 12 per hex
-  Buffer<std::uint32_t> face_offsets_;    // face -> half-faces (CSR)
-  Buffer<HalfFace> face_items_;
+  // Face -> half-faces: two slots per face (the second kNoHalfFace on the boundary); a face
+  // used by three or more hexes has kOverused there and its row of `overflow_` in the first.
+  static constexpr std::uint32_t kNoHalfFace = 0xFFFFFFFFu, kOverused = 0xFFFFFFFEu;
+  Buffer<HalfFace> face_slots_;
+  Csr<HalfFace> overflow_;
   Buffer<std::uint32_t> edge_offsets_;    // edge -> fan slots (CSR)
   Buffer<FanSlot> fan_items_;
   Buffer<std::uint8_t> edge_flags_;
