@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/output.h"
 #include "cli/progress.h"
+#include "cli/validated_mesh.h"
 #include "reference/base_complex/base_complex.h"
 #include "reference/export/structure_export.h"
 #include "reference/io/mesh_io.h"
@@ -41,18 +42,11 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
     Progress progress(a->progress);
-    progress.begin("read " + a->mesh);
-    const ReadResult r = read_mesh(a->mesh);
-    progress.end();
-    progress.begin("topology");
-    const Topology topo = Topology::build(r.mesh);
-    progress.end();
-    progress.begin("validate");
-    const ValidationReport validation = validate(r.mesh, topo);
-    progress.end();
-    nlohmann::json doc = to_json(validation);
-    doc["file"] = a->mesh;
-    doc["format"] = r.info.format_detail.empty() ? format_name(r.info.format) : r.info.format_detail;
+    const auto v = load_and_validate(a->mesh, progress);
+    const ReadResult& r = v->read;
+    const Topology& topo = v->topo;
+    const ValidationReport& validation = v->report;
+    nlohmann::json doc = v->json();
     const bool to_stdout = a->json == "-";
     try {
       require_analysable(r.mesh, topo);

@@ -7,9 +7,7 @@
 #include "cli/commands.h"
 #include "cli/output.h"
 #include "cli/progress.h"
-#include "reference/io/mesh_io.h"
-#include "reference/topology/topology.h"
-#include "validators/validate.h"
+#include "cli/validated_mesh.h"
 
 namespace hexproof::cli {
 
@@ -26,23 +24,10 @@ Command add_validate_command(CLI::App& app) {
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
     Progress progress(a->progress);
-    progress.begin("read " + a->mesh);
-    const ReadResult r = read_mesh(a->mesh);
-    progress.end();
-    progress.begin("topology");
-    const Topology topo = Topology::build(r.mesh);
-    progress.end();
-    progress.begin("validate");
-    const ValidationReport report = validate(r.mesh, topo);
-    progress.end();
-    if (!a->json.empty()) {
-      nlohmann::json doc = to_json(report);
-      doc["file"] = a->mesh;
-      doc["format"] = r.info.format_detail.empty() ? format_name(r.info.format) : r.info.format_detail;
-      write_json(doc, a->json);
-    }
-    if (a->json != "-") std::cout << "file: " << a->mesh << "\n" << format_summary(report) << std::flush;
-    return report.valid() ? 0 : 1;
+    const auto v = load_and_validate(a->mesh, progress);
+    if (!a->json.empty()) write_json(v->json(), a->json);
+    if (a->json != "-") std::cout << "file: " << a->mesh << "\n" << format_summary(v->report) << std::flush;
+    return v->report.valid() ? 0 : 1;
   }};
 }
 

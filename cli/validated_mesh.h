@@ -1,0 +1,29 @@
+// The first stages every command that checks a mesh runs: read, build the topology, validate.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/progress.h"
+#include "reference/io/mesh_io.h"
+#include "reference/topology/topology.h"
+#include "validators/validate.h"
+
+namespace hexproof::cli {
+
+struct ValidatedMesh {
+  std::string path;
+  ReadResult read;
+  Topology topo;  // views read.mesh: the struct is held by pointer and never moved
+  ValidationReport report;
+
+  // The validation report as JSON, with `file` and `format`.
+  nlohmann::json json() const;
+};
+
+// Throws ParseError for unreadable input.
+std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progress& progress);
+
+}  // namespace hexproof::cli
