@@ -10,24 +10,14 @@
 #include "generators/polycube.h"
 #include "generators/relabel.h"
 #include "generators/tet_split.h"
+#include "support/analysis.h"
 #include "support/test_meshes.h"
 
 namespace hexproof {
 namespace {
 
-struct Analysis {
-  HexMesh mesh;
-  Topology topo;
-  SingularityGraph sing;
-  BaseComplex bc;
-};
-
-Analysis analyse(HexMesh m) {
-  Topology t = Topology::build(m);
-  SingularityGraph s = SingularityGraph::build(t);
-  BaseComplex b = BaseComplex::build(t, s);
-  return {std::move(m), std::move(t), std::move(s), std::move(b)};
-}
+using testing::Analysis;
+using testing::analyse;
 
 std::int64_t euler(const BaseComplex& bc) {
   return static_cast<std::int64_t>(bc.corner_count()) - static_cast<std::int64_t>(bc.link_count()) +

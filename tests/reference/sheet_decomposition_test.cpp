@@ -10,24 +10,14 @@
 #include "generators/polycube.h"
 #include "generators/relabel.h"
 #include "generators/revolve.h"
+#include "support/analysis.h"
 #include "support/test_meshes.h"
 
 namespace hexproof {
 namespace {
 
-struct Built {
-  HexMesh mesh;
-  Topology topo;
-  SingularityGraph sing;
-  BaseComplex bc;
-};
-
-Built build(HexMesh m) {
-  Topology t = Topology::build(m);
-  SingularityGraph s = SingularityGraph::build(t);
-  BaseComplex b = BaseComplex::build(t, s);
-  return {std::move(m), std::move(t), std::move(s), std::move(b)};
-}
+using Built = testing::Analysis;
+Built build(HexMesh m) { return testing::analyse(std::move(m)); }
 
 std::size_t count_kind(const ClassRelations& r, RelationKind k) {
   return static_cast<std::size_t>(std::count_if(r.list.begin(), r.list.end(), [&](const ClassRelation& x) { return x.kind == k; }));
