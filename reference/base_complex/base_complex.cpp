@@ -10,7 +10,6 @@ namespace hexproof {
 namespace {
 
 using u32 = std::uint32_t;
-constexpr u32 kNone = BaseComplex::kNone;
 
 // The faces around an edge in fan order: k on a closed fan, k + 1 on an open one.
 void faces_around(const Topology& topo, EdgeId e, std::vector<u32>& out) {
