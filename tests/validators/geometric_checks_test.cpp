@@ -22,11 +22,18 @@ std::array<Point3, 8> unit_cube() { return hex_points(testing::single_hex(), Hex
 
 // det(b - a, c - a, d - a) evaluated the plain way, in double: what a validator without exact
 // predicates would decide on.
+// Plain double arithmetic, one rounding per operation: `volatile` keeps the compiler from
+// contracting products into fused multiply-adds (clang does by default), which would change
+// the roundings this test is about.
 double naive_det(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
   const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
   const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
-  return ux * (vy * wz - vz * wy) - uy * (vx * wz - vz * wx) + uz * (vx * wy - vy * wx);
+  volatile double p1 = vy * wz, p2 = vz * wy, p3 = vx * wz, p4 = vz * wx, p5 = vx * wy, p6 = vy * wx;
+  volatile double m1 = p1 - p2, m2 = p3 - p4, m3 = p5 - p6;
+  volatile double t1 = ux * m1, t2 = uy * m2, t3 = uz * m3;
+  volatile double s = t1 - t2;
+  return s + t3;
 }
 
 // The same determinant exactly, for integer coordinates below 2^41 (terms stay below 2^126).
