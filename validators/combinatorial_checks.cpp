@@ -12,16 +12,6 @@ namespace {
 
 using u32 = std::uint32_t;
 
-CheckResult make_check(const char* name, const char* element, const char* description,
-                       Severity severity = Severity::kError) {
-  CheckResult c;
-  c.name = name;
-  c.element = element;
-  c.description = description;
-  c.severity = severity;
-  return c;
-}
-
 bool has_repeated_vertex(std::span<const u32, 8> hv) {
   for (int i = 0; i < 8; ++i) {
     for (int j = i + 1; j < 8; ++j) {
@@ -90,20 +80,20 @@ std::int64_t volume_euler_characteristic(const Topology& topo) {
 }
 
 void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
-  CheckResult repeated = make_check("hex_repeated_vertex", "hex", "A hex lists the same vertex at two corners.");
-  CheckResult overused = make_check("face_shared_by_more_than_two_hexes", "face",
+  CheckResult repeated = CheckResult::make("hex_repeated_vertex", "hex", "A hex lists the same vertex at two corners.");
+  CheckResult overused = CheckResult::make("face_shared_by_more_than_two_hexes", "face",
                                     "A face is used by three or more hexes.");
-  CheckResult hex_doublet = make_check("hex_doublet", "hex", "Two hexes share two or more faces.");
-  CheckResult interior_doublet = make_check("interior_face_doublet", "face",
+  CheckResult hex_doublet = CheckResult::make("hex_doublet", "hex", "Two hexes share two or more faces.");
+  CheckResult interior_doublet = CheckResult::make("interior_face_doublet", "face",
                                             "Two faces, not both on the boundary, share two or more edges.");
-  CheckResult boundary_doublet = make_check("boundary_face_doublet", "face",
+  CheckResult boundary_doublet = CheckResult::make("boundary_face_doublet", "face",
                                             "Two boundary faces share two or more edges.");
-  CheckResult link = make_check("vertex_link_not_sphere_or_disk", "vertex",
+  CheckResult link = CheckResult::make("vertex_link_not_sphere_or_disk", "vertex",
                                 "The link of an interior vertex is not a sphere, or of a boundary vertex not a disk.");
-  CheckResult orientation = make_check("inconsistent_orientation", "face",
+  CheckResult orientation = CheckResult::make("inconsistent_orientation", "face",
                                        "The two hexes at an interior face do not run through its vertices in "
                                        "opposite cyclic order.");
-  CheckResult unreferenced = make_check("unreferenced_vertex", "vertex", "A vertex is used by no hex.",
+  CheckResult unreferenced = CheckResult::make("unreferenced_vertex", "vertex", "A vertex is used by no hex.",
                                         Severity::kWarning);
 
   // Hexes: repeated vertices, and neighbours met across two or more faces.

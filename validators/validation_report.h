@@ -23,6 +23,15 @@ struct CheckResult {
   std::vector<std::uint64_t> examples;  // the first offending ids (at most kMaxExamples)
 
   static constexpr std::size_t kMaxExamples = 10;
+  static CheckResult make(const char* name, const char* element, const char* description,
+                          Severity severity = Severity::kError) {
+    CheckResult c;
+    c.name = name;
+    c.element = element;
+    c.description = description;
+    c.severity = severity;
+    return c;
+  }
   void add(std::uint64_t id) {
     if (examples.size() < kMaxExamples) examples.push_back(id);
     ++count;
