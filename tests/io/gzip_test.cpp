@@ -9,15 +9,6 @@
 namespace hexproof {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ParseError";
-  return {};
-}
 
 TEST(Gzip, RoundTripsAndIsDeterministic) {
   std::string data;
@@ -39,31 +30,31 @@ TEST(Gzip, ConcatenatedMembersAndZeroPadding) {
 
 TEST(Gzip, TrailingGarbage) {
   const std::string gz = io::gzip("payload");
-  testing::expect_contains(error_of([&] { io::gunzip(gz + "junk", "junk.gz", 100); }),
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(gz + "junk", "junk.gz", 100); }),
                            {"junk.gz: byte " + std::to_string(gz.size()) + ":", "trailing garbage"});
 }
 
 TEST(Gzip, TruncatedAndCorrupt) {
   const std::string gz = io::gzip(std::string(5000, 'a') + "b");
-  testing::expect_contains(error_of([&] { io::gunzip(gz.substr(0, gz.size() - 5), "cut.gz", 1 << 20); }),
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(gz.substr(0, gz.size() - 5), "cut.gz", 1 << 20); }),
                            {"cut.gz: byte " + std::to_string(gz.size() - 5) + ":", "truncated"});
   std::string bad = gz;
   bad[12] = static_cast<char>(bad[12] ^ 0x55);
-  testing::expect_contains(error_of([&] { io::gunzip(bad, "bad.gz", 1 << 20); }), {"bad.gz: byte", "corrupt gzip data"});
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(bad, "bad.gz", 1 << 20); }), {"bad.gz: byte", "corrupt gzip data"});
   std::string crc = gz;
   crc[crc.size() - 6] = static_cast<char>(crc[crc.size() - 6] ^ 1);
-  testing::expect_contains(error_of([&] { io::gunzip(crc, "crc.gz", 1 << 20); }), {"crc.gz: byte", "corrupt gzip data"});
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(crc, "crc.gz", 1 << 20); }), {"crc.gz: byte", "corrupt gzip data"});
 }
 
 TEST(Gzip, BombIsRefusedWithoutAllocating) {
   const std::string bomb = io::gzip(std::string(64 << 20, '\0'));
   EXPECT_LT(bomb.size(), 100000u);
-  testing::expect_contains(error_of([&] { io::gunzip(bomb, "bomb.mesh.gz", 1 << 20); }),
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(bomb, "bomb.mesh.gz", 1 << 20); }),
                            {"bomb.mesh.gz: byte", "decompressed size exceeds the limit of 1048576 bytes"});
   // Through read_mesh_bytes and its options.
   ReadOptions small;
   small.max_decompressed_bytes = 1000;
-  testing::expect_contains(error_of([&] { read_mesh_bytes(bomb, "bomb.vtk.gz", MeshFormat::kVtkLegacy, small); }),
+  testing::expect_contains(testing::parse_error_of([&] { read_mesh_bytes(bomb, "bomb.vtk.gz", MeshFormat::kVtkLegacy, small); }),
                            {"bomb.vtk.gz: byte", "exceeds the limit of 1000 bytes"});
 }
 

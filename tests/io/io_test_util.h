@@ -1,6 +1,8 @@
 // Helpers shared by the reader and writer tests.
 #pragma once
 
+#include <functional>
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -33,6 +35,17 @@ inline std::string read_error(const std::string& name, const std::string& text) 
 // Asserts the message contains each piece (file name, "name:LINE:", the problem...).
 inline void expect_contains(const std::string& message, std::initializer_list<std::string> pieces) {
   for (const auto& p : pieces) EXPECT_NE(message.find(p), std::string::npos) << "missing '" << p << "' in: " << message;
+}
+
+// The message of the ParseError `f` throws (a test failure when it throws none).
+inline std::string parse_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ParseError";
+  return {};
 }
 
 inline ReadResult read_text(const std::string& name, const std::string& text) {
