@@ -10,6 +10,7 @@
 #include "generators/dice.h"
 #include "generators/extrude.h"
 #include "generators/grid.h"
+#include "generators/perturb.h"
 #include "generators/pillow.h"
 #include "generators/polycube.h"
 #include "generators/relabel.h"
@@ -29,6 +30,8 @@ struct GenerateArgs {
   std::uint32_t subdiv = 1, times = 2, steps = 12, cross = 1, quarter_turns = 0, fan = 0, layers = 1;
   bool pad = false, all = false;
   std::uint64_t seed = 1;
+  double amplitude = 0.2;
+  std::string axis = "x";
 };
 
 // "x,y,z;x,y,z;..." -> voxels; throws std::invalid_argument naming the bad item.
@@ -79,6 +82,8 @@ HexMesh make(const GenerateArgs& a) {
   }
   const HexMesh in = read_mesh(a.input).mesh;
   if (a.kind == "relabel") return relabel(in, a.seed);
+  if (a.kind == "perturb") return perturb(in, a.amplitude, a.seed);
+  if (a.kind == "mirror") return mirror(in, a.axis == "x" ? 0 : a.axis == "y" ? 1 : 2);
   if (a.kind == "pillow") {
     std::vector<std::uint8_t> shrink(in.hex_count(), a.all ? 1 : 0);
     if (!a.all) {
@@ -151,6 +156,18 @@ Command add_generate_command(CLI::App& app) {
   input(rel);
   rel->add_option("--seed", a->seed, "Seed (same seed, same bytes)")->capture_default_str();
   output(rel);
+
+  auto* per = cmd->add_subcommand("perturb", "Random vertex jitter that keeps every hex untangled");
+  input(per);
+  per->add_option("--amplitude", a->amplitude, "Largest move, as a fraction of the shortest edge at the vertex")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  per->add_option("--seed", a->seed, "Seed (same seed, same bytes)")->capture_default_str();
+  output(per);
+
+  auto* mir = cmd->add_subcommand("mirror", "Reflect in a coordinate plane (hexes renumbered to stay positive)");
+  input(mir);
+  mir->add_option("--axis", a->axis, "Normal of the mirror plane")->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
+  output(mir);
 
   return {cmd, [a, cmd]() {
     for (auto* sub : cmd->get_subcommands()) a->kind = sub->get_name();

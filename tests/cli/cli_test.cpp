@@ -129,6 +129,10 @@ TEST(CliGenerate, KindsWriteTheirMeshesDeterministically) {
   ASSERT_EQ(run("generate relabel " + file("l.mesh") + " --seed 7 -o " + file("r2.mesh")).exit_code, 0);
   EXPECT_EQ(read_mesh(file("r1.mesh")).mesh, read_mesh(file("r2.mesh")).mesh);
   EXPECT_NE(read_mesh(file("r1.mesh")).mesh, read_mesh(file("l.mesh")).mesh);
+  ASSERT_EQ(run("generate perturb " + file("l.mesh") + " --amplitude 0.3 --seed 4 -o " + file("j.mesh")).exit_code, 0);
+  EXPECT_EQ(run("validate " + file("j.mesh")).exit_code, 0);
+  ASSERT_EQ(run("generate mirror " + file("l.mesh") + " --axis y -o " + file("m.mesh")).exit_code, 0);
+  EXPECT_EQ(run("validate " + file("m.mesh")).exit_code, 0);
 }
 
 TEST(CliGenerate, BadArgumentsAreUsageErrors) {
