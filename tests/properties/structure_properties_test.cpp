@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "generators/dice.h"
+#include "generators/perturb.h"
 #include "generators/pillow.h"
 #include "generators/polycube.h"
 #include "generators/relabel.h"
@@ -130,6 +132,27 @@ RC_GTEST_PROP(StructureProperties, InvariantUnderRigidMotion, ()) {
   RC_ASSERT(p.bc.component_count() == q.bc.component_count());
   RC_ASSERT(dp.main().main == dq.main().main);
   RC_ASSERT(dp.main().all_metrics.frobenius == dq.main().all_metrics.frobenius);
+}
+
+// Perturbing, mirroring and dicing every sheet change no base-complex count, no sheet count and
+// no metric value (seed 000: the structure is a property of the connectivity, and dicing only
+// adds parallel copies of existing sheets inside the same components).
+RC_GTEST_PROP(StructureProperties, InvariantUnderPerturbMirrorAndDice, ()) {
+  const PolycubeCase c = *polycube_cases();
+  const HexMesh m = make_case(c);
+  const Analysed base = analyse(m);
+  const SheetDecomposition db(base.bc, MetricProfile::kPaper);
+  for (const HexMesh& changed : {perturb(m, 0.3, c.seed), mirror(m, static_cast<int>(c.seed % 3)), dice(m, 2)}) {
+    const Analysed x = analyse(changed);
+    RC_ASSERT(x.bc.corner_count() == base.bc.corner_count());
+    RC_ASSERT(x.bc.link_count() == base.bc.link_count());
+    RC_ASSERT(x.bc.patch_count() == base.bc.patch_count());
+    RC_ASSERT(x.bc.component_count() == base.bc.component_count());
+    RC_ASSERT(x.sing.curve_count() == base.sing.curve_count());
+    const SheetDecomposition dx(x.bc, MetricProfile::kPaper);
+    RC_ASSERT(dx.sheets().sheet_count() == db.sheets().sheet_count());
+    RC_ASSERT(std::abs(dx.main().all_metrics.frobenius - db.main().all_metrics.frobenius) < 1e-9);
+  }
 }
 
 // Padding the whole boundary moves every boundary singularity inside: the padded mesh has no
