@@ -15,6 +15,7 @@
 #include "generators/polycube.h"
 #include "generators/relabel.h"
 #include "generators/revolve.h"
+#include "generators/tetsplit.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
@@ -32,6 +33,8 @@ struct GenerateArgs {
   std::uint64_t seed = 1;
   double amplitude = 0.2;
   std::string axis = "x";
+  std::string shape = "sphere", surface;
+  double max_volume = 0, quality = 1.414;
 };
 
 // "x,y,z;x,y,z;..." -> voxels; throws std::invalid_argument naming the bad item.
@@ -75,6 +78,10 @@ HexMesh make(const GenerateArgs& a) {
   if (a.kind == "polycube") {
     HexMesh m = make_polycube(parse_voxels(a.voxels), a.subdiv);
     return a.pad ? pad(m) : m;
+  }
+  if (a.kind == "tetsplit") {
+    const TriangleSurface surface = a.surface.empty() ? builtin_surface(a.shape) : read_surface(a.surface);
+    return tetsplit(surface, {a.quality, a.max_volume});
   }
   if (a.kind == "sweep") {
     if (a.fan >= 3) return extrude(polygon_fan(a.fan), a.layers);
@@ -128,6 +135,15 @@ Command add_generate_command(CLI::App& app) {
   poly->add_option("--subdiv", a->subdiv, "Subdivisions per cube edge")->check(CLI::Range(1u, 64u))->capture_default_str();
   poly->add_flag("--pad", a->pad, "Add a padding layer under the whole boundary");
   output(poly);
+
+  auto* tet = cmd->add_subcommand("tetsplit", "A closed surface tetrahedralized with TetGen, each tet split into 4 hexes");
+  tet->add_option("--shape", a->shape, "Built-in surface")->check(CLI::IsMember({"sphere", "ellipsoid", "torus", "box-hole"}))
+      ->capture_default_str();
+  tet->add_option("--surface", a->surface, "A closed surface file instead (.off, .obj, .stl, read with CGAL)");
+  tet->add_option("--max-volume", a->max_volume, "TetGen volume bound (0: none)")->check(CLI::NonNegativeNumber);
+  tet->add_option("--quality", a->quality, "TetGen radius-edge bound (0: no quality refinement)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  output(tet);
 
   auto* sweep = cmd->add_subcommand("sweep", "Revolve an M x M square around the z axis (optionally with quarter turns), "
                                              "or extrude a K-gon fan (--fan K) along z");

@@ -1,3 +1,7 @@
 file(GLOB HEXPROOF_GENERATOR_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_library(hexproof_generators ${HEXPROOF_GENERATOR_SOURCES})
-target_link_libraries(hexproof_generators PUBLIC hexproof_reference PRIVATE hexproof_warnings)
+# TetGen (libtet1.5-dev) is used as a library: its header needs TETLIBRARY.
+find_library(HEXPROOF_TETGEN_LIBRARY NAMES tet REQUIRED)
+target_compile_definitions(hexproof_generators PRIVATE TETLIBRARY)
+target_link_libraries(hexproof_generators PUBLIC hexproof_reference
+  PRIVATE hexproof_warnings CGAL::CGAL ${HEXPROOF_TETGEN_LIBRARY})

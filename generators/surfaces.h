@@ -1,0 +1,33 @@
+// Closed triangle surfaces for the tet-split generator: built-in shapes, and user files read
+// with CGAL (.off, .obj, .stl).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hexproof {
+
+struct TriangleSurface {
+  std::vector<double> points;                         // 3 per point
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // outward, counter-clockwise
+};
+
+// Unit sphere: an icosahedron split `levels` times, pushed onto the sphere.
+TriangleSurface sphere_surface(int levels = 2);
+// The sphere scaled by (a, b, c).
+TriangleSurface ellipsoid_surface(double a, double b, double c, int levels = 2);
+// Torus around z with radii R > r, nu x nv samples.
+TriangleSurface torus_surface(double R = 2.0, double r = 0.75, int nu = 24, int nv = 12);
+// A 3 x 3 x 1 box with a 1 x 1 square hole through it (genus 1), as the triangulated boundary
+// of the 8 unit cubes around the hole.
+TriangleSurface box_hole_surface();
+// "sphere", "ellipsoid", "torus" or "box-hole"; throws std::invalid_argument otherwise.
+TriangleSurface builtin_surface(const std::string& name);
+// Reads a closed triangle (or polygon, triangulated) surface with CGAL. Throws
+// std::runtime_error naming the file when it cannot be read or is not a closed surface.
+TriangleSurface read_surface(const std::filesystem::path& path);
+
+}  // namespace hexproof

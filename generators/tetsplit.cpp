@@ -1,0 +1,60 @@
+#include "generators/tetsplit.h"
+
+#include <tetgen.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "generators/tet_split.h"
+
+namespace hexproof {
+
+HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
+  tetgenio in, out;  // tetgenio frees its arrays with delete[]: allocate them with new[]
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(surface.points.size() / 3);
+  in.pointlist = new REAL[surface.points.size()];
+  for (std::size_t i = 0; i < surface.points.size(); ++i) in.pointlist[i] = surface.points[i];
+  in.numberoffacets = static_cast<int>(surface.triangles.size());
+  in.facetlist = new tetgenio::facet[surface.triangles.size()];
+  for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
+    tetgenio::facet& f = in.facetlist[t];
+    f.numberofpolygons = 1;
+    f.polygonlist = new tetgenio::polygon[1];
+    f.numberofholes = 0;
+    f.holelist = nullptr;
+    f.polygonlist[0].numberofvertices = 3;
+    f.polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = static_cast<int>(surface.triangles[t][k]);
+  }
+  // p: piecewise linear complex, Q: quiet, q: quality, a: volume bound.
+  std::string switches = "pQ";
+  char buf[64];
+  if (options.max_radius_edge > 0) {
+    std::snprintf(buf, sizeof buf, "q%.6g", options.max_radius_edge);
+    switches += buf;
+  }
+  if (options.max_volume > 0) {
+    std::snprintf(buf, sizeof buf, "a%.6g", options.max_volume);
+    switches += buf;
+  }
+  std::vector<char> sw(switches.begin(), switches.end());
+  sw.push_back('\0');
+  try {
+    tetrahedralize(sw.data(), &in, &out);
+  } catch (int code) {
+    throw std::runtime_error("TetGen failed (code " + std::to_string(code) +
+                             "): the surface may be open or self-intersecting");
+  }
+  if (out.numberoftetrahedra <= 0) throw std::runtime_error("TetGen produced no tetrahedra");
+  std::vector<double> points(out.pointlist, out.pointlist + 3 * out.numberofpoints);
+  std::vector<std::uint32_t> tets(4 * static_cast<std::size_t>(out.numberoftetrahedra));
+  for (std::size_t t = 0; t < static_cast<std::size_t>(out.numberoftetrahedra); ++t) {
+    for (int k = 0; k < 4; ++k) tets[4 * t + k] = static_cast<std::uint32_t>(out.tetrahedronlist[t * out.numberofcorners + k]);
+  }
+  return split_tets(points, tets);
+}
+
+}  // namespace hexproof

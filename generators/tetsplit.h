@@ -1,0 +1,21 @@
+// Tet-split hex meshes (seed 000 Fig. 16(d)): a closed surface tetrahedralized by the TetGen
+// library, each tet split into 4 hexes (generators/tet_split.h).
+#pragma once
+
+#include <string>
+
+#include "generators/surfaces.h"
+#include "reference/mesh/hex_mesh.h"
+
+namespace hexproof {
+
+struct TetgenOptions {
+  double max_radius_edge = 1.414;  // TetGen -q: quality bound (0: no quality refinement)
+  double max_volume = 0;           // TetGen -a: volume bound (0: none)
+};
+
+// Throws std::runtime_error with TetGen's complaint when it fails (e.g. a self-intersecting
+// surface).
+HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options = {});
+
+}  // namespace hexproof

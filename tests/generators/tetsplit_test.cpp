@@ -1,0 +1,50 @@
+#include "generators/tetsplit.h"
+
+#include <gtest/gtest.h>
+
+#include "support/test_meshes.h"
+#include "validators/validate.h"
+
+namespace hexproof {
+namespace {
+
+// Each built-in surface: TetGen's tets split into 4 hexes each, a valid mesh with every hex
+// positive, and the volume Euler characteristic of the solid (ball 1, solid torus 0).
+TEST(Tetsplit, BuiltinShapesGiveValidMeshes) {
+  const std::pair<const char*, std::int64_t> shapes[] = {{"sphere", 1}, {"ellipsoid", 1}, {"torus", 0}, {"box-hole", 0}};
+  for (const auto& [name, chi] : shapes) {
+    SCOPED_TRACE(name);
+    const HexMesh m = tetsplit(builtin_surface(name));
+    ASSERT_GT(m.hex_count(), 0u);
+    EXPECT_EQ(m.hex_count() % 4, 0u);
+    const Topology t = Topology::build(m);
+    const ValidationReport r = validate(m, t);
+    EXPECT_TRUE(r.valid());
+    EXPECT_GT(r.quality.min_scaled_jacobian, 0.0);
+    EXPECT_EQ(r.euler_volume, chi);
+  }
+}
+
+TEST(Tetsplit, VolumeBoundRefines) {
+  const HexMesh coarse = tetsplit(sphere_surface(1));
+  const HexMesh fine = tetsplit(sphere_surface(1), {1.414, 0.005});
+  EXPECT_GT(fine.hex_count(), coarse.hex_count());
+}
+
+TEST(Tetsplit, ReadsAnOffSurfaceWithCgal) {
+  const auto path = testing::write_temp("cube.off",
+                                        "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                                        "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n");
+  const TriangleSurface s = read_surface(path);
+  EXPECT_EQ(s.points.size(), 24u);
+  EXPECT_EQ(s.triangles.size(), 12u);
+  const HexMesh m = tetsplit(s);
+  const Topology t = Topology::build(m);
+  EXPECT_TRUE(validate(m, t).valid());
+  EXPECT_THROW(read_surface(testing::write_temp("junk.off", "not a surface")), std::runtime_error);
+}
+
+TEST(Tetsplit, UnknownShapeIsRefused) { EXPECT_THROW(builtin_surface("teapot"), std::invalid_argument); }
+
+}  // namespace
+}  // namespace hexproof
