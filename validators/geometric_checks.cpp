@@ -1,5 +1,7 @@
 #include "validators/geometric_checks.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -114,6 +116,55 @@ void add_geometric_checks(const HexMesh& mesh, ValidationReport& report) {
     bad_vertex[v] = finite(mesh.point(VertexId(static_cast<std::uint32_t>(v)))) ? 0 : 1;
   }
 
+  // Hexes touching a non-finite vertex get no geometry; mark those vertices first, so the
+  // parallel pass below only reads shared data.
+  std::vector<std::uint8_t> skip_hex(mesh.hex_count(), 0);
+  if (std::find(bad_vertex.begin(), bad_vertex.end(), 1) != bad_vertex.end()) {
+    for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
+      for (std::uint32_t v : mesh.hex(HexId(static_cast<std::uint32_t>(h)))) {
+        if (bad_vertex[v]) {
+          skip_hex[h] = 1;
+          bad_vertex[v] = 2;
+        }
+      }
+    }
+  }
+
+  // Fixed blocks of hexes measured in parallel (TBB), merged in block order: the same numbers
+  // whatever the thread count.
+  struct Partial {
+    double min_sj = std::numeric_limits<double>::infinity(), max_sj = -std::numeric_limits<double>::infinity();
+    double sum_sj = 0, min_corner = std::numeric_limits<double>::infinity(), untangling = 0;
+    std::uint64_t measured = 0;
+    std::vector<std::uint64_t> histogram, inverted, degenerate;
+  };
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t blocks = (mesh.hex_count() + kBlock - 1) / kBlock;
+  std::vector<Partial> partial(blocks);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    Partial& p = partial[b];
+    p.histogram.assign(kBinEdges.size() - 1, 0);
+    const std::size_t end = std::min(mesh.hex_count(), (b + 1) * kBlock);
+    for (std::size_t h = b * kBlock; h < end; ++h) {
+      if (skip_hex[h]) continue;
+      const HexGeometry g = hex_geometry(hex_points(mesh, HexId(static_cast<std::uint32_t>(h))));
+      if (g.inverted()) p.inverted.push_back(h);
+      if (g.degenerate()) p.degenerate.push_back(h);
+      for (int c = 0; c < 8; ++c) {
+        const double a = g.signed_corner_jacobian(c);
+        p.min_corner = std::min(p.min_corner, a);
+        p.untangling += 0.5 * (std::abs(a) - a);
+      }
+      const double sj = g.scaled_jacobian;
+      p.min_sj = std::min(p.min_sj, sj);
+      p.max_sj = std::max(p.max_sj, sj);
+      p.sum_sj += sj;
+      ++p.measured;
+      const auto bin = std::upper_bound(kBinEdges.begin(), kBinEdges.end(), sj) - kBinEdges.begin() - 1;
+      ++p.histogram[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(bin, 0, kBinEdges.size() - 2))];
+    }
+  });
+
   QualityStats& q = report.quality;
   q = QualityStats{};
   q.histogram_edges.assign(kBinEdges.begin(), kBinEdges.end());
@@ -121,31 +172,16 @@ void add_geometric_checks(const HexMesh& mesh, ValidationReport& report) {
   double min_sj = std::numeric_limits<double>::infinity(), max_sj = -min_sj, sum_sj = 0;
   double min_corner = std::numeric_limits<double>::infinity();
   std::uint64_t measured = 0;
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
-    const HexId hid(static_cast<std::uint32_t>(h));
-    bool skip = false;
-    for (std::uint32_t v : mesh.hex(hid)) {
-      if (bad_vertex[v]) {
-        skip = true;
-        bad_vertex[v] = 2;
-      }
-    }
-    if (skip) continue;
-    const HexGeometry g = hex_geometry(hex_points(mesh, hid));
-    if (g.inverted()) inverted.add(h);
-    if (g.degenerate()) degenerate.add(h);
-    for (int c = 0; c < 8; ++c) {
-      const double a = g.signed_corner_jacobian(c);
-      min_corner = std::min(min_corner, a);
-      q.untangling_objective += 0.5 * (std::abs(a) - a);
-    }
-    const double sj = g.scaled_jacobian;
-    min_sj = std::min(min_sj, sj);
-    max_sj = std::max(max_sj, sj);
-    sum_sj += sj;
-    ++measured;
-    const auto bin = std::upper_bound(kBinEdges.begin(), kBinEdges.end(), sj) - kBinEdges.begin() - 1;
-    ++q.histogram[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(bin, 0, kBinEdges.size() - 2))];
+  for (const Partial& p : partial) {
+    min_sj = std::min(min_sj, p.min_sj);
+    max_sj = std::max(max_sj, p.max_sj);
+    sum_sj += p.sum_sj;
+    min_corner = std::min(min_corner, p.min_corner);
+    q.untangling_objective += p.untangling;
+    measured += p.measured;
+    for (std::size_t i = 0; i < p.histogram.size(); ++i) q.histogram[i] += p.histogram[i];
+    for (std::uint64_t h : p.inverted) inverted.add(h);
+    for (std::uint64_t h : p.degenerate) degenerate.add(h);
   }
   for (std::size_t v = 0; v < bad_vertex.size(); ++v) {
     if (bad_vertex[v] == 2) non_finite.add(v);
