@@ -10,7 +10,7 @@ namespace hexproof {
 namespace {
 
 TEST(Determinism, ValidationReportDoesNotDependOnThreadCount) {
-  const HexMesh m = perturb(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 12), 0.4, 11);
+  const HexMesh m = perturb(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 14), 0.4, 11);
   ASSERT_GT(m.hex_count(), 4096u * 2);  // several blocks
   const Topology t = Topology::build(m);
   std::string one, many;
