@@ -55,3 +55,10 @@ if(HEXPROOF_SYSTEM_PYTHON)
     set_tests_properties(analyze_outputs_${name} PROPERTIES LABELS interop)
   endforeach()
 endif()
+
+# Golden reference outputs (corpus/golden, regenerated deliberately by scripts/regen-golden.sh).
+if(HEXPROOF_SYSTEM_PYTHON)
+  add_test(NAME golden COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tools/golden.py check
+    $<TARGET_FILE:hexproof> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(golden PROPERTIES LABELS interop)
+endif()
