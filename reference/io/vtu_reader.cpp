@@ -196,6 +196,17 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
   return out;
 }
 
+// The raw bytes of `count` binary values of array `a`, refusing a count past the
+// decompression limit before anything is inflated.
+std::string binary_values(const File& f, const ArrayRef& a, std::uint64_t count) {
+  const std::size_t size = scalar_size(a.type);
+  if (f.compressed && count > f.options->max_decompressed_bytes / size) {
+    f.fail_array(a, std::to_string(count) + " values exceed the decompression limit of " +
+                        std::to_string(f.options->max_decompressed_bytes) + " bytes");
+  }
+  return binary_bytes(f, a, count * size);
+}
+
 // Calls visit(i, token) for the `count` whitespace-separated values of an ascii array;
 // more or fewer values is an error.
 template <class Prepare, class Visit>
@@ -250,11 +261,7 @@ void visit_ints(const File& f, const ArrayRef& a, std::uint64_t count, Prepare p
     return;
   }
   const std::size_t size = scalar_size(a.type);
-  if (f.compressed && count > f.options->max_decompressed_bytes / size) {
-    f.fail_array(a, std::to_string(count) + " values exceed the decompression limit of " +
-                        std::to_string(f.options->max_decompressed_bytes) + " bytes");
-  }
-  const std::string data = binary_bytes(f, a, count * size);
+  const std::string data = binary_values(f, a, count);
   prepare();
   const auto* p = reinterpret_cast<const unsigned char*>(data.data());
   for (std::uint64_t i = 0; i < count; ++i) {
@@ -285,11 +292,7 @@ void visit_doubles(const File& f, const ArrayRef& a, std::uint64_t count, Prepar
     return;
   }
   const std::size_t size = scalar_size(a.type);
-  if (f.compressed && count > f.options->max_decompressed_bytes / size) {
-    f.fail_array(a, std::to_string(count) + " values exceed the decompression limit of " +
-                        std::to_string(f.options->max_decompressed_bytes) + " bytes");
-  }
-  const std::string data = binary_bytes(f, a, count * size);
+  const std::string data = binary_values(f, a, count);
   prepare();
   const auto* p = reinterpret_cast<const unsigned char*>(data.data());
   for (std::uint64_t i = 0; i < count; ++i) {
