@@ -42,11 +42,11 @@ int measure(const std::string& path) {
   getrusage(RUSAGE_SELF, &usage);
   const double peak = static_cast<double>(usage.ru_maxrss) * 1024.0;
   const double hexes = static_cast<double>(r.mesh.hex_count());
-  std::printf("%-48s hexes %9zu  read %7.3f s  topology %7.3f s  validate %7.3f s  peak %7.1f MB (%5.0f B/hex)"
-              "  topology arrays %5.0f B/hex  valid %s\n",
-              std::filesystem::path(path).filename().c_str(), r.mesh.hex_count(), read_s, topo_s, validate_s,
-              peak / 1e6, peak / hexes, static_cast<double>(topo.memory_bytes()) / hexes,
-              report.valid() ? "yes" : "no");
+  std::printf(
+      "%-48s hexes %9zu  read %7.3f s  topology %7.3f s  validate %7.3f s  peak %7.1f MB (%5.0f B/hex)"
+      "  topology arrays %5.0f B/hex  valid %s\n",
+      std::filesystem::path(path).filename().c_str(), r.mesh.hex_count(), read_s, topo_s, validate_s, peak / 1e6,
+      peak / hexes, static_cast<double>(topo.memory_bytes()) / hexes, report.valid() ? "yes" : "no");
   return 0;
 }
 
@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
     std::filesystem::remove(path);
   }
   if (meshes.empty()) {
-    const std::filesystem::path largest = std::filesystem::path(HEXPROOF_SHARED_CORPUS) / "2024_Tong_HybridOctreeHex/genus3.vtk";
+    const std::filesystem::path largest =
+        std::filesystem::path(HEXPROOF_SHARED_CORPUS) / "2024_Tong_HybridOctreeHex/genus3.vtk";
     if (std::filesystem::exists(largest)) {
       meshes.push_back(largest.string());
     } else {

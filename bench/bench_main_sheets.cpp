@@ -97,9 +97,10 @@ void synthetic(std::uint32_t target) {
   t0 = Clock::now();
   const hexproof::MainSelection main = hexproof::select_main(matrix, search, false);
   const double main_s = seconds_since(t0);
-  std::printf("synthetic  sheets %5u  components %5u  relations %7zu  relations %.3f s  main sheets %.3f s  "
-              "(%zu candidates, %zu main)\n",
-              sheets, comps, rel.list.size(), rel_s, main_s, main.candidate_count, main.main.size());
+  std::printf(
+      "synthetic  sheets %5u  components %5u  relations %7zu  relations %.3f s  main sheets %.3f s  "
+      "(%zu candidates, %zu main)\n",
+      sheets, comps, rel.list.size(), rel_s, main_s, main.candidate_count, main.main.size());
 }
 
 void corpus_mesh(const std::filesystem::path& path) {
@@ -109,8 +110,8 @@ void corpus_mesh(const std::filesystem::path& path) {
   const hexproof::BaseComplex bc = hexproof::BaseComplex::build(topo, sing);
   const auto t0 = Clock::now();
   const hexproof::SheetDecomposition d(bc, hexproof::MetricProfile::kPaper);
-  std::printf("%-22s sheets %5zu  components %5zu  sheets+relations+main %.3f s  (%zu main)\n",
-              path.filename().c_str(), d.sheets().sheet_count(), bc.component_count(), seconds_since(t0), d.main().main.size());
+  std::printf("%-22s sheets %5zu  components %5zu  sheets+relations+main %.3f s  (%zu main)\n", path.filename().c_str(),
+              d.sheets().sheet_count(), bc.component_count(), seconds_since(t0), d.main().main.size());
 }
 
 }  // namespace

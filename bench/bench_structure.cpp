@@ -34,10 +34,10 @@ void measure(const std::string& name, const hexproof::HexMesh& mesh) {
   const hexproof::BaseComplex bc = hexproof::BaseComplex::build(topo, sing);
   const double bc_s = seconds_since(t0);
   const double per_million = (sing_s + bc_s) / (static_cast<double>(mesh.hex_count()) / 1e6);
-  std::printf("%-28s hexes %9zu  topology %6.3f s  singularities %6.3f s  base complex %6.3f s  "
-              "(%5.2f s per 1M hexes)  curves %zu  components %zu\n",
-              name.c_str(), mesh.hex_count(), topo_s, sing_s, bc_s, per_million, sing.curve_count(),
-              bc.component_count());
+  std::printf(
+      "%-28s hexes %9zu  topology %6.3f s  singularities %6.3f s  base complex %6.3f s  "
+      "(%5.2f s per 1M hexes)  curves %zu  components %zu\n",
+      name.c_str(), mesh.hex_count(), topo_s, sing_s, bc_s, per_million, sing.curve_count(), bc.component_count());
 }
 
 }  // namespace

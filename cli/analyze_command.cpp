@@ -10,23 +10,24 @@
 #include "cli/progress.h"
 #include "cli/validated_mesh.h"
 #include "reference/base_complex/base_complex.h"
+#include "reference/dual/fine_dual.h"
 #include "reference/export/structure_export.h"
 #include "reference/io/mesh_io.h"
-#include "reference/dual/fine_dual.h"
+#include "reference/mesh/errors.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
 #include "reference/sheets/sheet_decomposition.h"
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/analysable.h"
 #include "reference/topology/topology.h"
-#include "reference/mesh/errors.h"
 #include "validators/validate.h"
 
 namespace hexproof::cli {
 
 Command add_analyze_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("analyze", "Structure of a hex mesh: validation, singularity graph, base complex, dual "
-                                            "sheets and chords, base-complex sheets, relations, matrix, main sheets");
+  auto* cmd = app.add_subcommand("analyze",
+                                 "Structure of a hex mesh: validation, singularity graph, base complex, dual "
+                                 "sheets and chords, base-complex sheets, relations, matrix, main sheets");
   struct Args {
     std::string mesh, json, out, profile = "paper";
     bool progress = false, no_lists = false;
@@ -41,56 +42,57 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_flag("--no-lists", a->no_lists, "JSON with counts and per-sheet summaries only, no per-entity lists");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
-    Progress progress(a->progress);
-    const auto v = load_and_validate(a->mesh, progress);
-    const ReadResult& r = v->read;
-    const Topology& topo = v->topo;
-    const ValidationReport& validation = v->report;
-    nlohmann::json doc = v->json();
-    const bool to_stdout = a->json == "-";
-    try {
-      require_analysable(r.mesh, topo);
-    } catch (const InvalidMeshError& e) {
-      // Structure is not defined on this mesh: report why, with the validation that explains it.
-      doc["analysis"] = {{"done", false}, {"reason", e.what()}};
-      if (!a->json.empty()) write_json(doc, a->json);
-      if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(validation) << std::flush;
-      std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), e.what());
-      return 1;
-    }
-    progress.begin("singularities");
-    const SingularityGraph sing = SingularityGraph::build(topo);
-    progress.end();
-    progress.begin("base complex");
-    const BaseComplex bc = BaseComplex::build(topo, sing);
-    progress.end();
-    progress.begin("dual sheets and chords");
-    const FineDual dual = FineDual::build(topo);
-    progress.end();
-    progress.begin("base-complex sheets, relations, main sheets");
-    const SheetDecomposition sheets(bc, profile_from_name(a->profile));
-    progress.end();
-    if (!a->out.empty()) {
-      progress.begin("write " + a->out);
-      write_structure_files(r.mesh, topo, sing, bc, a->out);
-      progress.end();
-    }
-    if (!a->json.empty()) {
-      const bool lists = !a->no_lists;
-      doc["analysis"] = {{"done", true}};
-      doc["singularities"] = singularities_json(topo, sing, lists);
-      doc["base_complex"] = base_complex_json(topo, bc, lists);
-      doc["dual"] = dual_json(dual, lists);
-      add_sheet_sections(doc, sheets, lists);
-      write_json(doc, a->json);
-    }
-    if (!to_stdout) {
-      std::cout << "file: " << a->mesh << "\nmesh: " << r.mesh.vertex_count() << " vertices, " << r.mesh.hex_count()
-                << " hexes, " << (validation.valid() ? "valid" : "INVALID (see hexproof validate)") << "\n"
-                << structure_summary(topo, sing, bc) << sheets_summary(dual, sheets) << std::flush;
-    }
-    return validation.valid() ? 0 : 1;
-  }};
+            Progress progress(a->progress);
+            const auto v = load_and_validate(a->mesh, progress);
+            const ReadResult& r = v->read;
+            const Topology& topo = v->topo;
+            const ValidationReport& validation = v->report;
+            nlohmann::json doc = v->json();
+            const bool to_stdout = a->json == "-";
+            try {
+              require_analysable(r.mesh, topo);
+            } catch (const InvalidMeshError& e) {
+              // Structure is not defined on this mesh: report why, with the validation that explains it.
+              doc["analysis"] = {{"done", false}, {"reason", e.what()}};
+              if (!a->json.empty()) write_json(doc, a->json);
+              if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(validation) << std::flush;
+              std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), e.what());
+              return 1;
+            }
+            progress.begin("singularities");
+            const SingularityGraph sing = SingularityGraph::build(topo);
+            progress.end();
+            progress.begin("base complex");
+            const BaseComplex bc = BaseComplex::build(topo, sing);
+            progress.end();
+            progress.begin("dual sheets and chords");
+            const FineDual dual = FineDual::build(topo);
+            progress.end();
+            progress.begin("base-complex sheets, relations, main sheets");
+            const SheetDecomposition sheets(bc, profile_from_name(a->profile));
+            progress.end();
+            if (!a->out.empty()) {
+              progress.begin("write " + a->out);
+              write_structure_files(r.mesh, topo, sing, bc, a->out);
+              progress.end();
+            }
+            if (!a->json.empty()) {
+              const bool lists = !a->no_lists;
+              doc["analysis"] = {{"done", true}};
+              doc["singularities"] = singularities_json(topo, sing, lists);
+              doc["base_complex"] = base_complex_json(topo, bc, lists);
+              doc["dual"] = dual_json(dual, lists);
+              add_sheet_sections(doc, sheets, lists);
+              write_json(doc, a->json);
+            }
+            if (!to_stdout) {
+              std::cout << "file: " << a->mesh << "\nmesh: " << r.mesh.vertex_count() << " vertices, "
+                        << r.mesh.hex_count() << " hexes, "
+                        << (validation.valid() ? "valid" : "INVALID (see hexproof validate)") << "\n"
+                        << structure_summary(topo, sing, bc) << sheets_summary(dual, sheets) << std::flush;
+            }
+            return validation.valid() ? 0 : 1;
+          }};
 }
 
 }  // namespace hexproof::cli

@@ -8,20 +8,21 @@
 namespace hexproof::cli {
 
 Command add_convert_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("convert", "Convert a hex mesh between formats (.mesh, .vtk, .vtu, .ovm in; "
-                                            ".mesh, .vtk, .vtu out; any + .gz)");
+  auto* cmd = app.add_subcommand("convert",
+                                 "Convert a hex mesh between formats (.mesh, .vtk, .vtu, .ovm in; "
+                                 ".mesh, .vtk, .vtu out; any + .gz)");
   auto in = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("input", *in, "Mesh to read")->required();
   cmd->add_option("output", *out, "File to write; the format follows its extension")->required();
   return {cmd, [in, out]() {
-    format_from_name(*out);  // refuse an unknown output extension before reading anything
-    const ReadResult r = read_mesh(*in);
-    write_mesh(r.mesh, *out);
-    std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", out->c_str(), r.mesh.vertex_count(),
-                 r.mesh.hex_count());
-    return 0;
-  }};
+            format_from_name(*out);  // refuse an unknown output extension before reading anything
+            const ReadResult r = read_mesh(*in);
+            write_mesh(r.mesh, *out);
+            std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", out->c_str(), r.mesh.vertex_count(),
+                         r.mesh.hex_count());
+            return 0;
+          }};
 }
 
 }  // namespace hexproof::cli

@@ -132,27 +132,43 @@ Command add_generate_command(CLI::App& app) {
 
   auto* poly = cmd->add_subcommand("polycube", "Union of unit cubes, each split N x N x N, optionally padded");
   poly->add_option("--voxels", a->voxels, "Voxels as 'x,y,z;x,y,z;...'")->required();
-  poly->add_option("--subdiv", a->subdiv, "Subdivisions per cube edge")->check(CLI::Range(1u, 64u))->capture_default_str();
+  poly->add_option("--subdiv", a->subdiv, "Subdivisions per cube edge")
+      ->check(CLI::Range(1u, 64u))
+      ->capture_default_str();
   poly->add_flag("--pad", a->pad, "Add a padding layer under the whole boundary");
   output(poly);
 
-  auto* tet = cmd->add_subcommand("tetsplit", "A closed surface tetrahedralized with TetGen, each tet split into 4 hexes");
-  tet->add_option("--shape", a->shape, "Built-in surface")->check(CLI::IsMember({"sphere", "ellipsoid", "torus", "box-hole"}))
+  auto* tet =
+      cmd->add_subcommand("tetsplit", "A closed surface tetrahedralized with TetGen, each tet split into 4 hexes");
+  tet->add_option("--shape", a->shape, "Built-in surface")
+      ->check(CLI::IsMember({"sphere", "ellipsoid", "torus", "box-hole"}))
       ->capture_default_str();
   tet->add_option("--surface", a->surface, "A closed surface file instead (.off, .obj, .stl, read with CGAL)");
   tet->add_option("--max-volume", a->max_volume, "TetGen volume bound (0: none)")->check(CLI::NonNegativeNumber);
   tet->add_option("--quality", a->quality, "TetGen radius-edge bound (0: no quality refinement)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   output(tet);
 
-  auto* sweep = cmd->add_subcommand("sweep", "Revolve an M x M square around the z axis (optionally with quarter turns), "
-                                             "or extrude a K-gon fan (--fan K) along z");
-  sweep->add_option("--cross-section", a->cross, "Cells per side of the square cross-section")->check(CLI::Range(1u, 256u))->capture_default_str();
-  sweep->add_option("--steps", a->steps, "Steps around the loop")->check(CLI::Range(3u, 100000u))->capture_default_str();
-  sweep->add_option("--quarter-turns", a->quarter_turns, "Quarter turns of the cross-section over the loop (1: a "
-                                                         "self-intersecting sheet, 2: Moebius sheets)")->capture_default_str();
-  sweep->add_option("--fan", a->fan, "Extrude a K-gon split into K quads instead (centre valence K)")->check(CLI::Range(3u, 64u));
-  sweep->add_option("--layers", a->layers, "Layers of the extrusion")->check(CLI::Range(1u, 100000u))->capture_default_str();
+  auto* sweep = cmd->add_subcommand("sweep",
+                                    "Revolve an M x M square around the z axis (optionally with quarter turns), "
+                                    "or extrude a K-gon fan (--fan K) along z");
+  sweep->add_option("--cross-section", a->cross, "Cells per side of the square cross-section")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
+  sweep->add_option("--steps", a->steps, "Steps around the loop")
+      ->check(CLI::Range(3u, 100000u))
+      ->capture_default_str();
+  sweep
+      ->add_option("--quarter-turns", a->quarter_turns,
+                   "Quarter turns of the cross-section over the loop (1: a "
+                   "self-intersecting sheet, 2: Moebius sheets)")
+      ->capture_default_str();
+  sweep->add_option("--fan", a->fan, "Extrude a K-gon split into K quads instead (centre valence K)")
+      ->check(CLI::Range(3u, 64u));
+  sweep->add_option("--layers", a->layers, "Layers of the extrusion")
+      ->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
   output(sweep);
 
   auto* pil = cmd->add_subcommand("pillow", "Insert a sheet around a shrink set of hexes (--all: padding)");
@@ -176,26 +192,32 @@ Command add_generate_command(CLI::App& app) {
   auto* per = cmd->add_subcommand("perturb", "Random vertex jitter that keeps every hex untangled");
   input(per);
   per->add_option("--amplitude", a->amplitude, "Largest move, as a fraction of the shortest edge at the vertex")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   per->add_option("--seed", a->seed, "Seed (same seed, same bytes)")->capture_default_str();
   output(per);
 
   auto* mir = cmd->add_subcommand("mirror", "Reflect in a coordinate plane (hexes renumbered to stay positive)");
   input(mir);
-  mir->add_option("--axis", a->axis, "Normal of the mirror plane")->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
+  mir->add_option("--axis", a->axis, "Normal of the mirror plane")
+      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->capture_default_str();
   output(mir);
 
   return {cmd, [a, cmd]() {
-    for (auto* sub : cmd->get_subcommands()) a->kind = sub->get_name();
-    if (a->kind == "pillow" && !a->all && a->hexes.empty()) throw std::invalid_argument("pillow needs --all or --hexes");
-    if (a->kind == "dice" && !a->all && a->edge.empty()) throw std::invalid_argument("dice needs --all or --edge A,B");
-    if (a->kind == "polycube" && a->voxels.empty()) throw std::invalid_argument("polycube needs --voxels");
-    format_from_name(a->out);
-    const HexMesh m = make(*a);
-    write_mesh(m, a->out);
-    std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", a->out.c_str(), m.vertex_count(), m.hex_count());
-    return 0;
-  }};
+            for (auto* sub : cmd->get_subcommands()) a->kind = sub->get_name();
+            if (a->kind == "pillow" && !a->all && a->hexes.empty())
+              throw std::invalid_argument("pillow needs --all or --hexes");
+            if (a->kind == "dice" && !a->all && a->edge.empty())
+              throw std::invalid_argument("dice needs --all or --edge A,B");
+            if (a->kind == "polycube" && a->voxels.empty()) throw std::invalid_argument("polycube needs --voxels");
+            format_from_name(a->out);
+            const HexMesh m = make(*a);
+            write_mesh(m, a->out);
+            std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", a->out.c_str(), m.vertex_count(),
+                         m.hex_count());
+            return 0;
+          }};
 }
 
 }  // namespace hexproof::cli

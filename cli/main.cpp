@@ -13,9 +13,10 @@ constexpr int kExitUnreadable = 2;
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"hexproof: analyse hexahedral meshes and check them against the constraints every "
-               "valid hex mesh satisfies.\nExit codes: 0 valid / success, 1 mesh read but invalid, "
-               "2 unreadable input or bad usage."};
+  CLI::App app{
+      "hexproof: analyse hexahedral meshes and check them against the constraints every "
+      "valid hex mesh satisfies.\nExit codes: 0 valid / success, 1 mesh read but invalid, "
+      "2 unreadable input or bad usage."};
   app.set_version_flag("--version", "hexproof 0.1.0");
   app.require_subcommand(1);
   const hexproof::cli::Command commands[] = {

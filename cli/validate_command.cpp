@@ -12,8 +12,9 @@
 namespace hexproof::cli {
 
 Command add_validate_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("validate", "Check a hex mesh: combinatorial validity, Mitchell's conditions, "
-                                             "boundary manifoldness, orientation, Jacobians");
+  auto* cmd = app.add_subcommand("validate",
+                                 "Check a hex mesh: combinatorial validity, Mitchell's conditions, "
+                                 "boundary manifoldness, orientation, Jacobians");
   struct Args {
     std::string mesh, json;
     bool progress = false;
@@ -23,12 +24,12 @@ Command add_validate_command(CLI::App& app) {
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
-    Progress progress(a->progress);
-    const auto v = load_and_validate(a->mesh, progress);
-    if (!a->json.empty()) write_json(v->json(), a->json);
-    if (a->json != "-") std::cout << "file: " << a->mesh << "\n" << format_summary(v->report) << std::flush;
-    return v->report.valid() ? 0 : 1;
-  }};
+            Progress progress(a->progress);
+            const auto v = load_and_validate(a->mesh, progress);
+            if (!a->json.empty()) write_json(v->json(), a->json);
+            if (a->json != "-") std::cout << "file: " << a->mesh << "\n" << format_summary(v->report) << std::flush;
+            return v->report.valid() ? 0 : 1;
+          }};
 }
 
 }  // namespace hexproof::cli

@@ -14,7 +14,9 @@ using u32 = std::uint32_t;
 struct P3 {
   double x, y, z;
 };
-P3 lerp(const P3& a, const P3& b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)}; }
+P3 lerp(const P3& a, const P3& b, double t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+}
 
 }  // namespace
 
@@ -23,9 +25,11 @@ std::uint32_t sheet_of_edge(const HexMesh& mesh, std::uint32_t a, std::uint32_t 
   const FineDual dual = FineDual::build(topo);
   for (u32 e = 0; e < topo.edge_count(); ++e) {
     const auto v = topo.edge_vertices(EdgeId(e));
-    if ((v[0].value == a && v[1].value == b) || (v[0].value == b && v[1].value == a)) return dual.sheet_of_edge(EdgeId(e));
+    if ((v[0].value == a && v[1].value == b) || (v[0].value == b && v[1].value == a))
+      return dual.sheet_of_edge(EdgeId(e));
   }
-  throw std::invalid_argument("vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not joined by an edge");
+  throw std::invalid_argument("vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                              " are not joined by an edge");
 }
 
 HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_t>& diced_in) {
@@ -64,7 +68,8 @@ HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_
     for (u32 j = 1; j < face_nv[f]; ++j) {
       for (u32 i = 1; i < face_nu[f]; ++i) {
         const double s = static_cast<double>(i) / face_nu[f], t = static_cast<double>(j) / face_nv[f];
-        const P3 p = lerp(lerp(point(c[0].value), point(c[1].value), s), lerp(point(c[3].value), point(c[2].value), s), t);
+        const P3 p =
+            lerp(lerp(point(c[0].value), point(c[1].value), s), lerp(point(c[3].value), point(c[2].value), s), t);
         out.add_vertex(p.x, p.y, p.z);
       }
     }
@@ -89,7 +94,8 @@ HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_
     for (u32 z = 1; z < n[2]; ++z)
       for (u32 y = 1; y < n[1]; ++y)
         for (u32 x = 1; x < n[0]; ++x) {
-          const double s = static_cast<double>(x) / n[0], t = static_cast<double>(y) / n[1], r = static_cast<double>(z) / n[2];
+          const double s = static_cast<double>(x) / n[0], t = static_cast<double>(y) / n[1],
+                       r = static_cast<double>(z) / n[2];
           const P3 bottom = lerp(lerp(corner[0], corner[1], s), lerp(corner[3], corner[2], s), t);
           const P3 top = lerp(lerp(corner[4], corner[5], s), lerp(corner[7], corner[6], s), t);
           const P3 p = lerp(bottom, top, r);
@@ -152,9 +158,9 @@ HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_
           }
       };
       int o1 = 0, o2 = 0, u1 = 0, u2 = 0, w1 = 0, w2 = 0;  // (axis a1, axis a2) corner coordinates
-      local_corner(g[0].value, o1, o2);  // canonical origin
-      local_corner(g[1].value, u1, u2);  // canonical u = 1
-      local_corner(g[3].value, w1, w2);  // canonical v = 1
+      local_corner(g[0].value, o1, o2);                    // canonical origin
+      local_corner(g[1].value, u1, u2);                    // canonical u = 1
+      local_corner(g[3].value, w1, w2);                    // canonical v = 1
       // Fractions along the local axes, then onto the canonical ones.
       const u32 p1 = c[a1], p2 = c[a2];
       // Steps from the origin towards a neighbouring corner, along the axis in which they differ.

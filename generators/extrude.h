@@ -12,8 +12,8 @@
 namespace hexproof {
 
 struct QuadMesh2 {
-  std::vector<double> xy;                            // 2 per point
-  std::vector<std::array<std::uint32_t, 4>> quads;   // counter-clockwise seen from +z
+  std::vector<double> xy;                           // 2 per point
+  std::vector<std::array<std::uint32_t, 4>> quads;  // counter-clockwise seen from +z
 };
 
 // `layers` >= 1 layers of height `height` each. Vertex (p, l) gets id l * points + p; hex

@@ -23,8 +23,8 @@ HexMesh make_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz) {
   for (std::uint32_t k = 0; k < nz; ++k) {
     for (std::uint32_t j = 0; j < ny; ++j) {
       for (std::uint32_t i = 0; i < nx; ++i) {
-        m.add_hex({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-                   id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+        m.add_hex({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+                   id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
       }
     }
   }

@@ -11,7 +11,7 @@
 namespace hexproof {
 
 struct TriangleSurface {
-  std::vector<double> points;                         // 3 per point
+  std::vector<double> points;                           // 3 per point
   std::vector<std::array<std::uint32_t, 3>> triangles;  // outward, counter-clockwise
 };
 

@@ -83,10 +83,12 @@ HexMesh split_tets(const std::vector<double>& points, const std::vector<u32>& te
     m.add_vertex(c[0], c[1], c[2]);
   }
   auto mid = [&](u32 a, u32 b) {
-    return edge_base + static_cast<u32>(std::lower_bound(edge_keys.begin(), edge_keys.end(), edge_key(a, b)) - edge_keys.begin());
+    return edge_base +
+           static_cast<u32>(std::lower_bound(edge_keys.begin(), edge_keys.end(), edge_key(a, b)) - edge_keys.begin());
   };
   auto cen = [&](u32 a, u32 b, u32 c) {
-    return face_base + static_cast<u32>(std::lower_bound(face_keys.begin(), face_keys.end(), face_key(a, b, c)) - face_keys.begin());
+    return face_base + static_cast<u32>(std::lower_bound(face_keys.begin(), face_keys.end(), face_key(a, b, c)) -
+                                        face_keys.begin());
   };
   // Even permutations putting each corner first keep the orientation positive.
   static constexpr int kCorners[4][4] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 1, 0, 2}};

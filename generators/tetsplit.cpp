@@ -52,7 +52,8 @@ HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
   std::vector<double> points(out.pointlist, out.pointlist + 3 * out.numberofpoints);
   std::vector<std::uint32_t> tets(4 * static_cast<std::size_t>(out.numberoftetrahedra));
   for (std::size_t t = 0; t < static_cast<std::size_t>(out.numberoftetrahedra); ++t) {
-    for (int k = 0; k < 4; ++k) tets[4 * t + k] = static_cast<std::uint32_t>(out.tetrahedronlist[t * out.numberofcorners + k]);
+    for (int k = 0; k < 4; ++k)
+      tets[4 * t + k] = static_cast<std::uint32_t>(out.tetrahedronlist[t * out.numberofcorners + k]);
   }
   return split_tets(points, tets);
 }

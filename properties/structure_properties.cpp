@@ -14,7 +14,8 @@ std::string components_partition_hexes(const Topology& topo, const BaseComplex& 
   std::vector<std::uint32_t> seen(topo.hex_count(), 0);
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
     for (HexId h : bc.component_hexes(c)) {
-      if (bc.component_of_hex(h) != c) return "hex " + str(h.value) + " listed in component " + str(c) + " but mapped elsewhere";
+      if (bc.component_of_hex(h) != c)
+        return "hex " + str(h.value) + " listed in component " + str(c) + " but mapped elsewhere";
       ++seen[h.value];
     }
   }
@@ -30,7 +31,8 @@ std::string patches_have_consistent_sides(const Topology& topo, const BaseComple
     const auto sides = bc.patch_components(p);
     for (FaceId f : bc.patch_faces(p)) {
       ++faces;
-      if (bc.patch_of_face(f) != p) return "face " + str(f.value) + " listed in patch " + str(p) + " but mapped elsewhere";
+      if (bc.patch_of_face(f) != p)
+        return "face " + str(f.value) + " listed in patch " + str(p) + " but mapped elsewhere";
       const auto hf = topo.face_halffaces(f);
       std::array<std::uint32_t, 2> s = {bc.component_of_hex(hf[0].hex()),
                                         hf.size() == 2 ? bc.component_of_hex(hf[1].hex()) : BaseComplex::kBoundarySide};
@@ -38,9 +40,11 @@ std::string patches_have_consistent_sides(const Topology& topo, const BaseComple
       if (s != sides) return "patch " + str(p) + " has other sides at face " + str(f.value);
     }
   }
-  if (faces != bc.complex_face_count()) return "patches hold " + str(faces) + " faces, the complex " + str(bc.complex_face_count());
+  if (faces != bc.complex_face_count())
+    return "patches hold " + str(faces) + " faces, the complex " + str(bc.complex_face_count());
   for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (topo.face_on_boundary(FaceId(f)) && !bc.face_in_complex(FaceId(f))) return "boundary face " + str(f) + " not in the complex";
+    if (topo.face_on_boundary(FaceId(f)) && !bc.face_in_complex(FaceId(f)))
+      return "boundary face " + str(f) + " not in the complex";
   }
   return {};
 }
@@ -73,7 +77,8 @@ std::string euler_identity_on_cell_complexes(const Topology& topo, const BaseCom
                         static_cast<std::int64_t>(topo.face_count()) - static_cast<std::int64_t>(topo.hex_count());
   const auto bc_chi = static_cast<std::int64_t>(bc.corner_count()) - static_cast<std::int64_t>(bc.link_count()) +
                       static_cast<std::int64_t>(bc.patch_count()) - static_cast<std::int64_t>(bc.component_count());
-  if (mesh_chi != bc_chi) return "V_B - E_B + F_B - H_B = " + std::to_string(bc_chi) + " but the mesh has " + std::to_string(mesh_chi);
+  if (mesh_chi != bc_chi)
+    return "V_B - E_B + F_B - H_B = " + std::to_string(bc_chi) + " but the mesh has " + std::to_string(mesh_chi);
   return {};
 }
 
@@ -84,10 +89,12 @@ std::string singular_curves_are_uniform_chains(const Topology& topo, const Singu
     for (std::size_t i = 0; i < edges.size(); ++i) {
       if (!sing.edge_irregular(edges[i])) return "curve " + str(c) + " has a regular edge";
       if (topo.edge_valence(edges[i]) != sing.curve(c).valence) return "curve " + str(c) + " mixes valences";
-      if (topo.edge_on_boundary(edges[i]) != sing.curve(c).on_boundary) return "curve " + str(c) + " mixes boundary status";
+      if (topo.edge_on_boundary(edges[i]) != sing.curve(c).on_boundary)
+        return "curve " + str(c) + " mixes boundary status";
       const auto ends = topo.edge_vertices(edges[i]);
       const VertexId a = verts[i], b = verts[(i + 1) % verts.size()];
-      if (!((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a))) return "curve " + str(c) + " is not a chain";
+      if (!((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)))
+        return "curve " + str(c) + " is not a chain";
     }
     for (std::size_t i = 1; i + 1 < verts.size(); ++i) {
       if (sing.vertex_singular(verts[i])) return "curve " + str(c) + " passes through a singular vertex";
@@ -100,7 +107,8 @@ std::string chords_lie_on_their_two_sheets(const Topology& topo, const FineDual&
   for (std::uint32_t h = 0; h < topo.hex_count(); ++h) {
     for (int a = 0; a < 3; ++a) {
       const std::uint32_t c = dual.chord_of_slot(HexId(h), a);
-      std::array<std::uint32_t, 2> s = {dual.sheet_of_slot(HexId(h), (a + 1) % 3), dual.sheet_of_slot(HexId(h), (a + 2) % 3)};
+      std::array<std::uint32_t, 2> s = {dual.sheet_of_slot(HexId(h), (a + 1) % 3),
+                                        dual.sheet_of_slot(HexId(h), (a + 2) % 3)};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
       if (dual.chord(c).sheets != s) return "chord " + str(c) + " leaves its sheets at hex " + str(h);
     }
@@ -120,8 +128,10 @@ std::string sheets_closed_or_reach_boundary(const Topology& topo, const FineDual
     if (topo.edge_on_boundary(EdgeId(e))) has_boundary[dual.sheet_of_edge(EdgeId(e))] = 1;
   }
   for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
-    if (dual.sheet(s).closed == (has_boundary[s] != 0)) return "sheet " + str(s) + ": closed flag disagrees with its edges";
-    if (has_boundary[s] && dual.sheet(s).boundary_loops == 0) return "sheet " + str(s) + " meets the boundary in no loop";
+    if (dual.sheet(s).closed == (has_boundary[s] != 0))
+      return "sheet " + str(s) + ": closed flag disagrees with its edges";
+    if (has_boundary[s] && dual.sheet(s).boundary_loops == 0)
+      return "sheet " + str(s) + " meets the boundary in no loop";
   }
   return {};
 }

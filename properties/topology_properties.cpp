@@ -20,9 +20,8 @@ std::string fans_chain(const HexMesh& mesh, const Topology& topo) {
   for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
     for (int e = 0; e < 12; ++e) {
       const auto fan = topo.edge_fan(topo.hex_edge(HexId(h), e));
-      const bool found = std::any_of(fan.begin(), fan.end(), [&](FanSlot s) {
-        return s.hex().value == h && s.local_edge() == e;
-      });
+      const bool found =
+          std::any_of(fan.begin(), fan.end(), [&](FanSlot s) { return s.hex().value == h && s.local_edge() == e; });
       if (!found) return "hex " + std::to_string(h) + " edge " + std::to_string(e) + " not in its fan";
     }
   }

@@ -132,9 +132,10 @@ std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, co
 
 void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
   CheckResult edges = CheckResult::make("boundary_edge_not_in_two_faces", "edge",
-                                              "A boundary edge lies in a number of boundary faces other than two.");
-  CheckResult vertices = CheckResult::make("boundary_vertex_not_one_cycle", "vertex",
-                                              "The boundary faces around a boundary vertex form two or more cycles (a pinched vertex).");
+                                        "A boundary edge lies in a number of boundary faces other than two.");
+  CheckResult vertices =
+      CheckResult::make("boundary_vertex_not_one_cycle", "vertex",
+                        "The boundary faces around a boundary vertex form two or more cycles (a pinched vertex).");
 
   std::vector<u32> faces;
   for (std::size_t e = 0; e < topo.edge_count(); ++e) {

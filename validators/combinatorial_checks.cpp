@@ -38,8 +38,8 @@ std::array<u32, 4> halfface_cycle(const HexMesh& mesh, HalfFace hf) {
 }
 
 // Is the link of v (gathered in `star`) a sphere (no boundary) or a disk (with boundary)?
-bool link_is_sphere_or_disk(const validators::VertexStar& star, const Topology& topo,
-                            validators::SmallUnionFind& uf, std::vector<u32>& first_triangle_of_edge) {
+bool link_is_sphere_or_disk(const validators::VertexStar& star, const Topology& topo, validators::SmallUnionFind& uf,
+                            std::vector<u32>& first_triangle_of_edge) {
   const auto triangles = star.triangles();
   const auto edges = star.link_edges();
   bool has_boundary = false;
@@ -81,20 +81,21 @@ std::int64_t volume_euler_characteristic(const Topology& topo) {
 
 void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
   CheckResult repeated = CheckResult::make("hex_repeated_vertex", "hex", "A hex lists the same vertex at two corners.");
-  CheckResult overused = CheckResult::make("face_shared_by_more_than_two_hexes", "face",
-                                    "A face is used by three or more hexes.");
+  CheckResult overused =
+      CheckResult::make("face_shared_by_more_than_two_hexes", "face", "A face is used by three or more hexes.");
   CheckResult hex_doublet = CheckResult::make("hex_doublet", "hex", "Two hexes share two or more faces.");
   CheckResult interior_doublet = CheckResult::make("interior_face_doublet", "face",
-                                            "Two faces, not both on the boundary, share two or more edges.");
-  CheckResult boundary_doublet = CheckResult::make("boundary_face_doublet", "face",
-                                            "Two boundary faces share two or more edges.");
-  CheckResult link = CheckResult::make("vertex_link_not_sphere_or_disk", "vertex",
-                                "The link of an interior vertex is not a sphere, or of a boundary vertex not a disk.");
+                                                   "Two faces, not both on the boundary, share two or more edges.");
+  CheckResult boundary_doublet =
+      CheckResult::make("boundary_face_doublet", "face", "Two boundary faces share two or more edges.");
+  CheckResult link =
+      CheckResult::make("vertex_link_not_sphere_or_disk", "vertex",
+                        "The link of an interior vertex is not a sphere, or of a boundary vertex not a disk.");
   CheckResult orientation = CheckResult::make("inconsistent_orientation", "face",
-                                       "The two hexes at an interior face do not run through its vertices in "
-                                       "opposite cyclic order.");
-  CheckResult unreferenced = CheckResult::make("unreferenced_vertex", "vertex", "A vertex is used by no hex.",
-                                        Severity::kWarning);
+                                              "The two hexes at an interior face do not run through its vertices in "
+                                              "opposite cyclic order.");
+  CheckResult unreferenced =
+      CheckResult::make("unreferenced_vertex", "vertex", "A vertex is used by no hex.", Severity::kWarning);
 
   // Hexes: repeated vertices, and neighbours met across two or more faces.
   std::vector<u32> neighbours;
@@ -160,8 +161,8 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
   for (u32 f : boundary_doublet_faces) boundary_doublet.add(f);
 
   report.euler_volume = volume_euler_characteristic(topo);
-  for (CheckResult* c : {&repeated, &overused, &hex_doublet, &interior_doublet, &boundary_doublet, &link,
-                         &orientation, &unreferenced}) {
+  for (CheckResult* c :
+       {&repeated, &overused, &hex_doublet, &interior_doublet, &boundary_doublet, &link, &orientation, &unreferenced}) {
     report.checks.push_back(std::move(*c));
   }
 }

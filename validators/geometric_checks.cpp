@@ -103,12 +103,13 @@ HexGeometry hex_geometry(const std::array<Point3, 8>& p) {
 std::span<const double> scaled_jacobian_bin_edges() { return kBinEdges; }
 
 void add_geometric_checks(const HexMesh& mesh, ValidationReport& report) {
-  CheckResult non_finite = CheckResult::make("non_finite_coordinate", "vertex",
-                                              "A vertex used by a hex has an infinite or NaN coordinate; its hexes get no geometry.");
+  CheckResult non_finite =
+      CheckResult::make("non_finite_coordinate", "vertex",
+                        "A vertex used by a hex has an infinite or NaN coordinate; its hexes get no geometry.");
   CheckResult inverted = CheckResult::make("inverted_hex", "hex",
-                                              "A corner tetrahedron of the hex is negatively oriented (exact predicate).");
-  CheckResult degenerate = CheckResult::make("degenerate_hex", "hex",
-                                              "No corner tetrahedron is negative but one is exactly flat (exact predicate).");
+                                           "A corner tetrahedron of the hex is negatively oriented (exact predicate).");
+  CheckResult degenerate = CheckResult::make(
+      "degenerate_hex", "hex", "No corner tetrahedron is negative but one is exactly flat (exact predicate).");
 
   // Per vertex: 0 finite, 1 non-finite, 2 non-finite and used by a hex (reported).
   std::vector<std::uint8_t> bad_vertex(mesh.vertex_count(), 0);

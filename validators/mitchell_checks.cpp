@@ -20,25 +20,27 @@ bool all_distinct(std::array<u32, N> a) {
 }  // namespace
 
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
-  CheckResult m1 = CheckResult::make("mitchell_1_edge_has_two_distinct_vertices", "edge",
-                              "An edge joins a vertex to itself (dual: a 2-cell not between two distinct 3-cells).");
-  CheckResult m2 = CheckResult::make("mitchell_2_every_vertex_in_a_hex", "vertex",
-                              "A vertex lies in no hex (dual: a 3-cell containing no 2-cell).", Severity::kWarning);
+  CheckResult m1 =
+      CheckResult::make("mitchell_1_edge_has_two_distinct_vertices", "edge",
+                        "An edge joins a vertex to itself (dual: a 2-cell not between two distinct 3-cells).");
+  CheckResult m2 =
+      CheckResult::make("mitchell_2_every_vertex_in_a_hex", "vertex",
+                        "A vertex lies in no hex (dual: a 3-cell containing no 2-cell).", Severity::kWarning);
   CheckResult m3 = CheckResult::make("mitchell_3_interior_face_in_two_distinct_hexes", "face",
-                              "An interior face is not in exactly two distinct hexes (dual: a chord segment "
-                              "without two distinct centroids).");
+                                     "An interior face is not in exactly two distinct hexes (dual: a chord segment "
+                                     "without two distinct centroids).");
   CheckResult m4 = CheckResult::make("mitchell_4_boundary_star_is_one_disk", "vertex",
-                              "The boundary faces at a boundary vertex do not form one cycle (dual: a cell "
-                              "containing more than one surface cell of one dimension lower).");
+                                     "The boundary faces at a boundary vertex do not form one cycle (dual: a cell "
+                                     "containing more than one surface cell of one dimension lower).");
   CheckResult m5 = CheckResult::make("mitchell_5_face_has_four_distinct_edges", "face",
-                              "A face does not have four distinct edges (dual: a chord segment not in four "
-                              "distinct 2-cells).");
+                                     "A face does not have four distinct edges (dual: a chord segment not in four "
+                                     "distinct 2-cells).");
   CheckResult m6 = CheckResult::make("mitchell_6_hex_has_six_distinct_faces", "hex",
-                              "A hex does not have six distinct faces (dual: a centroid not in six paired chord "
-                              "segments).");
+                                     "A hex does not have six distinct faces (dual: a centroid not in six paired chord "
+                                     "segments).");
   CheckResult m7 = CheckResult::make("mitchell_7_vertex_pair_has_one_edge_fan", "edge",
-                              "The hexes around the vertex pair of an edge do not form one fan, so the pair is "
-                              "joined by two or more edges (dual: two 3-cells sharing two or more 2-cells).");
+                                     "The hexes around the vertex pair of an edge do not form one fan, so the pair is "
+                                     "joined by two or more edges (dual: two 3-cells sharing two or more 2-cells).");
 
   for (std::size_t e = 0; e < topo.edge_count(); ++e) {
     const auto ends = topo.edge_vertices(EdgeId(static_cast<u32>(e)));

@@ -43,8 +43,8 @@ ValidationReport validate(const HexMesh& mesh, const Topology& topo, const Valid
 std::string format_summary(const ValidationReport& r) {
   std::ostringstream out;
   out << "mesh: " << r.hexes << ' ' << plural("hex", r.hexes) << ", " << r.vertices << ' '
-      << plural("vertex", r.vertices) << ", " << r.faces << ' ' << plural("face", r.faces) << ", " << r.edges
-      << ' ' << plural("edge", r.edges) << ", " << r.boundary_faces << " boundary " << plural("face", r.boundary_faces)
+      << plural("vertex", r.vertices) << ", " << r.faces << ' ' << plural("face", r.faces) << ", " << r.edges << ' '
+      << plural("edge", r.edges) << ", " << r.boundary_faces << " boundary " << plural("face", r.boundary_faces)
       << '\n';
   std::size_t failed = 0, warnings = 0;
   for (const CheckResult& c : r.checks) {
@@ -85,7 +85,8 @@ std::string format_summary(const ValidationReport& r) {
   out << "  scaled Jacobian histogram:\n";
   for (std::size_t i = 0; i < q.histogram.size() && i + 1 < q.histogram_edges.size(); ++i) {
     std::ostringstream bin;
-    bin << '[' << q.histogram_edges[i] << ", " << q.histogram_edges[i + 1] << (i + 2 == q.histogram_edges.size() ? ']' : ')');
+    bin << '[' << q.histogram_edges[i] << ", " << q.histogram_edges[i + 1]
+        << (i + 2 == q.histogram_edges.size() ? ']' : ')');
     out << "    " << bin.str();
     for (std::size_t pad = bin.str().size(); pad < 14; ++pad) out << ' ';
     out << q.histogram[i] << '\n';

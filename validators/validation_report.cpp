@@ -18,24 +18,34 @@ const CheckResult* ValidationReport::find(const std::string& name) const {
 
 const char* severity_name(Severity s) {
   switch (s) {
-    case Severity::kError: return "error";
-    case Severity::kWarning: return "warning";
-    case Severity::kInfo: return "info";
+    case Severity::kError:
+      return "error";
+    case Severity::kWarning:
+      return "warning";
+    case Severity::kInfo:
+      return "info";
   }
   return "error";
 }
 
 nlohmann::json to_json(const ValidationReport& r) {
   nlohmann::json j;
-  j["mesh"] = {{"vertices", r.vertices}, {"hexes", r.hexes}, {"faces", r.faces},
-               {"edges", r.edges}, {"boundary_faces", r.boundary_faces}};
+  j["mesh"] = {{"vertices", r.vertices},
+               {"hexes", r.hexes},
+               {"faces", r.faces},
+               {"edges", r.edges},
+               {"boundary_faces", r.boundary_faces}};
   j["valid"] = r.valid();
   j["euler"] = {{"volume", r.euler_volume}, {"boundary_components", r.euler_boundary}};
   nlohmann::json checks = nlohmann::json::array();
   for (const CheckResult& c : r.checks) {
-    checks.push_back({{"name", c.name}, {"description", c.description},
-                      {"severity", severity_name(c.severity)}, {"element", c.element},
-                      {"count", c.count}, {"examples", c.examples}, {"passed", !c.failed()}});
+    checks.push_back({{"name", c.name},
+                      {"description", c.description},
+                      {"severity", severity_name(c.severity)},
+                      {"element", c.element},
+                      {"count", c.count},
+                      {"examples", c.examples},
+                      {"passed", !c.failed()}});
   }
   j["checks"] = checks;
   // Derived lists for scripts that only want names.

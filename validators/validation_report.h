@@ -18,8 +18,8 @@ struct CheckResult {
   std::string name;         // stable identifier, e.g. "face_shared_by_more_than_two_hexes"
   std::string description;  // one sentence for people
   Severity severity = Severity::kError;
-  std::string element;      // what `examples` are ids of: "hex", "face", "edge", "vertex", ...
-  std::uint64_t count = 0;  // how many offending elements
+  std::string element;                  // what `examples` are ids of: "hex", "face", "edge", "vertex", ...
+  std::uint64_t count = 0;              // how many offending elements
   std::vector<std::uint64_t> examples;  // the first offending ids (at most kMaxExamples)
 
   static constexpr std::size_t kMaxExamples = 10;
@@ -47,12 +47,12 @@ struct QualityStats {
   double min_scaled_jacobian = 0;
   double mean_scaled_jacobian = 0;
   double max_scaled_jacobian = 0;
-  std::uint64_t inverted = 0;        // hexes with a negative corner tetrahedron (exact sign)
-  std::uint64_t degenerate = 0;      // hexes with a zero-volume corner tetrahedron (exact)
-  double min_corner_jacobian = 0;    // smallest corner determinant (not normalised)
-  double untangling_objective = 0;   // 0.5 * sum(|a| - a) over corner determinants
-  std::vector<double> histogram_edges;    // bin edges of the scaled Jacobian histogram
-  std::vector<std::uint64_t> histogram;   // counts, one fewer than edges
+  std::uint64_t inverted = 0;            // hexes with a negative corner tetrahedron (exact sign)
+  std::uint64_t degenerate = 0;          // hexes with a zero-volume corner tetrahedron (exact)
+  double min_corner_jacobian = 0;        // smallest corner determinant (not normalised)
+  double untangling_objective = 0;       // 0.5 * sum(|a| - a) over corner determinants
+  std::vector<double> histogram_edges;   // bin edges of the scaled Jacobian histogram
+  std::vector<std::uint64_t> histogram;  // counts, one fewer than edges
 };
 
 struct ValidationReport {
@@ -61,8 +61,8 @@ struct ValidationReport {
   std::uint64_t faces = 0;
   std::uint64_t edges = 0;
   std::uint64_t boundary_faces = 0;
-  std::int64_t euler_volume = 0;               // V - E + F - H, V = vertices used by a hex
-  std::vector<std::int64_t> euler_boundary;    // V - E + F of each boundary surface component
+  std::int64_t euler_volume = 0;             // V - E + F - H, V = vertices used by a hex
+  std::vector<std::int64_t> euler_boundary;  // V - E + F of each boundary surface component
   std::vector<CheckResult> checks;
   QualityStats quality;
 

@@ -14,7 +14,8 @@ constexpr CornerTables make_corner_tables() {
     for (int k = 0; k < 3; ++k) {
       for (int e = 0; e < 12; ++e) {
         const auto& ev = cell::kEdgeVertices[e];
-        if ((ev[0] == c && ev[1] == n[k]) || (ev[1] == c && ev[0] == n[k])) t.edges[c][k] = static_cast<std::uint8_t>(e);
+        if ((ev[0] == c && ev[1] == n[k]) || (ev[1] == c && ev[0] == n[k]))
+          t.edges[c][k] = static_cast<std::uint8_t>(e);
       }
       for (int f = 0; f < 6; ++f) {
         int found = 0;

@@ -73,17 +73,19 @@ void push_unique_row(Csr<u32>& csr, std::vector<u32>& v) {
 
 const char* component_kind_name(ComponentKind k) {
   switch (k) {
-    case ComponentKind::kCube: return "cube";
-    case ComponentKind::kRing: return "ring";
-    case ComponentKind::kOther: return "other";
+    case ComponentKind::kCube:
+      return "cube";
+    case ComponentKind::kRing:
+      return "ring";
+    case ComponentKind::kOther:
+      return "other";
   }
   return "other";
 }
 
 BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sing) {
   BaseComplex bc;
-  const std::size_t nv = topo.vertex_count(), ne = topo.edge_count(), nf = topo.face_count(),
-                    nh = topo.hex_count();
+  const std::size_t nv = topo.vertex_count(), ne = topo.edge_count(), nf = topo.face_count(), nh = topo.hex_count();
 
   // Faces of the complex.
   bc.separation_ = trace_separation_faces(topo, sing);
@@ -244,7 +246,8 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
         const int le1 = cell::kFaceEdges[f1][side];
         const EdgeId e = topo.hex_edge(HexId(h1), le1);
         for (int le2 = 0; le2 < 12; ++le2) {
-          if (topo.hex_edge(HexId(h2), le2) == e) uf.unite(3 * h1 + cell::edge_axis(le1), 3 * h2 + cell::edge_axis(le2));
+          if (topo.hex_edge(HexId(h2), le2) == e)
+            uf.unite(3 * h1 + cell::edge_axis(le1), 3 * h2 + cell::edge_axis(le2));
         }
       }
     }

@@ -39,7 +39,7 @@ struct ComponentInfo {
   std::uint32_t directions = 0;  // parameter directions found (3 for a block or plain ring)
   bool touches_itself = false;   // some patch has this component on both sides
   ComponentKind kind = ComponentKind::kOther;
-  std::string reason;            // why kind is kOther
+  std::string reason;  // why kind is kOther
 };
 
 class BaseComplex {

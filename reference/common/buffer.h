@@ -55,7 +55,9 @@ struct BufferAllocator {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
   template <class U>
-  bool operator==(const BufferAllocator<U>&) const noexcept { return true; }
+  bool operator==(const BufferAllocator<U>&) const noexcept {
+    return true;
+  }
 };
 
 template <class T>

@@ -20,8 +20,8 @@ struct EdgeChain {
 
 struct EdgeChains {
   std::vector<EdgeChain> chains;
-  Csr<EdgeId> edges;        // per chain, in walking order front -> back
-  Csr<VertexId> vertices;   // per chain; edges + 1 on open chains, edges on closed ones
+  Csr<EdgeId> edges;                         // per chain, in walking order front -> back
+  Csr<VertexId> vertices;                    // per chain; edges + 1 on open chains, edges on closed ones
   std::vector<std::uint32_t> chain_of_edge;  // kNone for edges outside every chain
 
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
@@ -32,7 +32,6 @@ struct EdgeChains {
 // Chains are numbered by their smallest edge. Open chains run from the end with the smaller
 // vertex id; closed ones start at the smaller vertex of their smallest edge and leave it along
 // that edge.
-EdgeChains trace_edge_chains(const Topology& topo, std::span<const EdgeId> members,
-                             std::span<const std::uint8_t> stop);
+EdgeChains trace_edge_chains(const Topology& topo, std::span<const EdgeId> members, std::span<const std::uint8_t> stop);
 
 }  // namespace hexproof

@@ -60,7 +60,8 @@ ParallelClasses parallel_classes(std::size_t element_count, std::size_t slot_cou
   });
   out.class_elements = Csr<std::uint32_t>::build(out.class_count, [&](auto emit) {
     for (std::size_t e = 0; e < element_count; ++e) {
-      if (out.class_of_element[e] != ParallelClasses::kNone) emit(out.class_of_element[e], static_cast<std::uint32_t>(e));
+      if (out.class_of_element[e] != ParallelClasses::kNone)
+        emit(out.class_of_element[e], static_cast<std::uint32_t>(e));
     }
   });
   return out;

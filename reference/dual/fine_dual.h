@@ -18,23 +18,23 @@
 namespace hexproof {
 
 struct DualSheet {
-  std::uint32_t edge_count = 0;        // mesh edges of the sheet (vertices of its dual surface)
-  std::uint32_t slot_count = 0;        // hex crossings (quads of its dual surface)
-  std::uint32_t hex_count = 0;         // distinct hexes
+  std::uint32_t edge_count = 0;  // mesh edges of the sheet (vertices of its dual surface)
+  std::uint32_t slot_count = 0;  // hex crossings (quads of its dual surface)
+  std::uint32_t hex_count = 0;   // distinct hexes
   std::uint32_t hexes_crossed_twice = 0;
   std::uint32_t hexes_crossed_three_times = 0;
-  bool closed = false;                 // no boundary edge: the sheet never meets the boundary
-  std::uint32_t boundary_loops = 0;    // loops it draws on the boundary surface
+  bool closed = false;               // no boundary edge: the sheet never meets the boundary
+  std::uint32_t boundary_loops = 0;  // loops it draws on the boundary surface
   bool orientable = true;
-  std::int64_t euler = 0;              // Euler characteristic of its dual surface
-  bool ring = false;                   // dual surface is an annulus (orientable, chi 0, 2 loops)
+  std::int64_t euler = 0;  // Euler characteristic of its dual surface
+  bool ring = false;       // dual surface is an annulus (orientable, chi 0, 2 loops)
   bool self_intersecting() const { return hexes_crossed_twice + hexes_crossed_three_times > 0; }
 };
 
 struct DualChord {
   bool closed = false;
-  bool self_intersecting = false;      // passes through some hex along two axes
-  std::uint32_t length = 0;            // hex visits
+  bool self_intersecting = false;         // passes through some hex along two axes
+  std::uint32_t length = 0;               // hex visits
   std::array<std::uint32_t, 2> sheets{};  // the two sheets it lies on, smaller first
 };
 

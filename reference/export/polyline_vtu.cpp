@@ -19,7 +19,8 @@ void append_number(std::string& out, std::int64_t v) {
 }
 
 template <class T>
-void append_array(std::string& out, const char* type, const std::string& name, int components, const std::vector<T>& values) {
+void append_array(std::string& out, const char* type, const std::string& name, int components,
+                  const std::vector<T>& values) {
   out += "        <DataArray type=\"";
   out += type;
   out += "\" Name=\"" + name + "\"";

@@ -12,8 +12,8 @@
 namespace hexproof {
 
 struct Polylines {
-  std::vector<double> points;                  // 3 per point
-  std::vector<std::uint32_t> offsets{0};       // per line, CSR into `point_ids`
+  std::vector<double> points;             // 3 per point
+  std::vector<std::uint32_t> offsets{0};  // per line, CSR into `point_ids`
   std::vector<std::uint32_t> point_ids;
   // Integer cell arrays, one value per line.
   std::vector<std::pair<std::string, std::vector<std::int64_t>>> cell_ints;

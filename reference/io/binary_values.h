@@ -16,15 +16,19 @@ enum class ScalarType { kInt8, kUInt8, kInt16, kUInt16, kInt32, kUInt32, kInt64,
 constexpr std::size_t scalar_size(ScalarType t) {
   switch (t) {
     case ScalarType::kInt8:
-    case ScalarType::kUInt8: return 1;
+    case ScalarType::kUInt8:
+      return 1;
     case ScalarType::kInt16:
-    case ScalarType::kUInt16: return 2;
+    case ScalarType::kUInt16:
+      return 2;
     case ScalarType::kInt32:
     case ScalarType::kUInt32:
-    case ScalarType::kFloat32: return 4;
+    case ScalarType::kFloat32:
+      return 4;
     case ScalarType::kInt64:
     case ScalarType::kUInt64:
-    case ScalarType::kFloat64: return 8;
+    case ScalarType::kFloat64:
+      return 8;
   }
   return 1;
 }

@@ -9,10 +9,14 @@ namespace hexproof {
 
 const char* format_name(MeshFormat f) {
   switch (f) {
-    case MeshFormat::kMedit: return "medit";
-    case MeshFormat::kVtkLegacy: return "vtk-legacy";
-    case MeshFormat::kVtu: return "vtu";
-    case MeshFormat::kOvm: return "ovm";
+    case MeshFormat::kMedit:
+      return "medit";
+    case MeshFormat::kVtkLegacy:
+      return "vtk-legacy";
+    case MeshFormat::kVtu:
+      return "vtu";
+    case MeshFormat::kOvm:
+      return "ovm";
   }
   return "unknown";
 }
@@ -30,8 +34,7 @@ MeshFormat format_from_name(const std::filesystem::path& path, bool* gzipped) {
   if (ends_with(".vtk")) return MeshFormat::kVtkLegacy;
   if (ends_with(".vtu")) return MeshFormat::kVtu;
   if (ends_with(".ovm") || ends_with(".ovmb")) return MeshFormat::kOvm;
-  throw ParseError::in_file(path.string(),
-                            "unknown mesh format (expected .mesh, .vtk, .vtu or .ovm, optionally .gz)");
+  throw ParseError::in_file(path.string(), "unknown mesh format (expected .mesh, .vtk, .vtu or .ovm, optionally .gz)");
 }
 
 }  // namespace hexproof

@@ -37,8 +37,8 @@ std::string zlib_message(const z_stream& z, int code) {
 
 // Inflates every gzip member of `in`. With `out` null, only counts the bytes; otherwise writes
 // exactly `out_size` bytes to out. Returns the decompressed size.
-std::uint64_t inflate_members(std::string_view in, const std::string& path, std::uint64_t max_bytes,
-                              unsigned char* out, std::uint64_t out_size) {
+std::uint64_t inflate_members(std::string_view in, const std::string& path, std::uint64_t max_bytes, unsigned char* out,
+                              std::uint64_t out_size) {
   std::array<unsigned char, 1 << 16> scratch;
   std::uint64_t total = 0;
   std::size_t pos = 0;  // start of the current member in `in`

@@ -25,9 +25,7 @@ bool zlib_inflate_exact(std::string_view compressed, unsigned char* out, std::si
 
 // Largest output a deflate stream of `compressed_size` bytes can produce (deflate's ratio is at
 // most 1032:1), used to refuse absurd declared sizes before allocating.
-constexpr std::uint64_t max_inflated_size(std::uint64_t compressed_size) {
-  return compressed_size * 1032 + 1024;
-}
+constexpr std::uint64_t max_inflated_size(std::uint64_t compressed_size) { return compressed_size * 1032 + 1024; }
 
 // One zlib stream (RFC 1950) of `data`, as a vtkZLibDataCompressor block holds.
 std::string zlib_compress(std::string_view data);

@@ -72,7 +72,8 @@ DoubleParse parse_double(std::string_view token, double& out) {
 
 std::uint64_t line_of_offset(std::string_view text, std::size_t offset) {
   offset = std::min(offset, text.size());
-  return 1 + static_cast<std::uint64_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  return 1 +
+         static_cast<std::uint64_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
 LineReader::LineReader(std::string_view text, std::string path, char comment)
@@ -134,7 +135,8 @@ double LineReader::read_double(std::string_view what) {
   const std::string_view token = next(what);
   double value = 0;
   switch (parse_double(token, value)) {
-    case DoubleParse::kOk: break;
+    case DoubleParse::kOk:
+      break;
     case DoubleParse::kOutOfRange:
       fail(std::string(what) + " " + quoted(token) + " is out of the range of a double");
     case DoubleParse::kInvalid:
@@ -146,8 +148,7 @@ double LineReader::read_double(std::string_view what) {
   return value;
 }
 
-std::uint64_t LineReader::read_count(std::string_view what, std::uint64_t tokens_per_item,
-                                     std::uint64_t max_count) {
+std::uint64_t LineReader::read_count(std::string_view what, std::uint64_t tokens_per_item, std::uint64_t max_count) {
   const std::int64_t count = read_int(std::string(what) + " count");
   if (count < 0) fail("negative " + std::string(what) + " count " + std::to_string(count));
   const auto n = static_cast<std::uint64_t>(count);

@@ -10,10 +10,10 @@ namespace hexproof::io {
 namespace {
 
 enum class SectionKind {
-  kSkip,        // tokens_per_item tokens per item, counted
-  kSkipNoCount, // tokens_per_item tokens, no count
-  kSkipLine,    // a string on the next line (Identifier, Geometry)
-  kVolume,      // non-hex volume cells: refused when non-empty
+  kSkip,         // tokens_per_item tokens per item, counted
+  kSkipNoCount,  // tokens_per_item tokens, no count
+  kSkipLine,     // a string on the next line (Identifier, Geometry)
+  kVolume,       // non-hex volume cells: refused when non-empty
 };
 
 struct Section {
@@ -95,8 +95,8 @@ bool looks_numeric(std::string_view token) {
 
 ReadResult read_medit(std::string_view text, const std::string& path) {
   // Binary .meshb starts with the 32-bit code 1 in either byte order.
-  if (text.size() >= 4 && (text.substr(0, 4) == std::string_view("\1\0\0\0", 4) ||
-                           text.substr(0, 4) == std::string_view("\0\0\0\1", 4))) {
+  if (text.size() >= 4 &&
+      (text.substr(0, 4) == std::string_view("\1\0\0\0", 4) || text.substr(0, 4) == std::string_view("\0\0\0\1", 4))) {
     throw ParseError::at_byte(path, 0, "binary Medit (.meshb) is not supported; convert it to ASCII .mesh");
   }
   LineReader in(text, path, '#');
@@ -138,7 +138,8 @@ ReadResult read_medit(std::string_view text, const std::string& path) {
     }
 
     if (iequals(keyword, "Vertices")) {
-      if (vertices_line != 0) in.fail("second Vertices section (the first is at line " + std::to_string(vertices_line) + ")");
+      if (vertices_line != 0)
+        in.fail("second Vertices section (the first is at line " + std::to_string(vertices_line) + ")");
       if (!dimension) in.fail("Vertices before Dimension");
       vertices_line = in.line();
       const std::uint64_t n = in.read_count("Vertices", 4, kMaxVertices);
@@ -231,8 +232,8 @@ ReadResult read_medit(std::string_view text, const std::string& path) {
       if (mesh.hex_vertices[i] >= nv) {
         throw ParseError::at_line(path, hexahedra_line,
                                   "hex " + std::to_string(i / 8 + 1) + " references vertex " +
-                                      std::to_string(std::uint64_t{mesh.hex_vertices[i]} + 1) +
-                                      " but the file has " + std::to_string(nv) + " vertices");
+                                      std::to_string(std::uint64_t{mesh.hex_vertices[i]} + 1) + " but the file has " +
+                                      std::to_string(nv) + " vertices");
       }
     }
   }

@@ -25,8 +25,8 @@ enum class MeshFormat { kMedit, kVtkLegacy, kVtu, kOvm };
 struct ReadInfo {
   MeshFormat format = MeshFormat::kMedit;
   bool gzipped = false;
-  std::string format_detail;           // e.g. "vtk-legacy 3.1 ascii", "medit 1"
-  std::vector<std::string> skipped;     // sections skipped, e.g. "Quadrilaterals (422)"
+  std::string format_detail;         // e.g. "vtk-legacy 3.1 ascii", "medit 1"
+  std::vector<std::string> skipped;  // sections skipped, e.g. "Quadrilaterals (422)"
 };
 
 struct ReadResult {

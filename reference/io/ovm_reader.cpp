@@ -100,8 +100,7 @@ void expect_keyword(LineReader& in, std::string_view keyword) {
 
 ReadResult read_ovm(std::string_view text, const std::string& path) {
   if (text.starts_with("OVMB")) {
-    throw ParseError::at_byte(path, 0,
-                              "binary OpenVolumeMesh (.ovmb) is not supported; save the mesh as ASCII .ovm");
+    throw ParseError::at_byte(path, 0, "binary OpenVolumeMesh (.ovmb) is not supported; save the mesh as ASCII .ovm");
   }
   LineReader in(text, path, '#');
   ReadResult result;

@@ -69,10 +69,18 @@ ReadResult read_mesh_bytes(std::string_view bytes, const std::string& name, Mesh
   }
   ReadResult result;
   switch (format) {
-    case MeshFormat::kMedit: result = io::read_medit(bytes, name); break;
-    case MeshFormat::kVtkLegacy: result = io::read_vtk_legacy(bytes, name); break;
-    case MeshFormat::kVtu: result = io::read_vtu(bytes, name, options); break;
-    case MeshFormat::kOvm: result = io::read_ovm(bytes, name); break;
+    case MeshFormat::kMedit:
+      result = io::read_medit(bytes, name);
+      break;
+    case MeshFormat::kVtkLegacy:
+      result = io::read_vtk_legacy(bytes, name);
+      break;
+    case MeshFormat::kVtu:
+      result = io::read_vtu(bytes, name, options);
+      break;
+    case MeshFormat::kOvm:
+      result = io::read_ovm(bytes, name);
+      break;
   }
   result.info.format = format;
   result.info.gzipped = gzipped;

@@ -32,8 +32,8 @@ class ValueReader {
       end_ = start_ + count * size;
       pos_ = start_;
     } else if (count > (in_.bytes_left() + 1) / 2) {
-      in_.fail(what + ": " + std::to_string(count) + " values do not fit in the " +
-               std::to_string(in_.bytes_left()) + " bytes left in the file");
+      in_.fail(what + ": " + std::to_string(count) + " values do not fit in the " + std::to_string(in_.bytes_left()) +
+               " bytes left in the file");
     }
   }
 
@@ -41,7 +41,8 @@ class ValueReader {
     take();
     if (!binary_) return in_.read_int(what_);
     std::int64_t v = 0;
-    if (!load_as_int(bytes_at(pos_), type_, true, v)) in_.fail_at_byte(pos_, what_ + ": value is not an integer in range");
+    if (!load_as_int(bytes_at(pos_), type_, true, v))
+      in_.fail_at_byte(pos_, what_ + ": value is not an integer in range");
     last_ = pos_;
     pos_ += scalar_size(type_);
     return v;
@@ -150,10 +151,10 @@ void skip_field(LineReader& in, bool binary, std::vector<std::string>& skipped) 
 }
 
 struct Cells {
-  std::size_t offset = 0;                 // of the CELLS keyword
-  std::vector<std::int64_t> offsets;      // cell i is connectivity[offsets[i], offsets[i+1])
+  std::size_t offset = 0;             // of the CELLS keyword
+  std::vector<std::int64_t> offsets;  // cell i is connectivity[offsets[i], offsets[i+1])
   std::vector<std::int64_t> connectivity;
-  std::vector<std::size_t> where;         // per cell, position of its record for messages
+  std::vector<std::size_t> where;  // per cell, position of its record for messages
 };
 
 // "CELLS n size": n records "k id_1 ... id_k", size integers in all.
@@ -168,7 +169,7 @@ void read_cells_legacy(LineReader& in, bool binary, std::uint64_t n, std::uint64
   for (std::uint64_t i = 0; i < n; ++i) {
     if (used == size) {
       in.fail_at_offset(cells.offset, "CELLS declares " + std::to_string(n) + " cells but its " + std::to_string(size) +
-                                      " integers end after cell " + std::to_string(i - 1));
+                                          " integers end after cell " + std::to_string(i - 1));
     }
     const std::int64_t k = values.next_int();
     cells.where.push_back(values.position());
@@ -182,8 +183,8 @@ void read_cells_legacy(LineReader& in, bool binary, std::uint64_t n, std::uint64
     cells.offsets.push_back(static_cast<std::int64_t>(cells.connectivity.size()));
   }
   if (used != size) {
-    in.fail_at_offset(cells.offset, "CELLS declares " + std::to_string(size) + " integers but its " + std::to_string(n) +
-                                    " cells hold " + std::to_string(used));
+    in.fail_at_offset(cells.offset, "CELLS declares " + std::to_string(size) + " integers but its " +
+                                        std::to_string(n) + " cells hold " + std::to_string(used));
   }
   values.finish();
 }
@@ -203,9 +204,9 @@ void read_cells_offsets(LineReader& in, bool binary, std::uint64_t n_offsets, st
       const std::int64_t previous = i == 0 ? 0 : cells.offsets.back();
       if ((i == 0 && o != 0) || o < previous || static_cast<std::uint64_t>(o) > n_connectivity) {
         in.fail_at_offset(values.position(), "OFFSETS entry " + std::to_string(i) + " is " + std::to_string(o) +
-                                                 (i == 0 ? ", expected 0" : ", expected a value from " +
-                                                                                std::to_string(previous) + " to " +
-                                                                                std::to_string(n_connectivity)));
+                                                 (i == 0 ? ", expected 0"
+                                                         : ", expected a value from " + std::to_string(previous) +
+                                                               " to " + std::to_string(n_connectivity)));
       }
       cells.offsets.push_back(o);
       cells.where.push_back(values.position());
@@ -215,7 +216,8 @@ void read_cells_offsets(LineReader& in, bool binary, std::uint64_t n_offsets, st
   if (n_offsets == 0) cells.offsets.push_back(0);
   if (static_cast<std::uint64_t>(cells.offsets.back()) != n_connectivity) {
     in.fail_at_offset(cells.offset, "the last OFFSETS entry is " + std::to_string(cells.offsets.back()) +
-                                    " but CELLS declares " + std::to_string(n_connectivity) + " connectivity entries");
+                                        " but CELLS declares " + std::to_string(n_connectivity) +
+                                        " connectivity entries");
   }
   if (!cells.where.empty()) cells.where.pop_back();  // n_offsets - 1 cells
   const std::string_view connectivity_kw = in.next("CONNECTIVITY");
@@ -260,8 +262,8 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
     }
   }
   if (!ok) {
-    in.fail_at_line(1, "not a legacy VTK file: the first line must start with '# vtk DataFile Version', found " +
-                           quoted(header));
+    in.fail_at_line(
+        1, "not a legacy VTK file: the first line must start with '# vtk DataFile Version', found " + quoted(header));
   }
   int major = 0, minor = 0;
   {
@@ -389,8 +391,8 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
       mesh.hex_vertices[8 * c + static_cast<std::uint64_t>(k)] = static_cast<std::uint32_t>(v);
     }
   }
-  result.info.format_detail = "vtk-legacy " + std::to_string(major) + "." + std::to_string(minor) +
-                              (binary ? " binary" : " ascii");
+  result.info.format_detail =
+      "vtk-legacy " + std::to_string(major) + "." + std::to_string(minor) + (binary ? " binary" : " ascii");
   return result;
 }
 

@@ -54,7 +54,8 @@ struct File {
 class ByteSource {
  public:
   ByteSource(std::string_view raw, std::size_t file_offset) : raw_(raw), base_(file_offset), is_raw_(true), b64_({}) {}
-  ByteSource(std::string_view base64, std::size_t file_offset, bool) : base_(file_offset), is_raw_(false), b64_(base64) {}
+  ByteSource(std::string_view base64, std::size_t file_offset, bool)
+      : base_(file_offset), is_raw_(false), b64_(base64) {}
 
   std::size_t max_left() const { return is_raw_ ? raw_.size() - pos_ : b64_.max_bytes_left(); }
   std::size_t file_offset() const { return base_ + (is_raw_ ? pos_ : b64_.position()); }
@@ -104,11 +105,12 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
       for (auto p : a.pieces) joined.append(p);
       only = joined;
     }
-    const std::size_t file_offset = only.empty() || non_blank > 1 ? a.tag_offset
-                                                                  : static_cast<std::size_t>(only.data() - f.bytes.data());
+    const std::size_t file_offset =
+        only.empty() || non_blank > 1 ? a.tag_offset : static_cast<std::size_t>(only.data() - f.bytes.data());
     src.emplace(only, file_offset, true);
   } else {
-    if (f.appended_start == std::string_view::npos) f.fail_array(a, "format=\"appended\" but the file has no AppendedData");
+    if (f.appended_start == std::string_view::npos)
+      f.fail_array(a, "format=\"appended\" but the file has no AppendedData");
     const std::size_t size = f.appended_end - f.appended_start;
     if (a.offset > size) {
       f.fail_array(a, "offset " + std::to_string(a.offset) + " is beyond the " + std::to_string(size) +
@@ -129,8 +131,9 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
       f.fail_array(a, "holds " + std::to_string(n) + " bytes, expected " + std::to_string(expected_bytes));
     }
     if (n > src->max_left()) {
-      f.fail_byte(src->file_offset(), a, "declares " + std::to_string(n) + " bytes but at most " +
-                                             std::to_string(src->max_left()) + " are left");
+      f.fail_byte(
+          src->file_offset(), a,
+          "declares " + std::to_string(n) + " bytes but at most " + std::to_string(src->max_left()) + " are left");
     }
     if (!src->read(static_cast<std::size_t>(n), out)) f.fail_byte(src->error_offset(), a, "truncated or invalid data");
     return out;
@@ -141,8 +144,8 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
   const std::uint64_t block_size = read_header_value(f, a, *src);
   const std::uint64_t last_size = read_header_value(f, a, *src);
   if (blocks > src->max_left() / f.header_size) {
-    f.fail_byte(src->file_offset(), a, "compressed header declares " + std::to_string(blocks) +
-                                           " blocks, more than the data left can hold");
+    f.fail_byte(src->file_offset(), a,
+                "compressed header declares " + std::to_string(blocks) + " blocks, more than the data left can hold");
   }
   const std::uint64_t limit = f.options->max_decompressed_bytes;
   std::uint64_t total = 0;
@@ -167,12 +170,12 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
     const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
     compressed_total += std::min<std::uint64_t>(csize, std::uint64_t{1} << 62);
     if (compressed_total > src->max_left()) {
-      f.fail_byte(src->file_offset(), a, "compressed block " + std::to_string(b) + " of " + std::to_string(csize) +
-                                             " bytes is truncated");
+      f.fail_byte(src->file_offset(), a,
+                  "compressed block " + std::to_string(b) + " of " + std::to_string(csize) + " bytes is truncated");
     }
     if (usize > max_inflated_size(csize)) {
-      f.fail_array(a, "compressed block " + std::to_string(b) + " claims " + std::to_string(usize) +
-                          " bytes from " + std::to_string(csize) + ", more than zlib can produce");
+      f.fail_array(a, "compressed block " + std::to_string(b) + " claims " + std::to_string(usize) + " bytes from " +
+                          std::to_string(csize) + ", more than zlib can produce");
     }
   }
   out.resize(static_cast<std::size_t>(total));
@@ -188,8 +191,9 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
     }
     if (!zlib_inflate_exact(block, reinterpret_cast<unsigned char*>(out.data()) + written,
                             static_cast<std::size_t>(usize))) {
-      f.fail_byte(at, a, "compressed block " + std::to_string(b) + " is corrupt or not " + std::to_string(usize) +
-                             " bytes long");
+      f.fail_byte(
+          at, a,
+          "compressed block " + std::to_string(b) + " is corrupt or not " + std::to_string(usize) + " bytes long");
     }
     written += static_cast<std::size_t>(usize);
   }
@@ -214,8 +218,8 @@ void visit_ascii(const File& f, const ArrayRef& a, std::uint64_t count, Prepare 
   std::uint64_t text_bytes = 0;
   for (auto p : a.pieces) text_bytes += p.size();
   if (count > (text_bytes + 1) / 2) {
-    f.fail_array(a, "needs " + std::to_string(count) + " values but its text has only " +
-                        std::to_string(text_bytes) + " bytes");
+    f.fail_array(
+        a, "needs " + std::to_string(count) + " values but its text has only " + std::to_string(text_bytes) + " bytes");
   }
   prepare();
   std::uint64_t i = 0;
@@ -231,7 +235,8 @@ void visit_ascii(const File& f, const ArrayRef& a, std::uint64_t count, Prepare 
     in.set_first_line(line);
     while (!in.at_end()) {
       const std::string_view token = in.next("value");
-      if (i >= count) in.fail("DataArray '" + a.name + "' has more than the " + std::to_string(count) + " values expected");
+      if (i >= count)
+        in.fail("DataArray '" + a.name + "' has more than the " + std::to_string(count) + " values expected");
       visit(i, token, in);
       ++i;
     }
@@ -382,7 +387,8 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
     if (!xml.next(tag)) throw ParseError::in_file(path, "not a VTK XML file: no <VTKFile> element");
     if (tag.kind != XmlTag::Kind::kEnd) break;
   }
-  if (tag.name != "VTKFile") xml.fail(tag.begin, "not a VTK XML file: the root element is <" + std::string(tag.name) + ">");
+  if (tag.name != "VTKFile")
+    xml.fail(tag.begin, "not a VTK XML file: the root element is <" + std::string(tag.name) + ">");
   {
     const std::string_view type = tag.attribute("type").value_or("");
     if (type != "UnstructuredGrid") {
@@ -483,7 +489,8 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
         if (array.name == "faces" || array.name == "faceoffsets") {
           xml.fail(tag.begin, "polyhedral cells (DataArray '" + array.name + "') are not supported");
         }
-        if (target != nullptr && target->present) xml.fail(tag.begin, "second DataArray '" + array.name + "' in <Cells>");
+        if (target != nullptr && target->present)
+          xml.fail(tag.begin, "second DataArray '" + array.name + "' in <Cells>");
       } else {
         result.info.skipped.push_back(std::string(open.back()) + " array '" + array.name + "'");
       }
@@ -511,7 +518,8 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
   require(connectivity, "Cells connectivity");
   require(offsets, "Cells offsets");
   require(types, "Cells types");
-  if (points.components != 3) f.fail_array(points, "has " + std::to_string(points.components) + " components, expected 3");
+  if (points.components != 3)
+    f.fail_array(points, "has " + std::to_string(points.components) + " components, expected 3");
 
   HexMesh& mesh = result.mesh;
   visit_doubles(
@@ -523,33 +531,33 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
   visit_ints(
       f, types, n_cells, [&] { is_voxel.resize(n_cells); },
       [&](std::uint64_t c, std::int64_t t) {
-    if (t != kVtkHexahedron && t != kVtkVoxel) {
-      f.fail_array(types, "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
-                              vtk_cell_type_name(t) + "); hexproof reads only hexahedra (12) and voxels (11)");
-    }
-    is_voxel[c] = t == kVtkVoxel;
-  });
+        if (t != kVtkHexahedron && t != kVtkVoxel) {
+          f.fail_array(types, "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
+                                  vtk_cell_type_name(t) + "); hexproof reads only hexahedra (12) and voxels (11)");
+        }
+        is_voxel[c] = t == kVtkVoxel;
+      });
   visit_ints(
       f, offsets, n_cells, [] {},
       [&](std::uint64_t c, std::int64_t o) {
-    const std::int64_t start = c == 0 ? 0 : static_cast<std::int64_t>(8 * c);
-    if (o - start != 8) {
-      f.fail_array(offsets, "cell " + std::to_string(c) + " has " + std::to_string(o - start) +
-                                " points (offset " + std::to_string(o) + "), expected 8");
-    }
-  });
+        const std::int64_t start = c == 0 ? 0 : static_cast<std::int64_t>(8 * c);
+        if (o - start != 8) {
+          f.fail_array(offsets, "cell " + std::to_string(c) + " has " + std::to_string(o - start) + " points (offset " +
+                                    std::to_string(o) + "), expected 8");
+        }
+      });
   static constexpr std::array<std::uint64_t, 8> kVoxelToHex = {0, 1, 3, 2, 4, 5, 7, 6};
   visit_ints(
       f, connectivity, 8 * n_cells, [&] { mesh.hex_vertices.resize(8 * n_cells); },
       [&](std::uint64_t i, std::int64_t v) {
-    if (v < 0 || static_cast<std::uint64_t>(v) >= n_points) {
-      f.fail_array(connectivity, "cell " + std::to_string(i / 8) + " references point " + std::to_string(v) +
-                                     " but the Piece has " + std::to_string(n_points) + " points");
-    }
-    const std::uint64_t c = i / 8, k = i % 8;
-    // Voxel corner k goes to hex corner kVoxelToHex[k] (the permutation is its own inverse).
-    mesh.hex_vertices[8 * c + (is_voxel[c] ? kVoxelToHex[k] : k)] = static_cast<std::uint32_t>(v);
-  });
+        if (v < 0 || static_cast<std::uint64_t>(v) >= n_points) {
+          f.fail_array(connectivity, "cell " + std::to_string(i / 8) + " references point " + std::to_string(v) +
+                                         " but the Piece has " + std::to_string(n_points) + " points");
+        }
+        const std::uint64_t c = i / 8, k = i % 8;
+        // Voxel corner k goes to hex corner kVoxelToHex[k] (the permutation is its own inverse).
+        mesh.hex_vertices[8 * c + (is_voxel[c] ? kVoxelToHex[k] : k)] = static_cast<std::uint32_t>(v);
+      });
 
   std::string detail = "vtu " + version;
   static constexpr const char* kFormatNames[] = {"ascii", "binary", "appended"};

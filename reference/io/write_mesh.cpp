@@ -16,9 +16,15 @@ namespace hexproof {
 std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzipped, const MeshFields& fields) {
   std::string bytes;
   switch (format) {
-    case MeshFormat::kMedit: bytes = io::write_medit(mesh); break;
-    case MeshFormat::kVtkLegacy: bytes = io::write_vtk_legacy(mesh, fields); break;
-    case MeshFormat::kVtu: bytes = io::write_vtu(mesh, fields); break;
+    case MeshFormat::kMedit:
+      bytes = io::write_medit(mesh);
+      break;
+    case MeshFormat::kVtkLegacy:
+      bytes = io::write_vtk_legacy(mesh, fields);
+      break;
+    case MeshFormat::kVtu:
+      bytes = io::write_vtu(mesh, fields);
+      break;
     case MeshFormat::kOvm:
       throw std::invalid_argument("writing OpenVolumeMesh is not supported; write .mesh, .vtk or .vtu");
   }

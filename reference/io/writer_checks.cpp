@@ -11,8 +11,8 @@ template <class Array>
 void check_arrays(const std::vector<Array>& arrays, std::size_t count, const char* where) {
   for (const auto& a : arrays) {
     if (a.components < 1) {
-      throw std::invalid_argument(std::string(where) + " array '" + a.name + "' has " +
-                                  std::to_string(a.components) + " components");
+      throw std::invalid_argument(std::string(where) + " array '" + a.name + "' has " + std::to_string(a.components) +
+                                  " components");
     }
     if (a.values.size() != count * static_cast<std::size_t>(a.components)) {
       throw std::invalid_argument(std::string(where) + " array '" + a.name + "' has " +

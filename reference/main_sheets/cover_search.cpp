@@ -120,9 +120,8 @@ class Search {
     for (std::size_t k = 0; k < nb.size(); ++k) {
       if (!taken_[nb[k]] && rel.list[idx[k]].shared_cells == best_overlap) out.push_back(nb[k]);
     }
-    std::stable_sort(out.begin(), out.end(), [&](u32 a, u32 b) {
-      return (*in_.class_cells)[a].size() > (*in_.class_cells)[b].size();
-    });
+    std::stable_sort(out.begin(), out.end(),
+                     [&](u32 a, u32 b) { return (*in_.class_cells)[a].size() > (*in_.class_cells)[b].size(); });
     if (!all_ties && out.size() > 1) out.erase(out.begin() + 1, out.end());
     return out;
   }

@@ -29,7 +29,7 @@ enum class RedundancyOrder {
 struct CoverSearchInput {
   const Csr<std::uint32_t>* class_cells = nullptr;  // per class, increasing cell ids
   std::size_t cell_count = 0;
-  const ClassRelations* relations = nullptr;        // neighbours and shared-cell counts
+  const ClassRelations* relations = nullptr;  // neighbours and shared-cell counts
   RedundancyOrder redundancy = RedundancyOrder::kSmallestFirst;
 };
 

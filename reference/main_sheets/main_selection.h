@@ -17,12 +17,12 @@ struct RankedCandidate {
 };
 
 struct MainSelection {
-  std::vector<std::uint32_t> main;      // increasing ids
-  SubsetMetrics main_metrics;           // the matrix restricted to the main set
-  SubsetMetrics all_metrics;            // the matrix of every class
-  double effectiveness = 0;             // ||M_main||_F / ||M_all||_F
+  std::vector<std::uint32_t> main;  // increasing ids
+  SubsetMetrics main_metrics;       // the matrix restricted to the main set
+  SubsetMetrics all_metrics;        // the matrix of every class
+  double effectiveness = 0;         // ||M_main||_F / ||M_all||_F
   std::size_t candidate_count = 0;
-  std::vector<RankedCandidate> top;     // best candidates first (at most 5)
+  std::vector<RankedCandidate> top;  // best candidates first (at most 5)
 };
 
 // `include_all_set` adds the set of every class as a candidate (the released code does).

@@ -57,7 +57,8 @@ double ComplexityMatrix::score(std::span<const std::uint32_t> members) const {
     const auto nb = rel.neighbours[a];
     const auto idx = rel.neighbour_relation[a];
     for (std::size_t k = 0; k < nb.size(); ++k) {
-      if (nb[k] > a && std::binary_search(sorted.begin(), sorted.end(), nb[k])) sum += 2 * value_[idx[k]] * value_[idx[k]];
+      if (nb[k] > a && std::binary_search(sorted.begin(), sorted.end(), nb[k]))
+        sum += 2 * value_[idx[k]] * value_[idx[k]];
     }
   }
   return std::sqrt(sum) / static_cast<double>(sorted.size());

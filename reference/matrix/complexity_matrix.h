@@ -35,11 +35,11 @@ struct MatrixInput {
 };
 
 struct SubsetMetrics {
-  std::vector<std::uint32_t> members;   // increasing class ids
-  std::vector<double> diagonal;         // c_i, aligned with members
-  double frobenius = 0;                 // ||M||_F
-  double off_diagonal_frobenius = 0;    // ||M - diag(M)||_F
-  double score = 0;                     // ||M - diag(M)||_F / |members|
+  std::vector<std::uint32_t> members;  // increasing class ids
+  std::vector<double> diagonal;        // c_i, aligned with members
+  double frobenius = 0;                // ||M||_F
+  double off_diagonal_frobenius = 0;   // ||M - diag(M)||_F
+  double score = 0;                    // ||M - diag(M)||_F / |members|
 };
 
 class ComplexityMatrix {

@@ -2,8 +2,7 @@
 
 namespace hexproof {
 namespace {
-std::string format(const std::string& path, ParseError::Where where, std::uint64_t pos,
-                   const std::string& message) {
+std::string format(const std::string& path, ParseError::Where where, std::uint64_t pos, const std::string& message) {
   switch (where) {
     case ParseError::Where::kLine:
       return path + ":" + std::to_string(pos) + ": " + message;

@@ -17,7 +17,7 @@ struct Point3 {
 };
 
 struct HexMesh {
-  std::vector<double> coords;              // 3 per vertex: x, y, z
+  std::vector<double> coords;               // 3 per vertex: x, y, z
   std::vector<std::uint32_t> hex_vertices;  // 8 per hex
 
   std::size_t vertex_count() const { return coords.size() / 3; }
@@ -36,9 +36,7 @@ struct HexMesh {
     coords.push_back(y);
     coords.push_back(z);
   }
-  void add_hex(const std::array<std::uint32_t, 8>& v) {
-    hex_vertices.insert(hex_vertices.end(), v.begin(), v.end());
-  }
+  void add_hex(const std::array<std::uint32_t, 8>& v) { hex_vertices.insert(hex_vertices.end(), v.begin(), v.end()); }
 
   bool operator==(const HexMesh&) const = default;
 };

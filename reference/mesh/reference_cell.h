@@ -27,13 +27,21 @@ inline constexpr int kVertices = 8;
 inline constexpr int kFaces = 6;
 inline constexpr int kEdges = 12;
 
-inline constexpr std::array<std::array<std::uint8_t, 4>, 6> kFaceVertices{{
-    {0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}}};
+inline constexpr std::array<std::array<std::uint8_t, 4>, 6> kFaceVertices{
+    {{0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}}};
 
-inline constexpr std::array<std::array<std::uint8_t, 2>, 12> kEdgeVertices{{
-    {0, 1}, {3, 2}, {4, 5}, {7, 6},   // x
-    {0, 3}, {1, 2}, {4, 7}, {5, 6},   // y
-    {0, 4}, {1, 5}, {2, 6}, {3, 7}}};  // z
+inline constexpr std::array<std::array<std::uint8_t, 2>, 12> kEdgeVertices{{{0, 1},
+                                                                            {3, 2},
+                                                                            {4, 5},
+                                                                            {7, 6},  // x
+                                                                            {0, 3},
+                                                                            {1, 2},
+                                                                            {4, 7},
+                                                                            {5, 6},  // y
+                                                                            {0, 4},
+                                                                            {1, 5},
+                                                                            {2, 6},
+                                                                            {3, 7}}};  // z
 
 constexpr int opposite_face(int f) { return f ^ 1; }
 constexpr int face_axis(int f) { return f / 2; }
@@ -41,8 +49,8 @@ constexpr int edge_axis(int e) { return e / 4; }
 
 // The three corner neighbours of each vertex, ordered (x, y, z)-like so that the determinant
 // of (n0 - v, n1 - v, n2 - v) is positive on an untangled hex.
-inline constexpr std::array<std::array<std::uint8_t, 3>, 8> kCornerNeighbours{{
-    {1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}}};
+inline constexpr std::array<std::array<std::uint8_t, 3>, 8> kCornerNeighbours{
+    {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}}};
 
 namespace detail {
 constexpr bool face_has(int f, int v) {
@@ -89,8 +97,7 @@ inline constexpr auto kFaceEdges = detail::make_face_edges();
 // counter-clockwise (right-hand about a->b) order, the one that runs b->a before it.
 constexpr bool face_runs_along(int f, int e) {
   for (int k = 0; k < 4; ++k) {
-    if (kFaceVertices[f][k] == kEdgeVertices[e][0] &&
-        kFaceVertices[f][(k + 1) % 4] == kEdgeVertices[e][1]) {
+    if (kFaceVertices[f][k] == kEdgeVertices[e][0] && kFaceVertices[f][(k + 1) % 4] == kEdgeVertices[e][1]) {
       return true;
     }
   }

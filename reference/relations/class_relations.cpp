@@ -36,9 +36,12 @@ std::vector<std::array<u32, 3>> pairs_sharing(const Csr<u32>& class_items) {
 
 const char* relation_kind_name(RelationKind k) {
   switch (k) {
-    case RelationKind::kAdjacent: return "adjacent";
-    case RelationKind::kIntersecting: return "intersecting";
-    case RelationKind::kHybrid: return "hybrid";
+    case RelationKind::kAdjacent:
+      return "adjacent";
+    case RelationKind::kIntersecting:
+      return "intersecting";
+    case RelationKind::kHybrid:
+      return "hybrid";
   }
   return "adjacent";
 }
@@ -51,8 +54,8 @@ std::uint32_t ClassRelations::find(std::uint32_t a, std::uint32_t b) const {
   return neighbour_relation[a][static_cast<std::size_t>(it - n.begin())];
 }
 
-ClassRelations class_relations(const Csr<u32>& class_cells, const Csr<u32>& class_sides, const Csr<u32>& cell_neighbours,
-                               const std::vector<std::uint8_t>& weak_sides) {
+ClassRelations class_relations(const Csr<u32>& class_cells, const Csr<u32>& class_sides,
+                               const Csr<u32>& cell_neighbours, const std::vector<std::uint8_t>& weak_sides) {
   const auto by_cell = pairs_sharing(class_cells);
   const auto by_side = pairs_sharing(class_sides);
   // Merge the two sorted triple lists into one relation per (a, b).
@@ -71,16 +74,17 @@ ClassRelations class_relations(const Csr<u32>& class_cells, const Csr<u32>& clas
     sides.clear();
     while (i < by_cell.size() && key(by_cell[i]) == k) cells.push_back(by_cell[i++][2]);
     while (j < by_side.size() && key(by_side[j]) == k) sides.push_back(by_side[j++][2]);
-    const bool strong_side = std::any_of(sides.begin(), sides.end(), [&](u32 x) {
-      return x >= weak_sides.size() || !weak_sides[x];
-    });
+    const bool strong_side =
+        std::any_of(sides.begin(), sides.end(), [&](u32 x) { return x >= weak_sides.size() || !weak_sides[x]; });
     if (cells.empty() && !strong_side) continue;  // only weak sides in common: no relation
     ClassRelation rel;
     rel.a = k.first;
     rel.b = k.second;
     rel.shared_cells = static_cast<u32>(cells.size());
     rel.shared_sides = static_cast<u32>(sides.size());
-    rel.kind = cells.empty() ? RelationKind::kAdjacent : !strong_side ? RelationKind::kIntersecting : RelationKind::kHybrid;
+    rel.kind = cells.empty()  ? RelationKind::kAdjacent
+               : !strong_side ? RelationKind::kIntersecting
+                              : RelationKind::kHybrid;
     // Groups: shared cells joined through neighbouring shared cells.
     if (!cells.empty()) {
       UnionFind uf(cells.size());

@@ -17,15 +17,15 @@ enum class RelationKind { kAdjacent, kIntersecting, kHybrid };
 const char* relation_kind_name(RelationKind k);
 
 struct ClassRelation {
-  std::uint32_t a = 0, b = 0;        // a < b
-  std::uint32_t shared_cells = 0;    // cells both pass through
-  std::uint32_t groups = 0;          // I: connected groups of shared cells (through cell neighbours)
-  std::uint32_t shared_sides = 0;    // |dA ∩ dB|
+  std::uint32_t a = 0, b = 0;      // a < b
+  std::uint32_t shared_cells = 0;  // cells both pass through
+  std::uint32_t groups = 0;        // I: connected groups of shared cells (through cell neighbours)
+  std::uint32_t shared_sides = 0;  // |dA ∩ dB|
   RelationKind kind = RelationKind::kAdjacent;
 };
 
 struct ClassRelations {
-  std::vector<ClassRelation> list;    // sorted by (a, b)
+  std::vector<ClassRelation> list;       // sorted by (a, b)
   Csr<std::uint32_t> shared_side_items;  // per relation, the shared sides (increasing)
   Csr<std::uint32_t> shared_cell_items;  // per relation, the shared cells (increasing)
   // Per class, its related classes (increasing) and the index of each relation in `list`.

@@ -76,7 +76,8 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
   for (std::uint32_t s = 0; s < sh.sheet_count(); ++s) {
     non_simple += !sh.simple(s);
     nlohmann::json visits = nlohmann::json::array();
-    for (const SheetVisit& v : sh.visits(s)) visits.push_back({{"component", v.component}, {"multiplicity", v.multiplicity}});
+    for (const SheetVisit& v : sh.visits(s))
+      visits.push_back({{"component", v.component}, {"multiplicity", v.multiplicity}});
     list.push_back({{"id", s},
                     {"components", to_vector(sh.components(s))},
                     {"visits", visits},
@@ -110,7 +111,8 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
                          {"p", d.matrix().p(static_cast<std::uint32_t>(r))},
                          {"m", d.matrix().value(static_cast<std::uint32_t>(r))}});
   }
-  doc["relations"] = {{"count", rel.list.size()}, {"adjacent", kinds[0]}, {"intersecting", kinds[1]}, {"hybrid", kinds[2]}};
+  doc["relations"] = {
+      {"count", rel.list.size()}, {"adjacent", kinds[0]}, {"intersecting", kinds[1]}, {"hybrid", kinds[2]}};
   if (lists) doc["relations"]["list"] = std::move(relations);
   const MainSelection& m = d.main();
   doc["matrix"] = {{"size", sh.sheet_count()},

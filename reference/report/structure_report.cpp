@@ -40,13 +40,14 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
     const SingularCurve& k = sing.curve(c);
     closed += k.closed;
     if (!lists) continue;
-    curves.push_back({{"id", c},
-                      {"closed", k.closed},
-                      {"boundary", k.on_boundary},
-                      {"valence", k.valence},
-                      {"ends", k.closed ? nlohmann::json::array() : nlohmann::json::array({k.front.value, k.back.value})},
-                      {"vertices", ids(sing.curve_vertices(c))},
-                      {"edges", ids(sing.curve_edges(c))}});
+    curves.push_back(
+        {{"id", c},
+         {"closed", k.closed},
+         {"boundary", k.on_boundary},
+         {"valence", k.valence},
+         {"ends", k.closed ? nlohmann::json::array() : nlohmann::json::array({k.front.value, k.back.value})},
+         {"vertices", ids(sing.curve_vertices(c))},
+         {"edges", ids(sing.curve_edges(c))}});
   }
   nlohmann::json out = {{"edges", sing.irregular_edges().size()},
                         {"vertices", sing.singular_vertices().size()},
@@ -76,16 +77,17 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
       const auto links = bc.component_direction_links(c, d);
       directions.push_back(std::vector<std::uint32_t>(links.begin(), links.end()));
     }
-    nlohmann::json entry = {{"id", c},
-                            {"kind", component_kind_name(info.kind)},
-                            {"corners", info.corners},
-                            {"directions", info.directions},
-                            {"touches_itself", info.touches_itself},
-                            {"hex_count", bc.component_hexes(c).size()},
-                            {"hexes", ids(bc.component_hexes(c))},
-                            {"patches", std::vector<std::uint32_t>(bc.component_patches(c).begin(), bc.component_patches(c).end())},
-                            {"links", std::vector<std::uint32_t>(bc.component_links(c).begin(), bc.component_links(c).end())},
-                            {"direction_links", directions}};
+    nlohmann::json entry = {
+        {"id", c},
+        {"kind", component_kind_name(info.kind)},
+        {"corners", info.corners},
+        {"directions", info.directions},
+        {"touches_itself", info.touches_itself},
+        {"hex_count", bc.component_hexes(c).size()},
+        {"hexes", ids(bc.component_hexes(c))},
+        {"patches", std::vector<std::uint32_t>(bc.component_patches(c).begin(), bc.component_patches(c).end())},
+        {"links", std::vector<std::uint32_t>(bc.component_links(c).begin(), bc.component_links(c).end())},
+        {"direction_links", directions}};
     if (info.kind == ComponentKind::kOther) entry["reason"] = info.reason;
     components.push_back(std::move(entry));
   }
@@ -93,7 +95,8 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
   for (std::uint32_t p = 0; lists && p < bc.patch_count(); ++p) {
     const auto sides = bc.patch_components(p);
     nlohmann::json side_json = nlohmann::json::array();
-    for (std::uint32_t s : sides) side_json.push_back(s == BaseComplex::kBoundarySide ? nlohmann::json("boundary") : nlohmann::json(s));
+    for (std::uint32_t s : sides)
+      side_json.push_back(s == BaseComplex::kBoundarySide ? nlohmann::json("boundary") : nlohmann::json(s));
     nlohmann::json quads = nlohmann::json::array();
     for (FaceId f : bc.patch_faces(p)) quads.push_back(ids(topo.face_vertices(f)));
     patches.push_back({{"id", p},
@@ -106,11 +109,12 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
   nlohmann::json links = nlohmann::json::array();
   for (std::uint32_t l = 0; lists && l < bc.link_count(); ++l) {
     const Link& k = bc.link(l);
-    links.push_back({{"id", l},
-                     {"closed", k.closed},
-                     {"ends", k.closed ? nlohmann::json::array() : nlohmann::json::array({k.front.value, k.back.value})},
-                     {"edge_count", bc.link_edges(l).size()},
-                     {"edges", edge_pairs(topo, bc.link_edges(l))}});
+    links.push_back(
+        {{"id", l},
+         {"closed", k.closed},
+         {"ends", k.closed ? nlohmann::json::array() : nlohmann::json::array({k.front.value, k.back.value})},
+         {"edge_count", bc.link_edges(l).size()},
+         {"edges", edge_pairs(topo, bc.link_edges(l))}});
   }
   std::size_t smallest = 0, largest = 0;
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {

@@ -68,7 +68,8 @@ SheetDecomposition::SheetDecomposition(const BaseComplex& bc, MetricProfile prof
   search.class_cells = &components_;
   search.cell_count = nc;
   search.relations = &relations_;
-  search.redundancy = profile_ == MetricProfile::kPaper ? RedundancyOrder::kSmallestFirst : RedundancyOrder::kLargestFirst;
+  search.redundancy =
+      profile_ == MetricProfile::kPaper ? RedundancyOrder::kSmallestFirst : RedundancyOrder::kLargestFirst;
   main_ = select_main(*matrix_, search, /*include_all_set=*/profile_ == MetricProfile::kXu2018Code);
 }
 

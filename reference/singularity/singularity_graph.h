@@ -23,7 +23,7 @@ struct SingularCurve {
   bool closed = false;
   bool on_boundary = false;  // its edges are boundary edges
   std::uint32_t valence = 0;
-  VertexId front, back;      // end vertices; equal (and the first vertex) on a closed curve
+  VertexId front, back;  // end vertices; equal (and the first vertex) on a closed curve
 };
 
 class SingularityGraph {

@@ -14,19 +14,21 @@ void require_analysable(const HexMesh& mesh, const Topology& topo) {
     std::copy(v.begin(), v.end(), s.begin());
     std::sort(s.begin(), s.end());
     if (std::adjacent_find(s.begin(), s.end()) != s.end()) {
-      throw InvalidMeshError("hex " + std::to_string(h) + " has a repeated vertex (" + std::to_string(*std::adjacent_find(s.begin(), s.end())) +
+      throw InvalidMeshError("hex " + std::to_string(h) + " has a repeated vertex (" +
+                             std::to_string(*std::adjacent_find(s.begin(), s.end())) +
                              "); run `hexproof validate` for details");
     }
   }
   if (!topo.overused_faces().empty()) {
     const auto f = topo.overused_faces()[0];
-    throw InvalidMeshError("face " + std::to_string(f.value) + " is shared by " + std::to_string(topo.face_use_count(f)) +
-                           " hexes; run `hexproof validate` for details");
+    throw InvalidMeshError("face " + std::to_string(f.value) + " is shared by " +
+                           std::to_string(topo.face_use_count(f)) + " hexes; run `hexproof validate` for details");
   }
   if (!topo.non_manifold_edges().empty()) {
     const auto e = topo.non_manifold_edges()[0];
     const auto ends = topo.edge_vertices(e);
-    throw InvalidMeshError("the hexes around edge " + std::to_string(ends[0].value) + "-" + std::to_string(ends[1].value) +
+    throw InvalidMeshError("the hexes around edge " + std::to_string(ends[0].value) + "-" +
+                           std::to_string(ends[1].value) +
                            " do not form a single fan; run `hexproof validate` for details");
   }
 }

@@ -13,8 +13,8 @@ using u32 = std::uint32_t;
 // Counting sort of `item_count` items into buckets by key: fills offsets (keys + 1) and the
 // items, made by `make(i)`, in bucket order, stable in item order. `key_of(i)` < key_count.
 template <class Item, class KeyOf, class Make>
-void bucket_by_key(std::size_t key_count, std::size_t item_count, KeyOf key_of, Make make,
-                   Buffer<u32>& offsets, Buffer<Item>& items) {
+void bucket_by_key(std::size_t key_count, std::size_t item_count, KeyOf key_of, Make make, Buffer<u32>& offsets,
+                   Buffer<Item>& items) {
   offsets.assign(key_count + 1, 0);
   for (std::size_t i = 0; i < item_count; ++i) ++offsets[key_of(i) + 1];
   for (std::size_t k = 0; k < key_count; ++k) offsets[k + 1] += offsets[k];
@@ -53,16 +53,15 @@ std::array<u32, 4> sorted_face(const u32* hex, int f) {
 // around the edge do not form a single chain or cycle.
 class FanOrderer {
  public:
-  bool order(std::span<FanSlot> slots, std::span<const u32> hex_faces,
-             std::span<const u32> hex_vertices, bool& closed, bool& has_free_face) {
+  bool order(std::span<FanSlot> slots, std::span<const u32> hex_faces, std::span<const u32> hex_vertices, bool& closed,
+             bool& has_free_face) {
     const std::size_t k = slots.size();
     links_.clear();
     for (std::size_t s = 0; s < k; ++s) {
       const u32 h = slots[s].hex().value;
       const int e = slots[s].local_edge();
       for (int side = 0; side < 2; ++side) {
-        links_.push_back({hex_faces[6 * h + cell::kEdgeFaces[e][side]], static_cast<u32>(s),
-                          static_cast<u32>(side)});
+        links_.push_back({hex_faces[6 * h + cell::kEdgeFaces[e][side]], static_cast<u32>(s), static_cast<u32>(side)});
       }
     }
     std::sort(links_.begin(), links_.end());
@@ -167,9 +166,8 @@ Topology Topology::build(const HexMesh& mesh) {
   const u32* hv = mesh.hex_vertices.data();
   for (std::size_t i = 0; i < 8 * nh; ++i) {
     if (hv[i] >= nv) {
-      throw InvalidMeshError("hex " + std::to_string(i / 8) + " references vertex " +
-                             std::to_string(hv[i]) + " but the mesh has " + std::to_string(nv) +
-                             " vertices");
+      throw InvalidMeshError("hex " + std::to_string(i / 8) + " references vertex " + std::to_string(hv[i]) +
+                             " but the mesh has " + std::to_string(nv) + " vertices");
     }
   }
 
@@ -195,7 +193,8 @@ Topology Topology::build(const HexMesh& mesh) {
       }
       std::sort(scratch.begin(), scratch.end());
       for (std::size_t i = 0; i < scratch.size(); ++i) {
-        if (i == 0 || scratch[i].sorted != scratch[i - 1].sorted) face_offsets.push_back(offsets[v] + static_cast<u32>(i));
+        if (i == 0 || scratch[i].sorted != scratch[i - 1].sorted)
+          face_offsets.push_back(offsets[v] + static_cast<u32>(i));
         items[offsets[v] + i] = HalfFace{scratch[i].halfface};
         t.hex_faces_[scratch[i].halfface] = static_cast<u32>(face_offsets.size() - 1);
       }
@@ -332,9 +331,9 @@ std::array<VertexId, 2> Topology::edge_vertices(EdgeId e) const {
 
 std::size_t Topology::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(hex_faces_) + bytes(hex_edges_) + bytes(face_slots_) + bytes(overflow_.offsets) + bytes(overflow_.items) +
-         bytes(edge_offsets_) + bytes(fan_items_) + bytes(edge_flags_) + bytes(vertex_hex_offsets_) +
-         bytes(vertex_hex_items_) + bytes(vertex_boundary_) + bytes(overused_faces_) +
+  return bytes(hex_faces_) + bytes(hex_edges_) + bytes(face_slots_) + bytes(overflow_.offsets) +
+         bytes(overflow_.items) + bytes(edge_offsets_) + bytes(fan_items_) + bytes(edge_flags_) +
+         bytes(vertex_hex_offsets_) + bytes(vertex_hex_items_) + bytes(vertex_boundary_) + bytes(overused_faces_) +
          bytes(non_manifold_edges_);
 }
 

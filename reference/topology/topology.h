@@ -114,14 +114,14 @@ class Topology {
  private:
   static constexpr std::uint8_t kBoundary = 1, kNonManifold = 2, kClosed = 4;
 
-  Buffer<std::uint32_t> hex_faces_;       // 6 per hex
-  Buffer<std::uint32_t> hex_edges_;       // 12 per hex
+  Buffer<std::uint32_t> hex_faces_;  // 6 per hex
+  Buffer<std::uint32_t> hex_edges_;  // 12 per hex
   // Face -> half-faces: two slots per face (the second kNoHalfFace on the boundary); a face
   // used by three or more hexes has kOverused there and its row of `overflow_` in the first.
   static constexpr std::uint32_t kNoHalfFace = 0xFFFFFFFFu, kOverused = 0xFFFFFFFEu;
   Buffer<HalfFace> face_slots_;
   Csr<HalfFace> overflow_;
-  Buffer<std::uint32_t> edge_offsets_;    // edge -> fan slots (CSR)
+  Buffer<std::uint32_t> edge_offsets_;  // edge -> fan slots (CSR)
   Buffer<FanSlot> fan_items_;
   Buffer<std::uint8_t> edge_flags_;
   Buffer<std::uint32_t> vertex_hex_offsets_;  // vertex -> hexes (CSR)

@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include "generators/grid.h"
 #include "reference/io/mesh_io.h"
@@ -131,7 +131,7 @@ TEST(CliGenerate, KindsWriteTheirMeshesDeterministically) {
   EXPECT_NE(read_mesh(file("r1.mesh")).mesh, read_mesh(file("l.mesh")).mesh);
   ASSERT_EQ(run("generate perturb " + file("l.mesh") + " --amplitude 0.3 --seed 4 -o " + file("j.mesh")).exit_code, 0);
   EXPECT_EQ(run("validate " + file("j.mesh")).exit_code, 0);
- ASSERT_EQ(run("generate tetsplit --shape torus --max-volume 0.05 -o " + file("t.vtu")).exit_code, 0);
+  ASSERT_EQ(run("generate tetsplit --shape torus --max-volume 0.05 -o " + file("t.vtu")).exit_code, 0);
   EXPECT_EQ(read_mesh(file("t.vtu")).mesh.hex_count() % 4, 0u);
   EXPECT_EQ(run("validate " + file("t.vtu")).exit_code, 0);
   ASSERT_EQ(run("generate mirror " + file("l.mesh") + " --axis y -o " + file("m.mesh")).exit_code, 0);

@@ -11,7 +11,8 @@ namespace {
 // Each built-in surface: TetGen's tets split into 4 hexes each, a valid mesh with every hex
 // positive, and the volume Euler characteristic of the solid (ball 1, solid torus 0).
 TEST(Tetsplit, BuiltinShapesGiveValidMeshes) {
-  const std::pair<const char*, std::int64_t> shapes[] = {{"sphere", 1}, {"ellipsoid", 1}, {"torus", 0}, {"box-hole", 0}};
+  const std::pair<const char*, std::int64_t> shapes[] = {
+      {"sphere", 1}, {"ellipsoid", 1}, {"torus", 0}, {"box-hole", 0}};
   for (const auto& [name, chi] : shapes) {
     SCOPED_TRACE(name);
     const HexMesh m = tetsplit(builtin_surface(name));

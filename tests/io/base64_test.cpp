@@ -27,7 +27,8 @@ TEST(Base64, KnownVectors) {
 TEST(Base64, AllBytesRoundTrip) {
   std::string all;
   for (int i = 0; i < 256; ++i) all += static_cast<char>(i);
-  for (std::size_t n = 0; n <= all.size(); n += 37) EXPECT_EQ(decode(io::base64_encode(all.substr(0, n)), n), all.substr(0, n));
+  for (std::size_t n = 0; n <= all.size(); n += 37)
+    EXPECT_EQ(decode(io::base64_encode(all.substr(0, n)), n), all.substr(0, n));
 }
 
 TEST(Base64, PaddedPiecesDecodeAsOneSequence) {

@@ -37,7 +37,8 @@ std::vector<ManifestRow> manifest(const std::filesystem::path& dir) {
 
 TEST(SharedCorpus, EveryManifestRowReadsWithItsCounts) {
   if (!testing::shared_corpus_present()) {
-    std::cout << "[ SKIPPED  ] the shared corpus is absent (" << testing::shared_corpus() << "); no corpus file was read\n";
+    std::cout << "[ SKIPPED  ] the shared corpus is absent (" << testing::shared_corpus()
+              << "); no corpus file was read\n";
     GTEST_SKIP() << "shared corpus absent at " << testing::shared_corpus();
   }
   const auto rows = manifest(testing::shared_corpus());

@@ -9,7 +9,6 @@
 namespace hexproof {
 namespace {
 
-
 TEST(Gzip, RoundTripsAndIsDeterministic) {
   std::string data;
   for (int i = 0; i < 100000; ++i) data += std::to_string(i * 7919 % 1000) + ' ';
@@ -40,10 +39,12 @@ TEST(Gzip, TruncatedAndCorrupt) {
                            {"cut.gz: byte " + std::to_string(gz.size() - 5) + ":", "truncated"});
   std::string bad = gz;
   bad[12] = static_cast<char>(bad[12] ^ 0x55);
-  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(bad, "bad.gz", 1 << 20); }), {"bad.gz: byte", "corrupt gzip data"});
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(bad, "bad.gz", 1 << 20); }),
+                           {"bad.gz: byte", "corrupt gzip data"});
   std::string crc = gz;
   crc[crc.size() - 6] = static_cast<char>(crc[crc.size() - 6] ^ 1);
-  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(crc, "crc.gz", 1 << 20); }), {"crc.gz: byte", "corrupt gzip data"});
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip(crc, "crc.gz", 1 << 20); }),
+                           {"crc.gz: byte", "corrupt gzip data"});
 }
 
 TEST(Gzip, BombIsRefusedWithoutAllocating) {
@@ -54,8 +55,9 @@ TEST(Gzip, BombIsRefusedWithoutAllocating) {
   // Through read_mesh_bytes and its options.
   ReadOptions small;
   small.max_decompressed_bytes = 1000;
-  testing::expect_contains(testing::parse_error_of([&] { read_mesh_bytes(bomb, "bomb.vtk.gz", MeshFormat::kVtkLegacy, small); }),
-                           {"bomb.vtk.gz: byte", "exceeds the limit of 1000 bytes"});
+  testing::expect_contains(
+      testing::parse_error_of([&] { read_mesh_bytes(bomb, "bomb.vtk.gz", MeshFormat::kVtkLegacy, small); }),
+      {"bomb.vtk.gz: byte", "exceeds the limit of 1000 bytes"});
 }
 
 TEST(Gzip, ZlibInflateExact) {

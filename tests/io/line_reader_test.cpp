@@ -10,7 +10,6 @@
 namespace hexproof {
 namespace {
 
-
 TEST(LineReader, TokensLinesAndComments) {
   io::LineReader in("a\tb\r\n\r\n  c # comment d\n#whole line\ne", "f.txt", '#');
   EXPECT_EQ(in.next("x"), "a");
@@ -22,7 +21,8 @@ TEST(LineReader, TokensLinesAndComments) {
   EXPECT_EQ(in.next("x"), "e");
   EXPECT_EQ(in.line(), 5u);
   EXPECT_TRUE(in.at_end());
-  testing::expect_contains(testing::parse_error_of([&] { in.next("the answer"); }), {"f.txt:5:", "unexpected end of file while reading the answer"});
+  testing::expect_contains(testing::parse_error_of([&] { in.next("the answer"); }),
+                           {"f.txt:5:", "unexpected end of file while reading the answer"});
 }
 
 TEST(LineReader, Numbers) {
@@ -33,10 +33,13 @@ TEST(LineReader, Numbers) {
   EXPECT_EQ(in.read_double("d"), 1500.0);
   EXPECT_TRUE(std::signbit(in.read_double("d")));
   EXPECT_EQ(in.read_double("d"), 0.5);
-  testing::expect_contains(testing::parse_error_of([&] { in.read_double("d"); }), {"n.txt:1:", "out of the range of a double"});
+  testing::expect_contains(testing::parse_error_of([&] { in.read_double("d"); }),
+                           {"n.txt:1:", "out of the range of a double"});
   testing::expect_contains(testing::parse_error_of([&] { in.read_double("d"); }), {"not finite"});
-  testing::expect_contains(testing::parse_error_of([&] { in.read_int("i"); }), {"expected an integer for i, found '0x10'"});
-  testing::expect_contains(testing::parse_error_of([&] { in.read_double("d"); }), {"expected a number for d, found '1.5.5'"});
+  testing::expect_contains(testing::parse_error_of([&] { in.read_int("i"); }),
+                           {"expected an integer for i, found '0x10'"});
+  testing::expect_contains(testing::parse_error_of([&] { in.read_double("d"); }),
+                           {"expected a number for d, found '1.5.5'"});
   testing::expect_contains(testing::parse_error_of([&] { in.read_int("i"); }), {"found '+-1'"});
   testing::expect_contains(testing::parse_error_of([&] { in.read_int("i"); }), {"found '9223372036854775808'"});
 }
@@ -48,9 +51,11 @@ TEST(LineReader, CountsAreCheckedAgainstTheBytesLeft) {
   testing::expect_contains(testing::parse_error_of([&] { tight.read_count("things", 1, 100); }),
                            {"c.txt:1:", "things count 4 needs at least 7 more bytes but only 6 are left"});
   io::LineReader limit("101", "c.txt");
-  testing::expect_contains(testing::parse_error_of([&] { limit.read_count("things", 0, 100); }), {"things count 101 exceeds the limit of 100"});
+  testing::expect_contains(testing::parse_error_of([&] { limit.read_count("things", 0, 100); }),
+                           {"things count 101 exceeds the limit of 100"});
   io::LineReader negative("-1", "c.txt");
-  testing::expect_contains(testing::parse_error_of([&] { negative.read_count("things", 1, 100); }), {"negative things count -1"});
+  testing::expect_contains(testing::parse_error_of([&] { negative.read_count("things", 1, 100); }),
+                           {"negative things count -1"});
 }
 
 TEST(LineReader, QuotedTokensAreSafeToPrint) {

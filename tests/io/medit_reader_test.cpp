@@ -46,9 +46,11 @@ TEST(MeditReader, ScientificNotationCrlfTabsCommentsAndNoEnd) {
 }
 
 TEST(MeditReader, KeepsFullDoublePrecision) {
-  const std::string text = "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n"
-                           "0.29972300000000002 -1.2178655154644720E+00 1e-300 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n"
-                           "0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n" + kCubeHex;
+  const std::string text =
+      "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n"
+      "0.29972300000000002 -1.2178655154644720E+00 1e-300 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n"
+      "0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n" +
+      kCubeHex;
   const ReadResult r = read_text("precise.mesh", text);
   EXPECT_EQ(r.mesh.coords[0], 0.29972300000000002);
   EXPECT_EQ(r.mesh.coords[1], -1.2178655154644720E+00);
@@ -86,8 +88,7 @@ TEST(MeditReader, HexahedraBeforeVerticesAreCheckedAtTheEnd) {
 }
 
 TEST(MeditReader, HexaedraSpellingIsAccepted) {
-  const std::string text = "MeshVersionFormatted 1\nDimension 3\n" + kCubeVertices +
-                           "Hexaedra\n1\n1 2 3 4 5 6 7 8 0\n";
+  const std::string text = "MeshVersionFormatted 1\nDimension 3\n" + kCubeVertices + "Hexaedra\n1\n1 2 3 4 5 6 7 8 0\n";
   EXPECT_EQ(read_text("hexaedra.mesh", text).mesh, testing::single_hex());
 }
 
@@ -99,7 +100,8 @@ TEST(MeditReader, RefusesNonHexVolumeCellsNamingTheSectionAndLine) {
   const std::string text = cube("Tetrahedra\n2\n1 2 3 5 0\n2 3 4 6 0\n");
   expect_contains(read_error("tets.mesh", text),
                   {"tets.mesh:13:", "2 Tetrahedra", "tetrahedron", "all-hex meshes only"});
-  expect_contains(read_error("prisms.mesh", cube("Prisms\n1\n1 2 3 5 6 7 0\n")), {"prisms.mesh:13:", "1 Prisms", "prism"});
+  expect_contains(read_error("prisms.mesh", cube("Prisms\n1\n1 2 3 5 6 7 0\n")),
+                  {"prisms.mesh:13:", "1 Prisms", "prism"});
   expect_contains(read_error("pyramids.mesh", cube("Pyramids\n1\n1 2 3 4 5 0\n")),
                   {"pyramids.mesh:13:", "1 Pyramids", "pyramid"});
 }
@@ -112,7 +114,8 @@ TEST(MeditReader, IndexBeyondTheVertexCount) {
 }
 
 TEST(MeditReader, VertexZeroIsOutOfRange) {
-  const std::string text = "MeshVersionFormatted 1\nDimension 3\n" + kCubeVertices + "Hexahedra\n1\n0 2 3 4 5 6 7 8 0\n";
+  const std::string text =
+      "MeshVersionFormatted 1\nDimension 3\n" + kCubeVertices + "Hexahedra\n1\n0 2 3 4 5 6 7 8 0\n";
   expect_contains(read_error("zero.mesh", text), {"zero.mesh:15:", "hex 1 references vertex 0"});
 }
 
@@ -159,7 +162,7 @@ TEST(MeditReader, CountLargerThanTheFileIsRefusedBeforeAllocating) {
   expect_contains(read_error("huge.mesh", "MeshVersionFormatted 1\nDimension 3\nVertices\n4000000000\n0 0 0 0\n"),
                   {"huge.mesh:4:", "Vertices count 4000000000 needs at least", "bytes"});
   expect_contains(read_error("huge_hexes.mesh", "MeshVersionFormatted 1\nDimension 3\n" + kCubeVertices +
-                                                     "Hexahedra\n100000000\n1 2 3 4 5 6 7 8 0\n"),
+                                                    "Hexahedra\n100000000\n1 2 3 4 5 6 7 8 0\n"),
                   {"huge_hexes.mesh:14:", "Hexahedra count 100000000", "left in the file"});
   expect_contains(read_error("huge_quads.mesh", cube("Quadrilaterals\n99999999999\n")),
                   {"huge_quads.mesh:14:", "Quadrilaterals count 99999999999"});
@@ -185,7 +188,8 @@ TEST(MeditReader, MoreItemsThanTheCountSays) {
 }
 
 TEST(MeditReader, UnknownKeyword) {
-  expect_contains(read_error("unknown.mesh", cube("Splines\n1\n1 2\n")), {"unknown.mesh:13:", "unknown Medit keyword 'Splines'"});
+  expect_contains(read_error("unknown.mesh", cube("Splines\n1\n1 2\n")),
+                  {"unknown.mesh:13:", "unknown Medit keyword 'Splines'"});
 }
 
 TEST(MeditReader, OnlyThreeDimensions) {

@@ -27,7 +27,7 @@ std::string to_ovm(const HexMesh& m, const OvmOptions& o = {}) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> edge_of;  // sorted pair -> edge
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   std::map<std::vector<std::uint32_t>, std::uint32_t> face_of;  // sorted vertices -> face
-  std::vector<std::vector<std::uint32_t>> faces;               // stored loops
+  std::vector<std::vector<std::uint32_t>> faces;                // stored loops
   std::vector<std::vector<std::uint32_t>> cells;
   auto half_edge = [&](std::uint32_t a, std::uint32_t b) {
     const auto key = std::minmax(a, b);
@@ -157,8 +157,10 @@ TEST(OvmReader, CommentsBlankLinesCrlfAndProperties) {
   std::string text = to_ovm(testing::single_hex());
   std::string crlf;
   for (char c : text) {
-    if (c == '\n') crlf += "\r\n";
-    else crlf += c;
+    if (c == '\n')
+      crlf += "\r\n";
+    else
+      crlf += c;
   }
   crlf = "# a comment\r\n\r\n" + crlf + "vprop\r\ndouble \"weight\"\r\n1\r\n2\r\n";
   const ReadResult r = read_text("comments.ovm", crlf);
@@ -180,15 +182,17 @@ TEST(OvmReader, PolyhedronThatIsNotAHex) {
   const auto at = text.find("Polyhedra\n1\n6 ");
   ASSERT_NE(at, std::string::npos);
   std::string five = text.substr(0, at) + "Polyhedra\n1\n5 0 2 4 6 8\n";
-  const auto line = std::to_string(1 + std::count(five.begin(), five.begin() + static_cast<std::ptrdiff_t>(at), '\n') + 2);
-  expect_contains(read_error("five.ovm", five), {"five.ovm:" + line + ":", "polyhedron 0 has 5 faces", "not a hexahedron"});
+  const auto line =
+      std::to_string(1 + std::count(five.begin(), five.begin() + static_cast<std::ptrdiff_t>(at), '\n') + 2);
+  expect_contains(read_error("five.ovm", five),
+                  {"five.ovm:" + line + ":", "polyhedron 0 has 5 faces", "not a hexahedron"});
   // Six faces, one used twice.
   std::string twice = text.substr(0, at) + "Polyhedra\n1\n6 0 2 4 6 8 8\n";
   expect_contains(read_error("twice.ovm", twice), {"twice.ovm:" + line + ":", "polyhedron 0 is not a hexahedron"});
   // Six faces, one with the wrong orientation.
   std::string flipped = text.substr(0, at) + "Polyhedra\n1\n6 1 2 4 6 8 10\n";
-  expect_contains(read_error("flipped.ovm", flipped), {"flipped.ovm:" + line + ":", "polyhedron 0 is not a hexahedron",
-                                                       "not consistently oriented"});
+  expect_contains(read_error("flipped.ovm", flipped),
+                  {"flipped.ovm:" + line + ":", "polyhedron 0 is not a hexahedron", "not consistently oriented"});
 }
 
 TEST(OvmReader, TriangleFaceInACell) {
@@ -196,23 +200,29 @@ TEST(OvmReader, TriangleFaceInACell) {
       "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n1 2\n2 0\n0 3\n1 3\n2 3\n"
       "Faces\n4\n3 0 2 4\n3 6 9 1\n3 8 11 3\n3 10 7 5\nPolyhedra\n1\n4 1 3 5 7\n";
   expect_contains(read_error("tet.ovm", text), {"tet.ovm:24:", "polyhedron 0 has 4 faces"});
-  const std::string six = "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n1 2\n2 0\n0 3\n1 3\n2 3\n"
-                          "Faces\n4\n3 0 2 4\n3 6 9 1\n3 8 11 3\n3 10 7 5\nPolyhedra\n1\n6 1 3 5 7 1 3\n";
+  const std::string six =
+      "OVM ASCII\nVertices\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\nEdges\n6\n0 1\n1 2\n2 0\n0 3\n1 3\n2 3\n"
+      "Faces\n4\n3 0 2 4\n3 6 9 1\n3 8 11 3\n3 10 7 5\nPolyhedra\n1\n6 1 3 5 7 1 3\n";
   expect_contains(read_error("tri.ovm", six), {"tri.ovm:24:", "face 0 has 3 sides"});
 }
 
 TEST(OvmReader, IndexErrors) {
   const std::string head = "OVM ASCII\nVertices\n2\n0 0 0\n1 0 0\nEdges\n1\n0 2\n";
-  expect_contains(read_error("edge.ovm", head), {"edge.ovm:8:", "edge 0 references vertex 2 but the file has 2 vertices"});
+  expect_contains(read_error("edge.ovm", head),
+                  {"edge.ovm:8:", "edge 0 references vertex 2 but the file has 2 vertices"});
   const std::string faces = "OVM ASCII\nVertices\n3\n0 0 0\n1 0 0\n0 1 0\nEdges\n3\n0 1\n1 2\n2 0\nFaces\n1\n3 0 2 6\n";
   expect_contains(read_error("half_edge.ovm", faces),
                   {"half_edge.ovm:14:", "face 0 references half-edge 6 but the file has 6 half-edges"});
-  const std::string broken = "OVM ASCII\nVertices\n3\n0 0 0\n1 0 0\n0 1 0\nEdges\n3\n0 1\n1 2\n2 0\nFaces\n1\n3 0 4 2\n";
-  expect_contains(read_error("loop.ovm", broken), {"loop.ovm:14:", "face 0: half-edge 4 does not start where half-edge 0 ends"});
+  const std::string broken =
+      "OVM ASCII\nVertices\n3\n0 0 0\n1 0 0\n0 1 0\nEdges\n3\n0 1\n1 2\n2 0\nFaces\n1\n3 0 4 2\n";
+  expect_contains(read_error("loop.ovm", broken),
+                  {"loop.ovm:14:", "face 0: half-edge 4 does not start where half-edge 0 ends"});
   std::string cells = to_ovm(testing::single_hex());
   const auto at = cells.find("Polyhedra\n1\n6 ");
   cells = cells.substr(0, at) + "Polyhedra\n1\n6 0 2 4 6 8 12\n";
-  expect_contains(read_error("half_face.ovm", cells), {"half_face.ovm:" + std::to_string(std::count(cells.begin(), cells.end(), '\n')) + ":", "references half-face 12 but the file has 12 half-faces"});
+  expect_contains(read_error("half_face.ovm", cells),
+                  {"half_face.ovm:" + std::to_string(std::count(cells.begin(), cells.end(), '\n')) + ":",
+                   "references half-face 12 but the file has 12 half-faces"});
 }
 
 TEST(OvmReader, HeaderCountsAndTruncation) {

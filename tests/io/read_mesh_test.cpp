@@ -37,7 +37,8 @@ TEST(ReadMesh, UnknownExtensionIsSniffed) {
   const ReadResult r = read_mesh(testing::write_temp("cube.txt", medit));
   EXPECT_EQ(r.mesh, testing::single_hex());
   EXPECT_EQ(r.info.format, MeshFormat::kMedit);
-  const ReadResult z = read_mesh(testing::write_temp("cube.bin", write_mesh_bytes(testing::single_hex(), MeshFormat::kVtu, true)));
+  const ReadResult z =
+      read_mesh(testing::write_temp("cube.bin", write_mesh_bytes(testing::single_hex(), MeshFormat::kVtu, true)));
   EXPECT_EQ(z.mesh, testing::single_hex());
   EXPECT_EQ(z.info.format, MeshFormat::kVtu);
   EXPECT_TRUE(z.info.gzipped);
@@ -50,7 +51,8 @@ TEST(ReadMesh, GzipIsRecognisedByItsMagicWhateverTheName) {
   EXPECT_EQ(r.mesh, testing::single_hex());
   EXPECT_TRUE(r.info.gzipped);
   // And a .gz name whose content is plain.
-  const ReadResult plain = read_mesh(testing::write_temp("plain.mesh.gz", write_mesh_bytes(testing::single_hex(), MeshFormat::kMedit, false)));
+  const ReadResult plain = read_mesh(
+      testing::write_temp("plain.mesh.gz", write_mesh_bytes(testing::single_hex(), MeshFormat::kMedit, false)));
   EXPECT_FALSE(plain.info.gzipped);
 }
 
@@ -74,7 +76,8 @@ TEST(ReadMesh, MissingFileAndDirectory) {
 TEST(ReadMesh, WrongFormatForTheExtensionGivesTheReadersError) {
   const std::string vtu = write_mesh_bytes(testing::single_hex(), MeshFormat::kVtu, false);
   testing::expect_contains(testing::read_error("really_vtu.vtk", vtu), {"really_vtu.vtk:1:", "not a legacy VTK file"});
-  testing::expect_contains(testing::read_error("really_vtu.mesh", vtu), {"really_vtu.mesh:1:", "not a Medit .mesh file"});
+  testing::expect_contains(testing::read_error("really_vtu.mesh", vtu),
+                           {"really_vtu.mesh:1:", "not a Medit .mesh file"});
 }
 
 }  // namespace

@@ -30,14 +30,15 @@ std::vector<Sample> samples() {
   // The fuzz seeds cover the other layouts (ASCII and 5.1 VTK, zlib and appended VTU, OVM).
   const auto seeds = std::filesystem::path(HEXPROOF_SOURCE_DIR) / "fuzz" / "seeds";
   const std::pair<const char*, MeshFormat> dirs[] = {{"medit", MeshFormat::kMedit},
-                                                      {"vtk_legacy", MeshFormat::kVtkLegacy},
-                                                      {"vtu", MeshFormat::kVtu},
-                                                      {"ovm", MeshFormat::kOvm}};
+                                                     {"vtk_legacy", MeshFormat::kVtkLegacy},
+                                                     {"vtu", MeshFormat::kVtu},
+                                                     {"ovm", MeshFormat::kOvm}};
   for (const auto& [dir, format] : dirs) {
     if (!std::filesystem::is_directory(seeds / dir)) continue;
     for (const auto& entry : std::filesystem::directory_iterator(seeds / dir)) {
       std::ifstream in(entry.path(), std::ios::binary);
-      out.push_back({entry.path().filename().string(), format,
+      out.push_back({entry.path().filename().string(),
+                     format,
                      {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}});
     }
   }
@@ -49,7 +50,8 @@ void read_or_parse_error(const std::string& bytes, const Sample& s, const std::s
   try {
     read_mesh_bytes(bytes, s.name, s.format);
   } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(s.name, 0), 0u) << what << ": message does not start with the name: " << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(s.name, 0), 0u)
+        << what << ": message does not start with the name: " << e.what();
   } catch (const std::exception& e) {
     ADD_FAILURE() << s.name << " " << what << ": " << e.what();
   }

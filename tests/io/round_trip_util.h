@@ -39,8 +39,9 @@ struct Target {
   bool gzipped;
 };
 inline constexpr Target kTargets[] = {
-    {".mesh", MeshFormat::kMedit, false},   {".vtk", MeshFormat::kVtkLegacy, false}, {".vtu", MeshFormat::kVtu, false},
-    {".mesh.gz", MeshFormat::kMedit, true}, {".vtk.gz", MeshFormat::kVtkLegacy, true}, {".vtu.gz", MeshFormat::kVtu, true},
+    {".mesh", MeshFormat::kMedit, false},      {".vtk", MeshFormat::kVtkLegacy, false},
+    {".vtu", MeshFormat::kVtu, false},         {".mesh.gz", MeshFormat::kMedit, true},
+    {".vtk.gz", MeshFormat::kVtkLegacy, true}, {".vtu.gz", MeshFormat::kVtu, true},
 };
 
 inline std::string slurp(const std::filesystem::path& p) {
@@ -48,7 +49,8 @@ inline std::string slurp(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline ReadResult round_trip(const HexMesh& m, const Target& t, const std::string& stem, const MeshFields& fields = {}) {
+inline ReadResult round_trip(const HexMesh& m, const Target& t, const std::string& stem,
+                             const MeshFields& fields = {}) {
   const auto path = testing::write_temp(stem + t.extension, "");
   write_mesh(m, path, fields);
   ReadResult r = read_mesh(path);

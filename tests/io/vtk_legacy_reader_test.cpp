@@ -21,8 +21,8 @@ const std::string kCubePoints = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1
 std::string ascii_cube(const std::string& version = "3.1", const std::string& type = "float",
                        const std::string& cells = "CELLS 1 9\n8 0 1 2 3 4 5 6 7\n", const std::string& types = "12",
                        const std::string& tail = "") {
-  return "# vtk DataFile Version " + version + "\nsome title\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 " + type + "\n" +
-         kCubePoints + cells + "CELL_TYPES 1\n" + types + "\n" + tail;
+  return "# vtk DataFile Version " + version + "\nsome title\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 " + type +
+         "\n" + kCubePoints + cells + "CELL_TYPES 1\n" + types + "\n" + tail;
 }
 
 TEST(VtkLegacyReader, ReadsAsciiVersion2Double) {
@@ -33,9 +33,10 @@ TEST(VtkLegacyReader, ReadsAsciiVersion2Double) {
 }
 
 TEST(VtkLegacyReader, UpperCaseFloatCrlfTabsAndScientificNotation) {
-  std::string text = "# vtk DataFile Version 3.1 \r\nfor LSEConsole\r\nASCII\r\nDATASET UNSTRUCTURED_GRID\r\n"
-                     "POINTS 8 FLOAT\r\n0.0e+00\t0\t0\r\n1E0\t0\t0\r\n1\t1.0e0\t0\r\n0\t1\t0\r\n0\t0\t1\r\n1\t0\t1\r\n"
-                     "1\t1\t1\r\n0\t1\t1\r\nCELLS 1 9\r\n8\t0\t1\t2\t3\t4\t5\t6\t7\r\nCELL_TYPES 1\r\n12\r\n";
+  std::string text =
+      "# vtk DataFile Version 3.1 \r\nfor LSEConsole\r\nASCII\r\nDATASET UNSTRUCTURED_GRID\r\n"
+      "POINTS 8 FLOAT\r\n0.0e+00\t0\t0\r\n1E0\t0\t0\r\n1\t1.0e0\t0\r\n0\t1\t0\r\n0\t0\t1\r\n1\t0\t1\r\n"
+      "1\t1\t1\r\n0\t1\t1\r\nCELLS 1 9\r\n8\t0\t1\t2\t3\t4\t5\t6\t7\r\nCELL_TYPES 1\r\n12\r\n";
   EXPECT_EQ(read_text("crlf.vtk", text).mesh, testing::single_hex());
 }
 
@@ -50,11 +51,13 @@ TEST(VtkLegacyReader, SkipsFieldMetadataAndAttributeSections) {
   const std::string text =
       "# vtk DataFile Version 4.2\ntitle\nASCII\nDATASET UNSTRUCTURED_GRID\n"
       "FIELD FieldData 2\nTIME 1 1 double\n1.5\nMETADATA\nINFORMATION 0\n\nCYCLE 1 1 int\n3\n"
-      "POINTS 8 float\n" + kCubePoints +
+      "POINTS 8 float\n" +
+      kCubePoints +
       "METADATA\nINFORMATION 2\nNAME L2_NORM_RANGE LOCATION vtkDataArray\nDATA 2 0 1.73205\n\n"
       "CELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n"
       "CELL_DATA 1\nSCALARS quality double 1\nLOOKUP_TABLE default\n0.5\n"
-      "POINT_DATA 8\nVECTORS v float\n" + kCubePoints;
+      "POINT_DATA 8\nVECTORS v float\n" +
+      kCubePoints;
   const ReadResult r = read_text("sections.vtk", text);
   EXPECT_EQ(r.mesh, testing::single_hex());
   const std::vector<std::string> expected = {"FIELD FieldData (2 arrays)", "CELL_DATA (1) and what follows"};
@@ -64,9 +67,9 @@ TEST(VtkLegacyReader, SkipsFieldMetadataAndAttributeSections) {
 TEST(VtkLegacyReader, Version51OffsetsAndConnectivity) {
   const std::string cells =
       "CELLS 3 16\nOFFSETS vtktypeint64\n0 8 16\nCONNECTIVITY vtktypeint64\n0 1 2 3 4 5 6 7\n0 1 3 2 4 5 7 6\n";
-  const ReadResult r = read_text("v51.vtk", ascii_cube("5.1", "double", cells, "12 11").replace(
-                                                 ascii_cube("5.1", "double", cells, "12 11").find("CELL_TYPES 1"), 12,
-                                                 "CELL_TYPES 2"));
+  const ReadResult r = read_text(
+      "v51.vtk", ascii_cube("5.1", "double", cells, "12 11")
+                     .replace(ascii_cube("5.1", "double", cells, "12 11").find("CELL_TYPES 1"), 12, "CELL_TYPES 2"));
   ASSERT_EQ(r.mesh.hex_count(), 2u);
   EXPECT_EQ(r.mesh.hex_vertices, std::vector<std::uint32_t>({0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7}));
   EXPECT_EQ(r.info.format_detail, "vtk-legacy 5.1 ascii");
@@ -150,20 +153,24 @@ TEST(VtkLegacyReader, NonHexCellNamesTheCellAndItsType) {
 
 TEST(VtkLegacyReader, HexWithTheWrongPointCount) {
   const std::string text = ascii_cube("3.1", "float", "CELLS 1 7\n6 0 1 2 3 4 5\n");
-  expect_contains(read_error("six.vtk", text), {"six.vtk:15:", "cell 0 (VTK type 12, hexahedron) has 6 points, expected 8"});
+  expect_contains(read_error("six.vtk", text),
+                  {"six.vtk:15:", "cell 0 (VTK type 12, hexahedron) has 6 points, expected 8"});
 }
 
 TEST(VtkLegacyReader, IndexOutOfRange) {
   const std::string text = ascii_cube("3.1", "float", "CELLS 1 9\n8 0 1 2 3 4 5 6 8\n");
-  expect_contains(read_error("range.vtk", text), {"range.vtk:15:", "cell 0 references point 8 but the file has 8 points"});
+  expect_contains(read_error("range.vtk", text),
+                  {"range.vtk:15:", "cell 0 references point 8 but the file has 8 points"});
   const std::string negative = ascii_cube("3.1", "float", "CELLS 1 9\n8 0 1 2 3 -4 5 6 7\n");
   expect_contains(read_error("negative.vtk", negative), {"negative.vtk:15:", "references point -4"});
 }
 
 TEST(VtkLegacyReader, TruncatedFiles) {
-  const std::string text = "# vtk DataFile Version 3.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 2 float\n"
-                           "0.00000 0.00000 0.00000\n1.00000 0.0000";
-  expect_contains(read_error("short.vtk", text), {"short.vtk:7:", "unexpected end of file while reading point coordinate"});
+  const std::string text =
+      "# vtk DataFile Version 3.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 2 float\n"
+      "0.00000 0.00000 0.00000\n1.00000 0.0000";
+  expect_contains(read_error("short.vtk", text),
+                  {"short.vtk:7:", "unexpected end of file while reading point coordinate"});
   BinaryVtk b = binary_header();
   b.text("POINTS 8 float\n").f32({0, 0, 0, 1, 0, 0});
   expect_contains(read_error("short_binary.vtk", b.bytes),
@@ -173,7 +180,8 @@ TEST(VtkLegacyReader, TruncatedFiles) {
 TEST(VtkLegacyReader, MissingSections) {
   const std::string head = "# vtk DataFile Version 3.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n";
   expect_contains(read_error("nopoints.vtk", head), {"nopoints.vtk:", "no POINTS section"});
-  expect_contains(read_error("nocells.vtk", head + "POINTS 8 float\n" + kCubePoints), {"nocells.vtk:", "no CELLS section"});
+  expect_contains(read_error("nocells.vtk", head + "POINTS 8 float\n" + kCubePoints),
+                  {"nocells.vtk:", "no CELLS section"});
   expect_contains(read_error("notypes.vtk", head + "POINTS 8 float\n" + kCubePoints + "CELLS 1 9\n8 0 1 2 3 4 5 6 7\n"),
                   {"notypes.vtk:", "no CELL_TYPES section"});
   expect_contains(read_error("nodataset.vtk", "# vtk DataFile Version 3.1\nt\nASCII\nPOINTS 8 float\n"),
@@ -185,7 +193,8 @@ TEST(VtkLegacyReader, MissingSections) {
 TEST(VtkLegacyReader, HeaderErrors) {
   expect_contains(read_error("xml.vtk", "<?xml version=\"1.0\"?>\n<VTKFile>"),
                   {"xml.vtk:1:", "not a legacy VTK file", "# vtk DataFile Version"});
-  expect_contains(read_error("v9.vtk", "# vtk DataFile Version 9.0\nt\nASCII\n"), {"v9.vtk:1:", "unsupported legacy VTK version '9.0'"});
+  expect_contains(read_error("v9.vtk", "# vtk DataFile Version 9.0\nt\nASCII\n"),
+                  {"v9.vtk:1:", "unsupported legacy VTK version '9.0'"});
   expect_contains(read_error("encoding.vtk", "# vtk DataFile Version 3.0\nt\nUTF8\n"),
                   {"encoding.vtk:3:", "expected ASCII or BINARY on line 3, found 'UTF8'"});
   expect_contains(read_error("poly.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"),
@@ -196,7 +205,8 @@ TEST(VtkLegacyReader, HeaderErrors) {
 TEST(VtkLegacyReader, NonNumericAndNegativeTokens) {
   std::string words = ascii_cube();
   words.replace(words.find("1 1 0"), 5, "1 x 0");
-  expect_contains(read_error("words.vtk", words), {"words.vtk:8:", "expected a number for point coordinate, found 'x'"});
+  expect_contains(read_error("words.vtk", words),
+                  {"words.vtk:8:", "expected a number for point coordinate, found 'x'"});
   std::string count = ascii_cube();
   count.replace(count.find("POINTS 8"), 8, "POINTS -8");
   expect_contains(read_error("negcount.vtk", count), {"negcount.vtk:5:", "negative POINTS count -8"});
@@ -240,7 +250,8 @@ TEST(VtkLegacyReader, NanCoordinatesAreRefused) {
   BinaryVtk b = binary_header();
   b.text("POINTS 8 double\n").f64({0, 0, 0, 1, 0, 0, std::nan(""), 1, 0});
   b.f64({0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1});
-  expect_contains(read_error("nan_binary.vtk", b.bytes), {"nan_binary.vtk: byte " + std::to_string(88 + 6 * 8) + ":", "not finite"});
+  expect_contains(read_error("nan_binary.vtk", b.bytes),
+                  {"nan_binary.vtk: byte " + std::to_string(88 + 6 * 8) + ":", "not finite"});
 }
 
 // Fuzzer finding: more cells declared than the CELLS size holds read past the binary block.
@@ -248,10 +259,12 @@ TEST(VtkLegacyReader, MoreCellsThanTheCellsSizeHolds) {
   BinaryVtk b = binary_header();
   b.text("POINTS 8 float\n").f32({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1});
   b.text("\nCELLS 2 9\n").i32({8, 0, 1, 2, 3, 4, 5, 6, 7}).text("\nCELL_TYPES 1\n").i32({12}).text("\n");
-  testing::expect_contains(read_error("cells_binary.vtk", b.bytes),
-                           {"cells_binary.vtk: byte 184:", "CELLS declares 2 cells but its 9 integers end after cell 0"});
+  testing::expect_contains(
+      read_error("cells_binary.vtk", b.bytes),
+      {"cells_binary.vtk: byte 184:", "CELLS declares 2 cells but its 9 integers end after cell 0"});
   const std::string text = ascii_cube("3.1", "float", "CELLS 2 9\n8 0 1 2 3 4 5 6 7\n");
-  expect_contains(read_error("cells_ascii.vtk", text), {"cells_ascii.vtk:14:", "CELLS declares 2 cells but its 9 integers"});
+  expect_contains(read_error("cells_ascii.vtk", text),
+                  {"cells_ascii.vtk:14:", "CELLS declares 2 cells but its 9 integers"});
 }
 
 }  // namespace

@@ -17,7 +17,10 @@ TEST(VtkWriter, RoundTripsExactly) {
 
 TEST(VtkWriter, VtkLayoutIsBinaryBigEndian42) {
   const std::string bytes = write_mesh_bytes(testing::single_hex(), MeshFormat::kVtkLegacy, false);
-  EXPECT_EQ(bytes.rfind("# vtk DataFile Version 4.2\nwritten by hexproof\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n", 0), 0u);
+  EXPECT_EQ(
+      bytes.rfind(
+          "# vtk DataFile Version 4.2\nwritten by hexproof\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n", 0),
+      0u);
   const auto cells = bytes.find("\nCELLS 1 9\n");
   ASSERT_NE(cells, std::string::npos);
   // The first entry is the point count 8 as a big-endian int32.

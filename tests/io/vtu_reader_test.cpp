@@ -47,14 +47,15 @@ class VtuBuilder {
     xml += o_.big_endian ? " byte_order=\"BigEndian\"" : " byte_order=\"LittleEndian\"";
     xml += o_.uint64_header ? " header_type=\"UInt64\"" : "";
     xml += o_.zlib ? " compressor=\"vtkZLibDataCompressor\"" : "";
-    xml += ">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"" + std::to_string(m.vertex_count()) + "\" NumberOfCells=\"" +
-           std::to_string(m.hex_count()) + "\">\n" + o_.extra_piece_content;
+    xml += ">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"" + std::to_string(m.vertex_count()) +
+           "\" NumberOfCells=\"" + std::to_string(m.hex_count()) + "\">\n" + o_.extra_piece_content;
     xml += "<Points>\n" + array(o_.points_type, "Points", 3, points, m.coords.size()) + "</Points>\n<Cells>\n";
     xml += array(o_.ids_type, "connectivity", 1, conn, m.hex_vertices.size());
     xml += array(o_.ids_type, "offsets", 1, offsets, m.hex_count());
     xml += array("UInt8", "types", 1, types, m.hex_count());
     xml += "</Cells>\n</Piece>\n</UnstructuredGrid>\n";
-    if (o_.layout == Layout::kAppendedRaw) xml += "<AppendedData encoding=\"raw\">\n_" + appended_ + "\n</AppendedData>\n";
+    if (o_.layout == Layout::kAppendedRaw)
+      xml += "<AppendedData encoding=\"raw\">\n_" + appended_ + "\n</AppendedData>\n";
     if (o_.layout == Layout::kAppendedBase64) {
       xml += "<AppendedData encoding=\"base64\">\n   _" + appended_ + "\n</AppendedData>\n";
     }
@@ -75,7 +76,9 @@ class VtuBuilder {
     if (type == "Int32" || type == "UInt32") io::append_uint(out, static_cast<std::uint64_t>(v), 4, o_.big_endian);
     if (type == "UInt8") io::append_uint(out, static_cast<std::uint64_t>(v), 1, o_.big_endian);
   }
-  void header_value(std::string& out, std::uint64_t v) { io::append_uint(out, v, o_.uint64_header ? 8 : 4, o_.big_endian); }
+  void header_value(std::string& out, std::uint64_t v) {
+    io::append_uint(out, v, o_.uint64_header ? 8 : 4, o_.big_endian);
+  }
 
   std::string array(const std::string& type, const std::string& name, int components, const std::string& data,
                     std::size_t) {
@@ -103,14 +106,17 @@ class VtuBuilder {
         encoded = o_.zlib ? io::base64_encode(header) + io::base64_encode(body) : io::base64_encode(header + body);
         return tag + " format=\"binary\">\n  " + encoded + "\n</DataArray>\n";
       case Layout::kInlineSeparate:
-        return tag + " format=\"binary\">\n  " + io::base64_encode(header) + io::base64_encode(body) + "\n</DataArray>\n";
+        return tag + " format=\"binary\">\n  " + io::base64_encode(header) + io::base64_encode(body) +
+               "\n</DataArray>\n";
       case Layout::kAppendedRaw:
       case Layout::kAppendedBase64: {
         tag += " format=\"appended\" offset=\"" + std::to_string(appended_.size()) + "\"/>\n";
-        appended_ += o_.layout == Layout::kAppendedRaw ? header + body : io::base64_encode(header) + io::base64_encode(body);
+        appended_ +=
+            o_.layout == Layout::kAppendedRaw ? header + body : io::base64_encode(header) + io::base64_encode(body);
         return tag;
       }
-      case Layout::kAscii: break;
+      case Layout::kAscii:
+        break;
     }
     return {};
   }
@@ -192,8 +198,9 @@ TEST(VtuReader, InformationKeyInsideThePointsArray) {
   const std::string marker = "NumberOfComponents=\"3\" format=\"ascii\">\n";
   const auto at = text.find(marker);
   ASSERT_NE(at, std::string::npos);
-  text.insert(at + marker.size(), "<InformationKey name=\"L2_NORM_RANGE\" location=\"vtkDataArray\" length=\"2\">"
-                                  "<Value index=\"0\">0</Value><Value index=\"1\">1.7</Value></InformationKey>\n");
+  text.insert(at + marker.size(),
+              "<InformationKey name=\"L2_NORM_RANGE\" location=\"vtkDataArray\" length=\"2\">"
+              "<Value index=\"0\">0</Value><Value index=\"1\">1.7</Value></InformationKey>\n");
   EXPECT_EQ(read_text("info.vtu", text).mesh, testing::single_hex());
 }
 
@@ -210,11 +217,13 @@ TEST(VtuReader, AsciiErrorNamesTheLineOfTheToken) {
   const auto p = text.find("format=\"ascii\">\n");
   const auto line_end = text.find('\n', p);
   // Spread the points over lines, put an InformationKey before them, break the third point.
-  std::string points = "<InformationKey name=\"k\"><Value index=\"0\">0</Value></InformationKey>\n"
-                       "0 0 0\n1 0 0\n1 x 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+  std::string points =
+      "<InformationKey name=\"k\"><Value index=\"0\">0</Value></InformationKey>\n"
+      "0 0 0\n1 0 0\n1 x 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
   const auto data_end = text.find('\n', line_end + 1);
   text.replace(line_end + 1, data_end - line_end, points);
-  const std::string line = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("1 x 0")), '\n'));
+  const std::string line = std::to_string(
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("1 x 0")), '\n'));
   expect_contains(read_error("token_line.vtu", text), {"token_line.vtu:" + line + ":", "expected a number, found 'x'"});
 }
 
@@ -231,8 +240,8 @@ TEST(VtuReader, WrongOffsetsAndIndices) {
   std::string text = vtu(testing::hex_ring(3));
   const auto at = text.find("Name=\"offsets\"");
   text.replace(text.find("16 24", at), 5, "15 24");
-  expect_contains(read_error("offsets.vtu", text),
-                  {"offsets.vtu:" + line_of(text, "Name=\"offsets\"") + ":", "cell 1 has 7 points (offset 15), expected 8"});
+  expect_contains(read_error("offsets.vtu", text), {"offsets.vtu:" + line_of(text, "Name=\"offsets\"") + ":",
+                                                    "cell 1 has 7 points (offset 15), expected 8"});
   std::string range = vtu(testing::single_hex());
   const auto c = range.find("Name=\"connectivity\"");
   range.replace(range.find("0 1 2 3 4 5 6 7", c), 15, "0 1 2 3 4 5 6 8");
@@ -240,13 +249,15 @@ TEST(VtuReader, WrongOffsetsAndIndices) {
                                                    "cell 0 references point 8 but the Piece has 8 points"});
   std::string few = vtu(testing::single_hex());
   few.replace(few.find("0 1 2 3 4 5 6 7", few.find("Name=\"connectivity\"")), 15, "0 1 2 3 4 5 6");
-  expect_contains(read_error("few.vtu", few), {"few.vtu:" + line_of(few, "Name=\"connectivity\"") + ":", "DataArray 'connectivity'", "has 7 values, expected 8"});
+  expect_contains(read_error("few.vtu", few), {"few.vtu:" + line_of(few, "Name=\"connectivity\"") + ":",
+                                               "DataArray 'connectivity'", "has 7 values, expected 8"});
 }
 
 TEST(VtuReader, StructuralErrors) {
   const std::string good = vtu(testing::single_hex());
   const std::string half = good.substr(0, good.find("Name=\"offsets\"") + 30);
-  expect_contains(read_error("truncated.vtu", half), {"truncated.vtu:" + line_of(half, "Name=\"offsets\"") + ":", "has no value"});
+  expect_contains(read_error("truncated.vtu", half),
+                  {"truncated.vtu:" + line_of(half, "Name=\"offsets\"") + ":", "has no value"});
   expect_contains(read_error("truncated2.vtu", good.substr(0, good.find("</VTKFile>"))),
                   {"truncated2.vtu: byte", "<VTKFile> is not closed"});
   std::string poly = good;
@@ -260,32 +271,39 @@ TEST(VtuReader, StructuralErrors) {
   expect_contains(read_error("nopoints.vtu", no_points), {"nopoints.vtu:5:", "no Points DataArray"});
   std::string mismatched = good;
   mismatched.replace(mismatched.find("</Cells>"), 8, "</Cellz>");
-  expect_contains(read_error("mismatch.vtu", mismatched), {"mismatch.vtu:" + line_of(mismatched, "</Cellz>") + ":", "</Cellz> does not close <Cells>"});
+  expect_contains(read_error("mismatch.vtu", mismatched),
+                  {"mismatch.vtu:" + line_of(mismatched, "</Cellz>") + ":", "</Cellz> does not close <Cells>"});
   expect_contains(read_error("notxml.vtu", "hello"), {"notxml.vtu:", "no <VTKFile> element"});
-  expect_contains(read_error("root.vtu", "<?xml version=\"1.0\"?><Other/>"), {"root.vtu:1:", "root element is <Other>"});
+  expect_contains(read_error("root.vtu", "<?xml version=\"1.0\"?><Other/>"),
+                  {"root.vtu:1:", "root element is <Other>"});
   std::string two = good;
   two.replace(two.find("</Piece>"), 8, "</Piece><Piece NumberOfPoints=\"0\" NumberOfCells=\"0\"></Piece>");
-  expect_contains(read_error("two.vtu", two), {"two.vtu:" + line_of(two, "</Piece><Piece") + ":", "more than one <Piece>"});
+  expect_contains(read_error("two.vtu", two),
+                  {"two.vtu:" + line_of(two, "</Piece><Piece") + ":", "more than one <Piece>"});
   std::string attr = good;
   attr.replace(attr.find("NumberOfCells=\"1\""), 17, "NumberOfCells=one");
   expect_contains(read_error("attr.vtu", attr), {"attr.vtu:5:", "not quoted"});
   std::string negative = good;
   negative.replace(negative.find("NumberOfCells=\"1\""), 17, "NumberOfCells=\"-1\"");
-  expect_contains(read_error("negative.vtu", negative), {"negative.vtu:5:", "NumberOfCells='-1' is not a non-negative integer"});
+  expect_contains(read_error("negative.vtu", negative),
+                  {"negative.vtu:5:", "NumberOfCells='-1' is not a non-negative integer"});
   std::string type = good;
   type.replace(type.find("type=\"Float64\""), 14, "type=\"Float16\"");
-  expect_contains(read_error("type.vtu", type), {"type.vtu:" + line_of(type, "Float16") + ":", "unsupported type 'Float16'"});
+  expect_contains(read_error("type.vtu", type),
+                  {"type.vtu:" + line_of(type, "Float16") + ":", "unsupported type 'Float16'"});
 }
 
 TEST(VtuReader, HugeDeclaredCountsAreRefusedBeforeAllocating) {
   std::string text = vtu(testing::single_hex());
   text.replace(text.find("NumberOfPoints=\"8\""), 18, "NumberOfPoints=\"4000000000\"");
-  expect_contains(read_error("huge.vtu", text), {"huge.vtu:" + line_of(text, "Name=\"Points\"") + ":", "needs 12000000000 values but its text has only"});
+  expect_contains(read_error("huge.vtu", text), {"huge.vtu:" + line_of(text, "Name=\"Points\"") + ":",
+                                                 "needs 12000000000 values but its text has only"});
   VtuOptions o;
   o.layout = Layout::kInlineOneStream;
   std::string binary = vtu(testing::single_hex(), o);
   binary.replace(binary.find("NumberOfPoints=\"8\""), 18, "NumberOfPoints=\"4000000000\"");
-  expect_contains(read_error("huge_binary.vtu", binary), {"huge_binary.vtu:" + line_of(binary, "Name=\"Points\"") + ":", "holds 192 bytes, expected 96000000000"});
+  expect_contains(read_error("huge_binary.vtu", binary), {"huge_binary.vtu:" + line_of(binary, "Name=\"Points\"") + ":",
+                                                          "holds 192 bytes, expected 96000000000"});
 }
 
 TEST(VtuReader, BinaryHeaderLargerThanTheData) {
@@ -295,10 +313,12 @@ TEST(VtuReader, BinaryHeaderLargerThanTheData) {
   // Make the Points header (UInt32 192 at the start of the appended data) claim 0x7fffffff bytes.
   const auto start = text.find('_', text.find("<AppendedData")) + 1;
   text.replace(start, 4, std::string("\xff\xff\xff\x7f", 4));
-  expect_contains(read_error("header.vtu", text), {"header.vtu:" + line_of(text, "Name=\"Points\"") + ":", "holds 2147483647 bytes, expected 192"});
+  expect_contains(read_error("header.vtu", text),
+                  {"header.vtu:" + line_of(text, "Name=\"Points\"") + ":", "holds 2147483647 bytes, expected 192"});
   std::string offset = vtu(testing::single_hex(), o);
   offset.replace(offset.find("offset=\"0\""), 10, "offset=\"99999\"");
-  expect_contains(read_error("offset.vtu", offset), {"offset.vtu:" + line_of(offset, "offset=\"99999\"") + ":", "offset 99999 is beyond"});
+  expect_contains(read_error("offset.vtu", offset),
+                  {"offset.vtu:" + line_of(offset, "offset=\"99999\"") + ":", "offset 99999 is beyond"});
 }
 
 TEST(VtuReader, CorruptBase64AndZlib) {
@@ -322,12 +342,14 @@ TEST(VtuReader, ZlibBlockClaimingMoreThanZlibCanProduceIsRefused) {
   std::string header;
   for (std::uint64_t v : {1ull, 1073741808ull, 1073741808ull, 10ull}) io::append_uint(header, v, 8, false);
   const std::string bomb = io::base64_encode(header) + io::base64_encode(std::string(10, 'x'));
-  std::string text = "<VTKFile type=\"UnstructuredGrid\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">"
-                     "<UnstructuredGrid><Piece NumberOfPoints=\"44739242\" NumberOfCells=\"0\"><Points>"
-                     "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" + bomb +
-                     "</DataArray></Points><Cells><DataArray type=\"Int64\" Name=\"connectivity\"/>"
-                     "<DataArray type=\"Int64\" Name=\"offsets\"/><DataArray type=\"UInt8\" Name=\"types\"/>"
-                     "</Cells></Piece></UnstructuredGrid></VTKFile>";
+  std::string text =
+      "<VTKFile type=\"UnstructuredGrid\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">"
+      "<UnstructuredGrid><Piece NumberOfPoints=\"44739242\" NumberOfCells=\"0\"><Points>"
+      "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" +
+      bomb +
+      "</DataArray></Points><Cells><DataArray type=\"Int64\" Name=\"connectivity\"/>"
+      "<DataArray type=\"Int64\" Name=\"offsets\"/><DataArray type=\"UInt8\" Name=\"types\"/>"
+      "</Cells></Piece></UnstructuredGrid></VTKFile>";
   expect_contains(read_error("bomb.vtu", text), {"bomb.vtu:1:", "more than zlib can produce"});
 }
 
@@ -341,7 +363,8 @@ TEST(VtuReader, NanCoordinatesAreRefused) {
   std::string raw = vtu(m, o);
   const auto start = raw.find('_', raw.find("<AppendedData")) + 1 + 4;  // after the UInt32 header
   raw.replace(start + 8, 8, std::string("\0\0\0\0\0\0\xf8\x7f", 8));
-  expect_contains(read_error("nan_raw.vtu", raw), {"nan_raw.vtu:" + line_of(raw, "Name=\"Points\"") + ":", "value 1 is not finite"});
+  expect_contains(read_error("nan_raw.vtu", raw),
+                  {"nan_raw.vtu:" + line_of(raw, "Name=\"Points\"") + ":", "value 1 is not finite"});
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ TEST(VtuWriter, RoundTripsExactly) {
 TEST(VtuWriter, Layout) {
   const std::string text = write_mesh_bytes(testing::single_hex(), MeshFormat::kVtu, false);
   EXPECT_EQ(text.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-                       "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n", 0), 0u);
+                       "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n",
+                       0),
+            0u);
   EXPECT_NE(text.find("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"binary\">"),
             std::string::npos);
   EXPECT_NE(text.find("<DataArray type=\"UInt8\" Name=\"types\" NumberOfComponents=\"1\" format=\"binary\">"),
@@ -38,8 +40,8 @@ TEST(VtuWriter, FieldsAreWrittenAndSkippedOnReading) {
   {
     const ReadResult r = round_trip(m, kTargets[2], "fields", fields);
     EXPECT_EQ(r.mesh, m);
-    const std::vector<std::string> expected = {"PointData array 'height'", "PointData array 'normal'",
-                                               "PointData array 'unnamed'", "CellData array 'scaled_jacobian'",
+    const std::vector<std::string> expected = {"PointData array 'height'",   "PointData array 'normal'",
+                                               "PointData array 'unnamed'",  "CellData array 'scaled_jacobian'",
                                                "CellData array 'component'", "CellData array 'big'"};
     EXPECT_EQ(r.info.skipped, expected);
   }

@@ -18,8 +18,10 @@ TEST(WriteMesh, OutputIsDeterministic) {
   fields.cell_ints.push_back({"block id", 1, std::vector<std::int64_t>(m.hex_count(), 3)});
   for (const auto& t : kTargets) {
     SCOPED_TRACE(t.extension);
-    const std::string once = write_mesh_bytes(m, t.format, t.gzipped, t.format == MeshFormat::kMedit ? MeshFields{} : fields);
-    const std::string twice = write_mesh_bytes(m, t.format, t.gzipped, t.format == MeshFormat::kMedit ? MeshFields{} : fields);
+    const std::string once =
+        write_mesh_bytes(m, t.format, t.gzipped, t.format == MeshFormat::kMedit ? MeshFields{} : fields);
+    const std::string twice =
+        write_mesh_bytes(m, t.format, t.gzipped, t.format == MeshFormat::kMedit ? MeshFields{} : fields);
     EXPECT_EQ(once, twice);
     const auto path = testing::write_temp(std::string("det") + t.extension, "");
     write_mesh(m, path, t.format == MeshFormat::kMedit ? MeshFields{} : fields);

@@ -37,11 +37,11 @@ std::vector<Voxel> grow(const std::vector<std::uint8_t>& steps) {
 }
 
 rc::Gen<PolycubeCase> polycube_cases() {
-  return rc::gen::build<PolycubeCase>(
-      rc::gen::set(&PolycubeCase::steps, rc::gen::container<std::vector<std::uint8_t>>(rc::gen::inRange<std::uint8_t>(0, 60))),
-      rc::gen::set(&PolycubeCase::subdivisions, rc::gen::inRange<std::uint32_t>(1, 3)),
-      rc::gen::set(&PolycubeCase::padded, rc::gen::arbitrary<bool>()),
-      rc::gen::set(&PolycubeCase::seed, rc::gen::arbitrary<std::uint64_t>()));
+  return rc::gen::build<PolycubeCase>(rc::gen::set(&PolycubeCase::steps, rc::gen::container<std::vector<std::uint8_t>>(
+                                                                             rc::gen::inRange<std::uint8_t>(0, 60))),
+                                      rc::gen::set(&PolycubeCase::subdivisions, rc::gen::inRange<std::uint32_t>(1, 3)),
+                                      rc::gen::set(&PolycubeCase::padded, rc::gen::arbitrary<bool>()),
+                                      rc::gen::set(&PolycubeCase::seed, rc::gen::arbitrary<std::uint64_t>()));
 }
 
 struct Analysed {
@@ -62,8 +62,9 @@ Analysed analyse(HexMesh m) {
 }
 
 HexMesh make_case(const PolycubeCase& c) {
-  HexMesh m = make_polycube(grow(std::vector<std::uint8_t>(c.steps.begin(), c.steps.begin() + std::min<std::size_t>(c.steps.size(), 8))),
-                            c.subdivisions);
+  HexMesh m = make_polycube(
+      grow(std::vector<std::uint8_t>(c.steps.begin(), c.steps.begin() + std::min<std::size_t>(c.steps.size(), 8))),
+      c.subdivisions);
   RC_PRE(Topology::build(m).is_manifold());  // voxels touching along an edge only
   if (c.padded) m = pad(m);
   return m;
@@ -72,7 +73,8 @@ HexMesh make_case(const PolycubeCase& c) {
 // How RapidCheck prints a counterexample (found by argument-dependent lookup).
 [[maybe_unused]] void showValue(const PolycubeCase& c, std::ostream& os) {
   os << "voxels {";
-  for (const Voxel& v : grow(std::vector<std::uint8_t>(c.steps.begin(), c.steps.begin() + std::min<std::size_t>(c.steps.size(), 8)))) {
+  for (const Voxel& v :
+       grow(std::vector<std::uint8_t>(c.steps.begin(), c.steps.begin() + std::min<std::size_t>(c.steps.size(), 8)))) {
     os << " (" << v[0] << "," << v[1] << "," << v[2] << ")";
   }
   os << " } subdivisions " << c.subdivisions << (c.padded ? " padded" : "") << " seed " << c.seed;

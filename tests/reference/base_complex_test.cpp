@@ -16,8 +16,8 @@
 namespace hexproof {
 namespace {
 
-using testing::Analysis;
 using testing::analyse;
+using testing::Analysis;
 
 std::int64_t euler(const BaseComplex& bc) {
   return static_cast<std::int64_t>(bc.corner_count()) - static_cast<std::int64_t>(bc.link_count()) +
@@ -154,7 +154,8 @@ TEST(BaseComplex, TwoSplitTetsHaveFiveComponents) {
   for (std::uint32_t c = 0; c < 5; ++c) sizes.push_back(a.bc.component_hexes(c).size());
   std::sort(sizes.begin(), sizes.end());
   EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 2, 2, 2}));
-  for (std::uint32_t c = 0; c < 5; ++c) EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube) << a.bc.component(c).reason;
+  for (std::uint32_t c = 0; c < 5; ++c)
+    EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube) << a.bc.component(c).reason;
   EXPECT_EQ(euler(a.bc), 1);
 }
 

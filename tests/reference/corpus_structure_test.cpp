@@ -88,7 +88,8 @@ namespace {
 // 3 (5): the 3 (5) separation surfaces from it cut the block into 3 (5) components, one hex each.
 TEST(CorpusStructure, Val3AndVal5HaveOneComponentPerHexAroundTheEdge) {
   for (std::uint32_t k : {3u, 5u}) {
-    const ReadResult r = read_mesh(testing::shipped_corpus() / ("2023_Zoccheddu_HexBox/val" + std::to_string(k) + ".mesh"));
+    const ReadResult r =
+        read_mesh(testing::shipped_corpus() / ("2023_Zoccheddu_HexBox/val" + std::to_string(k) + ".mesh"));
     const Topology topo = Topology::build(r.mesh);
     const SingularityGraph sing = SingularityGraph::build(topo);
     const BaseComplex bc = BaseComplex::build(topo, sing);

@@ -20,7 +20,8 @@ using Built = testing::Analysis;
 Built build(HexMesh m) { return testing::analyse(std::move(m)); }
 
 std::size_t count_kind(const ClassRelations& r, RelationKind k) {
-  return static_cast<std::size_t>(std::count_if(r.list.begin(), r.list.end(), [&](const ClassRelation& x) { return x.kind == k; }));
+  return static_cast<std::size_t>(
+      std::count_if(r.list.begin(), r.list.end(), [&](const ClassRelation& x) { return x.kind == k; }));
 }
 
 // Box: three sheets (one per direction), each the single component; every pair shares it
@@ -206,7 +207,8 @@ TEST(SheetDecomposition, QuarterTurnRingWithPillowHasA2Intersection) {
     EXPECT_EQ(arc_multiplicity, 2u);  // the arc is crossed in both cross-section directions
     // The diagonal entry counts the 2-intersections: c = mean + I2 + (I3 + 1)^2.
     const auto& all = d.main().all_metrics;
-    const std::size_t row = static_cast<std::size_t>(std::find(all.members.begin(), all.members.end(), s) - all.members.begin());
+    const std::size_t row =
+        static_cast<std::size_t>(std::find(all.members.begin(), all.members.end(), s) - all.members.begin());
     EXPECT_GE(all.diagonal[row], d.sheets().i2(s) + 1.0);
   }
   EXPECT_EQ(non_simple, 1u);

@@ -15,7 +15,8 @@ namespace {
 
 std::size_t curves_with(const SingularityGraph& g, std::uint32_t valence, bool boundary) {
   std::size_t n = 0;
-  for (std::uint32_t c = 0; c < g.curve_count(); ++c) n += g.curve(c).valence == valence && g.curve(c).on_boundary == boundary;
+  for (std::uint32_t c = 0; c < g.curve_count(); ++c)
+    n += g.curve(c).valence == valence && g.curve(c).on_boundary == boundary;
   return n;
 }
 

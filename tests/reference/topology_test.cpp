@@ -80,7 +80,7 @@ TEST(Topology, GridCountsAndValences) {
       ++boundary_v2;
     }
   }
-  EXPECT_EQ(boundary_v1, 12u * n);                // the 12 box edges
+  EXPECT_EQ(boundary_v1, 12u * n);                  // the 12 box edges
   EXPECT_EQ(interior, 3u * n * (n - 1) * (n - 1));  // edges not on the boundary
   EXPECT_EQ(boundary_v2, t.edge_count() - interior - boundary_v1);
   // Vertex -> hex incidence: interior vertices have 8 hexes, box corners 1.

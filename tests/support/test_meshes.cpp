@@ -12,8 +12,7 @@ namespace hexproof::testing {
 
 HexMesh single_hex() {
   HexMesh m;
-  const double c[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                          {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const double c[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   for (auto& p : c) m.add_vertex(p[0], p[1], p[2]);
   m.add_hex({0, 1, 2, 3, 4, 5, 6, 7});
   return m;
@@ -31,8 +30,8 @@ HexMesh hex_ring(int n) {
   auto id = [n](int s, int r, int k) { return static_cast<std::uint32_t>(((s % n) * 2 + k) * 2 + (r - 1)); };
   for (int s = 0; s < n; ++s) {
     // Local x = radial (inner -> outer), y = angular, z = height: right-handed.
-    m.add_hex({id(s, 1, 0), id(s, 2, 0), id(s + 1, 2, 0), id(s + 1, 1, 0),
-               id(s, 1, 1), id(s, 2, 1), id(s + 1, 2, 1), id(s + 1, 1, 1)});
+    m.add_hex({id(s, 1, 0), id(s, 2, 0), id(s + 1, 2, 0), id(s + 1, 1, 0), id(s, 1, 1), id(s, 2, 1), id(s + 1, 2, 1),
+               id(s + 1, 1, 1)});
   }
   return m;
 }
@@ -58,7 +57,8 @@ HexMesh translated(HexMesh m, double dx, double dy, double dz) {
   return m;
 }
 
-HexMesh glued(const HexMesh& a, const HexMesh& b, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& identify) {
+HexMesh glued(const HexMesh& a, const HexMesh& b,
+              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& identify) {
   HexMesh m = a;
   std::vector<std::uint32_t> map(b.vertex_count(), 0xFFFFFFFFu);
   for (const auto& [va, vb] : identify) map.at(vb) = va;

@@ -61,8 +61,9 @@ TEST(BoundaryChecks, PinchedVertex) {
 // are all fine.
 TEST(BoundaryChecks, EdgeInFourBoundaryFaces) {
   const ValidationReport r = validate_mesh(testing::cubes_sharing_edge());
-  EXPECT_EQ(failed_checks(r), (Names{"boundary_edge_not_in_two_faces", "vertex_link_not_sphere_or_disk",
-                                     "mitchell_4_boundary_star_is_one_disk", "mitchell_7_vertex_pair_has_one_edge_fan"}));
+  EXPECT_EQ(failed_checks(r),
+            (Names{"boundary_edge_not_in_two_faces", "vertex_link_not_sphere_or_disk",
+                   "mitchell_4_boundary_star_is_one_disk", "mitchell_7_vertex_pair_has_one_edge_fan"}));
   EXPECT_EQ(check(r, "boundary_edge_not_in_two_faces").count, 1u);
   EXPECT_EQ(check(r, "vertex_link_not_sphere_or_disk").examples, (Ids{2, 6}));
 }

@@ -71,9 +71,10 @@ TEST(CombinatorialChecks, RepeatedVertexOnBodyDiagonal) {
 // faces, and the link of each of its vertices has a link edge in three triangles.
 TEST(CombinatorialChecks, FaceOnThreeHexes) {
   const ValidationReport r = validate_mesh(testing::three_hexes_on_one_face());
-  EXPECT_EQ(failed_checks(r), (Names{"face_shared_by_more_than_two_hexes", "mitchell_3_interior_face_in_two_distinct_hexes",
-                                     "mitchell_7_vertex_pair_has_one_edge_fan", "boundary_edge_not_in_two_faces",
-                                     "vertex_link_not_sphere_or_disk", "mitchell_4_boundary_star_is_one_disk"}));
+  EXPECT_EQ(failed_checks(r),
+            (Names{"face_shared_by_more_than_two_hexes", "mitchell_3_interior_face_in_two_distinct_hexes",
+                   "mitchell_7_vertex_pair_has_one_edge_fan", "boundary_edge_not_in_two_faces",
+                   "vertex_link_not_sphere_or_disk", "mitchell_4_boundary_star_is_one_disk"}));
   EXPECT_EQ(check(r, "face_shared_by_more_than_two_hexes").count, 1u);
   EXPECT_EQ(check(r, "vertex_link_not_sphere_or_disk").examples, (Ids{0, 1, 2, 3}));
 }

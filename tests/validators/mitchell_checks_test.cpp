@@ -83,9 +83,9 @@ TEST(MitchellChecks, Condition4PinchedVertex) {
 // two side faces at each of them share two edges (a boundary face doublet).
 TEST(MitchellChecks, Condition5FaceWithTwoEdges) {
   const ValidationReport r = validate_mesh(cube_with({{2, 0}}), false);
-  EXPECT_EQ(failed_checks(r), (Names{"hex_repeated_vertex", "mitchell_5_face_has_four_distinct_edges",
-                                     "boundary_edge_not_in_two_faces", "boundary_face_doublet",
-                                     "vertex_link_not_sphere_or_disk", "mitchell_4_boundary_star_is_one_disk"}));
+  EXPECT_EQ(failed_checks(r),
+            (Names{"hex_repeated_vertex", "mitchell_5_face_has_four_distinct_edges", "boundary_edge_not_in_two_faces",
+                   "boundary_face_doublet", "vertex_link_not_sphere_or_disk", "mitchell_4_boundary_star_is_one_disk"}));
   EXPECT_EQ(check(r, "mitchell_5_face_has_four_distinct_edges").count, 1u);
   EXPECT_EQ(check(r, "vertex_link_not_sphere_or_disk").examples, (Ids{1, 3}));
 }
