@@ -39,6 +39,10 @@ target_compile_definitions(hexproof_paths INTERFACE
   HEXPROOF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HEXPROOF_SHARED_CORPUS="${HEXPROOF_SHARED_CORPUS}")
 
+# Before any add_subdirectory: the fuzz harnesses register ctest tests even when the test
+# suite itself is not built.
+enable_testing()
+
 add_subdirectory(reference)
 add_subdirectory(generators)
 add_subdirectory(validators)
@@ -49,6 +53,5 @@ if(HEXPROOF_FUZZ)
   add_subdirectory(fuzz)
 endif()
 if(HEXPROOF_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

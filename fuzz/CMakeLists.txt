@@ -5,9 +5,6 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HEXPROOF_FUZZ=ON needs clang: configure with CC=clang CXX=clang++")
 endif()
 
-# The top level enables testing after including this folder; tests added here need it now.
-enable_testing()
-
 set(HEXPROOF_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz test (ctest -L fuzz) runs")
 set(HEXPROOF_FUZZ_MAX_LEN 65536 CACHE STRING "Largest input in bytes the fuzzers generate")
 

@@ -28,7 +28,7 @@ case "$mode" in
   release)
     cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON
     cmake --build build -j "$jobs"
-    ctest --test-dir build --output-on-failure -j "$jobs" -LE fuzz
+    ctest --test-dir build --output-on-failure --no-tests=error -j "$jobs" -LE fuzz
     ;;
   sanitize)
     cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXPROOF_WERROR=ON \
@@ -36,12 +36,12 @@ case "$mode" in
     cmake --build build-asan -j "$jobs"
     export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'fuzz|interop'
+    ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop'
     ;;
   fuzz)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DHEXPROOF_WERROR=ON -DHEXPROOF_FUZZ=ON -DHEXPROOF_TESTS=OFF -DHEXPROOF_FUZZ_SECONDS="$fuzz_seconds"
     cmake --build build-fuzz -j "$jobs"
-    ctest --test-dir build-fuzz --output-on-failure -L fuzz
+    ctest --test-dir build-fuzz --output-on-failure --no-tests=error -L fuzz
     ;;
 esac
