@@ -16,6 +16,7 @@ struct Command {
 };
 
 Command add_analyze_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);
 Command add_generate_command(CLI::App& app);

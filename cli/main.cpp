@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       hexproof::cli::add_analyze_command(app),
       hexproof::cli::add_validate_command(app),
       hexproof::cli::add_convert_command(app),
+      hexproof::cli::add_compare_command(app),
       hexproof::cli::add_generate_command(app),
   };
 

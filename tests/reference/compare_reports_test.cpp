@@ -1,0 +1,87 @@
+#include "reference/report/compare_reports.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "generators/polycube.h"
+#include "reference/report/sheets_report.h"
+#include "reference/report/structure_report.h"
+#include "support/analysis.h"
+
+namespace hexproof {
+namespace {
+
+nlohmann::json report_of(const HexMesh& m) {
+  const testing::Analysis a = testing::analyse(m);
+  const SheetDecomposition d(a.bc, MetricProfile::kPaper);
+  nlohmann::json doc;
+  doc["mesh"] = {{"vertices", m.vertex_count()}, {"hexes", m.hex_count()}};
+  doc["singularities"] = singularities_json(a.topo, a.sing);
+  doc["base_complex"] = base_complex_json(a.topo, a.bc);
+  add_sheet_sections(doc, d);
+  return doc;
+}
+
+// Renumbers components (reversed) and sheets (reversed) consistently, as another
+// implementation with other ids would.
+nlohmann::json renumbered(nlohmann::json doc) {
+  const std::uint64_t nc = doc["base_complex"]["components"], ns = doc["sheets"]["count"];
+  for (auto& c : doc["base_complex"]["component_list"]) c["id"] = nc - 1 - c["id"].get<std::uint64_t>();
+  std::reverse(doc["base_complex"]["component_list"].begin(), doc["base_complex"]["component_list"].end());
+  for (auto& s : doc["sheets"]["list"]) {
+    s["id"] = ns - 1 - s["id"].get<std::uint64_t>();
+    for (auto& c : s["components"]) c = nc - 1 - c.get<std::uint64_t>();
+  }
+  for (auto& r : doc["relations"]["list"]) {
+    r["a"] = ns - 1 - r["a"].get<std::uint64_t>();
+    r["b"] = ns - 1 - r["b"].get<std::uint64_t>();
+  }
+  std::reverse(doc["singularities"]["curves"].begin(), doc["singularities"]["curves"].end());
+  return doc;
+}
+
+const HexMesh kPlus = make_polycube({{1, 1, 0}, {0, 1, 0}, {2, 1, 0}, {1, 0, 0}, {1, 2, 0}, {1, 1, 1}}, 1);
+
+TEST(CompareReports, AgreesUpToRenumbering) {
+  const nlohmann::json ref = report_of(kPlus);
+  const ReportComparison same = compare_reports(ref, ref);
+  EXPECT_TRUE(same.agree());
+  const ReportComparison c = compare_reports(ref, renumbered(ref));
+  EXPECT_TRUE(c.agree()) << (c.differences.empty() ? "" : c.differences[0]);
+  EXPECT_GT(c.compared, 20u);
+}
+
+TEST(CompareReports, FindsAMovedHexACountAndAMatrixEntry) {
+  const nlohmann::json ref = report_of(kPlus);
+  nlohmann::json other = renumbered(ref);
+  // Move one hex from the first component to the second.
+  auto& list = other["base_complex"]["component_list"];
+  const auto h = list[0]["hexes"][0];
+  list[0]["hexes"].erase(0);
+  list[1]["hexes"].push_back(h);
+  other["sheets"]["count"] = ref["sheets"]["count"].get<int>() + 1;
+  other["relations"]["list"][0]["m"] = other["relations"]["list"][0]["m"].get<double>() + 0.5;
+  const ReportComparison c = compare_reports(ref, other);
+  ASSERT_FALSE(c.agree());
+  auto mentions = [&](const std::string& what) {
+    return std::any_of(c.differences.begin(), c.differences.end(), [&](const std::string& d) { return d.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(mentions("components (by hex sets)"));
+  EXPECT_TRUE(mentions("sheets.count"));
+}
+
+TEST(CompareReports, MatrixEntryDifferenceIsFound) {
+  const nlohmann::json ref = report_of(kPlus);
+  nlohmann::json other = renumbered(ref);
+  ASSERT_FALSE(other["relations"]["list"].empty());
+  other["relations"]["list"][0]["m"] = other["relations"]["list"][0]["m"].get<double>() + 0.5;
+  const ReportComparison c = compare_reports(ref, other);
+  ASSERT_EQ(c.differences.size(), 1u);
+  EXPECT_NE(c.differences[0].find("matrix"), std::string::npos) << c.differences[0];
+  EXPECT_TRUE(compare_reports(ref, other, 0.9).agree());  // within a loose tolerance
+}
+
+}  // namespace
+}  // namespace hexproof
