@@ -35,7 +35,9 @@ Command add_analyze_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
-  cmd->add_option("--out", a->out, "Write ParaView files (base_complex.vtu, singularities.vtu) into DIR");
+  cmd->add_option("--out", a->out,
+                  "Write ParaView files (base_complex.vtu, singularities.vtu) and the matrix view (matrix.svg, "
+                  "main_matrix.svg) into DIR");
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
       ->check(CLI::IsMember({"paper", "xu2018-code"}))
       ->capture_default_str();
@@ -74,6 +76,7 @@ Command add_analyze_command(CLI::App& app) {
             if (!a->out.empty()) {
               progress.begin("write " + a->out);
               write_structure_files(r.mesh, topo, sing, bc, a->out);
+              write_matrix_files(sheets, a->out);
               progress.end();
             }
             if (!a->json.empty()) {

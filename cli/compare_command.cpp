@@ -25,8 +25,9 @@ nlohmann::json load(const std::string& path) {
 }  // namespace
 
 Command add_compare_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("compare", "Compare two JSON reports up to renumbering (curves by vertices, "
-                                            "components by hexes, sheets by components, matrix through sheets)");
+  auto* cmd = app.add_subcommand("compare",
+                                 "Compare two JSON reports up to renumbering (curves by vertices, "
+                                 "components by hexes, sheets by components, matrix through sheets)");
   struct Args {
     std::string reference, other;
     double tolerance = 1e-9;

@@ -1,5 +1,6 @@
 #include "reference/export/structure_export.h"
 
+#include "reference/export/matrix_svg.h"
 #include "reference/export/polyline_vtu.h"
 #include "reference/io/mesh_io.h"
 
@@ -34,6 +35,15 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
   }
   lines.cell_ints = {{"valence", valence}, {"curve", curve}, {"boundary", boundary}};
   write_polylines_vtu(lines, dir / "singularities.vtu");
+}
+
+void write_matrix_files(const SheetDecomposition& sheets, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::uint32_t> all(sheets.sheets().sheet_count());
+  for (std::uint32_t s = 0; s < all.size(); ++s) all[s] = s;
+  const std::string profile = profile_name(sheets.profile());
+  write_matrix_svg(sheets.matrix(), all, "All sheets (" + profile + ")", dir / "matrix.svg");
+  write_matrix_svg(sheets.matrix(), sheets.main().main, "Main sheets (" + profile + ")", dir / "main_matrix.svg");
 }
 
 }  // namespace hexproof

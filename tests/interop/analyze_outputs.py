@@ -15,6 +15,8 @@ import subprocess
 import sys
 import tempfile
 
+import xml.etree.ElementTree as ET
+
 import jsonschema
 import vtk
 
@@ -72,6 +74,22 @@ def main(argv):
         if val is not None:
             want = [c["valence"] for c in report["singularities"]["curves"]]
             check([int(val.GetValue(i)) for i in range(val.GetNumberOfTuples())] == want, "valence per curve")
+        # The matrix views are well-formed SVG with one disk per nonzero off-diagonal entry (both
+        # triangles), coloured by relation, and one diagonal square per sheet.
+        ns = "{http://www.w3.org/2000/svg}"
+        svg = ET.parse(os.path.join(out, "matrix.svg")).getroot()
+        circles = [c for c in svg.iter(ns + "circle") if c.get("class")]
+        kinds = {"adjacent": 0, "intersecting": 0, "hybrid": 0}
+        for r in report["relations"]["list"]:
+            kinds[r["kind"]] += 2
+        check(len(circles) == sum(kinds.values()), f"matrix.svg: {len(circles)} disks for {sum(kinds.values())} entries")
+        for k, n in kinds.items():
+            check(sum(1 for c in circles if c.get("class") == k) == n, f"matrix.svg: {k} disks")
+        squares = [r for r in svg.iter(ns + "rect") if r.get("class") == "diagonal"]
+        check(len(squares) == report["sheets"]["count"], "matrix.svg: one diagonal square per sheet")
+        main = ET.parse(os.path.join(out, "main_matrix.svg")).getroot()
+        check(sum(1 for r in main.iter(ns + "rect") if r.get("class") == "diagonal") == report["main_sheets"]["count"],
+              "main_matrix.svg: one diagonal square per main sheet")
     print(f"{passed} passed, {failed} failed")
     return 0 if failed == 0 else 1
 

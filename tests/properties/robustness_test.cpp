@@ -26,9 +26,9 @@ RC_GTEST_PROP(Robustness, CorruptedMeshesNeverCrashThePipeline, ()) {
   std::vector<Voxel> v;
   for (int i = 0; i < voxels; ++i) v.push_back({i % 2, i / 2, 0});
   HexMesh m = make_polycube(v, static_cast<std::uint32_t>(*rc::gen::inRange(1, 3)));
-  const auto corruptions = *rc::gen::container<std::vector<Corruption>>(rc::gen::build<Corruption>(
-      rc::gen::set(&Corruption::position, rc::gen::arbitrary<std::uint32_t>()),
-      rc::gen::set(&Corruption::vertex, rc::gen::arbitrary<std::uint32_t>())));
+  const auto corruptions = *rc::gen::container<std::vector<Corruption>>(
+      rc::gen::build<Corruption>(rc::gen::set(&Corruption::position, rc::gen::arbitrary<std::uint32_t>()),
+                                 rc::gen::set(&Corruption::vertex, rc::gen::arbitrary<std::uint32_t>())));
   for (const Corruption& c : corruptions) {
     m.hex_vertices[c.position % m.hex_vertices.size()] = c.vertex % static_cast<std::uint32_t>(m.vertex_count());
   }

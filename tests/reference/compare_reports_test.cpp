@@ -66,7 +66,8 @@ TEST(CompareReports, FindsAMovedHexACountAndAMatrixEntry) {
   const ReportComparison c = compare_reports(ref, other);
   ASSERT_FALSE(c.agree());
   auto mentions = [&](const std::string& what) {
-    return std::any_of(c.differences.begin(), c.differences.end(), [&](const std::string& d) { return d.find(what) != std::string::npos; });
+    return std::any_of(c.differences.begin(), c.differences.end(),
+                       [&](const std::string& d) { return d.find(what) != std::string::npos; });
   };
   EXPECT_TRUE(mentions("components (by hex sets)"));
   EXPECT_TRUE(mentions("sheets.count"));
