@@ -2,6 +2,7 @@
 // graph, base complex, the dual (sheets and chords), base-complex sheets, their relations, the
 // enhanced adjacency matrix and the main sheets.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "cli/validated_mesh.h"
 #include "reference/base_complex/base_complex.h"
 #include "reference/dual/fine_dual.h"
+#include "reference/export/report_md.h"
 #include "reference/export/structure_export.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
@@ -73,8 +75,13 @@ Command add_analyze_command(CLI::App& app) {
             progress.begin("base-complex sheets, relations, main sheets");
             const SheetDecomposition sheets(bc, profile_from_name(a->profile));
             progress.end();
+            const std::string summary = "file: " + a->mesh + "\nmesh: " + std::to_string(r.mesh.vertex_count()) +
+                                        " vertices, " + std::to_string(r.mesh.hex_count()) + " hexes, " +
+                                        (validation.valid() ? "valid" : "INVALID (see hexproof validate)") + "\n" +
+                                        structure_summary(topo, sing, bc) + sheets_summary(dual, sheets);
             if (!a->out.empty()) {
               progress.begin("write " + a->out);
+              write_report_md(std::filesystem::path(a->mesh).filename().string(), summary, sheets, a->out);
               write_structure_files(r.mesh, topo, sing, bc, a->out);
               write_matrix_files(sheets, a->out);
               progress.end();
@@ -88,12 +95,7 @@ Command add_analyze_command(CLI::App& app) {
               add_sheet_sections(doc, sheets, lists);
               write_json(doc, a->json);
             }
-            if (!to_stdout) {
-              std::cout << "file: " << a->mesh << "\nmesh: " << r.mesh.vertex_count() << " vertices, "
-                        << r.mesh.hex_count() << " hexes, "
-                        << (validation.valid() ? "valid" : "INVALID (see hexproof validate)") << "\n"
-                        << structure_summary(topo, sing, bc) << sheets_summary(dual, sheets) << std::flush;
-            }
+            if (!to_stdout) std::cout << summary << std::flush;
             return validation.valid() ? 0 : 1;
           }};
 }

@@ -90,6 +90,11 @@ def main(argv):
         main = ET.parse(os.path.join(out, "main_matrix.svg")).getroot()
         check(sum(1 for r in main.iter(ns + "rect") if r.get("class") == "diagonal") == report["main_sheets"]["count"],
               "main_matrix.svg: one diagonal square per main sheet")
+        md = open(os.path.join(out, "report.md")).read()
+        check("![matrix of all sheets](matrix.svg)" in md and "main_matrix.svg" in md, "report.md embeds the matrix views")
+        rows = [l for l in md.splitlines() if l.startswith("| ") and l.split("|")[1].strip().isdigit()]
+        want = min(report["sheets"]["count"], 200) + min(report["relations"]["count"], 200)
+        check(len(rows) == want, f"report.md: {len(rows)} table rows, expected {want}")
     print(f"{passed} passed, {failed} failed")
     return 0 if failed == 0 else 1
 

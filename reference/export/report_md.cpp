@@ -1,0 +1,61 @@
+#include "reference/export/report_md.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace hexproof {
+namespace {
+
+constexpr std::size_t kMaxRows = 200;  // longer tables are cut, with a note; the JSON has them all
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+void write_report_md(const std::string& mesh_name, const std::string& summary, const SheetDecomposition& d,
+                     const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::string out = "# " + mesh_name + "\n\n```\n" + summary + "```\n\n";
+  out += "Definitions: hexproof's docs/definitions.md (profile `" + std::string(profile_name(d.profile())) + "`).\n\n";
+  out +=
+      "## Matrix view\n\nAll sheets:\n\n![matrix of all sheets](matrix.svg)\n\nMain sheets:\n\n"
+      "![matrix of the main sheets](main_matrix.svg)\n\n";
+  const BaseComplexSheets& sh = d.sheets();
+  const SubsetMetrics& all = d.main().all_metrics;
+  out += "## Sheets\n\n| sheet | components | I2 | I3 | side patches | c_i | main |\n|---|---|---|---|---|---|---|\n";
+  for (std::uint32_t s = 0; s < sh.sheet_count() && s < kMaxRows; ++s) {
+    const bool main = std::find(d.main().main.begin(), d.main().main.end(), s) != d.main().main.end();
+    out += "| " + std::to_string(s) + " | " + std::to_string(sh.components(s).size()) + " | " +
+           std::to_string(sh.i2(s)) + " | " + std::to_string(sh.i3(s)) + " | " +
+           std::to_string(d.side_patches(s).size()) + " | " + num(all.diagonal[s]) + " | " + (main ? "yes" : "") +
+           " |\n";
+  }
+  if (sh.sheet_count() > kMaxRows)
+    out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(sh.sheet_count()) + ")\n";
+  const ClassRelations& rel = d.relations();
+  out += "\n## Relations\n\n| a | b | kind | shared components | I | p | m |\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < rel.list.size() && r < kMaxRows; ++r) {
+    const ClassRelation& x = rel.list[r];
+    out += "| " + std::to_string(x.a) + " | " + std::to_string(x.b) + " | " + relation_kind_name(x.kind) + " | " +
+           std::to_string(x.shared_cells) + " | " + std::to_string(x.groups) + " | " +
+           num(d.matrix().p(static_cast<std::uint32_t>(r))) + " | " +
+           num(d.matrix().value(static_cast<std::uint32_t>(r))) + " |\n";
+  }
+  if (rel.list.size() > kMaxRows)
+    out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(rel.list.size()) + ")\n";
+  out +=
+      "\n## Files\n\n- `base_complex.vtu`: hexes coloured by `component`, with `singular_edge_count`\n"
+      "- `singularities.vtu`: singular curves with `valence`\n";
+  std::ofstream file(dir / "report.md", std::ios::binary);
+  file << out;
+  file.close();
+  if (!file) throw std::runtime_error("cannot write " + (dir / "report.md").string());
+}
+
+}  // namespace hexproof
