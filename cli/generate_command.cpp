@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "generators/dice.h"
+#include "generators/extract.h"
 #include "generators/extrude.h"
 #include "generators/grid.h"
 #include "generators/perturb.h"
@@ -101,6 +102,15 @@ HexMesh make(const GenerateArgs& a) {
     }
     return pillow(in, shrink);
   }
+  if (a.kind == "extract") {
+    const auto ends = parse_ids(a.edge, "--edge");
+    if (ends.size() != 2) throw std::invalid_argument("--edge takes two vertex ids A,B");
+    try {
+      return extract_sheet(in, ends[0], ends[1]);
+    } catch (const ExtractionRefused& e) {
+      throw std::runtime_error(std::string("cannot extract the sheet of edge ") + a.edge + ": " + e.what());
+    }
+  }
   if (a.kind == "dice") {
     if (a.all) return dice(in, a.times);
     const auto ends = parse_ids(a.edge, "--edge");
@@ -183,6 +193,13 @@ Command add_generate_command(CLI::App& app) {
   dic->add_option("--edge", a->edge, "Dice the sheet of the edge between vertices A,B (0-based)")->excludes(dice_all);
   dic->add_option("--times", a->times, "Copies of each diced sheet")->check(CLI::Range(1u, 64u))->capture_default_str();
   output(dic);
+
+  auto* ext = cmd->add_subcommand("extract",
+                                  "Collapse the sheet of the edge A,B (refused, with the reason, when the "
+                                  "collapse would degenerate the mesh)");
+  input(ext);
+  ext->add_option("--edge", a->edge, "The edge between vertices A,B (0-based)")->required();
+  output(ext);
 
   auto* rel = cmd->add_subcommand("relabel", "Random renumbering of vertices, hexes and each hex's corners");
   input(rel);

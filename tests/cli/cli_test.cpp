@@ -122,6 +122,9 @@ TEST(CliGenerate, KindsWriteTheirMeshesDeterministically) {
   EXPECT_EQ(read_mesh(file("d.vtk")).mesh.hex_count(), 24u * 27);
   ASSERT_EQ(run("generate dice " + file("l.mesh") + " --edge 0,1 --times 2 -o " + file("d1.vtk")).exit_code, 0);
   EXPECT_GT(read_mesh(file("d1.vtk")).mesh.hex_count(), 24u);
+  ASSERT_EQ(run("generate extract " + file("l.mesh") + " --edge 0,1 -o " + file("e.mesh")).exit_code, 0);
+  // the layer x in [0, 0.5] runs through the corner cube and the +y cube: 2 x 4 hexes go
+  EXPECT_EQ(read_mesh(file("e.mesh")).mesh.hex_count(), 24u - 8);
   ASSERT_EQ(run("generate pillow " + file("l.mesh") + " --hexes 0,1 -o " + file("p.mesh")).exit_code, 0);
   // hexes 0 and 1 share a face: the shrink set has 6 + 6 - 2 boundary quads, one new hex each
   EXPECT_EQ(read_mesh(file("p.mesh")).mesh.hex_count(), 24u + 10);
