@@ -96,8 +96,9 @@ class Comparer {
       if (have < ids.size()) extra += ids.size() - have;
     }
     if (missing || extra) {
-      out_.differences.push_back(std::string(what) + ": " + std::to_string(missing) + " of the reference's not found in the other, " +
-                                 std::to_string(extra) + " of the other's not in the reference");
+      out_.differences.push_back(std::string(what) + ": " + std::to_string(missing) +
+                                 " of the reference's not found in the other, " + std::to_string(extra) +
+                                 " of the other's not in the reference");
     }
     return mapping;
   }
@@ -113,12 +114,25 @@ class Comparer {
 ReportComparison compare_reports(const Json& reference, const Json& other, double tolerance) {
   ReportComparison out;
   Comparer c(reference, other, tolerance, out);
-  for (auto path : {std::initializer_list<const char*>{"mesh", "vertices"}, {"mesh", "hexes"}, {"singularities", "edges"},
-                    {"singularities", "vertices"}, {"singularities", "curve_count"}, {"base_complex", "corners"},
-                    {"base_complex", "links"}, {"base_complex", "patches"}, {"base_complex", "components"},
-                    {"dual", "sheets"}, {"dual", "chords"}, {"sheets", "count"}, {"main_sheets", "count"},
-                    {"complexity", "all"}, {"complexity", "main"}, {"complexity", "effectiveness"}, {"valid"},
-                    {"quality", "inverted"}, {"quality", "min_scaled_jacobian"}}) {
+  for (auto path : {std::initializer_list<const char*>{"mesh", "vertices"},
+                    {"mesh", "hexes"},
+                    {"singularities", "edges"},
+                    {"singularities", "vertices"},
+                    {"singularities", "curve_count"},
+                    {"base_complex", "corners"},
+                    {"base_complex", "links"},
+                    {"base_complex", "patches"},
+                    {"base_complex", "components"},
+                    {"dual", "sheets"},
+                    {"dual", "chords"},
+                    {"sheets", "count"},
+                    {"main_sheets", "count"},
+                    {"complexity", "all"},
+                    {"complexity", "main"},
+                    {"complexity", "effectiveness"},
+                    {"valid"},
+                    {"quality", "inverted"},
+                    {"quality", "min_scaled_jacobian"}}) {
     c.number(path);
   }
   // Singular curves by their edges, components by their hexes.
@@ -128,8 +142,9 @@ ReportComparison compare_reports(const Json& reference, const Json& other, doubl
   }
   std::map<std::uint64_t, std::uint64_t> comp;
   if (at(reference, {"base_complex", "component_list"})) {
-    comp = c.match("components (by hex sets)", Comparer::sets(at(reference, {"base_complex", "component_list"}), "hexes"),
-                   Comparer::sets(at(other, {"base_complex", "component_list"}), "hexes"));
+    comp =
+        c.match("components (by hex sets)", Comparer::sets(at(reference, {"base_complex", "component_list"}), "hexes"),
+                Comparer::sets(at(other, {"base_complex", "component_list"}), "hexes"));
   }
   // Sheets by their component sets, in the reference's component numbering.
   const Json* ref_sheets = at(reference, {"sheets", "list"});
@@ -186,7 +201,9 @@ ReportComparison compare_reports(const Json& reference, const Json& other, doubl
         const auto it = theirs.find(key);
         const double x = r["m"].get<double>(), y = it == theirs.end() ? 0.0 : it->second;
         if (std::abs(x - y) > tolerance * std::max({1.0, std::abs(x), std::abs(y)})) {
-          if (wrong++ == 0) first = "(" + r["a"].dump() + ", " + r["b"].dump() + "): reference " + std::to_string(x) + ", other " + std::to_string(y);
+          if (wrong++ == 0)
+            first = "(" + r["a"].dump() + ", " + r["b"].dump() + "): reference " + std::to_string(x) + ", other " +
+                    std::to_string(y);
         }
       }
       if (wrong) out.differences.push_back("matrix: " + std::to_string(wrong) + " entries differ, first " + first);
