@@ -34,7 +34,7 @@ struct GenerateArgs {
   std::uint64_t seed = 1;
   double amplitude = 0.2;
   std::string axis = "x";
-  std::string shape = "sphere", surface;
+  std::string shape = "sphere", surface, warp = "none";
   double max_volume = 0, quality = 1.414;
 };
 
@@ -75,7 +75,11 @@ std::vector<std::uint32_t> parse_ids(const std::string& text, const char* what) 
 }
 
 HexMesh make(const GenerateArgs& a) {
-  if (a.kind == "grid") return make_grid(a.nx, a.ny, a.nz);
+  if (a.kind == "grid") {
+    return warp_grid(make_grid(a.nx, a.ny, a.nz), a.warp == "affine"   ? GridWarp::kAffine
+                                                  : a.warp == "smooth" ? GridWarp::kSmooth
+                                                                       : GridWarp::kNone);
+  }
   if (a.kind == "polycube") {
     HexMesh m = make_polycube(parse_voxels(a.voxels), a.subdiv);
     return a.pad ? pad(m) : m;
@@ -138,6 +142,9 @@ Command add_generate_command(CLI::App& app) {
   grid->add_option("nx", a->nx, "Cells along x")->required()->check(CLI::Range(1u, 100000u));
   grid->add_option("ny", a->ny, "Cells along y")->required()->check(CLI::Range(1u, 100000u));
   grid->add_option("nz", a->nz, "Cells along z")->required()->check(CLI::Range(1u, 100000u));
+  grid->add_option("--warp", a->warp, "Move the points without tangling: affine (shear) or smooth (sine)")
+      ->check(CLI::IsMember({"none", "affine", "smooth"}))
+      ->capture_default_str();
   output(grid);
 
   auto* poly = cmd->add_subcommand("polycube", "Union of unit cubes, each split N x N x N, optionally padded");

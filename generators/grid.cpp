@@ -1,5 +1,7 @@
 #include "generators/grid.h"
 
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace hexproof {
@@ -29,6 +31,24 @@ HexMesh make_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz) {
     }
   }
   return m;
+}
+
+HexMesh warp_grid(HexMesh grid, GridWarp warp) {
+  const double k = 2 * std::numbers::pi / 8;  // one period every 8 cells
+  for (std::size_t v = 0; v < grid.vertex_count(); ++v) {
+    double* p = &grid.coords[3 * v];
+    const double x = p[0], y = p[1], z = p[2];
+    if (warp == GridWarp::kAffine) {
+      p[0] = 1.2 * x + 0.3 * y;
+      p[1] = y + 0.2 * z;
+      p[2] = z;
+    } else if (warp == GridWarp::kSmooth) {
+      p[0] = x + 0.15 * std::sin(k * y) * std::cos(k * z);
+      p[1] = y + 0.15 * std::sin(k * z) * std::cos(k * x);
+      p[2] = z + 0.15 * std::sin(k * x) * std::cos(k * y);
+    }
+  }
+  return grid;
 }
 
 }  // namespace hexproof

@@ -12,4 +12,11 @@ namespace hexproof {
 // oriented. Throws std::invalid_argument when a size is 0 or the mesh would exceed the id limits.
 HexMesh make_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz);
 
+enum class GridWarp { kNone, kAffine, kSmooth };
+
+// Moves the grid's points without tangling it: kAffine applies a fixed shear and stretch
+// (determinant 1.2 > 0); kSmooth adds a sine displacement of at most 0.15 cell along each axis,
+// varying along the two others, whose Jacobian stays positive (|d/dx| <= 0.15 * 2 pi / 8 < 1).
+HexMesh warp_grid(HexMesh grid, GridWarp warp);
+
 }  // namespace hexproof
