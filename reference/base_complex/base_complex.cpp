@@ -48,9 +48,9 @@ std::vector<std::uint8_t> trace_separation_faces(const Topology& topo, const Sin
   return separation;
 }
 
-bool share_a_face(const Topology& topo, EdgeId a, EdgeId b) {
+// `around` is scratch space, reused across calls (this runs once per vertex).
+bool share_a_face(const Topology& topo, EdgeId a, EdgeId b, std::vector<u32>& around) {
   const auto bv = topo.edge_vertices(b);
-  std::vector<u32> around;
   faces_around(topo, a, around);
   for (u32 f : around) {
     const auto fv = topo.face_vertices(FaceId(f));
@@ -118,7 +118,7 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
   for (u32 v = 0; v < nv; ++v) {
     const auto at = edges_at[v];
     bool corner = sing.vertex_singular(VertexId(v));
-    if (!corner && !at.empty()) corner = at.size() != 2 || share_a_face(topo, at[0], at[1]);
+    if (!corner && !at.empty()) corner = at.size() != 2 || share_a_face(topo, at[0], at[1], around);
     if (corner) {
       bc.corner_[v] = 1;
       bc.corners_.push_back(VertexId(v));
