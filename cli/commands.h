@@ -20,5 +20,8 @@ Command add_compare_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);
 Command add_generate_command(CLI::App& app);
+Command add_constraints_command(CLI::App& app);
+Command add_crosscheck_command(CLI::App& app);
+Command add_fuzz_command(CLI::App& app);
 
 }  // namespace hexproof::cli

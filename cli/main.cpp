@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
       hexproof::cli::add_convert_command(app),
       hexproof::cli::add_compare_command(app),
       hexproof::cli::add_generate_command(app),
+      hexproof::cli::add_constraints_command(app),
+      hexproof::cli::add_crosscheck_command(app),
+      hexproof::cli::add_fuzz_command(app),
   };
 
   try {

@@ -1,7 +1,7 @@
 # The core: mesh model, connectivity and the analysis stages (no third-party dependency).
 file(GLOB HEXPROOF_CORE_SOURCES CONFIGURE_DEPENDS mesh/*.cpp topology/*.cpp common/*.cpp
   singularity/*.cpp base_complex/*.cpp dual/*.cpp sheets/*.cpp relations/*.cpp matrix/*.cpp
-  main_sheets/*.cpp)
+  main_sheets/*.cpp dual_surface/*.cpp constraints/*.cpp)
 add_library(hexproof_reference ${HEXPROOF_CORE_SOURCES})
 target_include_directories(hexproof_reference PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hexproof_reference PRIVATE hexproof_warnings)
