@@ -301,6 +301,18 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
   return bc;
 }
 
+CellComplexView BaseComplex::cell_view() const {
+  CellComplexView v;
+  v.cell_count = components_.size();
+  v.element_count = links_.size();
+  v.side_count = patch_sides_.size();
+  v.direction_elements = &component_direction_links_;
+  v.cell_sides = &component_patches_;
+  v.side_elements = &patch_links_;
+  v.side_cells = patch_sides_;
+  return v;
+}
+
 std::uint32_t BaseComplex::edge_direction(const Topology& topo, EdgeId e, std::uint32_t c) const {
   for (FanSlot s : topo.edge_fan(e)) {
     if (component_of_hex_[s.hex().value] == c) {

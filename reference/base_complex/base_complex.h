@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
 #include "reference/mesh/ids.h"
 #include "reference/singularity/singularity_graph.h"
@@ -45,7 +46,7 @@ struct ComponentInfo {
 class BaseComplex {
  public:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  static constexpr std::uint32_t kBoundarySide = 0xFFFFFFFEu;  // a patch side with no component
+  static constexpr std::uint32_t kBoundarySide = CellComplexView::kOutside;  // a patch side with no component
 
   // Requires a manifold topology (see require_analysable).
   static BaseComplex build(const Topology& topo, const SingularityGraph& sing);
@@ -92,6 +93,8 @@ class BaseComplex {
   std::span<const std::uint32_t> component_direction_links(std::uint32_t c, std::uint32_t d) const {
     return component_direction_links_[3 * c + d];
   }
+  // Components as cells, links as elements, patches as sides (valid while this object lives).
+  CellComplexView cell_view() const;
 
  private:
   std::vector<std::uint8_t> separation_;

@@ -4,13 +4,11 @@
 
 namespace hexproof {
 
-BaseComplexSheets BaseComplexSheets::build(const BaseComplex& bc) {
+BaseComplexSheets BaseComplexSheets::build(const CellComplexView& complex) {
   BaseComplexSheets out;
-  const std::size_t nc = bc.component_count();
-  out.classes_ = parallel_classes(bc.link_count(), 3 * nc, [&](std::size_t slot, auto emit) {
-    const auto c = static_cast<std::uint32_t>(slot / 3), d = static_cast<std::uint32_t>(slot % 3);
-    if (d >= bc.component(c).directions) return;
-    for (std::uint32_t l : bc.component_direction_links(c, d)) emit(l);
+  const std::size_t nc = complex.cell_count;
+  out.classes_ = parallel_classes(complex.element_count, 3 * nc, [&](std::size_t slot, auto emit) {
+    for (std::uint32_t l : (*complex.direction_elements)[slot]) emit(l);
   });
   const std::uint32_t ns = out.classes_.class_count;
   out.i2_.assign(ns, 0);
@@ -33,10 +31,9 @@ BaseComplexSheets BaseComplexSheets::build(const BaseComplex& bc) {
     out.components_.close_row();
     scratch.clear();
     for (std::uint32_t c : out.components_[s]) {
-      for (std::uint32_t p : bc.component_patches(c)) {
-        const auto links = bc.patch_links(p);
-        const bool touches = std::any_of(links.begin(), links.end(),
-                                         [&](std::uint32_t l) { return out.classes_.class_of_element[l] == s; });
+      for (std::uint32_t p : (*complex.cell_sides)[c]) {
+        bool touches = false;
+        complex.each_side_element(p, [&](std::uint32_t l) { touches |= out.classes_.class_of_element[l] == s; });
         if (!touches) scratch.push_back(p);
       }
     }

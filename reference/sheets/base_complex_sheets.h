@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "reference/base_complex/base_complex.h"
+#include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
 #include "reference/common/parallel_classes.h"
 
@@ -25,7 +26,8 @@ struct SheetVisit {
 
 class BaseComplexSheets {
  public:
-  static BaseComplexSheets build(const BaseComplex& bc);
+  static BaseComplexSheets build(const CellComplexView& complex);
+  static BaseComplexSheets build(const BaseComplex& bc) { return build(bc.cell_view()); }
 
   std::size_t sheet_count() const { return classes_.class_count; }
   // Components of the sheet, increasing, with multiplicity.

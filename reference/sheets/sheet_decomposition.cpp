@@ -4,9 +4,10 @@
 
 namespace hexproof {
 
-SheetDecomposition::SheetDecomposition(const BaseComplex& bc, MetricProfile profile)
-    : profile_(profile), sheets_(BaseComplexSheets::build(bc)) {
-  const std::size_t ns = sheets_.sheet_count(), nc = bc.component_count(), np = bc.patch_count();
+SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricProfile profile)
+    : profile_(profile), sheets_(BaseComplexSheets::build(complex)) {
+  const std::size_t ns = sheets_.sheet_count(), nc = complex.cell_count, np = complex.side_count;
+  constexpr std::uint32_t kOutside = CellComplexView::kOutside;
   for (std::uint32_t s = 0; s < ns; ++s) {
     for (std::uint32_t c : sheets_.components(s)) components_.push_row_item(c);
     components_.close_row();
@@ -14,15 +15,15 @@ SheetDecomposition::SheetDecomposition(const BaseComplex& bc, MetricProfile prof
   // Components across each patch (one or two), and component neighbours through patches.
   patch_components_ = Csr<std::uint32_t>::build(np, [&](auto emit) {
     for (std::uint32_t p = 0; p < np; ++p) {
-      const auto sides = bc.patch_components(p);
+      const auto sides = complex.side_cells[p];
       emit(p, sides[0]);
-      if (sides[1] != BaseComplex::kBoundarySide && sides[1] != sides[0]) emit(p, sides[1]);
+      if (sides[1] != kOutside && sides[1] != sides[0]) emit(p, sides[1]);
     }
   });
   component_neighbours_ = Csr<std::uint32_t>::build(nc, [&](auto emit) {
     for (std::uint32_t p = 0; p < np; ++p) {
-      const auto sides = bc.patch_components(p);
-      if (sides[1] == BaseComplex::kBoundarySide || sides[1] == sides[0]) continue;
+      const auto sides = complex.side_cells[p];
+      if (sides[1] == kOutside || sides[1] == sides[0]) continue;
       emit(sides[0], sides[1]);
       emit(sides[1], sides[0]);
     }
@@ -39,9 +40,9 @@ SheetDecomposition::SheetDecomposition(const BaseComplex& bc, MetricProfile prof
       const auto comps = sheets_.components(s);
       scratch.clear();
       for (std::uint32_t c : comps) {
-        for (std::uint32_t p : bc.component_patches(c)) {
-          const auto sides = bc.patch_components(p);
-          const bool boundary = sides[1] == BaseComplex::kBoundarySide;
+        for (std::uint32_t p : (*complex.cell_sides)[c]) {
+          const auto sides = complex.side_cells[p];
+          const bool boundary = sides[1] == kOutside;
           const std::uint32_t other = sides[0] == c ? sides[1] : sides[0];
           if (boundary || !std::binary_search(comps.begin(), comps.end(), other)) scratch.push_back(p);
         }
@@ -51,7 +52,7 @@ SheetDecomposition::SheetDecomposition(const BaseComplex& bc, MetricProfile prof
       for (std::uint32_t p : scratch) sides_.push_row_item(p);
       sides_.close_row();
     }
-    for (std::uint32_t p = 0; p < np; ++p) weak[p] = bc.patch_components(p)[1] == BaseComplex::kBoundarySide;
+    for (std::uint32_t p = 0; p < np; ++p) weak[p] = complex.side_cells[p][1] == kOutside;
   }
   relations_ = class_relations(components_, sides_, component_neighbours_, weak);
   MatrixInput input;

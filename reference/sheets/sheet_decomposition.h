@@ -18,7 +18,9 @@ namespace hexproof {
 
 class SheetDecomposition {
  public:
-  SheetDecomposition(const BaseComplex& bc, MetricProfile profile);
+  // Any block complex: base-complex sheets in 3D, chords of a dual surface in 2D.
+  SheetDecomposition(const CellComplexView& complex, MetricProfile profile);
+  SheetDecomposition(const BaseComplex& bc, MetricProfile profile) : SheetDecomposition(bc.cell_view(), profile) {}
   SheetDecomposition(const SheetDecomposition&) = delete;  // the matrix points into this object
   SheetDecomposition& operator=(const SheetDecomposition&) = delete;
 
