@@ -1,0 +1,423 @@
+#include "reference/constraints/constraints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "reference/common/union_find.h"
+#include "reference/mesh/errors.h"
+#include "reference/mesh/reference_cell.h"
+
+namespace hexproof {
+namespace {
+
+using Vec = std::array<double, 3>;
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+Vec sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec cross(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+double angle_deg(const Vec& a, const Vec& b) {
+  const double la = norm(a), lb = norm(b);
+  if (!(la > 0) || !(lb > 0) || !std::isfinite(la) || !std::isfinite(lb)) return -1;
+  const double c = std::clamp(dot(a, b) / (la * lb), -1.0, 1.0);
+  return std::acos(c) * 180.0 / std::numbers::pi;
+}
+
+// Running min / sum / max, turned into Stats at the end.
+struct Acc {
+  std::uint64_t n = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity(), sum = 0;
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    ++n;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    sum += v;
+  }
+  Stats stats() const { return n ? Stats{n, lo, sum / static_cast<double>(n), hi} : Stats{}; }
+};
+
+// Local vertex positions in the reference cube (bit d = coordinate along axis d).
+constexpr std::array<std::array<int, 3>, 8> kCorner{
+    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+
+// kEdgeAt[b][s][t]: the local edge of direction b on side s of axis (b+1)%3 and side t of
+// axis (b+2)%3.
+constexpr std::array<std::array<std::array<std::uint8_t, 2>, 2>, 3> make_edge_at() {
+  std::array<std::array<std::array<std::uint8_t, 2>, 2>, 3> out{};
+  for (int e = 0; e < 12; ++e) {
+    const int b = cell::edge_axis(e);
+    const auto& p = kCorner[cell::kEdgeVertices[e][0]];
+    out[b][p[(b + 1) % 3]][p[(b + 2) % 3]] = static_cast<std::uint8_t>(e);
+  }
+  return out;
+}
+constexpr auto kEdgeAt = make_edge_at();
+
+double edge_length(const HexMesh& mesh, const Topology& topo, HexId h, int le) {
+  const auto v = topo.hex_vertices(h);
+  return norm(
+      sub(mesh.point(VertexId(v[cell::kEdgeVertices[le][1]])), mesh.point(VertexId(v[cell::kEdgeVertices[le][0]]))));
+}
+
+// Mean length of the four hex edges of direction a: the thickness of the layer crossing the hex.
+double thickness(const HexMesh& mesh, const Topology& topo, HexId h, int a) {
+  double t = 0;
+  for (int le = 4 * a; le < 4 * a + 4; ++le) t += edge_length(mesh, topo, h, le) / 4;
+  return t;
+}
+
+// The other half-face of an interior face, or none (id kNone).
+HalfFace across(const Topology& topo, HexId h, int local_face) {
+  const auto hfs = topo.face_halffaces(topo.hex_face(h, local_face));
+  if (hfs.size() != 2) return {kNone};
+  return hfs[0].hex() == h && hfs[0].local() == local_face ? hfs[1] : hfs[0];
+}
+
+// The regular-edge test of the sheet regularity measure: interior edges of valence 4, boundary
+// edges whose valence is the ideal one for the solid's angle there (90 -> 1, 180 -> 2, 270 -> 3).
+std::vector<std::uint8_t> regular_edges(const HexMesh& mesh, const Topology& topo) {
+  std::vector<std::uint8_t> regular(topo.edge_count(), 0);
+  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
+    const EdgeId id(e);
+    const std::uint32_t valence = topo.edge_valence(id);
+    if (!topo.edge_on_boundary(id)) {
+      regular[e] = valence == 4;
+      continue;
+    }
+    const double interior = boundary_edge_interior_deg(mesh, topo, id);
+    const long ideal = interior < 0 ? 2 : std::max(1L, std::lround(interior / 90.0));
+    regular[e] = static_cast<long>(valence) == ideal;
+  }
+  return regular;
+}
+
+void measure_surfaces(const Topology& topo, const FineDual& dual, ConstraintReport& r) {
+  const BoundaryFeatures& ft = r.features;
+  r.surfaces.assign(ft.surface_count, {});
+  std::vector<std::uint64_t> pairs;  // (surface, sheet) and later (surface, hex)
+  pairs.reserve(ft.boundary_faces.size());
+  for (FaceId f : ft.boundary_faces) {
+    pairs.push_back(std::uint64_t{ft.surface_of_face[f.value]} << 32 | capturing_sheet(topo, dual, f));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (std::uint64_t p : pairs) r.surfaces[p >> 32].sheets.push_back(static_cast<std::uint32_t>(p));
+  for (std::uint32_t s = 0; s < ft.surface_count; ++s)
+    r.surfaces[s].faces = static_cast<std::uint32_t>(ft.surface_faces[s].size());
+
+  // Patches: faces of one surface and one capturing sheet joined across non-feature edges.
+  // Transition hexes: the hexes of two such neighbouring faces with different sheets.
+  UnionFind patches(topo.face_count());
+  pairs.clear();
+  for (FaceId f : ft.boundary_faces) {
+    const std::uint32_t sheet = capturing_sheet(topo, dual, f);
+    for (EdgeId e : topo.face_edges(f)) {
+      if (ft.is_feature_edge[e.value]) continue;
+      for (FaceId g : boundary_faces_of_edge(topo, e)) {
+        if (g == f) continue;
+        if (capturing_sheet(topo, dual, g) == sheet) {
+          patches.unite(f.value, g.value);
+        } else {
+          pairs.push_back(std::uint64_t{ft.surface_of_face[f.value]} << 32 | topo.face_halffaces(f)[0].hex().value);
+        }
+      }
+    }
+  }
+  for (FaceId f : ft.boundary_faces) {
+    if (patches.find(f.value) == f.value) ++r.surfaces[ft.surface_of_face[f.value]].patches;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (std::uint64_t p : pairs) r.surfaces[p >> 32].transition_hexes.push_back(HexId(static_cast<std::uint32_t>(p)));
+}
+
+// The chord at the intersection of the sheets capturing the two sides of a feature edge, or kNone.
+std::uint32_t curve_chord(const Topology& topo, const FineDual& dual, EdgeId e) {
+  const auto faces = boundary_faces_of_edge(topo, e);
+  std::array<std::uint32_t, 2> want{capturing_sheet(topo, dual, faces[0]), capturing_sheet(topo, dual, faces[1])};
+  if (want[1] < want[0]) std::swap(want[0], want[1]);
+  std::uint32_t best = kNone;
+  for (FanSlot s : topo.edge_fan(e)) {
+    const std::uint32_t c = dual.chord_of_slot(s.hex(), cell::edge_axis(s.local_edge()));
+    if (dual.chord(c).sheets == want) best = std::min(best, c);
+  }
+  return best;
+}
+
+void measure_curves(const Topology& topo, const FineDual& dual, ConstraintReport& r) {
+  const EdgeChains& chains = r.features.curves;
+  r.curves.assign(chains.chains.size(), {});
+  std::vector<std::uint32_t> seq, distinct;
+  for (std::size_t c = 0; c < chains.chains.size(); ++c) {
+    CurveCapture& out = r.curves[c];
+    seq.clear();
+    for (EdgeId e : chains.edges[c]) seq.push_back(curve_chord(topo, dual, e));
+    const bool closed = chains.chains[c].closed;
+    std::size_t runs = 0;
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      if (seq[i] == kNone) {
+        ++out.uncaptured_edges;
+        continue;
+      }
+      const bool starts_run = i == 0 ? !closed || seq.back() != seq[0] : seq[i - 1] != seq[i];
+      if (starts_run) ++runs;
+      if (std::find(out.chords.begin(), out.chords.end(), seq[i]) == out.chords.end()) out.chords.push_back(seq[i]);
+    }
+    // A closed curve followed by one chord all the way round has no run start.
+    if (runs == 0 && !out.chords.empty()) runs = 1;
+    out.consecutive = runs == out.chords.size();
+  }
+}
+
+void measure_vertices(const Topology& topo, const FineDual& dual, ConstraintReport& r) {
+  const BoundaryFeatures& ft = r.features;
+  r.vertices.assign(ft.vertices.size(), {});
+  std::vector<std::array<std::uint32_t, 3>> triples;
+  for (std::size_t i = 0; i < ft.vertices.size(); ++i) {
+    VertexCapture& out = r.vertices[i];
+    const VertexId v = ft.vertices[i];
+    out.curves = ft.feature_valence[i];
+    out.needed = out.curves >= 3 ? out.curves - 2 : 1;
+    out.node = topo.vertex_on_boundary(v);
+    const auto hexes = topo.vertex_hexes(v);
+    out.centroids = static_cast<std::uint32_t>(hexes.size());
+    triples.clear();
+    for (std::uint32_t h : hexes) {
+      std::array<std::uint32_t, 3> t{dual.sheet_of_slot(HexId(h), 0), dual.sheet_of_slot(HexId(h), 1),
+                                     dual.sheet_of_slot(HexId(h), 2)};
+      std::sort(t.begin(), t.end());
+      triples.push_back(t);
+    }
+    std::sort(triples.begin(), triples.end());
+    out.sheet_triples = static_cast<std::uint32_t>(std::unique(triples.begin(), triples.end()) - triples.begin());
+  }
+}
+
+void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& dual, ConstraintReport& r) {
+  const std::size_t ns = dual.sheet_count();
+  r.sheets.assign(ns, {});
+  std::vector<Acc> orth(ns), curv(ns), key(ns), dens(ns);
+  for (std::uint32_t s = 0; s < ns; ++s) {
+    r.sheets[s].hexes = dual.sheet(s).hex_count;
+    r.sheets[s].slots = dual.sheet(s).slot_count;
+  }
+  for (std::uint32_t hi = 0; hi < topo.hex_count(); ++hi) {
+    const HexId h(hi);
+    const auto axes = hex_principal_axes(mesh, h);
+    for (int a = 0; a < 3; ++a) {
+      const std::uint32_t s = dual.sheet_of_slot(h, a);
+      // Orthogonality: the chord crossing the sheet here against the two chords lying in it.
+      double o = std::numeric_limits<double>::infinity();
+      for (int b = 0; b < 3; ++b) {
+        if (b == a) continue;
+        const double t = angle_deg(axes[a], axes[b]);
+        if (t >= 0) o = std::min(o, std::min(t, 180.0 - t));
+      }
+      orth[s].add(o);
+      // Keystoning: in-sheet edges on the two sides of the sheet (sides of axis a), paired.
+      double k = std::numeric_limits<double>::infinity();
+      for (int b = 0; b < 3; ++b) {
+        if (b == a) continue;
+        const int c = 3 - a - b;
+        for (int side = 0; side < 2; ++side) {
+          std::array<int, 2> le{};
+          for (int sa = 0; sa < 2; ++sa) {
+            std::array<int, 3> bits{};
+            bits[a] = sa;
+            bits[c] = side;
+            le[sa] = kEdgeAt[b][bits[(b + 1) % 3]][bits[(b + 2) % 3]];
+          }
+          const double l0 = edge_length(mesh, topo, h, le[0]), l1 = edge_length(mesh, topo, h, le[1]);
+          if (l0 > 0 && l1 > 0) k = std::min(k, std::min(l0, l1) / std::max(l0, l1));
+        }
+      }
+      key[s].add(k);
+      // Density: this layer's thickness against the next layers along the crossing chord.
+      const double t0 = thickness(mesh, topo, h, a);
+      double d = std::numeric_limits<double>::infinity();
+      for (int lf = 2 * a; lf < 2 * a + 2; ++lf) {
+        const HalfFace other = across(topo, h, lf);
+        if (other.id == kNone) continue;
+        const double t1 = thickness(mesh, topo, other.hex(), cell::face_axis(other.local()));
+        if (t0 > 0 && t1 > 0) d = std::min(d, std::min(t0, t1) / std::max(t0, t1));
+      }
+      dens[s].add(d);
+    }
+  }
+  // Curvature: across every interior face, for both of its in-face directions, the angle
+  // between the dual quads (normal B x C) of the two hexes, both oriented along the shared edge.
+  for (std::uint32_t fi = 0; fi < topo.face_count(); ++fi) {
+    const auto hfs = topo.face_halffaces(FaceId(fi));
+    if (hfs.size() != 2) continue;
+    const HexId h0 = hfs[0].hex(), h1 = hfs[1].hex();
+    const int l0 = hfs[0].local(), l1 = hfs[1].local();
+    const auto ax0 = hex_principal_axes(mesh, h0), ax1 = hex_principal_axes(mesh, h1);
+    for (int side = 0; side < 2; ++side) {
+      const int le0 = cell::kFaceEdges[l0][side];  // sides 0 and 1 have different directions
+      const EdgeId e = topo.hex_edge(h0, le0);
+      int le1 = -1;
+      for (int k = 0; k < 4; ++k) {
+        if (topo.hex_edge(h1, cell::kFaceEdges[l1][k]) == e) le1 = cell::kFaceEdges[l1][k];
+      }
+      if (le1 < 0) continue;
+      const auto ends = topo.edge_vertices(e);
+      const Vec along = sub(mesh.point(ends[1]), mesh.point(ends[0]));
+      auto normal = [&](const std::array<Vec, 3>& ax, int a) {
+        Vec n = cross(ax[(a + 1) % 3], ax[(a + 2) % 3]);
+        if (dot(n, along) < 0) n = {-n[0], -n[1], -n[2]};
+        return n;
+      };
+      const double t = angle_deg(normal(ax0, cell::edge_axis(le0)), normal(ax1, cell::edge_axis(le1)));
+      if (t >= 0) curv[dual.sheet_of_edge(e)].add(t);
+    }
+  }
+  const std::vector<std::uint8_t> regular = regular_edges(mesh, topo);
+  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
+    SheetQuality& q = r.sheets[dual.sheet_of_edge(EdgeId(e))];
+    ++q.edges;
+    q.regular_edges += regular[e];
+  }
+  for (std::uint32_t s = 0; s < ns; ++s) {
+    r.sheets[s].orthogonality = orth[s].stats();
+    r.sheets[s].curvature = curv[s].stats();
+    r.sheets[s].keystone = key[s].stats();
+    r.sheets[s].density = dens[s].stats();
+  }
+}
+
+void find_doublets(const HexMesh& mesh, const Topology& topo, double near_deg, ConstraintReport& r) {
+  // Hexes sharing two or more faces (seed 001 Fig. 17, in 3D).
+  for (std::uint32_t hi = 0; hi < topo.hex_count(); ++hi) {
+    // Neighbours with a larger id, kNone where there is none; six entries, sorted in place.
+    std::array<std::uint32_t, 6> nb{};
+    for (int lf = 0; lf < 6; ++lf) {
+      const HalfFace o = across(topo, HexId(hi), lf);
+      nb[lf] = o.id != kNone && o.hex().value > hi ? o.hex().value : kNone;
+    }
+    std::sort(nb.begin(), nb.end());
+    for (std::size_t i = 0; i < nb.size() && nb[i] != kNone;) {
+      std::size_t j = i;
+      while (j < nb.size() && nb[j] == nb[i]) ++j;
+      if (j - i >= 2) r.hex_doublets.push_back({{HexId(hi), HexId(nb[i])}, static_cast<std::uint32_t>(j - i)});
+      i = j;
+    }
+  }
+  // Boundary quads sharing two consecutive edges (the quad doublet of Fig. 17 on the surface).
+  for (FaceId f : r.features.boundary_faces) {
+    const auto edges = topo.face_edges(f);
+    const auto verts = topo.face_vertices(f);
+    auto other = [&](EdgeId e) {
+      const auto g = boundary_faces_of_edge(topo, e);
+      return g[0] == f ? g[1] : g[0];
+    };
+    for (int k = 0; k < 4; ++k) {
+      const FaceId g = other(edges[k]);
+      if (g.value > f.value && other(edges[(k + 1) % 4]) == g) r.face_doublets.push_back({{f, g}, verts[(k + 1) % 4]});
+    }
+  }
+  // Near-doublets: one hex wrapping a boundary edge that is almost flat (Fig. 6c).
+  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
+    const EdgeId id(e);
+    if (!topo.edge_on_boundary(id) || topo.edge_valence(id) != 1) continue;
+    const double interior = boundary_edge_interior_deg(mesh, topo, id);
+    if (interior >= 180.0 - near_deg) r.near_doublets.push_back({topo.edge_fan(id)[0].hex(), id, interior});
+  }
+  std::sort(r.near_doublets.begin(), r.near_doublets.end(), [](const NearDoublet& a, const NearDoublet& b) {
+    return a.hex != b.hex ? a.hex < b.hex : a.edge < b.edge;
+  });
+}
+
+}  // namespace
+
+std::uint32_t capturing_sheet(const Topology& topo, const FineDual& dual, FaceId boundary_face) {
+  const HalfFace hf = topo.face_halffaces(boundary_face)[0];
+  return dual.sheet_of_slot(hf.hex(), cell::face_axis(hf.local()));
+}
+
+std::array<std::array<double, 3>, 3> hex_principal_axes(const HexMesh& mesh, HexId h) {
+  std::array<std::array<double, 3>, 3> axes{};
+  const auto v = mesh.hex(h);
+  for (int le = 0; le < 12; ++le) {
+    const Vec d =
+        sub(mesh.point(VertexId(v[cell::kEdgeVertices[le][1]])), mesh.point(VertexId(v[cell::kEdgeVertices[le][0]])));
+    for (int k = 0; k < 3; ++k) axes[cell::edge_axis(le)][k] += d[k];
+  }
+  return axes;
+}
+
+ConstraintReport measure_constraints(const HexMesh& mesh, const Topology& topo, const FineDual& dual,
+                                     const ConstraintOptions& options) {
+  if (!topo.is_manifold()) throw InvalidMeshError("constraints need a manifold mesh");
+  ConstraintReport r;
+  r.features = detect_features(mesh, topo, options.features);
+  r.near_doublet_deg = options.near_doublet_deg < 0 ? options.features.angle_deg : options.near_doublet_deg;
+  measure_surfaces(topo, dual, r);
+  measure_curves(topo, dual, r);
+  measure_vertices(topo, dual, r);
+  measure_sheets(mesh, topo, dual, r);
+  find_doublets(mesh, topo, r.near_doublet_deg, r);
+  return r;
+}
+
+std::uint32_t ConstraintReport::surfaces_multi_sheet() const {
+  return static_cast<std::uint32_t>(
+      std::count_if(surfaces.begin(), surfaces.end(), [](const SurfaceCapture& s) { return s.sheets.size() > 1; }));
+}
+std::uint32_t ConstraintReport::surfaces_satisfied() const {
+  return static_cast<std::uint32_t>(
+      std::count_if(surfaces.begin(), surfaces.end(), [](const SurfaceCapture& s) { return s.satisfied(); }));
+}
+std::uint32_t ConstraintReport::curves_satisfied() const {
+  return static_cast<std::uint32_t>(
+      std::count_if(curves.begin(), curves.end(), [](const CurveCapture& c) { return c.satisfied(); }));
+}
+std::uint32_t ConstraintReport::vertices_satisfied() const {
+  return static_cast<std::uint32_t>(
+      std::count_if(vertices.begin(), vertices.end(), [](const VertexCapture& v) { return v.satisfied(); }));
+}
+bool ConstraintReport::boundary_satisfied() const {
+  return surfaces_satisfied() == surfaces.size() && curves_satisfied() == curves.size() &&
+         vertices_satisfied() == vertices.size();
+}
+
+std::vector<std::uint32_t> worst_sheets(const ConstraintReport& r, SheetMeasure m, std::size_t limit) {
+  // Badness: larger is worse; sheets without a sample for the measure are left out.
+  auto badness = [&](const SheetQuality& q, double& out) {
+    switch (m) {
+      case SheetMeasure::kOrthogonality:
+        out = -q.orthogonality.min;
+        return q.orthogonality.count > 0;
+      case SheetMeasure::kCurvature:
+        out = q.curvature.max;
+        return q.curvature.count > 0;
+      case SheetMeasure::kKeystone:
+        out = -q.keystone.min;
+        return q.keystone.count > 0;
+      case SheetMeasure::kDensity:
+        out = -q.density.min;
+        return q.density.count > 0;
+      case SheetMeasure::kRegularity:
+        out = -q.regularity();
+        return q.edges > 0;
+    }
+    return false;
+  };
+  std::vector<std::pair<double, std::uint32_t>> ranked;
+  for (std::uint32_t s = 0; s < r.sheets.size(); ++s) {
+    double b = 0;
+    if (badness(r.sheets[s], b)) ranked.push_back({-b, s});
+  }
+  const std::size_t n = std::min(limit, ranked.size());
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(n), ranked.end());
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(ranked[i].second);
+  return out;
+}
+
+}  // namespace hexproof

@@ -1,0 +1,27 @@
+// JSON section `constraints` (seed 001 boundary and quality constraints, docs/constraints.md)
+// and a few summary lines for people.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reference/constraints/constraints.h"
+#include "reference/topology/topology.h"
+
+namespace hexproof {
+
+// Long per-element lists (transition hexes, doublets, near-doublets) are cut to this many
+// entries; the counts next to them are always complete.
+inline constexpr std::size_t kConstraintListLimit = 1000;
+
+// Fixed keys: `surfaces`, `curves`, `vertices` (counts), `surfaces_multi_sheet` (list),
+// `sheets` (per-sheet quality list); the rest is described in docs/constraints.md. With
+// `lists` false the per-surface, per-curve and per-vertex lists and the long lists are left
+// empty (counts, `surfaces_multi_sheet` and `sheets` stay).
+nlohmann::json constraints_to_json(const Topology& topo, const ConstraintReport& report, bool lists = true);
+
+// Lines like "features: 6 surfaces, 12 curves, 8 vertices (dihedral angle > 30 deg)".
+std::string constraints_summary(const ConstraintReport& report);
+
+}  // namespace hexproof
