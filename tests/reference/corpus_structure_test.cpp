@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "properties/dual_surface_properties.h"
 #include "properties/structure_properties.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
@@ -53,6 +54,14 @@ bool check_structure(const std::filesystem::path& path) {
   EXPECT_EQ(properties::main_sheets_cover_and_are_irredundant(bc, d), "");
   EXPECT_EQ(properties::matrix_symmetric_nonnegative(d), "");
   EXPECT_EQ(properties::main_off_diagonal_norm_bounded(d), "");
+  for (const auto& a : analyse_dual_surfaces(r.mesh, topo, bc, d)) {
+    EXPECT_EQ(properties::dual_faces_match_visits(d.sheets(), a->dual()), "");
+    EXPECT_EQ(properties::dual_crossings_match_intersections(d.sheets(), a->dual()), "");
+    EXPECT_EQ(properties::dual_boundary_matches_sheet(topo, bc, d.sheets(), a->dual()), "");
+    EXPECT_EQ(properties::dual_euler_consistent(a->dual()), "");
+    EXPECT_EQ(properties::quad_valences_match_euler(a->dual().surface), "");
+    EXPECT_EQ(properties::chords_cover_quad_slots(*a), "");
+  }
   return true;
 }
 

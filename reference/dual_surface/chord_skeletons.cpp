@@ -1,0 +1,113 @@
+#include "reference/dual_surface/chord_skeletons.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reference/common/edge_chains.h"
+
+namespace hexproof {
+namespace {
+
+struct P {
+  double x = 0, y = 0, z = 0;
+};
+
+P point(const PolygonSurface& s, VertexId v) {
+  const auto p = s.points();
+  return {p[3 * v.value], p[3 * v.value + 1], p[3 * v.value + 2]};
+}
+
+// Arc-length midpoint of a link's polyline (closed links close back on their front).
+P link_midpoint(const PolygonSurface& s, const QuadBaseComplex& q, std::uint32_t l) {
+  std::vector<P> pts;
+  for (VertexId v : q.link_vertices(l)) pts.push_back(point(s, v));
+  if (q.link_closed(l)) pts.push_back(pts.front());
+  auto len = [](const P& a, const P& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); };
+  double total = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) total += len(pts[i - 1], pts[i]);
+  double run = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const double d = len(pts[i - 1], pts[i]);
+    if (run + d >= total / 2 && d > 0) {
+      const double t = (total / 2 - run) / d;
+      return {pts[i - 1].x + t * (pts[i].x - pts[i - 1].x), pts[i - 1].y + t * (pts[i].y - pts[i - 1].y),
+              pts[i - 1].z + t * (pts[i].z - pts[i - 1].z)};
+    }
+    run += d;
+  }
+  return pts.front();
+}
+
+P component_centre(const PolygonSurface& s, const QuadBaseComplex& q, std::uint32_t c) {
+  P out;
+  std::size_t n = 0;
+  for (std::uint32_t f : q.component_faces(c)) {
+    for (std::uint32_t v : s.face_vertices(f)) {
+      const P p = point(s, VertexId(v));
+      out.x += p.x;
+      out.y += p.y;
+      out.z += p.z;
+      ++n;
+    }
+  }
+  if (n) out = {out.x / n, out.y / n, out.z / n};
+  return out;
+}
+
+}  // namespace
+
+ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComplex& complex,
+                               const BaseComplexSheets& chords) {
+  ChordSkeletons out;
+  std::vector<double> nodes;  // this chord's graph: link midpoints, then component centres
+  std::vector<std::array<VertexId, 2>> segments;
+  std::vector<EdgeId> members;
+  for (std::uint32_t k = 0; k < chords.sheet_count(); ++k) {
+    const auto links = chords.links(k);  // increasing: node i is links[i]
+    nodes.clear();
+    segments.clear();
+    for (std::uint32_t l : links) {
+      const P m = link_midpoint(surface, complex, l);
+      nodes.insert(nodes.end(), {m.x, m.y, m.z});
+    }
+    auto node_of = [&](std::uint32_t l) {
+      return VertexId(static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin()));
+    };
+    for (const SheetVisit& visit : chords.visits(k)) {
+      const std::uint32_t c = visit.component;
+      for (std::uint32_t d = 0; d < 2; ++d) {
+        if (d >= complex.component_directions(c) || chords.sheet_of(c, d) != k) continue;
+        const auto parallel = complex.component_direction_links(c, d);
+        if (parallel.size() == 2) {
+          segments.push_back({node_of(parallel[0]), node_of(parallel[1])});
+          continue;
+        }
+        const P centre = component_centre(surface, complex, c);
+        const auto hub = VertexId(static_cast<std::uint32_t>(nodes.size() / 3));
+        nodes.insert(nodes.end(), {centre.x, centre.y, centre.z});
+        for (std::uint32_t l : parallel) segments.push_back({std::min(hub, node_of(l)), std::max(hub, node_of(l))});
+      }
+    }
+    for (auto& seg : segments) {
+      if (seg[1] < seg[0]) std::swap(seg[0], seg[1]);
+    }
+    std::sort(segments.begin(), segments.end());
+    members.clear();
+    for (std::uint32_t i = 0; i < segments.size(); ++i) members.push_back(EdgeId(i));
+    const std::vector<std::uint8_t> no_stop(nodes.size() / 3, 0);
+    const EdgeChains chains = trace_chains(
+        nodes.size() / 3, segments.size(), [&](EdgeId e) { return segments[e.value]; }, members, no_stop);
+    const auto base = static_cast<std::uint32_t>(out.points.size() / 3);
+    out.points.insert(out.points.end(), nodes.begin(), nodes.end());
+    for (std::size_t c = 0; c < chains.chains.size(); ++c) {
+      for (VertexId v : chains.vertices[c]) out.lines.push_row_item(base + v.value);
+      if (chains.chains[c].closed) out.lines.push_row_item(base + chains.vertices[c][0].value);
+      out.lines.close_row();
+      out.line_chord.push_back(k);
+      out.line_closed.push_back(chains.chains[c].closed ? 1 : 0);
+    }
+  }
+  return out;
+}
+
+}  // namespace hexproof

@@ -1,0 +1,167 @@
+#include "reference/dual_surface/dual_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hexproof {
+namespace {
+
+double distance(const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
+
+Point3 hex_centroid(const HexMesh& mesh, HexId h) {
+  Point3 c;
+  for (std::uint32_t v : mesh.hex(h)) {
+    const Point3 p = mesh.point(VertexId(v));
+    c.x += p.x / 8;
+    c.y += p.y / 8;
+    c.z += p.z / 8;
+  }
+  return c;
+}
+
+}  // namespace
+
+Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, std::uint32_t link,
+                  const Point3& reference) {
+  const auto edges = bc.link_edges(link);
+  const Link& info = bc.link(link);
+  // The link's vertices in walking order from its front.
+  auto each_vertex = [&](auto visit) {
+    VertexId v = info.front;
+    visit(v);
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const auto ends = topo.edge_vertices(edges[i]);
+      v = ends[0] == v ? ends[1] : ends[0];
+      if (!(info.closed && i + 1 == edges.size())) visit(v);
+    }
+  };
+  if (info.closed) {
+    Point3 best;
+    double best_d = std::numeric_limits<double>::infinity();
+    each_vertex([&](VertexId v) {
+      const Point3 p = mesh.point(v);
+      const double d = distance(p, reference);
+      // Ties (symmetric meshes) go to the first vertex in walking order, whatever the rounding.
+      if (d < best_d * (1 - 1e-9)) {
+        best_d = d;
+        best = p;
+      }
+    });
+    return best;
+  }
+  double total = 0;
+  Point3 prev = mesh.point(info.front);
+  bool first = true;
+  each_vertex([&](VertexId v) {
+    const Point3 p = mesh.point(v);
+    if (!first) total += distance(prev, p);
+    first = false;
+    prev = p;
+  });
+  const double half = total / 2;
+  double run = 0;
+  Point3 out = mesh.point(info.front);
+  bool done = false;
+  first = true;
+  each_vertex([&](VertexId v) {
+    const Point3 p = mesh.point(v);
+    if (!first && !done) {
+      const double len = distance(prev, p);
+      if (run + len >= half) {
+        const double t = len > 0 ? (half - run) / len : 0;
+        out = {prev.x + t * (p.x - prev.x), prev.y + t * (p.y - prev.y), prev.z + t * (p.z - prev.z)};
+        done = true;
+      }
+      run += len;
+    }
+    first = false;
+    prev = p;
+  });
+  return out;
+}
+
+DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
+                               const BaseComplexSheets& sheets, std::uint32_t sheet) {
+  DualSurface out;
+  out.sheet = sheet;
+  const auto links = sheets.links(sheet);  // increasing: vertex k of the surface is links[k]
+  auto vertex_of = [&](std::uint32_t l) {
+    return static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
+  };
+  out.vertex_link.assign(links.begin(), links.end());
+
+  // A closed link takes its point near the first hex of the first component of the sheet that
+  // contains it (so the four loops of a ring block give one cross-section).
+  std::vector<Point3> reference(links.size());
+  std::vector<std::uint8_t> has_reference(links.size(), 0);
+  Csr<std::uint32_t> faces;
+  std::vector<std::uint32_t> ring, order, side_patch;
+  for (const SheetVisit& visit : sheets.visits(sheet)) {
+    const std::uint32_t c = visit.component;
+    if (visit.multiplicity >= 2) out.crossings += visit.multiplicity * (visit.multiplicity - 1) / 2;
+    const Point3 centre = hex_centroid(mesh, bc.component_hexes(c)[0]);
+    for (std::uint32_t d = 0; d < 3; ++d) {
+      if (d >= bc.component(c).directions || sheets.sheet_of(c, d) != sheet) continue;
+      ++out.visits;
+      ring.assign(bc.component_direction_links(c, d).begin(), bc.component_direction_links(c, d).end());
+      for (std::uint32_t l : ring) {
+        const std::uint32_t k = vertex_of(l);
+        if (!has_reference[k]) {
+          has_reference[k] = 1;
+          reference[k] = centre;
+        }
+      }
+      // Cyclic order: from the smallest link, step to the smaller unvisited link sharing a patch
+      // of this component with the current one.
+      // The smallest patch of this component holding both links, or kNone.
+      auto shared_patch = [&](std::uint32_t a, std::uint32_t b) {
+        for (std::uint32_t p : bc.component_patches(c)) {
+          const auto pl = bc.patch_links(p);
+          if (std::find(pl.begin(), pl.end(), a) != pl.end() && std::find(pl.begin(), pl.end(), b) != pl.end())
+            return p;
+        }
+        return BaseComplex::kNone;
+      };
+      auto share_patch = [&](std::uint32_t a, std::uint32_t b) { return shared_patch(a, b) != BaseComplex::kNone; };
+      order.assign(1, ring[0]);
+      bool ok = ring.size() >= 3;
+      while (ok && order.size() < ring.size()) {
+        std::uint32_t next = BaseComplex::kNone;
+        for (std::uint32_t l : ring) {
+          if (std::find(order.begin(), order.end(), l) == order.end() && share_patch(order.back(), l)) {
+            next = l;
+            break;
+          }
+        }
+        if (next == BaseComplex::kNone)
+          ok = false;
+        else
+          order.push_back(next);
+      }
+      ok = ok && share_patch(order.back(), order.front());
+      if (!ok) {
+        out.unordered_components.push_back(c);
+        continue;
+      }
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        faces.push_row_item(vertex_of(order[k]));
+        // A side is the patch it crosses: two links can share more than one patch.
+        side_patch.push_back(shared_patch(order[k], order[(k + 1) % order.size()]));
+      }
+      faces.close_row();
+      out.face_component.push_back(c);
+      out.face_direction.push_back(d);
+    }
+  }
+  std::vector<double> points;
+  points.reserve(3 * links.size());
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const Point3 p = link_point(mesh, topo, bc, links[k], reference[k]);
+    points.insert(points.end(), {p.x, p.y, p.z});
+  }
+  out.surface = PolygonSurface::build(std::move(points), std::move(faces), side_patch);
+  return out;
+}
+
+}  // namespace hexproof

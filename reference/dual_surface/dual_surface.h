@@ -1,0 +1,50 @@
+// The dual surface of a base-complex sheet (seed 000 section 3.1, "Dual"): the mid-surface of
+// the sheet as a polygon mesh with one face per visit (component, direction) of the sheet and
+// one vertex per link of the sheet, placed on the link (docs/definitions.md, "Dual surfaces"),
+// and one edge per patch that a face crosses.
+// A face joins the links of its direction in the cyclic order in which consecutive ones share
+// a patch of the component, so two faces share an edge exactly when their components share
+// the patch holding that edge.
+//
+// Where the sheet passes a component through two or three directions, its faces there cross
+// each other along a segment (the sheet's self-intersection). The faces are kept as they are
+// and each crossing is counted: in the surface as drawn, four half-faces meet along it, a
+// non-manifold edge.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "reference/base_complex/base_complex.h"
+#include "reference/dual_surface/polygon_surface.h"
+#include "reference/mesh/hex_mesh.h"
+#include "reference/sheets/base_complex_sheets.h"
+
+namespace hexproof {
+
+struct DualSurface {
+  std::uint32_t sheet = 0;
+  PolygonSurface surface;
+  std::vector<std::uint32_t> vertex_link;     // the base-complex link of each vertex
+  std::vector<std::uint32_t> face_component;  // the component of each face
+  std::vector<std::uint32_t> face_direction;  // the component direction of each face
+  std::uint32_t visits = 0;                   // (component, direction) visits of the sheet
+  std::uint32_t crossings = 0;                // pairs of faces crossing inside one component
+  // Visits whose links do not close up into one cycle through shared patches (components that
+  // are not blocks): they get no face and are listed here, never silently dropped.
+  std::vector<std::uint32_t> unordered_components;
+
+  // Non-manifold edges of the surface as drawn: the crossings plus edges of more than two faces.
+  std::size_t non_manifold_edges() const { return crossings + surface.non_manifold_edge_count(); }
+};
+
+// Point on a base-complex link: the arc-length midpoint of an open link; on a closed link, its
+// vertex nearest to `reference` (first such vertex in walking order).
+Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, std::uint32_t link,
+                  const Point3& reference);
+
+DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
+                               const BaseComplexSheets& sheets, std::uint32_t sheet);
+
+}  // namespace hexproof

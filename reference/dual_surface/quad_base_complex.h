@@ -1,0 +1,73 @@
+// The 2D base complex of a dual surface (seed 000 section 3.1): the quad-mesh analogue of the
+// 3D base complex, on which chords are defined.
+//
+// Definitions (docs/definitions.md, "Dual surfaces"):
+// - singular vertices: interior vertices with valence (faces around) other than 4, boundary
+//   vertices with valence other than 2, vertices of non-quad faces and vertices on a
+//   non-manifold edge or with a non-manifold edge star;
+// - separatrices: from every singular vertex, along each interior edge, straight on across
+//   regular interior vertices (to the edge sharing no face with the incoming one), stopping at
+//   singular vertices and at the boundary;
+// - complex edges: separatrix, boundary and non-manifold edges and the sides of non-quad faces;
+// - corners: singular vertices, vertices with a number of complex edges other than 0 or 2, and
+//   vertices where two complex edges meet at a turn (they share a face);
+// - links: chains of complex edges between corners; 2D components: faces joined across
+//   non-complex edges; directions: (quad, axis) slots joined across those edges.
+// Every id is numbered by its smallest member.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "reference/common/cell_complex_view.h"
+#include "reference/common/csr.h"
+#include "reference/common/edge_chains.h"
+#include "reference/dual_surface/polygon_surface.h"
+
+namespace hexproof {
+
+class QuadBaseComplex {
+ public:
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+  static QuadBaseComplex build(const PolygonSurface& surface);
+
+  std::size_t singular_vertex_count() const { return singular_count_; }
+  std::size_t corner_count() const { return corner_count_; }
+  std::size_t link_count() const { return chains_.chains.size(); }
+  std::size_t component_count() const { return component_faces_.size(); }
+  bool vertex_singular(VertexId v) const { return singular_[v.value] != 0; }
+  bool vertex_is_corner(VertexId v) const { return corner_[v.value] != 0; }
+  bool edge_in_complex(EdgeId e) const { return chains_.chain_of_edge[e.value] != EdgeChains::kNone; }
+
+  std::uint32_t component_of_face(std::uint32_t f) const { return component_of_face_[f]; }
+  std::span<const std::uint32_t> component_faces(std::uint32_t c) const { return component_faces_[c]; }
+  std::uint32_t component_directions(std::uint32_t c) const { return directions_[c]; }
+  // Links bounding component c (increasing), and those running along its direction d.
+  std::span<const std::uint32_t> component_links(std::uint32_t c) const { return component_links_[c]; }
+  std::span<const std::uint32_t> component_direction_links(std::uint32_t c, std::uint32_t d) const {
+    return direction_links_[3 * c + d];
+  }
+  std::span<const EdgeId> link_edges(std::uint32_t l) const { return chains_.edges[l]; }
+  std::span<const VertexId> link_vertices(std::uint32_t l) const { return chains_.vertices[l]; }
+  bool link_closed(std::uint32_t l) const { return chains_.chains[l].closed; }
+  // The components on the two sides of a link, smaller first; CellComplexView::kOutside for none.
+  std::array<std::uint32_t, 2> link_components(std::uint32_t l) const { return link_sides_[l]; }
+  // Links on a non-manifold edge: only two of their sides are recorded in link_components.
+  std::size_t non_manifold_link_count() const { return non_manifold_links_; }
+
+  // Components as cells, links as both elements and sides (valid while this object lives).
+  CellComplexView cell_view() const;
+
+ private:
+  std::vector<std::uint8_t> singular_, corner_;
+  std::size_t singular_count_ = 0, corner_count_ = 0, non_manifold_links_ = 0;
+  EdgeChains chains_;
+  std::vector<std::uint32_t> component_of_face_, directions_;
+  Csr<std::uint32_t> component_faces_, component_links_, direction_links_;
+  std::vector<std::array<std::uint32_t, 2>> link_sides_;
+};
+
+}  // namespace hexproof
