@@ -9,13 +9,17 @@
 #include "cli/commands.h"
 #include "cli/output.h"
 #include "cli/progress.h"
+#include "cli/svg_to_png.h"
 #include "cli/validated_mesh.h"
 #include "reference/base_complex/base_complex.h"
 #include "reference/dual/fine_dual.h"
+#include "reference/dual_surface/dual_surface_analysis.h"
+#include "reference/export/multilevel_export.h"
 #include "reference/export/report_md.h"
 #include "reference/export/structure_export.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
+#include "reference/report/dual_surfaces_report.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
 #include "reference/sheets/sheet_decomposition.h"
@@ -38,8 +42,10 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_option("--out", a->out,
-                  "Write ParaView files (base_complex.vtu, singularities.vtu) and the matrix view (matrix.svg, "
-                  "main_matrix.svg) into DIR");
+                  "Write report.md, ParaView files (base_complex.vtu, singularities.vtu, sheets.vtu, "
+                  "dual_surfaces.vtu, dual_surfaces_coarse.vtu, chords.vtu) and the matrix views (matrix.svg, "
+                  "main_matrix.svg, chord_matrix_sheet_<id>.svg, with PNG copies when rsvg-convert is installed) "
+                  "into DIR");
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
       ->check(CLI::IsMember({"paper", "xu2018-code"}))
       ->capture_default_str();
@@ -75,15 +81,26 @@ Command add_analyze_command(CLI::App& app) {
             progress.begin("base-complex sheets, relations, main sheets");
             const SheetDecomposition sheets(bc, profile_from_name(a->profile));
             progress.end();
+            progress.begin("dual surfaces, 2D base complexes, chords, main chords");
+            const DualSurfaceAnalyses duals = analyse_dual_surfaces(r.mesh, topo, bc, sheets);
+            progress.end();
             const std::string summary = "file: " + a->mesh + "\nmesh: " + std::to_string(r.mesh.vertex_count()) +
                                         " vertices, " + std::to_string(r.mesh.hex_count()) + " hexes, " +
                                         (validation.valid() ? "valid" : "INVALID (see hexproof validate)") + "\n" +
-                                        structure_summary(topo, sing, bc) + sheets_summary(dual, sheets);
+                                        structure_summary(topo, sing, bc) + sheets_summary(dual, sheets) +
+                                        dual_surfaces_summary(duals);
             if (!a->out.empty()) {
               progress.begin("write " + a->out);
-              write_report_md(std::filesystem::path(a->mesh).filename().string(), summary, sheets, a->out);
               write_structure_files(r.mesh, topo, sing, bc, a->out);
               write_matrix_files(sheets, a->out);
+              ReportExtras extras;
+              extras.duals = &duals;
+              extras.chord_svgs = write_multilevel_files(r.mesh, topo, bc, sheets, duals, a->out);
+              write_report_md(std::filesystem::path(a->mesh).filename().string(), summary, sheets, a->out, extras);
+              std::vector<std::string> svgs = {"matrix.svg", "main_matrix.svg"};
+              svgs.insert(svgs.end(), extras.chord_svgs.begin(), extras.chord_svgs.end());
+              if (svgs_to_png(a->out, svgs) < 0)
+                std::fprintf(stderr, "hexproof: note: rsvg-convert not found, no PNG copies of the SVGs\n");
               progress.end();
             }
             if (!a->json.empty()) {
@@ -93,6 +110,7 @@ Command add_analyze_command(CLI::App& app) {
               doc["base_complex"] = base_complex_json(topo, bc, lists);
               doc["dual"] = dual_json(dual, lists);
               add_sheet_sections(doc, sheets, lists);
+              doc["dual_surfaces"] = dual_surfaces_json(duals, lists);
               write_json(doc, a->json);
             }
             if (!to_stdout) std::cout << summary << std::flush;

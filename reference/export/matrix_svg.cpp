@@ -118,8 +118,8 @@ std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint
 }
 
 void write_matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
-                      const std::filesystem::path& path) {
-  const std::string text = matrix_svg(matrix, members, title);
+                      const std::filesystem::path& path, const std::string& label_prefix) {
+  const std::string text = matrix_svg(matrix, members, title, label_prefix);
   std::ofstream out(path, std::ios::binary);
   out << text;
   out.close();

@@ -19,6 +19,6 @@ std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint
                        const std::string& label_prefix = "S");
 // Throws std::runtime_error naming the path when it cannot be written.
 void write_matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
-                      const std::filesystem::path& path);
+                      const std::filesystem::path& path, const std::string& label_prefix = "S");
 
 }  // namespace hexproof

@@ -50,7 +50,11 @@ std::string polylines_vtu(const Polylines& lines) {
   out += "      </Points>\n      <Cells>\n";
   append_array(out, "Int64", "connectivity", 1, lines.point_ids);
   append_array(out, "Int64", "offsets", 1, std::vector<std::uint32_t>(lines.offsets.begin() + 1, lines.offsets.end()));
-  append_array(out, "UInt8", "types", 1, std::vector<std::int64_t>(nl, 4));  // VTK_POLY_LINE
+  if (!lines.cell_types.empty() && lines.cell_types.size() != nl)
+    throw std::invalid_argument("cell type list has the wrong length");
+  append_array(out, "UInt8", "types", 1,
+               lines.cell_types.empty() ? std::vector<std::int64_t>(nl, 4)  // VTK_POLY_LINE
+                                        : std::vector<std::int64_t>(lines.cell_types.begin(), lines.cell_types.end()));
   out += "      </Cells>\n      <CellData>\n";
   for (const auto& [name, values] : lines.cell_ints) {
     if (values.size() != nl) throw std::invalid_argument("polyline cell array " + name + " has the wrong length");

@@ -1,5 +1,5 @@
-// VTK XML (.vtu) files of polylines, for curves people look at in ParaView: singular curves,
-// base-complex links, chord skeletons. ASCII data, deterministic bytes.
+// VTK XML (.vtu) files of polylines and polygons, for what people look at in ParaView beside
+// the mesh: singular curves, chord skeletons, dual surfaces. ASCII data, deterministic bytes.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,8 @@ struct Polylines {
   std::vector<double> points;             // 3 per point
   std::vector<std::uint32_t> offsets{0};  // per line, CSR into `point_ids`
   std::vector<std::uint32_t> point_ids;
+  // VTK cell type per line (e.g. 9 quad, 7 polygon); empty means every cell is a polyline (4).
+  std::vector<std::uint8_t> cell_types;
   // Integer cell arrays, one value per line.
   std::vector<std::pair<std::string, std::vector<std::int64_t>>> cell_ints;
 

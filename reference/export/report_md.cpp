@@ -19,7 +19,7 @@ std::string num(double v) {
 }  // namespace
 
 void write_report_md(const std::string& mesh_name, const std::string& summary, const SheetDecomposition& d,
-                     const std::filesystem::path& dir) {
+                     const std::filesystem::path& dir, const ReportExtras& extras) {
   std::filesystem::create_directories(dir);
   std::string out = "# " + mesh_name + "\n\n```\n" + summary + "```\n\n";
   out += "Definitions: hexproof's docs/definitions.md (profile `" + std::string(profile_name(d.profile())) + "`).\n\n";
@@ -49,9 +49,36 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
   }
   if (rel.list.size() > kMaxRows)
     out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(rel.list.size()) + ")\n";
+  if (extras.duals != nullptr) {
+    out +=
+        "\n## Dual surfaces\n\nOne per sheet: faces = visits, chi = Euler characteristic, crossings = "
+        "self-intersection segments; 2D base complex and chords (docs/definitions.md, \"Dual surfaces\").\n\n"
+        "| sheet | faces | boundary loops | chi | orientable | crossings | 2D components | chords | main chords | "
+        "complexity |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < extras.duals->size() && i < kMaxRows; ++i) {
+      const DualSurfaceAnalysis& a = *(*extras.duals)[i];
+      const PolygonSurface& s = a.dual().surface;
+      out += "| " + std::to_string(a.dual().sheet) + " | " + std::to_string(s.face_count()) + " | " +
+             std::to_string(s.boundary_loop_count()) + " | " + std::to_string(s.euler_characteristic()) + " | " +
+             (s.orientable() ? "yes" : "no") + " | " + std::to_string(a.dual().crossings) + " | " +
+             std::to_string(a.complex().component_count()) + " | " + std::to_string(a.chords().sheets().sheet_count()) +
+             " | " + std::to_string(a.chords().main().main.size()) + " | " + num(a.complexity()) + " |\n";
+    }
+    if (extras.duals->size() > kMaxRows)
+      out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(extras.duals->size()) + ")\n";
+    for (const std::string& svg : extras.chord_svgs) out += "\n![" + svg + "](" + svg + ")\n";
+  }
+  out += extras.sections;
   out +=
       "\n## Files\n\n- `base_complex.vtu`: hexes coloured by `component`, with `singular_edge_count`\n"
       "- `singularities.vtu`: singular curves with `valence`\n";
+  if (extras.duals != nullptr) {
+    out +=
+        "- `sheets.vtu`: hexes with `main_sheet` and one `main_sheet_<id>` array per main sheet\n"
+        "- `dual_surfaces.vtu`: mid-quads of every hex, with `sheet`, `component`, `main`\n"
+        "- `dual_surfaces_coarse.vtu`: one polygon per sheet visit, with `sheet`, `component`, `component_2d`\n"
+        "- `chords.vtu`: chord skeletons with `chord`, `sheet`, `main_chord`\n";
+  }
   std::ofstream file(dir / "report.md", std::ios::binary);
   file << out;
   file.close();

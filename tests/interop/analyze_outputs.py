@@ -5,12 +5,15 @@ usage: analyze_outputs.py HEXPROOF MESH SCHEMA
 
 - the JSON report validates against docs/report.schema.json (python3-jsonschema);
 - two runs give the same bytes (deterministic output);
-- base_complex.vtu and singularities.vtu open with VTK's own XML reader (python3-vtk9), with
-  the counts and arrays the report promises.
+- base_complex.vtu, singularities.vtu, sheets.vtu, dual_surfaces.vtu, dual_surfaces_coarse.vtu
+  and chords.vtu open with VTK's own XML reader (python3-vtk9), with the counts and arrays the
+  report promises; the matrix SVGs parse and match the report; PNG copies exist when
+  rsvg-convert is installed.
 Prints 'N passed, M failed'.
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -90,10 +93,53 @@ def main(argv):
         main = ET.parse(os.path.join(out, "main_matrix.svg")).getroot()
         check(sum(1 for r in main.iter(ns + "rect") if r.get("class") == "diagonal") == report["main_sheets"]["count"],
               "main_matrix.svg: one diagonal square per main sheet")
+        # The multi-level files.
+        hexes = report["mesh"]["hexes"]
+        sheets_vtu = read("sheets.vtu")
+        check(sheets_vtu.GetNumberOfCells() == hexes, "sheets.vtu cell count")
+        names = {sheets_vtu.GetCellData().GetArrayName(i) for i in range(sheets_vtu.GetCellData().GetNumberOfArrays())}
+        want_names = {"main_sheet"} | {f"main_sheet_{s}" for s in report["main_sheets"]["ids"]}
+        check(names == want_names, f"sheets.vtu arrays {sorted(names)}")
+        fine = read("dual_surfaces.vtu")
+        check(fine.GetNumberOfCells() == 3 * hexes, "dual_surfaces.vtu: three mid-quads per hex")
+        check(all(fine.GetCellType(i) == vtk.VTK_QUAD for i in range(fine.GetNumberOfCells())), "dual_surfaces.vtu quads")
+        sheet_arr = fine.GetCellData().GetArray("sheet")
+        check(sheet_arr is not None and fine.GetCellData().GetArray("main") is not None, "dual_surfaces.vtu arrays")
+        if sheet_arr is not None:
+            seen = {int(sheet_arr.GetValue(i)) for i in range(sheet_arr.GetNumberOfTuples())}
+            check(seen <= set(range(report["sheets"]["count"])) | {-1}, "dual_surfaces.vtu sheet ids")
+        duals = report["dual_surfaces"]["list"]
+        coarse = read("dual_surfaces_coarse.vtu")
+        check(coarse.GetNumberOfCells() == sum(d["faces"] for d in duals), "dual_surfaces_coarse.vtu: one face per visit")
+        carr = coarse.GetCellData().GetArray("sheet")
+        if carr is not None:
+            per_sheet = {}
+            for i in range(carr.GetNumberOfTuples()):
+                per_sheet[int(carr.GetValue(i))] = per_sheet.get(int(carr.GetValue(i)), 0) + 1
+            check(all(per_sheet.get(d["sheet"], 0) == d["faces"] for d in duals), "coarse faces per sheet")
+        else:
+            check(False, "dual_surfaces_coarse.vtu sheet array")
+        chords = read("chords.vtu")
+        want_lines = sum(len(c["skeleton"]) for d in duals for c in d["chords"]["list"])
+        check(chords.GetNumberOfCells() == want_lines, f"chords.vtu: {chords.GetNumberOfCells()} polylines, {want_lines} in the report")
+        check(all(chords.GetCellData().GetArray(n) is not None for n in ("chord", "sheet", "main_chord")), "chords.vtu arrays")
+        for s in report["main_sheets"]["ids"]:
+            path = os.path.join(out, f"chord_matrix_sheet_{s}.svg")
+            d = next(x for x in duals if x["sheet"] == s)
+            root = ET.parse(path).getroot()
+            check(sum(1 for r in root.iter(ns + "rect") if r.get("class") == "diagonal") == d["chords"]["count"],
+                  f"chord_matrix_sheet_{s}.svg: one diagonal square per chord")
+            disks = [c for c in root.iter(ns + "circle") if c.get("class")]
+            check(len(disks) == 2 * d["chords"]["relations"]["count"], f"chord_matrix_sheet_{s}.svg: disks")
+            if shutil.which("rsvg-convert"):
+                check(os.path.getsize(path[:-4] + ".png") > 0, f"PNG copy of chord_matrix_sheet_{s}.svg")
+        if shutil.which("rsvg-convert"):
+            check(all(os.path.getsize(os.path.join(out, n)) > 0 for n in ("matrix.png", "main_matrix.png")), "PNG copies")
         md = open(os.path.join(out, "report.md")).read()
         check("![matrix of all sheets](matrix.svg)" in md and "main_matrix.svg" in md, "report.md embeds the matrix views")
         rows = [l for l in md.splitlines() if l.startswith("| ") and l.split("|")[1].strip().isdigit()]
-        want = min(report["sheets"]["count"], 200) + min(report["relations"]["count"], 200)
+        want = (min(report["sheets"]["count"], 200) + min(report["relations"]["count"], 200) +
+                min(report["dual_surfaces"]["count"], 200))
         check(len(rows) == want, f"report.md: {len(rows)} table rows, expected {want}")
     print(f"{passed} passed, {failed} failed")
     return 0 if failed == 0 else 1
