@@ -1,5 +1,7 @@
 // hexproof generate KIND ... -o OUT: synthetic meshes and sheet operations on a mesh. Each kind
 // is a library function of generators/; the same arguments give the same bytes.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -7,6 +9,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "generators/cut.h"
 #include "generators/dice.h"
 #include "generators/extract.h"
 #include "generators/extrude.h"
@@ -16,11 +19,14 @@
 #include "generators/polycube.h"
 #include "generators/relabel.h"
 #include "generators/revolve.h"
+#include "generators/shrink_set.h"
+#include "generators/sweep.h"
 #include "generators/tetsplit.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
+#include "validators/validate.h"
 
 namespace hexproof::cli {
 namespace {
@@ -36,7 +42,122 @@ struct GenerateArgs {
   std::string axis = "x";
   std::string shape = "sphere", surface, warp = "none";
   double max_volume = 0, quality = 1.414;
+  // sweep of a quad surface
+  std::string base, quads, direction;
+  std::uint32_t size = 4, revolve_steps = 0, random_voxel_count = 0;
+  double height = 0, angle = 360, twist = 0, radius = 0;
+  bool angle_given = false;
+  // pillow regions, smoothing, cut
+  std::string box, sphere;
+  int smooth = 0, cut_smooth = 2;
+  double inset = 0.25;
 };
+
+std::vector<std::uint32_t> parse_ids(const std::string& text, const char* what);
+
+// "a,b,c,..." -> exactly n finite numbers; throws std::invalid_argument naming the option.
+std::vector<double> parse_numbers(const std::string& text, std::size_t n, const char* what) {
+  std::vector<double> out;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string(what) + ": '" + item + "' is not a finite number");
+    }
+    out.push_back(v);
+  }
+  if (out.size() != n) {
+    throw std::invalid_argument(std::string(what) + " takes " + std::to_string(n) + " comma-separated numbers");
+  }
+  return out;
+}
+
+HexMesh make_sweep(const GenerateArgs& a) {
+  std::string base = a.base;
+  std::uint32_t size = a.size;
+  if (base.empty() && a.quads.empty() && a.fan >= 3) {
+    base = "fan";
+    size = a.fan;
+  }
+  const bool revolve = a.revolve_steps > 0 || a.angle_given;
+  if (base.empty() && a.quads.empty()) {
+    // The square cross-section revolved with quarter turns (the original form of the command).
+    if (a.twist != 0 || !a.direction.empty() || a.height != 0 || a.angle_given) {
+      throw std::invalid_argument("sweep: --twist, --direction, --height and --angle need --base or --quads");
+    }
+    return revolve_square(a.cross, a.revolve_steps > 0 ? a.revolve_steps : a.steps, a.quarter_turns);
+  }
+  if (!base.empty() && !a.quads.empty()) throw std::invalid_argument("sweep: give --base or --quads, not both");
+  if (a.quarter_turns != 0) {
+    throw std::invalid_argument("sweep: --quarter-turns is for the square revolve; use --twist with --base");
+  }
+  QuadSurface section = a.quads.empty() ? builtin_quads(base, size) : read_quad_surface(a.quads);
+  SweepOptions o;
+  o.revolve = revolve;
+  o.twist_degrees = a.twist;
+  if (revolve) {
+    if (!a.direction.empty() || a.height != 0)
+      throw std::invalid_argument(
+          "sweep: --direction and --height extrude; "
+          "they do not go with a revolution");
+    o.layers = a.revolve_steps > 0 ? a.revolve_steps : 12;
+    o.angle_degrees = a.angle;
+    // Built-in sections sit in the plane z = 0 around the origin: stand them beside the axis.
+    if (a.quads.empty()) section = place_for_revolve(std::move(section), a.radius > 0 ? a.radius : 2.0);
+  } else {
+    o.layers = a.layers;
+    o.height = a.height > 0 ? a.height : static_cast<double>(a.layers);
+    if (!a.direction.empty()) {
+      const auto d = parse_numbers(a.direction, 3, "--direction");
+      o.direction = {d[0], d[1], d[2]};
+      if (d[0] == 0 && d[1] == 0 && d[2] == 0) throw std::invalid_argument("--direction must not be zero");
+    }
+  }
+  return sweep(section, o);
+}
+
+// Region options of pillow: at most one of --all, --hexes, --box, --sphere.
+std::vector<std::uint8_t> pillow_shrink_set(const HexMesh& in, const GenerateArgs& a) {
+  if (a.all) return std::vector<std::uint8_t>(in.hex_count(), 1);
+  if (!a.box.empty()) {
+    const auto b = parse_numbers(a.box, 6, "--box");
+    return hexes_in_box(in, {b[0], b[1], b[2], b[3], b[4], b[5]});
+  }
+  if (!a.sphere.empty()) {
+    const auto b = parse_numbers(a.sphere, 4, "--sphere");
+    return hexes_in_sphere(in, {b[0], b[1], b[2]}, b[3]);
+  }
+  std::vector<std::uint8_t> shrink(in.hex_count(), 0);
+  for (std::uint32_t h : parse_ids(a.hexes, "--hexes")) {
+    if (h >= in.hex_count()) throw std::invalid_argument("--hexes: hex " + std::to_string(h) + " does not exist");
+    shrink[h] = 1;
+  }
+  return shrink;
+}
+
+// pillow and cut can be given shrink sets whose hexes meet the rest only along an edge or at a
+// corner; the pillow of such a set is not a manifold mesh. Refused here, with the failed checks,
+// rather than written.
+void require_valid(const HexMesh& m, const char* what) {
+  const Topology topo = Topology::build(m);
+  const ValidationReport report = validate(m, topo);
+  if (report.valid()) return;
+  std::string failed;
+  for (const CheckResult& c : report.checks) {
+    if (!c.failed()) continue;
+    if (!failed.empty()) failed += ", ";
+    failed += c.name;
+  }
+  throw InvalidMeshError(std::string(what) + ": the result would not be a valid mesh (" + failed +
+                         "); the shrink set probably touches the rest only along an edge or at a corner");
+}
 
 // "x,y,z;x,y,z;..." -> voxels; throws std::invalid_argument naming the bad item.
 std::vector<Voxel> parse_voxels(const std::string& text) {
@@ -81,30 +202,45 @@ HexMesh make(const GenerateArgs& a) {
                                                                        : GridWarp::kNone);
   }
   if (a.kind == "polycube") {
-    HexMesh m = make_polycube(parse_voxels(a.voxels), a.subdiv);
+    HexMesh m = make_polycube(
+        a.random_voxel_count > 0 ? random_voxels(a.random_voxel_count, a.seed) : parse_voxels(a.voxels), a.subdiv);
     return a.pad ? pad(m) : m;
   }
   if (a.kind == "tetsplit") {
     const TriangleSurface surface = a.surface.empty() ? builtin_surface(a.shape) : read_surface(a.surface);
     return tetsplit(surface, {a.quality, a.max_volume});
   }
-  if (a.kind == "sweep") {
-    if (a.fan >= 3) return extrude(polygon_fan(a.fan), a.layers);
-    return revolve_square(a.cross, a.steps, a.quarter_turns);
-  }
+  if (a.kind == "sweep") return make_sweep(a);
   const HexMesh in = read_mesh(a.input).mesh;
   if (a.kind == "relabel") return relabel(in, a.seed);
   if (a.kind == "perturb") return perturb(in, a.amplitude, a.seed);
   if (a.kind == "mirror") return mirror(in, a.axis == "x" ? 0 : a.axis == "y" ? 1 : 2);
   if (a.kind == "pillow") {
-    std::vector<std::uint8_t> shrink(in.hex_count(), a.all ? 1 : 0);
-    if (!a.all) {
-      for (std::uint32_t h : parse_ids(a.hexes, "--hexes")) {
-        if (h >= in.hex_count()) throw std::invalid_argument("--hexes: hex " + std::to_string(h) + " does not exist");
-        shrink[h] = 1;
-      }
-    }
-    return pillow(in, shrink);
+    const std::vector<std::uint8_t> shrink = pillow_shrink_set(in, a);
+    const auto n = std::count(shrink.begin(), shrink.end(), 1);
+    if (n == 0) throw std::invalid_argument("pillow: the shrink set is empty (no hex centroid in the region)");
+    PillowOptions o;
+    o.inset = a.inset;
+    o.smooth_passes = a.smooth;
+    HexMesh m = pillow(in, shrink, o);
+    std::fprintf(stderr, "hexproof: pillowed %lld hexes: %zu new hexes\n", static_cast<long long>(n),
+                 m.hex_count() - in.hex_count());
+    require_valid(m, "pillow");
+    return m;
+  }
+  if (a.kind == "cut") {
+    CutOptions o;
+    o.inset = a.inset;
+    o.smooth_passes = a.cut_smooth;
+    CutResult r = cut(in, read_surface(a.surface), o);
+    std::fprintf(stderr,
+                 "hexproof: cut: %zu hexes inside, %zu interface quads (new hexes), %zu interface vertices: %zu "
+                 "on the surface, %zu part of the way, %zu not moved (a move would invert a hex), %zu kept on the "
+                 "mesh boundary\n",
+                 r.shrink_hexes, r.interface_quads, r.interface_vertices, r.projected, r.partly_projected,
+                 r.not_projected, r.on_mesh_boundary);
+    require_valid(r.mesh, "cut");
+    return std::move(r.mesh);
   }
   if (a.kind == "extract") {
     const auto ends = parse_ids(a.edge, "--edge");
@@ -148,7 +284,12 @@ Command add_generate_command(CLI::App& app) {
   output(grid);
 
   auto* poly = cmd->add_subcommand("polycube", "Union of unit cubes, each split N x N x N, optionally padded");
-  poly->add_option("--voxels", a->voxels, "Voxels as 'x,y,z;x,y,z;...'")->required();
+  auto* poly_voxels = poly->add_option("--voxels", a->voxels, "Voxels as 'x,y,z;x,y,z;...'");
+  poly->add_option("--random", a->random_voxel_count,
+                   "Instead, N random face-connected voxels grown from the origin (manifold boundary)")
+      ->check(CLI::Range(1u, 100000u))
+      ->excludes(poly_voxels);
+  poly->add_option("--seed", a->seed, "Seed of --random (same seed, same bytes)")->capture_default_str();
   poly->add_option("--subdiv", a->subdiv, "Subdivisions per cube edge")
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
@@ -186,13 +327,66 @@ Command add_generate_command(CLI::App& app) {
   sweep->add_option("--layers", a->layers, "Layers of the extrusion")
       ->check(CLI::Range(1u, 100000u))
       ->capture_default_str();
+  sweep->add_option("--base", a->base, "Built-in cross-section: disk (O-grid), annulus, fan or square")
+      ->check(CLI::IsMember({"disk", "annulus", "fan", "square"}));
+  sweep->add_option("--size", a->size, "Resolution of the built-in cross-section (cells; sides of the fan)")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str();
+  sweep->add_option("--quads", a->quads, "A quad surface to sweep instead (.mesh with Quadrilaterals, or .obj)");
+  sweep->add_option("--height", a->height, "Extrusion: total length (default: 1 per layer)")
+      ->check(CLI::PositiveNumber);
+  sweep->add_option("--direction", a->direction,
+                    "Extrusion direction dx,dy,dz (default: the surface's average normal)");
+  sweep->add_option("--revolve-steps", a->revolve_steps, "Revolve around the z axis in S steps")
+      ->check(CLI::Range(1u, 100000u));
+  sweep
+      ->add_option_function<double>(
+          "--angle",
+          [a](double v) {
+            a->angle = v;
+            a->angle_given = true;
+          },
+          "Revolve through this many degrees (360: a closed loop; default 360)")
+      ->check(CLI::Range(0.0, 360.0));
+  sweep->add_option("--twist", a->twist, "Degrees each layer turns about the sweep axis");
+  sweep->add_option("--radius", a->radius, "Revolution: distance of a built-in cross-section's centre from the axis")
+      ->check(CLI::PositiveNumber);
   output(sweep);
 
   auto* pil = cmd->add_subcommand("pillow", "Insert a sheet around a shrink set of hexes (--all: padding)");
   input(pil);
   auto* pil_all = pil->add_flag("--all", a->all, "Shrink set = the whole mesh");
-  pil->add_option("--hexes", a->hexes, "Shrink set as hex ids 'a,b,c' (0-based)")->excludes(pil_all);
+  auto* pil_hexes = pil->add_option("--hexes", a->hexes, "Shrink set as hex ids 'a,b,c' (0-based)")->excludes(pil_all);
+  auto* pil_box =
+      pil->add_option("--box", a->box, "Shrink set = hexes with their centroid in the box x0,y0,z0,x1,y1,z1")
+          ->excludes(pil_all)
+          ->excludes(pil_hexes);
+  pil->add_option("--sphere", a->sphere, "Shrink set = hexes with their centroid in the ball cx,cy,cz,r")
+      ->excludes(pil_all)
+      ->excludes(pil_hexes)
+      ->excludes(pil_box);
+  pil->add_option("--smooth", a->smooth,
+                  "Laplacian passes over the new inner vertices (moves that would make a "
+                  "scaled Jacobian non-positive are not made)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  pil->add_option("--inset", a->inset, "How far the inner copies move towards their hexes' centroids")
+      ->check(CLI::Range(0.01, 0.9))
+      ->capture_default_str();
   output(pil);
+
+  auto* cutc = cmd->add_subcommand("cut",
+                                   "Capture a closed triangle surface with a new sheet: pillow the hexes inside it, "
+                                   "then move the interface vertices onto it (seed 001, mesh cutting)");
+  input(cutc);
+  cutc->add_option("--surface", a->surface, "Closed surface (.off, .obj, .stl, read with CGAL)")->required();
+  cutc->add_option("--smooth", a->cut_smooth, "Laplacian passes over the new inner vertices afterwards")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  cutc->add_option("--inset", a->inset, "How far the inner copies sit towards their hexes' centroids")
+      ->check(CLI::Range(0.01, 0.9))
+      ->capture_default_str();
+  cutc->add_option("-o,--output", a->out, "File to write (.mesh, .vtk, .vtu, + .gz); without it, only the counts");
 
   auto* dic = cmd->add_subcommand("dice", "Split one sheet (--edge A,B) or every sheet (--all) K times");
   input(dic);
@@ -230,11 +424,18 @@ Command add_generate_command(CLI::App& app) {
 
   return {cmd, [a, cmd]() {
             for (auto* sub : cmd->get_subcommands()) a->kind = sub->get_name();
-            if (a->kind == "pillow" && !a->all && a->hexes.empty())
-              throw std::invalid_argument("pillow needs --all or --hexes");
+            if (a->kind == "pillow" && !a->all && a->hexes.empty() && a->box.empty() && a->sphere.empty())
+              throw std::invalid_argument("pillow needs --all, --hexes, --box or --sphere");
             if (a->kind == "dice" && !a->all && a->edge.empty())
               throw std::invalid_argument("dice needs --all or --edge A,B");
-            if (a->kind == "polycube" && a->voxels.empty()) throw std::invalid_argument("polycube needs --voxels");
+            if (a->kind == "polycube" && a->voxels.empty() && a->random_voxel_count == 0)
+              throw std::invalid_argument("polycube needs --voxels or --random N");
+            if (a->out.empty()) {  // cut without -o: the counts only
+              const HexMesh m = make(*a);
+              std::fprintf(stderr, "hexproof: %zu vertices, %zu hexes (not written)\n", m.vertex_count(),
+                           m.hex_count());
+              return 0;
+            }
             format_from_name(a->out);
             const HexMesh m = make(*a);
             write_mesh(m, a->out);

@@ -1,12 +1,104 @@
 #include "generators/pillow.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "generators/smooth.h"
 #include "reference/topology/topology.h"
+#include "validators/geometric_checks.h"
 
 namespace hexproof {
+namespace {
 
-HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options) {
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+// Moving the inner copies towards the average centroid of their shrink-set hexes is right on
+// fine meshes but can leave a coarse, curved or concave shrink set (a ring of six hexes, the
+// re-entrant corner of a polycube): the average lies outside, and a hex folds or goes flat.
+// The copies of such hexes are moved instead straight inwards, against the average outward
+// normal of their pillowed quads, by `inset` times their shortest edge, and that step is halved
+// while a hex at them stays non-positive. Copies whose hexes were all positive keep their
+// place (so meshes that were fine stay byte-identical).
+void repair_inner_copies(const HexMesh& mesh, const Topology& topo, const std::vector<HalfFace>& quads,
+                         const std::vector<std::uint32_t>& copy_of, double inset, HexMesh& out) {
+  const Topology result = Topology::build(out);
+  const std::size_t nv = mesh.vertex_count();
+  std::vector<std::uint32_t> bad;
+  auto collect_bad = [&](const std::vector<std::uint32_t>& hexes) {
+    bad.clear();
+    for (std::uint32_t h : hexes) {
+      if (!(hex_geometry(hex_points(out, HexId(h))).scaled_jacobian > 0)) bad.push_back(h);
+    }
+  };
+  std::vector<std::uint32_t> touched;  // hexes at some inner copy
+  for (auto v = static_cast<std::uint32_t>(nv); v < out.vertex_count(); ++v) {
+    for (std::uint32_t h : result.vertex_hexes(VertexId(v))) touched.push_back(h);
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  collect_bad(touched);
+  if (bad.empty()) return;
+
+  // Inward directions (minus the sum of the outward area vectors of the pillowed quads at the
+  // vertex) and step lengths, by original vertex.
+  std::vector<double> inward(3 * nv, 0.0), step(nv, 1e300);
+  for (HalfFace hf : quads) {
+    const auto hex = mesh.hex(hf.hex());
+    Point3 c[4];
+    for (int k = 0; k < 4; ++k) c[k] = mesh.point(VertexId(hex[cell::kFaceVertices[hf.local()][k]]));
+    const double a[3] = {c[2].x - c[0].x, c[2].y - c[0].y, c[2].z - c[0].z};
+    const double b[3] = {c[3].x - c[1].x, c[3].y - c[1].y, c[3].z - c[1].z};
+    const double n[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    for (int k = 0; k < 4; ++k) {
+      const std::uint32_t v = hex[cell::kFaceVertices[hf.local()][k]];
+      for (int d = 0; d < 3; ++d) inward[3 * v + d] -= n[d];
+    }
+  }
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (copy_of[v] == kNone) continue;
+    for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) {
+      const auto hv = mesh.hex(HexId(h));
+      for (const auto& e : cell::kEdgeVertices) {
+        if (hv[e[0]] != v && hv[e[1]] != v) continue;
+        const Point3 p = mesh.point(VertexId(hv[e[0]])), q = mesh.point(VertexId(hv[e[1]]));
+        step[v] = std::min(step[v], std::hypot(p.x - q.x, p.y - q.y, p.z - q.z));
+      }
+    }
+    const double len = std::hypot(inward[3 * v], inward[3 * v + 1], inward[3 * v + 2]);
+    for (int d = 0; d < 3; ++d) inward[3 * v + d] = len > 0 ? inward[3 * v + d] / len : 0.0;
+  }
+  std::vector<std::uint32_t> original(out.vertex_count() - nv);  // inner copy -> original vertex
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (copy_of[v] != kNone) original[copy_of[v] - nv] = v;
+  }
+  std::vector<double> scale(original.size(), 0.0);  // 0: still at the centroid placement
+  std::vector<std::uint32_t> movers;
+  for (int round = 0; round < 12 && !bad.empty(); ++round) {
+    movers.clear();
+    for (std::uint32_t h : bad) {
+      for (std::uint32_t w : out.hex(HexId(h))) {
+        if (w >= nv) movers.push_back(w);
+      }
+    }
+    std::sort(movers.begin(), movers.end());
+    movers.erase(std::unique(movers.begin(), movers.end()), movers.end());
+    for (std::uint32_t w : movers) {
+      double& f = scale[w - nv];
+      f = f == 0 ? 1.0 : f * 0.5;
+      const std::uint32_t v = original[w - nv];
+      for (int d = 0; d < 3; ++d) {
+        out.coords[3 * std::size_t{w} + d] = mesh.coords[3 * v + d] + f * inset * step[v] * inward[3 * v + d];
+      }
+    }
+    collect_bad(touched);
+  }
+}
+
+}  // namespace
+
+HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options,
+               std::vector<std::uint32_t>* inner_copy_of) {
   const std::size_t nh = mesh.hex_count(), nv = mesh.vertex_count();
   if (shrink.size() != nh) throw std::invalid_argument("pillow: shrink flags must have one entry per hex");
   const Topology topo = Topology::build(mesh);
@@ -73,11 +165,37 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
     }
     out.add_hex(v);
   }
+  repair_inner_copies(mesh, topo, quads, copy_of, options.inset, out);
+  if (inner_copy_of) *inner_copy_of = copy_of;
+  if (options.smooth_passes > 0) {
+    const Topology result = Topology::build(out);
+    std::vector<std::uint32_t> inner;
+    for (auto v = static_cast<std::uint32_t>(nv); v < out.vertex_count(); ++v) {
+      if (!result.vertex_on_boundary(VertexId(v))) inner.push_back(v);
+    }
+    smooth_vertices(out, result, inner, options.smooth_passes);
+  }
   return out;
 }
 
+std::size_t pillowed_quad_count(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, bool boundary_quads) {
+  if (shrink.size() != mesh.hex_count())
+    throw std::invalid_argument("pillow: shrink flags must have one entry per hex");
+  const Topology topo = Topology::build(mesh);
+  std::size_t n = 0;
+  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
+    const auto hf = topo.face_halffaces(FaceId(f));
+    if (hf.size() == 1) {
+      n += boundary_quads && shrink[hf[0].hex().value];
+    } else if (hf.size() == 2) {
+      n += shrink[hf[0].hex().value] != shrink[hf[1].hex().value];
+    }
+  }
+  return n;
+}
+
 HexMesh pad(const HexMesh& mesh, double inset) {
-  return pillow(mesh, std::vector<std::uint8_t>(mesh.hex_count(), 1), {true, inset});
+  return pillow(mesh, std::vector<std::uint8_t>(mesh.hex_count(), 1), {true, inset, 0});
 }
 
 }  // namespace hexproof
