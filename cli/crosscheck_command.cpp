@@ -1,16 +1,75 @@
-// hexproof crosscheck: being written (placeholder so the command table links; replaced by its owner).
+// hexproof crosscheck --impl 'CMD {mesh} {out}' [--cases N] [--seed S] [--out DIR]
+// [--timeout SEC]: runs another implementation on generated meshes, compares its JSON with the
+// reference report and shrinks the first disagreement (properties/crosscheck.h). Exit 0 when
+// every case agrees, 1 when a disagreement was found (and written), 2 on bad usage.
 #include <cstdio>
+#include <iostream>
+#include <string>
 
 #include "cli/commands.h"
+#include "properties/crosscheck.h"
 
 namespace hexproof::cli {
 
 Command add_crosscheck_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("crosscheck", "(not available yet)");
-  cmd->allow_extras();
-  return {cmd, []() {
-            std::fprintf(stderr, "hexproof: crosscheck is not available in this build\n");
-            return 2;
+  auto* cmd = app.add_subcommand(
+      "crosscheck",
+      "Run another implementation on generated meshes, compare its report with hexproof's and shrink the first "
+      "disagreement to the smallest disagreeing mesh");
+  struct Args {
+    std::string impl, out = "crosscheck-out", profile = "paper", format = "mesh";
+    std::size_t cases = 50;
+    std::uint64_t seed = 1;
+    double timeout = 60, tolerance = 1e-9;
+    bool quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--impl", a->impl,
+                  "The other tool's command; {mesh} becomes the mesh file and {out} the JSON file it must write")
+      ->required();
+  cmd->add_option("--cases", a->cases, "Meshes to try")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the generated meshes")->capture_default_str();
+  cmd->add_option("--out", a->out, "Folder for the shrunk disagreement")->capture_default_str();
+  cmd->add_option("--timeout", a->timeout, "Seconds per run of the other tool")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--tolerance", a->tolerance, "Relative tolerance on real numbers")->capture_default_str();
+  cmd->add_option("--profile", a->profile, "Profile of the reference report: paper or xu2018-code")
+      ->check(CLI::IsMember({"paper", "xu2018-code"}))
+      ->capture_default_str();
+  cmd->add_option("--format", a->format, "Format of the mesh handed to the tool")
+      ->check(CLI::IsMember({"mesh", "vtk", "vtu"}))
+      ->capture_default_str();
+  cmd->add_flag("--quiet", a->quiet, "Print the summary only");
+  return {cmd, [a]() {
+            properties::CrosscheckOptions o;
+            o.impl = a->impl;
+            o.cases = a->cases;
+            o.seed = a->seed;
+            o.out_dir = a->out;
+            o.timeout_seconds = a->timeout;
+            o.tolerance = a->tolerance;
+            o.profile = profile_from_name(a->profile);
+            o.mesh_extension = "." + a->format;
+            if (!a->quiet) o.progress = [](const std::string& line) { std::cout << line << std::endl; };
+            properties::CrosscheckResult r;
+            try {
+              r = properties::run_crosscheck(o);
+            } catch (const std::invalid_argument& e) {
+              std::fprintf(stderr, "hexproof crosscheck: %s\n", e.what());
+              return 2;
+            }
+            if (!r.disagreement) {
+              std::cout << "crosscheck: all " << r.cases_run << " cases agree\n";
+              return 0;
+            }
+            std::cout << "crosscheck: DISAGREEMENT (" << properties::outcome_name(r.outcome.kind) << ") at case "
+                      << r.cases_run << ": " << properties::describe(r.first) << " (" << r.first_hexes
+                      << " hexes)\n  shrunk to " << properties::describe(r.shrunk) << " (" << r.shrunk_hexes
+                      << " hexes)\n";
+            for (const std::string& d : r.outcome.differences) std::cout << "  differs: " << d << "\n";
+            std::cout << "  written to " << r.case_dir.string() << "\n";
+            return 1;
           }};
 }
 

@@ -1,0 +1,205 @@
+#include "properties/crosscheck.h"
+
+// GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "properties/external_command.h"
+#include "properties/reference_report.h"
+#include "reference/io/mesh_io.h"
+#include "reference/report/compare_reports.h"
+
+namespace hexproof::properties {
+namespace fs = std::filesystem;
+namespace {
+
+std::string key_of(const std::string& difference) { return difference.substr(0, difference.find(':')); }
+
+struct Run {
+  CaseOutcome outcome;
+  HexMesh mesh;
+  nlohmann::json reference;
+  std::string other_text;  // the other tool's output file, as written
+  std::string log;
+};
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+Run run_case(const CrosscheckOptions& o, const MeshRecipe& recipe, const fs::path& work) {
+  Run r;
+  r.mesh = build_mesh(recipe);
+  r.reference = reference_report(r.mesh, o.profile);
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const fs::path mesh_path = work / ("mesh" + o.mesh_extension), out_path = work / "other.json",
+                 log_path = work / "impl.log";
+  write_mesh(r.mesh, mesh_path);
+  const std::string cmd =
+      fill_command(o.impl, {{"mesh", mesh_path.string()}, {"out", out_path.string()}}, {"mesh", "out"});
+  const CommandResult c = run_command(cmd, o.timeout_seconds, log_path);
+  r.outcome.status = c.status();
+  r.log = read_text(log_path);
+  if (c.timed_out) {
+    r.outcome.kind = CaseOutcome::Kind::kTimeout;
+    r.outcome.differences = {"the other tool " + c.status()};
+    return r;
+  }
+  if (!c.succeeded()) {
+    r.outcome.kind = CaseOutcome::Kind::kFailed;
+    r.outcome.differences = {"the other tool ended with " + c.status()};
+    return r;
+  }
+  r.other_text = read_text(out_path);
+  nlohmann::json other;
+  try {
+    other = nlohmann::json::parse(r.other_text);
+  } catch (const nlohmann::json::exception& e) {
+    r.outcome.kind = CaseOutcome::Kind::kBadOutput;
+    r.outcome.differences = {std::string("its output is not JSON: ") + e.what()};
+    return r;
+  }
+  const ReportComparison cmp = compare_reports(r.reference, other, o.tolerance);
+  if (!cmp.agree()) {
+    r.outcome.kind = CaseOutcome::Kind::kDisagree;
+    r.outcome.differences = cmp.differences;
+  }
+  return r;
+}
+
+void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const Run& run, const fs::path& dir) {
+  fs::create_directories(dir);
+  write_mesh(run.mesh, dir / ("mesh" + o.mesh_extension));
+  write_text(dir / "reference.json", run.reference.dump(2) + "\n");
+  if (!run.other_text.empty()) write_text(dir / "other.json", run.other_text);
+  write_text(dir / "impl.log", run.log);
+  std::ostringstream md;
+  md << "# crosscheck: " << outcome_name(run.outcome.kind) << "\n\n"
+     << "Command: `" << o.impl << "`  \nSeed " << o.seed << ", " << res.cases_run << " case(s) run, profile "
+     << profile_name(o.profile) << ".\n\n"
+     << "First disagreeing mesh (" << res.first_hexes << " hexes): `" << describe(res.first) << "`\n\n"
+     << "Shrunk in " << res.shrink_steps << " step(s) (" << res.shrink_runs << " runs) to " << res.shrunk_hexes
+     << " hexes: `" << describe(res.shrunk) << "`\n\n"
+     << "The other tool: " << run.outcome.status << "\n\n## What differs\n\n";
+  for (const std::string& d : run.outcome.differences) md << "- " << d << "\n";
+  md << "\n## Files\n\n- `mesh" << o.mesh_extension << "`: the shrunk mesh\n"
+     << "- `reference.json`: `hexproof analyze mesh" << o.mesh_extension << " --json -` on it\n"
+     << "- `other.json`: what the other tool wrote (absent when it wrote nothing)\n"
+     << "- `impl.log`: its standard output and error\n\n"
+     << "Reproduce: `hexproof analyze mesh" << o.mesh_extension
+     << " --json reference.json`, run the tool, then `hexproof compare reference.json other.json`.\n";
+  write_text(dir / "README.md", md.str());
+  nlohmann::json summary = {{"outcome", outcome_name(run.outcome.kind)},
+                            {"status", run.outcome.status},
+                            {"differences", run.outcome.differences},
+                            {"seed", o.seed},
+                            {"cases_run", res.cases_run},
+                            {"first_recipe", describe(res.first)},
+                            {"first_hexes", res.first_hexes},
+                            {"shrunk_recipe", describe(res.shrunk)},
+                            {"shrunk_hexes", res.shrunk_hexes},
+                            {"shrink_steps", res.shrink_steps}};
+  write_text(dir / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace
+
+const char* outcome_name(CaseOutcome::Kind k) {
+  switch (k) {
+    case CaseOutcome::Kind::kAgree:
+      return "agree";
+    case CaseOutcome::Kind::kDisagree:
+      return "disagree";
+    case CaseOutcome::Kind::kFailed:
+      return "failed";
+    case CaseOutcome::Kind::kTimeout:
+      return "timeout";
+    case CaseOutcome::Kind::kBadOutput:
+      return "bad output";
+  }
+  return "?";
+}
+
+bool CaseOutcome::same_failure(const CaseOutcome& other) const {
+  if (kind != other.kind) return false;
+  if (kind != Kind::kDisagree) return true;
+  for (const std::string& a : differences) {
+    for (const std::string& b : other.differences) {
+      if (key_of(a) == key_of(b)) return true;
+    }
+  }
+  return false;
+}
+
+MeshRecipe crosscheck_recipe(std::uint64_t seed, std::size_t index, std::size_t cases) {
+  SplitMix64 rng(seed * 0x9E3779B97F4A7C15ull + index);
+  RecipeLimits limits;
+  limits.scale = cases <= 1 ? 1.0 : 0.1 + 0.9 * static_cast<double>(index) / static_cast<double>(cases - 1);
+  return random_recipe(rng, limits);
+}
+
+CrosscheckResult run_crosscheck(const CrosscheckOptions& o) {
+  fill_command(o.impl, {}, {"mesh", "out"});  // placeholders present, or throw before any work
+  const auto say = [&](const std::string& s) {
+    if (o.progress) o.progress(s);
+  };
+  const fs::path work = fs::temp_directory_path() / ("hexproof-crosscheck-" + std::to_string(getpid()));
+  CrosscheckResult res;
+  for (std::size_t i = 0; i < o.cases; ++i) {
+    const MeshRecipe recipe = crosscheck_recipe(o.seed, i, o.cases);
+    Run run = run_case(o, recipe, work);
+    ++res.cases_run;
+    say("case " + std::to_string(i + 1) + "/" + std::to_string(o.cases) + ": " + describe(recipe) + " (" +
+        std::to_string(run.mesh.hex_count()) + " hexes): " + outcome_name(run.outcome.kind));
+    if (run.outcome.kind == CaseOutcome::Kind::kAgree) continue;
+    for (const std::string& d : run.outcome.differences) say("  " + d);
+    res.disagreement = true;
+    res.first = res.shrunk = recipe;
+    res.first_hexes = res.shrunk_hexes = run.mesh.hex_count();
+    const CaseOutcome target = run.outcome;
+    // Greedy delta reduction: take the first simpler recipe that fails the same way, repeat.
+    bool progressed = true;
+    while (progressed && res.shrink_runs < o.max_shrink_runs) {
+      progressed = false;
+      for (const MeshRecipe& c : simpler_recipes(res.shrunk)) {
+        if (res.shrink_runs >= o.max_shrink_runs) break;
+        ++res.shrink_runs;
+        Run attempt = run_case(o, c, work);
+        if (!attempt.outcome.same_failure(target)) continue;
+        res.shrunk = c;
+        res.shrunk_hexes = attempt.mesh.hex_count();
+        run = std::move(attempt);
+        ++res.shrink_steps;
+        progressed = true;
+        say("  shrunk to " + describe(c) + " (" + std::to_string(res.shrunk_hexes) + " hexes)");
+        break;
+      }
+    }
+    res.outcome = run.outcome;
+    res.case_dir = o.out_dir / ("case-" + std::to_string(i + 1));
+    write_case(o, res, run, res.case_dir);
+    say("smallest disagreeing mesh (" + std::to_string(res.shrunk_hexes) + " hexes) written to " +
+        res.case_dir.string());
+    break;
+  }
+  std::error_code ec;
+  fs::remove_all(work, ec);
+  return res;
+}
+
+}  // namespace hexproof::properties

@@ -1,0 +1,61 @@
+// `hexproof crosscheck`: another implementation of the structure analysis run on generated
+// meshes and compared with the reference report (reference/report/compare_reports.h). The
+// first disagreement is shrunk (fewer operations, smaller sizes, fewer voxels: the recipe's
+// simpler_recipes, greedily, keeping a candidate when it disagrees in the same way) and the
+// smallest disagreeing mesh is written with both reports, the other tool's log and a README.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "properties/mesh_recipe.h"
+#include "reference/matrix/complexity_matrix.h"
+
+namespace hexproof::properties {
+
+struct CrosscheckOptions {
+  std::string impl;  // command with {mesh} and {out}
+  std::size_t cases = 50;
+  std::uint64_t seed = 1;
+  std::filesystem::path out_dir = "crosscheck-out";
+  double timeout_seconds = 60;
+  double tolerance = 1e-9;
+  MetricProfile profile = MetricProfile::kPaper;
+  std::string mesh_extension = ".mesh";              // the format handed to the other tool
+  std::size_t max_shrink_runs = 400;                 // other-tool runs spent on shrinking at most
+  std::function<void(const std::string&)> progress;  // one line per event, for people
+};
+
+// How one run of the other tool went against the reference.
+struct CaseOutcome {
+  enum class Kind { kAgree, kDisagree, kFailed, kTimeout, kBadOutput };
+  Kind kind = Kind::kAgree;
+  std::vector<std::string> differences;  // kDisagree: compare_reports' list; otherwise the reason
+  std::string status;                    // the command's status line
+  // The same kind, and for kDisagree at least one differing key in common with `other`.
+  bool same_failure(const CaseOutcome& other) const;
+};
+const char* outcome_name(CaseOutcome::Kind k);
+
+struct CrosscheckResult {
+  std::size_t cases_run = 0;
+  bool disagreement = false;
+  MeshRecipe first;   // the first disagreeing recipe
+  MeshRecipe shrunk;  // the smallest one that disagrees the same way
+  std::size_t first_hexes = 0, shrunk_hexes = 0;
+  std::size_t shrink_runs = 0, shrink_steps = 0;
+  CaseOutcome outcome;             // of the shrunk recipe
+  std::filesystem::path case_dir;  // where it was written
+};
+
+// The recipe of case `index` for `seed` (sizes grow with the index, as RapidCheck's do).
+MeshRecipe crosscheck_recipe(std::uint64_t seed, std::size_t index, std::size_t cases);
+
+// Throws std::invalid_argument when the command lacks {mesh} or {out}; every failure of the
+// other tool (exit status, signal, timeout, unreadable output) is an outcome, not an error.
+CrosscheckResult run_crosscheck(const CrosscheckOptions& options);
+
+}  // namespace hexproof::properties

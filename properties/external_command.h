@@ -1,0 +1,39 @@
+// Running another program for crosscheck and fuzz: a command template with placeholders
+// ({mesh}, {out}, {in}) filled with shell-quoted paths, run through /bin/sh -c in its own
+// process group, with its output captured in a log file and a timeout after which the whole
+// group is killed.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hexproof::properties {
+
+// Single-quotes `s` for /bin/sh ('it'\''s').
+std::string shell_quote(const std::string& s);
+
+// Replaces every {key} of `values` in `command` by the quoted value. Throws
+// std::invalid_argument naming the first placeholder of `required` that does not occur.
+std::string fill_command(const std::string& command, const std::map<std::string, std::string>& values,
+                         const std::vector<std::string>& required);
+
+struct CommandResult {
+  bool started = false;  // the shell could be spawned
+  bool timed_out = false;
+  int exit_code = -1;  // when it exited
+  int signal = 0;      // when a signal ended it
+  double seconds = 0;
+  std::string log_tail;  // the last lines of its stdout and stderr
+
+  bool succeeded() const { return started && !timed_out && signal == 0 && exit_code == 0; }
+  // "exit 0", "exit 3", "killed by signal 11", "timed out after 5 s", "could not start".
+  std::string status() const;
+};
+
+// Runs `/bin/sh -c command` with stdin from /dev/null and stdout and stderr appended to
+// `log_file`. After `timeout_seconds` (> 0) the process group gets SIGKILL.
+CommandResult run_command(const std::string& command, double timeout_seconds, const std::filesystem::path& log_file);
+
+}  // namespace hexproof::properties

@@ -1,0 +1,142 @@
+// hexproof crosscheck against stand-in implementations (tests/standins/): hexproof itself
+// (agrees), one that miscounts singular curves and one that drops a sheet (disagree, shrunk to
+// a small mesh), one that hangs (timeout), and usage errors.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace hexproof {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun hexproof(const std::string& args) {
+  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  CliRun r;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string standin(const std::string& script) {
+  return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + script + " " + HEXPROOF_BINARY;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hexproof-crosscheck-test-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+// The case folder crosscheck wrote under `dir` (empty when none).
+fs::path case_dir_in(const fs::path& dir) {
+  if (!fs::exists(dir)) return {};
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_directory() && fs::exists(e.path() / "summary.json")) return e.path();
+  }
+  return {};
+}
+
+nlohmann::json summary_in(const fs::path& dir) {
+  const fs::path c = case_dir_in(dir);
+  if (c.empty()) return nullptr;
+  std::ifstream in(c / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(Crosscheck, HexproofItselfAgrees) {
+  const fs::path out = fresh_dir("self");
+  const CliRun r = hexproof("crosscheck --impl '" + std::string(HEXPROOF_BINARY) +
+                            " analyze {mesh} --json {out}' --cases 12 --seed 3 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("all 12 cases agree"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written when all agree";
+}
+
+TEST(Crosscheck, MiscountedCurvesAreFoundAndShrunk) {
+  const fs::path out = fresh_dir("curves");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("miscount_curves.py") +
+                            " {mesh} {out}' --cases 30 --seed 5 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["outcome"], "disagree");
+  // Seed 5 first disagrees on a 192-hex tet-split torus; shrinking must take it to a few hexes.
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 36) << s.dump(2);
+  EXPECT_LT(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>()) << s.dump(2);
+  EXPECT_GE(s["shrink_steps"].get<int>(), 1) << s.dump(2);
+  bool curve_count = false;
+  for (const auto& d : s["differences"]) curve_count |= d.get<std::string>().rfind("singularities.curve_count", 0) == 0;
+  EXPECT_TRUE(curve_count) << s.dump(2);
+  // The folder holds the mesh, both reports, the log and the README; the mesh re-analysed gives
+  // the reference report's counts.
+  const fs::path case_dir = case_dir_in(out);
+  for (const char* f : {"mesh.mesh", "reference.json", "other.json", "impl.log", "README.md", "summary.json"})
+    EXPECT_TRUE(fs::exists(case_dir / f)) << case_dir / f;
+  const CliRun again =
+      hexproof("compare " + (case_dir / "reference.json").string() + " " + (case_dir / "other.json").string());
+  EXPECT_EQ(again.exit_code, 1) << again.output;
+}
+
+TEST(Crosscheck, DroppedSheetIsFoundAndShrunk) {
+  const fs::path out = fresh_dir("sheet");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("drop_sheet.py") +
+                            " {mesh} {out}' --cases 30 --seed 11 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 36) << s.dump(2);
+  EXPECT_LT(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>()) << s.dump(2);
+  bool sheet_count = false;
+  for (const auto& d : s["differences"]) sheet_count |= d.get<std::string>().rfind("sheets.count", 0) == 0;
+  EXPECT_TRUE(sheet_count) << s.dump(2);
+}
+
+TEST(Crosscheck, AHangingImplementationTimesOut) {
+  const fs::path out = fresh_dir("sleep");
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun r = hexproof("crosscheck --impl '/usr/bin/python3 " + std::string(HEXPROOF_SOURCE_DIR) +
+                            "/tests/standins/sleeper.py {mesh} {out}' --cases 3 --timeout 0.5 --out " + out.string());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["outcome"], "timeout");
+  // Every run times out the same way, so shrinking goes all the way: no operation is left.
+  EXPECT_EQ(s["shrunk_recipe"].get<std::string>().find('|'), std::string::npos) << s.dump(2);
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>());
+  EXPECT_LT(seconds, 60.0);
+}
+
+TEST(Crosscheck, UsageErrors) {
+  EXPECT_EQ(hexproof("crosscheck").exit_code, 2);
+  EXPECT_EQ(hexproof("crosscheck --impl 'true {mesh}'").exit_code, 2);  // no {out}
+  EXPECT_EQ(hexproof("crosscheck --impl 'true {mesh} {out}' --cases 0").exit_code, 2);
+}
+
+TEST(Crosscheck, AFailingImplementationIsADisagreementNotAnError) {
+  const fs::path out = fresh_dir("false");
+  const CliRun r = hexproof("crosscheck --impl 'exit 3; {mesh} {out}' --cases 2 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["outcome"], "failed");
+  EXPECT_EQ(s["status"], "exit 3");
+}
+
+}  // namespace
+}  // namespace hexproof

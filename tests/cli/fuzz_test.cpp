@@ -1,0 +1,120 @@
+// hexproof fuzz against stand-in meshers (tests/standins/): one that inverts a hex on some
+// inputs (findings kept with input, output, log and validation report), one that hangs
+// (timeouts), and usage errors.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace hexproof {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun hexproof(const std::string& args) {
+  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  CliRun r;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string script(const std::string& name) {
+  return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + name;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hexproof-fuzz-test-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::size_t lines_in(const fs::path& p) {
+  std::ifstream in(p);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+void expect_flaky_findings(const std::string& input, const std::string& ext) {
+  const fs::path out = fresh_dir("flaky-" + input);
+  const CliRun r = hexproof("fuzz --mesher '" + script("flaky_mesher.py") + " {in} {out}' --input " + input +
+                            " --cases 12 --seed 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  ASSERT_TRUE(fs::exists(out / "findings.tsv")) << r.output;
+  const std::size_t findings = lines_in(out / "findings.tsv") - 1;
+  // The stand-in inverts a hex on inputs with an odd CRC: some, not all, of 12.
+  EXPECT_GT(findings, 0u) << r.output;
+  EXPECT_LT(findings, 12u) << r.output;
+  std::size_t dirs = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (!e.is_directory()) continue;
+    ++dirs;
+    EXPECT_TRUE(fs::exists(e.path() / ("input" + ext))) << e.path();
+    EXPECT_TRUE(fs::exists(e.path() / "output.mesh")) << e.path();
+    EXPECT_TRUE(fs::exists(e.path() / "mesher.log")) << e.path();
+    EXPECT_TRUE(fs::exists(e.path() / "README.md")) << e.path();
+    std::ifstream in(e.path() / "validation.json");
+    const nlohmann::json v = nlohmann::json::parse(in);
+    EXPECT_FALSE(v["valid"].get<bool>());
+    EXPECT_GE(v["quality"]["inverted"].get<int>(), 1) << e.path();
+    // The kept output is what the validator rejected: hexproof validate agrees.
+    EXPECT_EQ(hexproof("validate " + (e.path() / "output.mesh").string()).exit_code, 1);
+  }
+  EXPECT_EQ(dirs, findings);
+  EXPECT_NE(r.output.find("fuzz: 12 cases, " + std::to_string(findings) + " findings"), std::string::npos) << r.output;
+}
+
+TEST(Fuzz, HexInputsInvertedElementsAreFindings) { expect_flaky_findings("hex", ".mesh"); }
+TEST(Fuzz, SurfaceInputsInvertedElementsAreFindings) { expect_flaky_findings("surface", ".off"); }
+
+TEST(Fuzz, ACopyingMesherHasNoFindings) {
+  const fs::path out = fresh_dir("copy");
+  const CliRun r = hexproof("fuzz --mesher 'cp {in} {out}' --input hex --cases 8 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fuzz: 8 cases, 0 findings"), std::string::npos) << r.output;
+}
+
+TEST(Fuzz, AHangingMesherTimesOutAndIsAFinding) {
+  const fs::path out = fresh_dir("sleep");
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun r = hexproof("fuzz --mesher '" + script("sleeper.py") +
+                            " {in} {out}' --input surface --cases 2 --timeout 0.5 --out " + out.string());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("2 timeout"), std::string::npos) << r.output;
+  EXPECT_LT(seconds, 30.0);
+}
+
+TEST(Fuzz, CrashesAndMissingOutputAreFindings) {
+  const fs::path out = fresh_dir("crash");
+  const CliRun r = hexproof("fuzz --mesher 'kill -SEGV $$; {in} {out}' --input hex --cases 1 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("1 signal"), std::string::npos) << r.output;
+  const CliRun none = hexproof("fuzz --mesher 'true {in} {out}' --input hex --cases 1 --out " + out.string());
+  EXPECT_EQ(none.exit_code, 1) << none.output;
+  EXPECT_NE(none.output.find("1 no output"), std::string::npos) << none.output;
+}
+
+TEST(Fuzz, UsageErrors) {
+  EXPECT_EQ(hexproof("fuzz --input hex").exit_code, 2);
+  EXPECT_EQ(hexproof("fuzz --mesher 'cp {in} {out}'").exit_code, 2);               // no --input
+  EXPECT_EQ(hexproof("fuzz --mesher 'cp {in} {out}' --input tets").exit_code, 2);  // unknown input
+  EXPECT_EQ(hexproof("fuzz --mesher 'cp {in}' --input hex").exit_code, 2);         // no {out}
+}
+
+}  // namespace
+}  // namespace hexproof
