@@ -156,7 +156,8 @@ void require_valid(const HexMesh& m, const char* what) {
     failed += c.name;
   }
   throw InvalidMeshError(std::string(what) + ": the result would not be a valid mesh (" + failed +
-                         "); the shrink set probably touches the rest only along an edge or at a corner");
+                         "); the shrink set probably touches the rest only along an edge or at a corner, "
+                         "or its boundary has a saddle corner no straight-edged pillow can untangle");
 }
 
 // "x,y,z;x,y,z;..." -> voxels; throws std::invalid_argument naming the bad item.
@@ -204,7 +205,10 @@ HexMesh make(const GenerateArgs& a) {
   if (a.kind == "polycube") {
     HexMesh m = make_polycube(
         a.random_voxel_count > 0 ? random_voxels(a.random_voxel_count, a.seed) : parse_voxels(a.voxels), a.subdiv);
-    return a.pad ? pad(m) : m;
+    if (!a.pad) return m;
+    HexMesh padded = pad(m);
+    require_valid(padded, "polycube --pad");
+    return padded;
   }
   if (a.kind == "tetsplit") {
     const TriangleSurface surface = a.surface.empty() ? builtin_surface(a.shape) : read_surface(a.surface);
