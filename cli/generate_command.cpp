@@ -13,6 +13,7 @@
 #include "generators/dice.h"
 #include "generators/extract.h"
 #include "generators/extrude.h"
+#include "generators/graft.h"
 #include "generators/grid.h"
 #include "generators/perturb.h"
 #include "generators/pillow.h"
@@ -232,6 +233,21 @@ HexMesh make(const GenerateArgs& a) {
     require_valid(m, "pillow");
     return m;
   }
+  if (a.kind == "graft") {
+    std::vector<std::uint8_t> shrink;
+    if (!a.box.empty()) {
+      const auto b = parse_numbers(a.box, 6, "--box");
+      shrink = hexes_under_boundary_box(in, {b[0], b[1], b[2], b[3], b[4], b[5]});
+    } else {
+      const auto b = parse_numbers(a.sphere, 4, "--sphere");
+      shrink = hexes_under_boundary_ball(in, {b[0], b[1], b[2]}, b[3]);
+    }
+    HexMesh m = graft(in, shrink, a.inset, a.smooth);
+    std::fprintf(stderr, "hexproof: graft: %lld hexes under the region, %zu new hexes\n",
+                 static_cast<long long>(std::count(shrink.begin(), shrink.end(), 1)), m.hex_count() - in.hex_count());
+    require_valid(m, "graft");
+    return m;
+  }
   if (a.kind == "cut") {
     CutOptions o;
     o.inset = a.inset;
@@ -379,6 +395,22 @@ Command add_generate_command(CLI::App& app) {
       ->capture_default_str();
   output(pil);
 
+  auto* gra = cmd->add_subcommand("graft",
+                                  "Capture a loop on the boundary: pillow the hexes under a boundary region "
+                                  "without their boundary quads (seed 001, grafting)");
+  input(gra);
+  auto* gra_box =
+      gra->add_option("--box", a->box, "Region: boundary quads with their centroid in the box x0,y0,z0,x1,y1,z1");
+  gra->add_option("--sphere", a->sphere, "Region: boundary quads with their centroid in the ball cx,cy,cz,r")
+      ->excludes(gra_box);
+  gra->add_option("--smooth", a->smooth, "Laplacian passes over the new inner vertices off the boundary")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  gra->add_option("--inset", a->inset, "How far the inner copies move towards their hexes' centroids")
+      ->check(CLI::Range(0.01, 0.9))
+      ->capture_default_str();
+  output(gra);
+
   auto* cutc = cmd->add_subcommand("cut",
                                    "Capture a closed triangle surface with a new sheet: pillow the hexes inside it, "
                                    "then move the interface vertices onto it (seed 001, mesh cutting)");
@@ -430,6 +462,8 @@ Command add_generate_command(CLI::App& app) {
             for (auto* sub : cmd->get_subcommands()) a->kind = sub->get_name();
             if (a->kind == "pillow" && !a->all && a->hexes.empty() && a->box.empty() && a->sphere.empty())
               throw std::invalid_argument("pillow needs --all, --hexes, --box or --sphere");
+            if (a->kind == "graft" && a->box.empty() && a->sphere.empty())
+              throw std::invalid_argument("graft needs --box or --sphere");
             if (a->kind == "dice" && !a->all && a->edge.empty())
               throw std::invalid_argument("dice needs --all or --edge A,B");
             if (a->kind == "polycube" && a->voxels.empty() && a->random_voxel_count == 0)

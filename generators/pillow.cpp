@@ -95,6 +95,40 @@ void repair_inner_copies(const HexMesh& mesh, const Topology& topo, const std::v
   }
 }
 
+// Removes from `offset` its components along the unit normals of the boundary faces at v
+// (orthonormalised, near-parallel ones skipped): on a flat boundary the move stays in the plane,
+// along a straight boundary edge it stays on the edge, at a boundary corner it vanishes.
+void slide_along_boundary(const HexMesh& mesh, const Topology& topo, std::uint32_t v, double* offset) {
+  double basis[3][3];
+  int dims = 0;
+  for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) {
+    for (int f = 0; f < 6 && dims < 3; ++f) {
+      if (!topo.face_on_boundary(topo.hex_face(HexId(h), f))) continue;
+      const auto& fv = cell::kFaceVertices[f];
+      const auto hv = mesh.hex(HexId(h));
+      if (hv[fv[0]] != v && hv[fv[1]] != v && hv[fv[2]] != v && hv[fv[3]] != v) continue;
+      Point3 c[4];
+      for (int k = 0; k < 4; ++k) c[k] = mesh.point(VertexId(hv[fv[k]]));
+      const double a[3] = {c[2].x - c[0].x, c[2].y - c[0].y, c[2].z - c[0].z};
+      const double b[3] = {c[3].x - c[1].x, c[3].y - c[1].y, c[3].z - c[1].z};
+      double n[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      for (int i = 0; i < dims; ++i) {
+        const double dot = n[0] * basis[i][0] + n[1] * basis[i][1] + n[2] * basis[i][2];
+        for (int d = 0; d < 3; ++d) n[d] -= dot * basis[i][d];
+      }
+      const double len = std::hypot(n[0], n[1], n[2]);
+      const double size = std::hypot(a[0], a[1], a[2]) * std::hypot(b[0], b[1], b[2]);
+      if (!(len > 1e-6 * size)) continue;  // parallel to a normal already taken
+      for (int d = 0; d < 3; ++d) basis[dims][d] = n[d] / len;
+      ++dims;
+    }
+  }
+  for (int i = 0; i < dims; ++i) {
+    const double dot = offset[0] * basis[i][0] + offset[1] * basis[i][1] + offset[2] * basis[i][2];
+    for (int d = 0; d < 3; ++d) offset[d] -= dot * basis[i][d];
+  }
+}
+
 }  // namespace
 
 HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options,
@@ -138,12 +172,16 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (copy_of[v] == 0xFFFFFFFFu) continue;
     copy_of[v] = static_cast<std::uint32_t>(out.vertex_count());
-    double p[3];
+    double offset[3];
     for (int d = 0; d < 3; ++d) {
       const double x = mesh.coords[3 * v + d];
-      p[d] = x + options.inset * (centre[3 * v + d] / count[v] - x);
+      offset[d] = options.inset * (centre[3 * v + d] / count[v] - x);
     }
-    out.add_vertex(p[0], p[1], p[2]);
+    // Without the boundary quads the copy of a boundary vertex stays on the boundary (it is a
+    // corner of the shrink set's own boundary quads): slide it along the boundary faces there.
+    if (!options.boundary_quads && topo.vertex_on_boundary(VertexId(v))) slide_along_boundary(mesh, topo, v, offset);
+    const double* x = &mesh.coords[3 * std::size_t{v}];
+    out.add_vertex(x[0] + offset[0], x[1] + offset[1], x[2] + offset[2]);
   }
   out.hex_vertices = mesh.hex_vertices;
   for (std::uint32_t h = 0; h < nh; ++h) {

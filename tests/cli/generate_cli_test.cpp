@@ -122,6 +122,15 @@ TEST(GenerateCli, PillowRegionsAndSmoothing) {
   EXPECT_EQ(pinch.exit_code, 1) << pinch.output;
 }
 
+TEST(GenerateCli, GraftAroundABoundaryPatch) {
+  const std::string grid = temp("cli_ggrid.mesh");
+  write_mesh(make_grid(4, 4, 2), grid);
+  generates_valid("graft " + grid + " --box 1,1,1.9,3,3,2.1", "graft");
+  EXPECT_EQ(read_mesh(temp("graft.1.mesh")).mesh.hex_count(), 32u + 12);
+  generates_valid("graft " + grid + " --sphere 2,2,2,0.8 --smooth 2", "graft_ball");
+  EXPECT_EQ(run_cli("generate graft " + grid + " -o " + temp("graft.x.mesh")).exit_code, 2);
+}
+
 TEST(GenerateCli, CutCapturesASphere) {
   const std::string grid = temp("cli_cgrid.mesh");
   write_mesh(make_grid(6, 6, 6), grid);

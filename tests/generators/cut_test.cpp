@@ -91,6 +91,13 @@ TEST(Cut, SurfaceCrossingTheBoundary) {
   EXPECT_EQ(sheets(r.mesh), sheets(g) + 1);
   const Topology t = Topology::build(r.mesh);
   EXPECT_TRUE(validate(r.mesh, t).valid());
+  // Inner copies of those vertices slide along the boundary: every boundary vertex of the
+  // result is still on a face of the box.
+  for (std::uint32_t v = 0; v < r.mesh.vertex_count(); ++v) {
+    if (!t.vertex_on_boundary(VertexId(v))) continue;
+    const Point3 p = r.mesh.point(VertexId(v));
+    EXPECT_NEAR(std::min({p.x, 4 - p.x, p.y, 4 - p.y, p.z, 4 - p.z}), 0.0, 1e-12) << "vertex " << v;
+  }
   for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
     const Point3 p = g.point(VertexId(v));
     if (p.x == 0 || p.y == 0 || p.z == 0 || p.x == 4 || p.y == 4 || p.z == 4) {
