@@ -329,8 +329,9 @@ Command add_generate_command(CLI::App& app) {
   output(tet);
 
   auto* sweep = cmd->add_subcommand("sweep",
-                                    "Revolve an M x M square around the z axis (optionally with quarter turns), "
-                                    "or extrude a K-gon fan (--fan K) along z");
+                                    "Sweep a quad surface (--base disk|annulus|fan|square or --quads FILE) along a "
+                                    "line (--layers) or around the z axis (--revolve-steps), optionally twisted; "
+                                    "without one, revolve an M x M square with quarter turns");
   sweep->add_option("--cross-section", a->cross, "Cells per side of the square cross-section")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();

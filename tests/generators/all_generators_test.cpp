@@ -12,6 +12,7 @@
 #include "generators/dice.h"
 #include "generators/extract.h"
 #include "generators/extrude.h"
+#include "generators/graft.h"
 #include "generators/grid.h"
 #include "generators/perturb.h"
 #include "generators/pillow.h"
@@ -150,12 +151,24 @@ TEST(AllGenerators, OperationsAreValidAndDeterministic) {
   }
 }
 
-TEST(AllGenerators, CutIsValidAndDeterministic) {
-  for (std::uint32_t n : {4u, 6u}) {
-    const HexMesh g = warp_grid(make_grid(n, n, n), GridWarp::kNone);
+TEST(AllGenerators, CutAndGraftAreValidAndDeterministic) {
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    SplitMix64 rng(seed);
+    const auto n = static_cast<std::uint32_t>(4 + rng.below(3));
+    const HexMesh g = warp_grid(make_grid(n, n, n), seed % 2 ? GridWarp::kSmooth : GridWarp::kAffine);
+    // A ball somewhere inside (or crossing the boundary), radius 1.2 .. 2 cells.
+    const double r = 1.2 + 0.8 * rng.unit();
+    const double c[3] = {n * (0.25 + 0.5 * rng.unit()), n * (0.25 + 0.5 * rng.unit()), n * (0.25 + 0.5 * rng.unit())};
     TriangleSurface ball = sphere_surface(2);
-    for (std::size_t p = 0; p < ball.points.size(); ++p) ball.points[p] = ball.points[p] * 0.3 * n + 0.5 * n;
-    check("cut " + std::to_string(n), [&] { return cut(g, ball).mesh; });
+    for (std::size_t p = 0; p < ball.points.size(); ++p) ball.points[p] = c[p % 3] + r * ball.points[p];
+    check("cut", [&] { return cut(g, ball).mesh; });
+    check("graft", [&] { return graft(g, hexes_under_boundary_ball(g, {c[0], c[1], 0.0}, r)); });
+    check("pillow ball", [&] {
+      PillowOptions o;
+      o.smooth_passes = static_cast<int>(seed % 3);
+      return pillow(g, hexes_in_sphere(g, {c[0], c[1], c[2]}, r), o);
+    });
   }
 }
 
