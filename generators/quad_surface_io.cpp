@@ -3,6 +3,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -101,7 +102,10 @@ RawQuads read_medit(std::string_view text, const std::string& path) {
       const std::uint64_t n = r.read_count("quadrilateral", 5, kMaxHexes);
       for (std::uint64_t i = 0; i < n; ++i) {
         std::array<std::int64_t, 4> q{};
-        for (auto& v : q) v = r.read_int("a quadrilateral vertex") - 1;
+        for (auto& v : q) {
+          const std::int64_t one_based = r.read_int("a quadrilateral vertex");
+          v = one_based == INT64_MIN ? one_based : one_based - 1;  // range-checked in finish()
+        }
         raw.lines.push_back(r.line());
         r.read_int("the quadrilateral reference");
         raw.quads.push_back(q);

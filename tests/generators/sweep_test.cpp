@@ -212,6 +212,10 @@ TEST(Sweep, BadQuadFilesNameTheLine) {
                     "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n"
                     "Quadrilaterals\n2\n1 2 3 4 0\n1 2 3 9 0\nEnd\n"),
             12u);
+  EXPECT_EQ(line_of("min.mesh",
+                    "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n"
+                    "Quadrilaterals\n1\n1 2 3 -9223372036854775808 0\nEnd\n"),
+            11u);
   EXPECT_EQ(line_of("tri.mesh", "MeshVersionFormatted 1\nDimension 3\nVertices\n0\nTriangles\n1\n1 2 3 0\n"), 6u);
   EXPECT_EQ(line_of("word.mesh", "MeshVersionFormatted 1\nDimension 3\nBogus 3\n"), 3u);
   EXPECT_EQ(line_of("word2.mesh", "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n1 x 0 0\n"), 6u);
