@@ -15,7 +15,7 @@
 #include <cerrno>
 #include <chrono>
 #include <fstream>
-#include <sstream>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -65,9 +65,9 @@ std::string fill_command(const std::string& command, const std::map<std::string,
 std::string CommandResult::status() const {
   if (!started) return "could not start";
   if (timed_out) {
-    std::ostringstream s;
-    s << "timed out after " << seconds << " s";
-    return s.str();
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "timed out after %.2f s", seconds);
+    return buf;
   }
   if (signal != 0) return "killed by signal " + std::to_string(signal);
   return "exit " + std::to_string(exit_code);
