@@ -1,4 +1,4 @@
-// hexproof constraints MESH [--json FILE|-] [--out DIR] [--angle DEG]: the boundary and quality
+// hexproof constraints MESH [--json FILE|-] [--out DIR] [--angle DEG] [--no-tags]: the boundary and quality
 // constraints of seed 001 measured on a mesh (docs/constraints.md): boundary features, which
 // sheets capture each surface, which chords follow each curve, centroids at each vertex, the
 // quality of every dual sheet, doublets and near-doublets.
@@ -27,7 +27,7 @@ Command add_constraints_command(CLI::App& app) {
   struct Args {
     std::string mesh, json, out;
     double angle = 30.0;
-    bool progress = false;
+    bool progress = false, no_tags = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
@@ -37,6 +37,8 @@ Command add_constraints_command(CLI::App& app) {
                   "A boundary edge is a feature when its two quads' normals differ by more than DEG degrees")
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
+  cmd->add_flag("--no-tags", a->no_tags,
+                "Detect features from angles even when the file carries feature tags (Medit Edges/Ridges/Corners)");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
             Progress progress(a->progress);
@@ -59,6 +61,7 @@ Command add_constraints_command(CLI::App& app) {
             progress.begin("constraints");
             ConstraintOptions options;
             options.features.angle_deg = a->angle;
+            if (mesh.feature_tags && !a->no_tags) options.features.tags = &*mesh.feature_tags;
             const ConstraintReport report = measure_constraints(mesh, topo, dual, options);
             progress.end();
             if (!a->out.empty()) {

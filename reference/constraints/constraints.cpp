@@ -153,7 +153,8 @@ std::uint32_t curve_chord(const Topology& topo, const FineDual& dual, EdgeId e) 
 void measure_curves(const Topology& topo, const FineDual& dual, ConstraintReport& r) {
   const EdgeChains& chains = r.features.curves;
   r.curves.assign(chains.chains.size(), {});
-  std::vector<std::uint32_t> seq, distinct;
+  std::vector<std::uint32_t> seq;
+  std::vector<std::uint8_t> listed(dual.chord_count(), 0);  // reset after each curve
   for (std::size_t c = 0; c < chains.chains.size(); ++c) {
     CurveCapture& out = r.curves[c];
     seq.clear();
@@ -167,8 +168,12 @@ void measure_curves(const Topology& topo, const FineDual& dual, ConstraintReport
       }
       const bool starts_run = i == 0 ? !closed || seq.back() != seq[0] : seq[i - 1] != seq[i];
       if (starts_run) ++runs;
-      if (std::find(out.chords.begin(), out.chords.end(), seq[i]) == out.chords.end()) out.chords.push_back(seq[i]);
+      if (!listed[seq[i]]) {
+        listed[seq[i]] = 1;
+        out.chords.push_back(seq[i]);
+      }
     }
+    for (std::uint32_t k : out.chords) listed[k] = 0;
     // A closed curve followed by one chord all the way round has no run start.
     if (runs == 0 && !out.chords.empty()) runs = 1;
     out.consecutive = runs == out.chords.size();

@@ -90,6 +90,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   out.is_feature_edge.assign(ne, 0);
   std::vector<std::uint8_t> tagged_corner(nv, 0);
   if (options.tags) {
+    out.tags_dropped_by_reader = options.tags->dropped;
     for (const auto& t : options.tags->edges) {
       const EdgeId e = find_edge(topo, t[0], t[1]);
       if (!e.valid() || !topo.edge_on_boundary(e)) {

@@ -17,10 +17,7 @@
 namespace hexproof {
 
 // Feature tags read from the input (Medit `Ridges` / `Edges` and `Corners`), as vertex ids.
-struct FeatureTags {
-  std::vector<std::array<std::uint32_t, 2>> edges;  // feature (ridge) edges by their two ends
-  std::vector<std::uint32_t> corners;               // corner vertices
-};
+using FeatureTags = FeatureTagSet;
 
 struct FeatureOptions {
   // A boundary edge is a feature when the normals of its two boundary quads differ by more
@@ -37,6 +34,7 @@ struct BoundaryFeatures {
   bool from_tags = false;
   std::uint32_t tag_edges_not_on_boundary = 0;  // tagged edges that are no boundary edge of the mesh
   std::uint32_t tag_corners_not_on_boundary = 0;
+  std::uint32_t tags_dropped_by_reader = 0;  // FeatureTagSet::dropped
 
   std::vector<FaceId> boundary_faces;          // increasing id
   std::vector<std::uint32_t> surface_of_face;  // per mesh face; kNone for interior faces

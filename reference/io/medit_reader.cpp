@@ -1,7 +1,9 @@
 #include "reference/io/medit_reader.h"
 
 #include <array>
+#include <charconv>
 #include <optional>
+#include <vector>
 
 #include "reference/io/line_reader.h"
 #include "reference/mesh/errors.h"
@@ -91,6 +93,66 @@ bool looks_numeric(std::string_view token) {
   return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
 }
 
+// The numbers of the feature-tag sections (Edges, Ridges, Corners), kept while skipping them.
+struct RawTags {
+  std::vector<std::uint64_t> edges, ridges, corners;  // every token; 0 for one that is no index
+  std::vector<std::uint64_t>* sink(std::string_view name) {
+    if (name == "Edges") return &edges;
+    if (name == "Ridges") return &ridges;
+    if (name == "Corners") return &corners;
+    return nullptr;
+  }
+};
+
+std::uint64_t index_or_zero(std::string_view token) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+  return r.ec == std::errc() && r.ptr == token.data() + token.size() ? v : 0;
+}
+
+// Tags as vertex pairs and corners: with a Ridges section the edges it lists, otherwise every
+// Edges entry. Entries naming no vertex (or no edge) of the file are dropped and counted, never
+// an error, since the mesh itself does not depend on them.
+std::optional<FeatureTagSet> feature_tags(const RawTags& raw, std::uint64_t nv) {
+  if (raw.edges.empty() && raw.ridges.empty() && raw.corners.empty()) return std::nullopt;
+  FeatureTagSet tags;
+  auto vertex_ok = [&](std::uint64_t v) { return v >= 1 && v <= nv; };
+  const std::size_t n_edges = raw.edges.size() / 3;
+  auto edge_ok = [&](std::size_t i) {
+    const std::uint64_t a = raw.edges[3 * i], b = raw.edges[3 * i + 1];
+    return vertex_ok(a) && vertex_ok(b) && a != b;
+  };
+  auto push_edge = [&](std::size_t i) {
+    tags.edges.push_back(
+        {static_cast<std::uint32_t>(raw.edges[3 * i] - 1), static_cast<std::uint32_t>(raw.edges[3 * i + 1] - 1)});
+  };
+  if (!raw.ridges.empty()) {
+    for (std::uint64_t r : raw.ridges) {
+      if (r >= 1 && r <= n_edges && edge_ok(r - 1)) {
+        push_edge(r - 1);
+      } else {
+        ++tags.dropped;
+      }
+    }
+  } else {
+    for (std::size_t i = 0; i < n_edges; ++i) {
+      if (edge_ok(i)) {
+        push_edge(i);
+      } else {
+        ++tags.dropped;
+      }
+    }
+  }
+  for (std::uint64_t c : raw.corners) {
+    if (vertex_ok(c)) {
+      tags.corners.push_back(static_cast<std::uint32_t>(c - 1));
+    } else {
+      ++tags.dropped;
+    }
+  }
+  return tags;
+}
+
 }  // namespace
 
 ReadResult read_medit(std::string_view text, const std::string& path) {
@@ -108,6 +170,7 @@ ReadResult read_medit(std::string_view text, const std::string& path) {
   std::optional<std::int64_t> dimension;
   std::uint64_t vertices_line = 0, hexahedra_line = 0;
   bool hexes_unchecked = false;  // Hexahedra came before Vertices: check indices at the end
+  RawTags raw_tags;
 
   while (!in.at_end()) {
     const std::string_view keyword = in.next("a keyword");
@@ -208,12 +271,14 @@ ReadResult read_medit(std::string_view text, const std::string& path) {
                                     " cells): hexproof reads all-hex meshes only, non-hex volume cells are "
                                     "refused, not skipped");
         }
+        std::vector<std::uint64_t>* tags = raw_tags.sink(section->name);
         for (std::uint64_t i = 0; i < n * section->tokens_per_item; ++i) {
           const std::string_view token = in.next(section->name);
           if (!looks_numeric(token)) {
             in.fail("expected a number in section " + std::string(section->name) + " (declared at line " +
                     std::to_string(line) + "), found " + quoted(token));
           }
+          if (tags) tags->push_back(index_or_zero(token));
         }
         result.info.skipped.push_back(std::string(section->name) + " (" + std::to_string(n) + ")");
         break;
@@ -237,6 +302,7 @@ ReadResult read_medit(std::string_view text, const std::string& path) {
       }
     }
   }
+  mesh.feature_tags = feature_tags(raw_tags, mesh.vertex_count());
   result.info.format_detail = "medit " + std::to_string(*version);
   return result;
 }

@@ -8,7 +8,9 @@
 
 namespace hexproof::io {
 
-// Reads the text of a Medit ASCII file. Throws ParseError naming `path` and the line.
+// Reads the text of a Medit ASCII file. Throws ParseError naming `path` and the line. The
+// feature-tag sections (Edges, Ridges, Corners) are still listed as skipped, and their entries
+// are carried in `mesh.feature_tags` (present when any of them has entries).
 ReadResult read_medit(std::string_view text, const std::string& path);
 
 }  // namespace hexproof::io

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -16,9 +17,22 @@ struct Point3 {
   double x = 0, y = 0, z = 0;
 };
 
+// Feature tags a file may carry besides the mesh (Medit `Edges`/`Ridges` and `Corners`), as
+// 0-based vertex ids; see docs/formats.md. Entries the reader could not use are counted in `dropped`.
+struct FeatureTagSet {
+  std::vector<std::array<std::uint32_t, 2>> edges;  // feature (ridge) edges by their two ends
+  std::vector<std::uint32_t> corners;               // corner vertices
+  std::uint32_t dropped = 0;
+
+  bool operator==(const FeatureTagSet&) const = default;
+};
+
 struct HexMesh {
   std::vector<double> coords;               // 3 per vertex: x, y, z
   std::vector<std::uint32_t> hex_vertices;  // 8 per hex
+  // Present only when the file had feature tags. Not part of the mesh: operator== ignores it,
+  // and writers do not write it.
+  std::optional<FeatureTagSet> feature_tags = std::nullopt;
 
   std::size_t vertex_count() const { return coords.size() / 3; }
   std::size_t hex_count() const { return hex_vertices.size() / 8; }
@@ -38,7 +52,7 @@ struct HexMesh {
   }
   void add_hex(const std::array<std::uint32_t, 8>& v) { hex_vertices.insert(hex_vertices.end(), v.begin(), v.end()); }
 
-  bool operator==(const HexMesh&) const = default;
+  bool operator==(const HexMesh& other) const { return coords == other.coords && hex_vertices == other.hex_vertices; }
 };
 
 // Largest hex count whose half-edge ids (12 per hex, with one spare bit) fit in 32 bits.

@@ -49,7 +49,8 @@ json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool l
   out["vertices"] = ft.vertices.size();
   if (ft.from_tags) {
     out["tags"] = {{"edges_not_on_boundary", ft.tag_edges_not_on_boundary},
-                   {"corners_not_on_boundary", ft.tag_corners_not_on_boundary}};
+                   {"corners_not_on_boundary", ft.tag_corners_not_on_boundary},
+                   {"dropped_by_reader", ft.tags_dropped_by_reader}};
   }
   out["boundary"] = {{"surfaces_satisfied", r.surfaces_satisfied()},
                      {"curves_satisfied", r.curves_satisfied()},

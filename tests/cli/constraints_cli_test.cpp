@@ -87,6 +87,30 @@ TEST(ConstraintsCli, OutWritesFeaturesVtu) {
   }
 }
 
+// A Medit cube whose Edges section tags its four vertical edges: the tags replace the angle
+// test (four one-edge curves, the walls joined over top and bottom into one surface) unless
+// --no-tags asks for angles (the box's 6 surfaces).
+TEST(ConstraintsCli, MeditTagsReplaceAnglesUnlessNoTags) {
+  const auto path = testing::write_temp("cons_tagged.mesh",
+                                        "MeshVersionFormatted 1\nDimension 3\nVertices\n8\n"
+                                        "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n"
+                                        "Edges\n4\n1 5 1\n2 6 1\n3 7 1\n4 8 1\n"
+                                        "Hexahedra\n1\n1 2 3 4 5 6 7 8 0\nEnd\n");
+  const CliResult tagged = run_hexproof("constraints " + path.string() + " --json -", false);
+  ASSERT_EQ(tagged.exit_code, 0) << tagged.output;
+  const auto t = nlohmann::json::parse(tagged.output)["constraints"];
+  EXPECT_EQ(t["feature_source"], "tags");
+  EXPECT_EQ(t["curves"], 4);
+  EXPECT_EQ(t["surfaces"], 1);
+  EXPECT_EQ(t["tags"]["edges_not_on_boundary"], 0);
+  const CliResult angles = run_hexproof("constraints " + path.string() + " --no-tags --json -", false);
+  ASSERT_EQ(angles.exit_code, 0) << angles.output;
+  const auto a = nlohmann::json::parse(angles.output)["constraints"];
+  EXPECT_EQ(a["feature_source"], "dihedral");
+  EXPECT_EQ(a["surfaces"], 6);
+  EXPECT_EQ(a["curves"], 12);
+}
+
 TEST(ConstraintsCli, BadFileIsTwoWithMessage) {
   const auto path = testing::write_temp("cons_bad.mesh",
                                         "MeshVersionFormatted 1\nDimension 3\nVertices\n1\n0 0 0 0\n"

@@ -79,6 +79,30 @@ TEST(MeditReader, SkipsAndRecordsSurfaceSections) {
   EXPECT_EQ(r.info.skipped, expected);
 }
 
+// Edges, Ridges and Corners are carried as feature tags (0-based): with Ridges, only the Edges
+// entries it lists; without, every Edges entry. Entries naming no vertex or no edge are dropped
+// and counted, never an error. The mesh itself compares equal to the untagged cube.
+TEST(MeditReader, CarriesFeatureTags) {
+  const ReadResult plain = read_text("cube.mesh", cube());
+  EXPECT_FALSE(plain.mesh.feature_tags.has_value());
+
+  const ReadResult ridges =
+      read_text("ridges.mesh", cube("Edges\n3\n1 2 0\n2 3 7\n4 99 0\nRidges\n3\n2\n3\n5\nCorners\n2\n1\n9\n"));
+  EXPECT_EQ(ridges.mesh, testing::single_hex());
+  ASSERT_TRUE(ridges.mesh.feature_tags.has_value());
+  const FeatureTagSet& t = *ridges.mesh.feature_tags;
+  EXPECT_EQ(t.edges, (std::vector<std::array<std::uint32_t, 2>>{{1, 2}}));  // ridge 2; ridge 3 has vertex 99
+  EXPECT_EQ(t.corners, std::vector<std::uint32_t>{0});
+  EXPECT_EQ(t.dropped, 3u);  // ridge 3 (vertex 99), ridge 5 (no such edge), corner 9 (no such vertex)
+
+  const ReadResult edges = read_text("edges.mesh", cube("Edges\n2\n1 2 0\n5 8 1\n"));
+  ASSERT_TRUE(edges.mesh.feature_tags.has_value());
+  EXPECT_EQ(edges.mesh.feature_tags->edges, (std::vector<std::array<std::uint32_t, 2>>{{0, 1}, {4, 7}}));
+  EXPECT_TRUE(edges.mesh.feature_tags->corners.empty());
+  EXPECT_EQ(edges.mesh.feature_tags->dropped, 0u);
+  EXPECT_EQ(edges.info.skipped, std::vector<std::string>{"Edges (2)"});
+}
+
 TEST(MeditReader, HexahedraBeforeVerticesAreCheckedAtTheEnd) {
   const std::string text = "MeshVersionFormatted 1\nDimension 3\n" + kCubeHex + kCubeVertices;
   EXPECT_EQ(read_text("hex_first.mesh", text).mesh, testing::single_hex());
