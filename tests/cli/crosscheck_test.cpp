@@ -1,13 +1,21 @@
 // hexproof crosscheck against stand-in implementations (tests/standins/): hexproof itself
 // (agrees), one that miscounts singular curves and one that drops a sheet (disagree, shrunk to
 // a small mesh), one that hangs (timeout), and usage errors.
+// GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +42,13 @@ CliRun hexproof(const std::string& args) {
 
 std::string standin(const std::string& script) {
   return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + script + " " + HEXPROOF_BINARY;
+}
+
+// Whether a process whose command line contains `tag` is still running.
+// The pattern's first letter in brackets keeps it from matching the shell running pgrep.
+bool process_with(const std::string& tag) {
+  const std::string pattern = "[" + tag.substr(0, 1) + "]" + tag.substr(1);
+  return std::system(("pgrep -f '" + pattern + "' >/dev/null").c_str()) == 0;
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -109,8 +124,10 @@ TEST(Crosscheck, DroppedSheetIsFoundAndShrunk) {
 TEST(Crosscheck, AHangingImplementationTimesOut) {
   const fs::path out = fresh_dir("sleep");
   const auto start = std::chrono::steady_clock::now();
-  const CliRun r = hexproof("crosscheck --impl '/usr/bin/python3 " + std::string(HEXPROOF_SOURCE_DIR) +
-                            "/tests/standins/sleeper.py {mesh} {out}' --cases 3 --timeout 0.5 --out " + out.string());
+  const std::string tag = "sleeper-tag-crosscheck-" + std::to_string(getpid());
+  const CliRun r =
+      hexproof("crosscheck --impl '/usr/bin/python3 " + std::string(HEXPROOF_SOURCE_DIR) +
+               "/tests/standins/sleeper.py " + tag + " {mesh} {out}' --cases 3 --timeout 0.5 --out " + out.string());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.exit_code, 1) << r.output;
   const nlohmann::json s = summary_in(out);
@@ -120,6 +137,7 @@ TEST(Crosscheck, AHangingImplementationTimesOut) {
   EXPECT_EQ(s["shrunk_recipe"].get<std::string>().find('|'), std::string::npos) << s.dump(2);
   EXPECT_LE(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>());
   EXPECT_LT(seconds, 60.0);
+  EXPECT_FALSE(process_with(tag)) << "the stand-in's child outlived the timeout: its process group was not killed";
 }
 
 TEST(Crosscheck, UsageErrors) {

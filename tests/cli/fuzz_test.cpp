@@ -1,13 +1,21 @@
 // hexproof fuzz against stand-in meshers (tests/standins/): one that inverts a hex on some
 // inputs (findings kept with input, output, log and validation report), one that hangs
 // (timeouts), and usage errors.
+// GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +42,13 @@ CliRun hexproof(const std::string& args) {
 
 std::string script(const std::string& name) {
   return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + name;
+}
+
+// Whether a process whose command line contains `tag` is still running.
+// The pattern's first letter in brackets keeps it from matching the shell running pgrep.
+bool process_with(const std::string& tag) {
+  const std::string pattern = "[" + tag.substr(0, 1) + "]" + tag.substr(1);
+  return std::system(("pgrep -f '" + pattern + "' >/dev/null").c_str()) == 0;
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -91,12 +106,14 @@ TEST(Fuzz, ACopyingMesherHasNoFindings) {
 TEST(Fuzz, AHangingMesherTimesOutAndIsAFinding) {
   const fs::path out = fresh_dir("sleep");
   const auto start = std::chrono::steady_clock::now();
-  const CliRun r = hexproof("fuzz --mesher '" + script("sleeper.py") +
+  const std::string tag = "sleeper-tag-fuzz-" + std::to_string(getpid());
+  const CliRun r = hexproof("fuzz --mesher '" + script("sleeper.py") + " " + tag +
                             " {in} {out}' --input surface --cases 2 --timeout 0.5 --out " + out.string());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("2 timeout"), std::string::npos) << r.output;
   EXPECT_LT(seconds, 30.0);
+  EXPECT_FALSE(process_with(tag)) << "the stand-in's child outlived the timeout: its process group was not killed";
 }
 
 TEST(Fuzz, CrashesAndMissingOutputAreFindings) {
