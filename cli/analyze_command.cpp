@@ -1,6 +1,7 @@
 // hexproof analyze MESH [--json FILE|-] [--out DIR]: the structure of a mesh: singularity
 // graph, base complex, the dual (sheets and chords), base-complex sheets, their relations, the
-// enhanced adjacency matrix and the main sheets.
+// enhanced adjacency matrix, the main sheets, the dual surfaces with their chords, and the
+// seed-001 constraints.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,13 +13,17 @@
 #include "cli/svg_to_png.h"
 #include "cli/validated_mesh.h"
 #include "reference/base_complex/base_complex.h"
+#include "reference/constraints/constraints.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
+#include "reference/export/constraints_md.h"
+#include "reference/export/features_vtu.h"
 #include "reference/export/multilevel_export.h"
 #include "reference/export/report_md.h"
 #include "reference/export/structure_export.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
+#include "reference/report/constraints_report.h"
 #include "reference/report/dual_surfaces_report.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
@@ -31,24 +36,35 @@
 namespace hexproof::cli {
 
 Command add_analyze_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("analyze",
-                                 "Structure of a hex mesh: validation, singularity graph, base complex, dual "
-                                 "sheets and chords, base-complex sheets, relations, matrix, main sheets");
+  auto* cmd =
+      app.add_subcommand("analyze",
+                         "Structure of a hex mesh: validation, singularity graph, base complex, dual "
+                         "sheets and chords, base-complex sheets, relations, matrix, main sheets, dual surfaces and "
+                         "chords, seed-001 constraints");
   struct Args {
     std::string mesh, json, out, profile = "paper";
-    bool progress = false, no_lists = false;
+    double angle = 30.0;
+    bool progress = false, no_lists = false, no_tags = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
-  cmd->add_option("--out", a->out,
-                  "Write report.md, ParaView files (base_complex.vtu, singularities.vtu, sheets.vtu, "
-                  "dual_surfaces.vtu, dual_surfaces_coarse.vtu, chords.vtu) and the matrix views (matrix.svg, "
-                  "main_matrix.svg, chord_matrix_sheet_<id>.svg, with PNG copies when rsvg-convert is installed) "
-                  "into DIR");
+  cmd->add_option(
+      "--out", a->out,
+      "Write report.md, ParaView files (base_complex.vtu, singularities.vtu, sheets.vtu, "
+      "dual_surfaces.vtu, dual_surfaces_coarse.vtu, chords.vtu, features.vtu) and the matrix views (matrix.svg, "
+      "main_matrix.svg, chord_matrix_sheet_<id>.svg, with PNG copies when rsvg-convert is installed) "
+      "into DIR");
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
       ->check(CLI::IsMember({"paper", "xu2018-code"}))
       ->capture_default_str();
+  cmd->add_option("--angle", a->angle,
+                  "Constraints: a boundary edge is a feature when its two quads' normals differ by more than DEG "
+                  "degrees")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+  cmd->add_flag("--no-tags", a->no_tags,
+                "Constraints: detect features from angles even when the file carries feature tags");
   cmd->add_flag("--no-lists", a->no_lists, "JSON with counts and per-sheet summaries only, no per-entity lists");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
@@ -84,11 +100,17 @@ Command add_analyze_command(CLI::App& app) {
             progress.begin("dual surfaces, 2D base complexes, chords, main chords");
             const DualSurfaceAnalyses duals = analyse_dual_surfaces(r.mesh, topo, bc, sheets);
             progress.end();
+            progress.begin("constraints");
+            ConstraintOptions constraint_options;
+            constraint_options.features.angle_deg = a->angle;
+            if (r.mesh.feature_tags && !a->no_tags) constraint_options.features.tags = &*r.mesh.feature_tags;
+            const ConstraintReport constraints = measure_constraints(r.mesh, topo, dual, constraint_options);
+            progress.end();
             const std::string summary = "file: " + a->mesh + "\nmesh: " + std::to_string(r.mesh.vertex_count()) +
                                         " vertices, " + std::to_string(r.mesh.hex_count()) + " hexes, " +
                                         (validation.valid() ? "valid" : "INVALID (see hexproof validate)") + "\n" +
                                         structure_summary(topo, sing, bc) + sheets_summary(dual, sheets) +
-                                        dual_surfaces_summary(duals);
+                                        dual_surfaces_summary(duals) + constraints_summary(constraints);
             if (!a->out.empty()) {
               progress.begin("write " + a->out);
               write_structure_files(r.mesh, topo, sing, bc, a->out);
@@ -96,6 +118,8 @@ Command add_analyze_command(CLI::App& app) {
               ReportExtras extras;
               extras.duals = &duals;
               extras.chord_svgs = write_multilevel_files(r.mesh, topo, bc, sheets, duals, a->out);
+              extras.sections = constraints_markdown(constraints);
+              write_features_vtu(r.mesh, topo, dual, constraints.features, a->out);
               write_report_md(std::filesystem::path(a->mesh).filename().string(), summary, sheets, a->out, extras);
               std::vector<std::string> svgs = {"matrix.svg", "main_matrix.svg"};
               svgs.insert(svgs.end(), extras.chord_svgs.begin(), extras.chord_svgs.end());
@@ -111,6 +135,7 @@ Command add_analyze_command(CLI::App& app) {
               doc["dual"] = dual_json(dual, lists);
               add_sheet_sections(doc, sheets, lists);
               doc["dual_surfaces"] = dual_surfaces_json(duals, lists);
+              doc["constraints"] = constraints_to_json(topo, constraints, lists);
               write_json(doc, a->json);
             }
             if (!to_stdout) std::cout << summary << std::flush;

@@ -56,13 +56,14 @@ class Search {
         stack.push_back(r);
         continue;
       }
-      const auto next = best_neighbours(stack.back(), /*all_ties=*/false);
+      const std::vector<u32>& next = best_neighbours(stack.back(), /*all_ties=*/false);
       if (next.empty()) {
         stack.pop_back();
         continue;
       }
-      take(next[0]);
-      stack.push_back(next[0]);
+      const u32 n = next[0];
+      take(n);
+      stack.push_back(n);
     }
     return finish();
   }
@@ -79,6 +80,7 @@ class Search {
       }
       const u32 cur = queue.front();
       queue.pop_front();
+      // take() does not touch the scratch list best_neighbours returns.
       for (u32 n : best_neighbours(cur, /*all_ties=*/true)) {
         take(n);
         queue.push_back(n);
@@ -91,6 +93,7 @@ class Search {
  private:
   void begin(u32 start) {
     taken_.assign(in_.class_cells->size(), 0);
+    restart_cursor_ = 0;
     set_.clear();
     cov_.emplace(in_, coverable_, coverable_count_);
     take(start);
@@ -100,15 +103,19 @@ class Search {
     set_.push_back(c);
     cov_->add(c);
   }
-  u32 restart() const {
-    for (u32 c = 0; c < in_.class_cells->size(); ++c) {
+  // Coverage only grows, so a class that is taken or covers nothing new stays so: the scan
+  // resumes where it stopped instead of from 0.
+  u32 restart() {
+    for (; restart_cursor_ < in_.class_cells->size(); ++restart_cursor_) {
+      const u32 c = restart_cursor_;
       if (!taken_[c] && cov_->covers_new(c)) return c;
     }
     return 0;  // unreachable while some coverable cell is uncovered
   }
   // Untaken neighbours of `cur` with the least overlap, more cells first, then lower id; only
   // the first unless `all_ties`.
-  std::vector<u32> best_neighbours(u32 cur, bool all_ties) const {
+  // The list lives in a scratch vector reused from call to call.
+  const std::vector<u32>& best_neighbours(u32 cur, bool all_ties) {
     const ClassRelations& rel = *in_.relations;
     const auto nb = rel.neighbours[cur];
     const auto idx = rel.neighbour_relation[cur];
@@ -116,7 +123,8 @@ class Search {
     for (std::size_t k = 0; k < nb.size(); ++k) {
       if (!taken_[nb[k]]) best_overlap = std::min(best_overlap, rel.list[idx[k]].shared_cells);
     }
-    std::vector<u32> out;
+    std::vector<u32>& out = neighbours_scratch_;
+    out.clear();
     for (std::size_t k = 0; k < nb.size(); ++k) {
       if (!taken_[nb[k]] && rel.list[idx[k]].shared_cells == best_overlap) out.push_back(nb[k]);
     }
@@ -135,8 +143,9 @@ class Search {
   std::vector<std::uint8_t> coverable_;
   std::size_t coverable_count_ = 0;
   std::vector<std::uint8_t> taken_;
-  std::vector<u32> set_;
+  std::vector<u32> set_, neighbours_scratch_;
   std::optional<Coverage> cov_;
+  u32 restart_cursor_ = 0;
 };
 
 }  // namespace
