@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <fstream>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
