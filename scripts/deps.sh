@@ -12,6 +12,7 @@ HEXPROOF_PACKAGES=(
   nlohmann-json3-dev libcli11-dev libtbb-dev zlib1g-dev libeigen3-dev
   python3 python3-meshio python3-vtk9 python3-jsonschema  # independent readers and checkers
   librsvg2-bin                         # PNG copies of the SVG pictures
+  procps                               # pgrep: tests check that timed-out tools leave no process
 )
 
 missing=()
