@@ -137,10 +137,20 @@ def main(argv):
             check(all(os.path.getsize(os.path.join(out, n)) > 0 for n in ("matrix.png", "main_matrix.png")), "PNG copies")
         md = open(os.path.join(out, "report.md")).read()
         check("![matrix of all sheets](matrix.svg)" in md and "main_matrix.svg" in md, "report.md embeds the matrix views")
-        rows = [l for l in md.splitlines() if l.startswith("| ") and l.split("|")[1].strip().isdigit()]
-        want = (min(report["sheets"]["count"], 200) + min(report["relations"]["count"], 200) +
-                min(report["dual_surfaces"]["count"], 200))
-        check(len(rows) == want, f"report.md: {len(rows)} table rows, expected {want}")
+        sections, current = {}, None
+        for line in md.splitlines():
+            if line.startswith("## "):
+                current = line[3:].strip()
+                sections[current] = 0
+            elif current and line.startswith("| ") and line.split("|")[1].strip().isdigit():
+                sections[current] += 1
+        for title, key in (("Sheets", "sheets"), ("Relations", "relations"), ("Dual surfaces", "dual_surfaces")):
+            want = min(report[key]["count"], 200)
+            check(sections.get(title) == want, f"report.md: {sections.get(title)} rows under {title}, expected {want}")
+        check("Constraints (seed 001)" in sections, "report.md has the constraints section")
+        features = read("features.vtu")
+        check(features.GetNumberOfCells() > 0 and features.GetCellData().GetArray("surface") is not None,
+              "features.vtu opens with its surface array")
     print(f"{passed} passed, {failed} failed")
     return 0 if failed == 0 else 1
 
