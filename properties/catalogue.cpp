@@ -9,6 +9,7 @@
 #include "generators/random.h"
 #include "properties/complex_properties.h"
 #include "properties/dual_properties.h"
+#include "properties/dual_surface_properties.h"
 #include "properties/metric_properties.h"
 #include "properties/operation_laws.h"
 #include "properties/structure_properties.h"
@@ -43,7 +44,7 @@ std::vector<std::uint8_t> ball(const Topology& topo, std::uint32_t start, std::u
 
 std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
   const SheetDecomposition& d = *a.sheets;
-  return {
+  std::vector<PropertyResult> out = {
       {"topology", "halffaces_round_trip", halffaces_round_trip(a.mesh, a.topo)},
       {"topology", "fans_chain", fans_chain(a.mesh, a.topo)},
       {"topology", "boundary_edges_have_two_boundary_faces", boundary_edges_have_two_boundary_faces(a.topo)},
@@ -75,6 +76,31 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"metric", "main_sheets_cover_and_are_irredundant", main_sheets_cover_and_are_irredundant(a.bc, d)},
       {"metric", "effectiveness_bounded", effectiveness_bounded(d)},
   };
+  // Dual surfaces: each property over every sheet's surface, reporting the first violation.
+  auto over_duals = [&](auto property) {
+    for (const auto& dual : a.duals) {
+      std::string v = property(*dual);
+      if (!v.empty()) return v;
+    }
+    return std::string();
+  };
+  const BaseComplexSheets& sh = d.sheets();
+  const std::pair<const char*, std::string> dual_surface_results[] = {
+      {"dual_faces_match_visits",
+       over_duals([&](const DualSurfaceAnalysis& x) { return dual_faces_match_visits(sh, x.dual()); })},
+      {"dual_crossings_match_intersections",
+       over_duals([&](const DualSurfaceAnalysis& x) { return dual_crossings_match_intersections(sh, x.dual()); })},
+      {"dual_boundary_matches_sheet", over_duals([&](const DualSurfaceAnalysis& x) {
+         return dual_boundary_matches_sheet(a.topo, a.bc, sh, x.dual());
+       })},
+      {"dual_euler_consistent",
+       over_duals([&](const DualSurfaceAnalysis& x) { return dual_euler_consistent(x.dual()); })},
+      {"quad_valences_match_euler",
+       over_duals([&](const DualSurfaceAnalysis& x) { return quad_valences_match_euler(x.dual().surface); })},
+      {"chords_cover_quad_slots", over_duals([&](const DualSurfaceAnalysis& x) { return chords_cover_quad_slots(x); })},
+  };
+  for (const auto& [name, violation] : dual_surface_results) out.push_back({"dual surface", name, violation});
+  return out;
 }
 
 std::vector<PropertyResult> check_operation_laws(const HexMesh& mesh, std::uint64_t seed, bool dice_all) {

@@ -12,6 +12,7 @@ bool manifold(const PolygonSurface& s) {
     std::size_t boundary = 0;
     for (std::uint32_t e : s.vertex_edges(VertexId(v))) boundary += s.edge_on_boundary(EdgeId(e));
     const std::size_t faces = s.vertex_faces(VertexId(v)).size(), edges = s.vertex_edges(VertexId(v)).size();
+    if (faces == 0) return false;  // a vertex of no face: the surface is not complete there
     if (boundary == 0 ? edges != faces : (boundary != 2 || edges != faces + 1)) return false;
   }
   return true;

@@ -13,6 +13,7 @@ std::unique_ptr<MeshAnalysis> analyse_mesh(HexMesh mesh, MetricProfile profile) 
   a->bc = BaseComplex::build(a->topo, a->sing);
   a->dual = FineDual::build(a->topo);
   a->sheets.emplace(a->bc, profile);
+  a->duals = analyse_dual_surfaces(a->mesh, a->topo, a->bc, *a->sheets);
   return a;
 }
 

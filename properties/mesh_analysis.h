@@ -8,6 +8,7 @@
 
 #include "reference/base_complex/base_complex.h"
 #include "reference/dual/fine_dual.h"
+#include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/sheets/sheet_decomposition.h"
 #include "reference/singularity/singularity_graph.h"
@@ -21,7 +22,8 @@ struct MeshAnalysis {
   SingularityGraph sing;
   BaseComplex bc;
   FineDual dual;
-  std::optional<SheetDecomposition> sheets;  // always set by analyse_mesh
+  std::optional<SheetDecomposition> sheets;                 // always set by analyse_mesh
+  std::vector<std::unique_ptr<DualSurfaceAnalysis>> duals;  // one per base-complex sheet
 
   MeshAnalysis() = default;
   MeshAnalysis(const MeshAnalysis&) = delete;

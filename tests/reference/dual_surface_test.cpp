@@ -172,5 +172,20 @@ TEST(DualSurface, HalfTurnRingGivesANonOrientableSurface) {
   expect_properties(x);
 }
 
+// Regression (found by the catalogue on the recipe "revolve m 1 steps 3 quarter-turns 1"): a
+// one-hex cross-section with a quarter turn joins the four corner loops into one closed link,
+// so the ring block's visit has a single parallel link and no face. The visit is listed as
+// unordered, the surface is one isolated vertex, and the Euler properties do not apply to it
+// (they used to report chi = 1 > 2 * 0 pieces - 0 loops).
+TEST(DualSurface, RingWithOneLoopLinkHasAnUnorderedVisit) {
+  const Multi x = multi(revolve_square(1, 3, 1));
+  ASSERT_EQ(x.duals.size(), 1u);
+  const DualSurface& d = x.duals[0]->dual();
+  EXPECT_EQ(d.surface.face_count(), 0u);
+  EXPECT_EQ(d.surface.vertex_count(), 1u);
+  EXPECT_EQ(d.unordered_components, (std::vector<std::uint32_t>{0}));
+  expect_properties(x);
+}
+
 }  // namespace
 }  // namespace hexproof
