@@ -1,6 +1,8 @@
 // The hexproof command as a user meets it: exit codes, messages, JSON on stdout.
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include "cli/run_hexproof.h"
 
 #include <sys/wait.h>
 #include <array>
@@ -14,22 +16,8 @@
 namespace hexproof {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string output;  // stdout (and stderr when merged)
-};
-
-CliRun run(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, ""};
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using testing::CliRun;
+CliRun run(const std::string& args, bool merge_stderr = true) { return testing::run_hexproof(args, merge_stderr); }
 
 TEST(Cli, HelpListsSubcommandsAndExitsZero) {
   const CliRun r = run("--help");

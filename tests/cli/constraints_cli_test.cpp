@@ -1,7 +1,9 @@
 // hexproof constraints as a user meets it: exit codes, the JSON keys scripts rely on,
 // features.vtu, messages for bad input.
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include "cli/run_hexproof.h"
 
 #include <sys/wait.h>
 #include <array>
@@ -18,22 +20,8 @@
 namespace hexproof {
 namespace {
 
-struct CliResult {
-  int exit_code;
-  std::string output;
-};
-
-CliResult run_hexproof(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, ""};
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using CliResult = testing::CliRun;
+using testing::run_hexproof;
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli/run_hexproof.h"
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -24,21 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-CliRun hexproof(const std::string& args) {
-  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  CliRun r;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using testing::CliRun;
+CliRun hexproof(const std::string& args) { return testing::run_hexproof(args); }
 
 std::string script(const std::string& name) {
   return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + name;

@@ -2,6 +2,8 @@
 // exit codes, messages, determinism, and that every mesh written validates.
 #include <gtest/gtest.h>
 
+#include "cli/run_hexproof.h"
+
 #include <sys/wait.h>
 #include <array>
 #include <cmath>
@@ -19,22 +21,8 @@
 namespace hexproof {
 namespace {
 
-struct CliResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, ""};
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using CliResult = testing::CliRun;
+CliResult run_cli(const std::string& args) { return testing::run_hexproof(args); }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
