@@ -10,37 +10,14 @@
 #include "properties/complex_properties.h"
 #include "properties/dual_properties.h"
 #include "properties/dual_surface_properties.h"
+#include "properties/mesh_recipe.h"
 #include "properties/metric_properties.h"
 #include "properties/operation_laws.h"
 #include "properties/structure_properties.h"
 #include "properties/topology_properties.h"
 
 namespace hexproof::properties {
-namespace {
-
-// Hexes within `radius` face steps of `start` (the pillowed ball of the laws).
-std::vector<std::uint8_t> ball(const Topology& topo, std::uint32_t start, std::uint32_t radius) {
-  std::vector<std::uint8_t> in(topo.hex_count(), 0);
-  std::vector<std::uint32_t> frontier = {start};
-  in[start] = 1;
-  for (std::uint32_t step = 0; step < radius; ++step) {
-    std::vector<std::uint32_t> next;
-    for (std::uint32_t h : frontier) {
-      for (int f = 0; f < 6; ++f) {
-        for (HalfFace hf : topo.face_halffaces(topo.hex_face(HexId(h), f))) {
-          if (!in[hf.hex().value]) {
-            in[hf.hex().value] = 1;
-            next.push_back(hf.hex().value);
-          }
-        }
-      }
-    }
-    frontier = std::move(next);
-  }
-  return in;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
   const SheetDecomposition& d = *a.sheets;
@@ -123,7 +100,7 @@ std::vector<PropertyResult> check_operation_laws(const HexMesh& mesh, std::uint6
       {"laws", "invariant_under_mirror", invariant_under_mirror(mesh, axis)},
       {"laws", "validation_invariant_under_relabel", validation_invariant_under_relabel(mesh, relabel_seed)},
       {"laws", "padding_moves_boundary_singularities_inside", padding_moves_boundary_singularities_inside(mesh)},
-      {"laws", "pillow_adds_sheets_and_hexes", pillow_adds_sheets_and_hexes(mesh, ball(topo, centre, radius))},
+      {"laws", "pillow_adds_sheets_and_hexes", pillow_adds_sheets_and_hexes(mesh, hex_ball(topo, centre, radius))},
       {"laws", "dice_one_sheet_scales_its_hexes", dice_one_sheet_scales_its_hexes(mesh, sheet, k)},
       {"laws", "extract_undoes_dice", extract_undoes_dice(mesh, sheet)},
       {"laws", "extract_undoes_padding", extract_undoes_padding(mesh)},

@@ -23,6 +23,28 @@
 #include "validators/validate.h"
 
 namespace hexproof::properties {
+
+std::vector<std::uint8_t> hex_ball(const Topology& topo, std::uint32_t start, std::uint32_t radius) {
+  std::vector<std::uint8_t> in(topo.hex_count(), 0);
+  std::vector<std::uint32_t> frontier = {start}, next;
+  in[start] = 1;
+  for (std::uint32_t step = 0; step < radius; ++step) {
+    next.clear();
+    for (std::uint32_t h : frontier) {
+      for (int f = 0; f < 6; ++f) {
+        for (HalfFace hf : topo.face_halffaces(topo.hex_face(HexId(h), f))) {
+          if (!in[hf.hex().value]) {
+            in[hf.hex().value] = 1;
+            next.push_back(hf.hex().value);
+          }
+        }
+      }
+    }
+    frontier.swap(next);
+  }
+  return in;
+}
+
 namespace {
 
 constexpr int kFaceSteps[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
@@ -83,25 +105,7 @@ HexMesh build_base(const MeshRecipe& r) {
 
 // Hexes within `radius` face steps of `start`.
 std::vector<std::uint8_t> face_ball(const HexMesh& m, std::uint32_t start, std::uint32_t radius) {
-  const Topology topo = Topology::build(m);
-  std::vector<std::uint8_t> in(m.hex_count(), 0);
-  std::vector<std::uint32_t> frontier = {start};
-  in[start] = 1;
-  for (std::uint32_t step = 0; step < radius; ++step) {
-    std::vector<std::uint32_t> next;
-    for (std::uint32_t h : frontier) {
-      for (int f = 0; f < 6; ++f) {
-        for (HalfFace hf : topo.face_halffaces(topo.hex_face(HexId(h), f))) {
-          if (!in[hf.hex().value]) {
-            in[hf.hex().value] = 1;
-            next.push_back(hf.hex().value);
-          }
-        }
-      }
-    }
-    frontier = std::move(next);
-  }
-  return in;
+  return hex_ball(Topology::build(m), start, radius);
 }
 
 HexMesh apply(const HexMesh& m, const MeshOp& op) {

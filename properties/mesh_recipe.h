@@ -13,8 +13,13 @@
 #include "generators/polycube.h"
 #include "generators/random.h"
 #include "reference/mesh/hex_mesh.h"
+#include "reference/topology/topology.h"
 
 namespace hexproof::properties {
+
+// Flags of the hexes within `radius` face steps of hex `start` (the pillowed balls of recipes
+// and of the operation laws).
+std::vector<std::uint8_t> hex_ball(const Topology& topo, std::uint32_t start, std::uint32_t radius);
 
 enum class BaseKind { kGrid, kPolycube, kTetsplit, kRevolve, kFan };
 
