@@ -1,4 +1,5 @@
 #include "reference/constraints/features.h"
+#include "reference/common/vec3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,22 +10,7 @@
 namespace hexproof {
 namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
-
-// Angle in degrees between two vectors, 0..180; -1 when either is zero or not finite.
-double angle_deg(const Vec& a, const Vec& b) {
-  const double la = norm(a), lb = norm(b);
-  if (!(la > 0) || !(lb > 0) || !std::isfinite(la) || !std::isfinite(lb)) return -1;
-  const double c = std::clamp(dot(a, b) / (la * lb), -1.0, 1.0);
-  return std::acos(c) * 180.0 / std::numbers::pi;
-}
+using namespace vec3;  // NOLINT: the small vector helpers read better unqualified
 
 // The mesh edge joining a and b, or invalid.
 EdgeId find_edge(const Topology& topo, std::uint32_t a, std::uint32_t b) {

@@ -1,0 +1,30 @@
+// Small 3-vector arithmetic for the geometric measures (feature angles, sheet quality).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "reference/mesh/hex_mesh.h"
+
+namespace hexproof::vec3 {
+
+using Vec = std::array<double, 3>;
+
+inline Vec sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec cross(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+
+// Angle in degrees between two vectors, 0..180; -1 when either is zero or not finite.
+inline double angle_deg(const Vec& a, const Vec& b) {
+  const double la = norm(a), lb = norm(b);
+  if (!(la > 0) || !(lb > 0) || !std::isfinite(la) || !std::isfinite(lb)) return -1;
+  const double c = std::clamp(dot(a, b) / (la * lb), -1.0, 1.0);
+  return std::acos(c) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace hexproof::vec3
