@@ -15,6 +15,7 @@
 
 #include "generators/random.h"
 #include "reference/base_complex/base_complex.h"
+#include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/io/mesh_io.h"
 #include "reference/main_sheets/main_selection.h"
 #include "reference/sheets/sheet_decomposition.h"
@@ -110,8 +111,16 @@ void corpus_mesh(const std::filesystem::path& path) {
   const hexproof::BaseComplex bc = hexproof::BaseComplex::build(topo, sing);
   const auto t0 = Clock::now();
   const hexproof::SheetDecomposition d(bc, hexproof::MetricProfile::kPaper);
-  std::printf("%-22s sheets %5zu  components %5zu  sheets+relations+main %.3f s  (%zu main)\n", path.filename().c_str(),
-              d.sheets().sheet_count(), bc.component_count(), seconds_since(t0), d.main().main.size());
+  const double sheets_s = seconds_since(t0);
+  const auto t1 = Clock::now();
+  const auto duals = hexproof::analyse_dual_surfaces(mesh, topo, bc, d);
+  std::size_t chords = 0;
+  for (const auto& a : duals) chords += a->chords().sheets().sheet_count();
+  std::printf(
+      "%-22s sheets %5zu  components %5zu  sheets+relations+main %.3f s  (%zu main)  dual surfaces+chords+main "
+      "chords %.3f s  (%zu chords)\n",
+      path.filename().c_str(), d.sheets().sheet_count(), bc.component_count(), sheets_s, d.main().main.size(),
+      seconds_since(t1), chords);
 }
 
 }  // namespace
