@@ -17,9 +17,9 @@ P point(const PolygonSurface& s, VertexId v) {
   return {p[3 * v.value], p[3 * v.value + 1], p[3 * v.value + 2]};
 }
 
-// Arc-length midpoint of a link's polyline (closed links close back on their front).
-P link_midpoint(const PolygonSurface& s, const QuadBaseComplex& q, std::uint32_t l) {
-  std::vector<P> pts;
+// Arc-length midpoint of a link's polyline (closed links close back on their front); `pts` is scratch.
+P link_midpoint(const PolygonSurface& s, const QuadBaseComplex& q, std::uint32_t l, std::vector<P>& pts) {
+  pts.clear();
   for (VertexId v : q.link_vertices(l)) pts.push_back(point(s, v));
   if (q.link_closed(l)) pts.push_back(pts.front());
   auto len = [](const P& a, const P& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); };
@@ -62,12 +62,13 @@ ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComp
   std::vector<double> nodes;  // this chord's graph: link midpoints, then component centres
   std::vector<std::array<VertexId, 2>> segments;
   std::vector<EdgeId> members;
+  std::vector<P> scratch;  // one link's points, reused
   for (std::uint32_t k = 0; k < chords.sheet_count(); ++k) {
     const auto links = chords.links(k);  // increasing: node i is links[i]
     nodes.clear();
     segments.clear();
     for (std::uint32_t l : links) {
-      const P m = link_midpoint(surface, complex, l);
+      const P m = link_midpoint(surface, complex, l, scratch);
       nodes.insert(nodes.end(), {m.x, m.y, m.z});
     }
     auto node_of = [&](std::uint32_t l) {
