@@ -33,18 +33,8 @@ std::string script(const std::string& name) {
   return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + name;
 }
 
-// Whether a process whose command line contains `tag` is still running.
-// The pattern's first letter in brackets keeps it from matching the shell running pgrep.
-bool process_with(const std::string& tag) {
-  const std::string pattern = "[" + tag.substr(0, 1) + "]" + tag.substr(1);
-  return std::system(("pgrep -f '" + pattern + "' >/dev/null").c_str()) == 0;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hexproof-fuzz-test-" + name);
-  fs::remove_all(d);
-  return d;
-}
+using testing::process_with;
+fs::path fresh_dir(const std::string& name) { return testing::fresh_dir("fuzz-test", name); }
 
 std::size_t lines_in(const fs::path& p) {
   std::ifstream in(p);

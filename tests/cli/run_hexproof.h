@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 namespace hexproof::testing {
@@ -26,6 +28,20 @@ inline CliRun run_hexproof(const std::string& args, bool merge_stderr = true) {
   const int status = pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Whether a process whose command line contains `tag` is still running. The pattern's first
+// letter in brackets keeps it from matching the shell running pgrep.
+inline bool process_with(const std::string& tag) {
+  const std::string pattern = "[" + tag.substr(0, 1) + "]" + tag.substr(1);
+  return std::system(("pgrep -f '" + pattern + "' >/dev/null").c_str()) == 0;
+}
+
+// An empty temporary folder path `hexproof-<prefix>-<name>` (removed if it existed).
+inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("hexproof-" + prefix + "-" + name);
+  std::filesystem::remove_all(d);
+  return d;
 }
 
 }  // namespace hexproof::testing

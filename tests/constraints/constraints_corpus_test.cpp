@@ -20,16 +20,7 @@
 namespace hexproof {
 namespace {
 
-std::vector<std::filesystem::path> meshes_in(const std::filesystem::path& dir) {
-  std::vector<std::filesystem::path> out;
-  if (!std::filesystem::exists(dir)) return out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    const auto ext = e.path().extension();
-    if (ext == ".mesh" || ext == ".vtk" || ext == ".ovm" || ext == ".vtu") out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::filesystem::path> meshes_in(const std::filesystem::path& dir) { return testing::corpus_meshes(dir); }
 
 // The id-free content of a report: counts and sorted per-entity tuples; sheet values rounded so
 // that summation order (which renumbering changes) cannot reorder them.

@@ -96,17 +96,7 @@ TEST(Catalogue, LawsRefuseMalformedInput) {
   EXPECT_EQ(properties::dice_one_sheet_scales_its_hexes(grid, 99, 2), "no sheet 99");
 }
 
-std::vector<std::filesystem::path> meshes_in(const std::filesystem::path& root) {
-  std::vector<std::filesystem::path> out;
-  if (!std::filesystem::exists(root)) return out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
-    const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".mesh" || ext == ".vtk" || ext == ".vtu" || ext == ".ovm"))
-      out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::filesystem::path> meshes_in(const std::filesystem::path& dir) { return testing::corpus_meshes(dir); }
 
 // Runs the single-mesh properties (and, for meshes of at most `law_hexes` hexes, the
 // operation laws; those of at most `dice_hexes` also diced whole) on every analysable mesh.

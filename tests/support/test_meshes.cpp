@@ -165,4 +165,16 @@ std::filesystem::path write_temp(const std::string& name, const std::string& tex
   return path;
 }
 
+std::vector<std::filesystem::path> corpus_meshes(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> out;
+  if (!std::filesystem::exists(dir)) return out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    const auto ext = e.path().extension();
+    if (e.is_regular_file() && (ext == ".mesh" || ext == ".vtk" || ext == ".vtu" || ext == ".ovm"))
+      out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace hexproof::testing

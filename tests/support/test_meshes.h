@@ -61,6 +61,8 @@ std::filesystem::path shipped_corpus();
 // The shared corpus (../shared/corpus), which may be absent on a fresh clone.
 std::filesystem::path shared_corpus();
 bool shared_corpus_present();
+// Every mesh file (.mesh, .vtk, .vtu, .ovm) below `dir`, sorted; empty when `dir` is absent.
+std::vector<std::filesystem::path> corpus_meshes(const std::filesystem::path& dir);
 
 // Writes text to a fresh file in the test's temporary folder and returns the path.
 std::filesystem::path write_temp(const std::string& name, const std::string& text);
