@@ -15,6 +15,7 @@
 #include "generators/extrude.h"
 #include "generators/graft.h"
 #include "generators/grid.h"
+#include "generators/octree.h"
 #include "generators/perturb.h"
 #include "generators/pillow.h"
 #include "generators/polycube.h"
@@ -43,6 +44,9 @@ struct GenerateArgs {
   std::string axis = "x";
   std::string shape = "sphere", surface, warp = "none";
   double max_volume = 0, quality = 1.414;
+  // octree
+  std::uint32_t octree_levels = 2, octree_resolution = 4;
+  double octree_margin = 0.25;
   // sweep of a quad surface
   std::string base, quads, direction;
   std::uint32_t size = 4, revolve_steps = 0, random_voxel_count = 0;
@@ -216,6 +220,21 @@ HexMesh make(const GenerateArgs& a) {
     return tetsplit(surface, {a.quality, a.max_volume});
   }
   if (a.kind == "sweep") return make_sweep(a);
+  if (a.kind == "octree") {
+    const TriangleSurface surface = a.surface.empty() ? builtin_surface(a.shape) : read_surface(a.surface);
+    OctreeMesh o = octree_around_surface(surface, {a.octree_levels, a.octree_resolution, a.octree_margin});
+    const OctreeStats& s = o.stats;
+    std::string per_level;
+    for (std::uint32_t l = 0; l <= a.octree_levels; ++l) {
+      per_level += (l ? ", " : "") + std::to_string(s.leaves_per_level[l]);
+    }
+    std::fprintf(stderr,
+                 "hexproof: octree: leaves per level %s; templates: %zu whole, %zu corner, %zu edge, %zu face; "
+                 "refined %zu cells at the surface, %zu more to balance, %zu more where no template fits\n",
+                 per_level.c_str(), s.whole, s.corner, s.edge, s.face, s.refined_by_criterion, s.refined_for_balance,
+                 s.refined_for_templates);
+    return std::move(o.mesh);
+  }
   const HexMesh in = read_mesh(a.input).mesh;
   if (a.kind == "relabel") return relabel(in, a.seed);
   if (a.kind == "perturb") return perturb(in, a.amplitude, a.seed);
@@ -327,6 +346,24 @@ Command add_generate_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   output(tet);
+
+  auto* oct = cmd->add_subcommand("octree",
+                                  "A box around a closed surface, its cells refined by thirds where they meet the "
+                                  "surface, balanced and made conformal with transition templates");
+  oct->add_option("--shape", a->shape, "Built-in surface")
+      ->check(CLI::IsMember({"sphere", "ellipsoid", "torus", "box-hole"}))
+      ->capture_default_str();
+  oct->add_option("--surface", a->surface, "A surface file instead (.off, .obj, .stl, read with CGAL)");
+  oct->add_option("--levels", a->octree_levels, "Refinement levels (each cuts a cell into 3 x 3 x 3)")
+      ->check(CLI::Range(0u, kMaxOctreeLevels))
+      ->capture_default_str();
+  oct->add_option("--resolution", a->octree_resolution, "Level-0 cells along the box's longest side")
+      ->check(CLI::Range(1u, 1024u))
+      ->capture_default_str();
+  oct->add_option("--margin", a->octree_margin, "Room around the surface, as a fraction of its longest side")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  output(oct);
 
   auto* sweep = cmd->add_subcommand("sweep",
                                     "Sweep a quad surface (--base disk|annulus|fan|square or --quads FILE) along a "

@@ -12,6 +12,7 @@
 #include "generators/dice.h"
 #include "generators/extrude.h"
 #include "generators/grid.h"
+#include "generators/octree.h"
 #include "generators/perturb.h"
 #include "generators/pillow.h"
 #include "generators/relabel.h"
@@ -63,6 +64,22 @@ const char* shape_name(TetShape s) {
   return "?";
 }
 
+// " x,y,z; x,y,z" (empty for no voxel).
+std::string voxel_list(const std::vector<Voxel>& voxels) {
+  std::string s;
+  for (const Voxel& v : voxels) {
+    s += " ";
+    s += std::to_string(v[0]);
+    s += ",";
+    s += std::to_string(v[1]);
+    s += ",";
+    s += std::to_string(v[2]);
+    s += ";";
+  }
+  if (!s.empty()) s.pop_back();
+  return s;
+}
+
 bool mesh_valid(const HexMesh& m) {
   const Topology topo = Topology::build(m);
   if (!topo.is_manifold()) return false;
@@ -99,6 +116,16 @@ HexMesh build_base(const MeshRecipe& r) {
       return revolve_square(r.size[0], r.size[1], r.size[2]);
     case BaseKind::kFan:
       return extrude(polygon_fan(r.size[0]), r.size[1]);
+    case BaseKind::kOctree: {
+      OctreeBox box;
+      box.cells = {r.size[0], r.size[1], r.size[2]};
+      const auto refined = [&](const std::array<double, 3>& lo, const std::array<double, 3>&, std::uint32_t) {
+        const Voxel cell{static_cast<std::int32_t>(lo[0]), static_cast<std::int32_t>(lo[1]),
+                         static_cast<std::int32_t>(lo[2])};
+        return std::find(r.voxels.begin(), r.voxels.end(), cell) != r.voxels.end();
+      };
+      return octree_mesh(box, 1, refined).mesh;
+    }
   }
   throw std::invalid_argument("unknown base kind");
 }
@@ -167,16 +194,7 @@ std::string describe(const MeshRecipe& r) {
       s = "polycube subdiv ";
       s += n(r.subdivisions);
       s += " voxels";
-      for (const Voxel& v : r.voxels) {
-        s += " ";
-        s += std::to_string(v[0]);
-        s += ",";
-        s += std::to_string(v[1]);
-        s += ",";
-        s += std::to_string(v[2]);
-        s += ";";
-      }
-      if (!r.voxels.empty()) s.pop_back();
+      s += voxel_list(r.voxels);
       break;
     case BaseKind::kTetsplit:
       s = "tetsplit ";
@@ -198,6 +216,16 @@ std::string describe(const MeshRecipe& r) {
       s += n(r.size[0]);
       s += " layers ";
       s += n(r.size[1]);
+      break;
+    case BaseKind::kOctree:
+      s = "octree ";
+      s += n(r.size[0]);
+      s += "x";
+      s += n(r.size[1]);
+      s += "x";
+      s += n(r.size[2]);
+      s += " refined";
+      s += voxel_list(r.voxels);
       break;
   }
   for (const MeshOp& op : r.ops) {
@@ -260,9 +288,9 @@ bool polycube_is_manifold(const std::vector<Voxel>& voxels) {
 MeshRecipe random_recipe(SplitMix64& rng, const RecipeLimits& limits) {
   const double s = std::clamp(limits.scale, 0.0, 1.0);
   MeshRecipe r;
-  const std::uint32_t kinds = limits.allow_tetsplit ? 5 : 4;
-  static constexpr BaseKind order[5] = {BaseKind::kGrid, BaseKind::kPolycube, BaseKind::kRevolve, BaseKind::kFan,
-                                        BaseKind::kTetsplit};
+  const std::uint32_t kinds = limits.allow_tetsplit ? 6 : 5;
+  static constexpr BaseKind order[6] = {BaseKind::kGrid, BaseKind::kPolycube, BaseKind::kRevolve,
+                                        BaseKind::kFan,  BaseKind::kOctree,   BaseKind::kTetsplit};
   r.base = limits.only ? *limits.only : order[rng.below(kinds)];
   switch (r.base) {
     case BaseKind::kGrid:
@@ -297,6 +325,16 @@ MeshRecipe random_recipe(SplitMix64& rng, const RecipeLimits& limits) {
       r.size[1] = scaled(rng, 1, 3, s);
       r.size[2] = 1;
       break;
+    case BaseKind::kOctree: {
+      for (auto& x : r.size) x = scaled(rng, 1, 3, s);
+      const std::uint32_t target = scaled(rng, 1, 3, s);
+      for (std::uint32_t i = 0; i < target; ++i) {
+        const Voxel c{static_cast<std::int32_t>(rng.below(r.size[0])), static_cast<std::int32_t>(rng.below(r.size[1])),
+                      static_cast<std::int32_t>(rng.below(r.size[2]))};
+        if (std::find(r.voxels.begin(), r.voxels.end(), c) == r.voxels.end()) r.voxels.push_back(c);
+      }
+      break;
+    }
   }
   const std::uint32_t ops = scaled(rng, 0, limits.max_ops, s);
   for (std::uint32_t i = 0; i < ops; ++i) {
@@ -337,10 +375,12 @@ int kind_rank(BaseKind k) {
       return 2;
     case BaseKind::kRevolve:
       return 3;
-    case BaseKind::kTetsplit:
+    case BaseKind::kOctree:
       return 4;
+    case BaseKind::kTetsplit:
+      return 5;
   }
-  return 5;
+  return 6;
 }
 
 MeshRecipe smallest_base(BaseKind k) {
@@ -356,6 +396,9 @@ MeshRecipe smallest_base(BaseKind k) {
     case BaseKind::kRevolve:
       r.size[1] = 3;
       r.size[2] = 0;
+      break;
+    case BaseKind::kOctree:
+      r.voxels = {{0, 0, 0}};
       break;
     default:
       break;
@@ -376,6 +419,9 @@ std::uint64_t weight(const MeshRecipe& r) {
       break;
     case BaseKind::kPolycube:
       w += 8 * r.voxels.size() + r.subdivisions;
+      break;
+    case BaseKind::kOctree:
+      w += r.size[0] + r.size[1] + r.size[2] + 8 * r.voxels.size();
       break;
     case BaseKind::kTetsplit:
       w += static_cast<std::uint64_t>(r.shape) + r.level + (r.quality ? 1 : 0);
@@ -401,7 +447,7 @@ std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
     push(c);
   }
   // The smallest base of each simpler kind, with the same operations.
-  for (BaseKind k : {BaseKind::kGrid, BaseKind::kPolycube, BaseKind::kFan, BaseKind::kRevolve}) {
+  for (BaseKind k : {BaseKind::kGrid, BaseKind::kPolycube, BaseKind::kFan, BaseKind::kRevolve, BaseKind::kOctree}) {
     if (kind_rank(k) >= kind_rank(r.base)) continue;
     MeshRecipe c = smallest_base(k);
     c.ops = r.ops;
@@ -474,6 +520,23 @@ std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
         MeshRecipe c = r;
         c.size[2] = r.size[2] - 1;
         push(c);
+      }
+      break;
+    case BaseKind::kOctree:
+      // Fewer refined cells (at least one), then a smaller grid that still holds them.
+      for (std::size_t i = r.voxels.size(); i-- > 0 && r.voxels.size() > 1;) {
+        MeshRecipe c = r;
+        c.voxels.erase(c.voxels.begin() + static_cast<std::ptrdiff_t>(i));
+        push(c);
+      }
+      for (int a = 0; a < 3; ++a) {
+        std::int32_t used = 0;
+        for (const Voxel& v : r.voxels) used = std::max(used, v[a] + 1);
+        if (r.size[a] > static_cast<std::uint32_t>(used)) {
+          MeshRecipe c = r;
+          c.size[a] = static_cast<std::uint32_t>(used);
+          push(c);
+        }
       }
       break;
     case BaseKind::kFan:

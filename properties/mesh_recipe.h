@@ -1,5 +1,5 @@
 // Random hex meshes as shrinkable recipes: a base mesh from one of the generators (grid,
-// polycube, tet-split, revolved square, extruded fan) followed by a short list of operations
+// polycube, tet-split, revolved square, extruded fan, octree) followed by a short list of operations
 // (pillow, dice, relabel, perturb, mirror). A recipe is small, printable and rebuilt exactly, so
 // the property suite (through RapidCheck, properties/mesh_gen.h), `hexproof crosscheck` and
 // `hexproof fuzz` all draw, print and shrink meshes the same way.
@@ -21,7 +21,7 @@ namespace hexproof::properties {
 // and of the operation laws).
 std::vector<std::uint8_t> hex_ball(const Topology& topo, std::uint32_t start, std::uint32_t radius);
 
-enum class BaseKind { kGrid, kPolycube, kTetsplit, kRevolve, kFan };
+enum class BaseKind { kGrid, kPolycube, kTetsplit, kRevolve, kFan, kOctree };
 
 // Built-in closed surfaces for tet-splits, in increasing size at level 0.
 enum class TetShape { kSphere, kEllipsoid, kTorus, kBoxHole };
@@ -47,7 +47,8 @@ struct MeshRecipe {
   // kGrid: nx, ny, nz; kRevolve: cross-section m, steps, quarter turns; kFan: k, layers, unused.
   std::uint32_t size[3] = {1, 1, 1};
   // kPolycube: the voxels (the first at the origin, each later one a face neighbour of an
-  // earlier one) and the subdivision.
+  // earlier one) and the subdivision. kOctree: a grid of size[0] x size[1] x size[2] cells, the
+  // cells listed in `voxels` refined once, the others given transition templates.
   std::vector<Voxel> voxels;
   std::uint32_t subdivisions = 1;
   // kTetsplit: the shape, its refinement level (0 or 1) and whether TetGen refines for quality.

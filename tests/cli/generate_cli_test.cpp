@@ -1,4 +1,4 @@
-// `hexproof generate` options for quad-surface sweeps, pillow regions and smoothing, and cut:
+// `hexproof generate` options for quad-surface sweeps, pillow regions and smoothing, cut and octree:
 // exit codes, messages, determinism, and that every mesh written validates.
 #include <gtest/gtest.h>
 
@@ -147,6 +147,20 @@ TEST(GenerateCli, CutCapturesASphere) {
   EXPECT_GT(read_mesh(temp("cut.3.mesh")).mesh.hex_count(), 216u);
   const CliResult none = run_cli("generate cut " + grid + " --surface /nonexistent.off -o " + temp("cut.4.mesh"));
   EXPECT_EQ(none.exit_code, 2);
+}
+
+TEST(GenerateCli, OctreeAroundBuiltInAndUserSurfaces) {
+  generates_valid("octree --shape torus --levels 2 --resolution 4", "octree_torus");
+  generates_valid("octree --shape sphere --levels 1 --resolution 6 --margin 0.5", "octree_sphere");
+  const CliResult r = run_cli("generate octree --shape box-hole --levels 1 -o " + temp("octree.box.mesh"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("leaves per level"), std::string::npos) << r.output;
+  // A user surface: a tetrahedron in OFF.
+  const auto off = testing::write_temp("cli_tet.off",
+                                       "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  generates_valid("octree --surface " + off.string() + " --levels 2 --resolution 3", "octree_tet");
+  EXPECT_EQ(run_cli("generate octree --levels 9 -o " + temp("octree.bad.mesh")).exit_code, 2);
+  EXPECT_EQ(run_cli("generate octree --surface /nonexistent.off -o " + temp("octree.none.mesh")).exit_code, 2);
 }
 
 }  // namespace

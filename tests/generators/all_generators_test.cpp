@@ -14,6 +14,7 @@
 #include "generators/extrude.h"
 #include "generators/graft.h"
 #include "generators/grid.h"
+#include "generators/octree.h"
 #include "generators/perturb.h"
 #include "generators/pillow.h"
 #include "generators/polycube.h"
@@ -63,6 +64,13 @@ std::vector<std::pair<std::string, HexMesh>> bases(std::uint64_t seed) {
   out.emplace_back("polycube", make_polycube(random_voxels(static_cast<std::uint32_t>(3 + rng.below(8)), seed), 1));
   out.emplace_back("revolve", revolve_square(1 + static_cast<std::uint32_t>(rng.below(2)), 6, seed % 3));
   out.emplace_back("fan", extrude(polygon_fan(3 + static_cast<std::uint32_t>(rng.below(4))), 2));
+  // An octree block: one refined corner cell and the transition templates around it.
+  OctreeBox box;
+  box.cells = {2, 1 + static_cast<std::uint32_t>(rng.below(2)), 1 + static_cast<std::uint32_t>(rng.below(2))};
+  out.emplace_back(
+      "octree", octree_mesh(box, 1, [](const std::array<double, 3>& lo, const std::array<double, 3>&, std::uint32_t) {
+                  return lo[0] + lo[1] + lo[2] == 0;
+                }).mesh);
   return out;
 }
 
@@ -103,6 +111,12 @@ TEST(AllGenerators, FromScratchAreValidAndDeterministic) {
     check("revolve square twist", [&] { return sweep(place_for_revolve(builtin_quads("square", 2), 2.0), quarter); });
   }
   check("tetsplit sphere", [] { return tetsplit(sphere_surface(1)); });
+  for (std::uint32_t levels = 0; levels <= 2; ++levels) {
+    check("octree sphere", [&] { return octree_around_surface(sphere_surface(1), {levels, 3, 0.3}).mesh; });
+    check("octree torus", [&] {
+      return octree_around_surface(torus_surface(2.0, 0.75, 12, 6), {levels, 4, 0.2}).mesh;
+    });
+  }
   check("tetsplit torus", [] { return tetsplit(torus_surface(2.0, 0.75, 12, 6)); });
 }
 

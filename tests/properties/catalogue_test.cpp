@@ -48,6 +48,9 @@ RC_GTEST_PROP(MeshProperties, HoldOnRandomRevolvedSquares, ()) {
 RC_GTEST_PROP(MeshProperties, HoldOnRandomExtrudedFans, ()) {
   mesh_properties_hold(*properties::mesh_recipes_of(BaseKind::kFan));
 }
+RC_GTEST_PROP(MeshProperties, HoldOnRandomOctreeBlocks, ()) {
+  mesh_properties_hold(*properties::mesh_recipes_of(BaseKind::kOctree));
+}
 // The same under the xu2018-code profile (the metric group changes its bounds).
 RC_GTEST_PROP(MeshProperties, HoldOnRandomMeshesInTheXu2018Profile, ()) {
   const auto recipe = *properties::mesh_recipes();

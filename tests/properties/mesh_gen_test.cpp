@@ -57,7 +57,7 @@ TEST(MeshRecipes, EveryBaseKindIsDrawn) {
   SplitMix64 rng(1);
   std::set<int> kinds;
   for (int i = 0; i < 100; ++i) kinds.insert(static_cast<int>(properties::random_recipe(rng).base));
-  EXPECT_EQ(kinds.size(), 5u);
+  EXPECT_EQ(kinds.size(), 6u);
 }
 
 TEST(MeshRecipes, TouchingVoxelsAreNotManifold) {
