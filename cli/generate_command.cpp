@@ -50,7 +50,7 @@ struct GenerateArgs {
   bool angle_given = false;
   // pillow regions, smoothing, cut
   std::string box, sphere;
-  int smooth = 0, cut_smooth = 2;
+  int smooth = 0, cut_smooth = 2, cut_layers = 2;
   double inset = 0.25;
 };
 
@@ -252,13 +252,15 @@ HexMesh make(const GenerateArgs& a) {
     CutOptions o;
     o.inset = a.inset;
     o.smooth_passes = a.cut_smooth;
+    o.layers = a.cut_layers;
     CutResult r = cut(in, read_surface(a.surface), o);
     std::fprintf(stderr,
-                 "hexproof: cut: %zu hexes inside, %zu interface quads (new hexes), %zu interface vertices: %zu "
-                 "on the surface, %zu part of the way, %zu not moved (a move would invert a hex), %zu kept on the "
-                 "mesh boundary\n",
-                 r.shrink_hexes, r.interface_quads, r.interface_vertices, r.projected, r.partly_projected,
-                 r.not_projected, r.on_mesh_boundary);
+                 "hexproof: cut: %zu hexes inside, %zu interface quads, %d-sheet form, %zu new hexes, %zu %s "
+                 "vertices: %zu on the surface, %zu part of the way, %zu not moved (a move would invert a hex), %zu "
+                 "kept on the mesh boundary\n",
+                 r.shrink_hexes, r.interface_quads, o.layers, r.mesh.hex_count() - in.hex_count(), r.interface_vertices,
+                 o.layers == 2 ? "middle" : "interface", r.projected, r.partly_projected, r.not_projected,
+                 r.on_mesh_boundary);
     require_valid(r.mesh, "cut");
     return std::move(r.mesh);
   }
@@ -412,11 +414,17 @@ Command add_generate_command(CLI::App& app) {
       ->capture_default_str();
   output(gra);
 
-  auto* cutc = cmd->add_subcommand("cut",
-                                   "Capture a closed triangle surface with a new sheet: pillow the hexes inside it, "
-                                   "then move the interface vertices onto it (seed 001, mesh cutting)");
+  auto* cutc =
+      cmd->add_subcommand("cut",
+                          "Capture a closed triangle surface with new sheets: pillow the hexes inside it, "
+                          "dice it into two sheets and move the quads between them onto it (seed 001, mesh cutting)");
   input(cutc);
   cutc->add_option("--surface", a->surface, "Closed surface (.off, .obj, .stl, read with CGAL)")->required();
+  cutc->add_option("--layers", a->cut_layers,
+                   "New sheets: 2 dices the pillow and puts the quads between the two sheets on the surface, "
+                   "1 puts the pillow's outer quads there")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   cutc->add_option("--smooth", a->cut_smooth, "Laplacian passes over the new inner vertices afterwards")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();

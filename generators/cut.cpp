@@ -8,11 +8,19 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <iterator>
+#include <span>
 #include <stdexcept>
+#include <string>
 
+#include "generators/dice.h"
 #include "generators/pillow.h"
 #include "generators/shrink_set.h"
 #include "generators/smooth.h"
+#include "reference/dual/fine_dual.h"
+#include "reference/mesh/reference_cell.h"
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
 
@@ -24,6 +32,118 @@ using Point = Kernel::Point_3;
 using Surface = CGAL::Surface_mesh<Point>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Surface>>>;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+struct Vec {
+  double x, y, z;
+};
+Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec operator*(double s, Vec a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec unit(Vec a) {
+  const double len = std::sqrt(dot(a, a));
+  return len > 0 ? (1.0 / len) * a : Vec{0, 0, 0};
+}
+Vec at(const std::vector<double>& coords, std::uint32_t v) {
+  return {coords[3 * std::size_t{v}], coords[3 * std::size_t{v} + 1], coords[3 * std::size_t{v} + 2]};
+}
+Vec at(const HexMesh& mesh, std::uint32_t v) { return at(mesh.coords, v); }
+void put(HexMesh& mesh, std::uint32_t v, Vec p) {
+  mesh.coords[3 * std::size_t{v}] = p.x;
+  mesh.coords[3 * std::size_t{v} + 1] = p.y;
+  mesh.coords[3 * std::size_t{v} + 2] = p.z;
+}
+
+// Gaps (times the interface vertex's shortest edge) tried, widest first, between the surface
+// and the interface vertex outside it, and between the surface and the inner copy inside it.
+constexpr double kGapFractions[] = {0.25, 0.125, 0.0625, 0.03125, 0.015625, 0.0078125};
+
+// The vertices that move together for one interface vertex: the one that goes onto the
+// surface (the interface vertex itself with one sheet, the middle vertex with two), the
+// interface vertex and its inner copy.
+struct Column {
+  std::uint32_t surface_vertex = kNone, outer = kNone, inner = kNone;
+  Vec surface_point{};
+  Vec normal{};     // of the surface triangle there, turned out of the shrink set
+  double edge = 0;  // shortest edge at the interface vertex in the input mesh
+  std::array<std::uint32_t, 3> members{};
+  std::span<const std::uint32_t> vertices(int layers) const {
+    return layers == 1 ? std::span<const std::uint32_t>(members.data(), 2)
+                       : std::span<const std::uint32_t>(members.data(), 3);
+  }
+};
+
+double shortest_edge(const HexMesh& mesh, const Topology& topo, std::uint32_t v) {
+  double shortest = 1e300;
+  for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) {
+    const auto hv = mesh.hex(HexId(h));
+    for (int c = 0; c < 8; ++c) {
+      if (hv[c] != v) continue;
+      for (auto n : cell::kCornerNeighbours[c]) {
+        const Vec d = at(mesh, hv[n]) - at(mesh, v);
+        shortest = std::min(shortest, std::sqrt(dot(d, d)));
+      }
+    }
+  }
+  return shortest;
+}
+
+// Flags (FineDual numbering) of the sheets made by the pillow: those of the edges from an
+// interface vertex to its inner copy. Several when the interface has several pieces.
+std::vector<std::uint8_t> pillow_sheets(const HexMesh& pillowed, const std::vector<std::uint32_t>& copy_of) {
+  const Topology topo = Topology::build(pillowed);
+  const FineDual dual = FineDual::build(topo);
+  std::vector<std::uint8_t> flags(dual.sheet_count(), 0);
+  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
+    const auto ends = topo.edge_vertices(EdgeId(e));
+    const std::uint32_t a = ends[0].value, b = ends[1].value;
+    if ((a < copy_of.size() && copy_of[a] == b) || (b < copy_of.size() && copy_of[b] == a)) {
+      flags[dual.sheet_of_edge(EdgeId(e))] = 1;
+    }
+  }
+  return flags;
+}
+
+// For each interface vertex v of the diced mesh, the vertex dice put on the old edge
+// v-copy_of[v]: the one new vertex (id >= pillowed_vertices, dice appends) joined by an edge
+// to both v and its copy. Found through the hexes, not through dice's numbering.
+std::vector<std::uint32_t> middles(const HexMesh& diced, const Topology& topo,
+                                   const std::vector<std::uint32_t>& copy_of, std::size_t pillowed_vertices) {
+  std::vector<std::uint32_t> middle_of(copy_of.size(), kNone);
+  std::vector<std::uint32_t> near_v, near_copy;
+  auto new_neighbours = [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
+    out.clear();
+    for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) {
+      const auto hv = diced.hex(HexId(h));
+      for (int c = 0; c < 8; ++c) {
+        if (hv[c] != v) continue;
+        for (auto n : cell::kCornerNeighbours[c]) {
+          if (hv[n] >= pillowed_vertices) out.push_back(hv[n]);
+        }
+      }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  };
+  for (std::uint32_t v = 0; v < copy_of.size(); ++v) {
+    if (copy_of[v] == kNone) continue;
+    new_neighbours(v, near_v);
+    new_neighbours(copy_of[v], near_copy);
+    std::uint32_t found = kNone;
+    std::size_t count = 0;
+    for (std::uint32_t w : near_v) {
+      if (std::binary_search(near_copy.begin(), near_copy.end(), w)) {
+        found = w;
+        ++count;
+      }
+    }
+    if (count != 1)
+      throw std::logic_error("cut: the diced pillow edge at vertex " + std::to_string(v) +
+                             " has no single middle vertex");
+    middle_of[v] = found;
+  }
+  return middle_of;
+}
 
 Surface to_cgal(const TriangleSurface& s) {
   Surface m;
@@ -56,6 +176,7 @@ std::vector<std::uint8_t> hexes_inside_surface(const HexMesh& mesh, const Triang
 }
 
 CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOptions& options) {
+  if (options.layers != 1 && options.layers != 2) throw std::invalid_argument("cut: layers must be 1 or 2");
   const Surface s = to_cgal(surface);
   const std::vector<std::uint8_t> shrink = hexes_inside_surface(mesh, surface);
   CutResult r;
@@ -68,20 +189,22 @@ CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOpti
 
   std::vector<std::uint32_t> copy_of;
   r.mesh = pillow(mesh, shrink, {false, options.inset, 0}, &copy_of);
-  HexMesh& out = r.mesh;
-  const std::size_t nv = mesh.vertex_count();
-
-  // Each inner copy keeps the offset from its vertex that pillow gave it.
-  std::vector<double> offset(3 * nv, 0.0);
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    if (copy_of[v] == kNone) continue;
-    for (int k = 0; k < 3; ++k)
-      offset[3 * v + k] = out.coords[3 * std::size_t{copy_of[v]} + k] - mesh.coords[3 * v + k];
+  const std::size_t nv = mesh.vertex_count(), pillowed_vertices = r.mesh.vertex_count();
+  std::vector<std::uint32_t> middle_of;  // interface vertex -> vertex between the two new sheets
+  if (options.layers == 2) {
+    r.mesh = dice(r.mesh, 2, pillow_sheets(r.mesh, copy_of));
   }
+  HexMesh& out = r.mesh;
+  const Topology topo = Topology::build(out);
+  if (options.layers == 2) middle_of = middles(out, topo, copy_of, pillowed_vertices);
+
   Tree tree(faces(s).first, faces(s).second, s);
   tree.accelerate_distance_queries();
-  std::vector<std::uint32_t> movers;  // interface vertices off the mesh boundary, increasing id
-  std::vector<double> target(3 * nv, 0.0), t(nv, 0.0);
+  // One column per interface vertex off the mesh boundary: the vertices that move together.
+  // One sheet: the interface vertex onto the surface, its inner copy keeping its offset. Two
+  // sheets: the middle vertex onto the surface, the interface vertex and its inner copy pushed
+  // (along the surface normal) to stay a gap outside and inside the surface.
+  std::vector<Column> columns;
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (copy_of[v] == kNone) continue;
     ++r.interface_vertices;
@@ -89,57 +212,93 @@ CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOpti
       ++r.on_mesh_boundary;
       continue;
     }
-    const Point q = tree.closest_point(Point(mesh.coords[3 * v], mesh.coords[3 * v + 1], mesh.coords[3 * v + 2]));
-    target[3 * v] = q.x();
-    target[3 * v + 1] = q.y();
-    target[3 * v + 2] = q.z();
-    t[v] = 1.0;
-    movers.push_back(v);
+    Column c;
+    c.surface_vertex = options.layers == 1 ? v : middle_of[v];
+    c.outer = v;
+    c.inner = copy_of[v];
+    c.members = {c.surface_vertex, c.outer, c.inner};
+    if (options.layers == 1) c.members = {v, copy_of[v], kNone};
+    const Vec p = at(out, c.surface_vertex);
+    const auto [q, face] = tree.closest_point_and_primitive(Point(p.x, p.y, p.z));
+    c.surface_point = {q.x(), q.y(), q.z()};
+    // The surface may be oriented either way: the pillow direction tells outside from inside.
+    const auto h = s.halfedge(face);
+    const Point a = s.point(s.source(h)), b = s.point(s.target(h)), d = s.point(s.target(s.next(h)));
+    const Kernel::Vector_3 fn = CGAL::cross_product(b - a, d - a);
+    const Vec pillow_dir = at(out, v) - at(out, copy_of[v]);
+    const Vec n = unit({fn.x(), fn.y(), fn.z()});
+    c.normal = dot(n, pillow_dir) < 0 ? -1.0 * n : n;
+    c.edge = shortest_edge(mesh, before, v);
+    columns.push_back(c);
   }
-  auto place = [&](std::uint32_t v) {
-    for (int k = 0; k < 3; ++k) {
-      const double p = mesh.coords[3 * v + k] + t[v] * (target[3 * v + k] - mesh.coords[3 * v + k]);
-      out.coords[3 * v + k] = p;
-      out.coords[3 * std::size_t{copy_of[v]} + k] = p + offset[3 * v + k];
+  const std::size_t gaps = options.layers == 1 ? 1 : std::size(kGapFractions);
+  std::vector<double> start(out.coords);
+  // Position of every vertex of column i for move fraction t and gap choice g.
+  auto place = [&](const Column& c, double t, std::size_t g) {
+    const Vec q = c.surface_point, v0 = at(start, c.outer), c0 = at(start, c.inner);
+    if (options.layers == 1) {
+      const Vec moved = v0 + t * (q - v0);
+      put(out, c.outer, moved);
+      put(out, c.inner, moved + (c0 - v0));
+      return;
     }
+    const Vec m0 = at(start, c.surface_vertex);
+    const Vec n = c.normal;
+    const double gap = kGapFractions[g] * c.edge;
+    const Vec v1 = v0 + std::max(0.0, gap - dot(v0 - q, n)) * n;
+    const Vec c1 = c0 - std::max(0.0, gap - dot(q - c0, n)) * n;
+    put(out, c.surface_vertex, m0 + t * (q - m0));
+    put(out, c.outer, v0 + t * (v1 - v0));
+    put(out, c.inner, c0 + t * (c1 - c0));
   };
-  const Topology topo = Topology::build(out);
-  // Hexes touched by a move (at a mover or its inner copy), each once.
+  std::vector<double> t(columns.size(), 1.0);
+  std::vector<std::size_t> gap(columns.size(), 0);
+  // Hexes touched by a move, each once, and the column of each moving vertex.
+  std::vector<std::uint32_t> column_of(out.vertex_count(), kNone);
   std::vector<std::uint32_t> touched;
-  for (std::uint32_t v : movers) {
-    for (std::uint32_t w : {v, copy_of[v]}) {
+  for (std::uint32_t i = 0; i < columns.size(); ++i) {
+    for (std::uint32_t w : columns[i].vertices(options.layers)) {
+      column_of[w] = i;
       for (std::uint32_t h : topo.vertex_hexes(VertexId(w))) touched.push_back(h);
     }
   }
   std::sort(touched.begin(), touched.end());
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  std::vector<std::uint32_t> mover_of(out.vertex_count(), kNone);  // mover (or its copy) -> mover
-  for (std::uint32_t v : movers) mover_of[v] = mover_of[copy_of[v]] = v;
 
+  // A failing hex first narrows the gap of its columns (two sheets), then halves their moves,
+  // and after backoff_rounds halvings drops them.
+  const int rounds = options.backoff_rounds + static_cast<int>(gaps) - 1;
   for (int round = 0;; ++round) {
-    for (std::uint32_t v : movers) place(v);
+    for (std::uint32_t i = 0; i < columns.size(); ++i) place(columns[i], t[i], gap[i]);
     bool any_bad = false;
     for (std::uint32_t h : touched) {
       if (hex_geometry(hex_points(out, HexId(h))).scaled_jacobian > 0) continue;
       any_bad = true;
       for (std::uint32_t w : out.hex(HexId(h))) {
-        const std::uint32_t v = mover_of[w];
-        if (v != kNone) t[v] = round + 1 >= options.backoff_rounds ? 0.0 : t[v] * 0.5;
+        const std::uint32_t i = column_of[w];
+        if (i == kNone) continue;
+        if (gap[i] + 1 < gaps) {
+          ++gap[i];
+        } else {
+          t[i] = round + 1 >= rounds ? 0.0 : t[i] * 0.5;
+        }
       }
     }
     if (!any_bad) break;
-    if (round > options.backoff_rounds) {
+    if (round > rounds) {
       // Every failing move has been dropped: the pillow's own geometry is all that is left.
       throw std::logic_error("cut: hexes stay inverted with every move undone");
     }
   }
   // The halving above is coarse (every corner of a failing hex backs off); grow each move back
-  // on its own, greedily in vertex order, to the largest fraction its hexes allow. Where three
-  // interface quads meet at a re-entrant corner of the shrink set, the outside hex there would
-  // have three faces on the smooth surface, so full moves are impossible for some vertices.
+  // on its own, greedily in column order, to the largest fraction (then the widest gap) its
+  // hexes allow. With one sheet, where interface quads meet at a re-entrant edge or corner of
+  // the shrink set, the outside hex there would have two or three faces on the smooth surface,
+  // so full moves are impossible for some vertices; with two sheets the outer layer takes that
+  // bend and the interface vertex only needs room a gap outside the surface.
   static constexpr double kFractions[] = {1.0, 0.875, 0.75, 0.625, 0.5, 0.375, 0.25, 0.125};
-  auto positive_at = [&](std::uint32_t v) {
-    for (std::uint32_t w : {v, copy_of[v]}) {
+  auto positive_at = [&](const Column& c) {
+    for (std::uint32_t w : c.vertices(options.layers)) {
       for (std::uint32_t h : topo.vertex_hexes(VertexId(w))) {
         if (!(hex_geometry(hex_points(out, HexId(h))).scaled_jacobian > 0)) return false;
       }
@@ -147,31 +306,41 @@ CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOpti
     return true;
   };
   for (int pass = 0; pass < 2; ++pass) {
-    for (std::uint32_t v : movers) {
-      const double was = t[v];
+    for (std::uint32_t i = 0; i < columns.size(); ++i) {
+      const double was_t = t[i];
+      const std::size_t was_gap = gap[i];
+      bool found = false;
       for (double f : kFractions) {
-        if (f <= was) break;
-        t[v] = f;
-        place(v);
-        if (positive_at(v)) break;
-        t[v] = was;
+        if (f < was_t) break;
+        for (std::size_t g = 0; g < gaps && !found; ++g) {
+          if (f == was_t && g >= was_gap) break;  // not better than what it has
+          place(columns[i], f, g);
+          if (positive_at(columns[i])) {
+            t[i] = f;
+            gap[i] = g;
+            found = true;
+          }
+        }
+        if (found) break;
       }
-      place(v);
+      place(columns[i], t[i], gap[i]);
     }
   }
-  for (std::uint32_t v : movers) {
-    if (t[v] == 1.0) {
+  for (std::uint32_t i = 0; i < columns.size(); ++i) {
+    if (t[i] == 1.0) {
       ++r.projected;
-      r.projected_vertices.push_back(v);
-    } else if (t[v] > 0) {
+      r.projected_vertices.push_back(columns[i].surface_vertex);
+    } else if (t[i] > 0) {
       ++r.partly_projected;
     } else {
       ++r.not_projected;
     }
   }
   if (options.smooth_passes > 0) {
+    // Only the inner copies: the middle vertices are on the surface, the interface vertices
+    // belong to the rest of the mesh.
     std::vector<std::uint32_t> inner;
-    for (auto v = static_cast<std::uint32_t>(nv); v < out.vertex_count(); ++v) {
+    for (auto v = static_cast<std::uint32_t>(nv); v < pillowed_vertices; ++v) {
       if (!topo.vertex_on_boundary(VertexId(v))) inner.push_back(v);
     }
     smooth_vertices(out, topo, inner, options.smooth_passes);

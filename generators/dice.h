@@ -2,7 +2,8 @@
 // diced sheet crosses is cut into k layers across that sheet; a hex crossed by diced sheets
 // along several axes is cut along each. New points lie on the edges, faces and interiors of
 // the old hexes (linear, bilinear, trilinear), so the result conforms and keeps the geometry.
-// Dicing every sheet k times multiplies the hex count by k^3.
+// Dicing every sheet k times multiplies the hex count by k^3. The old vertices keep their ids
+// and coordinates; the new points are appended after them.
 #pragma once
 
 #include <cstdint>

@@ -143,8 +143,17 @@ TEST(GenerateCli, CutCapturesASphere) {
   const auto surface = testing::write_temp("cli_ico.off", off);
   generates_valid("cut " + grid + " --surface " + surface.string(), "cut");
   const CliResult r = run_cli("generate cut " + grid + " --surface " + surface.string() + " -o " + temp("cut.3.mesh"));
+  EXPECT_NE(r.output.find("middle vertices"), std::string::npos) << r.output;  // two sheets by default
   EXPECT_NE(r.output.find("on the surface"), std::string::npos) << r.output;
-  EXPECT_GT(read_mesh(temp("cut.3.mesh")).mesh.hex_count(), 216u);
+  const std::size_t two = read_mesh(temp("cut.3.mesh")).mesh.hex_count();
+  generates_valid("cut " + grid + " --surface " + surface.string() + " --layers 1", "cut_one");
+  const CliResult r1 =
+      run_cli("generate cut " + grid + " --surface " + surface.string() + " --layers 1 -o " + temp("cut.5.mesh"));
+  EXPECT_NE(r1.output.find("interface vertices"), std::string::npos) << r1.output;
+  const std::size_t one = read_mesh(temp("cut.5.mesh")).mesh.hex_count();
+  EXPECT_GT(one, 216u);
+  EXPECT_EQ(two - 216, 2 * (one - 216));  // two new hexes per interface quad
+  EXPECT_EQ(run_cli("generate cut " + grid + " --surface " + surface.string() + " --layers 3").exit_code, 2);
   const CliResult none = run_cli("generate cut " + grid + " --surface /nonexistent.off -o " + temp("cut.4.mesh"));
   EXPECT_EQ(none.exit_code, 2);
 }

@@ -163,6 +163,11 @@ TEST(AllGenerators, CutAndGraftAreValidAndDeterministic) {
     TriangleSurface ball = sphere_surface(2);
     for (std::size_t p = 0; p < ball.points.size(); ++p) ball.points[p] = c[p % 3] + r * ball.points[p];
     check("cut", [&] { return cut(g, ball).mesh; });
+    check("cut one sheet", [&] {
+      CutOptions o;
+      o.layers = 1;
+      return cut(g, ball, o).mesh;
+    });
     check("graft", [&] { return graft(g, hexes_under_boundary_ball(g, {c[0], c[1], 0.0}, r)); });
     check("pillow ball", [&] {
       PillowOptions o;
