@@ -97,6 +97,24 @@ TEST(Cut, OneSheetGridCutBySphere) {
   EXPECT_GT(p.x, 4.0);
 }
 
+// The domain keeps its shape: every boundary vertex of the cut 4^3 grid is still on a face of
+// the box (inner copies slide along it), and the old boundary vertices did not move.
+void expect_box_boundary_kept(const HexMesh& g, const HexMesh& cut_mesh, const Topology& t) {
+  for (std::uint32_t v = 0; v < cut_mesh.vertex_count(); ++v) {
+    if (!t.vertex_on_boundary(VertexId(v))) continue;
+    const Point3 p = cut_mesh.point(VertexId(v));
+    EXPECT_NEAR(std::min({p.x, 4 - p.x, p.y, 4 - p.y, p.z, 4 - p.z}), 0.0, 1e-12) << "vertex " << v;
+  }
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
+    const Point3 p = g.point(VertexId(v));
+    if (p.x == 0 || p.y == 0 || p.z == 0 || p.x == 4 || p.y == 4 || p.z == 4) {
+      EXPECT_EQ(cut_mesh.point(VertexId(v)).x, p.x);
+      EXPECT_EQ(cut_mesh.point(VertexId(v)).y, p.y);
+      EXPECT_EQ(cut_mesh.point(VertexId(v)).z, p.z);
+    }
+  }
+}
+
 // A sphere around a corner of the grid: the shrink set reaches the mesh boundary, where the
 // interface vertices stay (so the domain keeps its shape); the new sheet ends on the boundary.
 TEST(Cut, OneSheetSurfaceCrossingTheBoundary) {
@@ -106,21 +124,8 @@ TEST(Cut, OneSheetSurfaceCrossingTheBoundary) {
   EXPECT_EQ(sheets(r.mesh), sheets(g) + 1);
   const Topology t = Topology::build(r.mesh);
   EXPECT_TRUE(validate(r.mesh, t).valid());
-  // Inner copies of those vertices slide along the boundary: every boundary vertex of the
-  // result is still on a face of the box.
-  for (std::uint32_t v = 0; v < r.mesh.vertex_count(); ++v) {
-    if (!t.vertex_on_boundary(VertexId(v))) continue;
-    const Point3 p = r.mesh.point(VertexId(v));
-    EXPECT_NEAR(std::min({p.x, 4 - p.x, p.y, 4 - p.y, p.z, 4 - p.z}), 0.0, 1e-12) << "vertex " << v;
-  }
-  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
-    const Point3 p = g.point(VertexId(v));
-    if (p.x == 0 || p.y == 0 || p.z == 0 || p.x == 4 || p.y == 4 || p.z == 4) {
-      EXPECT_EQ(r.mesh.point(VertexId(v)).x, p.x);
-      EXPECT_EQ(r.mesh.point(VertexId(v)).y, p.y);
-      EXPECT_EQ(r.mesh.point(VertexId(v)).z, p.z);
-    }
-  }
+  // Inner copies of those vertices slide along the boundary.
+  expect_box_boundary_kept(g, r.mesh, t);
 }
 
 // The seed's form on the same input: the pillow diced into two sheets (one on each side of the
@@ -205,19 +210,7 @@ TEST(Cut, TwoSheetsSurfaceCrossingTheBoundary) {
     const Point3 p = r.mesh.point(VertexId(v));
     EXPECT_NEAR(std::hypot(p.x, p.y, p.z), 2.3, 0.03 * 2.3) << "vertex " << v;
   }
-  for (std::uint32_t v = 0; v < r.mesh.vertex_count(); ++v) {
-    if (!t.vertex_on_boundary(VertexId(v))) continue;
-    const Point3 p = r.mesh.point(VertexId(v));
-    EXPECT_NEAR(std::min({p.x, 4 - p.x, p.y, 4 - p.y, p.z, 4 - p.z}), 0.0, 1e-12) << "vertex " << v;
-  }
-  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
-    const Point3 p = g.point(VertexId(v));
-    if (p.x == 0 || p.y == 0 || p.z == 0 || p.x == 4 || p.y == 4 || p.z == 4) {
-      EXPECT_EQ(r.mesh.point(VertexId(v)).x, p.x);
-      EXPECT_EQ(r.mesh.point(VertexId(v)).y, p.y);
-      EXPECT_EQ(r.mesh.point(VertexId(v)).z, p.z);
-    }
-  }
+  expect_box_boundary_kept(g, r.mesh, t);
 }
 
 // Two disjoint spheres (one closed surface with two pieces): two pillow sheets, each diced.
