@@ -504,8 +504,24 @@ Command add_generate_command(CLI::App& app) {
       ->capture_default_str();
   output(mir);
 
+  // Every kind takes --seed, so that scripts can pass one to any of them; the kinds without
+  // randomness say so when given one rather than ignoring it silently.
+  for (CLI::App* sub : cmd->get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_option_no_throw("--seed") == nullptr) {
+      sub->add_option("--seed", a->seed, "Accepted for uniform scripts; this kind has no randomness");
+    }
+  }
+
   return {cmd, [a, cmd]() {
-            for (auto* sub : cmd->get_subcommands()) a->kind = sub->get_name();
+            for (auto* sub : cmd->get_subcommands()) {
+              a->kind = sub->get_name();
+              static const char* const kRandom[] = {"polycube", "relabel", "perturb"};
+              const bool random = std::find(std::begin(kRandom), std::end(kRandom), a->kind) != std::end(kRandom);
+              if (!random && sub->count("--seed") > 0) {
+                std::fprintf(stderr, "hexproof: note: %s has no randomness; --seed does not change its output\n",
+                             a->kind.c_str());
+              }
+            }
             if (a->kind == "pillow" && !a->all && a->hexes.empty() && a->box.empty() && a->sphere.empty())
               throw std::invalid_argument("pillow needs --all, --hexes, --box or --sphere");
             if (a->kind == "graft" && a->box.empty() && a->sphere.empty())

@@ -172,5 +172,24 @@ TEST(GenerateCli, OctreeAroundBuiltInAndUserSurfaces) {
   EXPECT_EQ(run_cli("generate octree --surface /nonexistent.off -o " + temp("octree.none.mesh")).exit_code, 2);
 }
 
+// Every kind takes --seed; the deterministic ones say that it changes nothing.
+TEST(GenerateCli, EveryKindTakesASeed) {
+  const CliResult with = run_cli("generate grid 2 1 1 --seed 7 -o " + temp("seed.grid.1.mesh"));
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  EXPECT_NE(with.output.find("grid has no randomness"), std::string::npos) << with.output;
+  const CliResult without = run_cli("generate grid 2 1 1 -o " + temp("seed.grid.2.mesh"));
+  ASSERT_EQ(without.exit_code, 0) << without.output;
+  EXPECT_EQ(without.output.find("no randomness"), std::string::npos) << without.output;
+  EXPECT_EQ(slurp(temp("seed.grid.1.mesh")), slurp(temp("seed.grid.2.mesh")));
+  for (const char* kind : {"tetsplit --shape sphere", "octree --levels 1", "sweep --fan 4"}) {
+    const CliResult r = run_cli(std::string("generate ") + kind + " --seed 3 -o " + temp("seed.other.mesh"));
+    EXPECT_EQ(r.exit_code, 0) << kind << ": " << r.output;
+  }
+  const CliResult relabel =
+      run_cli("generate relabel " + temp("seed.grid.1.mesh") + " --seed 3 -o " + temp("seed.rel.mesh"));
+  ASSERT_EQ(relabel.exit_code, 0) << relabel.output;
+  EXPECT_EQ(relabel.output.find("no randomness"), std::string::npos) << relabel.output;
+}
+
 }  // namespace
 }  // namespace hexproof
