@@ -191,6 +191,18 @@ std::size_t refine_for_templates(Tree& tree) {
   return added;
 }
 
+// Refuses trees whose leaves would not fit the mesh's id limits, before the memory for them is
+// spent (each refined cell becomes 27 leaves, and a leaf at most 22 hexes).
+void check_size(const Tree& tree) {
+  const Cell& base = tree.extent(0);
+  std::size_t cells = base[0] * base[1] * base[2];
+  for (std::uint32_t level = 0; level < tree.levels(); ++level) cells += 27 * tree.refined(level).size();
+  if (cells > kMaxOctreeLeaves) {
+    throw std::length_error("octree: more than " + std::to_string(kMaxOctreeLeaves) +
+                            " cells; use fewer levels or a coarser resolution");
+  }
+}
+
 }  // namespace
 
 OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineCriterion& refine) {
@@ -207,6 +219,10 @@ OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineC
       throw std::invalid_argument("octree: " + std::to_string(c) + " cells refined " + std::to_string(levels) +
                                   " times do not fit the 21-bit lattice; use fewer cells or levels");
     }
+  }
+  if (std::uint64_t{box.cells[0]} * box.cells[1] * box.cells[2] > kMaxOctreeLeaves) {
+    throw std::length_error("octree: more than " + std::to_string(kMaxOctreeLeaves) +
+                            " level-0 cells; use a coarser resolution");
   }
   const double step = box.cell / static_cast<double>(base_steps);
   auto steps_of = [&](std::uint32_t level) {  // lattice steps along a cell of `level`
@@ -232,9 +248,11 @@ OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineC
       if (refine(lo, hi, level)) refined.push_back(key);
     }
     st.refined_by_criterion += refined.size();
+    check_size(tree);
   }
   for (;;) {
     st.refined_for_balance += balance(tree);
+    check_size(tree);
     const std::size_t more = refine_for_templates(tree);
     if (more == 0) break;
     st.refined_for_templates += more;

@@ -46,12 +46,15 @@ struct OctreeMesh {
 };
 
 inline constexpr std::uint32_t kMaxOctreeLevels = 7;
+// Cells an octree may have (all levels): 8M cells make a few times 8M hexes at most, within
+// the mesh's id limits and a few GB of memory, and the criterion is asked at most 8M times.
+inline constexpr std::size_t kMaxOctreeLeaves = std::size_t{1} << 23;
 
 // Refines the box's cells `levels` times at most. Hexes come level by level, leaf by leaf in
 // (z, y, x) order, template by template; vertices by lattice position (z, then y, then x).
 // Throws std::invalid_argument when levels > kMaxOctreeLevels, the box is empty or its lattice
-// would not fit in 21 bits per axis, and std::length_error when the mesh would exceed the id
-// limits.
+// would not fit in 21 bits per axis, and std::length_error when the tree would have more than
+// kMaxOctreeLeaves cells or the mesh would exceed the id limits.
 OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineCriterion& refine);
 
 struct OctreeOptions {

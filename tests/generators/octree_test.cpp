@@ -283,6 +283,12 @@ TEST(Octree, RefusesBadInput) {
   EXPECT_THROW(octree_mesh(unit_cells(1, 1, 1), kMaxOctreeLevels + 1, refine_cells({})), std::invalid_argument);
   EXPECT_THROW(octree_mesh(unit_cells(0, 1, 1), 1, refine_cells({})), std::invalid_argument);
   EXPECT_THROW(octree_mesh(unit_cells(5000, 1, 1), 6, refine_cells({})), std::invalid_argument);  // lattice
+  // Too many cells is refused early, before the memory (and the criterion's time) is spent.
+  EXPECT_THROW(octree_mesh(unit_cells(300, 300, 300), 1, refine_cells({})), std::length_error);
+  const auto everywhere = [](const std::array<double, 3>&, const std::array<double, 3>&, std::uint32_t) {
+    return true;
+  };
+  EXPECT_THROW(octree_mesh(unit_cells(1, 1, 1), 6, everywhere), std::length_error);
   OctreeOptions o;
   o.resolution = 0;
   EXPECT_THROW(octree_around_surface(sphere_surface(1), o), std::invalid_argument);
