@@ -19,6 +19,7 @@
 #include "generators/pillow.h"
 #include "generators/shrink_set.h"
 #include "generators/smooth.h"
+#include "reference/common/vec3.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/mesh/reference_cell.h"
 #include "reference/topology/topology.h"
@@ -33,25 +34,16 @@ using Surface = CGAL::Surface_mesh<Point>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Surface>>>;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
-struct Vec {
-  double x, y, z;
-};
-Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec operator*(double s, Vec a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec unit(Vec a) {
-  const double len = std::sqrt(dot(a, a));
-  return len > 0 ? (1.0 / len) * a : Vec{0, 0, 0};
-}
-Vec at(const std::vector<double>& coords, std::uint32_t v) {
-  return {coords[3 * std::size_t{v}], coords[3 * std::size_t{v} + 1], coords[3 * std::size_t{v} + 2]};
-}
-Vec at(const HexMesh& mesh, std::uint32_t v) { return at(mesh.coords, v); }
-void put(HexMesh& mesh, std::uint32_t v, Vec p) {
-  mesh.coords[3 * std::size_t{v}] = p.x;
-  mesh.coords[3 * std::size_t{v} + 1] = p.y;
-  mesh.coords[3 * std::size_t{v} + 2] = p.z;
+using vec3::Vec;
+using vec3::operator+;
+using vec3::operator-;
+using vec3::operator*;
+using vec3::dot;
+using vec3::unit;
+Vec at(const std::vector<double>& coords, std::uint32_t v) { return vec3::at(coords, v); }
+Vec at(const HexMesh& mesh, std::uint32_t v) { return vec3::at(mesh.coords, v); }
+void put(HexMesh& mesh, std::uint32_t v, const Vec& p) {
+  std::copy(p.begin(), p.end(), &mesh.coords[3 * std::size_t{v}]);
 }
 
 // Gaps (times the interface vertex's shortest edge) tried, widest first, between the surface
@@ -219,7 +211,7 @@ CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOpti
     c.members = {c.surface_vertex, c.outer, c.inner};
     if (options.layers == 1) c.members = {v, copy_of[v], kNone};
     const Vec p = at(out, c.surface_vertex);
-    const auto [q, face] = tree.closest_point_and_primitive(Point(p.x, p.y, p.z));
+    const auto [q, face] = tree.closest_point_and_primitive(Point(p[0], p[1], p[2]));
     c.surface_point = {q.x(), q.y(), q.z()};
     // The surface may be oriented either way: the pillow direction tells outside from inside.
     const auto h = s.halfedge(face);
