@@ -336,6 +336,17 @@ CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOpti
       if (!topo.vertex_on_boundary(VertexId(v))) inner.push_back(v);
     }
     smooth_vertices(out, topo, inner, options.smooth_passes);
+    if (options.layers == 2) {
+      // Where a gap had to narrow, the hexes beside it are flat: a smoothing that keeps a move
+      // only when the worst hex at the vertex gets no worse lifts them, over the interface
+      // vertices and inner copies (the middle vertices stay on the surface).
+      std::vector<std::uint32_t> layer;
+      for (const Column& c : columns) {
+        layer.push_back(c.outer);
+        layer.push_back(c.inner);
+      }
+      smooth_vertices(out, topo, layer, options.smooth_passes, SmoothRule::kNoWorse);
+    }
   }
   return r;
 }

@@ -16,7 +16,8 @@ double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::ui
   return smallest;
 }
 
-std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const std::uint32_t> vertices, int passes) {
+std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const std::uint32_t> vertices, int passes,
+                            SmoothRule rule) {
   std::size_t kept = 0;
   std::vector<std::uint32_t> neighbours;  // reused for every vertex
   for (int pass = 0; pass < passes; ++pass) {
@@ -36,12 +37,14 @@ std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const
       for (std::uint32_t n : neighbours) {
         for (int k = 0; k < 3; ++k) target[k] += mesh.coords[3 * std::size_t{n} + k];
       }
+      const double before = rule == SmoothRule::kNoWorse ? min_scaled_jacobian_at(mesh, topo, v) : 0.0;
       double old[3];
       for (int k = 0; k < 3; ++k) {
         old[k] = mesh.coords[3 * std::size_t{v} + k];
         mesh.coords[3 * std::size_t{v} + k] = target[k] / static_cast<double>(neighbours.size());
       }
-      if (min_scaled_jacobian_at(mesh, topo, v) > 0) {
+      const double after = min_scaled_jacobian_at(mesh, topo, v);
+      if (after > 0 && after >= before) {
         ++kept;
       } else {
         for (int k = 0; k < 3; ++k) mesh.coords[3 * std::size_t{v} + k] = old[k];

@@ -11,12 +11,18 @@
 
 namespace hexproof {
 
+// Which moves smooth_vertices keeps.
+enum class SmoothRule {
+  kPositive,  // every hex at the vertex keeps a positive scaled Jacobian
+  kNoWorse,   // ... and the smallest scaled Jacobian at the vertex does not drop ("smart" Laplacian)
+};
+
 // `passes` sweeps over `vertices` in the given order (Gauss-Seidel, so the result is
 // deterministic), moving each to the average of its edge neighbours. A move is kept only when
-// every hex at the vertex still has a positive scaled Jacobian afterwards; otherwise the vertex
-// stays. `topo` is the topology of `mesh` (only coordinates change). Returns the number of
-// moves kept.
-std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const std::uint32_t> vertices, int passes);
+// the rule holds afterwards; otherwise the vertex stays. `topo` is the topology of `mesh` (only
+// coordinates change). Returns the number of moves kept.
+std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const std::uint32_t> vertices, int passes,
+                            SmoothRule rule = SmoothRule::kPositive);
 
 // The smallest scaled Jacobian over the hexes at vertex v (1e300 when it has none).
 double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::uint32_t v);

@@ -144,7 +144,8 @@ TEST(Cut, TwoSheetsGridCutBySphere) {
   const Topology t = Topology::build(r.mesh);
   const ValidationReport report = validate(r.mesh, t);
   EXPECT_TRUE(report.valid()) << format_summary(report);
-  EXPECT_GT(report.quality.min_scaled_jacobian, 0.0);
+  // The no-worse smoothing of the two layers lifts the hexes where gaps narrowed (0.02 without it).
+  EXPECT_GT(report.quality.min_scaled_jacobian, 0.2);
   EXPECT_EQ(r.interface_vertices, one.interface_vertices);
   EXPECT_EQ(r.projected + r.partly_projected + r.not_projected + r.on_mesh_boundary, r.interface_vertices);
   EXPECT_EQ(r.on_mesh_boundary, 0u);

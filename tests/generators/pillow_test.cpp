@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "generators/grid.h"
 #include "generators/shrink_set.h"
@@ -105,6 +106,31 @@ TEST(Pillow, SmoothingRefusesMovesThatFlattenAHex) {
   const std::uint32_t corner[] = {0};
   EXPECT_EQ(smooth_vertices(cube, tc, corner, 2), 0u);
   EXPECT_EQ(cube, before);
+}
+
+// On a graded grid (layers growing along z, a sine shift along x) the plain average moves
+// interior vertices off their good places and lowers the worst scaled Jacobian; the "no worse"
+// rule keeps only moves that do not lower it at the vertex, so the mesh's worst hex never gets
+// worse.
+TEST(Pillow, NoWorseSmoothingNeverLowersTheWorstHex) {
+  HexMesh g = warp_grid(make_grid(4, 4, 4), GridWarp::kSmooth);
+  for (std::size_t v = 0; v < g.vertex_count(); ++v) {
+    double& x = g.coords[3 * v];
+    double& z = g.coords[3 * v + 2];
+    z = 0.5 * z * z;
+    x += 0.3 * std::sin(x);
+  }
+  const Topology t = Topology::build(g);
+  std::vector<std::uint32_t> inner;
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
+    if (!t.vertex_on_boundary(VertexId(v))) inner.push_back(v);
+  }
+  auto worst = [&](const HexMesh& m) { return validate(m, t).quality.min_scaled_jacobian; };
+  HexMesh plain = g, careful = g;
+  smooth_vertices(plain, t, inner, 3);
+  smooth_vertices(careful, t, inner, 3, SmoothRule::kNoWorse);
+  EXPECT_LT(worst(plain), worst(g) - 0.05);
+  EXPECT_GE(worst(careful), worst(g));
 }
 
 }  // namespace
