@@ -220,10 +220,6 @@ OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineC
                                   " times do not fit the 21-bit lattice; use fewer cells or levels");
     }
   }
-  if (std::uint64_t{box.cells[0]} * box.cells[1] * box.cells[2] > kMaxOctreeLeaves) {
-    throw std::length_error("octree: more than " + std::to_string(kMaxOctreeLeaves) +
-                            " level-0 cells; use a coarser resolution");
-  }
   const double step = box.cell / static_cast<double>(base_steps);
   auto steps_of = [&](std::uint32_t level) {  // lattice steps along a cell of `level`
     std::uint64_t s = base_steps;
@@ -235,6 +231,7 @@ OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineC
 
   // The criterion, level by level: only cells that exist are asked.
   Tree tree(box.cells, levels);
+  check_size(tree);
   for (std::uint32_t level = 0; level < levels; ++level) {
     const std::uint64_t cell_steps = steps_of(level);
     std::vector<std::uint64_t>& refined = tree.refined(level);
