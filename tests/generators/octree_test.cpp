@@ -157,6 +157,26 @@ TEST(OctreeTemplates, NeighboursConformForAnyMarks) {
   EXPECT_GT(rows, 100);
 }
 
+// Every mark pattern of two face-adjacent cells, along each axis: wherever both cells have a
+// template, the two conform.
+TEST(OctreeTemplates, EveryAdjacentPairConforms) {
+  int pairs = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::uint32_t nx = axis == 0 ? 2 : 1, ny = axis == 1 ? 2 : 1, nz = axis == 2 ? 2 : 1;
+    for (std::uint32_t bits = 0; bits < (1u << 12); ++bits) {
+      std::vector<std::uint8_t> marks(12);
+      for (int p = 0; p < 12; ++p) marks[p] = bits >> p & 1;
+      bool ok = false;
+      const HexMesh m = block_of_templates(nx, ny, nz, marks, &ok);
+      if (!ok) continue;
+      ++pairs;
+      SCOPED_TRACE("axis " + std::to_string(axis) + " marks " + std::to_string(bits));
+      expect_conforming_box(m, {0, 0, 0}, {double(nx), double(ny), double(nz)});
+    }
+  }
+  EXPECT_GT(pairs, 3 * 100);
+}
+
 RefineCriterion refine_cells(std::vector<std::array<double, 3>> centres) {
   return [centres](const std::array<double, 3>& lo, const std::array<double, 3>& hi, std::uint32_t) {
     for (const auto& c : centres) {
