@@ -319,6 +319,10 @@ std::string dice_one_sheet_scales_its_hexes(const HexMesh& mesh, std::uint32_t s
 std::string extract_undoes_dice(const HexMesh& mesh, std::uint32_t sheet) {
   const auto a = analyse_mesh(mesh);
   if (sheet >= a->dual.sheet_count()) return "no sheet " + str(sheet);
+  // Diced in two, a one-sided (Moebius) sheet stays one sheet that runs round twice: the copy
+  // through a-m also holds m-b, and extracting it is rightly refused (two of its edges meet at
+  // m). The law is about the orientable sheets, which dicing splits into two.
+  if (!a->dual.sheet(sheet).orientable) return {};
   // An edge a-b of the sheet.
   std::uint32_t ea = 0, eb = 0;
   for (std::uint32_t e = 0; e < a->topo.edge_count(); ++e) {

@@ -67,5 +67,26 @@ TEST(PropertyRegressions, MainSheetsMayDependOnLabelsEverythingElseMayNot) {
   for (std::uint64_t seed = 0; seed < 8; ++seed) EXPECT_EQ(properties::invariant_under_relabel(m, seed), "") << seed;
 }
 
+// "revolve m 1 steps 4 quarter-turns 2 | dice sheet(seed 0) x2 | pillow all", extract-after-dice
+// law (found by RapidCheck with a random seed): sheet 0 is one-sided; diced in two it stays one
+// sheet running round twice, so the copy through the new midpoint also holds the other half of
+// the old edge and its extraction is refused ("two edges of the sheet meet"). The law now
+// applies to orientable sheets only; for those, dicing makes two sheets and extracting one
+// gives the mesh back.
+TEST(PropertyRegressions, ExtractAfterDiceSkipsOneSidedSheets) {
+  MeshRecipe r = revolve(1, 4, 2);
+  r.ops.push_back({properties::OpKind::kDice, 0, 2});
+  r.ops.push_back({properties::OpKind::kPillowAll, 0, 0});
+  const HexMesh m = properties::build_mesh(r);
+  const auto a = properties::analyse_mesh(m);
+  ASSERT_FALSE(a->dual.sheet(0).orientable);
+  std::size_t orientable = 0;
+  for (std::uint32_t s = 0; s < a->dual.sheet_count(); ++s) {
+    EXPECT_EQ(properties::extract_undoes_dice(m, s), "") << "sheet " << s;
+    orientable += a->dual.sheet(s).orientable;
+  }
+  EXPECT_GT(orientable, 0u);  // the law still runs on this mesh
+}
+
 }  // namespace
 }  // namespace hexproof
