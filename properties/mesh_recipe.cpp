@@ -181,14 +181,11 @@ bool MeshRecipe::operator==(const MeshRecipe& o) const {
 std::string describe(const MeshRecipe& r) {
   std::string s;
   const auto n = [](std::uint64_t x) { return std::to_string(x); };
+  const auto dims = [&] { return n(r.size[0]) + "x" + n(r.size[1]) + "x" + n(r.size[2]); };  // "2x1x3"
   switch (r.base) {
     case BaseKind::kGrid:
       s = "grid ";
-      s += n(r.size[0]);
-      s += "x";
-      s += n(r.size[1]);
-      s += "x";
-      s += n(r.size[2]);
+      s += dims();
       break;
     case BaseKind::kPolycube:
       s = "polycube subdiv ";
@@ -219,11 +216,7 @@ std::string describe(const MeshRecipe& r) {
       break;
     case BaseKind::kOctree:
       s = "octree ";
-      s += n(r.size[0]);
-      s += "x";
-      s += n(r.size[1]);
-      s += "x";
-      s += n(r.size[2]);
+      s += dims();
       s += " refined";
       s += voxel_list(r.voxels);
       break;
