@@ -6,34 +6,47 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/svg_to_png.h"
-#include "cli/validated_mesh.h"
-#include "reference/base_complex/base_complex.h"
-#include "reference/constraints/constraints.h"
-#include "reference/dual/fine_dual.h"
-#include "reference/dual_surface/dual_surface_analysis.h"
+#include "reference/analysis/analysis.h"
 #include "reference/export/constraints_md.h"
 #include "reference/export/features_vtu.h"
 #include "reference/export/multilevel_export.h"
 #include "reference/export/report_md.h"
 #include "reference/export/structure_export.h"
 #include "reference/io/mesh_io.h"
-#include "reference/mesh/errors.h"
-#include "reference/report/constraints_report.h"
-#include "reference/report/dual_surfaces_report.h"
-#include "reference/report/sheets_report.h"
-#include "reference/report/structure_report.h"
-#include "reference/sheets/sheet_decomposition.h"
-#include "reference/singularity/singularity_graph.h"
-#include "reference/topology/analysable.h"
-#include "reference/topology/topology.h"
+#include "reference/report/analysis_report.h"
 #include "validators/validate.h"
 
 namespace hexproof::cli {
+
+namespace {
+
+// The files of `--out DIR`: ParaView files, matrix views (with PNG copies) and report.md.
+void write_out_dir(const Analysis& an, const std::string& mesh_path, const std::string& summary,
+                   const std::string& out) {
+  const HexMesh& mesh = an.mesh();
+  const Topology& topo = an.topology();
+  write_structure_files(mesh, topo, an.singularities(), an.base_complex(), out);
+  write_matrix_files(an.sheets(), out);
+  ReportExtras extras;
+  extras.duals = &an.dual_surfaces();
+  extras.chord_svgs = write_multilevel_files(mesh, topo, an.base_complex(), an.sheets(), an.dual_surfaces(), out);
+  extras.sections = constraints_markdown(an.constraints());
+  write_features_vtu(mesh, topo, an.fine_dual(), an.constraints().features, out);
+  write_report_md(std::filesystem::path(mesh_path).filename().string(), summary, an.sheets(), out, extras);
+  std::vector<std::string> svgs = {"matrix.svg", "main_matrix.svg"};
+  svgs.insert(svgs.end(), extras.chord_svgs.begin(), extras.chord_svgs.end());
+  if (svgs_to_png(out, svgs) < 0)
+    std::fprintf(stderr, "hexproof: note: rsvg-convert not found, no PNG copies of the SVGs\n");
+}
+
+}  // namespace
 
 Command add_analyze_command(CLI::App& app) {
   auto* cmd =
@@ -69,77 +82,39 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
             Progress progress(a->progress);
-            const auto v = load_and_validate(a->mesh, progress);
-            const ReadResult& r = v->read;
-            const Topology& topo = v->topo;
-            const ValidationReport& validation = v->report;
-            nlohmann::json doc = v->json();
+            progress.begin("read " + a->mesh);
+            ReadResult r = read_mesh(a->mesh);
+            progress.end();
+            const ReadInfo info = r.info;
+            AnalysisOptions options;
+            options.profile = profile_from_name(a->profile);
+            options.constraint_angle_deg = a->angle;
+            options.use_feature_tags = !a->no_tags;
+            options.progress = [&progress](std::string_view stage, bool done) {
+              if (done) progress.end();
+              else progress.begin(std::string(stage));
+            };
+            const Analysis an = analyze(std::move(r.mesh), options);
+            nlohmann::json doc = analysis_json(an, !a->no_lists);
+            doc["file"] = a->mesh;
+            doc["format"] = info.format_detail.empty() ? format_name(info.format) : info.format_detail;
             const bool to_stdout = a->json == "-";
-            try {
-              require_analysable(r.mesh, topo);
-            } catch (const InvalidMeshError& e) {
+            if (!an.analysed()) {
               // Structure is not defined on this mesh: report why, with the validation that explains it.
-              doc["analysis"] = {{"done", false}, {"reason", e.what()}};
               if (!a->json.empty()) write_json(doc, a->json);
-              if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(validation) << std::flush;
-              std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), e.what());
+              if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(an.validation()) << std::flush;
+              std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), an.refusal().c_str());
               return 1;
             }
-            progress.begin("singularities");
-            const SingularityGraph sing = SingularityGraph::build(topo);
-            progress.end();
-            progress.begin("base complex");
-            const BaseComplex bc = BaseComplex::build(topo, sing);
-            progress.end();
-            progress.begin("dual sheets and chords");
-            const FineDual dual = FineDual::build(topo);
-            progress.end();
-            progress.begin("base-complex sheets, relations, main sheets");
-            const SheetDecomposition sheets(bc, profile_from_name(a->profile));
-            progress.end();
-            progress.begin("dual surfaces, 2D base complexes, chords, main chords");
-            const DualSurfaceAnalyses duals = analyse_dual_surfaces(r.mesh, topo, bc, sheets);
-            progress.end();
-            progress.begin("constraints");
-            ConstraintOptions constraint_options;
-            constraint_options.features.angle_deg = a->angle;
-            if (r.mesh.feature_tags && !a->no_tags) constraint_options.features.tags = &*r.mesh.feature_tags;
-            const ConstraintReport constraints = measure_constraints(r.mesh, topo, dual, constraint_options);
-            progress.end();
-            const std::string summary = "file: " + a->mesh + "\nmesh: " + std::to_string(r.mesh.vertex_count()) +
-                                        " vertices, " + std::to_string(r.mesh.hex_count()) + " hexes, " +
-                                        (validation.valid() ? "valid" : "INVALID (see hexproof validate)") + "\n" +
-                                        structure_summary(topo, sing, bc) + sheets_summary(dual, sheets) +
-                                        dual_surfaces_summary(duals) + constraints_summary(constraints);
+            const std::string summary = "file: " + a->mesh + "\n" + analysis_summary(an);
             if (!a->out.empty()) {
               progress.begin("write " + a->out);
-              write_structure_files(r.mesh, topo, sing, bc, a->out);
-              write_matrix_files(sheets, a->out);
-              ReportExtras extras;
-              extras.duals = &duals;
-              extras.chord_svgs = write_multilevel_files(r.mesh, topo, bc, sheets, duals, a->out);
-              extras.sections = constraints_markdown(constraints);
-              write_features_vtu(r.mesh, topo, dual, constraints.features, a->out);
-              write_report_md(std::filesystem::path(a->mesh).filename().string(), summary, sheets, a->out, extras);
-              std::vector<std::string> svgs = {"matrix.svg", "main_matrix.svg"};
-              svgs.insert(svgs.end(), extras.chord_svgs.begin(), extras.chord_svgs.end());
-              if (svgs_to_png(a->out, svgs) < 0)
-                std::fprintf(stderr, "hexproof: note: rsvg-convert not found, no PNG copies of the SVGs\n");
+              write_out_dir(an, a->mesh, summary, a->out);
               progress.end();
             }
-            if (!a->json.empty()) {
-              const bool lists = !a->no_lists;
-              doc["analysis"] = {{"done", true}};
-              doc["singularities"] = singularities_json(topo, sing, lists);
-              doc["base_complex"] = base_complex_json(topo, bc, lists);
-              doc["dual"] = dual_json(dual, lists);
-              add_sheet_sections(doc, sheets, lists);
-              doc["dual_surfaces"] = dual_surfaces_json(duals, lists);
-              doc["constraints"] = constraints_to_json(topo, constraints, lists);
-              write_json(doc, a->json);
-            }
+            if (!a->json.empty()) write_json(doc, a->json);
             if (!to_stdout) std::cout << summary << std::flush;
-            return validation.valid() ? 0 : 1;
+            return an.validation().valid() ? 0 : 1;
           }};
 }
 

@@ -1,20 +1,27 @@
 #include "properties/mesh_analysis.h"
 
-#include "reference/topology/analysable.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof::properties {
 
+MeshAnalysis::MeshAnalysis(Analysis an)
+    : analysis(std::move(an)),
+      mesh(analysis.mesh()),
+      topo(analysis.topology()),
+      sing(analysis.singularities()),
+      bc(analysis.base_complex()),
+      dual(analysis.fine_dual()),
+      sheets(&analysis.sheets()),
+      duals(analysis.dual_surfaces()) {}
+
 std::unique_ptr<MeshAnalysis> analyse_mesh(HexMesh mesh, MetricProfile profile) {
-  auto a = std::make_unique<MeshAnalysis>();
-  a->mesh = std::move(mesh);
-  a->topo = Topology::build(a->mesh);
-  require_analysable(a->mesh, a->topo);
-  a->sing = SingularityGraph::build(a->topo);
-  a->bc = BaseComplex::build(a->topo, a->sing);
-  a->dual = FineDual::build(a->topo);
-  a->sheets.emplace(a->bc, profile);
-  a->duals = analyse_dual_surfaces(a->mesh, a->topo, a->bc, *a->sheets);
-  return a;
+  AnalysisOptions options;
+  options.profile = profile;
+  options.last_stage = AnalysisStage::kDualSurfaces;
+  options.validate = false;
+  Analysis an = analyze(std::move(mesh), options);
+  if (!an.analysed()) throw InvalidMeshError(an.refusal());
+  return std::make_unique<MeshAnalysis>(std::move(an));
 }
 
 }  // namespace hexproof::properties

@@ -1,36 +1,32 @@
-// Every stage of the structure analysis of one mesh, held together for the property checks
-// (the Topology views the mesh, and the decomposition points into itself, so the bundle lives
-// behind a unique_ptr and never moves).
+// Every stage of the structure analysis of one mesh, for the property checks: a hexproof::Analysis
+// (the pipeline's entry point) with short names for its stages. The names are references into
+// the Analysis's own heap block, which stays put when the bundle moves.
 #pragma once
 
 #include <memory>
-#include <optional>
+#include <vector>
 
-#include "reference/base_complex/base_complex.h"
-#include "reference/dual/fine_dual.h"
-#include "reference/dual_surface/dual_surface_analysis.h"
-#include "reference/mesh/hex_mesh.h"
-#include "reference/sheets/sheet_decomposition.h"
-#include "reference/singularity/singularity_graph.h"
-#include "reference/topology/topology.h"
+#include "reference/analysis/analysis.h"
 
 namespace hexproof::properties {
 
 struct MeshAnalysis {
-  HexMesh mesh;
-  Topology topo;
-  SingularityGraph sing;
-  BaseComplex bc;
-  FineDual dual;
-  std::optional<SheetDecomposition> sheets;                 // always set by analyse_mesh
-  std::vector<std::unique_ptr<DualSurfaceAnalysis>> duals;  // one per base-complex sheet
-
-  MeshAnalysis() = default;
+  explicit MeshAnalysis(Analysis analysis);
   MeshAnalysis(const MeshAnalysis&) = delete;
   MeshAnalysis& operator=(const MeshAnalysis&) = delete;
+
+  Analysis analysis;
+  const HexMesh& mesh;
+  const Topology& topo;
+  const SingularityGraph& sing;
+  const BaseComplex& bc;
+  const FineDual& dual;
+  const SheetDecomposition* sheets;                                 // never null
+  const std::vector<std::unique_ptr<DualSurfaceAnalysis>>& duals;  // one per base-complex sheet
 };
 
-// Throws InvalidMeshError (require_analysable) when the structure is not defined on the mesh.
+// Everything up to the dual surfaces (no validity checks, no constraints). Throws
+// InvalidMeshError (the Analysis's refusal) when the structure is not defined on the mesh.
 std::unique_ptr<MeshAnalysis> analyse_mesh(HexMesh mesh, MetricProfile profile = MetricProfile::kPaper);
 
 }  // namespace hexproof::properties

@@ -11,8 +11,14 @@ file(GLOB HEXPROOF_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
 add_library(hexproof_io ${HEXPROOF_IO_SOURCES})
 target_link_libraries(hexproof_io PUBLIC hexproof_reference PRIVATE hexproof_warnings ZLIB::ZLIB)
 
+# The pipeline's one entry point (hexproof::analyze): every stage, validation included.
+file(GLOB HEXPROOF_ANALYSIS_SOURCES CONFIGURE_DEPENDS analysis/*.cpp)
+add_library(hexproof_analysis ${HEXPROOF_ANALYSIS_SOURCES})
+target_link_libraries(hexproof_analysis PUBLIC hexproof_reference hexproof_validators
+  PRIVATE hexproof_warnings TBB::tbb)
+
 # JSON reports and ParaView files of the analysis stages.
 file(GLOB HEXPROOF_REPORT_SOURCES CONFIGURE_DEPENDS report/*.cpp export/*.cpp)
 add_library(hexproof_report ${HEXPROOF_REPORT_SOURCES})
-target_link_libraries(hexproof_report PUBLIC hexproof_reference hexproof_io nlohmann_json::nlohmann_json
+target_link_libraries(hexproof_report PUBLIC hexproof_reference hexproof_io hexproof_analysis nlohmann_json::nlohmann_json
   PRIVATE hexproof_warnings)

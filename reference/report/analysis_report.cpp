@@ -1,0 +1,41 @@
+#include "reference/report/analysis_report.h"
+
+#include "reference/report/constraints_report.h"
+#include "reference/report/dual_surfaces_report.h"
+#include "reference/report/sheets_report.h"
+#include "reference/report/structure_report.h"
+
+namespace hexproof {
+
+nlohmann::json analysis_json(const Analysis& a, bool lists) {
+  nlohmann::json doc = to_json(a.validation());
+  if (a.options().last_stage == AnalysisStage::kValidation) return doc;
+  if (!a.analysed()) {
+    doc["analysis"] = {{"done", false}, {"reason", a.refusal()}};
+    return doc;
+  }
+  doc["analysis"] = {{"done", true}};
+  doc["singularities"] = singularities_json(a.topology(), a.singularities(), lists);
+  doc["base_complex"] = base_complex_json(a.topology(), a.base_complex(), lists);
+  if (a.has(AnalysisStage::kSheets)) {
+    doc["dual"] = dual_json(a.fine_dual(), lists);
+    add_sheet_sections(doc, a.sheets(), lists);
+  }
+  if (a.has(AnalysisStage::kDualSurfaces)) doc["dual_surfaces"] = dual_surfaces_json(a.dual_surfaces(), lists);
+  if (a.has(AnalysisStage::kConstraints)) doc["constraints"] = constraints_to_json(a.topology(), a.constraints(), lists);
+  return doc;
+}
+
+std::string analysis_summary(const Analysis& a) {
+  std::string s = "mesh: " + std::to_string(a.mesh().vertex_count()) + " vertices, " +
+                  std::to_string(a.mesh().hex_count()) + " hexes, " +
+                  (a.validation().valid() ? "valid" : "INVALID (see hexproof validate)") + "\n";
+  if (!a.has(AnalysisStage::kStructure)) return s;
+  s += structure_summary(a.topology(), a.singularities(), a.base_complex());
+  if (a.has(AnalysisStage::kSheets)) s += sheets_summary(a.fine_dual(), a.sheets());
+  if (a.has(AnalysisStage::kDualSurfaces)) s += dual_surfaces_summary(a.dual_surfaces());
+  if (a.has(AnalysisStage::kConstraints)) s += constraints_summary(a.constraints());
+  return s;
+}
+
+}  // namespace hexproof

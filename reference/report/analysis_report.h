@@ -1,0 +1,22 @@
+// The whole report of one Analysis: the JSON document `hexproof analyze --json` writes
+// (docs/report.schema.json) and the summary lines it prints. Each section holds what its stage
+// computed; sections of stages that were not run are left out.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reference/analysis/analysis.h"
+
+namespace hexproof {
+
+// With `lists` false only counts and per-sheet summaries are written. `file` and `format` are
+// the caller's to add (an Analysis does not know where its mesh came from).
+nlohmann::json analysis_json(const Analysis& a, bool lists = true);
+
+// The text `hexproof analyze` prints after the "file:" line: the mesh line, then the summary
+// of every stage that was computed.
+std::string analysis_summary(const Analysis& a);
+
+}  // namespace hexproof
