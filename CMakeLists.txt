@@ -25,6 +25,7 @@ if(HEXPROOF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -55,3 +56,6 @@ endif()
 if(HEXPROOF_TESTS)
   add_subdirectory(tests)
 endif()
+
+# cmake --install: headers, libraries, the hexproof command and find_package(hexproof).
+include(cmake/install.cmake)

@@ -3,7 +3,8 @@ file(GLOB HEXPROOF_CORE_SOURCES CONFIGURE_DEPENDS mesh/*.cpp topology/*.cpp comm
   singularity/*.cpp base_complex/*.cpp dual/*.cpp sheets/*.cpp relations/*.cpp matrix/*.cpp
   main_sheets/*.cpp dual_surface/*.cpp constraints/*.cpp)
 add_library(hexproof_reference ${HEXPROOF_CORE_SOURCES})
-target_include_directories(hexproof_reference PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hexproof_reference PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hexproof>)
 target_link_libraries(hexproof_reference PRIVATE hexproof_warnings)
 
 # Readers and writers.

@@ -64,3 +64,12 @@ if(HEXPROOF_SYSTEM_PYTHON)
     $<TARGET_FILE:hexproof> ${CMAKE_SOURCE_DIR})
   set_tests_properties(golden PROPERTIES LABELS interop)
 endif()
+
+# The installed package: cmake --install, then examples/ built with find_package(hexproof) and
+# run. Not in the sanitizer run (the installed static libraries would need its link flags).
+if(HEXPROOF_SYSTEM_PYTHON)
+  add_test(NAME install_consumer
+    COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.py
+      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/corpus/2023_Zoccheddu_HexBox/Rocket.mesh)
+  set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 300)
+endif()
