@@ -4,7 +4,7 @@
 set -euo pipefail
 
 HEXPROOF_PACKAGES=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   clang libclang-rt-14-dev            # libFuzzer harnesses
   libcgal-dev libgmp-dev libmpfr-dev  # exact predicates
   libtet1.5-dev                       # TetGen (tet-split generator)

@@ -22,17 +22,24 @@ done
 
 bash scripts/deps.sh
 jobs=$(nproc)
+# ccache (installed by deps.sh) makes rebuilds of unchanged sources free; paths are taken relative
+# to the folder above the checkout, so clones side by side share one cache.
+launcher=()
+if command -v ccache > /dev/null; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(cd .. && pwd)}"
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 # Property tests: a fixed seed and case count unless the caller sets RC_PARAMS.
 export RC_PARAMS="${RC_PARAMS:-seed=20261213 max_success=300}"
 case "$mode" in
   release)
-    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON "${launcher[@]}"
     cmake --build build -j "$jobs"
     ctest --test-dir build --output-on-failure --no-tests=error -j "$jobs" -LE fuzz
     ;;
   sanitize)
     cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXPROOF_WERROR=ON \
-      -DHEXPROOF_SANITIZE=ON -DHEXPROOF_TESTS=ON
+      -DHEXPROOF_SANITIZE=ON -DHEXPROOF_TESTS=ON "${launcher[@]}"
     cmake --build build-asan -j "$jobs"
     export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -40,7 +47,7 @@ case "$mode" in
     ;;
   fuzz)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DHEXPROOF_WERROR=ON -DHEXPROOF_FUZZ=ON -DHEXPROOF_TESTS=OFF -DHEXPROOF_FUZZ_SECONDS="$fuzz_seconds"
+      -DHEXPROOF_WERROR=ON -DHEXPROOF_FUZZ=ON -DHEXPROOF_TESTS=OFF -DHEXPROOF_FUZZ_SECONDS="$fuzz_seconds" "${launcher[@]}"
     cmake --build build-fuzz -j "$jobs"
     ctest --test-dir build-fuzz --output-on-failure --no-tests=error -L fuzz
     ;;
