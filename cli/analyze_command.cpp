@@ -68,6 +68,7 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_flag("--no-lists", a->no_lists, "JSON with counts and per-sheet summaries only, no per-entity lists");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
+            refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
             const auto v = load_and_validate(a->mesh, progress);
             const ReadResult& r = v->read;

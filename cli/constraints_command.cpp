@@ -41,6 +41,7 @@ Command add_constraints_command(CLI::App& app) {
                 "Detect features from angles even when the file carries feature tags (Medit Edges/Ridges/Corners)");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
+            refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
             const auto v = load_and_validate(a->mesh, progress);
             const HexMesh& mesh = v->read.mesh;

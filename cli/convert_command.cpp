@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/output.h"
 #include "reference/io/mesh_io.h"
 
 namespace hexproof::cli {
@@ -17,6 +18,7 @@ Command add_convert_command(CLI::App& app) {
   cmd->add_option("output", *out, "File to write; the format follows its extension")->required();
   return {cmd, [in, out]() {
             format_from_name(*out);  // refuse an unknown output extension before reading anything
+            refuse_outputs_over_inputs({*in}, {*out});
             const ReadResult r = read_mesh(*in);
             write_mesh(r.mesh, *out);
             std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", out->c_str(), r.mesh.vertex_count(),

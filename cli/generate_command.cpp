@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/output.h"
 #include "generators/cut.h"
 #include "generators/dice.h"
 #include "generators/extract.h"
@@ -537,6 +538,7 @@ Command add_generate_command(CLI::App& app) {
               return 0;
             }
             format_from_name(a->out);
+            refuse_outputs_over_inputs({a->input, a->surface, a->quads}, {a->out});
             const HexMesh m = make(*a);
             write_mesh(m, a->out);
             std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", a->out.c_str(), m.vertex_count(),

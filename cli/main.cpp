@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "reference/io/temp_registry.h"
 #include "reference/mesh/errors.h"
 
 namespace {
@@ -13,6 +14,7 @@ constexpr int kExitUnreadable = 2;
 }  // namespace
 
 int main(int argc, char** argv) {
+  hexproof::io::remove_temps_on_signals();  // Ctrl-C or kill mid-write leaves no temporary file
   CLI::App app{
       "hexproof: analyse hexahedral meshes and check them against the constraints every "
       "valid hex mesh satisfies.\nExit codes: 0 valid / success, 1 mesh read but invalid, "

@@ -1,7 +1,9 @@
-// Writing a JSON document to a file or to standard output ("-").
+// Writing a JSON document to a file or to standard output ("-"), and refusing outputs that
+// would replace an input.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -11,7 +13,15 @@ namespace hexproof::cli {
 inline constexpr std::size_t kIndentLimit = std::size_t{4} << 20;
 
 // Writes `doc` (indented below kIndentLimit, newline-terminated) to `target`; "-" means
-// stdout. Throws std::runtime_error naming the file when it cannot be written.
+// stdout. The file is replaced atomically (io::AtomicFile): an interrupted write leaves the old
+// file. Throws std::runtime_error naming the file and the reason when it cannot be written.
 void write_json(const nlohmann::json& doc, const std::string& target);
+
+// Called by every command before it reads anything. Registers the `inputs` as protected
+// (io::protect_input) and throws io::SameFileError (exit 2), naming both paths, when one of
+// the `outputs` (empty and "-" skipped) is the same file as an input, or when a file of
+// `out_dir` that --out would replace (report.md, base_complex.vtu, matrix.svg, ...) is one.
+void refuse_outputs_over_inputs(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
+                                const std::string& out_dir = "");
 
 }  // namespace hexproof::cli

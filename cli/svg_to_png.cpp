@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "reference/io/atomic_file.h"
+
 extern char** environ;
 
 namespace hexproof::cli {
@@ -34,7 +36,9 @@ int svgs_to_png(const std::filesystem::path& dir, const std::vector<std::string>
   int converted = 0;
   for (const std::string& name : svg_names) {
     const std::string in = (dir / name).string();
-    const std::string out = (dir / std::filesystem::path(name).replace_extension(".png")).string();
+    // rsvg-convert writes the temporary; it replaces the old PNG only once complete.
+    io::AtomicFile png(dir / std::filesystem::path(name).replace_extension(".png"));
+    const std::string out = png.temp_path().string();
     std::string tool_s = tool.string(), flag = "-o";
     char* argv[] = {tool_s.data(), flag.data(), const_cast<char*>(out.c_str()), const_cast<char*>(in.c_str()), nullptr};
     pid_t pid = 0;
@@ -45,6 +49,7 @@ int svgs_to_png(const std::filesystem::path& dir, const std::vector<std::string>
       std::fprintf(stderr, "hexproof: warning: rsvg-convert could not convert %s\n", in.c_str());
       continue;
     }
+    png.commit();
     ++converted;
   }
   return converted;

@@ -24,6 +24,7 @@ Command add_validate_command(CLI::App& app) {
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
+            refuse_outputs_over_inputs({a->mesh}, {a->json});
             Progress progress(a->progress);
             const auto v = load_and_validate(a->mesh, progress);
             if (!a->json.empty()) write_json(v->json(), a->json);

@@ -14,6 +14,7 @@
 
 #include "properties/external_command.h"
 #include "properties/reference_report.h"
+#include "reference/io/atomic_file.h"
 #include "reference/io/mesh_io.h"
 #include "reference/report/compare_reports.h"
 
@@ -31,10 +32,7 @@ struct Run {
   std::string log;
 };
 
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+void write_text(const fs::path& p, const std::string& text) { io::write_file_atomically(p, text); }
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

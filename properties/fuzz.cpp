@@ -15,6 +15,7 @@
 #include "properties/external_command.h"
 #include "properties/fuzz_inputs.h"
 #include "properties/mesh_recipe.h"
+#include "reference/io/atomic_file.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
@@ -24,10 +25,7 @@ namespace hexproof::properties {
 namespace fs = std::filesystem;
 namespace {
 
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+void write_text(const fs::path& p, const std::string& text) { io::write_file_atomically(p, text); }
 
 std::string failed_checks(const ValidationReport& r) {
   std::string s;

@@ -1,10 +1,10 @@
 #include "reference/export/features_vtu.h"
 
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
 #include "reference/export/polyline_vtu.h"
+#include "reference/io/atomic_file.h"
 
 namespace hexproof {
 
@@ -45,13 +45,10 @@ std::string features_vtu(const HexMesh& mesh, const Topology& topo, const FineDu
 
 void write_features_vtu(const HexMesh& mesh, const Topology& topo, const FineDual& dual, const BoundaryFeatures& ft,
                         const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  io::make_output_folder(dir);
   const std::filesystem::path path = dir / "features.vtu";
   const std::string text = features_vtu(mesh, topo, dual, ft);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  io::write_file_atomically(path, text);
 }
 
 }  // namespace hexproof

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <vector>
+
+#include "reference/io/atomic_file.h"
 
 namespace hexproof {
 namespace {
@@ -120,10 +121,7 @@ std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint
 void write_matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
                       const std::filesystem::path& path, const std::string& label_prefix) {
   const std::string text = matrix_svg(matrix, members, title, label_prefix);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  io::write_file_atomically(path, text);
 }
 
 }  // namespace hexproof

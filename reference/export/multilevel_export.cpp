@@ -4,6 +4,7 @@
 
 #include "reference/export/matrix_svg.h"
 #include "reference/export/polyline_vtu.h"
+#include "reference/io/atomic_file.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/reference_cell.h"
 
@@ -117,7 +118,7 @@ void write_chords_vtu(const DualSurfaceAnalyses& duals, const std::filesystem::p
 std::vector<std::string> write_multilevel_files(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
                                                 const SheetDecomposition& sheets, const DualSurfaceAnalyses& duals,
                                                 const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  io::make_output_folder(dir);
   write_sheets_vtu(mesh, bc, sheets, dir / "sheets.vtu");
   write_fine_dual_vtu(mesh, topo, bc, sheets, dir / "dual_surfaces.vtu");
   write_coarse_dual_vtu(duals, dir / "dual_surfaces_coarse.vtu");

@@ -1,8 +1,9 @@
 #include "reference/export/polyline_vtu.h"
 
 #include <charconv>
-#include <fstream>
 #include <stdexcept>
+
+#include "reference/io/atomic_file.h"
 
 namespace hexproof {
 namespace {
@@ -66,10 +67,7 @@ std::string polylines_vtu(const Polylines& lines) {
 
 void write_polylines_vtu(const Polylines& lines, const std::filesystem::path& path) {
   const std::string text = polylines_vtu(lines);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  io::write_file_atomically(path, text);
 }
 
 }  // namespace hexproof

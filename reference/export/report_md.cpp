@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
+
+#include "reference/io/atomic_file.h"
 
 namespace hexproof {
 namespace {
@@ -20,7 +21,7 @@ std::string num(double v) {
 
 void write_report_md(const std::string& mesh_name, const std::string& summary, const SheetDecomposition& d,
                      const std::filesystem::path& dir, const ReportExtras& extras) {
-  std::filesystem::create_directories(dir);
+  io::make_output_folder(dir);
   std::string out = "# " + mesh_name + "\n\n```\n" + summary + "```\n\n";
   out += "Definitions: hexproof's docs/definitions.md (profile `" + std::string(profile_name(d.profile())) + "`).\n\n";
   out +=
@@ -79,10 +80,7 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
         "- `dual_surfaces_coarse.vtu`: one polygon per sheet visit, with `sheet`, `component`, `component_2d`\n"
         "- `chords.vtu`: chord skeletons with `chord`, `sheet`, `main_chord`\n";
   }
-  std::ofstream file(dir / "report.md", std::ios::binary);
-  file << out;
-  file.close();
-  if (!file) throw std::runtime_error("cannot write " + (dir / "report.md").string());
+  io::write_file_atomically(dir / "report.md", out);
 }
 
 }  // namespace hexproof

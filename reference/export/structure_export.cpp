@@ -2,13 +2,14 @@
 
 #include "reference/export/matrix_svg.h"
 #include "reference/export/polyline_vtu.h"
+#include "reference/io/atomic_file.h"
 #include "reference/io/mesh_io.h"
 
 namespace hexproof {
 
 void write_structure_files(const HexMesh& mesh, const Topology& topo, const SingularityGraph& sing,
                            const BaseComplex& bc, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  io::make_output_folder(dir);
   MeshFields fields;
   IntArray component{"component", 1, {}}, singular{"singular_edge_count", 1, {}};
   component.values.reserve(mesh.hex_count());
@@ -38,7 +39,7 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
 }
 
 void write_matrix_files(const SheetDecomposition& sheets, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  io::make_output_folder(dir);
   std::vector<std::uint32_t> all(sheets.sheets().sheet_count());
   for (std::uint32_t s = 0; s < all.size(); ++s) all[s] = s;
   const std::string profile = profile_name(sheets.profile());

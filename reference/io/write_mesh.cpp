@@ -1,10 +1,7 @@
 // write_mesh and write_mesh_bytes: pick the writer, gzip when asked, write the file.
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <memory>
 #include <stdexcept>
 
+#include "reference/io/atomic_file.h"
 #include "reference/io/gzip.h"
 #include "reference/io/medit_writer.h"
 #include "reference/io/mesh_io.h"
@@ -35,13 +32,7 @@ void write_mesh(const HexMesh& mesh, const std::filesystem::path& path, const Me
   bool gzipped = false;
   const MeshFormat format = format_from_name(path, &gzipped);
   const std::string bytes = write_mesh_bytes(mesh, format, gzipped, fields);
-  const std::string name = path.string();
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "wb"), &std::fclose);
-  if (!file) throw std::runtime_error(name + ": cannot open for writing: " + std::strerror(errno));
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
-    throw std::runtime_error(name + ": write failed: " + std::strerror(errno));
-  }
-  if (std::fclose(file.release()) != 0) throw std::runtime_error(name + ": write failed: " + std::strerror(errno));
+  io::write_file_atomically(path, bytes);  // never a half-written file, never over an input
 }
 
 }  // namespace hexproof

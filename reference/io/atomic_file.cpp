@@ -1,0 +1,201 @@
+#include "reference/io/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include "reference/io/temp_registry.h"
+
+namespace hexproof::io {
+namespace {
+
+struct FileId {
+  dev_t dev;
+  ino_t ino;
+  bool operator==(const FileId&) const = default;
+};
+
+std::mutex& protected_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::vector<FileId>& protected_files() {
+  static std::vector<FileId> ids;
+  return ids;
+}
+
+bool file_id(const std::filesystem::path& p, FileId* id) {
+  struct stat st {};
+  if (::stat(p.c_str(), &st) != 0) return false;
+  *id = {st.st_dev, st.st_ino};
+  return true;
+}
+
+std::string reason(int err) { return std::strerror(err); }
+
+// New files get the permissions a plain open() would give them; a replaced file keeps its own.
+mode_t mode_for(const std::filesystem::path& target) {
+  struct stat st {};
+  if (::stat(target.c_str(), &st) == 0) return st.st_mode & 07777;
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  return 0666 & ~mask;
+}
+
+bool write_all(int fd, const char* data, std::size_t n, int* err) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, data, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      *err = errno;
+      return false;
+    }
+    data += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+}  // namespace
+
+void refuse_same_file(const std::filesystem::path& input, const std::filesystem::path& output) {
+  std::error_code ec;
+  if (!std::filesystem::exists(output, ec) || !std::filesystem::exists(input, ec)) return;
+  if (std::filesystem::equivalent(input, output, ec) && !ec) {
+    throw SameFileError("output " + output.string() + " is the same file as the input " + input.string() +
+                        "; refusing to overwrite the input (choose another output path)");
+  }
+}
+
+void protect_input(const std::filesystem::path& input) {
+  FileId id{};
+  if (!file_id(input, &id)) return;
+  const std::lock_guard lock(protected_mutex());
+  auto& ids = protected_files();
+  if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+}
+
+// A plain output buffer over the temporary's descriptor; the first error is kept for commit().
+struct AtomicFile::Buffer : std::streambuf {
+  explicit Buffer(int file) : fd(file) { setp(data, data + sizeof data); }
+  int fd;
+  int error = 0;
+  char data[1 << 16];
+
+  bool drain() {
+    const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
+    setp(data, data + sizeof data);
+    if (error != 0) return false;
+    return write_all(fd, data, n, &error);
+  }
+  int overflow(int c) override {
+    if (!drain()) return traits_type::eof();
+    if (c != traits_type::eof()) {
+      *pptr() = static_cast<char>(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    if (n < static_cast<std::streamsize>(sizeof data)) return std::streambuf::xsputn(s, n);
+    if (!drain() || !write_all(fd, s, static_cast<std::size_t>(n), &error)) return 0;
+    return n;
+  }
+};
+
+AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+  std::error_code ec;
+  if (std::filesystem::is_symlink(target_, ec)) {
+    const auto resolved = std::filesystem::canonical(target_, ec);
+    if (!ec) target_ = resolved;
+  }
+  FileId id{};
+  if (file_id(target_, &id)) {
+    const std::lock_guard lock(protected_mutex());
+    const auto& ids = protected_files();
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) {
+      throw SameFileError(
+          "output " + target_.string() +
+          " is the same file as an input; refusing to overwrite the input (choose another output path)");
+    }
+  }
+  const std::filesystem::path folder = target_.has_parent_path() ? target_.parent_path() : ".";
+  std::string name = ".";
+  name += target_.filename().string();
+  name += ".tmp-XXXXXX";
+  std::string pattern = (folder / name).string();
+  fd_ = ::mkstemp(pattern.data());
+  if (fd_ < 0) throw std::runtime_error("cannot write " + target_.string() + ": " + reason(errno));
+  temp_ = pattern;
+  register_temp(temp_.c_str());
+  ::fchmod(fd_, mode_for(target_));
+  buffer_ = std::make_unique<Buffer>(fd_);
+  stream_ = std::make_unique<std::ostream>(buffer_.get());
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) discard();
+}
+
+std::ostream& AtomicFile::stream() { return *stream_; }
+
+void AtomicFile::discard() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!temp_.empty()) {
+    ::unlink(temp_.c_str());
+    unregister_temp(temp_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  stream_->flush();
+  int err = buffer_->error;
+  if (err == 0 && ::fsync(fd_) != 0) err = errno;
+  const int fd = std::exchange(fd_, -1);
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err == 0 && std::rename(temp_.c_str(), target_.c_str()) != 0) err = errno;
+  if (err != 0) {
+    discard();
+    throw std::runtime_error("cannot write " + target_.string() + ": " + reason(err));
+  }
+  unregister_temp(temp_.c_str());
+  committed_ = true;
+  // Make the rename itself durable; a failure here leaves a complete file, so it is not an error.
+  const std::filesystem::path folder = target_.has_parent_path() ? target_.parent_path() : ".";
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+void make_output_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return;
+  if (std::filesystem::exists(dir, ec)) {
+    throw std::runtime_error("cannot write into " + dir.string() + ": it exists and is not a folder");
+  }
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create the folder " + dir.string() + ": " + ec.message());
+}
+
+void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
+  AtomicFile file(target);
+  file.write(bytes);
+  file.commit();
+}
+
+}  // namespace hexproof::io

@@ -1,0 +1,170 @@
+// AtomicFile: the target is replaced only when complete; failures leave the old file and no
+// temporary; an output over a protected input is refused whatever its spelling.
+#include "reference/io/atomic_file.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+#include "reference/io/mesh_io.h"
+#include "support/test_meshes.h"
+
+namespace hexproof::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hexproof-atomic-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+// Names in `dir` other than `keep`, to catch a leftover temporary.
+std::size_t entries(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
+}
+
+TEST(AtomicFile, CommitReplacesTheTargetWithTheWholeText) {
+  const fs::path d = fresh("commit");
+  spit(d / "a.txt", "old");
+  const std::string big(300000, 'x');  // larger than the stream's buffer
+  write_file_atomically(d / "a.txt", big + "end");
+  EXPECT_EQ(slurp(d / "a.txt"), big + "end");
+  EXPECT_EQ(entries(d), 1u);
+}
+
+TEST(AtomicFile, AThrowMidWriteLeavesTheOldFileAndNoTemporary) {
+  const fs::path d = fresh("throw");
+  spit(d / "out.json", "the old report");
+  try {
+    AtomicFile f(d / "out.json");
+    f.write(std::string(200000, 'y'));  // half of the new content is on disk in the temporary
+    EXPECT_TRUE(fs::exists(f.temp_path()));
+    EXPECT_EQ(f.temp_path().parent_path(), d);
+    throw std::runtime_error("writer failed half-way");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(slurp(d / "out.json"), "the old report");
+  EXPECT_EQ(entries(d), 1u);
+}
+
+TEST(AtomicFile, AMeshWriterFailingMidWayLeavesTheOldMesh) {
+  const fs::path d = fresh("mesh");
+  const fs::path out = d / "m.vtu";
+  write_mesh(testing::single_hex(), out);
+  const std::string before = slurp(out);
+  MeshFields bad;
+  bad.cell_data.push_back({"wrong_length", 1, {1.0, 2.0}});  // one hex, two values: the writer throws
+  EXPECT_THROW(write_mesh(testing::single_hex(), out, bad), std::invalid_argument);
+  EXPECT_EQ(slurp(out), before);
+  EXPECT_EQ(entries(d), 1u);
+}
+
+TEST(AtomicFile, ACommitThatCannotRenameNamesTheTargetAndCleansUp) {
+  const fs::path d = fresh("rename");
+  fs::create_directories(d / "sub");  // a folder where the file should go: rename fails
+  try {
+    write_file_atomically(d / "sub", "text");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((d / "sub").string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(entries(d), 1u);
+  EXPECT_TRUE(fs::is_directory(d / "sub"));
+}
+
+TEST(AtomicFile, AMissingFolderIsAnErrorWithTheReason) {
+  const fs::path d = fresh("nofolder");
+  try {
+    write_file_atomically(d / "none" / "r.json", "{}");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("r.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("No such file or directory"), std::string::npos) << m;
+  }
+}
+
+TEST(AtomicFile, ASymbolicLinkKeepsPointingAtTheNewContent) {
+  const fs::path d = fresh("symlink");
+  spit(d / "real.txt", "old");
+  fs::create_symlink("real.txt", d / "link.txt");
+  write_file_atomically(d / "link.txt", "new");
+  EXPECT_TRUE(fs::is_symlink(d / "link.txt"));
+  EXPECT_EQ(slurp(d / "real.txt"), "new");
+}
+
+TEST(AtomicFile, AReplacedFileKeepsItsPermissions) {
+  const fs::path d = fresh("mode");
+  spit(d / "a.txt", "old");
+  ASSERT_EQ(::chmod((d / "a.txt").c_str(), 0640), 0);
+  write_file_atomically(d / "a.txt", "new");
+  struct stat st {};
+  ASSERT_EQ(::stat((d / "a.txt").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+}
+
+TEST(RefuseSameFile, EverySpellingOfTheSameFileIsRefusedNamingBothPaths) {
+  const fs::path d = fresh("same");
+  spit(d / "in.mesh", "data");
+  fs::create_hard_link(d / "in.mesh", d / "hard.mesh");
+  fs::create_symlink("in.mesh", d / "soft.mesh");
+  const fs::path dotted = d / "." / "in.mesh";
+  for (const fs::path& out : {d / "in.mesh", dotted, d / "hard.mesh", d / "soft.mesh"}) {
+    try {
+      refuse_same_file(d / "in.mesh", out);
+      ADD_FAILURE() << out << " not refused";
+    } catch (const SameFileError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(out.string()), std::string::npos) << m;
+      EXPECT_NE(m.find((d / "in.mesh").string()), std::string::npos) << m;
+    }
+  }
+  spit(d / "other.mesh", "data");  // same bytes, another file
+  EXPECT_NO_THROW(refuse_same_file(d / "in.mesh", d / "other.mesh"));
+  EXPECT_NO_THROW(refuse_same_file(d / "in.mesh", d / "absent.mesh"));
+}
+
+TEST(ProtectInput, AnAtomicFileOverAProtectedInputIsRefusedAndTheInputKept) {
+  const fs::path d = fresh("protect");
+  spit(d / "input.vtu", "precious");
+  fs::create_hard_link(d / "input.vtu", d / "alias.vtu");
+  protect_input(d / "input.vtu");
+  EXPECT_THROW(AtomicFile f(d / "alias.vtu"), SameFileError);
+  EXPECT_THROW(write_file_atomically(d / "input.vtu", "x"), SameFileError);
+  EXPECT_EQ(slurp(d / "input.vtu"), "precious");
+  EXPECT_EQ(entries(d), 2u);
+}
+
+TEST(MakeOutputFolder, ARegularFileInTheWayIsNamedWithoutLibraryJargon) {
+  const fs::path d = fresh("folder");
+  spit(d / "file", "x");
+  try {
+    make_output_folder(d / "file");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find((d / "file").string()), std::string::npos) << m;
+    EXPECT_NE(m.find("not a folder"), std::string::npos) << m;
+    EXPECT_EQ(m.find("filesystem error"), std::string::npos) << m;
+  }
+  make_output_folder(d / "x" / "y");
+  EXPECT_TRUE(fs::is_directory(d / "x" / "y"));
+}
+
+}  // namespace
+}  // namespace hexproof::io
