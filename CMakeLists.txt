@@ -17,6 +17,10 @@ option(HEXPROOF_TESTS "Build the test suite" ON)
 # Warnings every target of ours uses.
 add_library(hexproof_warnings INTERFACE)
 target_compile_options(hexproof_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(hexproof_warnings INTERFACE -Wno-restrict)
+endif()
 if(HEXPROOF_WERROR)
   target_compile_options(hexproof_warnings INTERFACE -Werror)
 endif()

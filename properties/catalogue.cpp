@@ -10,6 +10,7 @@
 #include "properties/complex_properties.h"
 #include "properties/dual_properties.h"
 #include "properties/dual_surface_properties.h"
+#include "properties/independent_recounts.h"
 #include "properties/mesh_recipe.h"
 #include "properties/metric_properties.h"
 #include "properties/operation_laws.h"
@@ -41,6 +42,9 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"base complex", "links_are_chains_between_corners", links_are_chains_between_corners(a.topo, a.bc)},
       {"base complex", "singular_curves_are_uniform_chains", singular_curves_are_uniform_chains(a.topo, a.sing)},
       {"base complex", "singularities_lie_on_the_complex", singularities_lie_on_the_complex(a.topo, a.sing, a.bc)},
+      {"base complex", "open_curves_end_at_singular_vertices", open_curves_end_at_singular_vertices(a.sing)},
+      {"base complex", "irregular_edges_surrounded_by_complex_faces",
+       irregular_edges_surrounded_by_complex_faces(a.topo, a.sing, a.bc)},
       {"base complex", "euler_identity_on_cell_complexes", euler_identity_on_cell_complexes(a.topo, a.bc)},
       {"base complex", "euler_volume_is_half_boundary", euler_volume_is_half_boundary(a.topo)},
       {"metric", "matrix_symmetric_nonnegative", matrix_symmetric_nonnegative(d)},
@@ -52,6 +56,7 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"metric", "main_selection_well_formed", main_selection_well_formed(d)},
       {"metric", "main_sheets_cover_and_are_irredundant", main_sheets_cover_and_are_irredundant(a.bc, d)},
       {"metric", "effectiveness_bounded", effectiveness_bounded(d)},
+      {"metric", "relation_counts_recounted", relation_counts_recounted(a.bc, d)},
   };
   // Dual surfaces: each property over every sheet's surface, reporting the first violation.
   auto over_duals = [&](auto property) {

@@ -27,6 +27,7 @@ jobs=$(nproc)
 launcher=()
 if command -v ccache > /dev/null; then
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(cd .. && pwd)}"
+  export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"  # debug builds too: the folder is not hashed
   launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 # Property tests: a fixed seed and case count unless the caller sets RC_PARAMS.

@@ -97,6 +97,26 @@ TEST(GeometricChecks, OneVertexPulledOut) {
   EXPECT_NEAR(g.scaled_jacobian, 2 / (3 * std::sqrt(6.0)), 1e-15);
 }
 
+// A frustum: the top face (z = 1) shrunk to half its size about its centre, vertices 4..7 at
+// (0.25, 0.25, 1) ... (0.25, 0.75, 1). Worked by hand:
+//   corners 0..3: two unit axis vectors and a slanted one (+-0.25, +-0.25, 1): determinant 1,
+//             the slanted vector has length sqrt(1.125), normalised 1 / sqrt(1.125)
+//   corners 4..7: two top edges of length 0.5 and the slanted edge down: determinant
+//             0.5 * 0.5 * 1 = 0.25, normalised 0.25 / (0.25 sqrt(1.125)) = 1 / sqrt(1.125)
+//   centre: axes (3,0,0), (0,3,0), (0,0,4) are orthogonal: 1
+// so the scaled Jacobian is 1 / sqrt(1.125) = 2 sqrt(2) / 3 at every corner.
+TEST(GeometricChecks, TaperedHex) {
+  auto p = unit_cube();
+  for (int v = 4; v < 8; ++v) p[v] = {0.25 + 0.5 * p[v].x, 0.25 + 0.5 * p[v].y, 1};
+  const HexGeometry g = hex_geometry(p);
+  const std::array<double, 8> expected{1, 1, 1, 1, 0.25, 0.25, 0.25, 0.25};
+  for (int c = 0; c < 8; ++c) {
+    EXPECT_DOUBLE_EQ(g.corner_jacobian[c], expected[c]) << c;
+    EXPECT_EQ(g.corner_sign[c], 1) << c;
+  }
+  EXPECT_NEAR(g.scaled_jacobian, 2 * std::sqrt(2.0) / 3, 1e-15);
+}
+
 // The mirror image of the cube (x flipped) is inverted at all 8 corners.
 TEST(GeometricChecks, MirroredCubeIsInverted) {
   auto p = unit_cube();

@@ -1,0 +1,87 @@
+#include "properties/independent_recounts.h"
+
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+namespace hexproof::properties {
+namespace {
+
+std::string str(std::size_t x) { return std::to_string(x); }
+
+// Root of x in a plain parent array (path halving); kept local so the recount shares no code
+// with the stage it checks.
+std::uint32_t root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// Groups of `shared` (increasing component ids) joined through patches whose two sides are
+// both in the set.
+std::uint32_t patch_connected_groups(const BaseComplex& bc, const std::vector<std::uint32_t>& shared) {
+  std::vector<std::uint32_t> parent(shared.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto index_of = [&](std::uint32_t c) -> std::ptrdiff_t {
+    const auto it = std::lower_bound(shared.begin(), shared.end(), c);
+    return it != shared.end() && *it == c ? it - shared.begin() : -1;
+  };
+  for (std::size_t i = 0; i < shared.size(); ++i) {
+    for (const std::uint32_t p : bc.component_patches(shared[i])) {
+      const auto sides = bc.patch_components(p);
+      const std::uint32_t other = sides[0] == shared[i] ? sides[1] : sides[0];
+      if (other == BaseComplex::kBoundarySide || other == shared[i]) continue;
+      const std::ptrdiff_t j = index_of(other);
+      if (j >= 0) parent[root(parent, static_cast<std::uint32_t>(i))] = root(parent, static_cast<std::uint32_t>(j));
+    }
+  }
+  std::uint32_t groups = 0;
+  for (std::uint32_t i = 0; i < shared.size(); ++i) groups += root(parent, i) == i;
+  return groups;
+}
+
+}  // namespace
+
+std::string relation_counts_recounted(const BaseComplex& bc, const SheetDecomposition& d) {
+  const auto& comps = d.sheet_components();
+  for (std::size_t r = 0; r < d.relations().list.size(); ++r) {
+    const ClassRelation& rel = d.relations().list[r];
+    std::vector<std::uint32_t> shared;
+    const auto a = comps[rel.a], b = comps[rel.b];
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(shared));
+    const std::string pair = "sheets " + str(rel.a) + " and " + str(rel.b);
+    if (shared.size() != rel.shared_cells)
+      return pair + " share " + str(shared.size()) + " components, the relation says " + str(rel.shared_cells);
+    const std::uint32_t groups = patch_connected_groups(bc, shared);
+    if (groups != rel.groups) return pair + ": I recounted is " + str(groups) + ", the relation says " + str(rel.groups);
+  }
+  return {};
+}
+
+std::string open_curves_end_at_singular_vertices(const SingularityGraph& sing) {
+  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+    const SingularCurve& curve = sing.curve(c);
+    if (curve.closed) continue;
+    for (const VertexId v : {curve.front, curve.back}) {
+      if (!sing.vertex_singular(v))
+        return "open curve " + str(c) + " ends at vertex " + str(v.value) + ", which is not singular";
+    }
+  }
+  return {};
+}
+
+std::string irregular_edges_surrounded_by_complex_faces(const Topology& topo, const SingularityGraph& sing,
+                                                        const BaseComplex& bc) {
+  for (const EdgeId e : sing.irregular_edges()) {
+    if (!bc.edge_in_complex(e)) return "irregular edge " + str(e.value) + " is not a complex edge";
+    for (const FanSlot s : topo.edge_fan(e)) {
+      for (const FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
+        if (!bc.face_in_complex(f))
+          return "face " + str(f.value) + " around irregular edge " + str(e.value) + " is inside component " +
+                 str(bc.component_of_hex(s.hex()));
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace hexproof::properties

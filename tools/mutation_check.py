@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Mutation check of the test suite: plants each bug of tools/mutants/mutants.tsv, one at a time,
+in a scratch copy of the source tree, rebuilds the test suites and runs them, and reports which
+tests caught it. A mutant is *caught by a statement* when some property or hand-worked test
+fails; the golden snapshot and peer-count tests are reported apart, since they only say that
+something changed.
+
+Run on demand, not in CI (each mutant rebuilds):
+    tools/mutation_check.py [--build-dir build] [--only NAME,...]
+"""
+import argparse
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+SNAPSHOT_TESTS = re.compile(r"^(golden|peer_counts)$")
+
+
+def read_mutants(path):
+    rows = []
+    with open(path, newline="") as f:
+        for row in csv.reader((line for line in f if not line.startswith("#")), delimiter="\t"):
+            if row:
+                name, file, find, replace, why = row
+                rows.append(dict(name=name, file=file, find=find, replace=replace, why=why))
+    return rows
+
+
+def failing_names(build):
+    r = subprocess.run(["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-LE", "fuzz|install|browser|python",
+                        "--timeout", "600"], capture_output=True, text=True)
+    return sorted(set(m.group(1) for m in re.finditer(r"^\s*\d+ - (\S+) \(", r.stdout, re.M)))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", default="", help="comma-separated mutant names")
+    args = ap.parse_args()
+    root = Path(__file__).resolve().parent.parent
+    mutants = read_mutants(root / "tools/mutants/mutants.tsv")
+    if args.only:
+        wanted = set(args.only.split(","))
+        mutants = [m for m in mutants if m["name"] in wanted]
+    scratch = Path(tempfile.mkdtemp(prefix="hexproof-mutants-"))
+    src = scratch / "src"
+    shutil.copytree(root, src, ignore=shutil.ignore_patterns(".git", "build*", "node_modules"))
+    shared = root.parent / "shared"
+    if shared.exists():
+        os.symlink(shared, scratch / "shared")
+    build = scratch / "build"
+    launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"] if shutil.which("ccache") else []
+    subprocess.run(["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                    "-DHEXPROOF_TESTS=ON", "-DHEXPROOF_EXPLORER=OFF", "-DHEXPROOF_PYTHON=OFF", *launcher],
+                   check=True, capture_output=True)
+    results = []
+    for m in mutants:
+        path = src / m["file"]
+        original = path.read_text()
+        if original.count(m["find"]) != 1:
+            sys.exit(f"mutant {m['name']}: the text to find occurs {original.count(m['find'])} times in {m['file']}")
+        path.write_text(original.replace(m["find"], m["replace"]))
+        try:
+            b = subprocess.run(["cmake", "--build", build], capture_output=True, text=True)
+            if b.returncode != 0:
+                results.append((m["name"], "does not compile", []))
+                continue
+            failed = failing_names(build)
+        finally:
+            path.write_text(original)
+        statements = [t for t in failed if not SNAPSHOT_TESTS.match(t)]
+        verdict = "caught" if statements else ("caught by snapshot only" if failed else "NOT CAUGHT")
+        results.append((m["name"], verdict, failed))
+        print(f"{m['name']}: {verdict}", flush=True)
+    print()
+    for name, verdict, failed in results:
+        shown = ", ".join(failed[:8]) + (" ..." if len(failed) > 8 else "")
+        print(f"| {name} | {verdict} | {shown} |")
+    shutil.rmtree(scratch, ignore_errors=True)
+    return 0 if all(v == "caught" for _, v, _ in results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
