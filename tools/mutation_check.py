@@ -52,10 +52,16 @@ def main():
     shared = root.parent / "shared"
     if shared.exists():
         os.symlink(shared, scratch / "shared")
-    build = scratch / "build"
-    launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"] if shutil.which("ccache") else []
+    # The build folder sits inside the copy, as build/ does in a checkout, so with ccache's base
+    # folder set the unchanged sources hit the cache of an ordinary scripts/test.sh build.
+    build = src / "build"
+    launcher = []
+    if shutil.which("ccache"):
+        os.environ["CCACHE_BASEDIR"] = str(scratch)
+        launcher = ["-DCMAKE_C_COMPILER_LAUNCHER=ccache", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
     subprocess.run(["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                    "-DHEXPROOF_TESTS=ON", "-DHEXPROOF_EXPLORER=OFF", "-DHEXPROOF_PYTHON=OFF", *launcher],
+                    "-DHEXPROOF_WERROR=ON", "-DHEXPROOF_TESTS=ON", "-DHEXPROOF_EXPLORER=OFF",
+                    "-DHEXPROOF_PYTHON=OFF", *launcher],
                    check=True, capture_output=True)
     results = []
     for m in mutants:
