@@ -1,11 +1,14 @@
-// hexproof compare REFERENCE.json OTHER.json [--tolerance T]: do two structure reports agree,
-// up to renumbering? Exit 0 when they do, 1 when they do not, 2 when a file is unreadable.
+// hexproof compare REFERENCE.json OTHER.json [--tolerance T] [--keys K1,K2] [--ignore K]: do two
+// structure reports agree, up to renumbering, on the keys the other report has? Exit 0 when they
+// do, 1 when they do not, 2 when a file is unreadable.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
+#include "cli/compare_keys.h"
 #include "reference/mesh/errors.h"
 #include "reference/report/compare_reports.h"
 
@@ -31,14 +34,21 @@ Command add_compare_command(CLI::App& app) {
   struct Args {
     std::string reference, other;
     double tolerance = 1e-9;
+    std::vector<std::string> keys, ignore;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("reference", a->reference, "The reference report (hexproof analyze --json)")->required();
   cmd->add_option("other", a->other, "The report to check, in the schema of docs/report.schema.json")->required();
   cmd->add_option("--tolerance", a->tolerance, "Relative tolerance on real numbers")->capture_default_str();
+  add_key_options(*cmd, a->keys, a->ignore);
   return {cmd, [a]() {
-            const ReportComparison c = compare_reports(load(a->reference), load(a->other), a->tolerance);
+            CompareOptions o;
+            o.tolerance = a->tolerance;
+            o.keys = a->keys;
+            o.ignore = a->ignore;
+            const ReportComparison c = compare_reports(load(a->reference), load(a->other), o);
             for (const std::string& d : c.differences) std::cout << "differs: " << d << "\n";
+            std::cout << not_compared_line(c.not_compared);
             std::cout << (c.agree() ? "agree" : "DISAGREE") << " (" << c.compared << " items compared, "
                       << c.differences.size() << " differences)\n";
             return c.agree() ? 0 : 1;

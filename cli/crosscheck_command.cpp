@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
+#include "cli/compare_keys.h"
 #include "properties/crosscheck.h"
 
 namespace hexproof::cli {
@@ -22,6 +24,7 @@ Command add_crosscheck_command(CLI::App& app) {
     std::uint64_t seed = 1;
     double timeout = 60, tolerance = 1e-9;
     bool quiet = false;
+    std::vector<std::string> keys, ignore;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--impl", a->impl,
@@ -41,6 +44,7 @@ Command add_crosscheck_command(CLI::App& app) {
       ->check(CLI::IsMember({"mesh", "vtk", "vtu"}))
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "Print the summary only");
+  add_key_options(*cmd, a->keys, a->ignore);
   return {cmd, [a]() {
             properties::CrosscheckOptions o;
             o.impl = a->impl;
@@ -49,6 +53,8 @@ Command add_crosscheck_command(CLI::App& app) {
             o.out_dir = a->out;
             o.timeout_seconds = a->timeout;
             o.tolerance = a->tolerance;
+            o.keys = a->keys;
+            o.ignore = a->ignore;
             o.profile = profile_from_name(a->profile);
             o.mesh_extension = "." + a->format;
             if (!a->quiet) o.progress = [](const std::string& line) { std::cout << line << std::endl; };

@@ -74,7 +74,12 @@ Run run_case(const CrosscheckOptions& o, const MeshRecipe& recipe, const fs::pat
     r.outcome.differences = {std::string("its output is not JSON: ") + e.what()};
     return r;
   }
-  const ReportComparison cmp = compare_reports(r.reference, other, o.tolerance);
+  CompareOptions co;
+  co.tolerance = o.tolerance;
+  co.keys = o.keys;
+  co.ignore = o.ignore;
+  const ReportComparison cmp = compare_reports(r.reference, other, co);
+  r.outcome.not_compared = cmp.not_compared;
   if (!cmp.agree()) {
     r.outcome.kind = CaseOutcome::Kind::kDisagree;
     r.outcome.differences = cmp.differences;
@@ -166,6 +171,12 @@ CrosscheckResult run_crosscheck(const CrosscheckOptions& o) {
     ++res.cases_run;
     say("case " + std::to_string(i + 1) + "/" + std::to_string(o.cases) + ": " + describe(recipe) + " (" +
         std::to_string(run.mesh.hex_count()) + " hexes): " + outcome_name(run.outcome.kind));
+    if (res.not_compared.empty() && !run.outcome.not_compared.empty()) {
+      res.not_compared = run.outcome.not_compared;
+      std::string keys;
+      for (const std::string& k : res.not_compared) keys += " " + k;
+      say("  not compared (absent from the other report):" + keys);
+    }
     if (run.outcome.kind == CaseOutcome::Kind::kAgree) continue;
     for (const std::string& d : run.outcome.differences) say("  " + d);
     res.disagreement = true;

@@ -23,6 +23,7 @@ struct CrosscheckOptions {
   std::filesystem::path out_dir = "crosscheck-out";
   double timeout_seconds = 60;
   double tolerance = 1e-9;
+  std::vector<std::string> keys, ignore;  // as for compare_reports (CompareOptions)
   MetricProfile profile = MetricProfile::kPaper;
   std::string mesh_extension = ".mesh";              // the format handed to the other tool
   std::size_t max_shrink_runs = 400;                 // other-tool runs spent on shrinking at most
@@ -35,6 +36,7 @@ struct CaseOutcome {
   Kind kind = Kind::kAgree;
   std::vector<std::string> differences;  // kDisagree: compare_reports' list; otherwise the reason
   std::string status;                    // the command's status line
+  std::vector<std::string> not_compared; // reference keys the other's report lacked
   // The same kind, and for kDisagree at least one differing key in common with `other`.
   bool same_failure(const CaseOutcome& other) const;
 };
@@ -47,6 +49,7 @@ struct CrosscheckResult {
   MeshRecipe shrunk;  // the smallest one that disagrees the same way
   std::size_t first_hexes = 0, shrunk_hexes = 0;
   std::size_t shrink_runs = 0, shrink_steps = 0;
+  std::vector<std::string> not_compared;  // the first case's reference keys the other lacked
   CaseOutcome outcome;             // of the shrunk recipe
   std::filesystem::path case_dir;  // where it was written
 };

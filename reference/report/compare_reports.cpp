@@ -33,27 +33,58 @@ std::string path_name(std::initializer_list<const char*> path) {
 
 class Comparer {
  public:
-  Comparer(const Json& ref, const Json& other, double tol, ReportComparison& out)
-      : ref_(ref), other_(other), tol_(tol), out_(out) {}
+  Comparer(const Json& ref, const Json& other, const CompareOptions& o, ReportComparison& out)
+      : ref_(ref), other_(other), o_(o), out_(out) {}
+
+  // Whether `key` is to be compared at all (a list is also wanted when a key below it is).
+  bool wanted(const std::string& key) const {
+    for (const std::string& s : o_.ignore)
+      if (key_selected(key, s)) return false;
+    if (o_.keys.empty()) return true;
+    for (const std::string& s : o_.keys)
+      if (key_selected(key, s) || key_selected(s, key)) return true;
+    return false;
+  }
+  // Whether the user named `key` (or a key above it) with --keys: then the other must have it.
+  bool required(const std::string& key) const {
+    for (const std::string& s : o_.keys)
+      if (key_selected(key, s)) return true;
+    return false;
+  }
+  // False (and the key noted) when the other report lacks what the reference has.
+  bool present_in_other(const std::string& key, const Json* theirs, const std::string& reference_has) {
+    if (theirs) return true;
+    if (required(key)) {
+      ++out_.compared;
+      differ(key, "missing (reference has " + reference_has + ")");
+    } else {
+      out_.not_compared.push_back(key);
+    }
+    return false;
+  }
+
+  void differ(const std::string& key, const std::string& text, std::optional<double> a = {},
+              std::optional<double> b = {}) {
+    out_.items.push_back({key, text, a, b});
+  }
 
   void number(std::initializer_list<const char*> path) {
+    const std::string key = path_name(path);
     const Json* a = at(ref_, path);
     const Json* b = at(other_, path);
-    if (!a) return;  // not in the reference: nothing to compare
+    if (!a || !wanted(key)) return;  // not in the reference, or not asked for: nothing to compare
+    if (!present_in_other(key, b, a->dump())) return;
     ++out_.compared;
-    if (!b) {
-      out_.differences.push_back(path_name(path) + ": missing (reference has " + a->dump() + ")");
-      return;
-    }
+    std::optional<double> x, y;
+    if (a->is_number()) x = a->get<double>();
+    if (b->is_number()) y = b->get<double>();
+    const std::string text = "reference " + a->dump() + ", other " + b->dump();
     if (a->is_number_integer() && b->is_number_integer()) {
-      if (*a != *b) out_.differences.push_back(path_name(path) + ": reference " + a->dump() + ", other " + b->dump());
-    } else if (a->is_number() && b->is_number()) {
-      const double x = a->get<double>(), y = b->get<double>();
-      if (std::abs(x - y) > tol_ * std::max({1.0, std::abs(x), std::abs(y)})) {
-        out_.differences.push_back(path_name(path) + ": reference " + a->dump() + ", other " + b->dump());
-      }
+      if (*a != *b) differ(key, text, x, y);
+    } else if (x && y) {
+      if (std::abs(*x - *y) > o_.tolerance * std::max({1.0, std::abs(*x), std::abs(*y)})) differ(key, text, x, y);
     } else if (*a != *b) {
-      out_.differences.push_back(path_name(path) + ": reference " + a->dump() + ", other " + b->dump());
+      differ(key, text, x, y);
     }
   }
 
@@ -78,13 +109,16 @@ class Comparer {
     return out;
   }
 
-  // Matches two families of entities by their sets; returns reference id -> other id.
-  std::map<std::uint64_t, std::uint64_t> match(const char* what, const std::map<IdSet, std::vector<std::uint64_t>>& a,
-                                               const std::map<IdSet, std::vector<std::uint64_t>>& b) {
+  // Matches two families of entities by their sets; returns reference id -> other id. With
+  // `record` false only the correspondence is wanted (the list itself is not compared).
+  std::map<std::uint64_t, std::uint64_t> match(const std::string& key, const char* how,
+                                               const std::map<IdSet, std::vector<std::uint64_t>>& a,
+                                               const std::map<IdSet, std::vector<std::uint64_t>>& b,
+                                               bool record = true) {
     std::map<std::uint64_t, std::uint64_t> mapping;
     std::size_t missing = 0, extra = 0;
     for (const auto& [set, ids] : a) {
-      ++out_.compared;
+      if (record) ++out_.compared;
       auto it = b.find(set);
       const std::size_t have = it == b.end() ? 0 : it->second.size();
       if (have < ids.size()) missing += ids.size() - have;
@@ -95,25 +129,103 @@ class Comparer {
       const std::size_t have = it == a.end() ? 0 : it->second.size();
       if (have < ids.size()) extra += ids.size() - have;
     }
-    if (missing || extra) {
-      out_.differences.push_back(std::string(what) + ": " + std::to_string(missing) +
-                                 " of the reference's not found in the other, " + std::to_string(extra) +
-                                 " of the other's not in the reference");
+    if (record && (missing || extra)) {
+      differ(key, std::to_string(missing) + " of the reference's not found in the other, " + std::to_string(extra) +
+                      " of the other's not in the reference (" + how + ")");
     }
     return mapping;
   }
 
   const Json& ref_;
   const Json& other_;
-  double tol_;
+  const CompareOptions& o_;
   ReportComparison& out_;
 };
 
 }  // namespace
 
+namespace {
+
+// Sheets by their component sets (in the reference's component numbering), then I2 / I3 of
+// the matched sheets; returns reference sheet id -> other sheet id.
+std::map<std::uint64_t, std::uint64_t> compare_sheets(Comparer& c, const Json* ref_sheets, const Json* other_sheets,
+                                                      const std::map<std::uint64_t, std::uint64_t>& comp) {
+  std::map<std::uint64_t, std::uint64_t> inverse;
+  for (auto [r, o] : comp) inverse[o] = r;
+  Json translated = Json::array();
+  for (const Json& s : *other_sheets) {
+    Json t = s;
+    t["components"] = Json::array();
+    for (const Json& x : s.value("components", Json::array())) {
+      const auto it = inverse.find(x.get<std::uint64_t>());
+      t["components"].push_back(it == inverse.end() ? 0xFFFFFFFFFFull : it->second);
+    }
+    translated.push_back(t);
+  }
+  const auto sheets = c.match("sheets.list", "by component sets", Comparer::sets(ref_sheets, "components"),
+                              Comparer::sets(&translated, "components"), c.wanted("sheets.list"));
+  std::map<std::uint64_t, const Json*> by_id;
+  for (const Json& s : *other_sheets) by_id[s.value("id", std::uint64_t{0})] = &s;
+  for (const char* k : {"i2", "i3"}) {
+    const std::string key = std::string("sheets.list.") + k;
+    if (!c.wanted(key)) continue;
+    for (const Json& s : *ref_sheets) {
+      const auto it = sheets.find(s["id"].get<std::uint64_t>());
+      if (it == sheets.end() || !by_id.count(it->second)) continue;
+      const Json& theirs = *by_id[it->second];
+      if (!theirs.contains(k)) continue;
+      ++c.out_.compared;
+      if (s.value(k, 0) != theirs.value(k, 0)) {
+        c.differ(key, "sheet " + s["id"].dump() + " reference " + s[k].dump() + ", other " + theirs[k].dump(),
+                 s.value(k, 0), theirs.value(k, 0));
+      }
+    }
+  }
+  return sheets;
+}
+
+// Matrix entries through the sheet matching (a pair the other does not list counts as 0).
+void compare_matrix(Comparer& c, const Json* ref_rel, const Json* other_rel,
+                    const std::map<std::uint64_t, std::uint64_t>& sheets, double tolerance) {
+  std::map<std::pair<std::uint64_t, std::uint64_t>, double> theirs;
+  for (const Json& r : *other_rel) {
+    const auto a = r["a"].get<std::uint64_t>(), b = r["b"].get<std::uint64_t>();
+    theirs[{std::min(a, b), std::max(a, b)}] = r["m"].get<double>();
+  }
+  std::size_t wrong = 0;
+  std::string first;
+  for (const Json& r : *ref_rel) {
+    const auto ia = sheets.find(r["a"].get<std::uint64_t>()), ib = sheets.find(r["b"].get<std::uint64_t>());
+    if (ia == sheets.end() || ib == sheets.end()) continue;
+    ++c.out_.compared;
+    const auto key = std::pair{std::min(ia->second, ib->second), std::max(ia->second, ib->second)};
+    const auto it = theirs.find(key);
+    const double x = r["m"].get<double>(), y = it == theirs.end() ? 0.0 : it->second;
+    if (std::abs(x - y) > tolerance * std::max({1.0, std::abs(x), std::abs(y)})) {
+      if (wrong++ == 0)
+        first = "(" + r["a"].dump() + ", " + r["b"].dump() + "): reference " + std::to_string(x) + ", other " +
+                std::to_string(y);
+    }
+  }
+  if (wrong) c.differ("relations.list", "matrix: " + std::to_string(wrong) + " entries differ, first " + first);
+}
+
+}  // namespace
+
+bool key_selected(const std::string& key, const std::string& selector) {
+  return key == selector || (key.size() > selector.size() && key.compare(0, selector.size(), selector) == 0 &&
+                             key[selector.size()] == '.');
+}
+
 ReportComparison compare_reports(const Json& reference, const Json& other, double tolerance) {
+  CompareOptions o;
+  o.tolerance = tolerance;
+  return compare_reports(reference, other, o);
+}
+
+ReportComparison compare_reports(const Json& reference, const Json& other, const CompareOptions& options) {
   ReportComparison out;
-  Comparer c(reference, other, tolerance, out);
+  Comparer c(reference, other, options, out);
   for (auto path : {std::initializer_list<const char*>{"mesh", "vertices"},
                     {"mesh", "hexes"},
                     {"singularities", "edges"},
@@ -136,79 +248,40 @@ ReportComparison compare_reports(const Json& reference, const Json& other, doubl
     c.number(path);
   }
   // Singular curves by their edges, components by their hexes.
-  if (at(reference, {"singularities", "curves"})) {
-    c.match("singular curves (by vertex sets)", Comparer::sets(at(reference, {"singularities", "curves"}), "vertices"),
-            Comparer::sets(at(other, {"singularities", "curves"}), "vertices"));
+  if (const Json* curves = at(reference, {"singularities", "curves"}); curves && c.wanted("singularities.curves")) {
+    const Json* theirs = at(other, {"singularities", "curves"});
+    if (c.present_in_other("singularities.curves", theirs, "a list"))
+      c.match("singularities.curves", "by vertex sets", Comparer::sets(curves, "vertices"),
+              Comparer::sets(theirs, "vertices"));
   }
-  std::map<std::uint64_t, std::uint64_t> comp;
-  if (at(reference, {"base_complex", "component_list"})) {
-    comp =
-        c.match("components (by hex sets)", Comparer::sets(at(reference, {"base_complex", "component_list"}), "hexes"),
-                Comparer::sets(at(other, {"base_complex", "component_list"}), "hexes"));
-  }
-  // Sheets by their component sets, in the reference's component numbering.
   const Json* ref_sheets = at(reference, {"sheets", "list"});
-  const Json* other_sheets = at(other, {"sheets", "list"});
-  if (ref_sheets && !comp.empty()) {
-    std::map<std::uint64_t, std::uint64_t> inverse;
-    for (auto [r, o] : comp) inverse[o] = r;
-    Json translated = Json::array();
-    if (other_sheets) {
-      for (const Json& s : *other_sheets) {
-        Json t = s;
-        t["components"] = Json::array();
-        for (const Json& x : s["components"]) {
-          const auto it = inverse.find(x.get<std::uint64_t>());
-          t["components"].push_back(it == inverse.end() ? 0xFFFFFFFFFFull : it->second);
-        }
-        translated.push_back(t);
-      }
-    }
-    const auto sheets = c.match("sheets (by component sets)", Comparer::sets(ref_sheets, "components"),
-                                Comparer::sets(&translated, "components"));
-    // I2 / I3 of matched sheets.
-    std::map<std::uint64_t, const Json*> by_id;
-    if (other_sheets) {
-      for (const Json& s : *other_sheets) by_id[s["id"].get<std::uint64_t>()] = &s;
-    }
-    for (const Json& s : *ref_sheets) {
-      const auto it = sheets.find(s["id"].get<std::uint64_t>());
-      if (it == sheets.end() || !by_id.count(it->second)) continue;
-      for (const char* k : {"i2", "i3"}) {
-        ++out.compared;
-        if (s.value(k, 0) != by_id[it->second]->value(k, 0)) {
-          out.differences.push_back("sheet " + s["id"].dump() + ": " + k + " reference " + s[k].dump() + ", other " +
-                                    (*by_id[it->second])[k].dump());
-        }
-      }
-    }
-    // Matrix entries through the sheet matching.
-    const Json* ref_rel = at(reference, {"relations", "list"});
-    const Json* other_rel = at(other, {"relations", "list"});
-    if (ref_rel && other_rel) {
-      std::map<std::pair<std::uint64_t, std::uint64_t>, double> theirs;
-      for (const Json& r : *other_rel) {
-        const auto a = r["a"].get<std::uint64_t>(), b = r["b"].get<std::uint64_t>();
-        theirs[{std::min(a, b), std::max(a, b)}] = r["m"].get<double>();
-      }
-      std::size_t wrong = 0;
-      std::string first;
-      for (const Json& r : *ref_rel) {
-        const auto ia = sheets.find(r["a"].get<std::uint64_t>()), ib = sheets.find(r["b"].get<std::uint64_t>());
-        if (ia == sheets.end() || ib == sheets.end()) continue;
-        ++out.compared;
-        const auto key = std::pair{std::min(ia->second, ib->second), std::max(ia->second, ib->second)};
-        const auto it = theirs.find(key);
-        const double x = r["m"].get<double>(), y = it == theirs.end() ? 0.0 : it->second;
-        if (std::abs(x - y) > tolerance * std::max({1.0, std::abs(x), std::abs(y)})) {
-          if (wrong++ == 0)
-            first = "(" + r["a"].dump() + ", " + r["b"].dump() + "): reference " + std::to_string(x) + ", other " +
-                    std::to_string(y);
-        }
-      }
-      if (wrong) out.differences.push_back("matrix: " + std::to_string(wrong) + " entries differ, first " + first);
+  const bool want_sheets = ref_sheets && (c.wanted("sheets.list") || c.wanted("relations.list"));
+  std::map<std::uint64_t, std::uint64_t> comp;
+  const Json* ref_comps = at(reference, {"base_complex", "component_list"});
+  const Json* other_comps = at(other, {"base_complex", "component_list"});
+  const bool want_comps = ref_comps && c.wanted("base_complex.component_list");
+  if (want_comps && c.present_in_other("base_complex.component_list", other_comps, "a list")) {
+    comp = c.match("base_complex.component_list", "by hex sets", Comparer::sets(ref_comps, "hexes"),
+                   Comparer::sets(other_comps, "hexes"));
+  } else if (want_sheets && ref_comps && other_comps) {
+    comp = c.match("base_complex.component_list", "", Comparer::sets(ref_comps, "hexes"),
+                   Comparer::sets(other_comps, "hexes"), false);  // only for the sheets' correspondence
+  }
+  if (want_sheets) {
+    const Json* other_sheets = at(other, {"sheets", "list"});
+    // Sheets are matched through the components: without the other's component list they cannot be.
+    const Json* usable = other_comps ? other_sheets : nullptr;
+    if (c.present_in_other("sheets.list", usable, "a list")) {
+      const auto sheets = compare_sheets(c, ref_sheets, other_sheets, comp);
+      const Json* ref_rel = at(reference, {"relations", "list"});
+      const Json* other_rel = at(other, {"relations", "list"});
+      if (ref_rel && c.wanted("relations.list") && c.present_in_other("relations.list", other_rel, "a list"))
+        compare_matrix(c, ref_rel, other_rel, sheets, options.tolerance);
     }
   }
+  if (out.compared == 0 && out.items.empty())
+    c.differ("report", "nothing to compare: the other report has none of the reference's keys");
+  for (const ReportDifference& d : out.items) out.differences.push_back(d.line());
   return out;
 }
 

@@ -119,6 +119,44 @@ TEST(Crosscheck, AHangingImplementationTimesOut) {
   EXPECT_FALSE(process_with(tag)) << "the stand-in's child outlived the timeout: its process group was not killed";
 }
 
+// A counts-only adapter (tests/standins/counts_only.py) on a real mesh: only its keys are
+// compared, the others are named as not compared, and a planted off-by-one is still caught.
+TEST(Compare, ACountsOnlyReportAgreesOnRocket) {
+  const fs::path dir = fresh_dir("counts");
+  fs::create_directories(dir);
+  const std::string mesh = std::string(HEXPROOF_SOURCE_DIR) + "/corpus/2023_Zoccheddu_HexBox/Rocket.mesh";
+  const std::string ref = (dir / "reference.json").string(), other = (dir / "other.json").string();
+  ASSERT_EQ(hexproof("analyze " + mesh + " --json " + ref).exit_code, 0);
+  ASSERT_EQ(std::system((standin("counts_only.py") + " " + mesh + " " + other).c_str()), 0);
+  const CliRun r = hexproof("compare " + ref + " " + other);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("agree (7 items compared"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not compared (absent from the other report):"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" singularities.curves"), std::string::npos) << r.output;
+  // --keys requires what it names; --ignore drops a key.
+  EXPECT_EQ(hexproof("compare " + ref + " " + other + " --keys singularities.edges").exit_code, 1);
+  EXPECT_EQ(hexproof("compare " + ref + " " + other + " --keys sheets.count,base_complex.links").exit_code, 0);
+  EXPECT_EQ(hexproof("compare " + ref + " " + other + " --keys sheets").exit_code, 1);  // sheets.list is absent
+  const std::string off = (dir / "off.json").string();
+  ASSERT_EQ(std::system((standin("counts_only.py") + " " + mesh + " " + off + " --off-by sheets.count").c_str()), 0);
+  const CliRun wrong = hexproof("compare " + ref + " " + off);
+  EXPECT_EQ(wrong.exit_code, 1) << wrong.output;
+  EXPECT_NE(wrong.output.find("differs: sheets.count: reference 12, other 13"), std::string::npos) << wrong.output;
+  EXPECT_EQ(hexproof("compare " + ref + " " + off + " --ignore sheets.count").exit_code, 0);
+}
+
+TEST(Crosscheck, ACountsOnlyImplementationAgrees) {
+  const fs::path out = fresh_dir("counts-cc");
+  const CliRun r =
+      hexproof("crosscheck --impl '" + standin("counts_only.py") + " {mesh} {out}' --cases 6 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("not compared (absent from the other report): mesh.vertices"), std::string::npos)
+      << r.output;
+  const CliRun k = hexproof("crosscheck --impl '" + standin("counts_only.py") +
+                            " {mesh} {out} --off-by sheets.count' --cases 3 --ignore sheets --out " + out.string());
+  EXPECT_EQ(k.exit_code, 0) << k.output;
+}
+
 TEST(Crosscheck, UsageErrors) {
   EXPECT_EQ(hexproof("crosscheck").exit_code, 2);
   EXPECT_EQ(hexproof("crosscheck --impl 'true {mesh}'").exit_code, 2);  // no {out}

@@ -69,7 +69,7 @@ TEST(CompareReports, FindsAMovedHexACountAndAMatrixEntry) {
     return std::any_of(c.differences.begin(), c.differences.end(),
                        [&](const std::string& d) { return d.find(what) != std::string::npos; });
   };
-  EXPECT_TRUE(mentions("components (by hex sets)"));
+  EXPECT_TRUE(mentions("base_complex.component_list:"));
   EXPECT_TRUE(mentions("sheets.count"));
 }
 
@@ -82,6 +82,46 @@ TEST(CompareReports, MatrixEntryDifferenceIsFound) {
   ASSERT_EQ(c.differences.size(), 1u);
   EXPECT_NE(c.differences[0].find("matrix"), std::string::npos) << c.differences[0];
   EXPECT_TRUE(compare_reports(ref, other, 0.9).agree());  // within a loose tolerance
+}
+
+// An adapter that writes counts only: what it lacks is not compared, and listed.
+TEST(CompareReports, ComparesOnlyTheKeysTheOtherHas) {
+  const nlohmann::json ref = report_of(kPlus);
+  nlohmann::json counts = {{"singularities", {{"curve_count", ref["singularities"]["curve_count"]}}},
+                           {"sheets", {{"count", ref["sheets"]["count"]}}}};
+  ReportComparison c = compare_reports(ref, counts);
+  EXPECT_TRUE(c.agree()) << c.differences[0];
+  EXPECT_EQ(c.compared, 2u);
+  auto lacks = [&](const std::string& k) {
+    return std::find(c.not_compared.begin(), c.not_compared.end(), k) != c.not_compared.end();
+  };
+  EXPECT_TRUE(lacks("singularities.curves"));
+  EXPECT_TRUE(lacks("base_complex.components"));
+  EXPECT_TRUE(lacks("sheets.list"));
+  EXPECT_FALSE(lacks("sheets.count"));
+  // A count that differs still disagrees, and --ignore hides it.
+  counts["sheets"]["count"] = ref["sheets"]["count"].get<int>() + 1;
+  EXPECT_FALSE(compare_reports(ref, counts).agree());
+  CompareOptions o;
+  o.ignore = {"sheets"};
+  c = compare_reports(ref, counts, o);
+  EXPECT_TRUE(c.agree());
+  EXPECT_EQ(c.compared, 1u);
+  // --keys names what must be there: a key the other lacks is then a difference.
+  o = {};
+  o.keys = {"singularities.curve_count", "base_complex.components"};
+  c = compare_reports(ref, counts, o);
+  ASSERT_EQ(c.items.size(), 1u);
+  EXPECT_EQ(c.items[0].key, "base_complex.components");
+  // Nothing in common is not an agreement.
+  EXPECT_FALSE(compare_reports(ref, nlohmann::json::object()).agree());
+}
+
+TEST(CompareReports, KeySelection) {
+  EXPECT_TRUE(key_selected("complexity.main", "complexity"));
+  EXPECT_TRUE(key_selected("complexity", "complexity"));
+  EXPECT_FALSE(key_selected("complexity_x", "complexity"));
+  EXPECT_FALSE(key_selected("complexity", "complexity.main"));
 }
 
 }  // namespace
