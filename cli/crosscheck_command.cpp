@@ -25,6 +25,8 @@ Command add_crosscheck_command(CLI::App& app) {
     double timeout = 60, tolerance = 1e-9;
     bool quiet = false;
     std::vector<std::string> keys, ignore;
+    std::string explained;
+    bool keep_going = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--impl", a->impl,
@@ -45,6 +47,12 @@ Command add_crosscheck_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "Print the summary only");
   add_key_options(*cmd, a->keys, a->ignore);
+  cmd->add_option("--explained", a->explained,
+                  "Known differences: a TSV of key, rule (any, other>reference, ...) and reason; a case whose every "
+                  "difference a row explains agrees")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--keep-going", a->keep_going,
+                "Run every case; group disagreements by the keys that differ and shrink one case per group");
   return {cmd, [a]() {
             properties::CrosscheckOptions o;
             o.impl = a->impl;
@@ -57,24 +65,34 @@ Command add_crosscheck_command(CLI::App& app) {
             o.ignore = a->ignore;
             o.profile = profile_from_name(a->profile);
             o.mesh_extension = "." + a->format;
+            o.keep_going = a->keep_going;
             if (!a->quiet) o.progress = [](const std::string& line) { std::cout << line << std::endl; };
             properties::CrosscheckResult r;
             try {
+              if (!a->explained.empty()) o.explained = properties::read_explained(a->explained);
               r = properties::run_crosscheck(o);
             } catch (const std::invalid_argument& e) {
               std::fprintf(stderr, "hexproof crosscheck: %s\n", e.what());
               return 2;
             }
+            const std::string explained =
+                r.explained_cases ? " (" + std::to_string(r.explained_cases) + " with explained differences only)" : "";
             if (!r.disagreement) {
-              std::cout << "crosscheck: all " << r.cases_run << " cases agree\n";
+              std::cout << "crosscheck: all " << r.cases_run << " cases agree" << explained << "\n";
               return 0;
             }
-            std::cout << "crosscheck: DISAGREEMENT (" << properties::outcome_name(r.outcome.kind) << ") at case "
-                      << r.cases_run << ": " << properties::describe(r.first) << " (" << r.first_hexes
-                      << " hexes)\n  shrunk to " << properties::describe(r.shrunk) << " (" << r.shrunk_hexes
-                      << " hexes)\n";
-            for (const std::string& d : r.outcome.differences) std::cout << "  differs: " << d << "\n";
-            std::cout << "  written to " << r.case_dir.string() << "\n";
+            for (const properties::CrosscheckGroup& g : r.groups) {
+              std::cout << "crosscheck: DISAGREEMENT (" << properties::outcome_name(g.outcome.kind) << ") at case "
+                        << g.cases.front() << ": " << properties::describe(g.first) << " (" << g.first_hexes
+                        << " hexes)\n";
+              if (g.cases.size() > 1) std::cout << "  " << g.cases.size() << " cases differ in the same keys\n";
+              std::cout << "  shrunk to " << properties::describe(g.shrunk) << " (" << g.shrunk_hexes << " hexes)\n";
+              for (const std::string& d : g.outcome.differences) std::cout << "  differs: " << d << "\n";
+              std::cout << "  written to " << g.case_dir.string() << "\n";
+            }
+            if (o.keep_going)
+              std::cout << "crosscheck: " << r.cases_run << " cases, " << r.groups.size() << " group(s) of disagreements"
+                        << explained << "\n";
             return 1;
           }};
 }

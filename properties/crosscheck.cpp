@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -41,9 +42,9 @@ std::string read_text(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-Run run_case(const CrosscheckOptions& o, const MeshRecipe& recipe, const fs::path& work) {
+Run run_mesh(const CrosscheckOptions& o, HexMesh mesh, const fs::path& work) {
   Run r;
-  r.mesh = build_mesh(recipe);
+  r.mesh = std::move(mesh);
   r.reference = reference_report(r.mesh, o.profile);
   fs::remove_all(work);
   fs::create_directories(work);
@@ -80,14 +81,18 @@ Run run_case(const CrosscheckOptions& o, const MeshRecipe& recipe, const fs::pat
   co.ignore = o.ignore;
   const ReportComparison cmp = compare_reports(r.reference, other, co);
   r.outcome.not_compared = cmp.not_compared;
-  if (!cmp.agree()) {
-    r.outcome.kind = CaseOutcome::Kind::kDisagree;
-    r.outcome.differences = cmp.differences;
-  }
+  for (const ReportDifference& d : cmp.items)
+    (explanation_of(o.explained, d) ? r.outcome.explained : r.outcome.differences).push_back(d.line());
+  if (!r.outcome.differences.empty()) r.outcome.kind = CaseOutcome::Kind::kDisagree;
   return r;
 }
 
-void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const Run& run, const fs::path& dir) {
+Run run_case(const CrosscheckOptions& o, const MeshRecipe& recipe, const fs::path& work) {
+  return run_mesh(o, build_mesh(recipe), work);
+}
+
+void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const CrosscheckGroup& g, const Run& run,
+                const fs::path& dir) {
   fs::create_directories(dir);
   write_mesh(run.mesh, dir / ("mesh" + o.mesh_extension));
   write_text(dir / "reference.json", run.reference.dump(2) + "\n");
@@ -97,11 +102,19 @@ void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const R
   md << "# crosscheck: " << outcome_name(run.outcome.kind) << "\n\n"
      << "Command: `" << o.impl << "`  \nSeed " << o.seed << ", " << res.cases_run << " case(s) run, profile "
      << profile_name(o.profile) << ".\n\n"
-     << "First disagreeing mesh (" << res.first_hexes << " hexes): `" << describe(res.first) << "`\n\n"
-     << "Shrunk in " << res.shrink_steps << " step(s) (" << res.shrink_runs << " runs) to " << res.shrunk_hexes
-     << " hexes: `" << describe(res.shrunk) << "`\n\n"
+     << "First disagreeing mesh (case " << g.cases.front() << ", " << g.first_hexes << " hexes): `"
+     << describe(g.first) << "`\n\n"
+     << "Shrunk in " << g.shrink_steps << " step(s) (" << g.shrink_runs << " runs) to " << g.shrunk_hexes
+     << " hexes: `" << describe(g.shrunk) << "`\n\n"
      << "The other tool: " << run.outcome.status << "\n\n## What differs\n\n";
   for (const std::string& d : run.outcome.differences) md << "- " << d << "\n";
+  if (!run.outcome.explained.empty()) md << "\nExplained (--explained), not counted:\n\n";
+  for (const std::string& d : run.outcome.explained) md << "- " << d << "\n";
+  if (g.cases.size() > 1) {
+    md << "\nThe same keys differ in " << g.cases.size() << " cases:";
+    for (std::size_t c : g.cases) md << " " << c;
+    md << ".\n";
+  }
   md << "\n## Files\n\n- `mesh" << o.mesh_extension << "`: the shrunk mesh\n"
      << "- `reference.json`: `hexproof analyze mesh" << o.mesh_extension << " --json -` on it\n"
      << "- `other.json`: what the other tool wrote (absent when it wrote nothing)\n"
@@ -112,13 +125,16 @@ void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const R
   nlohmann::json summary = {{"outcome", outcome_name(run.outcome.kind)},
                             {"status", run.outcome.status},
                             {"differences", run.outcome.differences},
+                            {"explained", run.outcome.explained},
+                            {"group_keys", g.keys},
+                            {"cases", g.cases},
                             {"seed", o.seed},
                             {"cases_run", res.cases_run},
-                            {"first_recipe", describe(res.first)},
-                            {"first_hexes", res.first_hexes},
-                            {"shrunk_recipe", describe(res.shrunk)},
-                            {"shrunk_hexes", res.shrunk_hexes},
-                            {"shrink_steps", res.shrink_steps}};
+                            {"first_recipe", describe(g.first)},
+                            {"first_hexes", g.first_hexes},
+                            {"shrunk_recipe", describe(g.shrunk)},
+                            {"shrunk_hexes", g.shrunk_hexes},
+                            {"shrink_steps", g.shrink_steps}};
   write_text(dir / "summary.json", summary.dump(2) + "\n");
 }
 
@@ -158,55 +174,97 @@ MeshRecipe crosscheck_recipe(std::uint64_t seed, std::size_t index, std::size_t 
   return random_recipe(rng, limits);
 }
 
+namespace {
+
+// Disagreements with the same signature are one group: the sorted differing keys, or the
+// kind of failure (with the exit status for a failed run).
+std::vector<std::string> group_keys(const CaseOutcome& c) {
+  if (c.kind != CaseOutcome::Kind::kDisagree)
+    return {std::string(outcome_name(c.kind)) + (c.kind == CaseOutcome::Kind::kFailed ? " (" + c.status + ")" : "")};
+  std::vector<std::string> keys;
+  for (const std::string& d : c.differences) keys.push_back(key_of(d));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+using Say = std::function<void(const std::string&)>;
+
+// Greedy delta reduction of the recipe: take the first simpler recipe that fails the same way, repeat.
+void shrink_recipe(const CrosscheckOptions& o, CrosscheckGroup& g, Run& run, const fs::path& work, const Say& say) {
+  const CaseOutcome target = run.outcome;
+  bool progressed = true;
+  while (progressed && g.shrink_runs < o.max_shrink_runs) {
+    progressed = false;
+    for (const MeshRecipe& c : simpler_recipes(g.shrunk)) {
+      if (g.shrink_runs >= o.max_shrink_runs) break;
+      ++g.shrink_runs;
+      Run attempt = run_case(o, c, work);
+      if (!attempt.outcome.same_failure(target)) continue;
+      g.shrunk = c;
+      g.shrunk_hexes = attempt.mesh.hex_count();
+      run = std::move(attempt);
+      ++g.shrink_steps;
+      progressed = true;
+      say("  shrunk to " + describe(c) + " (" + std::to_string(g.shrunk_hexes) + " hexes)");
+      break;
+    }
+  }
+}
+
+void note_not_compared(CrosscheckResult& res, const Run& run, const Say& say) {
+  if (!res.not_compared.empty() || run.outcome.not_compared.empty()) return;
+  res.not_compared = run.outcome.not_compared;
+  std::string keys;
+  for (const std::string& k : res.not_compared) keys += " " + k;
+  say("  not compared (absent from the other report):" + keys);
+}
+
+}  // namespace
+
 CrosscheckResult run_crosscheck(const CrosscheckOptions& o) {
   fill_command(o.impl, {}, {"mesh", "out"});  // placeholders present, or throw before any work
-  const auto say = [&](const std::string& s) {
+  const Say say = [&](const std::string& s) {
     if (o.progress) o.progress(s);
   };
   const fs::path work = fs::temp_directory_path() / ("hexproof-crosscheck-" + std::to_string(getpid()));
   CrosscheckResult res;
+  std::vector<Run> shrunk_runs;  // one per group, written once every case has run
   for (std::size_t i = 0; i < o.cases; ++i) {
     const MeshRecipe recipe = crosscheck_recipe(o.seed, i, o.cases);
     Run run = run_case(o, recipe, work);
     ++res.cases_run;
+    const bool explained = run.outcome.kind == CaseOutcome::Kind::kAgree && !run.outcome.explained.empty();
     say("case " + std::to_string(i + 1) + "/" + std::to_string(o.cases) + ": " + describe(recipe) + " (" +
-        std::to_string(run.mesh.hex_count()) + " hexes): " + outcome_name(run.outcome.kind));
-    if (res.not_compared.empty() && !run.outcome.not_compared.empty()) {
-      res.not_compared = run.outcome.not_compared;
-      std::string keys;
-      for (const std::string& k : res.not_compared) keys += " " + k;
-      say("  not compared (absent from the other report):" + keys);
-    }
+        std::to_string(run.mesh.hex_count()) + " hexes): " + outcome_name(run.outcome.kind) +
+        (explained ? " (" + std::to_string(run.outcome.explained.size()) + " explained differences)" : ""));
+    res.explained_cases += explained;
+    note_not_compared(res, run, say);
     if (run.outcome.kind == CaseOutcome::Kind::kAgree) continue;
     for (const std::string& d : run.outcome.differences) say("  " + d);
     res.disagreement = true;
-    res.first = res.shrunk = recipe;
-    res.first_hexes = res.shrunk_hexes = run.mesh.hex_count();
-    const CaseOutcome target = run.outcome;
-    // Greedy delta reduction: take the first simpler recipe that fails the same way, repeat.
-    bool progressed = true;
-    while (progressed && res.shrink_runs < o.max_shrink_runs) {
-      progressed = false;
-      for (const MeshRecipe& c : simpler_recipes(res.shrunk)) {
-        if (res.shrink_runs >= o.max_shrink_runs) break;
-        ++res.shrink_runs;
-        Run attempt = run_case(o, c, work);
-        if (!attempt.outcome.same_failure(target)) continue;
-        res.shrunk = c;
-        res.shrunk_hexes = attempt.mesh.hex_count();
-        run = std::move(attempt);
-        ++res.shrink_steps;
-        progressed = true;
-        say("  shrunk to " + describe(c) + " (" + std::to_string(res.shrunk_hexes) + " hexes)");
-        break;
-      }
+    const std::vector<std::string> keys = group_keys(run.outcome);
+    auto known = std::find_if(res.groups.begin(), res.groups.end(), [&](const auto& g) { return g.keys == keys; });
+    if (known != res.groups.end()) {
+      known->cases.push_back(i + 1);
+      say("  same keys as case " + std::to_string(known->cases.front()) + ": not shrunk again");
+    } else {
+      CrosscheckGroup& g = res.groups.emplace_back();
+      g.keys = keys;
+      g.cases = {i + 1};
+      g.first = g.shrunk = recipe;
+      g.first_hexes = g.shrunk_hexes = run.mesh.hex_count();
+      shrink_recipe(o, g, run, work, say);
+      g.outcome = run.outcome;
+      g.case_dir = o.out_dir / ("case-" + std::to_string(i + 1));
+      shrunk_runs.push_back(std::move(run));
     }
-    res.outcome = run.outcome;
-    res.case_dir = o.out_dir / ("case-" + std::to_string(i + 1));
-    write_case(o, res, run, res.case_dir);
-    say("smallest disagreeing mesh (" + std::to_string(res.shrunk_hexes) + " hexes) written to " +
-        res.case_dir.string());
-    break;
+    if (!o.keep_going) break;
+  }
+  for (std::size_t k = 0; k < res.groups.size(); ++k) {
+    const CrosscheckGroup& g = res.groups[k];
+    write_case(o, res, g, shrunk_runs[k], g.case_dir);
+    say("smallest disagreeing mesh (" + std::to_string(g.shrunk_hexes) + " hexes) written to " + g.case_dir.string());
   }
   std::error_code ec;
   fs::remove_all(work, ec);

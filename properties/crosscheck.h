@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "properties/crosscheck_explained.h"
 #include "properties/mesh_recipe.h"
 #include "reference/matrix/complexity_matrix.h"
 
@@ -26,7 +27,9 @@ struct CrosscheckOptions {
   std::vector<std::string> keys, ignore;  // as for compare_reports (CompareOptions)
   MetricProfile profile = MetricProfile::kPaper;
   std::string mesh_extension = ".mesh";              // the format handed to the other tool
-  std::size_t max_shrink_runs = 400;                 // other-tool runs spent on shrinking at most
+  std::size_t max_shrink_runs = 400;                 // other-tool runs spent on shrinking one group at most
+  std::vector<ExplainedDifference> explained;        // known differences (--explained)
+  bool keep_going = false;                           // run every case, shrink one per group
   std::function<void(const std::string&)> progress;  // one line per event, for people
 };
 
@@ -37,21 +40,30 @@ struct CaseOutcome {
   std::vector<std::string> differences;  // kDisagree: compare_reports' list; otherwise the reason
   std::string status;                    // the command's status line
   std::vector<std::string> not_compared; // reference keys the other's report lacked
+  std::vector<std::string> explained;    // differences that --explained rows explain (not counted)
   // The same kind, and for kDisagree at least one differing key in common with `other`.
   bool same_failure(const CaseOutcome& other) const;
 };
 const char* outcome_name(CaseOutcome::Kind k);
 
+// Disagreements with the same differing keys (or the same kind of failure), shrunk once.
+struct CrosscheckGroup {
+  std::vector<std::string> keys;
+  std::vector<std::size_t> cases;  // 1-based, the first one shrunk
+  MeshRecipe first;                // the first disagreeing recipe
+  MeshRecipe shrunk;               // the smallest one that disagrees the same way
+  std::size_t first_hexes = 0, shrunk_hexes = 0;
+  std::size_t shrink_runs = 0, shrink_steps = 0;
+  CaseOutcome outcome;             // of the shrunk mesh
+  std::filesystem::path case_dir;  // where it was written
+};
+
 struct CrosscheckResult {
   std::size_t cases_run = 0;
   bool disagreement = false;
-  MeshRecipe first;   // the first disagreeing recipe
-  MeshRecipe shrunk;  // the smallest one that disagrees the same way
-  std::size_t first_hexes = 0, shrunk_hexes = 0;
-  std::size_t shrink_runs = 0, shrink_steps = 0;
+  std::size_t explained_cases = 0;        // cases whose every difference was explained
   std::vector<std::string> not_compared;  // the first case's reference keys the other lacked
-  CaseOutcome outcome;             // of the shrunk recipe
-  std::filesystem::path case_dir;  // where it was written
+  std::vector<CrosscheckGroup> groups;    // one without --keep-going
 };
 
 // The recipe of case `index` for `seed` (sizes grow with the index, as RapidCheck's do).

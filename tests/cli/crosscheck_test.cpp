@@ -157,6 +157,39 @@ TEST(Crosscheck, ACountsOnlyImplementationAgrees) {
   EXPECT_EQ(k.exit_code, 0) << k.output;
 }
 
+// Known differences hide nothing else: explained ones are not counted, --keep-going groups the
+// rest by the keys that differ and shrinks one case per group.
+TEST(Crosscheck, ExplainedDifferencesAndKeepGoing) {
+  const fs::path out = fresh_dir("explained");
+  fs::create_directories(out);
+  const fs::path tsv = out / "known.tsv";
+  std::ofstream(tsv) << "# the stand-in counts one curve too many\nkey\trule\treason\n"
+                        "singularities.curve_count\tother>reference\tplanted\n";
+  const std::string impl = standin("miscount_curves.py") + " {mesh} {out}";
+  const CliRun r = hexproof("crosscheck --impl '" + impl + "' --cases 20 --seed 8 --explained " + tsv.string() +
+                            " --out " + (out / "a").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("explained differences)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("with explained differences only"), std::string::npos) << r.output;
+  // The wrong direction is not explained.
+  std::ofstream(tsv) << "key\trule\treason\nsingularities.curve_count\tother<reference\tnot this one\n";
+  EXPECT_EQ(hexproof("crosscheck --impl '" + impl + "' --cases 20 --seed 8 --explained " + tsv.string() +
+                     " --out " + (out / "b").string())
+                .exit_code,
+            1);
+  // Two kinds of failure: the miscount, and an exit status on the larger meshes.
+  const std::string two = impl + "; test $(wc -c < {mesh}) -lt 6000";
+  const CliRun k = hexproof("crosscheck --impl '" + two + "' --cases 20 --seed 8 --keep-going --quiet --out " +
+                            (out / "c").string());
+  EXPECT_EQ(k.exit_code, 1) << k.output;
+  EXPECT_NE(k.output.find("2 group(s) of disagreements"), std::string::npos) << k.output;
+  std::size_t dirs = 0;
+  for (const auto& e : fs::directory_iterator(out / "c")) dirs += fs::exists(e.path() / "summary.json");
+  EXPECT_EQ(dirs, 2u);
+  std::ofstream(tsv) << "key\trule\nsingularities.curve_count\tsometimes\n";
+  EXPECT_EQ(hexproof("crosscheck --impl '" + impl + "' --explained " + tsv.string()).exit_code, 2);
+}
+
 TEST(Crosscheck, UsageErrors) {
   EXPECT_EQ(hexproof("crosscheck").exit_code, 2);
   EXPECT_EQ(hexproof("crosscheck --impl 'true {mesh}'").exit_code, 2);  // no {out}
