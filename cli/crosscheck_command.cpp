@@ -27,6 +27,7 @@ Command add_crosscheck_command(CLI::App& app) {
     std::vector<std::string> keys, ignore;
     std::string explained;
     bool keep_going = false;
+    std::size_t max_shrink_runs = 400;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--impl", a->impl,
@@ -51,6 +52,8 @@ Command add_crosscheck_command(CLI::App& app) {
                   "Known differences: a TSV of key, rule (any, other>reference, ...) and reason; a case whose every "
                   "difference a row explains agrees")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--max-shrink-runs", a->max_shrink_runs, "Runs of the tool spent on shrinking one disagreement")
+      ->capture_default_str();
   cmd->add_flag("--keep-going", a->keep_going,
                 "Run every case; group disagreements by the keys that differ and shrink one case per group");
   return {cmd, [a]() {
@@ -66,6 +69,7 @@ Command add_crosscheck_command(CLI::App& app) {
             o.profile = profile_from_name(a->profile);
             o.mesh_extension = "." + a->format;
             o.keep_going = a->keep_going;
+            o.max_shrink_runs = a->max_shrink_runs;
             if (!a->quiet) o.progress = [](const std::string& line) { std::cout << line << std::endl; };
             properties::CrosscheckResult r;
             try {
@@ -86,13 +90,15 @@ Command add_crosscheck_command(CLI::App& app) {
                         << g.cases.front() << ": " << properties::describe(g.first) << " (" << g.first_hexes
                         << " hexes)\n";
               if (g.cases.size() > 1) std::cout << "  " << g.cases.size() << " cases differ in the same keys\n";
-              std::cout << "  shrunk to " << properties::describe(g.shrunk) << " (" << g.shrunk_hexes << " hexes)\n";
+              std::cout << "  shrunk to " << properties::describe(g.shrunk);
+              if (g.dropped_hexes) std::cout << ", " << g.dropped_hexes << " hexes dropped";
+              std::cout << " (" << g.shrunk_hexes << " hexes)\n";
               for (const std::string& d : g.outcome.differences) std::cout << "  differs: " << d << "\n";
               std::cout << "  written to " << g.case_dir.string() << "\n";
             }
             if (o.keep_going)
-              std::cout << "crosscheck: " << r.cases_run << " cases, " << r.groups.size() << " group(s) of disagreements"
-                        << explained << "\n";
+              std::cout << "crosscheck: " << r.cases_run << " cases, " << r.groups.size()
+                        << " group(s) of disagreements" << explained << "\n";
             return 1;
           }};
 }

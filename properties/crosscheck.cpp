@@ -9,11 +9,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "properties/external_command.h"
+#include "properties/mesh_shrink.h"
 #include "properties/reference_report.h"
 #include "reference/io/mesh_io.h"
 #include "reference/report/compare_reports.h"
@@ -102,10 +104,11 @@ void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const C
   md << "# crosscheck: " << outcome_name(run.outcome.kind) << "\n\n"
      << "Command: `" << o.impl << "`  \nSeed " << o.seed << ", " << res.cases_run << " case(s) run, profile "
      << profile_name(o.profile) << ".\n\n"
-     << "First disagreeing mesh (case " << g.cases.front() << ", " << g.first_hexes << " hexes): `"
-     << describe(g.first) << "`\n\n"
-     << "Shrunk in " << g.shrink_steps << " step(s) (" << g.shrink_runs << " runs) to " << g.shrunk_hexes
-     << " hexes: `" << describe(g.shrunk) << "`\n\n"
+     << "First disagreeing mesh (case " << g.cases.front() << ", " << g.first_hexes << " hexes): `" << describe(g.first)
+     << "`\n\n"
+     << "Shrunk in " << g.shrink_steps << " step(s) (" << g.shrink_runs << " runs) to " << g.shrunk_hexes << " hexes: `"
+     << describe(g.shrunk) << "`"
+     << (g.dropped_hexes ? ", then " + std::to_string(g.dropped_hexes) + " hexes dropped from its mesh" : "") << "\n\n"
      << "The other tool: " << run.outcome.status << "\n\n## What differs\n\n";
   for (const std::string& d : run.outcome.differences) md << "- " << d << "\n";
   if (!run.outcome.explained.empty()) md << "\nExplained (--explained), not counted:\n\n";
@@ -134,7 +137,9 @@ void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const C
                             {"first_hexes", g.first_hexes},
                             {"shrunk_recipe", describe(g.shrunk)},
                             {"shrunk_hexes", g.shrunk_hexes},
-                            {"shrink_steps", g.shrink_steps}};
+                            {"dropped_hexes", g.dropped_hexes},
+                            {"shrink_steps", g.shrink_steps},
+                            {"shrink_runs", g.shrink_runs}};
   write_text(dir / "summary.json", summary.dump(2) + "\n");
 }
 
@@ -158,6 +163,7 @@ const char* outcome_name(CaseOutcome::Kind k) {
 
 bool CaseOutcome::same_failure(const CaseOutcome& other) const {
   if (kind != other.kind) return false;
+  if (kind == Kind::kFailed) return status == other.status;  // the same exit status or signal
   if (kind != Kind::kDisagree) return true;
   for (const std::string& a : differences) {
     for (const std::string& b : other.differences) {
@@ -212,6 +218,28 @@ void shrink_recipe(const CrosscheckOptions& o, CrosscheckGroup& g, Run& run, con
   }
 }
 
+// Then the mesh itself: drop hexes while the mesh stays fair and the failure stays the same.
+void shrink_mesh(const CrosscheckOptions& o, CrosscheckGroup& g, Run& run, const fs::path& work, const Say& say) {
+  if (g.shrink_runs >= o.max_shrink_runs || run.mesh.hex_count() < 2) return;
+  const CaseOutcome target = run.outcome;
+  std::optional<Run> best;
+  const HexShrinkResult r = shrink_hexes(
+      run.mesh,
+      [&](const HexMesh& m) {
+        Run attempt = run_mesh(o, m, work);
+        if (!attempt.outcome.same_failure(target)) return false;
+        best = std::move(attempt);
+        return true;
+      },
+      o.max_shrink_runs - g.shrink_runs);
+  g.shrink_runs += r.runs;
+  if (!best) return;
+  run = std::move(*best);
+  g.dropped_hexes = r.dropped;
+  g.shrunk_hexes = run.mesh.hex_count();
+  say("  dropped " + std::to_string(r.dropped) + " hexes: " + std::to_string(g.shrunk_hexes) + " hexes left");
+}
+
 void note_not_compared(CrosscheckResult& res, const Run& run, const Say& say) {
   if (!res.not_compared.empty() || run.outcome.not_compared.empty()) return;
   res.not_compared = run.outcome.not_compared;
@@ -255,6 +283,7 @@ CrosscheckResult run_crosscheck(const CrosscheckOptions& o) {
       g.first = g.shrunk = recipe;
       g.first_hexes = g.shrunk_hexes = run.mesh.hex_count();
       shrink_recipe(o, g, run, work, say);
+      shrink_mesh(o, g, run, work, say);
       g.outcome = run.outcome;
       g.case_dir = o.out_dir / ("case-" + std::to_string(i + 1));
       shrunk_runs.push_back(std::move(run));

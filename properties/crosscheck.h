@@ -1,8 +1,9 @@
 // `hexproof crosscheck`: another implementation of the structure analysis run on generated
 // meshes and compared with the reference report (reference/report/compare_reports.h). The
 // first disagreement is shrunk (fewer operations, smaller sizes, fewer voxels: the recipe's
-// simpler_recipes, greedily, keeping a candidate when it disagrees in the same way) and the
-// smallest disagreeing mesh is written with both reports, the other tool's log and a README.
+// simpler_recipes, greedily, keeping a candidate when it disagrees in the same way; then fewer
+// hexes of that mesh, properties/mesh_shrink.h) and the smallest disagreeing mesh is written with both reports, the
+// other tool's log and a README.
 #pragma once
 
 #include <cstdint>
@@ -37,10 +38,10 @@ struct CrosscheckOptions {
 struct CaseOutcome {
   enum class Kind { kAgree, kDisagree, kFailed, kTimeout, kBadOutput };
   Kind kind = Kind::kAgree;
-  std::vector<std::string> differences;  // kDisagree: compare_reports' list; otherwise the reason
-  std::string status;                    // the command's status line
-  std::vector<std::string> not_compared; // reference keys the other's report lacked
-  std::vector<std::string> explained;    // differences that --explained rows explain (not counted)
+  std::vector<std::string> differences;   // kDisagree: compare_reports' list; otherwise the reason
+  std::string status;                     // the command's status line
+  std::vector<std::string> not_compared;  // reference keys the other's report lacked
+  std::vector<std::string> explained;     // differences that --explained rows explain (not counted)
   // The same kind, and for kDisagree at least one differing key in common with `other`.
   bool same_failure(const CaseOutcome& other) const;
 };
@@ -53,6 +54,7 @@ struct CrosscheckGroup {
   MeshRecipe first;                // the first disagreeing recipe
   MeshRecipe shrunk;               // the smallest one that disagrees the same way
   std::size_t first_hexes = 0, shrunk_hexes = 0;
+  std::size_t dropped_hexes = 0;  // from the shrunk recipe's mesh (properties/mesh_shrink.h)
   std::size_t shrink_runs = 0, shrink_steps = 0;
   CaseOutcome outcome;             // of the shrunk mesh
   std::filesystem::path case_dir;  // where it was written

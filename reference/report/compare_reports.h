@@ -18,15 +18,15 @@ namespace hexproof {
 // "sheets.list.i2", "sheets.list.i3", "relations.list"). A key also selects every key below
 // it: "complexity" selects complexity.all, complexity.main and complexity.effectiveness.
 struct CompareOptions {
-  double tolerance = 1e-9;         // relative, for real numbers (complexity, matrix entries, quality)
-  std::vector<std::string> keys;   // when not empty: compare these only, each required in the other
-  std::vector<std::string> ignore; // never compare these
+  double tolerance = 1e-9;          // relative, for real numbers (complexity, matrix entries, quality)
+  std::vector<std::string> keys;    // when not empty: compare these only, each required in the other
+  std::vector<std::string> ignore;  // never compare these
 };
 
 struct ReportDifference {
   std::string key;
-  std::string text;                          // readable, without the key
-  std::optional<double> reference, other;    // for numbers
+  std::string text;                        // readable, without the key
+  std::optional<double> reference, other;  // for numbers
   std::string line() const { return key + ": " + text; }
 };
 

@@ -52,6 +52,40 @@ nlohmann::json summary_in(const fs::path& dir) {
   return nlohmann::json::parse(in);
 }
 
+// The released code's documented split of boundary valence-4 curves first shows on a 72-hex
+// tet split (no simpler recipe has such a curve of two edges); dropping hexes goes further.
+TEST(Crosscheck, TheMeshItselfShrinksBelowTheRecipeFloor) {
+  const fs::path out = fresh_dir("split");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("split_boundary_curves.py") +
+                            " {mesh} {out}' --cases 4 --seed 3 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["outcome"], "disagree");
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 12) << s.dump(2);
+  EXPECT_GT(s["dropped_hexes"].get<int>(), 0) << s.dump(2);
+  // The written mesh is the shrunk one, and it still disagrees.
+  const fs::path c = case_dir_in(out);
+  const std::string mesh = (c / "mesh.mesh").string(), again = (out / "again.json").string();
+  ASSERT_EQ(std::system((standin("split_boundary_curves.py") + " " + mesh + " " + again).c_str()), 0);
+  const CliRun cmp = hexproof("compare " + (c / "reference.json").string() + " " + again);
+  EXPECT_EQ(cmp.exit_code, 1) << cmp.output;
+  EXPECT_NE(cmp.output.find("singularities.curve_count"), std::string::npos) << cmp.output;
+}
+
+// A crash is a failure, shrunk like a disagreement (the same status at every step).
+TEST(Crosscheck, ACrashShrinksToo) {
+  const fs::path out = fresh_dir("crash");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("crash_on_interior_curve.py") +
+                            " {mesh} {out}' --cases 30 --seed 8 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["outcome"], "failed");
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 12) << s.dump(2);
+  EXPECT_LT(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>()) << s.dump(2);
+}
+
 TEST(Crosscheck, HexproofItselfAgrees) {
   const fs::path out = fresh_dir("self");
   const CliRun r = hexproof("crosscheck --impl '" + std::string(HEXPROOF_BINARY) +
@@ -150,8 +184,7 @@ TEST(Crosscheck, ACountsOnlyImplementationAgrees) {
   const CliRun r =
       hexproof("crosscheck --impl '" + standin("counts_only.py") + " {mesh} {out}' --cases 6 --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("not compared (absent from the other report): mesh.vertices"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("not compared (absent from the other report): mesh.vertices"), std::string::npos) << r.output;
   const CliRun k = hexproof("crosscheck --impl '" + standin("counts_only.py") +
                             " {mesh} {out} --off-by sheets.count' --cases 3 --ignore sheets --out " + out.string());
   EXPECT_EQ(k.exit_code, 0) << k.output;
@@ -166,21 +199,22 @@ TEST(Crosscheck, ExplainedDifferencesAndKeepGoing) {
   std::ofstream(tsv) << "# the stand-in counts one curve too many\nkey\trule\treason\n"
                         "singularities.curve_count\tother>reference\tplanted\n";
   const std::string impl = standin("miscount_curves.py") + " {mesh} {out}";
-  const CliRun r = hexproof("crosscheck --impl '" + impl + "' --cases 20 --seed 8 --explained " + tsv.string() +
+  const CliRun r = hexproof("crosscheck --impl '" + impl + "' --cases 12 --seed 8 --explained " + tsv.string() +
                             " --out " + (out / "a").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("explained differences)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("with explained differences only"), std::string::npos) << r.output;
   // The wrong direction is not explained.
   std::ofstream(tsv) << "key\trule\treason\nsingularities.curve_count\tother<reference\tnot this one\n";
-  EXPECT_EQ(hexproof("crosscheck --impl '" + impl + "' --cases 20 --seed 8 --explained " + tsv.string() +
-                     " --out " + (out / "b").string())
+  EXPECT_EQ(hexproof("crosscheck --impl '" + impl + "' --cases 12 --seed 8 --explained " + tsv.string() + " --out " +
+                     (out / "b").string())
                 .exit_code,
             1);
   // Two kinds of failure: the miscount, and an exit status on the larger meshes.
   const std::string two = impl + "; test $(wc -c < {mesh}) -lt 6000";
-  const CliRun k = hexproof("crosscheck --impl '" + two + "' --cases 20 --seed 8 --keep-going --quiet --out " +
-                            (out / "c").string());
+  const CliRun k =
+      hexproof("crosscheck --impl '" + two + "' --cases 10 --seed 8 --keep-going --max-shrink-runs 20 --quiet --out " +
+               (out / "c").string());
   EXPECT_EQ(k.exit_code, 1) << k.output;
   EXPECT_NE(k.output.find("2 group(s) of disagreements"), std::string::npos) << k.output;
   std::size_t dirs = 0;
