@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "properties/analyze_report.h"
 #include "properties/external_command.h"
 #include "properties/mesh_shrink.h"
 #include "properties/reference_report.h"
@@ -96,10 +97,14 @@ Run run_case(const CrosscheckOptions& o, const MeshRecipe& recipe, const fs::pat
 void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const CrosscheckGroup& g, const Run& run,
                 const fs::path& dir) {
   fs::create_directories(dir);
-  write_mesh(run.mesh, dir / ("mesh" + o.mesh_extension));
-  write_text(dir / "reference.json", run.reference.dump(2) + "\n");
+  const std::string mesh_name = "mesh" + o.mesh_extension;
+  write_mesh(run.mesh, dir / mesh_name);
+  // What `hexproof analyze mesh.mesh --json -` writes there, read back from the file as it would be.
+  write_text(dir / "reference.json", analyze_report(dir / mesh_name, mesh_name, o.profile).dump(2) + "\n");
   if (!run.other_text.empty()) write_text(dir / "other.json", run.other_text);
   write_text(dir / "impl.log", run.log);
+  const std::string profile_flag =
+      o.profile == MetricProfile::kPaper ? "" : std::string(" --profile ") + profile_name(o.profile);
   std::ostringstream md;
   md << "# crosscheck: " << outcome_name(run.outcome.kind) << "\n\n"
      << "Command: `" << o.impl << "`  \nSeed " << o.seed << ", " << res.cases_run << " case(s) run, profile "
@@ -119,11 +124,11 @@ void write_case(const CrosscheckOptions& o, const CrosscheckResult& res, const C
     md << ".\n";
   }
   md << "\n## Files\n\n- `mesh" << o.mesh_extension << "`: the shrunk mesh\n"
-     << "- `reference.json`: `hexproof analyze mesh" << o.mesh_extension << " --json -` on it\n"
+     << "- `reference.json`: `hexproof analyze mesh" << o.mesh_extension << " --json -" << profile_flag << "` on it\n"
      << "- `other.json`: what the other tool wrote (absent when it wrote nothing)\n"
      << "- `impl.log`: its standard output and error\n\n"
-     << "Reproduce: `hexproof analyze mesh" << o.mesh_extension
-     << " --json reference.json`, run the tool, then `hexproof compare reference.json other.json`.\n";
+     << "Reproduce: `hexproof analyze mesh" << o.mesh_extension << " --json reference.json" << profile_flag
+     << "`, run the tool, then `hexproof compare reference.json other.json`.\n";
   write_text(dir / "README.md", md.str());
   nlohmann::json summary = {{"outcome", outcome_name(run.outcome.kind)},
                             {"status", run.outcome.status},

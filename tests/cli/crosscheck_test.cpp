@@ -118,6 +118,21 @@ TEST(Crosscheck, MiscountedCurvesAreFoundAndShrunk) {
   const CliRun again =
       hexproof("compare " + (case_dir / "reference.json").string() + " " + (case_dir / "other.json").string());
   EXPECT_EQ(again.exit_code, 1) << again.output;
+  // reference.json is what the README says: `hexproof analyze mesh.mesh --json -` in that folder.
+  const std::string cmd =
+      "cd " + case_dir.string() + " && " + HEXPROOF_BINARY + " analyze mesh.mesh --json - 2>/dev/null";
+  std::string text;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
+    pclose(p);
+  }
+  std::ifstream ref_in(case_dir / "reference.json", std::ios::binary);
+  const std::string ref_text((std::istreambuf_iterator<char>(ref_in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(ref_text, text);
+  const nlohmann::json ref = nlohmann::json::parse(ref_text);
+  for (const char* k : {"dual_surfaces", "constraints", "file", "format"}) EXPECT_TRUE(ref.contains(k)) << k;
 }
 
 TEST(Crosscheck, DroppedSheetIsFoundAndShrunk) {
