@@ -16,7 +16,8 @@ Command add_fuzz_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "fuzz", "Feed generated hex meshes or closed surfaces to a meshing tool and validate every output it writes");
   struct Args {
-    std::string mesher, input, out = "fuzz-out", output_format = "mesh";
+    std::string mesher, input, out = "fuzz-out", output_format = "mesh", surface_format = "stl";
+    std::size_t max_shrink_runs = 100;
     std::size_t cases = 50;
     std::uint64_t seed = 1;
     double timeout = 60;
@@ -28,7 +29,7 @@ Command add_fuzz_command(CLI::App& app) {
       ->required();
   cmd->add_option("--input", a->input,
                   "hex: hex meshes (.mesh) for mesh-improvement tools; surface: closed "
-                  "triangle surfaces (.off) for meshers")
+                  "triangle surfaces (--surface-format) for meshers")
       ->required()
       ->check(CLI::IsMember({"hex", "surface"}));
   cmd->add_option("--cases", a->cases, "Inputs to try")->check(CLI::PositiveNumber)->capture_default_str();
@@ -40,6 +41,11 @@ Command add_fuzz_command(CLI::App& app) {
   cmd->add_option("--output-format", a->output_format, "Format the tool writes ({out}'s extension)")
       ->check(CLI::IsMember({"mesh", "vtk", "vtu", "ovm"}))
       ->capture_default_str();
+  cmd->add_option("--surface-format", a->surface_format, "Format of the surfaces given to the tool ({in}'s extension)")
+      ->check(CLI::IsMember({"off", "stl", "obj", "mesh"}))
+      ->capture_default_str();
+  cmd->add_option("--max-shrink-runs", a->max_shrink_runs, "Runs of the tool spent on shrinking one finding")
+      ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "Print the summary only");
   return {cmd, [a]() {
             properties::FuzzOptions o;
@@ -50,6 +56,8 @@ Command add_fuzz_command(CLI::App& app) {
             o.out_dir = a->out;
             o.timeout_seconds = a->timeout;
             o.out_extension = "." + a->output_format;
+            if (o.input == properties::FuzzInput::kSurface) o.in_extension = "." + a->surface_format;
+            o.max_shrink_runs = a->max_shrink_runs;
             if (!a->quiet) o.progress = [](const std::string& line) { std::cout << line << std::endl; };
             properties::FuzzResult r;
             try {

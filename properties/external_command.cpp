@@ -69,8 +69,18 @@ std::string CommandResult::status() const {
     std::snprintf(buf, sizeof buf, "timed out after %.2f s", seconds);
     return buf;
   }
-  if (signal != 0) return "killed by signal " + std::to_string(signal);
+  if (signal != 0) return "killed by signal " + std::to_string(signal) + " (" + signal_name(signal) + ")";
   return "exit " + std::to_string(exit_code);
+}
+
+std::string signal_name(int signal) {
+  static const char* const names[] = {nullptr,    "SIGHUP",  "SIGINT",    "SIGQUIT", "SIGILL",  "SIGTRAP",   "SIGABRT",
+                                      "SIGBUS",   "SIGFPE",  "SIGKILL",   "SIGUSR1", "SIGSEGV", "SIGUSR2",   "SIGPIPE",
+                                      "SIGALRM",  "SIGTERM", "SIGSTKFLT", "SIGCHLD", "SIGCONT", "SIGSTOP",   "SIGTSTP",
+                                      "SIGTTIN",  "SIGTTOU", "SIGURG",    "SIGXCPU", "SIGXFSZ", "SIGVTALRM", "SIGPROF",
+                                      "SIGWINCH", "SIGIO",   "SIGPWR",    "SIGSYS"};
+  if (signal > 0 && signal < static_cast<int>(sizeof names / sizeof names[0])) return names[signal];
+  return "signal " + std::to_string(signal);
 }
 
 namespace {
@@ -129,6 +139,8 @@ CommandResult run_command(const std::string& command, double timeout_seconds, co
     kill(-pid, SIGKILL);
     if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    // The shell survived its child and passed the signal on as 128 + n.
+    if (r.exit_code > 128 && r.exit_code < 160) r.signal = r.exit_code - 128;
   }
   r.log_tail = tail_of(log_file, 2000);
   return r;

@@ -23,17 +23,21 @@ struct CommandResult {
   bool started = false;  // the shell could be spawned
   bool timed_out = false;
   int exit_code = -1;  // when it exited
-  int signal = 0;      // when a signal ended it
+  int signal = 0;      // when a signal ended it (also when the shell reported one as exit 128 + n)
   double seconds = 0;
   std::string log_tail;  // the last lines of its stdout and stderr
 
   bool succeeded() const { return started && !timed_out && signal == 0 && exit_code == 0; }
-  // "exit 0", "exit 3", "killed by signal 11", "timed out after 5 s", "could not start".
+  // "exit 0", "exit 3", "killed by signal 11 (SIGSEGV)", "timed out after 5 s", "could not start".
   std::string status() const;
 };
 
+// "SIGSEGV" for 11 and so on ("signal N" for one without a usual name).
+std::string signal_name(int signal);
+
 // Runs `/bin/sh -c command` with stdin from /dev/null and stdout and stderr appended to
-// `log_file`. After `timeout_seconds` (> 0) the process group gets SIGKILL.
+// `log_file`. After `timeout_seconds` (> 0) the process group gets SIGKILL. The shell reports a
+// child killed by signal n as exit status 128 + n: statuses 129 to 159 are read as signals.
 CommandResult run_command(const std::string& command, double timeout_seconds, const std::filesystem::path& log_file);
 
 }  // namespace hexproof::properties

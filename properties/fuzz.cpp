@@ -8,6 +8,9 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <functional>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +18,7 @@
 #include "properties/external_command.h"
 #include "properties/fuzz_inputs.h"
 #include "properties/mesh_recipe.h"
+#include "properties/mesh_shrink.h"
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
@@ -42,6 +46,177 @@ std::string failed_checks(const ValidationReport& r) {
   return s;
 }
 
+// One run of the tool on one input, in its own folder.
+struct Attempt {
+  std::string kind, details;  // kind empty: a valid output
+  std::set<std::string> failed;
+  nlohmann::json report;
+  CommandResult command;
+  fs::path dir, in, out, log;
+};
+
+using InputWriter = std::function<void(const fs::path&)>;
+
+// Reads the tool's output and validates it: what kind of finding it is, if any.
+void judge_output(Attempt& a) {
+  if (!fs::exists(a.out)) {
+    a.kind = "no output";
+    a.details = "exit 0 but no " + a.out.filename().string();
+    return;
+  }
+  if (fs::file_size(a.out) == 0) {
+    a.kind = "empty output";
+    a.details = a.out.filename().string() + " is empty (0 bytes)";
+    return;
+  }
+  try {
+    const ReadResult r = read_mesh(a.out);
+    if (r.mesh.hex_count() == 0) {
+      a.kind = "empty output";
+      a.details = "the output has no hex (" + std::to_string(r.mesh.vertex_count()) + " vertices)";
+      return;
+    }
+    const Topology topo = Topology::build(r.mesh);
+    const ValidationReport v = validate(r.mesh, topo);
+    a.report = to_json(v);
+    if (!v.valid()) {
+      a.kind = "invalid mesh";
+      a.details = failed_checks(v);
+      for (const CheckResult& c : v.checks)
+        if (c.failed()) a.failed.insert(c.name);
+    }
+  } catch (const std::exception& e) {
+    // A file with no hex section at all (Gmsh's empty mesh) is empty rather than unreadable.
+    const bool no_hex = std::string(e.what()).find("no Hexahedra") != std::string::npos;
+    a.kind = no_hex ? "empty output" : "unreadable output";
+    a.details = no_hex ? "the output has no hex (" + std::string(e.what()) + ")" : e.what();
+  }
+}
+
+Attempt attempt(const FuzzOptions& o, const fs::path& dir, const std::string& in_ext, const InputWriter& write_input) {
+  Attempt a;
+  a.dir = dir;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  a.in = dir / ("input" + in_ext);
+  a.out = dir / ("output" + o.out_extension);
+  a.log = dir / "mesher.log";
+  write_input(a.in);
+  const std::string cmd = fill_command(o.mesher, {{"in", a.in.string()}, {"out", a.out.string()}}, {"in", "out"});
+  a.command = run_command(cmd, o.timeout_seconds, a.log);
+  const CommandResult& c = a.command;
+  if (c.timed_out) {
+    a.kind = "timeout";
+  } else if (c.started && c.signal != 0) {
+    a.kind = "signal";
+  } else if (!c.succeeded()) {
+    a.kind = "exit";
+  } else {
+    judge_output(a);
+    return a;
+  }
+  a.details = c.status();
+  return a;
+}
+
+// The same finding: the same kind, the same status for a crash or an exit, and a failed check in
+// common for an invalid mesh.
+bool same_finding(const Attempt& a, const Attempt& target) {
+  if (a.kind != target.kind) return false;
+  if (a.kind == "signal" || a.kind == "exit") return a.details == target.details;
+  if (a.kind != "invalid mesh") return true;
+  for (const std::string& c : a.failed)
+    if (target.failed.count(c)) return true;
+  return false;
+}
+
+// Shrinking state: the best attempt so far lives in `best_dir`; candidates run in `try_dir`.
+struct Shrinker {
+  const FuzzOptions& o;
+  std::string in_ext;
+  Attempt target;
+  fs::path best_dir, try_dir;
+  std::size_t runs = 0, steps = 0;
+
+  bool budget_left() const { return runs < o.max_shrink_runs; }
+  bool keeps_failing(const InputWriter& write_input) {
+    ++runs;
+    Attempt a = attempt(o, try_dir, in_ext, write_input);
+    if (!same_finding(a, target)) return false;
+    fs::remove_all(best_dir);
+    fs::rename(try_dir, best_dir);
+    a.dir = best_dir;
+    a.in = best_dir / a.in.filename();
+    a.out = best_dir / a.out.filename();
+    a.log = best_dir / a.log.filename();
+    target_kept = std::move(a);
+    ++steps;
+    return true;
+  }
+  std::optional<Attempt> target_kept;
+};
+
+struct FuzzInputState {
+  MeshRecipe recipe;
+  SurfaceRecipe surface;
+  std::string description;
+  std::size_t hexes_dropped = 0;
+};
+
+void shrink_hex_input(Shrinker& sh, FuzzInputState& in) {
+  for (bool progressed = true; progressed && sh.budget_left();) {
+    progressed = false;
+    for (const MeshRecipe& c : simpler_recipes(in.recipe)) {
+      if (!sh.budget_left()) break;
+      if (!sh.keeps_failing([&](const fs::path& p) { write_mesh(build_mesh(c), p); })) continue;
+      in.recipe = c;
+      progressed = true;
+      break;
+    }
+  }
+  in.description = describe(in.recipe);
+  if (!sh.budget_left()) return;
+  const HexMesh mesh = build_mesh(in.recipe);
+  const HexShrinkResult r = shrink_hexes(
+      mesh, [&](const HexMesh& m) { return sh.keeps_failing([&](const fs::path& p) { write_mesh(m, p); }); },
+      sh.o.max_shrink_runs - sh.runs);
+  if (r.dropped == 0) return;
+  in.hexes_dropped = r.dropped;
+  in.description += ", " + std::to_string(r.dropped) + " of its " + std::to_string(mesh.hex_count()) + " hexes dropped";
+}
+
+void shrink_surface_input(Shrinker& sh, FuzzInputState& in) {
+  for (bool progressed = true; progressed && sh.budget_left();) {
+    progressed = false;
+    for (const SurfaceRecipe& c : coarser_surfaces(in.surface)) {
+      if (!sh.budget_left()) break;
+      const TriangleSurface s = build_surface(c);
+      if (!surface_is_closed_and_embedded(s)) continue;
+      if (!sh.keeps_failing([&](const fs::path& p) { write_surface(s, p); })) continue;
+      in.surface = c;
+      progressed = true;
+      break;
+    }
+  }
+  in.description = describe(in.surface);
+}
+
+void write_finding(const FuzzOptions& o, const FuzzFinding& f, const Attempt& a) {
+  fs::create_directories(f.dir);
+  for (const fs::path& p : {a.in, a.out, a.log})
+    if (fs::exists(p)) fs::copy_file(p, f.dir / p.filename(), fs::copy_options::overwrite_existing);
+  if (!a.report.is_null()) write_text(f.dir / "validation.json", a.report.dump(2) + "\n");
+  std::ostringstream md;
+  md << "# fuzz finding: " << f.kind << "\n\nCommand: `" << o.mesher << "`  \nSeed " << o.seed << ", case "
+     << f.case_index << ".\n\nInput: `" << f.input << "`";
+  if (f.shrunk_input != f.input) md << ", shrunk in " << f.shrink_steps << " step(s) to `" << f.shrunk_input << "`";
+  md << " (`" << a.in.filename().string() << "`)\n\nThe tool: " << a.command.status() << "\n\n"
+     << f.details << "\n\nFiles: the input, the tool's output (when it wrote one), "
+     << "`mesher.log` (its stdout and stderr) and `validation.json` (the validator's report on the output, "
+     << "as `hexproof validate --json` writes it).\n";
+  write_text(f.dir / "README.md", md.str());
+}
+
 }  // namespace
 
 FuzzResult run_fuzz(const FuzzOptions& o) {
@@ -49,93 +224,57 @@ FuzzResult run_fuzz(const FuzzOptions& o) {
   const auto say = [&](const std::string& s) {
     if (o.progress) o.progress(s);
   };
-  const std::string in_ext = !o.in_extension.empty() ? o.in_extension : o.input == FuzzInput::kHex ? ".mesh" : ".off";
+  const std::string in_ext = !o.in_extension.empty() ? o.in_extension : o.input == FuzzInput::kHex ? ".mesh" : ".stl";
   const fs::path work = fs::temp_directory_path() / ("hexproof-fuzz-" + std::to_string(getpid()));
   FuzzResult res;
   for (std::size_t i = 0; i < o.cases; ++i) {
     SplitMix64 rng(o.seed * 0x9E3779B97F4A7C15ull + i);
-    fs::remove_all(work);
-    fs::create_directories(work);
-    const fs::path in = work / ("input" + in_ext), out = work / ("output" + o.out_extension), log = work / "mesher.log";
-    std::string what;
+    FuzzInputState input;
+    InputWriter writer;
     if (o.input == FuzzInput::kHex) {
       RecipeLimits limits;
       limits.scale = o.cases <= 1 ? 1.0 : 0.1 + 0.9 * static_cast<double>(i) / static_cast<double>(o.cases - 1);
-      const MeshRecipe r = random_recipe(rng, limits);
-      what = describe(r);
-      write_mesh(build_mesh(r), in);
+      input.recipe = random_recipe(rng, limits);
+      input.description = describe(input.recipe);
+      writer = [&](const fs::path& p) { write_mesh(build_mesh(input.recipe), p); };
     } else {
-      SurfaceRecipe r;
       TriangleSurface s;
       // A bump can fold a thin shape onto itself: draw again until CGAL finds it embedded.
-      for (int attempt = 0; attempt < 20; ++attempt) {
-        r = random_surface_recipe(rng);
-        s = build_surface(r);
+      for (int tries = 0; tries < 20; ++tries) {
+        input.surface = random_surface_recipe(rng);
+        s = build_surface(input.surface);
         if (surface_is_closed_and_embedded(s)) break;
       }
-      what = describe(r);
-      write_surface(s, in);
+      input.description = describe(input.surface);
+      writer = [s](const fs::path& p) { write_surface(s, p); };
     }
     ++res.cases_run;
-    const std::string cmd = fill_command(o.mesher, {{"in", in.string()}, {"out", out.string()}}, {"in", "out"});
-    const CommandResult c = run_command(cmd, o.timeout_seconds, log);
-    FuzzFinding f;
-    f.case_index = i + 1;
-    f.input = what;
-    nlohmann::json report;
-    if (c.timed_out) {
-      f.kind = "timeout";
-      f.details = c.status();
-    } else if (!c.started) {
-      f.kind = "exit";
-      f.details = c.status();
-    } else if (c.signal != 0) {
-      f.kind = "signal";
-      f.details = c.status();
-    } else if (c.exit_code != 0) {
-      f.kind = "exit";
-      f.details = c.status();
-    } else if (!fs::exists(out)) {
-      f.kind = "no output";
-      f.details = "exit 0 but no " + out.filename().string();
-    } else {
-      try {
-        const ReadResult r = read_mesh(out);
-        const Topology topo = Topology::build(r.mesh);
-        const ValidationReport v = validate(r.mesh, topo);
-        report = to_json(v);
-        if (!v.valid()) {
-          f.kind = "invalid mesh";
-          f.details = failed_checks(v);
-        } else if (r.mesh.hex_count() == 0) {
-          f.kind = "invalid mesh";
-          f.details = "the output has no hex";
-        }
-      } catch (const std::exception& e) {
-        f.kind = "unreadable output";
-        f.details = e.what();
-      }
-    }
-    const std::string head = "case " + std::to_string(i + 1) + "/" + std::to_string(o.cases) + ": " + what + ": ";
-    if (f.kind.empty()) {
-      say(head + "valid output (" + c.status() + ", " + std::to_string(c.seconds).substr(0, 5) + " s)");
+    const Attempt first = attempt(o, work / "case", in_ext, writer);
+    const std::string head =
+        "case " + std::to_string(i + 1) + "/" + std::to_string(o.cases) + ": " + input.description + ": ";
+    if (first.kind.empty()) {
+      say(head + "valid output (" + first.command.status() + ", " + std::to_string(first.command.seconds).substr(0, 5) +
+          " s)");
       continue;
     }
-    say(head + "FINDING " + f.kind + ": " + f.details);
+    say(head + "FINDING " + first.kind + ": " + first.details);
+    FuzzFinding f;
+    f.case_index = i + 1;
+    f.input = input.description;
+    Shrinker sh{o, in_ext, first, work / "best", work / "try", 0, 0, std::nullopt};
+    if (o.input == FuzzInput::kHex) {
+      shrink_hex_input(sh, input);
+    } else {
+      shrink_surface_input(sh, input);
+    }
+    const Attempt& kept = sh.target_kept ? *sh.target_kept : first;
+    f.kind = kept.kind;
+    f.details = kept.details;
+    f.shrunk_input = input.description;
+    f.shrink_steps = sh.steps;
+    if (sh.steps) say("  shrunk to " + input.description + ": " + kept.details);
     f.dir = o.out_dir / ("case-" + std::to_string(i + 1));
-    fs::create_directories(f.dir);
-    fs::copy_file(in, f.dir / in.filename(), fs::copy_options::overwrite_existing);
-    if (fs::exists(out)) fs::copy_file(out, f.dir / out.filename(), fs::copy_options::overwrite_existing);
-    if (fs::exists(log)) fs::copy_file(log, f.dir / log.filename(), fs::copy_options::overwrite_existing);
-    if (!report.is_null()) write_text(f.dir / "validation.json", report.dump(2) + "\n");
-    std::ostringstream md;
-    md << "# fuzz finding: " << f.kind << "\n\nCommand: `" << o.mesher << "`  \nSeed " << o.seed << ", case "
-       << f.case_index << ".\n\nInput: `" << what << "` (`" << in.filename().string()
-       << "`)\n\nThe tool: " << c.status() << "\n\n"
-       << f.details << "\n\nFiles: the input, the tool's output (when it wrote one), "
-       << "`mesher.log` (its stdout and stderr) and `validation.json` (the validator's report on the output, "
-       << "as `hexproof validate --json` writes it).\n";
-    write_text(f.dir / "README.md", md.str());
+    write_finding(o, f, kept);
     res.findings.push_back(f);
   }
   std::error_code ec;
@@ -143,9 +282,9 @@ FuzzResult run_fuzz(const FuzzOptions& o) {
   if (!res.findings.empty()) {
     fs::create_directories(o.out_dir);
     std::ostringstream tsv;
-    tsv << "case\tkind\tinput\tdetails\n";
+    tsv << "case\tkind\tinput\tshrunk input\tdetails\n";
     for (const FuzzFinding& f : res.findings)
-      tsv << f.case_index << "\t" << f.kind << "\t" << f.input << "\t" << f.details << "\n";
+      tsv << f.case_index << "\t" << f.kind << "\t" << f.input << "\t" << f.shrunk_input << "\t" << f.details << "\n";
     write_text(o.out_dir / "findings.tsv", tsv.str());
   }
   return res;

@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 namespace hexproof::properties {
@@ -87,6 +88,28 @@ TriangleSurface build_surface(const SurfaceRecipe& r) {
   return s;
 }
 
+std::vector<SurfaceRecipe> coarser_surfaces(const SurfaceRecipe& r) {
+  std::vector<SurfaceRecipe> out;
+  if (r.shape != "sphere") {
+    SurfaceRecipe s = r;
+    s.shape = "sphere";
+    s.a = s.b = s.c = 1;
+    out.push_back(s);
+  }
+  if (r.level > 0) {
+    SurfaceRecipe s = r;
+    s.level = r.level - 1;
+    out.push_back(s);
+  }
+  if (r.bump > 0) {
+    SurfaceRecipe s = r;
+    s.bump = 0;
+    s.seed = 0;
+    out.push_back(s);
+  }
+  return out;
+}
+
 bool surface_is_closed_and_embedded(const TriangleSurface& s) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   std::vector<Point> points;
@@ -99,6 +122,18 @@ bool surface_is_closed_and_embedded(const TriangleSurface& s) {
 }
 
 void write_surface(const TriangleSurface& s, const std::filesystem::path& path) {
+  if (path.extension() == ".mesh") {
+    std::ofstream out(path, std::ios::binary);
+    out.precision(17);
+    out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << s.points.size() / 3 << "\n";
+    for (std::size_t i = 0; i < s.points.size(); i += 3)
+      out << s.points[i] << " " << s.points[i + 1] << " " << s.points[i + 2] << " 0\n";
+    out << "Triangles\n" << s.triangles.size() << "\n";
+    for (const auto& t : s.triangles) out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " 0\n";
+    out << "End\n";
+    if (!out) throw std::runtime_error(path.string() + ": cannot write the surface");
+    return;
+  }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   soup(s, points, polygons);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "generators/random.h"
 #include "generators/surfaces.h"
@@ -24,10 +25,13 @@ struct SurfaceRecipe {
 SurfaceRecipe random_surface_recipe(SplitMix64& rng);
 std::string describe(const SurfaceRecipe& r);
 TriangleSurface build_surface(const SurfaceRecipe& r);
+// Coarser surfaces for shrinking a finding: a lower level, no bump, a sphere for another shape.
+std::vector<SurfaceRecipe> coarser_surfaces(const SurfaceRecipe& r);
 
 // With CGAL: whether the surface is closed, a 2-manifold and free of self-intersections.
 bool surface_is_closed_and_embedded(const TriangleSurface& s);
-// Writes with CGAL's polygon-soup writer (.off, .obj, .stl, .ply by extension). Throws
+// Writes with CGAL's polygon-soup writer (.off, .obj, .stl, .ply by extension), or as a Medit
+// surface (Vertices and Triangles) for .mesh. Throws
 // std::runtime_error when the file cannot be written.
 void write_surface(const TriangleSurface& s, const std::filesystem::path& path);
 

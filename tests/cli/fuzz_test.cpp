@@ -43,10 +43,10 @@ std::size_t lines_in(const fs::path& p) {
   return n;
 }
 
-void expect_flaky_findings(const std::string& input, const std::string& ext) {
+void expect_flaky_findings(const std::string& input, const std::string& ext, const std::string& extra = "") {
   const fs::path out = fresh_dir("flaky-" + input);
   const CliRun r = hexproof("fuzz --mesher '" + script("flaky_mesher.py") + " {in} {out}' --input " + input +
-                            " --cases 12 --seed 2 --out " + out.string());
+                            " --cases 12 --seed 2 --out " + out.string() + extra);
   ASSERT_EQ(r.exit_code, 1) << r.output;
   ASSERT_TRUE(fs::exists(out / "findings.tsv")) << r.output;
   const std::size_t findings = lines_in(out / "findings.tsv") - 1;
@@ -73,7 +73,66 @@ void expect_flaky_findings(const std::string& input, const std::string& ext) {
 }
 
 TEST(Fuzz, HexInputsInvertedElementsAreFindings) { expect_flaky_findings("hex", ".mesh"); }
-TEST(Fuzz, SurfaceInputsInvertedElementsAreFindings) { expect_flaky_findings("surface", ".off"); }
+TEST(Fuzz, SurfaceInputsInvertedElementsAreFindings) {
+  expect_flaky_findings("surface", ".off", " --surface-format off");
+}
+
+// Findings are shrunk: the inverted hex of the hex stand-in needs no more than one hex.
+TEST(Fuzz, FindingsAreShrunk) {
+  const fs::path out = fresh_dir("shrunk");
+  const CliRun r = hexproof("fuzz --mesher '" + script("flaky_mesher.py") +
+                            " {in} {out}' --input hex --cases 8 --seed 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("  shrunk to "), std::string::npos) << r.output;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (!e.is_directory()) continue;
+    const CliRun v = testing::run_hexproof("validate " + (e.path() / "input.mesh").string() + " --json -", false);
+    const nlohmann::json j = nlohmann::json::parse(v.output);
+    EXPECT_LE(j["mesh"]["hexes"].get<int>(), 8) << e.path();
+    EXPECT_TRUE(j["valid"].get<bool>()) << "the shrunk input is a valid mesh: " << e.path();
+  }
+}
+
+TEST(Fuzz, SurfaceFormats) {
+  for (const char* f : {"stl", "obj", "mesh"}) {
+    const fs::path out = fresh_dir(std::string("format-") + f);
+    const CliRun r =
+        hexproof("fuzz --mesher 'true {in} {out}' --input surface --cases 1 --max-shrink-runs 0 --surface-format " +
+                 std::string(f) + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_TRUE(fs::exists(out / "case-1" / (std::string("input.") + f))) << r.output;
+  }
+  // The default is STL, which every mesher reads.
+  const fs::path out = fresh_dir("format-default");
+  hexproof("fuzz --mesher 'true {in} {out}' --input surface --cases 1 --max-shrink-runs 0 --out " + out.string());
+  EXPECT_TRUE(fs::exists(out / "case-1" / "input.stl"));
+  EXPECT_EQ(hexproof("fuzz --mesher 'true {in} {out}' --input surface --surface-format ply").exit_code, 2);
+}
+
+TEST(Fuzz, EmptyOutputIsItsOwnFinding) {
+  const fs::path out = fresh_dir("empty");
+  const CliRun r = hexproof("fuzz --mesher 'true {in}; : > {out}' --input hex --cases 1 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("1 empty output"), std::string::npos) << r.output;
+  const CliRun none = hexproof(
+      "fuzz --mesher 'true {in}; printf \"MeshVersionFormatted 2\\nDimension 3\\nVertices\\n0\\nEnd\\n\" > {out}' "
+      "--input hex --cases 1 --out " +
+      out.string());
+  EXPECT_EQ(none.exit_code, 1) << none.output;
+  EXPECT_NE(none.output.find("the output has no hex"), std::string::npos) << none.output;
+}
+
+// A crash under the shell shows as exit 139: it is reported as the signal, by name.
+TEST(Fuzz, ACrashUnderTheShellIsNamed) {
+  const fs::path out = fresh_dir("segv");
+  const CliRun r = hexproof(
+      "fuzz --mesher '/usr/bin/python3 -c \"import os, signal; os.kill(os.getpid(), signal.SIGSEGV)\" "
+      "{in} {out}; exit $?' --input hex --cases 1 --out " +
+      out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("killed by signal 11 (SIGSEGV)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 signal"), std::string::npos) << r.output;
+}
 
 TEST(Fuzz, ACopyingMesherHasNoFindings) {
   const fs::path out = fresh_dir("copy");
