@@ -22,6 +22,7 @@
 #include "reference/io/mesh_io.h"
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
+#include "validators/cause_checks.h"
 #include "validators/validate.h"
 
 namespace hexproof::properties {
@@ -57,8 +58,25 @@ struct Attempt {
 
 using InputWriter = std::function<void(const fs::path&)>;
 
+// What the tool was given, for the checks that compare its output with its input.
+struct InputShape {
+  std::vector<double> coords;    // the input's points
+  const HexMesh* hex = nullptr;  // the input mesh, for --input hex
+};
+
+// The cause checks' warnings that fired, as "; likely causes: name (count), ...".
+std::string causes(const ValidationReport& v) {
+  std::string s;
+  for (const char* name : {"coincident_vertices", "vertex_far_outside_input", "boundary_vertex_off_input_boundary"}) {
+    const CheckResult* c = v.find(name);
+    if (!c || c->count == 0) continue;
+    s += (s.empty() ? "; likely causes: " : ", ") + c->name + " (" + std::to_string(c->count) + ")";
+  }
+  return s;
+}
+
 // Reads the tool's output and validates it: what kind of finding it is, if any.
-void judge_output(Attempt& a) {
+void judge_output(Attempt& a, const InputShape& input) {
   if (!fs::exists(a.out)) {
     a.kind = "no output";
     a.details = "exit 0 but no " + a.out.filename().string();
@@ -77,11 +95,13 @@ void judge_output(Attempt& a) {
       return;
     }
     const Topology topo = Topology::build(r.mesh);
-    const ValidationReport v = validate(r.mesh, topo);
+    ValidationReport v = validate(r.mesh, topo);
+    v.checks.push_back(far_outside_check(r.mesh, bounding_box(input.coords)));
+    if (input.hex) v.checks.push_back(moved_boundary_check(r.mesh, topo, *input.hex, Topology::build(*input.hex)));
     a.report = to_json(v);
     if (!v.valid()) {
       a.kind = "invalid mesh";
-      a.details = failed_checks(v);
+      a.details = failed_checks(v) + causes(v);
       for (const CheckResult& c : v.checks)
         if (c.failed()) a.failed.insert(c.name);
     }
@@ -93,7 +113,8 @@ void judge_output(Attempt& a) {
   }
 }
 
-Attempt attempt(const FuzzOptions& o, const fs::path& dir, const std::string& in_ext, const InputWriter& write_input) {
+Attempt attempt(const FuzzOptions& o, const fs::path& dir, const std::string& in_ext, const InputWriter& write_input,
+                const InputShape& input) {
   Attempt a;
   a.dir = dir;
   fs::remove_all(dir);
@@ -112,7 +133,7 @@ Attempt attempt(const FuzzOptions& o, const fs::path& dir, const std::string& in
   } else if (!c.succeeded()) {
     a.kind = "exit";
   } else {
-    judge_output(a);
+    judge_output(a, input);
     return a;
   }
   a.details = c.status();
@@ -139,9 +160,9 @@ struct Shrinker {
   std::size_t runs = 0, steps = 0;
 
   bool budget_left() const { return runs < o.max_shrink_runs; }
-  bool keeps_failing(const InputWriter& write_input) {
+  bool keeps_failing(const InputWriter& write_input, const InputShape& input) {
     ++runs;
-    Attempt a = attempt(o, try_dir, in_ext, write_input);
+    Attempt a = attempt(o, try_dir, in_ext, write_input, input);
     if (!same_finding(a, target)) return false;
     fs::remove_all(best_dir);
     fs::rename(try_dir, best_dir);
@@ -168,7 +189,8 @@ void shrink_hex_input(Shrinker& sh, FuzzInputState& in) {
     progressed = false;
     for (const MeshRecipe& c : simpler_recipes(in.recipe)) {
       if (!sh.budget_left()) break;
-      if (!sh.keeps_failing([&](const fs::path& p) { write_mesh(build_mesh(c), p); })) continue;
+      const HexMesh m = build_mesh(c);
+      if (!sh.keeps_failing([&](const fs::path& p) { write_mesh(m, p); }, {m.coords, &m})) continue;
       in.recipe = c;
       progressed = true;
       break;
@@ -178,7 +200,10 @@ void shrink_hex_input(Shrinker& sh, FuzzInputState& in) {
   if (!sh.budget_left()) return;
   const HexMesh mesh = build_mesh(in.recipe);
   const HexShrinkResult r = shrink_hexes(
-      mesh, [&](const HexMesh& m) { return sh.keeps_failing([&](const fs::path& p) { write_mesh(m, p); }); },
+      mesh,
+      [&](const HexMesh& m) {
+        return sh.keeps_failing([&](const fs::path& p) { write_mesh(m, p); }, {m.coords, &m});
+      },
       sh.o.max_shrink_runs - sh.runs);
   if (r.dropped == 0) return;
   in.hexes_dropped = r.dropped;
@@ -192,7 +217,7 @@ void shrink_surface_input(Shrinker& sh, FuzzInputState& in) {
       if (!sh.budget_left()) break;
       const TriangleSurface s = build_surface(c);
       if (!surface_is_closed_and_embedded(s)) continue;
-      if (!sh.keeps_failing([&](const fs::path& p) { write_surface(s, p); })) continue;
+      if (!sh.keeps_failing([&](const fs::path& p) { write_surface(s, p); }, {s.points, nullptr})) continue;
       in.surface = c;
       progressed = true;
       break;
@@ -231,12 +256,16 @@ FuzzResult run_fuzz(const FuzzOptions& o) {
     SplitMix64 rng(o.seed * 0x9E3779B97F4A7C15ull + i);
     FuzzInputState input;
     InputWriter writer;
+    HexMesh hex_input;
+    InputShape shape;
     if (o.input == FuzzInput::kHex) {
       RecipeLimits limits;
       limits.scale = o.cases <= 1 ? 1.0 : 0.1 + 0.9 * static_cast<double>(i) / static_cast<double>(o.cases - 1);
       input.recipe = random_recipe(rng, limits);
       input.description = describe(input.recipe);
-      writer = [&](const fs::path& p) { write_mesh(build_mesh(input.recipe), p); };
+      hex_input = build_mesh(input.recipe);
+      shape = {hex_input.coords, &hex_input};
+      writer = [&](const fs::path& p) { write_mesh(hex_input, p); };
     } else {
       TriangleSurface s;
       // A bump can fold a thin shape onto itself: draw again until CGAL finds it embedded.
@@ -246,10 +275,11 @@ FuzzResult run_fuzz(const FuzzOptions& o) {
         if (surface_is_closed_and_embedded(s)) break;
       }
       input.description = describe(input.surface);
+      shape.coords = s.points;
       writer = [s](const fs::path& p) { write_surface(s, p); };
     }
     ++res.cases_run;
-    const Attempt first = attempt(o, work / "case", in_ext, writer);
+    const Attempt first = attempt(o, work / "case", in_ext, writer, shape);
     const std::string head =
         "case " + std::to_string(i + 1) + "/" + std::to_string(o.cases) + ": " + input.description + ": ";
     if (first.kind.empty()) {

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "validators/boundary_checks.h"
+#include "validators/cause_checks.h"
 #include "validators/combinatorial_checks.h"
 #include "validators/geometric_checks.h"
 #include "validators/mitchell_checks.h"
@@ -36,7 +37,10 @@ ValidationReport validate(const HexMesh& mesh, const Topology& topo, const Valid
   add_combinatorial_checks(mesh, topo, r);
   add_boundary_checks(mesh, topo, r);
   add_mitchell_checks(mesh, topo, r);
-  if (options.geometry) add_geometric_checks(mesh, r);
+  if (options.geometry) {
+    add_geometric_checks(mesh, r);
+    add_cause_checks(mesh, topo, r);  // geometric too: coordinates
+  }
   return r;
 }
 

@@ -164,6 +164,21 @@ TEST(Fuzz, CrashesAndMissingOutputAreFindings) {
   EXPECT_NE(none.output.find("1 no output"), std::string::npos) << none.output;
 }
 
+// Why, not only what: the vertices written at another vertex's point are named as the cause.
+TEST(Fuzz, CausesAreNamed) {
+  const fs::path out = fresh_dir("causes");
+  const CliRun r = hexproof("fuzz --mesher '" + script("origin_mesher.py") +
+                            " {in} {out}' --input hex --cases 3 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("inverted_hex (1); likely causes: coincident_vertices (2)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("boundary_vertex_off_input_boundary ("), std::string::npos) << r.output;
+  std::ifstream in(out / "case-1" / "validation.json");
+  const nlohmann::json v = nlohmann::json::parse(in);
+  bool named = false;
+  for (const auto& c : v["checks"]) named |= c["name"] == "coincident_vertices" && c["count"].get<int>() == 2;
+  EXPECT_TRUE(named) << v.dump(1);
+}
+
 TEST(Fuzz, UsageErrors) {
   EXPECT_EQ(hexproof("fuzz --input hex").exit_code, 2);
   EXPECT_EQ(hexproof("fuzz --mesher 'cp {in} {out}'").exit_code, 2);               // no --input

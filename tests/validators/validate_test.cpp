@@ -38,6 +38,8 @@ const std::vector<std::string> kAllChecks{
     "non_finite_coordinate",
     "inverted_hex",
     "degenerate_hex",
+    "coincident_vertices",
+    "hex_at_coincident_vertices",
 };
 
 std::vector<std::string> names(const ValidationReport& r) {
@@ -68,7 +70,7 @@ TEST(Validate, RingPassesEveryCheck) {
 
 TEST(Validate, WithoutGeometry) {
   const ValidationReport r = validate_mesh(make_grid(2, 2, 2), false);
-  EXPECT_EQ(names(r), std::vector<std::string>(kAllChecks.begin(), kAllChecks.end() - 3));
+  EXPECT_EQ(names(r), std::vector<std::string>(kAllChecks.begin(), kAllChecks.end() - 5));  // no geometric or cause checks
   EXPECT_FALSE(r.quality.computed);
   EXPECT_NE(format_summary(r).find("quality: not computed"), std::string::npos);
 }
@@ -89,7 +91,7 @@ TEST(Validate, DeterministicOutput) {
 TEST(Validate, SummaryOfAValidMesh) {
   const std::string s = format_summary(validate_mesh(make_grid(2, 1, 1)));
   EXPECT_NE(s.find("mesh: 2 hexes, 12 vertices"), std::string::npos) << s;
-  EXPECT_NE(s.find("result: VALID (20 checks, 0 failed, 0 warnings)"), std::string::npos) << s;
+  EXPECT_NE(s.find("result: VALID (22 checks, 0 failed, 0 warnings)"), std::string::npos) << s;
   EXPECT_NE(s.find("euler: volume 1; 1 boundary component: 2"), std::string::npos) << s;
   EXPECT_NE(s.find("scaled Jacobian min 1 mean 1 max 1"), std::string::npos) << s;
   EXPECT_NE(s.find("[0.9, 1]"), std::string::npos) << s;
