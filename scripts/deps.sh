@@ -13,6 +13,7 @@ HEXPROOF_PACKAGES=(
   python3 python3-meshio python3-vtk9 python3-jsonschema  # independent readers and checkers
   librsvg2-bin                         # PNG copies of the SVG pictures
   procps                               # pgrep: tests check that timed-out tools leave no process
+  gmsh                                 # a real mesher for the fuzz example and its test
 )
 
 missing=()

@@ -64,3 +64,12 @@ if(HEXPROOF_SYSTEM_PYTHON)
     $<TARGET_FILE:hexproof> ${CMAKE_SOURCE_DIR})
   set_tests_properties(golden PROPERTIES LABELS interop)
 endif()
+
+# A short fuzz of Debian's Gmsh (scripts/deps.sh installs it) through tools/gmsh_hex_mesher.sh:
+# at least one invalid output, with its cause named (docs/fuzzing-a-mesher.md).
+if(HEXPROOF_SYSTEM_PYTHON)
+  add_test(NAME gmsh_fuzz
+    COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interop/gmsh_fuzz.py $<TARGET_FILE:hexproof>
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gmsh-fuzz-out)
+  set_tests_properties(gmsh_fuzz PROPERTIES LABELS interop TIMEOUT 60)
+endif()
