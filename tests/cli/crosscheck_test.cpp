@@ -52,6 +52,40 @@ nlohmann::json summary_in(const fs::path& dir) {
   return nlohmann::json::parse(in);
 }
 
+// The released code's documented split of boundary valence-4 curves first shows on a 72-hex
+// tet split (no simpler recipe has such a curve of two edges); dropping hexes goes further.
+TEST(Crosscheck, TheMeshItselfShrinksBelowTheRecipeFloor) {
+  const fs::path out = fresh_dir("split");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("split_boundary_curves.py") +
+                            " {mesh} {out}' --cases 4 --seed 3 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["outcome"], "disagree");
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 12) << s.dump(2);
+  EXPECT_GT(s["dropped_hexes"].get<int>(), 0) << s.dump(2);
+  // The written mesh is the shrunk one, and it still disagrees.
+  const fs::path c = case_dir_in(out);
+  const std::string mesh = (c / "mesh.mesh").string(), again = (out / "again.json").string();
+  ASSERT_EQ(std::system((standin("split_boundary_curves.py") + " " + mesh + " " + again).c_str()), 0);
+  const CliRun cmp = hexproof("compare " + (c / "reference.json").string() + " " + again);
+  EXPECT_EQ(cmp.exit_code, 1) << cmp.output;
+  EXPECT_NE(cmp.output.find("singularities.curve_count"), std::string::npos) << cmp.output;
+}
+
+// A crash is a failure, shrunk like a disagreement (the same status at every step).
+TEST(Crosscheck, ACrashShrinksToo) {
+  const fs::path out = fresh_dir("crash");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("crash_on_interior_curve.py") +
+                            " {mesh} {out}' --cases 30 --seed 8 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["outcome"], "failed");
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 12) << s.dump(2);
+  EXPECT_LT(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>()) << s.dump(2);
+}
+
 TEST(Crosscheck, HexproofItselfAgrees) {
   const fs::path out = fresh_dir("self");
   const CliRun r = hexproof("crosscheck --impl '" + std::string(HEXPROOF_BINARY) +
@@ -84,6 +118,21 @@ TEST(Crosscheck, MiscountedCurvesAreFoundAndShrunk) {
   const CliRun again =
       hexproof("compare " + (case_dir / "reference.json").string() + " " + (case_dir / "other.json").string());
   EXPECT_EQ(again.exit_code, 1) << again.output;
+  // reference.json is what the README says: `hexproof analyze mesh.mesh --json -` in that folder.
+  const std::string cmd =
+      "cd " + case_dir.string() + " && " + HEXPROOF_BINARY + " analyze mesh.mesh --json - 2>/dev/null";
+  std::string text;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
+    pclose(p);
+  }
+  std::ifstream ref_in(case_dir / "reference.json", std::ios::binary);
+  const std::string ref_text((std::istreambuf_iterator<char>(ref_in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(ref_text, text);
+  const nlohmann::json ref = nlohmann::json::parse(ref_text);
+  for (const char* k : {"dual_surfaces", "constraints", "file", "format"}) EXPECT_TRUE(ref.contains(k)) << k;
 }
 
 TEST(Crosscheck, DroppedSheetIsFoundAndShrunk) {
@@ -117,6 +166,77 @@ TEST(Crosscheck, AHangingImplementationTimesOut) {
   EXPECT_LE(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>());
   EXPECT_LT(seconds, 60.0);
   EXPECT_FALSE(process_with(tag)) << "the stand-in's child outlived the timeout: its process group was not killed";
+}
+
+// A counts-only adapter (tests/standins/counts_only.py) on a real mesh: only its keys are
+// compared, the others are named as not compared, and a planted off-by-one is still caught.
+TEST(Compare, ACountsOnlyReportAgreesOnRocket) {
+  const fs::path dir = fresh_dir("counts");
+  fs::create_directories(dir);
+  const std::string mesh = std::string(HEXPROOF_SOURCE_DIR) + "/corpus/2023_Zoccheddu_HexBox/Rocket.mesh";
+  const std::string ref = (dir / "reference.json").string(), other = (dir / "other.json").string();
+  ASSERT_EQ(hexproof("analyze " + mesh + " --json " + ref).exit_code, 0);
+  ASSERT_EQ(std::system((standin("counts_only.py") + " " + mesh + " " + other).c_str()), 0);
+  const CliRun r = hexproof("compare " + ref + " " + other);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("agree (7 items compared"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not compared (absent from the other report):"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" singularities.curves"), std::string::npos) << r.output;
+  // --keys requires what it names; --ignore drops a key.
+  EXPECT_EQ(hexproof("compare " + ref + " " + other + " --keys singularities.edges").exit_code, 1);
+  EXPECT_EQ(hexproof("compare " + ref + " " + other + " --keys sheets.count,base_complex.links").exit_code, 0);
+  EXPECT_EQ(hexproof("compare " + ref + " " + other + " --keys sheets").exit_code, 1);  // sheets.list is absent
+  const std::string off = (dir / "off.json").string();
+  ASSERT_EQ(std::system((standin("counts_only.py") + " " + mesh + " " + off + " --off-by sheets.count").c_str()), 0);
+  const CliRun wrong = hexproof("compare " + ref + " " + off);
+  EXPECT_EQ(wrong.exit_code, 1) << wrong.output;
+  EXPECT_NE(wrong.output.find("differs: sheets.count: reference 12, other 13"), std::string::npos) << wrong.output;
+  EXPECT_EQ(hexproof("compare " + ref + " " + off + " --ignore sheets.count").exit_code, 0);
+}
+
+TEST(Crosscheck, ACountsOnlyImplementationAgrees) {
+  const fs::path out = fresh_dir("counts-cc");
+  const CliRun r =
+      hexproof("crosscheck --impl '" + standin("counts_only.py") + " {mesh} {out}' --cases 6 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("not compared (absent from the other report): mesh.vertices"), std::string::npos) << r.output;
+  const CliRun k = hexproof("crosscheck --impl '" + standin("counts_only.py") +
+                            " {mesh} {out} --off-by sheets.count' --cases 3 --ignore sheets --out " + out.string());
+  EXPECT_EQ(k.exit_code, 0) << k.output;
+}
+
+// Known differences hide nothing else: explained ones are not counted, --keep-going groups the
+// rest by the keys that differ and shrinks one case per group.
+TEST(Crosscheck, ExplainedDifferencesAndKeepGoing) {
+  const fs::path out = fresh_dir("explained");
+  fs::create_directories(out);
+  const fs::path tsv = out / "known.tsv";
+  std::ofstream(tsv) << "# the stand-in counts one curve too many\nkey\trule\treason\n"
+                        "singularities.curve_count\tother>reference\tplanted\n";
+  const std::string impl = standin("miscount_curves.py") + " {mesh} {out}";
+  const CliRun r = hexproof("crosscheck --impl '" + impl + "' --cases 12 --seed 8 --explained " + tsv.string() +
+                            " --out " + (out / "a").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("explained differences)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("with explained differences only"), std::string::npos) << r.output;
+  // The wrong direction is not explained.
+  std::ofstream(tsv) << "key\trule\treason\nsingularities.curve_count\tother<reference\tnot this one\n";
+  EXPECT_EQ(hexproof("crosscheck --impl '" + impl + "' --cases 12 --seed 8 --explained " + tsv.string() + " --out " +
+                     (out / "b").string())
+                .exit_code,
+            1);
+  // Two kinds of failure: the miscount, and an exit status on the larger meshes.
+  const std::string two = impl + "; test $(wc -c < {mesh}) -lt 6000";
+  const CliRun k =
+      hexproof("crosscheck --impl '" + two + "' --cases 10 --seed 8 --keep-going --max-shrink-runs 20 --quiet --out " +
+               (out / "c").string());
+  EXPECT_EQ(k.exit_code, 1) << k.output;
+  EXPECT_NE(k.output.find("2 group(s) of disagreements"), std::string::npos) << k.output;
+  std::size_t dirs = 0;
+  for (const auto& e : fs::directory_iterator(out / "c")) dirs += fs::exists(e.path() / "summary.json");
+  EXPECT_EQ(dirs, 2u);
+  std::ofstream(tsv) << "key\trule\nsingularities.curve_count\tsometimes\n";
+  EXPECT_EQ(hexproof("crosscheck --impl '" + impl + "' --explained " + tsv.string()).exit_code, 2);
 }
 
 TEST(Crosscheck, UsageErrors) {
