@@ -5,6 +5,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <exception>
+#include <optional>
+#include <utility>
 #include <string>
 #include <string_view>
 
@@ -20,7 +23,8 @@ namespace {
 // A streaming writer that produces the text directly can replace the DOM without touching the
 // Python side.
 py::object to_python(const nlohmann::json& doc) {
-  static py::object loads = py::module_::import("json").attr("loads");
+  // Leaked on purpose: a static py::object would be released after the interpreter is gone.
+  static const py::handle loads = py::object(py::module_::import("json").attr("loads")).release();
   return loads(py::str(doc.dump()));
 }
 
@@ -82,15 +86,30 @@ py::dict arrays(const Analysis& a) {
 }
 
 // The progress callback run between stages: takes the GIL, lets Python see Ctrl-C (raising
-// KeyboardInterrupt out of analyze) and calls the user's callback, if any. `user` is borrowed,
-// with no reference count to touch while the GIL is released: it is called only inside
-// analyze(), while run()'s argument keeps it alive (the Analysis keeps a copy of its options,
-// but never calls the hook again).
-std::function<void(std::string_view, bool)> progress_hook(py::handle user) {
-  return [user](std::string_view stage, bool done) {
+// KeyboardInterrupt out of analyze) and calls the user's callback, if any. The "done" calls
+// come from a stage's destructor, where nothing may be thrown: an error there is kept and
+// raised at the next stage's start, or by run() when it was the last stage.
+struct ProgressState {
+  py::handle user;  // borrowed: run()'s argument keeps it alive; no refcount without the GIL
+  std::exception_ptr pending;
+};
+
+std::function<void(std::string_view, bool)> progress_hook(ProgressState* state) {
+  // Called only inside analyze(), while `state` lives in run()'s frame (the Analysis keeps a
+  // copy of its options, but never calls the hook again).
+  return [state](std::string_view stage, bool done) {
     py::gil_scoped_acquire gil;
+    if (done) {
+      try {
+        if (!state->user.is_none()) state->user(std::string(stage), done);
+      } catch (...) {
+        if (!state->pending) state->pending = std::current_exception();
+      }
+      return;
+    }
+    if (state->pending) std::rethrow_exception(std::exchange(state->pending, nullptr));
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-    if (!user.is_none()) user(std::string(stage), done);
+    if (!state->user.is_none()) state->user(std::string(stage), done);
   };
 }
 
@@ -109,10 +128,17 @@ Analysis run(const HexMesh& mesh, const std::string& profile, const std::string&
   o.constraint_angle_deg = angle;
   o.use_feature_tags = use_feature_tags;
   o.threads = threads;
-  o.progress = progress_hook(progress);
+  ProgressState state{progress, nullptr};
+  o.progress = progress_hook(&state);
   HexMesh copy = mesh;  // the Analysis owns its mesh; the Python Mesh stays usable
-  py::gil_scoped_release nogil;
-  return analyze(std::move(copy), o);
+  std::optional<Analysis> result;
+  {
+    py::gil_scoped_release nogil;
+    result.emplace(analyze(std::move(copy), o));
+  }
+  if (state.pending) std::rethrow_exception(state.pending);
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  return std::move(*result);
 }
 
 }  // namespace

@@ -112,7 +112,7 @@ def analyze(mesh: Mesh, *, lists: bool = True, profile: str = "paper", last_stag
     """
     a = _hexproof._analyze(mesh, profile, last_stage, float(angle), bool(use_feature_tags), int(threads), progress)
     report = Report(a, lists)
-    if not a.analysed:
+    if not a.analysed and a.refusal:
         _hexproof._raise_invalid("cannot analyse the mesh: " + a.refusal, a.failed_checks(), report)
     return report
 

@@ -30,10 +30,14 @@ def test_arrays_agree_with_the_report():
     # Every x edge of a hex lies on the sheet dual to the hex's x direction, and so on.
     for axis in range(3):
         assert (a["hex_edge_sheet"][:, 4 * axis:4 * axis + 4] == a["hex_sheet"][:, axis:axis + 1]).all()
-    # Singular vertices: the ends of irregular edges, which are exactly those with a curve.
+    # Irregular edges are exactly those on a singular curve; singular vertices lie on them.
     irregular = a["edge_curve"] >= 0
     assert irregular.sum() == r["singularities"]["edges"]
-    assert set(np.unique(a["edges"][irregular])) <= set(np.flatnonzero(a["vertex_singular"]))
+    singular = np.flatnonzero(a["vertex_singular"])
+    assert len(singular) == r["singularities"]["vertices"] and len(singular) > 0
+    assert set(singular) <= set(np.unique(a["edges"][irregular]))
+    assert np.array_equal(singular, r["singularities"]["singular_vertex_list"])
+    assert np.array_equal(np.flatnonzero(a["vertex_corner"]), r["base_complex"]["corner_list"])
 
 
 def test_last_stage_leaves_out_later_sections():
@@ -181,12 +185,31 @@ def test_ctrl_c_interrupts_between_stages():
     assert len(stages) < len(every) and every[0] == stages[0]
 
 
-def test_progress_callback_errors_propagate():
+@pytest.mark.parametrize("when", [False, True])
+def test_progress_callback_errors_propagate(when):
+    # At a stage's end the error cannot leave the C++ stage at once: it is raised afterwards.
     def progress(stage, done):
-        raise RuntimeError("stop at " + stage)
+        if done == when:
+            raise RuntimeError("stop at " + stage)
 
-    with pytest.raises(RuntimeError, match="stop at"):
+    with pytest.raises(RuntimeError, match="stop at topology"):
         hexproof.analyze(hexproof.generate.grid(2, 2, 2), progress=progress)
+
+
+def test_ctrl_c_during_a_stage_stops_at_the_next_one():
+    m = hexproof.generate.grid(12, 12, 12)
+    stages = []
+
+    def progress(stage, done):
+        stages.append(stage)
+        if stage == "validate" and not done:
+            # From another thread: the signal arrives while a stage runs without the GIL, and
+            # is seen at the next stage's start (or, if the run is over by then, at its end).
+            threading.Timer(0.0, signal.raise_signal, [signal.SIGINT]).start()
+
+    with pytest.raises(KeyboardInterrupt):
+        hexproof.analyze(m, progress=progress)
+    assert stages[:2] == ["topology", "topology"]
 
 
 def test_help_explains_the_functions():
