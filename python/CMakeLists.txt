@@ -66,4 +66,8 @@ if(HEXPROOF_TESTS)
       HEXPROOF_SOURCE_DIR=${PROJECT_SOURCE_DIR}
       ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python_module PROPERTIES LABELS python TIMEOUT 300)
+  add_test(NAME python_install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DDESTDIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
+      -DPYTHON=${Python3_EXECUTABLE} -DSITE=${HEXPROOF_PYTHON_INSTALL_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+  set_tests_properties(python_install PROPERTIES LABELS python TIMEOUT 120)
 endif()
