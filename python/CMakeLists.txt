@@ -16,8 +16,14 @@ if(Python3_FOUND AND Python3_NumPy_FOUND)
     set(HEXPROOF_PYBIND11_FOUND ON)
   endif()
 endif()
+# Off by default in the sanitizer and fuzz configurations: a sanitized extension cannot be
+# loaded by an unsanitized interpreter without preloading the runtime.
+set(HEXPROOF_PYTHON_DEFAULT ${HEXPROOF_PYBIND11_FOUND})
+if(HEXPROOF_SANITIZE OR HEXPROOF_FUZZ)
+  set(HEXPROOF_PYTHON_DEFAULT OFF)
+endif()
 option(HEXPROOF_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)"
-  ${HEXPROOF_PYBIND11_FOUND})
+  ${HEXPROOF_PYTHON_DEFAULT})
 if(NOT HEXPROOF_PYTHON)
   return()
 endif()
