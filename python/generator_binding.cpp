@@ -212,9 +212,11 @@ int axis_of(const std::string& axis) {
 void bind_generators(py::module_& top) {
   py::module_ m = top.def_submodule("_generate", "hexproof generate KIND, as functions");
   using py::arg;
-  m.def("grid", &grid, arg("nx"), arg("ny"), arg("nz"), arg("warp") = "none");
+  m.def("grid", &grid, arg("nx"), arg("ny"), arg("nz"), arg("warp") = "none",
+        "A box of nx x ny x nz unit cubes; warp \"affine\" (shear) or \"smooth\" (sine) moves the points without tangling");
   m.def("polycube", &polycube, arg("voxels") = py::none(), py::kw_only(), arg("random") = 0u, arg("seed") = 1u,
-        arg("subdiv") = 1u, arg("pad") = false);
+        arg("subdiv") = 1u, arg("pad") = false,
+        "A union of unit cubes (voxels (x, y, z), or random=N face-connected ones from seed), each split subdiv^3 times; pad adds a layer under the boundary");
   m.def(
       "tetsplit",
       [](const std::string& shape, const std::optional<std::string>& surface, double max_volume, double quality) {
@@ -222,9 +224,11 @@ void bind_generators(py::module_& top) {
         return tetsplit(surface_of(shape, surface), {quality, max_volume});
       },
       arg("shape") = "sphere", py::kw_only(), arg("surface") = py::none(), arg("max_volume") = 0.0,
-      arg("quality") = 1.414);
+      arg("quality") = 1.414,
+      "A closed surface (built-in shape or a .off/.obj/.stl file) tetrahedralized with TetGen, each tet split into 4 hexes");
   m.def("octree", &octree, arg("shape") = "sphere", py::kw_only(), arg("surface") = py::none(), arg("levels") = 2u,
-        arg("resolution") = 4u, arg("margin") = 0.25);
+        arg("resolution") = 4u, arg("margin") = 0.25,
+        "A box around a closed surface refined by thirds where its cells meet it, balanced, made conformal with transition templates");
   m.def(
       "sweep",
       [](std::optional<std::string> base, std::optional<std::string> quads, std::uint32_t size, std::uint32_t fan,
@@ -237,26 +241,35 @@ void bind_generators(py::module_& top) {
       py::kw_only(), arg("base") = py::none(), arg("quads") = py::none(), arg("size") = 4u, arg("fan") = 0u,
       arg("layers") = 1u, arg("height") = 0.0, arg("direction") = py::none(), arg("revolve_steps") = 0u,
       arg("angle") = py::none(), arg("twist") = 0.0, arg("radius") = 0.0, arg("cross_section") = 1u,
-      arg("steps") = 12u, arg("quarter_turns") = 0u);
+      arg("steps") = 12u, arg("quarter_turns") = 0u,
+      "A quad surface (base disk/annulus/fan/square of size, fan=K, or a quads file) extruded (layers, height, direction) or revolved about z (revolve_steps, angle), twisted per layer; with neither, the square cross_section revolved in steps with quarter_turns");
   m.def("pillow", &pillow_kind, arg("mesh"), py::kw_only(), arg("all") = false, arg("hexes") = py::none(),
-        arg("box") = py::none(), arg("sphere") = py::none(), arg("inset") = 0.25, arg("smooth") = 0);
+        arg("box") = py::none(), arg("sphere") = py::none(), arg("inset") = 0.25, arg("smooth") = 0,
+        "Inserts a sheet around a shrink set: all=True, hexes (ids), box (x0, y0, z0, x1, y1, z1) or sphere (cx, cy, cz, r) of hex centroids");
   m.def("graft", &graft_kind, arg("mesh"), py::kw_only(), arg("box") = py::none(), arg("sphere") = py::none(),
-        arg("inset") = 0.25, arg("smooth") = 0);
+        arg("inset") = 0.25, arg("smooth") = 0,
+        "Pillows the hexes under a boundary region (box or sphere of boundary-quad centroids) without their boundary quads: captures a loop on the boundary");
   m.def("cut", &cut_kind, arg("mesh"), arg("surface"), py::kw_only(), arg("layers") = 2, arg("smooth") = 2,
-        arg("inset") = 0.25);
+        arg("inset") = 0.25,
+        "Captures a closed triangle surface (file) with new sheets: pillows the hexes inside it, dices the pillow (layers=2) and moves the quads between onto it");
   m.def("dice", &dice_kind, arg("mesh"), py::kw_only(), arg("times") = 2u, arg("edge") = py::none(),
-        arg("all") = false);
-  m.def("extract", &extract_kind, arg("mesh"), arg("edge"));
+        arg("all") = false,
+        "Splits the sheet of edge (a, b), or every sheet (all=True), into times copies");
+  m.def("extract", &extract_kind, arg("mesh"), arg("edge"),
+        "Collapses the sheet of edge (a, b); ValueError with the reason when the collapse would degenerate the mesh");
   m.def("relabel", [](const HexMesh& in, std::uint64_t seed) { return relabel(in, seed); }, arg("mesh"),
-        py::kw_only(), arg("seed") = 1u);
+        py::kw_only(), arg("seed") = 1u,
+        "A random renumbering of vertices, hexes and each hex's corners (same seed, same mesh)");
   m.def(
       "perturb",
       [](const HexMesh& in, double amplitude, std::uint64_t seed) {
         return perturb(in, in_range("amplitude", amplitude, 0.0, 1.0), seed);
       },
-      arg("mesh"), py::kw_only(), arg("amplitude") = 0.2, arg("seed") = 1u);
+      arg("mesh"), py::kw_only(), arg("amplitude") = 0.2, arg("seed") = 1u,
+      "Random vertex jitter (amplitude: fraction of the shortest edge at the vertex) that keeps every hex untangled");
   m.def("mirror", [](const HexMesh& in, const std::string& axis) { return mirror(in, axis_of(axis)); }, arg("mesh"),
-        py::kw_only(), arg("axis") = "x");
+        py::kw_only(), arg("axis") = "x",
+        "The reflection in the coordinate plane normal to axis (hexes renumbered to stay positive)");
 }
 
 }  // namespace hexproof::python

@@ -217,3 +217,6 @@ def test_help_explains_the_functions():
     assert "ParseError" in hexproof.read.__doc__
     assert "vertices" in hexproof.Mesh.__init__.__doc__
     assert hexproof.generate.grid.__doc__.startswith("grid(")
+    for name in hexproof.generate.__all__:  # every kind says what it makes, not only its signature
+        doc = getattr(hexproof.generate, name).__doc__
+        assert len(doc.split(") -> hexproof._hexproof.Mesh", 1)[1].strip()) > 20, name
