@@ -81,7 +81,14 @@ std::string matrix_entries_follow_the_formula(const SheetDecomposition& d) {
     if (p < 0 || (d.profile() == MetricProfile::kPaper && p > 0.5 + 1e-12)) return "p = " + num(p) + " at " + at;
     if (x.groups > x.shared_cells) return "I exceeds the shared cells at " + at;
     if ((x.groups > 0) != (x.shared_cells > 0)) return "I and shared cells disagree at " + at;
-    const double expected = I == 0 ? p : p == 0 ? I : (p + 1) * I;
+    if ((x.kind == RelationKind::kAdjacent) != (x.shared_cells == 0)) return "kind and shared cells disagree at " + at;
+    // The paper's reading: p > 0 exactly for hybrid pairs among intersecting ones. The released
+    // code's keeps p > 0 on intersecting pairs that share only boundary side patches.
+    if (d.profile() == MetricProfile::kPaper && x.shared_cells > 0 && (x.kind == RelationKind::kHybrid) != (p > 0))
+      return "kind and p disagree at " + at;
+    const double expected = x.kind == RelationKind::kAdjacent       ? p
+                            : x.kind == RelationKind::kIntersecting ? I
+                                                                    : (p + 1) * I;
     if (!close(expected, m.value(r)) || !close(expected, m.entry(x.a, x.b)))
       return "m" + at + " = " + num(m.value(r)) + ", the formula gives " + num(expected);
   }

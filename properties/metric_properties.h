@@ -9,8 +9,9 @@
 
 namespace hexproof::properties {
 
-// Every relation's m_ij follows the profile's formula from p and I (p if I = 0, I if p = 0,
-// (p + 1) I otherwise), with 0 <= p (and p <= 1/2 in the paper profile, since the shared sides
+// Every relation's m_ij follows its kind (adjacent p, intersecting I, hybrid (p + 1) I; the
+// kind is adjacent exactly when no cell is shared and, in the paper profile, hybrid exactly
+// when also p > 0), with 0 <= p (and p <= 1/2 in the paper profile, since the shared sides
 // are sides of both sheets), I <= shared cells, and I > 0 exactly when some cell is shared.
 std::string matrix_entries_follow_the_formula(const SheetDecomposition& d);
 // The diagonal of the full and of the main matrix is what the profile defines, recomputed from

@@ -8,6 +8,19 @@ namespace hexproof {
 
 const char* profile_name(MetricProfile p) { return p == MetricProfile::kPaper ? "paper" : "xu2018-code"; }
 
+double entry_value(RelationKind kind, double p, std::uint32_t groups) {
+  const double I = groups;
+  switch (kind) {
+    case RelationKind::kAdjacent:
+      return p;
+    case RelationKind::kIntersecting:
+      return I;
+    case RelationKind::kHybrid:
+      return (p + 1) * I;
+  }
+  return 0;
+}
+
 MetricProfile profile_from_name(const std::string& name) {
   if (name == "paper") return MetricProfile::kPaper;
   if (name == "xu2018-code") return MetricProfile::kXu2018Code;
@@ -36,9 +49,8 @@ ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
       const double denom = static_cast<double>((*input_.class_cells)[x.a].size() + (*input_.class_cells)[x.b].size());
       p = denom > 0 ? static_cast<double>(cells.size()) / denom : 0.0;
     }
-    const double I = x.groups;
     p_[r] = p;
-    value_[r] = I == 0 ? p : p == 0 ? I : (p + 1) * I;
+    value_[r] = entry_value(x.kind, p, x.groups);
   }
 }
 

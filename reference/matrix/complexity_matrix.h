@@ -1,12 +1,13 @@
 // The enhanced adjacency matrix M of a decomposition and its complexity metric (seed 000
 // section 4.4), under a named definition profile (docs/definitions.md, "Matrix profiles"):
 //
-// paper        m_ij = p if I = 0, I if p = 0, (p + 1) I otherwise, p counted in shared side
-//              patches over |dS_i| + |dS_j| (side patches);
+// Both        m_ij by the relation's kind: adjacent p, intersecting I, hybrid (p + 1) I.
+// paper        p counted in shared side patches over |dS_i| + |dS_j| (side patches);
 //              c_i  = mean of the nonzero off-diagonal entries of row i + I2 + (I3 + 1)^2.
-// xu2018-code  p counted in component cells: the components on either side of the shared side
-//              patches over the two sheets' component counts; same m_ij formula;
-//              c_i  = sum of |m_ij| over the row.
+// xu2018-code  p counted in component cells: the components on either side of all shared side
+//              patches (boundary ones included) over the two sheets' component counts; a pair
+//              sharing components and only boundary side patches is intersecting, so its entry
+//              is I although p > 0; c_i  = sum of |m_ij| over the row.
 // Both: complexity ||M||_F, and candidate sets ranked by ||M - diag(M)||_F / |set|.
 // Rows of a subset's matrix only see the subset: c_i depends on which classes are in it.
 #pragma once
@@ -23,6 +24,8 @@ namespace hexproof {
 
 enum class MetricProfile { kPaper, kXu2018Code };
 const char* profile_name(MetricProfile p);
+// m_ij of one relation from its kind, p and I (the same rule in both profiles).
+double entry_value(RelationKind kind, double p, std::uint32_t groups);
 // "paper" or "xu2018-code"; throws std::invalid_argument otherwise.
 MetricProfile profile_from_name(const std::string& name);
 

@@ -127,7 +127,7 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
                         {"top", top}};
   doc["complexity"] = {{"all", m.all_metrics.frobenius},
                        {"main", m.main_metrics.frobenius},
-                       {"all_off_diagonal", m.all_metrics.off_diagonal_frobenius},
+                       {"off_diagonal", m.all_metrics.off_diagonal_frobenius},
                        {"main_off_diagonal", m.main_metrics.off_diagonal_frobenius},
                        {"effectiveness", m.effectiveness}};
   doc["profile"] = profile_name(d.profile());
@@ -142,10 +142,11 @@ std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d) {
   const MainSelection& m = d.main();
   char line[256];
   std::snprintf(line, sizeof line,
-                "base-complex sheets: %zu, main sheets: %zu, ||M||_F all %.4f, main %.4f, effectiveness %.1f%% "
-                "(profile %s)\n",
+                "base-complex sheets: %zu, main sheets: %zu, ||M||_F all %.4f, main %.4f, ||M - diag(M)||_F all "
+                "%.4f, main %.4f, effectiveness %.1f%% (profile %s)\n",
                 d.sheets().sheet_count(), m.main.size(), m.all_metrics.frobenius, m.main_metrics.frobenius,
-                100 * m.effectiveness, profile_name(d.profile()));
+                m.all_metrics.off_diagonal_frobenius, m.main_metrics.off_diagonal_frobenius, 100 * m.effectiveness,
+                profile_name(d.profile()));
   out << line;
   std::string non_simple;
   for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {

@@ -12,6 +12,7 @@ usage: analyze_outputs.py HEXPROOF MESH SCHEMA
 Prints 'N passed, M failed'.
 """
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -48,6 +49,15 @@ def main(argv):
             check(True, "")
         except jsonschema.ValidationError as e:
             check(False, f"analyze report does not match the schema: {e.message} at {list(e.path)}")
+        # The off-diagonal norms from the listed entries (seed 000 Table 1's ||M||_F reading).
+        entries = {(r["a"], r["b"]): r["m"] for r in report["relations"]["list"]}
+        main_ids = set(report["main_sheets"]["ids"])
+        off_all = math.sqrt(2 * sum(m * m for m in entries.values()))
+        off_main = math.sqrt(2 * sum(m * m for (a, b), m in entries.items() if a in main_ids and b in main_ids))
+        cx = report["complexity"]
+        check(math.isclose(cx["off_diagonal"], off_all, rel_tol=1e-9, abs_tol=1e-12), "complexity.off_diagonal")
+        check(math.isclose(cx["main_off_diagonal"], off_main, rel_tol=1e-9, abs_tol=1e-12), "complexity.main_off_diagonal")
+        check(cx["off_diagonal"] <= cx["all"] + 1e-12, "off-diagonal norm at most the full one")
         validate = subprocess.run([binary, "validate", mesh, "--json", "-"], capture_output=True)
         try:
             jsonschema.validate(json.loads(validate.stdout), schema)

@@ -134,11 +134,11 @@ TEST(SheetDecomposition, PaddedBoxWorkedByHand) {
 
 // The released code's profile on the box: side patches are the patches on the mesh boundary
 // or facing a component outside the sheet, so each sheet has all 6 boundary patches. They
-// are shared but on the boundary, so the relations stay intersecting (I = 1); p counts the
-// components on either side of the shared side patches (the one block) over 1 + 1
-// components: p = 1/2, m = (p + 1) I = 1.5. The diagonal is the row sum, 3. The set of all
-// sheets is a candidate too, and with score sqrt(6 * 1.5^2) / 3 it beats every single sheet
-// (score 0): the released code reports all three as main sheets.
+// are shared but on the boundary, so the relations stay intersecting and m = I = 1, although
+// p (the components on either side of the shared side patches, the one block, over 1 + 1
+// components) is 1/2. The diagonal is the row sum, 2. The set of all sheets is a candidate
+// too, and with score sqrt(6) / 3 it beats every single sheet (score 0): the released code
+// reports all three as main sheets.
 TEST(SheetDecomposition, Xu2018ProfileOnBox) {
   const Built b = build(make_grid(2, 2, 2));
   const SheetDecomposition d(b.bc, MetricProfile::kXu2018Code);
@@ -146,12 +146,101 @@ TEST(SheetDecomposition, Xu2018ProfileOnBox) {
   for (std::size_t r = 0; r < 3; ++r) {
     EXPECT_EQ(d.relations().list[r].kind, RelationKind::kIntersecting);
     EXPECT_DOUBLE_EQ(d.matrix().p(r), 0.5);
-    EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.5);
+    EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0);
   }
   for (std::uint32_t s = 0; s < 3; ++s) EXPECT_EQ(d.side_patches(s).size(), 6u);
-  for (double c : d.main().all_metrics.diagonal) EXPECT_DOUBLE_EQ(c, 3.0);
+  for (double c : d.main().all_metrics.diagonal) EXPECT_DOUBLE_EQ(c, 2.0);
   EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0, 1, 2}));
-  EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(6 * 1.5 * 1.5) / 3);
+  EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(6.0) / 3);
+  EXPECT_DOUBLE_EQ(d.main().all_metrics.off_diagonal_frobenius, std::sqrt(6.0));
+  EXPECT_DOUBLE_EQ(d.main().all_metrics.frobenius, std::sqrt(6.0 + 3 * 4.0));
+}
+
+// The L of LShapeWorkedByHand (blocks A corner, B +x, C +y; sheets Z = {A,B,C}, X1 = {A,C},
+// X2 = {B}, Y1 = {A,B}, Y2 = {C}) in both profiles. Patches: A has 4 on the boundary, B and C
+// 5 each, and AB, AC between blocks. Released-code side patches: Z the 14 boundary ones; X1
+// those of A and C and AB; X2 those of B and AB; Y1 those of A and B and AC; Y2 those of C and AC.
+// - The 7 pairs sharing a block (Z with each of the 4, X1-Y1, X1-Y2, X2-Y1) share only
+//   boundary side patches (Z-X1: the 9 of A and C): intersecting, m = I = 1 in both profiles,
+//   although the released code's p is positive (Z-X1: blocks A, C over 3 + 2 = 2/5; X1-Y1:
+//   A over 2 + 2 = 1/4; X2-Y1: B over 1 + 2 = 1/3).
+// - X1-X2 share AB only (not on the boundary): adjacent, m = p; paper p = 1 / (4 + 2) = 1/6,
+//   released-code p = blocks A, B over 2 + 1 = 2/3. Y1-Y2 likewise through AC.
+// Off-diagonal norms: paper sqrt(2 (7 + 2/36)), released code sqrt(2 (7 + 2 * 4/9)). Released-code
+// diagonal (row sums): Z 4, X1 and Y1 1 + 1 + 1 + 2/3 = 11/3, X2 and Y2 1 + 1 + 2/3 = 8/3.
+TEST(SheetDecomposition, LShapeBothProfilesIntersectingAcrossBoundarySides) {
+  const Built b = build(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 2));
+  for (MetricProfile profile : {MetricProfile::kPaper, MetricProfile::kXu2018Code}) {
+    const bool paper = profile == MetricProfile::kPaper;
+    SCOPED_TRACE(profile_name(profile));
+    const SheetDecomposition d(b.bc, profile);
+    ASSERT_EQ(d.sheets().sheet_count(), 5u);
+    ASSERT_EQ(d.relations().list.size(), 9u);
+    std::size_t boundary_sharing = 0;
+    for (std::uint32_t r = 0; r < 9; ++r) {
+      const ClassRelation& x = d.relations().list[r];
+      const std::size_t na = d.sheets().components(x.a).size(), nb = d.sheets().components(x.b).size();
+      if (x.shared_cells == 0) {
+        EXPECT_EQ(x.kind, RelationKind::kAdjacent);
+        EXPECT_EQ(na + nb, 3u);  // X1 with X2, Y1 with Y2
+        EXPECT_DOUBLE_EQ(d.matrix().p(r), paper ? 1.0 / 6 : 2.0 / 3);
+        EXPECT_DOUBLE_EQ(d.matrix().value(r), d.matrix().p(r));
+        continue;
+      }
+      EXPECT_EQ(x.kind, RelationKind::kIntersecting);
+      EXPECT_EQ(x.groups, 1u);
+      EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0);
+      if (paper) {
+        EXPECT_EQ(x.shared_sides, 0u);
+        EXPECT_DOUBLE_EQ(d.matrix().p(r), 0.0);
+      } else {
+        // Only boundary patches are shared, and p counts the shared blocks on their inner side.
+        boundary_sharing += x.shared_sides > 0;
+        EXPECT_DOUBLE_EQ(d.matrix().p(r), static_cast<double>(x.shared_cells) / static_cast<double>(na + nb));
+        if (na == 3 || nb == 3) {
+          EXPECT_EQ(x.shared_sides, na + nb == 5 ? 9u : 5u);  // Z-X1 (A, C), Z-X2 (B)
+        }
+      }
+    }
+    EXPECT_EQ(boundary_sharing, paper ? 0u : 7u);
+    const SubsetMetrics& all = d.main().all_metrics;
+    EXPECT_NEAR(all.off_diagonal_frobenius, std::sqrt(2 * (7 + (paper ? 2.0 / 36 : 8.0 / 9))), 1e-12);
+    if (!paper) {
+      std::vector<double> rows;
+      for (std::uint32_t s = 0; s < 5; ++s) rows.push_back(all.diagonal[s]);
+      std::sort(rows.begin(), rows.end());
+      EXPECT_NEAR(rows[0], 8.0 / 3, 1e-12);
+      EXPECT_NEAR(rows[1], 8.0 / 3, 1e-12);
+      EXPECT_NEAR(rows[2], 11.0 / 3, 1e-12);
+      EXPECT_NEAR(rows[3], 11.0 / 3, 1e-12);
+      EXPECT_NEAR(rows[4], 4.0, 1e-12);
+      EXPECT_NEAR(all.frobenius, std::sqrt(656.0 / 9), 1e-12);
+    }
+  }
+}
+
+// The released code's p counts boundary side patches too. Padded box (see PaddedBoxWorkedByHand:
+// inner block, 6 slabs; axis sheets of 5 blocks, the padding sheet of the 6 slabs). Axis sheets
+// x = {inner, slabs +-y, +-z} and y = {inner, slabs +-x, +-z} share the 4 patches between the
+// x- and y-slabs (not on the boundary: hybrid) and the outer patches of the two z-slabs (on the
+// boundary): p = the 4 x- and y-slabs and the 2 z-slabs over 5 + 5, 6/10, m = 1.6. An axis
+// sheet and the padding sheet share the inner block's two faces across the axis (hybrid) and
+// the outer patches of the 4 slabs around the axis: p = inner block, 2 + 4 slabs over 5 + 6,
+// m = 18/11.
+TEST(SheetDecomposition, Xu2018ProfileCountsBoundarySidesInP) {
+  const Built b = build(pad(make_grid(2, 2, 2)));
+  const SheetDecomposition d(b.bc, MetricProfile::kXu2018Code);
+  ASSERT_EQ(d.sheets().sheet_count(), 4u);
+  ASSERT_EQ(d.relations().list.size(), 6u);
+  for (std::uint32_t r = 0; r < 6; ++r) {
+    const ClassRelation& x = d.relations().list[r];
+    const bool with_pad = d.sheets().components(x.a).size() == 6 || d.sheets().components(x.b).size() == 6;
+    EXPECT_EQ(x.kind, RelationKind::kHybrid);
+    EXPECT_EQ(x.groups, 1u);
+    EXPECT_EQ(x.shared_sides, 6u);
+    EXPECT_DOUBLE_EQ(d.matrix().p(r), with_pad ? 7.0 / 11 : 0.6);
+    EXPECT_DOUBLE_EQ(d.matrix().value(r), with_pad ? 18.0 / 11 : 1.6);
+  }
 }
 
 // Relabelling changes no sheet statistic and no metric value.
