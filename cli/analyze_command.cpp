@@ -128,15 +128,18 @@ Command add_analyze_command(CLI::App& app) {
               progress.end();
             }
             if (!a->json.empty()) {
+              progress.begin("write JSON");
               const bool lists = !a->no_lists;
               doc["analysis"] = {{"done", true}};
+              DeferredJson deferred;  // large lists, written straight to the file
               doc["singularities"] = singularities_json(topo, sing, lists);
-              doc["base_complex"] = base_complex_json(topo, bc, lists);
+              doc["base_complex"] = base_complex_json(topo, bc, lists, &deferred);
               doc["dual"] = dual_json(dual, lists);
-              add_sheet_sections(doc, sheets, lists);
-              doc["dual_surfaces"] = dual_surfaces_json(duals, lists);
+              add_sheet_sections(doc, sheets, lists, &deferred);
+              doc["dual_surfaces"] = dual_surfaces_json(duals, lists, &deferred);
               doc["constraints"] = constraints_to_json(topo, constraints, lists);
-              write_json(doc, a->json);
+              write_json(doc, a->json, deferred);
+              progress.end();
             }
             if (!to_stdout) std::cout << summary << std::flush;
             return validation.valid() ? 0 : 1;

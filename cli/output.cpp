@@ -6,18 +6,16 @@
 
 namespace hexproof::cli {
 
-void write_json(const nlohmann::json& doc, const std::string& target) {
+void write_json(const nlohmann::json& doc, const std::string& target, const DeferredJson& deferred) {
   // Indented when small enough to read; past a few megabytes (per-entity lists of a large
   // mesh) indentation only multiplies the size, so the document is written compact.
-  std::string text = doc.dump();
-  if (text.size() < kIndentLimit) text = doc.dump(2);
-  text += "\n";
   if (target == "-") {
-    std::cout << text << std::flush;
+    write_json_stream(doc, deferred, std::cout, kIndentLimit);
+    std::cout << std::flush;
     return;
   }
   std::ofstream out(target, std::ios::binary);
-  out << text;
+  write_json_stream(doc, deferred, out, kIndentLimit);
   out.close();
   if (!out) throw std::runtime_error("cannot write " + target);
 }

@@ -57,22 +57,14 @@ nlohmann::json chords_json(const DualSurfaceAnalysis& a, bool lists) {
   return out;
 }
 
-}  // namespace
-
-nlohmann::json dual_surfaces_json(const DualSurfaceAnalyses& duals, bool lists) {
-  nlohmann::json list = nlohmann::json::array();
-  std::size_t closed = 0, non_orientable = 0, crossing = 0, chords = 0;
-  for (const auto& a : duals) {
-    const DualSurface& dual = a->dual();
-    const PolygonSurface& s = dual.surface;
-    const QuadBaseComplex& q = a->complex();
-    closed += s.boundary_edge_count() == 0;
-    non_orientable += !s.orientable();
-    crossing += dual.crossings > 0;
-    chords += a->chords().sheets().sheet_count();
-    list.push_back({{"sheet", dual.sheet},
-                    {"vertices", s.vertex_count()},
-                    {"edges", s.edge_count()},
+// One surface's entry (small: built, written and dropped one at a time).
+nlohmann::json dual_surface_json(const DualSurfaceAnalysis& a, bool lists) {
+  const DualSurface& dual = a.dual();
+  const PolygonSurface& s = dual.surface;
+  const QuadBaseComplex& q = a.complex();
+  return {{"sheet", dual.sheet},
+          {"vertices", s.vertex_count()},
+          {"edges", s.edge_count()},
                     {"faces", s.face_count()},
                     {"visits", dual.visits},
                     {"boundary_edges", s.boundary_edge_count()},
@@ -88,9 +80,26 @@ nlohmann::json dual_surfaces_json(const DualSurfaceAnalyses& duals, bool lists) 
                       {"corners", q.corner_count()},
                       {"links", q.link_count()},
                       {"components", q.component_count()}}},
-                    {"chords", chords_json(*a, lists)},
-                    {"complexity", a->complexity()}});
+                    {"chords", chords_json(a, lists)},
+                    {"complexity", a.complexity()}};
+}
+
+}  // namespace
+
+nlohmann::json dual_surfaces_json(const DualSurfaceAnalyses& duals, bool lists, DeferredJson* deferred) {
+  std::size_t closed = 0, non_orientable = 0, crossing = 0, chords = 0;
+  for (const auto& a : duals) {
+    const PolygonSurface& s = a->dual().surface;
+    closed += s.boundary_edge_count() == 0;
+    non_orientable += !s.orientable();
+    crossing += a->dual().crossings > 0;
+    chords += a->chords().sheets().sheet_count();
   }
+  nlohmann::json list = defer_or_build(deferred, [&duals, lists](JsonWriter& w) {
+    w.begin_array();
+    for (const auto& a : duals) w.value(dual_surface_json(*a, lists));
+    w.end_array();
+  });
   return {{"count", duals.size()},         {"closed", closed}, {"non_orientable", non_orientable},
           {"self_intersecting", crossing}, {"chords", chords}, {"list", std::move(list)}};
 }

@@ -69,51 +69,62 @@ nlohmann::json dual_json(const FineDual& dual, bool lists) {
   return out;
 }
 
-void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists) {
-  const BaseComplexSheets& sh = d.sheets();
-  nlohmann::json list = nlohmann::json::array();
-  std::size_t non_simple = 0;
-  for (std::uint32_t s = 0; s < sh.sheet_count(); ++s) {
-    non_simple += !sh.simple(s);
-    nlohmann::json visits = nlohmann::json::array();
-    for (const SheetVisit& v : sh.visits(s))
-      visits.push_back({{"component", v.component}, {"multiplicity", v.multiplicity}});
-    list.push_back({{"id", s},
-                    {"components", to_vector(sh.components(s))},
-                    {"visits", visits},
-                    {"i2", sh.i2(s)},
-                    {"i3", sh.i3(s)},
-                    {"simple", sh.simple(s)},
-                    {"links", to_vector(sh.links(s))},
-                    {"side_patches", to_vector(d.side_patches(s))}});
-  }
-  doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", list}};
-  if (!lists) {
-    for (auto& x : doc["sheets"]["list"]) {
-      x.erase("links");
-      x.erase("side_patches");
-      x.erase("visits");
-    }
-  }
+namespace {
 
-  nlohmann::json relations = nlohmann::json::array();
+// One sheet's entry; without `lists`, no links, side patches or visits.
+nlohmann::json sheet_json(const SheetDecomposition& d, std::uint32_t s, bool lists) {
+  const BaseComplexSheets& sh = d.sheets();
+  nlohmann::json x = {{"id", s},
+                      {"components", to_vector(sh.components(s))},
+                      {"i2", sh.i2(s)},
+                      {"i3", sh.i3(s)},
+                      {"simple", sh.simple(s)}};
+  if (!lists) return x;
+  nlohmann::json visits = nlohmann::json::array();
+  for (const SheetVisit& v : sh.visits(s)) visits.push_back({{"component", v.component}, {"multiplicity", v.multiplicity}});
+  x["visits"] = std::move(visits);
+  x["links"] = to_vector(sh.links(s));
+  x["side_patches"] = to_vector(d.side_patches(s));
+  return x;
+}
+
+nlohmann::json relation_json(const SheetDecomposition& d, std::uint32_t r) {
+  const ClassRelation& x = d.relations().list[r];
+  return {{"a", x.a},
+          {"b", x.b},
+          {"kind", relation_kind_name(x.kind)},
+          {"shared_components", x.shared_cells},
+          {"I", x.groups},
+          {"shared_side_patches", x.shared_sides},
+          {"p", d.matrix().p(r)},
+          {"m", d.matrix().value(r)}};
+}
+
+}  // namespace
+
+void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists, DeferredJson* deferred) {
+  const BaseComplexSheets& sh = d.sheets();
+  std::size_t non_simple = 0;
+  for (std::uint32_t s = 0; s < sh.sheet_count(); ++s) non_simple += !sh.simple(s);
+  nlohmann::json list = defer_or_build(deferred, [&d, lists](JsonWriter& w) {
+    w.begin_array();
+    for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) w.value(sheet_json(d, s, lists));
+    w.end_array();
+  });
+  doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", std::move(list)}};
+
   std::size_t kinds[3] = {0, 0, 0};
   const ClassRelations& rel = d.relations();
-  for (std::size_t r = 0; r < rel.list.size(); ++r) {
-    const ClassRelation& x = rel.list[r];
-    ++kinds[static_cast<int>(x.kind)];
-    relations.push_back({{"a", x.a},
-                         {"b", x.b},
-                         {"kind", relation_kind_name(x.kind)},
-                         {"shared_components", x.shared_cells},
-                         {"I", x.groups},
-                         {"shared_side_patches", x.shared_sides},
-                         {"p", d.matrix().p(static_cast<std::uint32_t>(r))},
-                         {"m", d.matrix().value(static_cast<std::uint32_t>(r))}});
-  }
+  for (const ClassRelation& x : rel.list) ++kinds[static_cast<int>(x.kind)];
   doc["relations"] = {
       {"count", rel.list.size()}, {"adjacent", kinds[0]}, {"intersecting", kinds[1]}, {"hybrid", kinds[2]}};
-  if (lists) doc["relations"]["list"] = std::move(relations);
+  if (lists) {
+    doc["relations"]["list"] = defer_or_build(deferred, [&d](JsonWriter& w) {
+      w.begin_array();
+      for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) w.value(relation_json(d, r));
+      w.end_array();
+    });
+  }
   const MainSelection& m = d.main();
   doc["matrix"] = {{"size", sh.sheet_count()},
                    {"diagonal", m.all_metrics.diagonal},

@@ -7,13 +7,16 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/dual/fine_dual.h"
+#include "reference/report/json_stream.h"
 #include "reference/sheets/sheet_decomposition.h"
 
 namespace hexproof {
 
 nlohmann::json dual_json(const FineDual& dual, bool lists = true);
-// Adds sheets, relations, matrix, main_sheets, complexity and profile to `doc`.
-void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists = true);
+// Adds sheets, relations, matrix, main_sheets, complexity and profile to `doc`. With
+// `deferred`, the sheet and relation lists are written later (`d` must outlive the writing).
+void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists = true,
+                        DeferredJson* deferred = nullptr);
 std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d);
 
 }  // namespace hexproof

@@ -63,58 +63,126 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
   return out;
 }
 
-nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists) {
-  nlohmann::json components = nlohmann::json::array();
+namespace {
+
+// The per-entity lists of the base complex, written straight to the stream (keys in order).
+void write_component_list(JsonWriter& w, const BaseComplex& bc) {
+  w.begin_array();
+  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+    const ComponentInfo& info = bc.component(c);
+    w.begin_object();
+    w.key("corners");
+    w.value(info.corners);
+    w.key("direction_links");
+    w.begin_array();
+    for (std::uint32_t d = 0; d < info.directions && d < 3; ++d) w.array(bc.component_direction_links(c, d));
+    w.end_array();
+    w.key("directions");
+    w.value(info.directions);
+    w.key("hex_count");
+    w.value(bc.component_hexes(c).size());
+    w.key("hexes");
+    w.begin_array();
+    for (HexId h : bc.component_hexes(c)) w.value(h.value);
+    w.end_array();
+    w.key("id");
+    w.value(c);
+    w.key("kind");
+    w.value(component_kind_name(info.kind));
+    w.key("links");
+    w.array(bc.component_links(c));
+    w.key("patches");
+    w.array(bc.component_patches(c));
+    if (info.kind == ComponentKind::kOther) {
+      w.key("reason");
+      w.value(std::string_view(info.reason));
+    }
+    w.key("touches_itself");
+    w.value(info.touches_itself);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void write_patch_list(JsonWriter& w, const Topology& topo, const BaseComplex& bc) {
+  w.begin_array();
+  for (std::uint32_t p = 0; p < bc.patch_count(); ++p) {
+    w.begin_object();
+    w.key("components");
+    w.begin_array();
+    for (std::uint32_t s : bc.patch_components(p)) {
+      if (s == BaseComplex::kBoundarySide) {
+        w.value("boundary");
+      } else {
+        w.value(s);
+      }
+    }
+    w.end_array();
+    w.key("face_count");
+    w.value(bc.patch_faces(p).size());
+    w.key("faces");
+    w.begin_array();
+    for (FaceId f : bc.patch_faces(p)) w.value(f.value);
+    w.end_array();
+    w.key("id");
+    w.value(p);
+    w.key("links");
+    w.array(bc.patch_links(p));
+    w.key("quads");
+    w.begin_array();
+    for (FaceId f : bc.patch_faces(p)) {
+      w.begin_array();
+      for (VertexId v : topo.face_vertices(f)) w.value(v.value);
+      w.end_array();
+    }
+    w.end_array();
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void write_link_list(JsonWriter& w, const Topology& topo, const BaseComplex& bc) {
+  w.begin_array();
+  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+    const Link& k = bc.link(l);
+    w.begin_object();
+    w.key("closed");
+    w.value(k.closed);
+    w.key("edge_count");
+    w.value(bc.link_edges(l).size());
+    w.key("edges");
+    w.begin_array();
+    for (EdgeId e : bc.link_edges(l)) {
+      const auto v = topo.edge_vertices(e);
+      w.begin_array();
+      w.value(v[0].value);
+      w.value(v[1].value);
+      w.end_array();
+    }
+    w.end_array();
+    w.key("ends");
+    w.begin_array();
+    if (!k.closed) {
+      w.value(k.front.value);
+      w.value(k.back.value);
+    }
+    w.end_array();
+    w.key("id");
+    w.value(l);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+}  // namespace
+
+nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists, DeferredJson* deferred) {
   std::size_t cubes = 0, rings = 0, others = 0;
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
     const ComponentInfo& info = bc.component(c);
     cubes += info.kind == ComponentKind::kCube;
     rings += info.kind == ComponentKind::kRing;
     others += info.kind == ComponentKind::kOther;
-    if (!lists) continue;
-    nlohmann::json directions = nlohmann::json::array();
-    for (std::uint32_t d = 0; d < info.directions && d < 3; ++d) {
-      const auto links = bc.component_direction_links(c, d);
-      directions.push_back(std::vector<std::uint32_t>(links.begin(), links.end()));
-    }
-    nlohmann::json entry = {
-        {"id", c},
-        {"kind", component_kind_name(info.kind)},
-        {"corners", info.corners},
-        {"directions", info.directions},
-        {"touches_itself", info.touches_itself},
-        {"hex_count", bc.component_hexes(c).size()},
-        {"hexes", ids(bc.component_hexes(c))},
-        {"patches", std::vector<std::uint32_t>(bc.component_patches(c).begin(), bc.component_patches(c).end())},
-        {"links", std::vector<std::uint32_t>(bc.component_links(c).begin(), bc.component_links(c).end())},
-        {"direction_links", directions}};
-    if (info.kind == ComponentKind::kOther) entry["reason"] = info.reason;
-    components.push_back(std::move(entry));
-  }
-  nlohmann::json patches = nlohmann::json::array();
-  for (std::uint32_t p = 0; lists && p < bc.patch_count(); ++p) {
-    const auto sides = bc.patch_components(p);
-    nlohmann::json side_json = nlohmann::json::array();
-    for (std::uint32_t s : sides)
-      side_json.push_back(s == BaseComplex::kBoundarySide ? nlohmann::json("boundary") : nlohmann::json(s));
-    nlohmann::json quads = nlohmann::json::array();
-    for (FaceId f : bc.patch_faces(p)) quads.push_back(ids(topo.face_vertices(f)));
-    patches.push_back({{"id", p},
-                       {"components", side_json},
-                       {"links", std::vector<std::uint32_t>(bc.patch_links(p).begin(), bc.patch_links(p).end())},
-                       {"face_count", bc.patch_faces(p).size()},
-                       {"faces", ids(bc.patch_faces(p))},
-                       {"quads", quads}});
-  }
-  nlohmann::json links = nlohmann::json::array();
-  for (std::uint32_t l = 0; lists && l < bc.link_count(); ++l) {
-    const Link& k = bc.link(l);
-    links.push_back(
-        {{"id", l},
-         {"closed", k.closed},
-         {"ends", k.closed ? nlohmann::json::array() : nlohmann::json::array({k.front.value, k.back.value})},
-         {"edge_count", bc.link_edges(l).size()},
-         {"edges", edge_pairs(topo, bc.link_edges(l))}});
   }
   std::size_t smallest = 0, largest = 0;
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
@@ -132,10 +200,11 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
                         {"component_kinds", {{"cube", cubes}, {"ring", rings}, {"other", others}}},
                         {"component_size", {{"min", smallest}, {"max", largest}}}};
   if (lists) {
+    // The writers run when the report is written: topo and bc must outlive `deferred`.
     out["corner_list"] = ids(bc.corners());
-    out["component_list"] = std::move(components);
-    out["patch_list"] = std::move(patches);
-    out["link_list"] = std::move(links);
+    out["component_list"] = defer_or_build(deferred, [&bc](JsonWriter& w) { write_component_list(w, bc); });
+    out["patch_list"] = defer_or_build(deferred, [&topo, &bc](JsonWriter& w) { write_patch_list(w, topo, bc); });
+    out["link_list"] = defer_or_build(deferred, [&topo, &bc](JsonWriter& w) { write_link_list(w, topo, bc); });
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/base_complex/base_complex.h"
+#include "reference/report/json_stream.h"
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/topology.h"
 
@@ -16,7 +17,10 @@ namespace hexproof {
 // With `lists` false only the counts are written (the per-entity lists of a large mesh run to
 // tens of megabytes).
 nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists = true);
-nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists = true);
+// With `deferred`, the large lists are placeholders written later by write_json_stream (topo
+// and bc must then outlive the writing); without, the whole section is built here.
+nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists = true,
+                                 DeferredJson* deferred = nullptr);
 
 // A few lines for people: singular edges by valence, curves, V_B, E_B, F_B, H_B, sizes.
 std::string structure_summary(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc);

@@ -1,0 +1,110 @@
+// Streaming the JSON report to a caller's std::ostream, byte for byte what nlohmann's dump()
+// of the whole document would write (keys in sorted order, the same numbers, the same
+// indentation), without holding the document in memory: the small sections stay a DOM and
+// each large per-entity list is a deferred writer, called when the walk reaches it.
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace hexproof {
+
+class JsonWriter;
+
+// Writers of large lists, each standing in the DOM for the value it writes.
+class DeferredJson {
+ public:
+  using Writer = std::function<void(JsonWriter&)>;
+  // A placeholder to store in the DOM (a binary value naming the writer).
+  nlohmann::json add(Writer w);
+  const Writer* find(const nlohmann::json& placeholder) const;
+  bool empty() const { return writers_.empty(); }
+
+ private:
+  std::vector<Writer> writers_;
+};
+
+// `deferred` may be null: the list is then built at once (parsed from its streamed form), for
+// callers that want the whole DOM (tests, the crosscheck reference report).
+nlohmann::json defer_or_build(DeferredJson* deferred, DeferredJson::Writer w);
+
+// Writes values in nlohmann's format, pretty (indent 2) or compact. Keys of one object must come
+// in increasing order (as nlohmann's std::map keeps them); a key out of order throws
+// std::logic_error, since the bytes would then differ from the DOM's.
+class JsonWriter {
+ public:
+  // Output is buffered: call finish() at the end (the destructor does not write, so that an
+  // exception thrown while writing leaves nothing half-flushed behind it).
+  JsonWriter(std::ostream& out, bool pretty, const DeferredJson* deferred);
+  ~JsonWriter();
+  void finish();
+  JsonWriter(const JsonWriter&) = delete;
+  JsonWriter& operator=(const JsonWriter&) = delete;
+
+  void begin_object();
+  void end_object();
+  void begin_array();
+  void end_array();
+  void key(std::string_view k);
+  // A whole value (an array element, or the value of the last key); placeholders in it are
+  // replaced by their deferred writers.
+  void value(const nlohmann::json& v);
+  template <std::integral T>
+    requires(!std::same_as<T, bool>)
+  void value(T v) {
+    if constexpr (std::is_signed_v<T>) {
+      write_signed(v);
+    } else {
+      write_unsigned(v);
+    }
+  }
+  void value(bool v);
+  void value(double v);
+  void value(std::string_view s);
+  void value(const char* s) { value(std::string_view(s)); }
+  // An array of integers (ids).
+  template <typename Range>
+  void array(const Range& r) {
+    begin_array();
+    for (const auto& x : r) value(x);
+    end_array();
+  }
+
+ private:
+  struct Level {
+    bool object = false, first = true;
+    std::string last_key;
+  };
+  void before_value();
+  void newline(std::size_t indent);
+  void open(char c, bool object);
+  void close(char c);
+  void emit(const nlohmann::json& v);
+  bool has_placeholder(const nlohmann::json& v) const;
+  void write_unsigned(std::uint64_t v);
+  void write_signed(std::int64_t v);
+
+  std::ostream& out_;
+  bool pretty_;
+  const DeferredJson* deferred_;
+  std::vector<Level> levels_;
+  bool pending_ = false;  // a key (or a placeholder) already placed the next value
+  struct Serializer;
+  std::unique_ptr<Serializer> ser_;
+};
+
+// The report as `hexproof ... --json` writes it: indented while its compact form is shorter
+// than `indent_limit` bytes, compact beyond (indentation of a large mesh's lists only adds
+// bytes), newline-terminated. Writes to `out` only; opening and closing files is the caller's.
+void write_json_stream(const nlohmann::json& doc, const DeferredJson& deferred, std::ostream& out,
+                       std::size_t indent_limit);
+
+}  // namespace hexproof

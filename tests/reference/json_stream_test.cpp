@@ -1,0 +1,110 @@
+#include "reference/report/json_stream.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "generators/pillow.h"
+#include "generators/polycube.h"
+#include "reference/dual_surface/dual_surface_analysis.h"
+#include "reference/report/dual_surfaces_report.h"
+#include "reference/report/sheets_report.h"
+#include "reference/report/structure_report.h"
+#include "support/analysis.h"
+
+namespace hexproof {
+namespace {
+
+std::string streamed(const nlohmann::json& doc, const DeferredJson& deferred, std::size_t indent_limit) {
+  std::ostringstream out;
+  write_json_stream(doc, deferred, out, indent_limit);
+  return out.str();
+}
+
+// Values whose spelling differs between JSON writers: exponents, halves, negative and huge
+// integers, escapes, non-finite doubles (null), empty containers at every depth.
+nlohmann::json awkward_document() {
+  return {{"small", 1e-05},
+          {"tiny", 1.5e-300},
+          {"big", 1e16},
+          {"third", 1.0 / 3},
+          {"whole", 2.0},
+          {"negative", -7},
+          {"huge", std::numeric_limits<std::uint64_t>::max()},
+          {"text", "quote \" backslash \\ tab \t newline \n unicode é"},
+          {"nan", std::nan("")},
+          {"flags", {true, false, nullptr}},
+          {"empty_array", nlohmann::json::array()},
+          {"empty_object", nlohmann::json::object()},
+          {"nested", {{"a", nlohmann::json::array({nlohmann::json::array(), nlohmann::json::object()})}, {"b", {1, 2}}}}};
+}
+
+TEST(JsonStream, WholeDomIsWrittenAsNlohmannDumpsIt) {
+  const nlohmann::json doc = awkward_document();
+  EXPECT_EQ(streamed(doc, {}, 1 << 20), doc.dump(2) + "\n");
+  EXPECT_EQ(streamed(doc, {}, 10), doc.dump() + "\n");  // compact past the limit
+}
+
+// A deferred list writes, in place, the very bytes its DOM would have.
+TEST(JsonStream, DeferredListsWriteTheBytesOfTheirDom) {
+  DeferredJson deferred;
+  nlohmann::json with = awkward_document(), without = awkward_document();
+  auto list = [](JsonWriter& w) {
+    w.begin_array();
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      w.begin_object();
+      w.key("id");
+      w.value(i);
+      w.key("ids");
+      w.array(std::vector<std::uint32_t>(i, 7));
+      w.key("x");
+      w.value(0.1 * i);
+      w.end_object();
+    }
+    w.end_array();
+  };
+  with["nested"]["list"] = deferred.add(list);
+  without["nested"]["list"] = defer_or_build(nullptr, list);
+  EXPECT_EQ(without["nested"]["list"].size(), 3u);
+  for (std::size_t limit : {std::size_t{1} << 20, std::size_t{16}}) {
+    EXPECT_EQ(streamed(with, deferred, limit), streamed(without, {}, limit));
+  }
+  EXPECT_EQ(streamed(without, {}, 1 << 20), without.dump(2) + "\n");
+}
+
+// The report sections of a real analysis, deferred or built whole, give the same bytes,
+// indented and compact.
+TEST(JsonStream, ReportSectionsStreamAsTheirDom) {
+  const HexMesh m = pad(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 2));
+  const testing::Analysis a = testing::analyse(m);
+  const SheetDecomposition d(a.bc, MetricProfile::kPaper);
+  const DualSurfaceAnalyses duals = analyse_dual_surfaces(a.mesh, a.topo, a.bc, d);
+  for (bool lists : {true, false}) {
+    DeferredJson deferred;
+    nlohmann::json streamed_doc, built;
+    streamed_doc["base_complex"] = base_complex_json(a.topo, a.bc, lists, &deferred);
+    built["base_complex"] = base_complex_json(a.topo, a.bc, lists);
+    add_sheet_sections(streamed_doc, d, lists, &deferred);
+    add_sheet_sections(built, d, lists);
+    streamed_doc["dual_surfaces"] = dual_surfaces_json(duals, lists, &deferred);
+    built["dual_surfaces"] = dual_surfaces_json(duals, lists);
+    EXPECT_EQ(deferred.empty(), false);
+    EXPECT_EQ(streamed(streamed_doc, deferred, 1 << 30), built.dump(2) + "\n");
+    EXPECT_EQ(streamed(streamed_doc, deferred, 64), built.dump() + "\n");
+  }
+}
+
+TEST(JsonStream, KeysOutOfOrderAreRefused) {
+  std::ostringstream out;
+  JsonWriter w(out, true, nullptr);
+  w.begin_object();
+  w.key("b");
+  w.value(1u);
+  EXPECT_THROW(w.key("a"), std::logic_error);
+}
+
+}  // namespace
+}  // namespace hexproof
