@@ -1,8 +1,13 @@
 // hexproof: analyse and verify the structure of hexahedral meshes.
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
+#include <optional>
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include "cli/commands.h"
 #include "reference/mesh/errors.h"
@@ -10,6 +15,17 @@
 namespace {
 constexpr int kExitInvalid = 1;
 constexpr int kExitUnreadable = 2;
+
+// Worker threads: --threads, else HEXPROOF_THREADS, else every core (0). Results do not depend
+// on it; it only bounds the parallel stages. -1 when HEXPROOF_THREADS is not a positive count.
+int thread_count(int option) {
+  if (option > 0) return option;
+  const char* env = std::getenv("HEXPROOF_THREADS");
+  if (env == nullptr || *env == '\0') return 0;
+  int n = 0;
+  const auto r = std::from_chars(env, env + std::strlen(env), n);
+  return r.ec == std::errc() && *r.ptr == '\0' && n > 0 ? n : -1;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -19,6 +35,12 @@ int main(int argc, char** argv) {
       "2 unreadable input or bad usage."};
   app.set_version_flag("--version", "hexproof 0.1.0");
   app.require_subcommand(1);
+  int threads_option = 0;
+  app.add_option("--threads", threads_option,
+                 "Worker threads, before or after the command (default: all cores, or HEXPROOF_THREADS); the "
+                 "output does not depend on it")
+      ->check(CLI::Range(1, 4096));
+  app.fallthrough();  // `hexproof analyze MESH --threads 2` reaches the option above
   const hexproof::cli::Command commands[] = {
       hexproof::cli::add_analyze_command(app),
       hexproof::cli::add_validate_command(app),
@@ -43,6 +65,13 @@ int main(int argc, char** argv) {
     return kExitUnreadable;
   }
 
+  const int threads = thread_count(threads_option);
+  if (threads < 0) {
+    std::fprintf(stderr, "hexproof: error: HEXPROOF_THREADS must be a positive integer\n");
+    return kExitUnreadable;
+  }
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   try {
     for (const auto& c : commands) {
       if (c.app->parsed()) return c.run();

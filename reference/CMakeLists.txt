@@ -4,7 +4,8 @@ file(GLOB HEXPROOF_CORE_SOURCES CONFIGURE_DEPENDS mesh/*.cpp topology/*.cpp comm
   main_sheets/*.cpp dual_surface/*.cpp constraints/*.cpp)
 add_library(hexproof_reference ${HEXPROOF_CORE_SOURCES})
 target_include_directories(hexproof_reference PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hexproof_reference PRIVATE hexproof_warnings)
+# TBB: the per-start cover walks run in parallel (deterministic merge).
+target_link_libraries(hexproof_reference PRIVATE hexproof_warnings TBB::tbb)
 
 # Readers and writers.
 file(GLOB HEXPROOF_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)

@@ -4,6 +4,10 @@
 #include <deque>
 #include <optional>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 namespace hexproof {
 namespace {
 
@@ -125,12 +129,17 @@ class Search {
     }
     std::vector<u32>& out = neighbours_scratch_;
     out.clear();
+    auto size = [&](u32 c) { return (*in_.class_cells)[c].size(); };
     for (std::size_t k = 0; k < nb.size(); ++k) {
-      if (!taken_[nb[k]] && rel.list[idx[k]].shared_cells == best_overlap) out.push_back(nb[k]);
+      if (taken_[nb[k]] || rel.list[idx[k]].shared_cells != best_overlap) continue;
+      // Only the first: the largest, the lowest id among equals (rows are in id order).
+      if (!all_ties && !out.empty()) {
+        if (size(nb[k]) > size(out[0])) out[0] = nb[k];
+        continue;
+      }
+      out.push_back(nb[k]);
     }
-    std::stable_sort(out.begin(), out.end(),
-                     [&](u32 a, u32 b) { return (*in_.class_cells)[a].size() > (*in_.class_cells)[b].size(); });
-    if (!all_ties && out.size() > 1) out.erase(out.begin() + 1, out.end());
+    if (all_ties) std::stable_sort(out.begin(), out.end(), [&](u32 a, u32 b) { return size(a) > size(b); });
     return out;
   }
   std::vector<u32> finish() {
@@ -148,10 +157,17 @@ class Search {
   u32 restart_cursor_ = 0;
 };
 
-}  // namespace
 
-std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in) {
-  std::vector<u32> count(in.cell_count, 0);
+// Scratch counters of remove_redundant, all zero between calls (only touched entries are
+// reset, so a call costs the size of the set, not of the mesh).
+struct RedundancyScratch {
+  explicit RedundancyScratch(const CoverSearchInput& in) : count(in.cell_count, 0), removed(in.class_cells->size(), 0) {}
+  std::vector<u32> count;
+  std::vector<std::uint8_t> removed;
+};
+
+std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in, RedundancyScratch& scratch) {
+  std::vector<u32>& count = scratch.count;
   for (u32 c : set) {
     for (u32 cell : (*in.class_cells)[c]) ++count[cell];
   }
@@ -164,7 +180,7 @@ std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& 
   });
   // One pass suffices: removing a class only lowers counts, so a class kept at its turn can
   // never become removable later (the released code's repeat-until-stable loop adds nothing).
-  std::vector<std::uint8_t> removed(in.class_cells->size(), 0);
+  std::vector<std::uint8_t>& removed = scratch.removed;
   for (u32 c : order) {
     const auto cells = (*in.class_cells)[c];
     const bool redundant = std::all_of(cells.begin(), cells.end(), [&](u32 cell) { return count[cell] >= 2; });
@@ -176,26 +192,50 @@ std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& 
   std::vector<u32> out;
   for (u32 c : set) {
     if (!removed[c]) out.push_back(c);
+    removed[c] = 0;
+    for (u32 cell : (*in.class_cells)[c]) count[cell] = 0;
   }
   std::sort(out.begin(), out.end());
   return out;
 }
 
+// One worker's state: a search and the redundancy counters, reused from start to start.
+struct CoverWorker {
+  explicit CoverWorker(const CoverSearchInput& in) : search(in), scratch(in) {}
+  Search search;
+  RedundancyScratch scratch;
+};
+
+}  // namespace
+
+std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in) {
+  RedundancyScratch scratch(in);
+  return remove_redundant(std::move(set), in, scratch);
+}
+
 std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
   std::vector<std::vector<u32>> found;
-  if (in.class_cells->size() == 0) return found;
-  Search search(in);
+  const u32 n = static_cast<u32>(in.class_cells->size());
+  if (n == 0) return found;
+  // The two walks of every start are independent: they run in parallel, each worker with its
+  // own state, into slots indexed by start, and are merged in start order below, so the result
+  // does not depend on the thread count or on scheduling.
+  std::vector<std::vector<u32>> walks(2 * std::size_t{n});
+  tbb::enumerable_thread_specific<std::optional<CoverWorker>> workers;
+  tbb::parallel_for(tbb::blocked_range<u32>(0, n), [&](const tbb::blocked_range<u32>& range) {
+    std::optional<CoverWorker>& w = workers.local();
+    if (!w) w.emplace(in);
+    for (u32 start = range.begin(); start < range.end(); ++start) {
+      walks[2 * std::size_t{start}] = remove_redundant(w->search.dfs(start), in, w->scratch);
+      walks[2 * std::size_t{start} + 1] = remove_redundant(w->search.bfs(start), in, w->scratch);
+    }
+  });
   std::vector<std::vector<u32>> sorted_seen;
-  auto add = [&](std::vector<u32> s) {
-    s = remove_redundant(std::move(s), in);
+  for (std::vector<u32>& s : walks) {
     const auto it = std::lower_bound(sorted_seen.begin(), sorted_seen.end(), s);
-    if (it != sorted_seen.end() && *it == s) return;
+    if (it != sorted_seen.end() && *it == s) continue;
     sorted_seen.insert(it, s);
     found.push_back(std::move(s));
-  };
-  for (u32 start = 0; start < in.class_cells->size(); ++start) {
-    add(search.dfs(start));
-    add(search.bfs(start));
   }
   return found;
 }
