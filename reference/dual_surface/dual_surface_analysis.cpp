@@ -1,5 +1,7 @@
 #include "reference/dual_surface/dual_surface_analysis.h"
 
+#include <tbb/parallel_for.h>
+
 namespace hexproof {
 
 DualSurfaceAnalysis::DualSurfaceAnalysis(DualSurface dual, MetricProfile profile)
@@ -11,12 +13,13 @@ DualSurfaceAnalysis::DualSurfaceAnalysis(DualSurface dual, MetricProfile profile
 std::vector<std::unique_ptr<DualSurfaceAnalysis>> analyse_dual_surfaces(const HexMesh& mesh, const Topology& topo,
                                                                         const BaseComplex& bc,
                                                                         const SheetDecomposition& sheets) {
-  std::vector<std::unique_ptr<DualSurfaceAnalysis>> out;
-  out.reserve(sheets.sheets().sheet_count());
-  for (std::uint32_t s = 0; s < sheets.sheets().sheet_count(); ++s) {
-    out.push_back(std::make_unique<DualSurfaceAnalysis>(build_dual_surface(mesh, topo, bc, sheets.sheets(), s),
-                                                        sheets.profile()));
-  }
+  // Every sheet's surface is independent of the others' (its inputs are read-only): they are
+  // built in parallel, each into its own slot, so the result is the same for any thread count.
+  std::vector<std::unique_ptr<DualSurfaceAnalysis>> out(sheets.sheets().sheet_count());
+  tbb::parallel_for(std::uint32_t{0}, static_cast<std::uint32_t>(out.size()), [&](std::uint32_t s) {
+    out[s] = std::make_unique<DualSurfaceAnalysis>(build_dual_surface(mesh, topo, bc, sheets.sheets(), s),
+                                                   sheets.profile());
+  });
   return out;
 }
 
