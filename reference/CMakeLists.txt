@@ -1,4 +1,4 @@
-# The core: mesh model, connectivity and the analysis stages (no third-party dependency).
+# The core: mesh model, connectivity and the analysis stages (only TBB, for the parallel stages).
 file(GLOB HEXPROOF_CORE_SOURCES CONFIGURE_DEPENDS mesh/*.cpp topology/*.cpp common/*.cpp
   singularity/*.cpp base_complex/*.cpp dual/*.cpp sheets/*.cpp relations/*.cpp matrix/*.cpp
   main_sheets/*.cpp dual_surface/*.cpp constraints/*.cpp)
