@@ -96,13 +96,15 @@ Command add_analyze_command(CLI::App& app) {
               else progress.begin(std::string(stage));
             };
             const Analysis an = analyze(std::move(r.mesh), options);
-            nlohmann::json doc = analysis_json(an, !a->no_lists);
-            doc["file"] = a->mesh;
-            doc["format"] = info.format_detail.empty() ? format_name(info.format) : info.format_detail;
+            auto with_source = [&](nlohmann::json doc) {
+              doc["file"] = a->mesh;
+              doc["format"] = info.format_detail.empty() ? format_name(info.format) : info.format_detail;
+              return doc;
+            };
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {
               // Structure is not defined on this mesh: report why, with the validation that explains it.
-              if (!a->json.empty()) write_json(doc, a->json);
+              if (!a->json.empty()) write_json(with_source(analysis_json(an)), a->json);
               if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(an.validation()) << std::flush;
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), an.refusal().c_str());
               return 1;
@@ -113,7 +115,12 @@ Command add_analyze_command(CLI::App& app) {
               write_out_dir(an, a->mesh, summary, a->out);
               progress.end();
             }
-            if (!a->json.empty()) write_json(doc, a->json);
+            if (!a->json.empty()) {
+              progress.begin("write JSON");
+              DeferredJson deferred;  // large lists, written straight to the file
+              write_json(with_source(analysis_json(an, !a->no_lists, &deferred)), a->json, deferred);
+              progress.end();
+            }
             if (!to_stdout) std::cout << summary << std::flush;
             return an.validation().valid() ? 0 : 1;
           }};

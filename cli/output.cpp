@@ -38,17 +38,17 @@ void refuse_out_dir_over_inputs(const std::vector<std::string>& inputs, const st
 
 }  // namespace
 
-void write_json(const nlohmann::json& doc, const std::string& target) {
+void write_json(const nlohmann::json& doc, const std::string& target, const DeferredJson& deferred) {
   // Indented when small enough to read; past a few megabytes (per-entity lists of a large
   // mesh) indentation only multiplies the size, so the document is written compact.
-  std::string text = doc.dump();
-  if (text.size() < kIndentLimit) text = doc.dump(2);
-  text += "\n";
   if (target == "-") {
-    std::cout << text << std::flush;
+    write_json_stream(doc, deferred, std::cout, kIndentLimit);
+    std::cout << std::flush;
     return;
   }
-  io::write_file_atomically(target, text);
+  io::AtomicFile file(target);
+  write_json_stream(doc, deferred, file.stream(), kIndentLimit);
+  file.commit();
 }
 
 void refuse_outputs_over_inputs(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,

@@ -7,15 +7,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reference/report/json_stream.h"
+
 namespace hexproof::cli {
 
 // Documents whose compact form is at least this long are written compact.
 inline constexpr std::size_t kIndentLimit = std::size_t{4} << 20;
 
 // Writes `doc` (indented below kIndentLimit, newline-terminated) to `target`; "-" means
-// stdout. The file is replaced atomically (io::AtomicFile): an interrupted write leaves the old
-// file. Throws std::runtime_error naming the file and the reason when it cannot be written.
-void write_json(const nlohmann::json& doc, const std::string& target);
+// stdout. Placeholders in `doc` are written by their `deferred` writers (write_json_stream).
+// The file is replaced atomically (io::AtomicFile): an interrupted write leaves the old file.
+// Throws std::runtime_error naming the file and the reason when it cannot be written.
+void write_json(const nlohmann::json& doc, const std::string& target, const DeferredJson& deferred = {});
 
 // Called by every command before it reads anything. Registers the `inputs` as protected
 // (io::protect_input) and throws io::SameFileError (exit 2), naming both paths, when one of

@@ -1,11 +1,12 @@
-# The core: mesh model, connectivity and the analysis stages (no third-party dependency).
+# The core: mesh model, connectivity and the analysis stages (only TBB, for the parallel stages).
 file(GLOB HEXPROOF_CORE_SOURCES CONFIGURE_DEPENDS mesh/*.cpp topology/*.cpp common/*.cpp
   singularity/*.cpp base_complex/*.cpp dual/*.cpp sheets/*.cpp relations/*.cpp matrix/*.cpp
   main_sheets/*.cpp dual_surface/*.cpp constraints/*.cpp)
 add_library(hexproof_reference ${HEXPROOF_CORE_SOURCES})
 target_include_directories(hexproof_reference PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hexproof>)
-target_link_libraries(hexproof_reference PRIVATE hexproof_warnings)
+# TBB: the per-start cover walks run in parallel (deterministic merge).
+target_link_libraries(hexproof_reference PRIVATE hexproof_warnings TBB::tbb)
 
 # Readers and writers.
 file(GLOB HEXPROOF_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)

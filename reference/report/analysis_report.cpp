@@ -7,7 +7,7 @@
 
 namespace hexproof {
 
-nlohmann::json analysis_json(const Analysis& a, bool lists) {
+nlohmann::json analysis_json(const Analysis& a, bool lists, DeferredJson* deferred) {
   nlohmann::json doc = to_json(a.validation());
   if (a.options().last_stage == AnalysisStage::kValidation) return doc;
   if (!a.analysed()) {
@@ -16,12 +16,12 @@ nlohmann::json analysis_json(const Analysis& a, bool lists) {
   }
   doc["analysis"] = {{"done", true}};
   doc["singularities"] = singularities_json(a.topology(), a.singularities(), lists);
-  doc["base_complex"] = base_complex_json(a.topology(), a.base_complex(), lists);
+  doc["base_complex"] = base_complex_json(a.topology(), a.base_complex(), lists, deferred);
   if (a.has(AnalysisStage::kSheets)) {
     doc["dual"] = dual_json(a.fine_dual(), lists);
-    add_sheet_sections(doc, a.sheets(), lists);
+    add_sheet_sections(doc, a.sheets(), lists, deferred);
   }
-  if (a.has(AnalysisStage::kDualSurfaces)) doc["dual_surfaces"] = dual_surfaces_json(a.dual_surfaces(), lists);
+  if (a.has(AnalysisStage::kDualSurfaces)) doc["dual_surfaces"] = dual_surfaces_json(a.dual_surfaces(), lists, deferred);
   if (a.has(AnalysisStage::kConstraints)) doc["constraints"] = constraints_to_json(a.topology(), a.constraints(), lists);
   return doc;
 }

@@ -8,12 +8,14 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/analysis/analysis.h"
+#include "reference/report/json_stream.h"
 
 namespace hexproof {
 
 // With `lists` false only counts and per-sheet summaries are written. `file` and `format` are
-// the caller's to add (an Analysis does not know where its mesh came from).
-nlohmann::json analysis_json(const Analysis& a, bool lists = true);
+// the caller's to add (an Analysis does not know where its mesh came from). With `deferred`,
+// the large lists are placeholders that write_json_stream fills in (`a` must outlive that).
+nlohmann::json analysis_json(const Analysis& a, bool lists = true, DeferredJson* deferred = nullptr);
 
 // The text `hexproof analyze` prints after the "file:" line: the mesh line, then the summary
 // of every stage that was computed.
