@@ -17,7 +17,7 @@ Command add_convert_command(CLI::App& app) {
   cmd->add_option("input", *in, "Mesh to read")->required();
   cmd->add_option("output", *out, "File to write; the format follows its extension")->required();
   return {cmd, [in, out]() {
-            format_from_name(*out);  // refuse an unknown output extension before reading anything
+            writable_format_from_name(*out);  // refuse an unknown output extension before reading anything
             refuse_outputs_over_inputs({*in}, {*out});
             const ReadResult r = read_mesh(*in);
             write_mesh(r.mesh, *out);

@@ -151,15 +151,29 @@ std::vector<std::uint8_t> pillow_shrink_set(const HexMesh& in, const GenerateArg
 // pillow and cut can be given shrink sets whose hexes meet the rest only along an edge or at a
 // corner; the pillow of such a set is not a manifold mesh. Refused here, with the failed checks,
 // rather than written.
-void require_valid(const HexMesh& m, const char* what) {
+std::string failed_checks(const HexMesh& m) {
   const Topology topo = Topology::build(m);
   const ValidationReport report = validate(m, topo);
-  if (report.valid()) return;
   std::string failed;
   for (const CheckResult& c : report.checks) {
     if (!c.failed()) continue;
     if (!failed.empty()) failed += ", ";
     failed += c.name;
+  }
+  return failed;
+}
+
+// `input`, when given, is validated only when the result is not valid, to tell an input that
+// was already invalid from a shrink set the operation cannot handle.
+void require_valid(const HexMesh& m, const char* what, const HexMesh* input = nullptr) {
+  const std::string failed = failed_checks(m);
+  if (failed.empty()) return;
+  if (input != nullptr) {
+    const std::string input_failed = failed_checks(*input);
+    if (!input_failed.empty()) {
+      throw InvalidMeshError(std::string(what) + ": the input is not a valid mesh (" + input_failed +
+                             "; see hexproof validate), so neither is the result");
+    }
   }
   throw InvalidMeshError(std::string(what) + ": the result would not be a valid mesh (" + failed +
                          "); the shrink set probably touches the rest only along an edge or at a corner, "
@@ -250,7 +264,7 @@ HexMesh make(const GenerateArgs& a) {
     HexMesh m = pillow(in, shrink, o);
     std::fprintf(stderr, "hexproof: pillowed %lld hexes: %zu new hexes\n", static_cast<long long>(n),
                  m.hex_count() - in.hex_count());
-    require_valid(m, "pillow");
+    require_valid(m, "pillow", &in);
     return m;
   }
   if (a.kind == "graft") {
@@ -265,7 +279,7 @@ HexMesh make(const GenerateArgs& a) {
     HexMesh m = graft(in, shrink, a.inset, a.smooth);
     std::fprintf(stderr, "hexproof: graft: %lld hexes under the region, %zu new hexes\n",
                  static_cast<long long>(std::count(shrink.begin(), shrink.end(), 1)), m.hex_count() - in.hex_count());
-    require_valid(m, "graft");
+    require_valid(m, "graft", &in);
     return m;
   }
   if (a.kind == "cut") {
@@ -281,7 +295,7 @@ HexMesh make(const GenerateArgs& a) {
                  r.shrink_hexes, r.interface_quads, o.layers, r.mesh.hex_count() - in.hex_count(), r.interface_vertices,
                  o.layers == 2 ? "middle" : "interface", r.projected, r.partly_projected, r.not_projected,
                  r.on_mesh_boundary);
-    require_valid(r.mesh, "cut");
+    require_valid(r.mesh, "cut", &in);
     return std::move(r.mesh);
   }
   if (a.kind == "extract") {
@@ -303,6 +317,22 @@ HexMesh make(const GenerateArgs& a) {
     return dice(in, a.times, flags);
   }
   throw std::logic_error("unknown generator " + a.kind);
+}
+
+// make(), with the input file named in the errors that concern it (ParseError already does).
+HexMesh make_naming_input(const GenerateArgs& a) {
+  if (a.input.empty()) return make(a);
+  try {
+    return make(a);
+  } catch (const ParseError&) {
+    throw;
+  } catch (const InvalidMeshError& e) {
+    throw InvalidMeshError(a.input + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(a.input + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(a.input + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -537,9 +567,9 @@ Command add_generate_command(CLI::App& app) {
                            m.hex_count());
               return 0;
             }
-            format_from_name(a->out);
+            writable_format_from_name(a->out);
             refuse_outputs_over_inputs({a->input, a->surface, a->quads}, {a->out});
-            const HexMesh m = make(*a);
+            const HexMesh m = make_naming_input(*a);
             write_mesh(m, a->out);
             std::fprintf(stderr, "hexproof: wrote %s (%zu vertices, %zu hexes)\n", a->out.c_str(), m.vertex_count(),
                          m.hex_count());

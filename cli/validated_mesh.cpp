@@ -1,5 +1,9 @@
 #include "cli/validated_mesh.h"
 
+#include <string>
+
+#include "reference/mesh/errors.h"
+
 namespace hexproof::cli {
 
 nlohmann::json ValidatedMesh::json() const {
@@ -15,6 +19,10 @@ std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progre
   progress.begin("read " + path);
   v->read = read_mesh(path);
   progress.end();
+  if (v->read.mesh.hex_count() == 0) {  // no figure over nothing: validity and quality need a hex
+    throw InvalidMeshError(path + ": the file holds " + std::to_string(v->read.mesh.vertex_count()) +
+                           " vertices and no hexahedra; there is nothing to validate or analyse");
+  }
   progress.begin("topology");
   v->topo = Topology::build(v->read.mesh);
   progress.end();

@@ -21,6 +21,12 @@ P3 lerp(const P3& a, const P3& b, double t) {
 }  // namespace
 
 std::uint32_t sheet_of_edge(const HexMesh& mesh, std::uint32_t a, std::uint32_t b) {
+  for (std::uint32_t v : {a, b}) {
+    if (v >= mesh.vertex_count()) {
+      throw std::invalid_argument("vertex " + std::to_string(v) + " does not exist: the mesh has " +
+                                  std::to_string(mesh.vertex_count()) + " vertices, numbered from 0");
+    }
+  }
   const Topology topo = Topology::build(mesh);
   const FineDual dual = FineDual::build(topo);
   for (u32 e = 0; e < topo.edge_count(); ++e) {

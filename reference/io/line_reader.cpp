@@ -77,7 +77,10 @@ std::uint64_t line_of_offset(std::string_view text, std::size_t offset) {
 }
 
 LineReader::LineReader(std::string_view text, std::string path, char comment)
-    : text_(text), path_(std::move(path)), comment_(comment) {}
+    : text_(text), path_(std::move(path)), comment_(comment) {
+  // A UTF-8 byte order mark (editors on Windows add one) is not part of the first token.
+  if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;
+}
 
 void LineReader::skip_separators() {
   const std::size_t n = text_.size();

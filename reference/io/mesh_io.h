@@ -87,6 +87,10 @@ std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzippe
 // with a clear message), or throws ParseError naming the unknown extension.
 MeshFormat format_from_name(const std::filesystem::path& path, bool* gzipped = nullptr);
 
+// format_from_name for a file to write: also throws std::invalid_argument, naming the file,
+// for .ovm, which hexproof does not write. Commands call it before reading anything.
+MeshFormat writable_format_from_name(const std::filesystem::path& path, bool* gzipped = nullptr);
+
 const char* format_name(MeshFormat f);
 
 }  // namespace hexproof

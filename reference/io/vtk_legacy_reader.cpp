@@ -1,5 +1,6 @@
 #include "reference/io/vtk_legacy_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -231,6 +232,12 @@ void read_cells_offsets(LineReader& in, bool binary, std::uint64_t n_offsets, st
   values.finish();
 }
 
+// Keywords are letters and underscores; anything else is data.
+bool looks_like_keyword(std::string_view token) {
+  return std::all_of(token.begin(), token.end(),
+                     [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; });
+}
+
 }  // namespace
 
 ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
@@ -300,6 +307,7 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
   bool have_points = false, have_cells = false, have_types = false;
   Cells cells;
   std::vector<std::int32_t> types;
+  std::string previous = "the header";  // the section read last, to explain a garbled keyword
   while (!in.at_end()) {
     const std::string_view keyword = in.next("a keyword");
     if (iequals(keyword, "POINTS")) {
@@ -311,6 +319,7 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
       mesh.coords.resize(3 * n);
       for (std::uint64_t k = 0; k < 3 * n; ++k) mesh.coords[k] = values.next_double();
       values.finish();
+      previous = "POINTS " + std::to_string(n);
     } else if (iequals(keyword, "CELLS")) {
       if (have_cells) in.fail("second CELLS section");
       have_cells = true;
@@ -329,6 +338,7 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
         if (a > kMaxHexes) in.fail("CELLS declares " + std::to_string(a) + " cells, more than hexproof's limit");
         read_cells_legacy(in, binary, a, b, cells);
       }
+      previous = "CELLS " + std::to_string(a) + " " + std::to_string(b);
     } else if (iequals(keyword, "CELL_TYPES")) {
       if (have_types) in.fail("second CELL_TYPES section");
       have_types = true;
@@ -345,6 +355,7 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
         types[c] = static_cast<std::int32_t>(t);
       }
       values.finish();
+      previous = "CELL_TYPES " + std::to_string(n);
     } else if (iequals(keyword, "FIELD")) {
       skip_field(in, binary, result.info.skipped);
     } else if (iequals(keyword, "METADATA")) {
@@ -358,6 +369,10 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
       }
       result.info.skipped.push_back(what + " (" + std::to_string(n) + ") and what follows");
       break;
+    } else if (binary && !looks_like_keyword(keyword)) {
+      // Data where a keyword should be: the section before held more values than it declared.
+      in.fail("binary data " + quoted(keyword.substr(0, 8)) + " where a keyword should follow " + previous +
+              ": does the count of " + previous + " match its data?");
     } else {
       in.fail("unexpected keyword " + quoted(keyword) + " in an UNSTRUCTURED_GRID");
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <vector>
 
@@ -16,6 +17,13 @@
 
 namespace hexproof::io {
 namespace {
+
+// A binary value as a user would write it (%.17g keeps integers exact up to 2^53).
+std::string entry_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 enum class ArrayFormat { kAscii, kBinary, kAppended };
 
@@ -272,7 +280,9 @@ void visit_ints(const File& f, const ArrayRef& a, std::uint64_t count, Prepare p
   for (std::uint64_t i = 0; i < count; ++i) {
     std::int64_t v = 0;
     if (!load_as_int(p + i * size, a.type, f.big_endian, v)) {
-      f.fail_array(a, "value " + std::to_string(i) + " is not an integer in range");
+      f.fail_array(a, "entry " + std::to_string(i) + " = " +
+                          entry_text(load_as_double(p + i * size, a.type, f.big_endian)) +
+                          " is not an integer in range");
     }
     visit(i, v);
   }
@@ -285,7 +295,11 @@ void visit_doubles(const File& f, const ArrayRef& a, std::uint64_t count, Prepar
   if (a.format == ArrayFormat::kAscii) {
     visit_ascii(f, a, count, prepare, [&](std::uint64_t i, std::string_view token, LineReader& in) {
       double d = 0;
-      if (parse_double(token, d) != DoubleParse::kOk) {
+      const DoubleParse parsed = parse_double(token, d);
+      if (parsed == DoubleParse::kOutOfRange) {
+        in.fail("DataArray '" + a.name + "': value " + quoted(token) + " is out of the range of a double");
+      }
+      if (parsed != DoubleParse::kOk) {
         in.fail("DataArray '" + a.name + "': expected a number, found " + quoted(token));
       }
       if (!std::isfinite(d)) {

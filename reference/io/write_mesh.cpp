@@ -28,9 +28,17 @@ std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzippe
   return gzipped ? io::gzip(bytes) : bytes;
 }
 
+MeshFormat writable_format_from_name(const std::filesystem::path& path, bool* gzipped) {
+  const MeshFormat format = format_from_name(path, gzipped);
+  if (format == MeshFormat::kOvm) {
+    throw std::invalid_argument(path.string() + ": writing OpenVolumeMesh is not supported; write .mesh, .vtk or .vtu");
+  }
+  return format;
+}
+
 void write_mesh(const HexMesh& mesh, const std::filesystem::path& path, const MeshFields& fields) {
   bool gzipped = false;
-  const MeshFormat format = format_from_name(path, &gzipped);
+  const MeshFormat format = writable_format_from_name(path, &gzipped);
   const std::string bytes = write_mesh_bytes(mesh, format, gzipped, fields);
   io::write_file_atomically(path, bytes);  // never a half-written file, never over an input
 }

@@ -100,7 +100,14 @@ bool XmlScanner::next(XmlTag& tag) {
       const char quote = text_[i];
       const std::size_t value_start = i + 1;
       const std::size_t value_end = text_.find(quote, value_start);
-      if (value_end == std::string_view::npos) fail(i, "unterminated value of attribute " + std::string(attr_name));
+      if (value_end == std::string_view::npos) fail(i, "the value of attribute " + std::string(attr_name) + " has no closing quote");
+      // '<' cannot appear in a value, and a closing quote is followed by a blank, '>' or '/':
+      // otherwise the quote opened here was not closed where the writer meant.
+      const char after = value_end + 1 < text_.size() ? text_[value_end + 1] : '>';
+      if (text_.substr(value_start, value_end - value_start).find('<') != std::string_view::npos ||
+          !(is_space(after) || after == '>' || after == '/')) {
+        fail(i, "the value of attribute " + std::string(attr_name) + " has no closing quote");
+      }
       if (tag.attributes.size() >= kMaxAttributes) fail(lt, "too many attributes in <" + std::string(tag.name) + ">");
       tag.attributes.push_back({attr_name, text_.substr(value_start, value_end - value_start)});
       i = value_end + 1;
