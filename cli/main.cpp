@@ -1,10 +1,12 @@
 // hexproof: analyse and verify the structure of hexahedral meshes.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/output.h"
 #include "reference/io/temp_registry.h"
 #include "reference/mesh/errors.h"
 
@@ -56,7 +58,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hexproof: invalid mesh: %s\n", e.what());
     return kExitInvalid;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "hexproof: error: out of memory\n");
+    const std::string inputs = hexproof::cli::command_inputs();
+    std::fprintf(stderr, "hexproof: error: out of memory%s%s\n", inputs.empty() ? "" : " while processing ",
+                 inputs.c_str());
     return kExitUnreadable;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hexproof: error: %s\n", e.what());

@@ -51,10 +51,18 @@ void write_json(const nlohmann::json& doc, const std::string& target) {
   io::write_file_atomically(target, text);
 }
 
+std::string& inputs_text() {
+  static std::string text;
+  return text;
+}
+
+std::string command_inputs() { return inputs_text(); }
+
 void refuse_outputs_over_inputs(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
                                 const std::string& out_dir) {
   for (const std::string& in : inputs) {
     if (in.empty() || in == "-") continue;
+    inputs_text() += (inputs_text().empty() ? "" : ", ") + in;
     io::protect_input(in);
     for (const std::string& out : outputs) {
       if (!out.empty() && out != "-") io::refuse_same_file(in, out);

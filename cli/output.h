@@ -21,6 +21,10 @@ void write_json(const nlohmann::json& doc, const std::string& target);
 // (io::protect_input) and throws io::SameFileError (exit 2), naming both paths, when one of
 // the `outputs` (empty and "-" skipped) is the same file as an input, or when a file of
 // `out_dir` that --out would replace (report.md, base_complex.vtu, matrix.svg, ...) is one.
+// The inputs given to refuse_outputs_over_inputs, joined by ", ", so that an error without a
+// file of its own (out of memory) can still name what it concerns; empty before the call.
+std::string command_inputs();
+
 void refuse_outputs_over_inputs(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
                                 const std::string& out_dir = "");
 

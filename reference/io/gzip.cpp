@@ -81,7 +81,8 @@ std::uint64_t inflate_members(std::string_view in, const std::string& path, std:
       if (total > max_bytes) {
         throw ParseError::at_byte(path, pos + consumed - z->avail_in,
                                   "decompressed size exceeds the limit of " + std::to_string(max_bytes) +
-                                      " bytes (a decompression bomb, or raise ReadOptions::max_decompressed_bytes)");
+                                      " bytes (the larger of 128 MiB and 100 times the file's size, at most 2 GiB: "
+                                      "docs/formats.md, Limits); a decompression bomb?");
       }
     }
     pos += consumed - z->avail_in;

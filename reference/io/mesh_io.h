@@ -38,9 +38,21 @@ struct ReadResult {
 // arrays): 2 GiB. Larger data is refused with a ParseError instead of exhausting memory.
 inline constexpr std::uint64_t kDefaultMaxDecompressedBytes = std::uint64_t{2} << 30;
 
+// A second cap, relative to the file's own size, keeps a small file from decoding to gigabytes
+// (a 1.5 MB gzip of 1.5 GB of zeros, a VTU zlib block of 1.9 GB): the decompressed data of one
+// file (gzip and every zlib array alike) may be at most kMaxInflationRatio times the file's size,
+// or kInflationFloorBytes, whichever is larger. Real meshes compress 2 to 10 times.
+inline constexpr std::uint64_t kMaxInflationRatio = 100;
+inline constexpr std::uint64_t kInflationFloorBytes = std::uint64_t{128} << 20;
+
 struct ReadOptions {
   std::uint64_t max_decompressed_bytes = kDefaultMaxDecompressedBytes;
+  std::uint64_t max_inflation_ratio = kMaxInflationRatio;  // 0: no cap relative to the file size
 };
+
+// The decompression cap for a file of `file_bytes` bytes: max_decompressed_bytes, lowered to
+// max(kInflationFloorBytes, max_inflation_ratio * file_bytes).
+std::uint64_t decompression_limit(const ReadOptions& options, std::uint64_t file_bytes);
 
 // Reads a mesh file. The format comes from the extension (format_from_name); when the extension
 // is unknown, from the first bytes (sniff_format). gzip data is recognised by its magic bytes

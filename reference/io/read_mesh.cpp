@@ -1,4 +1,7 @@
 // read_mesh and read_mesh_bytes: load the file, undo gzip, pick the reader.
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -20,6 +23,11 @@ std::string read_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ParseError::in_file(name, "is a directory, not a mesh file");
+  // Checked before open(): opening a FIFO with no writer blocks, and a device never ends.
+  struct stat st {};
+  if (::stat(name.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw ParseError::in_file(name, "is not a regular file (a device, FIFO or socket); hexproof reads mesh files");
+  }
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
   if (!file) throw ParseError::in_file(name, std::string("cannot open: ") + std::strerror(errno));
   // One read of the whole file when its size is known (regular files), chunks otherwise.
@@ -47,6 +55,8 @@ std::string_view skip_leading_space(std::string_view s) {
   return s.substr(i);
 }
 
+ReadResult read_mesh_file(const std::filesystem::path& path, const ReadOptions& options);
+
 }  // namespace
 
 std::optional<MeshFormat> sniff_format(std::string_view bytes) {
@@ -59,8 +69,19 @@ std::optional<MeshFormat> sniff_format(std::string_view bytes) {
   return std::nullopt;
 }
 
+std::uint64_t decompression_limit(const ReadOptions& options, std::uint64_t file_bytes) {
+  if (options.max_inflation_ratio == 0) return options.max_decompressed_bytes;
+  const std::uint64_t relative = file_bytes > options.max_decompressed_bytes / options.max_inflation_ratio
+                                     ? options.max_decompressed_bytes
+                                     : std::max(kInflationFloorBytes, file_bytes * options.max_inflation_ratio);
+  return std::min(options.max_decompressed_bytes, relative);
+}
+
 ReadResult read_mesh_bytes(std::string_view bytes, const std::string& name, MeshFormat format,
-                           const ReadOptions& options) {
+                           const ReadOptions& caller_options) {
+  ReadOptions options = caller_options;
+  options.max_decompressed_bytes = decompression_limit(caller_options, bytes.size());
+  options.max_inflation_ratio = 0;  // applied: the VTU reader's arrays share the same cap
   std::string inflated;
   const bool gzipped = io::is_gzip(bytes);
   if (gzipped) {
@@ -87,7 +108,9 @@ ReadResult read_mesh_bytes(std::string_view bytes, const std::string& name, Mesh
   return result;
 }
 
-ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
+namespace {
+
+ReadResult read_mesh_file(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string name = path.string();
   std::optional<MeshFormat> format;
   std::optional<ParseError> unknown_extension;
@@ -99,10 +122,13 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
   const std::string bytes = read_file(path);
   if (!format) {
     if (io::is_gzip(bytes)) {
-      const std::string inflated = io::gunzip(bytes, name, options.max_decompressed_bytes);
+      const std::string inflated = io::gunzip(bytes, name, decompression_limit(options, bytes.size()));
       format = sniff_format(inflated);
       if (!format) throw *unknown_extension;
-      ReadResult result = read_mesh_bytes(inflated, name, *format, options);
+      ReadOptions applied = options;
+      applied.max_decompressed_bytes = decompression_limit(options, bytes.size());
+      applied.max_inflation_ratio = 0;
+      ReadResult result = read_mesh_bytes(inflated, name, *format, applied);
       result.info.gzipped = true;
       return result;
     }
@@ -110,6 +136,16 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
     if (!format) throw *unknown_extension;
   }
   return read_mesh_bytes(bytes, name, *format, options);
+}
+
+}  // namespace
+
+ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
+  try {
+    return read_mesh_file(path, options);
+  } catch (const std::bad_alloc&) {
+    throw ParseError::in_file(path.string(), "out of memory while reading (the file or its decoded data is too large)");
+  }
 }
 
 }  // namespace hexproof

@@ -214,7 +214,8 @@ std::string binary_values(const File& f, const ArrayRef& a, std::uint64_t count)
   const std::size_t size = scalar_size(a.type);
   if (f.compressed && count > f.options->max_decompressed_bytes / size) {
     f.fail_array(a, std::to_string(count) + " values exceed the decompression limit of " +
-                        std::to_string(f.options->max_decompressed_bytes) + " bytes");
+                        std::to_string(f.options->max_decompressed_bytes) +
+                        " bytes (the larger of 128 MiB and 100 times the file's size, at most 2 GiB)");
   }
   return binary_bytes(f, a, count * size);
 }
