@@ -33,7 +33,7 @@ std::string slurp(const fs::path& p) {
 
 void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-// Names in `dir` other than `keep`, to catch a leftover temporary.
+// How many names `dir` holds: a leftover temporary adds one.
 std::size_t entries(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
 }

@@ -13,6 +13,7 @@ namespace hexproof {
 namespace {
 
 using testing::expect_contains;
+using testing::parse_error_of;
 using testing::read_error;
 using testing::read_text;
 
@@ -350,7 +351,12 @@ TEST(VtuReader, ZlibBlockClaimingMoreThanZlibCanProduceIsRefused) {
       "</DataArray></Points><Cells><DataArray type=\"Int64\" Name=\"connectivity\"/>"
       "<DataArray type=\"Int64\" Name=\"offsets\"/><DataArray type=\"UInt8\" Name=\"types\"/>"
       "</Cells></Piece></UnstructuredGrid></VTKFile>";
-  expect_contains(read_error("bomb.vtu", text), {"bomb.vtu:1:", "more than zlib can produce"});
+  // The cap relative to the file's size refuses it first; without that cap, zlib's ratio does.
+  expect_contains(read_error("bomb.vtu", text), {"bomb.vtu:1:", "exceed the decompression limit of 134217728"});
+  ReadOptions no_ratio;
+  no_ratio.max_inflation_ratio = 0;
+  expect_contains(parse_error_of([&] { read_mesh_bytes(text, "bomb.vtu", MeshFormat::kVtu, no_ratio); }),
+                  {"bomb.vtu:1:", "more than zlib can produce"});
 }
 
 TEST(VtuReader, NanCoordinatesAreRefused) {
