@@ -131,6 +131,16 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
           " is the same file as an input; refusing to overwrite the input (choose another output path)");
     }
   }
+  struct stat st {};
+  if (::stat(target_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    // /dev/stdout, a FIFO, a terminal: there is nothing to replace, so it is written directly.
+    fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) throw std::runtime_error("cannot write " + target_.string() + ": " + reason(errno));
+    direct_ = true;
+    buffer_ = std::make_unique<Buffer>(fd_);
+    stream_ = std::make_unique<std::ostream>(buffer_.get());
+    return;
+  }
   const std::filesystem::path folder = target_.has_parent_path() ? target_.parent_path() : ".";
   std::string name = ".";
   name += target_.filename().string();
@@ -163,6 +173,13 @@ void AtomicFile::discard() noexcept {
 void AtomicFile::commit() {
   stream_->flush();
   int err = buffer_->error;
+  if (direct_) {
+    const int fd = std::exchange(fd_, -1);
+    if (::close(fd) != 0 && err == 0) err = errno;
+    committed_ = true;
+    if (err != 0) throw std::runtime_error("cannot write " + target_.string() + ": " + reason(err));
+    return;
+  }
   if (err == 0 && ::fsync(fd_) != 0) err = errno;
   const int fd = std::exchange(fd_, -1);
   if (::close(fd) != 0 && err == 0) err = errno;

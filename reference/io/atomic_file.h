@@ -4,7 +4,8 @@
 // final rename is atomic), flushes it to disk, and renames it over the target only in commit().
 // A writer that throws or is destroyed before commit() removes the temporary; the old target,
 // if any, is untouched. When the target is a symbolic link, the file it points to is replaced
-// and the link kept.
+// and the link kept. A target that exists and is not a regular file (/dev/stdout, a FIFO) is
+// written directly: there is no file to replace.
 //
 // Inputs a command reads are registered with protect_input(); opening an AtomicFile over a
 // protected file (same device and inode: hard links, symbolic links and other spellings of the
@@ -65,6 +66,7 @@ class AtomicFile {
   std::unique_ptr<Buffer> buffer_;
   std::unique_ptr<std::ostream> stream_;
   bool committed_ = false;
+  bool direct_ = false;  // the target is a device or FIFO: written in place, nothing renamed
   void discard() noexcept;
 };
 

@@ -168,3 +168,16 @@ TEST(MakeOutputFolder, ARegularFileInTheWayIsNamedWithoutLibraryJargon) {
 
 }  // namespace
 }  // namespace hexproof::io
+
+namespace hexproof::io {
+namespace {
+
+TEST(AtomicFile, ADeviceIsWrittenInPlaceNotReplaced) {
+  EXPECT_NO_THROW(write_file_atomically("/dev/null", "discarded"));
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+}  // namespace
+}  // namespace hexproof::io
