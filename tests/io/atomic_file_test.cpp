@@ -33,7 +33,7 @@ std::string slurp(const fs::path& p) {
 
 void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-// Names in `dir` other than `keep`, to catch a leftover temporary.
+// How many names `dir` holds: a leftover temporary adds one.
 std::size_t entries(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
 }
@@ -164,6 +164,19 @@ TEST(MakeOutputFolder, ARegularFileInTheWayIsNamedWithoutLibraryJargon) {
   }
   make_output_folder(d / "x" / "y");
   EXPECT_TRUE(fs::is_directory(d / "x" / "y"));
+}
+
+}  // namespace
+}  // namespace hexproof::io
+
+namespace hexproof::io {
+namespace {
+
+TEST(AtomicFile, ADeviceIsWrittenInPlaceNotReplaced) {
+  EXPECT_NO_THROW(write_file_atomically("/dev/null", "discarded"));
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
 }
 
 }  // namespace
