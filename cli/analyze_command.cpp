@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/explorer_output.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/svg_to_png.h"
@@ -52,7 +53,7 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_option(
       "--out", a->out,
       "Write report.md, ParaView files (base_complex.vtu, singularities.vtu, sheets.vtu, "
-      "dual_surfaces.vtu, dual_surfaces_coarse.vtu, chords.vtu, features.vtu) and the matrix views (matrix.svg, "
+      "dual_surfaces.vtu, dual_surfaces_coarse.vtu, chords.vtu, features.vtu), the interactive explorer.html and the matrix views (matrix.svg, "
       "main_matrix.svg, chord_matrix_sheet_<id>.svg, with PNG copies when rsvg-convert is installed) "
       "into DIR");
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
@@ -81,6 +82,13 @@ Command add_analyze_command(CLI::App& app) {
               // Structure is not defined on this mesh: report why, with the validation that explains it.
               doc["analysis"] = {{"done", false}, {"reason", e.what()}};
               if (!a->json.empty()) write_json(doc, a->json);
+              if (!a->out.empty()) {  // the explorer still shows the validation
+                const ExplorerInputs page{.title = std::filesystem::path(a->mesh).filename().string(),
+                                          .summary = "file: " + a->mesh + "\n" + format_summary(validation),
+                                          .reason = e.what(), .validation_json = v->json(), .mesh = &r.mesh,
+                                          .topo = &topo};
+                write_explorer_file(page, std::filesystem::path(a->out) / "explorer.html");
+              }
               if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(validation) << std::flush;
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), e.what());
               return 1;
@@ -120,6 +128,11 @@ Command add_analyze_command(CLI::App& app) {
               extras.chord_svgs = write_multilevel_files(r.mesh, topo, bc, sheets, duals, a->out);
               extras.sections = constraints_markdown(constraints);
               write_features_vtu(r.mesh, topo, dual, constraints.features, a->out);
+              const ExplorerInputs page{.title = std::filesystem::path(a->mesh).filename().string(),
+                                        .summary = summary, .reason = "", .validation_json = v->json(),
+                                        .mesh = &r.mesh, .topo = &topo, .sing = &sing, .bc = &bc, .dual = &dual,
+                                        .sheets = &sheets, .duals = &duals, .constraints = &constraints};
+              extras.explorer = write_explorer_file(page, std::filesystem::path(a->out) / "explorer.html");
               write_report_md(std::filesystem::path(a->mesh).filename().string(), summary, sheets, a->out, extras);
               std::vector<std::string> svgs = {"matrix.svg", "main_matrix.svg"};
               svgs.insert(svgs.end(), extras.chord_svgs.begin(), extras.chord_svgs.end());

@@ -13,7 +13,13 @@ HEXPROOF_PACKAGES=(
   python3 python3-meshio python3-vtk9 python3-jsonschema  # independent readers and checkers
   librsvg2-bin                         # PNG copies of the SVG pictures
   procps                               # pgrep: tests check that timed-out tools leave no process
+  chromium                             # the explorer's browser test (headless)
 )
+# The explorer is built with node and npm: Debian's, unless the machine already has its own
+# (installing Debian's npm beside another Node would conflict with it).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  HEXPROOF_PACKAGES+=(nodejs npm)
+fi
 
 missing=()
 for p in "${HEXPROOF_PACKAGES[@]}"; do

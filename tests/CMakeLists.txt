@@ -64,3 +64,18 @@ if(HEXPROOF_SYSTEM_PYTHON)
     $<TARGET_FILE:hexproof> ${CMAKE_SOURCE_DIR})
   set_tests_properties(golden PROPERTIES LABELS interop)
 endif()
+
+# The browser explorer in Debian's headless Chromium (playwright-core from explorer/node_modules):
+# label `browser`, so that runs without a browser (the sanitizer build) can leave it out.
+if(HEXPROOF_EXPLORER)
+  find_program(HEXPROOF_CHROMIUM NAMES chromium PATHS /usr/bin NO_DEFAULT_PATH)
+  if(HEXPROOF_CHROMIUM)
+    add_test(NAME explorer_browser
+      COMMAND ${HEXPROOF_NODE} ${CMAKE_SOURCE_DIR}/explorer/test/browser_test.mjs $<TARGET_FILE:hexproof>
+        ${CMAKE_SOURCE_DIR}/corpus ${CMAKE_CURRENT_BINARY_DIR}/explorer_browser)
+    set_tests_properties(explorer_browser PROPERTIES LABELS browser TIMEOUT 300
+      ENVIRONMENT "HEXPROOF_CHROMIUM=${HEXPROOF_CHROMIUM}")
+  else()
+    message(WARNING "chromium not found: the explorer's browser test is not registered (scripts/deps.sh installs it)")
+  endif()
+endif()

@@ -22,6 +22,7 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
                      const std::filesystem::path& dir, const ReportExtras& extras) {
   std::filesystem::create_directories(dir);
   std::string out = "# " + mesh_name + "\n\n```\n" + summary + "```\n\n";
+  if (extras.explorer) out += "Interactive explorer: [explorer.html](explorer.html) (opens offline in a browser).\n\n";
   out += "Definitions: hexproof's docs/definitions.md (profile `" + std::string(profile_name(d.profile())) + "`).\n\n";
   out +=
       "## Matrix view\n\nAll sheets:\n\n![matrix of all sheets](matrix.svg)\n\nMain sheets:\n\n"

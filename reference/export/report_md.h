@@ -19,6 +19,7 @@ struct ReportExtras {
   const DualSurfaceAnalyses* duals = nullptr;
   std::vector<std::string> chord_svgs;
   std::string sections;
+  bool explorer = false;  // explorer.html was written beside it
 };
 
 // `summary` is the text the command printed (validation and structure summary lines).

@@ -1,0 +1,56 @@
+// hexproof explore MESH [-o FILE.html] [--profile P] [--angle DEG]: writes the interactive
+// explorer, one self-contained HTML page (docs/explorer.md), and prints its path.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "cli/analysis_stages.h"
+#include "cli/commands.h"
+#include "cli/explorer_template.h"
+#include "reference/export/explorer_page.h"
+
+namespace hexproof::cli {
+
+Command add_explore_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "explore", "Write the interactive explorer of a mesh's structure: one HTML page that opens offline in a browser");
+  struct Args {
+    std::string mesh, output;
+    AnalysisOptions options;
+    bool progress = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  cmd->add_option("-o,--output", a->output, "Page to write (default: <mesh stem>.explorer.html in the current folder)");
+  cmd->add_option("--profile", a->options.profile, "Definition profile of the matrix and metric: paper or xu2018-code")
+      ->check(CLI::IsMember({"paper", "xu2018-code"}))
+      ->capture_default_str();
+  cmd->add_option("--angle", a->options.angle_deg,
+                  "Constraints: a boundary edge is a feature when its two quads' normals differ by more than DEG degrees")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+  cmd->add_flag("--no-tags", a->options.no_tags, "Constraints: detect features from angles even with feature tags");
+  cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
+  return {cmd, [a]() {
+            if (!explorer_available()) {
+              std::fprintf(stderr, "hexproof: this build has no explorer (configured with HEXPROOF_EXPLORER=OFF)\n");
+              return 2;
+            }
+            Progress progress(a->progress);
+            const auto v = load_and_validate(a->mesh, progress);
+            const auto stages = run_analysis(*v, a->options, progress);
+            std::filesystem::path out = a->output;
+            if (out.empty()) out = std::filesystem::path(a->mesh).stem().string() + ".explorer.html";
+            progress.begin("write " + out.string());
+            write_explorer_page(explorer_template(), explorer_data(explorer_inputs(*v, *stages)), out);
+            progress.end();
+            if (!stages->reason.empty())
+              std::fprintf(stderr, "hexproof: cannot analyse %s: %s (the page shows the validation)\n", a->mesh.c_str(),
+                           stages->reason.c_str());
+            std::cout << out.string() << "\n";
+            return v->report.valid() ? 0 : 1;
+          }};
+}
+
+}  // namespace hexproof::cli

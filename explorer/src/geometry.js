@@ -1,0 +1,117 @@
+// Typed-array helpers that turn the blob's arrays into three.js geometry: bounds, segments of
+// grouped edges, polygons fanned into triangles.
+import * as THREE from 'three';
+import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+
+export function bounds(points) {
+  const box = new THREE.Box3();
+  const v = new THREE.Vector3();
+  for (let i = 0; i < points.length; i += 3) box.expandByPoint(v.set(points[i], points[i + 1], points[i + 2]));
+  if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
+  const center = box.getCenter(new THREE.Vector3());
+  const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1e-9);
+  return { box, center, radius };
+}
+
+// Segment end points (6 floats per segment) of vertex-pair lists, and one colour per segment
+// from colorOfGroup(group) over the CSR groups.
+export function groupedSegments(points, offsets, pairs, colorOfGroup) {
+  const segs = pairs.length / 2;
+  const pos = new Float32Array(6 * segs);
+  const col = new Float32Array(6 * segs);
+  for (let g = 0; g + 1 < offsets.length; ++g) {
+    const c = colorOfGroup(g);
+    for (let s = offsets[g]; s < offsets[g + 1]; ++s) {
+      for (let k = 0; k < 2; ++k) {
+        const v = pairs[2 * s + k];
+        pos.set([points[3 * v], points[3 * v + 1], points[3 * v + 2]], 6 * s + 3 * k);
+        col.set([c.r, c.g, c.b], 6 * s + 3 * k);
+      }
+    }
+  }
+  return { pos, col };
+}
+
+// Polylines (CSR over point ids) as segments.
+export function polylineSegments(points, offsets, ids, lines) {
+  const out = [];
+  for (const l of lines) {
+    for (let k = offsets[l]; k + 1 < offsets[l + 1]; ++k) {
+      const a = ids[k], b = ids[k + 1];
+      out.push(points[3 * a], points[3 * a + 1], points[3 * a + 2], points[3 * b], points[3 * b + 1], points[3 * b + 2]);
+    }
+  }
+  return new Float32Array(out);
+}
+
+export function fatLines(pos, { col = null, color = null, width = 3, clipping = [] } = {}) {
+  const geometry = new LineSegmentsGeometry();
+  geometry.setPositions(pos);
+  if (col) geometry.setColors(col);
+  const material = new LineMaterial({ linewidth: width, vertexColors: !!col, worldUnits: false,
+    color: color || 0xffffff, clippingPlanes: clipping });
+  const lines = new LineSegments2(geometry, material);
+  lines.computeLineDistances();
+  return lines;
+}
+
+// Fans polygons (CSR offsets over vertex ids) into triangles: positions (9 floats per triangle)
+// and, per triangle vertex, the polygon it came from.
+export function fanTriangles(points, offsets, ids, first, last) {
+  let tris = 0;
+  for (let f = first; f < last; ++f) tris += Math.max(offsets[f + 1] - offsets[f] - 2, 0);
+  const pos = new Float32Array(9 * tris);
+  const poly = new Uint32Array(3 * tris);
+  let t = 0;
+  for (let f = first; f < last; ++f) {
+    const o = offsets[f], n = offsets[f + 1] - o;
+    for (let k = 1; k + 1 < n; ++k, ++t) {
+      for (const [slot, v] of [[0, ids[o]], [1, ids[o + k]], [2, ids[o + k + 1]]]) {
+        pos.set([points[3 * v], points[3 * v + 1], points[3 * v + 2]], 9 * t + 3 * slot);
+        poly[3 * t + slot] = f;
+      }
+    }
+  }
+  return { pos, poly };
+}
+
+// Quads (4 ids each) as triangles, in the same shape as fanTriangles.
+export function quadTriangles(points, quads) {
+  const n = quads.length / 4;
+  const offsets = new Uint32Array(n + 1);
+  for (let q = 0; q <= n; ++q) offsets[q] = 4 * q;
+  return fanTriangles(points, offsets, quads, 0, n);
+}
+
+// The quads' edges as segments (each shared edge once).
+export function quadEdges(points, quads) {
+  const seen = new Set();
+  const n = points.length / 3;
+  const out = [];
+  for (let q = 0; q < quads.length; q += 4) {
+    for (let k = 0; k < 4; ++k) {
+      const a = quads[q + k], b = quads[q + ((k + 1) % 4)];
+      const key = a < b ? a * n + b : b * n + a;
+      if (seen.has(key)) continue;
+      seen.add(key);
+      out.push(points[3 * a], points[3 * a + 1], points[3 * a + 2], points[3 * b], points[3 * b + 1], points[3 * b + 2]);
+    }
+  }
+  return new Float32Array(out);
+}
+
+// Small spheres at the given points (ids into `points`, or null for every point of `points`).
+export function dots(points, ids, radius, color, clipping) {
+  const count = ids ? ids.length : points.length / 3;
+  const mesh = new THREE.InstancedMesh(new THREE.SphereGeometry(radius, 12, 8),
+    new THREE.MeshLambertMaterial({ color, clippingPlanes: clipping }), Math.max(count, 1));
+  const m = new THREE.Matrix4();
+  for (let i = 0; i < count; ++i) {
+    const v = ids ? ids[i] : i;
+    mesh.setMatrixAt(i, m.makeTranslation(points[3 * v], points[3 * v + 1], points[3 * v + 2]));
+  }
+  mesh.count = count;
+  return mesh;
+}

@@ -1,0 +1,74 @@
+// The explorer's entry point: data, state, views, and the scripting interface
+// window.hexproofExplorer (read-only state plus the actions the controls use).
+import { loadData, coveredComponents } from './data.js';
+import { createState, visibleSheets } from './state.js';
+import { makeActions } from './actions.js';
+import { createScene } from './scene.js';
+import { createMatrix } from './matrix.js';
+import { createChecksPanel, createInfoPanel, createMainPanel, createSheetList, createSummary } from './panels.js';
+import { createControls, createLegend } from './controls.js';
+import { h } from './dom.js';
+
+function byId(id) { return document.getElementById(id); }
+
+function header(model) {
+  const r = model.report;
+  const m = r.mesh;
+  byId('title').textContent = model.title;
+  byId('verdict').textContent = r.valid ? 'valid' : 'INVALID';
+  byId('verdict').className = r.valid ? 'badge ok' : 'badge bad';
+  byId('counts').textContent = `${m.vertices} vertices, ${m.hexes} hexes` + (model.analysed
+    ? `, ${r.sheets.count} sheets, ${r.main_sheets.count} main` : ` (not analysed: ${model.reason})`);
+}
+
+function main() {
+  const model = loadData();
+  const store = createState(model);
+  store.actions = makeActions(store);
+  header(model);
+  if (!model.analysed) document.body.classList.add('unanalysed');
+  const scene = createScene(byId('view3d'), store);
+  createControls(byId('controls'), store, scene);
+  createLegend(byId('legend'), model);
+  createChecksPanel(byId('checks'), store);
+  createSummary(byId('summary'), store);
+  if (model.analysed) {
+    createSheetList(byId('sheets'), store);
+    createMatrix(byId('matrix'), store);
+    createInfoPanel(byId('info'), store);
+    createMainPanel(byId('main'), store);
+    byId('matrix-mode').addEventListener('change', (e) => store.actions.setMatrixMode(e.target.value));
+    store.subscribe((s) => { byId('matrix-mode').value = s.matrixMode; });
+  } else {
+    byId('sheets').append(h('p', { class: 'muted' }, `No structure: ${model.reason}`));
+  }
+  store.update({});
+
+  window.hexproofExplorer = Object.freeze({
+    state() {
+      const s = store.get();
+      const step = s.mainStep;
+      return JSON.parse(JSON.stringify({
+        analysed: model.analysed,
+        sheets: model.sheets.length,
+        mainSheets: model.main,
+        components: model.componentCount,
+        selected: s.selected,
+        visibleSheets: model.analysed ? visibleSheets(s, model) : [],
+        drawnSheets: scene.shownSheets(),
+        matrixMode: s.matrixMode,
+        mainOnly: s.mainOnly,
+        mainStep: step,
+        coveredComponents: step === null ? null : coveredComponents(model, model.main.slice(0, step)).length,
+        failedChecks: (model.report.failed_checks || []),
+        frames: scene.frames(),
+      }));
+    },
+    select: (arg) => store.actions.select(arg),
+    setMainOnly: (on) => store.actions.setMainOnly(on),
+    stepMain: (k) => store.actions.stepMain(k),
+  });
+  document.body.dataset.ready = 'true';
+}
+
+main();

@@ -1,0 +1,277 @@
+// The 3D view: boundary surface, singular curves and vertices, base-complex links and corners,
+// one dual surface per sheet with its chord skeletons, and the failed checks' elements. It
+// reads the state on every change and draws on demand (no animation loop).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { visibleSheets } from './state.js';
+import { coveredComponents, sharedComponents } from './data.js';
+import { BOUNDARY, CHECK, CORNER, HIGHLIGHT, LINK, idColor, valenceColor } from './colors.js';
+import { bounds, dots, fanTriangles, fatLines, groupedSegments, polylineSegments, quadEdges,
+  quadTriangles } from './geometry.js';
+
+const AXES = { x: 0, y: 1, z: 2 };
+
+export function createScene(container, store) {
+  const { model } = store;
+  const A = model.arrays;
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.localClippingEnabled = true;
+  renderer.setClearColor(0xffffff);
+  container.appendChild(renderer.domElement);
+
+  const scene = new THREE.Scene();
+  const { box, center, radius } = bounds(A.points);
+  const camera = new THREE.PerspectiveCamera(35, 1, radius / 100, radius * 100);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  scene.add(new THREE.AmbientLight(0xffffff, 1.6));
+  const headlight = new THREE.DirectionalLight(0xffffff, 1.8);
+  camera.add(headlight);
+  scene.add(camera);
+  const clipPlane = new THREE.Plane(new THREE.Vector3(-1, 0, 0), 0);
+  const clipping = [];  // shared by every material: filled when a clip axis is chosen
+  const lineMaterials = [];
+
+  // --- boundary surface and its quad edges -------------------------------------------------
+  const boundaryTris = quadTriangles(A.points, A.boundary_quads);
+  const boundaryFaceComponent = A.boundary_face_component;
+  const boundaryGeometry = new THREE.BufferGeometry();
+  boundaryGeometry.setAttribute('position', new THREE.BufferAttribute(boundaryTris.pos.slice(), 3));
+  boundaryGeometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(boundaryTris.pos.length), 3));
+  boundaryGeometry.computeVertexNormals();
+  const boundary = new THREE.Mesh(boundaryGeometry, new THREE.MeshLambertMaterial({ vertexColors: true,
+    transparent: true, depthWrite: false, side: THREE.DoubleSide, clippingPlanes: clipping }));
+  boundary.renderOrder = 2;
+  scene.add(boundary);
+  const wire = new THREE.LineSegments(
+    new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(quadEdges(A.points, A.boundary_quads), 3)),
+    new THREE.LineBasicMaterial({ color: 0x7d8794, transparent: true, opacity: 0.35, clippingPlanes: clipping }));
+  scene.add(wire);
+
+  // --- structure ---------------------------------------------------------------------------
+  const groups = {};
+  const dotRadius = radius * 0.012;
+  if (model.analysed) {
+    const curves = groupedSegments(A.points, A.curve_offsets, A.curve_edges, (c) => valenceColor(A.curve_valence[c]));
+    groups.curves = addLines(curves.pos, { col: curves.col }, 1.4);
+    const links = groupedSegments(A.points, A.link_offsets, A.link_edges, () => LINK);
+    groups.links = addLines(links.pos, { col: links.col }, 1.0);
+    groups.singular = dots(A.points, A.singular_vertices, dotRadius * 1.25, 0xd62728, clipping);
+    groups.corners = dots(A.points, A.corners, dotRadius, CORNER, clipping);
+    scene.add(groups.singular, groups.corners);
+  }
+  const sheetMeshes = model.analysed ? buildSheets() : [];
+  const chordLines = model.analysed ? buildChords() : [];
+  const checkDots = buildCheckDots();
+
+  function addLines(pos, opts, widthScale) {
+    const lines = fatLines(pos, { ...opts, clipping });
+    lines.userData.widthScale = widthScale;
+    lineMaterials.push(lines);
+    scene.add(lines);
+    return lines;
+  }
+
+  function buildSheets() {
+    const out = [];
+    for (let s = 0; s + 1 < A.sheet_dual_faces.length; ++s) {
+      const t = fanTriangles(A.dual_points, A.dual_face_offsets, A.dual_face_points,
+        A.sheet_dual_faces[s], A.sheet_dual_faces[s + 1]);
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(t.pos.slice(), 3));
+      g.computeVertexNormals();
+      const mesh = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: idColor(s), side: THREE.DoubleSide,
+        transparent: true, clippingPlanes: clipping, polygonOffset: true, polygonOffsetFactor: 1 }));
+      mesh.userData = { sheet: s, base: t.pos, poly: t.poly };
+      mesh.renderOrder = 1;
+      out.push(mesh);
+      scene.add(mesh);
+    }
+    return out;
+  }
+
+  // Per sheet: its chords (thin, dark) and its main chords (thick, red).
+  function buildChords() {
+    const bySheet = model.sheets.map(() => ({ main: [], other: [] }));
+    for (let l = 0; l < A.chord_line_sheet.length; ++l) {
+      bySheet[A.chord_line_sheet[l]][A.chord_line_main[l] ? 'main' : 'other'].push(l);
+    }
+    return bySheet.map(({ main, other }) => {
+      const seg = (lines) => polylineSegments(A.chord_points, A.chord_line_offsets, A.chord_line_points, lines);
+      return {
+        main: main.length ? addLines(seg(main), { color: 0xc1121f }, 1.6) : null,
+        other: other.length ? addLines(seg(other), { color: 0x3a3f47 }, 0.8) : null,
+      };
+    });
+  }
+
+  function buildCheckDots() {
+    const pts = A.check_points;
+    if (!pts || pts.length === 0) return null;
+    const mesh = dots(pts, null, radius * 0.03, 0xffffff, clipping);
+    mesh.material.depthTest = false;
+    mesh.renderOrder = 5;
+    for (let i = 0; i < pts.length / 3; ++i) mesh.setColorAt(i, CHECK);
+    scene.add(mesh);
+    return mesh;
+  }
+
+  // --- state -> scene ----------------------------------------------------------------------
+  function highlightedComponents(state) {
+    const sel = state.selected;
+    if (sel.kind === 'matrix' && sel.ids[0] !== sel.ids[1]) return sharedComponents(model, sel.ids[0], sel.ids[1]);
+    if (sel.kind === 'sheet' || sel.kind === 'matrix' || sel.kind === 'candidate') return coveredComponents(model, sel.ids);
+    if (state.mainStep !== null) return coveredComponents(model, model.main.slice(0, state.mainStep));
+    return [];
+  }
+
+  function colourBoundary(state) {
+    const lit = new Set(highlightedComponents(state));
+    const colors = boundaryGeometry.getAttribute('color');
+    const c = new THREE.Color();
+    for (let q = 0; q < boundaryFaceComponent.length; ++q) {
+      const comp = boundaryFaceComponent[q];
+      if (lit.has(comp)) c.copy(HIGHLIGHT);
+      else if (state.layers.components && comp !== 0xffffffff) c.copy(idColor(comp)).lerp(BOUNDARY, 0.35);
+      else c.copy(BOUNDARY);
+      for (let k = 0; k < 6; ++k) colors.setXYZ(6 * q + k, c.r, c.g, c.b);
+    }
+    colors.needsUpdate = true;
+  }
+
+  // Exploded view: every piece moves away from the centre along its component's centroid.
+  function offsetsFor(explode) {
+    const cc = A.component_centroids;
+    if (!cc || explode === 0) return null;
+    const off = new Float32Array(cc.length);
+    for (let c = 0; c < cc.length; c += 3) {
+      off[c] = (cc[c] - center.x) * explode;
+      off[c + 1] = (cc[c + 1] - center.y) * explode;
+      off[c + 2] = (cc[c + 2] - center.z) * explode;
+    }
+    return off;
+  }
+  function place(attr, base, componentOfVertex, off) {
+    for (let v = 0; v < base.length / 3; ++v) {
+      const c = off ? 3 * componentOfVertex(v) : -1;
+      const ok = c >= 0 && c < (off ? off.length : 0);
+      attr.setXYZ(v, base[3 * v] + (ok ? off[c] : 0), base[3 * v + 1] + (ok ? off[c + 1] : 0),
+        base[3 * v + 2] + (ok ? off[c + 2] : 0));
+    }
+    attr.needsUpdate = true;
+  }
+  let placedExplode = 0;
+  function explode(amount) {
+    if (amount === placedExplode) return;
+    placedExplode = amount;
+    const off = offsetsFor(amount);
+    place(boundaryGeometry.getAttribute('position'), boundaryTris.pos, (v) => boundaryFaceComponent[boundaryTris.poly[v]], off);
+    for (const m of sheetMeshes) {
+      place(m.geometry.getAttribute('position'), m.userData.base, (v) => A.dual_face_component[m.userData.poly[v]], off);
+      m.geometry.computeBoundingSphere();
+    }
+    boundaryGeometry.computeBoundingSphere();
+  }
+
+  function setClip(clip) {
+    clipping.length = 0;
+    if (clip.axis === 'none') return;
+    const axis = AXES[clip.axis];
+    const lo = box.min.getComponent(axis), hi = box.max.getComponent(axis);
+    clipPlane.normal.set(0, 0, 0).setComponent(axis, -1);
+    clipPlane.constant = lo + (hi - lo) * clip.at;
+    clipping.push(clipPlane);
+  }
+
+  function apply(state) {
+    const L = state.layers;
+    const shown = new Set(L.sheets ? visibleSheets(state, model) : []);
+    boundary.visible = L.boundary;
+    boundary.material.opacity = state.boundaryOpacity;
+    wire.visible = L.wire;
+    const structure = state.explode === 0;  // lines stay where they are: hidden while exploded
+    for (const k of ['curves', 'links', 'singular', 'corners']) if (groups[k]) groups[k].visible = L[k] && structure;
+    for (const m of sheetMeshes) {
+      m.visible = shown.has(m.userData.sheet);
+      m.material.opacity = state.sheetOpacity;
+      m.material.depthWrite = state.sheetOpacity > 0.95;
+    }
+    chordLines.forEach((c, s) => {
+      for (const l of [c.main, c.other]) if (l) l.visible = L.chords && shown.has(s) && structure;
+    });
+    if (checkDots) {
+      checkDots.visible = L.checks;
+      const sel = state.selected.kind === 'check' ? state.selected.ids[0] : -1;
+      for (let i = 0; i < A.check_point_check.length; ++i) {
+        checkDots.setColorAt(i, sel < 0 || A.check_point_check[i] === sel ? CHECK : new THREE.Color(0xf2b5c8));
+      }
+      checkDots.instanceColor.needsUpdate = true;
+    }
+    for (const l of lineMaterials) l.material.linewidth = state.lineWidth * l.userData.widthScale;
+    colourBoundary(state);
+    explode(state.explode);
+    setClip(state.clip);
+    render();
+  }
+
+  // --- camera, size, picking ---------------------------------------------------------------
+  function fit() {
+    const dir = new THREE.Vector3(1, 0.8, 1.3).normalize();
+    // The bounding sphere fills the narrower of the two fields of view.
+    const half = THREE.MathUtils.degToRad(camera.fov / 2);
+    const narrow = Math.min(half, Math.atan(Math.tan(half) * camera.aspect));
+    const dist = (radius / Math.sin(narrow)) * 0.8;
+    camera.position.copy(center).addScaledVector(dir, dist);
+    controls.target.copy(center);
+    camera.near = dist / 100;
+    camera.far = dist * 10;
+    camera.updateProjectionMatrix();
+    controls.update();
+    render();
+  }
+
+  function resize() {
+    const w = Math.max(container.clientWidth, 1), h = Math.max(container.clientHeight, 1);
+    renderer.setSize(w, h, false);
+    renderer.domElement.style.width = '100%';
+    renderer.domElement.style.height = '100%';
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    for (const l of lineMaterials) l.material.resolution.set(w, h);
+    render();
+  }
+
+  let frames = 0;
+  function render() {
+    renderer.render(scene, camera);
+    frames += 1;
+  }
+
+  // A click (not a drag) on a shown sheet selects it.
+  const ray = new THREE.Raycaster();
+  let down = null;
+  renderer.domElement.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+  renderer.domElement.addEventListener('pointerup', (e) => {
+    if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
+    const r = renderer.domElement.getBoundingClientRect();
+    ray.setFromCamera(new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1,
+      -((e.clientY - r.top) / r.height) * 2 + 1), camera);
+    const hits = ray.intersectObjects(sheetMeshes.filter((m) => m.visible), false)
+      .filter((h) => clipping.every((p) => p.distanceToPoint(h.point) >= 0));
+    if (hits.length) store.actions.select({ sheet: hits[0].object.userData.sheet });
+  });
+
+  controls.addEventListener('change', render);
+  new ResizeObserver(resize).observe(container);
+  resize();
+  fit();
+  store.subscribe(apply);
+  apply(store.get());
+
+  return {
+    canvas: renderer.domElement,
+    fit,
+    frames: () => frames,
+    shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
+  };
+}

@@ -1,0 +1,199 @@
+// Browser test of the explorer (ctest label `browser`): hexproof writes the page for Rocket.mesh,
+// a swept mesh with a self-intersecting sheet and an invalid mesh; Debian's headless Chromium
+// opens each from file:// and the checks compare what the page shows with `analyze --json`.
+//   node test/browser_test.mjs HEXPROOF CORPUS_DIR WORK_DIR [--screenshot FILE.png]
+import { execFileSync, spawnSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const [hexproof, corpus, work] = process.argv.slice(2, 5);
+const shotAt = process.argv.indexOf('--screenshot');
+const screenshot = shotAt > 0 ? process.argv[shotAt + 1] : null;
+if (!hexproof || !corpus || !work) {
+  console.error('usage: browser_test.mjs HEXPROOF CORPUS_DIR WORK_DIR [--screenshot FILE.png]');
+  process.exit(2);
+}
+rmSync(work, { recursive: true, force: true });
+mkdirSync(work, { recursive: true });
+
+let failures = 0;
+function check(ok, what) {
+  if (!ok) {
+    failures += 1;
+    console.error(`FAIL: ${what}`);
+  } else console.log(`ok: ${what}`);
+}
+const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+
+function run(args, okCodes = [0]) {
+  const r = spawnSync(hexproof, args, { encoding: 'utf8' });
+  if (!okCodes.includes(r.status)) throw new Error(`hexproof ${args.join(' ')}: exit ${r.status}\n${r.stderr}`);
+  return r;
+}
+
+// A 2 x 1 x 1 grid whose second hex lists its bottom and top faces swapped: inverted.
+function invalidMesh() {
+  const grid = join(work, 'grid.mesh');
+  run(['generate', 'grid', '2', '1', '1', '-o', grid]);
+  const lines = readFileSync(grid, 'utf8').split('\n');
+  const at = lines.findIndex((l) => l.trim() === 'Hexahedra');
+  const f = lines[at + 3].trim().split(/\s+/);
+  lines[at + 3] = [...f.slice(4, 8), ...f.slice(0, 4), f[8]].join(' ');
+  const out = join(work, 'inverted.mesh');
+  writeFileSync(out, lines.join('\n'));
+  return out;
+}
+
+function prepare(name, mesh) {
+  const json = join(work, `${name}.json`);
+  const html = join(work, `${name}.explorer.html`);
+  run(['analyze', mesh, '--json', json], [0, 1]);
+  const printed = run(['explore', mesh, '-o', html], [0, 1]).stdout.trim();
+  check(printed === html, `${name}: explore prints the page path`);
+  return { report: JSON.parse(readFileSync(json, 'utf8')), html };
+}
+
+// Pixels of the 3D canvas: how many distinct colours, and a hash to tell two frames apart.
+const canvasStats = () => {
+  const c = document.querySelector('#view3d canvas');
+  const t = document.createElement('canvas');
+  t.width = c.width;
+  t.height = c.height;
+  const g = t.getContext('2d');
+  g.drawImage(c, 0, 0);
+  const d = g.getImageData(0, 0, t.width, t.height).data;
+  const colours = new Set();
+  let hash = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    const v = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
+    colours.add(v);
+    hash = (hash * 31 + v) | 0;
+  }
+  return { colours: colours.size, hash };
+};
+
+async function openPage(context, html) {
+  const page = await context.newPage();
+  const errors = [];
+  const requests = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const url = pathToFileURL(html).href;
+  page.on('request', (r) => { if (r.url() !== url) requests.push(r.url()); });
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  return { page, errors, requests };
+}
+
+const state = (page) => page.evaluate(() => window.hexproofExplorer.state());
+
+async function testAnalysed(context, name, { report, html }, extra = async () => {}) {
+  const { page, errors, requests } = await openPage(context, html);
+  const n = report.sheets.count;
+  let s = await state(page);
+  check(s.analysed && s.sheets === n, `${name}: state has the report's ${n} sheets`);
+  check(same(s.mainSheets, report.main_sheets.ids), `${name}: main sheets ${report.main_sheets.ids}`);
+  check(await page.locator('.sheet-item').count() === n, `${name}: sheet list has ${n} entries`);
+  check(await page.locator('svg.matrix .entry.diagonal').count() === n, `${name}: matrix has ${n} diagonal squares`);
+  const diag = await page.$$eval('svg.matrix .entry.diagonal', (es) => es.map((e) => [Number(e.dataset.i), Number(e.dataset.value)]));
+  check(diag.every(([i, v]) => v === report.matrix.diagonal[i]), `${name}: diagonal squares carry the report's c_i`);
+  const entries = await page.locator('svg.matrix circle.entry').count();
+  check(entries === 2 * report.relations.count, `${name}: matrix has 2 x ${report.relations.count} relation disks`);
+  check(same(s.visibleSheets, [...Array(n).keys()]) && same(s.drawnSheets, s.visibleSheets), `${name}: all sheets drawn at first`);
+  const summary = await page.locator('#summary pre').textContent();
+  check(summary.includes(`base-complex sheets: ${n}, main sheets: ${report.main_sheets.count}`), `${name}: summary lines`);
+
+  const before = await page.evaluate(canvasStats);
+  check(before.colours >= 50, `${name}: 3D canvas not blank (${before.colours} colours)`);
+
+  // Click a matrix entry: exactly those two sheets, and the panel shows the relation's values.
+  const rel = report.relations.list.find((r) => r.kind === 'intersecting') || report.relations.list[0];
+  if (rel) {
+    await page.locator(`svg.matrix .entry[data-i="${rel.a}"][data-j="${rel.b}"]`).click();
+    s = await state(page);
+    check(s.selected.kind === 'matrix' && same(s.visibleSheets, [rel.a, rel.b]) && same(s.drawnSheets, [rel.a, rel.b]),
+      `${name}: entry (${rel.a}, ${rel.b}) shows exactly sheets ${rel.a} and ${rel.b}`);
+    const values = await page.$$eval('#info .num', (es) => es.map((e) => Number(e.dataset.value)));
+    const kind = await page.locator('#info .kind').textContent();
+    check(kind === rel.kind && values.includes(rel.I) && values.includes(rel.p) && values.includes(rel.m)
+      && values.includes(rel.shared_components), `${name}: panel shows kind ${rel.kind}, I ${rel.I}, p ${rel.p}, m ${rel.m}`);
+    const after = await page.evaluate(canvasStats);
+    check(after.hash !== before.hash, `${name}: canvas changes when sheets are selected`);
+  }
+  // Click a sheet in the list: that sheet alone, its panel with the report's values.
+  const pick = report.main_sheets.ids[0] ?? 0;
+  await page.locator(`.sheet-item[data-sheet="${pick}"]`).click();
+  s = await state(page);
+  check(s.selected.kind === 'sheet' && same(s.drawnSheets, [pick]), `${name}: sheet ${pick} alone after a list click`);
+  const sheetValues = await page.$$eval('#info .num', (es) => es.map((e) => Number(e.dataset.value)));
+  const sheet = report.sheets.list[pick];
+  check(sheetValues.includes(sheet.components.length) && sheetValues.includes(report.matrix.diagonal[pick]),
+    `${name}: sheet panel shows its ${sheet.components.length} components and c_i`);
+  check(await page.locator('#info').textContent().then((t) => t.includes('main sheetyes')), `${name}: panel says main`);
+
+  // Main-sheet toggle, then the step-through to full coverage.
+  await page.locator('#main-only').check();
+  s = await state(page);
+  check(same(s.drawnSheets, report.main_sheets.ids) && s.matrixMode === 'main', `${name}: main toggle shows the main sheets`);
+  check(await page.locator('svg.matrix .entry.diagonal').count() === report.main_sheets.count, `${name}: main matrix`);
+  for (let k = 0; k < report.main_sheets.count; ++k) await page.locator('#main-next').click();
+  s = await state(page);
+  const covered = await page.locator('#main-covered').getAttribute('data-covered');
+  check(s.mainStep === report.main_sheets.count && s.coveredComponents === report.base_complex.components
+    && Number(covered) === report.base_complex.components,
+  `${name}: step-through covers all ${report.base_complex.components} components`);
+  await extra(page);
+  await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+  check(errors.length === 0, `${name}: no console error ${errors.join(' | ')}`);
+  check(requests.length === 0, `${name}: no network request ${requests.join(' ')}`);
+  await page.close();
+}
+
+async function testInvalid(context, name, { report, html }) {
+  const { page, errors, requests } = await openPage(context, html);
+  const failed = await page.$$eval('#checks li.failed', (es) => es.map((e) => e.dataset.check));
+  check(report.failed_checks.length > 0 && same(failed, report.failed_checks), `${name}: failed checks listed (${failed})`);
+  check((await page.locator('#verdict').textContent()) === 'INVALID', `${name}: verdict INVALID`);
+  const stats = await page.evaluate(canvasStats);
+  check(stats.colours >= 20, `${name}: 3D canvas not blank (${stats.colours} colours)`);
+  check(errors.length === 0, `${name}: no console error ${errors.join(' | ')}`);
+  check(requests.length === 0, `${name}: no network request ${requests.join(' ')}`);
+  await page.close();
+}
+
+const rocket = prepare('rocket', join(corpus, '2023_Zoccheddu_HexBox/Rocket.mesh'));
+const sweepMesh = join(work, 'sweep.mesh');
+run(['generate', 'sweep', '--quarter-turns', '1', '-o', sweepMesh]);
+const sweep = prepare('sweep', sweepMesh);
+check(sweep.report.dual_surfaces.self_intersecting > 0 || sweep.report.dual.self_intersecting_sheets > 0,
+  'sweep: the generated mesh has a self-intersecting sheet');
+const invalid = prepare('invalid', invalidMesh());
+
+const profile = mkdtempSync(join(work, 'chromium-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: process.env.HEXPROOF_CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  viewport: { width: 1400, height: 820 },
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+});
+try {
+  await testAnalysed(context, 'rocket', rocket, async (page) => {
+    if (!screenshot) return;
+    await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+    await page.evaluate(() => window.hexproofExplorer.setMainOnly(false));
+    const rel = rocket.report.relations.list.find((r) => r.kind === 'intersecting');
+    await page.locator(`svg.matrix .entry[data-i="${rel.a}"][data-j="${rel.b}"]`).click();
+    await page.screenshot({ path: screenshot });
+  });
+  await testAnalysed(context, 'sweep', sweep);
+  if (invalid.report.analysis.done) await testAnalysed(context, 'invalid', invalid);
+  await testInvalid(context, 'invalid', invalid);
+} finally {
+  await context.close();
+}
+console.log(failures ? `${failures} check(s) failed` : 'all browser checks passed');
+process.exit(failures ? 1 : 0);

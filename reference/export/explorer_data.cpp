@@ -1,0 +1,320 @@
+#include "reference/export/explorer_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string_view>
+#include <bit>
+
+#include "reference/io/base64.h"
+#include "reference/report/constraints_report.h"
+#include "reference/report/sheets_report.h"
+#include "reference/report/structure_report.h"
+
+namespace hexproof {
+namespace {
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+static_assert(std::endian::native == std::endian::little, "the page reads the arrays as little-endian");
+
+// Typed arrays go into the blob as the raw little-endian bytes of their values, base64 coded.
+template <class T>
+nlohmann::json typed_array(const char* type, const std::vector<T>& values) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const std::string_view bytes(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  return {{"type", type}, {"count", values.size()}, {"data", io::base64_encode(bytes)}};
+}
+
+struct Arrays {
+  nlohmann::json out = nlohmann::json::object();
+  void f32(const char* name, const std::vector<float>& v) { out[name] = typed_array("f32", v); }
+  void u32(const char* name, const std::vector<std::uint32_t>& v) { out[name] = typed_array("u32", v); }
+  void u8(const char* name, const std::vector<std::uint8_t>& v) { out[name] = typed_array("u8", v); }
+};
+
+void push_point(std::vector<float>& out, const Point3& p) {
+  out.insert(out.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+}
+
+// The mesh vertices the page draws (boundary and structure), renumbered densely in id order so
+// the page never carries the whole vertex list.
+class VertexTable {
+ public:
+  explicit VertexTable(std::size_t vertex_count) : index_(vertex_count, kNone) {}
+  void mark(VertexId v) { index_[v.value] = 0; }
+  void number() {
+    std::uint32_t next = 0;
+    for (std::uint32_t& i : index_)
+      if (i != kNone) i = next++;
+    count_ = next;
+  }
+  std::uint32_t operator[](VertexId v) const { return index_[v.value]; }
+  std::vector<float> points(const HexMesh& mesh) const {
+    std::vector<float> out;
+    out.reserve(3 * std::size_t{count_});
+    for (std::uint32_t v = 0; v < index_.size(); ++v)
+      if (index_[v] != kNone) push_point(out, mesh.point(VertexId(v)));
+    return out;
+  }
+
+ private:
+  std::vector<std::uint32_t> index_;
+  std::uint32_t count_ = 0;
+};
+
+std::vector<FaceId> boundary_faces(const Topology& topo) {
+  std::vector<FaceId> out;
+  out.reserve(topo.boundary_face_count());
+  for (std::uint32_t f = 0; f < topo.face_count(); ++f)
+    if (topo.face_on_boundary(FaceId(f))) out.push_back(FaceId(f));
+  return out;
+}
+
+void mark_structure(const ExplorerInputs& in, VertexTable& table) {
+  const Topology& topo = *in.topo;
+  for (EdgeId e : in.sing->irregular_edges())
+    for (VertexId v : topo.edge_vertices(e)) table.mark(v);
+  for (VertexId v : in.sing->singular_vertices()) table.mark(v);
+  for (std::uint32_t l = 0; l < in.bc->link_count(); ++l)
+    for (EdgeId e : in.bc->link_edges(l))
+      for (VertexId v : topo.edge_vertices(e)) table.mark(v);
+  for (VertexId v : in.bc->corners()) table.mark(v);
+}
+
+// Boundary quads in face-id order, with their hex and (when analysed) their hex's component.
+void add_boundary(const ExplorerInputs& in, const std::vector<FaceId>& faces, const VertexTable& table, Arrays& a) {
+  std::vector<std::uint32_t> quads, hex, component;
+  quads.reserve(4 * faces.size());
+  for (FaceId f : faces) {
+    for (VertexId v : in.topo->face_vertices(f)) quads.push_back(table[v]);
+    const HexId h = in.topo->face_halffaces(f)[0].hex();
+    hex.push_back(h.value);
+    component.push_back(in.analysed() ? in.bc->component_of_hex(h) : kNone);
+  }
+  a.u32("boundary_quads", quads);
+  a.u32("boundary_face_hex", hex);
+  a.u32("boundary_face_component", component);
+}
+
+// Edges as vertex pairs grouped by their owner (CSR offsets over pairs).
+template <class EdgesOf>
+void add_edge_groups(const Topology& topo, const VertexTable& table, std::size_t groups, EdgesOf edges_of,
+                     const char* offsets_name, const char* pairs_name, Arrays& a) {
+  std::vector<std::uint32_t> offsets{0}, pairs;
+  for (std::uint32_t g = 0; g < groups; ++g) {
+    for (EdgeId e : edges_of(g))
+      for (VertexId v : topo.edge_vertices(e)) pairs.push_back(table[v]);
+    offsets.push_back(static_cast<std::uint32_t>(pairs.size() / 2));
+  }
+  a.u32(offsets_name, offsets);
+  a.u32(pairs_name, pairs);
+}
+
+void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
+  const SingularityGraph& sing = *in.sing;
+  const BaseComplex& bc = *in.bc;
+  add_edge_groups(
+      *in.topo, table, sing.curve_count(), [&](std::uint32_t c) { return sing.curve_edges(c); }, "curve_offsets",
+      "curve_edges", a);
+  std::vector<std::uint32_t> valence;
+  std::vector<std::uint8_t> on_boundary;
+  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+    valence.push_back(sing.curve(c).valence);
+    on_boundary.push_back(sing.curve(c).on_boundary ? 1 : 0);
+  }
+  a.u32("curve_valence", valence);
+  a.u8("curve_on_boundary", on_boundary);
+  std::vector<std::uint32_t> singular, corners;
+  for (VertexId v : sing.singular_vertices()) singular.push_back(table[v]);
+  for (VertexId v : bc.corners()) corners.push_back(table[v]);
+  a.u32("singular_vertices", singular);
+  add_edge_groups(
+      *in.topo, table, bc.link_count(), [&](std::uint32_t l) { return bc.link_edges(l); }, "link_offsets",
+      "link_edges", a);
+  a.u32("corners", corners);
+}
+
+// Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
+void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
+  std::vector<float> out;
+  for (std::uint32_t c = 0; c < in.bc->component_count(); ++c) {
+    double s[3] = {0, 0, 0};
+    const auto hexes = in.bc->component_hexes(c);
+    for (HexId h : hexes)
+      for (std::uint32_t v : in.mesh->hex(h)) {
+        const Point3 p = in.mesh->point(VertexId(v));
+        s[0] += p.x, s[1] += p.y, s[2] += p.z;
+      }
+    const double n = 8.0 * static_cast<double>(std::max<std::size_t>(hexes.size(), 1));
+    push_point(out, {s[0] / n, s[1] / n, s[2] / n});
+  }
+  a.f32("component_centroids", out);
+}
+
+// The dual surface of every base-complex sheet, concatenated in sheet order.
+void add_dual_surfaces(const ExplorerInputs& in, Arrays& a) {
+  std::vector<float> points;
+  std::vector<std::uint32_t> face_offsets{0}, face_points, face_sheet, face_component, sheet_faces{0};
+  for (const auto& analysis : *in.duals) {
+    const DualSurface& d = analysis->dual();
+    const auto base = static_cast<std::uint32_t>(points.size() / 3);
+    for (double x : d.surface.points()) points.push_back(static_cast<float>(x));
+    for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
+      for (std::uint32_t v : d.surface.face_vertices(f)) face_points.push_back(base + v);
+      face_offsets.push_back(static_cast<std::uint32_t>(face_points.size()));
+      face_sheet.push_back(d.sheet);
+      face_component.push_back(d.face_component[f]);
+    }
+    sheet_faces.push_back(static_cast<std::uint32_t>(face_sheet.size()));
+  }
+  a.f32("dual_points", points);
+  a.u32("dual_face_offsets", face_offsets);
+  a.u32("dual_face_points", face_points);
+  a.u32("dual_face_sheet", face_sheet);
+  a.u32("dual_face_component", face_component);
+  a.u32("sheet_dual_faces", sheet_faces);
+}
+
+// Chord skeletons of every dual surface: polylines with their sheet, chord and main flag.
+void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
+  std::vector<float> points;
+  std::vector<std::uint32_t> offsets{0}, line_points, line_sheet, line_chord;
+  std::vector<std::uint8_t> line_main;
+  for (const auto& analysis : *in.duals) {
+    const ChordSkeletons& k = analysis->skeletons();
+    const auto& main = analysis->chords().main().main;
+    const auto base = static_cast<std::uint32_t>(points.size() / 3);
+    for (double x : k.points) points.push_back(static_cast<float>(x));
+    for (std::uint32_t line = 0; line < k.line_chord.size(); ++line) {
+      for (std::uint32_t p : k.lines[line]) line_points.push_back(base + p);
+      if (k.line_closed[line] != 0 && !k.lines[line].empty()) line_points.push_back(base + k.lines[line][0]);
+      offsets.push_back(static_cast<std::uint32_t>(line_points.size()));
+      line_sheet.push_back(analysis->dual().sheet);
+      line_chord.push_back(k.line_chord[line]);
+      line_main.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]) ? 1 : 0);
+    }
+  }
+  a.f32("chord_points", points);
+  a.u32("chord_line_offsets", offsets);
+  a.u32("chord_line_points", line_points);
+  a.u32("chord_line_sheet", line_sheet);
+  a.u32("chord_line_chord", line_chord);
+  a.u8("chord_line_main", line_main);
+}
+
+// Where each listed offending element of a failed or warning check is: its centroid.
+void add_check_elements(const ExplorerInputs& in, Arrays& a) {
+  std::vector<float> points;
+  std::vector<std::uint32_t> check_of_point;
+  const auto& checks = in.validation_json.at("checks");
+  const Topology& topo = *in.topo;
+  for (std::uint32_t c = 0; c < checks.size(); ++c) {
+    const std::string element = checks[c].at("element").get<std::string>();
+    for (const auto& id_json : checks[c].at("examples")) {
+      const auto id = id_json.get<std::uint64_t>();
+      std::vector<VertexId> vs;
+      if (element == "hex" && id < topo.hex_count()) {
+        for (std::uint32_t v : topo.hex_vertices(HexId(static_cast<std::uint32_t>(id)))) vs.push_back(VertexId(v));
+      } else if (element == "face" && id < topo.face_count()) {
+        for (VertexId v : topo.face_vertices(FaceId(static_cast<std::uint32_t>(id)))) vs.push_back(v);
+      } else if (element == "edge" && id < topo.edge_count()) {
+        for (VertexId v : topo.edge_vertices(EdgeId(static_cast<std::uint32_t>(id)))) vs.push_back(v);
+      } else if (element == "vertex" && id < in.mesh->vertex_count()) {
+        vs.push_back(VertexId(static_cast<std::uint32_t>(id)));
+      }
+      double s[3] = {0, 0, 0};
+      for (VertexId v : vs) {
+        const Point3 p = in.mesh->point(v);
+        s[0] += p.x, s[1] += p.y, s[2] += p.z;
+      }
+      const double n = static_cast<double>(vs.size());
+      if (vs.empty() || !std::isfinite(s[0] + s[1] + s[2])) continue;  // nothing to point at
+      push_point(points, {s[0] / n, s[1] / n, s[2] / n});
+      check_of_point.push_back(c);
+    }
+  }
+  a.f32("check_points", points);
+  a.u32("check_point_check", check_of_point);
+}
+
+// The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
+nlohmann::json report_sections(const ExplorerInputs& in) {
+  nlohmann::json doc = in.validation_json;
+  if (!in.analysed()) {
+    doc["analysis"] = {{"done", false}, {"reason", in.reason}};
+    return doc;
+  }
+  doc["analysis"] = {{"done", true}};
+  doc["singularities"] = singularities_json(*in.topo, *in.sing, false);
+  doc["base_complex"] = base_complex_json(*in.topo, *in.bc, false);
+  doc["dual"] = dual_json(*in.dual, false);
+  add_sheet_sections(doc, *in.sheets, true);
+  doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
+  doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, false);
+  return doc;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    out.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json explorer_data(const ExplorerInputs& in) {
+  if (in.mesh == nullptr || in.topo == nullptr) throw std::invalid_argument("explorer_data: mesh and topology needed");
+  const std::vector<FaceId> faces = boundary_faces(*in.topo);
+  VertexTable table(in.mesh->vertex_count());
+  for (FaceId f : faces)
+    for (VertexId v : in.topo->face_vertices(f)) table.mark(v);
+  if (in.analysed()) mark_structure(in, table);
+  table.number();
+  Arrays a;
+  a.f32("points", table.points(*in.mesh));
+  add_boundary(in, faces, table, a);
+  add_check_elements(in, a);
+  if (in.analysed()) {
+    add_structure(in, table, a);
+    add_component_centroids(in, a);
+    add_dual_surfaces(in, a);
+    add_chord_skeletons(in, a);
+  }
+  return {{"format", "hexproof-explorer-1"}, {"title", in.title},      {"summary", lines_of(in.summary)},
+          {"analysed", in.analysed()},       {"reason", in.reason},    {"report", report_sections(in)},
+          {"arrays", std::move(a.out)}};
+}
+
+std::vector<double> explorer_array(const nlohmann::json& data, const std::string& name) {
+  const auto& entry = data.at("arrays").at(name);
+  const std::string type = entry.at("type").get<std::string>();
+  const auto count = entry.at("count").get<std::size_t>();
+  const std::size_t width = type == "u8" ? 1 : 4;
+  std::string bytes;
+  io::Base64Reader reader(entry.at("data").get_ref<const std::string&>());
+  if (!reader.read(count * width, bytes)) throw std::runtime_error("explorer array " + name + ": bad base64");
+  std::vector<double> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const char* p = bytes.data() + i * width;
+    if (type == "u8") {
+      out[i] = static_cast<unsigned char>(*p);
+    } else if (type == "u32") {
+      std::uint32_t u;
+      std::memcpy(&u, p, 4);
+      out[i] = u;
+    } else {
+      float f;
+      std::memcpy(&f, p, 4);
+      out[i] = f;
+    }
+  }
+  return out;
+}
+
+}  // namespace hexproof
