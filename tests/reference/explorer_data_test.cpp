@@ -1,0 +1,163 @@
+#include "reference/export/explorer_data.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "generators/grid.h"
+#include "reference/dual_surface/dual_surface_analysis.h"
+#include "reference/export/explorer_page.h"
+#include "reference/io/mesh_io.h"
+#include "support/analysis.h"
+#include "support/test_meshes.h"
+
+namespace hexproof {
+namespace {
+
+// Every stage of analyze on one mesh, as the explore command wires them.
+struct Stages {
+  testing::Analysis a;
+  FineDual dual;
+  std::unique_ptr<SheetDecomposition> sheets;
+  DualSurfaceAnalyses duals;
+  ConstraintReport constraints;
+};
+
+std::unique_ptr<Stages> stages(HexMesh m) {
+  auto s = std::make_unique<Stages>(Stages{testing::analyse(std::move(m)), {}, nullptr, {}, {}});
+  s->dual = FineDual::build(s->a.topo);
+  s->sheets = std::make_unique<SheetDecomposition>(s->a.bc, MetricProfile::kPaper);
+  s->duals = analyse_dual_surfaces(s->a.mesh, s->a.topo, s->a.bc, *s->sheets);
+  s->constraints = measure_constraints(s->a.mesh, s->a.topo, s->dual);
+  return s;
+}
+
+// A validation report with one failed check naming the given hexes.
+nlohmann::json validation_with_hexes(const std::vector<std::uint64_t>& hexes) {
+  return {{"valid", hexes.empty()},
+          {"checks",
+           {{{"name", "inverted_hex"}, {"element", "hex"}, {"count", hexes.size()}, {"examples", hexes},
+             {"passed", hexes.empty()}, {"severity", "error"}}}}};
+}
+
+ExplorerInputs inputs(const Stages& s, nlohmann::json validation) {
+  return {.title = "t.mesh", .summary = "line one\nline two\n", .reason = "", .validation_json = std::move(validation),
+          .mesh = &s.a.mesh, .topo = &s.a.topo, .sing = &s.a.sing, .bc = &s.a.bc, .dual = &s.dual,
+          .sheets = s.sheets.get(), .duals = &s.duals, .constraints = &s.constraints};
+}
+
+std::vector<std::uint32_t> ints(const nlohmann::json& d, const std::string& name) {
+  const std::vector<double> v = explorer_array(d, name);
+  return {v.begin(), v.end()};
+}
+
+TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
+  const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const Topology& topo = s->a.topo;
+  const std::vector<double> points = explorer_array(d, "points");
+  const auto quads = ints(d, "boundary_quads"), hex = ints(d, "boundary_face_hex"),
+             comp = ints(d, "boundary_face_component");
+  ASSERT_EQ(quads.size(), 4 * topo.boundary_face_count());
+  std::size_t q = 0;
+  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
+    if (!topo.face_on_boundary(FaceId(f))) continue;
+    const auto vs = topo.face_vertices(FaceId(f));
+    for (int k = 0; k < 4; ++k) {
+      const Point3 p = s->a.mesh.point(vs[k]);
+      const std::uint32_t v = quads[4 * q + k];
+      EXPECT_EQ(points[3 * v], static_cast<float>(p.x));
+      EXPECT_EQ(points[3 * v + 2], static_cast<float>(p.z));
+    }
+    const HexId h = topo.face_halffaces(FaceId(f))[0].hex();
+    EXPECT_EQ(hex[q], h.value);
+    EXPECT_EQ(comp[q], s->a.bc.component_of_hex(h));
+    ++q;
+  }
+}
+
+TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
+  const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const nlohmann::json& r = d.at("report");
+  const auto curve_offsets = ints(d, "curve_offsets"), valence = ints(d, "curve_valence");
+  ASSERT_EQ(curve_offsets.size(), r.at("singularities").at("curve_count").get<std::size_t>() + 1);
+  EXPECT_EQ(curve_offsets.back(), r.at("singularities").at("edges").get<std::uint32_t>());
+  EXPECT_EQ(explorer_array(d, "curve_edges").size(), 2 * s->a.sing.irregular_edges().size());
+  for (std::uint32_t c = 0; c < s->a.sing.curve_count(); ++c) EXPECT_EQ(valence[c], s->a.sing.curve(c).valence);
+  EXPECT_EQ(explorer_array(d, "singular_vertices").size(), r.at("singularities").at("vertices").get<std::size_t>());
+  const auto link_offsets = ints(d, "link_offsets");
+  ASSERT_EQ(link_offsets.size(), r.at("base_complex").at("links").get<std::size_t>() + 1);
+  EXPECT_EQ(link_offsets.back(), r.at("base_complex").at("complex_edges").get<std::uint32_t>());
+  EXPECT_EQ(explorer_array(d, "corners").size(), r.at("base_complex").at("corners").get<std::size_t>());
+  EXPECT_EQ(explorer_array(d, "component_centroids").size(),
+            3 * r.at("base_complex").at("components").get<std::size_t>());
+  EXPECT_EQ(d.at("summary"), nlohmann::json({"line one", "line two"}));
+}
+
+TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
+  const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const nlohmann::json& list = d.at("report").at("dual_surfaces").at("list");
+  const auto sheet_faces = ints(d, "sheet_dual_faces"), face_sheet = ints(d, "dual_face_sheet"),
+             face_comp = ints(d, "dual_face_component");
+  ASSERT_EQ(sheet_faces.size(), d.at("report").at("sheets").at("count").get<std::size_t>() + 1);
+  for (std::uint32_t sh = 0; sh + 1 < sheet_faces.size(); ++sh) {
+    EXPECT_EQ(sheet_faces[sh + 1] - sheet_faces[sh], list[sh].at("faces").get<std::uint32_t>());
+    const auto& comps = s->sheets->sheet_components()[sh];
+    for (std::uint32_t f = sheet_faces[sh]; f < sheet_faces[sh + 1]; ++f) {
+      EXPECT_EQ(face_sheet[f], sh);
+      EXPECT_TRUE(std::find(comps.begin(), comps.end(), face_comp[f]) != comps.end());
+    }
+  }
+  const auto line_sheet = ints(d, "chord_line_sheet"), line_chord = ints(d, "chord_line_chord"),
+             line_main = ints(d, "chord_line_main");
+  ASSERT_FALSE(line_sheet.empty());
+  for (std::size_t l = 0; l < line_sheet.size(); ++l) {
+    const auto& chords = list[line_sheet[l]].at("chords");
+    EXPECT_LT(line_chord[l], chords.at("count").get<std::uint32_t>());
+    const auto main = chords.at("main_chords").get<std::vector<std::uint32_t>>();
+    EXPECT_EQ(line_main[l] == 1, std::find(main.begin(), main.end(), line_chord[l]) != main.end());
+  }
+}
+
+TEST(ExplorerData, CheckElementsPointAtTheirHexes) {
+  const auto s = stages(make_grid(3, 2, 1));
+  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({1, 4})));
+  const std::vector<double> at = explorer_array(d, "check_points");
+  ASSERT_EQ(ints(d, "check_point_check"), (std::vector<std::uint32_t>{0, 0}));
+  // Grid hex 1 is the unit cube [1,2] x [0,1] x [0,1]: centroid (1.5, 0.5, 0.5).
+  EXPECT_EQ(at[0], 1.5f);
+  EXPECT_EQ(at[1], 0.5f);
+  EXPECT_EQ(at[2], 0.5f);
+}
+
+TEST(ExplorerData, UnanalysedMeshCarriesBoundaryAndValidationOnly) {
+  const auto s = stages(make_grid(2, 2, 2));
+  ExplorerInputs in{.title = "t", .summary = "", .reason = "not manifold", .validation_json = validation_with_hexes({0}),
+                    .mesh = &s->a.mesh, .topo = &s->a.topo};
+  const nlohmann::json d = explorer_data(in);
+  EXPECT_FALSE(d.at("analysed").get<bool>());
+  EXPECT_EQ(d.at("report").at("analysis").at("reason"), "not manifold");
+  EXPECT_EQ(explorer_array(d, "boundary_quads").size(), 4 * s->a.topo.boundary_face_count());
+  EXPECT_FALSE(d.at("arrays").contains("link_offsets"));
+  EXPECT_EQ(explorer_array(d, "check_points").size(), 3u);
+}
+
+TEST(ExplorerData, SameInputsSameBytes) {
+  const auto s = stages(make_grid(2, 3, 2));
+  EXPECT_EQ(explorer_data(inputs(*s, validation_with_hexes({}))).dump(),
+            explorer_data(inputs(*s, validation_with_hexes({}))).dump());
+}
+
+TEST(ExplorerPage, DataCannotCloseTheScriptElement) {
+  const std::string page =
+      explorer_page("<script>__HEXPROOF_EXPLORER_DATA__</script>", nlohmann::json{{"title", "a</script>b"}});
+  EXPECT_EQ(page, "<script>{\"title\":\"a<\\/script>b\"}</script>");
+  EXPECT_EQ(nlohmann::json::parse(page.substr(8, page.size() - 17)).at("title"), "a</script>b");
+  EXPECT_THROW(explorer_page("<html>", {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hexproof
