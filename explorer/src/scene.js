@@ -37,7 +37,8 @@ export function createScene(container, store) {
   const boundaryFaceComponent = A.boundary_face_component;
   const boundaryGeometry = new THREE.BufferGeometry();
   boundaryGeometry.setAttribute('position', new THREE.BufferAttribute(boundaryTris.pos.slice(), 3));
-  boundaryGeometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(boundaryTris.pos.length), 3));
+  // RGBA per vertex: highlighted components are drawn less transparent than the rest.
+  boundaryGeometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array((boundaryTris.pos.length / 3) * 4), 4));
   boundaryGeometry.computeVertexNormals();
   const boundary = new THREE.Mesh(boundaryGeometry, new THREE.MeshLambertMaterial({ vertexColors: true,
     transparent: true, depthWrite: false, side: THREE.DoubleSide, clippingPlanes: clipping }));
@@ -131,10 +132,13 @@ export function createScene(container, store) {
     const c = new THREE.Color();
     for (let q = 0; q < boundaryFaceComponent.length; ++q) {
       const comp = boundaryFaceComponent[q];
-      if (lit.has(comp)) c.copy(HIGHLIGHT);
-      else if (state.layers.components && comp !== 0xffffffff) c.copy(idColor(comp)).lerp(BOUNDARY, 0.35);
+      let alpha = state.boundaryOpacity;
+      if (lit.has(comp)) {
+        c.copy(HIGHLIGHT);
+        alpha = Math.max(alpha, 0.6);
+      } else if (state.layers.components && comp !== 0xffffffff) c.copy(idColor(comp)).lerp(BOUNDARY, 0.35);
       else c.copy(BOUNDARY);
-      for (let k = 0; k < 6; ++k) colors.setXYZ(6 * q + k, c.r, c.g, c.b);
+      for (let k = 0; k < 6; ++k) colors.setXYZW(6 * q + k, c.r, c.g, c.b, alpha);
     }
     colors.needsUpdate = true;
   }
@@ -187,7 +191,6 @@ export function createScene(container, store) {
     const L = state.layers;
     const shown = new Set(L.sheets ? visibleSheets(state, model) : []);
     boundary.visible = L.boundary;
-    boundary.material.opacity = state.boundaryOpacity;
     wire.visible = L.wire;
     const structure = state.explode === 0;  // lines stay where they are: hidden while exploded
     for (const k of ['curves', 'links', 'singular', 'corners']) if (groups[k]) groups[k].visible = L[k] && structure;
