@@ -15,4 +15,4 @@ target_link_libraries(hexproof_io PUBLIC hexproof_reference PRIVATE hexproof_war
 file(GLOB HEXPROOF_REPORT_SOURCES CONFIGURE_DEPENDS report/*.cpp export/*.cpp)
 add_library(hexproof_report ${HEXPROOF_REPORT_SOURCES})
 target_link_libraries(hexproof_report PUBLIC hexproof_reference hexproof_io nlohmann_json::nlohmann_json
-  PRIVATE hexproof_warnings)
+  PRIVATE hexproof_warnings ZLIB::ZLIB)

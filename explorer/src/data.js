@@ -1,20 +1,29 @@
 // The page's data: the JSON blob hexproof wrote into the page, its typed arrays decoded, and
 // the lookups the views share (sheet list, relations by pair, main sheets).
 
-function decodeArray({ type, count, data }) {
-  const text = atob(data);
-  const bytes = new Uint8Array(text.length);
-  for (let i = 0; i < text.length; ++i) bytes[i] = text.charCodeAt(i);
-  if (type === 'u8') return bytes;
-  if (type === 'u32') return new Uint32Array(bytes.buffer, 0, count);
-  if (type === 'f32') return new Float32Array(bytes.buffer, 0, count);
-  throw new Error(`unknown array type ${type}`);
+// The payload is base64 of gzip(meta length u32, meta JSON, padding to 4, the arrays' bytes).
+async function unpack(text) {
+  const raw = atob(text.trim());
+  const packed = new Uint8Array(raw.length);
+  for (let i = 0; i < raw.length; ++i) packed[i] = raw.charCodeAt(i);
+  const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream('gzip'));
+  const buffer = await new Response(stream).arrayBuffer();
+  const n = new DataView(buffer).getUint32(0, true);
+  const meta = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, n)));
+  const base = Math.ceil((4 + n) / 4) * 4;
+  const arrays = {};
+  for (const [name, { type, count, offset }] of Object.entries(meta.arrays)) {
+    const at = base + offset;
+    if (type === 'u8') arrays[name] = new Uint8Array(buffer, at, count);
+    else if (type === 'u32') arrays[name] = new Uint32Array(buffer, at, count);
+    else if (type === 'f32') arrays[name] = new Float32Array(buffer, at, count);
+    else throw new Error(`unknown array type ${type}`);
+  }
+  return { blob: meta, arrays };
 }
 
-export function loadData(doc = document) {
-  const blob = JSON.parse(doc.getElementById('hexproof-data').textContent);
-  const arrays = {};
-  for (const [name, a] of Object.entries(blob.arrays)) arrays[name] = decodeArray(a);
+export async function loadData(doc = document) {
+  const { blob, arrays } = await unpack(doc.getElementById('hexproof-data').textContent);
   const report = blob.report;
   const sheets = report.sheets ? report.sheets.list : [];
   const relations = report.relations && report.relations.list ? report.relations.list : [];

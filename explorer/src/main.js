@@ -21,8 +21,8 @@ function header(model) {
     ? `, ${r.sheets.count} sheets, ${r.main_sheets.count} main` : ` (not analysed: ${model.reason})`);
 }
 
-function main() {
-  const model = loadData();
+async function main() {
+  const model = await loadData();
   const store = createState(model);
   store.actions = makeActions(store);
   header(model);
@@ -71,4 +71,7 @@ function main() {
   document.body.dataset.ready = 'true';
 }
 
-main();
+main().catch((e) => {
+  console.error(e);
+  document.body.prepend(h('p', { class: 'fatal' }, `The explorer could not start: ${e.message}`));
+});

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
+
+#include <zlib.h>
 #include <bit>
 
 #include "reference/io/base64.h"
@@ -18,19 +20,21 @@ namespace {
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 static_assert(std::endian::native == std::endian::little, "the page reads the arrays as little-endian");
 
-// Typed arrays go into the blob as the raw little-endian bytes of their values, base64 coded.
-template <class T>
-nlohmann::json typed_array(const char* type, const std::vector<T>& values) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  const std::string_view bytes(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-  return {{"type", type}, {"count", values.size()}, {"data", io::base64_encode(bytes)}};
-}
-
+// Typed arrays go into the blob as the raw little-endian bytes of their values, each at a
+// 4-aligned offset so the page can view them in place.
 struct Arrays {
-  nlohmann::json out = nlohmann::json::object();
-  void f32(const char* name, const std::vector<float>& v) { out[name] = typed_array("f32", v); }
-  void u32(const char* name, const std::vector<std::uint32_t>& v) { out[name] = typed_array("u32", v); }
-  void u8(const char* name, const std::vector<std::uint8_t>& v) { out[name] = typed_array("u8", v); }
+  nlohmann::json meta = nlohmann::json::object();
+  std::string bytes;
+  template <class T>
+  void add(const char* name, const char* type, const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
+    meta[name] = {{"type", type}, {"count", values.size()}, {"offset", bytes.size()}};
+    bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  }
+  void f32(const char* name, const std::vector<float>& v) { add(name, "f32", v); }
+  void u32(const char* name, const std::vector<std::uint32_t>& v) { add(name, "u32", v); }
+  void u8(const char* name, const std::vector<std::uint8_t>& v) { add(name, "u8", v); }
 };
 
 void push_point(std::vector<float>& out, const Point3& p) {
@@ -155,7 +159,7 @@ void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
 // The dual surface of every base-complex sheet, concatenated in sheet order.
 void add_dual_surfaces(const ExplorerInputs& in, Arrays& a) {
   std::vector<float> points;
-  std::vector<std::uint32_t> face_offsets{0}, face_points, face_sheet, face_component, sheet_faces{0};
+  std::vector<std::uint32_t> face_offsets{0}, face_points, face_component, sheet_faces{0};
   for (const auto& analysis : *in.duals) {
     const DualSurface& d = analysis->dual();
     const auto base = static_cast<std::uint32_t>(points.size() / 3);
@@ -163,15 +167,13 @@ void add_dual_surfaces(const ExplorerInputs& in, Arrays& a) {
     for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
       for (std::uint32_t v : d.surface.face_vertices(f)) face_points.push_back(base + v);
       face_offsets.push_back(static_cast<std::uint32_t>(face_points.size()));
-      face_sheet.push_back(d.sheet);
       face_component.push_back(d.face_component[f]);
     }
-    sheet_faces.push_back(static_cast<std::uint32_t>(face_sheet.size()));
+    sheet_faces.push_back(static_cast<std::uint32_t>(face_component.size()));
   }
   a.f32("dual_points", points);
   a.u32("dual_face_offsets", face_offsets);
   a.u32("dual_face_points", face_points);
-  a.u32("dual_face_sheet", face_sheet);
   a.u32("dual_face_component", face_component);
   a.u32("sheet_dual_faces", sheet_faces);
 }
@@ -250,9 +252,33 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
   doc["base_complex"] = base_complex_json(*in.topo, *in.bc, false);
   doc["dual"] = dual_json(*in.dual, false);
   add_sheet_sections(doc, *in.sheets, true);
+  // The page needs each sheet's components and side patches, not its links and visits (the
+  // largest lists on fine base complexes).
+  for (auto& sheet : doc["sheets"]["list"]) {
+    sheet.erase("links");
+    sheet.erase("visits");
+  }
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
   doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, false);
   return doc;
+}
+
+// gzip at zlib's fastest level: on fine base complexes the payload is tens of megabytes, and
+// the default level takes three times longer for a few percent. No name, mtime 0: deterministic.
+std::string gzip_fast(const std::string& data) {
+  z_stream z{};
+  if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw std::runtime_error("explorer payload: deflateInit2 failed");
+  std::string out(deflateBound(&z, static_cast<uLong>(data.size())), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  z.avail_in = static_cast<uInt>(data.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int rc = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (rc != Z_STREAM_END) throw std::runtime_error("explorer payload: deflate failed");
+  return out;
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -268,7 +294,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 }  // namespace
 
-nlohmann::json explorer_data(const ExplorerInputs& in) {
+ExplorerData explorer_data(const ExplorerInputs& in) {
   if (in.mesh == nullptr || in.topo == nullptr) throw std::invalid_argument("explorer_data: mesh and topology needed");
   const std::vector<FaceId> faces = boundary_faces(*in.topo);
   VertexTable table(in.mesh->vertex_count());
@@ -286,22 +312,34 @@ nlohmann::json explorer_data(const ExplorerInputs& in) {
     add_dual_surfaces(in, a);
     add_chord_skeletons(in, a);
   }
-  return {{"format", "hexproof-explorer-1"}, {"title", in.title},      {"summary", lines_of(in.summary)},
-          {"analysed", in.analysed()},       {"reason", in.reason},    {"report", report_sections(in)},
-          {"arrays", std::move(a.out)}};
+  nlohmann::json meta = {{"format", "hexproof-explorer-2"}, {"title", in.title},  {"summary", lines_of(in.summary)},
+                         {"analysed", in.analysed()},        {"reason", in.reason}, {"report", report_sections(in)},
+                         {"arrays", std::move(a.meta)}};
+  return {std::move(meta), std::move(a.bytes)};
 }
 
-std::vector<double> explorer_array(const nlohmann::json& data, const std::string& name) {
-  const auto& entry = data.at("arrays").at(name);
+std::string explorer_payload(const ExplorerData& data) {
+  const std::string meta = data.meta.dump();
+  const auto n = static_cast<std::uint32_t>(meta.size());
+  std::string packed(4, '\0');
+  std::memcpy(packed.data(), &n, 4);
+  packed += meta;
+  packed.resize((packed.size() + 3) / 4 * 4, '\0');
+  packed += data.bytes;
+  if (packed.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
+  return io::base64_encode(gzip_fast(packed));
+}
+
+std::vector<double> explorer_array(const ExplorerData& data, const std::string& name) {
+  const auto& entry = data.meta.at("arrays").at(name);
   const std::string type = entry.at("type").get<std::string>();
   const auto count = entry.at("count").get<std::size_t>();
+  const auto offset = entry.at("offset").get<std::size_t>();
   const std::size_t width = type == "u8" ? 1 : 4;
-  std::string bytes;
-  io::Base64Reader reader(entry.at("data").get_ref<const std::string&>());
-  if (!reader.read(count * width, bytes)) throw std::runtime_error("explorer array " + name + ": bad base64");
+  if (offset + count * width > data.bytes.size()) throw std::out_of_range("explorer array " + name + " past the end");
   std::vector<double> out(count);
   for (std::size_t i = 0; i < count; ++i) {
-    const char* p = bytes.data() + i * width;
+    const char* p = data.bytes.data() + offset + i * width;
     if (type == "u8") {
       out[i] = static_cast<unsigned char>(*p);
     } else if (type == "u32") {

@@ -40,13 +40,22 @@ struct ExplorerInputs {
   bool analysed() const { return bc != nullptr; }
 };
 
-// {"format": "hexproof-explorer-1", "title", "summary": [lines], "analysed", "reason",
-//  "report": {...JSON report sections...}, "arrays": {name: {"type": "f32"|"u32"|"u8",
-//  "count", "data": base64}}}. Deterministic: the same inputs give the same bytes.
-nlohmann::json explorer_data(const ExplorerInputs& in);
+// The blob: `meta` is {"format": "hexproof-explorer-2", "title", "summary": [lines],
+// "analysed", "reason", "report": {...JSON report sections...}, "arrays": {name: {"type":
+// "f32"|"u32"|"u8", "count", "offset"}}}; `bytes` holds the arrays' little-endian values, each
+// at its 4-aligned offset. Deterministic: the same inputs give the same bytes.
+struct ExplorerData {
+  nlohmann::json meta;
+  std::string bytes;
+};
+ExplorerData explorer_data(const ExplorerInputs& in);
 
-// One typed array of the blob decoded back (for tests and tools): the values as doubles (exact
-// for u32 and u8; f32 widened).
-std::vector<double> explorer_array(const nlohmann::json& data, const std::string& name);
+// What the page carries: base64 of gzip(meta length as u32 LE, meta JSON, zero padding to a
+// multiple of 4, bytes). Only base64 characters, so nothing in it can end the script element.
+std::string explorer_payload(const ExplorerData& data);
+
+// One typed array decoded back (for tests and tools): the values as doubles (exact for u32 and
+// u8; f32 widened). Throws std::out_of_range for an unknown name.
+std::vector<double> explorer_array(const ExplorerData& data, const std::string& name);
 
 }  // namespace hexproof

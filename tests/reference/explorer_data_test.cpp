@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 
 #include "generators/grid.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/export/explorer_page.h"
+#include "reference/io/base64.h"
+#include "reference/io/gzip.h"
 #include "reference/io/mesh_io.h"
 #include "support/analysis.h"
 #include "support/test_meshes.h"
@@ -47,14 +50,14 @@ ExplorerInputs inputs(const Stages& s, nlohmann::json validation) {
           .sheets = s.sheets.get(), .duals = &s.duals, .constraints = &s.constraints};
 }
 
-std::vector<std::uint32_t> ints(const nlohmann::json& d, const std::string& name) {
+std::vector<std::uint32_t> ints(const ExplorerData& d, const std::string& name) {
   const std::vector<double> v = explorer_array(d, name);
   return {v.begin(), v.end()};
 }
 
 TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
-  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
   const Topology& topo = s->a.topo;
   const std::vector<double> points = explorer_array(d, "points");
   const auto quads = ints(d, "boundary_quads"), hex = ints(d, "boundary_face_hex"),
@@ -79,8 +82,8 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
 
 TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
-  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({})));
-  const nlohmann::json& r = d.at("report");
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const nlohmann::json& r = d.meta.at("report");
   const auto curve_offsets = ints(d, "curve_offsets"), valence = ints(d, "curve_valence");
   ASSERT_EQ(curve_offsets.size(), r.at("singularities").at("curve_count").get<std::size_t>() + 1);
   EXPECT_EQ(curve_offsets.back(), r.at("singularities").at("edges").get<std::uint32_t>());
@@ -93,21 +96,19 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   EXPECT_EQ(explorer_array(d, "corners").size(), r.at("base_complex").at("corners").get<std::size_t>());
   EXPECT_EQ(explorer_array(d, "component_centroids").size(),
             3 * r.at("base_complex").at("components").get<std::size_t>());
-  EXPECT_EQ(d.at("summary"), nlohmann::json({"line one", "line two"}));
+  EXPECT_EQ(d.meta.at("summary"), nlohmann::json({"line one", "line two"}));
 }
 
 TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
-  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({})));
-  const nlohmann::json& list = d.at("report").at("dual_surfaces").at("list");
-  const auto sheet_faces = ints(d, "sheet_dual_faces"), face_sheet = ints(d, "dual_face_sheet"),
-             face_comp = ints(d, "dual_face_component");
-  ASSERT_EQ(sheet_faces.size(), d.at("report").at("sheets").at("count").get<std::size_t>() + 1);
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const nlohmann::json& list = d.meta.at("report").at("dual_surfaces").at("list");
+  const auto sheet_faces = ints(d, "sheet_dual_faces"), face_comp = ints(d, "dual_face_component");
+  ASSERT_EQ(sheet_faces.size(), d.meta.at("report").at("sheets").at("count").get<std::size_t>() + 1);
   for (std::uint32_t sh = 0; sh + 1 < sheet_faces.size(); ++sh) {
     EXPECT_EQ(sheet_faces[sh + 1] - sheet_faces[sh], list[sh].at("faces").get<std::uint32_t>());
     const auto& comps = s->sheets->sheet_components()[sh];
     for (std::uint32_t f = sheet_faces[sh]; f < sheet_faces[sh + 1]; ++f) {
-      EXPECT_EQ(face_sheet[f], sh);
       EXPECT_TRUE(std::find(comps.begin(), comps.end(), face_comp[f]) != comps.end());
     }
   }
@@ -124,7 +125,7 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
 
 TEST(ExplorerData, CheckElementsPointAtTheirHexes) {
   const auto s = stages(make_grid(3, 2, 1));
-  const nlohmann::json d = explorer_data(inputs(*s, validation_with_hexes({1, 4})));
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({1, 4})));
   const std::vector<double> at = explorer_array(d, "check_points");
   ASSERT_EQ(ints(d, "check_point_check"), (std::vector<std::uint32_t>{0, 0}));
   // Grid hex 1 is the unit cube [1,2] x [0,1] x [0,1]: centroid (1.5, 0.5, 0.5).
@@ -137,26 +138,42 @@ TEST(ExplorerData, UnanalysedMeshCarriesBoundaryAndValidationOnly) {
   const auto s = stages(make_grid(2, 2, 2));
   ExplorerInputs in{.title = "t", .summary = "", .reason = "not manifold", .validation_json = validation_with_hexes({0}),
                     .mesh = &s->a.mesh, .topo = &s->a.topo};
-  const nlohmann::json d = explorer_data(in);
-  EXPECT_FALSE(d.at("analysed").get<bool>());
-  EXPECT_EQ(d.at("report").at("analysis").at("reason"), "not manifold");
+  const ExplorerData d = explorer_data(in);
+  EXPECT_FALSE(d.meta.at("analysed").get<bool>());
+  EXPECT_EQ(d.meta.at("report").at("analysis").at("reason"), "not manifold");
   EXPECT_EQ(explorer_array(d, "boundary_quads").size(), 4 * s->a.topo.boundary_face_count());
-  EXPECT_FALSE(d.at("arrays").contains("link_offsets"));
+  EXPECT_FALSE(d.meta.at("arrays").contains("link_offsets"));
   EXPECT_EQ(explorer_array(d, "check_points").size(), 3u);
 }
 
 TEST(ExplorerData, SameInputsSameBytes) {
   const auto s = stages(make_grid(2, 3, 2));
-  EXPECT_EQ(explorer_data(inputs(*s, validation_with_hexes({}))).dump(),
-            explorer_data(inputs(*s, validation_with_hexes({}))).dump());
+  EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})))),
+            explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})))));
 }
 
-TEST(ExplorerPage, DataCannotCloseTheScriptElement) {
-  const std::string page =
-      explorer_page("<script>__HEXPROOF_EXPLORER_DATA__</script>", nlohmann::json{{"title", "a</script>b"}});
-  EXPECT_EQ(page, "<script>{\"title\":\"a<\\/script>b\"}</script>");
-  EXPECT_EQ(nlohmann::json::parse(page.substr(8, page.size() - 17)).at("title"), "a</script>b");
-  EXPECT_THROW(explorer_page("<html>", {}), std::invalid_argument);
+// The payload unpacked as the page does: base64, gunzip, meta length, meta, aligned arrays.
+TEST(ExplorerPage, PayloadUnpacksToTheMetaAndArrays) {
+  const auto s = stages(make_grid(2, 1, 1));
+  ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  d.meta["title"] = "a</script>b";
+  const std::string payload = explorer_payload(d);
+  EXPECT_EQ(payload.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/="),
+            std::string::npos);
+  const std::string page = explorer_page("<script>__HEXPROOF_EXPLORER_DATA__</script>", payload);
+  EXPECT_EQ(page, "<script>" + payload + "</script>");
+  std::string packed;
+  io::Base64Reader reader(payload);
+  ASSERT_TRUE(reader.read(payload.size() / 4 * 3 - (payload.ends_with("==") ? 2 : payload.ends_with("=") ? 1 : 0),
+                          packed));
+  const std::string raw = io::gunzip(packed, "payload", 1u << 30);
+  std::uint32_t n = 0;
+  std::memcpy(&n, raw.data(), 4);
+  const nlohmann::json meta = nlohmann::json::parse(raw.substr(4, n));
+  EXPECT_EQ(meta.at("title"), "a</script>b");
+  EXPECT_EQ(meta, d.meta);
+  EXPECT_EQ(raw.substr((4 + n + 3) / 4 * 4), d.bytes);
+  EXPECT_THROW(explorer_page("<html>", payload), std::invalid_argument);
 }
 
 }  // namespace
