@@ -102,16 +102,34 @@ export function quadEdges(points, quads) {
   return new Float32Array(out);
 }
 
-// Small spheres at the given points (ids into `points`, or null for every point of `points`).
-export function dots(points, ids, radius, color, clipping) {
+// A round dot sprite, drawn once on a small canvas (no image file to fetch).
+let disc = null;
+function discTexture() {
+  if (disc) return disc;
+  const c = document.createElement('canvas');
+  c.width = c.height = 64;
+  const g = c.getContext('2d');
+  g.fillStyle = '#fff';
+  g.beginPath();
+  g.arc(32, 32, 30, 0, 2 * Math.PI);
+  g.fill();
+  disc = new THREE.CanvasTexture(c);
+  return disc;
+}
+
+// Round dots of `size` pixels at the given points (ids into `points`, or null for every point),
+// one vertex each: cheap even for the tens of thousands of corners of an octree mesh.
+export function dots(points, ids, size, color, clipping) {
   const count = ids ? ids.length : points.length / 3;
-  const mesh = new THREE.InstancedMesh(new THREE.SphereGeometry(radius, 12, 8),
-    new THREE.MeshLambertMaterial({ color, clippingPlanes: clipping }), Math.max(count, 1));
-  const m = new THREE.Matrix4();
+  const pos = new Float32Array(3 * count);
   for (let i = 0; i < count; ++i) {
     const v = ids ? ids[i] : i;
-    mesh.setMatrixAt(i, m.makeTranslation(points[3 * v], points[3 * v + 1], points[3 * v + 2]));
+    pos.set([points[3 * v], points[3 * v + 1], points[3 * v + 2]], 3 * i);
   }
-  mesh.count = count;
-  return mesh;
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * count).fill(1), 3));
+  const m = new THREE.PointsMaterial({ size, sizeAttenuation: false, map: discTexture(), alphaTest: 0.5,
+    color, vertexColors: true, clippingPlanes: clipping });
+  return new THREE.Points(g, m);
 }

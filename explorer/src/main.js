@@ -21,20 +21,30 @@ function header(model) {
     ? `, ${r.sheets.count} sheets, ${r.main_sheets.count} main` : ` (not analysed: ${model.reason})`);
 }
 
+const timings = {};
+function timed(name, f) {
+  const t = performance.now();
+  const out = f();
+  timings[name] = Math.round(performance.now() - t);
+  return out;
+}
+
 async function main() {
+  const t0 = performance.now();
   const model = await loadData();
+  timings.load = Math.round(performance.now() - t0);
   const store = createState(model);
   store.actions = makeActions(store);
   header(model);
   if (!model.analysed) document.body.classList.add('unanalysed');
-  const scene = createScene(byId('view3d'), store);
+  const scene = timed('scene', () => createScene(byId('view3d'), store));
   createControls(byId('controls'), store, scene);
   createLegend(byId('legend'), model);
   createChecksPanel(byId('checks'), store);
   createSummary(byId('summary'), store);
   if (model.analysed) {
-    createSheetList(byId('sheets'), store);
-    createMatrix(byId('matrix'), store);
+    timed('sheetList', () => createSheetList(byId('sheets'), store));
+    timed('matrix', () => createMatrix(byId('matrix'), store));
     createInfoPanel(byId('info'), store);
     createMainPanel(byId('main'), store);
     byId('matrix-mode').addEventListener('change', (e) => store.actions.setMatrixMode(e.target.value));
@@ -42,7 +52,7 @@ async function main() {
   } else {
     byId('sheets').append(h('p', { class: 'muted' }, `No structure: ${model.reason}`));
   }
-  store.update({});
+  timed('firstUpdate', () => store.update({}));
 
   window.hexproofExplorer = Object.freeze({
     state() {
@@ -64,10 +74,13 @@ async function main() {
         frames: scene.frames(),
       }));
     },
+    timings: () => ({ ...timings }),
     select: (arg) => store.actions.select(arg),
     setMainOnly: (on) => store.actions.setMainOnly(on),
     stepMain: (k) => store.actions.stepMain(k),
   });
+  await scene.nextFrame();
+  timings.firstFrame = Math.round(performance.now() - t0);
   document.body.dataset.ready = 'true';
 }
 

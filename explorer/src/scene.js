@@ -14,7 +14,10 @@ const AXES = { x: 0, y: 1, z: 2 };
 export function createScene(container, store) {
   const { model } = store;
   const A = model.arrays;
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  // Multisampling costs most on software rasterizers; fine structures do without it.
+  const primitives = A.boundary_quads.length / 4 + (A.link_edges ? A.link_edges.length / 2 : 0)
+    + (A.dual_face_component ? A.dual_face_component.length : 0);
+  const renderer = new THREE.WebGLRenderer({ antialias: primitives < 60000, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.localClippingEnabled = true;
   renderer.setClearColor(0xffffff);
@@ -51,14 +54,13 @@ export function createScene(container, store) {
 
   // --- structure ---------------------------------------------------------------------------
   const groups = {};
-  const dotRadius = radius * 0.012;
   if (model.analysed) {
     const curves = groupedSegments(A.points, A.curve_offsets, A.curve_edges, (c) => valenceColor(A.curve_valence[c]));
     groups.curves = addLines(curves.pos, { col: curves.col }, 1.4);
     const links = groupedSegments(A.points, A.link_offsets, A.link_edges, () => LINK);
     groups.links = addLines(links.pos, { col: links.col }, 1.0);
-    groups.singular = dots(A.points, A.singular_vertices, dotRadius * 1.25, 0xd62728, clipping);
-    groups.corners = dots(A.points, A.corners, dotRadius, CORNER, clipping);
+    groups.singular = dots(A.points, A.singular_vertices, 1, 0xd62728, clipping);
+    groups.corners = dots(A.points, A.corners, 1, CORNER, clipping);
     scene.add(groups.singular, groups.corners);
   }
   const sheetMeshes = model.analysed ? buildSheets() : [];
@@ -109,10 +111,9 @@ export function createScene(container, store) {
   function buildCheckDots() {
     const pts = A.check_points;
     if (!pts || pts.length === 0) return null;
-    const mesh = dots(pts, null, radius * 0.03, 0xffffff, clipping);
+    const mesh = dots(pts, null, 14, 0xffffff, clipping);
     mesh.material.depthTest = false;
     mesh.renderOrder = 5;
-    for (let i = 0; i < pts.length / 3; ++i) mesh.setColorAt(i, CHECK);
     scene.add(mesh);
     return mesh;
   }
@@ -205,12 +206,18 @@ export function createScene(container, store) {
     if (checkDots) {
       checkDots.visible = L.checks;
       const sel = state.selected.kind === 'check' ? state.selected.ids[0] : -1;
+      const colors = checkDots.geometry.getAttribute('color');
+      const faint = new THREE.Color(0xf2b5c8);
       for (let i = 0; i < A.check_point_check.length; ++i) {
-        checkDots.setColorAt(i, sel < 0 || A.check_point_check[i] === sel ? CHECK : new THREE.Color(0xf2b5c8));
+        const c = sel < 0 || A.check_point_check[i] === sel ? CHECK : faint;
+        colors.setXYZ(i, c.r, c.g, c.b);
       }
-      checkDots.instanceColor.needsUpdate = true;
+      colors.needsUpdate = true;
     }
     for (const l of lineMaterials) l.material.linewidth = state.lineWidth * l.userData.widthScale;
+    // Dots grow with the line width: corners a little wider than the links they end.
+    if (groups.corners) groups.corners.material.size = 2 * state.lineWidth + 3;
+    if (groups.singular) groups.singular.material.size = 2 * state.lineWidth + 6;
     colourBoundary(state);
     explode(state.explode);
     setClip(state.clip);
@@ -244,11 +251,21 @@ export function createScene(container, store) {
     render();
   }
 
+  // Draws at most once per animation frame however many changes arrive before it.
   let frames = 0;
+  let pending = false;
+  const drawn = [];  // resolved after the next frame is drawn
   function render() {
-    renderer.render(scene, camera);
-    frames += 1;
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      renderer.render(scene, camera);
+      frames += 1;
+      drawn.splice(0).forEach((f) => f());
+    });
   }
+  const nextFrame = () => new Promise((resolve) => { drawn.push(resolve); render(); });
 
   // A click (not a drag) on a shown sheet selects it.
   const ray = new THREE.Raycaster();
@@ -275,6 +292,7 @@ export function createScene(container, store) {
     canvas: renderer.domElement,
     fit,
     frames: () => frames,
+    nextFrame,
     shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
   };
 }

@@ -1,12 +1,14 @@
 // The one state object: views read it, actions change it through `update`, and every change
 // notifies the views once.
 export function createState(model) {
+  // On fine base complexes (octree meshes) links and corners would hide everything: off at first.
+  const fine = model.analysed && model.arrays.link_edges.length / 2 > 20000;
   const state = {
     selected: { kind: 'none', ids: [] },  // kinds: none, sheet, matrix, candidate, check
     matrixMode: 'all',                    // all | main
     mainOnly: false,                      // 3D shows the main sheets alone
     mainStep: null,                       // null, or how many main sheets the step-through shows
-    layers: { boundary: true, wire: true, curves: true, singular: true, links: true, corners: true,
+    layers: { boundary: true, wire: true, curves: true, singular: true, links: !fine, corners: !fine,
       sheets: true, chords: false, checks: true, components: false },
     boundaryOpacity: 0.25,
     sheetOpacity: 0.8,

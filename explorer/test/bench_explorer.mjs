@@ -1,0 +1,40 @@
+// Size and speed of the explorer page (a benchmark, not a test; figures in docs/performance.md):
+// for each mesh, the page's bytes per hex, the time `explore` spends writing it against the time
+// of the analysis stages, and the time to the first frame in headless Chromium.
+//   node test/bench_explorer.mjs HEXPROOF WORK_DIR MESH...
+import { spawnSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, statSync } from 'node:fs';
+import { basename, join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const [hexproof, work, ...meshes] = process.argv.slice(2);
+mkdirSync(work, { recursive: true });
+const context = await chromium.launchPersistentContext(mkdtempSync(join(work, 'chromium-')), {
+  executablePath: process.env.HEXPROOF_CHROMIUM || '/usr/bin/chromium', headless: true,
+  viewport: { width: 1400, height: 820 },
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+});
+for (const mesh of meshes) {
+  const html = join(work, `${basename(mesh)}.html`);
+  const r = spawnSync(hexproof, ['explore', mesh, '-o', html, '--progress'], { encoding: 'utf8', maxBuffer: 1 << 26 });
+  let analysis = 0, write = 0;
+  for (const m of r.stderr.matchAll(/hexproof: (.*) \.\.\. ([0-9.]+) s/g)) {
+    if (m[1].startsWith('write')) write += Number(m[2]);
+    else if (!['read', 'topology', 'validate'].some((s) => m[1].startsWith(s))) analysis += Number(m[2]);
+  }
+  const v = spawnSync(hexproof, ['validate', mesh], { encoding: 'utf8', maxBuffer: 1 << 26 });
+  const hexes = Number(/mesh: (\d+) hexes/.exec(v.stdout)?.[1] ?? NaN);
+  const bytes = statSync(html).size;
+  const page = await context.newPage();
+  const t0 = Date.now();
+  await page.goto(pathToFileURL(html).href);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 300000 });
+  const firstFrame = (Date.now() - t0) / 1000;
+  await page.close();
+  console.log(JSON.stringify({ mesh: basename(mesh), bytes, bytesPerHex: hexes ? bytes / hexes : null,
+    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, firstFrameSeconds: firstFrame }));
+}
+await context.close();

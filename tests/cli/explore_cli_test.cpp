@@ -1,0 +1,70 @@
+// `hexproof explore` and the explorer.html of `analyze --out`, from the outside.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli/run_hexproof.h"
+#include "support/test_meshes.h"
+
+namespace hexproof {
+namespace {
+
+using testing::CliRun;
+using testing::fresh_dir;
+using testing::run_hexproof;
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kRocket = (testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").string();
+
+TEST(ExploreCli, DefaultPageNameInTheCurrentFolderIsPrinted) {
+  const auto dir = fresh_dir("explore", "default");
+  std::filesystem::create_directories(dir);
+  const CliRun r = run_hexproof("explore " + kRocket + " -o " + (dir / "Rocket.explorer.html").string(), false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, (dir / "Rocket.explorer.html").string() + "\n");
+  const CliRun d = run_hexproof("explore " + kRocket, false);  // no -o: <stem>.explorer.html here
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  EXPECT_EQ(d.output, "Rocket.explorer.html\n");
+  EXPECT_EQ(slurp("Rocket.explorer.html"), slurp(dir / "Rocket.explorer.html"));  // deterministic
+  std::filesystem::remove("Rocket.explorer.html");
+  const std::string page = slurp(dir / "Rocket.explorer.html");
+  EXPECT_EQ(page.find("__HEXPROOF_EXPLORER_DATA__"), std::string::npos);
+  EXPECT_NE(page.find("<script id=\"hexproof-data\""), std::string::npos);
+}
+
+TEST(ExploreCli, InvalidMeshStillGetsAPageAndExitOne) {
+  const auto dir = fresh_dir("explore", "invalid");
+  const auto mesh = testing::write_temp("explore_repeated.mesh",
+                                        "MeshVersionFormatted 1\nDimension 3\nVertices\n8\n"
+                                        "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n"
+                                        "Hexahedra\n1\n1 2 3 4 5 6 7 7 0\nEnd\n");
+  const CliRun r = run_hexproof("explore " + mesh.string() + " -o " + (dir / "p.html").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "p.html"));
+}
+
+TEST(ExploreCli, UnreadableMeshIsTwoAndWritesNothing) {
+  const auto dir = fresh_dir("explore", "unreadable");
+  const CliRun r = run_hexproof("explore /nonexistent/none.mesh -o " + (dir / "p.html").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/none.mesh"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.html"));
+}
+
+TEST(ExploreCli, AnalyzeOutWritesTheExplorerAndReportLinksIt) {
+  const auto dir = fresh_dir("explore", "analyze-out");
+  const CliRun r = run_hexproof("analyze " + kRocket + " --out " + dir.string(), false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(std::filesystem::file_size(dir / "explorer.html"), 100000u);
+  EXPECT_NE(slurp(dir / "report.md").find("[explorer.html](explorer.html)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hexproof
