@@ -9,7 +9,9 @@
 #include <string_view>
 #include <vector>
 
+#include "cli/analyzed_mesh.h"
 #include "cli/commands.h"
+#include "cli/explorer_output.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/svg_to_png.h"
@@ -19,6 +21,7 @@
 #include "reference/export/multilevel_export.h"
 #include "reference/export/report_md.h"
 #include "reference/export/structure_export.h"
+#include "reference/io/atomic_file.h"
 #include "reference/io/mesh_io.h"
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
@@ -28,8 +31,8 @@ namespace hexproof::cli {
 namespace {
 
 // The files of `--out DIR`: ParaView files, matrix views (with PNG copies) and report.md.
-void write_out_dir(const Analysis& an, const std::string& mesh_path, const std::string& summary,
-                   const std::string& out) {
+void write_out_dir(const AnalyzedMesh& m, const std::string& summary, const std::string& out) {
+  const Analysis& an = m.analysis;
   const HexMesh& mesh = an.mesh();
   const Topology& topo = an.topology();
   write_structure_files(mesh, topo, an.singularities(), an.base_complex(), out);
@@ -39,7 +42,8 @@ void write_out_dir(const Analysis& an, const std::string& mesh_path, const std::
   extras.chord_svgs = write_multilevel_files(mesh, topo, an.base_complex(), an.sheets(), an.dual_surfaces(), out);
   extras.sections = constraints_markdown(an.constraints());
   write_features_vtu(mesh, topo, an.fine_dual(), an.constraints().features, out);
-  write_report_md(std::filesystem::path(mesh_path).filename().string(), summary, an.sheets(), out, extras);
+  extras.explorer = write_explorer_file(m, std::filesystem::path(out) / "explorer.html");
+  write_report_md(std::filesystem::path(m.path).filename().string(), summary, an.sheets(), out, extras);
   std::vector<std::string> svgs = {"matrix.svg", "main_matrix.svg"};
   svgs.insert(svgs.end(), extras.chord_svgs.begin(), extras.chord_svgs.end());
   if (svgs_to_png(out, svgs) < 0)
@@ -65,7 +69,7 @@ Command add_analyze_command(CLI::App& app) {
   cmd->add_option(
       "--out", a->out,
       "Write report.md, ParaView files (base_complex.vtu, singularities.vtu, sheets.vtu, "
-      "dual_surfaces.vtu, dual_surfaces_coarse.vtu, chords.vtu, features.vtu) and the matrix views (matrix.svg, "
+      "dual_surfaces.vtu, dual_surfaces_coarse.vtu, chords.vtu, features.vtu), the interactive explorer.html and the matrix views (matrix.svg, "
       "main_matrix.svg, chord_matrix_sheet_<id>.svg, with PNG copies when rsvg-convert is installed) "
       "into DIR");
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
@@ -83,42 +87,34 @@ Command add_analyze_command(CLI::App& app) {
   return {cmd, [a]() {
             refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
-            progress.begin("read " + a->mesh);
-            ReadResult r = read_mesh(a->mesh);
-            progress.end();
-            const ReadInfo info = r.info;
             AnalysisOptions options;
             options.profile = profile_from_name(a->profile);
             options.constraint_angle_deg = a->angle;
             options.use_feature_tags = !a->no_tags;
-            options.progress = [&progress](std::string_view stage, bool done) {
-              if (done) progress.end();
-              else progress.begin(std::string(stage));
-            };
-            const Analysis an = analyze(std::move(r.mesh), options);
-            auto with_source = [&](nlohmann::json doc) {
-              doc["file"] = a->mesh;
-              doc["format"] = info.format_detail.empty() ? format_name(info.format) : info.format_detail;
-              return doc;
-            };
+            const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress);
+            const Analysis& an = m.analysis;
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {
               // Structure is not defined on this mesh: report why, with the validation that explains it.
-              if (!a->json.empty()) write_json(with_source(analysis_json(an)), a->json);
-              if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << format_summary(an.validation()) << std::flush;
+              if (!a->json.empty()) write_json(m.with_source(analysis_json(an)), a->json);
+              if (!a->out.empty()) {  // the explorer still shows the validation
+                io::make_output_folder(a->out);
+                write_explorer_file(m, std::filesystem::path(a->out) / "explorer.html");
+              }
+              if (!to_stdout) std::cout << m.summary() << std::flush;
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), an.refusal().c_str());
               return 1;
             }
-            const std::string summary = "file: " + a->mesh + "\n" + analysis_summary(an);
+            const std::string summary = m.summary();
             if (!a->out.empty()) {
               progress.begin("write " + a->out);
-              write_out_dir(an, a->mesh, summary, a->out);
+              write_out_dir(m, summary, a->out);
               progress.end();
             }
             if (!a->json.empty()) {
               progress.begin("write JSON");
               DeferredJson deferred;  // large lists, written straight to the file
-              write_json(with_source(analysis_json(an, !a->no_lists, &deferred)), a->json, deferred);
+              write_json(m.with_source(analysis_json(an, !a->no_lists, &deferred)), a->json, deferred);
               progress.end();
             }
             if (!to_stdout) std::cout << summary << std::flush;

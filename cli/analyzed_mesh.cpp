@@ -1,0 +1,31 @@
+#include "cli/analyzed_mesh.h"
+
+#include "reference/report/analysis_report.h"
+#include "validators/validate.h"
+
+namespace hexproof::cli {
+
+nlohmann::json AnalyzedMesh::with_source(nlohmann::json doc) const {
+  doc["file"] = path;
+  doc["format"] = info.format_detail.empty() ? format_name(info.format) : info.format_detail;
+  return doc;
+}
+
+std::string AnalyzedMesh::summary() const {
+  return "file: " + path + "\n" +
+         (analysis.analysed() ? analysis_summary(analysis) : format_summary(analysis.validation()));
+}
+
+AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress) {
+  progress.begin("read " + path);
+  ReadResult r = read_mesh(path);
+  progress.end();
+  options.progress = [&progress](std::string_view stage, bool done) {
+    if (done) progress.end();
+    else progress.begin(std::string(stage));
+  };
+  Analysis an = analyze(std::move(r.mesh), options);
+  return {path, r.info, std::move(an)};
+}
+
+}  // namespace hexproof::cli

@@ -1,0 +1,30 @@
+// What `hexproof analyze` and `hexproof explore` share: read a mesh file and run the pipeline
+// (hexproof::analyze) on it with the command line's options and progress lines.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/progress.h"
+#include "reference/analysis/analysis.h"
+#include "reference/io/mesh_io.h"
+
+namespace hexproof::cli {
+
+struct AnalyzedMesh {
+  std::string path;
+  ReadInfo info;
+  Analysis analysis;
+
+  // `doc` with the `file` and `format` keys of the command's JSON report.
+  nlohmann::json with_source(nlohmann::json doc) const;
+  // The text the command prints: "file:" and the analysis summary, or, when the structure
+  // could not be analysed, the validation summary that explains why.
+  std::string summary() const;
+};
+
+// Throws ParseError for unreadable input.
+AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress);
+
+}  // namespace hexproof::cli

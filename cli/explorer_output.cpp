@@ -1,0 +1,41 @@
+#include "cli/explorer_output.h"
+
+#include <cstdio>
+
+#include "cli/explorer_template.h"
+#include "reference/export/explorer_page.h"
+#include "validators/validation_report.h"
+
+namespace hexproof::cli {
+
+ExplorerInputs explorer_inputs(const AnalyzedMesh& m) {
+  const Analysis& an = m.analysis;
+  ExplorerInputs in;
+  in.title = std::filesystem::path(m.path).filename().string();
+  in.summary = m.summary();
+  in.reason = an.refusal();
+  in.validation_json = m.with_source(to_json(an.validation()));
+  in.mesh = &an.mesh();
+  in.topo = &an.topology();
+  if (an.has(AnalysisStage::kConstraints)) {
+    in.sing = &an.singularities();
+    in.bc = &an.base_complex();
+    in.dual = &an.fine_dual();
+    in.sheets = &an.sheets();
+    in.duals = &an.dual_surfaces();
+    in.constraints = &an.constraints();
+  }
+  return in;
+}
+
+bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path) {
+  if (!explorer_available()) {
+    std::fprintf(stderr, "hexproof: note: built without the explorer (HEXPROOF_EXPLORER=OFF), no %s\n",
+                 path.string().c_str());
+    return false;
+  }
+  write_explorer_page(explorer_template(), explorer_data(explorer_inputs(m)), path);
+  return true;
+}
+
+}  // namespace hexproof::cli

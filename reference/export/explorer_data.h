@@ -1,0 +1,61 @@
+// The data blob of the browser explorer (`hexproof explore`, `analyze --out`): what the page's
+// views draw, as little-endian typed arrays in base64, and the JSON report sections its numbers
+// come from. Layout of every array: docs/explorer.md ("Data").
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "reference/base_complex/base_complex.h"
+#include "reference/constraints/constraints.h"
+#include "reference/dual/fine_dual.h"
+#include "reference/mesh/hex_mesh.h"
+#include "reference/report/dual_surfaces_report.h"
+#include "reference/sheets/sheet_decomposition.h"
+#include "reference/singularity/singularity_graph.h"
+#include "reference/topology/topology.h"
+
+namespace hexproof {
+
+// The stages' results the page shows. `mesh`, `topo` and `validation_json` are always set; the
+// analysis pointers are all set (an analysed mesh) or all null (a mesh whose structure is not
+// defined: the page then shows the validation only, with `reason`).
+struct ExplorerInputs {
+  std::string title;             // the mesh file name
+  std::string summary;           // the text `hexproof analyze` prints
+  std::string reason;            // why the analysis was not done (empty when it was)
+  nlohmann::json validation_json;  // the validation report as `hexproof validate --json` writes it
+  const HexMesh* mesh = nullptr;
+  const Topology* topo = nullptr;
+  const SingularityGraph* sing = nullptr;
+  const BaseComplex* bc = nullptr;
+  const FineDual* dual = nullptr;
+  const SheetDecomposition* sheets = nullptr;
+  const DualSurfaceAnalyses* duals = nullptr;
+  const ConstraintReport* constraints = nullptr;
+
+  bool analysed() const { return bc != nullptr; }
+};
+
+// The blob: `meta` is {"format": "hexproof-explorer-2", "title", "summary": [lines],
+// "analysed", "reason", "report": {...JSON report sections...}, "arrays": {name: {"type":
+// "f32"|"u32"|"u8", "count", "offset"}}}; `bytes` holds the arrays' little-endian values, each
+// at its 4-aligned offset. Deterministic: the same inputs give the same bytes.
+struct ExplorerData {
+  nlohmann::json meta;
+  std::string bytes;
+};
+ExplorerData explorer_data(const ExplorerInputs& in);
+
+// What the page carries: base64 of gzip(meta length as u32 LE, meta JSON, zero padding to a
+// multiple of 4, bytes). Only base64 characters, so nothing in it can end the script element.
+std::string explorer_payload(const ExplorerData& data);
+
+// One typed array decoded back (for tests and tools): the values as doubles (exact for u32 and
+// u8; f32 widened). Throws std::out_of_range for an unknown name.
+std::vector<double> explorer_array(const ExplorerData& data, const std::string& name);
+
+}  // namespace hexproof
