@@ -5,7 +5,7 @@
 //   bench_main_sheets [SHEETS ...]     (default 150 500 2000)
 //
 // Targets on the 2-core reference machine: under 0.1 s for 150 sheets, under 5 s for 2,000
-// (seed 000 Table 3 needed 112 s for 134 sheets).
+// ([Xu18] Table 3 needed 112 s for 134 sheets).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -4,7 +4,7 @@
 //
 // Defaults: a 100^3 grid (one million hexes) and the largest meshes of the shared corpus when
 // present. Target on the 2-core reference machine: under 1 s per million hexes for
-// singularities + base complex (seed 000 Table 3 needed 15.4 s for 114k hexes).
+// singularities + base complex ([Xu18] Table 3 needed 15.4 s for 114k hexes).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>

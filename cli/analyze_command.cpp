@@ -1,7 +1,7 @@
 // hexproof analyze MESH [--json FILE|-] [--out DIR]: the structure of a mesh: singularity
 // graph, base complex, the dual (sheets and chords), base-complex sheets, their relations, the
 // enhanced adjacency matrix, the main sheets, the dual surfaces with their chords, and the
-// seed-001 constraints.
+// [SJ08] constraints.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -57,7 +57,7 @@ Command add_analyze_command(CLI::App& app) {
       app.add_subcommand("analyze",
                          "Structure of a hex mesh: validation, singularity graph, base complex, dual "
                          "sheets and chords, base-complex sheets, relations, matrix, main sheets, dual surfaces and "
-                         "chords, seed-001 constraints");
+                         "chords, [SJ08] constraints");
   struct Args {
     std::string mesh, json, out, profile = "paper";
     double angle = 30.0;

@@ -1,5 +1,5 @@
 // hexproof constraints MESH [--json FILE|-] [--out DIR] [--angle DEG] [--no-tags]: the boundary and quality
-// constraints of seed 001 measured on a mesh (docs/constraints.md): boundary features, which
+// constraints of [SJ08] measured on a mesh (docs/constraints.md): boundary features, which
 // sheets capture each surface, which chords follow each curve, centroids at each vertex, the
 // quality of every dual sheet, doublets and near-doublets.
 #include <cstdio>
@@ -22,7 +22,7 @@ namespace hexproof::cli {
 
 Command add_constraints_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("constraints",
-                                 "Seed-001 constraints: boundary features, sheets capturing surfaces, chords "
+                                 "[SJ08] constraints: boundary features, sheets capturing surfaces, chords "
                                  "following curves, centroids at vertices, sheet quality, doublets");
   struct Args {
     std::string mesh, json, out;

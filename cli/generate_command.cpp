@@ -468,7 +468,7 @@ Command add_generate_command(CLI::App& app) {
 
   auto* gra = cmd->add_subcommand("graft",
                                   "Capture a loop on the boundary: pillow the hexes under a boundary region "
-                                  "without their boundary quads (seed 001, grafting)");
+                                  "without their boundary quads ([SJ08], grafting)");
   input(gra);
   auto* gra_box =
       gra->add_option("--box", a->box, "Region: boundary quads with their centroid in the box x0,y0,z0,x1,y1,z1");
@@ -485,7 +485,7 @@ Command add_generate_command(CLI::App& app) {
   auto* cutc =
       cmd->add_subcommand("cut",
                           "Capture a closed triangle surface with new sheets: pillow the hexes inside it, "
-                          "dice it into two sheets and move the quads between them onto it (seed 001, mesh cutting)");
+                          "dice it into two sheets and move the quads between them onto it ([SJ08], mesh cutting)");
   input(cutc);
   cutc->add_option("--surface", a->surface, "Closed surface (.off, .obj, .stl, read with CGAL)")->required();
   cutc->add_option("--layers", a->cut_layers,

@@ -1,4 +1,4 @@
-// Mesh cutting (seed 001 section 3.2.2.1): capturing a closed surface inside an existing mesh
+// Mesh cutting ([SJ08] §3.2.2.1): capturing a closed surface inside an existing mesh
 // with new sheets. The hexes whose centroid lies inside the surface form the shrink set; it is
 // pillowed (without its quads on the mesh boundary, so the new sheet ends there).
 //

@@ -1,4 +1,4 @@
-// Dicing (seed 001 section 3.2.1.2): splitting sheets into k parallel copies. Every hex that a
+// Dicing ([SJ08] §3.2.1.2): splitting sheets into k parallel copies. Every hex that a
 // diced sheet crosses is cut into k layers across that sheet; a hex crossed by diced sheets
 // along several axes is cut along each. New points lie on the edges, faces and interiors of
 // the old hexes (linear, bilinear, trilinear), so the result conforms and keeps the geometry.

@@ -1,4 +1,4 @@
-// Sheet extraction (seed 001 section 3.2.3): collapsing a sheet (a layer of hexes) by merging
+// Sheet extraction ([SJ08] §3.2.3): collapsing a sheet (a layer of hexes) by merging
 // the two ends of each of its edges, removing its hexes. It undoes pillowing and dicing.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Grafting (seed 001 section 3.2.2.2): capturing a closed curve on the meshed boundary with a new
+// Grafting ([SJ08] §3.2.2.2): capturing a closed curve on the meshed boundary with a new
 // sheet, so that a branch mesh could later be attached inside it. The curve is given as the
 // region it encloses: the boundary quads whose centroid lies in a box or ball. The hexes owning
 // those quads form the shrink set, and it is pillowed without its boundary quads, so the new

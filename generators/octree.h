@@ -1,6 +1,6 @@
 // Octree meshes: a box of cubes refined by thirds (every refined cell becomes 3 x 3 x 3 cells)
 // where a criterion asks for it, balanced, and made conformal with the transition templates of
-// octree_templates.h. This is the kind of mesh the octree methods of the corpus and seed 000
+// octree_templates.h. This is the kind of mesh the octree methods of the corpus and [Xu18]
 // produce before they cut the shape out and pad it.
 //
 // Rules the tree is brought to before meshing (each only ever refines more):

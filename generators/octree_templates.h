@@ -1,5 +1,5 @@
 // Transition templates of the 3-refinement octree (marked-corner scheme, as in Schneiders'
-// refinement and the octree methods of seed 000): a leaf cell some of whose corners touch a
+// refinement and the octree methods of [Xu18]): a leaf cell some of whose corners touch a
 // finer cell is split by one of four templates, chosen by which corners are marked.
 //
 //   no corner       1 hex (the cell itself)

@@ -1,4 +1,4 @@
-// Pillowing (seed 001 section 3.2.1.1): a new sheet wrapped around a shrink set of hexes. The
+// Pillowing ([SJ08] §3.2.1.1): a new sheet wrapped around a shrink set of hexes. The
 // quads separating the shrink set from the rest (and, optionally, from the outside) are
 // pushed apart: the shrink set gets inner copies of their vertices, and one new hex fills the
 // gap behind each such quad. Pillowing the whole mesh is the padding layer of polycube and

@@ -1,4 +1,4 @@
-// Tet-split hex meshes (seed 000 Fig. 16(d)): a closed surface tetrahedralized by the TetGen
+// Tet-split hex meshes ([Xu18] Fig. 16(d)): a closed surface tetrahedralized by the TetGen
 // library, each tet split into 4 hexes (generators/tet_split.h).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Dual constraints (seed 001 sections 2.1 and 3.1.1): properties of the sheets and chords of
+// Dual constraints ([SJ08] §2.1 and 3.1.1): properties of the sheets and chords of
 // the mesh itself that every valid hex mesh has. Each returns an empty string when it holds and
 // a description of the first violation otherwise. docs/properties.md says why each must hold.
 #pragma once

@@ -5,7 +5,7 @@
 
 COUNTS.tsv has a header `file hexes components sheets bc_faces bc_edges singular_curves
 singular_nodes` (tab-separated, the columns of the shared corpus's PEER_COUNTS.tsv, which holds
-what the authors' released code of seed 000 reports) and one row per mesh; the row whose `file`
+what the authors' released code of [Xu18] reports) and one row per mesh; the row whose `file`
 ends with MESH's path is written to OUT.json in the report's keys. Keys the tool does not know
 are left out, so hexproof compare does not compare them.
 """

@@ -1,4 +1,4 @@
-// Mitchell's seven conditions for an arrangement of sheets to be dual to a hex mesh (seed 001,
+// Mitchell's seven conditions for an arrangement of sheets to be dual to a hex mesh ([SJ08],
 // section 3.1.1), each stated and checked in primal form on the mesh itself. The dictionary is
 // dual centroid <-> hex, chord segment <-> face, 2-cell <-> edge, 3-cell <-> vertex; each check's
 // correspondence and the choices made where the text is ambiguous are in docs/definitions.md.

@@ -1,4 +1,4 @@
-// The base complex (seed 000 sections 3.1 and 4.2): separation surfaces traced from every
+// The base complex ([Xu18] §3.1 and 4.2): separation surfaces traced from every
 // singular edge split the volume into hexahedral components H_B, bounded by patches F_B,
 // whose sides are links E_B meeting at corners V_B.
 //

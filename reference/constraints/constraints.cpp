@@ -285,7 +285,7 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
 }
 
 void find_doublets(const HexMesh& mesh, const Topology& topo, double near_deg, ConstraintReport& r) {
-  // Hexes sharing two or more faces (seed 001 Fig. 17, in 3D).
+  // Hexes sharing two or more faces ([SJ08] Fig. 17, in 3D).
   for (std::uint32_t hi = 0; hi < topo.hex_count(); ++hi) {
     // Neighbours with a larger id, kNone where there is none; six entries, sorted in place.
     std::array<std::uint32_t, 6> nb{};

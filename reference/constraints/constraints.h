@@ -1,4 +1,4 @@
-// The boundary and quality constraints of seed 001 (sections 3.1.2-3.1.6, summarised in 4.1),
+// The boundary and quality constraints of [SJ08] (sections 3.1.2-3.1.6, summarised in 4.1),
 // measured on a mesh: which sheets capture each boundary surface, which chords follow each
 // feature curve, how many centroids sit at each feature vertex, and per dual sheet its
 // orthogonality, curvature, keystoning, density uniformity and topological regularity, plus
@@ -17,7 +17,7 @@
 
 namespace hexproof {
 
-// Boundary constraint 1 (seed 001 section 3.1.3), per surface.
+// Boundary constraint 1 ([SJ08] §3.1.3), per surface.
 struct SurfaceCapture {
   std::uint32_t faces = 0;
   std::vector<std::uint32_t> sheets;    // distinct capturing sheets, increasing
@@ -40,7 +40,7 @@ struct VertexCapture {
   std::uint32_t curves = 0;         // feature edges at the vertex
   std::uint32_t centroids = 0;      // hexes with the vertex as a corner (triple-sheet pairings)
   std::uint32_t sheet_triples = 0;  // distinct (sorted) sheet triples among those hexes
-  std::uint32_t needed = 1;         // max(1, curves - 2), after seed 001 Fig. 8
+  std::uint32_t needed = 1;         // max(1, curves - 2), after [SJ08] Fig. 8
   bool node = true;                 // a mesh node on the boundary
   bool satisfied() const { return node && centroids >= needed; }
 };

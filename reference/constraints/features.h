@@ -1,4 +1,4 @@
-// Geometric features of the boundary quad surface (seed 001 section 3.1.2, Table 1): the
+// Geometric features of the boundary quad surface ([SJ08] §3.1.2, Table 1): the
 // surfaces, curves and vertices of the solid the mesh stands for, recovered from the mesh
 // itself (dihedral angles between neighbouring boundary quads) or from tags the input carries.
 // Definitions and the reasons for them: docs/constraints.md.

@@ -1,4 +1,4 @@
-// The dual of the hex mesh itself (seed 001 section 2.1): sheets are layers of hexes (classes
+// The dual of the hex mesh itself ([SJ08] §2.1): sheets are layers of hexes (classes
 // of mesh edges under "opposite sides of a quad"), chords are stacks of hexes (classes of
 // faces under "opposite in a hex"), and each hex is the centroid where three sheet slots meet.
 //

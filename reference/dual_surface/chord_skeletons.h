@@ -1,4 +1,4 @@
-// The 1D skeleton of each chord of a dual surface (seed 000 section 3.1): the polyline through
+// The 1D skeleton of each chord of a dual surface ([Xu18] §3.1): the polyline through
 // the midpoints of the chord's parallel links, in the order the chord passes them. In a 2D
 // component where the chord has exactly two parallel links the skeleton joins their midpoints;
 // where it has more (a component that is not a simple block) it runs through the component's

@@ -1,4 +1,4 @@
-// The dual surface of a base-complex sheet (seed 000 section 3.1, "Dual"): the mid-surface of
+// The dual surface of a base-complex sheet ([Xu18] §3.1, "Dual"): the mid-surface of
 // the sheet as a polygon mesh with one face per visit (component, direction) of the sheet and
 // one vertex per link of the sheet, placed on the link (docs/definitions.md, "Dual surfaces"),
 // and one edge per patch that a face crosses.

@@ -1,4 +1,4 @@
-// The multi-level structure below one base-complex sheet (seed 000 Fig. 6 and 11): its dual
+// The multi-level structure below one base-complex sheet ([Xu18] Fig. 6 and 11): its dual
 // surface, the surface's 2D base complex, the chords with their relations, matrix and main
 // chords (the same SheetDecomposition that serves the 3D sheets, run on the 2D complex), the
 // chord skeletons, and the complexity value of the dual surface.
@@ -25,7 +25,7 @@ class DualSurfaceAnalysis {
   const QuadBaseComplex& complex() const { return complex_; }
   const SheetDecomposition& chords() const { return chords_; }
   const ChordSkeletons& skeletons() const { return skeletons_; }
-  // ||M||_F of the main chords' matrix: the dual surface's complexity (seed 000 section 4.4).
+  // ||M||_F of the main chords' matrix: the dual surface's complexity ([Xu18] §4.4).
   double complexity() const { return chords_.main().main_metrics.frobenius; }
 
  private:

@@ -1,4 +1,4 @@
-// The 2D base complex of a dual surface (seed 000 section 3.1): the quad-mesh analogue of the
+// The 2D base complex of a dual surface ([Xu18] §3.1): the quad-mesh analogue of the
 // 3D base complex, on which chords are defined.
 //
 // Definitions (docs/definitions.md, "Dual surfaces"):

@@ -34,7 +34,7 @@ const char* yes(bool b) { return b ? "yes" : "**no**"; }
 
 std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows) {
   const BoundaryFeatures& ft = r.features;
-  std::string md = "## Constraints (seed 001)\n\n";
+  std::string md = "## Constraints ([SJ08])\n\n";
   md += "Boundary features ";
   if (ft.from_tags) {
     md += "from the file's tags";

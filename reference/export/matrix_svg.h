@@ -1,4 +1,4 @@
-// The matrix view of seed 000 section 5 as SVG: one row and column per class (sheet or chord),
+// The matrix view of [Xu18] §5 as SVG: one row and column per class (sheet or chord),
 // ordered by importance (row sum of the off-diagonal entries, highest first; ties by id);
 // coloured disks for the relations (blue adjacent, green intersecting, red hybrid), their size
 // and saturation growing with the entry; dark grey squares on the diagonal sized and shaded by

@@ -1,5 +1,5 @@
 // ParaView files and pictures of the multi-level structure (`hexproof analyze --out DIR`,
-// seed 000 sections 3.1 and 5):
+// [Xu18] §3.1 and 5):
 //   sheets.vtu                the hexes, one cell array `main_sheet_<id>` per main sheet (the
 //                             multiplicity of its visit to the hex's component, 0 if none) and
 //                             `main_sheet` (the smallest main sheet through the hex, -1 if none)

@@ -31,7 +31,7 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
   const BaseComplexSheets& sh = d.sheets();
   const SubsetMetrics& all = d.main().all_metrics;
   const SubsetMetrics& main_set = d.main().main_metrics;
-  // Seed 000 Table 1 prints the off-diagonal norm; the full one adds the profile's diagonal.
+  // [Xu18] Table 1 prints the off-diagonal norm; the full one adds the profile's diagonal.
   out += "## Complexity\n\n| norm | all sheets | main sheets |\n|---|---|---|\n| ‖M‖_F | " + num(all.frobenius) +
          " | " + num(main_set.frobenius) + " |\n| ‖M - diag(M)‖_F | " + num(all.off_diagonal_frobenius) + " | " +
          num(main_set.off_diagonal_frobenius) + " |\n\n";

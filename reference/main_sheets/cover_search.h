@@ -1,4 +1,4 @@
-// Greedy cover with backtracking (seed 000 section 4.3, steps (a) and (b)): the one routine
+// Greedy cover with backtracking ([Xu18] §4.3, steps (a) and (b)): the one routine
 // behind main sheets (classes = base-complex sheets, cells = components) and main chords
 // (classes = chords of a dual surface, cells = its 2D components).
 //

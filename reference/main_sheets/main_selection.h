@@ -1,4 +1,4 @@
-// Ranking candidate covers and choosing the main set (seed 000 section 4.3 step (c)): the
+// Ranking candidate covers and choosing the main set ([Xu18] §4.3 step (c)): the
 // candidate with the highest ||M - diag(M)||_F per class wins; ties go to fewer classes, then to
 // the lexicographically smaller id list. Shared by main sheets and main chords.
 #pragma once

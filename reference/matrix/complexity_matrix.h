@@ -1,4 +1,4 @@
-// The enhanced adjacency matrix M of a decomposition and its complexity metric (seed 000
+// The enhanced adjacency matrix M of a decomposition and its complexity metric ([Xu18]
 // section 4.4), under a named definition profile (docs/definitions.md, "Matrix profiles"):
 //
 // Both        m_ij by the relation's kind: adjacent p, intersecting I, hybrid (p + 1) I.

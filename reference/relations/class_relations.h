@@ -1,4 +1,4 @@
-// Relations between two classes of a decomposition (seed 000 section 4.3): sheets of a base
+// Relations between two classes of a decomposition ([Xu18] §4.3): sheets of a base
 // complex, or chords of a dual surface. Two classes intersect when they share a cell (a
 // component they both pass through) and are adjacent when they share a side (a side patch);
 // both makes the relation hybrid. The routine is generic: cells, sides and the cell

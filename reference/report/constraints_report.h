@@ -1,4 +1,4 @@
-// JSON section `constraints` (seed 001 boundary and quality constraints, docs/constraints.md)
+// JSON section `constraints` ([SJ08] boundary and quality constraints, docs/constraints.md)
 // and a few summary lines for people.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Base-complex sheets (seed 000 section 3.1): classes of parallel base-complex links. Within a
+// Base-complex sheets ([Xu18] §3.1): classes of parallel base-complex links. Within a
 // component, the links of one parameter direction are parallel (opposite sides of its 4-sided
 // patches, closed by transitivity); shared links carry the class from component to component.
 //

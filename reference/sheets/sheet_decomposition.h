@@ -1,4 +1,4 @@
-// Everything seed 000 builds on the sheets of a base complex, under one definition profile:
+// Everything [Xu18] builds on the sheets of a base complex, under one definition profile:
 // side patches, relations (p, I), the enhanced adjacency matrix, candidate covers and the main
 // sheets. See docs/definitions.md ("Sheets", "Matrix profiles") for every choice.
 #pragma once

@@ -1,4 +1,4 @@
-// The singularity graph (seed 000 section 3.1): irregular edges, singular vertices and the
+// The singularity graph ([Xu18] §3.1): irregular edges, singular vertices and the
 // singular curves they form.
 //
 // An edge is irregular when it is interior with valence != 4 or on the boundary with valence

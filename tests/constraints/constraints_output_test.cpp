@@ -76,7 +76,7 @@ TEST(ConstraintsOutput, MarkdownSectionCountsTheConstraints) {
   const Topology t = Topology::build(m);
   const FineDual d = FineDual::build(t);
   const std::string md = constraints_markdown(measure_constraints(m, t, d));
-  EXPECT_EQ(md.rfind("## Constraints (seed 001)\n", 0), 0u) << md;
+  EXPECT_EQ(md.rfind("## Constraints ([SJ08])\n", 0), 0u) << md;
   EXPECT_NE(md.find("| 1. each surface captured by one sheet | 6 / 6 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 2. each curve followed by consecutive chords | 12 / 12 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 3. each vertex with enough centroids | 8 / 8 |"), std::string::npos) << md;

@@ -1,4 +1,4 @@
-// Seed-001 constraints on meshes worked by hand: box grids, a partial pillow under one face,
+// [SJ08] constraints on meshes worked by hand: box grids, a partial pillow under one face,
 // polycubes with and without padding, warped, bent, tapered and graded grids, doublets.
 #include "reference/constraints/constraints.h"
 
@@ -247,7 +247,7 @@ TEST(Constraints, BentLayerHasHandComputedCurvature) {
   EXPECT_EQ(x1.curvature.count, 0u);  // one hex: no neighbouring dual quad
 }
 
-// One hex whose top x-edges are twice as long as its bottom ones (a keystone, seed 001
+// One hex whose top x-edges are twice as long as its bottom ones (a keystone, [SJ08]
 // Fig. 11): the z-layer has x-edges of length 1 and 2 on its two sides, ratio 0.5; the
 // other layers see equal opposite edges.
 TEST(Constraints, TaperedHexKeystoneRatio) {

@@ -49,7 +49,7 @@ def main(argv):
             check(True, "")
         except jsonschema.ValidationError as e:
             check(False, f"analyze report does not match the schema: {e.message} at {list(e.path)}")
-        # The off-diagonal norms from the listed entries (seed 000 Table 1's ||M||_F reading).
+        # The off-diagonal norms from the listed entries ([Xu18] Table 1's ||M||_F reading).
         entries = {(r["a"], r["b"]): r["m"] for r in report["relations"]["list"]}
         main_ids = set(report["main_sheets"]["ids"])
         off_all = math.sqrt(2 * sum(m * m for m in entries.values()))
@@ -157,7 +157,7 @@ def main(argv):
         for title, key in (("Sheets", "sheets"), ("Relations", "relations"), ("Dual surfaces", "dual_surfaces")):
             want = min(report[key]["count"], 200)
             check(sections.get(title) == want, f"report.md: {sections.get(title)} rows under {title}, expected {want}")
-        check("Constraints (seed 001)" in sections, "report.md has the constraints section")
+        check("Constraints ([SJ08])" in sections, "report.md has the constraints section")
         features = read("features.vtu")
         check(features.GetNumberOfCells() > 0 and features.GetCellData().GetArray("surface") is not None,
               "features.vtu opens with its surface array")

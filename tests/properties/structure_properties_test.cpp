@@ -137,7 +137,7 @@ RC_GTEST_PROP(StructureProperties, InvariantUnderRigidMotion, ()) {
 }
 
 // Perturbing, mirroring and dicing every sheet change no base-complex count, no sheet count and
-// no metric value (seed 000: the structure is a property of the connectivity, and dicing only
+// no metric value ([Xu18]: the structure is a property of the connectivity, and dicing only
 // adds parallel copies of existing sheets inside the same components).
 RC_GTEST_PROP(StructureProperties, InvariantUnderPerturbMirrorAndDice, ()) {
   const PolycubeCase c = *polycube_cases();

@@ -84,7 +84,7 @@ TEST(CorpusStructure, SharedMeshesSatisfyEveryProperty) {
 namespace hexproof {
 namespace {
 
-// val3 / val5 (HexBox, seed 000 Fig. 2): a block around one interior singular edge of valence
+// val3 / val5 (HexBox, [Xu18] Fig. 2): a block around one interior singular edge of valence
 // 3 (5): the 3 (5) separation surfaces from it cut the block into 3 (5) components, one hex each.
 TEST(CorpusStructure, Val3AndVal5HaveOneComponentPerHexAroundTheEdge) {
   for (std::uint32_t k : {3u, 5u}) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A stand-in for the authors' released code of seed 000 on one documented difference
+"""A stand-in for the authors' released code of [Xu18] on one documented difference
 (corpus/PEER_DIFFERENCES.tsv): it splits every boundary singular curve of valence 4 at each of
 its vertices, so a curve of k edges counts as k curves and its k - 1 inner vertices as nodes.
 
