@@ -1,10 +1,5 @@
 #include "properties/external_command.h"
 
-// GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
-
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>

@@ -1,11 +1,6 @@
 // hexproof crosscheck against stand-in implementations (tests/standins/): hexproof itself
 // (agrees), one that miscounts singular curves and one that drops a sheet (disagree, shrunk to
 // a small mesh), one that hangs (timeout), and usage errors.
-// GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
-
 #include <gtest/gtest.h>
 
 #include "cli/run_hexproof.h"

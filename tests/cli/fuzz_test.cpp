@@ -1,11 +1,6 @@
 // hexproof fuzz against stand-in meshers (tests/standins/): one that inverts a hex on some
 // inputs (findings kept with input, output, log and validation report), one that hangs
 // (timeouts), and usage errors.
-// GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
-
 #include <gtest/gtest.h>
 
 #include "cli/run_hexproof.h"
