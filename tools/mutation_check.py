@@ -6,7 +6,7 @@ fails; the golden snapshot and peer-count tests are reported apart, since they o
 something changed.
 
 Run on demand, not in CI (each mutant rebuilds):
-    tools/mutation_check.py [--build-dir build] [--only NAME,...]
+    tools/mutation_check.py [--only NAME,...] [--labels 'properties|reference']
 """
 import argparse
 import csv
@@ -31,8 +31,8 @@ def read_mutants(path):
     return rows
 
 
-def failing_names(build):
-    r = subprocess.run(["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-LE", "fuzz|install|browser|python",
+def failing_names(build, labels):
+    r = subprocess.run(["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-L", labels,
                         "--timeout", "600"], capture_output=True, text=True)
     return sorted(set(m.group(1) for m in re.finditer(r"^\s*\d+ - (\S+) \(", r.stdout, re.M)))
 
@@ -40,6 +40,8 @@ def failing_names(build):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", default="", help="comma-separated mutant names")
+    ap.add_argument("--labels", default="properties|reference|validators|constraints|interop",
+                    help="ctest labels to run for each mutant (interop holds golden and peer_counts)")
     args = ap.parse_args()
     root = Path(__file__).resolve().parent.parent
     mutants = read_mutants(root / "tools/mutants/mutants.tsv")
@@ -60,8 +62,7 @@ def main():
         os.environ["CCACHE_BASEDIR"] = str(scratch)
         launcher = ["-DCMAKE_C_COMPILER_LAUNCHER=ccache", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
     subprocess.run(["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                    "-DHEXPROOF_WERROR=ON", "-DHEXPROOF_TESTS=ON", "-DHEXPROOF_EXPLORER=OFF",
-                    "-DHEXPROOF_PYTHON=OFF", *launcher],
+                    "-DHEXPROOF_WERROR=ON", "-DHEXPROOF_TESTS=ON", *launcher],
                    check=True, capture_output=True)
     results = []
     for m in mutants:
@@ -75,7 +76,7 @@ def main():
             if b.returncode != 0:
                 results.append((m["name"], "does not compile", []))
                 continue
-            failed = failing_names(build)
+            failed = failing_names(build, args.labels)
         finally:
             path.write_text(original)
         statements = [t for t in failed if not SNAPSHOT_TESTS.match(t)]
