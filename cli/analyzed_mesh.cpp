@@ -1,5 +1,6 @@
 #include "cli/analyzed_mesh.h"
 
+#include "cli/validated_mesh.h"
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
 
@@ -20,6 +21,7 @@ AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, 
   progress.begin("read " + path);
   ReadResult r = read_mesh(path);
   progress.end();
+  require_hexes(path, r.mesh);
   options.progress = [&progress](std::string_view stage, bool done) {
     if (done) progress.end();
     else progress.begin(std::string(stage));

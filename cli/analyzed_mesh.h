@@ -24,7 +24,7 @@ struct AnalyzedMesh {
   std::string summary() const;
 };
 
-// Throws ParseError for unreadable input.
+// Throws ParseError for unreadable input, InvalidMeshError for a mesh with no hexahedra.
 AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress);
 
 }  // namespace hexproof::cli

@@ -13,16 +13,20 @@ nlohmann::json ValidatedMesh::json() const {
   return doc;
 }
 
+void require_hexes(const std::string& path, const HexMesh& mesh) {
+  if (mesh.hex_count() == 0) {  // no figure over nothing: validity and quality need a hex
+    throw InvalidMeshError(path + ": the file holds " + std::to_string(mesh.vertex_count()) +
+                           " vertices and no hexahedra; there is nothing to validate or analyse");
+  }
+}
+
 std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progress& progress) {
   auto v = std::make_unique<ValidatedMesh>();
   v->path = path;
   progress.begin("read " + path);
   v->read = read_mesh(path);
   progress.end();
-  if (v->read.mesh.hex_count() == 0) {  // no figure over nothing: validity and quality need a hex
-    throw InvalidMeshError(path + ": the file holds " + std::to_string(v->read.mesh.vertex_count()) +
-                           " vertices and no hexahedra; there is nothing to validate or analyse");
-  }
+  require_hexes(path, v->read.mesh);
   progress.begin("topology");
   v->topo = Topology::build(v->read.mesh);
   progress.end();

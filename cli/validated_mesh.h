@@ -23,7 +23,10 @@ struct ValidatedMesh {
   nlohmann::json json() const;
 };
 
-// Throws ParseError for unreadable input.
+// Throws InvalidMeshError, naming `path`, when the mesh has no hexahedra (nothing to report on).
+void require_hexes(const std::string& path, const HexMesh& mesh);
+
+// Throws ParseError for unreadable input, InvalidMeshError for a mesh with no hexahedra.
 std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progress& progress);
 
 }  // namespace hexproof::cli
