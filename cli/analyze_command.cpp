@@ -87,11 +87,8 @@ Command add_analyze_command(CLI::App& app) {
   return {cmd, [a]() {
             refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
-            AnalysisOptions options;
-            options.profile = profile_from_name(a->profile);
-            options.constraint_angle_deg = a->angle;
-            options.use_feature_tags = !a->no_tags;
-            const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress);
+            const AnalyzedMesh m =
+                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress);
             const Analysis& an = m.analysis;
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {

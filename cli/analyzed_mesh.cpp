@@ -17,6 +17,14 @@ std::string AnalyzedMesh::summary() const {
          (analysis.analysed() ? analysis_summary(analysis) : format_summary(analysis.validation()));
 }
 
+AnalysisOptions analysis_options(const std::string& profile, double angle_deg, bool no_tags) {
+  AnalysisOptions options;
+  options.profile = profile_from_name(profile);
+  options.constraint_angle_deg = angle_deg;
+  options.use_feature_tags = !no_tags;
+  return options;
+}
+
 AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress) {
   progress.begin("read " + path);
   ReadResult r = read_mesh(path);

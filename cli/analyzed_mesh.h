@@ -24,6 +24,9 @@ struct AnalyzedMesh {
   std::string summary() const;
 };
 
+// The pipeline options of the commands' --profile NAME, --angle DEG and --no-tags.
+AnalysisOptions analysis_options(const std::string& profile, double angle_deg, bool no_tags);
+
 // Throws ParseError for unreadable input, InvalidMeshError for a mesh with no hexahedra.
 AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress);
 

@@ -42,11 +42,8 @@ Command add_explore_command(CLI::App& app) {
             if (out.empty()) out = std::filesystem::path(a->mesh).stem().string() + ".explorer.html";
             refuse_outputs_over_inputs({a->mesh}, {out.string()});
             Progress progress(a->progress);
-            AnalysisOptions options;
-            options.profile = profile_from_name(a->profile);
-            options.constraint_angle_deg = a->angle;
-            options.use_feature_tags = !a->no_tags;
-            const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress);
+            const AnalyzedMesh m =
+                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress);
             progress.begin("write " + out.string());
             write_explorer_file(m, out);
             progress.end();
