@@ -8,8 +8,10 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cmath>
-#include <fstream>
+#include <ostream>
 #include <stdexcept>
+
+#include "reference/io/atomic_file.h"
 
 namespace hexproof::properties {
 namespace {
@@ -118,7 +120,8 @@ bool surface_is_closed_and_embedded(const TriangleSurface& s) {
 
 void write_surface(const TriangleSurface& s, const std::filesystem::path& path) {
   if (path.extension() == ".mesh") {
-    std::ofstream out(path, std::ios::binary);
+    io::AtomicFile file(path);
+    std::ostream& out = file.stream();
     out.precision(17);
     out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << s.points.size() / 3 << "\n";
     for (std::size_t i = 0; i < s.points.size(); i += 3)
@@ -126,7 +129,7 @@ void write_surface(const TriangleSurface& s, const std::filesystem::path& path) 
     out << "Triangles\n" << s.triangles.size() << "\n";
     for (const auto& t : s.triangles) out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " 0\n";
     out << "End\n";
-    if (!out) throw std::runtime_error(path.string() + ": cannot write the surface");
+    file.commit();
     return;
   }
   std::vector<Point> points;

@@ -1,7 +1,8 @@
 #include "reference/export/explorer_page.h"
 
-#include <fstream>
 #include <stdexcept>
+
+#include "reference/io/atomic_file.h"
 
 namespace hexproof {
 
@@ -17,12 +18,8 @@ std::string explorer_page(std::string_view page_template, std::string_view paylo
 }
 
 void write_explorer_page(std::string_view page_template, const ExplorerData& data, const std::filesystem::path& path) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::string page = explorer_page(page_template, explorer_payload(data));
-  std::ofstream file(path, std::ios::binary);
-  file << page;
-  file.close();
-  if (!file) throw std::runtime_error("cannot write " + path.string());
+  if (path.has_parent_path()) io::make_output_folder(path.parent_path());
+  io::write_file_atomically(path, explorer_page(page_template, explorer_payload(data)));
 }
 
 }  // namespace hexproof
