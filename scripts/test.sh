@@ -44,7 +44,11 @@ case "$mode" in
     cmake --build build-asan -j "$jobs"
     export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop|install|browser|python'
+    # Left out here, run by the Release suite: installed packages, the browser and the Python
+    # module (built without the sanitizers), and the Memory tests, which run hexproof under
+    # `ulimit -v`, where ASan cannot map its shadow memory.
+    ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop|install|browser|python' \
+      -E '^Memory\.'
     ;;
   fuzz)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
