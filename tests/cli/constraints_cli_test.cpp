@@ -22,13 +22,7 @@ namespace {
 
 using CliResult = testing::CliRun;
 using testing::run_hexproof;
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 TEST(ConstraintsCli, GridJsonHasTheFixedKeys) {
   const auto path = testing::write_temp("cons_grid.vtu", "");

@@ -13,13 +13,7 @@ namespace {
 using testing::CliRun;
 using testing::fresh_dir;
 using testing::run_hexproof;
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 const std::string kRocket = (testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").string();
 
