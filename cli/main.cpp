@@ -1,5 +1,6 @@
 // hexproof: analyse and verify the structure of hexahedral meshes.
 #include <charconv>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.h"
+#include "cli/memory_limit.h"
 #include "cli/output.h"
 #include "reference/io/temp_registry.h"
 #include "reference/mesh/errors.h"
@@ -44,7 +46,12 @@ int main(int argc, char** argv) {
                  "Worker threads, before or after the command (default: all cores, or HEXPROOF_THREADS); the "
                  "output does not depend on it")
       ->check(CLI::Range(1, 4096));
-  app.fallthrough();  // `hexproof analyze MESH --threads 2` reaches the option above
+  std::string max_memory;
+  app.add_option("--max-memory", max_memory,
+                 "Stop with \"out of memory\" (exit 2, naming the input) rather than allocate more than SIZE "
+                 "(bytes, or with K, M, G: 512M, 1.5G); default: no cap but the system's")
+      ->type_name("SIZE");
+  app.fallthrough();  // `hexproof analyze MESH --threads 2` reaches the options above
   const hexproof::cli::Command commands[] = {
       hexproof::cli::add_analyze_command(app),
       hexproof::cli::add_validate_command(app),
@@ -75,6 +82,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hexproof: error: HEXPROOF_THREADS must be a positive integer\n");
     return kExitUnreadable;
   }
+  if (!max_memory.empty()) {
+    const std::optional<std::uint64_t> bytes = hexproof::cli::parse_byte_size(max_memory);
+    if (!bytes || *bytes < hexproof::cli::kMinMemoryLimit) {
+      std::fprintf(stderr, "hexproof: error: --max-memory %s: give a size of at least 64M (bytes, or with K, M, G)\n",
+                   max_memory.c_str());
+      return kExitUnreadable;
+    }
+    if (!hexproof::cli::limit_memory(*bytes)) {
+      std::fprintf(stderr, "hexproof: error: --max-memory %s: the system refused the limit: %s\n", max_memory.c_str(),
+                   std::strerror(errno));
+      return kExitUnreadable;
+    }
+  }
   std::optional<tbb::global_control> limit;
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   try {
@@ -88,9 +108,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hexproof: invalid mesh: %s\n", e.what());
     return kExitInvalid;
   } catch (const std::bad_alloc&) {
+    // What was allocated is released by now, so the message itself has room.
+    std::string message = "out of memory";
     const std::string inputs = hexproof::cli::command_inputs();
-    std::fprintf(stderr, "hexproof: error: out of memory%s%s\n", inputs.empty() ? "" : " while processing ",
-                 inputs.c_str());
+    if (!inputs.empty()) message += " while processing " + inputs;
+    if (!max_memory.empty()) message += " (the --max-memory limit is " + max_memory + ")";
+    std::fprintf(stderr, "hexproof: error: %s\n", message.c_str());
     return kExitUnreadable;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hexproof: error: %s\n", e.what());

@@ -222,7 +222,7 @@ void shrink_surface_input(Shrinker& sh, FuzzInputState& in) {
 void write_finding(const FuzzOptions& o, const FuzzFinding& f, const Attempt& a) {
   fs::create_directories(f.dir);
   for (const fs::path& p : {a.in, a.out, a.log})
-    if (fs::exists(p)) fs::copy_file(p, f.dir / p.filename(), fs::copy_options::overwrite_existing);
+    if (fs::exists(p)) io::copy_file_atomically(p, f.dir / p.filename());
   if (!a.report.is_null()) write_text(f.dir / "validation.json", a.report.dump(2) + "\n");
   std::ostringstream md;
   md << "# fuzz finding: " << f.kind << "\n\nCommand: `" << o.mesher << "`  \nSeed " << o.seed << ", case "

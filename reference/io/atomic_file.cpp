@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -212,6 +213,18 @@ void make_output_folder(const std::filesystem::path& dir) {
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
   AtomicFile file(target);
   file.write(bytes);
+  file.commit();
+}
+
+void copy_file_atomically(const std::filesystem::path& source, const std::filesystem::path& target) {
+  std::ifstream in(source, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + source.string() + ": " + std::strerror(errno));
+  AtomicFile file(target);
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    file.write(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
+  }
+  if (in.bad()) throw std::runtime_error("read error in " + source.string());
   file.commit();
 }
 

@@ -77,4 +77,8 @@ void make_output_folder(const std::filesystem::path& dir);
 // The whole of `bytes` into `target` through an AtomicFile.
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
 
+// A copy of the file `source` into `target` through an AtomicFile: `target` is the old file or
+// the whole copy, never part of one. Throws std::runtime_error naming the file that failed.
+void copy_file_atomically(const std::filesystem::path& source, const std::filesystem::path& target);
+
 }  // namespace hexproof::io

@@ -15,10 +15,11 @@ namespace {
 // zlib counts in uInt; feed it at most this much at a time.
 constexpr std::size_t kChunk = std::size_t{1} << 30;
 
+// One z_stream, ended whatever happens: `window_bits` 15 + 16 for gzip, 15 for zlib (RFC 1950).
 class Inflater {
  public:
-  Inflater() {
-    if (inflateInit2(&z_, 15 + 16) != Z_OK) throw std::bad_alloc();
+  explicit Inflater(int window_bits) {
+    if (inflateInit2(&z_, window_bits) != Z_OK) throw std::bad_alloc();
   }
   ~Inflater() { inflateEnd(&z_); }
   Inflater(const Inflater&) = delete;
@@ -29,6 +30,26 @@ class Inflater {
  private:
   z_stream z_{};
 };
+
+class Deflater {
+ public:
+  explicit Deflater(int window_bits) {
+    if (deflateInit2(&z_, Z_DEFAULT_COMPRESSION, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+      throw std::bad_alloc();
+    }
+  }
+  ~Deflater() { deflateEnd(&z_); }
+  Deflater(const Deflater&) = delete;
+  Deflater& operator=(const Deflater&) = delete;
+  z_stream* operator->() { return &z_; }
+  z_stream* get() { return &z_; }
+
+ private:
+  z_stream z_{};
+};
+
+constexpr int kGzipWindow = 15 + 16;
+constexpr int kZlibWindow = 15;
 
 std::string zlib_message(const z_stream& z, int code) {
   if (z.msg != nullptr) return z.msg;
@@ -43,7 +64,7 @@ std::uint64_t inflate_members(std::string_view in, const std::string& path, std:
   std::uint64_t total = 0;
   std::size_t pos = 0;  // start of the current member in `in`
   while (true) {
-    Inflater z;
+    Inflater z(kGzipWindow);
     std::size_t consumed = 0;  // bytes of this member handed to zlib so far
     int code = Z_OK;
     while (code != Z_STREAM_END) {
@@ -116,77 +137,84 @@ std::string gunzip(std::string_view compressed, const std::string& path, std::ui
 }
 
 bool zlib_inflate_exact(std::string_view compressed, unsigned char* out, std::size_t size) {
-  z_stream z{};
-  if (inflateInit(&z) != Z_OK) throw std::bad_alloc();
+  Inflater z(kZlibWindow);
   std::size_t in_pos = 0, out_pos = 0;
   int code = Z_OK;
   std::array<unsigned char, 64> overflow;
-  bool ok = true;
   while (code != Z_STREAM_END) {
-    if (z.avail_in == 0) {
+    if (z->avail_in == 0) {
       const std::size_t give = std::min(kChunk, compressed.size() - in_pos);
-      if (give == 0) {
-        ok = false;
-        break;
-      }
-      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data() + in_pos));
-      z.avail_in = static_cast<uInt>(give);
+      if (give == 0) return false;
+      z->next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data() + in_pos));
+      z->avail_in = static_cast<uInt>(give);
       in_pos += give;
     }
     const std::size_t room = std::min(kChunk, size - out_pos);
     // With no room left, inflate into a small overflow buffer to detect extra output.
-    z.next_out = room > 0 ? out + out_pos : overflow.data();
-    z.avail_out = static_cast<uInt>(room > 0 ? room : overflow.size());
-    const uInt before = z.avail_out;
-    code = inflate(&z, Z_NO_FLUSH);
-    const std::size_t produced = before - z.avail_out;
-    if (room == 0 && produced > 0) {
-      ok = false;
-      break;
-    }
+    z->next_out = room > 0 ? out + out_pos : overflow.data();
+    z->avail_out = static_cast<uInt>(room > 0 ? room : overflow.size());
+    const uInt before = z->avail_out;
+    code = inflate(z.get(), Z_NO_FLUSH);
+    const std::size_t produced = before - z->avail_out;
+    if (room == 0 && produced > 0) return false;
     out_pos += produced;
-    if (code != Z_OK && code != Z_STREAM_END && code != Z_BUF_ERROR) {
-      ok = false;
-      break;
-    }
+    if (code != Z_OK && code != Z_STREAM_END && code != Z_BUF_ERROR) return false;
   }
-  inflateEnd(&z);
-  return ok && out_pos == size;
+  return out_pos == size;
+}
+
+std::string gunzip_head(std::string_view compressed, const std::string& path, std::size_t n) {
+  Inflater z(kGzipWindow);
+  std::string head(n, '\0');
+  z->next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
+  z->avail_in = static_cast<uInt>(std::min(kChunk, compressed.size()));
+  z->next_out = reinterpret_cast<Bytef*>(head.data());
+  z->avail_out = static_cast<uInt>(n);
+  while (z->avail_out > 0) {
+    const uInt before_in = z->avail_in, before_out = z->avail_out;
+    const int code = inflate(z.get(), Z_NO_FLUSH);
+    if (code == Z_STREAM_END) {
+      // The next member, if one follows, goes on filling the head.
+      const std::string_view rest(reinterpret_cast<const char*>(z->next_in), z->avail_in);
+      if (!is_gzip(rest) || inflateReset(z.get()) != Z_OK) break;
+      continue;
+    }
+    if (code != Z_OK && code != Z_BUF_ERROR) {
+      throw ParseError::at_byte(path, compressed.size() - z->avail_in,
+                                "corrupt gzip data: " + zlib_message(*z.get(), code));
+    }
+    if (z->avail_in == before_in && z->avail_out == before_out) break;  // wants more input than there is
+  }
+  head.resize(n - z->avail_out);
+  return head;
 }
 
 namespace {
 std::string deflate_all(std::string_view data, int window_bits) {
-  z_stream z{};
-  if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
-    throw std::bad_alloc();
-  }
+  Deflater z(window_bits);
   std::string out;
   std::array<unsigned char, 1 << 16> buffer;
   std::size_t in_pos = 0;
   int code = Z_OK;
   while (code != Z_STREAM_END) {
-    if (z.avail_in == 0 && in_pos < data.size()) {
+    if (z->avail_in == 0 && in_pos < data.size()) {
       const std::size_t give = std::min(kChunk, data.size() - in_pos);
-      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data() + in_pos));
-      z.avail_in = static_cast<uInt>(give);
+      z->next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data() + in_pos));
+      z->avail_in = static_cast<uInt>(give);
       in_pos += give;
     }
-    z.next_out = buffer.data();
-    z.avail_out = static_cast<uInt>(buffer.size());
-    code = deflate(&z, in_pos == data.size() && z.avail_in == 0 ? Z_FINISH : Z_NO_FLUSH);
-    if (code == Z_STREAM_ERROR) {
-      deflateEnd(&z);
-      throw std::runtime_error("gzip compression failed");
-    }
-    out.append(reinterpret_cast<const char*>(buffer.data()), buffer.size() - z.avail_out);
+    z->next_out = buffer.data();
+    z->avail_out = static_cast<uInt>(buffer.size());
+    code = deflate(z.get(), in_pos == data.size() && z->avail_in == 0 ? Z_FINISH : Z_NO_FLUSH);
+    if (code == Z_STREAM_ERROR) throw std::runtime_error("gzip compression failed");
+    out.append(reinterpret_cast<const char*>(buffer.data()), buffer.size() - z->avail_out);
   }
-  deflateEnd(&z);
   return out;
 }
 }  // namespace
 
-std::string gzip(std::string_view data) { return deflate_all(data, 15 + 16); }
+std::string gzip(std::string_view data) { return deflate_all(data, kGzipWindow); }
 
-std::string zlib_compress(std::string_view data) { return deflate_all(data, 15); }
+std::string zlib_compress(std::string_view data) { return deflate_all(data, kZlibWindow); }
 
 }  // namespace hexproof::io

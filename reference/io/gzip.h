@@ -18,6 +18,11 @@ bool is_gzip(std::string_view bytes);
 // exceeds `max_bytes`.
 std::string gunzip(std::string_view compressed, const std::string& path, std::uint64_t max_bytes);
 
+// The first `n` decompressed bytes of a gzip file (fewer when it is shorter), inflated without
+// looking further: enough to tell a mesh from garbage before the whole file is decompressed.
+// Throws ParseError naming `path` when those bytes are corrupt.
+std::string gunzip_head(std::string_view compressed, const std::string& path, std::size_t n);
+
 // Inflates one zlib stream (RFC 1950, as in VTK's vtkZLibDataCompressor blocks) into
 // `out[0, size)`, which must be exactly the decompressed size. Returns false when the stream is
 // corrupt or does not decompress to exactly `size` bytes.

@@ -57,6 +57,47 @@ std::string_view skip_leading_space(std::string_view s) {
 
 ReadResult read_mesh_file(const std::filesystem::path& path, const ReadOptions& options);
 
+// How many decompressed bytes are looked at before the whole gzip file is inflated.
+constexpr std::size_t kGzipHeadBytes = 4096;
+
+// The offset of the first byte that no text file holds (a control byte but tab, carriage return,
+// line feed and vertical and form feeds), or npos. Only the first line is looked at when `whole` is false (a
+// binary legacy VTK file or a .vtu's appended data may follow a text header).
+std::size_t first_binary_byte(std::string_view s, bool whole) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '\n' && !whole) break;
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 && c != '\t' && c != '\r' && c != '\n' && c != '\f' && c != '\v') return i;
+  }
+  return std::string_view::npos;
+}
+
+// Refuses gzip data whose first bytes cannot start a `format` file (zeros, random bytes, another
+// format), so garbage costs one small inflate instead of decompressing up to the cap. A text
+// format whose head is text but not its keyword (comments first, say) is left to its reader; a
+// Medit file is text throughout, so one control byte in its head is enough to refuse it.
+void check_gzip_head(std::string_view compressed, const std::string& name, MeshFormat format) {
+  const std::string head = io::gunzip_head(compressed, name, kGzipHeadBytes);
+  if (head.empty()) return;
+  const std::optional<MeshFormat> sniffed = sniff_format(head);
+  if (sniffed && sniffed != format) {
+    throw ParseError::in_file(name, std::string("the decompressed data is a ") + format_name(*sniffed) +
+                                        " file, not " + format_name(format) + " as the name says");
+  }
+  if (format == MeshFormat::kOvm) {
+    if (sniffed) return;
+    throw ParseError::in_file(name, "the decompressed data does not start like an OpenVolumeMesh file; not a gzipped mesh?");
+  }
+  const std::size_t bad = first_binary_byte(head, format == MeshFormat::kMedit);
+  if (bad == std::string_view::npos) return;
+  char code[8];
+  std::snprintf(code, sizeof code, "0x%02x", static_cast<unsigned char>(head[bad]));
+  throw ParseError::in_file(name, std::string("the decompressed data is not a ") + format_name(format) +
+                                      " file: byte " + std::to_string(bad) + " of it is " + code +
+                                      ", which no text line holds; not a gzipped mesh?");
+}
+
 }  // namespace
 
 std::optional<MeshFormat> sniff_format(std::string_view bytes) {
@@ -85,6 +126,7 @@ ReadResult read_mesh_bytes(std::string_view bytes, const std::string& name, Mesh
   std::string inflated;
   const bool gzipped = io::is_gzip(bytes);
   if (gzipped) {
+    check_gzip_head(bytes, name, format);
     inflated = io::gunzip(bytes, name, options.max_decompressed_bytes);
     bytes = inflated;
   }
@@ -122,9 +164,10 @@ ReadResult read_mesh_file(const std::filesystem::path& path, const ReadOptions& 
   const std::string bytes = read_file(path);
   if (!format) {
     if (io::is_gzip(bytes)) {
-      const std::string inflated = io::gunzip(bytes, name, decompression_limit(options, bytes.size()));
-      format = sniff_format(inflated);
+      format = sniff_format(io::gunzip_head(bytes, name, kGzipHeadBytes));
       if (!format) throw *unknown_extension;
+      check_gzip_head(bytes, name, *format);
+      const std::string inflated = io::gunzip(bytes, name, decompression_limit(options, bytes.size()));
       ReadOptions applied = options;
       applied.max_decompressed_bytes = decompression_limit(options, bytes.size());
       applied.max_inflation_ratio = 0;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -32,17 +33,20 @@ void expect_in(const CliRun& r, std::initializer_list<std::string> pieces) {
     EXPECT_NE(r.output.find(p), std::string::npos) << "missing '" << p << "' in\n" << r.output;
 }
 
-// `members` gzip members of 64 MiB of zeros each, after a gzip member holding `head`.
-std::string gzip_of_zeros(const std::string& head, int members) {
+// `members` gzip members of 64 MiB of `fill` bytes each, after a gzip member holding `head`.
+std::string gzip_of(const std::string& head, char fill, int members) {
   std::string out = io::gzip(head);
-  const std::string zeros_member = io::gzip(std::string(std::size_t{64} << 20, '\0'));
-  for (int i = 0; i < members; ++i) out += zeros_member;
+  const std::string fill_member = io::gzip(std::string(std::size_t{64} << 20, fill));
+  for (int i = 0; i < members; ++i) out += fill_member;
   return out;
 }
 
+constexpr const char* kMeditHead = "MeshVersionFormatted 1\nDimension 3\nVertices\n";
+
 TEST(Memory, AGzipBombIsRefusedUnderAOneGigabyteAddressSpace) {
-  // 1.5 GiB of zeros after a plausible Medit header, from about 1.5 MB of gzip.
-  const std::string bomb = gzip_of_zeros("MeshVersionFormatted 1\nDimension 3\nVertices\n", 24);
+  // 1.5 GiB of blanks after a plausible Medit header, from about 1.5 MB of gzip: text, so only the
+  // decompression cap stops it.
+  const std::string bomb = gzip_of(kMeditHead, ' ', 24);
   ASSERT_LT(bomb.size(), std::size_t{4} << 20);
   const fs::path p = testing::write_temp("mem_bomb.mesh.gz", bomb);
   const auto start = std::chrono::steady_clock::now();
@@ -51,11 +55,22 @@ TEST(Memory, AGzipBombIsRefusedUnderAOneGigabyteAddressSpace) {
   expect_in(r, {p.string(), "decompressed size exceeds the limit"});
   EXPECT_EQ(r.output.find("out of memory"), std::string::npos) << r.output;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
-  // The same bytes under a name that does not say gzip (sniffed after decompressing).
+  // The same bytes under a name that does not say gzip (sniffed from the first decompressed bytes).
   const fs::path q = testing::write_temp("mem_bomb.data", bomb);
   const CliRun s = run_capped("validate " + q.string());
   EXPECT_EQ(s.exit_code, 2) << s.output;
   expect_in(s, {q.string(), "decompressed size exceeds the limit"});
+}
+
+TEST(Memory, GzippedZerosAreRefusedFromTheFirstDecompressedBytes) {
+  // The same header followed by zeros: no Medit file holds a NUL byte, which the first 4 KiB show.
+  const std::string bomb = gzip_of(kMeditHead, '\0', 24);
+  for (const char* name : {"mem_zeros.mesh.gz", "mem_zeros.data"}) {
+    const fs::path p = testing::write_temp(name, bomb);
+    const CliRun r = run_capped("validate " + p.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    expect_in(r, {p.string(), "not a medit file: byte " + std::to_string(std::strlen(kMeditHead)) + " of it is 0x00"});
+  }
 }
 
 // A VTU whose Points are zlib blocks of zeros adding up to 1.9 GB, consistent with its
@@ -88,6 +103,27 @@ TEST(Memory, AVtuZlibBombConsistentWithItsCountsIsRefused) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   expect_in(r, {p.string(), "decompression limit"});
   EXPECT_EQ(r.output.find("out of memory"), std::string::npos) << r.output;
+}
+
+// --max-memory: a run that needs more stops with "out of memory" naming its input (exit 2) instead
+// of growing; the same run with room finishes; sizes that are not sizes are refused.
+TEST(Memory, MaxMemoryStopsARunThatNeedsMoreWithTheInputNamed) {
+  const fs::path grid = fs::temp_directory_path() / "hexproof-mem-grid.vtu";
+  ASSERT_EQ(testing::run_hexproof("generate grid 60 60 60 -o " + grid.string()).exit_code, 0);
+  const CliRun small = testing::run_hexproof("--max-memory 64M analyze " +
+                                             grid.string() + " --no-lists --json /dev/null");
+  EXPECT_EQ(small.exit_code, 2) << small.output;
+  expect_in(small, {"out of memory while processing " + grid.string(), "(the --max-memory limit is 64M)"});
+  const CliRun roomy = testing::run_hexproof("analyze " + grid.string() +
+                                             " --no-lists --json /dev/null --max-memory 2G");
+  EXPECT_EQ(roomy.exit_code, 0) << roomy.output;
+  for (const char* bad : {"lots", "1.5Q", "10K", "-3G"}) {
+    const CliRun r = testing::run_hexproof(std::string("--max-memory ") + bad + " validate " +
+                                           grid.string());
+    EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+    expect_in(r, {std::string("--max-memory ") + bad + ": give a size of at least 64M"});
+  }
+  fs::remove(grid);
 }
 
 TEST(Memory, DevicesAndFifosAreRefusedWithoutBlocking) {

@@ -47,6 +47,24 @@ TEST(AtomicFile, CommitReplacesTheTargetWithTheWholeText) {
   EXPECT_EQ(entries(d), 1u);
 }
 
+TEST(AtomicFile, CopyReplacesTheTargetWholeOrNamesTheMissingSource) {
+  const fs::path d = fresh("copy");
+  std::string big(200000, 'y');
+  big += "tail";
+  spit(d / "src.bin", big);
+  spit(d / "dst.bin", "old");
+  copy_file_atomically(d / "src.bin", d / "dst.bin");
+  EXPECT_EQ(slurp(d / "dst.bin"), big);
+  try {
+    copy_file_atomically(d / "gone.bin", d / "dst.bin");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read " + (d / "gone.bin").string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(d / "dst.bin"), big);
+  EXPECT_EQ(entries(d), 2u);
+}
+
 TEST(AtomicFile, AThrowMidWriteLeavesTheOldFileAndNoTemporary) {
   const fs::path d = fresh("throw");
   spit(d / "out.json", "the old report");

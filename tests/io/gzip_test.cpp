@@ -52,12 +52,31 @@ TEST(Gzip, BombIsRefusedWithoutAllocating) {
   EXPECT_LT(bomb.size(), 100000u);
   testing::expect_contains(testing::parse_error_of([&] { io::gunzip(bomb, "bomb.mesh.gz", 1 << 20); }),
                            {"bomb.mesh.gz: byte", "decompressed size exceeds the limit of 1048576 bytes"});
-  // Through read_mesh_bytes and its options.
+  // Through read_mesh_bytes and its options: blanks pass the look at the first bytes and meet the
+  // cap; zeros are refused from those first bytes.
   ReadOptions small;
   small.max_decompressed_bytes = 1000;
+  const std::string blanks = io::gzip(std::string(std::size_t{1} << 20, ' '));
+  testing::expect_contains(
+      testing::parse_error_of([&] { read_mesh_bytes(blanks, "bomb.vtk.gz", MeshFormat::kVtkLegacy, small); }),
+      {"bomb.vtk.gz: byte", "exceeds the limit of 1000 bytes"});
   testing::expect_contains(
       testing::parse_error_of([&] { read_mesh_bytes(bomb, "bomb.vtk.gz", MeshFormat::kVtkLegacy, small); }),
-      {"bomb.vtk.gz: byte", "exceeds the limit of 1000 bytes"});
+      {"bomb.vtk.gz: the decompressed data is not a vtk-legacy file: byte 0 of it is 0x00"});
+}
+
+TEST(Gzip, HeadIsTheFirstBytesAcrossMembers) {
+  const std::string gz = io::gzip("first ") + io::gzip(std::string(10000, 'x'));
+  EXPECT_EQ(io::gunzip_head(gz, "h.gz", 8), "first xx");
+  EXPECT_EQ(io::gunzip_head(io::gzip("short"), "h.gz", 4096), "short");
+  EXPECT_EQ(io::gunzip_head(io::gzip(""), "h.gz", 16), "");
+  // A truncated stream gives what it holds; corrupt bytes are an error naming the file.
+  const std::string long_gz = io::gzip(std::string(100000, 'y'));
+  EXPECT_EQ(io::gunzip_head(long_gz.substr(0, 40), "cut.gz", 16), std::string(16, 'y'));
+  std::string bad = io::gzip("payload");
+  bad[10] = static_cast<char>(0xff);
+  testing::expect_contains(testing::parse_error_of([&] { io::gunzip_head(bad, "bad.gz", 16); }),
+                           {"bad.gz: byte", "corrupt gzip data"});
 }
 
 TEST(Gzip, ZlibInflateExact) {

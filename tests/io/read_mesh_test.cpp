@@ -61,6 +61,23 @@ TEST(ReadMesh, ErrorsInsideGzipNameTheFileAndLine) {
   testing::expect_contains(testing::read_error("bad.mesh.gz", io::gzip(text)), {"bad.mesh.gz:5:", "found 'zero'"});
 }
 
+// gzip data is looked at before it is decompressed whole: another format or binary bytes inside
+// are refused from the first 4 KiB, text that is not yet the keyword (comments) is read.
+TEST(ReadMesh, GzipHeadIsCheckedBeforeTheWholeFileIsInflated) {
+  const std::string vtk = write_mesh_bytes(testing::single_hex(), MeshFormat::kVtkLegacy, false);
+  testing::expect_contains(testing::read_error("other.mesh.gz", io::gzip(vtk)),
+                           {"other.mesh.gz:", "is a vtk-legacy file, not medit as the name says"});
+  testing::expect_contains(testing::read_error("zeros.vtu.gz", io::gzip(std::string(1 << 20, '\0'))),
+                           {"zeros.vtu.gz:", "not a vtu file: byte 0 of it is 0x00"});
+  testing::expect_contains(testing::read_error("noise.ovm.gz", io::gzip("\x01\x02 not ovm")),
+                           {"noise.ovm.gz:", "does not start like an OpenVolumeMesh file"});
+  const std::string medit = write_mesh_bytes(testing::single_hex(), MeshFormat::kMedit, false);
+  EXPECT_EQ(read_mesh(testing::write_temp("commented.mesh.gz", io::gzip("# made by hand\n" + medit))).mesh,
+            testing::single_hex());
+  testing::expect_contains(testing::read_error("nul.mesh.gz", io::gzip(medit + std::string(8, '\0'))),
+                           {"nul.mesh.gz:", "not a medit file: byte " + std::to_string(medit.size()) + " of it is 0x00"});
+}
+
 TEST(ReadMesh, MissingFileAndDirectory) {
   try {
     read_mesh("/nonexistent/file.mesh");

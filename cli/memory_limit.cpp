@@ -1,0 +1,45 @@
+#include "cli/memory_limit.h"
+
+#include <sys/resource.h>
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace hexproof::cli {
+
+std::optional<std::uint64_t> parse_byte_size(std::string_view text) {
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || !(value >= 0) || end == text.data()) return std::nullopt;
+  std::string_view unit(end, static_cast<std::size_t>(text.data() + text.size() - end));
+  if (unit.ends_with("iB")) {
+    unit.remove_suffix(2);
+  } else if (unit.ends_with("B") && unit.size() == 2) {
+    unit.remove_suffix(1);
+  }
+  double scale = 1;
+  if (unit == "K" || unit == "k") {
+    scale = 1024.0;
+  } else if (unit == "M") {
+    scale = 1024.0 * 1024;
+  } else if (unit == "G") {
+    scale = 1024.0 * 1024 * 1024;
+  } else if (unit == "T") {
+    scale = 1024.0 * 1024 * 1024 * 1024;
+  } else if (!unit.empty() && unit != "B") {
+    return std::nullopt;
+  }
+  const double bytes = std::floor(value * scale);
+  if (bytes >= 1.8e19) return std::nullopt;  // past what 64 bits hold
+  return static_cast<std::uint64_t>(bytes);
+}
+
+bool limit_memory(std::uint64_t bytes) {
+  struct rlimit limit {};
+  limit.rlim_cur = static_cast<rlim_t>(bytes);
+  limit.rlim_max = static_cast<rlim_t>(bytes);
+  return ::setrlimit(RLIMIT_DATA, &limit) == 0;
+}
+
+}  // namespace hexproof::cli

@@ -1,0 +1,23 @@
+// --max-memory: a hard cap on the memory hexproof may allocate, so a run on an unknown input
+// either finishes within it or stops with "out of memory" naming that input.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace hexproof::cli {
+
+// The smallest cap accepted: below it the program itself (code, thread stacks) does not fit.
+inline constexpr std::uint64_t kMinMemoryLimit = std::uint64_t{64} << 20;
+
+// "1500000", "512K", "300M", "2G", "1.5G" (K, M, G, T are powers of 1024; an optional trailing
+// "B" or "iB" is accepted) as bytes; nullopt for anything else.
+std::optional<std::uint64_t> parse_byte_size(std::string_view text);
+
+// Caps the process's data segment and private writable mappings (RLIMIT_DATA) at `bytes`: an
+// allocation past it fails with std::bad_alloc, which main reports. Returns false, with errno
+// set, when the system refuses.
+bool limit_memory(std::uint64_t bytes);
+
+}  // namespace hexproof::cli
