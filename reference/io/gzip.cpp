@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -136,31 +138,38 @@ std::string gunzip(std::string_view compressed, const std::string& path, std::ui
   return out;
 }
 
-bool zlib_inflate_exact(std::string_view compressed, unsigned char* out, std::size_t size) {
+bool zlib_inflate_to(std::string_view compressed, std::uint64_t size,
+                     const std::function<void(std::string_view)>& sink) {
   Inflater z(kZlibWindow);
-  std::size_t in_pos = 0, out_pos = 0;
-  int code = Z_OK;
-  std::array<unsigned char, 64> overflow;
-  while (code != Z_STREAM_END) {
-    if (z->avail_in == 0) {
+  std::array<unsigned char, 1 << 16> buffer;
+  std::size_t in_pos = 0;
+  std::uint64_t out_pos = 0;
+  while (true) {
+    if (z->avail_in == 0 && in_pos < compressed.size()) {
       const std::size_t give = std::min(kChunk, compressed.size() - in_pos);
-      if (give == 0) return false;
       z->next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data() + in_pos));
       z->avail_in = static_cast<uInt>(give);
       in_pos += give;
     }
-    const std::size_t room = std::min(kChunk, size - out_pos);
-    // With no room left, inflate into a small overflow buffer to detect extra output.
-    z->next_out = room > 0 ? out + out_pos : overflow.data();
-    z->avail_out = static_cast<uInt>(room > 0 ? room : overflow.size());
-    const uInt before = z->avail_out;
-    code = inflate(z.get(), Z_NO_FLUSH);
-    const std::size_t produced = before - z->avail_out;
-    if (room == 0 && produced > 0) return false;
+    z->next_out = buffer.data();
+    z->avail_out = static_cast<uInt>(buffer.size());
+    const int code = inflate(z.get(), Z_NO_FLUSH);
+    const std::size_t produced = buffer.size() - z->avail_out;
+    if (produced > size - out_pos) return false;  // more than the block claims
+    if (produced > 0) sink(std::string_view(reinterpret_cast<const char*>(buffer.data()), produced));
     out_pos += produced;
-    if (code != Z_OK && code != Z_STREAM_END && code != Z_BUF_ERROR) return false;
+    if (code == Z_STREAM_END) return out_pos == size;
+    if (code != Z_OK && code != Z_BUF_ERROR) return false;
+    if (produced == 0 && z->avail_in == 0 && in_pos == compressed.size()) return false;  // truncated
   }
-  return out_pos == size;
+}
+
+bool zlib_inflate_exact(std::string_view compressed, unsigned char* out, std::size_t size) {
+  std::size_t written = 0;
+  return zlib_inflate_to(compressed, size, [&](std::string_view piece) {
+    std::memcpy(out + written, piece.data(), piece.size());
+    written += piece.size();
+  });
 }
 
 std::string gunzip_head(std::string_view compressed, const std::string& path, std::size_t n) {

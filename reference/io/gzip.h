@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -22,6 +23,13 @@ std::string gunzip(std::string_view compressed, const std::string& path, std::ui
 // looking further: enough to tell a mesh from garbage before the whole file is decompressed.
 // Throws ParseError naming `path` when those bytes are corrupt.
 std::string gunzip_head(std::string_view compressed, const std::string& path, std::size_t n);
+
+// Inflates one zlib stream (RFC 1950) that must decompress to exactly `size` bytes, handing them
+// to `sink` in pieces of at most 64 KiB as they come, so nothing of the size of the output is
+// allocated here. Returns false when the stream is corrupt, truncated, or of another size
+// (pieces already handed over are then to be discarded).
+bool zlib_inflate_to(std::string_view compressed, std::uint64_t size,
+                     const std::function<void(std::string_view)>& sink);
 
 // Inflates one zlib stream (RFC 1950, as in VTK's vtkZLibDataCompressor blocks) into
 // `out[0, size)`, which must be exactly the decompressed size. Returns false when the stream is

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -95,11 +97,51 @@ std::uint64_t read_header_value(const File& f, const ArrayRef& a, ByteSource& sr
   return load_uint(reinterpret_cast<const unsigned char*>(h.data()), f.header_size, f.big_endian);
 }
 
-// The array's binary data, exactly `expected_bytes` long, from inline base64 or appended data,
-// decompressing zlib blocks if the file says so.
-std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expected_bytes) {
-  std::string joined;
-  std::optional<ByteSource> src;
+// Runs of whole binary values: run(bytes, first, n) gets the raw bytes of values first ..
+// first + n - 1.
+using ValueRun = std::function<void(const unsigned char* bytes, std::uint64_t first, std::uint64_t n)>;
+
+// Cuts a stream of byte pieces (inflated blocks, base64 decoded in pieces) into whole values;
+// a value split between two pieces is put together in a small carry buffer.
+class ValueSplitter {
+ public:
+  ValueSplitter(std::size_t value_size, const ValueRun& run) : size_(value_size), run_(run) {}
+
+  void push(std::string_view piece) {
+    const auto* p = reinterpret_cast<const unsigned char*>(piece.data());
+    std::size_t n = piece.size();
+    if (carried_ > 0) {
+      const std::size_t take = std::min(n, size_ - carried_);
+      std::memcpy(carry_.data() + carried_, p, take);
+      carried_ += take;
+      p += take;
+      n -= take;
+      if (carried_ < size_) return;
+      run_(carry_.data(), next_, 1);
+      ++next_;
+      carried_ = 0;
+    }
+    const std::size_t whole = n / size_;
+    if (whole > 0) run_(p, next_, whole);
+    next_ += whole;
+    carried_ = n - whole * size_;
+    std::memcpy(carry_.data(), p + whole * size_, carried_);
+  }
+
+ private:
+  std::size_t size_;
+  const ValueRun& run_;
+  std::array<unsigned char, 8> carry_{};
+  std::size_t carried_ = 0;
+  std::uint64_t next_ = 0;
+};
+
+// Decoded bytes are handed on in pieces of this size, not gathered into one buffer beside the
+// caller's array.
+constexpr std::size_t kPieceBytes = std::size_t{1} << 20;
+
+// The source of an array's binary data: inline base64 or appended (raw or base64) data.
+ByteSource binary_source(const File& f, const ArrayRef& a, std::string& joined) {
   if (a.format == ArrayFormat::kBinary) {
     std::size_t non_blank = 0;
     std::string_view only;
@@ -115,44 +157,51 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
     }
     const std::size_t file_offset =
         only.empty() || non_blank > 1 ? a.tag_offset : static_cast<std::size_t>(only.data() - f.bytes.data());
-    src.emplace(only, file_offset, true);
-  } else {
-    if (f.appended_start == std::string_view::npos)
-      f.fail_array(a, "format=\"appended\" but the file has no AppendedData");
-    const std::size_t size = f.appended_end - f.appended_start;
-    if (a.offset > size) {
-      f.fail_array(a, "offset " + std::to_string(a.offset) + " is beyond the " + std::to_string(size) +
-                          " bytes of AppendedData");
-    }
-    const std::string_view data = f.bytes.substr(f.appended_start + a.offset, size - a.offset);
-    if (f.appended_raw) {
-      src.emplace(data, f.appended_start + a.offset);
-    } else {
-      src.emplace(data, f.appended_start + a.offset, true);
-    }
+    return ByteSource(only, file_offset, true);
   }
-
-  std::string out;
-  if (!f.compressed) {
-    const std::uint64_t n = read_header_value(f, a, *src);
-    if (n != expected_bytes) {
-      f.fail_array(a, "holds " + std::to_string(n) + " bytes, expected " + std::to_string(expected_bytes));
-    }
-    if (n > src->max_left()) {
-      f.fail_byte(
-          src->file_offset(), a,
-          "declares " + std::to_string(n) + " bytes but at most " + std::to_string(src->max_left()) + " are left");
-    }
-    if (!src->read(static_cast<std::size_t>(n), out)) f.fail_byte(src->error_offset(), a, "truncated or invalid data");
-    return out;
+  if (f.appended_start == std::string_view::npos)
+    f.fail_array(a, "format=\"appended\" but the file has no AppendedData");
+  const std::size_t size = f.appended_end - f.appended_start;
+  if (a.offset > size) {
+    f.fail_array(a, "offset " + std::to_string(a.offset) + " is beyond the " + std::to_string(size) +
+                        " bytes of AppendedData");
   }
+  const std::string_view data = f.bytes.substr(f.appended_start + a.offset, size - a.offset);
+  if (f.appended_raw) return ByteSource(data, f.appended_start + a.offset);
+  return ByteSource(data, f.appended_start + a.offset, true);
+}
 
-  // vtkZLibDataCompressor: [blocks, block size, last block size, compressed sizes...].
-  const std::uint64_t blocks = read_header_value(f, a, *src);
-  const std::uint64_t block_size = read_header_value(f, a, *src);
-  const std::uint64_t last_size = read_header_value(f, a, *src);
-  if (blocks > src->max_left() / f.header_size) {
-    f.fail_byte(src->file_offset(), a,
+// Uncompressed data: its size header, then the bytes in pieces.
+void uncompressed_pieces(const File& f, const ArrayRef& a, ByteSource& src, std::uint64_t expected_bytes,
+                         const std::function<void()>& prepare, ValueSplitter& out) {
+  const std::uint64_t n = read_header_value(f, a, src);
+  if (n != expected_bytes) {
+    f.fail_array(a, "holds " + std::to_string(n) + " bytes, expected " + std::to_string(expected_bytes));
+  }
+  if (n > src.max_left()) {
+    f.fail_byte(src.file_offset(), a,
+                "declares " + std::to_string(n) + " bytes but at most " + std::to_string(src.max_left()) + " are left");
+  }
+  prepare();
+  std::string piece;
+  for (std::uint64_t left = n; left > 0;) {
+    const std::size_t take = static_cast<std::size_t>(std::min<std::uint64_t>(left, kPieceBytes));
+    piece.clear();
+    if (!src.read(take, piece)) f.fail_byte(src.error_offset(), a, "truncated or invalid data");
+    out.push(piece);
+    left -= take;
+  }
+}
+
+// vtkZLibDataCompressor data: [blocks, block size, last block size, compressed sizes...], then
+// the blocks, each inflated in pieces. Every size is checked before anything is allocated.
+void compressed_pieces(const File& f, const ArrayRef& a, ByteSource& src, std::uint64_t expected_bytes,
+                       const std::function<void()>& prepare, ValueSplitter& out) {
+  const std::uint64_t blocks = read_header_value(f, a, src);
+  const std::uint64_t block_size = read_header_value(f, a, src);
+  const std::uint64_t last_size = read_header_value(f, a, src);
+  if (blocks > src.max_left() / f.header_size) {
+    f.fail_byte(src.file_offset(), a,
                 "compressed header declares " + std::to_string(blocks) + " blocks, more than the data left can hold");
   }
   const std::uint64_t limit = f.options->max_decompressed_bytes;
@@ -170,54 +219,59 @@ std::string binary_bytes(const File& f, const ArrayRef& a, std::uint64_t expecte
     f.fail_array(a, "holds " + std::to_string(total) + " bytes, expected " + std::to_string(expected_bytes));
   }
   std::vector<std::uint64_t> compressed_sizes(static_cast<std::size_t>(blocks));
-  for (auto& c : compressed_sizes) c = read_header_value(f, a, *src);
-  // Check every block against the data left and zlib's ratio before allocating the output.
+  for (auto& c : compressed_sizes) c = read_header_value(f, a, src);
+  const auto block_bytes = [&](std::uint64_t b) { return (b + 1 == blocks && last_size != 0) ? last_size : block_size; };
+  // Every block against the data left and zlib's ratio before the caller allocates.
   std::uint64_t compressed_total = 0;
   for (std::uint64_t b = 0; b < blocks; ++b) {
     const std::uint64_t csize = compressed_sizes[b];
-    const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
     compressed_total += std::min<std::uint64_t>(csize, std::uint64_t{1} << 62);
-    if (compressed_total > src->max_left()) {
-      f.fail_byte(src->file_offset(), a,
+    if (compressed_total > src.max_left()) {
+      f.fail_byte(src.file_offset(), a,
                   "compressed block " + std::to_string(b) + " of " + std::to_string(csize) + " bytes is truncated");
     }
-    if (usize > max_inflated_size(csize)) {
-      f.fail_array(a, "compressed block " + std::to_string(b) + " claims " + std::to_string(usize) + " bytes from " +
-                          std::to_string(csize) + ", more than zlib can produce");
+    if (block_bytes(b) > max_inflated_size(csize)) {
+      f.fail_array(a, "compressed block " + std::to_string(b) + " claims " + std::to_string(block_bytes(b)) +
+                          " bytes from " + std::to_string(csize) + ", more than zlib can produce");
     }
   }
-  out.resize(static_cast<std::size_t>(total));
-  std::size_t written = 0;
+  prepare();
   std::string block;
+  const std::function<void(std::string_view)> sink = [&](std::string_view piece) { out.push(piece); };
   for (std::uint64_t b = 0; b < blocks; ++b) {
-    const std::uint64_t csize = compressed_sizes[b];
-    const std::uint64_t usize = (b + 1 == blocks && last_size != 0) ? last_size : block_size;
-    const std::size_t at = src->file_offset();
+    const std::size_t at = src.file_offset();
     block.clear();
-    if (!src->read(static_cast<std::size_t>(csize), block)) {
-      f.fail_byte(src->error_offset(), a, "truncated or invalid compressed data");
+    if (!src.read(static_cast<std::size_t>(compressed_sizes[b]), block)) {
+      f.fail_byte(src.error_offset(), a, "truncated or invalid compressed data");
     }
-    if (!zlib_inflate_exact(block, reinterpret_cast<unsigned char*>(out.data()) + written,
-                            static_cast<std::size_t>(usize))) {
-      f.fail_byte(
-          at, a,
-          "compressed block " + std::to_string(b) + " is corrupt or not " + std::to_string(usize) + " bytes long");
+    if (!zlib_inflate_to(block, block_bytes(b), sink)) {
+      f.fail_byte(at, a,
+                  "compressed block " + std::to_string(b) + " is corrupt or not " + std::to_string(block_bytes(b)) +
+                      " bytes long");
     }
-    written += static_cast<std::size_t>(usize);
   }
-  return out;
 }
 
-// The raw bytes of `count` binary values of array `a`, refusing a count past the
-// decompression limit before anything is inflated.
-std::string binary_values(const File& f, const ArrayRef& a, std::uint64_t count) {
+// The `count` binary values of array `a`, handed to `run` piece by piece, decompressing zlib
+// blocks if the file says so. prepare() is called once every declared size has been checked
+// against the data and the decompression limit, before the first value: the caller allocates
+// its array then, and the raw bytes never exist whole beside it.
+void binary_values(const File& f, const ArrayRef& a, std::uint64_t count, const std::function<void()>& prepare,
+                   const ValueRun& run) {
   const std::size_t size = scalar_size(a.type);
   if (f.compressed && count > f.options->max_decompressed_bytes / size) {
     f.fail_array(a, std::to_string(count) + " values exceed the decompression limit of " +
                         std::to_string(f.options->max_decompressed_bytes) +
                         " bytes (the larger of 128 MiB and 100 times the file's size, at most 2 GiB)");
   }
-  return binary_bytes(f, a, count * size);
+  std::string joined;
+  ByteSource src = binary_source(f, a, joined);
+  ValueSplitter out(size, run);
+  if (f.compressed) {
+    compressed_pieces(f, a, src, count * size, prepare, out);
+  } else {
+    uncompressed_pieces(f, a, src, count * size, prepare, out);
+  }
 }
 
 // Calls visit(i, token) for the `count` whitespace-separated values of an ascii array;
@@ -275,18 +329,16 @@ void visit_ints(const File& f, const ArrayRef& a, std::uint64_t count, Prepare p
     return;
   }
   const std::size_t size = scalar_size(a.type);
-  const std::string data = binary_values(f, a, count);
-  prepare();
-  const auto* p = reinterpret_cast<const unsigned char*>(data.data());
-  for (std::uint64_t i = 0; i < count; ++i) {
-    std::int64_t v = 0;
-    if (!load_as_int(p + i * size, a.type, f.big_endian, v)) {
-      f.fail_array(a, "entry " + std::to_string(i) + " = " +
-                          entry_text(load_as_double(p + i * size, a.type, f.big_endian)) +
-                          " is not an integer in range");
+  binary_values(f, a, count, prepare, [&](const unsigned char* p, std::uint64_t first, std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k, p += size) {
+      std::int64_t v = 0;
+      if (!load_as_int(p, a.type, f.big_endian, v)) {
+        f.fail_array(a, "entry " + std::to_string(first + k) + " = " + entry_text(load_as_double(p, a.type, f.big_endian)) +
+                            " is not an integer in range");
+      }
+      visit(first + k, v);
     }
-    visit(i, v);
-  }
+  });
 }
 
 // Calls prepare() once the array is known to hold `count` values (so the caller allocates only
@@ -312,16 +364,16 @@ void visit_doubles(const File& f, const ArrayRef& a, std::uint64_t count, Prepar
     return;
   }
   const std::size_t size = scalar_size(a.type);
-  const std::string data = binary_values(f, a, count);
-  prepare();
-  const auto* p = reinterpret_cast<const unsigned char*>(data.data());
-  for (std::uint64_t i = 0; i < count; ++i) {
-    const double d = load_as_double(p + i * size, a.type, f.big_endian);
-    if (!std::isfinite(d)) {
-      f.fail_array(a, "value " + std::to_string(i) + " is not finite; NaN and infinite coordinates are refused");
+  binary_values(f, a, count, prepare, [&](const unsigned char* p, std::uint64_t first, std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k, p += size) {
+      const double d = load_as_double(p, a.type, f.big_endian);
+      if (!std::isfinite(d)) {
+        f.fail_array(a, "value " + std::to_string(first + k) +
+                            " is not finite; NaN and infinite coordinates are refused");
+      }
+      visit(first + k, d);
     }
-    visit(i, d);
-  }
+  });
 }
 
 std::uint64_t count_attribute(const XmlScanner& xml, const XmlTag& tag, std::string_view name, std::uint64_t max) {

@@ -24,7 +24,7 @@ struct VtuOptions {
   bool uint64_header = false;
   bool big_endian = false;
   bool zlib = false;
-  std::size_t zlib_block = 40;  // small, so arrays span several blocks
+  std::size_t zlib_block = 44;  // small, so arrays span several blocks, and not a multiple of 8: values straddle blocks
   bool voxels = false;
   std::string points_type = "Float64", ids_type = "Int64";
   std::string extra_piece_content;  // e.g. PointData
