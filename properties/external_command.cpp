@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <thread>
@@ -59,6 +60,7 @@ std::string fill_command(const std::string& command, const std::map<std::string,
 
 std::string CommandResult::status() const {
   if (!started) return "could not start";
+  if (!wait_error.empty()) return "its status was lost (waitpid: " + wait_error + ")";
   if (timed_out) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "timed out after %.2f s", seconds);
@@ -117,7 +119,12 @@ CommandResult run_command(const std::string& command, double timeout_seconds, co
   for (;;) {
     const pid_t w = waitpid(pid, &status, WNOHANG);
     if (w == pid) break;
-    if (w < 0 && errno != EINTR) break;
+    if (w < 0 && errno != EINTR) {
+      // Its status is lost: not "exit 0". The group is killed so that nothing is left running.
+      r.wait_error = std::strerror(errno);
+      kill(-pid, SIGKILL);
+      break;
+    }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (timeout_seconds > 0 && elapsed >= timeout_seconds) {
       kill(-pid, SIGKILL);
@@ -129,7 +136,7 @@ CommandResult run_command(const std::string& command, double timeout_seconds, co
     sleep = std::min(sleep * 2, std::chrono::milliseconds(20));
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!r.timed_out) {
+  if (!r.timed_out && r.wait_error.empty()) {
     // Children the shell left behind in the group go too.
     kill(-pid, SIGKILL);
     if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);

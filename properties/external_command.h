@@ -25,10 +25,12 @@ struct CommandResult {
   int exit_code = -1;  // when it exited
   int signal = 0;      // when a signal ended it (also when the shell reported one as exit 128 + n)
   double seconds = 0;
-  std::string log_tail;  // the last lines of its stdout and stderr
+  std::string log_tail;    // the last lines of its stdout and stderr
+  std::string wait_error;  // why waitpid failed, when it did (the status is then unknown)
 
-  bool succeeded() const { return started && !timed_out && signal == 0 && exit_code == 0; }
-  // "exit 0", "exit 3", "killed by signal 11 (SIGSEGV)", "timed out after 5 s", "could not start".
+  bool succeeded() const { return started && wait_error.empty() && !timed_out && signal == 0 && exit_code == 0; }
+  // "exit 0", "exit 3", "killed by signal 11 (SIGSEGV)", "timed out after 5 s", "could not start",
+  // "its status was lost (waitpid: ...)".
   std::string status() const;
 };
 
