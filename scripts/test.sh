@@ -5,6 +5,8 @@
 #   scripts/test.sh               Release build in build/, every test
 #   scripts/test.sh --sanitize    AddressSanitizer + UndefinedBehaviorSanitizer build in build-asan/
 #   scripts/test.sh --fuzz [S]    clang libFuzzer build in build-fuzz/, each reader fuzzed S s (60)
+#   scripts/test.sh --tidy        clang-tidy (.clang-tidy's checks, warnings as errors) over every
+#                                 source but the tests, with build/'s compile commands
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,7 +16,8 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --sanitize) mode=sanitize ;;
     --fuzz) mode=fuzz; if [ $# -gt 1 ] && [[ "$2" =~ ^[0-9]+$ ]]; then fuzz_seconds=$2; shift; fi ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --tidy) mode=tidy ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "scripts/test.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -49,6 +52,14 @@ case "$mode" in
     # `ulimit -v`, where ASan cannot map its shadow memory.
     ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop|install|browser|python' \
       -E '^Memory\.'
+    ;;
+  tidy)
+    # The compile commands of the Release configuration (configured, not built, when missing).
+    [ -f build/compile_commands.json ] || cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON "${launcher[@]}"
+    # -Wno-unknown-warning-option: the commands are gcc's, whose -Wno-restrict clang lacks.
+    run-clang-tidy -p build -j "$jobs" -quiet -extra-arg=-Wno-unknown-warning-option \
+      "^$(pwd)/(reference|validators|generators|cli|properties|python|examples|bench)/.*\.cpp$"
     ;;
   fuzz)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
