@@ -31,6 +31,6 @@ endif()
 
 add_executable(hexproof ${HEXPROOF_CLI_SOURCES} ${HEXPROOF_EXPLORER_CPP})
 target_link_libraries(hexproof PRIVATE hexproof_io hexproof_report hexproof_validators hexproof_generators hexproof_properties
-  hexproof_warnings CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+  hexproof_tour hexproof_warnings CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 # The binary lands at build/hexproof, as the README says.
 set_target_properties(hexproof PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

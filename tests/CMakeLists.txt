@@ -21,6 +21,7 @@ hexproof_test_suite(generator_tests generators hexproof_generators hexproof_io h
 hexproof_test_suite(validator_tests validators hexproof_validators hexproof_io hexproof_generators TBB::tbb)
 hexproof_test_suite(property_tests properties hexproof_properties hexproof_io rapidcheck rapidcheck_gtest)
 hexproof_test_suite(constraint_tests constraints hexproof_reference hexproof_generators hexproof_io hexproof_report)
+hexproof_test_suite(tour_tests tour hexproof_tour hexproof_generators)
 hexproof_test_suite(cli_tests cli hexproof_io hexproof_generators)
 if(TARGET cli_tests)
   target_compile_definitions(cli_tests PRIVATE HEXPROOF_BINARY="$<TARGET_FILE:hexproof>")

@@ -36,6 +36,7 @@ export async function loadData(doc = document) {
     summary: blob.summary,
     analysed: blob.analysed,
     reason: blob.reason,
+    tour: blob.tour || null,  // only on pages of `hexproof tour`
     report,
     arrays,
     sheets,

@@ -7,6 +7,7 @@ import { createScene } from './scene.js';
 import { createMatrix } from './matrix.js';
 import { createChecksPanel, createInfoPanel, createMainPanel, createSheetList, createSummary } from './panels.js';
 import { createControls, createLegend } from './controls.js';
+import { createTourPanel } from './tour.js';
 import { h } from './dom.js';
 
 function byId(id) { return document.getElementById(id); }
@@ -53,7 +54,22 @@ async function main() {
     byId('sheets').append(h('p', { class: 'muted' }, `No structure: ${model.reason}`));
   }
   timed('firstUpdate', () => store.update({}));
+  if (model.tour) {
+    byId('tour').hidden = false;
+    createTourPanel(byId('tour'), store);
+  }
 
+  // What the views show highlighted: the sheets drawn for a selection (a sheet, matrix entry or
+  // candidate), the components lit in 3D, and the check whose markers are lit.
+  const highlighted = (s) => {
+    const check = s.selected.kind === 'check' ? (model.report.checks || [])[s.selected.ids[0]] : null;
+    return {
+      sheets: ['sheet', 'matrix', 'candidate'].includes(s.selected.kind) ? scene.shownSheets() : [],
+      components: scene.litComponents(),
+      checks: check ? [check.name] : [],
+      checkMarkers: scene.litCheckMarkers(),
+    };
+  };
   window.hexproofExplorer = Object.freeze({
     state() {
       const s = store.get();
@@ -72,6 +88,8 @@ async function main() {
         coveredComponents: step === null ? null : coveredComponents(model, model.main.slice(0, step)).length,
         failedChecks: (model.report.failed_checks || []),
         frames: scene.frames(),
+        highlighted: highlighted(s),
+        tour: model.tour ? { name: model.tour.name, highlight: model.tour.highlight } : null,
       }));
     },
     timings: () => ({ ...timings }),

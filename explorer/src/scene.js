@@ -127,8 +127,10 @@ export function createScene(container, store) {
     return [];
   }
 
+  let litComponents = [];
   function colourBoundary(state) {
-    const lit = new Set(highlightedComponents(state));
+    litComponents = highlightedComponents(state);
+    const lit = new Set(litComponents);
     const colors = boundaryGeometry.getAttribute('color');
     const c = new THREE.Color();
     for (let q = 0; q < boundaryFaceComponent.length; ++q) {
@@ -188,6 +190,7 @@ export function createScene(container, store) {
     clipping.push(clipPlane);
   }
 
+  let litMarkers = 0;  // markers of the selected check (drawn, in the strong colour)
   function apply(state) {
     const L = state.layers;
     const shown = new Set(L.sheets ? visibleSheets(state, model) : []);
@@ -208,8 +211,11 @@ export function createScene(container, store) {
       const sel = state.selected.kind === 'check' ? state.selected.ids[0] : -1;
       const colors = checkDots.geometry.getAttribute('color');
       const faint = new THREE.Color(0xf2b5c8);
+      litMarkers = 0;
       for (let i = 0; i < A.check_point_check.length; ++i) {
-        const c = sel < 0 || A.check_point_check[i] === sel ? CHECK : faint;
+        const on = A.check_point_check[i] === sel;
+        litMarkers += on && L.checks ? 1 : 0;
+        const c = sel < 0 || on ? CHECK : faint;
         colors.setXYZ(i, c.r, c.g, c.b);
       }
       colors.needsUpdate = true;
@@ -294,5 +300,7 @@ export function createScene(container, store) {
     frames: () => frames,
     nextFrame,
     shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
+    litComponents: () => [...litComponents],
+    litCheckMarkers: () => litMarkers,
   };
 }

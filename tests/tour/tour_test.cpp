@@ -1,0 +1,132 @@
+// Every tour stop's mesh against counts worked out by hand (in the comments), its highlight,
+// and the page data the tour writes (tour/tour_page.h).
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "reference/analysis/analysis.h"
+#include "tour/tour_page.h"
+#include "tour/tour_stop.h"
+
+namespace hexproof::tour {
+namespace {
+
+struct Expected {
+  std::size_t hexes, fine_sheets, chords, components, bc_sheets;
+  std::vector<std::string> failed;  // failed checks, in report order
+  std::size_t highlighted_sheets;
+  std::size_t highlighted_components;  // components of the highlighted sheets together
+  std::string check;                   // the highlighted check
+};
+
+std::vector<std::string> failed_checks(const Analysis& an) {
+  std::vector<std::string> out;
+  for (const CheckResult& c : an.validation().checks) {
+    if (c.failed()) out.push_back(c.name);
+  }
+  return out;
+}
+
+void expect_stop(const std::string& name, const Expected& e) {
+  SCOPED_TRACE(name);
+  Stop stop = make_stop(name);
+  EXPECT_EQ(stop.name, name);
+  EXPECT_FALSE(stop.text.title.empty());
+  EXPECT_FALSE(stop.text.explain.empty());
+  EXPECT_EQ(stop.text.cite.rfind("[", 0), 0u) << stop.text.cite;
+  const Analysis an = analyze(stop.mesh);
+  EXPECT_EQ(an.mesh().hex_count(), e.hexes);
+  EXPECT_EQ(failed_checks(an), e.failed);
+  const Highlight h = stop.highlight(an);
+  EXPECT_EQ(h.check, e.check);
+  if (!e.check.empty()) {
+    EXPECT_NE(stop.text.look.find(e.check) + stop.text.explain[0].find(e.check), 2 * std::string::npos)
+        << "the text names the check";
+  }
+  if (!an.analysed()) return;
+  EXPECT_EQ(an.fine_dual().sheet_count(), e.fine_sheets);
+  EXPECT_EQ(an.fine_dual().chord_count(), e.chords);
+  EXPECT_EQ(an.base_complex().component_count(), e.components);
+  EXPECT_EQ(an.sheets().sheets().sheet_count(), e.bc_sheets);
+  EXPECT_EQ(h.sheets.size(), e.highlighted_sheets);
+  std::set<std::uint32_t> lit;
+  for (std::uint32_t s : h.sheets) {
+    for (std::uint32_t c : an.sheets().sheets().components(s)) lit.insert(c);
+  }
+  EXPECT_EQ(lit.size(), e.highlighted_components);
+}
+
+// 3 x 3 x 3 grid: 3 layers per direction (9 sheets), 9 columns per direction (27 chords), no
+// interior singularity (1 component) with its 3 sheets, all highlighted.
+TEST(TourStops, Grid) { expect_stop("grid", {27, 9, 27, 1, 3, {}, 3, 1, ""}); }
+
+// Padded 2 x 2 x 2 grid: 8 + 24 hexes; the 6 grid sheets and the pillow sheet (7); the grid's
+// 12 chords plus one loop where the pillow sheet meets each grid sheet (18); the inner block and
+// a slab per side (7 components); the three axis sheets and the pillow sheet (4 base-complex
+// sheets). Highlighted: the pillow sheet, on the 6 slabs.
+TEST(TourStops, Pillow) { expect_stop("pillow", {32, 7, 18, 7, 4, {}, 1, 6, ""}); }
+
+// The padded cube with one x sheet diced in 3: that sheet crossed 4 grid and 8 padding hexes,
+// 12 -> 36 (56 hexes), 7 + 2 sheets; each copy carries the sheet's 5 chords (2 y, 2 z sheets
+// and the pillow), 18 + 10 = 28. The base complex is the padded cube's: 7 and 4. Highlighted:
+// the x base-complex sheet (the inner block and the 4 slabs around x).
+TEST(TourStops, Dice) { expect_stop("dice", {56, 9, 28, 7, 4, {}, 1, 5, ""}); }
+
+// One of the three copies extracted again: 56 - 12 = 44 hexes, 8 sheets, 28 - 5 = 23 chords,
+// the same base complex.
+TEST(TourStops, Extract) { expect_stop("extract", {44, 8, 23, 7, 4, {}, 1, 5, ""}); }
+
+TEST(TourStops, ExtractTextGivesTheRefusal) {
+  const Stop s = make_stop("extract");
+  std::string all;
+  for (const std::string& p : s.text.explain) all += p;
+  EXPECT_EQ(all.find("\"\""), std::string::npos) << "the refused extraction has a reason";
+}
+
+TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
+  const auto& names = stop_names();
+  EXPECT_GE(names.size(), 4u);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  EXPECT_THROW((void)make_stop("no-such-stop"), std::invalid_argument);
+}
+
+TEST(TourPage, StopJsonLinksNeighbours) {
+  const auto& names = stop_names();
+  const Stop s = make_stop(names[0]);
+  const nlohmann::json first = stop_json(s, {{1, 2}, ""}, names, 0);
+  EXPECT_TRUE(first["prev"].is_null());
+  EXPECT_EQ(first["next"], names[1] + ".html");
+  EXPECT_EQ(first["index"], "index.html");
+  EXPECT_EQ(first["highlight"]["sheets"], nlohmann::json::array({1, 2}));
+  const nlohmann::json last = stop_json(s, {}, names, names.size() - 1);
+  EXPECT_TRUE(last["next"].is_null());
+  EXPECT_EQ(last["prev"], names[names.size() - 2] + ".html");
+}
+
+TEST(TourPage, IndexListsEveryEntryEscaped) {
+  const std::string html = index_html({{"a", "A <b>", "one & two", "[SJ08] §2.1", "<svg></svg>"},
+                                       {"b", "B", "three", "[Xu18] §3", "<svg></svg>"}});
+  EXPECT_NE(html.find("href=\"a.html\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"b.html\""), std::string::npos);
+  EXPECT_NE(html.find("A &lt;b&gt;"), std::string::npos);
+  EXPECT_NE(html.find("one &amp; two"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+}
+
+TEST(TourPage, ThumbnailHasOneQuadPerBoundaryFace) {
+  const Stop s = make_stop("grid");
+  const Analysis an = analyze(s.mesh);
+  std::vector<std::uint8_t> lit(an.mesh().hex_count(), 0);
+  lit[0] = 1;  // the corner hex: its 3 boundary quads lit
+  const std::string svg = thumbnail_svg(an.mesh(), an.topology(), lit);
+  std::size_t paths = 0, lit_paths = 0;
+  for (std::size_t at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at + 1)) ++paths;
+  for (std::size_t at = svg.find("#f4a259"); at != std::string::npos; at = svg.find("#f4a259", at + 1)) ++lit_paths;
+  EXPECT_EQ(paths, 54u);  // 6 sides x 9 quads
+  EXPECT_EQ(lit_paths, 3u);
+}
+
+}  // namespace
+}  // namespace hexproof::tour

@@ -1,0 +1,34 @@
+// What the tour writes besides the explorer itself: the `tour` object a stop's page carries in
+// its data (text, highlight, links), and the index page with one thumbnail per stop.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "reference/mesh/hex_mesh.h"
+#include "reference/topology/topology.h"
+#include "tour/tour_stop.h"
+
+namespace hexproof::tour {
+
+// The page of stop `k` of `names` is `<name>.html`; the object links the previous and next
+// stops (null at the ends) and index.html.
+nlohmann::json stop_json(const Stop& stop, const Highlight& highlight, const std::vector<std::string>& names,
+                         std::size_t k);
+
+// A small picture of the mesh without a browser: its boundary quads seen from a fixed
+// axonometric direction, back to front, lit quads (flags per hex) in the highlight colour.
+std::string thumbnail_svg(const HexMesh& mesh, const Topology& topo, const std::vector<std::uint8_t>& lit_hexes);
+
+struct IndexEntry {
+  std::string name, title, sentence, cite, thumbnail_svg;
+};
+// index.html: self-contained, no script, one row per stop linking its page.
+std::string index_html(const std::vector<IndexEntry>& entries);
+
+// Text for HTML element content and attribute values.
+std::string html_escape(const std::string& text);
+
+}  // namespace hexproof::tour

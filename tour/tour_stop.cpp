@@ -1,0 +1,38 @@
+#include "tour/tour_stop.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "tour/stops.h"
+
+namespace hexproof::tour {
+namespace {
+
+using Builder = Stop (*)();
+const std::vector<std::pair<std::string, Builder>>& builders() {
+  static const std::vector<std::pair<std::string, Builder>> all{
+      {"grid", grid_stop}, {"pillow", pillow_stop}, {"dice", dice_stop}, {"extract", extract_stop}};
+  return all;
+}
+
+}  // namespace
+
+const std::vector<std::string>& stop_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, build] : builders()) out.push_back(name);
+    return out;
+  }();
+  return names;
+}
+
+Stop make_stop(std::string_view name) {
+  for (const auto& [n, build] : builders()) {
+    if (n == name) return build();
+  }
+  std::string known;
+  for (const std::string& n : stop_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("no tour stop '" + std::string(name) + "' (the stops: " + known + ")");
+}
+
+}  // namespace hexproof::tour
