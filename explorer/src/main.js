@@ -56,6 +56,9 @@ async function main() {
   timed('firstUpdate', () => store.update({}));
   if (model.tour) {
     byId('tour').hidden = false;
+    // Small meshes whose insides matter: more room around them, the boundary nearly clear.
+    store.actions.set({ boundaryOpacity: 0.1, highlightOpacity: 0.25 });
+    scene.fit(1.6);
     createTourPanel(byId('tour'), store);
   }
 

@@ -138,7 +138,7 @@ export function createScene(container, store) {
       let alpha = state.boundaryOpacity;
       if (lit.has(comp)) {
         c.copy(HIGHLIGHT);
-        alpha = Math.max(alpha, 0.6);
+        alpha = Math.max(alpha, state.highlightOpacity);
       } else if (state.layers.components && comp !== 0xffffffff) c.copy(idColor(comp)).lerp(BOUNDARY, 0.35);
       else c.copy(BOUNDARY);
       for (let k = 0; k < 6; ++k) colors.setXYZW(6 * q + k, c.r, c.g, c.b, alpha);
@@ -231,12 +231,15 @@ export function createScene(container, store) {
   }
 
   // --- camera, size, picking ---------------------------------------------------------------
-  function fit() {
+  // `space` > 1 leaves more room around the mesh (the tour's small meshes); kept for later fits.
+  let room = 1;
+  function fit(space = room) {
+    room = space;
     const dir = new THREE.Vector3(1, 0.8, 1.3).normalize();
     // The bounding sphere fills the narrower of the two fields of view.
     const half = THREE.MathUtils.degToRad(camera.fov / 2);
     const narrow = Math.min(half, Math.atan(Math.tan(half) * camera.aspect));
-    const dist = (radius / Math.sin(narrow)) * 0.8;
+    const dist = (radius / Math.sin(narrow)) * 0.8 * room;
     camera.position.copy(center).addScaledVector(dir, dist);
     controls.target.copy(center);
     camera.near = dist / 100;

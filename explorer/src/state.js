@@ -11,6 +11,7 @@ export function createState(model) {
     layers: { boundary: true, wire: true, curves: true, singular: true, links: !fine, corners: !fine,
       sheets: true, chords: false, checks: true, components: false },
     boundaryOpacity: 0.25,
+    highlightOpacity: 0.6,                // of the boundary of highlighted components
     sheetOpacity: 0.8,
     lineWidth: 3,
     explode: 0,

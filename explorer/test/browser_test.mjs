@@ -1,16 +1,20 @@
 // Browser test of the explorer (ctest label `browser`): hexproof writes the page for Rocket.mesh,
 // a swept mesh with a self-intersecting sheet and an invalid mesh; Debian's headless Chromium
 // opens each from file:// and the checks compare what the page shows with `analyze --json`.
-//   node test/browser_test.mjs HEXPROOF CORPUS_DIR WORK_DIR [--screenshot FILE.png]
+// The tour's stops are checked too (tour_checks.mjs).
+//   node test/browser_test.mjs HEXPROOF CORPUS_DIR WORK_DIR [--screenshot FILE.png] [--tour-screenshots DIR]
 import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
+import { testTour } from './tour_checks.mjs';
 
 const [hexproof, corpus, work] = process.argv.slice(2, 5);
 const shotAt = process.argv.indexOf('--screenshot');
 const screenshot = shotAt > 0 ? process.argv[shotAt + 1] : null;
+const tourShotsAt = process.argv.indexOf('--tour-screenshots');
+const tourShots = tourShotsAt > 0 ? process.argv[tourShotsAt + 1] : null;
 if (!hexproof || !corpus || !work) {
   console.error('usage: browser_test.mjs HEXPROOF CORPUS_DIR WORK_DIR [--screenshot FILE.png]');
   process.exit(2);
@@ -192,6 +196,13 @@ try {
   await testAnalysed(context, 'sweep', sweep);
   if (invalid.report.analysis.done) await testAnalysed(context, 'invalid', invalid);
   await testInvalid(context, 'invalid', invalid);
+  // What each stop highlights, worked out by hand (as in tests/tour/tour_test.cpp).
+  await testTour(context, { run, work, check, same, openPage, state }, {
+    grid: { sheets: 3, components: 1 },
+    pillow: { sheets: 1, components: 6 },
+    dice: { sheets: 1, components: 5 },
+    extract: { sheets: 1, components: 5 },
+  }, tourShots);
 } finally {
   await context.close();
 }
