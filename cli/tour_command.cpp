@@ -25,6 +25,7 @@ std::vector<std::uint8_t> lit_hexes(const Analysis& an, const tour::Highlight& h
   if (!an.analysed() || h.sheets.empty()) return lit;
   std::vector<std::uint8_t> component(an.base_complex().component_count(), 0);
   for (std::uint32_t s : h.sheets) {
+    if (s >= an.sheets().sheets().sheet_count()) continue;
     for (std::uint32_t c : an.sheets().sheets().components(s)) component[c] = 1;
   }
   for (std::uint32_t x = 0; x < lit.size(); ++x) lit[x] = component[an.base_complex().component_of_hex(HexId(x))];
@@ -41,7 +42,8 @@ tour::IndexEntry write_stop(std::size_t k, const std::filesystem::path& path) {
   const tour::Highlight h = stop.highlight(m.analysis);
   ExplorerData data = explorer_data(explorer_inputs(m));
   data.meta["title"] = "tour " + std::to_string(k + 1) + "/" + std::to_string(names.size()) + ": " + stop.text.title;
-  data.meta["tour"] = tour::stop_json(stop, h, names, k);
+  data.meta["tour"] =
+      tour::stop_json(stop, h, names, k, m.analysis.analysed() ? tour::fine_sheet_surfaces(m.analysis, h.fine_sheets) : nlohmann::json::array());
   write_explorer_page(explorer_template(), data, path);
   return {stop.name, stop.text.title, stop.text.sentence, stop.text.cite,
           tour::thumbnail_svg(m.analysis.mesh(), m.analysis.topology(), lit_hexes(m.analysis, h))};

@@ -10,5 +10,13 @@ Stop grid_stop();
 Stop pillow_stop();
 Stop dice_stop();
 Stop extract_stop();
+// stops_twist.cpp
+Stop quarter_turn_stop();
+Stop half_turn_stop();
+// stops_mitchell.cpp
+Stop hex_doublet_stop();
+Stop face_doublet_stop();
+Stop vertex_link_stop();
+Stop touching_edge_stop();
 
 }  // namespace hexproof::tour

@@ -59,15 +59,19 @@ Stop grid_stop() {
        "they share. So a hex is a triple crossing, a face a piece of chord, an edge a piece of sheet.",
        "Nothing inside the grid is singular, so its base complex is one block. The explorer draws base-complex "
        "sheets: here the three sheets of that block, one per direction, crossing at its centre."},
-      "The three coloured squares: each stands for the sheets of one direction, and they cross at the centre of the "
-      "block, where the dual point of the middle hex lies.",
+      "The three dark-edged surfaces of mid-quads: the fine sheets of the middle hex, one per direction, crossing "
+      "at its centre. Behind them, the coloured squares of the block's three base-complex sheets.",
       "Click one square (or its line in the sheet list): it stays alone and the panel says it visits 1 component; "
       "then click an off-diagonal disk of the matrix to see two directions together.",
       "[SJ08] §2.1"};
   s.highlight = [](const Analysis& an) {
+    // Hex 13 is the middle one: its three sheets, and the base-complex sheets of its block.
+    const FineDual& d = an.fine_dual();
     return Highlight{sorted_unique({sheet_through_hex(an, 13, 0), sheet_through_hex(an, 13, 1),
                                     sheet_through_hex(an, 13, 2)}),
-                     ""};
+                     "",
+                     sorted_unique({d.sheet_of_slot(HexId(13), 0), d.sheet_of_slot(HexId(13), 1),
+                                    d.sheet_of_slot(HexId(13), 2)})};
   };
   return s;
 }
@@ -88,7 +92,8 @@ Stop pillow_stop() {
        "(three hexes each) and along the 8 diagonals from its corners to the box corners. They cut the mesh into 7 "
        "base-complex components: the inner block and one slab per side.",
        "Pillowing is how meshing methods remove doublets and give every boundary edge a better valence."},
-      "The highlighted sheet: it visits the six slabs, never the inner block, and is closed like the boundary.",
+      "The surface of mid-quads just under the boundary: the pillow sheet, closed like the boundary. The "
+      "highlighted base-complex sheet is its coarse form: it visits the six slabs, never the inner block.",
       "Tick \"main sheets only\" and step through the cover with ▶: which sheets does it need to reach all 7 "
       "components?",
       "[SJ08] §3.2.1.1"};
@@ -102,6 +107,9 @@ Stop pillow_stop() {
       bool visits_inner = false;
       for (std::uint32_t c : sheets.components(i)) visits_inner = visits_inner || c == inner;
       if (!visits_inner) h.sheets.push_back(i);
+    }
+    for (std::uint32_t f = 0; f < an.fine_dual().sheet_count(); ++f) {
+      if (an.fine_dual().sheet(f).closed) h.fine_sheets.push_back(f);  // the pillow sheet
     }
     return h;
   };
@@ -124,13 +132,18 @@ Stop dice_stop() {
        "those of the padded cube. Only the components the diced sheet crosses got more hexes.",
        "Dicing is how a coarse mesh with the right structure is refined into a fine one without changing that "
        "structure."},
-      "The highlighted base-complex sheet: it holds the three fine copies; its components are lit and are the ones "
-      "that gained hexes.",
+      "The three parallel layers of mid-quads: the fine copies side by side. The highlighted base-complex sheet "
+      "holds all three; its components are lit, and they are the ones that gained hexes.",
       "Compare the summary with the pillow stop's: every base-complex number is the same, only the hex, sheet and "
       "chord counts differ.",
       "[SJ08] §3.2.1.2"};
   s.highlight = [](const Analysis& an) {
-    return Highlight{{sheet_along_edge(an, 0, vertex_at(an.mesh(), 1.0 / 3.0, 0, 0))}, ""};
+    const HexMesh& m = an.mesh();
+    const std::uint32_t a = vertex_at(m, 1.0 / 3.0, 0, 0), b = vertex_at(m, 2.0 / 3.0, 0, 0);
+    return Highlight{{sheet_along_edge(an, 0, a)},
+                     "",
+                     sorted_unique({fine_sheet_along_edge(an, 0, a), fine_sheet_along_edge(an, a, b),
+                                    fine_sheet_along_edge(an, b, 1)})};
   };
   return s;
 }
@@ -152,11 +165,15 @@ Stop extract_stop() {
            refused_extraction() + "\".",
        "Insertion (pillowing, dicing) and extraction together let a mesher change the sheet arrangement one sheet "
        "at a time."},
-      "The highlighted base-complex sheet now holds two fine copies instead of three.",
+      "The two layers of mid-quads: the copies left. The highlighted base-complex sheet now holds two instead of "
+      "three.",
       "Select the highlighted sheet's diagonal square in the matrix: its c_i is the same as in the dicing stop.",
       "[SJ08] §3.2.3.1"};
   s.highlight = [](const Analysis& an) {
-    return Highlight{{sheet_along_edge(an, 0, vertex_at(an.mesh(), 0.5, 0, 0))}, ""};
+    const std::uint32_t half = vertex_at(an.mesh(), 0.5, 0, 0);
+    return Highlight{{sheet_along_edge(an, 0, half)},
+                     "",
+                     sorted_unique({fine_sheet_along_edge(an, 0, half), fine_sheet_along_edge(an, half, 1)})};
   };
   return s;
 }

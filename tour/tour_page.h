@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reference/analysis/analysis.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/topology/topology.h"
 #include "tour/tour_stop.h"
@@ -15,8 +16,13 @@ namespace hexproof::tour {
 
 // The page of stop `k` of `names` is `<name>.html`; the object links the previous and next
 // stops (null at the ends) and index.html.
+// `surfaces` is fine_sheet_surfaces of the highlight's fine sheets.
 nlohmann::json stop_json(const Stop& stop, const Highlight& highlight, const std::vector<std::string>& names,
-                         std::size_t k);
+                         std::size_t k, nlohmann::json surfaces = nlohmann::json::array());
+
+// The dual surfaces of fine sheets: [{"sheet": id, "quads": [x, y, z, ... 12 per quad]}], one
+// quad per hex crossing, through the midpoints of the hex's 4 edges along the crossing axis.
+nlohmann::json fine_sheet_surfaces(const Analysis& an, const std::vector<std::uint32_t>& fine_sheets);
 
 // A small picture of the mesh without a browser: its boundary quads seen from a fixed
 // axonometric direction, back to front, lit quads (flags per hex) in the highlight colour.

@@ -14,11 +14,13 @@
 
 namespace hexproof::tour {
 
-// What a stop's page highlights: base-complex sheets (shown alone, their components lit), and
-// the failed check whose offending elements are marked (empty: none).
+// What a stop's page highlights: base-complex sheets (shown alone, their components lit), the
+// failed check whose offending elements are marked (empty: none), and fine dual sheets (drawn
+// as their dual surfaces, one mid-quad per hex crossing).
 struct Highlight {
   std::vector<std::uint32_t> sheets;  // increasing
   std::string check;
+  std::vector<std::uint32_t> fine_sheets;  // FineDual numbering, increasing
 };
 
 struct StopText {

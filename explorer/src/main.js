@@ -7,7 +7,7 @@ import { createScene } from './scene.js';
 import { createMatrix } from './matrix.js';
 import { createChecksPanel, createInfoPanel, createMainPanel, createSheetList, createSummary } from './panels.js';
 import { createControls, createLegend } from './controls.js';
-import { createTourPanel } from './tour.js';
+import { addFineSheets, createTourPanel, drawnFineSheets } from './tour.js';
 import { h } from './dom.js';
 
 function byId(id) { return document.getElementById(id); }
@@ -59,6 +59,7 @@ async function main() {
     // Small meshes whose insides matter: more room around them, the boundary nearly clear.
     store.actions.set({ boundaryOpacity: 0.1, highlightOpacity: 0.25 });
     scene.fit(1.6);
+    addFineSheets(scene, model);
     createTourPanel(byId('tour'), store);
   }
 
@@ -71,6 +72,7 @@ async function main() {
       components: scene.litComponents(),
       checks: check ? [check.name] : [],
       checkMarkers: scene.litCheckMarkers(),
+      fineSheets: drawnFineSheets(),  // [{sheet, quads}] (tour pages)
     };
   };
   window.hexproofExplorer = Object.freeze({

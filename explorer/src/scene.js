@@ -304,6 +304,9 @@ export function createScene(container, store) {
     nextFrame,
     shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
     litComponents: () => [...litComponents],
+    // Extra objects (the tour's fine sheets), clipped like the rest.
+    add(object) { scene.add(object); render(); },
+    clipping,
     litCheckMarkers: () => litMarkers,
   };
 }

@@ -198,10 +198,16 @@ try {
   await testInvalid(context, 'invalid', invalid);
   // What each stop highlights, worked out by hand (as in tests/tour/tour_test.cpp).
   await testTour(context, { run, work, check, same, openPage, state }, {
-    grid: { sheets: 3, components: 1 },
-    pillow: { sheets: 1, components: 6 },
-    dice: { sheets: 1, components: 5 },
-    extract: { sheets: 1, components: 5 },
+    grid: { sheets: 3, components: 1, fine: [9, 9, 9] },
+    pillow: { sheets: 1, components: 6, fine: [24] },
+    dice: { sheets: 1, components: 5, fine: [12, 12, 12] },
+    extract: { sheets: 1, components: 5, fine: [12, 12] },
+    'quarter-turn': { sheets: 0, components: 0, fine: [64] },
+    'half-turn': { sheets: 0, components: 0, fine: [8, 8] },
+    'hex-doublet': { check: 'hex_doublet' },
+    'face-doublet': { check: 'boundary_face_doublet' },
+    'vertex-link': { check: 'vertex_link_not_sphere_or_disk' },
+    'touching-edge': { check: 'boundary_edge_not_in_two_faces' },
   }, tourShots);
 } finally {
   await context.close();

@@ -45,11 +45,15 @@ async function testStop(context, h, dir, name, expect, shots) {
     const lit = new Set();
     for (const i of t.highlight.sheets) for (const c of meta.report.sheets.list[i].components) lit.add(c);
     h.check(t.highlight.sheets.length === want.sheets && h.same(sorted(s.highlighted.sheets), t.highlight.sheets)
-      && h.same(sorted(s.drawnSheets), t.highlight.sheets), `${tag}: exactly sheets ${t.highlight.sheets} drawn`);
+      && (t.highlight.sheets.length === 0 || h.same(sorted(s.drawnSheets), t.highlight.sheets)),
+    `${tag}: exactly sheets ${t.highlight.sheets} highlighted and drawn`);
     h.check(lit.size === want.components && h.same(sorted(s.highlighted.components), sorted(lit)),
       `${tag}: exactly their ${want.components} components lit`);
     h.check(s.highlighted.checks.length === 0, `${tag}: no check highlighted`);
   }
+  const fine = s.highlighted.fineSheets;
+  h.check(h.same(fine.map((f) => f.sheet), t.highlight.fineSheets) && h.same(fine.map((f) => f.quads), want.fine || []),
+    `${tag}: fine sheets ${t.highlight.fineSheets} drawn with ${want.fine || []} quads`);
   if (shots) await page.screenshot({ path: join(shots, `tour_${name}.png`) });
   // "highlight again" restores the stop's highlight after another selection.
   await page.evaluate(() => window.hexproofExplorer.select({ none: true }));

@@ -19,6 +19,8 @@ struct Expected {
   std::size_t highlighted_sheets;
   std::size_t highlighted_components;  // components of the highlighted sheets together
   std::string check;                   // the highlighted check
+  std::vector<std::size_t> fine_quads;  // per highlighted fine sheet, its hex crossings
+  bool structure = true;                // the counts above the failed checks are checked
 };
 
 std::vector<std::string> failed_checks(const Analysis& an) {
@@ -45,7 +47,12 @@ void expect_stop(const std::string& name, const Expected& e) {
     EXPECT_NE(stop.text.look.find(e.check) + stop.text.explain[0].find(e.check), 2 * std::string::npos)
         << "the text names the check";
   }
-  if (!an.analysed()) return;
+  if (!e.structure) return;
+  ASSERT_TRUE(an.analysed());
+  std::vector<std::size_t> quads;
+  const nlohmann::json surfaces = fine_sheet_surfaces(an, h.fine_sheets);
+  for (const auto& f : surfaces) quads.push_back(f["quads"].size() / 12);
+  EXPECT_EQ(quads, e.fine_quads);
   EXPECT_EQ(an.fine_dual().sheet_count(), e.fine_sheets);
   EXPECT_EQ(an.fine_dual().chord_count(), e.chords);
   EXPECT_EQ(an.base_complex().component_count(), e.components);
@@ -60,23 +67,67 @@ void expect_stop(const std::string& name, const Expected& e) {
 
 // 3 x 3 x 3 grid: 3 layers per direction (9 sheets), 9 columns per direction (27 chords), no
 // interior singularity (1 component) with its 3 sheets, all highlighted.
-TEST(TourStops, Grid) { expect_stop("grid", {27, 9, 27, 1, 3, {}, 3, 1, ""}); }
+// Highlighted fine sheets: the three through the middle hex, 9 hexes each.
+TEST(TourStops, Grid) { expect_stop("grid", {27, 9, 27, 1, 3, {}, 3, 1, "", {9, 9, 9}}); }
 
 // Padded 2 x 2 x 2 grid: 8 + 24 hexes; the 6 grid sheets and the pillow sheet (7); the grid's
 // 12 chords plus one loop where the pillow sheet meets each grid sheet (18); the inner block and
 // a slab per side (7 components); the three axis sheets and the pillow sheet (4 base-complex
-// sheets). Highlighted: the pillow sheet, on the 6 slabs.
-TEST(TourStops, Pillow) { expect_stop("pillow", {32, 7, 18, 7, 4, {}, 1, 6, ""}); }
+// sheets). Highlighted: the pillow sheet, on the 6 slabs, and as a fine sheet through the 24
+// padding hexes.
+TEST(TourStops, Pillow) { expect_stop("pillow", {32, 7, 18, 7, 4, {}, 1, 6, "", {24}}); }
 
 // The padded cube with one x sheet diced in 3: that sheet crossed 4 grid and 8 padding hexes,
 // 12 -> 36 (56 hexes), 7 + 2 sheets; each copy carries the sheet's 5 chords (2 y, 2 z sheets
 // and the pillow), 18 + 10 = 28. The base complex is the padded cube's: 7 and 4. Highlighted:
-// the x base-complex sheet (the inner block and the 4 slabs around x).
-TEST(TourStops, Dice) { expect_stop("dice", {56, 9, 28, 7, 4, {}, 1, 5, ""}); }
+// the x base-complex sheet (the inner block and the 4 slabs around x), and the 3 copies of 12.
+TEST(TourStops, Dice) { expect_stop("dice", {56, 9, 28, 7, 4, {}, 1, 5, "", {12, 12, 12}}); }
 
 // One of the three copies extracted again: 56 - 12 = 44 hexes, 8 sheets, 28 - 5 = 23 chords,
 // the same base complex.
-TEST(TourStops, Extract) { expect_stop("extract", {44, 8, 23, 7, 4, {}, 1, 5, ""}); }
+TEST(TourStops, Extract) { expect_stop("extract", {44, 8, 23, 7, 4, {}, 1, 5, "", {12, 12}}); }
+
+// Revolved 2 x 2 square, 8 steps, a quarter turn: 32 hexes; 8 sheets across the ring and the
+// four long layers glued into 1 (9); chords: 4 per step across (32) and the 4 long columns
+// glued into 1 (33). No singular vertex: 1 component, whose only base-complex sheet is the one
+// across the ring (the long directions have no links), so no base-complex sheet is highlighted;
+// the fine sheet crosses each of the 32 hexes twice (64 quads).
+TEST(TourStops, QuarterTurn) { expect_stop("quarter-turn", {32, 9, 33, 1, 1, {}, 0, 0, "", {64}}); }
+
+// Revolved 1 x 1 square, 8 steps, a half turn: 8 hexes; 8 sheets across and the radial and the
+// vertical layer, each glued to itself flipped (10, two Moebius bands of 8 quads); chords: 2 per
+// step (16) and the one long column (17).
+TEST(TourStops, HalfTurn) { expect_stop("half-turn", {8, 10, 17, 1, 1, {}, 0, 0, "", {8, 8}}); }
+
+// The chevron: A and B share A's faces x+ and y+ (hex_doublet); A's and B's bottom quads share
+// edges 1-2 and 2-3 and their top quads 5-6 and 6-7 (boundary_face_doublet); B's corner at
+// vertex 2 has its edges along -y, -x, +z: a negative frame (inverted_hex).
+TEST(TourStops, HexDoublet) {
+  expect_stop("hex-doublet", {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0,
+                              "hex_doublet", {}, false});
+}
+TEST(TourStops, FaceDoublet) {
+  expect_stop("face-doublet", {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0,
+                               "boundary_face_doublet", {}, false});
+}
+
+// Cubes sharing one corner: its link is two triangles (not a disk), its boundary faces two
+// cycles, its boundary star two disks.
+TEST(TourStops, VertexLink) {
+  expect_stop("vertex-link", {2, 0, 0, 0, 0,
+                              {"vertex_link_not_sphere_or_disk", "boundary_vertex_not_one_cycle",
+                               "mitchell_4_boundary_star_is_one_disk"},
+                              0, 0, "vertex_link_not_sphere_or_disk", {}, false});
+}
+
+// Cubes sharing one edge: both its ends have two-triangle links, the edge is in 4 boundary quads,
+// the stars of its ends are two disks, and its hexes form two fans.
+TEST(TourStops, TouchingEdge) {
+  expect_stop("touching-edge", {2, 0, 0, 0, 0,
+                                {"vertex_link_not_sphere_or_disk", "boundary_edge_not_in_two_faces",
+                                 "mitchell_4_boundary_star_is_one_disk", "mitchell_7_vertex_pair_has_one_edge_fan"},
+                                0, 0, "boundary_edge_not_in_two_faces", {}, false});
+}
 
 TEST(TourStops, ExtractTextGivesTheRefusal) {
   const Stop s = make_stop("extract");
@@ -87,7 +138,7 @@ TEST(TourStops, ExtractTextGivesTheRefusal) {
 
 TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
   const auto& names = stop_names();
-  EXPECT_GE(names.size(), 4u);
+  EXPECT_EQ(names.size(), 10u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_THROW((void)make_stop("no-such-stop"), std::invalid_argument);
 }
@@ -95,7 +146,7 @@ TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
 TEST(TourPage, StopJsonLinksNeighbours) {
   const auto& names = stop_names();
   const Stop s = make_stop(names[0]);
-  const nlohmann::json first = stop_json(s, {{1, 2}, ""}, names, 0);
+  const nlohmann::json first = stop_json(s, {{1, 2}, "", {}}, names, 0);
   EXPECT_TRUE(first["prev"].is_null());
   EXPECT_EQ(first["next"], names[1] + ".html");
   EXPECT_EQ(first["index"], "index.html");
