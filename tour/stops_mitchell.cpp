@@ -131,7 +131,8 @@ Stop touching_edge_stop() {
        "The validator reports it as boundary_edge_not_in_two_faces. The dual view says the same: the sheets of the "
        "two cubes never meet there, so the arrangement is not the dual of one hex mesh around that edge."},
       "The pink marker of boundary_edge_not_in_two_faces: the middle of the shared edge.",
-      "Click mitchell_7_vertex_pair_has_one_edge_fan, if listed, and compare the elements it names.",
+      "Click mitchell_7_vertex_pair_has_one_edge_fan in the Validation panel: Mitchell's form of the same fault, "
+      "named at the same edge.",
       "[SJ08] §3.1.1"};
   s.highlight = [](const Analysis&) { return check_only("boundary_edge_not_in_two_faces"); };
   return s;

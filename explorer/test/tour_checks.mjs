@@ -54,7 +54,8 @@ async function testStop(context, h, dir, name, expect, shots) {
   const fine = s.highlighted.fineSheets;
   h.check(h.same(fine.map((f) => f.sheet), t.highlight.fineSheets) && h.same(fine.map((f) => f.quads), want.fine || []),
     `${tag}: fine sheets ${t.highlight.fineSheets} drawn with ${want.fine || []} quads`);
-  if (shots) await page.screenshot({ path: join(shots, `tour_${name}.png`) });
+  // The text panel and the 3D view (docs/tour.md's pictures).
+  if (shots) await page.screenshot({ path: join(shots, `tour_${name}.png`), clip: { x: 0, y: 0, width: 1040, height: 820 } });
   // "highlight again" restores the stop's highlight after another selection.
   await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
   await page.locator('#tour-highlight').click();
