@@ -136,9 +136,31 @@ TEST(TourStops, ExtractTextGivesTheRefusal) {
   EXPECT_EQ(all.find("\"\""), std::string::npos) << "the refused extraction has a reason";
 }
 
+// 4 x 4 x 4 grid cut by a sphere around its 8 middle hexes: 24 interface quads, two new hexes
+// each (112); 12 + 2 sheets; 48 grid chords and a loop of each new sheet with each of the 6 grid
+// sheets through the block (60). Singular: the block's edges inside (valence 3) and outside
+// (valence 5), whose surfaces cut the outside along the grid planes 1 and 3 into 26 blocks, plus
+// the inner block and 6 slabs of the two new layers (the edges between the layers have
+// valence 4): 33 components. Sheets per direction: two outer layers of 9 blocks and the middle
+// one of 8 + 4 slabs + the inner block (13), and the new layers' sheet on the 6 slabs: 10.
+TEST(TourStops, Cut) { expect_stop("cut", {112, 14, 60, 33, 10, {}, 1, 6, "", {24, 24}}); }
+
+// 3 x 3 x 2 grid grafted under its top middle quad: the hex under it pillowed on its 5 other
+// quads (23 hexes), 8 + 1 sheets, 21 chords and the cup's 3 (with the middle x and y sheets and
+// the top z sheet): 24. The cup's edges (valence 3 inside, 5 outside) cut every hex apart: 23
+// components; 3 + 3 + 2 layers and the cup: 9 base-complex sheets, the cup's on its 5 blocks.
+TEST(TourStops, Graft) { expect_stop("graft", {23, 9, 24, 23, 9, {}, 1, 5, "", {5}}); }
+
+// Corner voxel and three arms, split 2 x 2 x 2: 32 hexes; per direction 2 layers through the
+// corner and the two other arms and 2 in the arm along it (12 sheets); 4 columns each through the
+// corner and its arm and through the two other arms (36 chords); one block per voxel (4); per
+// direction the corner's sheet (3 blocks) and the arm's (1): 6. Main sheets: a sheet of 3 blocks
+// and the arm it misses, 2 sheets on 4 blocks.
+TEST(TourStops, Polycube) { expect_stop("polycube", {32, 12, 36, 4, 6, {}, 2, 4, "", {}}); }
+
 TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
   const auto& names = stop_names();
-  EXPECT_EQ(names.size(), 10u);
+  EXPECT_EQ(names.size(), 13u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_THROW((void)make_stop("no-such-stop"), std::invalid_argument);
 }
