@@ -42,8 +42,9 @@ tour::IndexEntry write_stop(std::size_t k, const std::filesystem::path& path) {
   const tour::Highlight h = stop.highlight(m.analysis);
   ExplorerData data = explorer_data(explorer_inputs(m));
   data.meta["title"] = "tour " + std::to_string(k + 1) + "/" + std::to_string(names.size()) + ": " + stop.text.title;
-  data.meta["tour"] =
-      tour::stop_json(stop, h, names, k, m.analysis.analysed() ? tour::fine_sheet_surfaces(m.analysis, h.fine_sheets) : nlohmann::json::array());
+  data.meta["tour"] = tour::stop_json(
+      stop, h, names, k,
+      m.analysis.analysed() ? tour::fine_sheet_surfaces(m.analysis, h.fine_sheets) : nlohmann::json::array());
   write_explorer_page(explorer_template(), data, path);
   return {stop.name, stop.text.title, stop.text.sentence, stop.text.cite,
           tour::thumbnail_svg(m.analysis.mesh(), m.analysis.topology(), lit_hexes(m.analysis, h))};
@@ -75,9 +76,10 @@ Command add_tour_command(CLI::App& app) {
                   "Folder to write index.html and one NAME.html per stop into (default: tour); with --stop, the page");
   cmd->add_flag("--list", a->list, "Print the stops (name, title, citation) and write nothing");
   cmd->add_option("--stop", a->stop, "Write only this stop's page (to -o FILE.html, default NAME.html)");
-  cmd->footer("Every page opens offline from file:// and links index.html and the previous and next stops.\n"
-              "Examples:\n  hexproof tour -o tour && xdg-open tour/index.html\n"
-              "  hexproof tour --list\n  hexproof tour --stop pillow -o pillow.html");
+  cmd->footer(
+      "Every page opens offline from file:// and links index.html and the previous and next stops.\n"
+      "Examples:\n  hexproof tour -o tour && xdg-open tour/index.html\n"
+      "  hexproof tour --list\n  hexproof tour --stop pillow -o pillow.html");
   return {cmd, [a]() {
             const auto& names = tour::stop_names();
             if (a->list) {

@@ -98,7 +98,8 @@ Stop graft_stop() {
        "The new sheet is a cup under the patch. Where its rim reaches the top it draws one loop on the boundary, "
        "around the patch: that loop is a chord of the new sheet and a top sheet, and a branch mesh glued inside the "
        "loop would continue the sheets through it."},
-      "The cup of mid-quads under the top face (z = 2, the one facing you): the new sheet, open at the top, its rim a loop around the middle "
+      "The cup of mid-quads under the top face (z = 2, the one facing you): the new sheet, open at the top, its rim a "
+      "loop around the middle "
       "quad; the highlighted base-complex sheet is the same cup, one block per new hex.",
       "Untick \"boundary\" and turn the view a little: the cup's rim is the loop drawn on the face z = 2.",
       "[SJ08] §3.2.2.2"};
@@ -128,9 +129,7 @@ Stop polycube_stop() {
       "Press ▶ in the Main sheets panel, one main sheet at a time, until all 4 components are covered; then click a "
       "green disk of the matrix.",
       "[Xu18] §4.2, §4.3, §5"};
-  s.highlight = [](const Analysis& an) {
-    return Highlight{an.sheets().main().main, "", {}};
-  };
+  s.highlight = [](const Analysis& an) { return Highlight{an.sheets().main().main, "", {}}; };
   return s;
 }
 

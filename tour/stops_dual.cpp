@@ -50,7 +50,8 @@ Stop grid_stop() {
   s.mesh = make_grid(3, 3, 3);
   s.text = {
       "A grid: sheets are layers, chords are columns",
-      "In a structured grid each layer of hexes is one sheet and each column one chord; a hex is where three sheets cross.",
+      "In a structured grid each layer of hexes is one sheet and each column one chord; a hex is where three sheets "
+      "cross.",
       {"Put a point in every hex and join the points of hexes that share a face: that is the dual of the mesh. The "
        "hexes between two neighbouring grid planes form one sheet, and the dual of that layer is a surface crossing "
        "all its edges. This 3 x 3 x 3 grid has three layers in each of its three directions: 9 sheets.",
@@ -67,11 +68,9 @@ Stop grid_stop() {
   s.highlight = [](const Analysis& an) {
     // Hex 13 is the middle one: its three sheets, and the base-complex sheets of its block.
     const FineDual& d = an.fine_dual();
-    return Highlight{sorted_unique({sheet_through_hex(an, 13, 0), sheet_through_hex(an, 13, 1),
-                                    sheet_through_hex(an, 13, 2)}),
-                     "",
-                     sorted_unique({d.sheet_of_slot(HexId(13), 0), d.sheet_of_slot(HexId(13), 1),
-                                    d.sheet_of_slot(HexId(13), 2)})};
+    return Highlight{
+        sorted_unique({sheet_through_hex(an, 13, 0), sheet_through_hex(an, 13, 1), sheet_through_hex(an, 13, 2)}), "",
+        sorted_unique({d.sheet_of_slot(HexId(13), 0), d.sheet_of_slot(HexId(13), 1), d.sheet_of_slot(HexId(13), 2)})};
   };
   return s;
 }

@@ -35,8 +35,10 @@ HexMesh touching_cubes(bool edge) {
   const HexMesh b = unit_cube(1, 1, 0);
   std::array<std::uint32_t, 8> ids{};
   for (std::uint32_t v = 0; v < 8; ++v) {
-    if (v == 0) ids[v] = 2;
-    else if (v == 4 && edge) ids[v] = 6;
+    if (v == 0)
+      ids[v] = 2;
+    else if (v == 4 && edge)
+      ids[v] = 6;
     else {
       ids[v] = static_cast<std::uint32_t>(m.vertex_count());
       const Point3 p = b.point(VertexId(v));

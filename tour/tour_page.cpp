@@ -14,19 +14,19 @@ namespace hexproof::tour {
 nlohmann::json stop_json(const Stop& stop, const Highlight& highlight, const std::vector<std::string>& names,
                          std::size_t k, nlohmann::json surfaces) {
   const StopText& t = stop.text;
-  nlohmann::json j{{"name", stop.name},
-                   {"title", t.title},
-                   {"sentence", t.sentence},
-                   {"explain", t.explain},
-                   {"look", t.look},
-                   {"try", t.try_this},
-                   {"cite", t.cite},
-                   {"position", k + 1},
-                   {"count", names.size()},
-                   {"index", "index.html"},
-                   {"highlight", {{"sheets", highlight.sheets}, {"check", highlight.check},
-                                  {"fineSheets", highlight.fine_sheets}}},
-                   {"surfaces", std::move(surfaces)}};
+  nlohmann::json j{
+      {"name", stop.name},
+      {"title", t.title},
+      {"sentence", t.sentence},
+      {"explain", t.explain},
+      {"look", t.look},
+      {"try", t.try_this},
+      {"cite", t.cite},
+      {"position", k + 1},
+      {"count", names.size()},
+      {"index", "index.html"},
+      {"highlight", {{"sheets", highlight.sheets}, {"check", highlight.check}, {"fineSheets", highlight.fine_sheets}}},
+      {"surfaces", std::move(surfaces)}};
   j["prev"] = k > 0 ? nlohmann::json(names[k - 1] + ".html") : nlohmann::json(nullptr);
   j["next"] = k + 1 < names.size() ? nlohmann::json(names[k + 1] + ".html") : nlohmann::json(nullptr);
   return j;
@@ -59,11 +59,20 @@ std::string html_escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -110,7 +119,8 @@ std::string thumbnail_svg(const HexMesh& mesh, const Topology& topo, const std::
     quads.push_back(q);
   }
   // Farthest first (smaller depth is farther from the viewer along d); ties by face order.
-  std::stable_sort(quads.begin(), quads.end(), [](const ProjectedQuad& a, const ProjectedQuad& b) { return a.depth < b.depth; });
+  std::stable_sort(quads.begin(), quads.end(),
+                   [](const ProjectedQuad& a, const ProjectedQuad& b) { return a.depth < b.depth; });
   const double size = 120, margin = 4;
   const double scale = (size - 2 * margin) / std::max({hi_u - lo_u, hi_w - lo_w, 1e-12});
   std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"120\" height=\"120\" viewBox=\"0 0 120 120\">";
@@ -120,7 +130,8 @@ std::string thumbnail_svg(const HexMesh& mesh, const Topology& topo, const std::
                  : "<path fill=\"#c9d3de\" stroke=\"#55606d\" stroke-width=\"0.5\" d=\"M";
     for (int k = 0; k < 4; ++k) {
       const double x = margin + (q.xy[2 * k] - lo_u) * scale + ((size - 2 * margin) - (hi_u - lo_u) * scale) / 2;
-      const double y = size - margin - (q.xy[2 * k + 1] - lo_w) * scale - ((size - 2 * margin) - (hi_w - lo_w) * scale) / 2;
+      const double y =
+          size - margin - (q.xy[2 * k + 1] - lo_w) * scale - ((size - 2 * margin) - (hi_w - lo_w) * scale) / 2;
       std::snprintf(buf, sizeof buf, "%s%.1f %.1f", k ? " L" : "", x, y);
       out += buf;
     }

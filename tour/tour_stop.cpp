@@ -10,20 +10,19 @@ namespace {
 
 using Builder = Stop (*)();
 const std::vector<std::pair<std::string, Builder>>& builders() {
-  static const std::vector<std::pair<std::string, Builder>> all{
-      {"grid", grid_stop},
-      {"pillow", pillow_stop},
-      {"dice", dice_stop},
-      {"extract", extract_stop},
-      {"quarter-turn", quarter_turn_stop},
-      {"half-turn", half_turn_stop},
-      {"hex-doublet", hex_doublet_stop},
-      {"face-doublet", face_doublet_stop},
-      {"vertex-link", vertex_link_stop},
-      {"touching-edge", touching_edge_stop},
-      {"cut", cut_stop},
-      {"graft", graft_stop},
-      {"polycube", polycube_stop}};
+  static const std::vector<std::pair<std::string, Builder>> all{{"grid", grid_stop},
+                                                                {"pillow", pillow_stop},
+                                                                {"dice", dice_stop},
+                                                                {"extract", extract_stop},
+                                                                {"quarter-turn", quarter_turn_stop},
+                                                                {"half-turn", half_turn_stop},
+                                                                {"hex-doublet", hex_doublet_stop},
+                                                                {"face-doublet", face_doublet_stop},
+                                                                {"vertex-link", vertex_link_stop},
+                                                                {"touching-edge", touching_edge_stop},
+                                                                {"cut", cut_stop},
+                                                                {"graft", graft_stop},
+                                                                {"polycube", polycube_stop}};
   return all;
 }
 

@@ -24,12 +24,12 @@ struct Highlight {
 };
 
 struct StopText {
-  std::string title;                  // a few words
-  std::string sentence;               // the one line of the index
-  std::vector<std::string> explain;   // paragraphs
-  std::string look;                   // what to look at
-  std::string try_this;               // one thing to try
-  std::string cite;                   // e.g. "[SJ08] §3.2.1.1" (keys of docs/references.md)
+  std::string title;                 // a few words
+  std::string sentence;              // the one line of the index
+  std::vector<std::string> explain;  // paragraphs
+  std::string look;                  // what to look at
+  std::string try_this;              // one thing to try
+  std::string cite;                  // e.g. "[SJ08] §3.2.1.1" (keys of docs/references.md)
 };
 
 struct Stop {

@@ -17,8 +17,8 @@ struct Expected {
   std::size_t hexes, fine_sheets, chords, components, bc_sheets;
   std::vector<std::string> failed;  // failed checks, in report order
   std::size_t highlighted_sheets;
-  std::size_t highlighted_components;  // components of the highlighted sheets together
-  std::string check;                   // the highlighted check
+  std::size_t highlighted_components;   // components of the highlighted sheets together
+  std::string check;                    // the highlighted check
   std::vector<std::size_t> fine_quads;  // per highlighted fine sheet, its hex crossings
   bool structure = true;                // the counts above the failed checks are checked
 };
@@ -103,30 +103,56 @@ TEST(TourStops, HalfTurn) { expect_stop("half-turn", {8, 10, 17, 1, 1, {}, 0, 0,
 // edges 1-2 and 2-3 and their top quads 5-6 and 6-7 (boundary_face_doublet); B's corner at
 // vertex 2 has its edges along -y, -x, +z: a negative frame (inverted_hex).
 TEST(TourStops, HexDoublet) {
-  expect_stop("hex-doublet", {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0,
-                              "hex_doublet", {}, false});
+  expect_stop(
+      "hex-doublet",
+      {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0, "hex_doublet", {}, false});
 }
 TEST(TourStops, FaceDoublet) {
-  expect_stop("face-doublet", {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0,
-                               "boundary_face_doublet", {}, false});
+  expect_stop("face-doublet", {2,
+                               0,
+                               0,
+                               0,
+                               0,
+                               {"hex_doublet", "boundary_face_doublet", "inverted_hex"},
+                               0,
+                               0,
+                               "boundary_face_doublet",
+                               {},
+                               false});
 }
 
 // Cubes sharing one corner: its link is two triangles (not a disk), its boundary faces two
 // cycles, its boundary star two disks.
 TEST(TourStops, VertexLink) {
-  expect_stop("vertex-link", {2, 0, 0, 0, 0,
+  expect_stop("vertex-link", {2,
+                              0,
+                              0,
+                              0,
+                              0,
                               {"vertex_link_not_sphere_or_disk", "boundary_vertex_not_one_cycle",
                                "mitchell_4_boundary_star_is_one_disk"},
-                              0, 0, "vertex_link_not_sphere_or_disk", {}, false});
+                              0,
+                              0,
+                              "vertex_link_not_sphere_or_disk",
+                              {},
+                              false});
 }
 
 // Cubes sharing one edge: both its ends have two-triangle links, the edge is in 4 boundary quads,
 // the stars of its ends are two disks, and its hexes form two fans.
 TEST(TourStops, TouchingEdge) {
-  expect_stop("touching-edge", {2, 0, 0, 0, 0,
+  expect_stop("touching-edge", {2,
+                                0,
+                                0,
+                                0,
+                                0,
                                 {"vertex_link_not_sphere_or_disk", "boundary_edge_not_in_two_faces",
                                  "mitchell_4_boundary_star_is_one_disk", "mitchell_7_vertex_pair_has_one_edge_fan"},
-                                0, 0, "boundary_edge_not_in_two_faces", {}, false});
+                                0,
+                                0,
+                                "boundary_edge_not_in_two_faces",
+                                {},
+                                false});
 }
 
 TEST(TourStops, ExtractTextGivesTheRefusal) {
@@ -179,8 +205,8 @@ TEST(TourPage, StopJsonLinksNeighbours) {
 }
 
 TEST(TourPage, IndexListsEveryEntryEscaped) {
-  const std::string html = index_html({{"a", "A <b>", "one & two", "[SJ08] §2.1", "<svg></svg>"},
-                                       {"b", "B", "three", "[Xu18] §3", "<svg></svg>"}});
+  const std::string html = index_html(
+      {{"a", "A <b>", "one & two", "[SJ08] §2.1", "<svg></svg>"}, {"b", "B", "three", "[Xu18] §3", "<svg></svg>"}});
   EXPECT_NE(html.find("href=\"a.html\""), std::string::npos);
   EXPECT_NE(html.find("href=\"b.html\""), std::string::npos);
   EXPECT_NE(html.find("A &lt;b&gt;"), std::string::npos);
