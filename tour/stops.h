@@ -18,6 +18,8 @@ Stop hex_doublet_stop();
 Stop face_doublet_stop();
 Stop vertex_link_stop();
 Stop touching_edge_stop();
+// stops_boundary.cpp
+Stop surface_capture_stop();
 // stops_capture.cpp
 Stop cut_stop();
 Stop graft_stop();

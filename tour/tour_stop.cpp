@@ -20,7 +20,8 @@ const std::vector<std::pair<std::string, Builder>>& builders() {
                                                                 {"face-doublet", face_doublet_stop},
                                                                 {"vertex-link", vertex_link_stop},
                                                                 {"touching-edge", touching_edge_stop},
-                                                                {"cut", cut_stop},
+                                                                {"surface-capture", surface_capture_stop},
+      {"cut", cut_stop},
                                                                 {"graft", graft_stop},
                                                                 {"polycube", polycube_stop}};
   return all;

@@ -208,6 +208,7 @@ try {
     'face-doublet': { check: 'boundary_face_doublet' },
     'vertex-link': { check: 'vertex_link_not_sphere_or_disk' },
     'touching-edge': { check: 'boundary_edge_not_in_two_faces' },
+    'surface-capture': { sheets: 0, components: 0, fine: [13, 13, 13, 6] },
     cut: { sheets: 1, components: 6, fine: [24, 24] },
     graft: { sheets: 1, components: 5, fine: [5] },
     polycube: { sheets: 2, components: 4, fine: [] },

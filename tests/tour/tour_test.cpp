@@ -162,6 +162,21 @@ TEST(TourStops, ExtractTextGivesTheRefusal) {
   EXPECT_EQ(all.find("\"\""), std::string::npos) << "the refused extraction has a reason";
 }
 
+// 3 x 3 x 3 grid with its corner hex (2..3)^3 pillowed on all 6 faces: 33 hexes, 9 + 1 sheets, 27 chords
+// and the pillow's 3 with the layers through that hex (30). The pillow's outer edges at (2,2,2)
+// (valence 5) cut the rest along the planes 2 into 7 blocks, plus the shrunk hex and the 6
+// pillow hexes: 14 components; 2 layers per direction and the pillow: 7 base-complex sheets.
+// The 3 faces at the corner are captured by their layer and the pillow: highlighted, the 3
+// layers (9 hexes and 4 pillow hexes each: 13) and the pillow sheet (6).
+TEST(TourStops, SurfaceCapture) {
+  expect_stop("surface-capture", {33, 10, 30, 14, 7, {}, 0, 0, "", {13, 13, 13, 6}});
+  const Analysis an = analyze(make_stop("surface-capture").mesh);
+  std::size_t several = 0;
+  for (const SurfaceCapture& c : an.constraints().surfaces) several += c.sheets.size() > 1 ? 1 : 0;
+  EXPECT_EQ(an.constraints().surfaces.size(), 6u);
+  EXPECT_EQ(several, 3u);
+}
+
 // 4 x 4 x 4 grid cut by a sphere around its 8 middle hexes: 24 interface quads, two new hexes
 // each (112); 12 + 2 sheets; 48 grid chords and a loop of each new sheet with each of the 6 grid
 // sheets through the block (60). Singular: the block's edges inside (valence 3) and outside
@@ -186,7 +201,7 @@ TEST(TourStops, Polycube) { expect_stop("polycube", {32, 12, 36, 4, 6, {}, 2, 4,
 
 TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
   const auto& names = stop_names();
-  EXPECT_EQ(names.size(), 13u);
+  EXPECT_EQ(names.size(), 14u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_THROW((void)make_stop("no-such-stop"), std::invalid_argument);
 }
