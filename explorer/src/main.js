@@ -7,6 +7,7 @@ import { createScene } from './scene.js';
 import { createMatrix } from './matrix.js';
 import { createChecksPanel, createInfoPanel, createMainPanel, createSheetList, createSummary } from './panels.js';
 import { createControls, createLegend } from './controls.js';
+import { addFineSheets, createTourPanel, drawnFineSheets } from './tour.js';
 import { h } from './dom.js';
 
 function byId(id) { return document.getElementById(id); }
@@ -53,7 +54,27 @@ async function main() {
     byId('sheets').append(h('p', { class: 'muted' }, `No structure: ${model.reason}`));
   }
   timed('firstUpdate', () => store.update({}));
+  if (model.tour) {
+    byId('tour').hidden = false;
+    // Small meshes whose insides matter: more room around them, the boundary nearly clear.
+    store.actions.set({ boundaryOpacity: 0.1, highlightOpacity: 0.25 });
+    scene.fit(1.6);
+    addFineSheets(scene, model);
+    createTourPanel(byId('tour'), store);
+  }
 
+  // What the views show highlighted: the sheets drawn for a selection (a sheet, matrix entry or
+  // candidate), the components lit in 3D, and the check whose markers are lit.
+  const highlighted = (s) => {
+    const check = s.selected.kind === 'check' ? (model.report.checks || [])[s.selected.ids[0]] : null;
+    return {
+      sheets: ['sheet', 'matrix', 'candidate'].includes(s.selected.kind) ? scene.shownSheets() : [],
+      components: scene.litComponents(),
+      checks: check ? [check.name] : [],
+      checkMarkers: scene.litCheckMarkers(),
+      fineSheets: drawnFineSheets(),  // [{sheet, quads}] (tour pages)
+    };
+  };
   window.hexproofExplorer = Object.freeze({
     state() {
       const s = store.get();
@@ -72,6 +93,8 @@ async function main() {
         coveredComponents: step === null ? null : coveredComponents(model, model.main.slice(0, step)).length,
         failedChecks: (model.report.failed_checks || []),
         frames: scene.frames(),
+        highlighted: highlighted(s),
+        tour: model.tour ? { name: model.tour.name, highlight: model.tour.highlight } : null,
       }));
     },
     timings: () => ({ ...timings }),

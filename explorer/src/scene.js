@@ -127,8 +127,10 @@ export function createScene(container, store) {
     return [];
   }
 
+  let litComponents = [];
   function colourBoundary(state) {
-    const lit = new Set(highlightedComponents(state));
+    litComponents = highlightedComponents(state);
+    const lit = new Set(litComponents);
     const colors = boundaryGeometry.getAttribute('color');
     const c = new THREE.Color();
     for (let q = 0; q < boundaryFaceComponent.length; ++q) {
@@ -136,7 +138,7 @@ export function createScene(container, store) {
       let alpha = state.boundaryOpacity;
       if (lit.has(comp)) {
         c.copy(HIGHLIGHT);
-        alpha = Math.max(alpha, 0.6);
+        alpha = Math.max(alpha, state.highlightOpacity);
       } else if (state.layers.components && comp !== 0xffffffff) c.copy(idColor(comp)).lerp(BOUNDARY, 0.35);
       else c.copy(BOUNDARY);
       for (let k = 0; k < 6; ++k) colors.setXYZW(6 * q + k, c.r, c.g, c.b, alpha);
@@ -188,6 +190,7 @@ export function createScene(container, store) {
     clipping.push(clipPlane);
   }
 
+  let litMarkers = 0;  // markers of the selected check (drawn, in the strong colour)
   function apply(state) {
     const L = state.layers;
     const shown = new Set(L.sheets ? visibleSheets(state, model) : []);
@@ -208,8 +211,11 @@ export function createScene(container, store) {
       const sel = state.selected.kind === 'check' ? state.selected.ids[0] : -1;
       const colors = checkDots.geometry.getAttribute('color');
       const faint = new THREE.Color(0xf2b5c8);
+      litMarkers = 0;
       for (let i = 0; i < A.check_point_check.length; ++i) {
-        const c = sel < 0 || A.check_point_check[i] === sel ? CHECK : faint;
+        const on = A.check_point_check[i] === sel;
+        litMarkers += on && L.checks ? 1 : 0;
+        const c = sel < 0 || on ? CHECK : faint;
         colors.setXYZ(i, c.r, c.g, c.b);
       }
       colors.needsUpdate = true;
@@ -225,12 +231,15 @@ export function createScene(container, store) {
   }
 
   // --- camera, size, picking ---------------------------------------------------------------
-  function fit() {
+  // `space` > 1 leaves more room around the mesh (the tour's small meshes); kept for later fits.
+  let room = 1;
+  function fit(space = room) {
+    room = space;
     const dir = new THREE.Vector3(1, 0.8, 1.3).normalize();
     // The bounding sphere fills the narrower of the two fields of view.
     const half = THREE.MathUtils.degToRad(camera.fov / 2);
     const narrow = Math.min(half, Math.atan(Math.tan(half) * camera.aspect));
-    const dist = (radius / Math.sin(narrow)) * 0.8;
+    const dist = (radius / Math.sin(narrow)) * 0.8 * room;
     camera.position.copy(center).addScaledVector(dir, dist);
     controls.target.copy(center);
     camera.near = dist / 100;
@@ -294,5 +303,10 @@ export function createScene(container, store) {
     frames: () => frames,
     nextFrame,
     shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
+    litComponents: () => [...litComponents],
+    // Extra objects (the tour's fine sheets), clipped like the rest.
+    add(object) { scene.add(object); render(); },
+    clipping,
+    litCheckMarkers: () => litMarkers,
   };
 }
