@@ -3,6 +3,7 @@
 #include "generators/grid.h"
 #include "generators/random.h"
 #include "properties/complex_properties.h"
+#include "properties/cover_rederived.h"
 #include "properties/dual_properties.h"
 #include "properties/dual_surface_properties.h"
 #include "properties/independent_recounts.h"
@@ -52,6 +53,7 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"metric", "main_sheets_cover_and_are_irredundant", main_sheets_cover_and_are_irredundant(a.bc, d)},
       {"metric", "effectiveness_bounded", effectiveness_bounded(d)},
       {"metric", "relation_counts_recounted", relation_counts_recounted(a.bc, d)},
+      {"metric", "main_sheets_rederived", main_sheets_rederived(d)},
   };
   // Dual surfaces: each property over every sheet's surface, reporting the first violation.
   auto over_duals = [&](auto property) {
@@ -75,6 +77,8 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"quad_valences_match_euler",
        over_duals([&](const DualSurfaceAnalysis& x) { return quad_valences_match_euler(x.dual().surface); })},
       {"chords_cover_quad_slots", over_duals([&](const DualSurfaceAnalysis& x) { return chords_cover_quad_slots(x); })},
+      {"main_chords_rederived",
+       over_duals([&](const DualSurfaceAnalysis& x) { return main_sheets_rederived(x.chords()); })},
   };
   for (const auto& [name, violation] : dual_surface_results) out.push_back({"dual surface", name, violation});
   return out;
