@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -95,6 +96,25 @@ TEST(GeometricChecks, OneVertexPulledOut) {
   const std::array<double, 8> expected{1, 1, 2, 1, 1, 2, 4, 2};
   for (int c = 0; c < 8; ++c) EXPECT_DOUBLE_EQ(g.corner_jacobian[c], expected[c]) << c;
   EXPECT_NEAR(g.scaled_jacobian, 2 / (3 * std::sqrt(6.0)), 1e-15);
+}
+
+// OneVertexPulledOut for each corner in turn: corner v moved from p to p + 2 (p - centre), by
+// symmetry the same values, corner v's own term 4 / 6^(3/2) the minimum, so a corner whose term
+// is left out of the minimum or computed from the wrong neighbours shows.
+TEST(GeometricChecks, EachCornerPulledOutInTurn) {
+  for (int v = 0; v < 8; ++v) {
+    SCOPED_TRACE(v);
+    auto p = unit_cube();
+    p[v] = {3 * p[v].x - 1, 3 * p[v].y - 1, 3 * p[v].z - 1};
+    const HexGeometry g = hex_geometry(p);
+    const auto& n = cell::kCornerNeighbours[v];
+    for (int c = 0; c < 8; ++c) {
+      const bool neighbour = std::find(n.begin(), n.end(), c) != n.end();
+      EXPECT_DOUBLE_EQ(g.corner_jacobian[c], c == v ? 4.0 : neighbour ? 2.0 : 1.0) << c;
+      EXPECT_EQ(g.corner_sign[c], 1) << c;
+    }
+    EXPECT_NEAR(g.scaled_jacobian, 4 / std::pow(6.0, 1.5), 1e-15);
+  }
 }
 
 // A frustum: the top face (z = 1) shrunk to half its size about its centre, vertices 4..7 at
