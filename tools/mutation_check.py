@@ -6,7 +6,10 @@ fails; the golden snapshot and peer-count tests are reported apart, since they o
 something changed.
 
 Run on demand, not in CI (each mutant rebuilds):
-    tools/mutation_check.py [--only NAME,...] [--labels 'properties|reference']
+    tools/mutation_check.py [--only NAME,...] [--labels 'properties|reference'] [--exclude REGEX]
+
+The unmutated tree is built and tested first; a test failing there is left out of every
+mutant's list. RapidCheck runs with scripts/test.sh's fixed seed unless RC_PARAMS is set.
 """
 import argparse
 import csv
@@ -31,9 +34,11 @@ def read_mutants(path):
     return rows
 
 
-def failing_names(build, labels):
-    r = subprocess.run(["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-L", labels,
-                        "--timeout", "600"], capture_output=True, text=True)
+def failing_names(build, labels, exclude):
+    cmd = ["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-L", labels, "--timeout", "600"]
+    if exclude:
+        cmd += ["-E", exclude]
+    r = subprocess.run(cmd, capture_output=True, text=True)
     return sorted(set(m.group(1) for m in re.finditer(r"^\s*\d+ - (\S+) \(", r.stdout, re.M)))
 
 
@@ -42,7 +47,11 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated mutant names")
     ap.add_argument("--labels", default="properties|reference|validators|constraints|interop",
                     help="ctest labels to run for each mutant (interop holds golden and peer_counts)")
+    ap.add_argument("--exclude", default="", help="ctest -E regex of tests to leave out")
+    ap.add_argument("--targets", default="hexproof reference_tests validator_tests property_tests constraint_tests",
+                    help="what to rebuild for each mutant (the executables of the labels run)")
     args = ap.parse_args()
+    os.environ.setdefault("RC_PARAMS", "seed=20261213 max_success=300")
     root = Path(__file__).resolve().parent.parent
     mutants = read_mutants(root / "tools/mutants/mutants.tsv")
     if args.only:
@@ -62,8 +71,14 @@ def main():
         os.environ["CCACHE_BASEDIR"] = str(scratch)
         launcher = ["-DCMAKE_C_COMPILER_LAUNCHER=ccache", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
     subprocess.run(["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                    "-DHEXPROOF_WERROR=ON", "-DHEXPROOF_TESTS=ON", *launcher],
+                    "-DHEXPROOF_WERROR=ON", "-DHEXPROOF_TESTS=ON", "-DHEXPROOF_EXPLORER=OFF", *launcher],
                    check=True, capture_output=True)
+    build_cmd = ["cmake", "--build", build, "--target", *args.targets.split()]
+    if subprocess.run(build_cmd, capture_output=True).returncode != 0:
+        sys.exit("the unmutated tree does not build")
+    baseline = set(failing_names(build, args.labels, args.exclude))
+    if baseline:
+        print("failing without any mutant (left out below): " + ", ".join(sorted(baseline)), flush=True)
     results = []
     for m in mutants:
         path = src / m["file"]
@@ -72,17 +87,17 @@ def main():
             sys.exit(f"mutant {m['name']}: the text to find occurs {original.count(m['find'])} times in {m['file']}")
         path.write_text(original.replace(m["find"], m["replace"]))
         try:
-            b = subprocess.run(["cmake", "--build", build], capture_output=True, text=True)
+            b = subprocess.run(build_cmd, capture_output=True, text=True)
             if b.returncode != 0:
                 results.append((m["name"], "does not compile", []))
                 continue
-            failed = failing_names(build, args.labels)
+            failed = [t for t in failing_names(build, args.labels, args.exclude) if t not in baseline]
         finally:
             path.write_text(original)
         statements = [t for t in failed if not SNAPSHOT_TESTS.match(t)]
         verdict = "caught" if statements else ("caught by snapshot only" if failed else "NOT CAUGHT")
         results.append((m["name"], verdict, failed))
-        print(f"{m['name']}: {verdict}", flush=True)
+        print(f"{m['name']}: {verdict}: {', '.join(failed)}", flush=True)
     print()
     for name, verdict, failed in results:
         shown = ", ".join(failed[:8]) + (" ..." if len(failed) > 8 else "")
