@@ -394,6 +394,18 @@ MeshRecipe smallest_base(BaseKind k) {
   return r;
 }
 
+std::vector<MeshRecipe> featured_bases() {
+  std::vector<MeshRecipe> out(4);
+  out[0].size[0] = out[0].size[1] = out[0].size[2] = 2;
+  out[1].base = out[2].base = BaseKind::kPolycube;
+  out[1].voxels = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  out[2].voxels = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}};
+  out[3].base = BaseKind::kRevolve;
+  out[3].size[1] = 3;
+  out[3].size[2] = 1;
+  return out;
+}
+
 }  // namespace
 
 std::uint64_t weight(const MeshRecipe& r) {
@@ -438,6 +450,14 @@ std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
   for (BaseKind k : {BaseKind::kGrid, BaseKind::kPolycube, BaseKind::kFan, BaseKind::kRevolve, BaseKind::kOctree}) {
     if (kind_rank(k) >= kind_rank(r.base)) continue;
     MeshRecipe c = smallest_base(k);
+    c.ops = r.ops;
+    push(c);
+  }
+  // Small hand-picked bases that carry the common features, with the same operations: a
+  // 2 x 2 x 2 grid (an interior vertex), the L of 3 voxels (a concave edge), the plus of 5
+  // (main-sheet ties), the 3-step ring with a quarter turn (a self-crossing sheet).
+  for (MeshRecipe c : featured_bases()) {
+    if (kind_rank(c.base) > kind_rank(r.base)) continue;
     c.ops = r.ops;
     push(c);
   }

@@ -8,7 +8,7 @@ namespace hexproof::properties {
 nlohmann::json reference_report(const HexMesh& mesh, MetricProfile profile) {
   AnalysisOptions options;
   options.profile = profile;
-  options.last_stage = AnalysisStage::kSheets;
+  options.last_stage = AnalysisStage::kConstraints;  // dual surfaces and constraints are compared too
   return analysis_json(analyze(mesh, options));
 }
 

@@ -1,6 +1,7 @@
 // The report `hexproof analyze MESH --json` writes, built in memory from a mesh: the
 // validation sections, then (when the structure is defined) singularities, base_complex, dual,
-// sheets, relations, matrix, main_sheets, complexity and profile (docs/report.schema.json).
+// sheets, relations, matrix, main_sheets, complexity, profile, dual_surfaces and constraints
+// (docs/report.schema.json).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -205,6 +205,60 @@ void compare_matrix(Comparer& c, const Json* ref_rel, const Json* other_rel,
   if (wrong) c.differ("relations.list", "matrix: " + std::to_string(wrong) + " entries differ, first " + first);
 }
 
+// Per-sheet dual surfaces through the sheet matching: each field below compared on every
+// matched sheet, one difference per field (how many sheets differ, the first).
+void compare_dual_surfaces(Comparer& c, const Json& ref_list, const Json& other_list,
+                           const std::map<std::uint64_t, std::uint64_t>& sheets) {
+  std::map<std::uint64_t, const Json*> theirs;
+  for (const Json& d : other_list) {
+    if (d.contains("sheet")) theirs[d["sheet"].get<std::uint64_t>()] = &d;
+  }
+  for (const char* field : {"faces", "visits", "crossings", "vertices", "edges", "boundary_loops", "euler", "pieces",
+                            "orientable", "non_manifold_edges"}) {
+    const std::string key = std::string("dual_surfaces.list.") + field;
+    if (!c.wanted(key)) continue;
+    std::size_t wrong = 0;
+    std::string first;
+    for (const Json& d : ref_list) {
+      const auto m = sheets.find(d.value("sheet", std::uint64_t{0}));
+      if (m == sheets.end() || !d.contains(field)) continue;
+      const auto it = theirs.find(m->second);
+      if (it == theirs.end() || !it->second->contains(field)) continue;
+      ++c.out_.compared;
+      if (d[field] != (*it->second)[field] && wrong++ == 0)
+        first = "sheet " + d["sheet"].dump() + " reference " + d[field].dump() + ", other " + (*it->second)[field].dump();
+    }
+    if (wrong) c.differ(key, std::to_string(wrong) + " sheets differ, first " + first);
+  }
+}
+
+// Totals over the constraints' per-sheet list (fine sheets, numbered by each tool its own way).
+void compare_constraint_sheet_totals(Comparer& c, const Json& reference, const Json& other) {
+  const Json* ref_list = at(reference, {"constraints", "sheets"});
+  if (!ref_list || !ref_list->is_array()) return;
+  const Json* other_list = at(other, {"constraints", "sheets"});
+  for (const char* field : {"edges", "regular_edges", "hexes", "slots"}) {
+    const std::string key = std::string("constraints.sheets.") + field;
+    if (!c.wanted(key)) continue;
+    auto total = [&](const Json* list) -> std::optional<std::uint64_t> {
+      if (!list || !list->is_array()) return std::nullopt;
+      std::uint64_t sum = 0;
+      for (const Json& s : *list) {
+        if (!s.contains(field)) return std::nullopt;
+        sum += s[field].get<std::uint64_t>();
+      }
+      return sum;
+    };
+    const auto a = total(ref_list);
+    const auto b = total(other_list);
+    if (!a || !c.present_in_other(key, b ? other_list : nullptr, "a total of " + std::to_string(*a))) continue;
+    ++c.out_.compared;
+    if (*a != *b)
+      c.differ(key, "total over sheets reference " + std::to_string(*a) + ", other " + std::to_string(*b),
+               static_cast<double>(*a), static_cast<double>(*b));
+  }
+}
+
 }  // namespace
 
 bool key_selected(const std::string& key, const std::string& selector) {
@@ -239,7 +293,21 @@ ReportComparison compare_reports(const Json& reference, const Json& other, const
                     {"complexity", "effectiveness"},
                     {"valid"},
                     {"quality", "inverted"},
-                    {"quality", "min_scaled_jacobian"}}) {
+                    {"quality", "min_scaled_jacobian"},
+                    {"dual_surfaces", "count"},
+                    {"dual_surfaces", "chords"},
+                    {"dual_surfaces", "closed"},
+                    {"dual_surfaces", "self_intersecting"},
+                    {"dual_surfaces", "non_orientable"},
+                    {"constraints", "surfaces"},
+                    {"constraints", "curves"},
+                    {"constraints", "vertices"},
+                    {"constraints", "boundary", "surfaces_satisfied"},
+                    {"constraints", "boundary", "curves_satisfied"},
+                    {"constraints", "boundary", "vertices_satisfied"},
+                    {"constraints", "doublets", "hex_pairs"},
+                    {"constraints", "doublets", "boundary_face_pairs"},
+                    {"constraints", "near_doublets", "count"}}) {
     c.number(path);
   }
   // Singular curves by their edges, components by their hexes.
@@ -249,8 +317,11 @@ ReportComparison compare_reports(const Json& reference, const Json& other, const
       c.match("singularities.curves", "by vertex sets", Comparer::sets(curves, "vertices"),
               Comparer::sets(theirs, "vertices"));
   }
+  compare_constraint_sheet_totals(c, reference, other);
   const Json* ref_sheets = at(reference, {"sheets", "list"});
-  const bool want_sheets = ref_sheets && (c.wanted("sheets.list") || c.wanted("relations.list"));
+  const Json* ref_duals = at(reference, {"dual_surfaces", "list"});
+  const bool want_duals = ref_duals && c.wanted("dual_surfaces.list");
+  const bool want_sheets = ref_sheets && (c.wanted("sheets.list") || c.wanted("relations.list") || want_duals);
   std::map<std::uint64_t, std::uint64_t> comp;
   const Json* ref_comps = at(reference, {"base_complex", "component_list"});
   const Json* other_comps = at(other, {"base_complex", "component_list"});
@@ -272,6 +343,11 @@ ReportComparison compare_reports(const Json& reference, const Json& other, const
       const Json* other_rel = at(other, {"relations", "list"});
       if (ref_rel && c.wanted("relations.list") && c.present_in_other("relations.list", other_rel, "a list"))
         compare_matrix(c, ref_rel, other_rel, sheets, options.tolerance);
+      const Json* other_duals = at(other, {"dual_surfaces", "list"});
+      if (want_duals && c.present_in_other("dual_surfaces.list", other_duals, "a list"))
+        compare_dual_surfaces(c, *ref_duals, *other_duals, sheets);
+    } else if (want_duals) {
+      out.not_compared.push_back("dual_surfaces.list");  // matched through the sheets, which are not
     }
   }
   if (out.compared == 0 && out.items.empty())

@@ -81,6 +81,40 @@ TEST(Crosscheck, ACrashShrinksToo) {
   EXPECT_LT(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>()) << s.dump(2);
 }
 
+// A fault seen only in the dual surfaces (each self-crossing visit drawn as one face) on the
+// 9-hex ring with a quarter turn and one pillowed hex: compare finds it through the per-sheet
+// dual-surface fields, which it matches through the sheets.
+TEST(Compare, MergedCrossingFacesAreFound) {
+  const fs::path dir = fresh_dir("crossing-faces");
+  fs::create_directories(dir);
+  const std::string ring = (dir / "ring.mesh").string(), mesh = (dir / "pillowed.mesh").string();
+  ASSERT_EQ(hexproof("generate sweep --cross-section 1 --steps 3 --quarter-turns 1 -o " + ring).exit_code, 0);
+  ASSERT_EQ(hexproof("generate pillow " + ring + " --hexes 0 -o " + mesh).exit_code, 0);
+  const std::string ref = (dir / "reference.json").string(), other = (dir / "other.json").string();
+  ASSERT_EQ(hexproof("analyze " + mesh + " --json " + ref).exit_code, 0);
+  ASSERT_EQ(std::system((standin("merge_crossing_faces.py") + " " + mesh + " " + other).c_str()), 0);
+  const CliRun r = hexproof("compare " + ref + " " + other);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("dual_surfaces.list.faces: 1 sheets differ"), std::string::npos) << r.output;
+}
+
+// A fault seen only in the constraints (every edge counted regular) is found through the
+// constraints' per-sheet totals and shrunk to a few hexes.
+TEST(Crosscheck, AllEdgesRegularIsFoundAndShrunk) {
+  const fs::path out = fresh_dir("regular-edges");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("all_edges_regular.py") +
+                            " {mesh} {out}' --cases 20 --seed 8 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["outcome"], "disagree");
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 12) << s.dump(2);
+  bool regular = false;
+  for (const auto& d : s["differences"])
+    regular |= d.get<std::string>().rfind("constraints.sheets.regular_edges", 0) == 0;
+  EXPECT_TRUE(regular) << s.dump(2);
+}
+
 TEST(Crosscheck, HexproofItselfAgrees) {
   const fs::path out = fresh_dir("self");
   const CliRun r = hexproof("crosscheck --impl '" + std::string(HEXPROOF_BINARY) +
@@ -98,8 +132,9 @@ TEST(Crosscheck, MiscountedCurvesAreFoundAndShrunk) {
   const nlohmann::json s = summary_in(out);
   ASSERT_FALSE(s.is_null()) << r.output;
   EXPECT_EQ(s["outcome"], "disagree");
-  // Seed 8 first disagrees on a 192-hex tet-split torus; shrinking must take it to a few hexes.
-  EXPECT_LE(s["shrunk_hexes"].get<int>(), 36) << s.dump(2);
+  // Seed 8 first disagrees on a 192-hex tet-split torus; shrinking across kinds takes it to a
+  // handful of hexes (an extruded 3-fan).
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 12) << s.dump(2);
   EXPECT_LT(s["shrunk_hexes"].get<int>(), s["first_hexes"].get<int>()) << s.dump(2);
   EXPECT_GE(s["shrink_steps"].get<int>(), 1) << s.dump(2);
   bool curve_count = false;

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "generators/polycube.h"
+#include "properties/reference_report.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
 #include "support/analysis.h"
@@ -39,6 +40,9 @@ nlohmann::json renumbered(nlohmann::json doc) {
     r["b"] = ns - 1 - r["b"].get<std::uint64_t>();
   }
   std::reverse(doc["singularities"]["curves"].begin(), doc["singularities"]["curves"].end());
+  if (doc.contains("dual_surfaces")) {
+    for (auto& d : doc["dual_surfaces"]["list"]) d["sheet"] = ns - 1 - d["sheet"].get<std::uint64_t>();
+  }
   return doc;
 }
 
@@ -122,6 +126,32 @@ TEST(CompareReports, KeySelection) {
   EXPECT_TRUE(key_selected("complexity", "complexity"));
   EXPECT_FALSE(key_selected("complexity_x", "complexity"));
   EXPECT_FALSE(key_selected("complexity", "complexity.main"));
+}
+
+// The full report (dual surfaces and constraints included): per-sheet dual-surface fields are
+// compared through the sheet matching, the constraints' per-sheet counts as totals, and a
+// report without them names them as not compared.
+TEST(CompareReports, DualSurfacesAndConstraintTotals) {
+  const nlohmann::json ref = properties::reference_report(kPlus);
+  ASSERT_TRUE(ref.contains("dual_surfaces") && ref.contains("constraints"));
+  const ReportComparison same = compare_reports(ref, renumbered(ref));
+  EXPECT_TRUE(same.agree()) << (same.differences.empty() ? "" : same.differences[0]);
+  nlohmann::json other = renumbered(ref);
+  auto& first = other["dual_surfaces"]["list"][0];
+  first["faces"] = first["faces"].get<int>() + 1;
+  auto& fine = other["constraints"]["sheets"][0];
+  fine["regular_edges"] = fine["regular_edges"].get<int>() - 1;
+  const ReportComparison c = compare_reports(ref, other);
+  std::vector<std::string> keys;
+  for (const ReportDifference& d : c.items) keys.push_back(d.key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"constraints.sheets.regular_edges", "dual_surfaces.list.faces"}));
+  nlohmann::json counts_only = ref;
+  counts_only.erase("dual_surfaces");
+  counts_only.erase("constraints");
+  const ReportComparison n = compare_reports(ref, counts_only);
+  EXPECT_TRUE(n.agree());
+  for (const char* k : {"dual_surfaces.count", "dual_surfaces.list", "constraints.curves", "constraints.sheets.edges"})
+    EXPECT_NE(std::find(n.not_compared.begin(), n.not_compared.end(), k), n.not_compared.end()) << k;
 }
 
 }  // namespace
