@@ -16,6 +16,7 @@ import csv
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -58,6 +59,14 @@ def main():
         wanted = set(args.only.split(","))
         mutants = [m for m in mutants if m["name"] in wanted]
     scratch = Path(tempfile.mkdtemp(prefix="hexproof-mutants-"))
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # so that the scratch copy is removed
+    try:
+        return run_all(root, scratch, mutants, args)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)  # the checkout itself is never touched
+
+
+def run_all(root, scratch, mutants, args):
     src = scratch / "src"
     shutil.copytree(root, src, ignore=shutil.ignore_patterns(".git", "build*", "node_modules"))
     shared = root.parent / "shared"
@@ -102,7 +111,6 @@ def main():
     for name, verdict, failed in results:
         shown = ", ".join(failed[:8]) + (" ..." if len(failed) > 8 else "")
         print(f"| {name} | {verdict} | {shown} |")
-    shutil.rmtree(scratch, ignore_errors=True)
     return 0 if all(v == "caught" for _, v, _ in results) else 1
 
 

@@ -292,6 +292,25 @@ TEST(Constraints, DoubletIsFlagged) {
 // edge through (1.1, y, 1.1) its two boundary faces meet at 180 - 11.4 degrees, a hex folded
 // over an almost flat boundary (Fig. 6c). That edge is not a feature, so both faces belong to
 // one surface. The other edges are 90 or about 50.7 degrees.
+// The ideal valence of a boundary edge is the solid's angle there over 90 degrees, rounded. Two
+// hexes bent by 30 degrees at their shared face: the top edge of the joint sees 150 degrees and
+// the bottom one 210, both ideally 2 (150 / 90 = 1.67 rounds up) and both of valence 2; the far
+// end's top edge sees 120 degrees and its bottom edge 60, both ideally 1, of valence 1; every other
+// edge is a right angle. So every edge is regular: a rule truncating 150 / 90 to 1 would call
+// the top joint edge irregular.
+TEST(Constraints, IdealBoundaryValenceRoundsTheAngle) {
+  HexMesh m;
+  const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
+  const double p[12][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1},
+                           {1 + c, 0, -s}, {1 + c, 1, -s}, {1 + c, 0, 1 - s}, {1 + c, 1, 1 - s}};
+  for (const auto& q : p) m.add_vertex(q[0], q[1], q[2]);
+  m.add_hex({0, 1, 2, 3, 4, 5, 6, 7});
+  m.add_hex({1, 8, 9, 2, 5, 10, 11, 6});
+  const auto r = measure(m);
+  ASSERT_EQ(r->r.sheets.size(), 4u);
+  for (const SheetQuality& q : r->r.sheets) EXPECT_EQ(q.regular_edges, q.edges);
+}
+
 TEST(Constraints, NearDoubletAtAlmostFlatBoundaryEdge) {
   HexMesh m;
   const double p[8][3] = {{0, 0, 0}, {2, 0, 0},     {2, 1, 0},     {0, 1, 0},
