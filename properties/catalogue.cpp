@@ -3,12 +3,14 @@
 #include "generators/grid.h"
 #include "generators/random.h"
 #include "properties/complex_properties.h"
+#include "properties/cover_rederived.h"
 #include "properties/dual_properties.h"
 #include "properties/dual_surface_properties.h"
 #include "properties/independent_recounts.h"
 #include "properties/mesh_recipe.h"
 #include "properties/metric_properties.h"
 #include "properties/operation_laws.h"
+#include "properties/sheet_side_properties.h"
 #include "properties/structure_properties.h"
 #include "properties/topology_properties.h"
 
@@ -52,6 +54,9 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"metric", "main_sheets_cover_and_are_irredundant", main_sheets_cover_and_are_irredundant(a.bc, d)},
       {"metric", "effectiveness_bounded", effectiveness_bounded(d)},
       {"metric", "relation_counts_recounted", relation_counts_recounted(a.bc, d)},
+      {"metric", "main_sheets_rederived", main_sheets_rederived(d)},
+      {"metric", "side_patches_recounted", side_patches_recounted(a.bc, d)},
+      {"metric", "cube_sheet_sides_are_parallel_pairs", cube_sheet_sides_are_parallel_pairs(a.bc, d)},
   };
   // Dual surfaces: each property over every sheet's surface, reporting the first violation.
   auto over_duals = [&](auto property) {
@@ -75,6 +80,8 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"quad_valences_match_euler",
        over_duals([&](const DualSurfaceAnalysis& x) { return quad_valences_match_euler(x.dual().surface); })},
       {"chords_cover_quad_slots", over_duals([&](const DualSurfaceAnalysis& x) { return chords_cover_quad_slots(x); })},
+      {"main_chords_rederived",
+       over_duals([&](const DualSurfaceAnalysis& x) { return main_sheets_rederived(x.chords()); })},
   };
   for (const auto& [name, violation] : dual_surface_results) out.push_back({"dual surface", name, violation});
   return out;
