@@ -64,13 +64,19 @@ double ComplexityMatrix::score(std::span<const std::uint32_t> members) const {
   std::vector<std::uint32_t> sorted(members.begin(), members.end());
   std::sort(sorted.begin(), sorted.end());
   const ClassRelations& rel = *input_.relations;
+  // Membership as a flag per class (a candidate holds a large share of the classes, so this is
+  // cheaper than a search per neighbour); the sum runs in the same order as before.
+  std::vector<std::uint8_t> member(rel.neighbours.size(), 0);
+  for (std::uint32_t a : sorted) {
+    if (a < member.size()) member[a] = 1;
+  }
   double sum = 0;
   for (std::uint32_t a : sorted) {
+    if (a >= member.size()) continue;
     const auto nb = rel.neighbours[a];
     const auto idx = rel.neighbour_relation[a];
     for (std::size_t k = 0; k < nb.size(); ++k) {
-      if (nb[k] > a && std::binary_search(sorted.begin(), sorted.end(), nb[k]))
-        sum += 2 * value_[idx[k]] * value_[idx[k]];
+      if (nb[k] > a && member[nb[k]]) sum += 2 * value_[idx[k]] * value_[idx[k]];
     }
   }
   return std::sqrt(sum) / static_cast<double>(sorted.size());
