@@ -8,41 +8,44 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "reference/main_sheets/cell_masks.h"
+
 namespace hexproof {
 namespace {
 
 using u32 = std::uint32_t;
 
-// Every cell a class lists is coverable, so a walk is complete once it has covered as many
-// distinct cells as all classes together list.
+// Covered cells as a bitset, filled a class's words at a time. A walk is complete once every
+// word holds all the coverable cells it can (counted per word: no popcount needed).
 class Coverage {
  public:
-  Coverage(const CoverSearchInput& in, std::size_t coverable_count)
-      : in_(in), bits_((in.cell_count + 63) / 64, 0), remaining_(coverable_count) {}
+  explicit Coverage(const CellMasks& m) : m_(m), bits_(m.word_count, 0), remaining_(m.coverable_words) {}
   void add(u32 c) {
-    // Branch-free, with the count in a register: this loop is the walks' inner loop.
-    std::size_t fresh = 0;
-    std::uint64_t* bits = bits_.data();
-    for (u32 cell : (*in_.class_cells)[c]) {
-      const std::uint64_t w = bits[cell / 64];
-      const std::uint64_t bit = std::uint64_t{1} << (cell % 64);
-      fresh += (w & bit) == 0;
-      bits[cell / 64] = w | bit;
+    const auto words = m_.words(c);
+    const auto masks = m_.masks(c);
+    std::size_t filled = 0;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      std::uint64_t& w = bits_[words[i]];
+      const std::uint64_t full = m_.coverable_mask[words[i]];
+      filled += (w != full) & ((w | masks[i]) == full);
+      w |= masks[i];
     }
-    remaining_ -= fresh;
+    remaining_ -= filled;
   }
   bool covers_new(u32 c) const {
-    for (u32 cell : (*in_.class_cells)[c]) {
-      if (!(bits_[cell / 64] & (std::uint64_t{1} << (cell % 64)))) return true;
+    const auto words = m_.words(c);
+    const auto masks = m_.masks(c);
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      if ((masks[i] & ~bits_[words[i]]) != 0) return true;
     }
     return false;
   }
   bool complete() const { return remaining_ == 0; }
 
  private:
-  const CoverSearchInput& in_;
+  const CellMasks& m_;
   std::vector<std::uint64_t> bits_;
-  std::size_t remaining_;
+  std::size_t remaining_;  // words not yet holding all their coverable cells
 };
 
 // Per class, its neighbours in the order the walks prefer them: least overlap first, then more
@@ -79,11 +82,8 @@ struct RankedNeighbours {
 
 class Search {
  public:
-  Search(const CoverSearchInput& in, const RankedNeighbours& ranked) : in_(in), ranked_(ranked) {
-    std::vector<std::uint8_t> coverable(in.cell_count, 0);
-    for (u32 c : in.class_cells->items) coverable[c] = 1;
-    coverable_count_ = static_cast<std::size_t>(std::count(coverable.begin(), coverable.end(), 1));
-  }
+  Search(const CoverSearchInput& in, const CellMasks& masks, const RankedNeighbours& ranked)
+      : in_(in), masks_(masks), ranked_(ranked) {}
 
   std::vector<u32> dfs(u32 start) {
     begin(start);
@@ -135,7 +135,7 @@ class Search {
     cursor_.assign(ranked_.offsets.begin(), ranked_.offsets.end() - 1);
     restart_cursor_ = 0;
     set_.clear();
-    cov_.emplace(in_, coverable_count_);
+    cov_.emplace(masks_);
     take(start);
   }
   void take(u32 c) {
@@ -174,15 +174,19 @@ class Search {
     }
     return out;
   }
-  std::vector<u32> finish() {
-    std::vector<u32> s = set_;
-    std::sort(s.begin(), s.end());
+  // The set in increasing order (a walk takes most classes: a scan beats a sort).
+  std::vector<u32> finish() const {
+    std::vector<u32> s;
+    s.reserve(set_.size());
+    for (u32 c = 0; c < taken_.size(); ++c) {
+      if (taken_[c]) s.push_back(c);
+    }
     return s;
   }
 
   const CoverSearchInput& in_;
+  const CellMasks& masks_;
   const RankedNeighbours& ranked_;
-  std::size_t coverable_count_ = 0;
   std::vector<std::uint8_t> taken_;
   std::vector<u32> cursor_;
   std::vector<u32> set_, neighbours_scratch_;
@@ -191,59 +195,51 @@ class Search {
 };
 
 
-// Scratch counters of remove_redundant, all zero between calls (only touched entries are
-// reset, so a call costs the size of the set, not of the mesh).
+// The redundancy pass's state, reused from call to call: the classes in removal order (by
+// size as the input asks, higher ids first among equals), and the counters.
 struct RedundancyScratch {
-  explicit RedundancyScratch(const CoverSearchInput& in) : count(in.cell_count, 0), removed(in.class_cells->size(), 0) {}
-  std::vector<u32> count;
-  std::vector<std::uint8_t> removed;
+  RedundancyScratch(const CoverSearchInput& in, const CellMasks& masks)
+      : counts(masks.word_count, masks.max_classes), in_set(in.class_cells->size(), 0), removed(in_set.size(), 0) {
+    order.resize(in_set.size());
+    for (u32 c = 0; c < order.size(); ++c) order[c] = c;
+    const bool largest_first = in.redundancy == RedundancyOrder::kLargestFirst;
+    std::sort(order.begin(), order.end(), [&](u32 a, u32 b) {
+      const auto sa = (*in.class_cells)[a].size(), sb = (*in.class_cells)[b].size();
+      if (sa != sb) return largest_first ? sa > sb : sa < sb;
+      return a > b;
+    });
+  }
+  SlicedCounts counts;
+  std::vector<u32> order;
+  std::vector<std::uint8_t> in_set, removed;
 };
 
-std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in, RedundancyScratch& scratch) {
-  std::vector<u32>& count = scratch.count;
+// `set`: distinct classes, increasing.
+std::vector<u32> remove_redundant(const std::vector<u32>& set, const CellMasks& masks, RedundancyScratch& scratch) {
   for (u32 c : set) {
-    for (u32 cell : (*in.class_cells)[c]) ++count[cell];
+    scratch.counts.add(masks, c);
+    scratch.in_set[c] = 1;
   }
-  const bool largest_first = in.redundancy == RedundancyOrder::kLargestFirst;
-  std::vector<u32> order = set;
-  std::sort(order.begin(), order.end(), [&](u32 a, u32 b) {
-    const auto sa = (*in.class_cells)[a].size(), sb = (*in.class_cells)[b].size();
-    if (sa != sb) return largest_first ? sa > sb : sa < sb;
-    return a > b;
-  });
   // One pass suffices: removing a class only lowers counts, so a class kept at its turn can
   // never become removable later (the released code's repeat-until-stable loop adds nothing).
-  std::vector<std::uint8_t>& removed = scratch.removed;
-  for (u32 c : order) {
-    const auto cells = (*in.class_cells)[c];
-    const bool redundant = std::all_of(cells.begin(), cells.end(), [&](u32 cell) { return count[cell] >= 2; });
-    if (redundant) {
-      removed[c] = 1;
-      for (u32 cell : cells) --count[cell];
-    }
+  for (u32 c : scratch.order) {
+    if (!scratch.in_set[c] || !scratch.counts.all_at_least_two(masks, c)) continue;
+    scratch.removed[c] = 1;
+    scratch.counts.remove(masks, c);
   }
   std::vector<u32> out;
-  std::size_t listed = 0;
   for (u32 c : set) {
-    if (!removed[c]) out.push_back(c);
-    removed[c] = 0;
-    listed += (*in.class_cells)[c].size();
+    if (!scratch.removed[c]) out.push_back(c);
+    scratch.removed[c] = scratch.in_set[c] = 0;
   }
-  // Back to zero: the touched entries, or the whole array when that is fewer writes.
-  if (listed >= count.size()) {
-    std::fill(count.begin(), count.end(), 0u);
-  } else {
-    for (u32 c : set) {
-      for (u32 cell : (*in.class_cells)[c]) count[cell] = 0;
-    }
-  }
-  std::sort(out.begin(), out.end());
+  scratch.counts.clear();
   return out;
 }
 
 // One worker's state: a search and the redundancy counters, reused from start to start.
 struct CoverWorker {
-  CoverWorker(const CoverSearchInput& in, const RankedNeighbours& ranked) : search(in, ranked), scratch(in) {}
+  CoverWorker(const CoverSearchInput& in, const CellMasks& masks, const RankedNeighbours& ranked)
+      : search(in, masks, ranked), scratch(in, masks) {}
   Search search;
   RedundancyScratch scratch;
 };
@@ -251,8 +247,11 @@ struct CoverWorker {
 }  // namespace
 
 std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in) {
-  RedundancyScratch scratch(in);
-  return remove_redundant(std::move(set), in, scratch);
+  std::sort(set.begin(), set.end());
+  set.erase(std::unique(set.begin(), set.end()), set.end());
+  const CellMasks masks(*in.class_cells, in.cell_count);
+  RedundancyScratch scratch(in, masks);
+  return remove_redundant(set, masks, scratch);
 }
 
 std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
@@ -263,14 +262,15 @@ std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
   // own state, into slots indexed by start, and are merged in start order below, so the result
   // does not depend on the thread count or on scheduling.
   std::vector<std::vector<u32>> walks(2 * std::size_t{n});
+  const CellMasks masks(*in.class_cells, in.cell_count);
   const RankedNeighbours ranked(in);
   tbb::enumerable_thread_specific<std::optional<CoverWorker>> workers;
   tbb::parallel_for(tbb::blocked_range<u32>(0, n), [&](const tbb::blocked_range<u32>& range) {
     std::optional<CoverWorker>& w = workers.local();
-    if (!w) w.emplace(in, ranked);
+    if (!w) w.emplace(in, masks, ranked);
     for (u32 start = range.begin(); start < range.end(); ++start) {
-      walks[2 * std::size_t{start}] = remove_redundant(w->search.dfs(start), in, w->scratch);
-      walks[2 * std::size_t{start} + 1] = remove_redundant(w->search.bfs(start), in, w->scratch);
+      walks[2 * std::size_t{start}] = remove_redundant(w->search.dfs(start), masks, w->scratch);
+      walks[2 * std::size_t{start} + 1] = remove_redundant(w->search.bfs(start), masks, w->scratch);
     }
   });
   std::vector<std::vector<u32>> sorted_seen;

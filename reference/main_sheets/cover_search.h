@@ -37,8 +37,9 @@ struct CoverSearchInput {
 // DFS before BFS).
 std::vector<std::vector<std::uint32_t>> candidate_covers(const CoverSearchInput& input);
 
-// Removes redundant classes from `set` in the input's order (among classes of equal size,
-// higher ids first). Exposed for tests and for the property catalogue.
+// Removes redundant classes from `set` (taken as a set: order and repeats do not matter) in the
+// input's order (among classes of equal size, higher ids first); the result is increasing.
+// Exposed for tests and for the property catalogue.
 std::vector<std::uint32_t> remove_redundant(std::vector<std::uint32_t> set, const CoverSearchInput& input);
 
 }  // namespace hexproof

@@ -15,10 +15,10 @@ nlohmann::json analysis_json(const Analysis& a, bool lists, DeferredJson* deferr
     return doc;
   }
   doc["analysis"] = {{"done", true}};
-  doc["singularities"] = singularities_json(a.topology(), a.singularities(), lists);
+  doc["singularities"] = singularities_json(a.topology(), a.singularities(), lists, deferred);
   doc["base_complex"] = base_complex_json(a.topology(), a.base_complex(), lists, deferred);
   if (a.has(AnalysisStage::kSheets)) {
-    doc["dual"] = dual_json(a.fine_dual(), lists);
+    doc["dual"] = dual_json(a.fine_dual(), lists, deferred);
     add_sheet_sections(doc, a.sheets(), lists, deferred);
   }
   if (a.has(AnalysisStage::kDualSurfaces)) doc["dual_surfaces"] = dual_surfaces_json(a.dual_surfaces(), lists, deferred);

@@ -5,83 +5,159 @@
 namespace hexproof {
 namespace {
 
-nlohmann::json chords_json(const DualSurfaceAnalysis& a, bool lists) {
+// Writers of one surface's entry, keys in sorted order (the order nlohmann's DOM would use).
+void write_relations(JsonWriter& w, const SheetDecomposition& d, bool lists) {
+  std::size_t kinds[3] = {0, 0, 0};
+  for (const ClassRelation& r : d.relations().list) ++kinds[static_cast<int>(r.kind)];
+  w.begin_object();
+  w.key("adjacent");
+  w.value(kinds[0]);
+  w.key("count");
+  w.value(d.relations().list.size());
+  w.key("hybrid");
+  w.value(kinds[2]);
+  w.key("intersecting");
+  w.value(kinds[1]);
+  if (lists) {
+    w.key("list");
+    w.begin_array();
+    for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) {
+      const ClassRelation& x = d.relations().list[r];
+      w.begin_object();
+      w.key("I");
+      w.value(x.groups);
+      w.key("a");
+      w.value(x.a);
+      w.key("b");
+      w.value(x.b);
+      w.key("kind");
+      w.value(relation_kind_name(x.kind));
+      w.key("m");
+      w.value(d.matrix().value(r));
+      w.key("shared_side_links");
+      w.value(x.shared_sides);
+      w.end_object();
+    }
+    w.end_array();
+  }
+  w.end_object();
+}
+
+// Each chord's skeleton: its polylines (in line order), each a list of [x, y, z] points.
+void write_chord_list(JsonWriter& w, const DualSurfaceAnalysis& a) {
+  const BaseComplexSheets& ch = a.chords().sheets();
+  const ChordSkeletons& sk = a.skeletons();
+  // Lines grouped by chord, in increasing line order within a chord.
+  const Csr<std::uint32_t> chord_lines = Csr<std::uint32_t>::build(ch.sheet_count(), [&](auto emit) {
+    for (std::uint32_t line = 0; line < sk.line_chord.size(); ++line) {
+      if (sk.line_chord[line] < ch.sheet_count()) emit(sk.line_chord[line], line);
+    }
+  });
+  w.begin_array();
+  for (std::uint32_t k = 0; k < ch.sheet_count(); ++k) {
+    w.begin_object();
+    w.key("components");
+    w.array(ch.components(k));
+    w.key("i2");
+    w.value(ch.i2(k));
+    w.key("id");
+    w.value(k);
+    w.key("links");
+    w.array(ch.links(k));
+    w.key("skeleton");
+    w.begin_array();
+    for (std::uint32_t line : chord_lines[k]) {
+      w.begin_array();
+      for (std::uint32_t p : sk.lines[line]) w.array(std::span<const double>(sk.points).subspan(3 * std::size_t{p}, 3));
+      w.end_array();
+    }
+    w.end_array();
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void write_chords(JsonWriter& w, const DualSurfaceAnalysis& a, bool lists) {
   const SheetDecomposition& d = a.chords();
   const BaseComplexSheets& ch = d.sheets();
   const MainSelection& m = d.main();
-  std::size_t kinds[3] = {0, 0, 0}, non_simple = 0;
-  for (const ClassRelation& r : d.relations().list) ++kinds[static_cast<int>(r.kind)];
+  std::size_t non_simple = 0;
   for (std::uint32_t k = 0; k < ch.sheet_count(); ++k) non_simple += !ch.simple(k);
-  nlohmann::json out = {
-      {"count", ch.sheet_count()},
-      {"self_intersecting", non_simple},
-      {"relations",
-       {{"count", d.relations().list.size()},
-        {"adjacent", kinds[0]},
-        {"intersecting", kinds[1]},
-        {"hybrid", kinds[2]}}},
-      {"main_chords", m.main},
-      {"complexity",
-       {{"all", m.all_metrics.frobenius}, {"main", m.main_metrics.frobenius}, {"effectiveness", m.effectiveness}}}};
-  if (!lists) return out;
-  nlohmann::json list = nlohmann::json::array();
-  const ChordSkeletons& sk = a.skeletons();
-  for (std::uint32_t k = 0; k < ch.sheet_count(); ++k) {
-    nlohmann::json polylines = nlohmann::json::array();
-    for (std::uint32_t line = 0; line < sk.line_chord.size(); ++line) {
-      if (sk.line_chord[line] != k) continue;
-      nlohmann::json pts = nlohmann::json::array();
-      for (std::uint32_t p : sk.lines[line])
-        pts.push_back({sk.points[3 * p], sk.points[3 * p + 1], sk.points[3 * p + 2]});
-      polylines.push_back(std::move(pts));
-    }
-    list.push_back({{"id", k},
-                    {"components", std::vector<std::uint32_t>(ch.components(k).begin(), ch.components(k).end())},
-                    {"links", std::vector<std::uint32_t>(ch.links(k).begin(), ch.links(k).end())},
-                    {"i2", ch.i2(k)},
-                    {"skeleton", std::move(polylines)}});
+  w.begin_object();
+  w.key("complexity");
+  w.begin_object();
+  w.key("all");
+  w.value(m.all_metrics.frobenius);
+  w.key("effectiveness");
+  w.value(m.effectiveness);
+  w.key("main");
+  w.value(m.main_metrics.frobenius);
+  w.end_object();
+  w.key("count");
+  w.value(ch.sheet_count());
+  if (lists) {
+    w.key("diagonal");
+    w.array(m.all_metrics.diagonal);
+    w.key("list");
+    write_chord_list(w, a);
   }
-  out["list"] = std::move(list);
-  nlohmann::json relations = nlohmann::json::array();
-  for (std::size_t r = 0; r < d.relations().list.size(); ++r) {
-    const ClassRelation& x = d.relations().list[r];
-    relations.push_back({{"a", x.a},
-                         {"b", x.b},
-                         {"kind", relation_kind_name(x.kind)},
-                         {"I", x.groups},
-                         {"shared_side_links", x.shared_sides},
-                         {"m", d.matrix().value(static_cast<std::uint32_t>(r))}});
-  }
-  out["relations"]["list"] = std::move(relations);
-  out["diagonal"] = m.all_metrics.diagonal;
-  return out;
+  w.key("main_chords");
+  w.array(m.main);
+  w.key("relations");
+  write_relations(w, d, lists);
+  w.key("self_intersecting");
+  w.value(non_simple);
+  w.end_object();
 }
 
-// One surface's entry (small: built, written and dropped one at a time).
-nlohmann::json dual_surface_json(const DualSurfaceAnalysis& a, bool lists) {
+// One surface's entry, written as the walk reaches it (nothing of it is held in memory).
+void write_dual_surface(JsonWriter& w, const DualSurfaceAnalysis& a, bool lists) {
   const DualSurface& dual = a.dual();
   const PolygonSurface& s = dual.surface;
   const QuadBaseComplex& q = a.complex();
-  return {{"sheet", dual.sheet},
-          {"vertices", s.vertex_count()},
-          {"edges", s.edge_count()},
-                    {"faces", s.face_count()},
-                    {"visits", dual.visits},
-                    {"boundary_edges", s.boundary_edge_count()},
-                    {"boundary_loops", s.boundary_loop_count()},
-                    {"pieces", s.piece_count()},
-                    {"euler", s.euler_characteristic()},
-                    {"orientable", s.orientable()},
-                    {"crossings", dual.crossings},
-                    {"non_manifold_edges", dual.non_manifold_edges()},
-                    {"unordered_components", dual.unordered_components},
-                    {"base_complex_2d",
-                     {{"singular_vertices", q.singular_vertex_count()},
-                      {"corners", q.corner_count()},
-                      {"links", q.link_count()},
-                      {"components", q.component_count()}}},
-                    {"chords", chords_json(a, lists)},
-                    {"complexity", a.complexity()}};
+  w.begin_object();
+  w.key("base_complex_2d");
+  w.begin_object();
+  w.key("components");
+  w.value(q.component_count());
+  w.key("corners");
+  w.value(q.corner_count());
+  w.key("links");
+  w.value(q.link_count());
+  w.key("singular_vertices");
+  w.value(q.singular_vertex_count());
+  w.end_object();
+  w.key("boundary_edges");
+  w.value(s.boundary_edge_count());
+  w.key("boundary_loops");
+  w.value(s.boundary_loop_count());
+  w.key("chords");
+  write_chords(w, a, lists);
+  w.key("complexity");
+  w.value(a.complexity());
+  w.key("crossings");
+  w.value(dual.crossings);
+  w.key("edges");
+  w.value(s.edge_count());
+  w.key("euler");
+  w.value(s.euler_characteristic());
+  w.key("faces");
+  w.value(s.face_count());
+  w.key("non_manifold_edges");
+  w.value(dual.non_manifold_edges());
+  w.key("orientable");
+  w.value(s.orientable());
+  w.key("pieces");
+  w.value(s.piece_count());
+  w.key("sheet");
+  w.value(dual.sheet);
+  w.key("unordered_components");
+  w.array(dual.unordered_components);
+  w.key("vertices");
+  w.value(s.vertex_count());
+  w.key("visits");
+  w.value(dual.visits);
+  w.end_object();
 }
 
 }  // namespace
@@ -97,7 +173,7 @@ nlohmann::json dual_surfaces_json(const DualSurfaceAnalyses& duals, bool lists, 
   }
   nlohmann::json list = defer_or_build(deferred, [&duals, lists](JsonWriter& w) {
     w.begin_array();
-    for (const auto& a : duals) w.value(dual_surface_json(*a, lists));
+    for (const auto& a : duals) write_dual_surface(w, *a, lists);
     w.end_array();
   });
   return {{"count", duals.size()},         {"closed", closed}, {"non_orientable", non_orientable},

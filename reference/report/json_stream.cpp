@@ -1,6 +1,9 @@
 #include "reference/report/json_stream.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,47 +29,63 @@ nlohmann::json defer_or_build(DeferredJson* deferred, DeferredJson::Writer w) {
   return nlohmann::json::parse(text.str());
 }
 
-// Output goes through one buffer shared by the writer's own characters and nlohmann's
-// serializer (through its output-adapter interface), flushed to the stream in large blocks.
+// nlohmann's serializer writes into the writer's own buffer through its output-adapter
+// interface; the writer's own characters (numbers, punctuation, plain strings) go there
+// directly, without a virtual call or a temporary json value.
 struct JsonWriter::Serializer {
-  struct Buffer : nlohmann::detail::output_adapter_protocol<char> {
-    explicit Buffer(std::ostream& o) : out(o) { data.reserve(kSize); }
-    ~Buffer() override = default;
-    void write_character(char c) override {
-      data.push_back(c);
-      if (data.size() >= kSize) flush();
-    }
-    void write_characters(const char* s, std::size_t n) override {
-      data.append(s, n);
-      if (data.size() >= kSize) flush();
-    }
-    // Straight to the stream buffer: an exception it throws (CountingBuf's) passes unchanged.
-    void flush() {
-      const auto n = static_cast<std::streamsize>(data.size());
-      std::streambuf* buf = out.rdbuf();
-      if (buf == nullptr || buf->sputn(data.data(), n) != n) out.setstate(std::ios::badbit);
-      data.clear();
-    }
-    static constexpr std::size_t kSize = std::size_t{1} << 16;
-    std::ostream& out;
-    std::string data;
+  struct Adapter : nlohmann::detail::output_adapter_protocol<char> {
+    explicit Adapter(JsonWriter& w) : writer(w) {}
+    ~Adapter() override = default;
+    void write_character(char c) override { writer.put(c); }
+    void write_characters(const char* s, std::size_t n) override { writer.put(s, n); }
+    JsonWriter& writer;
   };
-  explicit Serializer(std::ostream& o) : buffer(std::make_shared<Buffer>(o)), dump(buffer, ' ') {}
-  std::shared_ptr<Buffer> buffer;
+  explicit Serializer(JsonWriter& w) : dump(std::make_shared<Adapter>(w), ' ') {}
   nlohmann::detail::serializer<nlohmann::json> dump;
 };
 
 JsonWriter::JsonWriter(std::ostream& out, bool pretty, const DeferredJson* deferred)
-    : out_(out), pretty_(pretty), deferred_(deferred), ser_(std::make_unique<Serializer>(out)) {}
+    : out_(out),
+      pretty_(pretty),
+      deferred_(deferred),
+      buf_(std::make_unique_for_overwrite<char[]>(kBufferSize)),
+      ser_(std::make_unique<Serializer>(*this)) {}
 
 JsonWriter::~JsonWriter() = default;
 
-void JsonWriter::finish() { ser_->buffer->flush(); }
+// Straight to the stream buffer: an exception it throws (CountingBuf's) passes unchanged.
+void JsonWriter::flush_buffer() {
+  const auto n = static_cast<std::streamsize>(pos_);
+  pos_ = 0;
+  if (n == 0) return;
+  std::streambuf* buf = out_.rdbuf();
+  if (buf == nullptr || buf->sputn(buf_.get(), n) != n) out_.setstate(std::ios::badbit);
+}
+
+void JsonWriter::put(const char* s, std::size_t n) {
+  if (n > kBufferSize - pos_) {
+    flush_buffer();
+    if (n > kBufferSize) {
+      std::streambuf* buf = out_.rdbuf();
+      const auto m = static_cast<std::streamsize>(n);
+      if (buf == nullptr || buf->sputn(s, m) != m) out_.setstate(std::ios::badbit);
+      return;
+    }
+  }
+  std::memcpy(buf_.get() + pos_, s, n);
+  pos_ += n;
+}
+
+void JsonWriter::finish() { flush_buffer(); }
 
 void JsonWriter::newline(std::size_t indent) {
-  auto& b = ser_->buffer->data;
-  b.push_back('\n');
-  b.append(indent, ' ');
+  put('\n');
+  while (indent > 0) {
+    const std::size_t n = std::min(indent, kBufferSize / 2);
+    std::memset(room(n), ' ', n);
+    pos_ += n;
+    indent -= n;
+  }
 }
 
 void JsonWriter::before_value() {
@@ -77,21 +96,22 @@ void JsonWriter::before_value() {
   if (levels_.empty()) return;
   Level& l = levels_.back();
   if (l.object) throw std::logic_error("JsonWriter: a value in an object needs a key");
-  if (!l.first) ser_->buffer->write_character(',');
+  if (!l.first) put(',');
   l.first = false;
   if (pretty_) newline(2 * levels_.size());
 }
 
 void JsonWriter::open(char c, bool object) {
-  ser_->buffer->write_character(c);
-  levels_.push_back({object, true, {}});
+  put(c);
+  levels_.emplace_back();
+  levels_.back().object = object;
 }
 
 void JsonWriter::close(char c) {
   const bool empty = levels_.back().first;
   levels_.pop_back();
   if (!empty && pretty_) newline(2 * levels_.size());
-  ser_->buffer->write_character(c);
+  put(c);
 }
 
 void JsonWriter::begin_object() {
@@ -108,44 +128,72 @@ void JsonWriter::end_array() { close(']'); }
 void JsonWriter::key(std::string_view k) {
   if (levels_.empty() || !levels_.back().object) throw std::logic_error("JsonWriter: a key outside an object");
   Level& l = levels_.back();
-  if (!l.first && !(l.last_key < k))
+  if (!l.first && !(std::string_view(l.last_key) < k))
     throw std::logic_error("JsonWriter: key '" + std::string(k) + "' after '" + l.last_key + "'");
   l.last_key.assign(k);
-  if (!l.first) ser_->buffer->write_character(',');
+  if (!l.first) put(',');
   l.first = false;
   if (pretty_) newline(2 * levels_.size());
-  ser_->dump.dump(nlohmann::json(std::string(k)), false, false, 0);
-  ser_->buffer->write_characters(pretty_ ? ": " : ":", pretty_ ? 2 : 1);
+  write_string(k);
+  if (pretty_) {
+    put(": ", 2);
+  } else {
+    put(':');
+  }
   pending_ = true;
+}
+
+// Printable ASCII other than '"' and '\\' is written as it is (what nlohmann writes for it);
+// anything else goes through nlohmann's escaping and UTF-8 checks.
+void JsonWriter::write_string(std::string_view s) {
+  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 0x20 && u < 0x80 && u != '"' && u != '\\';
+  });
+  if (!plain) {
+    ser_->dump.dump(nlohmann::json(std::string(s)), false, false, 0);
+    return;
+  }
+  put('"');
+  put(s.data(), s.size());
+  put('"');
 }
 
 void JsonWriter::write_unsigned(std::uint64_t v) {
   before_value();
-  char digits[24];
-  const auto r = std::to_chars(digits, digits + sizeof digits, v);
-  ser_->buffer->write_characters(digits, static_cast<std::size_t>(r.ptr - digits));
+  char* p = room(24);
+  pos_ += static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - p);
 }
 
 void JsonWriter::write_signed(std::int64_t v) {
   before_value();
-  char digits[24];
-  const auto r = std::to_chars(digits, digits + sizeof digits, v);
-  ser_->buffer->write_characters(digits, static_cast<std::size_t>(r.ptr - digits));
+  char* p = room(24);
+  pos_ += static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - p);
 }
 
 void JsonWriter::value(bool v) {
   before_value();
-  ser_->buffer->write_characters(v ? "true" : "false", v ? 4 : 5);
+  if (v) {
+    put("true", 4);
+  } else {
+    put("false", 5);
+  }
 }
 
+// nlohmann's own shortest round-trip formatting (its dump_float), without building a value.
 void JsonWriter::value(double v) {
   before_value();
-  ser_->dump.dump(nlohmann::json(v), false, false, 0);
+  if (!std::isfinite(v)) {
+    put("null", 4);
+    return;
+  }
+  char* p = room(64);
+  pos_ += static_cast<std::size_t>(nlohmann::detail::to_chars(p, p + 64, v) - p);
 }
 
 void JsonWriter::value(std::string_view s) {
   before_value();
-  ser_->dump.dump(nlohmann::json(std::string(s)), false, false, 0);
+  write_string(s);
 }
 
 void JsonWriter::value(const nlohmann::json& v) {

@@ -91,13 +91,28 @@ class JsonWriter {
   bool has_placeholder(const nlohmann::json& v) const;
   void write_unsigned(std::uint64_t v);
   void write_signed(std::int64_t v);
+  void write_string(std::string_view s);
+  // The output buffer: `room(n)` makes n bytes free at `buf_ + pos_` (flushing if needed).
+  void put(char c) {
+    if (pos_ == kBufferSize) flush_buffer();
+    buf_[pos_++] = c;
+  }
+  void put(const char* s, std::size_t n);
+  char* room(std::size_t n) {
+    if (kBufferSize - pos_ < n) flush_buffer();
+    return buf_.get() + pos_;
+  }
+  void flush_buffer();
 
+  static constexpr std::size_t kBufferSize = std::size_t{1} << 16;
   std::ostream& out_;
   bool pretty_;
   const DeferredJson* deferred_;
   std::vector<Level> levels_;
   bool pending_ = false;  // a key (or a placeholder) already placed the next value
-  struct Serializer;
+  std::unique_ptr<char[]> buf_;
+  std::size_t pos_ = 0;
+  struct Serializer;  // nlohmann's, for DOM values and strings that need escaping
   std::unique_ptr<Serializer> ser_;
 };
 

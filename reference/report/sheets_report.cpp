@@ -6,8 +6,6 @@
 namespace hexproof {
 namespace {
 
-std::vector<std::uint32_t> to_vector(std::span<const std::uint32_t> s) { return {s.begin(), s.end()}; }
-
 nlohmann::json metrics_json(const SubsetMetrics& m) {
   return {{"members", m.members},
           {"diagonal", m.diagonal},
@@ -18,44 +16,81 @@ nlohmann::json metrics_json(const SubsetMetrics& m) {
 
 }  // namespace
 
-nlohmann::json dual_json(const FineDual& dual, bool lists) {
-  nlohmann::json sheets = nlohmann::json::array();
+namespace {
+
+template <class Span>
+void write_hex_ids(JsonWriter& w, Span hexes) {
+  w.begin_array();
+  for (HexId h : hexes) w.value(h.value);
+  w.end_array();
+}
+
+void write_dual_sheets(JsonWriter& w, const FineDual& dual) {
+  w.begin_array();
+  for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
+    const DualSheet& x = dual.sheet(s);
+    w.begin_object();
+    w.key("boundary_loops");
+    w.value(x.boundary_loops);
+    w.key("closed");
+    w.value(x.closed);
+    w.key("euler");
+    w.value(x.euler);
+    w.key("hex_count");
+    w.value(x.hex_count);
+    w.key("hexes");
+    write_hex_ids(w, dual.sheet_hexes(s));
+    w.key("hexes_crossed_three_times");
+    w.value(x.hexes_crossed_three_times);
+    w.key("hexes_crossed_twice");
+    w.value(x.hexes_crossed_twice);
+    w.key("id");
+    w.value(s);
+    w.key("orientable");
+    w.value(x.orientable);
+    w.key("ring");
+    w.value(x.ring);
+    w.key("self_intersecting");
+    w.value(x.self_intersecting());
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void write_dual_chords(JsonWriter& w, const FineDual& dual) {
+  w.begin_array();
+  for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
+    const DualChord& x = dual.chord(c);
+    w.begin_object();
+    w.key("closed");
+    w.value(x.closed);
+    w.key("hexes");
+    write_hex_ids(w, dual.chord_hexes(c));
+    w.key("id");
+    w.value(c);
+    w.key("length");
+    w.value(x.length);
+    w.key("self_intersecting");
+    w.value(x.self_intersecting);
+    w.key("sheets");
+    w.value(x.sheets);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+}  // namespace
+
+nlohmann::json dual_json(const FineDual& dual, bool lists, DeferredJson* deferred) {
   std::size_t self = 0, closed = 0, non_orientable = 0;
   for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
     const DualSheet& x = dual.sheet(s);
     self += x.self_intersecting();
     closed += x.closed;
     non_orientable += !x.orientable;
-    if (!lists) continue;
-    nlohmann::json hexes = nlohmann::json::array();
-    for (HexId h : dual.sheet_hexes(s)) hexes.push_back(h.value);
-    sheets.push_back({{"id", s},
-                      {"hex_count", x.hex_count},
-                      {"closed", x.closed},
-                      {"boundary_loops", x.boundary_loops},
-                      {"self_intersecting", x.self_intersecting()},
-                      {"hexes_crossed_twice", x.hexes_crossed_twice},
-                      {"hexes_crossed_three_times", x.hexes_crossed_three_times},
-                      {"orientable", x.orientable},
-                      {"ring", x.ring},
-                      {"euler", x.euler},
-                      {"hexes", hexes}});
   }
-  nlohmann::json chords = nlohmann::json::array();
   std::size_t closed_chords = 0;
-  for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
-    const DualChord& x = dual.chord(c);
-    closed_chords += x.closed;
-    if (!lists) continue;
-    nlohmann::json hexes = nlohmann::json::array();
-    for (HexId h : dual.chord_hexes(c)) hexes.push_back(h.value);
-    chords.push_back({{"id", c},
-                      {"closed", x.closed},
-                      {"self_intersecting", x.self_intersecting},
-                      {"length", x.length},
-                      {"sheets", x.sheets},
-                      {"hexes", hexes}});
-  }
+  for (std::uint32_t c = 0; c < dual.chord_count(); ++c) closed_chords += dual.chord(c).closed;
   nlohmann::json out = {{"sheets", dual.sheet_count()},
                         {"chords", dual.chord_count()},
                         {"closed_sheets", closed},
@@ -63,41 +98,71 @@ nlohmann::json dual_json(const FineDual& dual, bool lists) {
                         {"non_orientable_sheets", non_orientable},
                         {"closed_chords", closed_chords}};
   if (lists) {
-    out["sheet_list"] = std::move(sheets);
-    out["chord_list"] = std::move(chords);
+    // The writers run when the report is written: `dual` must outlive `deferred`.
+    out["sheet_list"] = defer_or_build(deferred, [&dual](JsonWriter& w) { write_dual_sheets(w, dual); });
+    out["chord_list"] = defer_or_build(deferred, [&dual](JsonWriter& w) { write_dual_chords(w, dual); });
   }
   return out;
 }
 
 namespace {
 
-// One sheet's entry; without `lists`, no links, side patches or visits.
-nlohmann::json sheet_json(const SheetDecomposition& d, std::uint32_t s, bool lists) {
+// One sheet's entry (keys in sorted order); without `lists`, no links, side patches or visits.
+void write_sheet(JsonWriter& w, const SheetDecomposition& d, std::uint32_t s, bool lists) {
   const BaseComplexSheets& sh = d.sheets();
-  nlohmann::json x = {{"id", s},
-                      {"components", to_vector(sh.components(s))},
-                      {"i2", sh.i2(s)},
-                      {"i3", sh.i3(s)},
-                      {"simple", sh.simple(s)}};
-  if (!lists) return x;
-  nlohmann::json visits = nlohmann::json::array();
-  for (const SheetVisit& v : sh.visits(s)) visits.push_back({{"component", v.component}, {"multiplicity", v.multiplicity}});
-  x["visits"] = std::move(visits);
-  x["links"] = to_vector(sh.links(s));
-  x["side_patches"] = to_vector(d.side_patches(s));
-  return x;
+  w.begin_object();
+  w.key("components");
+  w.array(sh.components(s));
+  w.key("i2");
+  w.value(sh.i2(s));
+  w.key("i3");
+  w.value(sh.i3(s));
+  w.key("id");
+  w.value(s);
+  if (lists) {
+    w.key("links");
+    w.array(sh.links(s));
+    w.key("side_patches");
+    w.array(d.side_patches(s));
+  }
+  w.key("simple");
+  w.value(sh.simple(s));
+  if (lists) {
+    w.key("visits");
+    w.begin_array();
+    for (const SheetVisit& v : sh.visits(s)) {
+      w.begin_object();
+      w.key("component");
+      w.value(v.component);
+      w.key("multiplicity");
+      w.value(v.multiplicity);
+      w.end_object();
+    }
+    w.end_array();
+  }
+  w.end_object();
 }
 
-nlohmann::json relation_json(const SheetDecomposition& d, std::uint32_t r) {
+void write_relation(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r) {
   const ClassRelation& x = d.relations().list[r];
-  return {{"a", x.a},
-          {"b", x.b},
-          {"kind", relation_kind_name(x.kind)},
-          {"shared_components", x.shared_cells},
-          {"I", x.groups},
-          {"shared_side_patches", x.shared_sides},
-          {"p", d.matrix().p(r)},
-          {"m", d.matrix().value(r)}};
+  w.begin_object();
+  w.key("I");
+  w.value(x.groups);
+  w.key("a");
+  w.value(x.a);
+  w.key("b");
+  w.value(x.b);
+  w.key("kind");
+  w.value(relation_kind_name(x.kind));
+  w.key("m");
+  w.value(d.matrix().value(r));
+  w.key("p");
+  w.value(d.matrix().p(r));
+  w.key("shared_components");
+  w.value(x.shared_cells);
+  w.key("shared_side_patches");
+  w.value(x.shared_sides);
+  w.end_object();
 }
 
 }  // namespace
@@ -108,7 +173,7 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
   for (std::uint32_t s = 0; s < sh.sheet_count(); ++s) non_simple += !sh.simple(s);
   nlohmann::json list = defer_or_build(deferred, [&d, lists](JsonWriter& w) {
     w.begin_array();
-    for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) w.value(sheet_json(d, s, lists));
+    for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) write_sheet(w, d, s, lists);
     w.end_array();
   });
   doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", std::move(list)}};
@@ -121,7 +186,7 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
   if (lists) {
     doc["relations"]["list"] = defer_or_build(deferred, [&d](JsonWriter& w) {
       w.begin_array();
-      for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) w.value(relation_json(d, r));
+      for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) write_relation(w, d, r);
       w.end_array();
     });
   }

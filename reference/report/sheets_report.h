@@ -12,7 +12,8 @@
 
 namespace hexproof {
 
-nlohmann::json dual_json(const FineDual& dual, bool lists = true);
+// With `deferred`, the sheet and chord lists are written later (`dual` must outlive the writing).
+nlohmann::json dual_json(const FineDual& dual, bool lists = true, DeferredJson* deferred = nullptr);
 // Adds sheets, relations, matrix, main_sheets, complexity and profile to `doc`. With
 // `deferred`, the sheet and relation lists are written later (`d` must outlive the writing).
 void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists = true,

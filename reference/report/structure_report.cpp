@@ -33,22 +33,47 @@ std::map<std::string, std::size_t> valence_histogram(const Topology& topo, const
 
 }  // namespace
 
-nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists) {
-  nlohmann::json curves = nlohmann::json::array();
-  std::size_t closed = 0;
+namespace {
+
+void write_curves(JsonWriter& w, const SingularityGraph& sing) {
+  w.begin_array();
   for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
     const SingularCurve& k = sing.curve(c);
-    closed += k.closed;
-    if (!lists) continue;
-    curves.push_back(
-        {{"id", c},
-         {"closed", k.closed},
-         {"boundary", k.on_boundary},
-         {"valence", k.valence},
-         {"ends", k.closed ? nlohmann::json::array() : nlohmann::json::array({k.front.value, k.back.value})},
-         {"vertices", ids(sing.curve_vertices(c))},
-         {"edges", ids(sing.curve_edges(c))}});
+    w.begin_object();
+    w.key("boundary");
+    w.value(k.on_boundary);
+    w.key("closed");
+    w.value(k.closed);
+    w.key("edges");
+    w.begin_array();
+    for (EdgeId e : sing.curve_edges(c)) w.value(e.value);
+    w.end_array();
+    w.key("ends");
+    w.begin_array();
+    if (!k.closed) {
+      w.value(k.front.value);
+      w.value(k.back.value);
+    }
+    w.end_array();
+    w.key("id");
+    w.value(c);
+    w.key("valence");
+    w.value(k.valence);
+    w.key("vertices");
+    w.begin_array();
+    for (VertexId v : sing.curve_vertices(c)) w.value(v.value);
+    w.end_array();
+    w.end_object();
   }
+  w.end_array();
+}
+
+}  // namespace
+
+nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists,
+                                  DeferredJson* deferred) {
+  std::size_t closed = 0;
+  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) closed += sing.curve(c).closed;
   nlohmann::json out = {{"edges", sing.irregular_edges().size()},
                         {"vertices", sing.singular_vertices().size()},
                         {"edges_by_valence", valence_histogram(topo, sing)},
@@ -58,7 +83,8 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
                         {"kind_change_vertices", ids(sing.kind_change_vertices())}};
   if (lists) {
     out["singular_vertex_list"] = ids(sing.singular_vertices());
-    out["curves"] = std::move(curves);
+    // The writer runs when the report is written: `sing` must outlive `deferred`.
+    out["curves"] = defer_or_build(deferred, [&sing](JsonWriter& w) { write_curves(w, sing); });
   }
   return out;
 }

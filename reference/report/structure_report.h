@@ -16,7 +16,9 @@ namespace hexproof {
 
 // With `lists` false only the counts are written (the per-entity lists of a large mesh run to
 // tens of megabytes).
-nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists = true);
+// With `deferred`, the curve list is written later (`sing` must outlive the writing).
+nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists = true,
+                                  DeferredJson* deferred = nullptr);
 // With `deferred`, the large lists are placeholders written later by write_json_stream (topo
 // and bc must then outlive the writing); without, the whole section is built here.
 nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists = true,

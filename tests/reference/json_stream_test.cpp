@@ -82,9 +82,14 @@ TEST(JsonStream, ReportSectionsStreamAsTheirDom) {
   const testing::Analysis a = testing::analyse(m);
   const SheetDecomposition d(a.bc, MetricProfile::kPaper);
   const DualSurfaceAnalyses duals = analyse_dual_surfaces(a.mesh, a.topo, a.bc, d);
+  const FineDual fine = FineDual::build(a.topo);
   for (bool lists : {true, false}) {
     DeferredJson deferred;
     nlohmann::json streamed_doc, built;
+    streamed_doc["singularities"] = singularities_json(a.topo, a.sing, lists, &deferred);
+    built["singularities"] = singularities_json(a.topo, a.sing, lists);
+    streamed_doc["dual"] = dual_json(fine, lists, &deferred);
+    built["dual"] = dual_json(fine, lists);
     streamed_doc["base_complex"] = base_complex_json(a.topo, a.bc, lists, &deferred);
     built["base_complex"] = base_complex_json(a.topo, a.bc, lists);
     add_sheet_sections(streamed_doc, d, lists, &deferred);
