@@ -6,6 +6,9 @@
 #include <limits>
 #include <numbers>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "reference/common/union_find.h"
 #include "reference/mesh/errors.h"
 #include "reference/mesh/reference_cell.h"
@@ -192,6 +195,104 @@ void measure_vertices(const Topology& topo, const FineDual& dual, ConstraintRepo
   }
 }
 
+// Per hex and axis a: orthogonality, keystoning and density of the sheet crossing it there.
+std::array<double, 9> hex_sheet_measures(const HexMesh& mesh, const Topology& topo, HexId h) {
+  std::array<double, 9> out{};
+  const auto axes = hex_principal_axes(mesh, h);
+  for (int a = 0; a < 3; ++a) {
+    // Orthogonality: the chord crossing the sheet here against the two chords lying in it.
+    double o = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < 3; ++b) {
+      if (b == a) continue;
+      const double t = angle_deg(axes[a], axes[b]);
+      if (t >= 0) o = std::min(o, std::min(t, 180.0 - t));
+    }
+    // Keystoning: in-sheet edges on the two sides of the sheet (sides of axis a), paired.
+    double k = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < 3; ++b) {
+      if (b == a) continue;
+      const int c = 3 - a - b;
+      for (int side = 0; side < 2; ++side) {
+        std::array<int, 2> le{};
+        for (int sa = 0; sa < 2; ++sa) {
+          std::array<int, 3> bits{};
+          bits[a] = sa;
+          bits[c] = side;
+          le[sa] = kEdgeAt[b][bits[(b + 1) % 3]][bits[(b + 2) % 3]];
+        }
+        const double l0 = edge_length(mesh, topo, h, le[0]), l1 = edge_length(mesh, topo, h, le[1]);
+        if (l0 > 0 && l1 > 0) k = std::min(k, std::min(l0, l1) / std::max(l0, l1));
+      }
+    }
+    // Density: this layer's thickness against the next layers along the crossing chord.
+    const double t0 = thickness(mesh, topo, h, a);
+    double d = std::numeric_limits<double>::infinity();
+    for (int lf = 2 * a; lf < 2 * a + 2; ++lf) {
+      const HalfFace other = across(topo, h, lf);
+      if (other.id == kNone) continue;
+      const double t1 = thickness(mesh, topo, other.hex(), cell::face_axis(other.local()));
+      if (t0 > 0 && t1 > 0) d = std::min(d, std::min(t0, t1) / std::max(t0, t1));
+    }
+    out[3 * a] = o;
+    out[3 * a + 1] = k;
+    out[3 * a + 2] = d;
+  }
+  return out;
+}
+
+// Curvature across an interior face, for both of its in-face directions: the angle between
+// the dual quads (normal B x C) of the two hexes, both oriented along the shared edge. A side
+// without a measure holds NaN (which Acc ignores).
+struct FaceCurvature {
+  std::array<std::uint32_t, 2> sheet{};
+  std::array<double, 2> angle{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+};
+
+FaceCurvature face_curvature(const HexMesh& mesh, const Topology& topo, const FineDual& dual, FaceId f) {
+  FaceCurvature out;
+  const auto hfs = topo.face_halffaces(f);
+  if (hfs.size() != 2) return out;
+  const HexId h0 = hfs[0].hex(), h1 = hfs[1].hex();
+  const int l0 = hfs[0].local(), l1 = hfs[1].local();
+  const auto ax0 = hex_principal_axes(mesh, h0), ax1 = hex_principal_axes(mesh, h1);
+  for (int side = 0; side < 2; ++side) {
+    const int le0 = cell::kFaceEdges[l0][side];  // sides 0 and 1 have different directions
+    const EdgeId e = topo.hex_edge(h0, le0);
+    int le1 = -1;
+    for (int k = 0; k < 4; ++k) {
+      if (topo.hex_edge(h1, cell::kFaceEdges[l1][k]) == e) le1 = cell::kFaceEdges[l1][k];
+    }
+    if (le1 < 0) continue;
+    const auto ends = topo.edge_vertices(e);
+    const Vec along = sub(mesh.point(ends[1]), mesh.point(ends[0]));
+    auto normal = [&](const std::array<Vec, 3>& ax, int a) {
+      Vec n = cross(ax[(a + 1) % 3], ax[(a + 2) % 3]);
+      if (dot(n, along) < 0) n = {-n[0], -n[1], -n[2]};
+      return n;
+    };
+    const double t = angle_deg(normal(ax0, cell::edge_axis(le0)), normal(ax1, cell::edge_axis(le1)));
+    out.sheet[side] = dual.sheet_of_edge(e);
+    if (t >= 0) out.angle[side] = t;
+  }
+  return out;
+}
+
+// Runs `measure(i)` for i in [0, n) in parallel, a block at a time into a buffer, and hands
+// the results to `add(i, value)` in increasing i: the sums come out as a sequential loop's,
+// whatever the thread count, and the buffer stays small on a large mesh.
+template <class T, class Measure, class Add>
+void measure_in_blocks(std::size_t n, Measure measure, Add add) {
+  constexpr std::size_t kBlock = std::size_t{1} << 15;
+  std::vector<T> buffer(std::min(n, kBlock));
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t end = std::min(n, begin + kBlock);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) buffer[i - begin] = measure(i);
+    });
+    for (std::size_t i = begin; i < end; ++i) add(i, buffer[i - begin]);
+  }
+}
+
 void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& dual, ConstraintReport& r) {
   const std::size_t ns = dual.sheet_count();
   r.sheets.assign(ns, {});
@@ -200,76 +301,24 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
     r.sheets[s].hexes = dual.sheet(s).hex_count;
     r.sheets[s].slots = dual.sheet(s).slot_count;
   }
-  for (std::uint32_t hi = 0; hi < topo.hex_count(); ++hi) {
-    const HexId h(hi);
-    const auto axes = hex_principal_axes(mesh, h);
-    for (int a = 0; a < 3; ++a) {
-      const std::uint32_t s = dual.sheet_of_slot(h, a);
-      // Orthogonality: the chord crossing the sheet here against the two chords lying in it.
-      double o = std::numeric_limits<double>::infinity();
-      for (int b = 0; b < 3; ++b) {
-        if (b == a) continue;
-        const double t = angle_deg(axes[a], axes[b]);
-        if (t >= 0) o = std::min(o, std::min(t, 180.0 - t));
-      }
-      orth[s].add(o);
-      // Keystoning: in-sheet edges on the two sides of the sheet (sides of axis a), paired.
-      double k = std::numeric_limits<double>::infinity();
-      for (int b = 0; b < 3; ++b) {
-        if (b == a) continue;
-        const int c = 3 - a - b;
-        for (int side = 0; side < 2; ++side) {
-          std::array<int, 2> le{};
-          for (int sa = 0; sa < 2; ++sa) {
-            std::array<int, 3> bits{};
-            bits[a] = sa;
-            bits[c] = side;
-            le[sa] = kEdgeAt[b][bits[(b + 1) % 3]][bits[(b + 2) % 3]];
-          }
-          const double l0 = edge_length(mesh, topo, h, le[0]), l1 = edge_length(mesh, topo, h, le[1]);
-          if (l0 > 0 && l1 > 0) k = std::min(k, std::min(l0, l1) / std::max(l0, l1));
+  measure_in_blocks<std::array<double, 9>>(
+      topo.hex_count(), [&](std::size_t h) { return hex_sheet_measures(mesh, topo, HexId(static_cast<std::uint32_t>(h))); },
+      [&](std::size_t h, const std::array<double, 9>& m) {
+        for (int a = 0; a < 3; ++a) {
+          const std::uint32_t s = dual.sheet_of_slot(HexId(static_cast<std::uint32_t>(h)), a);
+          orth[s].add(m[3 * a]);
+          key[s].add(m[3 * a + 1]);
+          dens[s].add(m[3 * a + 2]);
         }
-      }
-      key[s].add(k);
-      // Density: this layer's thickness against the next layers along the crossing chord.
-      const double t0 = thickness(mesh, topo, h, a);
-      double d = std::numeric_limits<double>::infinity();
-      for (int lf = 2 * a; lf < 2 * a + 2; ++lf) {
-        const HalfFace other = across(topo, h, lf);
-        if (other.id == kNone) continue;
-        const double t1 = thickness(mesh, topo, other.hex(), cell::face_axis(other.local()));
-        if (t0 > 0 && t1 > 0) d = std::min(d, std::min(t0, t1) / std::max(t0, t1));
-      }
-      dens[s].add(d);
-    }
-  }
-  // Curvature: across every interior face, for both of its in-face directions, the angle
-  // between the dual quads (normal B x C) of the two hexes, both oriented along the shared edge.
-  for (std::uint32_t fi = 0; fi < topo.face_count(); ++fi) {
-    const auto hfs = topo.face_halffaces(FaceId(fi));
-    if (hfs.size() != 2) continue;
-    const HexId h0 = hfs[0].hex(), h1 = hfs[1].hex();
-    const int l0 = hfs[0].local(), l1 = hfs[1].local();
-    const auto ax0 = hex_principal_axes(mesh, h0), ax1 = hex_principal_axes(mesh, h1);
-    for (int side = 0; side < 2; ++side) {
-      const int le0 = cell::kFaceEdges[l0][side];  // sides 0 and 1 have different directions
-      const EdgeId e = topo.hex_edge(h0, le0);
-      int le1 = -1;
-      for (int k = 0; k < 4; ++k) {
-        if (topo.hex_edge(h1, cell::kFaceEdges[l1][k]) == e) le1 = cell::kFaceEdges[l1][k];
-      }
-      if (le1 < 0) continue;
-      const auto ends = topo.edge_vertices(e);
-      const Vec along = sub(mesh.point(ends[1]), mesh.point(ends[0]));
-      auto normal = [&](const std::array<Vec, 3>& ax, int a) {
-        Vec n = cross(ax[(a + 1) % 3], ax[(a + 2) % 3]);
-        if (dot(n, along) < 0) n = {-n[0], -n[1], -n[2]};
-        return n;
-      };
-      const double t = angle_deg(normal(ax0, cell::edge_axis(le0)), normal(ax1, cell::edge_axis(le1)));
-      if (t >= 0) curv[dual.sheet_of_edge(e)].add(t);
-    }
-  }
+      });
+  measure_in_blocks<FaceCurvature>(
+      topo.face_count(),
+      [&](std::size_t f) { return face_curvature(mesh, topo, dual, FaceId(static_cast<std::uint32_t>(f))); },
+      [&](std::size_t, const FaceCurvature& c) {
+        for (int side = 0; side < 2; ++side) {
+          if (!std::isnan(c.angle[side])) curv[c.sheet[side]].add(c.angle[side]);
+        }
+      });
   const std::vector<std::uint8_t> regular = regular_edges(mesh, topo);
   for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
     SheetQuality& q = r.sheets[dual.sheet_of_edge(EdgeId(e))];
