@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "reference/mesh/reference_cell.h"
+#include "validators/parallel_flags.h"
 #include "validators/vertex_star.h"
 
 namespace hexproof {
@@ -137,23 +138,34 @@ void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
       CheckResult::make("boundary_vertex_not_one_cycle", "vertex",
                         "The boundary faces around a boundary vertex form two or more cycles (a pinched vertex).");
 
-  std::vector<u32> faces;
-  for (std::size_t e = 0; e < topo.edge_count(); ++e) {
-    const EdgeId eid(static_cast<u32>(e));
-    boundary_faces_at_edge(topo, eid, faces);
-    if (!faces.empty() && faces.size() != 2) edges.add(e);
+  struct EdgeScratch {
+    std::vector<u32> faces;
+  };
+  const std::vector<std::uint8_t> edge_flags =
+      validators::parallel_flags<EdgeScratch>(topo.edge_count(), [&](std::size_t e, EdgeScratch& s) {
+        boundary_faces_at_edge(topo, EdgeId(static_cast<u32>(e)), s.faces);
+        return std::uint8_t{!s.faces.empty() && s.faces.size() != 2};
+      });
+  for (std::size_t e = 0; e < edge_flags.size(); ++e) {
+    if (edge_flags[e]) edges.add(e);
   }
 
-  validators::VertexStar star;
-  validators::SmallUnionFind uf;
-  std::vector<u32> degree;
-  for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
-    const VertexId vid(static_cast<u32>(v));
-    if (!topo.vertex_on_boundary(vid) || !star.gather(mesh, topo, vid)) continue;
-    const validators::BoundaryStarShape shape = validators::boundary_star_shape(star, topo, uf, degree);
-    // Only the pinch is this check's business; an edge with other than two boundary faces is
-    // reported by boundary_edge_not_in_two_faces.
-    if (shape.min_degree == 2 && shape.max_degree == 2 && shape.components > 1) vertices.add(v);
+  struct VertexScratch {
+    validators::VertexStar star;
+    validators::SmallUnionFind uf;
+    std::vector<u32> degree;
+  };
+  const std::vector<std::uint8_t> vertex_flags =
+      validators::parallel_flags<VertexScratch>(topo.vertex_count(), [&](std::size_t v, VertexScratch& s) {
+        const VertexId vid(static_cast<u32>(v));
+        if (!topo.vertex_on_boundary(vid) || !s.star.gather(mesh, topo, vid)) return std::uint8_t{0};
+        const validators::BoundaryStarShape shape = validators::boundary_star_shape(s.star, topo, s.uf, s.degree);
+        // Only the pinch is this check's business; an edge with other than two boundary faces is
+        // reported by boundary_edge_not_in_two_faces.
+        return std::uint8_t{shape.min_degree == 2 && shape.max_degree == 2 && shape.components > 1};
+      });
+  for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
+    if (vertex_flags[v]) vertices.add(v);
   }
 
   report.euler_boundary = boundary_euler_characteristics(mesh, topo);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "reference/mesh/reference_cell.h"
+#include "validators/parallel_flags.h"
 #include "validators/vertex_star.h"
 
 namespace hexproof {
@@ -98,46 +99,77 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
       CheckResult::make("unreferenced_vertex", "vertex", "A vertex is used by no hex.", Severity::kWarning);
 
   // Hexes: repeated vertices, and neighbours met across two or more faces.
-  std::vector<u32> neighbours;
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
-    const HexId hid(static_cast<u32>(h));
-    if (has_repeated_vertex(mesh.hex(hid))) repeated.add(h);
-    neighbours.clear();
-    for (int f = 0; f < 6; ++f) {
-      for (HalfFace hf : topo.face_halffaces(topo.hex_face(hid, f))) {
-        if (hf.hex() != hid) neighbours.push_back(hf.hex().value);
-      }
-    }
-    std::sort(neighbours.begin(), neighbours.end());
-    if (std::adjacent_find(neighbours.begin(), neighbours.end()) != neighbours.end()) hex_doublet.add(h);
+  struct HexScratch {
+    std::vector<u32> neighbours;
+  };
+  const std::vector<std::uint8_t> hex_flags =
+      validators::parallel_flags<HexScratch>(mesh.hex_count(), [&](std::size_t h, HexScratch& s) {
+        const HexId hid(static_cast<u32>(h));
+        std::uint8_t out = has_repeated_vertex(mesh.hex(hid)) ? 1 : 0;
+        s.neighbours.clear();
+        for (int f = 0; f < 6; ++f) {
+          for (HalfFace hf : topo.face_halffaces(topo.hex_face(hid, f))) {
+            if (hf.hex() != hid) s.neighbours.push_back(hf.hex().value);
+          }
+        }
+        std::sort(s.neighbours.begin(), s.neighbours.end());
+        if (std::adjacent_find(s.neighbours.begin(), s.neighbours.end()) != s.neighbours.end()) out |= 2;
+        return out;
+      });
+  for (std::size_t h = 0; h < hex_flags.size(); ++h) {
+    if (hex_flags[h] & 1) repeated.add(h);
+    if (hex_flags[h] & 2) hex_doublet.add(h);
   }
 
   // Faces: overuse (recorded by Topology) and orientation across interior faces.
   for (FaceId f : topo.overused_faces()) overused.add(f.value);
-  for (std::size_t f = 0; f < topo.face_count(); ++f) {
-    const auto hfs = topo.face_halffaces(FaceId(static_cast<u32>(f)));
-    if (hfs.size() != 2) continue;
-    if (!opposite_cycles(halfface_cycle(mesh, hfs[0]), halfface_cycle(mesh, hfs[1]))) orientation.add(f);
+  const std::vector<std::uint8_t> face_flags =
+      validators::parallel_flags<validators::NoScratch>(topo.face_count(), [&](std::size_t f, validators::NoScratch&) {
+        const auto hfs = topo.face_halffaces(FaceId(static_cast<u32>(f)));
+        if (hfs.size() != 2) return std::uint8_t{0};
+        return std::uint8_t{!opposite_cycles(halfface_cycle(mesh, hfs[0]), halfface_cycle(mesh, hfs[1]))};
+      });
+  for (std::size_t f = 0; f < face_flags.size(); ++f) {
+    if (face_flags[f]) orientation.add(f);
   }
 
   // Vertices: links and face doublets (two link edges joining the same two link vertices).
-  validators::VertexStar star;
-  validators::SmallUnionFind uf;
-  std::vector<u32> first_triangle_of_edge;
-  std::vector<u32> interior_doublet_faces, boundary_doublet_faces;
-  std::vector<validators::LinkEdge> by_ends;
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const VertexId vid(static_cast<u32>(v));
-    if (topo.vertex_hexes(vid).empty()) {
-      unreferenced.add(v);
-      continue;
-    }
-    if (!star.gather(mesh, topo, vid)) continue;  // hex with a repeated vertex: reported above
-    if (!link_is_sphere_or_disk(star, topo, uf, first_triangle_of_edge)) link.add(v);
-    by_ends.assign(star.link_edges().begin(), star.link_edges().end());
-    std::sort(by_ends.begin(), by_ends.end(), [](const validators::LinkEdge& x, const validators::LinkEdge& y) {
+  // The parallel pass flags vertices; the rare ones with doublets are revisited in order.
+  struct VertexScratch {
+    validators::VertexStar star;
+    validators::SmallUnionFind uf;
+    std::vector<u32> first_triangle_of_edge;
+    std::vector<validators::LinkEdge> by_ends;
+  };
+  // Link edges of the gathered star sorted by their two ends (then face): equal ends side by side.
+  auto sort_by_ends = [](VertexScratch& s) {
+    s.by_ends.assign(s.star.link_edges().begin(), s.star.link_edges().end());
+    std::sort(s.by_ends.begin(), s.by_ends.end(), [](const validators::LinkEdge& x, const validators::LinkEdge& y) {
       return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
     });
+  };
+  constexpr std::uint8_t kUnreferenced = 1, kBadLink = 2, kDoublet = 4;
+  const std::vector<std::uint8_t> vertex_flags =
+      validators::parallel_flags<VertexScratch>(mesh.vertex_count(), [&](std::size_t v, VertexScratch& s) {
+        const VertexId vid(static_cast<u32>(v));
+        if (topo.vertex_hexes(vid).empty()) return kUnreferenced;
+        if (!s.star.gather(mesh, topo, vid)) return std::uint8_t{0};  // hex with a repeated vertex: reported above
+        std::uint8_t out = link_is_sphere_or_disk(s.star, topo, s.uf, s.first_triangle_of_edge) ? 0 : kBadLink;
+        sort_by_ends(s);
+        for (std::size_t i = 0; i + 1 < s.by_ends.size(); ++i) {
+          if (s.by_ends[i].a == s.by_ends[i + 1].a && s.by_ends[i].b == s.by_ends[i + 1].b) out |= kDoublet;
+        }
+        return out;
+      });
+  VertexScratch s;
+  std::vector<u32> interior_doublet_faces, boundary_doublet_faces;
+  for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
+    if (vertex_flags[v] & kUnreferenced) unreferenced.add(v);
+    if (vertex_flags[v] & kBadLink) link.add(v);
+    if (!(vertex_flags[v] & kDoublet)) continue;
+    s.star.gather(mesh, topo, VertexId(static_cast<u32>(v)));
+    sort_by_ends(s);
+    const auto& by_ends = s.by_ends;
     for (std::size_t i = 0; i < by_ends.size();) {
       std::size_t j = i;
       while (j < by_ends.size() && by_ends[j].a == by_ends[i].a && by_ends[j].b == by_ends[i].b) ++j;

@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "validators/parallel_flags.h"
 #include "validators/vertex_star.h"
 
 namespace hexproof {
@@ -56,15 +57,19 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
     const auto edges = topo.face_edges(fid);
     if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value})) m5.add(f);
   }
-  {
+  struct VertexScratch {
     validators::VertexStar star;
     validators::SmallUnionFind uf;
     std::vector<u32> degree;
-    for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
-      const VertexId vid(static_cast<u32>(v));
-      if (!topo.vertex_on_boundary(vid) || !star.gather(mesh, topo, vid)) continue;
-      if (!validators::boundary_star_shape(star, topo, uf, degree).one_cycle()) m4.add(v);
-    }
+  };
+  const std::vector<std::uint8_t> vertex_flags =
+      validators::parallel_flags<VertexScratch>(topo.vertex_count(), [&](std::size_t v, VertexScratch& s) {
+        const VertexId vid(static_cast<u32>(v));
+        if (!topo.vertex_on_boundary(vid) || !s.star.gather(mesh, topo, vid)) return std::uint8_t{0};
+        return std::uint8_t{!validators::boundary_star_shape(s.star, topo, s.uf, s.degree).one_cycle()};
+      });
+  for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
+    if (vertex_flags[v]) m4.add(v);
   }
   for (std::size_t h = 0; h < topo.hex_count(); ++h) {
     std::array<u32, 6> faces{};
