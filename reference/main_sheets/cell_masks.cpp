@@ -36,6 +36,14 @@ SlicedCounts::SlicedCounts(std::size_t word_count, std::uint32_t max_count)
 void SlicedCounts::add(const CellMasks& m, std::uint32_t c) {
   const auto words = m.words(c);
   const auto masks = m.masks(c);
+  if (planes_ == 2) {  // counts up to 3 (sheets, chords): a two-bit adder per word
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      std::uint64_t& low = bits_[words[i]];
+      bits_[words_ + words[i]] ^= low & masks[i];
+      low ^= masks[i];
+    }
+    return;
+  }
   for (std::size_t i = 0; i < words.size(); ++i) {
     std::uint64_t carry = masks[i];
     for (std::size_t p = 0; p < planes_ && carry != 0; ++p) {
@@ -50,6 +58,14 @@ void SlicedCounts::add(const CellMasks& m, std::uint32_t c) {
 void SlicedCounts::remove(const CellMasks& m, std::uint32_t c) {
   const auto words = m.words(c);
   const auto masks = m.masks(c);
+  if (planes_ == 2) {
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      std::uint64_t& low = bits_[words[i]];
+      bits_[words_ + words[i]] ^= ~low & masks[i];
+      low ^= masks[i];
+    }
+    return;
+  }
   for (std::size_t i = 0; i < words.size(); ++i) {
     std::uint64_t borrow = masks[i];
     for (std::size_t p = 0; p < planes_ && borrow != 0; ++p) {

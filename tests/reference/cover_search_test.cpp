@@ -243,37 +243,40 @@ TEST(CellMasks, OneWordPerRunOfSixtyFourCells) {
   EXPECT_THROW(CellMasks(cells, 100), std::invalid_argument);
 }
 
+// Two planes (counts up to 3, the sheets' and chords' case) and the general case.
 TEST(SlicedCounts, CountsAsPerCellCountersDo) {
-  SplitMix64 rng(7);
-  const std::size_t cell_count = 300;
-  Csr<u32> cells;
-  for (int c = 0; c < 12; ++c) {
-    for (u32 cell = 0; cell < cell_count; ++cell) {
-      if (rng.below(3) == 0) cells.push_row_item(cell);
+  for (const u32 classes : {3u, 12u}) {
+    SplitMix64 rng(7 + classes);
+    const std::size_t cell_count = 300;
+    Csr<u32> cells;
+    for (u32 c = 0; c < classes; ++c) {
+      for (u32 cell = 0; cell < cell_count; ++cell) {
+        if (rng.below(3) != 0) cells.push_row_item(cell);
+      }
+      cells.close_row();
     }
-    cells.close_row();
-  }
-  const CellMasks m(cells, cell_count);
-  SlicedCounts counts(m.word_count, m.max_classes);
-  std::vector<u32> plain(cell_count, 0);
-  std::vector<int> added;
-  for (int step = 0; step < 200; ++step) {
-    const u32 c = static_cast<u32>(rng.below(12));
-    const bool remove = !added.empty() && rng.below(2) == 0;
-    const u32 which = remove ? static_cast<u32>(added.back()) : c;
-    if (remove) {
-      added.pop_back();
-      counts.remove(m, which);
-      for (u32 cell : cells[which]) --plain[cell];
-    } else if (std::count(added.begin(), added.end(), static_cast<int>(c)) == 0) {
-      added.push_back(static_cast<int>(c));
-      counts.add(m, c);
-      for (u32 cell : cells[c]) ++plain[cell];
-    }
-    for (u32 k = 0; k < 12; ++k) {
-      const auto row = cells[k];
-      const bool expected = std::all_of(row.begin(), row.end(), [&](u32 cell) { return plain[cell] >= 2; });
-      ASSERT_EQ(counts.all_at_least_two(m, k), expected) << "step " << step << " class " << k;
+    const CellMasks m(cells, cell_count);
+    EXPECT_EQ(m.max_classes, classes);
+    SlicedCounts counts(m.word_count, m.max_classes);
+    std::vector<u32> plain(cell_count, 0);
+    std::vector<u32> added;
+    for (int step = 0; step < 200; ++step) {
+      const u32 c = static_cast<u32>(rng.below(classes));
+      if (!added.empty() && rng.below(2) == 0) {
+        const u32 which = added.back();
+        added.pop_back();
+        counts.remove(m, which);
+        for (u32 cell : cells[which]) --plain[cell];
+      } else if (std::count(added.begin(), added.end(), c) == 0) {
+        added.push_back(c);
+        counts.add(m, c);
+        for (u32 cell : cells[c]) ++plain[cell];
+      }
+      for (u32 k = 0; k < classes; ++k) {
+        const auto row = cells[k];
+        const bool expected = std::all_of(row.begin(), row.end(), [&](u32 cell) { return plain[cell] >= 2; });
+        ASSERT_EQ(counts.all_at_least_two(m, k), expected) << classes << " classes, step " << step << " class " << k;
+      }
     }
   }
 }
