@@ -43,8 +43,14 @@ class UnionFind {
     for (std::uint32_t i = 0; i < parent_.size(); ++i) {
       if (!member(i)) continue;
       const std::uint32_t r = find(i);
-      if (id_of[r] == kNone) id_of[r] = next++;  // the root is the smallest member: seen first
+      // The root (the class's smallest element) holds the class id while numbering; classes
+      // are met in the order of their smallest member.
+      if (id_of[r] == kNone) id_of[r] = next++;
       id_of[i] = id_of[r];
+    }
+    // A root that is not itself a member only held its class's id: clear it.
+    for (std::uint32_t i = 0; i < parent_.size(); ++i) {
+      if (!member(i)) id_of[i] = kNone;
     }
     return next;
   }
