@@ -1,0 +1,174 @@
+// class_relations on hand-made cell and side lists: the three kinds, I counted through cell
+// neighbours, weak sides, the neighbour lists and find().
+#include <gtest/gtest.h>
+
+#include <initializer_list>
+#include <vector>
+
+#include "reference/relations/class_relations.h"
+
+namespace hexproof {
+namespace {
+
+constexpr std::uint32_t kNone = ClassRelations::kNone;
+using Rows = std::initializer_list<std::initializer_list<std::uint32_t>>;
+
+Csr<std::uint32_t> csr(Rows rows) {
+  Csr<std::uint32_t> c;
+  for (const auto& r : rows) {
+    for (std::uint32_t x : r) c.push_row_item(x);
+    c.close_row();
+  }
+  return c;
+}
+std::vector<std::uint32_t> row(const Csr<std::uint32_t>& c, std::size_t i) { return {c[i].begin(), c[i].end()}; }
+
+// Cells 0..4, neighbours 0-1, 1-2 and 3-4; sides 0..4, sides 3 and 4 weak (on the boundary).
+//   class 0: cells {0, 1, 2}  sides {0, 1}
+//   class 1: cells {0, 2}     sides {1, 2}   with 0: cells 0 and 2 (not neighbours: I = 2), side 1
+//   class 2: cells {3}        sides {0, 3}   with 0: side 0 only; with 3: weak side 3 only
+//   class 3: cells {1, 4}     sides {3, 4}   with 0: cell 1 only
+//   class 4: cells {4}        sides {4}      with 3: cell 4 and weak side 4
+struct Sample {
+  Csr<std::uint32_t> cells = csr({{0, 1, 2}, {0, 2}, {3}, {1, 4}, {4}});
+  Csr<std::uint32_t> sides = csr({{0, 1}, {1, 2}, {0, 3}, {3, 4}, {4}});
+  Csr<std::uint32_t> neighbours = csr({{1}, {0, 2}, {1}, {4}, {3}});
+  std::vector<std::uint8_t> weak{0, 0, 0, 1, 1};
+};
+
+void expect_relation(const ClassRelation& r, std::uint32_t a, std::uint32_t b, RelationKind kind,
+                     std::uint32_t shared_cells, std::uint32_t groups, std::uint32_t shared_sides) {
+  EXPECT_EQ(r.a, a);
+  EXPECT_EQ(r.b, b);
+  EXPECT_EQ(r.kind, kind) << a << "-" << b << " is " << relation_kind_name(r.kind);
+  EXPECT_EQ(r.shared_cells, shared_cells) << a << "-" << b;
+  EXPECT_EQ(r.groups, groups) << a << "-" << b;
+  EXPECT_EQ(r.shared_sides, shared_sides) << a << "-" << b;
+}
+
+TEST(ClassRelations, KindNames) {
+  EXPECT_STREQ(relation_kind_name(RelationKind::kAdjacent), "adjacent");
+  EXPECT_STREQ(relation_kind_name(RelationKind::kIntersecting), "intersecting");
+  EXPECT_STREQ(relation_kind_name(RelationKind::kHybrid), "hybrid");
+}
+
+TEST(ClassRelations, NoClasses) {
+  const Csr<std::uint32_t> none;
+  const ClassRelations r = class_relations(none, none, none);
+  EXPECT_TRUE(r.list.empty());
+  EXPECT_EQ(r.neighbours.size(), 0u);
+  EXPECT_EQ(r.find(0, 1), kNone);
+}
+
+TEST(ClassRelations, DisjointClassesAreUnrelated) {
+  const ClassRelations r = class_relations(csr({{0}, {1}, {}}), csr({{0}, {1}, {2}}), csr({{1}, {0}}));
+  EXPECT_TRUE(r.list.empty());
+  ASSERT_EQ(r.neighbours.size(), 3u);
+  for (std::size_t c = 0; c < 3; ++c) EXPECT_TRUE(r.neighbours[c].empty());
+  EXPECT_EQ(r.find(0, 1), kNone);
+}
+
+TEST(ClassRelations, KindsAndGroupsWithWeakSides) {
+  const Sample s;
+  const ClassRelations r = class_relations(s.cells, s.sides, s.neighbours, s.weak);
+  ASSERT_EQ(r.list.size(), 4u);  // 2-3 share only a weak side: no relation
+  expect_relation(r.list[0], 0, 1, RelationKind::kHybrid, 2, 2, 1);
+  expect_relation(r.list[1], 0, 2, RelationKind::kAdjacent, 0, 0, 1);
+  expect_relation(r.list[2], 0, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[3], 3, 4, RelationKind::kIntersecting, 1, 1, 1);  // weak side counted, not adjacent
+  EXPECT_EQ(row(r.shared_cell_items, 0), (std::vector<std::uint32_t>{0, 2}));
+  EXPECT_TRUE(r.shared_cell_items[1].empty());
+  EXPECT_EQ(row(r.shared_cell_items, 2), (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(row(r.shared_cell_items, 3), (std::vector<std::uint32_t>{4}));
+  EXPECT_EQ(row(r.shared_side_items, 0), (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(row(r.shared_side_items, 1), (std::vector<std::uint32_t>{0}));
+  EXPECT_TRUE(r.shared_side_items[2].empty());
+  EXPECT_EQ(row(r.shared_side_items, 3), (std::vector<std::uint32_t>{4}));
+}
+
+TEST(ClassRelations, WithoutWeakSidesEverySharedSideMakesAdjacency) {
+  const Sample s;
+  const ClassRelations r = class_relations(s.cells, s.sides, s.neighbours);
+  ASSERT_EQ(r.list.size(), 5u);
+  expect_relation(r.list[0], 0, 1, RelationKind::kHybrid, 2, 2, 1);
+  expect_relation(r.list[1], 0, 2, RelationKind::kAdjacent, 0, 0, 1);
+  expect_relation(r.list[2], 0, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[3], 2, 3, RelationKind::kAdjacent, 0, 0, 1);
+  expect_relation(r.list[4], 3, 4, RelationKind::kHybrid, 1, 1, 1);
+}
+
+TEST(ClassRelations, NeighbourListsAndFind) {
+  const Sample s;
+  const ClassRelations r = class_relations(s.cells, s.sides, s.neighbours, s.weak);
+  ASSERT_EQ(r.neighbours.size(), 5u);
+  EXPECT_EQ(row(r.neighbours, 0), (std::vector<std::uint32_t>{1, 2, 3}));
+  EXPECT_EQ(row(r.neighbours, 1), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(row(r.neighbours, 2), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(row(r.neighbours, 3), (std::vector<std::uint32_t>{0, 4}));
+  EXPECT_EQ(row(r.neighbours, 4), (std::vector<std::uint32_t>{3}));
+  EXPECT_EQ(row(r.neighbour_relation, 0), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(row(r.neighbour_relation, 1), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(row(r.neighbour_relation, 2), (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(row(r.neighbour_relation, 3), (std::vector<std::uint32_t>{2, 3}));
+  EXPECT_EQ(row(r.neighbour_relation, 4), (std::vector<std::uint32_t>{3}));
+  EXPECT_EQ(r.find(0, 3), 2u);
+  EXPECT_EQ(r.find(3, 0), 2u);  // either order
+  EXPECT_EQ(r.find(4, 3), 3u);
+  EXPECT_EQ(r.find(2, 3), kNone);  // weak side only
+  EXPECT_EQ(r.find(1, 2), kNone);
+  EXPECT_EQ(r.find(2, 2), kNone);
+  EXPECT_EQ(r.find(9, 0), kNone);  // out of range
+}
+
+TEST(ClassRelations, GroupsJoinSharedCellsThroughNeighbours) {
+  // Both classes pass through cells 0..4 (neighbours 0-1, 1-2, 3-4): two groups, {0, 1, 2} and
+  // {3, 4}. Joining 2-3 makes one group.
+  const auto cells = csr({{0, 1, 2, 3, 4}, {0, 1, 2, 3, 4}});
+  const auto sides = csr({{}, {}});
+  ClassRelations r = class_relations(cells, sides, csr({{1}, {0, 2}, {1}, {4}, {3}}));
+  ASSERT_EQ(r.list.size(), 1u);
+  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 5, 2, 0);
+  r = class_relations(cells, sides, csr({{1}, {0, 2}, {1, 3}, {2, 4}, {3}}));
+  ASSERT_EQ(r.list.size(), 1u);
+  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 5, 1, 0);
+  // Neighbours only through a cell one class lacks do not join: 0 and 2 via 1.
+  r = class_relations(csr({{0, 1, 2}, {0, 2}}), sides, csr({{1}, {0, 2}, {1}}));
+  ASSERT_EQ(r.list.size(), 1u);
+  EXPECT_EQ(r.list[0].groups, 2u);
+}
+
+TEST(ClassRelations, ThreeClassesSharingOneCellArePairwiseRelated) {
+  const ClassRelations r = class_relations(csr({{7}, {7}, {7}}), csr({{}, {}, {}}), Csr<std::uint32_t>::build(8, [](auto) {}));
+  ASSERT_EQ(r.list.size(), 3u);
+  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[1], 0, 2, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[2], 1, 2, RelationKind::kIntersecting, 1, 1, 0);
+}
+
+// The L of three unit blocks A = 0, B = 1 (beside A along x) and C = 2 (beside A along y),
+// worked by hand as in docs/definitions.md: sheets Z {A, B, C}, X1 {A, C}, X2 {B}, Y1 {A, B},
+// Y2 {C}; paper side patches are the block faces perpendicular to the sheet's links:
+//   0-5 bottoms and tops of A, B, C; 6 A x=0, 7 A|B, 8 C x=0, 9 C x=1, 10 B x=2;
+//   11 A y=0, 12 A|C, 13 B y=0, 14 B y=1, 15 C y=2.
+TEST(ClassRelations, LShapeOfThreeBlocks) {
+  const auto sheets = csr({{0, 1, 2}, {0, 2}, {1}, {0, 1}, {2}});
+  const auto sides = csr({{0, 1, 2, 3, 4, 5}, {6, 7, 8, 9}, {7, 10}, {11, 12, 13, 14}, {12, 15}});
+  const auto blocks = csr({{1, 2}, {0}, {0}});
+  const ClassRelations r = class_relations(sheets, sides, blocks);
+  ASSERT_EQ(r.list.size(), 9u);
+  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 2, 1, 0);  // A and C touch: one group
+  expect_relation(r.list[1], 0, 2, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[2], 0, 3, RelationKind::kIntersecting, 2, 1, 0);
+  expect_relation(r.list[3], 0, 4, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[4], 1, 2, RelationKind::kAdjacent, 0, 0, 1);  // the A|B face
+  expect_relation(r.list[5], 1, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[6], 1, 4, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[7], 2, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list[8], 3, 4, RelationKind::kAdjacent, 0, 0, 1);  // the A|C face
+  EXPECT_EQ(r.find(2, 4), kNone);  // B and C: nothing in common
+  EXPECT_EQ(row(r.shared_side_items, 4), (std::vector<std::uint32_t>{7}));
+  EXPECT_EQ(row(r.shared_side_items, 8), (std::vector<std::uint32_t>{12}));
+}
+
+}  // namespace
+}  // namespace hexproof
