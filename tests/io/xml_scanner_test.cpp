@@ -157,6 +157,29 @@ TEST(XmlScanner, MalformedConstructsNameTheirLine) {
   expect_error("<a k='1>\n<b k='2'>", 1, "the value of attribute k has no closing quote");
 }
 
+TEST(XmlScanner, AcceptedCornerCases) {
+  // '>' inside a value, an empty comment, blanks before the '>' of an end tag, a value running
+  // over a line end.
+  const std::string text = "<a k=\"x>y\" m='1\n2'><!----></a >";
+  XmlScanner x(text, "k.vtu");
+  XmlTag tag;
+  ASSERT_TRUE(x.next(tag));
+  EXPECT_EQ(tag.attribute("k"), "x>y");
+  EXPECT_EQ(tag.attribute("m"), "1\n2");
+  ASSERT_TRUE(x.next(tag));
+  EXPECT_EQ(tag.kind, XmlTag::Kind::kEnd);
+  EXPECT_EQ(tag.name, "a");
+  EXPECT_TRUE(x.text_before().empty());  // only the comment lay between the tags
+  EXPECT_FALSE(x.next(tag));
+}
+
+TEST(XmlScanner, TruncatedTags) {
+  expect_error("\n<", 2, "expected an element name after '<'");
+  expect_error("<a>\n\n<b", 3, "unterminated tag <b");
+  expect_error("<a>\n</a", 2, "unterminated tag <a");
+  expect_error("<a/", 1, "malformed tag <a>");
+}
+
 // A one-hex ascii .vtu whose Points <DataArray> holds `depth` nested elements, each on its own
 // line after the array's values (the reader skips elements inside a DataArray).
 std::string vtu_with_nesting(int depth) {

@@ -163,5 +163,26 @@ TEST(EdgeChains, FourEdgesOfOneHexFaceMakeOneLoop) {
   EXPECT_EQ(c.chains[0].front, topo.edge_vertices(members[0])[0]);
 }
 
+TEST(EdgeChains, LoopThroughAStopVertexIsOpenWithBothEndsThere) {
+  // Triangle 0-1-2 with vertex 1 a stop: one open chain of all three edges that leaves 1 and
+  // comes back to it (a closed singular curve through one singular vertex).
+  Graph g;
+  g.vertex_count = 3;
+  g.ends = {{VertexId(0), VertexId(1)}, {VertexId(1), VertexId(2)}, {VertexId(0), VertexId(2)}};
+  g.members = {EdgeId(0), EdgeId(1), EdgeId(2)};
+  g.stop = {0, 1, 0};
+  const EdgeChains c = g.trace();
+  ASSERT_EQ(c.chains.size(), 1u);
+  EXPECT_FALSE(c.chains[0].closed);
+  EXPECT_EQ(c.chains[0].front, VertexId(1));
+  EXPECT_EQ(c.chains[0].back, VertexId(1));
+  ASSERT_EQ(c.edges[0].size(), 3u);
+  const auto v = vertex_row(c, 0);
+  ASSERT_EQ(v.size(), 4u);  // open: one more vertex than edges, 1 at both ends
+  EXPECT_EQ(v.front(), 1u);
+  EXPECT_EQ(v.back(), 1u);
+  EXPECT_EQ(c.chain_of_edge, (std::vector<std::uint32_t>{0, 0, 0}));
+}
+
 }  // namespace
 }  // namespace hexproof
