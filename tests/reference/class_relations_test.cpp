@@ -1,11 +1,16 @@
-// class_relations on hand-made cell and side lists: the three kinds, I counted through cell
-// neighbours, weak sides, the neighbour lists and find().
+// class_relations on hand-made cell and side lists (the three kinds, I counted through cell
+// neighbours, weak sides, the neighbour lists and find()) and on the sheets of an L-shaped mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <initializer_list>
 #include <vector>
 
+#include "generators/polycube.h"
 #include "reference/relations/class_relations.h"
+#include "reference/sheets/base_complex_sheets.h"
+#include "support/analysis.h"
 
 namespace hexproof {
 namespace {
@@ -138,7 +143,8 @@ TEST(ClassRelations, GroupsJoinSharedCellsThroughNeighbours) {
 }
 
 TEST(ClassRelations, ThreeClassesSharingOneCellArePairwiseRelated) {
-  const ClassRelations r = class_relations(csr({{7}, {7}, {7}}), csr({{}, {}, {}}), Csr<std::uint32_t>::build(8, [](auto) {}));
+  const ClassRelations r =
+      class_relations(csr({{7}, {7}, {7}}), csr({{}, {}, {}}), Csr<std::uint32_t>::build(8, [](auto) {}));
   ASSERT_EQ(r.list.size(), 3u);
   expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 1, 1, 0);
   expect_relation(r.list[1], 0, 2, RelationKind::kIntersecting, 1, 1, 0);
@@ -165,9 +171,68 @@ TEST(ClassRelations, LShapeOfThreeBlocks) {
   expect_relation(r.list[6], 1, 4, RelationKind::kIntersecting, 1, 1, 0);
   expect_relation(r.list[7], 2, 3, RelationKind::kIntersecting, 1, 1, 0);
   expect_relation(r.list[8], 3, 4, RelationKind::kAdjacent, 0, 0, 1);  // the A|C face
-  EXPECT_EQ(r.find(2, 4), kNone);  // B and C: nothing in common
+  EXPECT_EQ(r.find(2, 4), kNone);                                      // B and C: nothing in common
   EXPECT_EQ(row(r.shared_side_items, 4), (std::vector<std::uint32_t>{7}));
   EXPECT_EQ(row(r.shared_side_items, 8), (std::vector<std::uint32_t>{12}));
+}
+
+// The same L as a mesh (three 2 x 2 x 2 blocks): class_relations on its real sheets, paper side
+// patches and component neighbours gives the relations worked out above, found by each sheet's
+// blocks rather than by ids (ids follow the smallest link).
+TEST(ClassRelations, LShapeMesh) {
+  const testing::Analysis b = testing::analyse(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 2));
+  const CellComplexView view = b.bc.cell_view();
+  ASSERT_EQ(view.cell_count, 3u);
+  const BaseComplexSheets sheets = BaseComplexSheets::build(view);
+  ASSERT_EQ(sheets.sheet_count(), 5u);
+  Csr<std::uint32_t> cells, sides;
+  for (std::uint32_t s = 0; s < 5; ++s) {
+    for (std::uint32_t c : sheets.components(s)) cells.push_row_item(c);
+    cells.close_row();
+    for (std::uint32_t p : sheets.side_patches(s)) sides.push_row_item(p);
+    sides.close_row();
+  }
+  const auto neighbours = Csr<std::uint32_t>::build(3, [&](auto emit) {
+    for (const auto& sc : view.side_cells) {
+      if (sc[1] == CellComplexView::kOutside || sc[0] == sc[1]) continue;
+      emit(sc[0], sc[1]);
+      emit(sc[1], sc[0]);
+    }
+  });
+  // A is the block with two neighbours; B and C the others.
+  std::uint32_t a = 0;
+  while (neighbours[a].size() != 2) ++a;
+  const std::uint32_t bb = neighbours[a][0], cc = neighbours[a][1];
+  auto sheet_with = [&](std::vector<std::uint32_t> blocks) {
+    std::sort(blocks.begin(), blocks.end());
+    for (std::uint32_t s = 0; s < 5; ++s) {
+      if (row(cells, s) == blocks) return s;
+    }
+    ADD_FAILURE() << "no sheet of exactly those blocks";
+    return 0u;
+  };
+  const std::uint32_t z = sheet_with({a, bb, cc}), x1 = sheet_with({a, cc}), x2 = sheet_with({bb});
+  const std::uint32_t y1 = sheet_with({a, bb}), y2 = sheet_with({cc});
+  const ClassRelations r = class_relations(cells, sides, neighbours);
+  ASSERT_EQ(r.list.size(), 9u);
+  auto relation = [&](std::uint32_t s, std::uint32_t t) -> const ClassRelation& {
+    const std::uint32_t i = r.find(s, t);
+    EXPECT_NE(i, kNone) << s << "-" << t;
+    return r.list[i == kNone ? 0 : i];
+  };
+  auto lo = [](std::uint32_t s, std::uint32_t t) { return std::min(s, t); };
+  auto hi = [](std::uint32_t s, std::uint32_t t) { return std::max(s, t); };
+  for (const auto& [s, t, shared] : std::vector<std::array<std::uint32_t, 3>>{
+           {z, x1, 2}, {z, x2, 1}, {z, y1, 2}, {z, y2, 1}, {x1, y1, 1}, {x1, y2, 1}, {x2, y1, 1}}) {
+    expect_relation(relation(s, t), lo(s, t), hi(s, t), RelationKind::kIntersecting, shared, 1, 0);
+  }
+  expect_relation(relation(x1, x2), lo(x1, x2), hi(x1, x2), RelationKind::kAdjacent, 0, 0, 1);
+  expect_relation(relation(y1, y2), lo(y1, y2), hi(y1, y2), RelationKind::kAdjacent, 0, 0, 1);
+  EXPECT_EQ(r.find(x2, y2), kNone);
+  // The side shared by X1 and X2 is the A|B face, the one by Y1 and Y2 the A|C face.
+  const auto shared_side = [&](std::uint32_t s, std::uint32_t t) { return r.shared_side_items[r.find(s, t)][0]; };
+  EXPECT_EQ(view.side_cells[shared_side(x1, x2)], (std::array<std::uint32_t, 2>{lo(a, bb), hi(a, bb)}));
+  EXPECT_EQ(view.side_cells[shared_side(y1, y2)], (std::array<std::uint32_t, 2>{lo(a, cc), hi(a, cc)}));
 }
 
 }  // namespace

@@ -94,9 +94,9 @@ TEST(ComplexityMatrix, PaperProfileEntries) {
   EXPECT_EQ(m.size(), 3u);
   EXPECT_EQ(m.profile(), MetricProfile::kPaper);
   // p = shared sides / (sides of a + sides of b).
-  EXPECT_NEAR(m.p(0), 1.0 / 5, kEps);  // 0-1: 1 / (2 + 3)
-  EXPECT_NEAR(m.p(1), 1.0 / 4, kEps);  // 0-2: 1 / (2 + 2)
-  EXPECT_NEAR(m.p(2), 0.0, kEps);      // 1-2: no shared side
+  EXPECT_NEAR(m.p(0), 1.0 / 5, kEps);   // 0-1: 1 / (2 + 3)
+  EXPECT_NEAR(m.p(1), 1.0 / 4, kEps);   // 0-2: 1 / (2 + 2)
+  EXPECT_NEAR(m.p(2), 0.0, kEps);       // 1-2: no shared side
   EXPECT_NEAR(m.value(0), 1.2, kEps);   // (0.2 + 1) * 1
   EXPECT_NEAR(m.value(1), 0.25, kEps);  // p
   EXPECT_NEAR(m.value(2), 2.0, kEps);   // I
