@@ -9,6 +9,7 @@
 #include "properties/mesh_recipe.h"
 #include "properties/metric_properties.h"
 #include "properties/operation_laws.h"
+#include "properties/self_touching_properties.h"
 #include "properties/structure_properties.h"
 #include "properties/topology_properties.h"
 
@@ -42,6 +43,7 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
        irregular_edges_surrounded_by_complex_faces(a.topo, a.sing, a.bc)},
       {"base complex", "euler_identity_on_cell_complexes", euler_identity_on_cell_complexes(a.topo, a.bc)},
       {"base complex", "euler_volume_is_half_boundary", euler_volume_is_half_boundary(a.topo)},
+      {"base complex", "sheets_are_fine_sheet_link_classes", sheets_are_fine_sheet_link_classes(a.bc, a.dual, d.sheets())},
       {"metric", "matrix_symmetric_nonnegative", matrix_symmetric_nonnegative(d)},
       {"metric", "matrix_entries_follow_the_formula", matrix_entries_follow_the_formula(d)},
       {"metric", "diagonal_entries_follow_the_profile", diagonal_entries_follow_the_profile(d)},
@@ -63,6 +65,7 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
   };
   const BaseComplexSheets& sh = d.sheets();
   const std::pair<const char*, std::string> dual_surface_results[] = {
+      {"every_visit_is_a_face", over_duals([&](const DualSurfaceAnalysis& x) { return every_visit_is_a_face(x.dual()); })},
       {"dual_faces_match_visits",
        over_duals([&](const DualSurfaceAnalysis& x) { return dual_faces_match_visits(sh, x.dual()); })},
       {"dual_crossings_match_intersections",

@@ -281,24 +281,80 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
     }
   });
 
-  // Kinds.
-  for (u32 c = 0; c < nc; ++c) {
-    ComponentInfo& info = bc.components_[c];
-    const std::size_t l0 = bc.component_direction_links_[3 * c].size(),
-                      l1 = bc.component_direction_links_[3 * c + 1].size(),
-                      l2 = bc.component_direction_links_[3 * c + 2].size();
-    if (info.corners == 8 && info.directions == 3 && l0 == 4 && l1 == 4 && l2 == 4) {
+  BlockInputs in{in_complex, bc.link_of_edge_, bc.patch_of_face_, bc.component_of_hex_, bc.direction_of_slot_, nc};
+  bc.blocks_ = find_block_occurrences(topo, in);
+  bc.classify_components();
+  return bc;
+}
+
+namespace {
+
+// Values met at least twice in `v` (sorted), each once.
+template <class T>
+void push_repeated_row(Csr<T>& csr, std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (v[i] == v[i - 1] && (csr.items.size() == csr.offsets.back() || csr.items.back() != v[i])) csr.push_row_item(v[i]);
+  }
+  csr.close_row();
+}
+
+std::string id_list(std::span<const std::uint32_t> ids) {
+  std::string s;
+  for (std::uint32_t x : ids) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s;
+}
+
+}  // namespace
+
+// Kinds, from block corners and block edges (occurrences), not from distinct vertices and
+// links, so that a block glued to itself is still a cube (with self_touching set).
+void BaseComplex::classify_components() {
+  std::vector<VertexId> corners;
+  std::vector<u32> links, patches;
+  for (u32 c = 0; c < components_.size(); ++c) {
+    ComponentInfo& info = components_[c];
+    info.block_corners = static_cast<u32>(blocks_.corners[c].size());
+    corners.assign(blocks_.corners[c].begin(), blocks_.corners[c].end());
+    push_repeated_row(identified_corners_, corners);
+    std::array<std::size_t, 3> per_direction = {0, 0, 0};
+    links.clear();
+    for (const BlockEdge& b : blocks_.edges[c]) {
+      links.push_back(b.link);
+      if (b.direction < 3) ++per_direction[b.direction];
+    }
+    push_repeated_row(identified_links_, links);
+    patches.clear();
+    for (u32 f : blocks_.faces[c]) patches.push_back(blocks_.face_patch[f]);
+    push_repeated_row(identified_patches_, patches);
+    for (u32 l : component_links_[c]) {
+      if (link_is_loop(l)) loop_links_.push_row_item(l);
+    }
+    loop_links_.close_row();
+    info.self_touching = info.touches_itself || !identified_corners_[c].empty() || !identified_links_[c].empty() ||
+                         !identified_patches_[c].empty() || !loop_links_[c].empty();
+    const auto [l0, l1, l2] = per_direction;
+    if (info.block_corners == 8 && info.directions == 3 && l0 == 4 && l1 == 4 && l2 == 4) {
       info.kind = ComponentKind::kCube;
     } else if (info.corners == 0) {
       info.kind = ComponentKind::kRing;
     } else {
       info.kind = ComponentKind::kOther;
-      info.reason = std::to_string(info.corners) + " corners, " + std::to_string(info.directions) +
-                    " directions, links per direction " + std::to_string(l0) + "/" + std::to_string(l1) + "/" +
-                    std::to_string(l2);
+      info.reason = std::to_string(info.block_corners) + " block corners on " + std::to_string(info.corners) +
+                    " distinct corners, " + std::to_string(info.directions) + " directions, block edges per direction " +
+                    std::to_string(l0) + "/" + std::to_string(l1) + "/" + std::to_string(l2);
+    }
+    if (info.self_touching) {
+      std::string glued = "self-touching " + std::string(component_kind_name(info.kind));
+      if (!loop_links_[c].empty()) glued += "; loop links " + id_list(loop_links_[c]);
+      if (!identified_links_[c].empty()) glued += "; links met twice " + id_list(identified_links_[c]);
+      if (!identified_patches_[c].empty()) glued += "; patches met twice " + id_list(identified_patches_[c]);
+      if (!identified_corners_[c].empty()) {
+        glued += "; " + std::to_string(identified_corners_[c].size()) + " corner vertices met twice";
+      }
+      info.reason = info.reason.empty() ? glued : info.reason + "; " + glued;
     }
   }
-  return bc;
 }
 
 CellComplexView BaseComplex::cell_view() const {

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/base_complex/block_occurrences.h"
 #include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
 #include "reference/mesh/ids.h"
@@ -36,11 +37,15 @@ struct Link {
 enum class ComponentKind { kCube, kRing, kOther };
 
 struct ComponentInfo {
-  std::uint32_t corners = 0;     // |V_g|: distinct base-complex corners among its vertices
-  std::uint32_t directions = 0;  // parameter directions found (3 for a block or plain ring)
-  bool touches_itself = false;   // some patch has this component on both sides
+  std::uint32_t corners = 0;        // |V_g|: distinct base-complex corners among its vertices
+  std::uint32_t block_corners = 0;  // block corners counted per hex corner (8 for any block)
+  std::uint32_t directions = 0;     // parameter directions found (3 for a block or plain ring)
+  bool touches_itself = false;      // some patch has this component on both sides
+  // Some vertex, link or patch is met by two of its block corners, edges or faces, or a link
+  // of it is a loop through one corner: a block (or ring) glued to itself.
+  bool self_touching = false;
   ComponentKind kind = ComponentKind::kOther;
-  std::string reason;  // why kind is kOther
+  std::string reason;  // why kind is kOther; for a self-touching block, what is glued
 };
 
 class BaseComplex {
@@ -93,6 +98,19 @@ class BaseComplex {
   std::span<const std::uint32_t> component_direction_links(std::uint32_t c, std::uint32_t d) const {
     return component_direction_links_[3 * c + d];
   }
+  // --- the component as a parametric block (block_occurrences.h) --------------------------
+  std::span<const BlockEdge> block_edges(std::uint32_t c) const { return blocks_.edges[c]; }
+  std::uint32_t block_face_patch(std::uint32_t block_face) const { return blocks_.face_patch[block_face]; }
+  std::span<const std::uint32_t> block_faces(std::uint32_t c) const { return blocks_.faces[c]; }
+  // Vertices, links and patches met twice or more by the block, increasing; links of the
+  // component that leave a corner and come back to it.
+  std::span<const VertexId> identified_corners(std::uint32_t c) const { return identified_corners_[c]; }
+  std::span<const std::uint32_t> identified_links(std::uint32_t c) const { return identified_links_[c]; }
+  std::span<const std::uint32_t> identified_patches(std::uint32_t c) const { return identified_patches_[c]; }
+  std::span<const std::uint32_t> loop_links(std::uint32_t c) const { return loop_links_[c]; }
+  // An open link whose two ends are one corner.
+  bool link_is_loop(std::uint32_t l) const { return !links_[l].closed && links_[l].front == links_[l].back; }
+
   // Components as cells, links as elements, patches as sides (valid while this object lives).
   CellComplexView cell_view() const;
 
@@ -111,6 +129,11 @@ class BaseComplex {
   Csr<std::uint32_t> patch_links_, component_patches_, component_links_;
   std::vector<std::uint32_t> direction_of_slot_;  // 3 per hex
   Csr<std::uint32_t> component_direction_links_;  // rows 3*c + d
+  BlockOccurrences blocks_;
+  Csr<VertexId> identified_corners_;
+  Csr<std::uint32_t> identified_links_, identified_patches_, loop_links_;
+
+  void classify_components();
 };
 
 const char* component_kind_name(ComponentKind k);

@@ -20,6 +20,81 @@ Point3 hex_centroid(const HexMesh& mesh, HexId h) {
   return c;
 }
 
+// Cyclic order of the visit (c, d) by its block edges: each block edge is one corner of the
+// face, placed on its link, and consecutive ones share a block face, whose patch is the side.
+// A link met by two block edges gives a repeated vertex (a block glued to itself), never a
+// lost corner. Starts at the first block edge (smallest link) and turns towards the smaller
+// next link, as the link ordering below does. False when the block edges do not form one cycle.
+bool order_by_block_edges(const BaseComplex& bc, std::uint32_t c, std::uint32_t d, std::vector<std::uint32_t>& order,
+                          std::vector<std::uint32_t>& sides) {
+  order.clear();
+  sides.clear();
+  const auto all = bc.block_edges(c);
+  std::uint32_t count = 0, first = BaseComplex::kNone;
+  for (std::uint32_t i = 0; i < all.size(); ++i) {
+    if (all[i].direction != d) continue;
+    ++count;
+    if (first == BaseComplex::kNone) first = i;
+  }
+  if (count < 3) return false;
+  // The other block edge of direction d on block face f, or kNone when not exactly one.
+  auto next_on = [&](std::uint32_t from, std::uint32_t f) {
+    std::uint32_t found = BaseComplex::kNone;
+    for (std::uint32_t i = 0; i < all.size(); ++i) {
+      if (i == from || all[i].direction != d || (all[i].faces[0] != f && all[i].faces[1] != f)) continue;
+      if (found != BaseComplex::kNone) return BaseComplex::kNone;
+      found = i;
+    }
+    return found;
+  };
+  const auto start_faces = all[first].faces;
+  const std::uint32_t a = next_on(first, start_faces[0]), b = next_on(first, start_faces[1]);
+  if (a == BaseComplex::kNone || b == BaseComplex::kNone) return false;
+  std::uint32_t face = all[b].link < all[a].link ? start_faces[1] : start_faces[0];
+  std::uint32_t at = first;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    order.push_back(all[at].link);
+    sides.push_back(bc.block_face_patch(face));
+    const std::uint32_t next = next_on(at, face);
+    if (next == BaseComplex::kNone) return false;
+    face = all[next].faces[0] == face ? all[next].faces[1] : all[next].faces[0];
+    at = next;
+  }
+  return at == first;
+}
+
+// The older ordering by distinct links, for visits whose block edges do not close up (a block
+// edge split by a corner): from the smallest link, step to the smaller unvisited link sharing a
+// patch of the component with the current one; the side is the smallest such patch.
+bool order_by_links(const BaseComplex& bc, std::uint32_t c, const std::vector<std::uint32_t>& ring,
+                    std::vector<std::uint32_t>& order, std::vector<std::uint32_t>& sides) {
+  auto shared_patch = [&](std::uint32_t a, std::uint32_t b) {
+    for (std::uint32_t p : bc.component_patches(c)) {
+      const auto pl = bc.patch_links(p);
+      if (std::find(pl.begin(), pl.end(), a) != pl.end() && std::find(pl.begin(), pl.end(), b) != pl.end()) return p;
+    }
+    return BaseComplex::kNone;
+  };
+  auto share_patch = [&](std::uint32_t a, std::uint32_t b) { return shared_patch(a, b) != BaseComplex::kNone; };
+  order.assign(1, ring[0]);
+  sides.clear();
+  if (ring.size() < 3) return false;
+  while (order.size() < ring.size()) {
+    std::uint32_t next = BaseComplex::kNone;
+    for (std::uint32_t l : ring) {
+      if (std::find(order.begin(), order.end(), l) == order.end() && share_patch(order.back(), l)) {
+        next = l;
+        break;
+      }
+    }
+    if (next == BaseComplex::kNone) return false;
+    order.push_back(next);
+  }
+  if (!share_patch(order.back(), order.front())) return false;
+  for (std::size_t k = 0; k < order.size(); ++k) sides.push_back(shared_patch(order[k], order[(k + 1) % order.size()]));
+  return true;
+}
+
 }  // namespace
 
 Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, std::uint32_t link,
@@ -96,7 +171,7 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   std::vector<Point3> reference(links.size());
   std::vector<std::uint8_t> has_reference(links.size(), 0);
   Csr<std::uint32_t> faces;
-  std::vector<std::uint32_t> ring, order, side_patch;
+  std::vector<std::uint32_t> ring, order, sides, side_patch;
   for (const SheetVisit& visit : sheets.visits(sheet)) {
     const std::uint32_t c = visit.component;
     if (visit.multiplicity >= 2) out.crossings += visit.multiplicity * (visit.multiplicity - 1) / 2;
@@ -112,42 +187,14 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
           reference[k] = centre;
         }
       }
-      // Cyclic order: from the smallest link, step to the smaller unvisited link sharing a patch
-      // of this component with the current one.
-      // The smallest patch of this component holding both links, or kNone.
-      auto shared_patch = [&](std::uint32_t a, std::uint32_t b) {
-        for (std::uint32_t p : bc.component_patches(c)) {
-          const auto pl = bc.patch_links(p);
-          if (std::find(pl.begin(), pl.end(), a) != pl.end() && std::find(pl.begin(), pl.end(), b) != pl.end())
-            return p;
-        }
-        return BaseComplex::kNone;
-      };
-      auto share_patch = [&](std::uint32_t a, std::uint32_t b) { return shared_patch(a, b) != BaseComplex::kNone; };
-      order.assign(1, ring[0]);
-      bool ok = ring.size() >= 3;
-      while (ok && order.size() < ring.size()) {
-        std::uint32_t next = BaseComplex::kNone;
-        for (std::uint32_t l : ring) {
-          if (std::find(order.begin(), order.end(), l) == order.end() && share_patch(order.back(), l)) {
-            next = l;
-            break;
-          }
-        }
-        if (next == BaseComplex::kNone)
-          ok = false;
-        else
-          order.push_back(next);
-      }
-      ok = ok && share_patch(order.back(), order.front());
-      if (!ok) {
+      if (!order_by_block_edges(bc, c, d, order, sides) && !order_by_links(bc, c, ring, order, sides)) {
         out.unordered_components.push_back(c);
         continue;
       }
       for (std::size_t k = 0; k < order.size(); ++k) {
         faces.push_row_item(vertex_of(order[k]));
         // A side is the patch it crosses: two links can share more than one patch.
-        side_patch.push_back(shared_patch(order[k], order[(k + 1) % order.size()]));
+        side_patch.push_back(sides[k]);
       }
       faces.close_row();
       out.face_component.push_back(c);

@@ -2,9 +2,10 @@
 // the sheet as a polygon mesh with one face per visit (component, direction) of the sheet and
 // one vertex per link of the sheet, placed on the link (docs/definitions.md, "Dual surfaces"),
 // and one edge per patch that a face crosses.
-// A face joins the links of its direction in the cyclic order in which consecutive ones share
-// a patch of the component, so two faces share an edge exactly when their components share
-// the patch holding that edge.
+// A face has one corner per block edge of its direction (block_occurrences.h), in the cyclic
+// order in which consecutive block edges share a block face, so a block glued to itself gives
+// a quad with a repeated vertex rather than a triangle; two faces share an edge exactly when
+// their components share the patch holding that edge.
 //
 // Where the sheet passes a component through two or three directions, its faces there cross
 // each other along a segment (the sheet's self-intersection). The faces are kept as they are

@@ -71,6 +71,8 @@ void write_component_list(JsonWriter& w, const BaseComplex& bc) {
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
     const ComponentInfo& info = bc.component(c);
     w.begin_object();
+    w.key("block_corners");
+    w.value(info.block_corners);
     w.key("corners");
     w.value(info.corners);
     w.key("direction_links");
@@ -87,16 +89,28 @@ void write_component_list(JsonWriter& w, const BaseComplex& bc) {
     w.end_array();
     w.key("id");
     w.value(c);
+    w.key("identified_corners");
+    w.begin_array();
+    for (VertexId v : bc.identified_corners(c)) w.value(v.value);
+    w.end_array();
+    w.key("identified_links");
+    w.array(bc.identified_links(c));
+    w.key("identified_patches");
+    w.array(bc.identified_patches(c));
     w.key("kind");
     w.value(component_kind_name(info.kind));
     w.key("links");
     w.array(bc.component_links(c));
+    w.key("loop_links");
+    w.array(bc.loop_links(c));
     w.key("patches");
     w.array(bc.component_patches(c));
-    if (info.kind == ComponentKind::kOther) {
+    if (!info.reason.empty()) {
       w.key("reason");
       w.value(std::string_view(info.reason));
     }
+    w.key("self_touching");
+    w.value(info.self_touching);
     w.key("touches_itself");
     w.value(info.touches_itself);
     w.end_object();
@@ -177,9 +191,10 @@ void write_link_list(JsonWriter& w, const Topology& topo, const BaseComplex& bc)
 }  // namespace
 
 nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists, DeferredJson* deferred) {
-  std::size_t cubes = 0, rings = 0, others = 0;
+  std::size_t cubes = 0, rings = 0, others = 0, self_touching = 0;
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
     const ComponentInfo& info = bc.component(c);
+    self_touching += info.self_touching;
     cubes += info.kind == ComponentKind::kCube;
     rings += info.kind == ComponentKind::kRing;
     others += info.kind == ComponentKind::kOther;
@@ -198,7 +213,8 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
                         {"complex_faces", bc.complex_face_count()},
                         {"complex_edges", bc.complex_edge_count()},
                         {"component_kinds", {{"cube", cubes}, {"ring", rings}, {"other", others}}},
-                        {"component_size", {{"min", smallest}, {"max", largest}}}};
+                        {"component_size", {{"min", smallest}, {"max", largest}}},
+                        {"self_touching_components", self_touching}};
   if (lists) {
     // The writers run when the report is written: topo and bc must outlive `deferred`.
     out["corner_list"] = ids(bc.corners());
@@ -226,17 +242,22 @@ std::string structure_summary(const Topology& topo, const SingularityGraph& sing
   for (std::uint32_t c = 0; c < sing.curve_count(); ++c) closed += sing.curve(c).closed;
   out << "\nsingular vertices: " << sing.singular_vertices().size() << "\nsingular curves: " << sing.curve_count()
       << " (" << sing.curve_count() - closed << " open, " << closed << " closed)\n";
-  std::size_t smallest = 0, largest = 0, others = 0;
+  std::size_t smallest = 0, largest = 0, others = 0, self_touching = 0;
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
     const std::size_t n = bc.component_hexes(c).size();
     smallest = c == 0 ? n : std::min(smallest, n);
     largest = std::max(largest, n);
     others += bc.component(c).kind == ComponentKind::kOther;
+    self_touching += bc.component(c).self_touching;
   }
   out << "base complex: V_B " << bc.corner_count() << ", E_B " << bc.link_count() << ", F_B " << bc.patch_count()
       << ", H_B " << bc.component_count() << " (component sizes " << smallest << ".." << largest << " hexes)\n";
   if (others > 0) {
     out << "components neither cube-like nor ring-like: " << others << " (see base_complex.component_list[].reason)\n";
+  }
+  if (self_touching > 0) {
+    out << "self-touching components (glued to themselves along a corner, link or patch): " << self_touching
+        << " (see base_complex.component_list[].reason)\n";
   }
   return out.str();
 }

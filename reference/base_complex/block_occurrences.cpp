@@ -1,0 +1,203 @@
+#include "reference/base_complex/block_occurrences.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include "reference/common/union_find.h"
+
+namespace hexproof {
+namespace {
+
+using u32 = std::uint32_t;
+constexpr u32 kNone = 0xFFFFFFFFu;
+
+// The local face of h on the other side of local face `lf`'s neighbour across a shared face:
+// returns {h2, local face of h2} for the hex across face (h, lf), which must be interior.
+std::pair<HexId, int> across(const Topology& topo, HexId h, int lf) {
+  const auto hf = topo.face_halffaces(topo.hex_face(h, lf));
+  const HalfFace other = hf[0].hex() == h && hf[0].local() == lf ? hf[1] : hf[0];
+  return {other.hex(), other.local()};
+}
+
+int local_edge_of(const Topology& topo, HexId h, EdgeId e) {
+  for (int le = 0; le < 12; ++le) {
+    if (topo.hex_edge(h, le) == e) return le;
+  }
+  return -1;
+}
+
+int other_face_at_edge(int le, int f) { return cell::kEdgeFaces[le][0] == f ? cell::kEdgeFaces[le][1] : cell::kEdgeFaces[le][0]; }
+
+bool face_has_vertex(int f, int lv) {
+  for (auto x : cell::kFaceVertices[f]) {
+    if (x == lv) return true;
+  }
+  return false;
+}
+
+// The face of the hex perpendicular to `axis` that holds local vertex lv.
+int face_at_corner(int axis, int lv) { return face_has_vertex(2 * axis, lv) ? 2 * axis : 2 * axis + 1; }
+
+// Half-face slot of (face, k): 2 * face + k, k the position of (h, lf) among the face's uses.
+u32 halfface_slot(const Topology& topo, HexId h, int lf) {
+  const FaceId f = topo.hex_face(h, lf);
+  const auto hf = topo.face_halffaces(f);
+  return 2 * f.value + (hf[0].hex() == h && hf[0].local() == lf ? 0u : 1u);
+}
+
+struct Context {
+  const Topology& topo;
+  const BlockInputs& in;
+  bool complex_face(HexId h, int lf) const { return in.face_in_complex[topo.hex_face(h, lf).value] != 0; }
+};
+
+// Block faces: complex half-faces joined across non-complex hex faces.
+// Returns the block face of each half-face slot 2 * face + k (kNone off the complex).
+std::vector<u32> find_block_faces(const Context& cx, BlockOccurrences& out) {
+  const Topology& topo = cx.topo;
+  const std::size_t nf = topo.face_count();
+  auto slot = [&](HexId h, int lf) { return halfface_slot(topo, h, lf); };
+  UnionFind uf(2 * nf);
+  for (u32 h = 0; h < topo.hex_count(); ++h) {
+    for (int lf = 0; lf < 6; ++lf) {
+      if (!cx.complex_face(HexId(h), lf)) continue;
+      for (int k = 0; k < 4; ++k) {
+        const int le = cell::kFaceEdges[lf][k];
+        const int g = other_face_at_edge(le, lf);
+        if (cx.complex_face(HexId(h), g)) continue;  // the block face bends here: a block edge
+        const auto [h2, g2] = across(topo, HexId(h), g);
+        const int le2 = local_edge_of(topo, h2, topo.hex_edge(HexId(h), le));
+        const int lf2 = other_face_at_edge(le2, g2);
+        if (cx.complex_face(h2, lf2)) uf.unite(slot(HexId(h), lf), slot(h2, lf2));
+      }
+    }
+  }
+  std::vector<u32> id_of;
+  const u32 count = uf.dense_ids(id_of, [&](u32 s) {
+    const auto hf = topo.face_halffaces(FaceId(s / 2));
+    return cx.in.face_in_complex[s / 2] != 0 && (s % 2) < hf.size();
+  });
+  out.face_patch.assign(count, kNone);
+  std::vector<u32> component_of(count, kNone);
+  for (u32 s = 0; s < 2 * nf; ++s) {
+    if (id_of[s] == kNone || out.face_patch[id_of[s]] != kNone) continue;
+    out.face_patch[id_of[s]] = cx.in.patch_of_face[s / 2];
+    component_of[id_of[s]] = cx.in.component_of_hex[topo.face_halffaces(FaceId(s / 2))[s % 2].hex().value];
+  }
+  out.faces = Csr<u32>::build(cx.in.component_count, [&](auto emit) {
+    for (u32 b = 0; b < count; ++b) emit(component_of[b], b);
+  });
+  return id_of;
+}
+
+// Block edges: (hex, local edge) slots on links with both hex faces complex, chained along
+// the link through non-complex hex faces. Slots are numbered per link edge through its fan.
+void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, BlockOccurrences& out) {
+  const Topology& topo = cx.topo;
+  const std::size_t ne = topo.edge_count();
+  std::vector<u32> base(ne, kNone);
+  u32 slots = 0;
+  for (u32 e = 0; e < ne; ++e) {
+    if (cx.in.link_of_edge[e] == kNone) continue;
+    base[e] = slots;
+    slots += topo.edge_valence(EdgeId(e));
+  }
+  auto qualifies = [&](HexId h, int le) {
+    return cx.complex_face(h, cell::kEdgeFaces[le][0]) && cx.complex_face(h, cell::kEdgeFaces[le][1]);
+  };
+  auto slot_of = [&](EdgeId e, HexId h, int le) {
+    const auto fan = topo.edge_fan(e);
+    for (std::size_t i = 0; i < fan.size(); ++i) {
+      if (fan[i].hex() == h && fan[i].local_edge() == le) return base[e.value] + static_cast<u32>(i);
+    }
+    return kNone;
+  };
+  UnionFind uf(slots);
+  std::vector<std::uint8_t> member(slots, 0);
+  for (u32 e = 0; e < ne; ++e) {
+    if (base[e] == kNone) continue;
+    const auto fan = topo.edge_fan(EdgeId(e));
+    for (std::size_t i = 0; i < fan.size(); ++i) {
+      const HexId h = fan[i].hex();
+      const int le = fan[i].local_edge();
+      if (!qualifies(h, le)) continue;
+      member[base[e] + i] = 1;
+      for (int end = 0; end < 2; ++end) {
+        const int lv = cell::kEdgeVertices[le][end];
+        const int p = face_at_corner(cell::edge_axis(le), lv);
+        if (cx.complex_face(h, p)) continue;  // the block edge ends here, at a block corner
+        const auto [h2, p2] = across(topo, h, p);
+        const std::uint32_t v = topo.hex_vertices(h)[lv];
+        int le2 = -1;  // the edge of h2 at v leaving the shared face
+        for (int k = 0; k < 12 && le2 < 0; ++k) {
+          if (cell::edge_axis(k) != cell::face_axis(p2)) continue;
+          const auto ev = cell::kEdgeVertices[k];
+          if (topo.hex_vertices(h2)[ev[0]] == v || topo.hex_vertices(h2)[ev[1]] == v) le2 = k;
+        }
+        const EdgeId e2 = topo.hex_edge(h2, le2);
+        if (cx.in.link_of_edge[e2.value] != cx.in.link_of_edge[e] || !qualifies(h2, le2)) continue;
+        uf.unite(base[e] + static_cast<u32>(i), slot_of(e2, h2, le2));
+      }
+    }
+  }
+  // One record per class, from its smallest slot; ordered per component by (link, slot).
+  struct Record {
+    u32 component, link, slot;
+    BlockEdge edge;
+  };
+  std::vector<Record> records;
+  std::vector<std::uint8_t> done(slots, 0);
+  for (u32 e = 0; e < ne; ++e) {
+    if (base[e] == kNone) continue;
+    const auto fan = topo.edge_fan(EdgeId(e));
+    for (std::size_t i = 0; i < fan.size(); ++i) {
+      const u32 s = base[e] + static_cast<u32>(i);
+      if (!member[s] || done[uf.find(s)]) continue;
+      done[uf.find(s)] = 1;
+      const HexId h = fan[i].hex();
+      const int le = fan[i].local_edge();
+      BlockEdge b;
+      b.link = cx.in.link_of_edge[e];
+      b.direction = cx.in.direction_of_slot[3 * h.value + cell::edge_axis(le)];
+      for (int k = 0; k < 2; ++k) b.faces[k] = block_face_of[halfface_slot(topo, h, cell::kEdgeFaces[le][k])];
+      if (b.faces[1] < b.faces[0]) std::swap(b.faces[0], b.faces[1]);
+      records.push_back({cx.in.component_of_hex[h.value], b.link, uf.find(s), b});
+    }
+  }
+  std::sort(records.begin(), records.end(), [](const Record& a, const Record& b) {
+    return std::tie(a.component, a.link, a.slot) < std::tie(b.component, b.link, b.slot);
+  });
+  out.edges = Csr<BlockEdge>::build(cx.in.component_count, [&](auto emit) {
+    for (const Record& r : records) emit(r.component, r.edge);
+  });
+}
+
+// Block corners: hex corners whose three hex faces are complex.
+void find_block_corners(const Context& cx, BlockOccurrences& out) {
+  const Topology& topo = cx.topo;
+  out.corners = Csr<VertexId>::build(cx.in.component_count, [&](auto emit) {
+    for (u32 h = 0; h < topo.hex_count(); ++h) {
+      for (int lv = 0; lv < 8; ++lv) {
+        bool all = true;
+        for (int a = 0; a < 3 && all; ++a) all = cx.complex_face(HexId(h), face_at_corner(a, lv));
+        if (all) emit(cx.in.component_of_hex[h], VertexId(topo.hex_vertices(HexId(h))[lv]));
+      }
+    }
+  });
+  for (std::size_t c = 0; c < out.corners.size(); ++c) {
+    std::sort(out.corners.items.begin() + out.corners.offsets[c], out.corners.items.begin() + out.corners.offsets[c + 1]);
+  }
+}
+
+}  // namespace
+
+BlockOccurrences find_block_occurrences(const Topology& topo, const BlockInputs& in) {
+  BlockOccurrences out;
+  const Context cx{topo, in};
+  const std::vector<u32> block_face_of = find_block_faces(cx, out);
+  find_block_edges(cx, block_face_of, out);
+  find_block_corners(cx, out);
+  return out;
+}
+
+}  // namespace hexproof
