@@ -11,6 +11,7 @@
 
 #include "cli/analyzed_mesh.h"
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/explorer_output.h"
 #include "cli/output.h"
 #include "cli/progress.h"
@@ -100,7 +101,7 @@ Command add_analyze_command(CLI::App& app) {
               }
               if (!to_stdout) std::cout << m.summary() << std::flush;
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), an.refusal().c_str());
-              return 1;
+              return kExitRefused;
             }
             const std::string summary = m.summary();
             if (!a->out.empty()) {
@@ -115,7 +116,7 @@ Command add_analyze_command(CLI::App& app) {
               progress.end();
             }
             if (!to_stdout) std::cout << summary << std::flush;
-            return an.validation().valid() ? 0 : 1;
+            return an.validation().valid() ? kExitSuccess : kExitInvalid;
           }};
 }
 

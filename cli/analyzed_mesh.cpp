@@ -1,5 +1,6 @@
 #include "cli/analyzed_mesh.h"
 
+#include "cli/exit_codes.h"
 #include "cli/validated_mesh.h"
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
@@ -13,8 +14,8 @@ nlohmann::json AnalyzedMesh::with_source(nlohmann::json doc) const {
 }
 
 std::string AnalyzedMesh::summary() const {
-  return "file: " + path + "\n" +
-         (analysis.analysed() ? analysis_summary(analysis) : format_summary(analysis.validation()));
+  if (analysis.analysed()) return "file: " + path + "\n" + analysis_summary(analysis);
+  return "file: " + path + "\n" + refusal_line(analysis.refusal()) + format_summary(analysis.validation());
 }
 
 AnalysisOptions analysis_options(const std::string& profile, double angle_deg, bool no_tags) {

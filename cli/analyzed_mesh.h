@@ -20,7 +20,7 @@ struct AnalyzedMesh {
   // `doc` with the `file` and `format` keys of the command's JSON report.
   nlohmann::json with_source(nlohmann::json doc) const;
   // The text the command prints: "file:" and the analysis summary, or, when the structure
-  // could not be analysed, the validation summary that explains why.
+  // could not be analysed, the refusal line and the validation summary that explains it.
   std::string summary() const;
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/validated_mesh.h"
@@ -53,8 +54,9 @@ Command add_constraints_command(CLI::App& app) {
             } catch (const InvalidMeshError& e) {
               doc["analysis"] = {{"done", false}, {"reason", e.what()}};
               if (!a->json.empty()) write_json(doc, a->json);
+              if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << refusal_line(e.what()) << std::flush;
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), e.what());
-              return 1;
+              return kExitRefused;
             }
             progress.begin("dual sheets and chords");
             const FineDual dual = FineDual::build(topo);

@@ -7,6 +7,7 @@
 
 #include "cli/analyzed_mesh.h"
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/explorer_output.h"
 #include "cli/explorer_template.h"
 #include "cli/output.h"
@@ -51,7 +52,8 @@ Command add_explore_command(CLI::App& app) {
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s (the page shows the validation)\n", a->mesh.c_str(),
                            m.analysis.refusal().c_str());
             std::cout << out.string() << "\n";
-            return m.analysis.validation().valid() ? 0 : 1;
+            if (!m.analysis.analysed()) return kExitRefused;
+            return m.analysis.validation().valid() ? kExitSuccess : kExitInvalid;
           }};
 }
 

@@ -11,13 +11,14 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/output.h"
 #include "reference/io/temp_registry.h"
 #include "reference/mesh/errors.h"
 
 namespace {
-constexpr int kExitInvalid = 1;
-constexpr int kExitUnreadable = 2;
+using hexproof::cli::kExitInvalid;
+using hexproof::cli::kExitUnreadable;
 
 // Worker threads: --threads, else HEXPROOF_THREADS, else every core (0). Results do not depend
 // on it; it only bounds the parallel stages. -1 when HEXPROOF_THREADS is not a positive count.
@@ -33,10 +34,9 @@ int thread_count(int option) {
 
 int main(int argc, char** argv) {
   hexproof::io::remove_temps_on_signals();  // Ctrl-C or kill mid-write leaves no temporary file
-  CLI::App app{
-      "hexproof: analyse hexahedral meshes and check them against the constraints every "
-      "valid hex mesh satisfies.\nExit codes: 0 valid / success, 1 mesh read but invalid, "
-      "2 unreadable input or bad usage."};
+  CLI::App app{std::string("hexproof: analyse hexahedral meshes and check them against the constraints every "
+                            "valid hex mesh satisfies.\n") +
+               hexproof::cli::kExitCodesHelp};
   app.set_version_flag("--version", "hexproof 0.1.0");
   app.require_subcommand(1);
   int threads_option = 0;

@@ -104,11 +104,11 @@ TEST(ConstraintsCli, BadFileIsTwoWithMessage) {
   EXPECT_EQ(run_hexproof("constraints").exit_code, 2);
 }
 
-TEST(ConstraintsCli, NonAnalysableMeshIsOneWithReason) {
+TEST(ConstraintsCli, NonAnalysableMeshIsThreeWithReason) {
   const auto path = testing::write_temp("cons_nonmanifold.mesh", "");
   write_mesh(testing::cubes_sharing_edge(), path);
   const CliResult r = run_hexproof("constraints " + path.string() + " --json -", false);
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 3) << r.output;
   const auto doc = nlohmann::json::parse(r.output);
   EXPECT_EQ(doc["analysis"]["done"], false);
   EXPECT_TRUE(doc["analysis"]["reason"].is_string());

@@ -33,14 +33,16 @@ TEST(ExploreCli, DefaultPageNameInTheCurrentFolderIsPrinted) {
   EXPECT_NE(page.find("<script id=\"hexproof-data\""), std::string::npos);
 }
 
-TEST(ExploreCli, InvalidMeshStillGetsAPageAndExitOne) {
+// A hex with a repeated vertex is read but cannot be analysed: exit 3, and the page still shows
+// the validation.
+TEST(ExploreCli, NonAnalysableMeshStillGetsAPageAndExitThree) {
   const auto dir = fresh_dir("explore", "invalid");
   const auto mesh = testing::write_temp("explore_repeated.mesh",
                                         "MeshVersionFormatted 1\nDimension 3\nVertices\n8\n"
                                         "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n"
                                         "Hexahedra\n1\n1 2 3 4 5 6 7 7 0\nEnd\n");
   const CliRun r = run_hexproof("explore " + mesh.string() + " -o " + (dir / "p.html").string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "p.html"));
 }
 

@@ -28,7 +28,8 @@ def start_cli(*args):
     return subprocess.Popen([str(BINARY), *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
 
 
-def finish_cli(proc, allowed=(0, 1)):
+# 0 valid, 1 invalid, 3 refused (cli/exit_codes.h): each still writes its JSON report.
+def finish_cli(proc, allowed=(0, 1, 3)):
     out, err = proc.communicate(timeout=300)
     assert proc.returncode in allowed, f"{proc.args}: exit {proc.returncode}: {err.decode()}"
     doc = json.loads(out)
@@ -37,7 +38,7 @@ def finish_cli(proc, allowed=(0, 1)):
     return doc
 
 
-def cli_json(*args, allowed=(0, 1)):
+def cli_json(*args, allowed=(0, 1, 3)):
     return finish_cli(start_cli(*args), allowed)
 
 

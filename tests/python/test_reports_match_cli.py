@@ -28,7 +28,7 @@ def module_report(path, lists):
     mesh = hexproof.read(path)
     try:
         return hexproof.analyze(mesh, lists=lists)
-    except hexproof.InvalidMeshError as e:  # the CLI writes the refusal's report too (exit 1)
+    except hexproof.InvalidMeshError as e:  # the CLI writes the refusal's report too (exit 3)
         assert e.report is not None
         return e.report
 
