@@ -63,9 +63,11 @@ Command add_analyze_command(CLI::App& app) {
     std::string mesh, json, out, profile = "paper";
     double angle = 30.0;
     bool progress = false, no_lists = false, no_tags = false;
+    MeshInput input;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  add_mesh_input_options(cmd, a->input);
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_option(
       "--out", a->out,
@@ -89,7 +91,7 @@ Command add_analyze_command(CLI::App& app) {
             refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
             const AnalyzedMesh m =
-                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress);
+                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress, a->input);
             const Analysis& an = m.analysis;
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {

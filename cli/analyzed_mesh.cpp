@@ -26,9 +26,10 @@ AnalysisOptions analysis_options(const std::string& profile, double angle_deg, b
   return options;
 }
 
-AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress) {
+AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress,
+                              const MeshInput& input) {
   progress.begin("read " + path);
-  ReadResult r = read_mesh(path);
+  ReadResult r = read_input(path, input);
   progress.end();
   require_hexes(path, r.mesh);
   options.progress = [&progress](std::string_view stage, bool done) {

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/mesh_input.h"
 #include "cli/progress.h"
 #include "reference/analysis/analysis.h"
 #include "reference/io/mesh_io.h"
@@ -28,6 +29,7 @@ struct AnalyzedMesh {
 AnalysisOptions analysis_options(const std::string& profile, double angle_deg, bool no_tags);
 
 // Throws ParseError for unreadable input, InvalidMeshError for a mesh with no hexahedra.
-AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress);
+AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress,
+                              const MeshInput& input = {});
 
 }  // namespace hexproof::cli

@@ -29,9 +29,11 @@ Command add_constraints_command(CLI::App& app) {
     std::string mesh, json, out;
     double angle = 30.0;
     bool progress = false, no_tags = false;
+    MeshInput input;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  add_mesh_input_options(cmd, a->input);
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_option("--out", a->out, "Write features.vtu (surfaces, curves and vertices for ParaView) into DIR");
   cmd->add_option("--angle", a->angle,
@@ -44,7 +46,7 @@ Command add_constraints_command(CLI::App& app) {
   return {cmd, [a]() {
             refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
-            const auto v = load_and_validate(a->mesh, progress);
+            const auto v = load_and_validate(a->mesh, progress, a->input);
             const HexMesh& mesh = v->read.mesh;
             const Topology& topo = v->topo;
             nlohmann::json doc = v->json();

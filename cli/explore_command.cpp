@@ -21,9 +21,11 @@ Command add_explore_command(CLI::App& app) {
     std::string mesh, output, profile = "paper";
     double angle = 30.0;
     bool no_tags = false, progress = false;
+    MeshInput input;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  add_mesh_input_options(cmd, a->input);
   cmd->add_option("-o,--output", a->output, "Page to write (default: <mesh stem>.explorer.html in the current folder)");
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
       ->check(CLI::IsMember({"paper", "xu2018-code"}))
@@ -44,7 +46,7 @@ Command add_explore_command(CLI::App& app) {
             refuse_outputs_over_inputs({a->mesh}, {out.string()});
             Progress progress(a->progress);
             const AnalyzedMesh m =
-                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress);
+                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress, a->input);
             progress.begin("write " + out.string());
             write_explorer_file(m, out);
             progress.end();

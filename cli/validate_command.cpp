@@ -18,15 +18,17 @@ Command add_validate_command(CLI::App& app) {
   struct Args {
     std::string mesh, json;
     bool progress = false;
+    MeshInput input;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  add_mesh_input_options(cmd, a->input);
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
             refuse_outputs_over_inputs({a->mesh}, {a->json});
             Progress progress(a->progress);
-            const auto v = load_and_validate(a->mesh, progress);
+            const auto v = load_and_validate(a->mesh, progress, a->input);
             if (!a->json.empty()) write_json(v->json(), a->json);
             if (a->json != "-") std::cout << "file: " << a->mesh << "\n" << format_summary(v->report) << std::flush;
             return v->report.valid() ? 0 : 1;

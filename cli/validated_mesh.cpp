@@ -20,11 +20,11 @@ void require_hexes(const std::string& path, const HexMesh& mesh) {
   }
 }
 
-std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progress& progress) {
+std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progress& progress, const MeshInput& input) {
   auto v = std::make_unique<ValidatedMesh>();
   v->path = path;
   progress.begin("read " + path);
-  v->read = read_mesh(path);
+  v->read = read_input(path, input);
   progress.end();
   require_hexes(path, v->read.mesh);
   progress.begin("topology");

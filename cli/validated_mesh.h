@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/mesh_input.h"
 #include "cli/progress.h"
 #include "reference/io/mesh_io.h"
 #include "reference/topology/topology.h"
@@ -27,6 +28,7 @@ struct ValidatedMesh {
 void require_hexes(const std::string& path, const HexMesh& mesh);
 
 // Throws ParseError for unreadable input, InvalidMeshError for a mesh with no hexahedra.
-std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progress& progress);
+std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progress& progress,
+                                                 const MeshInput& input = {});
 
 }  // namespace hexproof::cli

@@ -27,6 +27,7 @@ struct ReadInfo {
   bool gzipped = false;
   std::string format_detail;         // e.g. "vtk-legacy 3.1 ascii", "medit 1"
   std::vector<std::string> skipped;  // sections skipped, e.g. "Quadrilaterals (422)"
+  std::uint64_t retyped_hexes = 0;   // 8-point cells of another declared type read as hexahedra
 };
 
 struct ReadResult {
@@ -48,6 +49,7 @@ inline constexpr std::uint64_t kInflationFloorBytes = std::uint64_t{128} << 20;
 struct ReadOptions {
   std::uint64_t max_decompressed_bytes = kDefaultMaxDecompressedBytes;
   std::uint64_t max_inflation_ratio = kMaxInflationRatio;  // 0: no cap relative to the file size
+  bool retype_hex = false;  // legacy VTK: read 8-point cells of any declared type as hexahedra
 };
 
 // The decompression cap for a file of `file_bytes` bytes: max_decompressed_bytes, lowered to

@@ -94,7 +94,7 @@ ReadResult read_mesh_bytes(std::string_view bytes, const std::string& name, Mesh
       result = io::read_medit(bytes, name);
       break;
     case MeshFormat::kVtkLegacy:
-      result = io::read_vtk_legacy(bytes, name);
+      result = io::read_vtk_legacy(bytes, name, options.retype_hex);
       break;
     case MeshFormat::kVtu:
       result = io::read_vtu(bytes, name, options);

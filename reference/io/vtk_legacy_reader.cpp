@@ -240,7 +240,7 @@ bool looks_like_keyword(std::string_view token) {
 
 }  // namespace
 
-ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
+ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path, bool retype_hex) {
   LineReader in(bytes, path);
   ReadResult result;
   result.info.format = MeshFormat::kVtkLegacy;
@@ -346,11 +346,22 @@ ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path) {
       ValueReader values(in, binary, ScalarType::kInt32, n, "cell type");
       types.resize(n);
       for (std::uint64_t c = 0; c < n; ++c) {
-        const std::int64_t t = values.next_int();
+        std::int64_t t = values.next_int();
         if (t != kVtkHexahedron && t != kVtkVoxel) {
-          in.fail_at_offset(values.position(), "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) +
-                                                   " (" + vtk_cell_type_name(t) +
-                                                   "); hexproof reads only hexahedra (12) and voxels (11)");
+          // CELLS comes first in every writer's files: a cell of 8 ids typed otherwise is most
+          // likely a hexahedron with a wrong type (some published files type them all as 10).
+          const bool eight = have_cells && c + 1 < cells.offsets.size() && cells.offsets[c + 1] - cells.offsets[c] == 8;
+          if (eight && retype_hex) {
+            ++result.info.retyped_hexes;
+            t = kVtkHexahedron;
+          } else {
+            in.fail_at_offset(values.position(),
+                              "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
+                                  vtk_cell_type_name(t) + ")" +
+                                  (eight ? " but carries 8 point ids, likely a mislabelled hexahedron; --retype-hex "
+                                           "reads 8-point cells of any type as hexahedra"
+                                         : "; hexproof reads only hexahedra (12) and voxels (11)"));
+          }
         }
         types[c] = static_cast<std::int32_t>(t);
       }

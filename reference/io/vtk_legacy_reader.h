@@ -10,7 +10,8 @@
 namespace hexproof::io {
 
 // Reads the bytes of a legacy VTK file. Throws ParseError naming `path` and the line (ASCII)
-// or byte offset (BINARY).
-ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path);
+// or byte offset (BINARY). With `retype_hex`, a cell of 8 point ids declared with another type
+// (tetra, say) is read as a hexahedron and counted in info.retyped_hexes.
+ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path, bool retype_hex = false);
 
 }  // namespace hexproof::io
