@@ -65,7 +65,7 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
   };
   const BaseComplexSheets& sh = d.sheets();
   const std::pair<const char*, std::string> dual_surface_results[] = {
-      {"every_visit_is_a_face", over_duals([&](const DualSurfaceAnalysis& x) { return every_visit_is_a_face(x.dual()); })},
+      {"every_visit_is_a_face", over_duals([&](const DualSurfaceAnalysis& x) { return every_visit_is_a_face(a.bc, x.dual()); })},
       {"dual_faces_match_visits",
        over_duals([&](const DualSurfaceAnalysis& x) { return dual_faces_match_visits(sh, x.dual()); })},
       {"dual_crossings_match_intersections",

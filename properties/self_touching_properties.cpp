@@ -29,11 +29,16 @@ std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const Fine
   return {};
 }
 
-std::string every_visit_is_a_face(const DualSurface& dual) {
+std::string every_visit_is_a_face(const BaseComplex& bc, const DualSurface& dual) {
   const std::string name = "dual surface of sheet " + std::to_string(dual.sheet);
-  if (!dual.unordered_components.empty())
-    return name + ": a visit of component " + std::to_string(dual.unordered_components.front()) + " has no face";
-  if (dual.surface.face_count() != dual.visits)
+  for (std::uint32_t c : dual.unordered_components) {
+    // A ring's links all run along its one direction: 4 block edges unless a twist joined them.
+    const ComponentKind kind = bc.component(c).kind;
+    if (kind == ComponentKind::kCube || (kind == ComponentKind::kRing && bc.block_edges(c).size() == 4))
+      return name + ": a visit of " + component_kind_name(bc.component(c).kind) + " component " + std::to_string(c) +
+             " has no face";
+  }
+  if (dual.surface.face_count() + dual.unordered_components.size() != dual.visits)
     return name + ": " + std::to_string(dual.visits) + " visits but " + std::to_string(dual.surface.face_count()) +
            " faces";
   for (std::uint32_t f = 0; f < dual.surface.face_count(); ++f) {

@@ -20,8 +20,10 @@ namespace hexproof::properties {
 std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const FineDual& fine,
                                                const BaseComplexSheets& sheets);
 
-// Every (component, direction) visit of the sheet is a face (none left unordered), with at
-// least three corners.
-std::string every_visit_is_a_face(const DualSurface& dual);
+// Every (component, direction) visit of the sheet to a cube component, self-touching or not,
+// or to a ring with 4 block edges, is a face (never left unordered), and every face has at
+// least three corners. Only components that are no block (kind other, or a ring whose twist
+// joins its loops or merges its directions) may be left.
+std::string every_visit_is_a_face(const BaseComplex& bc, const DualSurface& dual);
 
 }  // namespace hexproof::properties
