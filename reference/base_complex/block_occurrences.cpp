@@ -11,8 +11,7 @@ namespace {
 using u32 = std::uint32_t;
 constexpr u32 kNone = 0xFFFFFFFFu;
 
-// The local face of h on the other side of local face `lf`'s neighbour across a shared face:
-// returns {h2, local face of h2} for the hex across face (h, lf), which must be interior.
+// The hex across the interior face (h, lf), with that face's local index in it.
 std::pair<HexId, int> across(const Topology& topo, HexId h, int lf) {
   const auto hf = topo.face_halffaces(topo.hex_face(h, lf));
   const HalfFace other = hf[0].hex() == h && hf[0].local() == lf ? hf[1] : hf[0];
@@ -26,7 +25,9 @@ int local_edge_of(const Topology& topo, HexId h, EdgeId e) {
   return -1;
 }
 
-int other_face_at_edge(int le, int f) { return cell::kEdgeFaces[le][0] == f ? cell::kEdgeFaces[le][1] : cell::kEdgeFaces[le][0]; }
+int other_face_at_edge(int le, int f) {
+  return cell::kEdgeFaces[le][0] == f ? cell::kEdgeFaces[le][1] : cell::kEdgeFaces[le][0];
+}
 
 bool face_has_vertex(int f, int lv) {
   for (auto x : cell::kFaceVertices[f]) {
@@ -67,6 +68,7 @@ std::vector<u32> find_block_faces(const Context& cx, BlockOccurrences& out) {
         if (cx.complex_face(HexId(h), g)) continue;  // the block face bends here: a block edge
         const auto [h2, g2] = across(topo, HexId(h), g);
         const int le2 = local_edge_of(topo, h2, topo.hex_edge(HexId(h), le));
+        if (le2 < 0) continue;  // never on a manifold mesh: the two hexes share the face holding e
         const int lf2 = other_face_at_edge(le2, g2);
         if (cx.complex_face(h2, lf2)) uf.unite(slot(HexId(h), lf), slot(h2, lf2));
       }
@@ -134,6 +136,7 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
           const auto ev = cell::kEdgeVertices[k];
           if (topo.hex_vertices(h2)[ev[0]] == v || topo.hex_vertices(h2)[ev[1]] == v) le2 = k;
         }
+        if (le2 < 0) continue;  // never on a manifold mesh: h2 holds v
         const EdgeId e2 = topo.hex_edge(h2, le2);
         if (cx.in.link_of_edge[e2.value] != cx.in.link_of_edge[e] || !qualifies(h2, le2)) continue;
         uf.unite(base[e] + static_cast<u32>(i), slot_of(e2, h2, le2));
