@@ -11,6 +11,7 @@
 
 #include "cli/analyzed_mesh.h"
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/explorer_output.h"
 #include "cli/output.h"
 #include "cli/progress.h"
@@ -62,9 +63,11 @@ Command add_analyze_command(CLI::App& app) {
     std::string mesh, json, out, profile = "paper";
     double angle = 30.0;
     bool progress = false, no_lists = false, no_tags = false;
+    MeshInput input;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  add_mesh_input_options(cmd, a->input);
   cmd->add_option("--json", a->json, "Write the report as JSON to FILE, or to stdout with '-'");
   cmd->add_option(
       "--out", a->out,
@@ -88,7 +91,7 @@ Command add_analyze_command(CLI::App& app) {
             refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
             const AnalyzedMesh m =
-                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress);
+                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress, a->input);
             const Analysis& an = m.analysis;
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {
@@ -100,7 +103,7 @@ Command add_analyze_command(CLI::App& app) {
               }
               if (!to_stdout) std::cout << m.summary() << std::flush;
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), an.refusal().c_str());
-              return 1;
+              return kExitRefused;
             }
             const std::string summary = m.summary();
             if (!a->out.empty()) {
@@ -115,7 +118,7 @@ Command add_analyze_command(CLI::App& app) {
               progress.end();
             }
             if (!to_stdout) std::cout << summary << std::flush;
-            return an.validation().valid() ? 0 : 1;
+            return an.validation().valid() ? kExitSuccess : kExitInvalid;
           }};
 }
 

@@ -1,5 +1,6 @@
 #include "cli/analyzed_mesh.h"
 
+#include "cli/exit_codes.h"
 #include "cli/validated_mesh.h"
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
@@ -13,8 +14,8 @@ nlohmann::json AnalyzedMesh::with_source(nlohmann::json doc) const {
 }
 
 std::string AnalyzedMesh::summary() const {
-  return "file: " + path + "\n" +
-         (analysis.analysed() ? analysis_summary(analysis) : format_summary(analysis.validation()));
+  if (analysis.analysed()) return "file: " + path + "\n" + analysis_summary(analysis);
+  return "file: " + path + "\n" + refusal_line(analysis.refusal()) + format_summary(analysis.validation());
 }
 
 AnalysisOptions analysis_options(const std::string& profile, double angle_deg, bool no_tags) {
@@ -25,9 +26,10 @@ AnalysisOptions analysis_options(const std::string& profile, double angle_deg, b
   return options;
 }
 
-AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress) {
+AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress,
+                              const MeshInput& input) {
   progress.begin("read " + path);
-  ReadResult r = read_mesh(path);
+  ReadResult r = read_input(path, input);
   progress.end();
   require_hexes(path, r.mesh);
   options.progress = [&progress](std::string_view stage, bool done) {

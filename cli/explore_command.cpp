@@ -7,6 +7,7 @@
 
 #include "cli/analyzed_mesh.h"
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/explorer_output.h"
 #include "cli/explorer_template.h"
 #include "cli/output.h"
@@ -20,9 +21,11 @@ Command add_explore_command(CLI::App& app) {
     std::string mesh, output, profile = "paper";
     double angle = 30.0;
     bool no_tags = false, progress = false;
+    MeshInput input;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("mesh", a->mesh, "Mesh file (.mesh, .vtk, .vtu, .ovm, optionally .gz)")->required();
+  add_mesh_input_options(cmd, a->input);
   cmd->add_option("-o,--output", a->output, "Page to write (default: <mesh stem>.explorer.html in the current folder)");
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
       ->check(CLI::IsMember({"paper", "xu2018-code"}))
@@ -43,7 +46,7 @@ Command add_explore_command(CLI::App& app) {
             refuse_outputs_over_inputs({a->mesh}, {out.string()});
             Progress progress(a->progress);
             const AnalyzedMesh m =
-                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress);
+                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress, a->input);
             progress.begin("write " + out.string());
             write_explorer_file(m, out);
             progress.end();
@@ -51,7 +54,8 @@ Command add_explore_command(CLI::App& app) {
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s (the page shows the validation)\n", a->mesh.c_str(),
                            m.analysis.refusal().c_str());
             std::cout << out.string() << "\n";
-            return m.analysis.validation().valid() ? 0 : 1;
+            if (!m.analysis.analysed()) return kExitRefused;
+            return m.analysis.validation().valid() ? kExitSuccess : kExitInvalid;
           }};
 }
 
