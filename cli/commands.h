@@ -24,5 +24,6 @@ Command add_constraints_command(CLI::App& app);
 Command add_crosscheck_command(CLI::App& app);
 Command add_fuzz_command(CLI::App& app);
 Command add_explore_command(CLI::App& app);
+Command add_survey_command(CLI::App& app);
 
 }  // namespace hexproof::cli

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
       hexproof::cli::add_crosscheck_command(app),
       hexproof::cli::add_fuzz_command(app),
       hexproof::cli::add_explore_command(app),
+      hexproof::cli::add_survey_command(app),
   };
 
   try {
