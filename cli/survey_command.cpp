@@ -143,7 +143,8 @@ int merge(const SurveyArgs& a) {
       const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
       if (doc.is_discarded()) throw std::runtime_error(p.string() + ": not a JSON document");
       SurveyRecord r = record_from_json(doc, p.string());
-      by_file[r.file] = {std::move(r), prefix};
+      const std::string file = r.file;  // the key before the record is moved
+      by_file[file] = {std::move(r), prefix};
     }
   }
   std::vector<SurveyRecord> records;

@@ -14,6 +14,7 @@ HEXPROOF_PACKAGES=(
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest  # the Python module and its tests
   librsvg2-bin                         # PNG copies of the SVG pictures
   procps                               # pgrep: tests check that timed-out tools leave no process
+  parallel                             # GNU parallel: the survey test runs the --emit parallel commands with it
   gmsh                                 # a real mesher for the fuzz example and its test
   chromium                             # the explorer's browser test (headless)
 )

@@ -22,10 +22,14 @@ hexproof_test_suite(validator_tests validators hexproof_validators hexproof_io h
 hexproof_test_suite(property_tests properties hexproof_properties hexproof_io rapidcheck rapidcheck_gtest)
 hexproof_test_suite(constraint_tests constraints hexproof_reference hexproof_generators hexproof_io hexproof_report)
 hexproof_test_suite(cli_tests cli hexproof_io hexproof_generators)
-if(TARGET cli_tests)
-  target_compile_definitions(cli_tests PRIVATE HEXPROOF_BINARY="$<TARGET_FILE:hexproof>")
-  add_dependencies(cli_tests hexproof)
-endif()
+# CLI tests too long for every iteration (the survey of the whole shared corpus): label `slow`.
+hexproof_test_suite(slow_cli_tests slow hexproof_io hexproof_generators)
+foreach(t cli_tests slow_cli_tests)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE HEXPROOF_BINARY="$<TARGET_FILE:hexproof>")
+    add_dependencies(${t} hexproof)
+  endif()
+endforeach()
 
 # Independent readers (Debian's python3-meshio) read our output and we read theirs.
 find_program(HEXPROOF_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
