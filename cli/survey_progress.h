@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "cli/child_process.h"
+#include "properties/child_process.h"
 
 namespace hexproof::cli {
 
@@ -17,13 +17,13 @@ class SurveyProgress {
  public:
   SurveyProgress(bool enabled, std::size_t total, std::size_t skipped)
       : enabled_(enabled), tty_(isatty(2) != 0), total_(total), done_(skipped), skipped_(skipped),
-        start_(monotonic_seconds()) {}
+        start_(properties::monotonic_seconds()) {}
 
   void finished(bool failed, const std::string& file) {
     ++done_;
     failed_ += failed;
     if (!enabled_) return;
-    const double elapsed = monotonic_seconds() - start_;
+    const double elapsed = properties::monotonic_seconds() - start_;
     const std::size_t ran = done_ - skipped_;
     const double left = ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done_) : 0;
     char line[512];

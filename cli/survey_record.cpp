@@ -77,7 +77,7 @@ void read_report(SurveyRecord& r, const fs::path& report) {
 
 }  // namespace
 
-void fill_record(SurveyRecord& r, const ChildOutcome& outcome, const fs::path& report, const fs::path& log,
+void fill_record(SurveyRecord& r, const properties::ChildOutcome& outcome, const fs::path& report, const fs::path& log,
                  double timeout_seconds) {
   r.seconds = outcome.seconds;
   r.peak_memory_kib = outcome.peak_memory_kib;
@@ -97,8 +97,7 @@ void fill_record(SurveyRecord& r, const ChildOutcome& outcome, const fs::path& r
   }
   if (!outcome.started) {
     r.status = "could not start";
-    r.reason = "the analysis could not be started: " + last_message(log);
-    if (outcome.exit_code >= 0) r.exit_code = outcome.exit_code;
+    r.reason = outcome.start_error.empty() ? "the analysis could not be started" : outcome.start_error;
     return;
   }
   r.exit_code = outcome.exit_code;

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/child_process.h"
+#include "properties/child_process.h"
 
 namespace hexproof::cli {
 
@@ -39,7 +39,7 @@ SurveyRecord record_from_json(const nlohmann::json& doc, const std::string& wher
 // The record of a finished child: its outcome, the report it wrote (`report`, absent or
 // unreadable when it failed) and its log, whose last "hexproof:" message gives the reason of a
 // failure. `timeout_seconds` is the limit named in a timeout's reason.
-void fill_record(SurveyRecord& r, const ChildOutcome& outcome, const std::filesystem::path& report,
+void fill_record(SurveyRecord& r, const properties::ChildOutcome& outcome, const std::filesystem::path& report,
                  const std::filesystem::path& log, double timeout_seconds);
 
 // Shortest round-trip text of a double (the JSON report's digits).

@@ -13,6 +13,9 @@
 namespace hexproof::cli {
 
 namespace fs = std::filesystem;
+using properties::ChildOptions;
+using properties::ChildOutcome;
+using properties::ChildProcess;
 
 fs::path record_path(const fs::path& out, const std::string& key) { return out / "meshes" / (key + ".json"); }
 
@@ -90,7 +93,9 @@ struct Running {
 };
 
 void start_step(Running& r, const SurveyOptions& o) {
-  r.child = std::make_unique<ChildProcess>(r.steps[r.step].argv, r.steps[r.step].log, o.memory_limit_mib);
+  ChildOptions options;
+  options.memory_limit_mib = o.memory_limit_mib;
+  r.child = std::make_unique<ChildProcess>(r.steps[r.step].argv, r.steps[r.step].log, options);
 }
 
 // Removes a report left by an earlier run, so that a child that dies before writing one is

@@ -1,13 +1,6 @@
 #include "properties/external_command.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -15,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "properties/child_process.h"
 
 namespace hexproof::properties {
 
@@ -92,48 +85,22 @@ std::string tail_of(const std::filesystem::path& path, std::size_t max_bytes) {
 
 CommandResult run_command(const std::string& command, double timeout_seconds, const std::filesystem::path& log_file) {
   CommandResult r;
-  posix_spawn_file_actions_t actions;
-  posix_spawnattr_t attr;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawnattr_init(&attr);
-  const std::string log = log_file.string();
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  // Its own process group, so that a timeout kills the shell and everything it started.
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  std::string sh = "/bin/sh", dash_c = "-c", cmd = command;
-  char* argv[] = {sh.data(), dash_c.data(), cmd.data(), nullptr};
-  pid_t pid = 0;
-  const auto start = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, "/bin/sh", &actions, &attr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (rc != 0) return r;
-  r.started = true;
-  int status = 0;
+  ChildOptions options;
+  options.append_log = true;
+  ChildProcess child({"/bin/sh", "-c", command}, log_file, options);
+  std::optional<ChildOutcome> o;
   auto sleep = std::chrono::milliseconds(1);
-  for (;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if (w == pid) break;
-    if (w < 0 && errno != EINTR) break;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (timeout_seconds > 0 && elapsed >= timeout_seconds) {
-      kill(-pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      r.timed_out = true;
-      break;
-    }
+  while (!(o = child.poll(timeout_seconds))) {
     std::this_thread::sleep_for(sleep);
     sleep = std::min(sleep * 2, std::chrono::milliseconds(20));
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o->started) return r;
+  r.started = true;
+  r.timed_out = o->timed_out;
+  r.seconds = o->seconds;
   if (!r.timed_out) {
-    // Children the shell left behind in the group go too.
-    kill(-pid, SIGKILL);
-    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    r.exit_code = o->exit_code;
+    r.signal = o->signal;
     // The shell survived its child and passed the signal on as 128 + n.
     if (r.exit_code > 128 && r.exit_code < 160) r.signal = r.exit_code - 128;
   }

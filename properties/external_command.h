@@ -1,7 +1,7 @@
 // Running another program for crosscheck and fuzz: a command template with placeholders
 // ({mesh}, {out}, {in}) filled with shell-quoted paths, run through /bin/sh -c in its own
-// process group, with its output captured in a log file and a timeout after which the whole
-// group is killed.
+// process group (properties/child_process.h), with its output captured in a log file and a
+// timeout after which the whole group is killed.
 #pragma once
 
 #include <filesystem>

@@ -1,7 +1,8 @@
-// A child process the survey supervises: started without a shell in its own process group,
-// watched without blocking (so that several run at once), killed as a whole group on timeout,
-// and reaped with wait4 for its peak memory. Linux: the child also dies with its parent
-// (PR_SET_PDEATHSIG), so a killed survey leaves no analysis running.
+// A child process started without a shell in its own process group, watched without blocking
+// (so that several run at once), killed as a whole group on timeout, and reaped with wait4 for
+// its peak memory. What crosscheck and fuzz (run_command) and the survey run other programs
+// with. Linux: the child also dies with its parent (PR_SET_PDEATHSIG), so a killed caller
+// leaves nothing running.
 #pragma once
 
 #include <sys/types.h>
@@ -11,11 +12,12 @@
 #include <string>
 #include <vector>
 
-namespace hexproof::cli {
+namespace hexproof::properties {
 
 // How a finished child ended.
 struct ChildOutcome {
   bool started = false;    // fork and exec succeeded
+  std::string start_error; // why not, when it did not start
   bool timed_out = false;  // killed after the timeout
   int exit_code = -1;      // when it exited
   int signal = 0;          // when a signal ended it
@@ -23,13 +25,18 @@ struct ChildOutcome {
   long peak_memory_kib = 0;  // ru_maxrss of the child
 };
 
+struct ChildOptions {
+  long memory_limit_mib = 0;  // > 0: its address space is capped (RLIMIT_AS), so that an
+                              // allocation past it fails inside the child
+  bool append_log = false;    // append to the log file instead of replacing it
+};
+
 class ChildProcess {
  public:
   // Runs argv[0] (a path, not searched on PATH) with stdin from /dev/null and stdout and
-  // stderr written to `log_file`. `memory_limit_mib` > 0 caps its address space
-  // (RLIMIT_AS), so that an allocation past it fails inside the child instead of the machine
-  // swapping. A failure to start is reported by poll() as started == false.
-  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file, long memory_limit_mib);
+  // stderr written to `log_file`. A failure to start is reported by poll() (started false).
+  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
+               const ChildOptions& options = {});
   ~ChildProcess();  // kills the group if it still runs
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -42,9 +49,10 @@ class ChildProcess {
   pid_t pid_ = -1;
   double start_ = 0;
   bool done_ = false;
+  std::string start_error_;
 };
 
 // Seconds on a monotonic clock.
 double monotonic_seconds();
 
-}  // namespace hexproof::cli
+}  // namespace hexproof::properties
