@@ -17,7 +17,11 @@ class SurveyProgress {
  public:
   SurveyProgress(bool enabled, std::size_t total, std::size_t skipped)
       : enabled_(enabled), tty_(isatty(2) != 0), total_(total), done_(skipped), skipped_(skipped),
-        start_(properties::monotonic_seconds()) {}
+        start_(properties::monotonic_seconds()) {
+    if (enabled_ && skipped_ > 0)
+      std::fprintf(stderr, "survey: %zu of %zu meshes done by an earlier run (results newer than the meshes)\n",
+                   skipped_, total_);
+  }
 
   void finished(bool failed, const std::string& file) {
     ++done_;

@@ -215,6 +215,44 @@ TEST(Survey, AKilledSurveyFinishesOnTheNextRunWithoutRedoingDoneMeshes) {
   EXPECT_NE(again.output.find("6/6 done (5 skipped)"), std::string::npos) << again.output;
 }
 
+TEST(Survey, ReportAndExplorerPagesAreLinkedAndTheSurveyFolderIsNotSurveyed) {
+  const fs::path in = fresh_dir("pages");
+  copy_mesh(kVal3, in / "val3.mesh");
+  copy_mesh(kRocket, in / "Rocket.mesh");
+  // --reports: each mesh's analyze --out folder, inside the surveyed folder (its .vtu files are
+  // not meshes to survey).
+  const fs::path out = in / "survey";
+  ASSERT_EQ(run_hexproof("survey " + in.string() + " -o " + out.string() + " --reports --quiet").exit_code, 0);
+  const CliRun again = run_hexproof("survey " + in.string() + " -o " + out.string() + " --reports");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("2 of 2 meshes done by an earlier run"), std::string::npos) << again.output;
+  EXPECT_EQ(testing::survey_rows(slurp(out / "survey.csv")).size(), 2u);
+  const std::string html = slurp(out / "index.html");
+  for (const char* m : {"val3.mesh", "Rocket.mesh"}) {
+    const std::string dir = in.filename().string() + "__" + m;  // <parent>__<name>-<hash>
+    const std::size_t at = html.find("href=\"meshes/" + dir);
+    ASSERT_NE(at, std::string::npos) << html;
+    const std::string folder = html.substr(at + 6, html.find('/', at + 13) - at - 6);  // meshes/<key>
+    EXPECT_TRUE(fs::exists(out / folder / "report.md")) << folder;
+    EXPECT_NE(html.find("href=\"" + folder + "/explorer.html\""), std::string::npos) << html;
+    EXPECT_NE(html.find("href=\"" + folder + "/report.md\""), std::string::npos) << html;
+  }
+  // --explorer alone: the explorer page made by `hexproof explore`, and no report folder.
+  const fs::path out2 = fresh_dir("pages-explorer");
+  ASSERT_EQ(run_hexproof("survey " + (in / "val3.mesh").string() + " -o " + out2.string() + " --explorer --quiet").exit_code, 0);
+  const auto rows = testing::survey_rows(slurp(out2 / "survey.csv"));
+  ASSERT_EQ(rows.size(), 1u);
+  std::size_t pages = 0;
+  for (const auto& e : fs::directory_iterator(out2 / "meshes")) {
+    const std::string n = e.path().filename().string();
+    if (!n.ends_with(".explorer.html")) continue;
+    ++pages;
+    EXPECT_NE(slurp(e.path()).find("<html"), std::string::npos);
+    EXPECT_NE(slurp(out2 / "index.html").find("href=\"meshes/" + n + "\""), std::string::npos);
+  }
+  EXPECT_EQ(pages, 1u);
+}
+
 // survey.csv without the columns that differ from run to run.
 std::string csv_without_time(const std::string& csv) {
   std::string out;
