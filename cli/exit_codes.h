@@ -7,10 +7,10 @@
 
 namespace hexproof::cli {
 
-inline constexpr int kExitSuccess = 0;     // valid mesh, or success
-inline constexpr int kExitInvalid = 1;     // the mesh was read but is invalid (or cannot be analysed)
-inline constexpr int kExitUnreadable = 2;  // unreadable input or bad usage
-inline constexpr int kExitCannotRun = 127; // the program could not be started (as a shell reports it)
+inline constexpr int kExitSuccess = 0;      // valid mesh, or success
+inline constexpr int kExitInvalid = 1;      // the mesh was read but is invalid (or cannot be analysed)
+inline constexpr int kExitUnreadable = 2;   // unreadable input or bad usage
+inline constexpr int kExitCannotRun = 127;  // the program could not be started (as a shell reports it)
 
 // A short word or phrase for an exit code: "valid", "invalid", "unreadable", ..., or "exit N".
 inline std::string exit_code_meaning(int code) {

@@ -40,7 +40,8 @@ const char* const kTableFiles[] = {"survey.csv", "survey.md", "index.html", kCom
 
 // survey.csv, survey.md, the pictures and index.html. `prefix[i]` leads from DIR to the survey
 // folder holding record i.
-void write_tables(const std::vector<SurveyRecord>& records, const std::vector<std::string>& prefix, const fs::path& out) {
+void write_tables(const std::vector<SurveyRecord>& records, const std::vector<std::string>& prefix,
+                  const fs::path& out) {
   const std::vector<std::string> pictures = {kComplexitySvg, kEffectivenessSvg};
   io::make_output_folder(out);
   io::write_file_atomically(out / "survey.csv", survey_csv(records));
@@ -175,12 +176,16 @@ Command add_survey_command(CLI::App& app) {
                   "Mesh files, folders (searched recursively for .mesh, .vtk, .vtu, .ovm, optionally .gz) or list "
                   "files (one path per line, relative to the list's folder)");
   cmd->add_option("-o,--out", a->out, "The survey folder: tables, pictures and meshes/ (one result per mesh)");
-  auto* jobs = cmd->add_option("--jobs,-j", a->jobs, "Meshes analysed at once")->check(CLI::Range(1, 4096))->capture_default_str();
-  cmd->add_option("--timeout", a->timeout, "Seconds one mesh's analysis may take before its process group is killed (0: no limit)")
+  auto* jobs = cmd->add_option("--jobs,-j", a->jobs, "Meshes analysed at once")
+                   ->check(CLI::Range(1, 4096))
+                   ->capture_default_str();
+  cmd->add_option("--timeout", a->timeout,
+                  "Seconds one mesh's analysis may take before its process group is killed (0: no limit)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--memory-limit", a->memory_limit,
-                  "MiB of address space each analysis may use (0: no limit); beyond it the mesh is recorded as out of memory")
+  cmd->add_option(
+         "--memory-limit", a->memory_limit,
+         "MiB of address space each analysis may use (0: no limit); beyond it the mesh is recorded as out of memory")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--profile", a->profile, "Definition profile of the matrix and metric: paper or xu2018-code")
       ->check(CLI::IsMember({"paper", "xu2018-code"}))
@@ -191,7 +196,8 @@ Command add_survey_command(CLI::App& app) {
   cmd->add_flag("--reports", a->reports,
                 "Also write each mesh's `analyze --out` folder (report.md, explorer.html, ParaView files) under "
                 "meshes/, linked from index.html");
-  cmd->add_flag("--explorer", a->explorer, "Also write each mesh's explorer page under meshes/, linked from index.html");
+  cmd->add_flag("--explorer", a->explorer,
+                "Also write each mesh's explorer page under meshes/, linked from index.html");
   cmd->add_option("--emit", a->emit,
                   "Do not analyse here: write DIR/survey.commands (parallel: one command per mesh for GNU parallel) "
                   "or DIR/survey.sbatch (slurm: a job array), then build the tables with --merge")

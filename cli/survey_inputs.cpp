@@ -143,7 +143,8 @@ std::vector<SurveyMesh> survey_meshes(const std::vector<std::string>& files, con
   if (!group_regex.empty()) re = compile_group_regex(group_regex);
   std::vector<SurveyMesh> out;
   out.reserve(files.size());
-  for (const std::string& f : files) out.push_back({f, group_of(f, group_regex.empty() ? nullptr : &re), survey_key(f)});
+  for (const std::string& f : files)
+    out.push_back({f, group_of(f, group_regex.empty() ? nullptr : &re), survey_key(f)});
   return out;
 }
 

@@ -16,7 +16,11 @@ namespace hexproof::cli {
 class SurveyProgress {
  public:
   SurveyProgress(bool enabled, std::size_t total, std::size_t skipped)
-      : enabled_(enabled), tty_(isatty(2) != 0), total_(total), done_(skipped), skipped_(skipped),
+      : enabled_(enabled),
+        tty_(isatty(2) != 0),
+        total_(total),
+        done_(skipped),
+        skipped_(skipped),
         start_(properties::monotonic_seconds()) {
     if (enabled_ && skipped_ > 0)
       std::fprintf(stderr, "survey: %zu of %zu meshes done by an earlier run (results newer than the meshes)\n",
@@ -31,7 +35,8 @@ class SurveyProgress {
     const std::size_t ran = done_ - skipped_;
     const double left = ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done_) : 0;
     char line[512];
-    std::snprintf(line, sizeof line, "%ssurvey: %zu/%zu done (%zu skipped), %zu failed, %s elapsed, about %s left%s%s%s",
+    std::snprintf(line, sizeof line,
+                  "%ssurvey: %zu/%zu done (%zu skipped), %zu failed, %s elapsed, about %s left%s%s%s",
                   tty_ ? "\r\033[K" : "", done_, total_, skipped_, failed_, clock(elapsed).c_str(), clock(left).c_str(),
                   tty_ ? "" : " (", tty_ ? "" : file.c_str(), tty_ ? "" : ")\n");
     std::fputs(line, stderr);

@@ -70,7 +70,8 @@ void read_report(SurveyRecord& r, const fs::path& report) {
   r.effectiveness = doc["complexity"]["effectiveness"].get<double>();
   if (!r.valid.value_or(true)) {
     std::string failed;
-    for (const json& c : doc.value("failed_checks", json::array())) failed += (failed.empty() ? "" : ", ") + c.get<std::string>();
+    for (const json& c : doc.value("failed_checks", json::array()))
+      failed += (failed.empty() ? "" : ", ") + c.get<std::string>();
     r.reason = "failed checks: " + failed;
   }
 }

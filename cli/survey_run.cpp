@@ -70,16 +70,17 @@ struct Step {
 // The child commands of one mesh: the analysis, then (for --explorer alone) the explorer page.
 std::vector<Step> steps_of(const SurveyMesh& m, const SurveyOptions& o) {
   const fs::path meshes = o.out / "meshes";
-  std::vector<std::string> analyze = {o.exe, "analyze", m.file, "--json", (meshes / (m.key + ".report.json")).string(),
-                                      "--no-lists", "--profile", o.profile};
+  std::vector<std::string> analyze = {
+      o.exe,        "analyze",   m.file,   "--json", (meshes / (m.key + ".report.json")).string(),
+      "--no-lists", "--profile", o.profile};
   if (o.reports) analyze.insert(analyze.end(), {"--out", (meshes / m.key).string()});
   const char* env = std::getenv("HEXPROOF_THREADS");
   if (env == nullptr || *env == '\0') analyze.insert(analyze.end(), {"--threads", threads_per_child(o.jobs)});
   std::vector<Step> steps = {{analyze, meshes / (m.key + ".log")}};
   if (o.explorer && !o.reports) {
-    steps.push_back({{o.exe, "explore", m.file, "-o", (meshes / (m.key + ".explorer.html")).string(), "--profile",
-                      o.profile},
-                     meshes / (m.key + ".explore.log")});
+    steps.push_back(
+        {{o.exe, "explore", m.file, "-o", (meshes / (m.key + ".explorer.html")).string(), "--profile", o.profile},
+         meshes / (m.key + ".explore.log")});
   }
   return steps;
 }
@@ -146,7 +147,8 @@ std::vector<SurveyRecord> run_survey(const std::vector<SurveyMesh>& meshes, cons
     const auto s = fs::file_size(meshes[i].file, ec);
     return ec ? std::uintmax_t{0} : s;
   };
-  std::stable_sort(pending.begin(), pending.end(), [&](std::size_t a, std::size_t b) { return size_of(a) > size_of(b); });
+  std::stable_sort(pending.begin(), pending.end(),
+                   [&](std::size_t a, std::size_t b) { return size_of(a) > size_of(b); });
   std::reverse(pending.begin(), pending.end());  // taken from the back
   SurveyProgress progress(o.progress, meshes.size(), meshes.size() - pending.size());
   std::vector<Running> running;

@@ -15,15 +15,15 @@
 namespace hexproof::cli {
 
 struct SurveyOptions {
-  std::filesystem::path out;   // DIR
-  std::string exe;             // the program run per mesh (this binary, or HEXPROOF_SURVEY_EXE)
+  std::filesystem::path out;  // DIR
+  std::string exe;            // the program run per mesh (this binary, or HEXPROOF_SURVEY_EXE)
   std::string profile = "paper";
   double timeout_seconds = 0;  // 0: none
   int jobs = 1;
-  long memory_limit_mib = 0;   // 0: none
-  bool reports = false;        // analyze --out per mesh (report.md, explorer.html, ParaView files)
-  bool explorer = false;       // the explorer page per mesh (hexproof explore)
-  bool progress = true;        // the progress line on stderr
+  long memory_limit_mib = 0;  // 0: none
+  bool reports = false;       // analyze --out per mesh (report.md, explorer.html, ParaView files)
+  bool explorer = false;      // the explorer page per mesh (hexproof explore)
+  bool progress = true;       // the progress line on stderr
 };
 
 // The path of a mesh's result, DIR/meshes/<key>.json.

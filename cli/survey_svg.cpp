@@ -30,9 +30,9 @@ std::string header(const std::string& title) {
   return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(kWidth) + "\" height=\"" + num(kHeight) +
          "\" viewBox=\"0 0 " + num(kWidth) + " " + num(kHeight) + "\" font-family=\"sans-serif\" font-size=\"12\">\n" +
          "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" + num(kWidth / 2) +
-         "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" + xml_escape(title) + "</text>\n" +
-         "<rect x=\"" + num(kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(kPlotW) + "\" height=\"" +
-         num(kPlotH) + "\" fill=\"none\" stroke=\"#444\"/>\n";
+         "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" + xml_escape(title) + "</text>\n" + "<rect x=\"" +
+         num(kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(kPlotW) + "\" height=\"" + num(kPlotH) +
+         "\" fill=\"none\" stroke=\"#444\"/>\n";
 }
 
 std::string text_at(double x, double y, const std::string& s, const char* anchor, const char* extra = "") {
@@ -44,7 +44,8 @@ std::string legend(const std::vector<std::string>& groups) {
   std::string s;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const double y = kTop + 10 + 18 * static_cast<double>(g);
-    s += "<circle cx=\"" + num(kWidth - kRight + 16) + "\" cy=\"" + num(y) + "\" r=\"5\" fill=\"" + colour(g) + "\"/>\n";
+    s +=
+        "<circle cx=\"" + num(kWidth - kRight + 16) + "\" cy=\"" + num(y) + "\" r=\"5\" fill=\"" + colour(g) + "\"/>\n";
     s += text_at(kWidth - kRight + 26, y + 4, groups[g], "start");
   }
   return s;
@@ -116,8 +117,8 @@ std::string effectiveness_svg(const std::vector<SurveyRecord>& records) {
     }
     if (n > 0) {
       const double y = kTop + kPlotH - sum / static_cast<double>(n) * kPlotH;
-      s += "<line x1=\"" + num(cx - column / 4) + "\" x2=\"" + num(cx + column / 4) + "\" y1=\"" + num(y) +
-           "\" y2=\"" + num(y) + "\" stroke=\"#222\" stroke-width=\"2\"/>\n";
+      s += "<line x1=\"" + num(cx - column / 4) + "\" x2=\"" + num(cx + column / 4) + "\" y1=\"" + num(y) + "\" y2=\"" +
+           num(y) + "\" stroke=\"#222\" stroke-width=\"2\"/>\n";
     }
     s += text_at(cx, kTop + kPlotH + 16, std::to_string(n) + " meshes", "middle");
   }

@@ -44,8 +44,9 @@ std::string md_cell(const std::string& s) {
 
 // One group's table in the layout of [Xu18] Table 1: main sheets, all sheets, effectiveness.
 std::string group_table(const std::vector<SurveyRecord>& records, const std::string& group) {
-  std::string s = "| model | hexes | main #sheets | main \\|\\|M\\|\\|_F | all #sheets | all \\|\\|M\\|\\|_F | effectiveness |\n"
-                  "|---|---:|---:|---:|---:|---:|---:|\n";
+  std::string s =
+      "| model | hexes | main #sheets | main \\|\\|M\\|\\|_F | all #sheets | all \\|\\|M\\|\\|_F | effectiveness |\n"
+      "|---|---:|---:|---:|---:|---:|---:|\n";
   double eff_sum = 0;
   std::size_t analysed = 0, failed = 0;
   for (const SurveyRecord& r : records) {
@@ -76,12 +77,23 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -96,12 +108,23 @@ std::vector<std::string> survey_groups(const std::vector<SurveyRecord>& records)
 std::string survey_csv(const std::vector<SurveyRecord>& records) {
   std::string s = std::string(kSurveyCsvHeader) + "\n";
   for (const SurveyRecord& r : records) {
-    const std::string fields[] = {csv_field(r.file),      csv_field(r.group),           text(r.hexes),
-                                  text(r.valid),          text(r.exit_code),            r.signal,
-                                  csv_field(r.status),    csv_field(r.reason),          text(r.components),
-                                  text(r.singular_curves), text(r.sheets),              text(r.main_sheets),
-                                  text(r.complexity_all), text(r.complexity_main),      text(r.effectiveness),
-                                  fixed(r.seconds, 3),    std::to_string(r.peak_memory_kib)};
+    const std::string fields[] = {csv_field(r.file),
+                                  csv_field(r.group),
+                                  text(r.hexes),
+                                  text(r.valid),
+                                  text(r.exit_code),
+                                  r.signal,
+                                  csv_field(r.status),
+                                  csv_field(r.reason),
+                                  text(r.components),
+                                  text(r.singular_curves),
+                                  text(r.sheets),
+                                  text(r.main_sheets),
+                                  text(r.complexity_all),
+                                  text(r.complexity_main),
+                                  text(r.effectiveness),
+                                  fixed(r.seconds, 3),
+                                  std::to_string(r.peak_memory_kib)};
     std::string line;
     for (const std::string& f : fields) line += (line.empty() ? "" : ",") + f;
     s += line + "\n";

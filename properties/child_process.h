@@ -16,11 +16,11 @@ namespace hexproof::properties {
 
 // How a finished child ended.
 struct ChildOutcome {
-  bool started = false;    // fork and exec succeeded
-  std::string start_error; // why not, when it did not start
-  bool timed_out = false;  // killed after the timeout
-  int exit_code = -1;      // when it exited
-  int signal = 0;          // when a signal ended it
+  bool started = false;     // fork and exec succeeded
+  std::string start_error;  // why not, when it did not start
+  bool timed_out = false;   // killed after the timeout
+  int exit_code = -1;       // when it exited
+  int signal = 0;           // when a signal ended it
   double seconds = 0;
   long peak_memory_kib = 0;  // ru_maxrss of the child
 };

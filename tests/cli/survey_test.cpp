@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <thread>
 
@@ -116,8 +116,8 @@ TEST(Survey, CrashHangAndUnreadableMeshesAreRecordedAndTheRestGoOn) {
   // A list naming a mesh that does not exist, and the folder.
   std::ofstream(in / "list.txt") << "# meshes\na\nb\nmissing.vtk\n";
   const auto start = std::chrono::steady_clock::now();
-  const CliRun r = run_env(standin_env(), "survey " + (in / "list.txt").string() + " -o " + out.string() +
-                                              " --jobs 2 --timeout 2");
+  const CliRun r =
+      run_env(standin_env(), "survey " + (in / "list.txt").string() + " -o " + out.string() + " --jobs 2 --timeout 2");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
   EXPECT_EQ(r.exit_code, 1) << r.output;  // some meshes could not be read
   EXPECT_NE(r.output.find("5/5 done"), std::string::npos) << r.output;
@@ -135,7 +135,8 @@ TEST(Survey, CrashHangAndUnreadableMeshesAreRecordedAndTheRestGoOn) {
   const CsvRow& broken = rows.at((in / "b" / "broken.mesh").string());
   EXPECT_EQ(broken.at("status"), "unreadable");
   EXPECT_EQ(broken.at("exit_code"), "2");
-  EXPECT_NE(broken.at("reason").find((in / "b" / "broken.mesh").string() + ":"), std::string::npos) << broken.at("reason");
+  EXPECT_NE(broken.at("reason").find((in / "b" / "broken.mesh").string() + ":"), std::string::npos)
+      << broken.at("reason");
   const CsvRow& missing = rows.at((in / "missing.vtk").string());
   EXPECT_EQ(missing.at("status"), "unreadable");
   EXPECT_NE(missing.at("reason").find("missing.vtk"), std::string::npos) << missing.at("reason");
@@ -202,7 +203,8 @@ TEST(Survey, AKilledSurveyFinishesOnTheNextRunWithoutRedoingDoneMeshes) {
   EXPECT_FALSE(testing::process_with("slow-resume-")) << "an analysis outlived the killed survey";
   std::map<std::string, fs::file_time_type> before;
   for (const auto& e : fs::directory_iterator(out / "meshes"))
-    if (e.path().extension() == ".json" && !e.path().string().ends_with(".report.json")) before[e.path().string()] = fs::last_write_time(e.path());
+    if (e.path().extension() == ".json" && !e.path().string().ends_with(".report.json"))
+      before[e.path().string()] = fs::last_write_time(e.path());
   const CliRun r = run_env(env, "survey " + in.string() + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("6/6 done (" + std::to_string(done) + " skipped)"), std::string::npos) << r.output;
@@ -239,7 +241,9 @@ TEST(Survey, ReportAndExplorerPagesAreLinkedAndTheSurveyFolderIsNotSurveyed) {
   }
   // --explorer alone: the explorer page made by `hexproof explore`, and no report folder.
   const fs::path out2 = fresh_dir("pages-explorer");
-  ASSERT_EQ(run_hexproof("survey " + (in / "val3.mesh").string() + " -o " + out2.string() + " --explorer --quiet").exit_code, 0);
+  ASSERT_EQ(
+      run_hexproof("survey " + (in / "val3.mesh").string() + " -o " + out2.string() + " --explorer --quiet").exit_code,
+      0);
   const auto rows = testing::survey_rows(slurp(out2 / "survey.csv"));
   ASSERT_EQ(rows.size(), 1u);
   std::size_t pages = 0;
@@ -300,13 +304,15 @@ TEST(Survey, SlurmScriptHasOneArrayTaskPerMeshRunningTheSurveyOfThatMesh) {
   const std::string script = slurp(out / "survey.sbatch");
   EXPECT_NE(script.find("\n#SBATCH --array=0-2%2\n"), std::string::npos) << script;
   EXPECT_NE(script.find("\n#SBATCH --time=4\n"), std::string::npos) << script;  // 2 x 90 s + 60 s, in minutes
-  EXPECT_EQ(slurp(out / "survey.meshes"),
-            (in / "Rocket.mesh").string() + "\n" + (in / "Torus.mesh").string() + "\n" + (in / "val3.mesh").string() + "\n");
-  EXPECT_NE(script.find(" survey --no-tables \"$mesh\" -o '" + out.string() + "' '--profile' 'xu2018-code' '--timeout' '90'"),
-            std::string::npos)
+  EXPECT_EQ(slurp(out / "survey.meshes"), (in / "Rocket.mesh").string() + "\n" + (in / "Torus.mesh").string() + "\n" +
+                                              (in / "val3.mesh").string() + "\n");
+  EXPECT_NE(
+      script.find(" survey --no-tables \"$mesh\" -o '" + out.string() + "' '--profile' 'xu2018-code' '--timeout' '90'"),
+      std::string::npos)
       << script;
   // Task 1 of the array, run as Slurm would: the second mesh's result, and only it.
-  const int rc = std::system(("SLURM_ARRAY_TASK_ID=1 bash '" + (out / "survey.sbatch").string() + "' > /dev/null 2>&1").c_str());
+  const int rc =
+      std::system(("SLURM_ARRAY_TASK_ID=1 bash '" + (out / "survey.sbatch").string() + "' > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 0);
   EXPECT_EQ(records_in(out / "meshes"), 1u);
   ASSERT_EQ(run_hexproof("survey --merge " + out.string() + " --quiet").exit_code, 0);
@@ -320,10 +326,11 @@ TEST(Survey, SlurmScriptHasOneArrayTaskPerMeshRunningTheSurveyOfThatMesh) {
 TEST(Survey, GroupsByARegexAndRefusesBadUsage) {
   const fs::path out = fresh_dir("group");
   const std::string corpus = testing::shipped_corpus().string();
-  ASSERT_EQ(run_hexproof("survey " + kRocket.string() + " " + kVal3.string() + " '" + corpus +
-                         "/OpenVolumeMesh_testdata' -o " + out.string() + " --group 'corpus/([A-Za-z]+|[0-9]+)_' --quiet")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_hexproof("survey " + kRocket.string() + " " + kVal3.string() + " '" + corpus +
+                   "/OpenVolumeMesh_testdata' -o " + out.string() + " --group 'corpus/([A-Za-z]+|[0-9]+)_' --quiet")
+          .exit_code,
+      0);
   const auto rows = testing::survey_rows(slurp(out / "survey.csv"));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows.at(kRocket.string()).at("group"), "2023");

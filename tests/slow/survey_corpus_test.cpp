@@ -16,11 +16,12 @@ namespace fs = std::filesystem;
 
 TEST(SurveySlow, SharedCorpusTwoAtATimeGivesAnalyzesNumbersForEveryFile) {
   if (!testing::shared_corpus_present()) {
-    GTEST_SKIP() << "shared corpus absent (" << testing::shared_corpus() << "): the shipped corpus is surveyed in tests/cli";
+    GTEST_SKIP() << "shared corpus absent (" << testing::shared_corpus()
+                 << "): the shipped corpus is surveyed in tests/cli";
   }
   const fs::path out = testing::fresh_dir("survey-slow", "shared");
-  const testing::CliRun r =
-      testing::run_hexproof("survey '" + testing::shared_corpus().string() + "' -o " + out.string() + " --jobs 2 --quiet");
+  const testing::CliRun r = testing::run_hexproof("survey '" + testing::shared_corpus().string() + "' -o " +
+                                                  out.string() + " --jobs 2 --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.output;  // the invalid HexDom meshes are read: a result, not a failure
   const auto rows = testing::survey_rows(testing::slurp(out / "survey.csv"));
   EXPECT_EQ(rows.size(), testing::corpus_meshes(testing::shared_corpus()).size());
