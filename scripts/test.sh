@@ -45,9 +45,9 @@ case "$mode" in
     export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     # Left out here, run by the Release suite: installed packages, the browser and the Python
-    # module (built without the sanitizers), and the Memory tests, which run hexproof under
-    # `ulimit -v`, where ASan cannot map its shadow memory.
-    ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop|install|browser|python' \
+    # module (built without the sanitizers), the Memory tests, which run hexproof under
+    # `ulimit -v`, where ASan cannot map its shadow memory, and the slow whole-corpus survey.
+    ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop|install|browser|python|slow' \
       -E '^Memory\.'
     ;;
   fuzz)

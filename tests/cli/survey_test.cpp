@@ -149,7 +149,9 @@ TEST(Survey, CrashHangAndUnreadableMeshesAreRecordedAndTheRestGoOn) {
   EXPECT_NE(md.find("timed out after 2 s"), std::string::npos) << md;
 }
 
-TEST(Survey, AMemoryLimitIsRecordedAsOutOfMemory) {
+// In the Memory suite: the sanitizer run leaves it out, as the other address-space caps (ASan
+// needs far more address space for its shadow memory).
+TEST(Memory, SurveyRecordsAMeshPastItsMemoryLimitAsOutOfMemory) {
   const fs::path out = fresh_dir("memory");
   // glass2 (11602 hexes) needs about 45 MB; 40 MiB of address space is too little.
   const fs::path glass = testing::shipped_corpus() / "2024_Tong_HybridOctreeHex" / "glass2.vtk";

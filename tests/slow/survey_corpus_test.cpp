@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "cli/run_hexproof.h"
 #include "cli/survey_support.h"
@@ -25,11 +29,21 @@ TEST(SurveySlow, SharedCorpusTwoAtATimeGivesAnalyzesNumbersForEveryFile) {
   EXPECT_EQ(r.exit_code, 0) << r.output;  // the invalid HexDom meshes are read: a result, not a failure
   const auto rows = testing::survey_rows(testing::slurp(out / "survey.csv"));
   EXPECT_EQ(rows.size(), testing::corpus_meshes(testing::shared_corpus()).size());
+  // analyze on every file, two at a time (the files are independent), then compared here.
+  std::vector<std::string> files;
+  for (const auto& [file, row] : rows) files.push_back(file);
+  std::vector<std::pair<nlohmann::json, int>> reports(files.size());
+  auto work = [&](std::size_t first) {
+    for (std::size_t i = first; i < files.size(); i += 2) reports[i] = testing::analyze_report(files[i]);
+  };
+  std::thread other(work, 1);
+  work(0);
+  other.join();
   std::size_t analysed = 0;
-  for (const auto& [file, row] : rows) {
-    const auto [report, code] = testing::analyze_report(file);
-    ASSERT_FALSE(report.is_discarded()) << file;
-    testing::expect_row_matches_report(row, report, code);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    ASSERT_FALSE(reports[i].first.is_discarded()) << files[i];
+    const testing::CsvRow& row = rows.at(files[i]);
+    testing::expect_row_matches_report(row, reports[i].first, reports[i].second);
     analysed += !row.at("sheets").empty();
   }
   EXPECT_GE(analysed, 55u);
