@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/exit_codes.h"
 #include "properties/child_process.h"
 
 namespace hexproof::cli {
@@ -29,7 +30,7 @@ struct SurveyRecord {
 
   // Whether the child ended without reading the mesh (crash, timeout, unreadable, ...): an
   // invalid mesh (exit 1) is a result, not a failure.
-  bool failed() const { return !exit_code || (*exit_code != 0 && *exit_code != 1); }
+  bool failed() const { return !exit_code || !mesh_was_read(*exit_code); }
 };
 
 nlohmann::json to_json(const SurveyRecord& r);

@@ -48,7 +48,7 @@ std::optional<SurveyRecord> earlier_record(const SurveyMesh& m, const SurveyOpti
     return std::nullopt;
   }
   if (r.file != m.file || r.profile != o.profile) return std::nullopt;
-  const bool read = r.exit_code && (*r.exit_code == 0 || *r.exit_code == 1);
+  const bool read = !r.failed();
   if (read && o.reports && r.report_md.empty()) return std::nullopt;
   if (read && (o.explorer || o.reports) && r.explorer.empty()) return std::nullopt;
   r.group = m.group;  // --group may have changed; the analysis has not
@@ -117,7 +117,7 @@ bool step_ended(Running& r, const ChildOutcome& outcome, const SurveyMesh& m, co
     if (o.reports && fs::exists(meshes / m.key / "report.md")) r.record.report_md = "meshes/" + m.key + "/report.md";
     if (o.reports && fs::exists(meshes / m.key / "explorer.html"))
       r.record.explorer = "meshes/" + m.key + "/explorer.html";
-    const bool read = r.record.exit_code && (*r.record.exit_code == 0 || *r.record.exit_code == 1);
+    const bool read = !r.record.failed();
     if (r.steps.size() == 1 || !read) return true;
   } else if (outcome.started && !outcome.timed_out && outcome.signal == 0 && outcome.exit_code == 0) {
     r.record.explorer = "meshes/" + m.key + ".explorer.html";
