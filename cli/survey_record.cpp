@@ -101,6 +101,11 @@ void fill_record(SurveyRecord& r, const properties::ChildOutcome& outcome, const
     r.reason = outcome.start_error.empty() ? "the analysis could not be started" : outcome.start_error;
     return;
   }
+  if (!outcome.wait_error.empty()) {
+    r.status = "status lost";
+    r.reason = "its status was lost (wait4: " + outcome.wait_error + ")";
+    return;
+  }
   r.exit_code = outcome.exit_code;
   r.status = exit_code_meaning(outcome.exit_code);
   try {

@@ -103,6 +103,7 @@ std::optional<ChildOutcome> ChildProcess::poll(double timeout_seconds) {
     }
     o.timed_out = true;
   }
+  if (w < 0) o.wait_error = std::strerror(errno);  // e.g. SIGCHLD ignored: the kernel reaped it
   done_ = true;
   kill(-pid_, SIGKILL);  // whatever the child left behind in its group goes too
   o.seconds = elapsed;

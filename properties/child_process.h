@@ -23,6 +23,7 @@ struct ChildOutcome {
   int signal = 0;           // when a signal ended it
   double seconds = 0;
   long peak_memory_kib = 0;  // ru_maxrss of the child
+  std::string wait_error;    // why wait4 failed, when it did (the status is then unknown)
 };
 
 struct ChildOptions {

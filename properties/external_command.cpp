@@ -52,6 +52,7 @@ std::string fill_command(const std::string& command, const std::map<std::string,
 
 std::string CommandResult::status() const {
   if (!started) return "could not start";
+  if (!wait_error.empty()) return "its status was lost (waitpid: " + wait_error + ")";
   if (timed_out) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "timed out after %.2f s", seconds);
@@ -98,7 +99,8 @@ CommandResult run_command(const std::string& command, double timeout_seconds, co
   r.started = true;
   r.timed_out = o->timed_out;
   r.seconds = o->seconds;
-  if (!r.timed_out) {
+  r.wait_error = o->wait_error;  // its status is lost: not "exit 0"
+  if (!r.timed_out && r.wait_error.empty()) {
     r.exit_code = o->exit_code;
     r.signal = o->signal;
     // The shell survived its child and passed the signal on as 128 + n.
