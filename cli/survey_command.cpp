@@ -138,7 +138,11 @@ int merge(const SurveyArgs& a) {
     }
     std::error_code ec;
     std::string prefix = fs::relative(fs::absolute(dir), fs::absolute(out), ec).generic_string();
-    prefix = ec || prefix.empty() || prefix == "." ? std::string() : prefix + "/";
+    if (ec || prefix.empty() || prefix == ".") {
+      prefix.clear();
+    } else {
+      prefix += '/';
+    }
     for (const fs::path& p : found) {
       std::ifstream in(p);
       const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);

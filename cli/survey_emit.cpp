@@ -30,7 +30,7 @@ std::string parallel_commands(const std::vector<SurveyMesh>& meshes, const EmitO
   const std::string head = "cd " + shell_quote(o.cwd.string()) + " && " + shell_quote(o.exe) + " survey --no-tables ";
   const std::string tail = " -o " + shell_quote(o.out.string()) + passed_options(o) + "\n";
   std::string s;
-  for (const SurveyMesh& m : meshes) s += head + shell_quote(m.file) + tail;
+  for (const SurveyMesh& m : meshes) s.append(head).append(shell_quote(m.file)).append(tail);
   return s;
 }
 

@@ -72,9 +72,9 @@ std::string complexity_svg(const std::vector<SurveyRecord>& records) {
   if (hi <= lo) hi = lo + 1;
   const double ymax = std::ceil(top / 10) * 10;
   std::string s = header("complexity ||M||_F of all sheets against hexes");
-  for (double d = lo; d <= hi + 1e-9; d += 1) {
+  for (int d = static_cast<int>(lo); d <= static_cast<int>(hi); ++d) {
     const double x = kLeft + (d - lo) / (hi - lo) * kPlotW;
-    s += text_at(x, kTop + kPlotH + 16, "1e" + std::to_string(static_cast<int>(d)), "middle");
+    s += text_at(x, kTop + kPlotH + 16, "1e" + std::to_string(d), "middle");
   }
   for (int k = 0; k <= 5; ++k) {
     const double y = kTop + kPlotH - kPlotH * k / 5.0;

@@ -144,8 +144,9 @@ std::string survey_markdown(const std::vector<SurveyRecord>& records, const std:
                   " not read (crash, timeout, unreadable, ...). Per group, the layout of [Xu18] Table 1: the main "
                   "sheets' count and complexity ||M||_F, all base-complex sheets' count and complexity, and the "
                   "effectiveness (main over all). Every number is in survey.csv.\n\n";
-  for (const std::string& p : pictures) s += "![" + p + "](" + p + ")\n\n";
-  for (const std::string& g : survey_groups(records)) s += "## " + md_cell(g) + "\n\n" + group_table(records, g) + "\n";
+  for (const std::string& p : pictures) s.append("![").append(p).append("](").append(p).append(")\n\n");
+  for (const std::string& g : survey_groups(records))
+    s.append("## ").append(md_cell(g)).append("\n\n").append(group_table(records, g)).append("\n");
   std::string rows;
   for (const SurveyRecord& r : records) {
     if (r.effectiveness) continue;

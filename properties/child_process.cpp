@@ -50,6 +50,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::file
   // Everything the child needs is built before fork: it may not allocate afterwards.
   std::vector<std::string> args = argv;
   std::vector<char*> ptrs;
+  ptrs.reserve(args.size() + 1);
   for (std::string& a : args) ptrs.push_back(a.data());
   ptrs.push_back(nullptr);
   const std::string log = log_file.string();
