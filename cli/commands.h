@@ -25,5 +25,6 @@ Command add_crosscheck_command(CLI::App& app);
 Command add_fuzz_command(CLI::App& app);
 Command add_explore_command(CLI::App& app);
 Command add_tour_command(CLI::App& app);
+Command add_survey_command(CLI::App& app);
 
 }  // namespace hexproof::cli
