@@ -50,7 +50,7 @@ void bind_exceptions(py::module_& m) {
                                    "failed validity checks, possibly empty), report (the analysis report that "
                                    "explains the refusal, or None).",
                                    g_error);
-  py::register_exception_translator([](std::exception_ptr p) {
+  py::register_exception_translator([](const std::exception_ptr& p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ParseError& e) {

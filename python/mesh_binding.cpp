@@ -53,8 +53,7 @@ std::vector<std::uint32_t> hex_ids(const py::array& hexes, std::size_t nv) {
   const char kind = hexes.dtype().kind();
   const auto size = hexes.dtype().itemsize();
   if (kind == 'i' && size == 4) copy_ids<std::int32_t>(hexes, out, nv);
-  else if (kind == 'i' && size == 8) copy_ids<std::int64_t>(hexes, out, nv);
-  else if (kind == 'i') copy_ids<std::int64_t>(hexes, out, nv);
+  else if (kind == 'i') copy_ids<std::int64_t>(hexes, out, nv);  // 8 bytes, or any other signed width
   else if (kind == 'u' && size <= 4) copy_ids<std::uint32_t>(hexes, out, nv);
   else if (kind == 'u') copy_ids<std::uint64_t>(hexes, out, nv);
   else {
@@ -128,10 +127,10 @@ void bind_mesh(py::module_& m) {
            "Checks and copies the arrays once (see docs/python.md). Raises ValueError for a wrong shape or "
            "dtype, a vertex id out of range or negative, or a non-finite coordinate.")
       .def_property_readonly(
-          "vertices", [](py::object self) { return view(self.cast<const HexMesh&>().coords, 3, self); },
+          "vertices", [](const py::object& self) { return view(self.cast<const HexMesh&>().coords, 3, self); },
           "(n, 3) float64, a read-only view of the mesh's own storage")
       .def_property_readonly(
-          "hexes", [](py::object self) { return view(self.cast<const HexMesh&>().hex_vertices, 8, self); },
+          "hexes", [](const py::object& self) { return view(self.cast<const HexMesh&>().hex_vertices, 8, self); },
           "(m, 8) uint32, a read-only view of the mesh's own storage")
       .def_property_readonly("vertex_count", &HexMesh::vertex_count)
       .def_property_readonly("hex_count", &HexMesh::hex_count)

@@ -59,7 +59,7 @@ case "$mode" in
       -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON "${launcher[@]}"
     # -Wno-unknown-warning-option: the commands are gcc's, whose -Wno-restrict clang lacks.
     run-clang-tidy -p build -j "$jobs" -quiet -extra-arg=-Wno-unknown-warning-option \
-      "^$(pwd)/(reference|validators|generators|cli|properties|python|examples|bench)/.*\.cpp$"
+      "^$(pwd)/(reference|validators|generators|cli|properties|tour|python|examples|bench)/.*\.cpp$"
     ;;
   fuzz)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -76,7 +76,6 @@ class Analysis {
   const std::vector<std::unique_ptr<DualSurfaceAnalysis>>& dual_surfaces() const;
   const ConstraintReport& constraints() const;
 
- public:
   struct State;  // the stages themselves; defined in analysis.cpp
 
  private:

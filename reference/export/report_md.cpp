@@ -73,7 +73,7 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
     }
     if (extras.duals->size() > kMaxRows)
       out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(extras.duals->size()) + ")\n";
-    for (const std::string& svg : extras.chord_svgs) out += "\n![" + svg + "](" + svg + ")\n";
+    for (const std::string& svg : extras.chord_svgs) out.append("\n![").append(svg).append("](").append(svg).append(")\n");
   }
   out += extras.sections;
   out +=

@@ -157,7 +157,7 @@ std::map<std::uint64_t, std::uint64_t> compare_sheets(Comparer& c, const Json* r
     }
     translated.push_back(t);
   }
-  const auto sheets = c.match("sheets.list", "by component sets", Comparer::sets(ref_sheets, "components"),
+  auto sheets = c.match("sheets.list", "by component sets", Comparer::sets(ref_sheets, "components"),
                               Comparer::sets(&translated, "components"), c.wanted("sheets.list"));
   std::map<std::uint64_t, const Json*> by_id;
   for (const Json& s : *other_sheets) by_id[s.value("id", std::uint64_t{0})] = &s;
