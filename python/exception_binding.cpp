@@ -50,7 +50,8 @@ void bind_exceptions(py::module_& m) {
                                    "failed validity checks, possibly empty), report (the analysis report that "
                                    "explains the refusal, or None).",
                                    g_error);
-  py::register_exception_translator([](const std::exception_ptr& p) {
+  // pybind11 takes a function pointer of exactly this signature, so the pointer is by value.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ParseError& e) {
