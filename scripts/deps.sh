@@ -6,6 +6,7 @@ set -euo pipefail
 HEXPROOF_PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   clang libclang-rt-14-dev            # libFuzzer harnesses
+  clang-tidy                          # scripts/test.sh --tidy
   libcgal-dev libgmp-dev libmpfr-dev  # exact predicates
   libtet1.5-dev                       # TetGen (tet-split generator)
   librapidcheck-dev libgtest-dev libgmock-dev
