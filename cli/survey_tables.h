@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/survey_record.h"
+#include "reference/io/xml_escape.h"
 
 namespace hexproof::cli {
 
@@ -24,8 +25,7 @@ std::string survey_markdown(const std::vector<SurveyRecord>& records, const std:
 std::string survey_index_html(const std::vector<SurveyRecord>& records, const std::vector<std::string>& link_prefix,
                               const std::vector<std::string>& pictures);
 
-// &, <, >, " and ' as XML entities.
-std::string xml_escape(const std::string& s);
+using io::xml_escape;  // reference/io/xml_escape.h
 
 // The groups of `records`, sorted, each once.
 std::vector<std::string> survey_groups(const std::vector<SurveyRecord>& records);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reference/analysis/analysis.h"
+#include "reference/io/xml_escape.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/topology/topology.h"
 #include "tour/tour_stop.h"
@@ -34,7 +35,7 @@ struct IndexEntry {
 // index.html: self-contained, no script, one row per stop linking its page.
 std::string index_html(const std::vector<IndexEntry>& entries);
 
-// Text for HTML element content and attribute values.
-std::string html_escape(const std::string& text);
+// Text for HTML element content and attribute values (reference/io/xml_escape.h).
+inline std::string html_escape(std::string_view text) { return io::xml_escape(text); }
 
 }  // namespace hexproof::tour

@@ -4,32 +4,11 @@
 #include "reference/io/binary_values.h"
 #include "reference/io/number_format.h"
 #include "reference/io/writer_checks.h"
+#include "reference/io/xml_escape.h"
 
 namespace hexproof::io {
 namespace {
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // One inline base64 DataArray: UInt64 byte count, then the data, as one base64 stream.
 void write_array(std::string& out, const char* indent, const char* type, const std::string& name,
