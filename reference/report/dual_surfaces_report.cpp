@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "reference/report/sheets_report.h"
+
 namespace hexproof {
 namespace {
 
@@ -22,20 +24,10 @@ void write_relations(JsonWriter& w, const SheetDecomposition& d, bool lists) {
     w.key("list");
     w.begin_array();
     for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) {
-      const ClassRelation& x = d.relations().list[r];
       w.begin_object();
-      w.key("I");
-      w.value(x.groups);
-      w.key("a");
-      w.value(x.a);
-      w.key("b");
-      w.value(x.b);
-      w.key("kind");
-      w.value(relation_kind_name(x.kind));
-      w.key("m");
-      w.value(d.matrix().value(r));
+      write_relation_keys(w, d, r);
       w.key("shared_side_links");
-      w.value(x.shared_sides);
+      w.value(d.relations().list[r].shared_sides);
       w.end_object();
     }
     w.end_array();

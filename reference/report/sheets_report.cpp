@@ -146,16 +146,7 @@ void write_sheet(JsonWriter& w, const SheetDecomposition& d, std::uint32_t s, bo
 void write_relation(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r) {
   const ClassRelation& x = d.relations().list[r];
   w.begin_object();
-  w.key("I");
-  w.value(x.groups);
-  w.key("a");
-  w.value(x.a);
-  w.key("b");
-  w.value(x.b);
-  w.key("kind");
-  w.value(relation_kind_name(x.kind));
-  w.key("m");
-  w.value(d.matrix().value(r));
+  write_relation_keys(w, d, r);
   w.key("p");
   w.value(d.matrix().p(r));
   w.key("shared_components");
@@ -166,6 +157,20 @@ void write_relation(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r)
 }
 
 }  // namespace
+
+void write_relation_keys(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r) {
+  const ClassRelation& x = d.relations().list[r];
+  w.key("I");
+  w.value(x.groups);
+  w.key("a");
+  w.value(x.a);
+  w.key("b");
+  w.value(x.b);
+  w.key("kind");
+  w.value(relation_kind_name(x.kind));
+  w.key("m");
+  w.value(d.matrix().value(r));
+}
 
 void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists, DeferredJson* deferred) {
   const BaseComplexSheets& sh = d.sheets();

@@ -20,4 +20,8 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
                         DeferredJson* deferred = nullptr);
 std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d);
 
+// The keys every relation entry starts with (I, a, b, kind, m), inside an object the caller
+// opened: the sheets' and the chords' relation lists add their own after them.
+void write_relation_keys(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r);
+
 }  // namespace hexproof
