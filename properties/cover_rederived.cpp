@@ -133,7 +133,7 @@ class Walker {
 
 // Drops, in the profile's order (paper: smallest sheet first; xu2018-code: largest first; equal
 // sizes: higher id first), each sheet whose components all lie in another sheet still kept.
-Set without_redundant(Set set, const SheetDecomposition& d) {
+Set without_redundant(const Set& set, const SheetDecomposition& d) {
   const Csr<u32>& comps = d.sheet_components();
   const bool largest_first = d.profile() == MetricProfile::kXu2018Code;
   std::vector<u32> count;
@@ -167,7 +167,7 @@ std::vector<Set> rederived_candidate_covers(const SheetDecomposition& d) {
   std::vector<Set> found;
   Walker walker(d);
   const auto add = [&](Set s) {
-    s = without_redundant(std::move(s), d);
+    s = without_redundant(s, d);
     if (std::find(found.begin(), found.end(), s) == found.end()) found.push_back(std::move(s));
   };
   for (u32 start = 0; start < d.sheet_components().size(); ++start) {
@@ -186,6 +186,7 @@ std::string main_sheets_rederived(const SheetDecomposition& d) {
       std::find(candidates.begin(), candidates.end(), all) == candidates.end())
     candidates.push_back(all);
   std::vector<std::pair<double, Set>> ranked;
+  ranked.reserve(candidates.size());
   for (Set& c : candidates) ranked.emplace_back(d.matrix().score(c), std::move(c));
   std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
     if (a.first != b.first) return a.first > b.first;
