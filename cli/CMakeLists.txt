@@ -34,3 +34,9 @@ target_link_libraries(hexproof PRIVATE hexproof_io hexproof_report hexproof_vali
   hexproof_tour hexproof_warnings CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
 # The binary lands at build/hexproof, as the README says.
 set_target_properties(hexproof PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# GCC 12 with the sanitizers reports a false -Wmaybe-uninitialized inside std::regex's compiler
+# (a std::function member of its automaton state); only the survey's --group uses std::regex.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(survey_inputs.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
