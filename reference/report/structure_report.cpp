@@ -7,6 +7,17 @@
 namespace hexproof {
 namespace {
 
+// "ends": [front, back] of an open curve or link, [] of a closed one.
+void write_ends(JsonWriter& w, bool closed, VertexId front, VertexId back) {
+  w.key("ends");
+  w.begin_array();
+  if (!closed) {
+    w.value(front.value);
+    w.value(back.value);
+  }
+  w.end_array();
+}
+
 nlohmann::json ids(auto span) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& x : span) a.push_back(x.value);
@@ -48,13 +59,7 @@ void write_curves(JsonWriter& w, const SingularityGraph& sing) {
     w.begin_array();
     for (EdgeId e : sing.curve_edges(c)) w.value(e.value);
     w.end_array();
-    w.key("ends");
-    w.begin_array();
-    if (!k.closed) {
-      w.value(k.front.value);
-      w.value(k.back.value);
-    }
-    w.end_array();
+    write_ends(w, k.closed, k.front, k.back);
     w.key("id");
     w.value(c);
     w.key("valence");
@@ -200,13 +205,7 @@ void write_link_list(JsonWriter& w, const Topology& topo, const BaseComplex& bc)
       w.end_array();
     }
     w.end_array();
-    w.key("ends");
-    w.begin_array();
-    if (!k.closed) {
-      w.value(k.front.value);
-      w.value(k.back.value);
-    }
-    w.end_array();
+    write_ends(w, k.closed, k.front, k.back);
     w.key("id");
     w.value(l);
     w.end_object();
