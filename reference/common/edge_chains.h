@@ -34,7 +34,9 @@ struct EdgeChains {
 // order. A vertex with exactly two member edges passes a chain through unless `stop[v]` is
 // set; every other vertex ends chains. Chains are numbered by their smallest edge. Open chains
 // run from the end with the smaller vertex id; closed ones start at the smaller vertex of
-// their smallest edge and leave it along that edge.
+// their smallest edge and leave it along that edge. An open chain whose two ends are one stop
+// vertex (a loop through it) has no smaller end: like a closed one, it is walked so that its
+// smallest edge goes from its smaller vertex to its larger one.
 template <class Ends>
 EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends ends, std::span<const EdgeId> members,
                         std::span<const std::uint8_t> stop);

@@ -182,6 +182,25 @@ TEST(EdgeChains, LoopThroughAStopVertexIsOpenWithBothEndsThere) {
   EXPECT_EQ(v.front(), 1u);
   EXPECT_EQ(v.back(), 1u);
   EXPECT_EQ(c.chain_of_edge, (std::vector<std::uint32_t>{0, 0, 0}));
+  // Direction: the smallest edge (0-1) is walked from 0 to 1, so the chain is 1-2-0-1.
+  EXPECT_EQ(v, (std::vector<std::uint32_t>{1, 2, 0, 1}));
+  EXPECT_EQ(c.edges[0][0], EdgeId(1));
+  EXPECT_EQ(c.edges[0][2], EdgeId(0));
+}
+
+TEST(EdgeChains, LoopThroughAStopAtTheSmallestEdgesSmallerEndLeavesAlongIt) {
+  // The same triangle with vertex 0 the stop: edge 0-1 is walked from 0 to 1 again, so here the
+  // chain leaves the stop along its smallest edge: 0-1-2-0.
+  Graph g;
+  g.vertex_count = 3;
+  g.ends = {{VertexId(0), VertexId(1)}, {VertexId(1), VertexId(2)}, {VertexId(0), VertexId(2)}};
+  g.members = {EdgeId(0), EdgeId(1), EdgeId(2)};
+  g.stop = {1, 0, 0};
+  const EdgeChains c = g.trace();
+  ASSERT_EQ(c.chains.size(), 1u);
+  EXPECT_FALSE(c.chains[0].closed);
+  EXPECT_EQ(vertex_row(c, 0), (std::vector<std::uint32_t>{0, 1, 2, 0}));
+  EXPECT_EQ(c.edges[0][0], EdgeId(0));
 }
 
 }  // namespace
