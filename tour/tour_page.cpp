@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-#include "reference/mesh/reference_cell.h"
+#include "reference/export/fine_sheet_quads.h"
 
 namespace hexproof::tour {
 
@@ -33,22 +33,10 @@ nlohmann::json stop_json(const Stop& stop, const Highlight& highlight, const std
 }
 
 nlohmann::json fine_sheet_surfaces(const Analysis& an, const std::vector<std::uint32_t>& fine_sheets) {
-  // The 4 local edges along each axis, in cyclic order around the mid-quad.
-  static constexpr int kCycle[3][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {8, 9, 10, 11}};
-  const HexMesh& m = an.mesh();
   nlohmann::json out = nlohmann::json::array();
   for (std::uint32_t s : fine_sheets) {
     std::vector<double> quads;
-    for (HexId h : an.fine_dual().sheet_hexes(s)) {
-      for (int axis = 0; axis < 3; ++axis) {
-        if (an.fine_dual().sheet_of_slot(h, axis) != s) continue;
-        for (int e : kCycle[axis]) {
-          const Point3 p = m.point(VertexId(m.hex_vertices[8 * h.value + cell::kEdgeVertices[e][0]]));
-          const Point3 q = m.point(VertexId(m.hex_vertices[8 * h.value + cell::kEdgeVertices[e][1]]));
-          quads.insert(quads.end(), {(p.x + q.x) / 2, (p.y + q.y) / 2, (p.z + q.z) / 2});
-        }
-      }
-    }
+    append_fine_sheet_quads(an.mesh(), an.fine_dual(), s, quads);
     out.push_back({{"sheet", s}, {"quads", quads}});
   }
   return out;

@@ -1,3 +1,5 @@
+import { FEATURE_KINDS, featureLists } from './constraints.js';
+
 // What the controls do (and what window.hexproofExplorer.select does): each action checks its
 // argument against the data and changes the state once.
 export function makeActions(store) {
@@ -22,8 +24,14 @@ export function makeActions(store) {
         arg.sheets.forEach(checkSheet);
         return store.update({ selected: { kind: 'candidate', ids: [...arg.sheets] } });
       }
+      for (const kind of FEATURE_KINDS) {
+        if (arg[kind] === undefined) continue;
+        const k = arg[kind];
+        if (!Number.isInteger(k) || k < 0 || k >= featureLists(model)[kind].length) throw new RangeError(`no feature ${kind} ${k}`);
+        return store.update({ selected: { kind, ids: [k] } });
+      }
       if (arg.check !== undefined) return store.update({ selected: { kind: 'check', ids: [arg.check] } });
-      throw new TypeError('select({sheet: i} | {matrix: [i, j]} | {sheets: [...]} | {check: k} | {none: true})');
+      throw new TypeError('select({sheet: i} | {matrix: [i, j]} | {sheets: [...]} | {check: k} | {surface|curve|vertex: k} | {none: true})');
     },
     setMainOnly(on) {
       store.update({ mainOnly: !!on, matrixMode: on ? 'main' : 'all', mainStep: null,

@@ -8,7 +8,8 @@ const LAYERS = [['boundary', 'boundary', 'the boundary surface'], ['wire', 'quad
   ['links', 'links', 'base-complex links'], ['corners', 'corners', 'base-complex corners'],
   ['sheets', 'sheets', 'sheets, each drawn as its dual surface'], ['chords', 'chords', 'chord skeletons of the sheets'],
   ['components', 'components', 'boundary coloured by base-complex component'],
-  ['checks', 'checks', 'elements of failed and warning checks']];
+  ['checks', 'checks', 'elements of failed and warning checks'],
+  ['features', 'features', 'feature curves and vertices of the constraints view']];
 
 function slider(id, label, min, max, step, value, onInput) {
   const out = h('span', { class: 'value' }, String(value));

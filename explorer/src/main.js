@@ -9,6 +9,7 @@ import { createChecksPanel, createInfoPanel, createMainPanel, createSheetList, c
 import { createControls, createLegend } from './controls.js';
 import { addFineSheets, createTourPanel, drawnFineSheets } from './tour.js';
 import { h } from './dom.js';
+import { createConstraintScene, createConstraintsPanel } from './constraints.js';
 
 function byId(id) { return document.getElementById(id); }
 
@@ -20,6 +21,14 @@ function header(model) {
   byId('verdict').className = r.valid ? 'badge ok' : 'badge bad';
   byId('counts').textContent = `${m.vertices} vertices, ${m.hexes} hexes` + (model.analysed
     ? `, ${r.sheets.count} sheets, ${r.main_sheets.count} main` : ` (not analysed: ${model.reason})`);
+}
+
+// The feature counts the constraints view lists (the report's `constraints` numbers).
+function constraintCounts(model) {
+  const c = model.report.constraints;
+  if (!c) return null;
+  return { surfaces: c.surface_list.length, curves: c.curve_list.length, vertices: c.vertex_list.length,
+    satisfied: c.boundary };
 }
 
 const timings = {};
@@ -48,11 +57,13 @@ async function main() {
     timed('matrix', () => createMatrix(byId('matrix'), store));
     createInfoPanel(byId('info'), store);
     createMainPanel(byId('main'), store);
+    createConstraintsPanel(byId('constraints'), store);
     byId('matrix-mode').addEventListener('change', (e) => store.actions.setMatrixMode(e.target.value));
     store.subscribe((s) => { byId('matrix-mode').value = s.matrixMode; });
   } else {
     byId('sheets').append(h('p', { class: 'muted' }, `No structure: ${model.reason}`));
   }
+  const constraintView = createConstraintScene(scene, store);
   timed('firstUpdate', () => store.update({}));
   if (model.tour) {
     byId('tour').hidden = false;
@@ -73,6 +84,7 @@ async function main() {
       checks: check ? [check.name] : [],
       checkMarkers: scene.litCheckMarkers(),
       fineSheets: drawnFineSheets(),  // [{sheet, quads}] (tour pages)
+      feature: constraintView.highlighted(),  // the constraints view's selection, or null
     };
   };
   window.hexproofExplorer = Object.freeze({
@@ -92,6 +104,7 @@ async function main() {
         mainStep: step,
         coveredComponents: step === null ? null : coveredComponents(model, model.main.slice(0, step)).length,
         failedChecks: (model.report.failed_checks || []),
+        constraints: constraintCounts(model),
         frames: scene.frames(),
         highlighted: highlighted(s),
         tour: model.tour ? { name: model.tour.name, highlight: model.tour.highlight } : null,

@@ -4,6 +4,7 @@ import { coveredComponents, sharedComponents } from './data.js';
 import { cssColor, idColor } from './colors.js';
 import { h, idList, num } from './dom.js';
 import { visibleSheets } from './state.js';
+import { FEATURE_KINDS, featurePanel } from './constraints.js';
 
 export function createSheetList(container, store) {
   const { model } = store;
@@ -17,7 +18,7 @@ export function createSheetList(container, store) {
     const shown = new Set(visibleSheets(state, model));
     rows.forEach((r, i) => {
       r.classList.toggle('shown', shown.has(i));
-      r.classList.toggle('selected', state.selected.ids.includes(i) && state.selected.kind !== 'check');
+      r.classList.toggle('selected', state.selected.ids.includes(i) && ['sheet', 'matrix', 'candidate'].includes(state.selected.kind));
     });
   });
 }
@@ -55,6 +56,7 @@ export function createInfoPanel(container, store) {
     if (sel.kind === 'sheet') container.append(...sheetPanel(model, sel.ids[0]));
     else if (sel.kind === 'matrix' && sel.ids[0] === sel.ids[1]) container.append(...sheetPanel(model, sel.ids[0]));
     else if (sel.kind === 'matrix') container.append(...relationPanel(model, sel.ids[0], sel.ids[1]));
+    else if (FEATURE_KINDS.includes(sel.kind)) container.append(...featurePanel(model, sel.kind, sel.ids[0]));
     else if (sel.kind === 'candidate') {
       container.append(h('h3', {}, `Candidate {${sel.ids.join(', ')}}`),
         table([['covered components', num(coveredComponents(model, sel.ids).length)]]));

@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { visibleSheets } from './state.js';
+import { FEATURE_KINDS } from './constraints.js';
 import { coveredComponents, sharedComponents } from './data.js';
 import { BOUNDARY, CHECK, CORNER, HIGHLIGHT, LINK, idColor, valenceColor } from './colors.js';
 import { bounds, dots, fanTriangles, fatLines, groupedSegments, polylineSegments, quadEdges,
@@ -70,6 +71,8 @@ export function createScene(container, store) {
   function addLines(pos, opts, widthScale) {
     const lines = fatLines(pos, { ...opts, clipping });
     lines.userData.widthScale = widthScale;
+    lines.material.linewidth = store.get().lineWidth * widthScale;
+    lines.material.resolution.set(Math.max(container.clientWidth, 1), Math.max(container.clientHeight, 1));
     lineMaterials.push(lines);
     scene.add(lines);
     return lines;
@@ -121,6 +124,7 @@ export function createScene(container, store) {
   // --- state -> scene ----------------------------------------------------------------------
   function highlightedComponents(state) {
     const sel = state.selected;
+    if (FEATURE_KINDS.includes(sel.kind)) return [];
     if (sel.kind === 'matrix' && sel.ids[0] !== sel.ids[1]) return sharedComponents(model, sel.ids[0], sel.ids[1]);
     if (sel.kind === 'sheet' || sel.kind === 'matrix' || sel.kind === 'candidate') return coveredComponents(model, sel.ids);
     if (state.mainStep !== null) return coveredComponents(model, model.main.slice(0, state.mainStep));
@@ -128,15 +132,25 @@ export function createScene(container, store) {
   }
 
   let litComponents = [];
+  let litFeature = { faces: 0, sheets: [] };  // the selected feature surface's faces drawn lit
   function colourBoundary(state) {
     litComponents = highlightedComponents(state);
     const lit = new Set(litComponents);
+    const surface = state.selected.kind === 'surface' && A.feature_face_surface ? state.selected.ids[0] : -1;
+    const litSheets = new Set();
+    litFeature = { faces: 0, sheets: [] };
     const colors = boundaryGeometry.getAttribute('color');
     const c = new THREE.Color();
     for (let q = 0; q < boundaryFaceComponent.length; ++q) {
       const comp = boundaryFaceComponent[q];
       let alpha = state.boundaryOpacity;
-      if (lit.has(comp)) {
+      if (surface >= 0 && A.feature_face_surface[q] === surface) {
+        // A feature surface's faces in the colours of the fine sheets that capture them.
+        c.copy(idColor(A.feature_face_sheet[q]));
+        alpha = Math.max(alpha, 0.75);
+        litFeature.faces += 1;
+        litSheets.add(A.feature_face_sheet[q]);
+      } else if (lit.has(comp)) {
         c.copy(HIGHLIGHT);
         alpha = Math.max(alpha, state.highlightOpacity);
       } else if (state.layers.components && comp !== 0xffffffff) c.copy(idColor(comp)).lerp(BOUNDARY, 0.35);
@@ -144,6 +158,7 @@ export function createScene(container, store) {
       for (let k = 0; k < 6; ++k) colors.setXYZW(6 * q + k, c.r, c.g, c.b, alpha);
     }
     colors.needsUpdate = true;
+    litFeature.sheets = [...litSheets].sort((a, b) => a - b);
   }
 
   // Exploded view: every piece moves away from the centre along its component's centroid.
@@ -304,8 +319,18 @@ export function createScene(container, store) {
     nextFrame,
     shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
     litComponents: () => [...litComponents],
-    // Extra objects (the tour's fine sheets), clipped like the rest.
+    // Extra objects (the tour's fine sheets, the constraints view), clipped like the rest.
     add(object) { scene.add(object); render(); },
+    addLines,
+    remove(object) {
+      scene.remove(object);
+      const at = lineMaterials.indexOf(object);
+      if (at >= 0) lineMaterials.splice(at, 1);
+      object.traverse((o) => { if (o.geometry) o.geometry.dispose(); if (o.material) o.material.dispose(); });
+      render();
+    },
+    render,
+    litFeatureFaces: () => ({ faces: litFeature.faces, sheets: [...litFeature.sheets] }),
     clipping,
     litCheckMarkers: () => litMarkers,
   };

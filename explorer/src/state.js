@@ -4,12 +4,12 @@ export function createState(model) {
   // On fine base complexes (octree meshes) links and corners would hide everything: off at first.
   const fine = model.analysed && model.arrays.link_edges.length / 2 > 20000;
   const state = {
-    selected: { kind: 'none', ids: [] },  // kinds: none, sheet, matrix, candidate, check
+    selected: { kind: 'none', ids: [] },  // kinds: none, sheet, matrix, candidate, check, surface, curve, vertex
     matrixMode: 'all',                    // all | main
     mainOnly: false,                      // 3D shows the main sheets alone
     mainStep: null,                       // null, or how many main sheets the step-through shows
     layers: { boundary: true, wire: true, curves: true, singular: true, links: !fine, corners: !fine,
-      sheets: true, chords: false, checks: true, components: false },
+      sheets: true, chords: false, checks: true, components: false, features: false },
     boundaryOpacity: 0.25,
     highlightOpacity: 0.6,                // of the boundary of highlighted components
     sheetOpacity: 0.8,
@@ -35,6 +35,8 @@ export function visibleSheets(state, model) {
   const sel = state.selected;
   if (sel.kind === 'sheet' || sel.kind === 'candidate') return [...sel.ids];
   if (sel.kind === 'matrix') return sel.ids[0] === sel.ids[1] ? [sel.ids[0]] : [...sel.ids].sort((a, b) => a - b);
+  // A feature of the constraints view is shown with what captures it, without the coarse sheets.
+  if (['surface', 'curve', 'vertex'].includes(sel.kind)) return [];
   if (state.mainStep !== null) return model.main.slice(0, state.mainStep);
   if (state.mainOnly) return [...model.main];
   return model.sheets.map((_, i) => i);

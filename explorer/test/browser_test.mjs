@@ -155,6 +155,48 @@ async function testAnalysed(context, name, { report, html }, extra = async () =>
   await page.close();
 }
 
+// The constraints view on a mesh with features: every list has the report's entries; clicking
+// a surface, a curve and a vertex lights exactly it and what captures it, with the report's numbers.
+async function testConstraints(page, name, report) {
+  const c = report.constraints;
+  let s = await state(page);
+  check(s.constraints.surfaces === c.surface_list.length && s.constraints.curves === c.curve_list.length
+    && s.constraints.vertices === c.vertex_list.length && c.surface_list.length > 0 && c.curve_list.length > 0,
+  `${name}: constraints view lists the report's ${c.surfaces} surfaces, ${c.curves} curves, ${c.vertices} vertices`);
+  check(await page.locator('.feature-item[data-kind="surface"]').count() === Math.min(c.surface_list.length, 300),
+    `${name}: one row per feature surface`);
+  const panelValues = () => page.$$eval('#info .num', (es) => es.map((e) => Number(e.dataset.value)));
+  // A surface captured by several sheets, if any: its faces in its sheets' colours, the sheets drawn.
+  const sk = Math.max(c.surface_list.findIndex((x) => !x.satisfied), 0);
+  const surf = c.surface_list[sk];
+  await page.locator(`.feature-item[data-kind="surface"][data-index="${sk}"]`).click();
+  s = await state(page);
+  const f = s.highlighted.feature;
+  check(s.selected.kind === 'surface' && f.faces === surf.faces && same(f.faceSheets, surf.sheets)
+    && same(f.fineSheets.map((x) => x.sheet), surf.sheets) && same(s.drawnSheets, []),
+  `${name}: surface ${sk} lights its ${surf.faces} faces and its capturing sheets ${surf.sheets}`);
+  check(f.fineSheets.every((x) => x.quads === c.sheets[x.sheet].slots), `${name}: each capturing sheet drawn with its slots as quads`);
+  let values = await panelValues();
+  check(values.includes(surf.faces) && values.includes(surf.sheets.length) && values.includes(surf.patches),
+    `${name}: surface panel shows faces ${surf.faces}, ${surf.sheets.length} sheets, ${surf.patches} patches`);
+  // A curve split over several chords, if any.
+  const ck = Math.max(c.curve_list.findIndex((x) => x.chords.length > 1), 0);
+  const curve = c.curve_list[ck];
+  await page.evaluate((k) => window.hexproofExplorer.select({ curve: k }), ck);
+  s = await state(page);
+  check(s.highlighted.feature.curveEdges === curve.edges && same(s.highlighted.feature.chords.map((x) => x.chord), curve.chords)
+    && s.highlighted.feature.chords.every((x) => x.points >= 1),
+  `${name}: curve ${ck} drawn with its ${curve.edges} edges and chords ${curve.chords}`);
+  values = await panelValues();
+  check(values.includes(curve.edges) && values.includes(curve.uncaptured_edges), `${name}: curve panel shows its numbers`);
+  const vertex = c.vertex_list[0];
+  await page.evaluate(() => window.hexproofExplorer.select({ vertex: 0 }));
+  s = await state(page);
+  check(s.highlighted.feature.vertexMarkers === vertex.centroids, `${name}: vertex ${vertex.vertex} marks its ${vertex.centroids} hexes`);
+  await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+  check((await state(page)).highlighted.feature === null, `${name}: nothing of the constraints view lit after show all`);
+}
+
 async function testInvalid(context, name, { report, html }) {
   const { page, errors, requests } = await openPage(context, html);
   const failed = await page.$$eval('#checks li.failed', (es) => es.map((e) => e.dataset.check));
@@ -186,6 +228,7 @@ const context = await chromium.launchPersistentContext(profile, {
 });
 try {
   await testAnalysed(context, 'rocket', rocket, async (page) => {
+    await testConstraints(page, 'rocket', rocket.report);
     if (!screenshot) return;
     await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
     await page.evaluate(() => window.hexproofExplorer.setMainOnly(false));

@@ -9,6 +9,7 @@
 #include <zlib.h>
 #include <bit>
 
+#include "reference/export/explorer_constraints.h"
 #include "reference/io/base64.h"
 #include "reference/report/constraints_report.h"
 #include "reference/report/sheets_report.h"
@@ -240,6 +241,33 @@ void add_check_elements(const ExplorerInputs& in, Arrays& a) {
   a.u32("check_point_check", check_of_point);
 }
 
+// The constraints view's arrays (explorer_constraints.h); the feature vertices are boundary
+// vertices, so they are in the table. Capturing sheets' dual surfaces are carried up to a
+// quarter of a quad per hex (at least 4096 quads): about 12 bytes per hex at most.
+void add_constraints(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
+  const ExplorerConstraintArrays c = explorer_constraint_arrays(
+      *in.mesh, *in.topo, *in.dual, *in.constraints, std::max<std::size_t>(4096, in.topo->hex_count() / 4));
+  const auto points = [&](const std::vector<VertexId>& vs) {
+    std::vector<std::uint32_t> out;
+    out.reserve(vs.size());
+    for (VertexId v : vs) out.push_back(table[v]);
+    return out;
+  };
+  a.u32("feature_face_surface", c.face_surface);
+  a.u32("feature_face_sheet", c.face_sheet);
+  a.u32("feature_curve_offsets", c.curve_offsets);
+  a.u32("feature_curve_edges", points(c.curve_ends));
+  a.u32("feature_vertices", points(c.vertices));
+  a.u32("feature_vertex_hex_offsets", c.vertex_hex_offsets);
+  a.f32("feature_vertex_hex_centres", c.vertex_hex_centres);
+  a.u32("capture_chord_ids", c.chord_ids);
+  a.u32("capture_chord_offsets", c.chord_offsets);
+  a.f32("capture_chord_points", c.chord_points);
+  a.u32("capture_sheet_ids", c.sheet_ids);
+  a.u32("capture_sheet_quad_offsets", c.sheet_quad_offsets);
+  a.f32("capture_sheet_quads", c.sheet_quads);
+}
+
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
 nlohmann::json report_sections(const ExplorerInputs& in) {
   nlohmann::json doc = in.validation_json;
@@ -259,7 +287,8 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
     sheet.erase("visits");
   }
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
-  doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, false);
+  // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
+  doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, true);
   return doc;
 }
 
@@ -311,6 +340,7 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
     add_component_centroids(in, a);
     add_dual_surfaces(in, a);
     add_chord_skeletons(in, a);
+    if (in.constraints != nullptr) add_constraints(in, table, a);
   }
   nlohmann::json meta = {{"format", "hexproof-explorer-2"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", report_sections(in)},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -120,6 +121,57 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
     EXPECT_LT(line_chord[l], chords.at("count").get<std::uint32_t>());
     const auto main = chords.at("main_chords").get<std::vector<std::uint32_t>>();
     EXPECT_EQ(line_main[l] == 1, std::find(main.begin(), main.end(), line_chord[l]) != main.end());
+  }
+}
+
+// A 2 x 3 x 4 box (worked by hand): 6 feature surfaces of 12, 12, 8, 8, 6, 6 faces (x, y, z
+// sides), each captured by the one outer layer of hexes under it; 12 feature curves (the box
+// edges), each followed by the one corner column along it (2, 3 or 4 hexes, 4 of each); 8 corners,
+// each the corner of one hex.
+TEST(ExplorerData, ConstraintArraysMatchTheConstraintsSection) {
+  const auto s = stages(make_grid(2, 3, 4));
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const nlohmann::json& c = d.meta.at("report").at("constraints");
+  ASSERT_EQ(c.at("surface_list").size(), 6u);
+  ASSERT_EQ(c.at("curve_list").size(), 12u);
+  ASSERT_EQ(c.at("vertex_list").size(), 8u);
+  const auto face_surface = ints(d, "feature_face_surface"), face_sheet = ints(d, "feature_face_sheet");
+  ASSERT_EQ(face_surface.size(), 52u);  // 2 (6 + 8 + 12) boundary faces
+  std::vector<std::uint32_t> faces(6, 0);
+  for (std::size_t q = 0; q < face_surface.size(); ++q) {
+    ASSERT_LT(face_surface[q], 6u);
+    ++faces[face_surface[q]];
+    const auto sheets = c.at("surface_list")[face_surface[q]].at("sheets").get<std::vector<std::uint32_t>>();
+    EXPECT_EQ(sheets, std::vector<std::uint32_t>{face_sheet[q]});
+  }
+  std::vector<std::uint32_t> sizes = faces;
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes, (std::vector<std::uint32_t>{6, 6, 8, 8, 12, 12}));
+  for (std::uint32_t k = 0; k < 6; ++k) EXPECT_EQ(faces[k], c.at("surface_list")[k].at("faces").get<std::uint32_t>());
+  // Six capturing sheets, each carried with one quad per hex of its layer (the face's size).
+  const auto sheet_ids = ints(d, "capture_sheet_ids"), quad_offsets = ints(d, "capture_sheet_quad_offsets");
+  ASSERT_EQ(sheet_ids.size(), 6u);
+  EXPECT_EQ(quad_offsets.back(), 52u);
+  EXPECT_EQ(explorer_array(d, "capture_sheet_quads").size(), 12u * 52);
+  // Curves: one edge run each; chords of 2, 3 or 4 hexes, four of each (36 centres in all).
+  const auto curve_offsets = ints(d, "feature_curve_offsets");
+  ASSERT_EQ(curve_offsets.size(), 13u);
+  EXPECT_EQ(curve_offsets.back(), 4u * (2 + 3 + 4));
+  for (std::uint32_t k = 0; k < 12; ++k) {
+    EXPECT_EQ(curve_offsets[k + 1] - curve_offsets[k], c.at("curve_list")[k].at("edges").get<std::uint32_t>());
+  }
+  const auto chord_ids = ints(d, "capture_chord_ids"), chord_offsets = ints(d, "capture_chord_offsets");
+  ASSERT_EQ(chord_ids.size(), 12u);
+  std::vector<std::uint32_t> lengths;
+  for (std::size_t k = 0; k < 12; ++k) lengths.push_back(chord_offsets[k + 1] - chord_offsets[k]);
+  std::sort(lengths.begin(), lengths.end());
+  EXPECT_EQ(lengths, (std::vector<std::uint32_t>{2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4}));
+  // Vertices: one hex centre each, half a unit inside the corner along every axis.
+  EXPECT_EQ(ints(d, "feature_vertex_hex_offsets"), (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+  const std::vector<double> points = explorer_array(d, "points"), centres = explorer_array(d, "feature_vertex_hex_centres");
+  const auto vertices = ints(d, "feature_vertices");
+  for (std::size_t k = 0; k < 8; ++k) {
+    for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(std::abs(points[3 * vertices[k] + axis] - centres[3 * k + axis]), 0.5);
   }
 }
 
