@@ -20,6 +20,9 @@ Stop vertex_link_stop();
 Stop touching_edge_stop();
 // stops_boundary.cpp
 Stop surface_capture_stop();
+Stop curve_capture_stop();
+// stops_quality.cpp
+Stop keystone_stop();
 // stops_capture.cpp
 Stop cut_stop();
 Stop graft_stop();

@@ -1,5 +1,6 @@
 // Boundary constraints: a feature surface should be captured by one sheet (the layer of hexes
-// under it); a local pillow that reaches the boundary splits each surface it touches between two.
+// under it) and a feature curve by one chord; a local pillow that reaches the boundary splits each
+// surface it touches between two and leaves a curve it touches without a chord on one edge.
 #include "tour/stops.h"
 
 #include <utility>
@@ -38,6 +39,44 @@ Stop surface_capture_stop() {
       if (c.sheets.size() > 1) fine.insert(fine.end(), c.sheets.begin(), c.sheets.end());
     }
     return Highlight{{}, "", sorted_unique(std::move(fine))};
+  };
+  return s;
+}
+
+Stop curve_capture_stop() {
+  Stop s;
+  s.name = "curve-capture";
+  std::vector<std::uint8_t> edge_hex(16, 0);
+  edge_hex[13] = 1;  // hex (1, 1, 1) of a 4 x 2 x 2 grid: the second along the top back edge y = z = 2
+  s.mesh = pillow(make_grid(4, 2, 2), edge_hex);
+  s.text = {
+      "Boundary constraints: one chord along each feature curve",
+      "A feature curve should be followed by one chord; a pillow touching the curve leaves one edge without a "
+      "chord and cuts the chord's run in two.",
+      {"Where two feature surfaces meet in a feature curve, the two layers of hexes that capture them cross: their "
+       "crossing is a chord, a column of hexes running along the curve. [SJ08] asks for such chords all along every "
+       "curve; hexproof counts the curve as captured when every edge has one and each chord covers one unbroken "
+       "run of the curve.",
+       "In a plain box each of the 12 edges is followed by the corner column along it. Here the second hex along "
+       "one top edge of a 4 x 2 x 2 grid is pillowed (22 hexes). On that edge's second mesh edge both boundary "
+       "quads now belong to pillow hexes, so both sides are captured by the same sheet, the pillow: no chord lies "
+       "on one sheet twice, the edge is uncaptured, and the column's chord follows the curve on edges 1, 3 and 4 "
+       "only, in two runs. The other 11 curves keep their single chord."},
+      "The highlighted curve (red-orange) and the one chord that follows it (the polyline through its 6 hexes' "
+      "centres, bending through the pillow); the panel says 1 uncaptured edge and \"one run each: no\".",
+      "In the Constraints panel click another curve, say curve 0: one chord, no gap, a ✓.",
+      "[SJ08] §3.1.4"};
+  s.highlight = [](const Analysis& an) {
+    Highlight h;
+    const auto& curves = an.constraints().curves;
+    for (std::uint32_t c = 0; c < curves.size(); ++c) {
+      if (!curves[c].satisfied()) {
+        h.feature_kind = "curve";
+        h.feature_index = c;
+        break;
+      }
+    }
+    return h;
   };
   return s;
 }

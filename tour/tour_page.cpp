@@ -25,7 +25,13 @@ nlohmann::json stop_json(const Stop& stop, const Highlight& highlight, const std
       {"position", k + 1},
       {"count", names.size()},
       {"index", "index.html"},
-      {"highlight", {{"sheets", highlight.sheets}, {"check", highlight.check}, {"fineSheets", highlight.fine_sheets}}},
+      {"highlight",
+       {{"sheets", highlight.sheets},
+        {"check", highlight.check},
+        {"fineSheets", highlight.fine_sheets},
+        {"feature", highlight.feature_kind.empty()
+                        ? nlohmann::json(nullptr)
+                        : nlohmann::json{{"kind", highlight.feature_kind}, {"id", highlight.feature_index}}}}},
       {"surfaces", std::move(surfaces)}};
   j["prev"] = k > 0 ? nlohmann::json(names[k - 1] + ".html") : nlohmann::json(nullptr);
   j["next"] = k + 1 < names.size() ? nlohmann::json(names[k + 1] + ".html") : nlohmann::json(nullptr);

@@ -21,7 +21,9 @@ const std::vector<std::pair<std::string, Builder>>& builders() {
                                                                 {"vertex-link", vertex_link_stop},
                                                                 {"touching-edge", touching_edge_stop},
                                                                 {"surface-capture", surface_capture_stop},
-      {"cut", cut_stop},
+                                                                {"curve-capture", curve_capture_stop},
+                                                                {"keystone", keystone_stop},
+                                                                {"cut", cut_stop},
                                                                 {"graft", graft_stop},
                                                                 {"polycube", polycube_stop}};
   return all;

@@ -21,6 +21,10 @@ struct Highlight {
   std::vector<std::uint32_t> sheets;  // increasing
   std::string check;
   std::vector<std::uint32_t> fine_sheets;  // FineDual numbering, increasing
+  // A feature of the constraints view selected as if clicked: "surface", "curve" or "vertex"
+  // (empty: none) and its index in the report's list of that kind.
+  std::string feature_kind = {};
+  std::uint32_t feature_index = 0;
 };
 
 struct StopText {

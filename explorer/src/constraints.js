@@ -107,8 +107,9 @@ export function createConstraintScene(scene3d, store) {
     for (const c of featureLists(model).curve[k].chords) {
       const at = A.capture_chord_ids.indexOf(c);
       const first = A.capture_chord_offsets[at], last = A.capture_chord_offsets[at + 1];
-      put(scene3d.addLines(polyline(A.capture_chord_points, first, last), { color: idColor(c).getHex() }, 1.6));
-      put(dots(A.capture_chord_points.subarray(3 * first, 3 * last), null, 7, idColor(c).getHex(), scene3d.clipping));
+      const colour = idColor(c).multiplyScalar(0.75).getHex();  // darker: thin lines on a pale view
+      put(scene3d.addLines(polyline(A.capture_chord_points, first, last), { color: colour }, 1.6));
+      put(dots(A.capture_chord_points.subarray(3 * first, 3 * last), null, 7, colour, scene3d.clipping));
       chords.push({ chord: c, points: last - first });
     }
     return { curveEdges: A.feature_curve_offsets[k + 1] - A.feature_curve_offsets[k], chords };

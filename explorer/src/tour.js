@@ -46,6 +46,7 @@ export function tourSelection(model) {
     if (k < 0) throw new Error(`the tour names check ${hl.check}, which the report does not have`);
     return { check: k };
   }
+  if (hl.feature) return { [hl.feature.kind]: hl.feature.id };
   if (hl.sheets.length === 1) return { sheet: hl.sheets[0] };
   if (hl.sheets.length > 1) return { sheets: hl.sheets };
   return null;

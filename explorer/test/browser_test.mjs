@@ -252,6 +252,8 @@ try {
     'vertex-link': { check: 'vertex_link_not_sphere_or_disk' },
     'touching-edge': { check: 'boundary_edge_not_in_two_faces' },
     'surface-capture': { sheets: 0, components: 0, fine: [13, 13, 13, 6] },
+    'curve-capture': { sheets: 0, components: 0, fine: [], feature: { kind: 'curve', curveEdges: 4, chords: 1, points: [6] } },
+    keystone: { sheets: 0, components: 0, fine: [3, 2] },
     cut: { sheets: 1, components: 6, fine: [24, 24] },
     graft: { sheets: 1, components: 5, fine: [5] },
     polycube: { sheets: 2, components: 4, fine: [] },

@@ -51,6 +51,15 @@ async function testStop(context, h, dir, name, expect, shots) {
       `${tag}: exactly their ${want.components} components lit`);
     h.check(s.highlighted.checks.length === 0, `${tag}: no check highlighted`);
   }
+  // A feature of the constraints view: the one the stop names, with the curve's edges and chords.
+  const f = s.highlighted.feature;
+  if (want.feature) {
+    const item = meta.report.constraints.curve_list[t.highlight.feature.id];
+    h.check(f && f.kind === want.feature.kind && f.id === t.highlight.feature.id && f.curveEdges === want.feature.curveEdges
+      && item.edges === want.feature.curveEdges && f.chords.length === want.feature.chords
+      && h.same(f.chords.map((c) => c.chord), item.chords) && h.same(f.chords.map((c) => c.points), want.feature.points)
+      && !item.satisfied, `${tag}: ${want.feature.kind} ${t.highlight.feature.id} lit with ${want.feature.curveEdges} edges and its chords`);
+  } else h.check(f === null && !t.highlight.feature, `${tag}: no feature highlighted`);
   const fine = s.highlighted.fineSheets;
   h.check(h.same(fine.map((f) => f.sheet), t.highlight.fineSheets) && h.same(fine.map((f) => f.quads), want.fine || []),
     `${tag}: fine sheets ${t.highlight.fineSheets} drawn with ${want.fine || []} quads`);

@@ -2,6 +2,7 @@
 // and the page data the tour writes (tour/tour_page.h).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -177,6 +178,50 @@ TEST(TourStops, SurfaceCapture) {
   EXPECT_EQ(several, 3u);
 }
 
+// 4 x 2 x 2 grid with hex (1, 1, 1), at the top back edge y = z = 2, pillowed: 16 + 6 hexes;
+// 4 + 2 + 2 layers and the pillow (9 sheets); 4 + 8 + 8 columns and the pillow's loop with each
+// of the three layers through that hex (23 chords). The planes x = 1, x = 2, y = 1, z = 1 hold
+// singular edges of the pillow and cut the rest into 3 x 2 x 2 - 1 = 11 blocks, plus the shrunk
+// hex and its 6 pillow hexes: 18 components; 3 + 2 + 2 block layers and the pillow's: 8 sheets.
+// The box edge's second mesh edge has both sides on pillow hexes: one uncaptured edge, the
+// column's chord (hexes 12, the -x pillow hex, the shrunk hex, the +x pillow hex, 14, 15: 6
+// visits) in two runs; the other 11 curves satisfied. Highlighted: that curve.
+TEST(TourStops, CurveCapture) {
+  expect_stop("curve-capture", {22, 9, 23, 18, 8, {}, 0, 0, "", {}});
+  const Stop stop = make_stop("curve-capture");
+  const Analysis an = analyze(stop.mesh);
+  const Highlight h = stop.highlight(an);
+  ASSERT_EQ(h.feature_kind, "curve");
+  const auto& curves = an.constraints().curves;
+  ASSERT_EQ(curves.size(), 12u);
+  EXPECT_EQ(an.constraints().curves_satisfied(), 11u);
+  const CurveCapture& c = curves[h.feature_index];
+  EXPECT_EQ(an.constraints().features.curves.edges[h.feature_index].size(), 4u);
+  EXPECT_EQ(c.uncaptured_edges, 1u);
+  EXPECT_FALSE(c.consecutive);
+  ASSERT_EQ(c.chords.size(), 1u);
+  EXPECT_EQ(an.fine_dual().chord(c.chords[0]).length, 6u);
+}
+
+// The 3 x 2 x 1 grid with x stretched by 1 + y / 2: 6 hexes, 3 + 2 + 1 sheets, 2 + 3 + 6 chords,
+// no interior singularity (1 component, 3 base-complex sheets). The row y in [0, 1] has x edges
+// 1 and 1.5 on its two sides (keystone 2/3, 3 hexes); the outer column's y edges run (1, 1) and
+// (1.5, 1), so its hexes' y axis is (5, 4) against the x axis: 38.66 degrees (2 hexes).
+TEST(TourStops, Keystone) {
+  expect_stop("keystone", {6, 6, 11, 1, 3, {}, 0, 0, "", {3, 2}});
+  const Stop stop = make_stop("keystone");
+  const Analysis an = analyze(stop.mesh);
+  const Highlight h = stop.highlight(an);
+  ASSERT_EQ(h.fine_sheets.size(), 2u);
+  const auto& q = an.constraints().sheets;
+  const SheetQuality& row = q[h.fine_sheets[0]];
+  const SheetQuality& column = q[h.fine_sheets[1]];
+  EXPECT_NEAR(row.keystone.min, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(row.keystone.max, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(column.orthogonality.min, std::atan2(4.0, 5.0) * 180.0 / std::acos(-1.0), 1e-9);
+  EXPECT_NEAR(column.orthogonality.max, column.orthogonality.min, 1e-9);
+}
+
 // 4 x 4 x 4 grid cut by a sphere around its 8 middle hexes: 24 interface quads, two new hexes
 // each (112); 12 + 2 sheets; 48 grid chords and a loop of each new sheet with each of the 6 grid
 // sheets through the block (60). Singular: the block's edges inside (valence 3) and outside
@@ -201,7 +246,7 @@ TEST(TourStops, Polycube) { expect_stop("polycube", {32, 12, 36, 4, 6, {}, 2, 4,
 
 TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
   const auto& names = stop_names();
-  EXPECT_EQ(names.size(), 14u);
+  EXPECT_EQ(names.size(), 16u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_THROW((void)make_stop("no-such-stop"), std::invalid_argument);
 }
