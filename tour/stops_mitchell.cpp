@@ -49,6 +49,25 @@ HexMesh touching_cubes(bool edge) {
   return m;
 }
 
+// Four hexes around a vertex v on a flat top, whose only two top quads share both top edges at v
+// (v-a and v-b, a boundary face doublet) while no two hexes share more than one face. The link
+// of v is a disk bounded by two edges (the quads), cut into four triangles (the hexes) by two
+// inner points c and d: hexes (a b c), (a c d), (b d c), (b a d). Both top quads have an angle
+// of 180 degrees at v, so the two hexes under them are flat there (degenerate_hex).
+HexMesh lone_face_doublet() {
+  HexMesh m;
+  const double p[16][3] = {{0, 0, 0},    {-1, 0, 0},    {1, 0, 0},     {0, 1, 0},     {0, -1, 0},  {0, 0.4, -1},
+                           {0, -0.4, -1}, {-1, 0.4, -1}, {1, 0.4, -1}, {0, 0, -2},    {-1, -0.4, -1}, {1, -0.4, -1},
+                           {0, 1, -1.5}, {-1, 0, -2},   {1, 0, -2},    {0, -1, -1.5}};
+  for (const auto& q : p) m.add_vertex(q[0], q[1], q[2]);
+  // v 0, a 1, b 2, top quad corners 3 (y > 0) and 4 (y < 0), c 5, d 6, face corners 7-11, far corners 12-15.
+  m.add_hex({0, 1, 3, 2, 5, 7, 12, 8});
+  m.add_hex({0, 1, 7, 5, 6, 10, 13, 9});
+  m.add_hex({0, 2, 11, 6, 5, 8, 14, 9});
+  m.add_hex({0, 2, 4, 1, 6, 11, 15, 10});
+  return m;
+}
+
 Highlight check_only(const char* name) { return Highlight{{}, name, {}}; }
 
 }  // namespace
@@ -79,20 +98,23 @@ Stop hex_doublet_stop() {
 Stop face_doublet_stop() {
   Stop s;
   s.name = "face-doublet";
-  s.mesh = chevron_doublet();
+  s.mesh = lone_face_doublet();
   s.text = {
-      "Mitchell's conditions: a face doublet",
-      "Two quads sharing two edges: on the boundary of the bent pair they fail boundary_face_doublet.",
-      {"The same two hexes as the previous stop, looked at through their faces. Where the second hex wraps around "
-       "the cube, the cube's bottom quad and the second hex's bottom quad have three corners in common and share two "
-       "edges: a face doublet, which boundary_face_doublet reports (both quads are on the boundary; inside the mesh "
-       "the check is interior_face_doublet).",
-       "On the boundary surface the doublet shows as a vertex with only two quads around it (the corner at x = y = 1 "
-       "on the floor). A quad mesh of the surface with such a vertex cannot bound a good hex mesh: the two quads "
-       "would have to fold flat onto each other.",
-       "A hex doublet always brings face doublets with it, but a face doublet can exist without a hex doublet."},
-      "The pink markers of boundary_face_doublet: the centres of the two bottom quads, both at the floor.",
-      "Untick \"boundary\" under View and rotate under the floor to see the two quads meet along two edges.",
+      "Mitchell's conditions: a face doublet without a hex doublet",
+      "Two boundary quads sharing two edges while no two hexes share two faces: boundary_face_doublet fails, "
+      "hex_doublet does not.",
+      {"A face doublet is two quads with two edges in common. The previous stop had one as a side effect of its hex "
+       "doublet; here there is no hex doublet at all. Four hexes sit around a vertex of a flat top; only two of "
+       "them reach the top, and their two top quads both use the two top edges at that vertex. The validator "
+       "reports the pair as boundary_face_doublet (inside a mesh the check is interior_face_doublet), and "
+       "hex_doublet passes: each pair of these hexes shares at most one face.",
+       "On the boundary surface the doublet shows as a vertex with only two quads around it. Each of the two quads "
+       "must then turn 180 degrees at that vertex to cover its side, so the hexes under them are flat there "
+       "(degenerate_hex): a doublet can be untangled only by removing it, for instance by collapsing one of the "
+       "two quads."},
+      "The pink markers of boundary_face_doublet: the centres of the two top quads, on either side of the shared "
+      "vertex.",
+      "Click degenerate_hex in the Validation panel: its two hexes are the ones under the doublet's quads.",
       "[SJ08] §3.1.1"};
   s.highlight = [](const Analysis&) { return check_only("boundary_face_doublet"); };
   return s;

@@ -35,6 +35,19 @@ export function createControls(container, store, scene) {
       slider('clip-at', 'at', 0, 1, 0.01, s.clip.at, (v) => actions.set({ clip: { ...store.get().clip, at: v } }))),
     h('div', { class: 'row' }, h('button', { id: 'fit', onclick: () => scene.fit() }, 'fit to view'),
       h('button', { id: 'clear', onclick: () => actions.select({ none: true }) }, 'show all')));
+  // The controls follow the state, whoever changed it (a tour stop sets the boundary opacity).
+  const follow = { 'boundary-opacity': (t) => t.boundaryOpacity, 'sheet-opacity': (t) => t.sheetOpacity,
+    'line-width': (t) => t.lineWidth, explode: (t) => t.explode, 'clip-at': (t) => t.clip.at };
+  store.subscribe((t) => {
+    for (const [id, value] of Object.entries(follow)) {
+      const input = container.querySelector(`#${id}`);
+      if (!input || Number(input.value) === value(t)) continue;
+      input.value = value(t);
+      input.nextElementSibling.textContent = String(value(t));
+    }
+    for (const box of container.querySelectorAll('input[data-layer]')) box.checked = t.layers[box.dataset.layer];
+    axis.value = t.clip.axis;
+  });
 }
 
 export function createLegend(container, model) {

@@ -35,8 +35,9 @@ export function visibleSheets(state, model) {
   const sel = state.selected;
   if (sel.kind === 'sheet' || sel.kind === 'candidate') return [...sel.ids];
   if (sel.kind === 'matrix') return sel.ids[0] === sel.ids[1] ? [sel.ids[0]] : [...sel.ids].sort((a, b) => a - b);
-  // A feature of the constraints view is shown with what captures it, without the coarse sheets.
-  if (['surface', 'curve', 'vertex'].includes(sel.kind)) return [];
+  // A feature of the constraints view is shown with what captures it, and a check with its
+  // markers, without the coarse sheets over them.
+  if (['surface', 'curve', 'vertex', 'check'].includes(sel.kind)) return [];
   if (state.mainStep !== null) return model.main.slice(0, state.mainStep);
   if (state.mainOnly) return [...model.main];
   return model.sheets.map((_, i) => i);

@@ -63,6 +63,9 @@ async function testStop(context, h, dir, name, expect, shots) {
   const fine = s.highlighted.fineSheets;
   h.check(h.same(fine.map((f) => f.sheet), t.highlight.fineSheets) && h.same(fine.map((f) => f.quads), want.fine || []),
     `${tag}: fine sheets ${t.highlight.fineSheets} drawn with ${want.fine || []} quads`);
+  // The sliders show the values the stop set (boundary nearly clear on the tour's small meshes).
+  const slider = await page.$eval('#boundary-opacity', (e) => [Number(e.value), e.nextElementSibling.textContent]);
+  h.check(slider[0] === 0.1 && slider[1] === '0.1', `${tag}: the boundary-opacity slider shows the stop's 0.1 (${slider})`);
   // The text panel and the 3D view (docs/tour.md's pictures).
   if (shots) await page.screenshot({ path: join(shots, `tour_${name}.png`), clip: { x: 0, y: 0, width: 1040, height: 820 } });
   // "highlight again" restores the stop's highlight after another selection.

@@ -108,18 +108,12 @@ TEST(TourStops, HexDoublet) {
       "hex-doublet",
       {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0, "hex_doublet", {}, false});
 }
+// Four hexes around a vertex of a flat top, two of them with a top quad: those two quads share
+// the two top edges at the vertex (boundary_face_doublet) and turn 180 degrees there, flattening
+// their two hexes (degenerate_hex); no two hexes share two faces, so hex_doublet passes.
 TEST(TourStops, FaceDoublet) {
-  expect_stop("face-doublet", {2,
-                               0,
-                               0,
-                               0,
-                               0,
-                               {"hex_doublet", "boundary_face_doublet", "inverted_hex"},
-                               0,
-                               0,
-                               "boundary_face_doublet",
-                               {},
-                               false});
+  expect_stop("face-doublet",
+              {4, 0, 0, 0, 0, {"boundary_face_doublet", "degenerate_hex"}, 0, 0, "boundary_face_doublet", {}, false});
 }
 
 // Cubes sharing one corner: its link is two triangles (not a disk), its boundary faces two
