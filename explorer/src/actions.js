@@ -30,8 +30,13 @@ export function makeActions(store) {
         if (!Number.isInteger(k) || k < 0 || k >= featureLists(model)[kind].length) throw new RangeError(`no feature ${kind} ${k}`);
         return store.update({ selected: { kind, ids: [k] } });
       }
+      if (arg.edge !== undefined) {
+        const n = model.arrays.fine_edge_ids ? model.arrays.fine_edge_ids.length : 0;
+        if (!Number.isInteger(arg.edge) || arg.edge < 0 || arg.edge >= n) throw new RangeError(`no boundary edge ${arg.edge}`);
+        return store.update({ selected: { kind: 'edge', ids: [arg.edge] } });
+      }
       if (arg.check !== undefined) return store.update({ selected: { kind: 'check', ids: [arg.check] } });
-      throw new TypeError('select({sheet: i} | {matrix: [i, j]} | {sheets: [...]} | {check: k} | {surface|curve|vertex: k} | {none: true})');
+      throw new TypeError('select({sheet: i} | {matrix: [i, j]} | {sheets: [...]} | {check: k} | {surface|curve|vertex: k} | {edge: k} | {none: true})');
     },
     setMainOnly(on) {
       store.update({ mainOnly: !!on, matrixMode: on ? 'main' : 'all', mainStep: null,

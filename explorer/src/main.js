@@ -10,6 +10,7 @@ import { createControls, createLegend } from './controls.js';
 import { addFineSheets, createTourPanel, drawnFineSheets } from './tour.js';
 import { h } from './dom.js';
 import { createConstraintScene, createConstraintsPanel } from './constraints.js';
+import { createFineDualScene } from './fine_dual.js';
 
 function byId(id) { return document.getElementById(id); }
 
@@ -64,6 +65,7 @@ async function main() {
     byId('sheets').append(h('p', { class: 'muted' }, `No structure: ${model.reason}`));
   }
   const constraintView = createConstraintScene(scene, store);
+  const fineDualView = createFineDualScene(scene, store);
   timed('firstUpdate', () => store.update({}));
   if (model.tour) {
     byId('tour').hidden = false;
@@ -85,6 +87,7 @@ async function main() {
       checkMarkers: scene.litCheckMarkers(),
       fineSheets: drawnFineSheets(),  // [{sheet, quads}] (tour pages)
       feature: constraintView.highlighted(),  // the constraints view's selection, or null
+      fineEdge: fineDualView.highlighted(),  // the clicked boundary edge's fine sheet and chord, or null
     };
   };
   window.hexproofExplorer = Object.freeze({
@@ -112,6 +115,8 @@ async function main() {
     },
     timings: () => ({ ...timings }),
     select: (arg) => store.actions.select(arg),
+    // What a click at canvas pixel (x, y) would select, done as the click does it.
+    click: (x, y) => scene.click(x, y),
     setMainOnly: (on) => store.actions.setMainOnly(on),
     stepMain: (k) => store.actions.stepMain(k),
   });

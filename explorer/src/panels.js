@@ -5,6 +5,7 @@ import { cssColor, idColor } from './colors.js';
 import { h, idList, num } from './dom.js';
 import { visibleSheets } from './state.js';
 import { FEATURE_KINDS, featurePanel } from './constraints.js';
+import { edgePanel } from './fine_dual.js';
 
 export function createSheetList(container, store) {
   const { model } = store;
@@ -56,12 +57,13 @@ export function createInfoPanel(container, store) {
     if (sel.kind === 'sheet') container.append(...sheetPanel(model, sel.ids[0]));
     else if (sel.kind === 'matrix' && sel.ids[0] === sel.ids[1]) container.append(...sheetPanel(model, sel.ids[0]));
     else if (sel.kind === 'matrix') container.append(...relationPanel(model, sel.ids[0], sel.ids[1]));
+    else if (sel.kind === 'edge') container.append(...edgePanel(model, sel.ids[0]).filter(Boolean));
     else if (FEATURE_KINDS.includes(sel.kind)) container.append(...featurePanel(model, sel.kind, sel.ids[0]));
     else if (sel.kind === 'candidate') {
       container.append(h('h3', {}, `Candidate {${sel.ids.join(', ')}}`),
         table([['covered components', num(coveredComponents(model, sel.ids).length)]]));
     } else container.append(h('p', { class: 'muted' }, model.analysed
-      ? 'Click a sheet in the list or the 3D view, or an entry of the matrix.' : ''));
+      ? 'Click a sheet in the list or the 3D view, an entry of the matrix, or a boundary edge where no sheet is.' : ''));
   });
 }
 

@@ -124,7 +124,7 @@ export function createScene(container, store) {
   // --- state -> scene ----------------------------------------------------------------------
   function highlightedComponents(state) {
     const sel = state.selected;
-    if (FEATURE_KINDS.includes(sel.kind)) return [];
+    if (FEATURE_KINDS.includes(sel.kind) || sel.kind === 'edge') return [];
     if (sel.kind === 'matrix' && sel.ids[0] !== sel.ids[1]) return sharedComponents(model, sel.ids[0], sel.ids[1]);
     if (sel.kind === 'sheet' || sel.kind === 'matrix' || sel.kind === 'candidate') return coveredComponents(model, sel.ids);
     if (state.mainStep !== null) return coveredComponents(model, model.main.slice(0, state.mainStep));
@@ -298,12 +298,23 @@ export function createScene(container, store) {
   renderer.domElement.addEventListener('pointerup', (e) => {
     if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
     const r = renderer.domElement.getBoundingClientRect();
-    ray.setFromCamera(new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1,
-      -((e.clientY - r.top) / r.height) * 2 + 1), camera);
-    const hits = ray.intersectObjects(sheetMeshes.filter((m) => m.visible), false)
-      .filter((h) => clipping.every((p) => p.distanceToPoint(h.point) >= 0));
-    if (hits.length) store.actions.select({ sheet: hits[0].object.userData.sheet });
+    pick(e.clientX - r.left, e.clientY - r.top);
   });
+  // A click at (x, y) pixels of the canvas: a shown sheet there is selected, else the boundary
+  // quad hit (two triangles per quad) goes to the boundary picker.
+  function pick(x, y) {
+    const r = renderer.domElement.getBoundingClientRect();
+    ray.setFromCamera(new THREE.Vector2((x / r.width) * 2 - 1, -(y / r.height) * 2 + 1), camera);
+    const kept = (hits) => hits.filter((h) => clipping.every((p) => p.distanceToPoint(h.point) >= 0));
+    const hits = kept(ray.intersectObjects(sheetMeshes.filter((m) => m.visible), false));
+    if (hits.length) {
+      store.actions.select({ sheet: hits[0].object.userData.sheet });
+      return;
+    }
+    const onBoundary = boundary.visible && boundaryPick ? kept(ray.intersectObject(boundary, false)) : [];
+    if (onBoundary.length) boundaryPick(Math.floor(onBoundary[0].faceIndex / 2), onBoundary[0].point);
+  }
+  let boundaryPick = null;
 
   controls.addEventListener('change', render);
   new ResizeObserver(resize).observe(container);
@@ -322,6 +333,8 @@ export function createScene(container, store) {
     // Extra objects (the tour's fine sheets, the constraints view), clipped like the rest.
     add(object) { scene.add(object); render(); },
     addLines,
+    onBoundaryPick(f) { boundaryPick = f; },
+    click: pick,
     remove(object) {
       scene.remove(object);
       const at = lineMaterials.indexOf(object);

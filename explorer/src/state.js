@@ -4,7 +4,7 @@ export function createState(model) {
   // On fine base complexes (octree meshes) links and corners would hide everything: off at first.
   const fine = model.analysed && model.arrays.link_edges.length / 2 > 20000;
   const state = {
-    selected: { kind: 'none', ids: [] },  // kinds: none, sheet, matrix, candidate, check, surface, curve, vertex
+    selected: { kind: 'none', ids: [] },  // kinds: none, sheet, matrix, candidate, check, surface, curve, vertex, edge
     matrixMode: 'all',                    // all | main
     mainOnly: false,                      // 3D shows the main sheets alone
     mainStep: null,                       // null, or how many main sheets the step-through shows
@@ -37,7 +37,7 @@ export function visibleSheets(state, model) {
   if (sel.kind === 'matrix') return sel.ids[0] === sel.ids[1] ? [sel.ids[0]] : [...sel.ids].sort((a, b) => a - b);
   // A feature of the constraints view is shown with what captures it, and a check with its
   // markers, without the coarse sheets over them.
-  if (['surface', 'curve', 'vertex', 'check'].includes(sel.kind)) return [];
+  if (['surface', 'curve', 'vertex', 'check', 'edge'].includes(sel.kind)) return [];
   if (state.mainStep !== null) return model.main.slice(0, state.mainStep);
   if (state.mainOnly) return [...model.main];
   return model.sheets.map((_, i) => i);

@@ -197,6 +197,29 @@ async function testConstraints(page, name, report) {
   check((await state(page)).highlighted.feature === null, `${name}: nothing of the constraints view lit after show all`);
 }
 
+// The fine-dual view: a boundary edge (through the API, then by a click on the canvas with the
+// sheets hidden) shows its fine sheet with the report's slot count as quads, and its chord.
+async function testFineEdge(page, name, report) {
+  await page.evaluate(() => window.hexproofExplorer.select({ edge: 0 }));
+  let s = await state(page);
+  const e = s.highlighted.fineEdge;
+  check(s.selected.kind === 'edge' && e && e.index === 0 && same(s.drawnSheets, [])
+    && e.sheetQuads === report.constraints.sheets[e.sheet].slots && e.chordPoints >= 2,
+  `${name}: boundary edge ${e && e.edge} shows fine sheet ${e && e.sheet} (${e && e.sheetQuads} quads) and chord ${e && e.chord}`);
+  const values = await page.$$eval('#info .num', (es) => es.map((x) => Number(x.dataset.value)));
+  check(values.includes(e.sheet) && values.includes(e.chord) && values.includes(report.constraints.sheets[e.sheet].hexes),
+    `${name}: edge panel shows its sheet, its hexes and its chord`);
+  await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+  await page.locator('input[data-layer="sheets"]').uncheck();
+  const box = await page.locator('#view3d canvas').boundingBox();
+  await page.evaluate(([x, y]) => window.hexproofExplorer.click(x, y), [box.width / 2, box.height / 2]);
+  s = await state(page);
+  check(s.selected.kind === 'edge' && s.highlighted.fineEdge.sheetQuads === report.constraints.sheets[s.highlighted.fineEdge.sheet].slots,
+    `${name}: a click on the mesh with the sheets hidden picks boundary edge ${s.highlighted.fineEdge && s.highlighted.fineEdge.edge}`);
+  await page.locator('input[data-layer="sheets"]').check();
+  await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+}
+
 async function testInvalid(context, name, { report, html }) {
   const { page, errors, requests } = await openPage(context, html);
   const failed = await page.$$eval('#checks li.failed', (es) => es.map((e) => e.dataset.check));
@@ -229,6 +252,7 @@ const context = await chromium.launchPersistentContext(profile, {
 try {
   await testAnalysed(context, 'rocket', rocket, async (page) => {
     await testConstraints(page, 'rocket', rocket.report);
+    await testFineEdge(page, 'rocket', rocket.report);
     if (!screenshot) return;
     await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
     await page.evaluate(() => window.hexproofExplorer.setMainOnly(false));

@@ -10,6 +10,7 @@
 #include <bit>
 
 #include "reference/export/explorer_constraints.h"
+#include "reference/export/explorer_fine_dual.h"
 #include "reference/io/base64.h"
 #include "reference/report/constraints_report.h"
 #include "reference/report/sheets_report.h"
@@ -268,6 +269,23 @@ void add_constraints(const ExplorerInputs& in, const VertexTable& table, Arrays&
   a.f32("capture_sheet_quads", c.sheet_quads);
 }
 
+// The fine-dual view's arrays (explorer_fine_dual.h): boundary edges are boundary vertices' pairs.
+void add_fine_dual(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
+  const ExplorerFineDualArrays f = explorer_fine_dual_arrays(*in.mesh, *in.topo, *in.dual);
+  std::vector<std::uint32_t> ends;
+  ends.reserve(f.edge_ends.size());
+  for (VertexId v : f.edge_ends) ends.push_back(table[v]);
+  a.u32("fine_edge_ids", f.edge_ids);
+  a.u32("fine_edge_points", ends);
+  a.u32("fine_edge_sheet", f.edge_sheet);
+  a.u32("fine_edge_chord", f.edge_chord);
+  if (!f.carried) return;
+  a.u32("fine_sheet_quad_offsets", f.sheet_quad_offsets);
+  a.f32("fine_sheet_quads", f.sheet_quads);
+  a.u32("fine_chord_offsets", f.chord_offsets);
+  a.f32("fine_chord_points", f.chord_points);
+}
+
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
 nlohmann::json report_sections(const ExplorerInputs& in) {
   nlohmann::json doc = in.validation_json;
@@ -341,6 +359,7 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
     add_dual_surfaces(in, a);
     add_chord_skeletons(in, a);
     if (in.constraints != nullptr) add_constraints(in, table, a);
+    add_fine_dual(in, table, a);
   }
   nlohmann::json meta = {{"format", "hexproof-explorer-2"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", report_sections(in)},

@@ -175,6 +175,34 @@ TEST(ExplorerData, ConstraintArraysMatchTheConstraintsSection) {
   }
 }
 
+// The same 2 x 3 x 4 box for the fine-dual view: 104 boundary edges (the six faces' 140 grid
+// edges less the 36 box-edge segments counted twice); each hex crossed by 3 sheets and 3 chords
+// (72 quads and 72 chord points in all, no closed chord); every edge's sheet is the one dual to
+// it and its chord runs along the edge through the edge's first hex.
+TEST(ExplorerData, FineDualArraysGiveEachBoundaryEdgeItsSheetAndChord) {
+  const auto s = stages(make_grid(2, 3, 4));
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const auto ids = ints(d, "fine_edge_ids"), sheet = ints(d, "fine_edge_sheet"), chord = ints(d, "fine_edge_chord");
+  ASSERT_EQ(ids.size(), 104u);
+  EXPECT_EQ(ints(d, "fine_edge_points").size(), 208u);
+  const auto quad_offsets = ints(d, "fine_sheet_quad_offsets"), chord_offsets = ints(d, "fine_chord_offsets");
+  ASSERT_EQ(quad_offsets.size(), 2u + 3 + 4 + 1);  // 2 + 3 + 4 layers, and the CSR end
+  EXPECT_EQ(quad_offsets.back(), 72u);
+  ASSERT_EQ(chord_offsets.size(), 3u * 4 + 2 * 4 + 2 * 3 + 1);  // columns along x, y and z
+  EXPECT_EQ(chord_offsets.back(), 72u);
+  for (std::uint32_t k = 0; k + 1 < quad_offsets.size(); ++k) {
+    EXPECT_EQ(quad_offsets[k + 1] - quad_offsets[k], s->dual.sheet(k).slot_count);
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const EdgeId e(ids[k]);
+    EXPECT_TRUE(s->a.topo.edge_on_boundary(e));
+    EXPECT_EQ(sheet[k], s->dual.sheet_of_edge(e));
+    const FanSlot slot = s->a.topo.edge_fan(e)[0];
+    EXPECT_EQ(chord_offsets[chord[k] + 1] - chord_offsets[chord[k]], s->dual.chord(chord[k]).length);
+    EXPECT_EQ(s->dual.chord_of_slot(slot.hex(), slot.local_edge() / 4), chord[k]);
+  }
+}
+
 TEST(ExplorerData, CheckElementsPointAtTheirHexes) {
   const auto s = stages(make_grid(3, 2, 1));
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({1, 4})));
