@@ -18,6 +18,8 @@ HEXPROOF_PACKAGES=(
   parallel                             # GNU parallel: the survey test runs the --emit parallel commands with it
   gmsh                                 # a real mesher for the fuzz example and its test
   chromium                             # the explorer's browser test (headless)
+  firefox-esr                          # the explorer's Firefox test (puppeteer-core, WebDriver BiDi)
+  xvfb xauth                           # its virtual X display (headless Firefox has no software WebGL)
 )
 # The explorer is built with node and npm: Debian's, unless the machine already has its own
 # (installing Debian's npm beside another Node would conflict with it).

@@ -101,4 +101,18 @@ if(HEXPROOF_EXPLORER)
   else()
     message(WARNING "chromium not found: the explorer's browser test is not registered (scripts/deps.sh installs it)")
   endif()
+  # One page in Firefox (puppeteer-core over WebDriver BiDi). Headless Firefox on Linux has no
+  # software WebGL, so it runs headed on a virtual X display (xvfb-run).
+  find_program(HEXPROOF_FIREFOX NAMES firefox-esr firefox PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(HEXPROOF_XVFB_RUN NAMES xvfb-run PATHS /usr/bin NO_DEFAULT_PATH)
+  if(HEXPROOF_FIREFOX AND HEXPROOF_XVFB_RUN)
+    add_test(NAME explorer_firefox
+      COMMAND ${HEXPROOF_XVFB_RUN} -a -s "-screen 0 1400x900x24" ${HEXPROOF_NODE}
+        ${CMAKE_SOURCE_DIR}/explorer/test/firefox_test.mjs $<TARGET_FILE:hexproof>
+        ${CMAKE_SOURCE_DIR}/corpus/2023_Zoccheddu_HexBox/Rocket.mesh ${CMAKE_CURRENT_BINARY_DIR}/explorer_firefox)
+    set_tests_properties(explorer_firefox PROPERTIES LABELS browser TIMEOUT 120
+      ENVIRONMENT "HEXPROOF_FIREFOX=${HEXPROOF_FIREFOX}")
+  else()
+    message(WARNING "firefox-esr or xvfb-run not found: the explorer's Firefox test is not registered (scripts/deps.sh installs them)")
+  endif()
 endif()
