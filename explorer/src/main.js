@@ -109,6 +109,8 @@ async function main() {
         failedChecks: (model.report.failed_checks || []),
         constraints: constraintCounts(model),
         frames: scene.frames(),
+        explode: s.explode,
+        exploded: scene.explodedCounts(),
         highlighted: highlighted(s),
         tour: model.tour ? { name: model.tour.name, highlight: model.tour.highlight } : null,
       }));

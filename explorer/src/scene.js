@@ -182,11 +182,49 @@ export function createScene(container, store) {
     }
     attr.needsUpdate = true;
   }
+  // Exploded links and corners: each component's own copy, moved with it (built per amount).
+  const exploded = { links: null, corners: null };
+  function explodeStructure(off, state) {
+    for (const k of ['links', 'corners']) {
+      if (!exploded[k]) continue;
+      scene.remove(exploded[k]);
+      const at = lineMaterials.indexOf(exploded[k]);
+      if (at >= 0) lineMaterials.splice(at, 1);
+      exploded[k].geometry.dispose();
+      exploded[k].material.dispose();
+      exploded[k] = null;
+    }
+    if (!off || !A.component_links || !(state.layers.links || state.layers.corners)) return;
+    const seg = [], ends = [];
+    const P = A.points;
+    for (let c = 0; c + 1 < A.component_link_offsets.length; ++c) {
+      const [dx, dy, dz] = [off[3 * c], off[3 * c + 1], off[3 * c + 2]];
+      const corners = new Set();
+      for (let i = A.component_link_offsets[c]; i < A.component_link_offsets[c + 1]; ++i) {
+        const l = A.component_links[i];
+        for (let e = A.link_offsets[l]; e < A.link_offsets[l + 1]; ++e) {
+          for (const v of [A.link_edges[2 * e], A.link_edges[2 * e + 1]]) seg.push(P[3 * v] + dx, P[3 * v + 1] + dy, P[3 * v + 2] + dz);
+        }
+        for (const v of [A.link_ends[2 * l], A.link_ends[2 * l + 1]]) if (v !== 0xffffffff) corners.add(v);
+      }
+      for (const v of corners) ends.push(P[3 * v] + dx, P[3 * v + 1] + dy, P[3 * v + 2] + dz);
+    }
+    if (seg.length) exploded.links = addLines(new Float32Array(seg), { color: LINK.getHex() }, 1.0);
+    exploded.corners = dots(new Float32Array(ends), null, 2 * state.lineWidth + 3, CORNER, clipping);
+    scene.add(exploded.corners);
+  }
+
   let placedExplode = 0;
-  function explode(amount) {
-    if (amount === placedExplode) return;
+  let placedLayers = '';
+  function explode(amount, state) {
+    const layerKey = `${state.layers.links}${state.layers.corners}`;
+    if (amount === placedExplode && layerKey === placedLayers) return;
+    const moved = amount !== placedExplode;
     placedExplode = amount;
+    placedLayers = layerKey;
     const off = offsetsFor(amount);
+    explodeStructure(off, state);
+    if (!moved) return;
     place(boundaryGeometry.getAttribute('position'), boundaryTris.pos, (v) => boundaryFaceComponent[boundaryTris.poly[v]], off);
     for (const m of sheetMeshes) {
       place(m.geometry.getAttribute('position'), m.userData.base, (v) => A.dual_face_component[m.userData.poly[v]], off);
@@ -210,8 +248,10 @@ export function createScene(container, store) {
     const L = state.layers;
     const shown = new Set(L.sheets ? visibleSheets(state, model) : []);
     boundary.visible = L.boundary;
-    wire.visible = L.wire;
-    const structure = state.explode === 0;  // lines stay where they are: hidden while exploded
+    // Curves and singular vertices stay where they are: hidden while exploded; links and corners
+    // are replaced by each component's moved copy.
+    const structure = state.explode === 0;
+    wire.visible = L.wire && structure;  // the quads' edges stay in place too
     for (const k of ['curves', 'links', 'singular', 'corners']) if (groups[k]) groups[k].visible = L[k] && structure;
     for (const m of sheetMeshes) {
       m.visible = shown.has(m.userData.sheet);
@@ -240,7 +280,12 @@ export function createScene(container, store) {
     if (groups.corners) groups.corners.material.size = 2 * state.lineWidth + 3;
     if (groups.singular) groups.singular.material.size = 2 * state.lineWidth + 6;
     colourBoundary(state);
-    explode(state.explode);
+    explode(state.explode, state);
+    if (exploded.links) exploded.links.visible = L.links;
+    if (exploded.corners) {
+      exploded.corners.visible = L.corners;
+      exploded.corners.material.size = 2 * state.lineWidth + 3;
+    }
     setClip(state.clip);
     render();
   }
@@ -343,6 +388,11 @@ export function createScene(container, store) {
       render();
     },
     render,
+    // The exploded copies drawn: link segments and corner dots (0 when not exploded).
+    explodedCounts: () => ({
+      linkSegments: exploded.links && exploded.links.visible ? exploded.links.geometry.attributes.instanceStart.count : 0,
+      corners: exploded.corners && exploded.corners.visible ? exploded.corners.geometry.attributes.position.count : 0,
+    }),
     litFeatureFaces: () => ({ faces: litFeature.faces, sheets: [...litFeature.sheets] }),
     clipping,
     litCheckMarkers: () => litMarkers,

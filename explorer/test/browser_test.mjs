@@ -220,6 +220,22 @@ async function testFineEdge(page, name, report) {
   await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
 }
 
+// The exploded view moves each component's own copy of its links and corners (a link shared by
+// several components is drawn once per component).
+async function testExplode(page, name, report) {
+  const before = await page.evaluate(canvasStats);
+  await page.locator('#explode').fill('0.5');
+  const s = await state(page);
+  check(s.explode === 0.5 && s.exploded.linkSegments > report.base_complex.complex_edges
+    && s.exploded.corners >= report.base_complex.corners,
+  `${name}: exploded view draws ${s.exploded.linkSegments} link segments (>${report.base_complex.complex_edges}) and ${s.exploded.corners} corners`);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  check((await page.evaluate(canvasStats)).hash !== before.hash, `${name}: the canvas changes when exploded`);
+  await page.locator('#explode').fill('0');
+  const back = await state(page);
+  check(back.exploded.linkSegments === 0 && back.exploded.corners === 0, `${name}: no exploded copies at 0`);
+}
+
 async function testInvalid(context, name, { report, html }) {
   const { page, errors, requests } = await openPage(context, html);
   const failed = await page.$$eval('#checks li.failed', (es) => es.map((e) => e.dataset.check));
@@ -253,6 +269,7 @@ try {
   await testAnalysed(context, 'rocket', rocket, async (page) => {
     await testConstraints(page, 'rocket', rocket.report);
     await testFineEdge(page, 'rocket', rocket.report);
+    await testExplode(page, 'rocket', rocket.report);
     if (!screenshot) return;
     await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
     await page.evaluate(() => window.hexproofExplorer.setMainOnly(false));

@@ -139,6 +139,20 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
       *in.topo, table, bc.link_count(), [&](std::uint32_t l) { return bc.link_edges(l); }, "link_offsets",
       "link_edges", a);
   a.u32("corners", corners);
+  // The exploded view moves each component's own copy of its links and corners.
+  std::vector<std::uint32_t> link_ends, component_link_offsets{0}, component_links;
+  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+    const Link& k = bc.link(l);
+    link_ends.push_back(k.closed ? kNone : table[k.front]);
+    link_ends.push_back(k.closed ? kNone : table[k.back]);
+  }
+  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+    for (std::uint32_t l : bc.component_links(c)) component_links.push_back(l);
+    component_link_offsets.push_back(static_cast<std::uint32_t>(component_links.size()));
+  }
+  a.u32("link_ends", link_ends);
+  a.u32("component_link_offsets", component_link_offsets);
+  a.u32("component_links", component_links);
 }
 
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.

@@ -98,6 +98,22 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   EXPECT_EQ(explorer_array(d, "component_centroids").size(),
             3 * r.at("base_complex").at("components").get<std::size_t>());
   EXPECT_EQ(d.meta.at("summary"), nlohmann::json({"line one", "line two"}));
+  // Per component its links (the exploded view's copies), each link's two corner ends.
+  const auto comp_links = ints(d, "component_link_offsets"), ends = ints(d, "link_ends");
+  ASSERT_EQ(comp_links.size(), s->a.bc.component_count() + 1);
+  EXPECT_EQ(ends.size(), 2 * s->a.bc.link_count());
+  const auto listed = ints(d, "component_links");
+  for (std::uint32_t c = 0; c < s->a.bc.component_count(); ++c) {
+    const auto links = s->a.bc.component_links(c);
+    EXPECT_EQ(std::vector<std::uint32_t>(listed.begin() + comp_links[c], listed.begin() + comp_links[c + 1]),
+              std::vector<std::uint32_t>(links.begin(), links.end()));
+  }
+  const auto corners = ints(d, "corners");
+  for (std::uint32_t e : ends) {
+    if (e != 0xFFFFFFFFu) {
+      EXPECT_NE(std::find(corners.begin(), corners.end(), e), corners.end());
+    }
+  }
 }
 
 TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
