@@ -15,6 +15,7 @@ Stop quarter_turn_stop();
 Stop half_turn_stop();
 // stops_mitchell.cpp
 Stop hex_doublet_stop();
+Stop valence2_edge_stop();
 Stop face_doublet_stop();
 Stop vertex_link_stop();
 Stop touching_edge_stop();

@@ -49,6 +49,21 @@ HexMesh touching_cubes(bool edge) {
   return m;
 }
 
+// A square prism [0,2]^2 x [0,1] cut along its diagonal into two hexes, each a triangular prism
+// with a fourth, flat corner at the diagonal's midpoint (1, 1): the vertical edge there lies in
+// these two hexes only (an interior edge of valence 2), around which they share the two halves
+// of the diagonal face (a hex doublet); their top and bottom quads share two edges.
+HexMesh diagonal_pair() {
+  HexMesh m;
+  const double p[5][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}};
+  for (double z : {0.0, 1.0})
+    for (const auto& q : p) m.add_vertex(q[0], q[1], z);
+  // Bottom corners 0-4, top 5-9; each hex's bottom quad counter-clockwise seen from above.
+  m.add_hex({4, 0, 1, 2, 9, 5, 6, 7});
+  m.add_hex({4, 2, 3, 0, 9, 7, 8, 5});
+  return m;
+}
+
 // Four hexes around a vertex v on a flat top, whose only two top quads share both top edges at v
 // (v-a and v-b, a boundary face doublet) while no two hexes share more than one face. The link
 // of v is a disk bounded by two edges (the quads), cut into four triangles (the hexes) by two
@@ -91,6 +106,31 @@ Stop hex_doublet_stop() {
       "Click the other failed checks in the Validation panel (boundary_face_doublet, inverted_hex) and watch which "
       "markers light up.",
       "[SJ08] §3.1.1, §3.2.1.1"};
+  s.highlight = [](const Analysis&) { return check_only("hex_doublet"); };
+  return s;
+}
+
+Stop valence2_edge_stop() {
+  Stop s;
+  s.name = "valence-2-edge";
+  s.mesh = diagonal_pair();
+  s.text = {
+      "Mitchell's conditions: an interior edge of valence 2",
+      "A square prism split along its diagonal into two hexes: the edge in the middle lies in two hexes only, which "
+      "the validator reports as hex_doublet.",
+      {"Inside a hex mesh every edge is surrounded by its hexes, one wedge each. Each wedge is the hex's angle at "
+       "that edge, less than 180 degrees in a good hex, so at least three hexes must meet at an interior edge; four "
+       "is the regular case, three and five the usual singular ones.",
+       "Here a square prism is cut along its diagonal into two hexes, each a triangular prism whose fourth corner "
+       "sits on the diagonal's midpoint. The vertical edge through that midpoint is inside the mesh and lies in "
+       "just these two hexes: valence 2. Going around it one crosses the two halves of the diagonal face, both "
+       "shared by the same two hexes, so hexproof reports the edge through the hex doublet it makes: hex_doublet "
+       "names the two hexes. Both hexes are flat at the edge (two angles of 180 degrees: degenerate_hex), and "
+       "their top and bottom quads share two edges (boundary_face_doublet)."},
+      "The pink markers of hex_doublet: the centres of the two hexes on either side of the edge in the middle.",
+      "Untick \"boundary\" and look from above: the two hexes are the two triangles of the square, each with a "
+      "straight angle at the centre.",
+      "[SJ08] §3.1.1"};
   s.highlight = [](const Analysis&) { return check_only("hex_doublet"); };
   return s;
 }

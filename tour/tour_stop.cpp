@@ -17,6 +17,7 @@ const std::vector<std::pair<std::string, Builder>>& builders() {
                                                                 {"quarter-turn", quarter_turn_stop},
                                                                 {"half-turn", half_turn_stop},
                                                                 {"hex-doublet", hex_doublet_stop},
+                                                                {"valence-2-edge", valence2_edge_stop},
                                                                 {"face-doublet", face_doublet_stop},
                                                                 {"vertex-link", vertex_link_stop},
                                                                 {"touching-edge", touching_edge_stop},

@@ -244,6 +244,7 @@ export function createScene(container, store) {
   }
 
   let litMarkers = 0;  // markers of the selected check (drawn, in the strong colour)
+  let litDots = null;  // those markers drawn over the others
   function apply(state) {
     const L = state.layers;
     const shown = new Set(L.sheets ? visibleSheets(state, model) : []);
@@ -274,6 +275,23 @@ export function createScene(container, store) {
         colors.setXYZ(i, c.r, c.g, c.b);
       }
       colors.needsUpdate = true;
+      // The selected check's markers again on top: another check may list the same elements.
+      if (litDots) {
+        scene.remove(litDots);
+        litDots.geometry.dispose();
+        litDots.material.dispose();
+        litDots = null;
+      }
+      if (sel >= 0 && L.checks) {
+        const pts = [];
+        for (let i = 0; i < A.check_point_check.length; ++i) {
+          if (A.check_point_check[i] === sel) pts.push(A.check_points[3 * i], A.check_points[3 * i + 1], A.check_points[3 * i + 2]);
+        }
+        litDots = dots(new Float32Array(pts), null, 14, CHECK, clipping);
+        litDots.material.depthTest = false;
+        litDots.renderOrder = 6;
+        scene.add(litDots);
+      }
     }
     for (const l of lineMaterials) l.material.linewidth = state.lineWidth * l.userData.widthScale;
     // Dots grow with the line width: corners a little wider than the links they end.

@@ -21,7 +21,7 @@ for (const mesh of meshes) {
   const html = join(work, `${basename(mesh)}.html`);
   const r = spawnSync(hexproof, ['explore', mesh, '-o', html, '--progress'], { encoding: 'utf8', maxBuffer: 1 << 26 });
   let analysis = 0, write = 0;
-  for (const m of r.stderr.matchAll(/hexproof: (.*) \.\.\. ([0-9.]+) s/g)) {
+  for (const m of r.stderr.matchAll(/^hexproof: (.*) ([0-9.]+) s$/gm)) {
     if (m[1].startsWith('write')) write += Number(m[2]);
     else if (!['read', 'topology', 'validate'].some((s) => m[1].startsWith(s))) analysis += Number(m[2]);
   }

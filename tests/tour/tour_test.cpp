@@ -108,6 +108,31 @@ TEST(TourStops, HexDoublet) {
       "hex-doublet",
       {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0, "hex_doublet", {}, false});
 }
+// A square prism cut along its diagonal: the middle vertical edge lies in the two hexes only
+// (valence 2), so they share both halves of the diagonal face (hex_doublet); their top and bottom
+// quads share two edges (boundary_face_doublet); each is flat at that edge (degenerate_hex).
+TEST(TourStops, Valence2Edge) {
+  expect_stop("valence-2-edge", {2,
+                                 0,
+                                 0,
+                                 0,
+                                 0,
+                                 {"hex_doublet", "boundary_face_doublet", "degenerate_hex"},
+                                 0,
+                                 0,
+                                 "hex_doublet",
+                                 {},
+                                 false});
+  // The edge through (1, 1) is interior with exactly two hexes around it.
+  const Analysis an = analyze(make_stop("valence-2-edge").mesh);
+  std::size_t valence2 = 0;
+  for (std::uint32_t e = 0; e < an.topology().edge_count(); ++e) {
+    const EdgeId id(e);
+    if (!an.topology().edge_on_boundary(id) && an.topology().edge_fan(id).size() == 2) ++valence2;
+  }
+  EXPECT_EQ(valence2, 1u);
+}
+
 // Four hexes around a vertex of a flat top, two of them with a top quad: those two quads share
 // the two top edges at the vertex (boundary_face_doublet) and turn 180 degrees there, flattening
 // their two hexes (degenerate_hex); no two hexes share two faces, so hex_doublet passes.
@@ -240,7 +265,7 @@ TEST(TourStops, Polycube) { expect_stop("polycube", {32, 12, 36, 4, 6, {}, 2, 4,
 
 TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
   const auto& names = stop_names();
-  EXPECT_EQ(names.size(), 16u);
+  EXPECT_EQ(names.size(), 17u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_THROW((void)make_stop("no-such-stop"), std::invalid_argument);
 }
