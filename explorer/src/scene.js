@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { visibleSheets } from './state.js';
+import { FEATURE_KINDS } from './constraints.js';
 import { coveredComponents, sharedComponents } from './data.js';
 import { BOUNDARY, CHECK, CORNER, HIGHLIGHT, LINK, idColor, valenceColor } from './colors.js';
 import { bounds, dots, fanTriangles, fatLines, groupedSegments, polylineSegments, quadEdges,
@@ -70,6 +71,8 @@ export function createScene(container, store) {
   function addLines(pos, opts, widthScale) {
     const lines = fatLines(pos, { ...opts, clipping });
     lines.userData.widthScale = widthScale;
+    lines.material.linewidth = store.get().lineWidth * widthScale;
+    lines.material.resolution.set(Math.max(container.clientWidth, 1), Math.max(container.clientHeight, 1));
     lineMaterials.push(lines);
     scene.add(lines);
     return lines;
@@ -121,6 +124,7 @@ export function createScene(container, store) {
   // --- state -> scene ----------------------------------------------------------------------
   function highlightedComponents(state) {
     const sel = state.selected;
+    if (FEATURE_KINDS.includes(sel.kind) || sel.kind === 'edge') return [];
     if (sel.kind === 'matrix' && sel.ids[0] !== sel.ids[1]) return sharedComponents(model, sel.ids[0], sel.ids[1]);
     if (sel.kind === 'sheet' || sel.kind === 'matrix' || sel.kind === 'candidate') return coveredComponents(model, sel.ids);
     if (state.mainStep !== null) return coveredComponents(model, model.main.slice(0, state.mainStep));
@@ -128,15 +132,25 @@ export function createScene(container, store) {
   }
 
   let litComponents = [];
+  let litFeature = { faces: 0, sheets: [] };  // the selected feature surface's faces drawn lit
   function colourBoundary(state) {
     litComponents = highlightedComponents(state);
     const lit = new Set(litComponents);
+    const surface = state.selected.kind === 'surface' && A.feature_face_surface ? state.selected.ids[0] : -1;
+    const litSheets = new Set();
+    litFeature = { faces: 0, sheets: [] };
     const colors = boundaryGeometry.getAttribute('color');
     const c = new THREE.Color();
     for (let q = 0; q < boundaryFaceComponent.length; ++q) {
       const comp = boundaryFaceComponent[q];
       let alpha = state.boundaryOpacity;
-      if (lit.has(comp)) {
+      if (surface >= 0 && A.feature_face_surface[q] === surface) {
+        // A feature surface's faces in the colours of the fine sheets that capture them.
+        c.copy(idColor(A.feature_face_sheet[q]));
+        alpha = Math.max(alpha, 0.75);
+        litFeature.faces += 1;
+        litSheets.add(A.feature_face_sheet[q]);
+      } else if (lit.has(comp)) {
         c.copy(HIGHLIGHT);
         alpha = Math.max(alpha, state.highlightOpacity);
       } else if (state.layers.components && comp !== 0xffffffff) c.copy(idColor(comp)).lerp(BOUNDARY, 0.35);
@@ -144,6 +158,7 @@ export function createScene(container, store) {
       for (let k = 0; k < 6; ++k) colors.setXYZW(6 * q + k, c.r, c.g, c.b, alpha);
     }
     colors.needsUpdate = true;
+    litFeature.sheets = [...litSheets].sort((a, b) => a - b);
   }
 
   // Exploded view: every piece moves away from the centre along its component's centroid.
@@ -167,11 +182,49 @@ export function createScene(container, store) {
     }
     attr.needsUpdate = true;
   }
+  // Exploded links and corners: each component's own copy, moved with it (built per amount).
+  const exploded = { links: null, corners: null };
+  function explodeStructure(off, state) {
+    for (const k of ['links', 'corners']) {
+      if (!exploded[k]) continue;
+      scene.remove(exploded[k]);
+      const at = lineMaterials.indexOf(exploded[k]);
+      if (at >= 0) lineMaterials.splice(at, 1);
+      exploded[k].geometry.dispose();
+      exploded[k].material.dispose();
+      exploded[k] = null;
+    }
+    if (!off || !A.component_links || !(state.layers.links || state.layers.corners)) return;
+    const seg = [], ends = [];
+    const P = A.points;
+    for (let c = 0; c + 1 < A.component_link_offsets.length; ++c) {
+      const [dx, dy, dz] = [off[3 * c], off[3 * c + 1], off[3 * c + 2]];
+      const corners = new Set();
+      for (let i = A.component_link_offsets[c]; i < A.component_link_offsets[c + 1]; ++i) {
+        const l = A.component_links[i];
+        for (let e = A.link_offsets[l]; e < A.link_offsets[l + 1]; ++e) {
+          for (const v of [A.link_edges[2 * e], A.link_edges[2 * e + 1]]) seg.push(P[3 * v] + dx, P[3 * v + 1] + dy, P[3 * v + 2] + dz);
+        }
+        for (const v of [A.link_ends[2 * l], A.link_ends[2 * l + 1]]) if (v !== 0xffffffff) corners.add(v);
+      }
+      for (const v of corners) ends.push(P[3 * v] + dx, P[3 * v + 1] + dy, P[3 * v + 2] + dz);
+    }
+    if (seg.length) exploded.links = addLines(new Float32Array(seg), { color: LINK.getHex() }, 1.0);
+    exploded.corners = dots(new Float32Array(ends), null, 2 * state.lineWidth + 3, CORNER, clipping);
+    scene.add(exploded.corners);
+  }
+
   let placedExplode = 0;
-  function explode(amount) {
-    if (amount === placedExplode) return;
+  let placedLayers = '';
+  function explode(amount, state) {
+    const layerKey = `${state.layers.links}${state.layers.corners}`;
+    if (amount === placedExplode && layerKey === placedLayers) return;
+    const moved = amount !== placedExplode;
     placedExplode = amount;
+    placedLayers = layerKey;
     const off = offsetsFor(amount);
+    explodeStructure(off, state);
+    if (!moved) return;
     place(boundaryGeometry.getAttribute('position'), boundaryTris.pos, (v) => boundaryFaceComponent[boundaryTris.poly[v]], off);
     for (const m of sheetMeshes) {
       place(m.geometry.getAttribute('position'), m.userData.base, (v) => A.dual_face_component[m.userData.poly[v]], off);
@@ -191,12 +244,15 @@ export function createScene(container, store) {
   }
 
   let litMarkers = 0;  // markers of the selected check (drawn, in the strong colour)
+  let litDots = null;  // those markers drawn over the others
   function apply(state) {
     const L = state.layers;
     const shown = new Set(L.sheets ? visibleSheets(state, model) : []);
     boundary.visible = L.boundary;
-    wire.visible = L.wire;
-    const structure = state.explode === 0;  // lines stay where they are: hidden while exploded
+    // Curves and singular vertices stay where they are: hidden while exploded; links and corners
+    // are replaced by each component's moved copy.
+    const structure = state.explode === 0;
+    wire.visible = L.wire && structure;  // the quads' edges stay in place too
     for (const k of ['curves', 'links', 'singular', 'corners']) if (groups[k]) groups[k].visible = L[k] && structure;
     for (const m of sheetMeshes) {
       m.visible = shown.has(m.userData.sheet);
@@ -219,13 +275,35 @@ export function createScene(container, store) {
         colors.setXYZ(i, c.r, c.g, c.b);
       }
       colors.needsUpdate = true;
+      // The selected check's markers again on top: another check may list the same elements.
+      if (litDots) {
+        scene.remove(litDots);
+        litDots.geometry.dispose();
+        litDots.material.dispose();
+        litDots = null;
+      }
+      if (sel >= 0 && L.checks) {
+        const pts = [];
+        for (let i = 0; i < A.check_point_check.length; ++i) {
+          if (A.check_point_check[i] === sel) pts.push(A.check_points[3 * i], A.check_points[3 * i + 1], A.check_points[3 * i + 2]);
+        }
+        litDots = dots(new Float32Array(pts), null, 14, CHECK, clipping);
+        litDots.material.depthTest = false;
+        litDots.renderOrder = 6;
+        scene.add(litDots);
+      }
     }
     for (const l of lineMaterials) l.material.linewidth = state.lineWidth * l.userData.widthScale;
     // Dots grow with the line width: corners a little wider than the links they end.
     if (groups.corners) groups.corners.material.size = 2 * state.lineWidth + 3;
     if (groups.singular) groups.singular.material.size = 2 * state.lineWidth + 6;
     colourBoundary(state);
-    explode(state.explode);
+    explode(state.explode, state);
+    if (exploded.links) exploded.links.visible = L.links;
+    if (exploded.corners) {
+      exploded.corners.visible = L.corners;
+      exploded.corners.material.size = 2 * state.lineWidth + 3;
+    }
     setClip(state.clip);
     render();
   }
@@ -283,12 +361,23 @@ export function createScene(container, store) {
   renderer.domElement.addEventListener('pointerup', (e) => {
     if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
     const r = renderer.domElement.getBoundingClientRect();
-    ray.setFromCamera(new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1,
-      -((e.clientY - r.top) / r.height) * 2 + 1), camera);
-    const hits = ray.intersectObjects(sheetMeshes.filter((m) => m.visible), false)
-      .filter((h) => clipping.every((p) => p.distanceToPoint(h.point) >= 0));
-    if (hits.length) store.actions.select({ sheet: hits[0].object.userData.sheet });
+    pick(e.clientX - r.left, e.clientY - r.top);
   });
+  // A click at (x, y) pixels of the canvas: a shown sheet there is selected, else the boundary
+  // quad hit (two triangles per quad) goes to the boundary picker.
+  function pick(x, y) {
+    const r = renderer.domElement.getBoundingClientRect();
+    ray.setFromCamera(new THREE.Vector2((x / r.width) * 2 - 1, -(y / r.height) * 2 + 1), camera);
+    const kept = (hits) => hits.filter((h) => clipping.every((p) => p.distanceToPoint(h.point) >= 0));
+    const hits = kept(ray.intersectObjects(sheetMeshes.filter((m) => m.visible), false));
+    if (hits.length) {
+      store.actions.select({ sheet: hits[0].object.userData.sheet });
+      return;
+    }
+    const onBoundary = boundary.visible && boundaryPick ? kept(ray.intersectObject(boundary, false)) : [];
+    if (onBoundary.length) boundaryPick(Math.floor(onBoundary[0].faceIndex / 2), onBoundary[0].point);
+  }
+  let boundaryPick = null;
 
   controls.addEventListener('change', render);
   new ResizeObserver(resize).observe(container);
@@ -304,8 +393,25 @@ export function createScene(container, store) {
     nextFrame,
     shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
     litComponents: () => [...litComponents],
-    // Extra objects (the tour's fine sheets), clipped like the rest.
+    // Extra objects (the tour's fine sheets, the constraints view), clipped like the rest.
     add(object) { scene.add(object); render(); },
+    addLines,
+    onBoundaryPick(f) { boundaryPick = f; },
+    click: pick,
+    remove(object) {
+      scene.remove(object);
+      const at = lineMaterials.indexOf(object);
+      if (at >= 0) lineMaterials.splice(at, 1);
+      object.traverse((o) => { if (o.geometry) o.geometry.dispose(); if (o.material) o.material.dispose(); });
+      render();
+    },
+    render,
+    // The exploded copies drawn: link segments and corner dots (0 when not exploded).
+    explodedCounts: () => ({
+      linkSegments: exploded.links && exploded.links.visible ? exploded.links.geometry.attributes.instanceStart.count : 0,
+      corners: exploded.corners && exploded.corners.visible ? exploded.corners.geometry.attributes.position.count : 0,
+    }),
+    litFeatureFaces: () => ({ faces: litFeature.faces, sheets: [...litFeature.sheets] }),
     clipping,
     litCheckMarkers: () => litMarkers,
   };

@@ -155,6 +155,87 @@ async function testAnalysed(context, name, { report, html }, extra = async () =>
   await page.close();
 }
 
+// The constraints view on a mesh with features: every list has the report's entries; clicking
+// a surface, a curve and a vertex lights exactly it and what captures it, with the report's numbers.
+async function testConstraints(page, name, report) {
+  const c = report.constraints;
+  let s = await state(page);
+  check(s.constraints.surfaces === c.surface_list.length && s.constraints.curves === c.curve_list.length
+    && s.constraints.vertices === c.vertex_list.length && c.surface_list.length > 0 && c.curve_list.length > 0,
+  `${name}: constraints view lists the report's ${c.surfaces} surfaces, ${c.curves} curves, ${c.vertices} vertices`);
+  check(await page.locator('.feature-item[data-kind="surface"]').count() === Math.min(c.surface_list.length, 300),
+    `${name}: one row per feature surface`);
+  const panelValues = () => page.$$eval('#info .num', (es) => es.map((e) => Number(e.dataset.value)));
+  // A surface captured by several sheets, if any: its faces in its sheets' colours, the sheets drawn.
+  const sk = Math.max(c.surface_list.findIndex((x) => !x.satisfied), 0);
+  const surf = c.surface_list[sk];
+  await page.locator(`.feature-item[data-kind="surface"][data-index="${sk}"]`).click();
+  s = await state(page);
+  const f = s.highlighted.feature;
+  check(s.selected.kind === 'surface' && f.faces === surf.faces && same(f.faceSheets, surf.sheets)
+    && same(f.fineSheets.map((x) => x.sheet), surf.sheets) && same(s.drawnSheets, []),
+  `${name}: surface ${sk} lights its ${surf.faces} faces and its capturing sheets ${surf.sheets}`);
+  check(f.fineSheets.every((x) => x.quads === c.sheets[x.sheet].slots), `${name}: each capturing sheet drawn with its slots as quads`);
+  let values = await panelValues();
+  check(values.includes(surf.faces) && values.includes(surf.sheets.length) && values.includes(surf.patches),
+    `${name}: surface panel shows faces ${surf.faces}, ${surf.sheets.length} sheets, ${surf.patches} patches`);
+  // A curve split over several chords, if any.
+  const ck = Math.max(c.curve_list.findIndex((x) => x.chords.length > 1), 0);
+  const curve = c.curve_list[ck];
+  await page.evaluate((k) => window.hexproofExplorer.select({ curve: k }), ck);
+  s = await state(page);
+  check(s.highlighted.feature.curveEdges === curve.edges && same(s.highlighted.feature.chords.map((x) => x.chord), curve.chords)
+    && s.highlighted.feature.chords.every((x) => x.points >= 1),
+  `${name}: curve ${ck} drawn with its ${curve.edges} edges and chords ${curve.chords}`);
+  values = await panelValues();
+  check(values.includes(curve.edges) && values.includes(curve.uncaptured_edges), `${name}: curve panel shows its numbers`);
+  const vertex = c.vertex_list[0];
+  await page.evaluate(() => window.hexproofExplorer.select({ vertex: 0 }));
+  s = await state(page);
+  check(s.highlighted.feature.vertexMarkers === vertex.centroids, `${name}: vertex ${vertex.vertex} marks its ${vertex.centroids} hexes`);
+  await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+  check((await state(page)).highlighted.feature === null, `${name}: nothing of the constraints view lit after show all`);
+}
+
+// The fine-dual view: a boundary edge (through the API, then by a click on the canvas with the
+// sheets hidden) shows its fine sheet with the report's slot count as quads, and its chord.
+async function testFineEdge(page, name, report) {
+  await page.evaluate(() => window.hexproofExplorer.select({ edge: 0 }));
+  let s = await state(page);
+  const e = s.highlighted.fineEdge;
+  check(s.selected.kind === 'edge' && e && e.index === 0 && same(s.drawnSheets, [])
+    && e.sheetQuads === report.constraints.sheets[e.sheet].slots && e.chordPoints >= 2,
+  `${name}: boundary edge ${e && e.edge} shows fine sheet ${e && e.sheet} (${e && e.sheetQuads} quads) and chord ${e && e.chord}`);
+  const values = await page.$$eval('#info .num', (es) => es.map((x) => Number(x.dataset.value)));
+  check(values.includes(e.sheet) && values.includes(e.chord) && values.includes(report.constraints.sheets[e.sheet].hexes),
+    `${name}: edge panel shows its sheet, its hexes and its chord`);
+  await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+  await page.locator('input[data-layer="sheets"]').uncheck();
+  const box = await page.locator('#view3d canvas').boundingBox();
+  await page.evaluate(([x, y]) => window.hexproofExplorer.click(x, y), [box.width / 2, box.height / 2]);
+  s = await state(page);
+  check(s.selected.kind === 'edge' && s.highlighted.fineEdge.sheetQuads === report.constraints.sheets[s.highlighted.fineEdge.sheet].slots,
+    `${name}: a click on the mesh with the sheets hidden picks boundary edge ${s.highlighted.fineEdge && s.highlighted.fineEdge.edge}`);
+  await page.locator('input[data-layer="sheets"]').check();
+  await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
+}
+
+// The exploded view moves each component's own copy of its links and corners (a link shared by
+// several components is drawn once per component).
+async function testExplode(page, name, report) {
+  const before = await page.evaluate(canvasStats);
+  await page.locator('#explode').fill('0.5');
+  const s = await state(page);
+  check(s.explode === 0.5 && s.exploded.linkSegments > report.base_complex.complex_edges
+    && s.exploded.corners >= report.base_complex.corners,
+  `${name}: exploded view draws ${s.exploded.linkSegments} link segments (>${report.base_complex.complex_edges}) and ${s.exploded.corners} corners`);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  check((await page.evaluate(canvasStats)).hash !== before.hash, `${name}: the canvas changes when exploded`);
+  await page.locator('#explode').fill('0');
+  const back = await state(page);
+  check(back.exploded.linkSegments === 0 && back.exploded.corners === 0, `${name}: no exploded copies at 0`);
+}
+
 async function testInvalid(context, name, { report, html }) {
   const { page, errors, requests } = await openPage(context, html);
   const failed = await page.$$eval('#checks li.failed', (es) => es.map((e) => e.dataset.check));
@@ -186,6 +267,9 @@ const context = await chromium.launchPersistentContext(profile, {
 });
 try {
   await testAnalysed(context, 'rocket', rocket, async (page) => {
+    await testConstraints(page, 'rocket', rocket.report);
+    await testFineEdge(page, 'rocket', rocket.report);
+    await testExplode(page, 'rocket', rocket.report);
     if (!screenshot) return;
     await page.evaluate(() => window.hexproofExplorer.select({ none: true }));
     await page.evaluate(() => window.hexproofExplorer.setMainOnly(false));
@@ -205,10 +289,13 @@ try {
     'quarter-turn': { sheets: 0, components: 0, fine: [64] },
     'half-turn': { sheets: 0, components: 0, fine: [8, 8] },
     'hex-doublet': { check: 'hex_doublet' },
+    'valence-2-edge': { check: 'hex_doublet' },
     'face-doublet': { check: 'boundary_face_doublet' },
     'vertex-link': { check: 'vertex_link_not_sphere_or_disk' },
     'touching-edge': { check: 'boundary_edge_not_in_two_faces' },
     'surface-capture': { sheets: 0, components: 0, fine: [13, 13, 13, 6] },
+    'curve-capture': { sheets: 0, components: 0, fine: [], feature: { kind: 'curve', curveEdges: 4, chords: 1, points: [6] } },
+    keystone: { sheets: 0, components: 0, fine: [3, 2] },
     cut: { sheets: 1, components: 6, fine: [24, 24] },
     graft: { sheets: 1, components: 5, fine: [5] },
     polycube: { sheets: 2, components: 4, fine: [] },

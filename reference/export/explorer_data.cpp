@@ -9,6 +9,8 @@
 #include <zlib.h>
 #include <bit>
 
+#include "reference/export/explorer_constraints.h"
+#include "reference/export/explorer_fine_dual.h"
 #include "reference/io/base64.h"
 #include "reference/report/constraints_report.h"
 #include "reference/report/sheets_report.h"
@@ -137,6 +139,20 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
       *in.topo, table, bc.link_count(), [&](std::uint32_t l) { return bc.link_edges(l); }, "link_offsets",
       "link_edges", a);
   a.u32("corners", corners);
+  // The exploded view moves each component's own copy of its links and corners.
+  std::vector<std::uint32_t> link_ends, component_link_offsets{0}, component_links;
+  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+    const Link& k = bc.link(l);
+    link_ends.push_back(k.closed ? kNone : table[k.front]);
+    link_ends.push_back(k.closed ? kNone : table[k.back]);
+  }
+  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+    for (std::uint32_t l : bc.component_links(c)) component_links.push_back(l);
+    component_link_offsets.push_back(static_cast<std::uint32_t>(component_links.size()));
+  }
+  a.u32("link_ends", link_ends);
+  a.u32("component_link_offsets", component_link_offsets);
+  a.u32("component_links", component_links);
 }
 
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
@@ -240,6 +256,50 @@ void add_check_elements(const ExplorerInputs& in, Arrays& a) {
   a.u32("check_point_check", check_of_point);
 }
 
+// The constraints view's arrays (explorer_constraints.h); the feature vertices are boundary
+// vertices, so they are in the table. Capturing sheets' dual surfaces are carried up to a
+// quarter of a quad per hex (at least 4096 quads): about 12 bytes per hex at most.
+void add_constraints(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
+  const ExplorerConstraintArrays c = explorer_constraint_arrays(
+      *in.mesh, *in.topo, *in.dual, *in.constraints, std::max<std::size_t>(4096, in.topo->hex_count() / 4));
+  const auto points = [&](const std::vector<VertexId>& vs) {
+    std::vector<std::uint32_t> out;
+    out.reserve(vs.size());
+    for (VertexId v : vs) out.push_back(table[v]);
+    return out;
+  };
+  a.u32("feature_face_surface", c.face_surface);
+  a.u32("feature_face_sheet", c.face_sheet);
+  a.u32("feature_curve_offsets", c.curve_offsets);
+  a.u32("feature_curve_edges", points(c.curve_ends));
+  a.u32("feature_vertices", points(c.vertices));
+  a.u32("feature_vertex_hex_offsets", c.vertex_hex_offsets);
+  a.f32("feature_vertex_hex_centres", c.vertex_hex_centres);
+  a.u32("capture_chord_ids", c.chord_ids);
+  a.u32("capture_chord_offsets", c.chord_offsets);
+  a.f32("capture_chord_points", c.chord_points);
+  a.u32("capture_sheet_ids", c.sheet_ids);
+  a.u32("capture_sheet_quad_offsets", c.sheet_quad_offsets);
+  a.f32("capture_sheet_quads", c.sheet_quads);
+}
+
+// The fine-dual view's arrays (explorer_fine_dual.h): boundary edges are boundary vertices' pairs.
+void add_fine_dual(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
+  const ExplorerFineDualArrays f = explorer_fine_dual_arrays(*in.mesh, *in.topo, *in.dual);
+  std::vector<std::uint32_t> ends;
+  ends.reserve(f.edge_ends.size());
+  for (VertexId v : f.edge_ends) ends.push_back(table[v]);
+  a.u32("fine_edge_ids", f.edge_ids);
+  a.u32("fine_edge_points", ends);
+  a.u32("fine_edge_sheet", f.edge_sheet);
+  a.u32("fine_edge_chord", f.edge_chord);
+  if (!f.carried) return;
+  a.u32("fine_sheet_quad_offsets", f.sheet_quad_offsets);
+  a.f32("fine_sheet_quads", f.sheet_quads);
+  a.u32("fine_chord_offsets", f.chord_offsets);
+  a.f32("fine_chord_points", f.chord_points);
+}
+
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
 nlohmann::json report_sections(const ExplorerInputs& in) {
   nlohmann::json doc = in.validation_json;
@@ -259,7 +319,8 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
     sheet.erase("visits");
   }
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
-  doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, false);
+  // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
+  doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, true);
   return doc;
 }
 
@@ -311,6 +372,8 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
     add_component_centroids(in, a);
     add_dual_surfaces(in, a);
     add_chord_skeletons(in, a);
+    if (in.constraints != nullptr) add_constraints(in, table, a);
+    add_fine_dual(in, table, a);
   }
   nlohmann::json meta = {{"format", "hexproof-explorer-2"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", report_sections(in)},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -97,6 +98,22 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   EXPECT_EQ(explorer_array(d, "component_centroids").size(),
             3 * r.at("base_complex").at("components").get<std::size_t>());
   EXPECT_EQ(d.meta.at("summary"), nlohmann::json({"line one", "line two"}));
+  // Per component its links (the exploded view's copies), each link's two corner ends.
+  const auto comp_links = ints(d, "component_link_offsets"), ends = ints(d, "link_ends");
+  ASSERT_EQ(comp_links.size(), s->a.bc.component_count() + 1);
+  EXPECT_EQ(ends.size(), 2 * s->a.bc.link_count());
+  const auto listed = ints(d, "component_links");
+  for (std::uint32_t c = 0; c < s->a.bc.component_count(); ++c) {
+    const auto links = s->a.bc.component_links(c);
+    EXPECT_EQ(std::vector<std::uint32_t>(listed.begin() + comp_links[c], listed.begin() + comp_links[c + 1]),
+              std::vector<std::uint32_t>(links.begin(), links.end()));
+  }
+  const auto corners = ints(d, "corners");
+  for (std::uint32_t e : ends) {
+    if (e != 0xFFFFFFFFu) {
+      EXPECT_NE(std::find(corners.begin(), corners.end(), e), corners.end());
+    }
+  }
 }
 
 TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
@@ -120,6 +137,85 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
     EXPECT_LT(line_chord[l], chords.at("count").get<std::uint32_t>());
     const auto main = chords.at("main_chords").get<std::vector<std::uint32_t>>();
     EXPECT_EQ(line_main[l] == 1, std::find(main.begin(), main.end(), line_chord[l]) != main.end());
+  }
+}
+
+// A 2 x 3 x 4 box (worked by hand): 6 feature surfaces of 12, 12, 8, 8, 6, 6 faces (x, y, z
+// sides), each captured by the one outer layer of hexes under it; 12 feature curves (the box
+// edges), each followed by the one corner column along it (2, 3 or 4 hexes, 4 of each); 8 corners,
+// each the corner of one hex.
+TEST(ExplorerData, ConstraintArraysMatchTheConstraintsSection) {
+  const auto s = stages(make_grid(2, 3, 4));
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const nlohmann::json& c = d.meta.at("report").at("constraints");
+  ASSERT_EQ(c.at("surface_list").size(), 6u);
+  ASSERT_EQ(c.at("curve_list").size(), 12u);
+  ASSERT_EQ(c.at("vertex_list").size(), 8u);
+  const auto face_surface = ints(d, "feature_face_surface"), face_sheet = ints(d, "feature_face_sheet");
+  ASSERT_EQ(face_surface.size(), 52u);  // 2 (6 + 8 + 12) boundary faces
+  std::vector<std::uint32_t> faces(6, 0);
+  for (std::size_t q = 0; q < face_surface.size(); ++q) {
+    ASSERT_LT(face_surface[q], 6u);
+    ++faces[face_surface[q]];
+    const auto sheets = c.at("surface_list")[face_surface[q]].at("sheets").get<std::vector<std::uint32_t>>();
+    EXPECT_EQ(sheets, std::vector<std::uint32_t>{face_sheet[q]});
+  }
+  std::vector<std::uint32_t> sizes = faces;
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes, (std::vector<std::uint32_t>{6, 6, 8, 8, 12, 12}));
+  for (std::uint32_t k = 0; k < 6; ++k) EXPECT_EQ(faces[k], c.at("surface_list")[k].at("faces").get<std::uint32_t>());
+  // Six capturing sheets, each carried with one quad per hex of its layer (the face's size).
+  const auto sheet_ids = ints(d, "capture_sheet_ids"), quad_offsets = ints(d, "capture_sheet_quad_offsets");
+  ASSERT_EQ(sheet_ids.size(), 6u);
+  EXPECT_EQ(quad_offsets.back(), 52u);
+  EXPECT_EQ(explorer_array(d, "capture_sheet_quads").size(), 12u * 52);
+  // Curves: one edge run each; chords of 2, 3 or 4 hexes, four of each (36 centres in all).
+  const auto curve_offsets = ints(d, "feature_curve_offsets");
+  ASSERT_EQ(curve_offsets.size(), 13u);
+  EXPECT_EQ(curve_offsets.back(), 4u * (2 + 3 + 4));
+  for (std::uint32_t k = 0; k < 12; ++k) {
+    EXPECT_EQ(curve_offsets[k + 1] - curve_offsets[k], c.at("curve_list")[k].at("edges").get<std::uint32_t>());
+  }
+  const auto chord_ids = ints(d, "capture_chord_ids"), chord_offsets = ints(d, "capture_chord_offsets");
+  ASSERT_EQ(chord_ids.size(), 12u);
+  std::vector<std::uint32_t> lengths;
+  for (std::size_t k = 0; k < 12; ++k) lengths.push_back(chord_offsets[k + 1] - chord_offsets[k]);
+  std::sort(lengths.begin(), lengths.end());
+  EXPECT_EQ(lengths, (std::vector<std::uint32_t>{2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4}));
+  // Vertices: one hex centre each, half a unit inside the corner along every axis.
+  EXPECT_EQ(ints(d, "feature_vertex_hex_offsets"), (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+  const std::vector<double> points = explorer_array(d, "points"), centres = explorer_array(d, "feature_vertex_hex_centres");
+  const auto vertices = ints(d, "feature_vertices");
+  for (std::size_t k = 0; k < 8; ++k) {
+    for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(std::abs(points[3 * vertices[k] + axis] - centres[3 * k + axis]), 0.5);
+  }
+}
+
+// The same 2 x 3 x 4 box for the fine-dual view: 104 boundary edges (the six faces' 140 grid
+// edges less the 36 box-edge segments counted twice); each hex crossed by 3 sheets and 3 chords
+// (72 quads and 72 chord points in all, no closed chord); every edge's sheet is the one dual to
+// it and its chord runs along the edge through the edge's first hex.
+TEST(ExplorerData, FineDualArraysGiveEachBoundaryEdgeItsSheetAndChord) {
+  const auto s = stages(make_grid(2, 3, 4));
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const auto ids = ints(d, "fine_edge_ids"), sheet = ints(d, "fine_edge_sheet"), chord = ints(d, "fine_edge_chord");
+  ASSERT_EQ(ids.size(), 104u);
+  EXPECT_EQ(ints(d, "fine_edge_points").size(), 208u);
+  const auto quad_offsets = ints(d, "fine_sheet_quad_offsets"), chord_offsets = ints(d, "fine_chord_offsets");
+  ASSERT_EQ(quad_offsets.size(), 2u + 3 + 4 + 1);  // 2 + 3 + 4 layers, and the CSR end
+  EXPECT_EQ(quad_offsets.back(), 72u);
+  ASSERT_EQ(chord_offsets.size(), 3u * 4 + 2 * 4 + 2 * 3 + 1);  // columns along x, y and z
+  EXPECT_EQ(chord_offsets.back(), 72u);
+  for (std::uint32_t k = 0; k + 1 < quad_offsets.size(); ++k) {
+    EXPECT_EQ(quad_offsets[k + 1] - quad_offsets[k], s->dual.sheet(k).slot_count);
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const EdgeId e(ids[k]);
+    EXPECT_TRUE(s->a.topo.edge_on_boundary(e));
+    EXPECT_EQ(sheet[k], s->dual.sheet_of_edge(e));
+    const FanSlot slot = s->a.topo.edge_fan(e)[0];
+    EXPECT_EQ(chord_offsets[chord[k] + 1] - chord_offsets[chord[k]], s->dual.chord(chord[k]).length);
+    EXPECT_EQ(s->dual.chord_of_slot(slot.hex(), slot.local_edge() / 4), chord[k]);
   }
 }
 
