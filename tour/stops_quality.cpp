@@ -28,7 +28,7 @@ Stop keystone_stop() {
       {"The ideal hex mesh is a box of cubes: its sheets are flat, parallel and meet at right angles. [SJ08] turns "
        "this into quality constraints on the sheets: keep them orthogonal to each other, keep them flat, and keep "
        "each layer equally thick. Here a 3 x 2 x 1 grid is widened along x as y grows (x times 1 + y/2): 6 hexes, "
-       "6 sheets, still valid.",
+       "6 fine sheets (3 base-complex sheets, as the title bar counts), still valid.",
        "Keystoning: the row of hexes along the narrow side has x edges 1 long on one side of its sheet and 1.5 on "
        "the other, a ratio of 2/3 (the next row 1.5 against 2, 3/4); a layer whose two sides differ in length "
        "bends its hexes into keystones.",
