@@ -10,6 +10,7 @@ namespace hexproof::cli {
 nlohmann::json AnalyzedMesh::with_source(nlohmann::json doc) const {
   doc["file"] = path;
   doc["format"] = info.format_detail.empty() ? format_name(info.format) : info.format_detail;
+  if (unglued) doc["unglued"] = unglue_json(*unglued);
   return doc;
 }
 
@@ -29,7 +30,9 @@ AnalysisOptions analysis_options(const std::string& profile, double angle_deg, b
 AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, Progress& progress,
                               const MeshInput& input) {
   progress.begin("read " + path);
-  ReadResult r = read_input(path, input);
+  std::optional<UnglueReport> unglued;
+  if (input.unglue) unglued.emplace();
+  ReadResult r = read_input(path, input, unglued ? &*unglued : nullptr);
   progress.end();
   require_hexes(path, r.mesh);
   options.progress = [&progress](std::string_view stage, bool done) {
@@ -37,7 +40,7 @@ AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, 
     else progress.begin(std::string(stage));
   };
   Analysis an = analyze(std::move(r.mesh), options);
-  return {path, r.info, std::move(an)};
+  return {path, r.info, std::move(an), std::move(unglued)};
 }
 
 }  // namespace hexproof::cli

@@ -2,6 +2,7 @@
 // (hexproof::analyze) on it with the command line's options and progress lines.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,8 +18,9 @@ struct AnalyzedMesh {
   std::string path;
   ReadInfo info;
   Analysis analysis;
+  std::optional<UnglueReport> unglued = std::nullopt;  // with --unglue: what was split
 
-  // `doc` with the `file` and `format` keys of the command's JSON report.
+  // `doc` with the `file` and `format` keys (and `unglued` with --unglue) of the command's JSON report.
   nlohmann::json with_source(nlohmann::json doc) const;
   // The text the command prints: "file:" and the analysis summary, or, when the structure
   // could not be analysed, the refusal line and the validation summary that explains it.

@@ -10,6 +10,7 @@ nlohmann::json ValidatedMesh::json() const {
   nlohmann::json doc = to_json(report);
   doc["file"] = path;
   doc["format"] = read.info.format_detail.empty() ? format_name(read.info.format) : read.info.format_detail;
+  if (unglued) doc["unglued"] = unglue_json(*unglued);
   return doc;
 }
 
@@ -24,7 +25,8 @@ std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progre
   auto v = std::make_unique<ValidatedMesh>();
   v->path = path;
   progress.begin("read " + path);
-  v->read = read_input(path, input);
+  if (input.unglue) v->unglued.emplace();
+  v->read = read_input(path, input, v->unglued ? &*v->unglued : nullptr);
   progress.end();
   require_hexes(path, v->read.mesh);
   progress.begin("topology");

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,10 +18,11 @@ namespace hexproof::cli {
 struct ValidatedMesh {
   std::string path;
   ReadResult read;
+  std::optional<UnglueReport> unglued;  // with --unglue: what was split
   Topology topo;  // views read.mesh: the struct is held by pointer and never moved
   ValidationReport report;
 
-  // The validation report as JSON, with `file` and `format`.
+  // The validation report as JSON, with `file` and `format` (and `unglued` with --unglue).
   nlohmann::json json() const;
 };
 

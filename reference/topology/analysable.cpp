@@ -4,6 +4,7 @@
 #include <string>
 
 #include "reference/mesh/errors.h"
+#include "reference/mesh/seams.h"
 
 namespace hexproof {
 
@@ -25,6 +26,9 @@ void require_analysable(const HexMesh& mesh, const Topology& topo) {
                            std::to_string(topo.face_use_count(f)) + " hexes; run `hexproof validate` for details");
   }
   if (!topo.non_manifold_edges().empty()) {
+    // Usually an unstitched seam: say so in words that lead to --unglue.
+    const SeamReport seams = find_seams(mesh);
+    if (!seams.edges.empty()) throw InvalidMeshError("unstitched seam: " + describe_seams(seams));
     const auto e = topo.non_manifold_edges()[0];
     const auto ends = topo.edge_vertices(e);
     throw InvalidMeshError("the hexes around edge " + std::to_string(ends[0].value) + "-" +

@@ -9,7 +9,8 @@
 namespace hexproof {
 
 // Throws InvalidMeshError naming the first problem: a hex with a repeated vertex, a face used
-// by more than two hexes, or an edge whose hexes do not form a single fan.
+// by more than two hexes, or an edge whose hexes do not form a single fan (named with the
+// other elements of the unstitched seam, seams.h, when hexes meet only along edges).
 void require_analysable(const HexMesh& mesh, const Topology& topo);
 
 }  // namespace hexproof
