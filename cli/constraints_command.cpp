@@ -16,6 +16,8 @@
 #include "reference/dual/fine_dual.h"
 #include "reference/export/features_vtu.h"
 #include "reference/mesh/errors.h"
+#include "reference/mesh/seams.h"
+#include "reference/report/analysis_report.h"
 #include "reference/report/constraints_report.h"
 #include "reference/topology/analysable.h"
 
@@ -55,6 +57,7 @@ Command add_constraints_command(CLI::App& app) {
               require_analysable(mesh, topo);
             } catch (const InvalidMeshError& e) {
               doc["analysis"] = {{"done", false}, {"reason", e.what()}};
+              if (const SeamReport seams = find_seams(mesh); !seams.empty()) doc["analysis"]["seams"] = seams_json(seams);
               if (!a->json.empty()) write_json(doc, a->json);
               if (!to_stdout) std::cout << "file: " << a->mesh << "\n" << refusal_line(e.what()) << std::flush;
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s\n", a->mesh.c_str(), e.what());

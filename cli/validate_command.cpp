@@ -8,6 +8,8 @@
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/validated_mesh.h"
+#include "reference/mesh/seams.h"
+#include "reference/report/analysis_report.h"
 
 namespace hexproof::cli {
 
@@ -29,8 +31,18 @@ Command add_validate_command(CLI::App& app) {
             refuse_outputs_over_inputs({a->mesh}, {a->json});
             Progress progress(a->progress);
             const auto v = load_and_validate(a->mesh, progress, a->input);
-            if (!a->json.empty()) write_json(v->json(), a->json);
-            if (a->json != "-") std::cout << "file: " << a->mesh << "\n" << format_summary(v->report) << std::flush;
+            // A star in several fans is most often an unstitched seam: name it, and the way out.
+            SeamReport seams;
+            const CheckResult* link = v->report.find("vertex_link_not_sphere_or_disk");
+            if (link && link->failed()) seams = find_seams(v->read.mesh);
+            nlohmann::json doc = v->json();
+            if (!seams.empty()) doc["seams"] = seams_json(seams);
+            if (!a->json.empty()) write_json(doc, a->json);
+            if (a->json != "-") {
+              std::cout << "file: " << a->mesh << "\n";
+              if (!seams.empty()) std::cout << "seams: " << describe_seams(seams) << "\n";
+              std::cout << format_summary(v->report) << std::flush;
+            }
             return v->report.valid() ? 0 : 1;
           }};
 }

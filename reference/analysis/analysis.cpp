@@ -19,6 +19,7 @@ struct Analysis::State {
   Topology topo;
   ValidationReport validation;
   std::string refusal;
+  SeamReport seams;
   bool analysed = false;
   SingularityGraph sing;
   BaseComplex bc;
@@ -39,6 +40,7 @@ const Topology& Analysis::topology() const { return state_->topo; }
 const ValidationReport& Analysis::validation() const { return state_->validation; }
 bool Analysis::analysed() const { return state_->analysed; }
 const std::string& Analysis::refusal() const { return state_->refusal; }
+const SeamReport& Analysis::seams() const { return state_->seams; }
 
 bool Analysis::has(AnalysisStage stage) const {
   if (stage == AnalysisStage::kValidation) return true;
@@ -154,6 +156,7 @@ Analysis analyze(HexMesh mesh, const AnalysisOptions& options) {
     require_analysable(s->mesh, s->topo);
   } catch (const InvalidMeshError& e) {
     s->refusal = e.what();
+    s->seams = find_seams(s->mesh);
     return Analysis(std::move(s));
   }
   s->analysed = true;

@@ -16,6 +16,7 @@
 #include "reference/dual/fine_dual.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/mesh/hex_mesh.h"
+#include "reference/mesh/seams.h"
 #include "reference/sheets/sheet_decomposition.h"
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/topology.h"
@@ -65,6 +66,8 @@ class Analysis {
   // mesh(), topology() and validation() may be called, and refusal() says why.
   bool analysed() const;
   const std::string& refusal() const;
+  // When refused: the unstitched seams of the mesh (seams.h), which the refusal names; empty otherwise.
+  const SeamReport& seams() const;
   // Whether `stage` was computed: analysed() and stage <= options().last_stage.
   bool has(AnalysisStage stage) const;
 

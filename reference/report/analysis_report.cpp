@@ -7,11 +7,20 @@
 
 namespace hexproof {
 
+nlohmann::json seams_json(const SeamReport& seams) {
+  return {{"edges", seams.edges.size()},
+          {"edge_list", seams.edges},
+          {"vertices", seams.vertices.size()},
+          {"vertex_list", seams.vertices},
+          {"vertex_fans", seams.vertex_fans}};
+}
+
 nlohmann::json analysis_json(const Analysis& a, bool lists, DeferredJson* deferred) {
   nlohmann::json doc = to_json(a.validation());
   if (a.options().last_stage == AnalysisStage::kValidation) return doc;
   if (!a.analysed()) {
     doc["analysis"] = {{"done", false}, {"reason", a.refusal()}};
+    if (!a.seams().empty()) doc["analysis"]["seams"] = seams_json(a.seams());
     return doc;
   }
   doc["analysis"] = {{"done", true}};

@@ -35,7 +35,8 @@ TEST(ExitCodes, NonManifoldMeshIsRefusedWithThreeAndTheReasonFirst) {
   const CliRun analyze = run_hexproof("analyze " + path.string(), false);
   EXPECT_EQ(analyze.exit_code, cli::kExitRefused) << analyze.output;
   EXPECT_EQ(line(analyze.output, 0), "file: " + path.string());
-  EXPECT_EQ(line(analyze.output, 1).rfind("analysis: refused (exit 3): the hexes around edge ", 0), 0u) << analyze.output;
+  EXPECT_EQ(line(analyze.output, 1).rfind("analysis: refused (exit 3): unstitched seam: 1 edge where hexes meet ", 0), 0u)
+      << analyze.output;
   const CliRun constraints = run_hexproof("constraints " + path.string(), false);
   EXPECT_EQ(constraints.exit_code, cli::kExitRefused) << constraints.output;
   EXPECT_EQ(line(constraints.output, 1).rfind("analysis: refused (exit 3): ", 0), 0u) << constraints.output;
