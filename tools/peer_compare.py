@@ -6,7 +6,9 @@ usage: peer_compare.py HEXPROOF CORPUS_DIR [--explained FILE] [--markdown]
 Runs `HEXPROOF analyze FILE --json -` on every file listed in CORPUS_DIR/PEER_COUNTS.tsv and
 compares components, sheets, base-complex faces and edges, singular curves and singular
 nodes. Differences listed in --explained (file, column, peer, ours, reason) are expected;
-a row with column "refused" expects hexproof to refuse the file; any other difference fails
+a row with column "refused" expects hexproof to refuse the file; a file refused for an
+unstitched seam (the reason suggests --unglue) is analysed again with --unglue and compared
+so; any other difference fails
 (exit 1). Prints one row per file and a closing
 'N passed, M failed' line.
 """
@@ -28,6 +30,14 @@ def ours(report):
         "singular_curves": report["singularities"]["curve_count"],
         "singular_nodes": report["singularities"]["vertices"],
     }
+
+
+def analyze(binary, path, extra=()):
+    run = subprocess.run([binary, "analyze", path, "--json", "-", "--no-lists", *extra], capture_output=True, text=True)
+    try:
+        return json.loads(run.stdout), run
+    except ValueError:
+        return {}, run
 
 
 def main(argv):
@@ -54,11 +64,9 @@ def main(argv):
         path = os.path.join(corpus, row["file"])
         if not os.path.exists(path):
             continue
-        run = subprocess.run([binary, "analyze", path, "--json", "-", "--no-lists"], capture_output=True, text=True)
-        try:
-            report = json.loads(run.stdout)
-        except ValueError:
-            report = {}
+        report, run = analyze(binary, path)
+        if "--unglue" in report.get("analysis", {}).get("reason", ""):
+            report, run = analyze(binary, path, ["--unglue"])  # an unstitched seam: compared once split
         if not report.get("analysis", {}).get("done", False):
             cells = ["refused: " + (run.stderr.strip().splitlines() or ["?"])[-1]]
             ok = (row["file"], "refused") in explained
