@@ -11,7 +11,9 @@ HexMesh make_slit_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std
   if (depth < 2 || depth > ny) throw std::invalid_argument("slit: the depth must be between 2 and ny");
   HexMesh m = make_grid(nx, ny, nz);
   const std::size_t grid_vertices = m.vertex_count();
-  auto id = [&](std::size_t i, std::size_t j, std::size_t k) { return i + (nx + std::size_t{1}) * (j + (ny + std::size_t{1}) * k); };
+  auto id = [&](std::size_t i, std::size_t j, std::size_t k) {
+    return i + (nx + std::size_t{1}) * (j + (ny + std::size_t{1}) * k);
+  };
   // copy[j-1 + (depth-1)*k]: the new id of plane vertex (at, j, k).
   std::vector<std::uint32_t> copy;
   for (std::uint32_t k = 0; k <= nz; ++k) {
