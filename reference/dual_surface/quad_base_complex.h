@@ -62,6 +62,15 @@ class QuadBaseComplex {
   CellComplexView cell_view() const;
 
  private:
+  // The steps of build, in order.
+  void mark_singular_vertices(const PolygonSurface& s);
+  std::vector<std::uint8_t> complex_edges(const PolygonSurface& s) const;
+  void mark_corners(const PolygonSurface& s, const std::vector<std::uint8_t>& in_complex);
+  std::vector<std::uint32_t> components_and_directions(const PolygonSurface& s,
+                                                       const std::vector<std::uint8_t>& in_complex);
+  void component_link_rows(const PolygonSurface& s, const std::vector<std::uint32_t>& direction_of_slot);
+  void link_sides(const PolygonSurface& s);
+
   std::vector<std::uint8_t> singular_, corner_;
   std::size_t singular_count_ = 0, corner_count_ = 0, non_manifold_links_ = 0;
   EdgeChains chains_;
