@@ -163,10 +163,8 @@ nlohmann::json dual_surfaces_json(const DualSurfaceAnalyses& duals, bool lists, 
     crossing += a->dual().crossings > 0;
     chords += a->chords().sheets().sheet_count();
   }
-  nlohmann::json list = defer_or_build(deferred, [&duals, lists](JsonWriter& w) {
-    w.begin_array();
-    for (const auto& a : duals) write_dual_surface(w, *a, lists);
-    w.end_array();
+  nlohmann::json list = defer_list_or_build(deferred, duals.size(), [&duals, lists](JsonWriter& w, std::size_t k) {
+    write_dual_surface(w, *duals[k], lists);
   });
   return {{"count", duals.size()},         {"closed", closed}, {"non_orientable", non_orientable},
           {"self_intersecting", crossing}, {"chords", chords}, {"list", std::move(list)}};

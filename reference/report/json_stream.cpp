@@ -7,26 +7,69 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <tbb/parallel_pipeline.h>
+
 namespace hexproof {
 
 nlohmann::json DeferredJson::add(Writer w) {
-  writers_.push_back(std::move(w));
+  writers_.push_back({std::move(w), 0, nullptr});
   return nlohmann::json::binary({}, static_cast<std::uint64_t>(writers_.size() - 1));
 }
 
-const DeferredJson::Writer* DeferredJson::find(const nlohmann::json& placeholder) const {
+nlohmann::json DeferredJson::add_list(std::size_t count, EntryWriter e) {
+  writers_.push_back({nullptr, count, std::move(e)});
+  return nlohmann::json::binary({}, static_cast<std::uint64_t>(writers_.size() - 1));
+}
+
+const DeferredJson::Deferred* DeferredJson::find(const nlohmann::json& placeholder) const {
   if (!placeholder.is_binary() || !placeholder.get_binary().has_subtype()) return nullptr;
   const std::uint64_t id = placeholder.get_binary().subtype();
   return id < writers_.size() ? &writers_[id] : nullptr;
 }
 
-nlohmann::json defer_or_build(DeferredJson* deferred, DeferredJson::Writer w) {
-  if (deferred != nullptr) return deferred->add(std::move(w));
+namespace {
+
+nlohmann::json build_now(const DeferredJson::Writer& w) {
   std::ostringstream text;
   JsonWriter writer(text, /*pretty=*/false, nullptr);
   w(writer);
   writer.finish();
   return nlohmann::json::parse(text.str());
+}
+
+// Appends everything written to a string.
+class StringSink : public std::streambuf {
+ public:
+  explicit StringSink(std::string& s) : s_(s) {}
+
+ protected:
+  std::streamsize xsputn(const char* p, std::streamsize n) override {
+    s_.append(p, static_cast<std::size_t>(n));
+    return n;
+  }
+  int_type overflow(int_type c) override {
+    if (!traits_type::eq_int_type(c, traits_type::eof())) s_.push_back(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+
+ private:
+  std::string& s_;
+};
+
+}  // namespace
+
+nlohmann::json defer_or_build(DeferredJson* deferred, DeferredJson::Writer w) {
+  if (deferred != nullptr) return deferred->add(std::move(w));
+  return build_now(w);
+}
+
+nlohmann::json defer_list_or_build(DeferredJson* deferred, std::size_t count, DeferredJson::EntryWriter e) {
+  if (deferred != nullptr) return deferred->add_list(count, std::move(e));
+  return build_now([&](JsonWriter& w) {
+    w.begin_array();
+    for (std::size_t i = 0; i < count; ++i) e(w, i);
+    w.end_array();
+  });
 }
 
 // nlohmann's serializer writes into the writer's own buffer through its output-adapter
@@ -44,10 +87,11 @@ struct JsonWriter::Serializer {
   nlohmann::detail::serializer<nlohmann::json> dump;
 };
 
-JsonWriter::JsonWriter(std::ostream& out, bool pretty, const DeferredJson* deferred)
+JsonWriter::JsonWriter(std::ostream& out, bool pretty, const DeferredJson* deferred, bool parallel_lists)
     : out_(out),
       pretty_(pretty),
       deferred_(deferred),
+      parallel_lists_(parallel_lists),
       buf_(std::make_unique_for_overwrite<char[]>(kBufferSize)),
       ser_(std::make_unique<Serializer>(*this)) {}
 
@@ -88,11 +132,7 @@ void JsonWriter::newline(std::size_t indent) {
   }
 }
 
-void JsonWriter::before_value() {
-  if (pending_) {
-    pending_ = false;
-    return;
-  }
+void JsonWriter::before_value_in_level() {
   if (levels_.empty()) return;
   Level& l = levels_.back();
   if (l.object) throw std::logic_error("JsonWriter: a value in an object needs a key");
@@ -125,10 +165,23 @@ void JsonWriter::begin_array() {
 }
 void JsonWriter::end_array() { close(']'); }
 
+namespace {
+
+// std::string_view's operator<, without a call for the common case of an early difference.
+bool key_less(std::string_view a, std::string_view b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a[i] != b[i]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[i]);
+  }
+  return a.size() < b.size();
+}
+
+}  // namespace
+
 void JsonWriter::key(std::string_view k) {
   if (levels_.empty() || !levels_.back().object) throw std::logic_error("JsonWriter: a key outside an object");
   Level& l = levels_.back();
-  if (!l.first && !(std::string_view(l.last_key) < k))
+  if (!l.first && !key_less(l.last_key, k))
     throw std::logic_error("JsonWriter: key '" + std::string(k) + "' after '" + l.last_key + "'");
   l.last_key.assign(k);
   if (!l.first) put(',');
@@ -154,15 +207,17 @@ void JsonWriter::write_string(std::string_view s) {
     ser_->dump.dump(nlohmann::json(std::string(s)), false, false, 0);
     return;
   }
-  put('"');
-  put(s.data(), s.size());
-  put('"');
-}
-
-void JsonWriter::write_unsigned(std::uint64_t v) {
-  before_value();
-  char* p = room(24);
-  pos_ += static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - p);
+  if (s.size() + 2 > kBufferSize) {
+    put('"');
+    put(s.data(), s.size());
+    put('"');
+    return;
+  }
+  char* p = room(s.size() + 2);
+  p[0] = '"';
+  std::memcpy(p + 1, s.data(), s.size());
+  p[s.size() + 1] = '"';
+  pos_ += s.size() + 2;
 }
 
 void JsonWriter::write_signed(std::int64_t v) {
@@ -217,10 +272,9 @@ void JsonWriter::emit(const nlohmann::json& v) {
     return;
   }
   if (v.is_binary()) {
-    const DeferredJson::Writer* w = deferred_ != nullptr ? deferred_->find(v) : nullptr;
-    if (w == nullptr) throw std::logic_error("JsonWriter: a placeholder without its writer");
-    pending_ = true;  // the writer writes the one value in this slot
-    (*w)(*this);
+    const DeferredJson::Deferred* d = deferred_ != nullptr ? deferred_->find(v) : nullptr;
+    if (d == nullptr) throw std::logic_error("JsonWriter: a placeholder without its writer");
+    write_deferred(*d);
     return;
   }
   if (v.is_object()) {
@@ -239,6 +293,56 @@ void JsonWriter::emit(const nlohmann::json& v) {
     emit(x);
   }
   close(']');
+}
+
+void JsonWriter::write_deferred(const DeferredJson::Deferred& d) {
+  if (d.whole) {
+    pending_ = true;  // the writer writes the one value in this slot
+    d.whole(*this);
+    return;
+  }
+  if (parallel_lists_ && !pretty_) {
+    write_list_in_chunks(d);
+    return;
+  }
+  pending_ = true;
+  begin_array();
+  for (std::size_t i = 0; i < d.count; ++i) d.entry(*this, i);
+  end_array();
+}
+
+// Compact: "[", the entries joined by ",", "]". Chunks of entries are rendered to strings in
+// parallel and written in chunk order; a bounded number in flight bounds the memory.
+void JsonWriter::write_list_in_chunks(const DeferredJson::Deferred& d) {
+  const std::size_t n = d.count;
+  const std::size_t chunk = std::clamp<std::size_t>(n / 256, 1, 1024);
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  put('[');
+  std::size_t next = 0;
+  auto source = [&](tbb::flow_control& fc) -> std::size_t {
+    if (next == chunks) fc.stop();
+    return next++;
+  };
+  auto render = [&](std::size_t k) { return render_entries(d, k * chunk, std::min(n, (k + 1) * chunk)); };
+  auto sink = [&](const std::string& text) { put(text.data(), text.size()); };
+  tbb::parallel_pipeline(8, tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order, source) &
+                                tbb::make_filter<std::size_t, std::string>(tbb::filter_mode::parallel, render) &
+                                tbb::make_filter<std::string, void>(tbb::filter_mode::serial_in_order, sink));
+  put(']');
+}
+
+// Entries [begin, end) of a list, compact, each preceded by a comma but the list's first.
+std::string JsonWriter::render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const {
+  std::string text;
+  StringSink sink(text);
+  std::ostream out(&sink);
+  JsonWriter w(out, /*pretty=*/false, deferred_);
+  for (std::size_t i = begin; i < end; ++i) {
+    if (i > 0) w.put(',');
+    d.entry(w, i);
+  }
+  w.finish();
+  return text;
 }
 
 namespace {
@@ -283,7 +387,7 @@ void write_json_stream(const nlohmann::json& doc, const DeferredJson& deferred, 
       pretty = false;
     }
   }
-  JsonWriter w(out, pretty, &deferred);
+  JsonWriter w(out, pretty, &deferred, /*parallel_lists=*/true);
   w.value(doc);
   w.finish();
   out << '\n';

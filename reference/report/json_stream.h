@@ -4,13 +4,17 @@
 // each large per-entity list is a deferred writer, called when the walk reaches it.
 #pragma once
 
+#include <charconv>
 #include <concepts>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <ostream>
+#include <ranges>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -23,18 +27,43 @@ class JsonWriter;
 class DeferredJson {
  public:
   using Writer = std::function<void(JsonWriter&)>;
+  // Writes entry i of a list as one value.
+  using EntryWriter = std::function<void(JsonWriter&, std::size_t)>;
+  // A deferred value: a whole writer, or a list of `count` entries (no `whole`), whose entries
+  // a compact writer may render in parallel chunks (the bytes do not change).
+  struct Deferred {
+    Writer whole;
+    std::size_t count = 0;
+    EntryWriter entry;
+  };
   // A placeholder to store in the DOM (a binary value naming the writer).
   nlohmann::json add(Writer w);
-  const Writer* find(const nlohmann::json& placeholder) const;
+  nlohmann::json add_list(std::size_t count, EntryWriter e);
+  const Deferred* find(const nlohmann::json& placeholder) const;
   bool empty() const { return writers_.empty(); }
 
  private:
-  std::vector<Writer> writers_;
+  std::vector<Deferred> writers_;
 };
 
 // `deferred` may be null: the list is then built at once (parsed from its streamed form), for
 // callers that want the whole DOM (tests, the crosscheck reference report).
 nlohmann::json defer_or_build(DeferredJson* deferred, DeferredJson::Writer w);
+// The same for a list of `count` entries, each written by `e`.
+nlohmann::json defer_list_or_build(DeferredJson* deferred, std::size_t count, DeferredJson::EntryWriter e);
+
+// An unsigned integer other than bool, or a strong id holding one (its `.value`).
+template <class T>
+auto id_value(const T& x) {
+  if constexpr (requires { x.value; }) {
+    return x.value;
+  } else {
+    return x;
+  }
+}
+template <class T>
+concept UnsignedId = std::is_unsigned_v<decltype(id_value(std::declval<T>()))> &&
+                     !std::same_as<decltype(id_value(std::declval<T>())), bool>;
 
 // Writes values in nlohmann's format, pretty (indent 2) or compact. Keys of one object must come
 // in increasing order (as nlohmann's std::map keeps them); a key out of order throws
@@ -43,7 +72,9 @@ class JsonWriter {
  public:
   // Output is buffered: call finish() at the end (the destructor does not write, so that an
   // exception thrown while writing leaves nothing half-flushed behind it).
-  JsonWriter(std::ostream& out, bool pretty, const DeferredJson* deferred);
+  // `parallel_lists`: deferred lists are rendered in chunks by TBB's threads and written in
+  // order (compact output only; the bytes are those of the sequential walk).
+  JsonWriter(std::ostream& out, bool pretty, const DeferredJson* deferred, bool parallel_lists = false);
   ~JsonWriter();
   void finish();
   JsonWriter(const JsonWriter&) = delete;
@@ -70,11 +101,27 @@ class JsonWriter {
   void value(double v);
   void value(std::string_view s);
   void value(const char* s) { value(std::string_view(s)); }
-  // An array of integers (ids).
+  // An array of numbers; unsigned integers and strong ids (their `.value`) take a fast path.
   template <typename Range>
   void array(const Range& r) {
+    using T = std::ranges::range_value_t<Range>;
     begin_array();
-    for (const auto& x : r) value(x);
+    if constexpr (UnsignedId<T>) {
+      if (!pretty_) {
+        // Compact ids: no per-value bookkeeping beyond the comma.
+        bool first = true;
+        for (const T& x : r) {
+          char* p = room(24);
+          if (!first) *p++ = ',';
+          first = false;
+          pos_ = static_cast<std::size_t>(std::to_chars(p, p + 23, id_value(x)).ptr - buf_.get());
+        }
+        levels_.back().first = first;
+        end_array();
+        return;
+      }
+    }
+    for (const T& x : r) value(id_value(x));
     end_array();
   }
 
@@ -83,13 +130,27 @@ class JsonWriter {
     bool object = false, first = true;
     std::string last_key;
   };
-  void before_value();
+  void before_value() {
+    if (pending_) {
+      pending_ = false;
+      return;
+    }
+    before_value_in_level();
+  }
+  void before_value_in_level();
+  void write_deferred(const DeferredJson::Deferred& d);
+  void write_list_in_chunks(const DeferredJson::Deferred& d);
+  std::string render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const;
   void newline(std::size_t indent);
   void open(char c, bool object);
   void close(char c);
   void emit(const nlohmann::json& v);
   bool has_placeholder(const nlohmann::json& v) const;
-  void write_unsigned(std::uint64_t v);
+  void write_unsigned(std::uint64_t v) {
+    before_value();
+    char* p = room(24);
+    pos_ = static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - buf_.get());
+  }
   void write_signed(std::int64_t v);
   void write_string(std::string_view s);
   // The output buffer: `room(n)` makes n bytes free at `buf_ + pos_` (flushing if needed).
@@ -108,6 +169,7 @@ class JsonWriter {
   std::ostream& out_;
   bool pretty_;
   const DeferredJson* deferred_;
+  bool parallel_lists_;
   std::vector<Level> levels_;
   bool pending_ = false;  // a key (or a placeholder) already placed the next value
   std::unique_ptr<char[]> buf_;

@@ -18,65 +18,50 @@ nlohmann::json metrics_json(const SubsetMetrics& m) {
 
 namespace {
 
-template <class Span>
-void write_hex_ids(JsonWriter& w, Span hexes) {
-  w.begin_array();
-  for (HexId h : hexes) w.value(h.value);
-  w.end_array();
+void write_dual_sheet(JsonWriter& w, const FineDual& dual, std::uint32_t s) {
+  const DualSheet& x = dual.sheet(s);
+  w.begin_object();
+  w.key("boundary_loops");
+  w.value(x.boundary_loops);
+  w.key("closed");
+  w.value(x.closed);
+  w.key("euler");
+  w.value(x.euler);
+  w.key("hex_count");
+  w.value(x.hex_count);
+  w.key("hexes");
+  w.array(dual.sheet_hexes(s));
+  w.key("hexes_crossed_three_times");
+  w.value(x.hexes_crossed_three_times);
+  w.key("hexes_crossed_twice");
+  w.value(x.hexes_crossed_twice);
+  w.key("id");
+  w.value(s);
+  w.key("orientable");
+  w.value(x.orientable);
+  w.key("ring");
+  w.value(x.ring);
+  w.key("self_intersecting");
+  w.value(x.self_intersecting());
+  w.end_object();
 }
 
-void write_dual_sheets(JsonWriter& w, const FineDual& dual) {
-  w.begin_array();
-  for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
-    const DualSheet& x = dual.sheet(s);
-    w.begin_object();
-    w.key("boundary_loops");
-    w.value(x.boundary_loops);
-    w.key("closed");
-    w.value(x.closed);
-    w.key("euler");
-    w.value(x.euler);
-    w.key("hex_count");
-    w.value(x.hex_count);
-    w.key("hexes");
-    write_hex_ids(w, dual.sheet_hexes(s));
-    w.key("hexes_crossed_three_times");
-    w.value(x.hexes_crossed_three_times);
-    w.key("hexes_crossed_twice");
-    w.value(x.hexes_crossed_twice);
-    w.key("id");
-    w.value(s);
-    w.key("orientable");
-    w.value(x.orientable);
-    w.key("ring");
-    w.value(x.ring);
-    w.key("self_intersecting");
-    w.value(x.self_intersecting());
-    w.end_object();
-  }
-  w.end_array();
-}
-
-void write_dual_chords(JsonWriter& w, const FineDual& dual) {
-  w.begin_array();
-  for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
-    const DualChord& x = dual.chord(c);
-    w.begin_object();
-    w.key("closed");
-    w.value(x.closed);
-    w.key("hexes");
-    write_hex_ids(w, dual.chord_hexes(c));
-    w.key("id");
-    w.value(c);
-    w.key("length");
-    w.value(x.length);
-    w.key("self_intersecting");
-    w.value(x.self_intersecting);
-    w.key("sheets");
-    w.value(x.sheets);
-    w.end_object();
-  }
-  w.end_array();
+void write_dual_chord(JsonWriter& w, const FineDual& dual, std::uint32_t c) {
+  const DualChord& x = dual.chord(c);
+  w.begin_object();
+  w.key("closed");
+  w.value(x.closed);
+  w.key("hexes");
+  w.array(dual.chord_hexes(c));
+  w.key("id");
+  w.value(c);
+  w.key("length");
+  w.value(x.length);
+  w.key("self_intersecting");
+  w.value(x.self_intersecting);
+  w.key("sheets");
+  w.value(x.sheets);
+  w.end_object();
 }
 
 }  // namespace
@@ -99,8 +84,12 @@ nlohmann::json dual_json(const FineDual& dual, bool lists, DeferredJson* deferre
                         {"closed_chords", closed_chords}};
   if (lists) {
     // The writers run when the report is written: `dual` must outlive `deferred`.
-    out["sheet_list"] = defer_or_build(deferred, [&dual](JsonWriter& w) { write_dual_sheets(w, dual); });
-    out["chord_list"] = defer_or_build(deferred, [&dual](JsonWriter& w) { write_dual_chords(w, dual); });
+    out["sheet_list"] = defer_list_or_build(deferred, dual.sheet_count(), [&dual](JsonWriter& w, std::size_t s) {
+      write_dual_sheet(w, dual, static_cast<std::uint32_t>(s));
+    });
+    out["chord_list"] = defer_list_or_build(deferred, dual.chord_count(), [&dual](JsonWriter& w, std::size_t c) {
+      write_dual_chord(w, dual, static_cast<std::uint32_t>(c));
+    });
   }
   return out;
 }
@@ -176,10 +165,8 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
   const BaseComplexSheets& sh = d.sheets();
   std::size_t non_simple = 0;
   for (std::uint32_t s = 0; s < sh.sheet_count(); ++s) non_simple += !sh.simple(s);
-  nlohmann::json list = defer_or_build(deferred, [&d, lists](JsonWriter& w) {
-    w.begin_array();
-    for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) write_sheet(w, d, s, lists);
-    w.end_array();
+  nlohmann::json list = defer_list_or_build(deferred, sh.sheet_count(), [&d, lists](JsonWriter& w, std::size_t s) {
+    write_sheet(w, d, static_cast<std::uint32_t>(s), lists);
   });
   doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", std::move(list)}};
 
@@ -189,10 +176,8 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
   doc["relations"] = {
       {"count", rel.list.size()}, {"adjacent", kinds[0]}, {"intersecting", kinds[1]}, {"hybrid", kinds[2]}};
   if (lists) {
-    doc["relations"]["list"] = defer_or_build(deferred, [&d](JsonWriter& w) {
-      w.begin_array();
-      for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) write_relation(w, d, r);
-      w.end_array();
+    doc["relations"]["list"] = defer_list_or_build(deferred, rel.list.size(), [&d](JsonWriter& w, std::size_t r) {
+      write_relation(w, d, static_cast<std::uint32_t>(r));
     });
   }
   const MainSelection& m = d.main();

@@ -46,31 +46,23 @@ std::map<std::string, std::size_t> valence_histogram(const Topology& topo, const
 
 namespace {
 
-void write_curves(JsonWriter& w, const SingularityGraph& sing) {
-  w.begin_array();
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
-    const SingularCurve& k = sing.curve(c);
-    w.begin_object();
-    w.key("boundary");
-    w.value(k.on_boundary);
-    w.key("closed");
-    w.value(k.closed);
-    w.key("edges");
-    w.begin_array();
-    for (EdgeId e : sing.curve_edges(c)) w.value(e.value);
-    w.end_array();
-    write_ends(w, k.closed, k.front, k.back);
-    w.key("id");
-    w.value(c);
-    w.key("valence");
-    w.value(k.valence);
-    w.key("vertices");
-    w.begin_array();
-    for (VertexId v : sing.curve_vertices(c)) w.value(v.value);
-    w.end_array();
-    w.end_object();
-  }
-  w.end_array();
+void write_curve(JsonWriter& w, const SingularityGraph& sing, std::uint32_t c) {
+  const SingularCurve& k = sing.curve(c);
+  w.begin_object();
+  w.key("boundary");
+  w.value(k.on_boundary);
+  w.key("closed");
+  w.value(k.closed);
+  w.key("edges");
+  w.array(sing.curve_edges(c));
+  write_ends(w, k.closed, k.front, k.back);
+  w.key("id");
+  w.value(c);
+  w.key("valence");
+  w.value(k.valence);
+  w.key("vertices");
+  w.array(sing.curve_vertices(c));
+  w.end_object();
 }
 
 }  // namespace
@@ -89,7 +81,9 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
   if (lists) {
     out["singular_vertex_list"] = ids(sing.singular_vertices());
     // The writer runs when the report is written: `sing` must outlive `deferred`.
-    out["curves"] = defer_or_build(deferred, [&sing](JsonWriter& w) { write_curves(w, sing); });
+    out["curves"] = defer_list_or_build(deferred, sing.curve_count(), [&sing](JsonWriter& w, std::size_t c) {
+      write_curve(w, sing, static_cast<std::uint32_t>(c));
+    });
   }
   return out;
 }
@@ -97,120 +91,100 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
 namespace {
 
 // The per-entity lists of the base complex, written straight to the stream (keys in order).
-void write_component_list(JsonWriter& w, const BaseComplex& bc) {
+void write_component(JsonWriter& w, const BaseComplex& bc, std::uint32_t c) {
+  const ComponentInfo& info = bc.component(c);
+  w.begin_object();
+  w.key("block_corners");
+  w.value(info.block_corners);
+  w.key("corners");
+  w.value(info.corners);
+  w.key("direction_links");
   w.begin_array();
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
-    const ComponentInfo& info = bc.component(c);
-    w.begin_object();
-    w.key("block_corners");
-    w.value(info.block_corners);
-    w.key("corners");
-    w.value(info.corners);
-    w.key("direction_links");
-    w.begin_array();
-    for (std::uint32_t d = 0; d < info.directions && d < 3; ++d) w.array(bc.component_direction_links(c, d));
-    w.end_array();
-    w.key("directions");
-    w.value(info.directions);
-    w.key("hex_count");
-    w.value(bc.component_hexes(c).size());
-    w.key("hexes");
-    w.begin_array();
-    for (HexId h : bc.component_hexes(c)) w.value(h.value);
-    w.end_array();
-    w.key("id");
-    w.value(c);
-    w.key("identified_corners");
-    w.begin_array();
-    for (VertexId v : bc.identified_corners(c)) w.value(v.value);
-    w.end_array();
-    w.key("identified_links");
-    w.array(bc.identified_links(c));
-    w.key("identified_patches");
-    w.array(bc.identified_patches(c));
-    w.key("kind");
-    w.value(component_kind_name(info.kind));
-    w.key("links");
-    w.array(bc.component_links(c));
-    w.key("loop_links");
-    w.array(bc.loop_links(c));
-    w.key("patches");
-    w.array(bc.component_patches(c));
-    if (!info.reason.empty()) {
-      w.key("reason");
-      w.value(std::string_view(info.reason));
-    }
-    w.key("self_touching");
-    w.value(info.self_touching);
-    w.key("touches_itself");
-    w.value(info.touches_itself);
-    w.end_object();
-  }
+  for (std::uint32_t d = 0; d < info.directions && d < 3; ++d) w.array(bc.component_direction_links(c, d));
   w.end_array();
+  w.key("directions");
+  w.value(info.directions);
+  w.key("hex_count");
+  w.value(bc.component_hexes(c).size());
+  w.key("hexes");
+  w.array(bc.component_hexes(c));
+  w.key("id");
+  w.value(c);
+  w.key("identified_corners");
+  w.array(bc.identified_corners(c));
+  w.key("identified_links");
+  w.array(bc.identified_links(c));
+  w.key("identified_patches");
+  w.array(bc.identified_patches(c));
+  w.key("kind");
+  w.value(component_kind_name(info.kind));
+  w.key("links");
+  w.array(bc.component_links(c));
+  w.key("loop_links");
+  w.array(bc.loop_links(c));
+  w.key("patches");
+  w.array(bc.component_patches(c));
+  if (!info.reason.empty()) {
+    w.key("reason");
+    w.value(std::string_view(info.reason));
+  }
+  w.key("self_touching");
+  w.value(info.self_touching);
+  w.key("touches_itself");
+  w.value(info.touches_itself);
+  w.end_object();
 }
 
-void write_patch_list(JsonWriter& w, const Topology& topo, const BaseComplex& bc) {
+void write_patch(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std::uint32_t p) {
+  w.begin_object();
+  w.key("components");
   w.begin_array();
-  for (std::uint32_t p = 0; p < bc.patch_count(); ++p) {
-    w.begin_object();
-    w.key("components");
-    w.begin_array();
-    for (std::uint32_t s : bc.patch_components(p)) {
-      if (s == BaseComplex::kBoundarySide) {
-        w.value("boundary");
-      } else {
-        w.value(s);
-      }
+  for (std::uint32_t s : bc.patch_components(p)) {
+    if (s == BaseComplex::kBoundarySide) {
+      w.value("boundary");
+    } else {
+      w.value(s);
     }
-    w.end_array();
-    w.key("face_count");
-    w.value(bc.patch_faces(p).size());
-    w.key("faces");
-    w.begin_array();
-    for (FaceId f : bc.patch_faces(p)) w.value(f.value);
-    w.end_array();
-    w.key("id");
-    w.value(p);
-    w.key("links");
-    w.array(bc.patch_links(p));
-    w.key("quads");
-    w.begin_array();
-    for (FaceId f : bc.patch_faces(p)) {
-      w.begin_array();
-      for (VertexId v : topo.face_vertices(f)) w.value(v.value);
-      w.end_array();
-    }
-    w.end_array();
-    w.end_object();
   }
   w.end_array();
+  w.key("face_count");
+  w.value(bc.patch_faces(p).size());
+  w.key("faces");
+  w.array(bc.patch_faces(p));
+  w.key("id");
+  w.value(p);
+  w.key("links");
+  w.array(bc.patch_links(p));
+  w.key("quads");
+  w.begin_array();
+  for (FaceId f : bc.patch_faces(p)) {
+    w.array(topo.face_vertices(f));
+  }
+  w.end_array();
+  w.end_object();
 }
 
-void write_link_list(JsonWriter& w, const Topology& topo, const BaseComplex& bc) {
+void write_link(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std::uint32_t l) {
+  const Link& k = bc.link(l);
+  w.begin_object();
+  w.key("closed");
+  w.value(k.closed);
+  w.key("edge_count");
+  w.value(bc.link_edges(l).size());
+  w.key("edges");
   w.begin_array();
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
-    const Link& k = bc.link(l);
-    w.begin_object();
-    w.key("closed");
-    w.value(k.closed);
-    w.key("edge_count");
-    w.value(bc.link_edges(l).size());
-    w.key("edges");
+  for (EdgeId e : bc.link_edges(l)) {
+    const auto v = topo.edge_vertices(e);
     w.begin_array();
-    for (EdgeId e : bc.link_edges(l)) {
-      const auto v = topo.edge_vertices(e);
-      w.begin_array();
-      w.value(v[0].value);
-      w.value(v[1].value);
-      w.end_array();
-    }
+    w.value(v[0].value);
+    w.value(v[1].value);
     w.end_array();
-    write_ends(w, k.closed, k.front, k.back);
-    w.key("id");
-    w.value(l);
-    w.end_object();
   }
   w.end_array();
+  write_ends(w, k.closed, k.front, k.back);
+  w.key("id");
+  w.value(l);
+  w.end_object();
 }
 
 }  // namespace
@@ -243,9 +217,15 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
   if (lists) {
     // The writers run when the report is written: topo and bc must outlive `deferred`.
     out["corner_list"] = ids(bc.corners());
-    out["component_list"] = defer_or_build(deferred, [&bc](JsonWriter& w) { write_component_list(w, bc); });
-    out["patch_list"] = defer_or_build(deferred, [&topo, &bc](JsonWriter& w) { write_patch_list(w, topo, bc); });
-    out["link_list"] = defer_or_build(deferred, [&topo, &bc](JsonWriter& w) { write_link_list(w, topo, bc); });
+    out["component_list"] = defer_list_or_build(deferred, bc.component_count(), [&bc](JsonWriter& w, std::size_t c) {
+      write_component(w, bc, static_cast<std::uint32_t>(c));
+    });
+    out["patch_list"] = defer_list_or_build(deferred, bc.patch_count(), [&topo, &bc](JsonWriter& w, std::size_t p) {
+      write_patch(w, topo, bc, static_cast<std::uint32_t>(p));
+    });
+    out["link_list"] = defer_list_or_build(deferred, bc.link_count(), [&topo, &bc](JsonWriter& w, std::size_t l) {
+      write_link(w, topo, bc, static_cast<std::uint32_t>(l));
+    });
   }
   return out;
 }

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <tbb/global_control.h>
+
 #include "generators/pillow.h"
 #include "generators/polycube.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
@@ -99,6 +101,38 @@ TEST(JsonStream, ReportSectionsStreamAsTheirDom) {
     EXPECT_EQ(deferred.empty(), false);
     EXPECT_EQ(streamed(streamed_doc, deferred, 1 << 30), built.dump(2) + "\n");
     EXPECT_EQ(streamed(streamed_doc, deferred, 64), built.dump() + "\n");
+  }
+}
+
+// A list of entries is written in parallel chunks when compact: the same bytes as its DOM for
+// empty, one-entry and many-chunk lists, whatever the thread count.
+TEST(JsonStream, ChunkedListsWriteTheBytesOfTheirDom) {
+  auto entry = [](JsonWriter& w, std::size_t i) {
+    w.begin_object();
+    w.key("id");
+    w.value(i);
+    w.key("ids");
+    w.array(std::vector<std::uint32_t>(i % 5, static_cast<std::uint32_t>(i)));
+    w.key("name");
+    w.value(i % 7 == 0 ? "needs \"escaping\"" : "plain");
+    w.key("x");
+    w.value(1.0 / static_cast<double>(i + 1));
+    w.end_object();
+  };
+  for (std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{3000}, std::size_t{20000}}) {
+    DeferredJson deferred;
+    nlohmann::json with = {{"a", 1}, {"z", "end"}}, without = with;
+    with["list"] = deferred.add_list(count, entry);
+    without["list"] = defer_list_or_build(nullptr, count, entry);
+    ASSERT_EQ(without["list"].size(), count);
+    const std::string expected = without.dump() + "\n";
+    for (int threads : {1, 4}) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      EXPECT_EQ(streamed(with, deferred, 16), expected) << count << " entries, " << threads << " threads";
+    }
+    if (count <= 3000) {
+      EXPECT_EQ(streamed(with, deferred, std::size_t{1} << 30), without.dump(2) + "\n");
+    }
   }
 }
 
