@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <tbb/global_control.h>
 #include <tbb/parallel_pipeline.h>
 
 namespace hexproof {
@@ -301,7 +302,9 @@ void JsonWriter::write_deferred(const DeferredJson::Deferred& d) {
     d.whole(*this);
     return;
   }
-  if (parallel_lists_ && !pretty_) {
+  // With one thread the chunks would only add a copy.
+  if (parallel_lists_ && !pretty_ &&
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1) {
     write_list_in_chunks(d);
     return;
   }
@@ -334,6 +337,7 @@ void JsonWriter::write_list_in_chunks(const DeferredJson::Deferred& d) {
 // Entries [begin, end) of a list, compact, each preceded by a comma but the list's first.
 std::string JsonWriter::render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const {
   std::string text;
+  text.reserve(std::size_t{1} << 14);
   StringSink sink(text);
   std::ostream out(&sink);
   JsonWriter w(out, /*pretty=*/false, deferred_);
