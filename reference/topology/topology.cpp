@@ -1,14 +1,22 @@
 #include "reference/topology/topology.h"
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include "reference/mesh/errors.h"
+#include "reference/topology/fan_orderer.h"
 
 namespace hexproof {
 namespace {
 
 using u32 = std::uint32_t;
+constexpr std::size_t kGrain = 2048;  // vertices (or edges) per parallel task
 
 // Counting sort of `item_count` items into buckets by key: fills offsets (keys + 1) and the
 // items, made by `make(i)`, in bucket order, stable in item order. `key_of(i)` < key_count.
@@ -24,6 +32,65 @@ void bucket_by_key(std::size_t key_count, std::size_t item_count, KeyOf key_of, 
   for (std::size_t k = key_count; k > 0; --k) offsets[k] = offsets[k - 1];
   offsets[0] = 0;
 }
+
+// Sorts every bucket of `items` by `key_of(item)` (a total order: each key holds its item, so
+// the result does not depend on the order inside a bucket), in parallel over buckets, and
+// numbers the runs of equal `run_of(key)`: run ids increase with the bucket, then with the key.
+// Calls `counted(runs)` once the runs are counted, then `each_run(id, begin, end)` once per run
+// (item indices). `Marks` flags an item as the first of its run in between (a spare bit), so
+// the numbering pass reads the items alone, not the hexes again.
+template <class Marks, class Item, class KeyOf, class RunOf, class ItemOf, class Counted, class EachRun>
+void sort_and_number_runs(const Buffer<u32>& offsets, Buffer<Item>& items, KeyOf key_of, RunOf run_of, ItemOf item_of,
+                          Counted counted, EachRun each_run) {
+  const std::size_t buckets = offsets.size() - 1;
+  Buffer<u32> first_run(buckets + 1);
+  using Key = decltype(key_of(items[0]));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buckets, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<Key> scratch;
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      scratch.clear();
+      for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) scratch.push_back(key_of(items[i]));
+      std::sort(scratch.begin(), scratch.end());
+      u32 runs = 0;
+      for (std::size_t i = 0; i < scratch.size(); ++i) {
+        const bool starts = i == 0 || run_of(scratch[i]) != run_of(scratch[i - 1]);
+        runs += starts;
+        items[offsets[v] + i] = starts ? Marks::mark(item_of(scratch[i])) : item_of(scratch[i]);
+      }
+      first_run[v + 1] = runs;
+    }
+  });
+  first_run[0] = 0;
+  for (std::size_t v = 0; v < buckets; ++v) first_run[v + 1] += first_run[v];
+  counted(std::size_t{first_run[buckets]});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buckets, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      u32 id = first_run[v];
+      for (u32 i = offsets[v]; i < offsets[v + 1];) {
+        items[i] = Marks::unmark(items[i]);
+        u32 j = i + 1;
+        while (j < offsets[v + 1] && !Marks::marked(items[j])) ++j;
+        each_run(id++, i, j);
+        i = j;
+      }
+    }
+  });
+}
+
+// Run-start marks: bit 31 of a half-face id (ids stay below 6 * kMaxHexes < 2^31), bit 0 of a
+// fan slot (the after-side bit, still 0 before the fans are ordered).
+struct HalfFaceMarks {
+  static constexpr u32 kBit = 0x80000000u;
+  static_assert(6 * kMaxHexes <= kBit);
+  static HalfFace mark(HalfFace h) { return HalfFace{h.id | kBit}; }
+  static HalfFace unmark(HalfFace h) { return HalfFace{h.id & ~kBit}; }
+  static bool marked(HalfFace h) { return (h.id & kBit) != 0; }
+};
+struct FanSlotMarks {
+  static FanSlot mark(FanSlot s) { return FanSlot{s.packed | 1u}; }
+  static FanSlot unmark(FanSlot s) { return FanSlot{s.packed & ~1u}; }
+  static bool marked(FanSlot s) { return (s.packed & 1u) != 0; }
+};
 
 u32 min_face_vertex(const u32* hex, int f) {
   const auto& fv = cell::kFaceVertices[f];
@@ -49,261 +116,186 @@ std::array<u32, 4> sorted_face(const u32* hex, int f) {
   return k;
 }
 
-// Orders one edge's slots into a fan. Returns false (and leaves the order alone) when the hexes
-// around the edge do not form a single chain or cycle.
-class FanOrderer {
+}  // namespace
+
+// The steps of Topology::build, one function each, in the order they run.
+class TopologyBuilder {
  public:
-  bool order(std::span<FanSlot> slots, std::span<const u32> hex_faces, std::span<const u32> hex_vertices, bool& closed,
-             bool& has_free_face) {
-    const std::size_t k = slots.size();
-    links_.clear();
-    for (std::size_t s = 0; s < k; ++s) {
-      const u32 h = slots[s].hex().value;
-      const int e = slots[s].local_edge();
-      for (int side = 0; side < 2; ++side) {
-        links_.push_back({hex_faces[6 * h + cell::kEdgeFaces[e][side]], static_cast<u32>(s), static_cast<u32>(side)});
-      }
-    }
-    std::sort(links_.begin(), links_.end());
-    partner_.assign(2 * k, kNone);
-    std::size_t free_count = 0;
-    u32 free_ends[2] = {kNone, kNone};
-    bool ok = true;
-    for (std::size_t i = 0; i < links_.size();) {
-      std::size_t j = i;
-      while (j < links_.size() && links_[j].face == links_[i].face) ++j;
-      if (j - i == 1) {
-        if (free_count < 2) free_ends[free_count] = 2 * links_[i].slot + links_[i].side;
-        ++free_count;
-      } else if (j - i == 2 && links_[i].slot != links_[i + 1].slot) {
-        const u32 a = 2 * links_[i].slot + links_[i].side;
-        const u32 b = 2 * links_[i + 1].slot + links_[i + 1].side;
-        partner_[a] = b;
-        partner_[b] = a;
-      } else {
-        ok = false;
-      }
-      i = j;
-    }
-    has_free_face = free_count > 0;
-    if (!ok || (free_count != 0 && free_count != 2)) return false;
+  TopologyBuilder(const HexMesh& mesh, const StepProgress& progress)
+      : nv_(mesh.vertex_count()), nh_(mesh.hex_count()), hv_(mesh.hex_vertices.data()), progress_(progress) {
+    t_.hex_vertices_ = mesh.hex_vertices;
+  }
 
-    // Start and direction: counter-clockwise about smaller->larger vertex where orientation
-    // allows, so that the order is canonical.
-    u32 start_side_key;  // 2*slot + side of the face we leave the start slot through
-    if (free_count == 0) {
-      closed = true;
-      start_side_key = 2 * 0 + ccw_after_side(slots[0], hex_vertices);
-    } else {
-      closed = false;
-      // A free face that is the `before` face of its slot starts a counter-clockwise walk.
-      u32 chosen = kNone;
-      for (u32 end : free_ends) {
-        const u32 slot = end / 2;
-        const u32 side = end % 2;
-        if (side != ccw_after_side(slots[slot], hex_vertices)) {
-          if (chosen == kNone || slot < chosen / 2) chosen = end;
-        }
-      }
-      if (chosen == kNone) chosen = std::min(free_ends[0], free_ends[1]);
-      start_side_key = chosen ^ 1u;
-    }
-
-    order_.clear();
-    seen_.assign(k, 0);
-    u32 current = start_side_key;
-    u32 next = kNone;
-    for (std::size_t step = 0; step < k; ++step) {
-      const u32 slot = current / 2;
-      if (seen_[slot]++) return false;
-      order_.push_back(FanSlot{(slots[slot].packed & ~1u) | (current & 1u)});
-      next = partner_[current];
-      if (next == kNone) break;  // reached the other free end
-      current = next ^ 1u;       // leave the neighbour through its other face
-    }
-    if (order_.size() != k) return false;
-    // A cycle must close on the start slot's entry face; a chain must end on a free face.
-    if (closed ? next != (start_side_key ^ 1u) : next != kNone) return false;
-    std::copy(order_.begin(), order_.end(), slots.begin());
-    return true;
+  Topology run() {
+    check_ids();
+    build_faces();
+    progress_.done(0.45);
+    build_vertex_hexes();
+    progress_.done(0.55);
+    build_edges();
+    progress_.done(0.85);
+    order_fans();
+    progress_.done(1.0);
+    return std::move(t_);
   }
 
  private:
-  static constexpr u32 kNone = 0xFFFFFFFFu;
-  struct Link {
-    u32 face, slot, side;
-    auto operator<=>(const Link&) const = default;
-  };
-
-  // The side (0/1 of kEdgeFaces) whose face runs from the smaller to the larger vertex.
-  static u32 ccw_after_side(FanSlot s, std::span<const u32> hex_vertices) {
-    const int e = s.local_edge();
-    const u32* hex = hex_vertices.data() + 8 * std::size_t{s.hex().value};
-    const u32 a = hex[cell::kEdgeVertices[e][0]], b = hex[cell::kEdgeVertices[e][1]];
-    const bool forward = a < b;
-    for (u32 side = 0; side < 2; ++side) {
-      if (cell::face_runs_along(cell::kEdgeFaces[e][side], e) == forward) return side;
+  // Throws InvalidMeshError when the mesh exceeds the 32-bit ids or a hex names a missing vertex.
+  void check_ids() const {
+    if (nh_ > kMaxHexes) {
+      throw InvalidMeshError("mesh has " + std::to_string(nh_) + " hexes; hexproof supports at most " +
+                             std::to_string(kMaxHexes));
     }
-    return 0;
-  }
-
-  std::vector<Link> links_;
-  std::vector<u32> partner_;
-  std::vector<FanSlot> order_;
-  std::vector<std::uint8_t> seen_;
-};
-
-}  // namespace
-
-Topology Topology::build(const HexMesh& mesh) {
-  const std::size_t nv = mesh.vertex_count();
-  const std::size_t nh = mesh.hex_count();
-  if (nh > kMaxHexes) {
-    throw InvalidMeshError("mesh has " + std::to_string(nh) + " hexes; hexproof supports at most " +
-                           std::to_string(kMaxHexes));
-  }
-  if (nv > kMaxVertices) throw InvalidMeshError("mesh has too many vertices for 32-bit ids");
-  const u32* hv = mesh.hex_vertices.data();
-  for (std::size_t i = 0; i < 8 * nh; ++i) {
-    if (hv[i] >= nv) {
-      throw InvalidMeshError("hex " + std::to_string(i / 8) + " references vertex " + std::to_string(hv[i]) +
-                             " but the mesh has " + std::to_string(nv) + " vertices");
+    if (nv_ > kMaxVertices) throw InvalidMeshError("mesh has too many vertices for 32-bit ids");
+    for (std::size_t i = 0; i < 8 * nh_; ++i) {
+      if (hv_[i] >= nv_) {
+        throw InvalidMeshError("hex " + std::to_string(i / 8) + " references vertex " + std::to_string(hv_[i]) +
+                               " but the mesh has " + std::to_string(nv_) + " vertices");
+      }
     }
   }
 
-  Topology t;
-  t.hex_vertices_ = mesh.hex_vertices;
-
-  // Faces: bucket half-faces by their smallest vertex, sort each bucket by the full key; then
-  // pack the sorted runs into two slots per face. Built first, while little else is held.
-  {
-    Buffer<u32> offsets, face_offsets;
+  // Faces: half-faces bucketed by their smallest vertex, each bucket sorted by the full key;
+  // each run of equal vertex sets is one face, packed into two slots (or the overflow table).
+  // Marks the boundary vertices on the way. Built first, while little else is held.
+  void build_faces() {
+    Buffer<u32> offsets;
     Buffer<HalfFace> items;
     bucket_by_key(
-        nv, 6 * nh, [&](std::size_t hf) { return min_face_vertex(hv + 8 * (hf / 6), static_cast<int>(hf % 6)); },
+        nv_, 6 * nh_, [&](std::size_t hf) { return min_face_vertex(hv_ + 8 * (hf / 6), static_cast<int>(hf % 6)); },
         [](std::size_t hf) { return HalfFace{static_cast<u32>(hf)}; }, offsets, items);
-    t.hex_faces_.resize(6 * nh);
-    face_offsets.reserve(3 * nh + 8);
-    std::vector<FaceKey> scratch;
-    for (std::size_t v = 0; v < nv; ++v) {
-      scratch.clear();
-      for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) {
-        const u32 hf = items[i].id;
-        scratch.push_back({sorted_face(hv + 8 * (hf / 6), static_cast<int>(hf % 6)), hf});
+    progress_.done(0.15);
+    t_.hex_faces_.resize(6 * nh_);
+    t_.vertex_boundary_.assign(nv_, 0);
+    std::atomic<std::size_t> boundary{0};
+    std::mutex overused_mutex;
+    std::vector<std::pair<u32, u32>> overused;  // (face, first item), sorted afterwards
+    auto key_of = [&](HalfFace h) { return FaceKey{sorted_face(hv_ + 8 * (h.id / 6), static_cast<int>(h.id % 6)), h.id}; };
+    auto each_face = [&](u32 f, u32 begin, u32 end) {
+      HalfFace* slot = t_.face_slots_.data() + 2 * std::size_t{f};
+      for (u32 i = begin; i < end; ++i) t_.hex_faces_[items[i].id] = f;
+      if (end - begin > 2) {
+        const std::lock_guard lock(overused_mutex);
+        overused.emplace_back(f, begin);
+        return;
       }
-      std::sort(scratch.begin(), scratch.end());
-      for (std::size_t i = 0; i < scratch.size(); ++i) {
-        if (i == 0 || scratch[i].sorted != scratch[i - 1].sorted)
-          face_offsets.push_back(offsets[v] + static_cast<u32>(i));
-        items[offsets[v] + i] = HalfFace{scratch[i].halfface};
-        t.hex_faces_[scratch[i].halfface] = static_cast<u32>(face_offsets.size() - 1);
-      }
-    }
-    face_offsets.push_back(static_cast<u32>(6 * nh));
-    const std::size_t faces = face_offsets.size() - 1;
-    t.face_slots_.resize(2 * faces);
-    for (std::size_t f = 0; f < faces; ++f) {
-      const u32 begin = face_offsets[f], uses = face_offsets[f + 1] - begin;
-      HalfFace* slot = t.face_slots_.data() + 2 * f;
-      if (uses <= 2) {
-        slot[0] = items[begin];
-        slot[1] = uses == 2 ? items[begin + 1] : HalfFace{kNoHalfFace};
-      } else {
-        slot[0] = HalfFace{static_cast<u32>(t.overflow_.size())};
-        slot[1] = HalfFace{kOverused};
-        for (u32 i = 0; i < uses; ++i) t.overflow_.push_row_item(items[begin + i]);
-        t.overflow_.close_row();
-      }
+      slot[0] = items[begin];
+      slot[1] = end - begin == 2 ? items[begin + 1] : HalfFace{kNoHalfFace};
+      if (end - begin == 1) mark_boundary_face(items[begin], boundary);
+    };
+    sort_and_number_runs<HalfFaceMarks>(
+        offsets, items, key_of, [](const FaceKey& k) { return k.sorted; },
+        [](const FaceKey& k) { return HalfFace{k.halfface}; },
+        [&](std::size_t faces) { t_.face_slots_.resize(2 * faces); }, each_face);
+    t_.boundary_face_count_ = boundary.load();
+    std::sort(overused.begin(), overused.end());
+    for (const auto& [f, begin] : overused) {
+      const auto sorted = key_of(items[begin]).sorted;
+      t_.face_slots_[2 * f] = HalfFace{static_cast<u32>(t_.overflow_.size())};
+      t_.face_slots_[2 * f + 1] = HalfFace{kOverused};
+      for (u32 i = begin; i < items.size() && key_of(items[i]).sorted == sorted; ++i) t_.overflow_.push_row_item(items[i]);
+      t_.overflow_.close_row();
+      t_.overused_faces_.push_back(FaceId(f));
     }
   }
-  const std::size_t nf = t.face_count();
-  t.vertex_boundary_.assign(nv, 0);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const std::size_t uses = t.face_use_count(FaceId(static_cast<u32>(f)));
-    if (uses > 2) t.overused_faces_.push_back(FaceId(static_cast<u32>(f)));
-    if (uses == 1) {
-      ++t.boundary_face_count_;
-      for (VertexId v : t.face_vertices(FaceId(static_cast<u32>(f)))) t.vertex_boundary_[v.value] = 1;
+
+  void mark_boundary_face(HalfFace hf, std::atomic<std::size_t>& count) {
+    const u32* hex = hv_ + 8 * std::size_t{hf.hex().value};
+    for (int i = 0; i < 4; ++i) {
+      std::atomic_ref<std::uint8_t>(t_.vertex_boundary_[hex[cell::kFaceVertices[hf.local()][i]]])
+          .store(1, std::memory_order_relaxed);
     }
+    count.fetch_add(1, std::memory_order_relaxed);
   }
 
   // Vertex -> hexes, each hex once per distinct vertex, in increasing hex order.
-  {
+  void build_vertex_hexes() {
     auto distinct_at = [&](std::size_t h, int i) {
       for (int j = 0; j < i; ++j) {
-        if (hv[8 * h + j] == hv[8 * h + i]) return false;
+        if (hv_[8 * h + j] == hv_[8 * h + i]) return false;
       }
       return true;
     };
-    Buffer<u32>& off = t.vertex_hex_offsets_;
-    off.assign(nv + 1, 0);
-    for (std::size_t h = 0; h < nh; ++h) {
+    Buffer<u32>& off = t_.vertex_hex_offsets_;
+    off.assign(nv_ + 1, 0);
+    for (std::size_t h = 0; h < nh_; ++h) {
       for (int i = 0; i < 8; ++i) {
-        if (distinct_at(h, i)) ++off[hv[8 * h + i] + 1];
+        if (distinct_at(h, i)) ++off[hv_[8 * h + i] + 1];
       }
     }
-    for (std::size_t v = 0; v < nv; ++v) off[v + 1] += off[v];
-    t.vertex_hex_items_.resize(off[nv]);
-    for (std::size_t h = 0; h < nh; ++h) {
+    for (std::size_t v = 0; v < nv_; ++v) off[v + 1] += off[v];
+    t_.vertex_hex_items_.resize(off[nv_]);
+    for (std::size_t h = 0; h < nh_; ++h) {
       for (int i = 0; i < 8; ++i) {
-        if (distinct_at(h, i)) t.vertex_hex_items_[off[hv[8 * h + i]]++] = static_cast<u32>(h);
+        if (distinct_at(h, i)) t_.vertex_hex_items_[off[hv_[8 * h + i]]++] = static_cast<u32>(h);
       }
     }
-    for (std::size_t v = nv; v > 0; --v) off[v] = off[v - 1];
+    for (std::size_t v = nv_; v > 0; --v) off[v] = off[v - 1];
     off[0] = 0;
   }
 
-  // Edges: bucket half-edges by their smaller vertex, sort each bucket by the larger one. The
-  // sorted buckets become the fans once ordered.
-  {
+  // Edges: half-edges bucketed by their smaller vertex, each bucket sorted by the larger one;
+  // each run is one edge, and the sorted buckets become the fans once ordered.
+  void build_edges() {
     auto ends = [&](std::size_t he) {
-      const u32* hex = hv + 8 * (he / 12);
+      const u32* hex = hv_ + 8 * (he / 12);
       const auto& ev = cell::kEdgeVertices[he % 12];
       return std::pair{std::min(hex[ev[0]], hex[ev[1]]), std::max(hex[ev[0]], hex[ev[1]])};
     };
     Buffer<u32> offsets;
     bucket_by_key(
-        nv, 12 * nh, [&](std::size_t he) { return ends(he).first; },
-        [](std::size_t he) { return FanSlot{static_cast<u32>(he) * 2}; }, offsets, t.fan_items_);
-    t.hex_edges_.resize(12 * nh);
-    t.edge_offsets_.clear();
-    t.edge_offsets_.reserve(3 * nh + 8);
-    std::vector<EdgeKey> scratch;
-    for (std::size_t v = 0; v < nv; ++v) {
-      scratch.clear();
-      for (u32 i = offsets[v]; i < offsets[v + 1]; ++i) {
-        const u32 he = t.fan_items_[i].packed / 2;
-        scratch.push_back({ends(he).second, he});
-      }
-      std::sort(scratch.begin(), scratch.end());
-      for (std::size_t i = 0; i < scratch.size(); ++i) {
-        if (i == 0 || scratch[i].other != scratch[i - 1].other) {
-          t.edge_offsets_.push_back(offsets[v] + static_cast<u32>(i));
-        }
-        t.fan_items_[offsets[v] + i] = FanSlot{scratch[i].halfedge * 2};
-        t.hex_edges_[scratch[i].halfedge] = static_cast<u32>(t.edge_offsets_.size() - 1);
-      }
-    }
-    t.edge_offsets_.push_back(static_cast<u32>(12 * nh));
+        nv_, 12 * nh_, [&](std::size_t he) { return ends(he).first; },
+        [](std::size_t he) { return FanSlot{static_cast<u32>(he) * 2}; }, offsets, t_.fan_items_);
+    progress_.done(0.65);
+    t_.hex_edges_.resize(12 * nh_);
+    auto key_of = [&](FanSlot s) { return EdgeKey{ends(s.packed / 2).second, s.packed / 2}; };
+    auto each_edge = [&](u32 e, u32 begin, u32 end) {
+      t_.edge_offsets_[e] = begin;
+      for (u32 i = begin; i < end; ++i) t_.hex_edges_[t_.fan_items_[i].packed / 2] = e;
+    };
+    sort_and_number_runs<FanSlotMarks>(
+        offsets, t_.fan_items_, key_of, [](const EdgeKey& k) { return k.other; },
+        [](const EdgeKey& k) { return FanSlot{k.halfedge * 2}; },
+        [&](std::size_t edges) {
+          t_.edge_offsets_.resize(edges + 1);
+          t_.edge_offsets_[edges] = static_cast<u32>(12 * nh_);
+        },
+        each_edge);
   }
-  const std::size_t ne = t.edge_offsets_.size() - 1;
-  t.edge_flags_.assign(ne, 0);
-  FanOrderer orderer;
-  for (std::size_t e = 0; e < ne; ++e) {
-    std::span<FanSlot> slots(t.fan_items_.data() + t.edge_offsets_[e], t.fan_items_.data() + t.edge_offsets_[e + 1]);
-    bool closed = false, free_face = false;
-    const bool ok = orderer.order(slots, t.hex_faces_, t.hex_vertices_, closed, free_face);
-    std::uint8_t flags = 0;
-    if (free_face) flags |= kBoundary;
-    if (!ok) {
-      flags |= kNonManifold;
-      t.non_manifold_edges_.push_back(EdgeId(static_cast<u32>(e)));
-    } else if (closed) {
-      flags |= kClosed;
+
+  // Orders every edge's fan (one orderer per worker) and flags boundary, closed and
+  // non-manifold edges; the non-manifold list is gathered in edge order afterwards.
+  void order_fans() {
+    const std::size_t ne = t_.edge_offsets_.size() - 1;
+    t_.edge_flags_.resize(ne);
+    tbb::enumerable_thread_specific<detail::FanOrderer> orderers;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+      detail::FanOrderer& orderer = orderers.local();
+      for (std::size_t e = r.begin(); e < r.end(); ++e) {
+        std::span<FanSlot> slots(t_.fan_items_.data() + t_.edge_offsets_[e],
+                                 t_.fan_items_.data() + t_.edge_offsets_[e + 1]);
+        bool closed = false, free_face = false;
+        const bool ok = orderer.order(slots, t_.hex_faces_, t_.hex_vertices_, closed, free_face);
+        std::uint8_t flags = free_face ? Topology::kBoundary : 0;
+        if (!ok) flags |= Topology::kNonManifold;
+        else if (closed) flags |= Topology::kClosed;
+        t_.edge_flags_[e] = flags;
+      }
+    });
+    for (std::size_t e = 0; e < ne; ++e) {
+      if (t_.edge_flags_[e] & Topology::kNonManifold) t_.non_manifold_edges_.push_back(EdgeId(static_cast<u32>(e)));
     }
-    t.edge_flags_[e] = flags;
   }
-  return t;
+
+  static constexpr u32 kNoHalfFace = Topology::kNoHalfFace, kOverused = Topology::kOverused;
+  const std::size_t nv_, nh_;
+  const u32* hv_;
+  const StepProgress& progress_;
+  Topology t_;
+};
+
+Topology Topology::build(const HexMesh& mesh, const StepProgress& progress) {
+  return TopologyBuilder(mesh, progress).run();
 }
 
 std::array<VertexId, 4> Topology::face_vertices(FaceId f) const {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "reference/common/buffer.h"
+#include "reference/common/step_progress.h"
 #include "reference/common/csr.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/mesh/ids.h"
@@ -44,9 +45,11 @@ class Topology {
  public:
   // Builds the connectivity. Throws InvalidMeshError only when a vertex id is out of range or
   // the mesh exceeds the 32-bit id limits (the readers reject both earlier).
-  static Topology build(const HexMesh& mesh);
+  // The steps run in parallel (TBB); the numbering is the same whatever the thread count.
+  // `progress` hears the fraction done after each step.
+  static Topology build(const HexMesh& mesh, const StepProgress& progress = {});
   // The Topology views the mesh's hex array: building from a temporary would dangle.
-  static Topology build(const HexMesh&& mesh) = delete;
+  static Topology build(const HexMesh&& mesh, const StepProgress& progress = {}) = delete;
 
   std::size_t vertex_count() const { return vertex_hex_offsets_.size() - 1; }
   std::size_t hex_count() const { return hex_faces_.size() / 6; }
@@ -112,6 +115,7 @@ class Topology {
   std::size_t memory_bytes() const;
 
  private:
+  friend class TopologyBuilder;
   static constexpr std::uint8_t kBoundary = 1, kNonManifold = 2, kClosed = 4;
 
   Buffer<std::uint32_t> hex_faces_;  // 6 per hex
