@@ -18,6 +18,10 @@ using u32 = std::uint32_t;
 // hex with repeated vertices (whose fan may see a boundary face twice) is not missed.
 void boundary_faces_at_edge(const Topology& topo, EdgeId e, std::vector<u32>& out) {
   out.clear();
+  // A boundary face through e has both ends of e among its vertices, which are boundary
+  // vertices: on a large mesh most edges stop here.
+  const auto ends = topo.edge_vertices(e);
+  if (!topo.vertex_on_boundary(ends[0]) || !topo.vertex_on_boundary(ends[1])) return;
   for (FanSlot s : topo.edge_fan(e)) {
     for (FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
       if (topo.face_on_boundary(f)) out.push_back(f.value);

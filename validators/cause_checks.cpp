@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include <tbb/parallel_sort.h>
+
 namespace hexproof {
 namespace {
 
@@ -92,7 +94,8 @@ void add_cause_checks(const HexMesh& mesh, const Topology& topo, ValidationRepor
     }
     return a < b;
   };
-  std::sort(order.begin(), order.end(), less);
+  // `less` is a strict total order (ties broken by id): the parallel sort's result is unique.
+  tbb::parallel_sort(order.begin(), order.end(), less);
   std::vector<std::uint8_t> coincident(mesh.vertex_count(), 0);
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i + 1;

@@ -43,19 +43,31 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
                                      "The hexes around the vertex pair of an edge do not form one fan, so the pair is "
                                      "joined by two or more edges (dual: two 3-cells sharing two or more 2-cells).");
 
-  for (std::size_t e = 0; e < topo.edge_count(); ++e) {
+  using validators::NoScratch;
+  using validators::parallel_flags;
+  const std::vector<std::uint8_t> edge_flags = parallel_flags<NoScratch>(topo.edge_count(), [&](std::size_t e, NoScratch&) {
     const auto ends = topo.edge_vertices(EdgeId(static_cast<u32>(e)));
-    if (ends[0] == ends[1]) m1.add(e);
+    return std::uint8_t{ends[0] == ends[1]};
+  });
+  for (std::size_t e = 0; e < edge_flags.size(); ++e) {
+    if (edge_flags[e]) m1.add(e);
   }
   for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
     if (topo.vertex_hexes(VertexId(static_cast<u32>(v))).empty()) m2.add(v);
   }
-  for (std::size_t f = 0; f < topo.face_count(); ++f) {
+  constexpr std::uint8_t kM3 = 1, kM5 = 2;
+  const std::vector<std::uint8_t> face_flags = parallel_flags<NoScratch>(topo.face_count(), [&](std::size_t f, NoScratch&) {
     const FaceId fid(static_cast<u32>(f));
     const auto hfs = topo.face_halffaces(fid);
-    if (hfs.size() >= 2 && (hfs.size() != 2 || hfs[0].hex() == hfs[1].hex())) m3.add(f);
+    std::uint8_t out = 0;
+    if (hfs.size() >= 2 && (hfs.size() != 2 || hfs[0].hex() == hfs[1].hex())) out |= kM3;
     const auto edges = topo.face_edges(fid);
-    if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value})) m5.add(f);
+    if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value})) out |= kM5;
+    return out;
+  });
+  for (std::size_t f = 0; f < face_flags.size(); ++f) {
+    if (face_flags[f] & kM3) m3.add(f);
+    if (face_flags[f] & kM5) m5.add(f);
   }
   struct VertexScratch {
     validators::VertexStar star;
@@ -63,7 +75,7 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
     std::vector<u32> degree;
   };
   const std::vector<std::uint8_t> vertex_flags =
-      validators::parallel_flags<VertexScratch>(topo.vertex_count(), [&](std::size_t v, VertexScratch& s) {
+      parallel_flags<VertexScratch>(topo.vertex_count(), [&](std::size_t v, VertexScratch& s) {
         const VertexId vid(static_cast<u32>(v));
         if (!topo.vertex_on_boundary(vid) || !s.star.gather(mesh, topo, vid)) return std::uint8_t{0};
         return std::uint8_t{!validators::boundary_star_shape(s.star, topo, s.uf, s.degree).one_cycle()};
@@ -71,10 +83,13 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
   for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
     if (vertex_flags[v]) m4.add(v);
   }
-  for (std::size_t h = 0; h < topo.hex_count(); ++h) {
+  const std::vector<std::uint8_t> hex_flags = parallel_flags<NoScratch>(topo.hex_count(), [&](std::size_t h, NoScratch&) {
     std::array<u32, 6> faces{};
     for (int f = 0; f < 6; ++f) faces[f] = topo.hex_face(HexId(static_cast<u32>(h)), f).value;
-    if (!all_distinct(faces)) m6.add(h);
+    return std::uint8_t{!all_distinct(faces)};
+  });
+  for (std::size_t h = 0; h < hex_flags.size(); ++h) {
+    if (hex_flags[h]) m6.add(h);
   }
   for (EdgeId e : topo.non_manifold_edges()) m7.add(e.value);
 
