@@ -196,15 +196,20 @@ void measure_vertices(const Topology& topo, const FineDual& dual, ConstraintRepo
 }
 
 // Per hex and axis a: orthogonality, keystoning and density of the sheet crossing it there.
+// The hex's 12 edge lengths and 3 axis angles are measured once (angle_deg is symmetric).
 std::array<double, 9> hex_sheet_measures(const HexMesh& mesh, const Topology& topo, HexId h) {
   std::array<double, 9> out{};
   const auto axes = hex_principal_axes(mesh, h);
+  std::array<double, 3> angle_without{};  // angle_without[c]: between the two axes other than c
+  for (int c = 0; c < 3; ++c) angle_without[c] = angle_deg(axes[(c + 1) % 3], axes[(c + 2) % 3]);
+  std::array<double, 12> length{};
+  for (int le = 0; le < 12; ++le) length[le] = edge_length(mesh, topo, h, le);
   for (int a = 0; a < 3; ++a) {
     // Orthogonality: the chord crossing the sheet here against the two chords lying in it.
     double o = std::numeric_limits<double>::infinity();
     for (int b = 0; b < 3; ++b) {
       if (b == a) continue;
-      const double t = angle_deg(axes[a], axes[b]);
+      const double t = angle_without[3 - a - b];
       if (t >= 0) o = std::min(o, std::min(t, 180.0 - t));
     }
     // Keystoning: in-sheet edges on the two sides of the sheet (sides of axis a), paired.
@@ -220,12 +225,13 @@ std::array<double, 9> hex_sheet_measures(const HexMesh& mesh, const Topology& to
           bits[c] = side;
           le[sa] = kEdgeAt[b][bits[(b + 1) % 3]][bits[(b + 2) % 3]];
         }
-        const double l0 = edge_length(mesh, topo, h, le[0]), l1 = edge_length(mesh, topo, h, le[1]);
+        const double l0 = length[le[0]], l1 = length[le[1]];
         if (l0 > 0 && l1 > 0) k = std::min(k, std::min(l0, l1) / std::max(l0, l1));
       }
     }
     // Density: this layer's thickness against the next layers along the crossing chord.
-    const double t0 = thickness(mesh, topo, h, a);
+    double t0 = 0;  // thickness(mesh, topo, h, a) from the lengths above, summed in the same order
+    for (int le = 4 * a; le < 4 * a + 4; ++le) t0 += length[le] / 4;
     double d = std::numeric_limits<double>::infinity();
     for (int lf = 2 * a; lf < 2 * a + 2; ++lf) {
       const HalfFace other = across(topo, h, lf);
@@ -293,7 +299,8 @@ void measure_in_blocks(std::size_t n, Measure measure, Add add) {
   }
 }
 
-void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& dual, ConstraintReport& r) {
+void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& dual, ConstraintReport& r,
+                    const StepProgress& progress) {
   const std::size_t ns = dual.sheet_count();
   r.sheets.assign(ns, {});
   std::vector<Acc> orth(ns), curv(ns), key(ns), dens(ns);
@@ -311,6 +318,7 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
           dens[s].add(m[3 * a + 2]);
         }
       });
+  progress.done(0.55);
   measure_in_blocks<FaceCurvature>(
       topo.face_count(),
       [&](std::size_t f) { return face_curvature(mesh, topo, dual, FaceId(static_cast<std::uint32_t>(f))); },
@@ -319,6 +327,7 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
           if (!std::isnan(c.angle[side])) curv[c.sheet[side]].add(c.angle[side]);
         }
       });
+  progress.done(0.85);
   const std::vector<std::uint8_t> regular = regular_edges(mesh, topo);
   for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
     SheetQuality& q = r.sheets[dual.sheet_of_edge(EdgeId(e))];
@@ -399,11 +408,14 @@ ConstraintReport measure_constraints(const HexMesh& mesh, const Topology& topo, 
   ConstraintReport r;
   r.features = detect_features(mesh, topo, options.features);
   r.near_doublet_deg = options.near_doublet_deg < 0 ? options.features.angle_deg : options.near_doublet_deg;
+  options.progress.done(0.15);
   measure_surfaces(topo, dual, r);
   measure_curves(topo, dual, r);
   measure_vertices(topo, dual, r);
-  measure_sheets(mesh, topo, dual, r);
+  options.progress.done(0.2);
+  measure_sheets(mesh, topo, dual, r, options.progress);
   find_doublets(mesh, topo, r.near_doublet_deg, r);
+  options.progress.done(1.0);
   return r;
 }
 

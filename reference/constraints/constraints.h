@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reference/common/csr.h"
+#include "reference/common/step_progress.h"
 #include "reference/constraints/features.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/mesh/hex_mesh.h"
@@ -81,6 +82,8 @@ struct ConstraintOptions {
   // A hex edge in one hex only, between two boundary faces, whose interior angle is at least
   // 180 - this (degrees) makes a near-doublet. Defaults to the feature angle when negative.
   double near_doublet_deg = -1;
+  // Hears the fraction done after each measure.
+  StepProgress progress;
 };
 
 struct ConstraintReport {
