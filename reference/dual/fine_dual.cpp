@@ -53,140 +53,199 @@ class ParityUnionFind {
 
 }  // namespace
 
-FineDual FineDual::build(const Topology& topo) {
-  FineDual d;
-  const std::size_t nh = topo.hex_count(), ne = topo.edge_count(), nf = topo.face_count();
-  d.sheet_classes_ = parallel_classes(ne, 3 * nh, [&](std::size_t slot, auto emit) {
-    const HexId h(static_cast<u32>(slot / 3));
-    const int axis = static_cast<int>(slot % 3);
-    for (int k = 0; k < 4; ++k) emit(topo.hex_edge(h, 4 * axis + k).value);
-  });
-  d.chord_classes_ = parallel_classes(nf, 3 * nh, [&](std::size_t slot, auto emit) {
-    const HexId h(static_cast<u32>(slot / 3));
-    const int axis = static_cast<int>(slot % 3);
-    emit(topo.hex_face(h, 2 * axis).value);
-    emit(topo.hex_face(h, 2 * axis + 1).value);
-  });
+// The steps of FineDual::build, one function each, in the order they run.
+class FineDualBuilder {
+ public:
+  FineDualBuilder(const Topology& topo, const StepProgress& progress)
+      : topo_(topo), progress_(progress), nh_(topo.hex_count()), ne_(topo.edge_count()), nf_(topo.face_count()) {}
 
-  // --- sheets ------------------------------------------------------------------------------
-  const u32 ns = d.sheet_classes_.class_count;
-  d.sheets_.resize(ns);
-  for (u32 s = 0; s < ns; ++s) {
-    d.sheets_[s].edge_count = static_cast<u32>(d.sheet_classes_.class_elements[s].size());
-    d.sheets_[s].slot_count = static_cast<u32>(d.sheet_classes_.class_slots[s].size());
+  FineDual run() {
+    build_classes();
+    progress_.done(0.4);
+    count_sheet_hexes();
+    progress_.done(0.5);
+    find_boundary_loops();
+    progress_.done(0.65);
+    find_orientability();
+    progress_.done(0.8);
+    walk_chords();
+    // The slot and element lists of each class were only needed here: release them (16 bytes
+    // per hex, edge and face on a large mesh).
+    for (ParallelClasses* c : {&d_.sheet_classes_, &d_.chord_classes_}) {
+      c->class_slots = {};
+      c->class_elements = {};
+    }
+    progress_.done(1.0);
+    return std::move(d_);
   }
-  d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
-    for (u32 h = 0; h < nh; ++h) {
+
+ private:
+  // Sheets: classes of mesh edges under "opposite in a face of the hex", one slot per hex
+  // axis; chords: classes of faces under "opposite in the hex".
+  void build_classes() {
+    const Topology& topo = topo_;
+    d_.sheet_classes_ = parallel_classes(ne_, 3 * nh_, [&](std::size_t slot, auto emit) {
+      const HexId h(static_cast<u32>(slot / 3));
+      const int axis = static_cast<int>(slot % 3);
+      for (int k = 0; k < 4; ++k) emit(topo.hex_edge(h, 4 * axis + k).value);
+    });
+    d_.chord_classes_ = parallel_classes(nf_, 3 * nh_, [&](std::size_t slot, auto emit) {
+      const HexId h(static_cast<u32>(slot / 3));
+      const int axis = static_cast<int>(slot % 3);
+      emit(topo.hex_face(h, 2 * axis).value);
+      emit(topo.hex_face(h, 2 * axis + 1).value);
+    });
+  }
+
+  // Each sheet's edges, slots and distinct hexes, and the hexes it crosses two or three times.
+  void count_sheet_hexes() {
+    FineDual& d = d_;
+    const u32 ns = d.sheet_classes_.class_count;
+    d.sheets_.resize(ns);
+    for (u32 s = 0; s < ns; ++s) {
+      d.sheets_[s].edge_count = static_cast<u32>(d.sheet_classes_.class_elements[s].size());
+      d.sheets_[s].slot_count = static_cast<u32>(d.sheet_classes_.class_slots[s].size());
+    }
+    d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
+      for (u32 h = 0; h < nh_; ++h) {
+        const u32* slot = &d.sheet_classes_.class_of_slot[3 * h];
+        for (int a = 0; a < 3; ++a) {
+          bool first = true;
+          for (int b = 0; b < a; ++b) first = first && slot[b] != slot[a];
+          if (first) emit(slot[a], HexId(h));
+        }
+      }
+    });
+    for (u32 h = 0; h < nh_; ++h) {
       const u32* slot = &d.sheet_classes_.class_of_slot[3 * h];
-      for (int a = 0; a < 3; ++a) {
-        bool first = true;
-        for (int b = 0; b < a; ++b) first = first && slot[b] != slot[a];
-        if (first) emit(slot[a], HexId(h));
-      }
-    }
-  });
-  for (u32 h = 0; h < nh; ++h) {
-    const u32* slot = &d.sheet_classes_.class_of_slot[3 * h];
-    if (slot[0] == slot[1] && slot[1] == slot[2]) {
-      ++d.sheets_[slot[0]].hexes_crossed_three_times;
-    } else {
-      for (int a = 0; a < 3; ++a) {
-        if (slot[a] == slot[(a + 1) % 3]) ++d.sheets_[slot[a]].hexes_crossed_twice;
-      }
-    }
-  }
-  for (u32 s = 0; s < ns; ++s) d.sheets_[s].hex_count = static_cast<u32>(d.sheet_hexes_[s].size());
-  // Dual-surface edges: one per opposite pair of sheet edges in a face.
-  std::vector<std::int64_t> dual_edges(ns, 0);
-  UnionFind loops(ne);
-  for (u32 f = 0; f < nf; ++f) {
-    const auto edges = topo.face_edges(FaceId(f));
-    for (int k = 0; k < 2; ++k) {
-      ++dual_edges[d.sheet_classes_.class_of_element[edges[k].value]];
-      if (topo.face_on_boundary(FaceId(f))) loops.unite(edges[k].value, edges[k + 2].value);
-    }
-  }
-  std::vector<u32> loop_root_seen(ne, ParallelClasses::kNone);
-  for (u32 e = 0; e < ne; ++e) {
-    if (!topo.edge_on_boundary(EdgeId(e))) continue;
-    const u32 s = d.sheet_classes_.class_of_element[e];
-    d.sheets_[s].closed = false;
-    const u32 r = loops.find(e);
-    if (loop_root_seen[r] == ParallelClasses::kNone) {
-      loop_root_seen[r] = s;
-      ++d.sheets_[s].boundary_loops;
-    }
-  }
-  for (u32 s = 0; s < ns; ++s) d.sheets_[s].closed = d.sheets_[s].boundary_loops == 0;
-  // Orientability: within a slot the four edges run the same way along the hex axis.
-  ParityUnionFind parity(ne);
-  const auto hv = [&](HexId h) { return topo.hex_vertices(h); };
-  for (u32 h = 0; h < nh; ++h) {
-    const auto vertices = hv(HexId(h));
-    for (int a = 0; a < 3; ++a) {
-      std::uint8_t sign0 = 0;
-      u32 e0 = 0;
-      for (int k = 0; k < 4; ++k) {
-        const int le = 4 * a + k;
-        const std::uint8_t sign = vertices[cell::kEdgeVertices[le][0]] < vertices[cell::kEdgeVertices[le][1]];
-        const u32 e = topo.hex_edge(HexId(h), le).value;
-        if (k == 0) {
-          sign0 = sign;
-          e0 = e;
-        } else if (!parity.unite(e0, e, sign0 ^ sign)) {
-          d.sheets_[d.sheet_classes_.class_of_element[e0]].orientable = false;
+      if (slot[0] == slot[1] && slot[1] == slot[2]) {
+        ++d.sheets_[slot[0]].hexes_crossed_three_times;
+      } else {
+        for (int a = 0; a < 3; ++a) {
+          if (slot[a] == slot[(a + 1) % 3]) ++d.sheets_[slot[a]].hexes_crossed_twice;
         }
       }
     }
-  }
-  for (u32 s = 0; s < ns; ++s) {
-    DualSheet& sh = d.sheets_[s];
-    sh.euler = static_cast<std::int64_t>(sh.edge_count) - dual_edges[s] + static_cast<std::int64_t>(sh.slot_count);
-    sh.ring = sh.orientable && sh.euler == 0 && sh.boundary_loops == 2;
+    for (u32 s = 0; s < ns; ++s) d.sheets_[s].hex_count = static_cast<u32>(d.sheet_hexes_[s].size());
   }
 
-  // --- chords ------------------------------------------------------------------------------
-  const u32 nc = d.chord_classes_.class_count;
-  d.chords_.resize(nc);
-  for (u32 c = 0; c < nc; ++c) {
-    const auto faces = d.chord_classes_.class_elements[c];
-    u32 start = faces[0];
-    bool open = false;
-    for (u32 f : faces) {
-      if (topo.face_on_boundary(FaceId(f))) {
-        start = f;
-        open = true;
-        break;
+  // Dual-surface edges (one per opposite pair of sheet edges in a face), the loops each sheet
+  // draws on the boundary, and so whether it is closed.
+  void find_boundary_loops() {
+    FineDual& d = d_;
+    const Topology& topo = topo_;
+    const u32 ns = d.sheet_classes_.class_count;
+    dual_edges_.assign(ns, 0);
+    UnionFind loops(ne_);
+    for (u32 f = 0; f < nf_; ++f) {
+      const auto edges = topo.face_edges(FaceId(f));
+      for (int k = 0; k < 2; ++k) {
+        ++dual_edges_[d.sheet_classes_.class_of_element[edges[k].value]];
+        if (topo.face_on_boundary(FaceId(f))) loops.unite(edges[k].value, edges[k + 2].value);
       }
     }
-    DualChord& ch = d.chords_[c];
-    ch.closed = !open;
-    // Walk: enter a hex through `f`, leave through the opposite face.
-    HalfFace in = topo.face_halffaces(FaceId(start))[0];
-    const std::size_t limit = 3 * nh + 1;
-    for (std::size_t step = 0; step < limit; ++step) {
-      const HexId h = in.hex();
-      d.chord_hexes_.push_row_item(h);
-      ++ch.length;
-      const FaceId out = topo.hex_face(h, cell::opposite_face(in.local()));
-      const auto hfs = topo.face_halffaces(out);
-      if (hfs.size() == 1) break;  // reached the boundary
-      const u32 out_half = 6 * h.value + static_cast<u32>(cell::opposite_face(in.local()));
-      in = hfs[0].id == out_half ? hfs[1] : hfs[0];
-      if (!open && out.value == start) break;
+    std::vector<u32> loop_root_seen(ne_, ParallelClasses::kNone);
+    for (u32 e = 0; e < ne_; ++e) {
+      if (!topo.edge_on_boundary(EdgeId(e))) continue;
+      const u32 s = d.sheet_classes_.class_of_element[e];
+      d.sheets_[s].closed = false;
+      const u32 r = loops.find(e);
+      if (loop_root_seen[r] == ParallelClasses::kNone) {
+        loop_root_seen[r] = s;
+        ++d.sheets_[s].boundary_loops;
+      }
     }
-    d.chord_hexes_.close_row();
-    const u32 slot0 = d.chord_classes_.class_slots[c][0];
-    const HexId h0(slot0 / 3);
-    const int axis = static_cast<int>(slot0 % 3);
-    std::array<u32, 2> s = {d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 1) % 3],
-                            d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 2) % 3]};
-    if (s[1] < s[0]) std::swap(s[0], s[1]);
-    ch.sheets = s;
-    const auto slots = d.chord_classes_.class_slots[c];
-    for (std::size_t i = 1; i < slots.size(); ++i) ch.self_intersecting |= slots[i] / 3 == slots[i - 1] / 3;
+    for (u32 s = 0; s < ns; ++s) d.sheets_[s].closed = d.sheets_[s].boundary_loops == 0;
   }
-  return d;
+
+  // Orientability (within a slot the four edges run the same way along the hex axis), then
+  // each sheet's Euler characteristic and whether it is a ring.
+  void find_orientability() {
+    FineDual& d = d_;
+    const Topology& topo = topo_;
+    ParityUnionFind parity(ne_);
+    for (u32 h = 0; h < nh_; ++h) {
+      const auto vertices = topo.hex_vertices(HexId(h));
+      for (int a = 0; a < 3; ++a) {
+        std::uint8_t sign0 = 0;
+        u32 e0 = 0;
+        for (int k = 0; k < 4; ++k) {
+          const int le = 4 * a + k;
+          const std::uint8_t sign = vertices[cell::kEdgeVertices[le][0]] < vertices[cell::kEdgeVertices[le][1]];
+          const u32 e = topo.hex_edge(HexId(h), le).value;
+          if (k == 0) {
+            sign0 = sign;
+            e0 = e;
+          } else if (!parity.unite(e0, e, sign0 ^ sign)) {
+            d.sheets_[d.sheet_classes_.class_of_element[e0]].orientable = false;
+          }
+        }
+      }
+    }
+    for (u32 s = 0; s < d.sheets_.size(); ++s) {
+      DualSheet& sh = d.sheets_[s];
+      sh.euler = static_cast<std::int64_t>(sh.edge_count) - dual_edges_[s] + static_cast<std::int64_t>(sh.slot_count);
+      sh.ring = sh.orientable && sh.euler == 0 && sh.boundary_loops == 2;
+    }
+    dual_edges_ = {};
+  }
+
+  // Each chord walked from a boundary face (or its first face when closed), with its two sheets
+  // and whether it passes through a hex twice.
+  void walk_chords() {
+    FineDual& d = d_;
+    const Topology& topo = topo_;
+    const u32 nc = d.chord_classes_.class_count;
+    d.chords_.resize(nc);
+    for (u32 c = 0; c < nc; ++c) {
+      const auto faces = d.chord_classes_.class_elements[c];
+      u32 start = faces[0];
+      bool open = false;
+      for (u32 f : faces) {
+        if (topo.face_on_boundary(FaceId(f))) {
+          start = f;
+          open = true;
+          break;
+        }
+      }
+      DualChord& ch = d.chords_[c];
+      ch.closed = !open;
+      // Walk: enter a hex through `f`, leave through the opposite face.
+      HalfFace in = topo.face_halffaces(FaceId(start))[0];
+      const std::size_t limit = 3 * nh_ + 1;
+      for (std::size_t step = 0; step < limit; ++step) {
+        const HexId h = in.hex();
+        d.chord_hexes_.push_row_item(h);
+        ++ch.length;
+        const FaceId out = topo.hex_face(h, cell::opposite_face(in.local()));
+        const auto hfs = topo.face_halffaces(out);
+        if (hfs.size() == 1) break;  // reached the boundary
+        const u32 out_half = 6 * h.value + static_cast<u32>(cell::opposite_face(in.local()));
+        in = hfs[0].id == out_half ? hfs[1] : hfs[0];
+        if (!open && out.value == start) break;
+      }
+      d.chord_hexes_.close_row();
+      const u32 slot0 = d.chord_classes_.class_slots[c][0];
+      const HexId h0(slot0 / 3);
+      const int axis = static_cast<int>(slot0 % 3);
+      std::array<u32, 2> s = {d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 1) % 3],
+                              d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 2) % 3]};
+      if (s[1] < s[0]) std::swap(s[0], s[1]);
+      ch.sheets = s;
+      const auto slots = d.chord_classes_.class_slots[c];
+      for (std::size_t i = 1; i < slots.size(); ++i) ch.self_intersecting |= slots[i] / 3 == slots[i - 1] / 3;
+    }
+  }
+
+  const Topology& topo_;
+  const StepProgress& progress_;
+  const std::size_t nh_, ne_, nf_;
+  FineDual d_;
+  std::vector<std::int64_t> dual_edges_;  // per sheet, from find_boundary_loops to find_orientability
+};
+
+FineDual FineDual::build(const Topology& topo, const StepProgress& progress) {
+  return FineDualBuilder(topo, progress).run();
 }
 
 }  // namespace hexproof

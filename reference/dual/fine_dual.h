@@ -41,7 +41,8 @@ struct DualChord {
 class FineDual {
  public:
   // Requires a manifold topology (see require_analysable).
-  static FineDual build(const Topology& topo);
+  // `progress` hears the fraction done after each step.
+  static FineDual build(const Topology& topo, const StepProgress& progress = {});
 
   std::size_t sheet_count() const { return sheets_.size(); }
   const DualSheet& sheet(std::uint32_t s) const { return sheets_[s]; }
@@ -56,6 +57,7 @@ class FineDual {
   std::uint32_t chord_of_face(FaceId f) const { return chord_classes_.class_of_element[f.value]; }
 
  private:
+  friend class FineDualBuilder;
   ParallelClasses sheet_classes_, chord_classes_;
   std::vector<DualSheet> sheets_;
   std::vector<DualChord> chords_;
