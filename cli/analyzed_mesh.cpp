@@ -36,6 +36,7 @@ AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, 
     if (done) progress.end();
     else progress.begin(std::string(stage));
   };
+  options.stage_fraction = [&progress](double fraction) { progress.fraction(fraction); };
   Analysis an = analyze(std::move(r.mesh), options);
   return {path, r.info, std::move(an)};
 }

@@ -28,10 +28,13 @@ std::unique_ptr<ValidatedMesh> load_and_validate(const std::string& path, Progre
   progress.end();
   require_hexes(path, v->read.mesh);
   progress.begin("topology");
-  v->topo = Topology::build(v->read.mesh);
+  const StepProgress steps{[&progress](double fraction) { progress.fraction(fraction); }};
+  v->topo = Topology::build(v->read.mesh, steps);
   progress.end();
   progress.begin("validate");
-  v->report = validate(v->read.mesh, v->topo);
+  ValidateOptions options;
+  options.progress = steps;
+  v->report = validate(v->read.mesh, v->topo, options);
   progress.end();
   return v;
 }

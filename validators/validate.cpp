@@ -34,12 +34,18 @@ ValidationReport validate(const HexMesh& mesh, const Topology& topo, const Valid
   r.faces = topo.face_count();
   r.edges = topo.edge_count();
   r.boundary_faces = topo.boundary_face_count();
+  // Fractions: the families' shares of the time on a large grid.
   add_combinatorial_checks(mesh, topo, r);
+  options.progress.done(options.geometry ? 0.35 : 0.6);
   add_boundary_checks(mesh, topo, r);
+  options.progress.done(options.geometry ? 0.5 : 0.8);
   add_mitchell_checks(mesh, topo, r);
+  options.progress.done(options.geometry ? 0.6 : 1.0);
   if (options.geometry) {
     add_geometric_checks(mesh, r);
+    options.progress.done(0.85);
     add_cause_checks(mesh, topo, r);  // geometric too: coordinates
+    options.progress.done(1.0);
   }
   return r;
 }

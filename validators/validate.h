@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "reference/common/step_progress.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
@@ -15,6 +16,8 @@ struct ValidateOptions {
   // Run the geometric checks (Jacobians, exact orientation, quality statistics). Off, the report
   // has only the combinatorial checks and quality.computed is false.
   bool geometry = true;
+  // Hears the fraction done after each family of checks.
+  StepProgress progress;
 };
 
 // Validates a mesh and its topology (built from that same mesh by Topology::build). Never throws

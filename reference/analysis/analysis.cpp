@@ -110,7 +110,7 @@ void run_structure_stages(Analysis::State& s) {
   if (o.last_stage < AnalysisStage::kSheets) return;
   {
     StageScope scope(o, "dual sheets and chords");
-    s.dual = FineDual::build(s.topo);
+    s.dual = FineDual::build(s.topo, StepProgress{o.stage_fraction});
   }
   {
     StageScope scope(o, "base-complex sheets, relations, main sheets");
@@ -125,6 +125,7 @@ void run_structure_stages(Analysis::State& s) {
   StageScope scope(o, "constraints");
   ConstraintOptions c;
   c.features.angle_deg = o.constraint_angle_deg;
+  c.progress.sink = o.stage_fraction;
   if (s.mesh.feature_tags && o.use_feature_tags) c.features.tags = &*s.mesh.feature_tags;
   s.constraints = measure_constraints(s.mesh, s.topo, s.dual, c);
 }
@@ -143,11 +144,13 @@ Analysis analyze(HexMesh mesh, const AnalysisOptions& options) {
   s->mesh = std::move(mesh);
   {
     StageScope scope(options, "topology");
-    s->topo = Topology::build(s->mesh);
+    s->topo = Topology::build(s->mesh, StepProgress{options.stage_fraction});
   }
   if (options.validate) {
     StageScope scope(options, "validate");
-    s->validation = validate(s->mesh, s->topo);
+    ValidateOptions v;
+    v.progress.sink = options.stage_fraction;
+    s->validation = validate(s->mesh, s->topo, v);
   }
   if (options.last_stage == AnalysisStage::kValidation) return Analysis(std::move(s));
   try {

@@ -46,6 +46,9 @@ struct AnalysisOptions {
   unsigned threads = 0;
   // Called with a stage's name when it starts and again, with `done` set, when it ends.
   std::function<void(std::string_view stage, bool done)> progress;
+  // Called during the long stages (topology, validate, fine dual, constraints) with the
+  // fraction of the current stage done, after each of its steps.
+  std::function<void(double fraction)> stage_fraction;
 };
 
 // Everything computed on one mesh. Safe to move and return by value: the stages live in one
