@@ -45,10 +45,11 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
 
   using validators::NoScratch;
   using validators::parallel_flags;
-  const std::vector<std::uint8_t> edge_flags = parallel_flags<NoScratch>(topo.edge_count(), [&](std::size_t e, NoScratch&) {
-    const auto ends = topo.edge_vertices(EdgeId(static_cast<u32>(e)));
-    return std::uint8_t{ends[0] == ends[1]};
-  });
+  const std::vector<std::uint8_t> edge_flags =
+      parallel_flags<NoScratch>(topo.edge_count(), [&](std::size_t e, NoScratch&) {
+        const auto ends = topo.edge_vertices(EdgeId(static_cast<u32>(e)));
+        return std::uint8_t{ends[0] == ends[1]};
+      });
   for (std::size_t e = 0; e < edge_flags.size(); ++e) {
     if (edge_flags[e]) m1.add(e);
   }
@@ -56,15 +57,17 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
     if (topo.vertex_hexes(VertexId(static_cast<u32>(v))).empty()) m2.add(v);
   }
   constexpr std::uint8_t kM3 = 1, kM5 = 2;
-  const std::vector<std::uint8_t> face_flags = parallel_flags<NoScratch>(topo.face_count(), [&](std::size_t f, NoScratch&) {
-    const FaceId fid(static_cast<u32>(f));
-    const auto hfs = topo.face_halffaces(fid);
-    std::uint8_t out = 0;
-    if (hfs.size() >= 2 && (hfs.size() != 2 || hfs[0].hex() == hfs[1].hex())) out |= kM3;
-    const auto edges = topo.face_edges(fid);
-    if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value})) out |= kM5;
-    return out;
-  });
+  const std::vector<std::uint8_t> face_flags =
+      parallel_flags<NoScratch>(topo.face_count(), [&](std::size_t f, NoScratch&) {
+        const FaceId fid(static_cast<u32>(f));
+        const auto hfs = topo.face_halffaces(fid);
+        std::uint8_t out = 0;
+        if (hfs.size() >= 2 && (hfs.size() != 2 || hfs[0].hex() == hfs[1].hex())) out |= kM3;
+        const auto edges = topo.face_edges(fid);
+        if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value}))
+          out |= kM5;
+        return out;
+      });
   for (std::size_t f = 0; f < face_flags.size(); ++f) {
     if (face_flags[f] & kM3) m3.add(f);
     if (face_flags[f] & kM5) m5.add(f);
@@ -83,11 +86,12 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
   for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
     if (vertex_flags[v]) m4.add(v);
   }
-  const std::vector<std::uint8_t> hex_flags = parallel_flags<NoScratch>(topo.hex_count(), [&](std::size_t h, NoScratch&) {
-    std::array<u32, 6> faces{};
-    for (int f = 0; f < 6; ++f) faces[f] = topo.hex_face(HexId(static_cast<u32>(h)), f).value;
-    return std::uint8_t{!all_distinct(faces)};
-  });
+  const std::vector<std::uint8_t> hex_flags =
+      parallel_flags<NoScratch>(topo.hex_count(), [&](std::size_t h, NoScratch&) {
+        std::array<u32, 6> faces{};
+        for (int f = 0; f < 6; ++f) faces[f] = topo.hex_face(HexId(static_cast<u32>(h)), f).value;
+        return std::uint8_t{!all_distinct(faces)};
+      });
   for (std::size_t h = 0; h < hex_flags.size(); ++h) {
     if (hex_flags[h]) m6.add(h);
   }

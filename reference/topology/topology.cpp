@@ -170,7 +170,9 @@ class TopologyBuilder {
     std::atomic<std::size_t> boundary{0};
     std::mutex overused_mutex;
     std::vector<std::pair<u32, u32>> overused;  // (face, first item), sorted afterwards
-    auto key_of = [&](HalfFace h) { return FaceKey{sorted_face(hv_ + 8 * (h.id / 6), static_cast<int>(h.id % 6)), h.id}; };
+    auto key_of = [&](HalfFace h) {
+      return FaceKey{sorted_face(hv_ + 8 * (h.id / 6), static_cast<int>(h.id % 6)), h.id};
+    };
     auto each_face = [&](u32 f, u32 begin, u32 end) {
       HalfFace* slot = t_.face_slots_.data() + 2 * std::size_t{f};
       for (u32 i = begin; i < end; ++i) t_.hex_faces_[items[i].id] = f;
@@ -193,7 +195,8 @@ class TopologyBuilder {
       const auto sorted = key_of(items[begin]).sorted;
       t_.face_slots_[2 * f] = HalfFace{static_cast<u32>(t_.overflow_.size())};
       t_.face_slots_[2 * f + 1] = HalfFace{kOverused};
-      for (u32 i = begin; i < items.size() && key_of(items[i]).sorted == sorted; ++i) t_.overflow_.push_row_item(items[i]);
+      for (u32 i = begin; i < items.size() && key_of(items[i]).sorted == sorted; ++i)
+        t_.overflow_.push_row_item(items[i]);
       t_.overflow_.close_row();
       t_.overused_faces_.push_back(FaceId(f));
     }
@@ -277,8 +280,11 @@ class TopologyBuilder {
         bool closed = false, free_face = false;
         const bool ok = orderer.order(slots, t_.hex_faces_, t_.hex_vertices_, closed, free_face);
         std::uint8_t flags = free_face ? Topology::kBoundary : 0;
-        if (!ok) flags |= Topology::kNonManifold;
-        else if (closed) flags |= Topology::kClosed;
+        if (!ok) {
+          flags |= Topology::kNonManifold;
+        } else if (closed) {
+          flags |= Topology::kClosed;
+        }
         t_.edge_flags_[e] = flags;
       }
     });
