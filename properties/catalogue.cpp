@@ -43,6 +43,7 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"base complex", "open_curves_end_at_singular_vertices", open_curves_end_at_singular_vertices(a.sing)},
       {"base complex", "irregular_edges_surrounded_by_complex_faces",
        irregular_edges_surrounded_by_complex_faces(a.topo, a.sing, a.bc)},
+      {"base complex", "corners_need_no_bend_rule", corners_need_no_bend_rule(a.topo, a.sing, a.bc)},
       {"base complex", "euler_identity_on_cell_complexes", euler_identity_on_cell_complexes(a.topo, a.bc)},
       {"base complex", "euler_volume_is_half_boundary", euler_volume_is_half_boundary(a.topo)},
       {"base complex", "sheets_are_fine_sheet_link_classes", sheets_are_fine_sheet_link_classes(a.bc, a.dual, d.sheets())},

@@ -1,7 +1,9 @@
 #include "properties/independent_recounts.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 namespace hexproof::properties {
@@ -80,6 +82,55 @@ std::string irregular_edges_surrounded_by_complex_faces(const Topology& topo, co
                  str(bc.component_of_hex(s.hex()));
       }
     }
+  }
+  return {};
+}
+
+namespace {
+
+// The first face around `a` that also holds both ends of `b`, or none.
+std::optional<FaceId> face_with_both(const Topology& topo, EdgeId a, EdgeId b) {
+  const auto bv = topo.edge_vertices(b);
+  for (const FanSlot s : topo.edge_fan(a)) {
+    for (const FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
+      const auto fv = topo.face_vertices(f);
+      if (std::find(fv.begin(), fv.end(), bv[0]) != fv.end() && std::find(fv.begin(), fv.end(), bv[1]) != fv.end())
+        return f;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string corners_need_no_bend_rule(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc) {
+  const std::uint32_t none = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> count(topo.vertex_count(), 0);
+  std::vector<std::array<std::uint32_t, 2>> first_two(topo.vertex_count(), {none, none});
+  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
+    if (!bc.edge_in_complex(EdgeId(e))) continue;
+    for (const FanSlot s : topo.edge_fan(EdgeId(e))) {
+      for (const FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
+        if (!bc.face_in_complex(f))
+          return "face " + str(f.value) + " around complex edge " + str(e) + " is not a complex face";
+      }
+    }
+    for (const VertexId v : topo.edge_vertices(EdgeId(e))) {
+      if (count[v.value] < 2) first_two[v.value][count[v.value]] = e;
+      ++count[v.value];
+    }
+  }
+  for (std::uint32_t v = 0; v < topo.vertex_count(); ++v) {
+    const bool by_count = sing.vertex_singular(VertexId(v)) || (count[v] != 0 && count[v] != 2);
+    if (by_count != bc.vertex_is_corner(VertexId(v)))
+      return "vertex " + str(v) + " (" + str(count[v]) + " complex edges, " +
+             (sing.vertex_singular(VertexId(v)) ? "singular" : "not singular") + ") is " +
+             (bc.vertex_is_corner(VertexId(v)) ? "" : "not ") + "a corner";
+    if (count[v] != 2) continue;
+    const EdgeId a(first_two[v][0]), b(first_two[v][1]);
+    if (const auto f = face_with_both(topo, a, b))
+      return "complex edges " + str(a.value) + " and " + str(b.value) + " bend at vertex " + str(v) + " in face " +
+             str(f->value) + " with no third complex edge";
   }
   return {};
 }

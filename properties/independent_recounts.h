@@ -26,4 +26,10 @@ std::string open_curves_end_at_singular_vertices(const SingularityGraph& sing);
 std::string irregular_edges_surrounded_by_complex_faces(const Topology& topo, const SingularityGraph& sing,
                                                         const BaseComplex& bc);
 
+// The corner rule needs no bend case (docs/definitions.md, "Base complex"): every face around a
+// complex edge is a complex face; two complex edges at a vertex never share a face unless a
+// third complex edge meets them there; and the corners are exactly the singular vertices and
+// the vertices whose number of complex edges is neither 0 nor 2.
+std::string corners_need_no_bend_rule(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc);
+
 }  // namespace hexproof::properties

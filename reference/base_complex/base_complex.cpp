@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "reference/common/edge_chains.h"
+#include "reference/common/manifold_precondition.h"
 #include "reference/common/union_find.h"
 
 namespace hexproof {
@@ -48,25 +49,30 @@ std::vector<std::uint8_t> trace_separation_faces(const Topology& topo, const Sin
   return separation;
 }
 
-// `around` is scratch space, reused across calls (this runs once per vertex).
-bool share_a_face(const Topology& topo, EdgeId a, EdgeId b, std::vector<u32>& around) {
-  const auto bv = topo.edge_vertices(b);
-  faces_around(topo, a, around);
-  for (u32 f : around) {
-    const auto fv = topo.face_vertices(FaceId(f));
-    const bool has0 = std::find(fv.begin(), fv.end(), bv[0]) != fv.end();
-    const bool has1 = std::find(fv.begin(), fv.end(), bv[1]) != fv.end();
-    if (has0 && has1) return true;
-  }
-  return false;
-}
-
 // Sorted, duplicate-free copy of `v` appended as one CSR row.
 void push_unique_row(Csr<u32>& csr, std::vector<u32>& v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
   for (u32 x : v) csr.push_row_item(x);
   csr.close_row();
+}
+
+// Complex edges: irregular edges, and edges around which the number of complex faces is
+// neither 0 nor 2.
+std::vector<EdgeId> find_complex_edges(const Topology& topo, const SingularityGraph& sing,
+                                       const std::vector<std::uint8_t>& in_complex) {
+  std::vector<EdgeId> complex_edges;
+  std::vector<u32> around;
+  for (u32 e = 0; e < topo.edge_count(); ++e) {
+    bool member = sing.edge_irregular(EdgeId(e));
+    if (!member) {
+      faces_around(topo, EdgeId(e), around);
+      const auto n = std::count_if(around.begin(), around.end(), [&](u32 f) { return in_complex[f] != 0; });
+      member = n != 0 && n != 2;
+    }
+    if (member) complex_edges.push_back(EdgeId(e));
+  }
+  return complex_edges;
 }
 
 }  // namespace
@@ -84,194 +90,221 @@ const char* component_kind_name(ComponentKind k) {
 }
 
 BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sing) {
+  require_manifold_topology(topo, "the base complex");
+  if (sing.edge_count() != topo.edge_count() || sing.vertex_count() != topo.vertex_count())
+    throw std::invalid_argument("the base complex: the singularity graph was built from another topology");
   BaseComplex bc;
-  const std::size_t nv = topo.vertex_count(), ne = topo.edge_count(), nf = topo.face_count(), nh = topo.hex_count();
+  const std::vector<std::uint8_t> in_complex = bc.find_complex_faces(topo, sing);
+  const std::vector<EdgeId> complex_edges = find_complex_edges(topo, sing, in_complex);
+  bc.find_corners(topo, sing, complex_edges);
+  bc.trace_links(topo, complex_edges);
+  bc.find_components(topo, in_complex);
+  bc.find_patches(topo, in_complex);
+  bc.find_patch_sides(topo);
+  bc.index_patch_and_component_links(topo);
+  bc.count_component_corners(topo);
+  bc.find_directions(topo, in_complex);
+  bc.index_direction_links(topo);
+  const BlockInputs in{in_complex,          bc.link_of_edge_,      bc.patch_of_face_,
+                       bc.component_of_hex_, bc.direction_of_slot_, bc.components_.size()};
+  bc.blocks_ = find_block_occurrences(topo, in);
+  bc.classify_components();
+  return bc;
+}
 
-  // Faces of the complex.
-  bc.separation_ = trace_separation_faces(topo, sing);
-  std::vector<std::uint8_t> in_complex(nf, 0);
-  for (u32 f = 0; f < nf; ++f) {
-    in_complex[f] = bc.separation_[f] || topo.face_on_boundary(FaceId(f));
-    bc.separation_face_count_ += bc.separation_[f];
+// Complex faces: separation faces plus boundary faces (one flag per face).
+std::vector<std::uint8_t> BaseComplex::find_complex_faces(const Topology& topo, const SingularityGraph& sing) {
+  separation_ = trace_separation_faces(topo, sing);
+  std::vector<std::uint8_t> in_complex(topo.face_count(), 0);
+  for (u32 f = 0; f < topo.face_count(); ++f) {
+    in_complex[f] = separation_[f] || topo.face_on_boundary(FaceId(f));
+    separation_face_count_ += separation_[f];
   }
+  return in_complex;
+}
 
-  // Edges of the complex.
-  std::vector<EdgeId> complex_edges;
-  std::vector<u32> around;
-  for (u32 e = 0; e < ne; ++e) {
-    bool member = sing.edge_irregular(EdgeId(e));
-    if (!member) {
-      faces_around(topo, EdgeId(e), around);
-      const auto n = std::count_if(around.begin(), around.end(), [&](u32 f) { return in_complex[f] != 0; });
-      member = n != 0 && n != 2;
+// Corners: singular vertices and vertices with a number of complex edges other than 0 or 2.
+// No bend rule is needed: two complex edges sharing a face always bring a third one
+// (docs/definitions.md, "Base complex").
+void BaseComplex::find_corners(const Topology& topo, const SingularityGraph& sing,
+                               std::span<const EdgeId> complex_edges) {
+  std::vector<u32> complex_edges_at(topo.vertex_count(), 0);
+  for (EdgeId e : complex_edges) {
+    for (VertexId v : topo.edge_vertices(e)) ++complex_edges_at[v.value];
+  }
+  corner_.assign(topo.vertex_count(), 0);
+  for (u32 v = 0; v < topo.vertex_count(); ++v) {
+    const u32 n = complex_edges_at[v];
+    if (sing.vertex_singular(VertexId(v)) || (n != 0 && n != 2)) {
+      corner_[v] = 1;
+      corners_.push_back(VertexId(v));
     }
-    if (member) complex_edges.push_back(EdgeId(e));
   }
+}
 
-  // Corners.
-  const Csr<EdgeId> edges_at = Csr<EdgeId>::build(nv, [&](auto emit) {
-    for (EdgeId e : complex_edges) {
-      for (VertexId v : topo.edge_vertices(e)) emit(v.value, e);
+// Links: chains of complex edges through non-corner vertices.
+void BaseComplex::trace_links(const Topology& topo, const std::vector<EdgeId>& complex_edges) {
+  EdgeChains chains = trace_edge_chains(topo, complex_edges, corner_);
+  for (const EdgeChain& c : chains.chains) links_.push_back({c.closed, c.front, c.back});
+  link_of_edge_ = std::move(chains.chain_of_edge);
+  link_edges_ = std::move(chains.edges);
+}
+
+// Components: hexes joined across faces outside the complex.
+void BaseComplex::find_components(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
+  const std::size_t nh = topo.hex_count();
+  UnionFind uf(nh);
+  for (u32 f = 0; f < topo.face_count(); ++f) {
+    if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
+    const auto hf = topo.face_halffaces(FaceId(f));
+    uf.unite(hf[0].hex().value, hf[1].hex().value);
+  }
+  const u32 count = uf.dense_ids(component_of_hex_, [](u32) { return true; });
+  components_.resize(count);
+  component_hexes_ = Csr<HexId>::build(count, [&](auto emit) {
+    for (u32 h = 0; h < nh; ++h) emit(component_of_hex_[h], HexId(h));
+  });
+}
+
+// Patches: complex faces joined across edges outside the complex.
+void BaseComplex::find_patches(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
+  const std::size_t nf = topo.face_count();
+  UnionFind uf(nf);
+  std::vector<u32> around;
+  for (u32 e = 0; e < topo.edge_count(); ++e) {
+    if (link_of_edge_[e] != kNone) continue;
+    faces_around(topo, EdgeId(e), around);
+    u32 first = kNone;
+    for (u32 f : around) {
+      if (!in_complex[f]) continue;
+      if (first == kNone) {
+        first = f;
+      } else {
+        uf.unite(first, f);
+      }
+    }
+  }
+  const u32 count = uf.dense_ids(patch_of_face_, [&](u32 f) { return in_complex[f] != 0; });
+  patch_faces_ = Csr<FaceId>::build(count, [&](auto emit) {
+    for (u32 f = 0; f < nf; ++f) {
+      if (patch_of_face_[f] != kNone) emit(patch_of_face_[f], FaceId(f));
     }
   });
-  bc.corner_.assign(nv, 0);
-  for (u32 v = 0; v < nv; ++v) {
-    const auto at = edges_at[v];
-    bool corner = sing.vertex_singular(VertexId(v));
-    if (!corner && !at.empty()) corner = at.size() != 2 || share_a_face(topo, at[0], at[1], around);
-    if (corner) {
-      bc.corner_[v] = 1;
-      bc.corners_.push_back(VertexId(v));
-    }
-  }
+}
 
-  // Links: chains of complex edges through non-corner vertices.
-  EdgeChains chains = trace_edge_chains(topo, complex_edges, bc.corner_);
-  for (const EdgeChain& c : chains.chains) bc.links_.push_back({c.closed, c.front, c.back});
-  bc.link_of_edge_ = std::move(chains.chain_of_edge);
-  bc.link_edges_ = std::move(chains.edges);
-
-  // Components: hexes joined across faces outside the complex.
-  {
-    UnionFind uf(nh);
-    for (u32 f = 0; f < nf; ++f) {
-      if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
-      const auto hf = topo.face_halffaces(FaceId(f));
-      uf.unite(hf[0].hex().value, hf[1].hex().value);
-    }
-    const u32 count = uf.dense_ids(bc.component_of_hex_, [](u32) { return true; });
-    bc.components_.resize(count);
-    bc.component_hexes_ = Csr<HexId>::build(count, [&](auto emit) {
-      for (u32 h = 0; h < nh; ++h) emit(bc.component_of_hex_[h], HexId(h));
-    });
-  }
-
-  // Patches: complex faces joined across edges outside the complex.
-  {
-    UnionFind uf(nf);
-    for (u32 e = 0; e < ne; ++e) {
-      if (bc.link_of_edge_[e] != kNone) continue;
-      faces_around(topo, EdgeId(e), around);
-      u32 first = kNone;
-      for (u32 f : around) {
-        if (!in_complex[f]) continue;
-        if (first == kNone) {
-          first = f;
-        } else {
-          uf.unite(first, f);
-        }
-      }
-    }
-    const u32 count = uf.dense_ids(bc.patch_of_face_, [&](u32 f) { return in_complex[f] != 0; });
-    bc.patch_faces_ = Csr<FaceId>::build(count, [&](auto emit) {
-      for (u32 f = 0; f < nf; ++f) {
-        if (bc.patch_of_face_[f] != kNone) emit(bc.patch_of_face_[f], FaceId(f));
-      }
-    });
-  }
-
-  // Patch sides, checked on every face of the patch.
-  const std::size_t np = bc.patch_faces_.size();
-  bc.patch_sides_.resize(np);
+// Patch sides, checked on every face of the patch; a patch with one component on both sides
+// marks it as touching itself.
+void BaseComplex::find_patch_sides(const Topology& topo) {
+  const std::size_t np = patch_faces_.size();
+  patch_sides_.resize(np);
   for (u32 p = 0; p < np; ++p) {
-    for (std::size_t i = 0; i < bc.patch_faces_[p].size(); ++i) {
-      const auto hf = topo.face_halffaces(bc.patch_faces_[p][i]);
-      std::array<u32, 2> sides = {bc.component_of_hex_[hf[0].hex().value],
-                                  hf.size() == 2 ? bc.component_of_hex_[hf[1].hex().value] : kBoundarySide};
+    for (std::size_t i = 0; i < patch_faces_[p].size(); ++i) {
+      const auto hf = topo.face_halffaces(patch_faces_[p][i]);
+      std::array<u32, 2> sides = {component_of_hex_[hf[0].hex().value],
+                                  hf.size() == 2 ? component_of_hex_[hf[1].hex().value] : kBoundarySide};
       if (sides[1] < sides[0]) std::swap(sides[0], sides[1]);
       if (i == 0) {
-        bc.patch_sides_[p] = sides;
-      } else if (sides != bc.patch_sides_[p]) {
+        patch_sides_[p] = sides;
+      } else if (sides != patch_sides_[p]) {
         throw std::logic_error("base complex: patch " + std::to_string(p) + " separates different components " +
                                "along its faces");
       }
     }
-    if (bc.patch_sides_[p][0] == bc.patch_sides_[p][1]) bc.components_[bc.patch_sides_[p][0]].touches_itself = true;
+    if (patch_sides_[p][0] == patch_sides_[p][1]) components_[patch_sides_[p][0]].touches_itself = true;
   }
+}
 
-  // Patch -> links, component -> patches, component -> links.
+// Patch -> links, component -> patches, component -> links.
+void BaseComplex::index_patch_and_component_links(const Topology& topo) {
+  const std::size_t np = patch_faces_.size();
   std::vector<u32> scratch;
   for (u32 p = 0; p < np; ++p) {
     scratch.clear();
-    for (FaceId f : bc.patch_faces_[p]) {
+    for (FaceId f : patch_faces_[p]) {
       for (EdgeId e : topo.face_edges(f)) {
-        if (bc.link_of_edge_[e.value] != kNone) scratch.push_back(bc.link_of_edge_[e.value]);
+        if (link_of_edge_[e.value] != kNone) scratch.push_back(link_of_edge_[e.value]);
       }
     }
-    push_unique_row(bc.patch_links_, scratch);
+    push_unique_row(patch_links_, scratch);
   }
-  const std::size_t nc = bc.components_.size();
-  bc.component_patches_ = Csr<u32>::build(nc, [&](auto emit) {
+  const std::size_t nc = components_.size();
+  component_patches_ = Csr<u32>::build(nc, [&](auto emit) {
     for (u32 p = 0; p < np; ++p) {
-      const auto s = bc.patch_sides_[p];
+      const auto s = patch_sides_[p];
       emit(s[0], p);
       if (s[1] != kBoundarySide && s[1] != s[0]) emit(s[1], p);
     }
   });
   for (u32 c = 0; c < nc; ++c) {
     scratch.clear();
-    for (u32 p : bc.component_patches_[c]) {
-      for (u32 l : bc.patch_links_[p]) scratch.push_back(l);
+    for (u32 p : component_patches_[c]) {
+      for (u32 l : patch_links_[p]) scratch.push_back(l);
     }
-    push_unique_row(bc.component_links_, scratch);
+    push_unique_row(component_links_, scratch);
   }
+}
 
-  // Corners per component.
-  {
-    std::vector<u32> stamp(nv, kNone);
-    for (u32 c = 0; c < nc; ++c) {
-      u32 count = 0;
-      for (HexId h : bc.component_hexes_[c]) {
-        for (u32 v : topo.hex_vertices(h)) {
-          if (bc.corner_[v] && stamp[v] != c) {
-            stamp[v] = c;
-            ++count;
-          }
+// |V_g| of each component: its distinct corner vertices.
+void BaseComplex::count_component_corners(const Topology& topo) {
+  std::vector<u32> stamp(topo.vertex_count(), kNone);
+  for (u32 c = 0; c < components_.size(); ++c) {
+    u32 count = 0;
+    for (HexId h : component_hexes_[c]) {
+      for (u32 v : topo.hex_vertices(h)) {
+        if (corner_[v] && stamp[v] != c) {
+          stamp[v] = c;
+          ++count;
         }
       }
-      bc.components_[c].corners = count;
     }
+    components_[c].corners = count;
   }
+}
 
-  // Parameter directions: (hex, axis) slots joined across faces inside a component.
-  {
-    UnionFind uf(3 * nh);
-    for (u32 f = 0; f < nf; ++f) {
-      if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
-      const auto hf = topo.face_halffaces(FaceId(f));
-      const u32 h1 = hf[0].hex().value, h2 = hf[1].hex().value;
-      const int f1 = hf[0].local(), f2 = hf[1].local();
-      uf.unite(3 * h1 + cell::face_axis(f1), 3 * h2 + cell::face_axis(f2));
-      for (int side = 0; side < 2; ++side) {
-        const int le1 = cell::kFaceEdges[f1][side];
-        const EdgeId e = topo.hex_edge(HexId(h1), le1);
-        for (int le2 = 0; le2 < 12; ++le2) {
-          if (topo.hex_edge(HexId(h2), le2) == e)
-            uf.unite(3 * h1 + cell::edge_axis(le1), 3 * h2 + cell::edge_axis(le2));
-        }
+// Parameter directions: (hex, axis) slots joined across faces inside a component (the face
+// normal axis and the two in-face axes), numbered per component.
+void BaseComplex::find_directions(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
+  const std::size_t nh = topo.hex_count();
+  UnionFind uf(3 * nh);
+  for (u32 f = 0; f < topo.face_count(); ++f) {
+    if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
+    const auto hf = topo.face_halffaces(FaceId(f));
+    const u32 h1 = hf[0].hex().value, h2 = hf[1].hex().value;
+    const int f1 = hf[0].local(), f2 = hf[1].local();
+    uf.unite(3 * h1 + cell::face_axis(f1), 3 * h2 + cell::face_axis(f2));
+    for (int side = 0; side < 2; ++side) {
+      const int le1 = cell::kFaceEdges[f1][side];
+      const EdgeId e = topo.hex_edge(HexId(h1), le1);
+      for (int le2 = 0; le2 < 12; ++le2) {
+        if (topo.hex_edge(HexId(h2), le2) == e) uf.unite(3 * h1 + cell::edge_axis(le1), 3 * h2 + cell::edge_axis(le2));
       }
-    }
-    bc.direction_of_slot_.assign(3 * nh, kNone);
-    std::vector<u32> local_of_root(3 * nh, kNone);
-    for (u32 c = 0; c < nc; ++c) {
-      u32 next = 0;
-      for (HexId h : bc.component_hexes_[c]) {
-        for (u32 a = 0; a < 3; ++a) {
-          const u32 r = uf.find(3 * h.value + a);
-          if (local_of_root[r] == kNone) local_of_root[r] = next++;
-          bc.direction_of_slot_[3 * h.value + a] = local_of_root[r];
-        }
-      }
-      bc.components_[c].directions = next;
     }
   }
-  bc.component_direction_links_ = Csr<u32>::build(3 * nc, [&](auto emit) {
+  direction_of_slot_.assign(3 * nh, kNone);
+  std::vector<u32> local_of_root(3 * nh, kNone);
+  for (u32 c = 0; c < components_.size(); ++c) {
+    u32 next = 0;
+    for (HexId h : component_hexes_[c]) {
+      for (u32 a = 0; a < 3; ++a) {
+        const u32 r = uf.find(3 * h.value + a);
+        if (local_of_root[r] == kNone) local_of_root[r] = next++;
+        direction_of_slot_[3 * h.value + a] = local_of_root[r];
+      }
+    }
+    components_[c].directions = next;
+  }
+}
+
+// The links of each (component, direction), from the fan of each link's first edge.
+void BaseComplex::index_direction_links(const Topology& topo) {
+  const std::size_t nc = components_.size();
+  component_direction_links_ = Csr<u32>::build(3 * nc, [&](auto emit) {
     for (u32 c = 0; c < nc; ++c) {
-      for (u32 l : bc.component_links_[c]) {
+      for (u32 l : component_links_[c]) {
         u32 seen_mask = 0;
-        for (FanSlot s : topo.edge_fan(bc.link_edges_[l][0])) {
-          if (bc.component_of_hex_[s.hex().value] != c) continue;
-          const u32 d = bc.direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
+        for (FanSlot s : topo.edge_fan(link_edges_[l][0])) {
+          if (component_of_hex_[s.hex().value] != c) continue;
+          const u32 d = direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
           if (d < 3 && !(seen_mask & (1u << d))) {
             seen_mask |= 1u << d;
             emit(3 * c + d, l);
@@ -280,11 +313,6 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
       }
     }
   });
-
-  BlockInputs in{in_complex, bc.link_of_edge_, bc.patch_of_face_, bc.component_of_hex_, bc.direction_of_slot_, nc};
-  bc.blocks_ = find_block_occurrences(topo, in);
-  bc.classify_components();
-  return bc;
 }
 
 namespace {

@@ -9,8 +9,9 @@
 //   boundary faces.
 // - complex edges: irregular edges, and edges around which the number of complex faces is
 //   neither 0 nor 2 (surfaces crossing, or a surface meeting the boundary).
-// - corners: singular vertices, vertices with a number of complex edges other than 0 or 2,
-//   and vertices where exactly two complex edges meet at a bend (they share a mesh face).
+// - corners: singular vertices and vertices with a number of complex edges other than 0 or 2.
+//   Two complex edges never meet at a bend (share a mesh face) without a third: the hex corner
+//   on that face brings one (docs/definitions.md), so no bend rule is needed.
 // Every id (component, patch, link, corner) is numbered by its smallest member.
 #pragma once
 
@@ -53,7 +54,10 @@ class BaseComplex {
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   static constexpr std::uint32_t kBoundarySide = CellComplexView::kOutside;  // a patch side with no component
 
-  // Requires a manifold topology (see require_analysable).
+  // Requires a manifold topology (no hex with a repeated vertex, no face on three or more
+  // hexes, every edge's hexes one fan) and `sing` built from `topo`. Throws InvalidMeshError
+  // naming the first offender for the first (require_manifold_topology), and
+  // std::invalid_argument when `sing` has another topology's edge or vertex count.
   static BaseComplex build(const Topology& topo, const SingularityGraph& sing);
 
   // --- fine-level membership ---------------------------------------------------------------
@@ -133,6 +137,17 @@ class BaseComplex {
   Csr<VertexId> identified_corners_;
   Csr<std::uint32_t> identified_links_, identified_patches_, loop_links_;
 
+  // The steps of build, in order; each fills the members it names.
+  std::vector<std::uint8_t> find_complex_faces(const Topology& topo, const SingularityGraph& sing);  // separation_
+  void find_corners(const Topology& topo, const SingularityGraph& sing, std::span<const EdgeId> complex_edges);
+  void trace_links(const Topology& topo, const std::vector<EdgeId>& complex_edges);  // links_, link_of_edge_
+  void find_components(const Topology& topo, const std::vector<std::uint8_t>& in_complex);
+  void find_patches(const Topology& topo, const std::vector<std::uint8_t>& in_complex);
+  void find_patch_sides(const Topology& topo);  // patch_sides_, touches_itself
+  void index_patch_and_component_links(const Topology& topo);
+  void count_component_corners(const Topology& topo);
+  void find_directions(const Topology& topo, const std::vector<std::uint8_t>& in_complex);  // direction_of_slot_
+  void index_direction_links(const Topology& topo);
   void classify_components();
 };
 

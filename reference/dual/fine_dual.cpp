@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "reference/common/manifold_precondition.h"
 #include "reference/common/union_find.h"
 
 namespace hexproof {
@@ -54,6 +55,7 @@ class ParityUnionFind {
 }  // namespace
 
 FineDual FineDual::build(const Topology& topo) {
+  require_manifold_topology(topo, "the fine dual");
   FineDual d;
   const std::size_t nh = topo.hex_count(), ne = topo.edge_count(), nf = topo.face_count();
   d.sheet_classes_ = parallel_classes(ne, 3 * nh, [&](std::size_t slot, auto emit) {

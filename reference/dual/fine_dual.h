@@ -40,7 +40,9 @@ struct DualChord {
 
 class FineDual {
  public:
-  // Requires a manifold topology (see require_analysable).
+  // Requires a manifold topology: no hex with a repeated vertex, no face on three or more
+  // hexes, every edge's hexes one fan. Throws InvalidMeshError naming the first offender
+  // otherwise (require_manifold_topology).
   static FineDual build(const Topology& topo);
 
   std::size_t sheet_count() const { return sheets_.size(); }

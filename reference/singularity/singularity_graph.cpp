@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "reference/common/edge_chains.h"
+#include "reference/common/manifold_precondition.h"
 
 namespace hexproof {
 namespace {
@@ -14,6 +15,7 @@ bool is_irregular_edge(const Topology& topo, EdgeId e) {
 }
 
 SingularityGraph SingularityGraph::build(const Topology& topo) {
+  require_manifold_topology(topo, "the singularity graph");
   SingularityGraph g;
   const std::size_t ne = topo.edge_count(), nv = topo.vertex_count();
   g.vertex_singular_.assign(nv, 0);

@@ -28,10 +28,15 @@ struct SingularCurve {
 
 class SingularityGraph {
  public:
-  // Requires a manifold topology (see require_analysable).
+  // Requires a manifold topology: no hex with a repeated vertex, no face on three or more
+  // hexes, every edge's hexes one fan. Throws InvalidMeshError naming the first offender
+  // otherwise (require_manifold_topology).
   static SingularityGraph build(const Topology& topo);
 
   bool edge_irregular(EdgeId e) const { return curve_of_edge_[e.value] != kNoCurve; }
+  // The sizes of the topology it was built from.
+  std::size_t edge_count() const { return curve_of_edge_.size(); }
+  std::size_t vertex_count() const { return vertex_singular_.size(); }
   bool vertex_singular(VertexId v) const { return vertex_singular_[v.value] != 0; }
   std::span<const EdgeId> irregular_edges() const { return irregular_edges_; }
   std::span<const VertexId> singular_vertices() const { return singular_vertices_; }

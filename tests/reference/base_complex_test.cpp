@@ -78,6 +78,52 @@ TEST(BaseComplex, BoxGridIsOneCube) {
 // the boundary, cutting the L into its 3 cubes. Corners: the 12 outline corners plus the 4
 // points where the two planes meet the top and bottom outline. Links 28 and patches 16 follow
 // from the three cubes sharing 2 faces (see docs/definitions.md); V - E + F - H = 1.
+// The corner rule without a bend case (docs/definitions.md, "Base complex"), worked by hand on
+// two hexes side by side (x in [0, 2]). At (1, 0, 0) the only complex edges are the two convex
+// x edges, which run straight on (no face holds both): not a corner. At (0, 0, 0) the three
+// convex edges of the single hex meet: each two share a face of that hex, whose corner brings
+// the third, so a bend never comes alone.
+TEST(BaseComplex, TwoComplexEdgesSharingAFaceBringAThird) {
+  const Analysis a = analyse(make_grid(2, 1, 1));
+  auto vertex_at = [&](double x, double y, double z) {
+    for (std::uint32_t v = 0; v < a.mesh.vertex_count(); ++v) {
+      const Point3 p = a.mesh.point(VertexId(v));
+      if (p.x == x && p.y == y && p.z == z) return VertexId(v);
+    }
+    ADD_FAILURE() << "no vertex at " << x << ", " << y << ", " << z;
+    return VertexId(0);
+  };
+  auto complex_edges_at = [&](VertexId v) {
+    std::vector<EdgeId> out;
+    for (std::uint32_t e = 0; e < a.topo.edge_count(); ++e) {
+      const auto ends = a.topo.edge_vertices(EdgeId(e));
+      if ((ends[0] == v || ends[1] == v) && a.bc.edge_in_complex(EdgeId(e))) out.push_back(EdgeId(e));
+    }
+    return out;
+  };
+  auto faces_holding = [&](EdgeId e1, EdgeId e2) {
+    std::size_t n = 0;
+    for (std::uint32_t f = 0; f < a.topo.face_count(); ++f) {
+      const auto fe = a.topo.face_edges(FaceId(f));
+      n += std::count(fe.begin(), fe.end(), e1) && std::count(fe.begin(), fe.end(), e2);
+    }
+    return n;
+  };
+  const VertexId middle = vertex_at(1, 0, 0);
+  const std::vector<EdgeId> straight = complex_edges_at(middle);
+  ASSERT_EQ(straight.size(), 2u);
+  for (EdgeId e : straight) EXPECT_EQ(a.topo.edge_valence(e), 1u);
+  EXPECT_EQ(faces_holding(straight[0], straight[1]), 0u);
+  EXPECT_FALSE(a.bc.vertex_is_corner(middle));
+  const VertexId origin = vertex_at(0, 0, 0);
+  const std::vector<EdgeId> three = complex_edges_at(origin);
+  ASSERT_EQ(three.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(faces_holding(three[i], three[(i + 1) % 3]), 1u);
+  EXPECT_TRUE(a.bc.vertex_is_corner(origin));
+  // The middle vertex's two straight edges form one link through it.
+  EXPECT_EQ(a.bc.link_of_edge(straight[0]), a.bc.link_of_edge(straight[1]));
+}
+
 TEST(BaseComplex, LShapeHasThreeComponents) {
   const Analysis a = analyse(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 2));
   expect_invariants(a);
