@@ -171,8 +171,30 @@ bool CaseOutcome::same_failure(const CaseOutcome& other) const {
   return false;
 }
 
+std::vector<MeshRecipe> crosscheck_featured_cases() {
+  std::vector<MeshRecipe> out(4);
+  out[0].base = BaseKind::kRevolve;  // 3-step ring, quarter turn, one hex pillowed: 9 hexes
+  out[0].size[1] = 3;
+  out[0].size[2] = 1;
+  out[0].ops = {MeshOp{OpKind::kPillowSubset, 0, 0}};
+  out[1].base = out[2].base = BaseKind::kPolycube;
+  out[1].voxels = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}};
+  out[2].voxels = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  out[2].ops = {MeshOp{OpKind::kPillowAll, 0, 0}};
+  out[3].size[0] = out[3].size[1] = out[3].size[2] = 2;
+  return out;
+}
+
 MeshRecipe crosscheck_recipe(std::uint64_t seed, std::size_t index, std::size_t cases) {
   SplitMix64 rng(seed * 0x9E3779B97F4A7C15ull + index);
+  if (index % 5 == 4) {
+    const std::vector<MeshRecipe> featured = crosscheck_featured_cases();
+    const std::size_t round = index / 5;
+    MeshRecipe r = featured[round % featured.size()];
+    // Later rounds renumber the same meshes, so that each round is a new case.
+    if (round >= featured.size()) r.ops.push_back(MeshOp{OpKind::kRelabel, rng.below(1000), 0});
+    return r;
+  }
   RecipeLimits limits;
   limits.scale = cases <= 1 ? 1.0 : 0.1 + 0.9 * static_cast<double>(index) / static_cast<double>(cases - 1);
   return random_recipe(rng, limits);

@@ -70,6 +70,10 @@ struct CrosscheckResult {
 
 // The recipe of case `index` for `seed` (sizes grow with the index, as RapidCheck's do).
 MeshRecipe crosscheck_recipe(std::uint64_t seed, std::size_t index, std::size_t cases);
+// The small meshes every fifth case is drawn from (cases 5, 10, ...), in turn: features the
+// random draw rarely gives, so a short run still meets them (a base-complex sheet crossing
+// itself in one component, main-sheet ties, a pillowed concave edge, an interior vertex).
+std::vector<MeshRecipe> crosscheck_featured_cases();
 
 // Throws std::invalid_argument when the command lacks {mesh} or {out}; every failure of the
 // other tool (exit status, signal, timeout, unreadable output) is an outcome, not an error.

@@ -115,6 +115,23 @@ TEST(Crosscheck, AllEdgesRegularIsFoundAndShrunk) {
   EXPECT_TRUE(regular) << s.dump(2);
 }
 
+// The same fault met by the search: the random draw rarely crosses a base-complex sheet with
+// itself, but case 5 is the featured 9-hex ring, so a short run finds it and shrinks it to a
+// handful of hexes.
+TEST(Crosscheck, MergedCrossingFacesAreFoundByTheSearch) {
+  const fs::path out = fresh_dir("crossing-search");
+  const CliRun r = hexproof("crosscheck --impl '" + standin("merge_crossing_faces.py") +
+                            " {mesh} {out}' --cases 5 --seed 1 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const nlohmann::json s = summary_in(out);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["cases"][0], 5) << s.dump(2);
+  EXPECT_LE(s["shrunk_hexes"].get<int>(), 12) << s.dump(2);
+  bool faces = false;
+  for (const auto& d : s["differences"]) faces |= d.get<std::string>().rfind("dual_surfaces.list.faces", 0) == 0;
+  EXPECT_TRUE(faces) << s.dump(2);
+}
+
 TEST(Crosscheck, HexproofItselfAgrees) {
   const fs::path out = fresh_dir("self");
   const CliRun r = hexproof("crosscheck --impl '" + std::string(HEXPROOF_BINARY) +
