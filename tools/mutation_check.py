@@ -7,12 +7,18 @@ something changed.
 
 Run on demand, not in CI (each mutant rebuilds):
     tools/mutation_check.py [--only NAME,...] [--labels 'properties|reference'] [--exclude REGEX]
+                            [--crosscheck-cases N] [--crosscheck-seed S] [--scratch DIR]
+
+With --crosscheck-cases N > 0 each mutant is also looked for by `hexproof crosscheck`: the
+unmutated hexproof checks the mutated `hexproof analyze {mesh} --json {out}` on N cases, and the
+case where it first disagrees and the hexes of its shrunk mesh are reported.
 
 The unmutated tree is built and tested first; a test failing there is left out of every
 mutant's list. RapidCheck runs with scripts/test.sh's fixed seed unless RC_PARAMS is set.
 """
 import argparse
 import csv
+import json
 import os
 import re
 import shutil
@@ -51,14 +57,25 @@ def main():
     ap.add_argument("--exclude", default="", help="ctest -E regex of tests to leave out")
     ap.add_argument("--targets", default="hexproof reference_tests validator_tests property_tests constraint_tests",
                     help="what to rebuild for each mutant (the executables of the labels run)")
+    ap.add_argument("--crosscheck-cases", type=int, default=0,
+                    help="also run hexproof crosscheck on this many cases per mutant (0: not at all)")
+    ap.add_argument("--crosscheck-seed", type=int, default=1)
+    ap.add_argument("--scratch", default="",
+                    help="folder for the scratch copy and its build (default: a fresh temporary folder); "
+                         "emptied first and removed at the end")
     args = ap.parse_args()
     os.environ.setdefault("RC_PARAMS", "seed=20261213 max_success=300")
     root = Path(__file__).resolve().parent.parent
     mutants = read_mutants(root / "tools/mutants/mutants.tsv")
     if args.only:
-        wanted = set(args.only.split(","))
-        mutants = [m for m in mutants if m["name"] in wanted]
-    scratch = Path(tempfile.mkdtemp(prefix="hexproof-mutants-"))
+        wanted = args.only.split(",")  # run in the order given
+        mutants = sorted((m for m in mutants if m["name"] in wanted), key=lambda m: wanted.index(m["name"]))
+    if args.scratch:
+        scratch = Path(args.scratch).resolve()
+        shutil.rmtree(scratch, ignore_errors=True)
+        scratch.mkdir(parents=True)
+    else:
+        scratch = Path(tempfile.mkdtemp(prefix="hexproof-mutants-"))
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # so that the scratch copy is removed
     try:
         return run_all(root, scratch, mutants, args)
@@ -82,10 +99,17 @@ def run_all(root, scratch, mutants, args):
     subprocess.run(["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                     "-DHEXPROOF_WERROR=ON", "-DHEXPROOF_TESTS=ON", "-DHEXPROOF_EXPLORER=OFF", *launcher],
                    check=True, capture_output=True)
-    build_cmd = ["cmake", "--build", build, "--target", *args.targets.split()]
+    targets = args.targets.split()
+    if args.crosscheck_cases > 0 and "hexproof" not in targets:
+        targets.append("hexproof")
+    build_cmd = ["cmake", "--build", build, "--target", *targets]
     if subprocess.run(build_cmd, capture_output=True).returncode != 0:
         sys.exit("the unmutated tree does not build")
-    baseline = set(failing_names(build, args.labels, args.exclude))
+    # crosscheck runs from an unmutated copy of the binary against each mutated one.
+    reference_binary = scratch / "hexproof-unmutated"
+    if args.crosscheck_cases > 0:
+        shutil.copy2(build / "hexproof", reference_binary)
+    baseline = set(failing_names(build, args.labels, args.exclude)) if args.labels else set()
     if baseline:
         print("failing without any mutant (left out below): " + ", ".join(sorted(baseline)), flush=True)
     results = []
@@ -93,25 +117,53 @@ def run_all(root, scratch, mutants, args):
         path = src / m["file"]
         original = path.read_text()
         if original.count(m["find"]) != 1:
-            sys.exit(f"mutant {m['name']}: the text to find occurs {original.count(m['find'])} times in {m['file']}")
+            print(f"{m['name']}: the text to find occurs {original.count(m['find'])} times in {m['file']}", flush=True)
+            results.append((m["name"], "does not apply", [], [], "not run"))
+            continue
         path.write_text(original.replace(m["find"], m["replace"]))
         try:
             b = subprocess.run(build_cmd, capture_output=True, text=True)
             if b.returncode != 0:
-                results.append((m["name"], "does not compile", []))
+                results.append((m["name"], "does not compile", [], [], "not run"))
                 continue
-            failed = [t for t in failing_names(build, args.labels, args.exclude) if t not in baseline]
+            failed = []
+            if args.labels:
+                failed = [t for t in failing_names(build, args.labels, args.exclude) if t not in baseline]
+            found = crosscheck(reference_binary, build / "hexproof", scratch / ("crosscheck-" + m["name"]), args)
         finally:
             path.write_text(original)
         statements = [t for t in failed if not SNAPSHOT_TESTS.match(t)]
+        snapshots = [t for t in failed if SNAPSHOT_TESTS.match(t)]
         verdict = "caught" if statements else ("caught by snapshot only" if failed else "NOT CAUGHT")
-        results.append((m["name"], verdict, failed))
-        print(f"{m['name']}: {verdict}: {', '.join(failed)}", flush=True)
+        if not args.labels:
+            verdict = "caught by crosscheck" if found.startswith("case") else "NOT CAUGHT by crosscheck"
+        results.append((m["name"], verdict, statements, snapshots, found))
+        print(f"{m['name']}: {verdict}: {', '.join(failed)}; crosscheck: {found}", flush=True)
     print()
-    for name, verdict, failed in results:
-        shown = ", ".join(failed[:8]) + (" ..." if len(failed) > 8 else "")
-        print(f"| {name} | {verdict} | {shown} |")
-    return 0 if all(v == "caught" for _, v, _ in results) else 1
+    print("| mutant | verdict | failing tests (statements) | golden/peer | crosscheck |")
+    print("|---|---|---|---|---|")
+    for name, verdict, statements, snapshots, found in results:
+        shown = ", ".join(statements[:8]) + (" ..." if len(statements) > 8 else "")
+        print(f"| {name} | {verdict} | {shown} | {', '.join(snapshots) or 'none'} | {found} |")
+    return 0 if all(r[1] in ("caught", "caught by crosscheck") for r in results) else 1
+
+
+def crosscheck(reference_binary, mutated_binary, out, args):
+    """Where hexproof crosscheck first finds the mutant: 'case K of N (H hexes, shrunk to S)'."""
+    if args.crosscheck_cases <= 0:
+        return "not run"
+    impl = f"{mutated_binary} analyze {{mesh}} --json {{out}}"
+    r = subprocess.run([str(reference_binary), "crosscheck", "--impl", impl, "--cases", str(args.crosscheck_cases),
+                        "--seed", str(args.crosscheck_seed), "--out", str(out), "--quiet"],
+                       capture_output=True, text=True)
+    if r.returncode == 0:
+        return f"not found in {args.crosscheck_cases} cases (seed {args.crosscheck_seed})"
+    summaries = sorted(out.glob("case-*/summary.json"))
+    if r.returncode != 1 or not summaries:
+        return f"crosscheck ended with {r.returncode}: {r.stderr.strip()[:200]}"
+    s = json.loads(summaries[0].read_text())
+    return (f"case {s['cases'][0]} of {args.crosscheck_cases} ({s['first_hexes']} hexes, shrunk to "
+            f"{s['shrunk_hexes']}; {s['outcome']})")
 
 
 if __name__ == "__main__":
