@@ -105,7 +105,7 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
   bc.count_component_corners(topo);
   bc.find_directions(topo, in_complex);
   bc.index_direction_links(topo);
-  const BlockInputs in{in_complex,          bc.link_of_edge_,      bc.patch_of_face_,
+  const BlockInputs in{in_complex,           bc.link_of_edge_,      bc.patch_of_face_,
                        bc.component_of_hex_, bc.direction_of_slot_, bc.components_.size()};
   bc.blocks_ = find_block_occurrences(topo, in);
   bc.classify_components();

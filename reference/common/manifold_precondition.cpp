@@ -16,7 +16,8 @@ void require_manifold_topology(const Topology& topo, const char* stage) {
     std::copy(v.begin(), v.end(), s.begin());
     std::sort(s.begin(), s.end());
     if (const auto r = std::adjacent_find(s.begin(), s.end()); r != s.end())
-      throw InvalidMeshError(prefix + "hex " + std::to_string(h) + " has a repeated vertex (" + std::to_string(*r) + ")");
+      throw InvalidMeshError(prefix + "hex " + std::to_string(h) + " has a repeated vertex (" + std::to_string(*r) +
+                             ")");
   }
   if (!topo.overused_faces().empty()) {
     const FaceId f = topo.overused_faces()[0];
