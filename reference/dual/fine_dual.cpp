@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "reference/common/manifold_precondition.h"
 #include "reference/common/union_find.h"
 
 namespace hexproof {
@@ -245,6 +246,7 @@ class FineDualBuilder {
 };
 
 FineDual FineDual::build(const Topology& topo, const StepProgress& progress) {
+  require_manifold_topology(topo, "the fine dual");
   return FineDualBuilder(topo, progress).run();
 }
 

@@ -40,8 +40,9 @@ struct DualChord {
 
 class FineDual {
  public:
-  // Requires a manifold topology (see require_analysable).
-  // `progress` hears the fraction done after each step.
+  // Requires a manifold topology: no hex with a repeated vertex, no face on three or more
+  // hexes, every edge's hexes one fan. Throws InvalidMeshError naming the first offender
+  // otherwise (require_manifold_topology). `progress` hears the fraction done after each step.
   static FineDual build(const Topology& topo, const StepProgress& progress = {});
 
   std::size_t sheet_count() const { return sheets_.size(); }
