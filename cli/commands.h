@@ -1,6 +1,7 @@
 // The `hexproof` subcommands. Each registers itself on the CLI11 app and returns the exit
 // code from its run function (cli/exit_codes.h: 0 success / valid, 1 mesh read but invalid,
-// 2 unreadable input or bad usage, 3 read but not analysable; exceptions are mapped in main.cpp).
+// 2 unreadable input or bad usage, 3 read but not analysable, 4 internal error; exceptions are
+// mapped to codes in cli/error_exit.h).
 #pragma once
 
 #include <functional>

@@ -12,12 +12,14 @@ inline constexpr int kExitSuccess = 0;      // valid mesh, or the command succee
 inline constexpr int kExitInvalid = 1;      // read and checked (or analysed): the mesh is invalid
 inline constexpr int kExitUnreadable = 2;   // unreadable input or bad usage
 inline constexpr int kExitRefused = 3;      // read, but its structure cannot be analysed
+inline constexpr int kExitInternal = 4;     // a bug in hexproof: an internal invariant failed
 inline constexpr int kExitCannotRun = 127;  // the program could not be started (as a shell reports it)
 
 // One line for --help and the README.
 inline constexpr const char* kExitCodesHelp =
     "Exit codes: 0 valid / success, 1 mesh read but invalid, 2 unreadable input or bad usage, "
-    "3 mesh read but its structure cannot be analysed (the reason is printed first).";
+    "3 mesh read but its structure cannot be analysed (the reason is printed first), "
+    "4 internal error (a bug in hexproof: please report it).";
 
 // The line a refusing command prints right after "file:", before any validation detail.
 inline std::string refusal_line(const std::string& reason) {
@@ -39,6 +41,8 @@ inline std::string exit_code_meaning(int code) {
       return "unreadable";
     case kExitRefused:
       return "refused";
+    case kExitInternal:
+      return "internal error";
     case kExitCannotRun:
       return "could not start";
     default:

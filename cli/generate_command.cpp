@@ -61,7 +61,7 @@ struct GenerateArgs {
 
 std::vector<std::uint32_t> parse_ids(const std::string& text, const char* what);
 
-// "a,b,c,..." -> exactly n finite numbers; throws std::invalid_argument naming the option.
+// "a,b,c,..." -> exactly n finite numbers; throws UsageError naming the option.
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const char* what) {
   std::vector<double> out;
   std::stringstream items(text);
@@ -75,12 +75,12 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
       used = 0;
     }
     if (used == 0 || used != item.size() || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string(what) + ": '" + item + "' is not a finite number");
+      throw UsageError(std::string(what) + ": '" + item + "' is not a finite number");
     }
     out.push_back(v);
   }
   if (out.size() != n) {
-    throw std::invalid_argument(std::string(what) + " takes " + std::to_string(n) + " comma-separated numbers");
+    throw UsageError(std::string(what) + " takes " + std::to_string(n) + " comma-separated numbers");
   }
   return out;
 }
@@ -96,13 +96,13 @@ HexMesh make_sweep(const GenerateArgs& a) {
   if (base.empty() && a.quads.empty()) {
     // The square cross-section revolved with quarter turns (the original form of the command).
     if (a.twist != 0 || !a.direction.empty() || a.height != 0 || a.angle_given) {
-      throw std::invalid_argument("sweep: --twist, --direction, --height and --angle need --base or --quads");
+      throw UsageError("sweep: --twist, --direction, --height and --angle need --base or --quads");
     }
     return revolve_square(a.cross, a.revolve_steps > 0 ? a.revolve_steps : a.steps, a.quarter_turns);
   }
-  if (!base.empty() && !a.quads.empty()) throw std::invalid_argument("sweep: give --base or --quads, not both");
+  if (!base.empty() && !a.quads.empty()) throw UsageError("sweep: give --base or --quads, not both");
   if (a.quarter_turns != 0) {
-    throw std::invalid_argument("sweep: --quarter-turns is for the square revolve; use --twist with --base");
+    throw UsageError("sweep: --quarter-turns is for the square revolve; use --twist with --base");
   }
   QuadSurface section = a.quads.empty() ? builtin_quads(base, size) : read_quad_surface(a.quads);
   SweepOptions o;
@@ -110,7 +110,7 @@ HexMesh make_sweep(const GenerateArgs& a) {
   o.twist_degrees = a.twist;
   if (revolve) {
     if (!a.direction.empty() || a.height != 0)
-      throw std::invalid_argument(
+      throw UsageError(
           "sweep: --direction and --height extrude; "
           "they do not go with a revolution");
     o.layers = a.revolve_steps > 0 ? a.revolve_steps : 12;
@@ -123,7 +123,7 @@ HexMesh make_sweep(const GenerateArgs& a) {
     if (!a.direction.empty()) {
       const auto d = parse_numbers(a.direction, 3, "--direction");
       o.direction = {d[0], d[1], d[2]};
-      if (d[0] == 0 && d[1] == 0 && d[2] == 0) throw std::invalid_argument("--direction must not be zero");
+      if (d[0] == 0 && d[1] == 0 && d[2] == 0) throw UsageError("--direction must not be zero");
     }
   }
   return sweep(section, o);
@@ -142,7 +142,7 @@ std::vector<std::uint8_t> pillow_shrink_set(const HexMesh& in, const GenerateArg
   }
   std::vector<std::uint8_t> shrink(in.hex_count(), 0);
   for (std::uint32_t h : parse_ids(a.hexes, "--hexes")) {
-    if (h >= in.hex_count()) throw std::invalid_argument("--hexes: hex " + std::to_string(h) + " does not exist");
+    if (h >= in.hex_count()) throw UsageError("--hexes: hex " + std::to_string(h) + " does not exist");
     shrink[h] = 1;
   }
   return shrink;
@@ -180,7 +180,7 @@ void require_valid(const HexMesh& m, const char* what, const HexMesh* input = nu
                          "or its boundary has a saddle corner no straight-edged pillow can untangle");
 }
 
-// "x,y,z;x,y,z;..." -> voxels; throws std::invalid_argument naming the bad item.
+// "x,y,z;x,y,z;..." -> voxels; throws UsageError naming the bad item.
 std::vector<Voxel> parse_voxels(const std::string& text) {
   std::vector<Voxel> out;
   std::stringstream items(text);
@@ -191,11 +191,11 @@ std::vector<Voxel> parse_voxels(const std::string& text) {
     char c1 = 0, c2 = 0;
     std::stringstream in(item);
     if (!(in >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof()) {
-      throw std::invalid_argument("--voxels: cannot read '" + item + "' (expected x,y,z)");
+      throw UsageError("--voxels: cannot read '" + item + "' (expected x,y,z)");
     }
     out.push_back(v);
   }
-  if (out.empty()) throw std::invalid_argument("--voxels: no voxel given");
+  if (out.empty()) throw UsageError("--voxels: no voxel given");
   return out;
 }
 
@@ -207,10 +207,10 @@ std::vector<std::uint32_t> parse_ids(const std::string& text, const char* what) 
     try {
       std::size_t used = 0;
       const unsigned long v = std::stoul(item, &used);
-      if (used != item.size() || v > 0xFFFFFFFEul) throw std::invalid_argument(item);
+      if (used != item.size() || v > 0xFFFFFFFEul) throw UsageError(item);
       out.push_back(static_cast<std::uint32_t>(v));
     } catch (const std::exception&) {
-      throw std::invalid_argument(std::string(what) + ": '" + item + "' is not a non-negative integer");
+      throw UsageError(std::string(what) + ": '" + item + "' is not a non-negative integer");
     }
   }
   return out;
@@ -257,7 +257,7 @@ HexMesh make(const GenerateArgs& a) {
   if (a.kind == "pillow") {
     const std::vector<std::uint8_t> shrink = pillow_shrink_set(in, a);
     const auto n = std::count(shrink.begin(), shrink.end(), 1);
-    if (n == 0) throw std::invalid_argument("pillow: the shrink set is empty (no hex centroid in the region)");
+    if (n == 0) throw UsageError("pillow: the shrink set is empty (no hex centroid in the region)");
     PillowOptions o;
     o.inset = a.inset;
     o.smooth_passes = a.smooth;
@@ -300,7 +300,7 @@ HexMesh make(const GenerateArgs& a) {
   }
   if (a.kind == "extract") {
     const auto ends = parse_ids(a.edge, "--edge");
-    if (ends.size() != 2) throw std::invalid_argument("--edge takes two vertex ids A,B");
+    if (ends.size() != 2) throw UsageError("--edge takes two vertex ids A,B");
     try {
       return extract_sheet(in, ends[0], ends[1]);
     } catch (const ExtractionRefused& e) {
@@ -310,13 +310,13 @@ HexMesh make(const GenerateArgs& a) {
   if (a.kind == "dice") {
     if (a.all) return dice(in, a.times);
     const auto ends = parse_ids(a.edge, "--edge");
-    if (ends.size() != 2) throw std::invalid_argument("--edge takes two vertex ids A,B");
+    if (ends.size() != 2) throw UsageError("--edge takes two vertex ids A,B");
     const Topology topo = Topology::build(in);
     std::vector<std::uint8_t> flags(FineDual::build(topo).sheet_count(), 0);
     flags[sheet_of_edge(in, ends[0], ends[1])] = 1;
     return dice(in, a.times, flags);
   }
-  throw std::logic_error("unknown generator " + a.kind);
+  throw InternalError("unknown generator " + a.kind);
 }
 
 // make(), with the input file named in the errors that concern it (ParseError already does).
@@ -328,8 +328,10 @@ HexMesh make_naming_input(const GenerateArgs& a) {
     throw;
   } catch (const InvalidMeshError& e) {
     throw InvalidMeshError(a.input + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(a.input + ": " + e.what());
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(a.input + ": " + e.what());
+    throw UsageError(a.input + ": " + e.what());
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(a.input + ": " + e.what());
   }
@@ -554,13 +556,13 @@ Command add_generate_command(CLI::App& app) {
               }
             }
             if (a->kind == "pillow" && !a->all && a->hexes.empty() && a->box.empty() && a->sphere.empty())
-              throw std::invalid_argument("pillow needs --all, --hexes, --box or --sphere");
+              throw UsageError("pillow needs --all, --hexes, --box or --sphere");
             if (a->kind == "graft" && a->box.empty() && a->sphere.empty())
-              throw std::invalid_argument("graft needs --box or --sphere");
+              throw UsageError("graft needs --box or --sphere");
             if (a->kind == "dice" && !a->all && a->edge.empty())
-              throw std::invalid_argument("dice needs --all or --edge A,B");
+              throw UsageError("dice needs --all or --edge A,B");
             if (a->kind == "polycube" && a->voxels.empty() && a->random_voxel_count == 0)
-              throw std::invalid_argument("polycube needs --voxels or --random N");
+              throw UsageError("polycube needs --voxels or --random N");
             if (a->out.empty()) {  // cut without -o: the counts only
               const HexMesh m = make(*a);
               std::fprintf(stderr, "hexproof: %zu vertices, %zu hexes (not written)\n", m.vertex_count(),

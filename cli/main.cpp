@@ -12,14 +12,13 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.h"
+#include "cli/error_exit.h"
 #include "cli/exit_codes.h"
 #include "cli/memory_limit.h"
 #include "cli/output.h"
 #include "reference/io/temp_registry.h"
-#include "reference/mesh/errors.h"
 
 namespace {
-using hexproof::cli::kExitInvalid;
 using hexproof::cli::kExitUnreadable;
 
 // Worker threads: --threads, else HEXPROOF_THREADS, else every core (0). Results do not depend
@@ -103,23 +102,15 @@ int main(int argc, char** argv) {
     for (const auto& c : commands) {
       if (c.app->parsed()) return c.run();
     }
-  } catch (const hexproof::ParseError& e) {
-    std::fprintf(stderr, "hexproof: error: %s\n", e.what());
-    return kExitUnreadable;
-  } catch (const hexproof::InvalidMeshError& e) {
-    std::fprintf(stderr, "hexproof: invalid mesh: %s\n", e.what());
-    return kExitInvalid;
-  } catch (const std::bad_alloc&) {
-    // What was allocated is released by now, so the message itself has room.
-    std::string message = "out of memory";
+  } catch (...) {
+    // What was allocated is released by now, so an out-of-memory message itself has room.
+    std::string out_of_memory = "out of memory";
     const std::string inputs = hexproof::cli::command_inputs();
-    if (!inputs.empty()) message += " while processing " + inputs;
-    if (!max_memory.empty()) message += " (the --max-memory limit is " + max_memory + ")";
-    std::fprintf(stderr, "hexproof: error: %s\n", message.c_str());
-    return kExitUnreadable;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "hexproof: error: %s\n", e.what());
-    return kExitUnreadable;
+    if (!inputs.empty()) out_of_memory += " while processing " + inputs;
+    if (!max_memory.empty()) out_of_memory += " (the --max-memory limit is " + max_memory + ")";
+    const hexproof::cli::ErrorExit e = hexproof::cli::error_exit(std::current_exception(), out_of_memory);
+    std::fprintf(stderr, "%s\n", e.message.c_str());
+    return e.code;
   }
   return kExitUnreadable;
 }

@@ -19,6 +19,7 @@
 #include "cli/survey_svg.h"
 #include "cli/survey_tables.h"
 #include "reference/io/atomic_file.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof::cli {
 
@@ -217,11 +218,11 @@ Command add_survey_command(CLI::App& app) {
             a->jobs_given = jobs->count() > 0;
             if (!a->merge.empty()) {
               if (!a->paths.empty() || !a->emit.empty())
-                throw std::invalid_argument("survey: --merge takes survey folders only, no PATH or --emit");
+                throw UsageError("survey: --merge takes survey folders only, no PATH or --emit");
               return merge(*a);
             }
             if (a->paths.empty() || a->out.empty())
-              throw std::invalid_argument("survey needs PATH... and -o DIR (or --merge DIR...)");
+              throw UsageError("survey needs PATH... and -o DIR (or --merge DIR...)");
             return survey(*a);
           }};
 }

@@ -21,6 +21,7 @@
 #include "generators/smooth.h"
 #include "reference/common/vec3.h"
 #include "reference/dual/fine_dual.h"
+#include "reference/mesh/errors.h"
 #include "reference/mesh/reference_cell.h"
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
@@ -130,7 +131,7 @@ std::vector<std::uint32_t> middles(const HexMesh& diced, const Topology& topo,
       }
     }
     if (count != 1)
-      throw std::logic_error("cut: the diced pillow edge at vertex " + std::to_string(v) +
+      throw InternalError("cut: the diced pillow edge at vertex " + std::to_string(v) +
                              " has no single middle vertex");
     middle_of[v] = found;
   }
@@ -147,10 +148,10 @@ Surface to_cgal(const TriangleSurface& s) {
   for (const auto& t : s.triangles) {
     if (t[0] >= v.size() || t[1] >= v.size() || t[2] >= v.size() ||
         m.add_face(v[t[0]], v[t[1]], v[t[2]]) == Surface::null_face()) {
-      throw std::invalid_argument("cut: the surface is not a manifold triangle mesh");
+      throw InputError("cut: the surface is not a manifold triangle mesh");
     }
   }
-  if (m.faces().empty() || !CGAL::is_closed(m)) throw std::invalid_argument("cut: the surface is not closed");
+  if (m.faces().empty() || !CGAL::is_closed(m)) throw InputError("cut: the surface is not closed");
   return m;
 }
 
@@ -168,15 +169,15 @@ std::vector<std::uint8_t> hexes_inside_surface(const HexMesh& mesh, const Triang
 }
 
 CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOptions& options) {
-  if (options.layers != 1 && options.layers != 2) throw std::invalid_argument("cut: layers must be 1 or 2");
+  if (options.layers != 1 && options.layers != 2) throw UsageError("cut: layers must be 1 or 2");
   const Surface s = to_cgal(surface);
   const std::vector<std::uint8_t> shrink = hexes_inside_surface(mesh, surface);
   CutResult r;
   r.shrink_hexes = static_cast<std::size_t>(std::count(shrink.begin(), shrink.end(), 1));
-  if (r.shrink_hexes == 0) throw std::invalid_argument("cut: no hex centroid is inside the surface");
-  if (r.shrink_hexes == mesh.hex_count()) throw std::invalid_argument("cut: every hex centroid is inside the surface");
+  if (r.shrink_hexes == 0) throw UsageError("cut: no hex centroid is inside the surface");
+  if (r.shrink_hexes == mesh.hex_count()) throw UsageError("cut: every hex centroid is inside the surface");
   const Topology before = Topology::build(mesh);
-  if (!before.is_manifold()) throw std::invalid_argument("cut: the mesh is not manifold");
+  if (!before.is_manifold()) throw InputError("cut: the mesh is not manifold");
   r.interface_quads = pillowed_quad_count(mesh, shrink, false);
 
   std::vector<std::uint32_t> copy_of;
@@ -279,7 +280,7 @@ CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOpti
     if (!any_bad) break;
     if (round > rounds) {
       // Every failing move has been dropped: the pillow's own geometry is all that is left.
-      throw std::logic_error("cut: hexes stay inverted with every move undone");
+      throw InternalError("cut: hexes stay inverted with every move undone");
     }
   }
   // The halving above is coarse (every corner of a failing hex backs off); grow each move back

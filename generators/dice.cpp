@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "reference/dual/fine_dual.h"
+#include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 
 namespace hexproof {
@@ -23,7 +24,7 @@ P3 lerp(const P3& a, const P3& b, double t) {
 std::uint32_t sheet_of_edge(const HexMesh& mesh, std::uint32_t a, std::uint32_t b) {
   for (std::uint32_t v : {a, b}) {
     if (v >= mesh.vertex_count()) {
-      throw std::invalid_argument("vertex " + std::to_string(v) + " does not exist: the mesh has " +
+      throw UsageError("vertex " + std::to_string(v) + " does not exist: the mesh has " +
                                   std::to_string(mesh.vertex_count()) + " vertices, numbered from 0");
     }
   }
@@ -34,18 +35,18 @@ std::uint32_t sheet_of_edge(const HexMesh& mesh, std::uint32_t a, std::uint32_t 
     if ((v[0].value == a && v[1].value == b) || (v[0].value == b && v[1].value == a))
       return dual.sheet_of_edge(EdgeId(e));
   }
-  throw std::invalid_argument("vertices " + std::to_string(a) + " and " + std::to_string(b) +
+  throw UsageError("vertices " + std::to_string(a) + " and " + std::to_string(b) +
                               " are not joined by an edge");
 }
 
 HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_t>& diced_in) {
-  if (k == 0) throw std::invalid_argument("dice: k must be positive");
+  if (k == 0) throw UsageError("dice: k must be positive");
   const Topology topo = Topology::build(mesh);
-  if (!topo.is_manifold()) throw std::invalid_argument("dice: the mesh is not manifold");
+  if (!topo.is_manifold()) throw InputError("dice: the mesh is not manifold");
   const FineDual dual = FineDual::build(topo);
   std::vector<std::uint8_t> diced = diced_in;
   if (diced.empty()) diced.assign(dual.sheet_count(), 1);
-  if (diced.size() != dual.sheet_count()) throw std::invalid_argument("dice: one flag per sheet expected");
+  if (diced.size() != dual.sheet_count()) throw UsageError("dice: one flag per sheet expected");
   const std::size_t ne = topo.edge_count(), nf = topo.face_count(), nh = mesh.hex_count();
   auto split = [&](u32 sheet) { return diced[sheet] ? k : 1u; };
   auto point = [&](u32 v) { return P3{mesh.coords[3 * v], mesh.coords[3 * v + 1], mesh.coords[3 * v + 2]}; };

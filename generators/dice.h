@@ -14,12 +14,12 @@
 namespace hexproof {
 
 // `diced` flags the fine dual sheets (FineDual numbering) to split; empty means all sheets.
-// Throws std::invalid_argument when k is 0, the flags have the wrong size, or the mesh is not
-// manifold, and std::length_error when the result would exceed the id limits.
+// Throws UsageError when k is 0 or the flags have the wrong size, InputError when the mesh is
+// not manifold, and std::length_error when the result would exceed the id limits.
 HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_t>& diced = {});
 
 // The sheet (FineDual numbering) that contains the mesh edge a-b, for `dice --edge A,B`.
-// Throws std::invalid_argument when a-b is not an edge of the mesh.
+// Throws UsageError when a-b is not an edge of the mesh.
 std::uint32_t sheet_of_edge(const HexMesh& mesh, std::uint32_t a, std::uint32_t b);
 
 }  // namespace hexproof

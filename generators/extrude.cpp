@@ -4,10 +4,12 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 
 HexMesh extrude(const QuadMesh2& base, std::uint32_t layers, double height) {
-  if (layers == 0) throw std::invalid_argument("extrude needs at least one layer");
+  if (layers == 0) throw UsageError("extrude needs at least one layer");
   const auto np = static_cast<std::uint32_t>(base.xy.size() / 2);
   HexMesh m;
   for (std::uint32_t l = 0; l <= layers; ++l) {
@@ -23,7 +25,7 @@ HexMesh extrude(const QuadMesh2& base, std::uint32_t layers, double height) {
 }
 
 QuadMesh2 polygon_fan(std::uint32_t k) {
-  if (k < 3) throw std::invalid_argument("polygon fan needs k >= 3");
+  if (k < 3) throw UsageError("polygon fan needs k >= 3");
   QuadMesh2 m;
   // Point ids: 0 = centre, 1..k = corners P_i, k+1..2k = midpoints M_i of P_i P_{i+1}.
   m.xy = {0.0, 0.0};

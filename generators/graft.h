@@ -24,7 +24,7 @@ std::vector<std::uint8_t> hexes_under_boundary_ball(const HexMesh& mesh, const s
                                                     double radius);
 
 // The pillow of `shrink` without its boundary quads (copies of boundary vertices slide along the
-// boundary, so the domain keeps its shape). Throws std::invalid_argument when the shrink set is
+// boundary, so the domain keeps its shape). Throws UsageError when the shrink set is
 // empty or holds every hex.
 HexMesh graft(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, double inset = 0.25, int smooth_passes = 0);
 

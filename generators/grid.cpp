@@ -4,13 +4,15 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 
 HexMesh make_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz) {
-  if (nx == 0 || ny == 0 || nz == 0) throw std::invalid_argument("grid sizes must be positive");
+  if (nx == 0 || ny == 0 || nz == 0) throw UsageError("grid sizes must be positive");
   const std::size_t hexes = std::size_t{nx} * ny * nz;
   const std::size_t verts = std::size_t{nx + 1} * (ny + 1) * (nz + 1);
-  if (hexes > kMaxHexes || verts > kMaxVertices) throw std::invalid_argument("grid too large");
+  if (hexes > kMaxHexes || verts > kMaxVertices) throw UsageError("grid too large");
   HexMesh m;
   m.coords.reserve(3 * verts);
   m.hex_vertices.reserve(8 * hexes);

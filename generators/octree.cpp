@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "generators/octree_templates.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 namespace {
@@ -207,16 +208,16 @@ void check_size(const Tree& tree) {
 
 OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineCriterion& refine) {
   if (levels > kMaxOctreeLevels) {
-    throw std::invalid_argument("octree: at most " + std::to_string(kMaxOctreeLevels) + " levels");
+    throw UsageError("octree: at most " + std::to_string(kMaxOctreeLevels) + " levels");
   }
   if (!(box.cell > 0) || !std::isfinite(box.cell) || box.cells[0] == 0 || box.cells[1] == 0 || box.cells[2] == 0) {
-    throw std::invalid_argument("octree: the box needs a positive cell size and at least one cell per axis");
+    throw UsageError("octree: the box needs a positive cell size and at least one cell per axis");
   }
   std::uint64_t base_steps = 6;  // lattice steps per level-0 cell: templates put points at sixths of the finest cells
   for (std::uint32_t l = 0; l < levels; ++l) base_steps *= 3;
   for (std::uint32_t c : box.cells) {
     if (std::uint64_t{c} * base_steps >= kAxisLimit) {
-      throw std::invalid_argument("octree: " + std::to_string(c) + " cells refined " + std::to_string(levels) +
+      throw UsageError("octree: " + std::to_string(c) + " cells refined " + std::to_string(levels) +
                                   " times do not fit the 21-bit lattice; use fewer cells or levels");
     }
   }
@@ -266,7 +267,7 @@ OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineC
   for (std::uint32_t level = 0; level <= levels; ++level) {
     for (std::uint64_t key : tree.leaves(level)) {
       const CellTemplate t = cell_template(tree.marked_corners(level, key));
-      if (t.kind == TemplateKind::kRefine) throw std::logic_error("octree: a leaf has no template after refining");
+      if (t.kind == TemplateKind::kRefine) throw InternalError("octree: a leaf has no template after refining");
       leaves.push_back({level, key, t});
       hexes += t.hexes.size();
       ++st.leaves_per_level[level];
@@ -326,10 +327,10 @@ OctreeMesh octree_around_surface(const TriangleSurface& surface, const OctreeOpt
   using Triangle = Kernel::Triangle_3;
   using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
   using Tree3 = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  if (surface.triangles.empty()) throw std::invalid_argument("octree: the surface has no triangle");
-  if (options.resolution == 0) throw std::invalid_argument("octree: the resolution must be at least 1");
+  if (surface.triangles.empty()) throw InputError("octree: the surface has no triangle");
+  if (options.resolution == 0) throw UsageError("octree: the resolution must be at least 1");
   if (!(options.margin >= 0) || !std::isfinite(options.margin)) {
-    throw std::invalid_argument("octree: the margin must be a non-negative number");
+    throw UsageError("octree: the margin must be a non-negative number");
   }
   const std::size_t np = surface.points.size() / 3;
   std::vector<Triangle> triangles;
@@ -338,7 +339,7 @@ OctreeMesh octree_around_surface(const TriangleSurface& surface, const OctreeOpt
   for (const auto& t : surface.triangles) {
     std::array<Kernel::Point_3, 3> p;
     for (int c = 0; c < 3; ++c) {
-      if (t[c] >= np) throw std::invalid_argument("octree: a triangle names a point that does not exist");
+      if (t[c] >= np) throw InputError("octree: a triangle names a point that does not exist");
       const double* q = &surface.points[3 * std::size_t{t[c]}];
       p[c] = Kernel::Point_3(q[0], q[1], q[2]);
       for (int a = 0; a < 3; ++a) {
@@ -350,7 +351,7 @@ OctreeMesh octree_around_surface(const TriangleSurface& surface, const OctreeOpt
   }
   const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   if (!(longest > 0) || !std::isfinite(longest))
-    throw std::invalid_argument("octree: the surface is flat or not finite");
+    throw InputError("octree: the surface is flat or not finite");
   OctreeBox box;
   box.cell = longest * (1 + 2 * options.margin) / options.resolution;
   for (int a = 0; a < 3; ++a) {

@@ -52,7 +52,7 @@ inline constexpr std::size_t kMaxOctreeLeaves = std::size_t{1} << 23;
 
 // Refines the box's cells `levels` times at most. Hexes come level by level, leaf by leaf in
 // (z, y, x) order, template by template; vertices by lattice position (z, then y, then x).
-// Throws std::invalid_argument when levels > kMaxOctreeLevels, the box is empty or its lattice
+// Throws UsageError when levels > kMaxOctreeLevels, the box is empty or its lattice
 // would not fit in 21 bits per axis, and std::length_error when the tree would have more than
 // kMaxOctreeLeaves cells or the mesh would exceed the id limits.
 OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineCriterion& refine);
@@ -64,7 +64,8 @@ struct OctreeOptions {
 };
 
 // The box around the surface, refined where a cell meets a triangle of the surface (CGAL AABB
-// tree, closed cells). Throws std::invalid_argument when the surface is empty or a size is 0.
+// tree, closed cells). Throws InputError when the surface is empty, flat or names a missing
+// point, UsageError when a size is 0.
 OctreeMesh octree_around_surface(const TriangleSurface& surface, const OctreeOptions& options = {});
 
 }  // namespace hexproof

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 namespace {
 
@@ -22,7 +24,7 @@ constexpr std::array<std::array<int, 3>, 8> kCorner{
 
 std::uint8_t sixth(double v) {
   const double r = std::round(v);
-  if (std::abs(v - r) > 1e-9 || r < 0 || r > 6) throw std::logic_error("octree template point off the lattice");
+  if (std::abs(v - r) > 1e-9 || r < 0 || r > 6) throw InternalError("octree template point off the lattice");
   return static_cast<std::uint8_t>(r);
 }
 
@@ -148,7 +150,7 @@ int corner_index(const SixthPoint& p) {
   for (int c = 0; c < 8; ++c) {
     if (kCorner[c][0] == p[0] && kCorner[c][1] == p[1] && kCorner[c][2] == p[2]) return c;
   }
-  throw std::logic_error("octree template: a rotated corner is not a corner");
+  throw InternalError("octree template: a rotated corner is not a corner");
 }
 
 struct Table {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "generators/random.h"
+#include "reference/mesh/errors.h"
 #include "reference/mesh/reference_cell.h"
 #include "reference/topology/topology.h"
 
@@ -32,7 +33,7 @@ double min_corner_determinant(const HexMesh& m, HexId h) {
 }  // namespace
 
 HexMesh perturb(const HexMesh& mesh, double amplitude, std::uint64_t seed) {
-  if (!(amplitude >= 0)) throw std::invalid_argument("perturb: amplitude must be non-negative");
+  if (!(amplitude >= 0)) throw UsageError("perturb: amplitude must be non-negative");
   HexMesh out = mesh;
   const Topology topo = Topology::build(out);
   SplitMix64 rng(seed);
@@ -62,7 +63,7 @@ HexMesh perturb(const HexMesh& mesh, double amplitude, std::uint64_t seed) {
 }
 
 HexMesh mirror(const HexMesh& mesh, int axis) {
-  if (axis < 0 || axis > 2) throw std::invalid_argument("mirror: axis must be 0, 1 or 2");
+  if (axis < 0 || axis > 2) throw UsageError("mirror: axis must be 0, 1 or 2");
   HexMesh out = mesh;
   for (std::size_t v = 0; v < out.vertex_count(); ++v) out.coords[3 * v + axis] = -out.coords[3 * v + axis];
   // Swapping corners across the local x axis (0<->1, 3<->2, 4<->5, 7<->6) reverses orientation.

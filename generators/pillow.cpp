@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "generators/smooth.h"
+#include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
 
@@ -134,9 +135,9 @@ void slide_along_boundary(const HexMesh& mesh, const Topology& topo, std::uint32
 HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options,
                std::vector<std::uint32_t>* inner_copy_of) {
   const std::size_t nh = mesh.hex_count(), nv = mesh.vertex_count();
-  if (shrink.size() != nh) throw std::invalid_argument("pillow: shrink flags must have one entry per hex");
+  if (shrink.size() != nh) throw UsageError("pillow: shrink flags must have one entry per hex");
   const Topology topo = Topology::build(mesh);
-  if (!topo.is_manifold()) throw std::invalid_argument("pillow: the mesh is not manifold");
+  if (!topo.is_manifold()) throw InputError("pillow: the mesh is not manifold");
 
   // Pillowed quads, as the shrink-set half-face facing out of the shrink set.
   std::vector<HalfFace> quads;
@@ -218,7 +219,7 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
 
 std::size_t pillowed_quad_count(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, bool boundary_quads) {
   if (shrink.size() != mesh.hex_count())
-    throw std::invalid_argument("pillow: shrink flags must have one entry per hex");
+    throw UsageError("pillow: shrink flags must have one entry per hex");
   const Topology topo = Topology::build(mesh);
   std::size_t n = 0;
   for (std::uint32_t f = 0; f < topo.face_count(); ++f) {

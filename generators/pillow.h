@@ -25,7 +25,7 @@ struct PillowOptions {
 // `shrink` flags the hexes of the shrink set (size = hex count). The result keeps the old hexes
 // in order (shrink-set ones re-pointed at the inner copies) and appends one hex per pillowed
 // quad, in face order; inner copies are appended after the old vertices. Throws
-// std::invalid_argument on a size mismatch or a mesh that is not manifold. When `inner_copy_of`
+// UsageError on a size mismatch, InputError for a mesh that is not manifold. When `inner_copy_of`
 // is given it receives, for each old vertex, the id of its inner copy (0xFFFFFFFF for none).
 HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options = {},
                std::vector<std::uint32_t>* inner_copy_of = nullptr);

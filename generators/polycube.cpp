@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "generators/random.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 namespace {
@@ -99,12 +100,12 @@ std::vector<Voxel> random_voxels(std::uint32_t count, std::uint64_t seed) {
 }
 
 HexMesh make_polycube(const std::vector<Voxel>& voxels, std::uint32_t n) {
-  if (n == 0) throw std::invalid_argument("polycube subdivision must be positive");
-  if (voxels.empty()) throw std::invalid_argument("polycube needs at least one voxel");
+  if (n == 0) throw UsageError("polycube subdivision must be positive");
+  if (voxels.empty()) throw UsageError("polycube needs at least one voxel");
   std::vector<Voxel> sorted = voxels;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
-    throw std::invalid_argument("polycube voxel list has a duplicate");
+    throw UsageError("polycube voxel list has a duplicate");
   }
   // Lattice points as packed keys (z, y, x) shifted to be non-negative.
   const std::int64_t bias = std::int64_t{1} << 20;
@@ -113,7 +114,7 @@ HexMesh make_polycube(const std::vector<Voxel>& voxels, std::uint32_t n) {
   };
   for (const Voxel& v : voxels) {
     for (auto c : v) {
-      if (std::abs(std::int64_t{c}) * n > (bias >> 1)) throw std::invalid_argument("polycube voxel out of range");
+      if (std::abs(std::int64_t{c}) * n > (bias >> 1)) throw UsageError("polycube voxel out of range");
     }
   }
   const std::int64_t N = n;

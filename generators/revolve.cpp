@@ -4,11 +4,13 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 
 HexMesh revolve_square(std::uint32_t m, std::uint32_t steps, std::uint32_t quarter_turns, double r0) {
-  if (m == 0 || steps < 3) throw std::invalid_argument("revolve needs m >= 1 and at least 3 steps");
-  if (r0 <= 0.5) throw std::invalid_argument("revolve needs the cross-section clear of the axis");
+  if (m == 0 || steps < 3) throw UsageError("revolve needs m >= 1 and at least 3 steps");
+  if (r0 <= 0.5) throw UsageError("revolve needs the cross-section clear of the axis");
   const std::uint32_t side = m + 1, per_layer = side * side;
   HexMesh mesh;
   for (std::uint32_t s = 0; s < steps; ++s) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 
 Point3 hex_centroid(const HexMesh& mesh, HexId h) {
@@ -18,7 +20,7 @@ Point3 hex_centroid(const HexMesh& mesh, HexId h) {
 std::vector<std::uint8_t> hexes_in_box(const HexMesh& mesh, const std::array<double, 6>& box) {
   for (int k = 0; k < 3; ++k) {
     if (!(box[k] <= box[k + 3]))
-      throw std::invalid_argument("box: each lower corner coordinate must be <= the upper one");
+      throw UsageError("box: each lower corner coordinate must be <= the upper one");
   }
   std::vector<std::uint8_t> in(mesh.hex_count(), 0);
   for (std::size_t h = 0; h < in.size(); ++h) {
@@ -29,7 +31,7 @@ std::vector<std::uint8_t> hexes_in_box(const HexMesh& mesh, const std::array<dou
 }
 
 std::vector<std::uint8_t> hexes_in_sphere(const HexMesh& mesh, const std::array<double, 3>& centre, double radius) {
-  if (!(radius >= 0) || !std::isfinite(radius)) throw std::invalid_argument("sphere: the radius must be >= 0");
+  if (!(radius >= 0) || !std::isfinite(radius)) throw UsageError("sphere: the radius must be >= 0");
   std::vector<std::uint8_t> in(mesh.hex_count(), 0);
   for (std::size_t h = 0; h < in.size(); ++h) {
     const Point3 c = hex_centroid(mesh, HexId(static_cast<std::uint32_t>(h)));

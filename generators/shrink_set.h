@@ -10,9 +10,9 @@
 
 namespace hexproof {
 
-// box = {x0, y0, z0, x1, y1, z1}; throws std::invalid_argument when x0 > x1 (or y, z).
+// box = {x0, y0, z0, x1, y1, z1}; throws UsageError when x0 > x1 (or y, z).
 std::vector<std::uint8_t> hexes_in_box(const HexMesh& mesh, const std::array<double, 6>& box);
-// Throws std::invalid_argument when the radius is negative or not finite.
+// Throws UsageError when the radius is negative or not finite.
 std::vector<std::uint8_t> hexes_in_sphere(const HexMesh& mesh, const std::array<double, 3>& centre, double radius);
 
 // The centroid of hex h.

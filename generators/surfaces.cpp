@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "generators/polycube.h"
+#include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 
 namespace hexproof {
@@ -116,7 +117,7 @@ TriangleSurface builtin_surface(const std::string& name) {
   if (name == "ellipsoid") return ellipsoid_surface(2.0, 1.0, 0.7);
   if (name == "torus") return torus_surface();
   if (name == "box-hole") return box_hole_surface();
-  throw std::invalid_argument("unknown shape '" + name + "' (expected sphere, ellipsoid, torus or box-hole)");
+  throw UsageError("unknown shape '" + name + "' (expected sphere, ellipsoid, torus or box-hole)");
 }
 
 }  // namespace hexproof

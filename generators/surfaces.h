@@ -24,7 +24,7 @@ TriangleSurface torus_surface(double R = 2.0, double r = 0.75, int nu = 24, int 
 // A 3 x 3 x 1 box with a 1 x 1 square hole through it (genus 1), as the triangulated boundary
 // of the 8 unit cubes around the hole.
 TriangleSurface box_hole_surface();
-// "sphere", "ellipsoid", "torus" or "box-hole"; throws std::invalid_argument otherwise.
+// "sphere", "ellipsoid", "torus" or "box-hole"; throws UsageError otherwise.
 TriangleSurface builtin_surface(const std::string& name);
 // Reads a closed triangle (or polygon, triangulated) surface with CGAL. Throws
 // std::runtime_error naming the file when it cannot be read or is not a closed surface.

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "generators/extrude.h"
+#include "reference/mesh/errors.h"
 #include "validators/geometric_checks.h"
 
 namespace hexproof {
@@ -74,12 +75,12 @@ std::vector<u32> orient_consistently(QuadSurface& s) {
     std::size_t j = i;
     while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
     if (j - i > 2) {
-      throw std::invalid_argument("sweep: the edge " + std::to_string(uses[i].lo) + "-" + std::to_string(uses[i].hi) +
+      throw InputError("sweep: the edge " + std::to_string(uses[i].lo) + "-" + std::to_string(uses[i].hi) +
                                   " has more than two quads: the surface is not a manifold");
     }
     if (j - i == 2) {
       if (uses[i].quad == uses[i + 1].quad) {
-        throw std::invalid_argument("sweep: quad " + std::to_string(uses[i].quad) + " uses an edge twice");
+        throw InputError("sweep: quad " + std::to_string(uses[i].quad) + " uses an edge twice");
       }
       const bool same = uses[i].forward == uses[i + 1].forward;
       links.emplace_back(uses[i].quad, uses[i + 1].quad, same);
@@ -110,7 +111,7 @@ std::vector<u32> orient_consistently(QuadSurface& s) {
           flip[to] = want;
           queue.push_back(to);
         } else if (flip[to] != want) {
-          throw std::invalid_argument("sweep: the quad surface is not orientable (quads " + std::to_string(from) +
+          throw InputError("sweep: the quad surface is not orientable (quads " + std::to_string(from) +
                                       " and " + std::to_string(to) + ")");
         }
       }
@@ -149,7 +150,7 @@ std::vector<u32> twist_symmetry(const QuadSurface& s, const Vec& c, const Vec& a
       if (norm(sub(point(s, *it), r)) <= tol) found = *it;
     }
     if (found == 0xFFFFFFFFu) {
-      throw std::invalid_argument(
+      throw UsageError(
           "sweep: the total twist of a closed revolution must map the cross-section onto "
           "itself (point " +
           std::to_string(p) + " lands on no point)");
@@ -164,7 +165,7 @@ std::vector<u32> twist_symmetry(const QuadSurface& s, const Vec& c, const Vec& a
     for (int i = 0; i < 4; ++i) k[i] = image[s.quads[q][i]];
     std::sort(k.begin(), k.end());
     if (!std::binary_search(keys.begin(), keys.end(), k)) {
-      throw std::invalid_argument("sweep: the total twist of a closed revolution maps quad " + std::to_string(q) +
+      throw UsageError("sweep: the total twist of a closed revolution maps quad " + std::to_string(q) +
                                   " onto no quad of the cross-section");
     }
   }
@@ -247,15 +248,15 @@ QuadSurface annulus_quads(u32 n) {
 
 QuadSurface builtin_quads(const std::string& name, std::uint32_t size) {
   if (name == "fan") {
-    if (size < 3) throw std::invalid_argument("sweep: the fan needs at least 3 sides");
+    if (size < 3) throw UsageError("sweep: the fan needs at least 3 sides");
     return from_plane(polygon_fan(size));
   }
-  if (size == 0) throw std::invalid_argument("sweep: the cross-section size must be positive");
-  if (size > 4096) throw std::invalid_argument("sweep: the cross-section size is at most 4096");
+  if (size == 0) throw UsageError("sweep: the cross-section size must be positive");
+  if (size > 4096) throw UsageError("sweep: the cross-section size is at most 4096");
   if (name == "square") return square_quads(size);
   if (name == "disk") return disk_quads(size);
   if (name == "annulus") return annulus_quads(size);
-  throw std::invalid_argument("sweep: unknown cross-section '" + name + "' (square, disk, annulus or fan)");
+  throw UsageError("sweep: unknown cross-section '" + name + "' (square, disk, annulus or fan)");
 }
 
 QuadSurface place_for_revolve(QuadSurface surface, double radius) {
@@ -272,27 +273,27 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
   QuadSurface s = base;
   const u32 np = static_cast<u32>(s.points.size() / 3);
   const std::size_t nq = s.quads.size();
-  if (nq == 0) throw std::invalid_argument("sweep: the cross-section has no quad");
+  if (nq == 0) throw InputError("sweep: the cross-section has no quad");
   for (std::size_t q = 0; q < nq; ++q) {
     for (int i = 0; i < 4; ++i) {
       if (s.quads[q][i] >= np)
-        throw std::invalid_argument("sweep: quad " + std::to_string(q) + " uses a missing point");
+        throw InputError("sweep: quad " + std::to_string(q) + " uses a missing point");
       for (int j = 0; j < i; ++j) {
         if (s.quads[q][i] == s.quads[q][j])
-          throw std::invalid_argument("sweep: quad " + std::to_string(q) + " repeats a point");
+          throw InputError("sweep: quad " + std::to_string(q) + " repeats a point");
       }
     }
   }
   for (double x : s.points) {
-    if (!std::isfinite(x)) throw std::invalid_argument("sweep: a point is not finite");
+    if (!std::isfinite(x)) throw InputError("sweep: a point is not finite");
   }
-  if (o.layers == 0) throw std::invalid_argument("sweep: at least one layer is needed");
+  if (o.layers == 0) throw UsageError("sweep: at least one layer is needed");
   const bool closed = o.revolve && std::abs(o.angle_degrees - 360) < 1e-9;
   if (o.revolve && !(o.angle_degrees > 0 && o.angle_degrees <= 360 + 1e-9))
-    throw std::invalid_argument("sweep: the revolution angle must be in (0, 360] degrees");
-  if (closed && o.layers < 3) throw std::invalid_argument("sweep: a closed revolution needs at least 3 steps");
-  if (!o.revolve && !(o.height > 0)) throw std::invalid_argument("sweep: the height must be positive");
-  if (!std::isfinite(o.twist_degrees)) throw std::invalid_argument("sweep: the twist must be finite");
+    throw UsageError("sweep: the revolution angle must be in (0, 360] degrees");
+  if (closed && o.layers < 3) throw UsageError("sweep: a closed revolution needs at least 3 steps");
+  if (!o.revolve && !(o.height > 0)) throw UsageError("sweep: the height must be positive");
+  if (!std::isfinite(o.twist_degrees)) throw UsageError("sweep: the twist must be finite");
   const std::vector<u32> part = orient_consistently(s);
   const u32 parts = nq == 0 ? 0 : *std::max_element(part.begin(), part.end()) + 1;
 
@@ -320,12 +321,12 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
     }
     direction = sum;
     if (norm(direction) < 1e-12) {
-      throw std::invalid_argument("sweep: the surface has no average normal (closed?); give a direction");
+      throw InputError("sweep: the surface has no average normal (closed?); give a direction");
     }
   }
   if (!o.revolve) {
     const double n = norm(direction);
-    if (!(n > 0) || !std::isfinite(n)) throw std::invalid_argument("sweep: the direction must be a non-zero vector");
+    if (!(n > 0) || !std::isfinite(n)) throw UsageError("sweep: the direction must be a non-zero vector");
     for (double& x : direction) x /= n;
   }
   auto velocity = [&](const Vec& p) -> Vec { return o.revolve ? Vec{-p[1], p[0], 0.0} : direction; };
@@ -339,7 +340,7 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
     }
     for (std::size_t q = 0; q < nq; ++q) {
       if (!(dot(area_vector(s, s.quads[q]), velocity(centroid(s, s.quads[q]))) > 0)) {
-        throw std::invalid_argument("sweep: quad " + std::to_string(q) +
+        throw InputError("sweep: quad " + std::to_string(q) +
                                     " does not face the sweep direction: the hexes would fold");
       }
     }
@@ -353,7 +354,7 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
   const double twist = o.twist_degrees * std::numbers::pi / 180;
   if (twist != 0) {
     const double n = norm(twist_axis);
-    if (!(n > 0)) throw std::invalid_argument("sweep: the cross-section's centre is on the axis; cannot twist");
+    if (!(n > 0)) throw UsageError("sweep: the cross-section's centre is on the axis; cannot twist");
     for (double& x : twist_axis) x /= n;
   }
   const u32 vertex_layers = closed ? o.layers : o.layers + 1;
@@ -387,7 +388,7 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
   for (std::size_t h = 0; h < m.hex_count(); ++h) {
     const double sj = hex_geometry(hex_points(m, HexId(static_cast<u32>(h)))).scaled_jacobian;
     if (!(sj > 0)) {
-      throw std::invalid_argument("sweep: hex " + std::to_string(h) + " would be inverted or flat (scaled Jacobian " +
+      throw InputError("sweep: hex " + std::to_string(h) + " would be inverted or flat (scaled Jacobian " +
                                   std::to_string(sj) + "): a non-convex or badly warped quad, or too much twist");
     }
   }

@@ -28,7 +28,7 @@ struct QuadSurface {
 // layers of 4 size quads each (size^2 + 4 size r quads; the four inner-square corners have
 // valence 3); annulus: radii 0.5 and 1 with `size` cells across
 // and 4 size around; fan: a regular `size`-gon split into `size` quads around a centre of
-// valence `size` (>= 3). Throws std::invalid_argument for an unknown name or a bad size.
+// valence `size` (>= 3). Throws UsageError for an unknown name or a bad size.
 QuadSurface builtin_quads(const std::string& name, std::uint32_t size);
 
 // Reads a quad surface: Medit .mesh (Vertices and Quadrilaterals, 1-based; Dimension 2 or 3;
@@ -55,11 +55,11 @@ struct SweepOptions {
 // Sweeps `base`. Vertex (p, l) of layer l has id l * points + p (a closed loop has `layers`
 // vertex layers); hex (q, l) has id l * quads + q, its bottom the quad at layer l. The surface
 // is oriented consistently (each connected part so that it faces the sweep direction), so
-// every hex is positively oriented. Throws std::invalid_argument when the surface is not a
-// manifold oriented quad surface, when a quad does not face the sweep direction (the sweep
-// would fold), when a closed loop's total twist is not a symmetry of the cross-section, or
-// when some hex of the result would be inverted or flat (scaled Jacobian <= 0), so that every
-// mesh it returns is geometrically valid.
+// every hex is positively oriented. Throws InputError when the surface is not a manifold
+// oriented quad surface, when a quad does not face the sweep direction (the sweep would
+// fold), or when some hex of the result would be inverted or flat (scaled Jacobian <= 0), so
+// that every mesh it returns is geometrically valid; UsageError for options out of range or a
+// closed loop whose total twist is not a symmetry of the cross-section.
 HexMesh sweep(const QuadSurface& base, const SweepOptions& options);
 
 // A built-in cross-section moved into the meridian half-plane beside the z axis for a

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 namespace {
 
@@ -27,9 +29,9 @@ HexMesh split_tets(const std::vector<double>& points, const std::vector<u32>& te
   for (std::size_t t = 0; t < nt; ++t) {
     u32* q = &tets[4 * t];
     for (int i = 0; i < 4; ++i) {
-      if (q[i] >= np) throw std::invalid_argument("tet " + std::to_string(t) + " references a missing point");
+      if (q[i] >= np) throw InputError("tet " + std::to_string(t) + " references a missing point");
       for (int j = 0; j < i; ++j) {
-        if (q[i] == q[j]) throw std::invalid_argument("tet " + std::to_string(t) + " has a repeated vertex");
+        if (q[i] == q[j]) throw InputError("tet " + std::to_string(t) + " has a repeated vertex");
       }
     }
     if (orient(&points[3 * q[0]], &points[3 * q[1]], &points[3 * q[2]], &points[3 * q[3]]) < 0) std::swap(q[2], q[3]);

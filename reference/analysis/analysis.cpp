@@ -48,7 +48,7 @@ bool Analysis::has(AnalysisStage stage) const {
 namespace {
 
 void require_stage(const Analysis& a, AnalysisStage stage, const char* what) {
-  if (!a.has(stage)) throw std::logic_error(std::string("hexproof::Analysis: ") + what + " was not computed");
+  if (!a.has(stage)) throw InternalError(std::string("hexproof::Analysis: ") + what + " was not computed");
 }
 
 // Reports the start and the end of one stage to the caller's progress callback.
@@ -134,7 +134,7 @@ void run_structure_stages(Analysis::State& s) {
 Analysis analyze(HexMesh mesh, const AnalysisOptions& options) {
   if (!std::isfinite(options.constraint_angle_deg) || options.constraint_angle_deg < 0 ||
       options.constraint_angle_deg > 180)
-    throw std::invalid_argument("analyze: the constraint angle must be between 0 and 180 degrees");
+    throw UsageError("analyze: the constraint angle must be between 0 and 180 degrees");
   std::optional<tbb::global_control> threads;
   if (options.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
 

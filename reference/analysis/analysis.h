@@ -68,7 +68,7 @@ class Analysis {
   // Whether `stage` was computed: analysed() and stage <= options().last_stage.
   bool has(AnalysisStage stage) const;
 
-  // Each throws std::logic_error when its stage was not computed (has() is false).
+  // Each throws InternalError (a std::logic_error) when its stage was not computed (has() is false).
   const SingularityGraph& singularities() const;
   const BaseComplex& base_complex() const;
   const FineDual& fine_dual() const;
@@ -86,7 +86,7 @@ class Analysis {
 
 // Runs the pipeline on `mesh` (taken over by the Analysis). Never throws for a mesh that is
 // invalid or cannot be analysed: validation() lists the defects and refusal() the reason.
-// Throws std::invalid_argument for bad options (a negative or non-finite angle).
+// Throws UsageError for bad options (a negative or non-finite angle).
 Analysis analyze(HexMesh mesh, const AnalysisOptions& options = {});
 
 }  // namespace hexproof

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "reference/io/atomic_file.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 namespace {
@@ -52,13 +53,13 @@ std::string polylines_vtu(const Polylines& lines) {
   append_array(out, "Int64", "connectivity", 1, lines.point_ids);
   append_array(out, "Int64", "offsets", 1, std::vector<std::uint32_t>(lines.offsets.begin() + 1, lines.offsets.end()));
   if (!lines.cell_types.empty() && lines.cell_types.size() != nl)
-    throw std::invalid_argument("cell type list has the wrong length");
+    throw UsageError("cell type list has the wrong length");
   append_array(out, "UInt8", "types", 1,
                lines.cell_types.empty() ? std::vector<std::int64_t>(nl, 4)  // VTK_POLY_LINE
                                         : std::vector<std::int64_t>(lines.cell_types.begin(), lines.cell_types.end()));
   out += "      </Cells>\n      <CellData>\n";
   for (const auto& [name, values] : lines.cell_ints) {
-    if (values.size() != nl) throw std::invalid_argument("polyline cell array " + name + " has the wrong length");
+    if (values.size() != nl) throw UsageError("polyline cell array " + name + " has the wrong length");
     append_array(out, "Int64", name, 1, values);
   }
   out += "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";

@@ -89,7 +89,7 @@ struct MeshFields {
 
 // Writes a mesh; format from the extension (.mesh, .vtk = binary legacy, .vtu; + .gz).
 // Output is deterministic: the same mesh and fields give the same bytes. Medit files carry no
-// fields. Throws ParseError for an unknown extension (format_from_name), std::invalid_argument
+// fields. Throws ParseError for an unknown extension (format_from_name), UsageError
 // for .ovm (not writable), a non-finite coordinate or a field array of the wrong length, and
 // std::runtime_error (with the path) on I/O failure.
 void write_mesh(const HexMesh& mesh, const std::filesystem::path& path, const MeshFields& fields = {});
@@ -101,7 +101,7 @@ std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzippe
 // with a clear message), or throws ParseError naming the unknown extension.
 MeshFormat format_from_name(const std::filesystem::path& path, bool* gzipped = nullptr);
 
-// format_from_name for a file to write: also throws std::invalid_argument, naming the file,
+// format_from_name for a file to write: also throws UsageError, naming the file,
 // for .ovm, which hexproof does not write. Commands call it before reading anything.
 MeshFormat writable_format_from_name(const std::filesystem::path& path, bool* gzipped = nullptr);
 

@@ -6,6 +6,7 @@
 #include "reference/io/binary_values.h"
 #include "reference/io/number_format.h"
 #include "reference/io/writer_checks.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof::io {
 namespace {
@@ -52,7 +53,7 @@ std::string write_vtk_legacy(const HexMesh& mesh, const MeshFields& fields) {
   const std::size_t nv = mesh.vertex_count(), nh = mesh.hex_count();
   if (nv > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
       9 * nh > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-    throw std::invalid_argument("mesh too large for legacy VTK's 32-bit cell entries; write .vtu");
+    throw UsageError("mesh too large for legacy VTK's 32-bit cell entries; write .vtu");
   }
   std::string out;
   out.reserve(256 + 24 * nv + 40 * nh);

@@ -7,6 +7,7 @@
 #include "reference/io/mesh_io.h"
 #include "reference/io/vtk_writer.h"
 #include "reference/io/vtu_writer.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 
@@ -23,7 +24,7 @@ std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzippe
       bytes = io::write_vtu(mesh, fields);
       break;
     case MeshFormat::kOvm:
-      throw std::invalid_argument("writing OpenVolumeMesh is not supported; write .mesh, .vtk or .vtu");
+      throw UsageError("writing OpenVolumeMesh is not supported; write .mesh, .vtk or .vtu");
   }
   return gzipped ? io::gzip(bytes) : bytes;
 }
@@ -31,7 +32,7 @@ std::string write_mesh_bytes(const HexMesh& mesh, MeshFormat format, bool gzippe
 MeshFormat writable_format_from_name(const std::filesystem::path& path, bool* gzipped) {
   const MeshFormat format = format_from_name(path, gzipped);
   if (format == MeshFormat::kOvm) {
-    throw std::invalid_argument(path.string() + ": writing OpenVolumeMesh is not supported; write .mesh, .vtk or .vtu");
+    throw UsageError(path.string() + ": writing OpenVolumeMesh is not supported; write .mesh, .vtk or .vtu");
   }
   return format;
 }

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof::io {
 namespace {
 
@@ -11,11 +13,11 @@ template <class Array>
 void check_arrays(const std::vector<Array>& arrays, std::size_t count, const char* where) {
   for (const auto& a : arrays) {
     if (a.components < 1) {
-      throw std::invalid_argument(std::string(where) + " array '" + a.name + "' has " + std::to_string(a.components) +
+      throw UsageError(std::string(where) + " array '" + a.name + "' has " + std::to_string(a.components) +
                                   " components");
     }
     if (a.values.size() != count * static_cast<std::size_t>(a.components)) {
-      throw std::invalid_argument(std::string(where) + " array '" + a.name + "' has " +
+      throw UsageError(std::string(where) + " array '" + a.name + "' has " +
                                   std::to_string(a.values.size()) + " values, expected " +
                                   std::to_string(a.components) + " x " + std::to_string(count));
     }
@@ -26,18 +28,18 @@ void check_arrays(const std::vector<Array>& arrays, std::size_t count, const cha
 
 void check_writable(const HexMesh& mesh, const MeshFields& fields) {
   if (mesh.coords.size() % 3 != 0 || mesh.hex_vertices.size() % 8 != 0) {
-    throw std::invalid_argument("malformed HexMesh: coordinate or hex array length is not a multiple of 3 or 8");
+    throw UsageError("malformed HexMesh: coordinate or hex array length is not a multiple of 3 or 8");
   }
   for (std::size_t i = 0; i < mesh.coords.size(); ++i) {
     if (!std::isfinite(mesh.coords[i])) {
-      throw std::invalid_argument("vertex " + std::to_string(i / 3) +
+      throw UsageError("vertex " + std::to_string(i / 3) +
                                   " has a non-finite coordinate; hexproof's readers would refuse the file");
     }
   }
   const std::size_t nv = mesh.vertex_count();
   for (std::size_t i = 0; i < mesh.hex_vertices.size(); ++i) {
     if (mesh.hex_vertices[i] >= nv) {
-      throw std::invalid_argument("hex " + std::to_string(i / 8) + " references vertex " +
+      throw UsageError("hex " + std::to_string(i / 8) + " references vertex " +
                                   std::to_string(mesh.hex_vertices[i]) + " but the mesh has " + std::to_string(nv));
     }
   }

@@ -5,7 +5,7 @@
 
 namespace hexproof::io {
 
-// Throws std::invalid_argument when a coordinate is not finite (no reader of ours would take
+// Throws UsageError when a coordinate is not finite (no reader of ours would take
 // the file back), a hex references a missing vertex, or a field array's length is not
 // components x (vertex or hex count).
 void check_writable(const HexMesh& mesh, const MeshFields& fields);

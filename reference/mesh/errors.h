@@ -1,5 +1,11 @@
-// The exception types hexproof throws. The command line catches them and sets the exit code:
-// ParseError and UsageError -> 2 (unreadable input), InvalidMeshError -> 1 (read but invalid).
+// The exception types hexproof throws, one per kind of failure. The command line catches them
+// and sets the exit code (cli/exit_codes.h):
+//   UsageError       -> 2  an argument or option the caller gave is out of its domain
+//   ParseError       -> 2  an input file cannot be read (names the file and the line or byte)
+//   InputError       -> 2  an input was read but this operation cannot take it (a surface that
+//                          is not closed, a mesh that is not manifold for a sheet operation)
+//   InvalidMeshError -> 1  an input was read but the stage that threw cannot process it
+//   InternalError    -> 4  an invariant of hexproof itself failed: a bug, never the input's fault
 #pragma once
 
 #include <cstdint>
@@ -38,11 +44,33 @@ class ParseError : public std::runtime_error {
   std::string message_;
 };
 
+// A caller's argument is out of its domain: a malformed option value, an empty selection, a
+// parameter outside its range. Derives from std::invalid_argument, which it replaces.
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// An input was read, but the operation given it cannot use it: a surface that is not closed or
+// not orientable, a mesh that is not manifold where a sheet operation needs one. Derives from
+// std::invalid_argument, like UsageError, because the input is an argument of the function.
+class InputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 // The mesh was read but cannot be processed by the stage that threw (e.g. a face shared by
 // three hexes when sheets are asked for).
 class InvalidMeshError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// A condition hexproof's own code guarantees did not hold (a template that does not fit, a
+// writer used out of order): the input is not to blame, and the message asks for a report.
+class InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
 };
 
 }  // namespace hexproof

@@ -1,5 +1,6 @@
 // Exit codes (cli/exit_codes.h): 1 analysed (or validated) and invalid, 2 unreadable or bad
-// usage, 3 read but the structure cannot be analysed, with the reason in the text's first lines.
+// usage, 3 read but the structure cannot be analysed, with the reason in the text's first lines,
+// 4 an internal error (cli/error_exit.h maps each exception type to its code).
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -7,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/error_exit.h"
 #include "cli/exit_codes.h"
 #include "cli/run_hexproof.h"
 #include "reference/io/mesh_io.h"
@@ -59,7 +61,62 @@ TEST(ExitCodes, InvalidButAnalysableIsOneAndUnreadableIsTwo) {
   EXPECT_EQ(run_hexproof("analyze /nonexistent/none.mesh").exit_code, cli::kExitUnreadable);
 }
 
-TEST(ExitCodes, HelpListsTheFourCodes) {
+TEST(ExitCodes, UsageErrorIsTwo) {
+  const auto path = testing::write_temp("exit_codes_usage.mesh", "");
+  write_mesh(testing::single_hex(), path);
+  const auto out = testing::write_temp("exit_codes_usage_out.mesh", "");
+  const CliRun r = run_hexproof("generate pillow " + path.string() + " --hexes 5 -o " + out.string(), false);
+  EXPECT_EQ(r.exit_code, cli::kExitUnreadable) << r.output;
+  EXPECT_NE(r.output.find("--hexes: hex 5 does not exist"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+}
+
+// error_exit for the exception `thrown` throws.
+template <class Thrower>
+cli::ErrorExit exit_of(Thrower thrown) {
+  try {
+    thrown();
+  } catch (...) {
+    return cli::error_exit(std::current_exception(), "out of memory while processing m.mesh");
+  }
+  ADD_FAILURE() << "nothing was thrown";
+  return {};
+}
+
+TEST(ExitCodes, EachErrorTypeHasItsCode) {
+  const cli::ErrorExit usage = exit_of([] { throw UsageError("--box takes 6 numbers"); });
+  EXPECT_EQ(usage.code, cli::kExitUnreadable);
+  EXPECT_EQ(usage.message, "hexproof: error: --box takes 6 numbers");
+  EXPECT_EQ(exit_of([] { throw InputError("cut: the surface is not closed"); }).code, cli::kExitUnreadable);
+  const cli::ErrorExit parse = exit_of([] { throw ParseError::at_line("m.mesh", 7, "bad count"); });
+  EXPECT_EQ(parse.code, cli::kExitUnreadable);
+  EXPECT_EQ(parse.message, "hexproof: error: m.mesh:7: bad count");
+  const cli::ErrorExit invalid = exit_of([] { throw InvalidMeshError("a face in three hexes"); });
+  EXPECT_EQ(invalid.code, cli::kExitInvalid);
+  EXPECT_EQ(invalid.message, "hexproof: invalid mesh: a face in three hexes");
+  const cli::ErrorExit memory = exit_of([] { throw std::bad_alloc(); });
+  EXPECT_EQ(memory.code, cli::kExitUnreadable);
+  EXPECT_EQ(memory.message, "hexproof: error: out of memory while processing m.mesh");
+  // The standard library's argument errors come from reading a user's text: not a bug.
+  EXPECT_EQ(exit_of([] { throw std::out_of_range("stoul"); }).code, cli::kExitUnreadable);
+  EXPECT_EQ(exit_of([] { throw std::runtime_error("cannot open x"); }).code, cli::kExitUnreadable);
+}
+
+TEST(ExitCodes, InternalErrorHasItsOwnCodeAndAsksForAReport) {
+  const cli::ErrorExit internal = exit_of([] { throw InternalError("octree template point off the lattice"); });
+  EXPECT_EQ(internal.code, cli::kExitInternal);
+  EXPECT_EQ(internal.message.rfind("hexproof: internal error: octree template point off the lattice; ", 0), 0u)
+      << internal.message;
+  EXPECT_NE(internal.message.find(cli::kBugReportRequest), std::string::npos);
+  // A broken precondition thrown as a plain std::logic_error is hexproof's too.
+  EXPECT_EQ(exit_of([] { throw std::logic_error("JsonWriter: a key outside an object"); }).code, cli::kExitInternal);
+  EXPECT_EQ(exit_of([] { throw 42; }).code, cli::kExitInternal);
+  EXPECT_NE(cli::kExitInternal, cli::kExitUnreadable);
+  EXPECT_EQ(cli::exit_code_meaning(cli::kExitInternal), "internal error");
+  EXPECT_FALSE(cli::mesh_was_read(cli::kExitInternal));  // the survey counts it as a failure
+}
+
+TEST(ExitCodes, HelpListsEveryCode) {
   const CliRun r = run_hexproof("--help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find(cli::kExitCodesHelp), std::string::npos) << r.output;
