@@ -14,7 +14,7 @@
 #include "generators/grid.h"
 #include "generators/octree.h"
 #include "generators/surfaces.h"
-#include "generators/tetsplit.h"
+#include "generators/tetgen_tetsplit.h"
 
 namespace {
 

@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,8 +25,5 @@ TriangleSurface torus_surface(double R = 2.0, double r = 0.75, int nu = 24, int 
 TriangleSurface box_hole_surface();
 // "sphere", "ellipsoid", "torus" or "box-hole"; throws UsageError otherwise.
 TriangleSurface builtin_surface(const std::string& name);
-// Reads a closed triangle (or polygon, triangulated) surface with CGAL. Throws
-// std::runtime_error naming the file when it cannot be read or is not a closed surface.
-TriangleSurface read_surface(const std::filesystem::path& path);
 
 }  // namespace hexproof

@@ -9,7 +9,6 @@
 
 #include <array>
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,12 +29,6 @@ struct QuadSurface {
 // and 4 size around; fan: a regular `size`-gon split into `size` quads around a centre of
 // valence `size` (>= 3). Throws UsageError for an unknown name or a bad size.
 QuadSurface builtin_quads(const std::string& name, std::uint32_t size);
-
-// Reads a quad surface: Medit .mesh (Vertices and Quadrilaterals, 1-based; Dimension 2 or 3;
-// edges, corners, hexahedra and the like are skipped, triangles refused) or Wavefront .obj
-// ("v x y z" and "f a b c d", with a/b/c index forms and negative indices). Vertices no quad
-// uses are dropped. Throws ParseError naming the file and the line of the problem.
-QuadSurface read_quad_surface(const std::filesystem::path& path);
 
 struct SweepOptions {
   bool revolve = false;

@@ -13,7 +13,7 @@
 #include "generators/relabel.h"
 #include "generators/revolve.h"
 #include "generators/surfaces.h"
-#include "generators/tetsplit.h"
+#include "generators/tetgen_tetsplit.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/topology/topology.h"
 #include "validators/validate.h"

@@ -24,7 +24,7 @@
 #include "generators/shrink_set.h"
 #include "generators/surfaces.h"
 #include "generators/sweep.h"
-#include "generators/tetsplit.h"
+#include "generators/tetgen_tetsplit.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/io/mesh_io.h"
 #include "validators/validate.h"

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "generators/extrude.h"
+#include "generators/quad_surface_reader.h"
 #include "generators/revolve.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/mesh/errors.h"

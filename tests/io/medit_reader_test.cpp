@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "io_test_util.h"
+#include "reference/io/medit_reader.h"
 
 namespace hexproof {
 namespace {
@@ -239,6 +240,34 @@ TEST(MeditReader, BinaryMeshbIsRefused) {
 TEST(MeditReader, NonNumericGarbageInASkippedSection) {
   expect_contains(read_error("garbage.mesh", cube("Quadrilaterals\n1\n1 2 3 Hexahedra 0\n")),
                   {"garbage.mesh:15:", "expected a number in section Quadrilaterals", "'Hexahedra'"});
+}
+
+// The quad surface of a sweep goes through the same reader (read_medit_quads).
+TEST(MeditQuadReader, ReadsPlanarQuadsAndSkipsHexahedra) {
+  const std::string text =
+      "MeshVersionFormatted 2\nDimension 2\nVertices\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+      "Hexahedra\n1\n1 2 3 4 1 2 3 4 0\nQuadrilaterals\n1\n1 2 3 4 7\nEnd\n";
+  const io::MeditQuadSurface s = io::read_medit_quads(text, "square.mesh");
+  EXPECT_EQ(s.points, (std::vector<double>{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}));
+  ASSERT_EQ(s.quads.size(), 1u);
+  EXPECT_EQ(s.quads[0], (std::array<std::uint32_t, 4>{0, 1, 2, 3}));
+  EXPECT_EQ(s.lines, std::vector<std::uint64_t>{11});
+}
+
+TEST(MeditQuadReader, TheMainReadersRulesAndErrorsApply) {
+  auto error = [](const std::string& text) {
+    return testing::parse_error_of([&] { io::read_medit_quads(text, "q.mesh"); });
+  };
+  expect_contains(error("Dimension 3\nVertices\n0\n"), {"q.mesh:1:", "expected MeshVersionFormatted"});
+  expect_contains(error("MeshVersionFormatted 1\nDimension 3\nVertices\n0\nTriangles\n1\n1 2 3 0\n"),
+                  {"q.mesh:6:", "1 triangles; a sweep needs quadrilaterals only"});
+  expect_contains(error("MeshVersionFormatted 1\nDimension 4\n"), {"q.mesh:2:", "Dimension 4 is not supported"});
+  // Quadrilaterals before Vertices: checked at the end, at the quadrilateral's own line.
+  expect_contains(error("MeshVersionFormatted 1\nDimension 3\nQuadrilaterals\n2\n1 2 3 4 0\n1 2 3 5 0\n"
+                        "Vertices\n4\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n"),
+                  {"q.mesh:6:", "quadrilateral 2 references vertex 5 but the file has 4 vertices"});
+  expect_contains(error("MeshVersionFormatted 1\nDimension 3\nVertices\n0\nSplines\n1\n"),
+                  {"q.mesh:5:", "unknown Medit keyword 'Splines'"});
 }
 
 }  // namespace

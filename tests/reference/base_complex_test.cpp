@@ -9,7 +9,7 @@
 #include "generators/grid.h"
 #include "generators/polycube.h"
 #include "generators/relabel.h"
-#include "generators/tet_split.h"
+#include "generators/tets_to_hexes.h"
 #include "support/analysis.h"
 #include "support/test_meshes.h"
 

@@ -7,7 +7,7 @@
 #include "generators/extrude.h"
 #include "generators/grid.h"
 #include "generators/polycube.h"
-#include "generators/tet_split.h"
+#include "generators/tets_to_hexes.h"
 #include "support/test_meshes.h"
 
 namespace hexproof {

@@ -1,4 +1,4 @@
-#include "generators/tetsplit.h"
+#include "generators/tetgen_tetsplit.h"
 
 #include <tetgen.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "generators/tet_split.h"
+#include "generators/tets_to_hexes.h"
 
 namespace hexproof {
 

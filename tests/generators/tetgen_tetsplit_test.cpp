@@ -1,7 +1,8 @@
-#include "generators/tetsplit.h"
+#include "generators/tetgen_tetsplit.h"
 
 #include <gtest/gtest.h>
 
+#include "generators/surface_reader.h"
 #include "support/test_meshes.h"
 #include "validators/validate.h"
 

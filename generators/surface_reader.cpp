@@ -1,4 +1,5 @@
-// Reading user surfaces with CGAL, kept in its own file so that CGAL's headers compile once.
+#include "generators/surface_reader.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -7,8 +8,6 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <stdexcept>
-
-#include "generators/surfaces.h"
 
 namespace hexproof {
 

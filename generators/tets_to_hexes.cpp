@@ -1,4 +1,4 @@
-#include "generators/tet_split.h"
+#include "generators/tets_to_hexes.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,5 +1,7 @@
-// Reading quad surfaces for `generate sweep --quads FILE`: Medit .mesh and Wavefront .obj.
-// Both readers keep the line of every quad so that an index error names it.
+// Medit files are read by reference/io's Medit reader; Wavefront .obj here. Both keep the line
+// of every quad so that an index error names it.
+#include "generators/quad_surface_reader.h"
+
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -11,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "generators/sweep.h"
 #include "reference/io/line_reader.h"
+#include "reference/io/medit_reader.h"
 #include "reference/mesh/errors.h"
 
 namespace hexproof {
@@ -75,71 +77,13 @@ QuadSurface finish(const RawQuads& raw, const std::string& path) {
   return s;
 }
 
-RawQuads read_medit(std::string_view text, const std::string& path) {
-  io::LineReader r(text, path, '#');
+RawQuads from_medit(std::string_view text, const std::string& path) {
+  io::MeditQuadSurface medit = io::read_medit_quads(text, path);
   RawQuads raw;
-  std::int64_t dimension = 3;
-  bool have_vertices = false;
-  while (!r.at_end()) {
-    const std::string_view key = r.next("a keyword");
-    if (io::iequals(key, "MeshVersionFormatted")) {
-      r.read_int("the version");
-    } else if (io::iequals(key, "Dimension")) {
-      dimension = r.read_int("the dimension");
-      if (dimension != 2 && dimension != 3) r.fail("dimension must be 2 or 3, found " + std::to_string(dimension));
-    } else if (io::iequals(key, "Vertices")) {
-      if (have_vertices) r.fail("a second Vertices section");
-      have_vertices = true;
-      const std::uint64_t n = r.read_count("vertex", static_cast<std::uint64_t>(dimension) + 1, kMaxVertices);
-      raw.points.reserve(3 * n);
-      for (std::uint64_t i = 0; i < n; ++i) {
-        raw.points.push_back(r.read_double("x"));
-        raw.points.push_back(r.read_double("y"));
-        raw.points.push_back(dimension == 3 ? r.read_double("z") : 0.0);
-        r.read_int("the vertex reference");
-      }
-    } else if (io::iequals(key, "Quadrilaterals")) {
-      const std::uint64_t n = r.read_count("quadrilateral", 5, kMaxHexes);
-      for (std::uint64_t i = 0; i < n; ++i) {
-        std::array<std::int64_t, 4> q{};
-        for (auto& v : q) {
-          const std::int64_t one_based = r.read_int("a quadrilateral vertex");
-          v = one_based == INT64_MIN ? one_based : one_based - 1;  // range-checked in finish()
-        }
-        raw.lines.push_back(r.line());
-        r.read_int("the quadrilateral reference");
-        raw.quads.push_back(q);
-      }
-    } else if (io::iequals(key, "Triangles")) {
-      const std::uint64_t n = r.read_count("triangle", 4, kMaxHexes);
-      if (n > 0) r.fail("the surface has " + std::to_string(n) + " triangles; a sweep needs quadrilaterals only");
-    } else if (io::iequals(key, "End")) {
-      break;
-    } else {
-      // Sections that do not change the quad surface: skipped with their declared sizes.
-      static constexpr std::pair<std::string_view, int> kSkipped[] = {{"Edges", 3},
-                                                                      {"Tetrahedra", 5},
-                                                                      {"Hexahedra", 9},
-                                                                      {"Prisms", 7},
-                                                                      {"Pyramids", 6},
-                                                                      {"Corners", 1},
-                                                                      {"Ridges", 1},
-                                                                      {"RequiredVertices", 1},
-                                                                      {"RequiredEdges", 1},
-                                                                      {"Normals", 3},
-                                                                      {"NormalAtVertices", 2},
-                                                                      {"Tangents", 3},
-                                                                      {"TangentAtVertices", 2}};
-      int per_item = 0;
-      for (const auto& [name, size] : kSkipped) {
-        if (io::iequals(key, name)) per_item = size;
-      }
-      if (per_item == 0) r.fail("unknown keyword " + io::quoted(key));
-      const std::uint64_t n = r.read_count(key, static_cast<std::uint64_t>(per_item), kMaxVertices);
-      for (std::uint64_t i = 0; i < n * static_cast<std::uint64_t>(per_item); ++i) r.next(key);
-    }
-  }
-  if (!have_vertices) throw ParseError::in_file(path, "no Vertices section");
+  raw.points = std::move(medit.points);
+  raw.lines = std::move(medit.lines);
+  raw.quads.reserve(medit.quads.size());
+  for (const auto& q : medit.quads) raw.quads.push_back({q[0], q[1], q[2], q[3]});
   return raw;
 }
 
@@ -211,7 +155,7 @@ QuadSurface read_quad_surface(const std::filesystem::path& path) {
   const std::string name = path.string();
   const std::string ext = path.extension().string();
   const std::string bytes = read_bytes(path);
-  if (io::iequals(ext, ".mesh")) return finish(read_medit(bytes, name), name);
+  if (io::iequals(ext, ".mesh")) return finish(from_medit(bytes, name), name);
   if (io::iequals(ext, ".obj")) return finish(read_obj(bytes, name), name);
   throw ParseError::in_file(name, "unknown quad surface format " + io::quoted(ext) + " (expected .mesh or .obj)");
 }

@@ -1,5 +1,5 @@
 // Tet-split hex meshes ([Xu18] Fig. 16(d)): a closed surface tetrahedralized by the TetGen
-// library, each tet split into 4 hexes (generators/tet_split.h).
+// library, each tet split into 4 hexes (generators/tets_to_hexes.h).
 #pragma once
 
 #include <string>
