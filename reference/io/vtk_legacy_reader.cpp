@@ -238,188 +238,241 @@ bool looks_like_keyword(std::string_view token) {
                      [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; });
 }
 
+// One pass over a legacy VTK file: the header, then the sections of an UNSTRUCTURED_GRID up to
+// the attributes, then the hexes assembled from CELLS and CELL_TYPES.
+class LegacyVtkParser {
+ public:
+  LegacyVtkParser(std::string_view bytes, const std::string& path, bool retype_hex)
+      : in_(bytes, path), retype_hex_(retype_hex) {
+    result_.info.format = MeshFormat::kVtkLegacy;
+  }
+
+  ReadResult parse() {
+    read_version_line();
+    read_encoding_line();
+    read_dataset_line();
+    read_sections();
+    build_hexes();
+    result_.info.format_detail =
+        "vtk-legacy " + std::to_string(major_) + "." + std::to_string(minor_) + (binary_ ? " binary" : " ascii");
+    return std::move(result_);
+  }
+
+ private:
+  // Line 1: "# vtk DataFile Version x.y".
+  void read_version_line() {
+    const std::string_view header = in_.rest_of_line();
+    const auto words_end = [&](std::string_view s, std::size_t i) {
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+      return i;
+    };
+    std::size_t i = words_end(header, 0);
+    bool ok = i < header.size() && header[i] == '#';
+    std::string_view version;
+    if (ok) {
+      i = words_end(header, i + 1);
+      for (std::string_view word :
+           {std::string_view("vtk"), std::string_view("DataFile"), std::string_view("Version")}) {
+        if (!istarts_with(header.substr(i), word)) {
+          ok = false;
+          break;
+        }
+        i = words_end(header, i + word.size());
+      }
+      if (ok) {
+        version = header.substr(i);
+        while (!version.empty() && is_separator(version.back())) version.remove_suffix(1);
+      }
+    }
+    if (!ok) {
+      in_.fail_at_line(
+          1, "not a legacy VTK file: the first line must start with '# vtk DataFile Version', found " + quoted(header));
+    }
+    {
+      const std::size_t dot = version.find('.');
+      std::int64_t a = 0, b = 0;
+      if (dot == std::string_view::npos || !parse_int64(version.substr(0, dot), a) ||
+          !parse_int64(version.substr(dot + 1), b) || a < 1 || a > 5 || b < 0 || b > 99) {
+        in_.fail_at_line(1, "unsupported legacy VTK version " + quoted(version) + " (1.0 to 5.1 are read)");
+      }
+      major_ = static_cast<int>(a);
+      minor_ = static_cast<int>(b);
+    }
+  }
+
+  // Line 2 is the title; line 3 says ASCII or BINARY.
+  void read_encoding_line() {
+    in_.rest_of_line();  // line 2: the title
+    std::string_view encoding = in_.rest_of_line();
+    while (!encoding.empty() && is_separator(encoding.back())) encoding.remove_suffix(1);
+    while (!encoding.empty() && is_separator(encoding.front())) encoding.remove_prefix(1);
+    const std::uint64_t encoding_line = 3;
+    if (iequals(encoding, "BINARY")) {
+      binary_ = true;
+    } else if (!iequals(encoding, "ASCII")) {
+      in_.fail_at_line(encoding_line, "expected ASCII or BINARY on line 3, found " + quoted(encoding));
+    }
+    if (binary_) in_.use_byte_positions();
+  }
+
+  void read_dataset_line() {
+    const std::string_view dataset = in_.next("DATASET");
+    if (!iequals(dataset, "DATASET")) in_.fail("expected DATASET, found " + quoted(dataset));
+    const std::string_view kind = in_.next("dataset type");
+    if (!iequals(kind, "UNSTRUCTURED_GRID")) {
+      in_.fail("DATASET " + std::string(quoted(kind)) + " is not supported (only UNSTRUCTURED_GRID)");
+    }
+  }
+
+  // The sections up to the attributes (POINT_DATA / CELL_DATA), which are not needed.
+  void read_sections() {
+    while (!in_.at_end()) {
+      const std::string_view keyword = in_.next("a keyword");
+      if (iequals(keyword, "POINTS")) {
+        read_points();
+      } else if (iequals(keyword, "CELLS")) {
+        read_cells();
+      } else if (iequals(keyword, "CELL_TYPES")) {
+        read_cell_types();
+      } else if (iequals(keyword, "FIELD")) {
+        skip_field(in_, binary_, result_.info.skipped);
+      } else if (iequals(keyword, "METADATA")) {
+        skip_metadata(in_);
+      } else if (iequals(keyword, "POINT_DATA") || iequals(keyword, "CELL_DATA")) {
+        skip_attributes(keyword);
+        break;
+      } else if (binary_ && !looks_like_keyword(keyword)) {
+        // Data where a keyword should be: the section before held more values than it declared.
+        in_.fail("binary data " + quoted(keyword.substr(0, 8)) + " where a keyword should follow " + previous_ +
+                 ": does the count of " + previous_ + " match its data?");
+      } else {
+        in_.fail("unexpected keyword " + quoted(keyword) + " in an UNSTRUCTURED_GRID");
+      }
+    }
+  }
+
+  void read_points() {
+    if (have_points_) in_.fail("second POINTS section");
+    have_points_ = true;
+    const std::uint64_t n = read_nonnegative(in_, "POINTS count", kMaxVertices);
+    const ScalarType type = read_type(in_, "POINTS");
+    ValueReader values(in_, binary_, type, 3 * n, "point coordinate");
+    result_.mesh.coords.resize(3 * n);
+    for (std::uint64_t k = 0; k < 3 * n; ++k) result_.mesh.coords[k] = values.next_double();
+    values.finish();
+    previous_ = "POINTS " + std::to_string(n);
+  }
+
+  void read_cells() {
+    if (have_cells_) in_.fail("second CELLS section");
+    have_cells_ = true;
+    cells_.offset = in_.token_offset();
+    const std::uint64_t a = read_nonnegative(in_, "CELLS count", std::uint64_t{1} << 40);
+    const std::uint64_t b = read_nonnegative(in_, "CELLS size", std::uint64_t{1} << 40);
+    // 5.x files put OFFSETS / CONNECTIVITY arrays after CELLS; accept either layout whatever
+    // the version says, telling them apart by the keyword.
+    std::size_t look = in_.offset();
+    while (look < in_.text().size() && is_separator(in_.text()[look])) ++look;
+    const bool offsets_layout = istarts_with(in_.text().substr(look), "OFFSETS");
+    if (offsets_layout) {
+      if (a > kMaxHexes + 1) in_.fail("CELLS declares " + std::to_string(a) + " offsets, more than hexproof's limit");
+      read_cells_offsets(in_, binary_, a, b, cells_);
+    } else {
+      if (a > kMaxHexes) in_.fail("CELLS declares " + std::to_string(a) + " cells, more than hexproof's limit");
+      read_cells_legacy(in_, binary_, a, b, cells_);
+    }
+    previous_ = "CELLS " + std::to_string(a) + " " + std::to_string(b);
+  }
+
+  void read_cell_types() {
+    if (have_types_) in_.fail("second CELL_TYPES section");
+    have_types_ = true;
+    const std::uint64_t n = read_nonnegative(in_, "CELL_TYPES count", kMaxHexes);
+    ValueReader values(in_, binary_, ScalarType::kInt32, n, "cell type");
+    types_.resize(n);
+    for (std::uint64_t c = 0; c < n; ++c) {
+      std::int64_t t = values.next_int();
+      if (t != kVtkHexahedron && t != kVtkVoxel) {
+        // CELLS comes first in every writer's files: a cell of 8 ids typed otherwise is most
+        // likely a hexahedron with a wrong type (some published files type them all as 10).
+        const bool eight =
+            have_cells_ && c + 1 < cells_.offsets.size() && cells_.offsets[c + 1] - cells_.offsets[c] == 8;
+        if (eight && retype_hex_) {
+          ++result_.info.retyped_hexes;
+          t = kVtkHexahedron;
+        } else {
+          in_.fail_at_offset(values.position(),
+                             "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
+                                 vtk_cell_type_name(t) + ")" +
+                                 (eight ? " but carries 8 point ids, likely a mislabelled hexahedron; --retype-hex "
+                                          "reads 8-point cells of any type as hexahedra"
+                                        : "; hexproof reads only hexahedra (12) and voxels (11)"));
+        }
+      }
+      types_[c] = static_cast<std::int32_t>(t);
+    }
+    values.finish();
+    previous_ = "CELL_TYPES " + std::to_string(n);
+  }
+
+  void skip_attributes(std::string_view keyword) {
+    // Attributes follow the geometry; nothing after them is needed.
+    const std::string what(keyword);
+    const std::int64_t n = in_.read_int(what + " count");
+    if (!have_points_ || !have_cells_ || !have_types_) {
+      in_.fail(what + " before the POINTS, CELLS and CELL_TYPES sections");
+    }
+    result_.info.skipped.push_back(what + " (" + std::to_string(n) + ") and what follows");
+  }
+
+  // Every section present and consistent; each cell 8 point ids naming points of the file.
+  void build_hexes() {
+    if (!have_points_) throw ParseError::in_file(in_.path(), "no POINTS section");
+    if (!have_cells_) throw ParseError::in_file(in_.path(), "no CELLS section");
+    if (!have_types_) throw ParseError::in_file(in_.path(), "no CELL_TYPES section");
+    const std::uint64_t n_cells = cells_.offsets.size() - 1;
+    if (n_cells != types_.size()) {
+      in_.fail_at_offset(cells_.offset, "CELLS has " + std::to_string(n_cells) + " cells but CELL_TYPES has " +
+                                            std::to_string(types_.size()));
+    }
+
+    const std::uint64_t n_points = result_.mesh.vertex_count();
+    result_.mesh.hex_vertices.resize(8 * n_cells);
+    static constexpr std::array<int, 8> kVoxelToHex = {0, 1, 3, 2, 4, 5, 7, 6};
+    for (std::uint64_t c = 0; c < n_cells; ++c) {
+      const std::int64_t begin = cells_.offsets[c], size = cells_.offsets[c + 1] - begin;
+      if (size != 8) {
+        in_.fail_at_offset(cells_.where[c], "cell " + std::to_string(c) + " (VTK type " + std::to_string(types_[c]) +
+                                                ", " + vtk_cell_type_name(types_[c]) + ") has " + std::to_string(size) +
+                                                " points, expected 8");
+      }
+      for (int k = 0; k < 8; ++k) {
+        const int source = types_[c] == kVtkVoxel ? kVoxelToHex[k] : k;
+        const std::int64_t v = cells_.connectivity[static_cast<std::size_t>(begin + source)];
+        if (v < 0 || static_cast<std::uint64_t>(v) >= n_points) {
+          in_.fail_at_offset(cells_.where[c], "cell " + std::to_string(c) + " references point " + std::to_string(v) +
+                                                  " but the file has " + std::to_string(n_points) + " points");
+        }
+        result_.mesh.hex_vertices[8 * c + static_cast<std::uint64_t>(k)] = static_cast<std::uint32_t>(v);
+      }
+    }
+  }
+
+  LineReader in_;
+  bool retype_hex_;
+  ReadResult result_;
+  int major_ = 0, minor_ = 0;
+  bool binary_ = false;
+  bool have_points_ = false, have_cells_ = false, have_types_ = false;
+  Cells cells_;
+  std::vector<std::int32_t> types_;
+  std::string previous_ = "the header";  // the section read last, to explain a garbled keyword
+};
+
 }  // namespace
 
 ReadResult read_vtk_legacy(std::string_view bytes, const std::string& path, bool retype_hex) {
-  LineReader in(bytes, path);
-  ReadResult result;
-  result.info.format = MeshFormat::kVtkLegacy;
-
-  // Line 1: "# vtk DataFile Version x.y".
-  const std::string_view header = in.rest_of_line();
-  const auto words_end = [&](std::string_view s, std::size_t i) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-    return i;
-  };
-  std::size_t i = words_end(header, 0);
-  bool ok = i < header.size() && header[i] == '#';
-  std::string_view version;
-  if (ok) {
-    i = words_end(header, i + 1);
-    for (std::string_view word : {std::string_view("vtk"), std::string_view("DataFile"), std::string_view("Version")}) {
-      if (!istarts_with(header.substr(i), word)) {
-        ok = false;
-        break;
-      }
-      i = words_end(header, i + word.size());
-    }
-    if (ok) {
-      version = header.substr(i);
-      while (!version.empty() && is_separator(version.back())) version.remove_suffix(1);
-    }
-  }
-  if (!ok) {
-    in.fail_at_line(
-        1, "not a legacy VTK file: the first line must start with '# vtk DataFile Version', found " + quoted(header));
-  }
-  int major = 0, minor = 0;
-  {
-    const std::size_t dot = version.find('.');
-    std::int64_t a = 0, b = 0;
-    if (dot == std::string_view::npos || !parse_int64(version.substr(0, dot), a) ||
-        !parse_int64(version.substr(dot + 1), b) || a < 1 || a > 5 || b < 0 || b > 99) {
-      in.fail_at_line(1, "unsupported legacy VTK version " + quoted(version) + " (1.0 to 5.1 are read)");
-    }
-    major = static_cast<int>(a);
-    minor = static_cast<int>(b);
-  }
-  in.rest_of_line();  // line 2: the title
-  std::string_view encoding = in.rest_of_line();
-  while (!encoding.empty() && is_separator(encoding.back())) encoding.remove_suffix(1);
-  while (!encoding.empty() && is_separator(encoding.front())) encoding.remove_prefix(1);
-  const std::uint64_t encoding_line = 3;
-  bool binary = false;
-  if (iequals(encoding, "BINARY")) {
-    binary = true;
-  } else if (!iequals(encoding, "ASCII")) {
-    in.fail_at_line(encoding_line, "expected ASCII or BINARY on line 3, found " + quoted(encoding));
-  }
-  if (binary) in.use_byte_positions();
-
-  const std::string_view dataset = in.next("DATASET");
-  if (!iequals(dataset, "DATASET")) in.fail("expected DATASET, found " + quoted(dataset));
-  const std::string_view kind = in.next("dataset type");
-  if (!iequals(kind, "UNSTRUCTURED_GRID")) {
-    in.fail("DATASET " + std::string(quoted(kind)) + " is not supported (only UNSTRUCTURED_GRID)");
-  }
-
-  HexMesh& mesh = result.mesh;
-  bool have_points = false, have_cells = false, have_types = false;
-  Cells cells;
-  std::vector<std::int32_t> types;
-  std::string previous = "the header";  // the section read last, to explain a garbled keyword
-  while (!in.at_end()) {
-    const std::string_view keyword = in.next("a keyword");
-    if (iequals(keyword, "POINTS")) {
-      if (have_points) in.fail("second POINTS section");
-      have_points = true;
-      const std::uint64_t n = read_nonnegative(in, "POINTS count", kMaxVertices);
-      const ScalarType type = read_type(in, "POINTS");
-      ValueReader values(in, binary, type, 3 * n, "point coordinate");
-      mesh.coords.resize(3 * n);
-      for (std::uint64_t k = 0; k < 3 * n; ++k) mesh.coords[k] = values.next_double();
-      values.finish();
-      previous = "POINTS " + std::to_string(n);
-    } else if (iequals(keyword, "CELLS")) {
-      if (have_cells) in.fail("second CELLS section");
-      have_cells = true;
-      cells.offset = in.token_offset();
-      const std::uint64_t a = read_nonnegative(in, "CELLS count", std::uint64_t{1} << 40);
-      const std::uint64_t b = read_nonnegative(in, "CELLS size", std::uint64_t{1} << 40);
-      // 5.x files put OFFSETS / CONNECTIVITY arrays after CELLS; accept either layout whatever
-      // the version says, telling them apart by the keyword.
-      std::size_t look = in.offset();
-      while (look < bytes.size() && is_separator(bytes[look])) ++look;
-      const bool offsets_layout = istarts_with(bytes.substr(look), "OFFSETS");
-      if (offsets_layout) {
-        if (a > kMaxHexes + 1) in.fail("CELLS declares " + std::to_string(a) + " offsets, more than hexproof's limit");
-        read_cells_offsets(in, binary, a, b, cells);
-      } else {
-        if (a > kMaxHexes) in.fail("CELLS declares " + std::to_string(a) + " cells, more than hexproof's limit");
-        read_cells_legacy(in, binary, a, b, cells);
-      }
-      previous = "CELLS " + std::to_string(a) + " " + std::to_string(b);
-    } else if (iequals(keyword, "CELL_TYPES")) {
-      if (have_types) in.fail("second CELL_TYPES section");
-      have_types = true;
-      const std::uint64_t n = read_nonnegative(in, "CELL_TYPES count", kMaxHexes);
-      ValueReader values(in, binary, ScalarType::kInt32, n, "cell type");
-      types.resize(n);
-      for (std::uint64_t c = 0; c < n; ++c) {
-        std::int64_t t = values.next_int();
-        if (t != kVtkHexahedron && t != kVtkVoxel) {
-          // CELLS comes first in every writer's files: a cell of 8 ids typed otherwise is most
-          // likely a hexahedron with a wrong type (some published files type them all as 10).
-          const bool eight = have_cells && c + 1 < cells.offsets.size() && cells.offsets[c + 1] - cells.offsets[c] == 8;
-          if (eight && retype_hex) {
-            ++result.info.retyped_hexes;
-            t = kVtkHexahedron;
-          } else {
-            in.fail_at_offset(values.position(),
-                              "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
-                                  vtk_cell_type_name(t) + ")" +
-                                  (eight ? " but carries 8 point ids, likely a mislabelled hexahedron; --retype-hex "
-                                           "reads 8-point cells of any type as hexahedra"
-                                         : "; hexproof reads only hexahedra (12) and voxels (11)"));
-          }
-        }
-        types[c] = static_cast<std::int32_t>(t);
-      }
-      values.finish();
-      previous = "CELL_TYPES " + std::to_string(n);
-    } else if (iequals(keyword, "FIELD")) {
-      skip_field(in, binary, result.info.skipped);
-    } else if (iequals(keyword, "METADATA")) {
-      skip_metadata(in);
-    } else if (iequals(keyword, "POINT_DATA") || iequals(keyword, "CELL_DATA")) {
-      // Attributes follow the geometry; nothing after them is needed.
-      const std::string what(keyword);
-      const std::int64_t n = in.read_int(what + " count");
-      if (!have_points || !have_cells || !have_types) {
-        in.fail(what + " before the POINTS, CELLS and CELL_TYPES sections");
-      }
-      result.info.skipped.push_back(what + " (" + std::to_string(n) + ") and what follows");
-      break;
-    } else if (binary && !looks_like_keyword(keyword)) {
-      // Data where a keyword should be: the section before held more values than it declared.
-      in.fail("binary data " + quoted(keyword.substr(0, 8)) + " where a keyword should follow " + previous +
-              ": does the count of " + previous + " match its data?");
-    } else {
-      in.fail("unexpected keyword " + quoted(keyword) + " in an UNSTRUCTURED_GRID");
-    }
-  }
-  if (!have_points) throw ParseError::in_file(path, "no POINTS section");
-  if (!have_cells) throw ParseError::in_file(path, "no CELLS section");
-  if (!have_types) throw ParseError::in_file(path, "no CELL_TYPES section");
-  const std::uint64_t n_cells = cells.offsets.size() - 1;
-  if (n_cells != types.size()) {
-    in.fail_at_offset(cells.offset, "CELLS has " + std::to_string(n_cells) + " cells but CELL_TYPES has " +
-                                        std::to_string(types.size()));
-  }
-
-  const std::uint64_t n_points = mesh.vertex_count();
-  mesh.hex_vertices.resize(8 * n_cells);
-  static constexpr std::array<int, 8> kVoxelToHex = {0, 1, 3, 2, 4, 5, 7, 6};
-  for (std::uint64_t c = 0; c < n_cells; ++c) {
-    const std::int64_t begin = cells.offsets[c], size = cells.offsets[c + 1] - begin;
-    if (size != 8) {
-      in.fail_at_offset(cells.where[c], "cell " + std::to_string(c) + " (VTK type " + std::to_string(types[c]) + ", " +
-                                            vtk_cell_type_name(types[c]) + ") has " + std::to_string(size) +
-                                            " points, expected 8");
-    }
-    for (int k = 0; k < 8; ++k) {
-      const int source = types[c] == kVtkVoxel ? kVoxelToHex[k] : k;
-      const std::int64_t v = cells.connectivity[static_cast<std::size_t>(begin + source)];
-      if (v < 0 || static_cast<std::uint64_t>(v) >= n_points) {
-        in.fail_at_offset(cells.where[c], "cell " + std::to_string(c) + " references point " + std::to_string(v) +
-                                              " but the file has " + std::to_string(n_points) + " points");
-      }
-      mesh.hex_vertices[8 * c + static_cast<std::uint64_t>(k)] = static_cast<std::uint32_t>(v);
-    }
-  }
-  result.info.format_detail =
-      "vtk-legacy " + std::to_string(major) + "." + std::to_string(minor) + (binary ? " binary" : " ascii");
-  return result;
+  return LegacyVtkParser(bytes, path, retype_hex).parse();
 }
 
 }  // namespace hexproof::io

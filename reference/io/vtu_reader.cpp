@@ -163,8 +163,8 @@ ByteSource binary_source(const File& f, const ArrayRef& a, std::string& joined) 
     f.fail_array(a, "format=\"appended\" but the file has no AppendedData");
   const std::size_t size = f.appended_end - f.appended_start;
   if (a.offset > size) {
-    f.fail_array(a, "offset " + std::to_string(a.offset) + " is beyond the " + std::to_string(size) +
-                        " bytes of AppendedData");
+    f.fail_array(
+        a, "offset " + std::to_string(a.offset) + " is beyond the " + std::to_string(size) + " bytes of AppendedData");
   }
   const std::string_view data = f.bytes.substr(f.appended_start + a.offset, size - a.offset);
   if (f.appended_raw) return ByteSource(data, f.appended_start + a.offset);
@@ -220,7 +220,9 @@ void compressed_pieces(const File& f, const ArrayRef& a, ByteSource& src, std::u
   }
   std::vector<std::uint64_t> compressed_sizes(static_cast<std::size_t>(blocks));
   for (auto& c : compressed_sizes) c = read_header_value(f, a, src);
-  const auto block_bytes = [&](std::uint64_t b) { return (b + 1 == blocks && last_size != 0) ? last_size : block_size; };
+  const auto block_bytes = [&](std::uint64_t b) {
+    return (b + 1 == blocks && last_size != 0) ? last_size : block_size;
+  };
   // Every block against the data left and zlib's ratio before the caller allocates.
   std::uint64_t compressed_total = 0;
   for (std::uint64_t b = 0; b < blocks; ++b) {
@@ -333,8 +335,8 @@ void visit_ints(const File& f, const ArrayRef& a, std::uint64_t count, Prepare p
     for (std::uint64_t k = 0; k < n; ++k, p += size) {
       std::int64_t v = 0;
       if (!load_as_int(p, a.type, f.big_endian, v)) {
-        f.fail_array(a, "entry " + std::to_string(first + k) + " = " + entry_text(load_as_double(p, a.type, f.big_endian)) +
-                            " is not an integer in range");
+        f.fail_array(a, "entry " + std::to_string(first + k) + " = " +
+                            entry_text(load_as_double(p, a.type, f.big_endian)) + " is not an integer in range");
       }
       visit(first + k, v);
     }
@@ -368,8 +370,8 @@ void visit_doubles(const File& f, const ArrayRef& a, std::uint64_t count, Prepar
     for (std::uint64_t k = 0; k < n; ++k, p += size) {
       const double d = load_as_double(p, a.type, f.big_endian);
       if (!std::isfinite(d)) {
-        f.fail_array(a, "value " + std::to_string(first + k) +
-                            " is not finite; NaN and infinite coordinates are refused");
+        f.fail_array(a,
+                     "value " + std::to_string(first + k) + " is not finite; NaN and infinite coordinates are refused");
       }
       visit(first + k, d);
     }
@@ -439,62 +441,103 @@ void collect_array_text(XmlScanner& xml, const XmlTag& open, ArrayRef* array) {
   }
 }
 
-}  // namespace
-
-ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadOptions& options) {
-  File f;
-  f.bytes = bytes;
-  f.path = path;
-  f.options = &options;
-  XmlScanner xml(bytes, path);
+// The <VTKFile> element: the layout of every binary array (byte order, header size,
+// compression). Returns the file's version attribute.
+std::string read_root(XmlScanner& xml, File& f) {
   XmlTag tag;
-
-  // The root element.
   while (true) {
-    if (!xml.next(tag)) throw ParseError::in_file(path, "not a VTK XML file: no <VTKFile> element");
+    if (!xml.next(tag)) throw ParseError::in_file(f.path, "not a VTK XML file: no <VTKFile> element");
     if (tag.kind != XmlTag::Kind::kEnd) break;
   }
   if (tag.name != "VTKFile")
     xml.fail(tag.begin, "not a VTK XML file: the root element is <" + std::string(tag.name) + ">");
-  {
-    const std::string_view type = tag.attribute("type").value_or("");
-    if (type != "UnstructuredGrid") {
-      xml.fail(tag.begin, "VTKFile type " + quoted(type) + " is not supported (only UnstructuredGrid)");
-    }
-    const std::string_view order = tag.attribute("byte_order").value_or("LittleEndian");
-    if (order == "BigEndian") {
-      f.big_endian = true;
-    } else if (order != "LittleEndian") {
-      xml.fail(tag.begin, "unknown byte_order " + quoted(order));
-    }
-    const std::string_view header = tag.attribute("header_type").value_or("UInt32");
-    if (header == "UInt64") {
-      f.header_size = 8;
-    } else if (header != "UInt32") {
-      xml.fail(tag.begin, "unsupported header_type " + quoted(header) + " (UInt32 or UInt64)");
-    }
-    if (const auto compressor = tag.attribute("compressor")) {
-      if (*compressor != "vtkZLibDataCompressor") {
-        xml.fail(tag.begin, "compressor " + quoted(*compressor) + " is not supported (only vtkZLibDataCompressor)");
-      }
-      f.compressed = true;
-    }
+  const std::string_view type = tag.attribute("type").value_or("");
+  if (type != "UnstructuredGrid") {
+    xml.fail(tag.begin, "VTKFile type " + quoted(type) + " is not supported (only UnstructuredGrid)");
   }
-  const std::string version(tag.attribute("version").value_or("?"));
+  const std::string_view order = tag.attribute("byte_order").value_or("LittleEndian");
+  if (order == "BigEndian") {
+    f.big_endian = true;
+  } else if (order != "LittleEndian") {
+    xml.fail(tag.begin, "unknown byte_order " + quoted(order));
+  }
+  const std::string_view header = tag.attribute("header_type").value_or("UInt32");
+  if (header == "UInt64") {
+    f.header_size = 8;
+  } else if (header != "UInt32") {
+    xml.fail(tag.begin, "unsupported header_type " + quoted(header) + " (UInt32 or UInt64)");
+  }
+  if (const auto compressor = tag.attribute("compressor")) {
+    if (*compressor != "vtkZLibDataCompressor") {
+      xml.fail(tag.begin, "compressor " + quoted(*compressor) + " is not supported (only vtkZLibDataCompressor)");
+    }
+    f.compressed = true;
+  }
   if (tag.kind == XmlTag::Kind::kEmpty) xml.fail(tag.begin, "empty <VTKFile>");
+  return std::string(tag.attribute("version").value_or("?"));
+}
 
-  ReadResult result;
-  result.info.format = MeshFormat::kVtu;
-  enum class Section { kNone, kPoints, kCells, kData };
-  Section section = Section::kNone;
-  std::vector<std::string_view> open{"VTKFile"};
+// What the scan of the elements below <VTKFile> finds: the one Piece's sizes and the arrays
+// the mesh is made of (the others are only listed as skipped).
+struct PieceArrays {
   int pieces = 0;
   std::uint64_t n_points = 0, n_cells = 0;
   std::size_t piece_offset = 0;
   ArrayRef points, connectivity, offsets, types;
   bool formats_seen[3] = {false, false, false};
   bool closed = false;
+};
 
+// <AppendedData>: where its bytes start and end, and their encoding.
+void locate_appended_data(XmlScanner& xml, const XmlTag& tag, File& f) {
+  const std::string_view bytes = f.bytes;
+  const std::string_view encoding = tag.attribute("encoding").value_or("raw");
+  if (encoding == "raw") {
+    f.appended_raw = true;
+  } else if (encoding != "base64") {
+    xml.fail(tag.begin, "unknown AppendedData encoding " + quoted(encoding));
+  }
+  std::size_t i = tag.end;
+  while (i < bytes.size() && is_separator(bytes[i])) ++i;
+  if (tag.kind == XmlTag::Kind::kEmpty || i >= bytes.size() || bytes[i] != '_') {
+    xml.fail(tag.begin, "AppendedData must start with '_'");
+  }
+  f.appended_start = i + 1;
+  f.appended_end = bytes.size();
+  if (!f.appended_raw) {
+    // Base64 text ends at the closing tag.
+    const std::size_t lt = bytes.find('<', f.appended_start);
+    if (lt != std::string_view::npos) f.appended_end = lt;
+  }
+}
+
+enum class Section { kNone, kPoints, kCells, kData };
+
+// The array a <DataArray> in `section` fills, or nullptr for one that is only listed.
+ArrayRef* target_of(XmlScanner& xml, const XmlTag& tag, const ArrayRef& array, Section section, PieceArrays& p) {
+  if (section == Section::kPoints) {
+    if (p.points.present) xml.fail(tag.begin, "second DataArray in <Points>");
+    return &p.points;
+  }
+  if (section != Section::kCells) return nullptr;
+  if (array.name == "faces" || array.name == "faceoffsets") {
+    xml.fail(tag.begin, "polyhedral cells (DataArray '" + array.name + "') are not supported");
+  }
+  ArrayRef* target = array.name == "connectivity" ? &p.connectivity
+                     : array.name == "offsets"    ? &p.offsets
+                     : array.name == "types"      ? &p.types
+                                                  : nullptr;
+  if (target != nullptr && target->present) xml.fail(tag.begin, "second DataArray '" + array.name + "' in <Cells>");
+  return target;
+}
+
+// Walks the elements after <VTKFile> up to its end or to <AppendedData>, whose raw bytes may
+// hold anything.
+PieceArrays scan_piece(XmlScanner& xml, File& f, std::vector<std::string>& skipped) {
+  PieceArrays p;
+  Section section = Section::kNone;
+  std::vector<std::string_view> open{"VTKFile"};
+  XmlTag tag;
   while (xml.next(tag)) {
     if (tag.kind == XmlTag::Kind::kEnd) {
       if (open.empty() || open.back() != tag.name) {
@@ -502,7 +545,7 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
                                 std::string(open.empty() ? std::string_view("nothing") : open.back()) + ">");
       }
       open.pop_back();
-      if (open.empty()) closed = true;
+      if (open.empty()) p.closed = true;
       if (tag.name == "Points" || tag.name == "Cells" || tag.name == "PointData" || tag.name == "CellData" ||
           tag.name == "FieldData") {
         section = Section::kNone;
@@ -512,31 +555,14 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
     }
     const bool empty = tag.kind == XmlTag::Kind::kEmpty;
     if (tag.name == "AppendedData") {
-      const std::string_view encoding = tag.attribute("encoding").value_or("raw");
-      if (encoding == "raw") {
-        f.appended_raw = true;
-      } else if (encoding != "base64") {
-        xml.fail(tag.begin, "unknown AppendedData encoding " + quoted(encoding));
-      }
-      std::size_t i = tag.end;
-      while (i < bytes.size() && is_separator(bytes[i])) ++i;
-      if (empty || i >= bytes.size() || bytes[i] != '_') {
-        xml.fail(tag.begin, "AppendedData must start with '_'");
-      }
-      f.appended_start = i + 1;
-      f.appended_end = bytes.size();
-      if (!f.appended_raw) {
-        // Base64 text ends at the closing tag.
-        const std::size_t lt = bytes.find('<', f.appended_start);
-        if (lt != std::string_view::npos) f.appended_end = lt;
-      }
-      break;  // raw data may hold anything: stop scanning here
+      locate_appended_data(xml, tag, f);
+      break;
     }
     if (tag.name == "Piece") {
-      if (++pieces > 1) xml.fail(tag.begin, "more than one <Piece> is not supported");
-      n_points = count_attribute(xml, tag, "NumberOfPoints", kMaxVertices);
-      n_cells = count_attribute(xml, tag, "NumberOfCells", kMaxHexes);
-      piece_offset = tag.begin;
+      if (++p.pieces > 1) xml.fail(tag.begin, "more than one <Piece> is not supported");
+      p.n_points = count_attribute(xml, tag, "NumberOfPoints", kMaxVertices);
+      p.n_cells = count_attribute(xml, tag, "NumberOfCells", kMaxHexes);
+      p.piece_offset = tag.begin;
     } else if (tag.name == "Points") {
       section = Section::kPoints;
     } else if (tag.name == "Cells") {
@@ -545,24 +571,12 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
       section = Section::kData;
     } else if (tag.name == "DataArray") {
       ArrayRef array = parse_array_tag(xml, tag);
-      ArrayRef* target = nullptr;
-      if (section == Section::kPoints) {
-        if (points.present) xml.fail(tag.begin, "second DataArray in <Points>");
-        target = &points;
-      } else if (section == Section::kCells) {
-        if (array.name == "connectivity") target = &connectivity;
-        if (array.name == "offsets") target = &offsets;
-        if (array.name == "types") target = &types;
-        if (array.name == "faces" || array.name == "faceoffsets") {
-          xml.fail(tag.begin, "polyhedral cells (DataArray '" + array.name + "') are not supported");
-        }
-        if (target != nullptr && target->present)
-          xml.fail(tag.begin, "second DataArray '" + array.name + "' in <Cells>");
-      } else {
-        result.info.skipped.push_back(std::string(open.back()) + " array '" + array.name + "'");
+      ArrayRef* target = target_of(xml, tag, array, section, p);
+      if (target == nullptr && section != Section::kPoints && section != Section::kCells) {
+        skipped.push_back(std::string(open.back()) + " array '" + array.name + "'");
       }
       if (target != nullptr) {
-        formats_seen[static_cast<int>(array.format)] = true;
+        p.formats_seen[static_cast<int>(array.format)] = true;
         *target = std::move(array);
       }
       if (!empty) collect_array_text(xml, tag, target);
@@ -573,68 +587,109 @@ ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadO
       open.push_back(tag.name);
     }
   }
+  return p;
+}
 
-  if (!closed && f.appended_start == std::string_view::npos) {
-    throw ParseError::at_byte(path, bytes.size(), "truncated file: <VTKFile> is not closed");
+// The file ended, or reached its appended data, with everything the mesh needs.
+void require_piece(const File& f, const PieceArrays& p) {
+  if (!p.closed && f.appended_start == std::string_view::npos) {
+    throw ParseError::at_byte(f.path, f.bytes.size(), "truncated file: <VTKFile> is not closed");
   }
-  if (pieces == 0) throw ParseError::in_file(path, "no <Piece> element");
+  if (p.pieces == 0) throw ParseError::in_file(f.path, "no <Piece> element");
   const auto require = [&](const ArrayRef& a, const char* what) {
-    if (!a.present) throw ParseError::at_line(path, f.line(piece_offset), std::string("no ") + what + " DataArray");
+    if (!a.present) throw ParseError::at_line(f.path, f.line(p.piece_offset), std::string("no ") + what + " DataArray");
   };
-  require(points, "Points");
-  require(connectivity, "Cells connectivity");
-  require(offsets, "Cells offsets");
-  require(types, "Cells types");
-  if (points.components != 3)
-    f.fail_array(points, "has " + std::to_string(points.components) + " components, expected 3");
+  require(p.points, "Points");
+  require(p.connectivity, "Cells connectivity");
+  require(p.offsets, "Cells offsets");
+  require(p.types, "Cells types");
+  if (p.points.components != 3) {
+    f.fail_array(p.points, "has " + std::to_string(p.points.components) + " components, expected 3");
+  }
+}
 
-  HexMesh& mesh = result.mesh;
-  visit_doubles(
-      f, points, 3 * n_points, [&] { mesh.coords.resize(3 * n_points); },
-      [&](std::uint64_t i, double d) { mesh.coords[i] = d; });
-
-  // Types first: a non-hex cell is reported by its type, not by its size.
+// The cells' sizes and types: every cell a hexahedron or a voxel of 8 point ids. Returns which
+// cells are voxels. Sizes are read first, so that a cell of another type that carries 8 ids can
+// be called what it likely is; types then, so that a non-hex cell is reported by its type
+// rather than by its size.
+std::vector<std::uint8_t> read_cell_types(const File& f, const PieceArrays& p) {
+  const std::uint64_t n_cells = p.n_cells;
+  std::vector<std::int64_t> ends;  // offsets[c]: one past the last id of cell c
+  visit_ints(
+      f, p.offsets, n_cells, [&] { ends.resize(n_cells); }, [&](std::uint64_t c, std::int64_t o) { ends[c] = o; });
+  const auto size_of = [&](std::uint64_t c) { return ends[c] - (c == 0 ? 0 : ends[c - 1]); };
   std::vector<std::uint8_t> is_voxel;
   visit_ints(
-      f, types, n_cells, [&] { is_voxel.resize(n_cells); },
+      f, p.types, n_cells, [&] { is_voxel.resize(n_cells); },
       [&](std::uint64_t c, std::int64_t t) {
         if (t != kVtkHexahedron && t != kVtkVoxel) {
-          f.fail_array(types, "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
-                                  vtk_cell_type_name(t) + "); hexproof reads only hexahedra (12) and voxels (11)");
+          f.fail_array(p.types,
+                       "cell " + std::to_string(c) + " has VTK type " + std::to_string(t) + " (" +
+                           vtk_cell_type_name(t) + ")" +
+                           (size_of(c) == 8 ? " but carries 8 point ids, likely a mislabelled hexahedron" : "") +
+                           "; hexproof reads only hexahedra (12) and voxels (11)");
         }
         is_voxel[c] = t == kVtkVoxel;
       });
-  visit_ints(
-      f, offsets, n_cells, [] {},
-      [&](std::uint64_t c, std::int64_t o) {
-        const std::int64_t start = c == 0 ? 0 : static_cast<std::int64_t>(8 * c);
-        if (o - start != 8) {
-          f.fail_array(offsets, "cell " + std::to_string(c) + " has " + std::to_string(o - start) + " points (offset " +
-                                    std::to_string(o) + "), expected 8");
-        }
-      });
+  for (std::uint64_t c = 0; c < n_cells; ++c) {
+    if (size_of(c) != 8) {
+      const std::int64_t t = is_voxel[c] ? kVtkVoxel : kVtkHexahedron;
+      f.fail_array(p.offsets, "cell " + std::to_string(c) + " (VTK type " + std::to_string(t) + ", " +
+                                  vtk_cell_type_name(t) + ") has " + std::to_string(size_of(c)) + " points (offset " +
+                                  std::to_string(ends[c]) + "), expected 8");
+    }
+  }
+  return is_voxel;
+}
+
+void read_connectivity(const File& f, const PieceArrays& p, const std::vector<std::uint8_t>& is_voxel, HexMesh& mesh) {
   static constexpr std::array<std::uint64_t, 8> kVoxelToHex = {0, 1, 3, 2, 4, 5, 7, 6};
   visit_ints(
-      f, connectivity, 8 * n_cells, [&] { mesh.hex_vertices.resize(8 * n_cells); },
+      f, p.connectivity, 8 * p.n_cells, [&] { mesh.hex_vertices.resize(8 * p.n_cells); },
       [&](std::uint64_t i, std::int64_t v) {
-        if (v < 0 || static_cast<std::uint64_t>(v) >= n_points) {
-          f.fail_array(connectivity, "cell " + std::to_string(i / 8) + " references point " + std::to_string(v) +
-                                         " but the Piece has " + std::to_string(n_points) + " points");
+        if (v < 0 || static_cast<std::uint64_t>(v) >= p.n_points) {
+          f.fail_array(p.connectivity, "cell " + std::to_string(i / 8) + " references point " + std::to_string(v) +
+                                           " but the Piece has " + std::to_string(p.n_points) + " points");
         }
         const std::uint64_t c = i / 8, k = i % 8;
         // Voxel corner k goes to hex corner kVoxelToHex[k] (the permutation is its own inverse).
         mesh.hex_vertices[8 * c + (is_voxel[c] ? kVoxelToHex[k] : k)] = static_cast<std::uint32_t>(v);
       });
+}
 
+// "vtu 1.0 appended-raw zlib UInt64", say: the version and how the arrays were stored.
+std::string format_detail(const std::string& version, const File& f, const PieceArrays& p) {
   std::string detail = "vtu " + version;
   static constexpr const char* kFormatNames[] = {"ascii", "binary", "appended"};
   for (int k = 0; k < 3; ++k) {
-    if (formats_seen[k]) detail += std::string(" ") + kFormatNames[k];
+    if (p.formats_seen[k]) detail += std::string(" ") + kFormatNames[k];
   }
-  if (formats_seen[2]) detail += f.appended_raw ? "-raw" : "-base64";
+  if (p.formats_seen[2]) detail += f.appended_raw ? "-raw" : "-base64";
   if (f.compressed) detail += " zlib";
   detail += f.header_size == 8 ? " UInt64" : " UInt32";
-  result.info.format_detail = detail;
+  return detail;
+}
+
+}  // namespace
+
+ReadResult read_vtu(std::string_view bytes, const std::string& path, const ReadOptions& options) {
+  File f;
+  f.bytes = bytes;
+  f.path = path;
+  f.options = &options;
+  XmlScanner xml(bytes, path);
+  const std::string version = read_root(xml, f);
+  ReadResult result;
+  result.info.format = MeshFormat::kVtu;
+  const PieceArrays p = scan_piece(xml, f, result.info.skipped);
+  require_piece(f, p);
+  HexMesh& mesh = result.mesh;
+  visit_doubles(
+      f, p.points, 3 * p.n_points, [&] { mesh.coords.resize(3 * p.n_points); },
+      [&](std::uint64_t i, double d) { mesh.coords[i] = d; });
+  const std::vector<std::uint8_t> is_voxel = read_cell_types(f, p);
+  read_connectivity(f, p, is_voxel, mesh);
+  result.info.format_detail = format_detail(version, f, p);
   return result;
 }
 

@@ -235,14 +235,23 @@ TEST(VtuReader, NonHexCellNamesTheCellAndItsType) {
   text.replace(data, 8, "12 10 12");
   expect_contains(read_error("tet.vtu", text), {"tet.vtu:" + line_of(text, "Name=\"types\"") + ":",
                                                 "cell 1 has VTK type 10 (tetra)", "only hexahedra"});
+  // Cell 1 carries 8 ids: most likely a hexahedron typed wrongly, and the message says so.
+  expect_contains(read_error("tet.vtu", text),
+                  {"cell 1 has VTK type 10 (tetra) but carries 8 point ids, likely a mislabelled hexahedron"});
+  // With 4 ids it is a tetrahedron indeed: no such guess.
+  text.replace(text.find("16 24", text.find("Name=\"offsets\"")), 5, "12 24");
+  const std::string four = read_error("tet4.vtu", text);
+  expect_contains(four, {"cell 1 has VTK type 10 (tetra); hexproof reads only hexahedra (12) and voxels (11)"});
+  EXPECT_EQ(four.find("carries"), std::string::npos) << four;
 }
 
 TEST(VtuReader, WrongOffsetsAndIndices) {
   std::string text = vtu(testing::hex_ring(3));
   const auto at = text.find("Name=\"offsets\"");
   text.replace(text.find("16 24", at), 5, "15 24");
-  expect_contains(read_error("offsets.vtu", text), {"offsets.vtu:" + line_of(text, "Name=\"offsets\"") + ":",
-                                                    "cell 1 has 7 points (offset 15), expected 8"});
+  expect_contains(read_error("offsets.vtu", text),
+                  {"offsets.vtu:" + line_of(text, "Name=\"offsets\"") + ":",
+                   "cell 1 (VTK type 12, hexahedron) has 7 points (offset 15), expected 8"});
   std::string range = vtu(testing::single_hex());
   const auto c = range.find("Name=\"connectivity\"");
   range.replace(range.find("0 1 2 3 4 5 6 7", c), 15, "0 1 2 3 4 5 6 8");
