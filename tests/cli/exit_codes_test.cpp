@@ -65,7 +65,7 @@ TEST(ExitCodes, UsageErrorIsTwo) {
   const auto path = testing::write_temp("exit_codes_usage.mesh", "");
   write_mesh(testing::single_hex(), path);
   const auto out = testing::write_temp("exit_codes_usage_out.mesh", "");
-  const CliRun r = run_hexproof("generate pillow " + path.string() + " --hexes 5 -o " + out.string(), false);
+  const CliRun r = run_hexproof("generate pillow " + path.string() + " --hexes 5 -o " + out.string());
   EXPECT_EQ(r.exit_code, cli::kExitUnreadable) << r.output;
   EXPECT_NE(r.output.find("--hexes: hex 5 does not exist"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;

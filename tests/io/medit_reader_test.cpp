@@ -251,7 +251,7 @@ TEST(MeditQuadReader, ReadsPlanarQuadsAndSkipsHexahedra) {
   EXPECT_EQ(s.points, (std::vector<double>{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}));
   ASSERT_EQ(s.quads.size(), 1u);
   EXPECT_EQ(s.quads[0], (std::array<std::uint32_t, 4>{0, 1, 2, 3}));
-  EXPECT_EQ(s.lines, std::vector<std::uint64_t>{11});
+  EXPECT_EQ(s.lines, std::vector<std::uint64_t>{14});  // the line of the quadrilateral
 }
 
 TEST(MeditQuadReader, TheMainReadersRulesAndErrorsApply) {
