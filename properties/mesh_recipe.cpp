@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "generators/dice.h"
@@ -430,12 +431,13 @@ std::uint64_t weight(const MeshRecipe& r) {
   return w;
 }
 
-std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
-  std::vector<MeshRecipe> out;
-  const auto push = [&](MeshRecipe c) {
-    if (weight(c) < weight(r)) out.push_back(std::move(c));
-  };
-  // Fewer operations: all of them, then each one alone.
+namespace {
+
+// Each step below proposes candidates through `push`, which keeps those lighter than the recipe.
+using Push = std::function<void(MeshRecipe)>;
+
+void fewer_operations(const MeshRecipe& r, const Push& push) {
+  // All of them, then each one alone.
   if (!r.ops.empty()) {
     MeshRecipe c = r;
     c.ops.clear();
@@ -446,6 +448,9 @@ std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
     c.ops.erase(c.ops.begin() + static_cast<std::ptrdiff_t>(i));
     push(c);
   }
+}
+
+void simpler_kinds(const MeshRecipe& r, const Push& push) {
   // The smallest base of each simpler kind, with the same operations.
   for (BaseKind k : {BaseKind::kGrid, BaseKind::kPolycube, BaseKind::kFan, BaseKind::kRevolve, BaseKind::kOctree}) {
     if (kind_rank(k) >= kind_rank(r.base)) continue;
@@ -461,108 +466,131 @@ std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
     c.ops = r.ops;
     push(c);
   }
-  // Smaller bases.
+}
+
+void smaller_grid(const MeshRecipe& r, const Push& push) {
+  for (int a = 0; a < 3; ++a) {
+    if (r.size[a] > 1) {
+      MeshRecipe c = r;
+      c.size[a] = 1;
+      push(c);
+      if (r.size[a] > 2) {
+        c.size[a] = r.size[a] - 1;
+        push(c);
+      }
+    }
+  }
+}
+
+void smaller_polycube(const MeshRecipe& r, const Push& push) {
+  if (r.subdivisions > 1) {
+    MeshRecipe c = r;
+    c.subdivisions = 1;
+    push(c);
+  }
+  // Drop voxels: the later half at once, then each one alone.
+  if (r.voxels.size() > 2) {
+    MeshRecipe c = r;
+    c.voxels.resize((r.voxels.size() + 1) / 2);
+    if (polycube_is_manifold(c.voxels)) push(c);
+  }
+  for (std::size_t i = r.voxels.size(); i-- > 0 && r.voxels.size() > 1;) {
+    MeshRecipe c = r;
+    c.voxels.erase(c.voxels.begin() + static_cast<std::ptrdiff_t>(i));
+    if (polycube_is_manifold(c.voxels)) push(c);
+  }
+}
+
+void simpler_tetsplit(const MeshRecipe& r, const Push& push) {
+  if (r.quality) {
+    MeshRecipe c = r;
+    c.quality = false;
+    push(c);
+  }
+  if (r.level > 0) {
+    MeshRecipe c = r;
+    c.level = 0;
+    push(c);
+  }
+  for (int s = 0; s < static_cast<int>(r.shape); ++s) {
+    MeshRecipe c = r;
+    c.shape = static_cast<TetShape>(s);
+    push(c);
+  }
+}
+
+void smaller_revolve(const MeshRecipe& r, const Push& push) {
+  if (r.size[0] > 1) {
+    MeshRecipe c = r;
+    c.size[0] = 1;
+    push(c);
+  }
+  if (r.size[1] > 3) {
+    MeshRecipe c = r;
+    c.size[1] = 3;
+    push(c);
+    c.size[1] = r.size[1] - 1;
+    push(c);
+  }
+  if (r.size[2] > 0) {
+    MeshRecipe c = r;
+    c.size[2] = r.size[2] - 1;
+    push(c);
+  }
+}
+
+void smaller_octree(const MeshRecipe& r, const Push& push) {
+  // Fewer refined cells (at least one), then a smaller grid that still holds them.
+  for (std::size_t i = r.voxels.size(); i-- > 0 && r.voxels.size() > 1;) {
+    MeshRecipe c = r;
+    c.voxels.erase(c.voxels.begin() + static_cast<std::ptrdiff_t>(i));
+    push(c);
+  }
+  for (int a = 0; a < 3; ++a) {
+    std::int32_t used = 0;
+    for (const Voxel& v : r.voxels) used = std::max(used, v[a] + 1);
+    if (r.size[a] > static_cast<std::uint32_t>(used)) {
+      MeshRecipe c = r;
+      c.size[a] = static_cast<std::uint32_t>(used);
+      push(c);
+    }
+  }
+}
+
+void smaller_fan(const MeshRecipe& r, const Push& push) {
+  if (r.size[1] > 1) {
+    MeshRecipe c = r;
+    c.size[1] = 1;
+    push(c);
+  }
+  if (r.size[0] > 3) {
+    MeshRecipe c = r;
+    c.size[0] = 3;
+    push(c);
+    c.size[0] = r.size[0] - 1;
+    push(c);
+  }
+}
+
+void smaller_base(const MeshRecipe& r, const Push& push) {
   switch (r.base) {
     case BaseKind::kGrid:
-      for (int a = 0; a < 3; ++a) {
-        if (r.size[a] > 1) {
-          MeshRecipe c = r;
-          c.size[a] = 1;
-          push(c);
-          if (r.size[a] > 2) {
-            c.size[a] = r.size[a] - 1;
-            push(c);
-          }
-        }
-      }
-      break;
+      return smaller_grid(r, push);
     case BaseKind::kPolycube:
-      if (r.subdivisions > 1) {
-        MeshRecipe c = r;
-        c.subdivisions = 1;
-        push(c);
-      }
-      // Drop voxels: the later half at once, then each one alone.
-      if (r.voxels.size() > 2) {
-        MeshRecipe c = r;
-        c.voxels.resize((r.voxels.size() + 1) / 2);
-        if (polycube_is_manifold(c.voxels)) push(c);
-      }
-      for (std::size_t i = r.voxels.size(); i-- > 0 && r.voxels.size() > 1;) {
-        MeshRecipe c = r;
-        c.voxels.erase(c.voxels.begin() + static_cast<std::ptrdiff_t>(i));
-        if (polycube_is_manifold(c.voxels)) push(c);
-      }
-      break;
+      return smaller_polycube(r, push);
     case BaseKind::kTetsplit:
-      if (r.quality) {
-        MeshRecipe c = r;
-        c.quality = false;
-        push(c);
-      }
-      if (r.level > 0) {
-        MeshRecipe c = r;
-        c.level = 0;
-        push(c);
-      }
-      for (int s = 0; s < static_cast<int>(r.shape); ++s) {
-        MeshRecipe c = r;
-        c.shape = static_cast<TetShape>(s);
-        push(c);
-      }
-      break;
+      return simpler_tetsplit(r, push);
     case BaseKind::kRevolve:
-      if (r.size[0] > 1) {
-        MeshRecipe c = r;
-        c.size[0] = 1;
-        push(c);
-      }
-      if (r.size[1] > 3) {
-        MeshRecipe c = r;
-        c.size[1] = 3;
-        push(c);
-        c.size[1] = r.size[1] - 1;
-        push(c);
-      }
-      if (r.size[2] > 0) {
-        MeshRecipe c = r;
-        c.size[2] = r.size[2] - 1;
-        push(c);
-      }
-      break;
+      return smaller_revolve(r, push);
     case BaseKind::kOctree:
-      // Fewer refined cells (at least one), then a smaller grid that still holds them.
-      for (std::size_t i = r.voxels.size(); i-- > 0 && r.voxels.size() > 1;) {
-        MeshRecipe c = r;
-        c.voxels.erase(c.voxels.begin() + static_cast<std::ptrdiff_t>(i));
-        push(c);
-      }
-      for (int a = 0; a < 3; ++a) {
-        std::int32_t used = 0;
-        for (const Voxel& v : r.voxels) used = std::max(used, v[a] + 1);
-        if (r.size[a] > static_cast<std::uint32_t>(used)) {
-          MeshRecipe c = r;
-          c.size[a] = static_cast<std::uint32_t>(used);
-          push(c);
-        }
-      }
-      break;
+      return smaller_octree(r, push);
     case BaseKind::kFan:
-      if (r.size[1] > 1) {
-        MeshRecipe c = r;
-        c.size[1] = 1;
-        push(c);
-      }
-      if (r.size[0] > 3) {
-        MeshRecipe c = r;
-        c.size[0] = 3;
-        push(c);
-        c.size[0] = r.size[0] - 1;
-        push(c);
-      }
-      break;
+      return smaller_fan(r, push);
   }
-  // Simpler operations: smaller k, seed 0.
+}
+
+void simpler_operations(const MeshRecipe& r, const Push& push) {
+  // Smaller k, seed 0.
   for (std::size_t i = 0; i < r.ops.size(); ++i) {
     const MeshOp& op = r.ops[i];
     if (op.kind == OpKind::kPillowSubset && op.k > 0) {
@@ -581,6 +609,19 @@ std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
       push(c);
     }
   }
+}
+
+}  // namespace
+
+std::vector<MeshRecipe> simpler_recipes(const MeshRecipe& r) {
+  std::vector<MeshRecipe> out;
+  const Push push = [&](MeshRecipe c) {
+    if (weight(c) < weight(r)) out.push_back(std::move(c));
+  };
+  fewer_operations(r, push);
+  simpler_kinds(r, push);
+  smaller_base(r, push);
+  simpler_operations(r, push);
   return out;
 }
 
