@@ -16,6 +16,7 @@
 #include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/sheets/sheet_decomposition.h"
 #include "support/analysis.h"
+#include "validators/geometric_checks.h"
 
 namespace hexproof {
 namespace {
@@ -137,6 +138,19 @@ void expect_hand_counts(int n) {
   EXPECT_EQ(a.bc.link_count(), h.links);
   EXPECT_EQ(a.bc.patch_count(), h.patches);
   EXPECT_EQ(a.bc.component_count(), h.components);
+}
+
+// The fixture is a valid mesh: every hex untangled (the wedges' ridges stand clear of the
+// sectors' roofs), for every n used below.
+TEST(Valence6, RingPinchedToAnEdgeIsUntangled) {
+  for (int n : {3, 4, 6, 9}) {
+    const HexMesh m = ring_pinched_to_an_edge(n);
+    for (std::uint32_t h = 0; h < m.hex_count(); ++h) {
+      const HexGeometry g = hex_geometry(hex_points(m, HexId(h)));
+      EXPECT_FALSE(g.inverted() || g.degenerate()) << "n = " << n << ", hex " << h;
+      EXPECT_GT(g.scaled_jacobian, 0.0) << "n = " << n << ", hex " << h;
+    }
+  }
 }
 
 TEST(Valence6, CountsOfTheRingPinchedToAnEdge) {
