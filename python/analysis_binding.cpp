@@ -168,7 +168,7 @@ void bind_analysis(py::module_& m) {
         {
           py::gil_scoped_release nogil;
           const Topology topo = Topology::build(mesh);
-          report = validate(mesh, topo, {geometry});
+          report = validate(mesh, topo, {.geometry = geometry, .progress = {}});
         }
         return to_python(to_json(report));
       },

@@ -4,7 +4,7 @@
 // surfaces; a curve and the chords that follow it; a vertex and the centres of its hexes.
 import * as THREE from 'three';
 import { cssColor, idColor } from './colors.js';
-import { dots } from './geometry.js';
+import { dots, quadSurface } from './geometry.js';
 import { h, idList, num } from './dom.js';
 
 export const FEATURE_KINDS = ['surface', 'curve', 'vertex'];
@@ -32,28 +32,6 @@ function polyline(points, first, last) {
   const out = [];
   for (let p = first; p + 1 < last; ++p) out.push(...points.slice(3 * p, 3 * p + 6));
   return new Float32Array(out);
-}
-
-// Quads (12 floats each) as a translucent surface with dark edges.
-function quadSurface(quads, colour, clipping) {
-  const n = quads.length / 12;
-  const pos = new Float32Array(18 * n), edges = new Float32Array(24 * n);
-  for (let q = 0; q < n; ++q) {
-    const c = (i) => quads.subarray(12 * q + 3 * i, 12 * q + 3 * i + 3);
-    [0, 1, 2, 0, 2, 3].forEach((i, t) => pos.set(c(i), 18 * q + 3 * t));
-    [0, 1, 1, 2, 2, 3, 3, 0].forEach((i, t) => edges.set(c(i), 24 * q + 3 * t));
-  }
-  const g = new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(pos, 3));
-  g.computeVertexNormals();
-  const group = new THREE.Group();
-  const mesh = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: colour, side: THREE.DoubleSide,
-    transparent: true, opacity: 0.65, depthWrite: false, clippingPlanes: clipping }));
-  mesh.renderOrder = 3;
-  const lines = new THREE.LineSegments(new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(edges, 3)),
-    new THREE.LineBasicMaterial({ color: 0x0b2545, clippingPlanes: clipping }));
-  lines.renderOrder = 4;
-  group.add(mesh, lines);
-  return group;
 }
 
 export function createConstraintScene(scene3d, store) {
@@ -95,7 +73,7 @@ export function createConstraintScene(scene3d, store) {
       const at = carried.indexOf(s);
       if (at < 0) continue;
       const quads = A.capture_sheet_quads.subarray(12 * A.capture_sheet_quad_offsets[at], 12 * A.capture_sheet_quad_offsets[at + 1]);
-      put(quadSurface(quads, idColor(s), scene3d.clipping), false);
+      put(quadSurface(quads, idColor(s), { clipping: scene3d.clipping }), false);
       fine.push({ sheet: s, quads: quads.length / 12 });
     }
     return { fineSheets: fine };

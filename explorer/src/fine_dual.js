@@ -3,6 +3,7 @@
 // that crosses that sheet at the edge, drawn through its hexes' centres.
 import * as THREE from 'three';
 import { h, num } from './dom.js';
+import { quadSurface } from './geometry.js';
 
 const SHEET = 0x2a9d8f;
 const CHORD = 0x6a040f;
@@ -29,24 +30,6 @@ export function nearestQuadEdge(model, find, q, p) {
     if (d < dist) { dist = d; best = find(a, b); }
   }
   return best;
-}
-
-function quadMesh(quads) {
-  const n = quads.length / 12;
-  const pos = new Float32Array(18 * n), edges = new Float32Array(24 * n);
-  for (let q = 0; q < n; ++q) {
-    const c = (i) => quads.subarray(12 * q + 3 * i, 12 * q + 3 * i + 3);
-    [0, 1, 2, 0, 2, 3].forEach((i, t) => pos.set(c(i), 18 * q + 3 * t));
-    [0, 1, 1, 2, 2, 3, 3, 0].forEach((i, t) => edges.set(c(i), 24 * q + 3 * t));
-  }
-  const g = new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(pos, 3));
-  g.computeVertexNormals();
-  const group = new THREE.Group();
-  group.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: SHEET, side: THREE.DoubleSide, transparent: true,
-    opacity: 0.6, depthWrite: false })));
-  group.add(new THREE.LineSegments(new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(edges, 3)),
-    new THREE.LineBasicMaterial({ color: 0x0b2545 })));
-  return group;
 }
 
 export function createFineDualScene(scene3d, store) {
@@ -78,7 +61,7 @@ export function createFineDualScene(scene3d, store) {
     let sheetQuads = null, chordPoints = null;
     if (A.fine_sheet_quads) {
       const quads = A.fine_sheet_quads.subarray(12 * A.fine_sheet_quad_offsets[sheet], 12 * A.fine_sheet_quad_offsets[sheet + 1]);
-      put(quadMesh(quads), false);
+      put(quadSurface(quads, SHEET, { opacity: 0.6 }), false);
       sheetQuads = quads.length / 12;
       const first = A.fine_chord_offsets[chord], last = A.fine_chord_offsets[chord + 1];
       const seg = [];

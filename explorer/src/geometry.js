@@ -133,3 +133,25 @@ export function dots(points, ids, size, color, clipping) {
     color, vertexColors: true, clippingPlanes: clipping });
   return new THREE.Points(g, m);
 }
+
+// Quads (12 floats each) as a translucent surface with dark edges: a feature surface, a fine sheet.
+export function quadSurface(quads, colour, { opacity = 0.65, clipping = [] } = {}) {
+  const n = quads.length / 12;
+  const pos = new Float32Array(18 * n), edges = new Float32Array(24 * n);
+  for (let q = 0; q < n; ++q) {
+    const c = (i) => quads.subarray(12 * q + 3 * i, 12 * q + 3 * i + 3);
+    [0, 1, 2, 0, 2, 3].forEach((i, t) => pos.set(c(i), 18 * q + 3 * t));
+    [0, 1, 1, 2, 2, 3, 3, 0].forEach((i, t) => edges.set(c(i), 24 * q + 3 * t));
+  }
+  const g = new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  g.computeVertexNormals();
+  const group = new THREE.Group();
+  const mesh = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: colour, side: THREE.DoubleSide,
+    transparent: true, opacity, depthWrite: false, clippingPlanes: clipping }));
+  mesh.renderOrder = 3;
+  const lines = new THREE.LineSegments(new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(edges, 3)),
+    new THREE.LineBasicMaterial({ color: 0x0b2545, clippingPlanes: clipping }));
+  lines.renderOrder = 4;
+  group.add(mesh, lines);
+  return group;
+}

@@ -1,19 +1,11 @@
 #include "reference/export/explorer_fine_dual.h"
 
 #include "reference/export/fine_sheet_quads.h"
+#include "reference/export/hex_centre.h"
 #include "reference/mesh/reference_cell.h"
 
 namespace hexproof {
 namespace {
-
-void push_centre(std::vector<float>& out, const HexMesh& mesh, HexId h) {
-  double s[3] = {0, 0, 0};
-  for (std::uint32_t v : mesh.hex(h)) {
-    const Point3 p = mesh.point(VertexId(v));
-    s[0] += p.x, s[1] += p.y, s[2] += p.z;
-  }
-  out.insert(out.end(), {static_cast<float>(s[0] / 8), static_cast<float>(s[1] / 8), static_cast<float>(s[2] / 8)});
-}
 
 void add_edges(const Topology& topo, const FineDual& dual, ExplorerFineDualArrays& a) {
   for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
@@ -37,8 +29,8 @@ void add_sheets_and_chords(const HexMesh& mesh, const FineDual& dual, ExplorerFi
   }
   for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
     const auto hexes = dual.chord_hexes(c);
-    for (HexId h : hexes) push_centre(a.chord_points, mesh, h);
-    if (dual.chord(c).closed && !hexes.empty()) push_centre(a.chord_points, mesh, hexes[0]);
+    for (HexId h : hexes) append_hex_centre(a.chord_points, mesh, h);
+    if (dual.chord(c).closed && !hexes.empty()) append_hex_centre(a.chord_points, mesh, hexes[0]);
     a.chord_offsets.push_back(static_cast<std::uint32_t>(a.chord_points.size() / 3));
   }
   a.carried = true;
