@@ -116,3 +116,9 @@ if(HEXPROOF_EXPLORER)
     message(WARNING "firefox-esr or xvfb-run not found: the explorer's Firefox test is not registered (scripts/deps.sh installs them)")
   endif()
 endif()
+
+# GCC 12 with the sanitizers reports a false -Wmaybe-uninitialized inside std::regex's compiler
+# (as for cli/survey_inputs.cpp); the progress test matches its lines with std::regex.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(cli/progress_cli_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
