@@ -6,6 +6,8 @@
 // interior singular edge).
 #include <gtest/gtest.h>
 
+#include "support/bent_block.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -151,21 +153,7 @@ TEST(SelfTouching, HandleGluedAlongAConcaveEdge) {
   EXPECT_EQ(bc.patch_count(), 10u);
   ASSERT_EQ(bc.component_count(), 2u);
   const std::uint32_t handle = bc.component_hexes(0).size() == 4 ? 0 : 1;
-  const ComponentInfo& h = bc.component(handle);
-  EXPECT_EQ(h.kind, ComponentKind::kCube) << h.reason;
-  EXPECT_EQ(h.block_corners, 8u);
-  EXPECT_EQ(h.corners, 6u);
-  EXPECT_TRUE(h.self_touching);
-  EXPECT_FALSE(h.touches_itself);
-  EXPECT_EQ(bc.identified_corners(handle).size(), 2u);
-  ASSERT_EQ(bc.identified_links(handle).size(), 1u);
-  EXPECT_EQ(bc.identified_patches(handle).size(), 0u);
-  ASSERT_EQ(bc.loop_links(handle).size(), 2u);
-  EXPECT_EQ(bc.block_edges(handle).size(), 12u);
-  EXPECT_EQ(bc.component_links(handle).size(), 11u);
-  for (std::uint32_t l : bc.loop_links(handle)) {
-    EXPECT_NE(h.reason.find(std::to_string(l)), std::string::npos) << h.reason;
-  }
+  testing::expect_bent_block(bc, handle);
   const ComponentInfo& c = bc.component(1 - handle);
   EXPECT_EQ(c.kind, ComponentKind::kCube);
   EXPECT_FALSE(c.self_touching);

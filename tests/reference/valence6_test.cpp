@@ -4,6 +4,8 @@
 // distinct corner vertices, self-touching, loop links).
 #include <gtest/gtest.h>
 
+#include "support/bent_block.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -173,24 +175,6 @@ EdgeId pinch_edge(const testing::Analysis& a) {
   return EdgeId(0);
 }
 
-void expect_bent_block(const BaseComplex& bc, std::uint32_t c) {
-  const ComponentInfo& s = bc.component(c);
-  EXPECT_EQ(s.kind, ComponentKind::kCube) << s.reason;
-  EXPECT_EQ(s.block_corners, 8u);
-  EXPECT_EQ(s.corners, 6u);
-  EXPECT_TRUE(s.self_touching);
-  EXPECT_FALSE(s.touches_itself);
-  EXPECT_EQ(bc.identified_corners(c).size(), 2u);
-  EXPECT_EQ(bc.identified_links(c).size(), 1u);
-  EXPECT_EQ(bc.identified_patches(c).size(), 0u);
-  EXPECT_EQ(bc.block_edges(c).size(), 12u);
-  EXPECT_EQ(bc.component_links(c).size(), 11u);
-  ASSERT_EQ(bc.loop_links(c).size(), 2u);
-  for (std::uint32_t l : bc.loop_links(c)) {
-    EXPECT_NE(s.reason.find(std::to_string(l)), std::string::npos) << s.reason;
-  }
-}
-
 const DualSurface* surface_with(const Full& x, std::size_t faces, std::int64_t euler, std::size_t vertices) {
   for (const auto& d : x.duals) {
     const PolygonSurface& s = d->dual().surface;
@@ -218,8 +202,8 @@ TEST(Valence6, BentBlocksSharingAnInteriorValenceSixEdge) {
   const std::uint32_t wedge_x = bc.component_of_hex(HexId(2 * n)), wedge_y = bc.component_of_hex(HexId(2 * n + 1));
   EXPECT_EQ(bc.component_hexes(lower).size(), static_cast<std::size_t>(n));
   EXPECT_EQ(bc.component_hexes(upper).size(), static_cast<std::size_t>(n));
-  expect_bent_block(bc, lower);
-  expect_bent_block(bc, upper);
+  testing::expect_bent_block(bc, lower);
+  testing::expect_bent_block(bc, upper);
   for (std::uint32_t w : {wedge_x, wedge_y}) {
     EXPECT_EQ(bc.component(w).kind, ComponentKind::kCube) << bc.component(w).reason;
     EXPECT_FALSE(bc.component(w).self_touching);
