@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -33,7 +34,7 @@ class Progress {
   void fraction(double fraction) {
     if (!enabled_ || !open_) return;
     const double s = elapsed();
-    const int percent = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100.0 + 0.5);
+    const int percent = static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 100.0));
     if (s < percent_after_s_ || percent <= last_percent_) return;
     last_percent_ = percent;
     std::fprintf(stderr, "hexproof: %s ... %d%% (%.1f s)\n", stage_.c_str(), percent, s);

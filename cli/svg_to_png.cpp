@@ -2,14 +2,13 @@
 
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>  // environ (glibc declares it under _GNU_SOURCE, which g++ sets)
 
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 #include "reference/io/atomic_file.h"
-
-extern char** environ;
 
 namespace hexproof::cli {
 namespace {
@@ -21,7 +20,7 @@ std::filesystem::path find_on_path(const std::string& program) {
   std::string d;
   while (std::getline(dirs, d, ':')) {
     if (d.empty()) continue;
-    const std::filesystem::path candidate = std::filesystem::path(d) / program;
+    std::filesystem::path candidate = std::filesystem::path(d) / program;
     std::error_code ec;
     if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
   }

@@ -24,8 +24,11 @@ set(hexproof_fuzz_ext_vtk_legacy "vtk")
 set(hexproof_fuzz_ext_vtu "vtu")
 set(hexproof_fuzz_ext_ovm "ovm")
 
+# `hexproof_fuzzers` builds the harnesses alone: CI's fuzz step needs nothing else of the tree.
+add_custom_target(hexproof_fuzzers)
 foreach(reader medit vtk_legacy vtu ovm gzip)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
+  add_dependencies(hexproof_fuzzers fuzz_${reader})
   target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer ${hexproof_fuzz_sanitizers})
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer ${hexproof_fuzz_sanitizers})
   target_link_libraries(fuzz_${reader} PRIVATE hexproof_io_fuzz hexproof_warnings)

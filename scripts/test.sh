@@ -64,7 +64,9 @@ case "$mode" in
   fuzz)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DHEXPROOF_WERROR=ON -DHEXPROOF_FUZZ=ON -DHEXPROOF_TESTS=OFF -DHEXPROOF_FUZZ_SECONDS="$fuzz_seconds" "${launcher[@]}"
-    cmake --build build-fuzz -j "$jobs"
-    ctest --test-dir build-fuzz --output-on-failure --no-tests=error -L fuzz
+    # Only the harnesses: the rest of the tree is built and tested by the other two modes.
+    cmake --build build-fuzz -j "$jobs" --target hexproof_fuzzers
+    # Each fuzzer is one process on one core: run as many at once as there are cores.
+    ctest --test-dir build-fuzz --output-on-failure --no-tests=error -j "$jobs" -L fuzz
     ;;
 esac

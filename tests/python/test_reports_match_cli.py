@@ -35,6 +35,8 @@ def module_report(path, lists):
 
 def test_corpora_are_listed():
     assert SHIPPED, "the shipped corpus has no mesh"
+    if os.environ.get("HEXPROOF_REQUIRE_SHARED_CORPUS"):  # set by CI, which has it
+        assert SHARED_CORPUS.joinpath("MANIFEST.tsv").exists(), SHARED_CORPUS
     if SHARED_CORPUS.joinpath("MANIFEST.tsv").exists():
         assert len(SHARED) >= 60, SHARED
 

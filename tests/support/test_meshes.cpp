@@ -1,6 +1,8 @@
 #include "support/test_meshes.h"
 
+#include <gtest/gtest.h>
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -153,7 +155,15 @@ std::vector<LinkTriangle> torus_link() {
 
 std::filesystem::path shipped_corpus() { return std::filesystem::path(HEXPROOF_SOURCE_DIR) / "corpus"; }
 std::filesystem::path shared_corpus() { return std::filesystem::path(HEXPROOF_SHARED_CORPUS); }
-bool shared_corpus_present() { return std::filesystem::exists(shared_corpus() / "MANIFEST.tsv"); }
+// A fresh clone may lack the shared corpus, and its tests then skip; where it must be there (CI
+// sets HEXPROOF_REQUIRE_SHARED_CORPUS), its absence fails the asking test instead.
+bool shared_corpus_present() {
+  const bool present = std::filesystem::exists(shared_corpus() / "MANIFEST.tsv");
+  if (!present && std::getenv("HEXPROOF_REQUIRE_SHARED_CORPUS") != nullptr)
+    ADD_FAILURE() << "the shared corpus is required (HEXPROOF_REQUIRE_SHARED_CORPUS) but "
+                  << shared_corpus() << " has no MANIFEST.tsv";
+  return present;
+}
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / ("hexproof_test_" + std::to_string(::getpid()));
