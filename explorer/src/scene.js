@@ -65,7 +65,8 @@ export function createScene(container, store) {
     scene.add(groups.singular, groups.corners);
   }
   const sheetMeshes = model.analysed ? buildSheets() : [];
-  const chordLines = model.analysed ? buildChords() : [];
+  const chordsOf = model.analysed ? buildChords() : null;
+  const chordsBuilt = new Set();  // sheets whose chord lines exist
   const checkDots = buildCheckDots();
 
   function addLines(pos, opts, widthScale) {
@@ -96,19 +97,25 @@ export function createScene(container, store) {
     return out;
   }
 
-  // Per sheet: its chords (thin, dark) and its main chords (thick, red).
+  // Per sheet: its chords (thin, dark) and its main chords (thick, red), built the first time
+  // the sheet is shown with the chords layer on (fine base complexes have hundreds of thousands
+  // of skeleton points; the first frame does not wait for them).
   function buildChords() {
     const bySheet = model.sheets.map(() => ({ main: [], other: [] }));
     for (let l = 0; l < A.chord_line_sheet.length; ++l) {
       bySheet[A.chord_line_sheet[l]][A.chord_line_main[l] ? 'main' : 'other'].push(l);
     }
-    return bySheet.map(({ main, other }) => {
+    const built = bySheet.map(() => null);
+    return (s) => {
+      if (built[s]) return built[s];
+      const { main, other } = bySheet[s];
       const seg = (lines) => polylineSegments(A.chord_points, A.chord_line_offsets, A.chord_line_points, lines);
-      return {
+      built[s] = {
         main: main.length ? addLines(seg(main), { color: 0xc1121f }, 1.6) : null,
         other: other.length ? addLines(seg(other), { color: 0x3a3f47 }, 0.8) : null,
       };
-    });
+      return built[s];
+    };
   }
 
   function buildCheckDots() {
@@ -259,9 +266,11 @@ export function createScene(container, store) {
       m.material.opacity = state.sheetOpacity;
       m.material.depthWrite = state.sheetOpacity > 0.95;
     }
-    chordLines.forEach((c, s) => {
+    if (chordsOf && L.chords && structure) for (const s of shown) chordsBuilt.add(s);
+    for (const s of chordsBuilt) {
+      const c = chordsOf(s);
       for (const l of [c.main, c.other]) if (l) l.visible = L.chords && shown.has(s) && structure;
-    });
+    }
     if (checkDots) {
       checkDots.visible = L.checks;
       const sel = state.selected.kind === 'check' ? state.selected.ids[0] : -1;

@@ -14,7 +14,25 @@ export function pageMeta(html) {
   const m = text.match(/<script id="hexproof-data" type="application\/octet-stream">([^<]*)<\/script>/);
   const raw = gunzipSync(Buffer.from(m[1].trim(), 'base64'));
   const n = raw.readUInt32LE(0);
-  return JSON.parse(raw.subarray(4, 4 + n).toString('utf8'));
+  const meta = JSON.parse(raw.subarray(4, 4 + n).toString('utf8'));
+  // The sheets' component lists travel as delta-coded u32 arrays in byte planes: put them back.
+  const base = Math.ceil((4 + n) / 4) * 4;
+  const u32 = (name) => {
+    const { count, offset, encoding, planes } = meta.arrays[name];
+    const out = [];
+    for (let i = 0, prev = 0; i < count; ++i) {
+      let u = 0;
+      for (let b = 0; b < planes; ++b) u += raw[base + offset + b * count + i] * 2 ** (8 * b);
+      prev = encoding === 'delta' ? (prev + u) % 2 ** 32 : u;
+      out.push(prev);
+    }
+    return out;
+  };
+  if (meta.arrays.sheet_components) {
+    const offsets = u32('sheet_component_offsets'), ids = u32('sheet_components');
+    meta.report.sheets.list.forEach((s, i) => { s.components = ids.slice(offsets[i], offsets[i + 1]); });
+  }
+  return meta;
 }
 
 const sorted = (a) => [...a].sort((x, y) => x - y);

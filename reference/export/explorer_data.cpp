@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
@@ -22,22 +23,89 @@ namespace {
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 static_assert(std::endian::native == std::endian::little, "the page reads the arrays as little-endian");
 
-// Typed arrays go into the blob as the raw little-endian bytes of their values, each at a
-// 4-aligned offset so the page can view them in place.
+// Typed arrays go into the blob as little-endian 4-byte words, each array at a 4-aligned offset
+// and stored byte plane by byte plane (all first bytes, then all second bytes, ...), which gzip
+// packs far better than interleaved words; high planes that are all zero are left out. On top
+// of that (docs/explorer.md, "Data"):
+// - `delta` u32 arrays (offsets, id lists) hold each value minus the one before (mod 2^32);
+// - f32 arrays are points, 3 per point: each coordinate is quantized to the frame (origin + q *
+//   step, 2^16 steps over the mesh's largest extent) and stored as the zigzag of q minus the same
+//   coordinate of the point before. Display precision only: the numbers the page prints come from
+//   the JSON report, never from these arrays.
+struct Frame {
+  double origin[3] = {0, 0, 0};
+  double step = 1;
+};
+
+std::int64_t quantum(double x, double origin, double step) {
+  if (!std::isfinite(x)) return 0;  // an invalid mesh's non-finite vertex: drawn at the origin
+  return std::llround(std::clamp((x - origin) / step, -1e9, 1e9));
+}
+
+std::uint32_t zigzag(std::int64_t d) {
+  const auto v = static_cast<std::int32_t>(std::clamp<std::int64_t>(d, INT32_MIN, INT32_MAX));
+  return (static_cast<std::uint32_t>(v) << 1) ^ static_cast<std::uint32_t>(v >> 31);
+}
+
 struct Arrays {
   nlohmann::json meta = nlohmann::json::object();
   std::string bytes;
-  template <class T>
-  void add(const char* name, const char* type, const std::vector<T>& values) {
-    static_assert(std::is_trivially_copyable_v<T>);
+  Frame frame;
+  // Only the low planes that hold a set bit are stored: `planes` in the meta (0 to 4).
+  void words(const char* name, const char* type, const char* encoding, const std::vector<std::uint32_t>& values) {
+    std::uint32_t all = 0;
+    for (std::uint32_t v : values) all |= v;
+    const std::size_t planes = (std::bit_width(all) + 7) / 8;
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
-    meta[name] = {{"type", type}, {"count", values.size()}, {"offset", bytes.size()}};
-    bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    meta[name] = {{"type", type},         {"count", values.size()}, {"offset", bytes.size()},
+                  {"encoding", encoding}, {"planes", planes}};
+    const std::size_t n = values.size(), at = bytes.size();
+    bytes.resize(at + planes * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t b = 0; b < planes; ++b) bytes[at + b * n + i] = static_cast<char>((values[i] >> (8 * b)) & 0xFFu);
   }
-  void f32(const char* name, const std::vector<float>& v) { add(name, "f32", v); }
-  void u32(const char* name, const std::vector<std::uint32_t>& v) { add(name, "u32", v); }
-  void u8(const char* name, const std::vector<std::uint8_t>& v) { add(name, "u8", v); }
+  void u32(const char* name, const std::vector<std::uint32_t>& v) { words(name, "u32", "plain", v); }
+  void u32_delta(const char* name, const std::vector<std::uint32_t>& v) {
+    std::vector<std::uint32_t> d(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) d[i] = v[i] - (i > 0 ? v[i - 1] : 0u);
+    words(name, "u32", "delta", d);
+  }
+  void f32(const char* name, const std::vector<float>& v) {
+    std::vector<std::uint32_t> d(v.size());
+    std::int64_t prev[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::int64_t q = quantum(v[i], frame.origin[i % 3], frame.step);
+      d[i] = zigzag(q - prev[i % 3]);
+      prev[i % 3] = q;
+    }
+    words(name, "f32", "quantized", d);
+  }
+  void u8(const char* name, const std::vector<std::uint8_t>& v) {
+    bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
+    meta[name] = {{"type", "u8"}, {"count", v.size()}, {"offset", bytes.size()}, {"encoding", "plain"}, {"planes", 1}};
+    bytes.append(reinterpret_cast<const char*>(v.data()), v.size());
+  }
 };
+
+// The quantization frame: the mesh's finite bounding box, 2^16 steps over its largest side.
+Frame frame_of(const HexMesh& mesh) {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+    const Point3 p = mesh.point(VertexId(v));
+    const double c[3] = {p.x, p.y, p.z};
+    for (int k = 0; k < 3; ++k)
+      if (std::isfinite(c[k])) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+  }
+  Frame f;
+  double extent = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (lo[k] > hi[k]) lo[k] = hi[k] = 0;
+    f.origin[k] = lo[k];
+    extent = std::max(extent, hi[k] - lo[k]);
+  }
+  f.step = extent > 0 && std::isfinite(extent) ? extent / 65536.0 : 1.0;
+  return f;
+}
 
 void push_point(std::vector<float>& out, const Point3& p) {
   out.insert(out.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
@@ -113,8 +181,31 @@ void add_edge_groups(const Topology& topo, const VertexTable& table, std::size_t
       for (VertexId v : topo.edge_vertices(e)) pairs.push_back(table[v]);
     offsets.push_back(static_cast<std::uint32_t>(pairs.size() / 2));
   }
-  a.u32(offsets_name, offsets);
-  a.u32(pairs_name, pairs);
+  a.u32_delta(offsets_name, offsets);
+  a.u32_delta(pairs_name, pairs);
+}
+
+// Base-complex links as vertex pairs, each pair in walking order from the link's front, so
+// that a link's corner ends are the first vertex of its first pair and the last of its last
+// (the page derives `link_ends` from them and `link_closed`).
+void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& a) {
+  std::vector<std::uint32_t> offsets{0}, pairs;
+  std::vector<std::uint8_t> closed;
+  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+    VertexId at = bc.link(l).front;
+    for (EdgeId e : bc.link_edges(l)) {
+      const auto ends = topo.edge_vertices(e);
+      const VertexId next = ends[0] == at ? ends[1] : ends[0];
+      pairs.push_back(table[at]);
+      pairs.push_back(table[next]);
+      at = next;
+    }
+    offsets.push_back(static_cast<std::uint32_t>(pairs.size() / 2));
+    closed.push_back(bc.link(l).closed ? 1 : 0);
+  }
+  a.u32_delta("link_offsets", offsets);
+  a.u32_delta("link_edges", pairs);
+  a.u8("link_closed", closed);
 }
 
 void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
@@ -134,25 +225,17 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   std::vector<std::uint32_t> singular, corners;
   for (VertexId v : sing.singular_vertices()) singular.push_back(table[v]);
   for (VertexId v : bc.corners()) corners.push_back(table[v]);
-  a.u32("singular_vertices", singular);
-  add_edge_groups(
-      *in.topo, table, bc.link_count(), [&](std::uint32_t l) { return bc.link_edges(l); }, "link_offsets",
-      "link_edges", a);
-  a.u32("corners", corners);
+  a.u32_delta("singular_vertices", singular);
+  add_links(*in.topo, bc, table, a);
+  a.u32_delta("corners", corners);
   // The exploded view moves each component's own copy of its links and corners.
-  std::vector<std::uint32_t> link_ends, component_link_offsets{0}, component_links;
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
-    const Link& k = bc.link(l);
-    link_ends.push_back(k.closed ? kNone : table[k.front]);
-    link_ends.push_back(k.closed ? kNone : table[k.back]);
-  }
+  std::vector<std::uint32_t> component_link_offsets{0}, component_links;
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
     for (std::uint32_t l : bc.component_links(c)) component_links.push_back(l);
     component_link_offsets.push_back(static_cast<std::uint32_t>(component_links.size()));
   }
-  a.u32("link_ends", link_ends);
-  a.u32("component_link_offsets", component_link_offsets);
-  a.u32("component_links", component_links);
+  a.u32_delta("component_link_offsets", component_link_offsets);
+  a.u32_delta("component_links", component_links);
 }
 
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
@@ -188,10 +271,10 @@ void add_dual_surfaces(const ExplorerInputs& in, Arrays& a) {
     sheet_faces.push_back(static_cast<std::uint32_t>(face_component.size()));
   }
   a.f32("dual_points", points);
-  a.u32("dual_face_offsets", face_offsets);
-  a.u32("dual_face_points", face_points);
-  a.u32("dual_face_component", face_component);
-  a.u32("sheet_dual_faces", sheet_faces);
+  a.u32_delta("dual_face_offsets", face_offsets);
+  a.u32_delta("dual_face_points", face_points);
+  a.u32_delta("dual_face_component", face_component);
+  a.u32_delta("sheet_dual_faces", sheet_faces);
 }
 
 // Chord skeletons of every dual surface: polylines with their sheet, chord and main flag.
@@ -214,9 +297,9 @@ void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
     }
   }
   a.f32("chord_points", points);
-  a.u32("chord_line_offsets", offsets);
+  a.u32_delta("chord_line_offsets", offsets);
   a.u32("chord_line_points", line_points);
-  a.u32("chord_line_sheet", line_sheet);
+  a.u32_delta("chord_line_sheet", line_sheet);
   a.u32("chord_line_chord", line_chord);
   a.u8("chord_line_main", line_main);
 }
@@ -253,7 +336,7 @@ void add_check_elements(const ExplorerInputs& in, Arrays& a) {
     }
   }
   a.f32("check_points", points);
-  a.u32("check_point_check", check_of_point);
+  a.u32_delta("check_point_check", check_of_point);
 }
 
 // The constraints view's arrays (explorer_constraints.h); the feature vertices are boundary
@@ -270,16 +353,16 @@ void add_constraints(const ExplorerInputs& in, const VertexTable& table, Arrays&
   };
   a.u32("feature_face_surface", c.face_surface);
   a.u32("feature_face_sheet", c.face_sheet);
-  a.u32("feature_curve_offsets", c.curve_offsets);
+  a.u32_delta("feature_curve_offsets", c.curve_offsets);
   a.u32("feature_curve_edges", points(c.curve_ends));
-  a.u32("feature_vertices", points(c.vertices));
-  a.u32("feature_vertex_hex_offsets", c.vertex_hex_offsets);
+  a.u32_delta("feature_vertices", points(c.vertices));
+  a.u32_delta("feature_vertex_hex_offsets", c.vertex_hex_offsets);
   a.f32("feature_vertex_hex_centres", c.vertex_hex_centres);
-  a.u32("capture_chord_ids", c.chord_ids);
-  a.u32("capture_chord_offsets", c.chord_offsets);
+  a.u32_delta("capture_chord_ids", c.chord_ids);
+  a.u32_delta("capture_chord_offsets", c.chord_offsets);
   a.f32("capture_chord_points", c.chord_points);
-  a.u32("capture_sheet_ids", c.sheet_ids);
-  a.u32("capture_sheet_quad_offsets", c.sheet_quad_offsets);
+  a.u32_delta("capture_sheet_ids", c.sheet_ids);
+  a.u32_delta("capture_sheet_quad_offsets", c.sheet_quad_offsets);
   a.f32("capture_sheet_quads", c.sheet_quads);
 }
 
@@ -289,14 +372,14 @@ void add_fine_dual(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   std::vector<std::uint32_t> ends;
   ends.reserve(f.edge_ends.size());
   for (VertexId v : f.edge_ends) ends.push_back(table[v]);
-  a.u32("fine_edge_ids", f.edge_ids);
-  a.u32("fine_edge_points", ends);
+  a.u32_delta("fine_edge_ids", f.edge_ids);
+  a.u32_delta("fine_edge_points", ends);
   a.u32("fine_edge_sheet", f.edge_sheet);
   a.u32("fine_edge_chord", f.edge_chord);
   if (!f.carried) return;
-  a.u32("fine_sheet_quad_offsets", f.sheet_quad_offsets);
+  a.u32_delta("fine_sheet_quad_offsets", f.sheet_quad_offsets);
   a.f32("fine_sheet_quads", f.sheet_quads);
-  a.u32("fine_chord_offsets", f.chord_offsets);
+  a.u32_delta("fine_chord_offsets", f.chord_offsets);
   a.f32("fine_chord_points", f.chord_points);
 }
 
@@ -311,17 +394,33 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
   doc["singularities"] = singularities_json(*in.topo, *in.sing, false);
   doc["base_complex"] = base_complex_json(*in.topo, *in.bc, false);
   doc["dual"] = dual_json(*in.dual, false);
-  add_sheet_sections(doc, *in.sheets, true);
-  // The page needs each sheet's components and side patches, not its links and visits (the
-  // largest lists on fine base complexes).
-  for (auto& sheet : doc["sheets"]["list"]) {
-    sheet.erase("links");
-    sheet.erase("visits");
-  }
+  // Without the sheets' links, side patches and visits (the largest lists on fine base
+  // complexes): the page takes components and side patches as arrays (add_sheet_lists).
+  add_sheet_sections(doc, *in.sheets, false);
+  doc["relations"]["list"] = relation_list_json(*in.sheets);
+  for (auto& sheet : doc["sheets"]["list"]) sheet.erase("components");
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
   // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
   doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, true);
   return doc;
+}
+
+// Each sheet's component and side-patch lists (the largest part of the meta JSON on fine base
+// complexes) as typed arrays, CSR over sheets: `sheet_component_offsets`/`sheet_components` and
+// `sheet_side_patch_offsets`/`sheet_side_patches`; the page puts them back into its sheet list.
+void add_sheet_lists(const SheetDecomposition& d, Arrays& a) {
+  std::vector<std::uint32_t> comp_offsets{0}, comps, side_offsets{0}, sides;
+  for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
+    const auto c = d.sheets().components(s), p = d.side_patches(s);
+    comps.insert(comps.end(), c.begin(), c.end());
+    sides.insert(sides.end(), p.begin(), p.end());
+    comp_offsets.push_back(static_cast<std::uint32_t>(comps.size()));
+    side_offsets.push_back(static_cast<std::uint32_t>(sides.size()));
+  }
+  a.u32_delta("sheet_component_offsets", comp_offsets);
+  a.u32_delta("sheet_components", comps);
+  a.u32_delta("sheet_side_patch_offsets", side_offsets);
+  a.u32_delta("sheet_side_patches", sides);
 }
 
 // gzip at zlib's fastest level: on fine base complexes the payload is tens of megabytes, and
@@ -364,6 +463,7 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   if (in.analysed()) mark_structure(in, table);
   table.number();
   Arrays a;
+  a.frame = frame_of(*in.mesh);
   a.f32("points", table.points(*in.mesh));
   add_boundary(in, faces, table, a);
   add_check_elements(in, a);
@@ -375,8 +475,12 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
     if (in.constraints != nullptr) add_constraints(in, table, a);
     add_fine_dual(in, table, a);
   }
-  nlohmann::json meta = {{"format", "hexproof-explorer-2"}, {"title", in.title},  {"summary", lines_of(in.summary)},
-                         {"analysed", in.analysed()},        {"reason", in.reason}, {"report", report_sections(in)},
+  if (in.analysed()) add_sheet_lists(*in.sheets, a);
+  nlohmann::json report = report_sections(in);
+  const Frame& f = a.frame;
+  nlohmann::json meta = {{"format", "hexproof-explorer-3"}, {"title", in.title},  {"summary", lines_of(in.summary)},
+                         {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
+                         {"frame", {{"origin", {f.origin[0], f.origin[1], f.origin[2]}}, {"step", f.step}}},
                          {"arrays", std::move(a.meta)}};
   return {std::move(meta), std::move(a.bytes)};
 }
@@ -395,24 +499,28 @@ std::string explorer_payload(const ExplorerData& data) {
 
 std::vector<double> explorer_array(const ExplorerData& data, const std::string& name) {
   const auto& entry = data.meta.at("arrays").at(name);
-  const std::string type = entry.at("type").get<std::string>();
-  const auto count = entry.at("count").get<std::size_t>();
+  const std::string type = entry.at("type").get<std::string>(), encoding = entry.at("encoding").get<std::string>();
+  const auto n = entry.at("count").get<std::size_t>();
   const auto offset = entry.at("offset").get<std::size_t>();
-  const std::size_t width = type == "u8" ? 1 : 4;
-  if (offset + count * width > data.bytes.size()) throw std::out_of_range("explorer array " + name + " past the end");
-  std::vector<double> out(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const char* p = data.bytes.data() + offset + i * width;
-    if (type == "u8") {
-      out[i] = static_cast<unsigned char>(*p);
-    } else if (type == "u32") {
-      std::uint32_t u;
-      std::memcpy(&u, p, 4);
-      out[i] = u;
+  const auto planes = entry.at("planes").get<std::size_t>();
+  if (planes > 4 || offset + n * planes > data.bytes.size())
+    throw std::out_of_range("explorer array " + name + " past the end");
+  std::vector<double> out(n);
+  const auto byte = [&](std::size_t at) { return static_cast<std::uint32_t>(static_cast<unsigned char>(data.bytes[at])); };
+  const auto& frame = data.meta.at("frame");
+  const double step = frame.at("step").get<double>();
+  std::uint32_t prev = 0;
+  std::int64_t q[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t u = 0;
+    for (std::size_t b = 0; b < planes; ++b) u |= byte(offset + b * n + i) << (8 * b);
+    if (encoding == "quantized") {
+      const std::int64_t d = static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1u);
+      q[i % 3] += d;
+      out[i] = static_cast<float>(frame.at("origin")[i % 3].get<double>() + static_cast<double>(q[i % 3]) * step);
     } else {
-      float f;
-      std::memcpy(&f, p, 4);
-      out[i] = f;
+      prev = encoding == "delta" ? prev + u : u;
+      out[i] = prev;
     }
   }
   return out;

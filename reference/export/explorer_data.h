@@ -40,10 +40,11 @@ struct ExplorerInputs {
   bool analysed() const { return bc != nullptr; }
 };
 
-// The blob: `meta` is {"format": "hexproof-explorer-2", "title", "summary": [lines],
-// "analysed", "reason", "report": {...JSON report sections...}, "arrays": {name: {"type":
-// "f32"|"u32"|"u8", "count", "offset"}}}; `bytes` holds the arrays' little-endian values, each
-// at its 4-aligned offset. Deterministic: the same inputs give the same bytes.
+// The blob: `meta` is {"format": "hexproof-explorer-3", "title", "summary": [lines],
+// "analysed", "reason", "report": {...JSON report sections...}, "frame": {"origin", "step"},
+// "arrays": {name: {"type": "f32"|"u32"|"u8", "count", "offset", "encoding":
+// "plain"|"delta"|"quantized"}}}; `bytes` holds the arrays, each at its 4-aligned offset, 4-byte
+// ones in byte planes (explorer_data.cpp, docs/explorer.md "Data"). Deterministic: the same inputs give the same bytes.
 struct ExplorerData {
   nlohmann::json meta;
   std::string bytes;
@@ -54,8 +55,9 @@ ExplorerData explorer_data(const ExplorerInputs& in);
 // multiple of 4, bytes). Only base64 characters, so nothing in it can end the script element.
 std::string explorer_payload(const ExplorerData& data);
 
-// One typed array decoded back (for tests and tools): the values as doubles (exact for u32 and
-// u8; f32 widened). Throws std::out_of_range for an unknown name.
+// One typed array decoded back (for tests and tools), as the page decodes it: the values as
+// doubles (exact for u32 and u8; points within half a quantization step, meta.frame.step / 2,
+// plus float rounding). Throws std::out_of_range for an unknown name.
 std::vector<double> explorer_array(const ExplorerData& data, const std::string& name);
 
 }  // namespace hexproof

@@ -147,6 +147,12 @@ void write_relation(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r)
 
 }  // namespace
 
+nlohmann::json relation_list_json(const SheetDecomposition& d) {
+  return defer_list_or_build(nullptr, d.relations().list.size(), [&d](JsonWriter& w, std::size_t r) {
+    write_relation(w, d, static_cast<std::uint32_t>(r));
+  });
+}
+
 void write_relation_keys(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r) {
   const ClassRelation& x = d.relations().list[r];
   w.key("I");

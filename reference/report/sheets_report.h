@@ -19,6 +19,9 @@ nlohmann::json dual_json(const FineDual& dual, bool lists = true, DeferredJson* 
 void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists = true,
                         DeferredJson* deferred = nullptr);
 std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d);
+// The relations' list alone, entries as in add_sheet_sections (the explorer takes the sheet
+// sections without lists, then this one list).
+nlohmann::json relation_list_json(const SheetDecomposition& d);
 
 // The keys every relation entry starts with (I, a, b, kind, m), inside an object the caller
 // opened: the sheets' and the chords' relation lists add their own after them.

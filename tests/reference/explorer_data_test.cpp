@@ -51,6 +51,9 @@ ExplorerInputs inputs(const Stages& s, nlohmann::json validation) {
           .sheets = s.sheets.get(), .duals = &s.duals, .constraints = &s.constraints};
 }
 
+// How far a decoded point may be from the mesh's: half a quantization step, plus float rounding.
+double point_tolerance(const ExplorerData& d) { return d.meta.at("frame").at("step").get<double>() * 0.5 + 1e-6; }
+
 std::vector<std::uint32_t> ints(const ExplorerData& d, const std::string& name) {
   const std::vector<double> v = explorer_array(d, name);
   return {v.begin(), v.end()};
@@ -71,8 +74,9 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
     for (int k = 0; k < 4; ++k) {
       const Point3 p = s->a.mesh.point(vs[k]);
       const std::uint32_t v = quads[4 * q + k];
-      EXPECT_EQ(points[3 * v], static_cast<float>(p.x));
-      EXPECT_EQ(points[3 * v + 2], static_cast<float>(p.z));
+      EXPECT_NEAR(points[3 * v], p.x, point_tolerance(d));
+      EXPECT_NEAR(points[3 * v + 1], p.y, point_tolerance(d));
+      EXPECT_NEAR(points[3 * v + 2], p.z, point_tolerance(d));
     }
     const HexId h = topo.face_halffaces(FaceId(f))[0].hex();
     EXPECT_EQ(hex[q], h.value);
@@ -99,9 +103,25 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
             3 * r.at("base_complex").at("components").get<std::size_t>());
   EXPECT_EQ(d.meta.at("summary"), nlohmann::json({"line one", "line two"}));
   // Per component its links (the exploded view's copies), each link's two corner ends.
-  const auto comp_links = ints(d, "component_link_offsets"), ends = ints(d, "link_ends");
+  const auto comp_links = ints(d, "component_link_offsets"), closed = ints(d, "link_closed");
   ASSERT_EQ(comp_links.size(), s->a.bc.component_count() + 1);
-  EXPECT_EQ(ends.size(), 2 * s->a.bc.link_count());
+  ASSERT_EQ(closed.size(), s->a.bc.link_count());
+  // Each link's pairs chain in walking order from its front to its back (the page's link ends).
+  const auto pairs = ints(d, "link_edges");
+  const std::vector<double> points = explorer_array(d, "points");
+  std::vector<std::uint32_t> ends;
+  for (std::uint32_t l = 0; l < s->a.bc.link_count(); ++l) {
+    const Link& k = s->a.bc.link(l);
+    EXPECT_EQ(closed[l], k.closed ? 1u : 0u);
+    const std::uint32_t first = link_offsets[l], last = link_offsets[l + 1];
+    ASSERT_LT(first, last);
+    for (std::uint32_t e = first; e + 1 < last; ++e) EXPECT_EQ(pairs[2 * e + 1], pairs[2 * e + 2]);
+    const Point3 front = s->a.mesh.point(k.front), back = s->a.mesh.point(k.back);
+    EXPECT_NEAR(points[3 * pairs[2 * first]], front.x, point_tolerance(d));
+    EXPECT_NEAR(points[3 * pairs[2 * first] + 2], front.z, point_tolerance(d));
+    EXPECT_NEAR(points[3 * pairs[2 * last - 1] + 1], back.y, point_tolerance(d));
+    if (!k.closed) ends.insert(ends.end(), {pairs[2 * first], pairs[2 * last - 1]});
+  }
   const auto listed = ints(d, "component_links");
   for (std::uint32_t c = 0; c < s->a.bc.component_count(); ++c) {
     const auto links = s->a.bc.component_links(c);
@@ -113,6 +133,28 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
     if (e != 0xFFFFFFFFu) {
       EXPECT_NE(std::find(corners.begin(), corners.end(), e), corners.end());
     }
+  }
+}
+
+// The sheets' component and side-patch lists leave the meta JSON for delta-coded arrays.
+TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
+  const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const auto& list = d.meta.at("report").at("sheets").at("list");
+  const auto comp_offsets = ints(d, "sheet_component_offsets"), comps = ints(d, "sheet_components");
+  const auto side_offsets = ints(d, "sheet_side_patch_offsets"), sides = ints(d, "sheet_side_patches");
+  const SheetDecomposition& sd = *s->sheets;
+  ASSERT_EQ(list.size(), sd.sheets().sheet_count());
+  ASSERT_EQ(comp_offsets.size(), list.size() + 1);
+  ASSERT_EQ(side_offsets.size(), list.size() + 1);
+  for (std::uint32_t i = 0; i < list.size(); ++i) {
+    EXPECT_FALSE(list[i].contains("components"));
+    EXPECT_FALSE(list[i].contains("side_patches"));
+    const auto want_c = sd.sheets().components(i), want_s = sd.side_patches(i);
+    EXPECT_EQ(std::vector<std::uint32_t>(comps.begin() + comp_offsets[i], comps.begin() + comp_offsets[i + 1]),
+              std::vector<std::uint32_t>(want_c.begin(), want_c.end()));
+    EXPECT_EQ(std::vector<std::uint32_t>(sides.begin() + side_offsets[i], sides.begin() + side_offsets[i + 1]),
+              std::vector<std::uint32_t>(want_s.begin(), want_s.end()));
   }
 }
 
@@ -187,7 +229,7 @@ TEST(ExplorerData, ConstraintArraysMatchTheConstraintsSection) {
   const std::vector<double> points = explorer_array(d, "points"), centres = explorer_array(d, "feature_vertex_hex_centres");
   const auto vertices = ints(d, "feature_vertices");
   for (std::size_t k = 0; k < 8; ++k) {
-    for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(std::abs(points[3 * vertices[k] + axis] - centres[3 * k + axis]), 0.5);
+    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(std::abs(points[3 * vertices[k] + axis] - centres[3 * k + axis]), 0.5, 2 * point_tolerance(d));
   }
 }
 
@@ -225,9 +267,10 @@ TEST(ExplorerData, CheckElementsPointAtTheirHexes) {
   const std::vector<double> at = explorer_array(d, "check_points");
   ASSERT_EQ(ints(d, "check_point_check"), (std::vector<std::uint32_t>{0, 0}));
   // Grid hex 1 is the unit cube [1,2] x [0,1] x [0,1]: centroid (1.5, 0.5, 0.5).
-  EXPECT_EQ(at[0], 1.5f);
-  EXPECT_EQ(at[1], 0.5f);
-  EXPECT_EQ(at[2], 0.5f);
+  EXPECT_NEAR(at[0], 1.5, point_tolerance(d));
+  EXPECT_NEAR(at[1], 0.5, point_tolerance(d));
+  EXPECT_NEAR(at[2], 0.5, point_tolerance(d));
+  EXPECT_LT(point_tolerance(d), 1e-4);  // 2^16 steps over the grid's 3 units
 }
 
 TEST(ExplorerData, UnanalysedMeshCarriesBoundaryAndValidationOnly) {
