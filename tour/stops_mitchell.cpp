@@ -103,8 +103,8 @@ Stop hex_doublet_stop() {
        "inverted or flat whatever the coordinates (here inverted_hex fails too).",
        "Pillowing (stop 2) is the repair meshers use: a sheet inserted between the two hexes separates the faces."},
       "The pink markers: the centres of the two hexes of hex_doublet, listed in the Validation panel.",
-      "Click the other failed checks in the Validation panel (boundary_face_doublet, inverted_hex) and watch which "
-      "markers light up.",
+      "Click the other failed checks in the Validation panel (interior_edge_of_valence_2, boundary_face_doublet, "
+      "inverted_hex) and watch which markers light up.",
       "[SJ08] §3.1.1, §3.2.1.1"};
   s.highlight = [](const Analysis&) { return check_only("hex_doublet"); };
   return s;
@@ -117,21 +117,21 @@ Stop valence2_edge_stop() {
   s.text = {
       "Mitchell's conditions: an interior edge of valence 2",
       "A square prism split along its diagonal into two hexes: the edge in the middle lies in two hexes only, which "
-      "the validator reports as hex_doublet.",
+      "the validator reports as interior_edge_of_valence_2.",
       {"Inside a hex mesh every edge is surrounded by its hexes, one wedge each. Each wedge is the hex's angle at "
        "that edge, less than 180 degrees in a good hex, so at least three hexes must meet at an interior edge; four "
        "is the regular case, three and five the usual singular ones.",
        "Here a square prism is cut along its diagonal into two hexes, each a triangular prism whose fourth corner "
        "sits on the diagonal's midpoint. The vertical edge through that midpoint is inside the mesh and lies in "
-       "just these two hexes: valence 2. Going around it one crosses the two halves of the diagonal face, both "
-       "shared by the same two hexes, so hexproof reports the edge through the hex doublet it makes: hex_doublet "
-       "names the two hexes. Both hexes are flat at the edge (two angles of 180 degrees: degenerate_hex), and "
-       "their top and bottom quads share two edges (boundary_face_doublet)."},
-      "The pink markers of hex_doublet: the centres of the two hexes on either side of the edge in the middle.",
+       "just these two hexes: valence 2, which interior_edge_of_valence_2 reports, naming the edge. Going around "
+       "it one crosses the two halves of the diagonal face, both shared by the same two hexes, so the edge always "
+       "comes with a hex doublet (hex_doublet names the two hexes). Both hexes are flat at the edge (two angles of "
+       "180 degrees: degenerate_hex), and their top and bottom quads share two edges (boundary_face_doublet)."},
+      "The pink marker of interior_edge_of_valence_2: the midpoint of the vertical edge in the middle.",
       "Untick \"boundary\" and look from above: the two hexes are the two triangles of the square, each with a "
       "straight angle at the centre.",
       "[SJ08] §3.1.1"};
-  s.highlight = [](const Analysis&) { return check_only("hex_doublet"); };
+  s.highlight = [](const Analysis&) { return check_only("interior_edge_of_valence_2"); };
   return s;
 }
 

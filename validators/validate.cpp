@@ -5,6 +5,7 @@
 #include "validators/boundary_checks.h"
 #include "validators/cause_checks.h"
 #include "validators/combinatorial_checks.h"
+#include "validators/edge_valence_checks.h"
 #include "validators/geometric_checks.h"
 #include "validators/mitchell_checks.h"
 
@@ -40,6 +41,7 @@ ValidationReport validate(const HexMesh& mesh, const Topology& topo, const Valid
   add_boundary_checks(mesh, topo, r);
   options.progress.done(options.geometry ? 0.5 : 0.8);
   add_mitchell_checks(mesh, topo, r);
+  add_edge_valence_checks(topo, r);
   options.progress.done(options.geometry ? 0.6 : 1.0);
   if (options.geometry) {
     add_geometric_checks(mesh, r);

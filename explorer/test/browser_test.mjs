@@ -289,7 +289,7 @@ try {
     'quarter-turn': { sheets: 0, components: 0, fine: [64] },
     'half-turn': { sheets: 0, components: 0, fine: [8, 8] },
     'hex-doublet': { check: 'hex_doublet' },
-    'valence-2-edge': { check: 'hex_doublet' },
+    'valence-2-edge': { check: 'interior_edge_of_valence_2' },
     'face-doublet': { check: 'boundary_face_doublet' },
     'vertex-link': { check: 'vertex_link_not_sphere_or_disk' },
     'touching-edge': { check: 'boundary_edge_not_in_two_faces' },

@@ -102,25 +102,28 @@ TEST(TourStops, HalfTurn) { expect_stop("half-turn", {8, 10, 17, 1, 1, {}, 0, 0,
 
 // The chevron: A and B share A's faces x+ and y+ (hex_doublet); A's and B's bottom quads share
 // edges 1-2 and 2-3 and their top quads 5-6 and 6-7 (boundary_face_doublet); B's corner at
-// vertex 2 has its edges along -y, -x, +z: a negative frame (inverted_hex).
+// vertex 2 has its edges along -y, -x, +z: a negative frame (inverted_hex); the edge between
+// the two shared faces is interior in these two hexes only (interior_edge_of_valence_2).
 TEST(TourStops, HexDoublet) {
   expect_stop(
       "hex-doublet",
-      {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "inverted_hex"}, 0, 0, "hex_doublet", {}, false});
+      {2, 0, 0, 0, 0, {"hex_doublet", "boundary_face_doublet", "interior_edge_of_valence_2", "inverted_hex"}, 0, 0,
+       "hex_doublet", {}, false});
 }
 // A square prism cut along its diagonal: the middle vertical edge lies in the two hexes only
-// (valence 2), so they share both halves of the diagonal face (hex_doublet); their top and bottom
-// quads share two edges (boundary_face_doublet); each is flat at that edge (degenerate_hex).
+// (valence 2: interior_edge_of_valence_2, the stop's check), so they share both halves of the
+// diagonal face (hex_doublet); their top and bottom quads share two edges
+// (boundary_face_doublet); each is flat at that edge (degenerate_hex).
 TEST(TourStops, Valence2Edge) {
   expect_stop("valence-2-edge", {2,
                                  0,
                                  0,
                                  0,
                                  0,
-                                 {"hex_doublet", "boundary_face_doublet", "degenerate_hex"},
+                                 {"hex_doublet", "boundary_face_doublet", "interior_edge_of_valence_2", "degenerate_hex"},
                                  0,
                                  0,
-                                 "hex_doublet",
+                                 "interior_edge_of_valence_2",
                                  {},
                                  false});
   // The edge through (1, 1) is interior with exactly two hexes around it.

@@ -84,7 +84,7 @@ TEST(CombinatorialChecks, FaceOnThreeHexes) {
 TEST(CombinatorialChecks, HexDoublet) {
   const HexMesh m = testing::doublet();
   const ValidationReport r = validate_mesh(m, false);
-  EXPECT_EQ(failed_checks(r), (Names{"hex_doublet", "boundary_face_doublet"}));
+  EXPECT_EQ(failed_checks(r), (Names{"hex_doublet", "boundary_face_doublet", "interior_edge_of_valence_2"}));
   EXPECT_EQ(check(r, "hex_doublet").examples, (Ids{0, 1}));
   EXPECT_EQ(check(r, "boundary_face_doublet").count, 4u);  // two pairs: bottom and top faces
 }

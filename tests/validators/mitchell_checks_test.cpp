@@ -59,13 +59,14 @@ TEST(MitchellChecks, Condition2StrayVertexIsAWarning) {
 // centroid back to itself) and a hex with four distinct faces. The bottom and top faces lose
 // two edges each (Mitchell 5). Corners 0, 2, 4, 6 keep a single corner, but two of their three
 // edges coincide, so their links are degenerate and the fans of those doubled edges cannot be
-// ordered (Mitchell 7, boundary edges in four boundary faces).
+// ordered (Mitchell 7, boundary edges in four boundary faces). The edge 1-5 between the two
+// folded faces is off the boundary in two slots of the one hex (interior_edge_of_valence_2).
 TEST(MitchellChecks, Conditions3And6FaceTwiceInOneHex) {
   const ValidationReport r = validate_mesh(cube_with({{3, 1}, {7, 5}}), false);
   EXPECT_EQ(failed_checks(r), (Names{"hex_repeated_vertex", "mitchell_3_interior_face_in_two_distinct_hexes",
                                      "mitchell_5_face_has_four_distinct_edges", "mitchell_6_hex_has_six_distinct_faces",
                                      "mitchell_7_vertex_pair_has_one_edge_fan", "boundary_edge_not_in_two_faces",
-                                     "vertex_link_not_sphere_or_disk"}));
+                                     "vertex_link_not_sphere_or_disk", "interior_edge_of_valence_2"}));
   EXPECT_EQ(check(r, "mitchell_3_interior_face_in_two_distinct_hexes").count, 2u);
   EXPECT_EQ(check(r, "mitchell_6_hex_has_six_distinct_faces").examples, Ids{0});
   EXPECT_EQ(check(r, "mitchell_5_face_has_four_distinct_edges").count, 2u);

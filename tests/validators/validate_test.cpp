@@ -35,6 +35,7 @@ const std::vector<std::string> kAllChecks{
     "mitchell_5_face_has_four_distinct_edges",
     "mitchell_6_hex_has_six_distinct_faces",
     "mitchell_7_vertex_pair_has_one_edge_fan",
+    "interior_edge_of_valence_2",
     "non_finite_coordinate",
     "inverted_hex",
     "degenerate_hex",
@@ -91,7 +92,7 @@ TEST(Validate, DeterministicOutput) {
 TEST(Validate, SummaryOfAValidMesh) {
   const std::string s = format_summary(validate_mesh(make_grid(2, 1, 1)));
   EXPECT_NE(s.find("mesh: 2 hexes, 12 vertices"), std::string::npos) << s;
-  EXPECT_NE(s.find("result: VALID (22 checks, 0 failed, 0 warnings)"), std::string::npos) << s;
+  EXPECT_NE(s.find("result: VALID (23 checks, 0 failed, 0 warnings)"), std::string::npos) << s;
   EXPECT_NE(s.find("euler: volume 1; 1 boundary component: 2"), std::string::npos) << s;
   EXPECT_NE(s.find("scaled Jacobian min 1 mean 1 max 1"), std::string::npos) << s;
   EXPECT_NE(s.find("[0.9, 1]"), std::string::npos) << s;
@@ -125,7 +126,7 @@ TEST(Validate, SharedCorpusMeshesHaveOnlyDocumentedErrors) {
       {"2024_Tong_HybridOctreeHex/glass2.vtk", {}, 1},
       {"OpenVolumeMesh_testdata/Cylinder.ovm", {}, 1},
       // 48 hexes in 24 doublets, each exactly flat at the doubled edge.
-      {"2023_Zoccheddu_HexBox/CAD10.mesh", {"hex_doublet", "interior_face_doublet", "degenerate_hex"}, -1},
+      {"2023_Zoccheddu_HexBox/CAD10.mesh", {"hex_doublet", "interior_face_doublet", "degenerate_hex", "interior_edge_of_valence_2"}, -1},
       // Two boundary edges each in four boundary faces (812-815, 822-824), and 11 inverted hexes.
       {"2022_Yu_HexDom/fertility3_hex.vtk",
        {"boundary_face_doublet", "vertex_link_not_sphere_or_disk", "boundary_edge_not_in_two_faces",
