@@ -22,6 +22,7 @@ Stop touching_edge_stop();
 // stops_boundary.cpp
 Stop surface_capture_stop();
 Stop curve_capture_stop();
+Stop curve_chords_stop();
 // stops_quality.cpp
 Stop keystone_stop();
 // stops_capture.cpp

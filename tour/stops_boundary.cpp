@@ -1,8 +1,10 @@
 // Boundary constraints: a feature surface should be captured by one sheet (the layer of hexes
 // under it) and a feature curve by one chord; a local pillow that reaches the boundary splits each
-// surface it touches between two and leaves a curve it touches without a chord on one edge.
+// surface it touches between two and leaves a curve it touches without a chord on one edge; a
+// grid pressed into a cylinder has a smooth rim curve followed by four chords in turn.
 #include "tour/stops.h"
 
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -11,6 +13,22 @@
 #include "tour/highlight_helpers.h"
 
 namespace hexproof::tour {
+namespace {
+
+// A 4 x 4 x 1 grid over [-1, 1]^2 x [0, 1] with each layer's square mapped onto the unit disk
+// (x sqrt(1 - y^2/2), y sqrt(1 - x^2/2): the square's sides land on the circle). The four
+// corners of the square flatten to 180-degree turns on a smooth cylinder wall.
+HexMesh grid_in_cylinder() {
+  HexMesh m = make_grid(4, 4, 1);
+  for (std::size_t v = 0; v < m.coords.size(); v += 3) {
+    const double x = m.coords[v] / 2.0 - 1.0, y = m.coords[v + 1] / 2.0 - 1.0;
+    m.coords[v] = x * std::sqrt(1.0 - y * y / 2.0);
+    m.coords[v + 1] = y * std::sqrt(1.0 - x * x / 2.0);
+  }
+  return m;
+}
+
+}  // namespace
 
 Stop surface_capture_stop() {
   Stop s;
@@ -71,6 +89,45 @@ Stop curve_capture_stop() {
     const auto& curves = an.constraints().curves;
     for (std::uint32_t c = 0; c < curves.size(); ++c) {
       if (!curves[c].satisfied()) {
+        h.feature_kind = "curve";
+        h.feature_index = c;
+        break;
+      }
+    }
+    return h;
+  };
+  return s;
+}
+
+Stop curve_chords_stop() {
+  Stop s;
+  s.name = "curve-chords";
+  s.mesh = grid_in_cylinder();
+  s.text = {
+      "Boundary constraints: one curve, several chords",
+      "A grid pressed into a cylinder: the round top edge is one feature curve, yet four different chords follow "
+      "it, one per side of the grid.",
+      {"The previous stop broke a curve's chord with a pillow. Here nothing is broken, yet the curve is not "
+       "followed by one chord either. A 4 x 4 x 1 grid is bent so that its square outline becomes a circle: the "
+       "wall is smooth (each quad turns 21 to 24 degrees from the next, under the 30-degree feature angle), so "
+       "the top rim is one closed feature curve of 16 edges, and so is the bottom rim.",
+       "Along the rim the top quads all belong to the grid's one horizontal layer, but the wall quads belong to "
+       "four different layers: the outer layers of the grid along x and along y, one per side of the old square. "
+       "Each rim edge's chord is where the horizontal layer meets the layer of its wall quad, so the curve is followed by four chords in "
+       "turn, each along one side for 4 edges. hexproof accepts it (every edge has a chord and each chord covers "
+       "one unbroken run), but [SJ08] would rather see one chord round the whole curve: that needs an O-grid, "
+       "where a ring of hexes runs round the wall."},
+      "The highlighted rim (red-orange) and its four chords, one colour each, each the polyline through the "
+      "centres of the 4 hexes along one side, halfway up the wall; the panel lists 4 chords, no uncaptured edge, "
+      "and one run each.",
+      "In the Constraints panel click the wall surface: it is captured by four sheets, where a cylinder meshed as "
+      "an O-grid needs one.",
+      "[SJ08] §3.1.3, §3.1.4"};
+  s.highlight = [](const Analysis& an) {
+    Highlight h;
+    const auto& curves = an.constraints().curves;
+    for (std::uint32_t c = 0; c < curves.size(); ++c) {
+      if (curves[c].chords.size() > 1) {
         h.feature_kind = "curve";
         h.feature_index = c;
         break;

@@ -23,6 +23,7 @@ const std::vector<std::pair<std::string, Builder>>& builders() {
                                                                 {"touching-edge", touching_edge_stop},
                                                                 {"surface-capture", surface_capture_stop},
                                                                 {"curve-capture", curve_capture_stop},
+                                                                {"curve-chords", curve_chords_stop},
                                                                 {"keystone", keystone_stop},
                                                                 {"cut", cut_stop},
                                                                 {"graft", graft_stop},

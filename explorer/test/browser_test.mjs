@@ -295,6 +295,7 @@ try {
     'touching-edge': { check: 'boundary_edge_not_in_two_faces' },
     'surface-capture': { sheets: 0, components: 0, fine: [13, 13, 13, 6] },
     'curve-capture': { sheets: 0, components: 0, fine: [], feature: { kind: 'curve', curveEdges: 4, chords: 1, points: [6] } },
+    'curve-chords': { sheets: 0, components: 0, fine: [], feature: { kind: 'curve', curveEdges: 16, chords: 4, points: [4, 4, 4, 4], satisfied: true } },
     keystone: { sheets: 0, components: 0, fine: [3, 2] },
     cut: { sheets: 1, components: 6, fine: [24, 24] },
     graft: { sheets: 1, components: 5, fine: [5] },

@@ -76,7 +76,8 @@ async function testStop(context, h, dir, name, expect, shots) {
     h.check(f && f.kind === want.feature.kind && f.id === t.highlight.feature.id && f.curveEdges === want.feature.curveEdges
       && item.edges === want.feature.curveEdges && f.chords.length === want.feature.chords
       && h.same(f.chords.map((c) => c.chord), item.chords) && h.same(f.chords.map((c) => c.points), want.feature.points)
-      && !item.satisfied, `${tag}: ${want.feature.kind} ${t.highlight.feature.id} lit with ${want.feature.curveEdges} edges and its chords`);
+      && item.satisfied === Boolean(want.feature.satisfied),
+    `${tag}: ${want.feature.kind} ${t.highlight.feature.id} lit with ${want.feature.curveEdges} edges and its chords (satisfied: ${item.satisfied})`);
   } else h.check(f === null && !t.highlight.feature, `${tag}: no feature highlighted`);
   const fine = s.highlighted.fineSheets;
   h.check(h.same(fine.map((f) => f.sheet), t.highlight.fineSheets) && h.same(fine.map((f) => f.quads), want.fine || []),

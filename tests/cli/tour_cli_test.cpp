@@ -30,7 +30,7 @@ TEST(TourCli, ListNamesEveryStopWithTitleAndCitation) {
   const CliRun r = run_hexproof("tour --list", false);
   ASSERT_EQ(r.exit_code, 0);
   const auto names = listed_names();
-  ASSERT_EQ(names.size(), 17u);
+  ASSERT_EQ(names.size(), 18u);
   EXPECT_EQ(names.front(), "grid");
   EXPECT_NE(r.output.find("pillow\tPillowing"), std::string::npos);
   EXPECT_NE(r.output.find("[SJ08] §3.2.1.1"), std::string::npos);

@@ -225,6 +225,33 @@ TEST(TourStops, CurveCapture) {
   EXPECT_EQ(an.fine_dual().chord(c.chords[0]).length, 6u);
 }
 
+// The 4 x 4 x 1 grid pressed into a cylinder: still a grid (16 hexes, 4 + 4 + 1 sheets, 4 + 4 +
+// 16 chords, 1 component, 3 base-complex sheets), with 3 feature surfaces (top, bottom, the wall)
+// and 2 closed feature curves (the rims, 16 edges each). A top-rim edge on the side x = 4 has
+// its top quad in the one horizontal layer and its wall quad in the layer x in [3, 4]: its chord
+// is the row along y in that layer, 4 hexes long; round the rim the four sides give four such
+// rows, each over one run of 4 edges. Both rims share the same four chords (the horizontal layer
+// captures top and bottom).
+TEST(TourStops, CurveChords) {
+  expect_stop("curve-chords", {16, 9, 24, 1, 3, {}, 0, 0, "", {}});
+  const Stop stop = make_stop("curve-chords");
+  const Analysis an = analyze(stop.mesh);
+  const Highlight h = stop.highlight(an);
+  ASSERT_EQ(h.feature_kind, "curve");
+  const ConstraintReport& r = an.constraints();
+  ASSERT_EQ(r.features.curves.edges.size(), 2u);
+  EXPECT_EQ(r.surfaces.size(), 3u);
+  EXPECT_EQ(r.curves_satisfied(), 2u);
+  EXPECT_EQ(r.features.curves.edges[h.feature_index].size(), 16u);
+  EXPECT_TRUE(r.features.curves.chains[h.feature_index].closed);
+  const CurveCapture& c = r.curves[h.feature_index];
+  EXPECT_EQ(c.uncaptured_edges, 0u);
+  EXPECT_TRUE(c.consecutive);
+  ASSERT_EQ(c.chords.size(), 4u);
+  for (std::uint32_t k : c.chords) EXPECT_EQ(an.fine_dual().chord(k).length, 4u);
+  EXPECT_EQ(r.curves[1 - h.feature_index].chords.size(), 4u);
+}
+
 // The 3 x 2 x 1 grid with x stretched by 1 + y / 2: 6 hexes, 3 + 2 + 1 sheets, 2 + 3 + 6 chords,
 // no interior singularity (1 component, 3 base-complex sheets). The row y in [0, 1] has x edges
 // 1 and 1.5 on its two sides (keystone 2/3, 3 hexes); the outer column's y edges run (1, 1) and
@@ -268,7 +295,7 @@ TEST(TourStops, Polycube) { expect_stop("polycube", {32, 12, 36, 4, 6, {}, 2, 4,
 
 TEST(TourStops, EveryNameBuildsAndUnknownNamesAreRefused) {
   const auto& names = stop_names();
-  EXPECT_EQ(names.size(), 17u);
+  EXPECT_EQ(names.size(), 18u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_THROW((void)make_stop("no-such-stop"), std::invalid_argument);
 }
