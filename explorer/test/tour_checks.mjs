@@ -14,7 +14,25 @@ export function pageMeta(html) {
   const m = text.match(/<script id="hexproof-data" type="application\/octet-stream">([^<]*)<\/script>/);
   const raw = gunzipSync(Buffer.from(m[1].trim(), 'base64'));
   const n = raw.readUInt32LE(0);
-  return JSON.parse(raw.subarray(4, 4 + n).toString('utf8'));
+  const meta = JSON.parse(raw.subarray(4, 4 + n).toString('utf8'));
+  // The sheets' component lists travel as delta-coded u32 arrays in byte planes: put them back.
+  const base = Math.ceil((4 + n) / 4) * 4;
+  const u32 = (name) => {
+    const { count, offset, encoding, planes } = meta.arrays[name];
+    const out = [];
+    for (let i = 0, prev = 0; i < count; ++i) {
+      let u = 0;
+      for (let b = 0; b < planes; ++b) u += raw[base + offset + b * count + i] * 2 ** (8 * b);
+      prev = encoding === 'delta' ? (prev + u) % 2 ** 32 : u;
+      out.push(prev);
+    }
+    return out;
+  };
+  if (meta.arrays.sheet_components) {
+    const offsets = u32('sheet_component_offsets'), ids = u32('sheet_components');
+    meta.report.sheets.list.forEach((s, i) => { s.components = ids.slice(offsets[i], offsets[i + 1]); });
+  }
+  return meta;
 }
 
 const sorted = (a) => [...a].sort((x, y) => x - y);
@@ -58,7 +76,8 @@ async function testStop(context, h, dir, name, expect, shots) {
     h.check(f && f.kind === want.feature.kind && f.id === t.highlight.feature.id && f.curveEdges === want.feature.curveEdges
       && item.edges === want.feature.curveEdges && f.chords.length === want.feature.chords
       && h.same(f.chords.map((c) => c.chord), item.chords) && h.same(f.chords.map((c) => c.points), want.feature.points)
-      && !item.satisfied, `${tag}: ${want.feature.kind} ${t.highlight.feature.id} lit with ${want.feature.curveEdges} edges and its chords`);
+      && item.satisfied === Boolean(want.feature.satisfied),
+    `${tag}: ${want.feature.kind} ${t.highlight.feature.id} lit with ${want.feature.curveEdges} edges and its chords (satisfied: ${item.satisfied})`);
   } else h.check(f === null && !t.highlight.feature, `${tag}: no feature highlighted`);
   const fine = s.highlighted.fineSheets;
   h.check(h.same(fine.map((f) => f.sheet), t.highlight.fineSheets) && h.same(fine.map((f) => f.quads), want.fine || []),
