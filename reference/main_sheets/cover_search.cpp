@@ -85,6 +85,45 @@ class Search {
   Search(const CoverSearchInput& in, const CellMasks& masks, const RankedNeighbours& ranked)
       : in_(in), masks_(masks), ranked_(ranked) {}
 
+  // The walk's classes in the order it takes them when coverage is ignored, run until the
+  // stack or queue is empty (`set()`, taken flags set). A walk with coverage takes a prefix of
+  // this order: neither the DFS nor the BFS step reads coverage, only the stop test and the
+  // restart do. True when the order holds every class (no restart could have been needed).
+  bool order_ignoring_coverage(u32 start, bool depth_first) {
+    reset();
+    set_.push_back(start);
+    taken_[start] = 1;
+    if (depth_first) {
+      stack_.assign(1, start);
+      while (!stack_.empty()) {
+        const u32 n = first_untaken(stack_.back());
+        if (n == kNoClass) {
+          stack_.pop_back();
+          continue;
+        }
+        taken_[n] = 1;
+        set_.push_back(n);
+        stack_.push_back(n);
+      }
+    } else {
+      // set_ doubles as the queue: the BFS dequeues classes in the order it takes them.
+      for (std::size_t head = 0; head < set_.size(); ++head) {
+        for (u32 n : best_ties(set_[head])) {
+          taken_[n] = 1;
+          set_.push_back(n);
+        }
+      }
+    }
+    return set_.size() == taken_.size();
+  }
+  const std::vector<u32>& set() const { return set_; }
+  std::vector<u32> taken_increasing() const { return finish(); }
+  // Drops the classes after the first `k` of set().
+  void truncate(std::size_t k) {
+    for (std::size_t i = k; i < set_.size(); ++i) taken_[set_[i]] = 0;
+    set_.resize(k);
+  }
+
   std::vector<u32> dfs(u32 start) {
     begin(start);
     std::vector<u32> stack = {start};
@@ -130,11 +169,14 @@ class Search {
 
  private:
   static constexpr u32 kNoClass = 0xFFFFFFFFu;
-  void begin(u32 start) {
+  void reset() {
     taken_.assign(in_.class_cells->size(), 0);
     cursor_.assign(ranked_.offsets.begin(), ranked_.offsets.end() - 1);
     restart_cursor_ = 0;
     set_.clear();
+  }
+  void begin(u32 start) {
+    reset();
     cov_.emplace(masks_);
     take(start);
   }
@@ -189,7 +231,7 @@ class Search {
   const RankedNeighbours& ranked_;
   std::vector<std::uint8_t> taken_;
   std::vector<u32> cursor_;
-  std::vector<u32> set_, neighbours_scratch_;
+  std::vector<u32> set_, neighbours_scratch_, stack_;
   std::optional<Coverage> cov_;
   u32 restart_cursor_ = 0;
 };
@@ -214,12 +256,9 @@ struct RedundancyScratch {
   std::vector<std::uint8_t> in_set, removed;
 };
 
-// `set`: distinct classes, increasing.
-std::vector<u32> remove_redundant(const std::vector<u32>& set, const CellMasks& masks, RedundancyScratch& scratch) {
-  for (u32 c : set) {
-    scratch.counts.add(masks, c);
-    scratch.in_set[c] = 1;
-  }
+// `set`: distinct classes, increasing, whose counts `scratch.counts` holds.
+std::vector<u32> redundancy_pass(const std::vector<u32>& set, const CellMasks& masks, RedundancyScratch& scratch) {
+  for (u32 c : set) scratch.in_set[c] = 1;
   // One pass suffices: removing a class only lowers counts, so a class kept at its turn can
   // never become removable later (the released code's repeat-until-stable loop adds nothing).
   for (u32 c : scratch.order) {
@@ -232,14 +271,44 @@ std::vector<u32> remove_redundant(const std::vector<u32>& set, const CellMasks& 
     if (!scratch.removed[c]) out.push_back(c);
     scratch.removed[c] = scratch.in_set[c] = 0;
   }
-  scratch.counts.clear();
   return out;
+}
+
+// `set`: distinct classes, increasing.
+std::vector<u32> remove_redundant(const std::vector<u32>& set, const CellMasks& masks, RedundancyScratch& scratch) {
+  scratch.counts.clear();
+  for (u32 c : set) scratch.counts.add(masks, c);
+  return redundancy_pass(set, masks, scratch);
 }
 
 // One worker's state: a search and the redundancy counters, reused from start to start.
 struct CoverWorker {
-  CoverWorker(const CoverSearchInput& in, const CellMasks& masks, const RankedNeighbours& ranked)
-      : search(in, masks, ranked), scratch(in, masks) {}
+  CoverWorker(const CoverSearchInput& in, const CellMasks& m, const RankedNeighbours& ranked)
+      : masks(m), search(in, m, ranked), scratch(in, m) {}
+
+  // A walk followed by the redundancy pass. When the walk's order ignoring coverage reaches
+  // every class (a connected relation graph), the walk is the shortest prefix of that order
+  // covering every coverable cell: starting from the counts of all classes, the order's last
+  // class is dropped while each of its cells is counted at least twice (so the rest still
+  // covers every cell). That costs the few dropped classes' words instead of every taken
+  // class's words twice (coverage, then counts), and leaves the counts the redundancy pass
+  // needs. Otherwise (a restart reads coverage) the walk runs with coverage.
+  std::vector<u32> walk(u32 start, bool depth_first, const SlicedCounts& all_counts) {
+    if (!search.order_ignoring_coverage(start, depth_first)) {
+      return remove_redundant(depth_first ? search.dfs(start) : search.bfs(start), masks, scratch);
+    }
+    scratch.counts = all_counts;
+    const std::vector<u32>& order = search.set();
+    std::size_t k = order.size();
+    while (k > 1 && scratch.counts.all_at_least_two(masks, order[k - 1])) {
+      scratch.counts.remove(masks, order[k - 1]);
+      --k;
+    }
+    search.truncate(k);
+    return redundancy_pass(search.taken_increasing(), masks, scratch);
+  }
+
+  const CellMasks& masks;
   Search search;
   RedundancyScratch scratch;
 };
@@ -264,13 +333,15 @@ std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
   std::vector<std::vector<u32>> walks(2 * std::size_t{n});
   const CellMasks masks(*in.class_cells, in.cell_count);
   const RankedNeighbours ranked(in);
+  SlicedCounts all_counts(masks.word_count, masks.max_classes);
+  for (u32 c = 0; c < n; ++c) all_counts.add(masks, c);
   tbb::enumerable_thread_specific<std::optional<CoverWorker>> workers;
   tbb::parallel_for(tbb::blocked_range<u32>(0, n), [&](const tbb::blocked_range<u32>& range) {
     std::optional<CoverWorker>& w = workers.local();
     if (!w) w.emplace(in, masks, ranked);
     for (u32 start = range.begin(); start < range.end(); ++start) {
-      walks[2 * std::size_t{start}] = remove_redundant(w->search.dfs(start), masks, w->scratch);
-      walks[2 * std::size_t{start} + 1] = remove_redundant(w->search.bfs(start), masks, w->scratch);
+      walks[2 * std::size_t{start}] = w->walk(start, true, all_counts);
+      walks[2 * std::size_t{start} + 1] = w->walk(start, false, all_counts);
     }
   });
   std::vector<std::vector<u32>> sorted_seen;
