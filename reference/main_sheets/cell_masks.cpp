@@ -80,6 +80,13 @@ void SlicedCounts::remove(const CellMasks& m, std::uint32_t c) {
 bool SlicedCounts::all_at_least_two(const CellMasks& m, std::uint32_t c) const {
   const auto words = m.words(c);
   const auto masks = m.masks(c);
+  if (planes_ == 2) {  // no cell in more than three classes: plane 1 alone says "two or more"
+    const std::uint64_t* high = bits_.data() + words_;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      if ((masks[i] & ~high[words[i]]) != 0) return false;
+    }
+    return true;
+  }
   for (std::size_t i = 0; i < words.size(); ++i) {
     std::uint64_t two_or_more = 0;  // a bit set in any plane above the lowest
     for (std::size_t p = 1; p < planes_; ++p) two_or_more |= bits_[p * words_ + words[i]];
