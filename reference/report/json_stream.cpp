@@ -177,6 +177,27 @@ bool key_less(std::string_view a, std::string_view b) {
   return a.size() < b.size();
 }
 
+// Whether every byte is printable ASCII other than '"' and '\\' (what nlohmann writes as it
+// is), eight bytes at a time: a byte below 0x20, equal to '"' or '\\', or with the high bit
+// set shows up as a high bit in `bad` (the borrow tricks are exact for "some byte is").
+bool plain_ascii(std::string_view s) {
+  constexpr std::uint64_t kOnes = 0x0101010101010101u, kHigh = 0x8080808080808080u;
+  auto has_zero = [](std::uint64_t x) { return (x - kOnes) & ~x & kHigh; };
+  std::size_t i = 0;
+  for (; i + 8 <= s.size(); i += 8) {
+    std::uint64_t w = 0;
+    std::memcpy(&w, s.data() + i, 8);
+    const std::uint64_t bad = (w & kHigh) | ((w - kOnes * 0x20) & ~w & kHigh) | has_zero(w ^ (kOnes * '"')) |
+                              has_zero(w ^ (kOnes * '\\'));
+    if (bad != 0) return false;
+  }
+  for (; i < s.size(); ++i) {
+    const auto u = static_cast<unsigned char>(s[i]);
+    if (u < 0x20 || u >= 0x80 || u == '"' || u == '\\') return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void JsonWriter::key(std::string_view k) {
@@ -185,8 +206,22 @@ void JsonWriter::key(std::string_view k) {
   if (!l.first && !key_less(l.last_key, k))
     throw std::logic_error("JsonWriter: key '" + std::string(k) + "' after '" + l.last_key + "'");
   l.last_key.assign(k);
-  if (!l.first) put(',');
+  const bool first = l.first;
   l.first = false;
+  pending_ = true;
+  // The compact form of a plain key, `,"key":`, in one copy.
+  if (!pretty_ && k.size() + 4 <= kBufferSize && plain_ascii(k)) {
+    char* p = room(k.size() + 4);
+    if (!first) *p++ = ',';
+    *p++ = '"';
+    std::memcpy(p, k.data(), k.size());
+    p += k.size();
+    *p++ = '"';
+    *p++ = ':';
+    pos_ = static_cast<std::size_t>(p - buf_.get());
+    return;
+  }
+  if (!first) put(',');
   if (pretty_) newline(2 * levels_.size());
   write_string(k);
   if (pretty_) {
@@ -194,17 +229,12 @@ void JsonWriter::key(std::string_view k) {
   } else {
     put(':');
   }
-  pending_ = true;
 }
 
 // Printable ASCII other than '"' and '\\' is written as it is (what nlohmann writes for it);
 // anything else goes through nlohmann's escaping and UTF-8 checks.
 void JsonWriter::write_string(std::string_view s) {
-  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
-    const auto u = static_cast<unsigned char>(c);
-    return u >= 0x20 && u < 0x80 && u != '"' && u != '\\';
-  });
-  if (!plain) {
+  if (!plain_ascii(s)) {
     ser_->dump.dump(nlohmann::json(std::string(s)), false, false, 0);
     return;
   }

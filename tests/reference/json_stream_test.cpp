@@ -50,6 +50,36 @@ TEST(JsonStream, WholeDomIsWrittenAsNlohmannDumpsIt) {
   EXPECT_EQ(streamed(doc, {}, 10), doc.dump() + "\n");  // compact past the limit
 }
 
+// Keys and strings with a character that needs escaping (or is not ASCII) at every place of
+// an eight-byte word and of the tail are escaped as nlohmann escapes them, and plain ones are
+// copied as they are.
+TEST(JsonStream, KeysAndStringsAreEscapedAsNlohmannEscapesThem) {
+  nlohmann::json expected = nlohmann::json::array();
+  std::vector<std::string> texts;
+  for (const char* special : {"\"", "\\", "\x01", "\x1f", "\t", "\x7f", "\xc3\xa9", " ", "~"}) {
+    for (std::size_t at = 0; at < 19; ++at) {
+      std::string t(19, 'k');
+      t.replace(at, 1, special);
+      texts.push_back(t);
+      expected.push_back({{t, t}});
+    }
+  }
+  for (const bool pretty : {false, true}) {
+    std::ostringstream out;
+    JsonWriter w(out, pretty, nullptr);
+    w.begin_array();
+    for (const std::string& t : texts) {
+      w.begin_object();
+      w.key(t);
+      w.value(std::string_view(t));
+      w.end_object();
+    }
+    w.end_array();
+    w.finish();
+    EXPECT_EQ(out.str(), pretty ? expected.dump(2) : expected.dump()) << (pretty ? "pretty" : "compact");
+  }
+}
+
 // A deferred list writes, in place, the very bytes its DOM would have.
 TEST(JsonStream, DeferredListsWriteTheBytesOfTheirDom) {
   DeferredJson deferred;
