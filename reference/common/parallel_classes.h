@@ -28,8 +28,10 @@ struct ParallelClasses {
 
 // `slot_count` slots over `element_count` elements; `each_element(slot, emit)` calls
 // emit(element) for each element of the slot. Classes are numbered by their smallest element.
+// Only the numbering (class_count, class_of_element, class_of_slot): the two lists stay empty,
+// for callers that never read them (the fine dual of a large mesh: 8 bytes per slot and element).
 template <class EachElement>
-ParallelClasses parallel_classes(std::size_t element_count, std::size_t slot_count, EachElement each_element) {
+ParallelClasses parallel_class_ids(std::size_t element_count, std::size_t slot_count, EachElement each_element) {
   UnionFind uf(element_count);
   std::vector<std::uint8_t> used(element_count, 0);
   for (std::size_t s = 0; s < slot_count; ++s) {
@@ -53,6 +55,13 @@ ParallelClasses parallel_classes(std::size_t element_count, std::size_t slot_cou
       done = true;
     });
   }
+  return out;
+}
+
+// The numbering of parallel_class_ids and each class's slots and elements.
+template <class EachElement>
+ParallelClasses parallel_classes(std::size_t element_count, std::size_t slot_count, EachElement each_element) {
+  ParallelClasses out = parallel_class_ids(element_count, slot_count, each_element);
   out.class_slots = Csr<std::uint32_t>::build(out.class_count, [&](auto emit) {
     for (std::size_t s = 0; s < slot_count; ++s) {
       if (out.class_of_slot[s] != ParallelClasses::kNone) emit(out.class_of_slot[s], static_cast<std::uint32_t>(s));

@@ -70,27 +70,23 @@ class FineDualBuilder {
     find_orientability();
     progress_.done(0.8);
     walk_chords();
-    // The slot and element lists of each class were only needed here: release them (16 bytes
-    // per hex, edge and face on a large mesh).
-    for (ParallelClasses* c : {&d_.sheet_classes_, &d_.chord_classes_}) {
-      c->class_slots = {};
-      c->class_elements = {};
-    }
     progress_.done(1.0);
     return std::move(d_);
   }
 
  private:
   // Sheets: classes of mesh edges under "opposite in a face of the hex", one slot per hex
-  // axis; chords: classes of faces under "opposite in the hex".
+  // axis; chords: classes of faces under "opposite in the hex". Only the numbering: each
+  // class's slot and element lists would cost 8 bytes per slot and element, and the counts and
+  // first members the later steps need come from one pass each.
   void build_classes() {
     const Topology& topo = topo_;
-    d_.sheet_classes_ = parallel_classes(ne_, 3 * nh_, [&](std::size_t slot, auto emit) {
+    d_.sheet_classes_ = parallel_class_ids(ne_, 3 * nh_, [&](std::size_t slot, auto emit) {
       const HexId h(static_cast<u32>(slot / 3));
       const int axis = static_cast<int>(slot % 3);
       for (int k = 0; k < 4; ++k) emit(topo.hex_edge(h, 4 * axis + k).value);
     });
-    d_.chord_classes_ = parallel_classes(nf_, 3 * nh_, [&](std::size_t slot, auto emit) {
+    d_.chord_classes_ = parallel_class_ids(nf_, 3 * nh_, [&](std::size_t slot, auto emit) {
       const HexId h(static_cast<u32>(slot / 3));
       const int axis = static_cast<int>(slot % 3);
       emit(topo.hex_face(h, 2 * axis).value);
@@ -103,9 +99,11 @@ class FineDualBuilder {
     FineDual& d = d_;
     const u32 ns = d.sheet_classes_.class_count;
     d.sheets_.resize(ns);
-    for (u32 s = 0; s < ns; ++s) {
-      d.sheets_[s].edge_count = static_cast<u32>(d.sheet_classes_.class_elements[s].size());
-      d.sheets_[s].slot_count = static_cast<u32>(d.sheet_classes_.class_slots[s].size());
+    for (const u32 s : d.sheet_classes_.class_of_element) {
+      if (s != ParallelClasses::kNone) ++d.sheets_[s].edge_count;
+    }
+    for (const u32 s : d.sheet_classes_.class_of_slot) {
+      if (s != ParallelClasses::kNone) ++d.sheets_[s].slot_count;
     }
     d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
       for (u32 h = 0; h < nh_; ++h) {
@@ -145,14 +143,14 @@ class FineDualBuilder {
         if (topo.face_on_boundary(FaceId(f))) loops.unite(edges[k].value, edges[k + 2].value);
       }
     }
-    std::vector<u32> loop_root_seen(ne_, ParallelClasses::kNone);
+    std::vector<std::uint8_t> loop_root_seen(ne_, 0);
     for (u32 e = 0; e < ne_; ++e) {
       if (!topo.edge_on_boundary(EdgeId(e))) continue;
       const u32 s = d.sheet_classes_.class_of_element[e];
       d.sheets_[s].closed = false;
       const u32 r = loops.find(e);
-      if (loop_root_seen[r] == ParallelClasses::kNone) {
-        loop_root_seen[r] = s;
+      if (loop_root_seen[r] == 0) {
+        loop_root_seen[r] = 1;
         ++d.sheets_[s].boundary_loops;
       }
     }
@@ -191,6 +189,31 @@ class FineDualBuilder {
     dual_edges_ = {};
   }
 
+  // Each chord's start: its first boundary face, or its first face when it has none (closed);
+  // and its first slot. One pass over the faces and one over the slots, in increasing order.
+  struct ChordStarts {
+    std::vector<u32> face, slot;
+    std::vector<std::uint8_t> open;
+  };
+  ChordStarts chord_starts() const {
+    const ParallelClasses& classes = d_.chord_classes_;
+    const u32 nc = classes.class_count;
+    ChordStarts st{std::vector<u32>(nc, ParallelClasses::kNone), std::vector<u32>(nc, ParallelClasses::kNone),
+                   std::vector<std::uint8_t>(nc, 0)};
+    for (u32 f = 0; f < nf_; ++f) {
+      const u32 c = classes.class_of_element[f];
+      if (c == ParallelClasses::kNone || st.open[c] != 0) continue;
+      const bool boundary = topo_.face_on_boundary(FaceId(f));
+      if (st.face[c] == ParallelClasses::kNone || boundary) st.face[c] = f;
+      st.open[c] = boundary ? 1 : 0;
+    }
+    for (std::size_t slot = 0; slot < classes.class_of_slot.size(); ++slot) {
+      const u32 c = classes.class_of_slot[slot];
+      if (c != ParallelClasses::kNone && st.slot[c] == ParallelClasses::kNone) st.slot[c] = static_cast<u32>(slot);
+    }
+    return st;
+  }
+
   // Each chord walked from a boundary face (or its first face when closed), with its two sheets
   // and whether it passes through a hex twice.
   void walk_chords() {
@@ -198,17 +221,13 @@ class FineDualBuilder {
     const Topology& topo = topo_;
     const u32 nc = d.chord_classes_.class_count;
     d.chords_.resize(nc);
+    const ChordStarts starts = chord_starts();
+    // The walks visit every chord slot once: 3 per hex.
+    d.chord_hexes_.items.reserve(3 * nh_);
+    d.chord_hexes_.offsets.reserve(std::size_t{nc} + 1);
     for (u32 c = 0; c < nc; ++c) {
-      const auto faces = d.chord_classes_.class_elements[c];
-      u32 start = faces[0];
-      bool open = false;
-      for (u32 f : faces) {
-        if (topo.face_on_boundary(FaceId(f))) {
-          start = f;
-          open = true;
-          break;
-        }
-      }
+      const u32 start = starts.face[c];
+      const bool open = starts.open[c] != 0;
       DualChord& ch = d.chords_[c];
       ch.closed = !open;
       // Walk: enter a hex through `f`, leave through the opposite face.
@@ -226,15 +245,25 @@ class FineDualBuilder {
         if (!open && out.value == start) break;
       }
       d.chord_hexes_.close_row();
-      const u32 slot0 = d.chord_classes_.class_slots[c][0];
+      const u32 slot0 = starts.slot[c];
       const HexId h0(slot0 / 3);
       const int axis = static_cast<int>(slot0 % 3);
       std::array<u32, 2> s = {d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 1) % 3],
                               d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 2) % 3]};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
       ch.sheets = s;
-      const auto slots = d.chord_classes_.class_slots[c];
-      for (std::size_t i = 1; i < slots.size(); ++i) ch.self_intersecting |= slots[i] / 3 == slots[i - 1] / 3;
+    }
+    mark_self_intersecting_chords();
+  }
+
+  // A chord passes through a hex twice when two of the hex's three chord slots are its own.
+  void mark_self_intersecting_chords() {
+    FineDual& d = d_;
+    for (std::size_t h = 0; h < nh_; ++h) {
+      const u32* slot = &d.chord_classes_.class_of_slot[3 * h];
+      for (int a = 0; a < 3; ++a) {
+        if (slot[a] == slot[(a + 1) % 3]) d.chords_[slot[a]].self_intersecting = true;
+      }
     }
   }
 
