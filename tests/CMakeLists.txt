@@ -18,7 +18,8 @@ hexproof_test_suite(reference_tests reference hexproof_reference hexproof_genera
   hexproof_report TBB::tbb)
 hexproof_test_suite(io_tests io hexproof_io hexproof_generators)
 hexproof_test_suite(generator_tests generators hexproof_generators hexproof_io hexproof_validators hexproof_analysis)
-hexproof_test_suite(validator_tests validators hexproof_validators hexproof_io hexproof_generators TBB::tbb)
+hexproof_test_suite(validator_tests validators hexproof_validators hexproof_io hexproof_generators TBB::tbb rapidcheck
+  rapidcheck_gtest)
 hexproof_test_suite(property_tests properties hexproof_properties hexproof_io rapidcheck rapidcheck_gtest)
 hexproof_test_suite(constraint_tests constraints hexproof_reference hexproof_generators hexproof_io hexproof_report)
 hexproof_test_suite(tour_tests tour hexproof_tour hexproof_generators)

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numeric>
 
-#include <tbb/parallel_sort.h>
+#include "validators/coincident_points.h"
 
 namespace hexproof {
 namespace {
@@ -84,26 +84,7 @@ void add_cause_checks(const HexMesh& mesh, const Topology& topo, ValidationRepor
       CheckResult::make("hex_at_coincident_vertices", "hex",
                         "A hex has a corner at a point that another vertex id also has.", Severity::kWarning);
   const std::vector<std::uint8_t> used = used_vertices(mesh);
-  std::vector<std::uint32_t> order;
-  for (std::uint32_t v = 0; v < used.size(); ++v)
-    if (used[v]) order.push_back(v);
-  const auto less = [&](std::uint32_t a, std::uint32_t b) {
-    for (int k = 0; k < 3; ++k) {
-      const double x = mesh.coords[3 * a + k], y = mesh.coords[3 * b + k];
-      if (x != y) return x < y;
-    }
-    return a < b;
-  };
-  // `less` is a strict total order (ties broken by id): the parallel sort's result is unique.
-  tbb::parallel_sort(order.begin(), order.end(), less);
-  std::vector<std::uint8_t> coincident(mesh.vertex_count(), 0);
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while (j < order.size() && point(mesh, order[j]) == point(mesh, order[i])) ++j;
-    if (j - i > 1)
-      for (std::size_t k = i; k < j; ++k) coincident[order[k]] = 1;
-    i = j;
-  }
+  const std::vector<std::uint8_t> coincident = validators::coincident_point_flags(mesh.coords, used);
   for (std::uint32_t v = 0; v < coincident.size(); ++v)
     if (coincident[v]) same.add(v);
   for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
