@@ -42,6 +42,48 @@ double unit_det(Vec a, Vec b, Vec c) {
   return det(a, b, c);
 }
 
+// The 12 edge vectors of a hex (first to second vertex of cell::kEdgeVertices), normalised
+// once: each edge meets two corners, and normalise(-d) is exactly -normalise(d) (abs, division
+// and the square root treat both signs alike), so a corner takes its unit edges from here.
+struct UnitEdges {
+  std::array<Vec, 12> unit{};
+  std::array<bool, 12> nonzero{};
+  // Local edge between corner c and its k-th neighbour, and whether it points away from c.
+  static constexpr std::array<std::array<std::uint8_t, 3>, 8> kEdge = [] {
+    std::array<std::array<std::uint8_t, 3>, 8> t{};
+    for (int c = 0; c < 8; ++c) {
+      for (int k = 0; k < 3; ++k) {
+        for (int e = 0; e < 12; ++e) {
+          const auto& ev = cell::kEdgeVertices[e];
+          const int n = cell::kCornerNeighbours[c][k];
+          if ((ev[0] == c && ev[1] == n) || (ev[1] == c && ev[0] == n)) t[c][k] = static_cast<std::uint8_t>(e);
+        }
+      }
+    }
+    return t;
+  }();
+
+  explicit UnitEdges(const std::array<Point3, 8>& p) {
+    for (int e = 0; e < 12; ++e) {
+      unit[e] = p[cell::kEdgeVertices[e][1]] - p[cell::kEdgeVertices[e][0]];
+      nonzero[e] = normalise(unit[e]);
+    }
+  }
+  // normalise(p[n] - p[c]) for the k-th neighbour n of corner c; false when that edge is zero.
+  bool at(int c, int k, Vec& out) const {
+    const int e = kEdge[c][k];
+    const Vec& u = unit[e];
+    out = cell::kEdgeVertices[e][0] == c ? u : Vec{-u.x, -u.y, -u.z};
+    return nonzero[e];
+  }
+  // unit_det(p[n0] - p[c], p[n1] - p[c], p[n2] - p[c]) without normalising again.
+  double corner_unit_det(int c) const {
+    Vec a{}, b{}, d{};
+    if (!at(c, 0, a) || !at(c, 1, b) || !at(c, 2, d)) return 0;
+    return det(a, b, d);
+  }
+};
+
 int exact_sign(const Point3& o, const Point3& a, const Point3& b, const Point3& c) {
   const CGAL::Orientation s = CGAL::orientation(Kernel::Point_3(o.x, o.y, o.z), Kernel::Point_3(a.x, a.y, a.z),
                                                 Kernel::Point_3(b.x, b.y, b.z), Kernel::Point_3(c.x, c.y, c.z));
@@ -76,6 +118,7 @@ std::array<Point3, 8> hex_points(const HexMesh& mesh, HexId h) {
 HexGeometry hex_geometry(const std::array<Point3, 8>& p) {
   HexGeometry g;
   double scaled = std::numeric_limits<double>::infinity();
+  const UnitEdges edges(p);
   for (int c = 0; c < 8; ++c) {
     const auto& n = cell::kCornerNeighbours[c];
     const Vec a = p[n[0]] - p[c], b = p[n[1]] - p[c], d = p[n[2]] - p[c];
@@ -83,7 +126,7 @@ HexGeometry hex_geometry(const std::array<Point3, 8>& p) {
     g.corner_sign[c] = exact_sign(p[c], p[n[0]], p[n[1]], p[n[2]]);
     // The normalised determinant has the sign of the plain one in exact arithmetic; take the
     // exact sign so that rounding cannot turn an inverted corner into a positive value.
-    const double u = std::abs(unit_det(a, b, d));
+    const double u = std::abs(edges.corner_unit_det(c));
     scaled = std::min(scaled, g.corner_sign[c] * u);
   }
   // Centre: the three principal axes, each the sum of the four edges of one direction.
