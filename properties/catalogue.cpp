@@ -10,6 +10,7 @@
 #include "properties/mesh_recipe.h"
 #include "properties/metric_properties.h"
 #include "properties/operation_laws.h"
+#include "properties/quality_properties.h"
 #include "properties/self_touching_properties.h"
 #include "properties/sheet_side_properties.h"
 #include "properties/structure_properties.h"
@@ -60,6 +61,7 @@ std::vector<PropertyResult> check_mesh_properties(const MeshAnalysis& a) {
       {"metric", "main_sheets_rederived", main_sheets_rederived(d)},
       {"metric", "side_patches_recounted", side_patches_recounted(a.bc, d)},
       {"metric", "cube_sheet_sides_are_parallel_pairs", cube_sheet_sides_are_parallel_pairs(a.bc, d)},
+      {"quality", "scaled_jacobian_recomputed", scaled_jacobian_recomputed(a.mesh)},
   };
   // Dual surfaces: each property over every sheet's surface, reporting the first violation.
   auto over_duals = [&](auto property) {

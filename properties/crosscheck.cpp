@@ -172,7 +172,7 @@ bool CaseOutcome::same_failure(const CaseOutcome& other) const {
 }
 
 std::vector<MeshRecipe> crosscheck_featured_cases() {
-  std::vector<MeshRecipe> out(4);
+  std::vector<MeshRecipe> out(5);
   out[0].base = BaseKind::kRevolve;  // 3-step ring, quarter turn, one hex pillowed: 9 hexes
   out[0].size[1] = 3;
   out[0].size[2] = 1;
@@ -182,6 +182,13 @@ std::vector<MeshRecipe> crosscheck_featured_cases() {
   out[2].voxels = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   out[2].ops = {MeshOp{OpKind::kPillowAll, 0, 0}};
   out[3].size[0] = out[3].size[1] = out[3].size[2] = 2;
+  // A one-layer 3-fan, jittered and renumbered (3 hexes): the ends of its valence-3 edge are
+  // singular only by the one-irregular-edge rule, and its worst scaled-Jacobian term is corner
+  // 7 of one hex alone (seeds picked for that, CrosscheckFeatured.* checks it), so a corner
+  // dropped from the minimum shows; later rounds' relabelling moves that corner.
+  out[4].base = BaseKind::kFan;
+  out[4].size[0] = 3;
+  out[4].ops = {MeshOp{OpKind::kPerturb, 38, 0}, MeshOp{OpKind::kRelabel, 2, 0}};
   return out;
 }
 

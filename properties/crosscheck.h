@@ -72,7 +72,8 @@ struct CrosscheckResult {
 MeshRecipe crosscheck_recipe(std::uint64_t seed, std::size_t index, std::size_t cases);
 // The small meshes every fifth case is drawn from (cases 5, 10, ...), in turn: features the
 // random draw rarely gives, so a short run still meets them (a base-complex sheet crossing
-// itself in one component, main-sheet ties, a pillowed concave edge, an interior vertex).
+// itself in one component, main-sheet ties, a pillowed concave edge, an interior vertex, a
+// curve ending at a vertex with one irregular edge and one worst scaled-Jacobian corner).
 std::vector<MeshRecipe> crosscheck_featured_cases();
 
 // Throws std::invalid_argument when the command lacks {mesh} or {out}; every failure of the

@@ -2,8 +2,9 @@
 """Mutation check of the test suite: plants each bug of tools/mutants/mutants.tsv, one at a time,
 in a scratch copy of the source tree, rebuilds the test suites and runs them, and reports which
 tests caught it. A mutant is *caught by a statement* when some property or hand-worked test
-fails; the golden snapshot and peer-count tests are reported apart, since they only say that
-something changed.
+fails; the golden snapshot and peer-count tests are reported apart, each in a column of its own
+(fails, passes, or not run when the labels and exclusions leave it out), since they only say
+that something changed.
 
 Run on demand, not in CI (each mutant rebuilds):
     tools/mutation_check.py [--only NAME,...] [--labels 'properties|reference'] [--exclude REGEX]
@@ -29,6 +30,7 @@ import tempfile
 from pathlib import Path
 
 SNAPSHOT_TESTS = re.compile(r"^(golden|peer_counts)$")
+JOBS = 2  # build and test jobs (--jobs): the machine is shared
 
 
 def read_mutants(path):
@@ -41,8 +43,24 @@ def read_mutants(path):
     return rows
 
 
+def selected_names(build, labels, exclude):
+    """The tests a run with these labels and exclusions holds (ctest -N)."""
+    cmd = ["ctest", "--test-dir", build, "-N", "-L", labels] + (["-E", exclude] if exclude else [])
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    return set(re.findall(r"^\s*Test\s+#\d+: (\S+)", r.stdout, re.M))
+
+
+def snapshot_cell(name, failed, selected, baseline):
+    """What the golden or peer_counts column says for one mutant."""
+    if name not in selected:
+        return "not run"
+    if name in baseline:
+        return "fails without a mutant"
+    return "fails" if name in failed else "passes"
+
+
 def failing_names(build, labels, exclude):
-    cmd = ["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-L", labels, "--timeout", "600"]
+    cmd = ["ctest", "--test-dir", build, "-j", str(JOBS), "-L", labels, "--timeout", "600"]
     if exclude:
         cmd += ["-E", exclude]
     r = subprocess.run(cmd, capture_output=True, text=True)
@@ -60,11 +78,14 @@ def main():
     ap.add_argument("--crosscheck-cases", type=int, default=0,
                     help="also run hexproof crosscheck on this many cases per mutant (0: not at all)")
     ap.add_argument("--crosscheck-seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=2, help="parallel build and test jobs (default 2)")
     ap.add_argument("--scratch", default="",
                     help="folder for the scratch copy and its build (default: a fresh temporary folder); "
                          "emptied first and removed at the end")
     args = ap.parse_args()
     os.environ.setdefault("RC_PARAMS", "seed=20261213 max_success=300")
+    global JOBS
+    JOBS = max(1, args.jobs)
     root = Path(__file__).resolve().parent.parent
     mutants = read_mutants(root / "tools/mutants/mutants.tsv")
     if args.only:
@@ -102,7 +123,7 @@ def run_all(root, scratch, mutants, args):
     targets = args.targets.split()
     if args.crosscheck_cases > 0 and "hexproof" not in targets:
         targets.append("hexproof")
-    build_cmd = ["cmake", "--build", build, "--target", *targets]
+    build_cmd = ["cmake", "--build", build, "-j", str(JOBS), "--target", *targets]
     if subprocess.run(build_cmd, capture_output=True).returncode != 0:
         sys.exit("the unmutated tree does not build")
     # crosscheck runs from an unmutated copy of the binary against each mutated one.
@@ -110,6 +131,7 @@ def run_all(root, scratch, mutants, args):
     if args.crosscheck_cases > 0:
         shutil.copy2(build / "hexproof", reference_binary)
     baseline = set(failing_names(build, args.labels, args.exclude)) if args.labels else set()
+    selected = selected_names(build, args.labels, args.exclude) if args.labels else set()
     if baseline:
         print("failing without any mutant (left out below): " + ", ".join(sorted(baseline)), flush=True)
     results = []
@@ -118,13 +140,13 @@ def run_all(root, scratch, mutants, args):
         original = path.read_text()
         if original.count(m["find"]) != 1:
             print(f"{m['name']}: the text to find occurs {original.count(m['find'])} times in {m['file']}", flush=True)
-            results.append((m["name"], "does not apply", [], [], "not run"))
+            results.append((m["name"], "does not apply", [], ["not run", "not run"], "not run"))
             continue
         path.write_text(original.replace(m["find"], m["replace"]))
         try:
             b = subprocess.run(build_cmd, capture_output=True, text=True)
             if b.returncode != 0:
-                results.append((m["name"], "does not compile", [], [], "not run"))
+                results.append((m["name"], "does not compile", [], ["not run", "not run"], "not run"))
                 continue
             failed = []
             if args.labels:
@@ -133,18 +155,18 @@ def run_all(root, scratch, mutants, args):
         finally:
             path.write_text(original)
         statements = [t for t in failed if not SNAPSHOT_TESTS.match(t)]
-        snapshots = [t for t in failed if SNAPSHOT_TESTS.match(t)]
+        snapshots = [snapshot_cell(t, failed, selected, baseline) for t in ("golden", "peer_counts")]
         verdict = "caught" if statements else ("caught by snapshot only" if failed else "NOT CAUGHT")
         if not args.labels:
             verdict = "caught by crosscheck" if found.startswith("case") else "NOT CAUGHT by crosscheck"
         results.append((m["name"], verdict, statements, snapshots, found))
         print(f"{m['name']}: {verdict}: {', '.join(failed)}; crosscheck: {found}", flush=True)
     print()
-    print("| mutant | verdict | failing tests (statements) | golden/peer | crosscheck |")
-    print("|---|---|---|---|---|")
+    print("| mutant | verdict | failing tests (statements) | golden | peer_counts | crosscheck |")
+    print("|---|---|---|---|---|---|")
     for name, verdict, statements, snapshots, found in results:
         shown = ", ".join(statements[:8]) + (" ..." if len(statements) > 8 else "")
-        print(f"| {name} | {verdict} | {shown} | {', '.join(snapshots) or 'none'} | {found} |")
+        print(f"| {name} | {verdict} | {shown} | {snapshots[0]} | {snapshots[1]} | {found} |")
     return 0 if all(r[1] in ("caught", "caught by crosscheck") for r in results) else 1
 
 
