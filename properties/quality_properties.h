@@ -18,8 +18,8 @@ std::array<double, 9> scaled_jacobian_terms(const std::array<Point3, 8>& p);
 double scaled_jacobian_recomputed_for(const std::array<Point3, 8>& p);
 
 // Every hex's scaled Jacobian (validators/geometric_checks.h) equals the recomputed one within
-// `tolerance`, on meshes whose corners are all clearly untangled (the only place where the two
-// routes' signs, exact and floating point, can differ is a corner within rounding of flat).
+// `tolerance`. Hexes with a corner determinant within 1e-12 of zero are skipped: only there can
+// the two routes' signs, exact and floating point, differ.
 std::string scaled_jacobian_recomputed(const HexMesh& mesh, double tolerance = 1e-9);
 
 }  // namespace hexproof::properties

@@ -8,7 +8,7 @@ that something changed.
 
 Run on demand, not in CI (each mutant rebuilds):
     tools/mutation_check.py [--only NAME,...] [--labels 'properties|reference'] [--exclude REGEX]
-                            [--crosscheck-cases N] [--crosscheck-seed S] [--scratch DIR]
+                            [--crosscheck-cases N] [--crosscheck-seed S] [--scratch DIR] [--jobs N]
 
 With --crosscheck-cases N > 0 each mutant is also looked for by `hexproof crosscheck`: the
 unmutated hexproof checks the mutated `hexproof analyze {mesh} --json {out}` on N cases, and the
