@@ -84,17 +84,12 @@ void synthetic(std::uint32_t target) {
   auto t0 = Clock::now();
   const hexproof::ClassRelations rel = hexproof::class_relations(cells, sides, neighbours);
   const double rel_s = seconds_since(t0);
-  hexproof::MatrixInput input;
-  input.relations = &rel;
-  input.class_cells = &cells;
-  input.class_sides = &sides;
-  input.i2.assign(sheets, 0);
-  input.i3.assign(sheets, 0);
-  const hexproof::ComplexityMatrix matrix(std::move(input), hexproof::MetricProfile::kPaper);
-  hexproof::CoverSearchInput search;
-  search.class_cells = &cells;
-  search.cell_count = comps;
-  search.relations = &rel;
+  const hexproof::Csr<std::uint32_t> no_side_cells;  // only the xu2018-code profile reads them
+  const hexproof::ComplexityMatrix matrix(
+      hexproof::MatrixInput{rel, cells, sides, no_side_cells, std::vector<std::uint32_t>(sheets, 0),
+                            std::vector<std::uint32_t>(sheets, 0)},
+      hexproof::MetricProfile::kPaper);
+  const hexproof::CoverSearchInput search{cells, comps, matrix.relations()};
   t0 = Clock::now();
   const hexproof::MainSelection main = hexproof::select_main(matrix, search, false);
   const double main_s = seconds_since(t0);

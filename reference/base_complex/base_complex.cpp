@@ -386,15 +386,8 @@ void BaseComplex::classify_components() {
 }
 
 CellComplexView BaseComplex::cell_view() const {
-  CellComplexView v;
-  v.cell_count = components_.size();
-  v.element_count = links_.size();
-  v.side_count = patch_sides_.size();
-  v.direction_elements = &component_direction_links_;
-  v.cell_sides = &component_patches_;
-  v.side_elements = &patch_links_;
-  v.side_cells = patch_sides_;
-  return v;
+  return {components_.size(), links_.size(), patch_sides_.size(), component_direction_links_, component_patches_,
+          std::cref(patch_links_), patch_sides_};
 }
 
 std::uint32_t BaseComplex::edge_direction(const Topology& topo, EdgeId e, std::uint32_t c) const {

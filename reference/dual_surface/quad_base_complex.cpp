@@ -211,15 +211,9 @@ void QuadBaseComplex::link_sides(const PolygonSurface& s) {
 }
 
 CellComplexView QuadBaseComplex::cell_view() const {
-  CellComplexView v;
-  v.cell_count = component_faces_.size();
-  v.element_count = chains_.chains.size();
-  v.side_count = chains_.chains.size();
-  v.direction_elements = &direction_links_;
-  v.cell_sides = &component_links_;
-  v.side_elements = nullptr;
-  v.side_cells = link_sides_;
-  return v;
+  // The sides are the links themselves: no side_elements.
+  return {component_faces_.size(), chains_.chains.size(), chains_.chains.size(), direction_links_, component_links_,
+          std::nullopt, link_sides_};
 }
 
 }  // namespace hexproof

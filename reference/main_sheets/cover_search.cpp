@@ -53,8 +53,8 @@ class Coverage {
 // its next class by skipping taken entries instead of rescanning and re-sorting the row.
 struct RankedNeighbours {
   explicit RankedNeighbours(const CoverSearchInput& in) {
-    const ClassRelations& rel = *in.relations;
-    const u32 n = static_cast<u32>(in.class_cells->size());
+    const ClassRelations& rel = in.relations;
+    const u32 n = static_cast<u32>(in.class_cells.size());
     offsets.assign(rel.neighbours.offsets.begin(), rel.neighbours.offsets.end());
     ids.resize(rel.neighbours.items.size());
     overlap.resize(ids.size());
@@ -64,7 +64,7 @@ struct RankedNeighbours {
       const auto idx = rel.neighbour_relation[c];
       order.resize(nb.size());
       for (u32 k = 0; k < nb.size(); ++k) order[k] = k;
-      auto size = [&](u32 k) { return (*in.class_cells)[nb[k]].size(); };
+      auto size = [&](u32 k) { return in.class_cells[nb[k]].size(); };
       auto shared = [&](u32 k) { return rel.list[idx[k]].shared_cells; };
       std::sort(order.begin(), order.end(), [&](u32 x, u32 y) {
         if (shared(x) != shared(y)) return shared(x) < shared(y);
@@ -131,7 +131,7 @@ class Search {
  private:
   static constexpr u32 kNoClass = 0xFFFFFFFFu;
   void begin(u32 start) {
-    taken_.assign(in_.class_cells->size(), 0);
+    taken_.assign(in_.class_cells.size(), 0);
     cursor_.assign(ranked_.offsets.begin(), ranked_.offsets.end() - 1);
     restart_cursor_ = 0;
     set_.clear();
@@ -146,7 +146,7 @@ class Search {
   // Coverage only grows, so a class that is taken or covers nothing new stays so: the scan
   // resumes where it stopped instead of from 0.
   u32 restart() {
-    for (; restart_cursor_ < in_.class_cells->size(); ++restart_cursor_) {
+    for (; restart_cursor_ < in_.class_cells.size(); ++restart_cursor_) {
       const u32 c = restart_cursor_;
       if (!taken_[c] && cov_->covers_new(c)) return c;
     }
@@ -199,12 +199,12 @@ class Search {
 // size as the input asks, higher ids first among equals), and the counters.
 struct RedundancyScratch {
   RedundancyScratch(const CoverSearchInput& in, const CellMasks& masks)
-      : counts(masks.word_count, masks.max_classes), in_set(in.class_cells->size(), 0), removed(in_set.size(), 0) {
+      : counts(masks.word_count, masks.max_classes), in_set(in.class_cells.size(), 0), removed(in_set.size(), 0) {
     order.resize(in_set.size());
     for (u32 c = 0; c < order.size(); ++c) order[c] = c;
     const bool largest_first = in.redundancy == RedundancyOrder::kLargestFirst;
     std::sort(order.begin(), order.end(), [&](u32 a, u32 b) {
-      const auto sa = (*in.class_cells)[a].size(), sb = (*in.class_cells)[b].size();
+      const auto sa = in.class_cells[a].size(), sb = in.class_cells[b].size();
       if (sa != sb) return largest_first ? sa > sb : sa < sb;
       return a > b;
     });
@@ -249,20 +249,20 @@ struct CoverWorker {
 std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in) {
   std::sort(set.begin(), set.end());
   set.erase(std::unique(set.begin(), set.end()), set.end());
-  const CellMasks masks(*in.class_cells, in.cell_count);
+  const CellMasks masks(in.class_cells, in.cell_count);
   RedundancyScratch scratch(in, masks);
   return remove_redundant(set, masks, scratch);
 }
 
 std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
   std::vector<std::vector<u32>> found;
-  const u32 n = static_cast<u32>(in.class_cells->size());
+  const u32 n = static_cast<u32>(in.class_cells.size());
   if (n == 0) return found;
   // The two walks of every start are independent: they run in parallel, each worker with its
   // own state, into slots indexed by start, and are merged in start order below, so the result
   // does not depend on the thread count or on scheduling.
   std::vector<std::vector<u32>> walks(2 * std::size_t{n});
-  const CellMasks masks(*in.class_cells, in.cell_count);
+  const CellMasks masks(in.class_cells, in.cell_count);
   const RankedNeighbours ranked(in);
   tbb::enumerable_thread_specific<std::optional<CoverWorker>> workers;
   tbb::parallel_for(tbb::blocked_range<u32>(0, n), [&](const tbb::blocked_range<u32>& range) {

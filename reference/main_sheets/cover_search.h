@@ -26,10 +26,11 @@ enum class RedundancyOrder {
   kLargestFirst    // the released code (descending size)
 };
 
+// The search's arguments; it reads them during the call and keeps nothing.
 struct CoverSearchInput {
-  const Csr<std::uint32_t>* class_cells = nullptr;  // per class, increasing cell ids
+  const Csr<std::uint32_t>& class_cells;  // per class, increasing cell ids
   std::size_t cell_count = 0;
-  const ClassRelations* relations = nullptr;  // neighbours and shared-cell counts
+  const ClassRelations& relations;  // neighbours and shared-cell counts
   RedundancyOrder redundancy = RedundancyOrder::kSmallestFirst;
 };
 

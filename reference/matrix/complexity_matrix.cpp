@@ -28,8 +28,12 @@ MetricProfile profile_from_name(const std::string& name) {
 }
 
 ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
-    : input_(std::move(input)), profile_(profile) {
-  const ClassRelations& rel = *input_.relations;
+    : relations_(std::move(input.relations)), i2_(std::move(input.i2)), i3_(std::move(input.i3)), profile_(profile) {
+  const std::size_t n = relations_.neighbours.size();
+  if (input.class_cells.size() != n || input.class_sides.size() != n || i2_.size() != n || i3_.size() != n) {
+    throw std::invalid_argument("ComplexityMatrix: the per-class lists do not match the relations' class count");
+  }
+  const ClassRelations& rel = relations_;
   p_.resize(rel.list.size());
   value_.resize(rel.list.size());
   std::vector<std::uint32_t> cells;
@@ -37,16 +41,16 @@ ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
     const ClassRelation& x = rel.list[r];
     double p = 0;
     if (profile_ == MetricProfile::kPaper) {
-      const double denom = static_cast<double>((*input_.class_sides)[x.a].size() + (*input_.class_sides)[x.b].size());
+      const double denom = static_cast<double>(input.class_sides[x.a].size() + input.class_sides[x.b].size());
       p = denom > 0 ? x.shared_sides / denom : 0.0;
     } else {
       cells.clear();
       for (std::uint32_t side : rel.shared_side_items[r]) {
-        for (std::uint32_t c : (*input_.side_cells)[side]) cells.push_back(c);
+        for (std::uint32_t c : input.side_cells[side]) cells.push_back(c);
       }
       std::sort(cells.begin(), cells.end());
       cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-      const double denom = static_cast<double>((*input_.class_cells)[x.a].size() + (*input_.class_cells)[x.b].size());
+      const double denom = static_cast<double>(input.class_cells[x.a].size() + input.class_cells[x.b].size());
       p = denom > 0 ? static_cast<double>(cells.size()) / denom : 0.0;
     }
     p_[r] = p;
@@ -55,7 +59,7 @@ ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
 }
 
 double ComplexityMatrix::entry(std::uint32_t i, std::uint32_t j) const {
-  const std::uint32_t r = input_.relations->find(std::min(i, j), std::max(i, j));
+  const std::uint32_t r = relations_.find(std::min(i, j), std::max(i, j));
   return r == ClassRelations::kNone ? 0.0 : value_[r];
 }
 
@@ -63,7 +67,7 @@ double ComplexityMatrix::score(std::span<const std::uint32_t> members) const {
   if (members.empty()) return 0;
   std::vector<std::uint32_t> sorted(members.begin(), members.end());
   std::sort(sorted.begin(), sorted.end());
-  const ClassRelations& rel = *input_.relations;
+  const ClassRelations& rel = relations_;
   // Membership as a flag per class (a candidate holds a large share of the classes, so this is
   // cheaper than a search per neighbour); the sum runs in the same order as before.
   std::vector<std::uint8_t> member(rel.neighbours.size(), 0);
@@ -86,7 +90,7 @@ SubsetMetrics ComplexityMatrix::evaluate(std::span<const std::uint32_t> members)
   SubsetMetrics m;
   m.members.assign(members.begin(), members.end());
   std::sort(m.members.begin(), m.members.end());
-  const ClassRelations& rel = *input_.relations;
+  const ClassRelations& rel = relations_;
   double off = 0, diag = 0;
   m.diagonal.resize(m.members.size());
   for (std::size_t i = 0; i < m.members.size(); ++i) {
@@ -107,8 +111,8 @@ SubsetMetrics ComplexityMatrix::evaluate(std::span<const std::uint32_t> members)
     double c;
     if (profile_ == MetricProfile::kPaper) {
       const double mean = nonzero ? row_sum / static_cast<double>(nonzero) : 0.0;
-      const double i3 = input_.i3[a];
-      c = mean + input_.i2[a] + (i3 + 1) * (i3 + 1);
+      const double i3 = i3_[a];
+      c = mean + i2_[a] + (i3 + 1) * (i3 + 1);
     } else {
       c = row_sum;
     }

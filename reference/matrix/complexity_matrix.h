@@ -29,12 +29,14 @@ double entry_value(RelationKind kind, double p, std::uint32_t groups);
 // "paper" or "xu2018-code"; throws std::invalid_argument otherwise.
 MetricProfile profile_from_name(const std::string& name);
 
+// What a matrix is built from. The matrix takes over the relations and the per-class counts;
+// the three lists are only read while it is built, so the matrix never points into them.
 struct MatrixInput {
-  const ClassRelations* relations = nullptr;
-  const Csr<std::uint32_t>* class_cells = nullptr;  // per class, its cells
-  const Csr<std::uint32_t>* class_sides = nullptr;  // per class, its side patches
-  const Csr<std::uint32_t>* side_cells = nullptr;   // per side patch, the cells on either side
-  std::vector<std::uint32_t> i2, i3;                // per class
+  ClassRelations relations;
+  const Csr<std::uint32_t>& class_cells;  // per class, its cells
+  const Csr<std::uint32_t>& class_sides;  // per class, its side patches
+  const Csr<std::uint32_t>& side_cells;   // per side patch, the cells on either side (xu2018-code)
+  std::vector<std::uint32_t> i2, i3;      // per class
 };
 
 struct SubsetMetrics {
@@ -47,18 +49,20 @@ struct SubsetMetrics {
 
 class ComplexityMatrix {
  public:
+  // Throws std::invalid_argument when the per-class lists (class_cells, class_sides, i2, i3) do
+  // not all have one row per class of the relations.
   ComplexityMatrix(MatrixInput input, MetricProfile profile);
 
   MetricProfile profile() const { return profile_; }
-  std::size_t size() const { return input_.class_cells->size(); }
+  std::size_t size() const { return i2_.size(); }
   // Per relation (aligned with relations->list): p and m_ij.
   double p(std::uint32_t relation) const { return p_[relation]; }
   double value(std::uint32_t relation) const { return value_[relation]; }
   // m_ij for any two classes (0 when unrelated or i == j).
   double entry(std::uint32_t i, std::uint32_t j) const;
-  const ClassRelations& relations() const { return *input_.relations; }
-  std::uint32_t i2(std::uint32_t c) const { return input_.i2[c]; }
-  std::uint32_t i3(std::uint32_t c) const { return input_.i3[c]; }
+  const ClassRelations& relations() const { return relations_; }
+  std::uint32_t i2(std::uint32_t c) const { return i2_[c]; }
+  std::uint32_t i3(std::uint32_t c) const { return i3_[c]; }
 
   // The matrix restricted to `members` (any order, no duplicates).
   SubsetMetrics evaluate(std::span<const std::uint32_t> members) const;
@@ -66,7 +70,8 @@ class ComplexityMatrix {
   double score(std::span<const std::uint32_t> members) const;
 
  private:
-  MatrixInput input_;
+  ClassRelations relations_;
+  std::vector<std::uint32_t> i2_, i3_;
   MetricProfile profile_;
   std::vector<double> p_, value_;
 };

@@ -8,7 +8,7 @@ BaseComplexSheets BaseComplexSheets::build(const CellComplexView& complex) {
   BaseComplexSheets out;
   const std::size_t nc = complex.cell_count;
   out.classes_ = parallel_classes(complex.element_count, 3 * nc, [&](std::size_t slot, auto emit) {
-    for (std::uint32_t l : (*complex.direction_elements)[slot]) emit(l);
+    for (std::uint32_t l : complex.direction_elements[slot]) emit(l);
   });
   const std::uint32_t ns = out.classes_.class_count;
   out.i2_.assign(ns, 0);
@@ -31,7 +31,7 @@ BaseComplexSheets BaseComplexSheets::build(const CellComplexView& complex) {
     out.components_.close_row();
     scratch.clear();
     for (std::uint32_t c : out.components_[s]) {
-      for (std::uint32_t p : (*complex.cell_sides)[c]) {
+      for (std::uint32_t p : complex.cell_sides[c]) {
         bool touches = false;
         complex.each_side_element(p, [&](std::uint32_t l) { touches |= out.classes_.class_of_element[l] == s; });
         if (!touches) scratch.push_back(p);

@@ -40,7 +40,7 @@ SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricPro
       const auto comps = sheets_.components(s);
       scratch.clear();
       for (std::uint32_t c : comps) {
-        for (std::uint32_t p : (*complex.cell_sides)[c]) {
+        for (std::uint32_t p : complex.cell_sides[c]) {
           const auto sides = complex.side_cells[p];
           const bool boundary = sides[1] == kOutside;
           const std::uint32_t other = sides[0] == c ? sides[1] : sides[0];
@@ -54,23 +54,16 @@ SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricPro
     }
     for (std::uint32_t p = 0; p < np; ++p) weak[p] = complex.side_cells[p][1] == kOutside;
   }
-  relations_ = class_relations(components_, sides_, component_neighbours_, weak);
-  MatrixInput input;
-  input.relations = &relations_;
-  input.class_cells = &components_;
-  input.class_sides = &sides_;
-  input.side_cells = &patch_components_;
+  MatrixInput input{class_relations(components_, sides_, component_neighbours_, weak), components_, sides_,
+                    patch_components_, {}, {}};
   for (std::uint32_t s = 0; s < ns; ++s) {
     input.i2.push_back(sheets_.i2(s));
     input.i3.push_back(sheets_.i3(s));
   }
   matrix_.emplace(std::move(input), profile_);
-  CoverSearchInput search;
-  search.class_cells = &components_;
-  search.cell_count = nc;
-  search.relations = &relations_;
-  search.redundancy =
-      profile_ == MetricProfile::kPaper ? RedundancyOrder::kSmallestFirst : RedundancyOrder::kLargestFirst;
+  const CoverSearchInput search{
+      components_, nc, matrix_->relations(),
+      profile_ == MetricProfile::kPaper ? RedundancyOrder::kSmallestFirst : RedundancyOrder::kLargestFirst};
   main_ = select_main(*matrix_, search, /*include_all_set=*/profile_ == MetricProfile::kXu2018Code);
 }
 

@@ -21,8 +21,6 @@ class SheetDecomposition {
   // Any block complex: base-complex sheets in 3D, chords of a dual surface in 2D.
   SheetDecomposition(const CellComplexView& complex, MetricProfile profile);
   SheetDecomposition(const BaseComplex& bc, MetricProfile profile) : SheetDecomposition(bc.cell_view(), profile) {}
-  SheetDecomposition(const SheetDecomposition&) = delete;  // the matrix points into this object
-  SheetDecomposition& operator=(const SheetDecomposition&) = delete;
 
   MetricProfile profile() const { return profile_; }
   const BaseComplexSheets& sheets() const { return sheets_; }
@@ -30,7 +28,7 @@ class SheetDecomposition {
   // boundary or facing a component outside the sheet).
   std::span<const std::uint32_t> side_patches(std::uint32_t s) const { return sides_[s]; }
   const Csr<std::uint32_t>& sheet_components() const { return components_; }
-  const ClassRelations& relations() const { return relations_; }
+  const ClassRelations& relations() const { return matrix_->relations(); }
   const ComplexityMatrix& matrix() const { return *matrix_; }
   const MainSelection& main() const { return main_; }
 
@@ -38,8 +36,7 @@ class SheetDecomposition {
   MetricProfile profile_;
   BaseComplexSheets sheets_;
   Csr<std::uint32_t> components_, sides_, component_neighbours_, patch_components_;
-  ClassRelations relations_;
-  std::optional<ComplexityMatrix> matrix_;
+  std::optional<ComplexityMatrix> matrix_;  // owns the relations
   MainSelection main_;
 };
 

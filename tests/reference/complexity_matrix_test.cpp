@@ -24,7 +24,7 @@ Csr<std::uint32_t> csr(Rows rows) {
   return c;
 }
 
-// Lists owned here; the matrix points into them.
+// Lists owned here; the matrix copies the relations and reads the lists while it is built.
 struct Example {
   Csr<std::uint32_t> class_cells, class_sides, side_cells, cell_neighbours;
   std::vector<std::uint8_t> weak;
@@ -33,14 +33,7 @@ struct Example {
 
   void relate() { relations = class_relations(class_cells, class_sides, cell_neighbours, weak); }
   ComplexityMatrix matrix(MetricProfile profile) const {
-    MatrixInput in;
-    in.relations = &relations;
-    in.class_cells = &class_cells;
-    in.class_sides = &class_sides;
-    in.side_cells = &side_cells;
-    in.i2 = i2;
-    in.i3 = i3;
-    return ComplexityMatrix(std::move(in), profile);
+    return ComplexityMatrix(MatrixInput{relations, class_cells, class_sides, side_cells, i2, i3}, profile);
   }
 };
 

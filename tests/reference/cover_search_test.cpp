@@ -22,7 +22,7 @@ struct Decomposition {
   Csr<u32> cells;
   std::size_t cell_count = 0;
   ClassRelations relations;
-  CoverSearchInput input() const { return {&cells, cell_count, &relations, RedundancyOrder::kSmallestFirst}; }
+  CoverSearchInput input() const { return {cells, cell_count, relations, RedundancyOrder::kSmallestFirst}; }
 };
 
 // Random classes over `cell_count` cells, each cell in 1..max_per_cell classes (some cells
@@ -80,7 +80,7 @@ class PlainSearch {
   explicit PlainSearch(const CoverSearchInput& in) : in_(in) {}
 
   std::vector<u32> walk(u32 start, bool depth_first) {
-    const std::size_t n = in_.class_cells->size();
+    const std::size_t n = in_.class_cells.size();
     taken_.assign(n, false);
     covered_.assign(in_.cell_count, false);
     set_.clear();
@@ -122,7 +122,7 @@ class PlainSearch {
   std::vector<u32> redundancy(std::vector<u32> set) const {
     std::vector<u32> count(in_.cell_count, 0);
     for (u32 c : set) {
-      for (u32 cell : (*in_.class_cells)[c]) ++count[cell];
+      for (u32 cell : in_.class_cells[c]) ++count[cell];
     }
     std::vector<u32> order = set;
     std::sort(order.begin(), order.end(), [&](u32 a, u32 b) {
@@ -132,7 +132,7 @@ class PlainSearch {
     });
     std::set<u32> removed;
     for (u32 c : order) {
-      const auto cells = (*in_.class_cells)[c];
+      const auto cells = in_.class_cells[c];
       if (!std::all_of(cells.begin(), cells.end(), [&](u32 cell) { return count[cell] >= 2; })) continue;
       removed.insert(c);
       for (u32 cell : cells) --count[cell];
@@ -142,25 +142,25 @@ class PlainSearch {
   }
 
  private:
-  std::size_t size(u32 c) const { return (*in_.class_cells)[c].size(); }
+  std::size_t size(u32 c) const { return in_.class_cells[c].size(); }
   void take(u32 c) {
     taken_[c] = true;
     set_.push_back(c);
-    for (u32 cell : (*in_.class_cells)[c]) covered_[cell] = true;
+    for (u32 cell : in_.class_cells[c]) covered_[cell] = true;
   }
   bool covers_new(u32 c) const {
-    const auto cells = (*in_.class_cells)[c];
+    const auto cells = in_.class_cells[c];
     return std::any_of(cells.begin(), cells.end(), [&](u32 cell) { return !covered_[cell]; });
   }
   bool complete() const {
-    for (u32 cell : in_.class_cells->items) {
+    for (u32 cell : in_.class_cells.items) {
       if (!covered_[cell]) return false;
     }
     return true;
   }
   // Untaken neighbours with the least overlap, larger first, then lower id.
   std::vector<u32> best(u32 cur) const {
-    const ClassRelations& rel = *in_.relations;
+    const ClassRelations& rel = in_.relations;
     std::vector<std::pair<u32, u32>> options;  // (overlap, class)
     for (std::size_t k = 0; k < rel.neighbours[cur].size(); ++k) {
       const u32 c = rel.neighbours[cur][k];
@@ -184,7 +184,7 @@ class PlainSearch {
 std::vector<std::vector<u32>> plain_candidates(const CoverSearchInput& in) {
   PlainSearch s(in);
   std::vector<std::vector<u32>> found;
-  for (u32 start = 0; start < in.class_cells->size(); ++start) {
+  for (u32 start = 0; start < in.class_cells.size(); ++start) {
     for (bool dfs : {true, false}) {
       std::vector<u32> c = s.redundancy(s.walk(start, dfs));
       if (std::find(found.begin(), found.end(), c) == found.end()) found.push_back(std::move(c));

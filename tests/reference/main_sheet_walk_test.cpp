@@ -56,10 +56,7 @@ TEST(MainSheetWalk, PlusOfFiveHexesWorkedByHand) {
     EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0 / 8);
   }
 
-  CoverSearchInput search;
-  search.class_cells = &d.sheet_components();
-  search.cell_count = a.bc.component_count();
-  search.relations = &d.relations();
+  const CoverSearchInput search{d.sheet_components(), a.bc.component_count(), d.relations()};
   const std::vector<Ids> discovered = {{2}, {0, 3, 5}, {1, 4, 6}};
   EXPECT_EQ(candidate_covers(search), discovered);
   EXPECT_EQ(properties::rederived_candidate_covers(d), discovered);

@@ -1,0 +1,86 @@
+#include "reference/analysis/analysis.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "generators/polycube.h"
+
+namespace hexproof {
+namespace {
+
+// The L of three voxels (sheet_decomposition_test.cpp works it by hand): five sheets, and dual
+// surfaces with chords.
+HexMesh l_shape() { return make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 2); }
+
+// What the stages computed, read through every accessor, to compare before and after a move.
+struct Snapshot {
+  std::size_t hexes = 0, components = 0, sheets = 0, relations = 0, duals = 0;
+  std::vector<double> matrix_values;
+  std::vector<std::uint32_t> main;
+  std::size_t chords = 0;
+  bool operator==(const Snapshot&) const = default;
+};
+
+Snapshot snapshot(const Analysis& a) {
+  Snapshot s;
+  s.hexes = a.mesh().hex_count();
+  s.components = a.base_complex().component_count();
+  const SheetDecomposition& d = a.sheets();
+  s.sheets = d.sheets().sheet_count();
+  s.relations = d.relations().list.size();
+  for (std::uint32_t r = 0; r < s.relations; ++r) s.matrix_values.push_back(d.matrix().value(r));
+  s.main = d.main().main;
+  s.duals = a.dual_surfaces().size();
+  for (const auto& dual : a.dual_surfaces()) s.chords += dual->chords().sheets().sheet_count();
+  return s;
+}
+
+TEST(Analysis, MovedAnalysisKeepsEveryStage) {
+  Analysis first = analyze(l_shape());
+  const Snapshot before = snapshot(first);
+  ASSERT_EQ(before.sheets, 5u);
+  ASSERT_FALSE(before.main.empty());
+  ASSERT_GT(before.chords, 0u);
+  const Topology* topo = &first.topology();
+
+  Analysis second(std::move(first));
+  EXPECT_EQ(snapshot(second), before);
+  EXPECT_EQ(&second.topology(), topo);  // the stages did not move, so views into them still hold
+  EXPECT_EQ(second.topology().hex_count(), second.mesh().hex_count());
+
+  // Move-assignment over an analysis of another mesh: the old stages go, the moved ones stay.
+  Analysis third = analyze(make_polycube({{0, 0, 0}}, 1));
+  ASSERT_NE(snapshot(third), before);
+  third = std::move(second);
+  EXPECT_EQ(snapshot(third), before);
+  // A fresh analysis of the same mesh agrees with the twice-moved one.
+  EXPECT_EQ(snapshot(analyze(l_shape())), before);
+}
+
+// The decomposition owns its matrix's relations: a copy stays whole after the original dies.
+TEST(Analysis, CopiedSheetDecompositionOutlivesItsSource) {
+  AnalysisOptions options;
+  options.last_stage = AnalysisStage::kSheets;
+  const Analysis a = analyze(l_shape(), options);
+  std::vector<SheetDecomposition> copies;
+  {
+    const SheetDecomposition original(a.base_complex(), MetricProfile::kPaper);
+    copies.push_back(original);
+  }
+  copies.reserve(8);  // moves the copy to new storage as well
+  const SheetDecomposition& d = copies.front();
+  const SheetDecomposition& ref = a.sheets();
+  ASSERT_EQ(d.relations().list.size(), ref.relations().list.size());
+  EXPECT_EQ(&d.matrix().relations(), &d.relations());
+  for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) {
+    EXPECT_EQ(d.matrix().value(r), ref.matrix().value(r));
+    EXPECT_EQ(d.matrix().entry(d.relations().list[r].a, d.relations().list[r].b), ref.matrix().value(r));
+  }
+  EXPECT_EQ(d.main().main, ref.main().main);
+}
+
+}  // namespace
+}  // namespace hexproof
