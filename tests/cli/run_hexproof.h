@@ -47,9 +47,15 @@ inline bool process_with(const std::string& tag) {
   return std::system(("pgrep -f '" + pattern + "' >/dev/null").c_str()) == 0;
 }
 
-// An empty temporary folder path `hexproof-<prefix>-<name>` (removed if it existed).
+// An empty temporary folder path `hexproof-<prefix>-<name>-<tree>` (removed if it existed).
+// <tree> is a hash of the test binary's path, so that two build trees (Release and ASan, or two
+// checkouts) running the same test at once do not share, and remove, each other's folders.
 inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("hexproof-" + prefix + "-" + name);
+  std::error_code ec;
+  const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  const std::string tree = std::to_string(std::hash<std::string>{}(exe) % 1000000);
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("hexproof-" + prefix + "-" + name + "-" + tree);
   std::filesystem::remove_all(d);
   return d;
 }

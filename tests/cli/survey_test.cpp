@@ -292,7 +292,7 @@ TEST(Survey, EmitParallelRunByGnuParallelThenMergeGivesThePlainSurveysCsv) {
   // Merged into another folder, the links lead back to the results.
   const fs::path merged = fresh_dir("parallel-merged");
   ASSERT_EQ(run_hexproof("survey --merge " + spread.string() + " -o " + merged.string() + " --quiet").exit_code, 1);
-  EXPECT_NE(slurp(merged / "index.html").find("../hexproof-survey-test-parallel-out/meshes/"), std::string::npos)
+  EXPECT_NE(slurp(merged / "index.html").find("../" + spread.filename().string() + "/meshes/"), std::string::npos)
       << slurp(merged / "index.html");
 }
 
