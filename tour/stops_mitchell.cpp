@@ -4,6 +4,8 @@
 
 #include <array>
 
+#include "generators/diagonal_pair.h"
+
 namespace hexproof::tour {
 namespace {
 
@@ -46,21 +48,6 @@ HexMesh touching_cubes(bool edge) {
     }
   }
   m.add_hex(ids);
-  return m;
-}
-
-// A square prism [0,2]^2 x [0,1] cut along its diagonal into two hexes, each a triangular prism
-// with a fourth, flat corner at the diagonal's midpoint (1, 1): the vertical edge there lies in
-// these two hexes only (an interior edge of valence 2), around which they share the two halves
-// of the diagonal face (a hex doublet); their top and bottom quads share two edges.
-HexMesh diagonal_pair() {
-  HexMesh m;
-  const double p[5][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}};
-  for (double z : {0.0, 1.0})
-    for (const auto& q : p) m.add_vertex(q[0], q[1], z);
-  // Bottom corners 0-4, top 5-9; each hex's bottom quad counter-clockwise seen from above.
-  m.add_hex({4, 0, 1, 2, 9, 5, 6, 7});
-  m.add_hex({4, 2, 3, 0, 9, 7, 8, 5});
   return m;
 }
 
@@ -113,7 +100,7 @@ Stop hex_doublet_stop() {
 Stop valence2_edge_stop() {
   Stop s;
   s.name = "valence-2-edge";
-  s.mesh = diagonal_pair();
+  s.mesh = make_diagonal_pair();
   s.text = {
       "Mitchell's conditions: an interior edge of valence 2",
       "A square prism split along its diagonal into two hexes: the edge in the middle lies in two hexes only, which "

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "generators/diagonal_pair.h"
 #include "generators/grid.h"
 #include "support/test_meshes.h"
 #include "validators/report_helpers.h"
@@ -9,24 +10,13 @@
 namespace hexproof {
 namespace {
 
-// A square prism [0,2]^2 x [0,1] cut along its diagonal into two hexes, each a triangular prism
-// with its fourth corner on the diagonal's midpoint m = (1, 1). Worked by hand: 10 vertices and
-// 17 edges (6 in the bottom: the square's 4 sides and the diagonal's two halves; 6 in the top;
-// 5 vertical); the vertical edge through m (vertices 4 and 9) has the two vertical faces of the
-// diagonal on either side, both shared by the two hexes, so it is off the boundary with a closed
-// fan of two slots; every other edge has a boundary face.
-HexMesh diagonal_pair() {
-  HexMesh m;
-  const double p[5][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}};
-  for (double z : {0.0, 1.0})
-    for (const auto& q : p) m.add_vertex(q[0], q[1], z);
-  m.add_hex({4, 0, 1, 2, 9, 5, 6, 7});
-  m.add_hex({4, 2, 3, 0, 9, 7, 8, 5});
-  return m;
-}
-
+// generators/diagonal_pair.h, worked by hand: 10 vertices and 17 edges (6 in the bottom: the
+// square's 4 sides and the diagonal's two halves; 6 in the top; 5 vertical); the vertical edge
+// through the midpoint (vertices 4 and 9) has the two vertical faces of the diagonal on either
+// side, both shared by the two hexes, so it is off the boundary with a closed fan of two slots;
+// every other edge has a boundary face.
 TEST(EdgeValenceChecks, DiagonalPairHasOneValence2InteriorEdge) {
-  const HexMesh mesh = diagonal_pair();
+  const HexMesh mesh = make_diagonal_pair();
   const Topology topo = Topology::build(mesh);
   ASSERT_EQ(topo.edge_count(), 17u);
   const CheckResult c = interior_valence_2_check(topo);
