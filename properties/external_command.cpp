@@ -29,7 +29,7 @@ std::string fill_command(const std::string& command, const std::map<std::string,
                          const std::vector<std::string>& required) {
   for (const std::string& key : required) {
     if (command.find("{" + key + "}") == std::string::npos)
-      throw std::invalid_argument("the command has no {" + key + "} placeholder: " + command);
+      throw std::invalid_argument(std::string("the command has no {").append(key).append("} placeholder: ").append(command));
   }
   std::string out;
   for (std::size_t i = 0; i < command.size();) {
