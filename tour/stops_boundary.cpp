@@ -28,6 +28,21 @@ HexMesh grid_in_cylinder() {
   return m;
 }
 
+// The first feature curve whose capture meets `pred`, highlighted; nothing when none does.
+template <class Pred>
+Highlight first_curve_where(const Analysis& an, Pred pred) {
+  Highlight h;
+  const auto& curves = an.constraints().curves;
+  for (std::uint32_t c = 0; c < curves.size(); ++c) {
+    if (pred(curves[c])) {
+      h.feature_kind = "curve";
+      h.feature_index = c;
+      break;
+    }
+  }
+  return h;
+}
+
 }  // namespace
 
 Stop surface_capture_stop() {
@@ -85,16 +100,7 @@ Stop curve_capture_stop() {
       "In the Constraints panel click another curve, say curve 0: one chord, no gap, a ✓.",
       "[SJ08] §3.1.4"};
   s.highlight = [](const Analysis& an) {
-    Highlight h;
-    const auto& curves = an.constraints().curves;
-    for (std::uint32_t c = 0; c < curves.size(); ++c) {
-      if (!curves[c].satisfied()) {
-        h.feature_kind = "curve";
-        h.feature_index = c;
-        break;
-      }
-    }
-    return h;
+    return first_curve_where(an, [](const CurveCapture& c) { return !c.satisfied(); });
   };
   return s;
 }
@@ -124,16 +130,7 @@ Stop curve_chords_stop() {
       "an O-grid needs one.",
       "[SJ08] §3.1.3, §3.1.4"};
   s.highlight = [](const Analysis& an) {
-    Highlight h;
-    const auto& curves = an.constraints().curves;
-    for (std::uint32_t c = 0; c < curves.size(); ++c) {
-      if (curves[c].chords.size() > 1) {
-        h.feature_kind = "curve";
-        h.feature_index = c;
-        break;
-      }
-    }
-    return h;
+    return first_curve_where(an, [](const CurveCapture& c) { return c.chords.size() > 1; });
   };
   return s;
 }
