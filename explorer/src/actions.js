@@ -7,22 +7,24 @@ export function makeActions(store) {
   const checkSheet = (i) => {
     if (!Number.isInteger(i) || i < 0 || i >= model.sheets.length) throw new RangeError(`no sheet ${i}`);
   };
+  // Choosing sheets to look at turns the sheets layer on (it starts off on octree meshes).
+  const sheetsOn = () => ({ layers: { ...store.get().layers, sheets: true } });
   return {
     select(arg) {
       if (!arg || arg.none) return store.update({ selected: { kind: 'none', ids: [] } });
       if (arg.sheet !== undefined) {
         checkSheet(arg.sheet);
-        return store.update({ selected: { kind: 'sheet', ids: [arg.sheet] } });
+        return store.update({ selected: { kind: 'sheet', ids: [arg.sheet] }, ...sheetsOn() });
       }
       if (arg.matrix !== undefined) {
         const [i, j] = arg.matrix;
         checkSheet(i);
         checkSheet(j);
-        return store.update({ selected: { kind: 'matrix', ids: [i, j] } });
+        return store.update({ selected: { kind: 'matrix', ids: [i, j] }, ...sheetsOn() });
       }
       if (arg.sheets !== undefined) {
         arg.sheets.forEach(checkSheet);
-        return store.update({ selected: { kind: 'candidate', ids: [...arg.sheets] } });
+        return store.update({ selected: { kind: 'candidate', ids: [...arg.sheets] }, ...sheetsOn() });
       }
       for (const kind of FEATURE_KINDS) {
         if (arg[kind] === undefined) continue;
@@ -40,12 +42,12 @@ export function makeActions(store) {
     },
     setMainOnly(on) {
       store.update({ mainOnly: !!on, matrixMode: on ? 'main' : 'all', mainStep: null,
-        selected: { kind: 'none', ids: [] } });
+        selected: { kind: 'none', ids: [] }, ...(on ? sheetsOn() : {}) });
     },
     // k main sheets shown (0..count), or null to leave the step-through.
     stepMain(k) {
       if (k !== null && (!Number.isInteger(k) || k < 0 || k > model.main.length)) throw new RangeError(`no step ${k}`);
-      store.update({ mainStep: k, selected: { kind: 'none', ids: [] } });
+      store.update({ mainStep: k, selected: { kind: 'none', ids: [] }, ...(k !== null ? sheetsOn() : {}) });
     },
     setMatrixMode(mode) { store.update({ matrixMode: mode }); },
     setLayer(name, on) { store.update({ layers: { ...store.get().layers, [name]: on } }); },

@@ -64,7 +64,8 @@ export function createScene(container, store) {
     groups.corners = dots(A.points, A.corners, 1, CORNER, clipping);
     scene.add(groups.singular, groups.corners);
   }
-  const sheetMeshes = model.analysed ? buildSheets() : [];
+  const sheetMeshes = [];  // the sheets' meshes built so far, in the order they were first shown
+  const sheetBuilt = model.analysed ? model.sheets.map(() => null) : [];
   const chordsOf = model.analysed ? buildChords() : null;
   const chordsBuilt = new Set();  // sheets whose chord lines exist
   const checkDots = buildCheckDots();
@@ -79,22 +80,23 @@ export function createScene(container, store) {
     return lines;
   }
 
-  function buildSheets() {
-    const out = [];
-    for (let s = 0; s + 1 < A.sheet_dual_faces.length; ++s) {
-      const t = fanTriangles(A.dual_points, A.dual_face_offsets, A.dual_face_points,
-        A.sheet_dual_faces[s], A.sheet_dual_faces[s + 1]);
-      const g = new THREE.BufferGeometry();
-      g.setAttribute('position', new THREE.BufferAttribute(t.pos.slice(), 3));
-      g.computeVertexNormals();
-      const mesh = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: idColor(s), side: THREE.DoubleSide,
-        transparent: true, clippingPlanes: clipping, polygonOffset: true, polygonOffsetFactor: 1 }));
-      mesh.userData = { sheet: s, base: t.pos, poly: t.poly };
-      mesh.renderOrder = 1;
-      out.push(mesh);
-      scene.add(mesh);
-    }
-    return out;
+  // One mesh per sheet's dual surface, built the first time the sheet is shown (an octree
+  // mesh has hundreds of sheets; its first frame shows none of them, see state.js).
+  function sheetMesh(s) {
+    if (sheetBuilt[s]) return sheetBuilt[s];
+    const t = fanTriangles(A.dual_points, A.dual_face_offsets, A.dual_face_points,
+      A.sheet_dual_faces[s], A.sheet_dual_faces[s + 1]);
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(t.pos.slice(), 3));
+    g.computeVertexNormals();
+    const mesh = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: idColor(s), side: THREE.DoubleSide,
+      transparent: true, clippingPlanes: clipping, polygonOffset: true, polygonOffsetFactor: 1 }));
+    mesh.userData = { sheet: s, base: t.pos, poly: t.poly, placed: 0 };
+    mesh.renderOrder = 1;
+    sheetBuilt[s] = mesh;
+    sheetMeshes.push(mesh);
+    scene.add(mesh);
+    return mesh;
   }
 
   // Per sheet: its chords (thin, dark) and its main chords (thick, red), built the first time
@@ -233,11 +235,17 @@ export function createScene(container, store) {
     explodeStructure(off, state);
     if (!moved) return;
     place(boundaryGeometry.getAttribute('position'), boundaryTris.pos, (v) => boundaryFaceComponent[boundaryTris.poly[v]], off);
+    boundaryGeometry.computeBoundingSphere();
+  }
+  // Sheet meshes are moved when first built after an explode, or when the amount changes.
+  function explodeSheets(amount) {
+    const off = offsetsFor(amount);
     for (const m of sheetMeshes) {
+      if (m.userData.placed === amount) continue;
+      m.userData.placed = amount;
       place(m.geometry.getAttribute('position'), m.userData.base, (v) => A.dual_face_component[m.userData.poly[v]], off);
       m.geometry.computeBoundingSphere();
     }
-    boundaryGeometry.computeBoundingSphere();
   }
 
   function setClip(clip) {
@@ -261,6 +269,7 @@ export function createScene(container, store) {
     const structure = state.explode === 0;
     wire.visible = L.wire && structure;  // the quads' edges stay in place too
     for (const k of ['curves', 'links', 'singular', 'corners']) if (groups[k]) groups[k].visible = L[k] && structure;
+    for (const s of shown) sheetMesh(s);
     for (const m of sheetMeshes) {
       m.visible = shown.has(m.userData.sheet);
       m.material.opacity = state.sheetOpacity;
@@ -308,6 +317,7 @@ export function createScene(container, store) {
     if (groups.singular) groups.singular.material.size = 2 * state.lineWidth + 6;
     colourBoundary(state);
     explode(state.explode, state);
+    explodeSheets(state.explode);
     if (exploded.links) exploded.links.visible = L.links;
     if (exploded.corners) {
       exploded.corners.visible = L.corners;
@@ -400,7 +410,7 @@ export function createScene(container, store) {
     fit,
     frames: () => frames,
     nextFrame,
-    shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet),
+    shownSheets: () => sheetMeshes.filter((m) => m.visible).map((m) => m.userData.sheet).sort((a, b) => a - b),
     litComponents: () => [...litComponents],
     // Extra objects (the tour's fine sheets, the constraints view), clipped like the rest.
     add(object) { scene.add(object); render(); },

@@ -1,7 +1,8 @@
 // The one state object: views read it, actions change it through `update`, and every change
 // notifies the views once.
 export function createState(model) {
-  // On fine base complexes (octree meshes) links and corners would hide everything: off at first.
+  // On fine base complexes (octree meshes) links and corners would hide everything, and the
+  // hundreds of sheets cost the first frame most of its time: off at first (built when shown).
   const fine = model.analysed && model.arrays.link_edges.length / 2 > 20000;
   const state = {
     selected: { kind: 'none', ids: [] },  // kinds: none, sheet, matrix, candidate, check, surface, curve, vertex, edge
@@ -9,7 +10,7 @@ export function createState(model) {
     mainOnly: false,                      // 3D shows the main sheets alone
     mainStep: null,                       // null, or how many main sheets the step-through shows
     layers: { boundary: true, wire: true, curves: true, singular: true, links: !fine, corners: !fine,
-      sheets: true, chords: false, checks: true, components: false, features: false },
+      sheets: !fine, chords: false, checks: true, components: false, features: false },
     boundaryOpacity: 0.25,
     highlightOpacity: 0.6,                // of the boundary of highlighted components
     sheetOpacity: 0.8,

@@ -4,6 +4,7 @@
 //   node test/bench_explorer.mjs HEXPROOF WORK_DIR MESH...
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, statSync } from 'node:fs';
+import os from 'node:os';
 import { basename, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -33,8 +34,9 @@ for (const mesh of meshes) {
   await page.goto(pathToFileURL(html).href);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 300000 });
   const firstFrame = (Date.now() - t0) / 1000;
+  const script = await page.evaluate(() => window.hexproofExplorer.timings());
   await page.close();
   console.log(JSON.stringify({ mesh: basename(mesh), bytes, bytesPerHex: hexes ? bytes / hexes : null,
-    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, firstFrameSeconds: firstFrame }));
+    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, firstFrameSeconds: firstFrame, scriptMs: script, load: os.loadavg()[0] }));
 }
 await context.close();
