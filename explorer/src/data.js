@@ -2,7 +2,8 @@
 // the lookups the views share (sheet list, relations by pair, main sheets).
 
 // The payload is base64 of gzip(meta length u32, meta JSON, padding to 4, the arrays' bytes).
-// 4-byte arrays are stored byte plane by byte plane (only the low `planes` that are not all zero); `delta` ones as differences, `quantized`
+// 4-byte arrays are stored byte plane by byte plane (only the low `planes` that are not all zero); `delta` ones as differences,
+// `zigzag` ones as zigzagged signed differences, `quantized`
 // ones (points) as zigzag differences of coordinates quantized to meta.frame (docs/explorer.md).
 function decodeArray(buffer, at, { type, count, encoding, planes }, frame) {
   if (type === 'u8') return new Uint8Array(buffer, at, count);
@@ -14,6 +15,14 @@ function decodeArray(buffer, at, { type, count, encoding, planes }, frame) {
   }
   if (type === 'u32') {
     if (encoding === 'delta') for (let i = 1; i < count; ++i) words[i] = words[i] + words[i - 1];
+    if (encoding === 'zigzag') {
+      let prev = 0;
+      for (let i = 0; i < count; ++i) {
+        const u = words[i];
+        prev = (prev + ((u >>> 1) ^ -(u & 1))) >>> 0;
+        words[i] = prev;
+      }
+    }
     return words;
   }
   if (type !== 'f32' || encoding !== 'quantized') throw new Error(`unknown array type ${type} ${encoding}`);
@@ -52,16 +61,124 @@ function restoreSheetLists(sheets, arrays) {
   }
 }
 
-// Each link's two corner ends (0xffffffff for a closed link): its edge pairs run in walking order.
-function linkEnds(A) {
-  const n = A.link_closed.length, out = new Uint32Array(2 * n).fill(0xffffffff);
+// Links travel as vertex chains (link l's edge k joins chain entries offsets[l] + l + k and the
+// next one): back into one vertex pair per edge, and each link's two corner ends (0xffffffff
+// for a closed link).
+function linkEdges(A) {
+  const n = A.link_closed.length, off = A.link_offsets, chain = A.link_vertices;
+  const pairs = new Uint32Array(2 * off[n]), ends = new Uint32Array(2 * n).fill(0xffffffff);
   for (let l = 0; l < n; ++l) {
-    const first = A.link_offsets[l], last = A.link_offsets[l + 1];
-    if (A.link_closed[l] || first === last) continue;
-    out[2 * l] = A.link_edges[2 * first];
-    out[2 * l + 1] = A.link_edges[2 * last - 1];
+    for (let e = off[l]; e < off[l + 1]; ++e) {
+      pairs[2 * e] = chain[e + l];
+      pairs[2 * e + 1] = chain[e + l + 1];
+    }
+    if (A.link_closed[l] || off[l] === off[l + 1]) continue;
+    ends[2 * l] = chain[off[l] + l];
+    ends[2 * l + 1] = chain[off[l + 1] + l];
+  }
+  return { pairs, ends };
+}
+
+// Where the dual surfaces' vertices are, as the C++ link_point places them: an open link's
+// vertex at the arc-length midpoint of the link, a closed link's at the listed link vertex.
+function dualPoints(A) {
+  const P = A.points, off = A.link_offsets, chain = A.link_vertices, links = A.dual_vertex_link;
+  const out = new Float32Array(3 * links.length);
+  const dist = (a, b) => Math.hypot(P[3 * a] - P[3 * b], P[3 * a + 1] - P[3 * b + 1], P[3 * a + 2] - P[3 * b + 2]);
+  let closed = 0;
+  for (let k = 0; k < links.length; ++k) {
+    const l = links[k], first = off[l] + l, last = off[l + 1] + l;  // chain entries first..last
+    if (A.link_closed[l]) {
+      out.set(P.subarray(3 * A.dual_closed_points[closed], 3 * A.dual_closed_points[closed] + 3), 3 * k);
+      closed += 1;
+      continue;
+    }
+    let total = 0;
+    for (let i = first; i < last; ++i) total += dist(chain[i], chain[i + 1]);
+    let run = 0, at = first, t = 0;
+    for (let i = first; i < last; ++i) {
+      const d = dist(chain[i], chain[i + 1]);
+      if (run + d >= total / 2) {
+        at = i;
+        t = d > 0 ? (total / 2 - run) / d : 0;
+        break;
+      }
+      run += d;
+    }
+    const a = chain[at], b = chain[Math.min(at + 1, last)];
+    for (let x = 0; x < 3; ++x) out[3 * k + x] = P[3 * a + x] + t * (P[3 * b + x] - P[3 * a + x]);
   }
   return out;
+}
+
+// The chord skeletons' nodes, as chord_skeletons places them: a 2D link's node at the
+// arc-length midpoint of its chain of dual-surface vertices, a hub at the mean of its list.
+function chordPoints(A) {
+  const D = A.dual_points, off = A.chord_node_offsets, V = A.chord_node_vertices, n = A.chord_node_hub.length;
+  const out = new Float32Array(3 * n);
+  const dist = (a, b) => Math.hypot(D[3 * a] - D[3 * b], D[3 * a + 1] - D[3 * b + 1], D[3 * a + 2] - D[3 * b + 2]);
+  for (let k = 0; k < n; ++k) {
+    const first = off[k], last = off[k + 1];
+    if (last === first) continue;
+    if (A.chord_node_hub[k]) {
+      for (let i = first; i < last; ++i) for (let x = 0; x < 3; ++x) out[3 * k + x] += D[3 * V[i] + x] / (last - first);
+      continue;
+    }
+    let total = 0;
+    for (let i = first; i + 1 < last; ++i) total += dist(V[i], V[i + 1]);
+    let run = 0, a = V[first], b = V[first], t = 0;
+    for (let i = first; i + 1 < last; ++i) {
+      const d = dist(V[i], V[i + 1]);
+      if (run + d >= total / 2 && d > 0) {
+        [a, b, t] = [V[i], V[i + 1], (total / 2 - run) / d];
+        break;
+      }
+      run += d;
+    }
+    for (let x = 0; x < 3; ++x) out[3 * k + x] = D[3 * a + x] + t * (D[3 * b + x] - D[3 * a + x]);
+  }
+  return out;
+}
+
+// Each component's links (increasing), when the page may take them from the dual faces' corners.
+function componentLinks(A, components) {
+  const counts = new Uint32Array(components + 1);
+  const F = A.dual_face_offsets, comp = A.dual_face_component;
+  for (let f = 0; f < comp.length; ++f) counts[comp[f] + 1] += F[f + 1] - F[f];
+  for (let c = 0; c < components; ++c) counts[c + 1] += counts[c];
+  const fill = counts.slice(0, components), all = new Uint32Array(counts[components]);
+  for (let f = 0; f < comp.length; ++f) {
+    for (let i = F[f]; i < F[f + 1]; ++i) all[fill[comp[f]]++] = A.dual_vertex_link[A.dual_face_points[i]];
+  }
+  const offsets = new Uint32Array(components + 1), links = new Uint32Array(all.length);
+  let n = 0;
+  for (let c = 0; c < components; ++c) {
+    const row = all.subarray(counts[c], counts[c + 1]).sort();
+    for (let i = 0; i < row.length; ++i) if (i === 0 || row[i] !== row[i - 1]) links[n++] = row[i];
+    offsets[c + 1] = n;
+  }
+  return { offsets, links: links.slice(0, n) };
+}
+
+// Arrays the page computes from others, each the first time it is read.
+function lazy(A, names, make) {
+  let made = null;
+  for (const name of names) {
+    Object.defineProperty(A, name, { enumerable: true, get() { made = made || make(); return made[name]; } });
+  }
+}
+
+function deriveArrays(A, blob) {
+  if (!A.link_vertices) return;
+  lazy(A, ['link_edges', 'link_ends'], () => { const { pairs, ends } = linkEdges(A); return { link_edges: pairs, link_ends: ends }; });
+  lazy(A, ['dual_points'], () => ({ dual_points: dualPoints(A) }));
+  lazy(A, ['chord_points'], () => ({ chord_points: chordPoints(A) }));
+  if (blob.derived && blob.derived.component_links_from_dual_faces) {
+    lazy(A, ['component_link_offsets', 'component_links'], () => {
+      const { offsets, links } = componentLinks(A, blob.report.base_complex.components);
+      return { component_link_offsets: offsets, component_links: links };
+    });
+  }
 }
 
 export async function loadData(doc = document) {
@@ -69,7 +186,7 @@ export async function loadData(doc = document) {
   const report = blob.report;
   const sheets = report.sheets ? report.sheets.list : [];
   restoreSheetLists(sheets, arrays);
-  if (arrays.link_closed) arrays.link_ends = linkEnds(arrays);
+  deriveArrays(arrays, blob);
   const relations = report.relations && report.relations.list ? report.relations.list : [];
   const n = sheets.length;
   const relationOf = new Map();  // a * n + b (a < b) -> relation

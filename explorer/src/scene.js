@@ -16,7 +16,7 @@ export function createScene(container, store) {
   const { model } = store;
   const A = model.arrays;
   // Multisampling costs most on software rasterizers; fine structures do without it.
-  const primitives = A.boundary_quads.length / 4 + (A.link_edges ? A.link_edges.length / 2 : 0)
+  const primitives = A.boundary_quads.length / 4 + (A.link_offsets ? A.link_offsets[A.link_offsets.length - 1] : 0)
     + (A.dual_face_component ? A.dual_face_component.length : 0);
   const renderer = new THREE.WebGLRenderer({ antialias: primitives < 60000, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
@@ -58,11 +58,20 @@ export function createScene(container, store) {
   if (model.analysed) {
     const curves = groupedSegments(A.points, A.curve_offsets, A.curve_edges, (c) => valenceColor(A.curve_valence[c]));
     groups.curves = addLines(curves.pos, { col: curves.col }, 1.4);
-    const links = groupedSegments(A.points, A.link_offsets, A.link_edges, () => LINK);
-    groups.links = addLines(links.pos, { col: links.col }, 1.0);
     groups.singular = dots(A.points, A.singular_vertices, 1, 0xd62728, clipping);
-    groups.corners = dots(A.points, A.corners, 1, CORNER, clipping);
-    scene.add(groups.singular, groups.corners);
+    scene.add(groups.singular);
+  }
+  // Links and corners (off at first on octree meshes) are built the first time they are shown.
+  function buildStructure(L) {
+    if (!model.analysed) return;
+    if (L.links && !groups.links) {
+      const links = groupedSegments(A.points, A.link_offsets, A.link_edges, () => LINK);
+      groups.links = addLines(links.pos, { col: links.col }, 1.0);
+    }
+    if (L.corners && !groups.corners) {
+      groups.corners = dots(A.points, A.corners, 1, CORNER, clipping);
+      scene.add(groups.corners);
+    }
   }
   const sheetMeshes = [];  // the sheets' meshes built so far, in the order they were first shown
   const sheetBuilt = model.analysed ? model.sheets.map(() => null) : [];
@@ -267,6 +276,7 @@ export function createScene(container, store) {
     // Curves and singular vertices stay where they are: hidden while exploded; links and corners
     // are replaced by each component's moved copy.
     const structure = state.explode === 0;
+    buildStructure(L);
     wire.visible = L.wire && structure;  // the quads' edges stay in place too
     for (const k of ['curves', 'links', 'singular', 'corners']) if (groups[k]) groups[k].visible = L[k] && structure;
     for (const s of shown) sheetMesh(s);

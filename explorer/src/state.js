@@ -3,7 +3,8 @@
 export function createState(model) {
   // On fine base complexes (octree meshes) links and corners would hide everything, and the
   // hundreds of sheets cost the first frame most of its time: off at first (built when shown).
-  const fine = model.analysed && model.arrays.link_edges.length / 2 > 20000;
+  const links = model.analysed ? model.arrays.link_offsets : null;
+  const fine = !!links && links[links.length - 1] > 20000;
   const state = {
     selected: { kind: 'none', ids: [] },  // kinds: none, sheet, matrix, candidate, check, surface, curve, vertex, edge
     matrixMode: 'all',                    // all | main

@@ -1,6 +1,7 @@
 #include "reference/export/explorer_data.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <zlib.h>
 #include <bit>
 
+#include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/export/explorer_constraints.h"
 #include "reference/export/explorer_fine_dual.h"
 #include "reference/io/base64.h"
@@ -47,6 +49,8 @@ std::uint32_t zigzag(std::int64_t d) {
   return (static_cast<std::uint32_t>(v) << 1) ^ static_cast<std::uint32_t>(v >> 31);
 }
 
+std::int64_t unzigzag(std::uint32_t u) { return static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1u); }
+
 struct Arrays {
   nlohmann::json meta = nlohmann::json::object();
   std::string bytes;
@@ -69,6 +73,13 @@ struct Arrays {
     std::vector<std::uint32_t> d(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) d[i] = v[i] - (i > 0 ? v[i - 1] : 0u);
     words(name, "u32", "delta", d);
+  }
+  // Lists of ids that go up and down (chains, polygons): signed differences, zigzagged.
+  void u32_zigzag(const char* name, const std::vector<std::uint32_t>& v) {
+    std::vector<std::uint32_t> d(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+      d[i] = zigzag(std::int64_t{v[i]} - (i > 0 ? std::int64_t{v[i - 1]} : 0));
+    words(name, "u32", "zigzag", d);
   }
   void f32(const char* name, const std::vector<float>& v) {
     std::vector<std::uint32_t> d(v.size());
@@ -166,7 +177,7 @@ void add_boundary(const ExplorerInputs& in, const std::vector<FaceId>& faces, co
     hex.push_back(h.value);
     component.push_back(in.analysed() ? in.bc->component_of_hex(h) : kNone);
   }
-  a.u32("boundary_quads", quads);
+  a.u32_zigzag("boundary_quads", quads);
   a.u32("boundary_face_hex", hex);
   a.u32("boundary_face_component", component);
 }
@@ -182,29 +193,28 @@ void add_edge_groups(const Topology& topo, const VertexTable& table, std::size_t
     offsets.push_back(static_cast<std::uint32_t>(pairs.size() / 2));
   }
   a.u32_delta(offsets_name, offsets);
-  a.u32_delta(pairs_name, pairs);
+  a.u32_zigzag(pairs_name, pairs);
 }
 
-// Base-complex links as vertex pairs, each pair in walking order from the link's front, so
-// that a link's corner ends are the first vertex of its first pair and the last of its last
-// (the page derives `link_ends` from them and `link_closed`).
+// Base-complex links as vertex chains in walking order from the link's front (a closed link
+// ends on its front again): link l's edges are its vertices k, k + 1 from `link_offsets[l] + l`
+// on, so the page rebuilds the edge pairs (`link_edges`) and each link's corner ends from them.
 void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& a) {
-  std::vector<std::uint32_t> offsets{0}, pairs;
+  std::vector<std::uint32_t> offsets{0}, chain;
   std::vector<std::uint8_t> closed;
   for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
     VertexId at = bc.link(l).front;
+    chain.push_back(table[at]);
     for (EdgeId e : bc.link_edges(l)) {
       const auto ends = topo.edge_vertices(e);
-      const VertexId next = ends[0] == at ? ends[1] : ends[0];
-      pairs.push_back(table[at]);
-      pairs.push_back(table[next]);
-      at = next;
+      at = ends[0] == at ? ends[1] : ends[0];
+      chain.push_back(table[at]);
     }
-    offsets.push_back(static_cast<std::uint32_t>(pairs.size() / 2));
+    offsets.push_back(static_cast<std::uint32_t>(chain.size() - (l + 1)));
     closed.push_back(bc.link(l).closed ? 1 : 0);
   }
   a.u32_delta("link_offsets", offsets);
-  a.u32_delta("link_edges", pairs);
+  a.u32_zigzag("link_vertices", chain);
   a.u8("link_closed", closed);
 }
 
@@ -228,14 +238,6 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   a.u32_delta("singular_vertices", singular);
   add_links(*in.topo, bc, table, a);
   a.u32_delta("corners", corners);
-  // The exploded view moves each component's own copy of its links and corners.
-  std::vector<std::uint32_t> component_link_offsets{0}, component_links;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
-    for (std::uint32_t l : bc.component_links(c)) component_links.push_back(l);
-    component_link_offsets.push_back(static_cast<std::uint32_t>(component_links.size()));
-  }
-  a.u32_delta("component_link_offsets", component_link_offsets);
-  a.u32_delta("component_links", component_links);
 }
 
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
@@ -255,50 +257,154 @@ void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
   a.f32("component_centroids", out);
 }
 
-// The dual surface of every base-complex sheet, concatenated in sheet order.
-void add_dual_surfaces(const ExplorerInputs& in, Arrays& a) {
-  std::vector<float> points;
+// The point of dual-surface vertex k as a `points` id when its link is closed (the link
+// vertex that link_point chose; exact, it is a copy of that vertex's point), else kNone (the
+// page places an open link's vertex at its arc-length midpoint, as link_point does).
+std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d, std::uint32_t k,
+                                 const VertexTable& table) {
+  const Link& link = in.bc->link(d.vertex_link[k]);
+  if (!link.closed) return kNone;
+  const auto p = d.surface.points();
+  const Point3 want{p[3 * k], p[3 * k + 1], p[3 * k + 2]};
+  VertexId at = link.front;
+  const auto same = [&](VertexId v) {
+    const Point3 q = in.mesh->point(v);
+    return q.x == want.x && q.y == want.y && q.z == want.z;
+  };
+  if (same(at)) return table[at];
+  for (EdgeId e : in.bc->link_edges(d.vertex_link[k])) {
+    const auto ends = in.topo->edge_vertices(e);
+    at = ends[0] == at ? ends[1] : ends[0];
+    if (same(at)) return table[at];
+  }
+  return table[link.front];  // not reached: link_point picks one of the link's vertices
+}
+
+// Each component's links, when they are exactly the links of its dual-surface faces (every
+// block of a base complex whose visits all got faces): then the page derives them and they are
+// not sent. Otherwise (or for a component with no face) the lists go as arrays.
+void add_component_links(const BaseComplex& bc, const std::vector<std::array<std::uint32_t, 2>>& face_links,
+                         Arrays& a, nlohmann::json& flags) {
+  std::size_t at = 0;
+  bool derived = true;
+  for (std::uint32_t c = 0; c < bc.component_count() && derived; ++c) {
+    const auto want = bc.component_links(c);
+    std::size_t k = 0;
+    for (std::uint32_t prev = kNone; at < face_links.size() && face_links[at][0] == c; ++at) {
+      if (face_links[at][1] == prev) continue;
+      prev = face_links[at][1];
+      derived = derived && k < want.size() && want[k] == prev;
+      ++k;
+    }
+    derived = derived && k == want.size();
+  }
+  flags["component_links_from_dual_faces"] = derived;
+  if (derived) return;
+  std::vector<std::uint32_t> component_link_offsets{0}, component_links;
+  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+    for (std::uint32_t l : bc.component_links(c)) component_links.push_back(l);
+    component_link_offsets.push_back(static_cast<std::uint32_t>(component_links.size()));
+  }
+  a.u32_delta("component_link_offsets", component_link_offsets);
+  a.u32_delta("component_links", component_links);
+}
+
+// The dual surface of every base-complex sheet, concatenated in sheet order. Its vertices go as
+// their links (`dual_vertex_link`) and the page places them (closed links: `dual_closed_points`).
+void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Arrays& a, nlohmann::json& flags) {
+  std::vector<std::uint32_t> vertex_link, closed_points;
   std::vector<std::uint32_t> face_offsets{0}, face_points, face_component, sheet_faces{0};
+  std::vector<std::array<std::uint32_t, 2>> face_links;  // (component, link) of every face corner
   for (const auto& analysis : *in.duals) {
     const DualSurface& d = analysis->dual();
-    const auto base = static_cast<std::uint32_t>(points.size() / 3);
-    for (double x : d.surface.points()) points.push_back(static_cast<float>(x));
+    const auto base = static_cast<std::uint32_t>(vertex_link.size());
+    for (std::uint32_t k = 0; k < d.vertex_link.size(); ++k) {
+      vertex_link.push_back(d.vertex_link[k]);
+      const std::uint32_t v = closed_link_vertex(in, d, k, table);
+      if (v != kNone) closed_points.push_back(v);
+    }
     for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
-      for (std::uint32_t v : d.surface.face_vertices(f)) face_points.push_back(base + v);
+      for (std::uint32_t v : d.surface.face_vertices(f)) {
+        face_points.push_back(base + v);
+        face_links.push_back({d.face_component[f], d.vertex_link[v]});
+      }
       face_offsets.push_back(static_cast<std::uint32_t>(face_points.size()));
       face_component.push_back(d.face_component[f]);
     }
     sheet_faces.push_back(static_cast<std::uint32_t>(face_component.size()));
   }
-  a.f32("dual_points", points);
+  a.u32_zigzag("dual_vertex_link", vertex_link);
+  a.u32("dual_closed_points", closed_points);
   a.u32_delta("dual_face_offsets", face_offsets);
-  a.u32_delta("dual_face_points", face_points);
+  a.u32_zigzag("dual_face_points", face_points);
   a.u32_delta("dual_face_component", face_component);
   a.u32_delta("sheet_dual_faces", sheet_faces);
+  std::sort(face_links.begin(), face_links.end());
+  add_component_links(*in.bc, face_links, a, flags);
 }
 
-// Chord skeletons of every dual surface: polylines with their sheet, chord and main flag.
+// The nodes of one dual surface's chord skeletons, in the order chord_skeletons numbers them
+// (per chord: its 2D links, then a hub per visit that is not a plain two-link crossing), each
+// as the dual-surface vertices it is made of: a 2D link's vertex chain (closed: back to its
+// front), whose arc-length midpoint it is, or a hub's component's face corners, whose mean it is.
+void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, std::vector<std::uint32_t>& offsets,
+                     std::vector<std::uint32_t>& vertices, std::vector<std::uint8_t>& hub) {
+  const QuadBaseComplex& q = analysis.complex();
+  const BaseComplexSheets& chords = analysis.chords().sheets();
+  const PolygonSurface& surface = analysis.dual().surface;
+  const auto node = [&](bool is_hub) {
+    offsets.push_back(static_cast<std::uint32_t>(vertices.size()));
+    hub.push_back(is_hub ? 1 : 0);
+  };
+  for (std::uint32_t k = 0; k < chords.sheet_count(); ++k) {
+    for (std::uint32_t l : chords.links(k)) {
+      const auto chain = q.link_vertices(l);
+      for (VertexId v : chain) vertices.push_back(base + v.value);
+      if (q.link_closed(l) && !chain.empty()) vertices.push_back(base + chain[0].value);
+      node(false);
+    }
+    for (const SheetVisit& visit : chords.visits(k)) {
+      const std::uint32_t c = visit.component;
+      for (std::uint32_t d = 0; d < 2; ++d) {
+        if (d >= q.component_directions(c) || chords.sheet_of(c, d) != k) continue;
+        if (q.component_direction_links(c, d).size() == 2) continue;
+        for (std::uint32_t f : q.component_faces(c))
+          for (std::uint32_t v : surface.face_vertices(f)) vertices.push_back(base + v);
+        node(true);
+      }
+    }
+  }
+}
+
+// Chord skeletons of every dual surface: polylines with their sheet, chord and main flag. Their
+// points are not sent: the page computes them from the dual-surface vertices (chord nodes).
 void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
-  std::vector<float> points;
   std::vector<std::uint32_t> offsets{0}, line_points, line_sheet, line_chord;
-  std::vector<std::uint8_t> line_main;
+  std::vector<std::uint32_t> node_offsets{0}, node_vertices;
+  std::vector<std::uint8_t> line_main, node_hub;
+  std::uint32_t node_base = 0, vertex_base = 0;
   for (const auto& analysis : *in.duals) {
     const ChordSkeletons& k = analysis->skeletons();
     const auto& main = analysis->chords().main().main;
-    const auto base = static_cast<std::uint32_t>(points.size() / 3);
-    for (double x : k.points) points.push_back(static_cast<float>(x));
+    add_chord_nodes(*analysis, vertex_base, node_offsets, node_vertices, node_hub);
+    if (node_hub.size() != node_base + k.points.size() / 3)
+      throw std::logic_error("explorer: chord nodes out of step with the skeleton points");
     for (std::uint32_t line = 0; line < k.line_chord.size(); ++line) {
-      for (std::uint32_t p : k.lines[line]) line_points.push_back(base + p);
-      if (k.line_closed[line] != 0 && !k.lines[line].empty()) line_points.push_back(base + k.lines[line][0]);
+      for (std::uint32_t p : k.lines[line]) line_points.push_back(node_base + p);
+      if (k.line_closed[line] != 0 && !k.lines[line].empty()) line_points.push_back(node_base + k.lines[line][0]);
       offsets.push_back(static_cast<std::uint32_t>(line_points.size()));
       line_sheet.push_back(analysis->dual().sheet);
       line_chord.push_back(k.line_chord[line]);
       line_main.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]) ? 1 : 0);
     }
+    node_base = static_cast<std::uint32_t>(node_hub.size());
+    vertex_base += static_cast<std::uint32_t>(analysis->dual().vertex_link.size());
   }
-  a.f32("chord_points", points);
+  a.u32_delta("chord_node_offsets", node_offsets);
+  a.u32_zigzag("chord_node_vertices", node_vertices);
+  a.u8("chord_node_hub", node_hub);
   a.u32_delta("chord_line_offsets", offsets);
-  a.u32("chord_line_points", line_points);
+  a.u32_zigzag("chord_line_points", line_points);
   a.u32_delta("chord_line_sheet", line_sheet);
   a.u32("chord_line_chord", line_chord);
   a.u8("chord_line_main", line_main);
@@ -373,7 +479,7 @@ void add_fine_dual(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   ends.reserve(f.edge_ends.size());
   for (VertexId v : f.edge_ends) ends.push_back(table[v]);
   a.u32_delta("fine_edge_ids", f.edge_ids);
-  a.u32_delta("fine_edge_points", ends);
+  a.u32_zigzag("fine_edge_points", ends);
   a.u32("fine_edge_sheet", f.edge_sheet);
   a.u32("fine_edge_chord", f.edge_chord);
   if (!f.carried) return;
@@ -463,6 +569,7 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   if (in.analysed()) mark_structure(in, table);
   table.number();
   Arrays a;
+  nlohmann::json derived = nlohmann::json::object();  // which arrays the page derives
   a.frame = frame_of(*in.mesh);
   a.f32("points", table.points(*in.mesh));
   add_boundary(in, faces, table, a);
@@ -470,7 +577,7 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   if (in.analysed()) {
     add_structure(in, table, a);
     add_component_centroids(in, a);
-    add_dual_surfaces(in, a);
+    add_dual_surfaces(in, table, a, derived);
     add_chord_skeletons(in, a);
     if (in.constraints != nullptr) add_constraints(in, table, a);
     add_fine_dual(in, table, a);
@@ -478,10 +585,10 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   if (in.analysed()) add_sheet_lists(*in.sheets, a);
   nlohmann::json report = report_sections(in);
   const Frame& f = a.frame;
-  nlohmann::json meta = {{"format", "hexproof-explorer-3"}, {"title", in.title},  {"summary", lines_of(in.summary)},
+  nlohmann::json meta = {{"format", "hexproof-explorer-4"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
                          {"frame", {{"origin", {f.origin[0], f.origin[1], f.origin[2]}}, {"step", f.step}}},
-                         {"arrays", std::move(a.meta)}};
+                         {"derived", std::move(derived)},    {"arrays", std::move(a.meta)}};
   return {std::move(meta), std::move(a.bytes)};
 }
 
@@ -515,9 +622,11 @@ std::vector<double> explorer_array(const ExplorerData& data, const std::string& 
     std::uint32_t u = 0;
     for (std::size_t b = 0; b < planes; ++b) u |= byte(offset + b * n + i) << (8 * b);
     if (encoding == "quantized") {
-      const std::int64_t d = static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1u);
-      q[i % 3] += d;
+      q[i % 3] += unzigzag(u);
       out[i] = static_cast<float>(frame.at("origin")[i % 3].get<double>() + static_cast<double>(q[i % 3]) * step);
+    } else if (encoding == "zigzag") {
+      prev = static_cast<std::uint32_t>(std::int64_t{prev} + unzigzag(u));
+      out[i] = prev;
     } else {
       prev = encoding == "delta" ? prev + u : u;
       out[i] = prev;

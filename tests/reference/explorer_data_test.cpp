@@ -102,37 +102,51 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   EXPECT_EQ(explorer_array(d, "component_centroids").size(),
             3 * r.at("base_complex").at("components").get<std::size_t>());
   EXPECT_EQ(d.meta.at("summary"), nlohmann::json({"line one", "line two"}));
-  // Per component its links (the exploded view's copies), each link's two corner ends.
-  const auto comp_links = ints(d, "component_link_offsets"), closed = ints(d, "link_closed");
-  ASSERT_EQ(comp_links.size(), s->a.bc.component_count() + 1);
+  // Each link as its vertex chain in walking order from its front to its back (the page's
+  // link edges and link ends): link l's chain starts at link_offsets[l] + l.
+  const auto closed = ints(d, "link_closed"), chain = ints(d, "link_vertices");
   ASSERT_EQ(closed.size(), s->a.bc.link_count());
-  // Each link's pairs chain in walking order from its front to its back (the page's link ends).
-  const auto pairs = ints(d, "link_edges");
+  ASSERT_EQ(chain.size(), link_offsets.back() + s->a.bc.link_count());
   const std::vector<double> points = explorer_array(d, "points");
-  std::vector<std::uint32_t> ends;
+  const auto near = [&](std::uint32_t id, const Point3& p) {
+    EXPECT_NEAR(points[3 * id], p.x, point_tolerance(d));
+    EXPECT_NEAR(points[3 * id + 1], p.y, point_tolerance(d));
+    EXPECT_NEAR(points[3 * id + 2], p.z, point_tolerance(d));
+  };
+  const auto corners = ints(d, "corners");
   for (std::uint32_t l = 0; l < s->a.bc.link_count(); ++l) {
     const Link& k = s->a.bc.link(l);
     EXPECT_EQ(closed[l], k.closed ? 1u : 0u);
-    const std::uint32_t first = link_offsets[l], last = link_offsets[l + 1];
+    const std::uint32_t first = link_offsets[l] + l, last = link_offsets[l + 1] + l;
     ASSERT_LT(first, last);
-    for (std::uint32_t e = first; e + 1 < last; ++e) EXPECT_EQ(pairs[2 * e + 1], pairs[2 * e + 2]);
-    const Point3 front = s->a.mesh.point(k.front), back = s->a.mesh.point(k.back);
-    EXPECT_NEAR(points[3 * pairs[2 * first]], front.x, point_tolerance(d));
-    EXPECT_NEAR(points[3 * pairs[2 * first] + 2], front.z, point_tolerance(d));
-    EXPECT_NEAR(points[3 * pairs[2 * last - 1] + 1], back.y, point_tolerance(d));
-    if (!k.closed) ends.insert(ends.end(), {pairs[2 * first], pairs[2 * last - 1]});
-  }
-  const auto listed = ints(d, "component_links");
-  for (std::uint32_t c = 0; c < s->a.bc.component_count(); ++c) {
-    const auto links = s->a.bc.component_links(c);
-    EXPECT_EQ(std::vector<std::uint32_t>(listed.begin() + comp_links[c], listed.begin() + comp_links[c + 1]),
-              std::vector<std::uint32_t>(links.begin(), links.end()));
-  }
-  const auto corners = ints(d, "corners");
-  for (std::uint32_t e : ends) {
-    if (e != 0xFFFFFFFFu) {
-      EXPECT_NE(std::find(corners.begin(), corners.end(), e), corners.end());
+    VertexId at = k.front;
+    near(chain[first], s->a.mesh.point(at));
+    for (std::uint32_t e = 0; e < last - first; ++e) {
+      const auto ends = s->a.topo.edge_vertices(s->a.bc.link_edges(l)[e]);
+      at = ends[0] == at ? ends[1] : ends[0];
+      near(chain[first + e + 1], s->a.mesh.point(at));
     }
+    near(chain[last], s->a.mesh.point(k.closed ? k.front : k.back));
+    if (!k.closed) {
+      for (std::uint32_t e : {chain[first], chain[last]}) EXPECT_NE(std::find(corners.begin(), corners.end(), e), corners.end());
+    }
+  }
+  // Rocket's components are blocks whose every visit has a dual face: the page takes each
+  // component's links from the corners of its dual faces, so they are not sent.
+  ASSERT_TRUE(d.meta.at("derived").at("component_links_from_dual_faces").get<bool>());
+  EXPECT_FALSE(d.meta.at("arrays").contains("component_links"));
+  const auto face_offsets = ints(d, "dual_face_offsets"), face_points = ints(d, "dual_face_points"),
+             face_comp = ints(d, "dual_face_component"), vertex_link = ints(d, "dual_vertex_link");
+  std::vector<std::vector<std::uint32_t>> links_of(s->a.bc.component_count());
+  for (std::size_t f = 0; f < face_comp.size(); ++f) {
+    for (std::uint32_t i = face_offsets[f]; i < face_offsets[f + 1]; ++i) links_of[face_comp[f]].push_back(vertex_link[face_points[i]]);
+  }
+  for (std::uint32_t c = 0; c < s->a.bc.component_count(); ++c) {
+    auto& got = links_of[c];
+    std::sort(got.begin(), got.end());
+    got.erase(std::unique(got.begin(), got.end()), got.end());
+    const auto want = s->a.bc.component_links(c);
+    EXPECT_EQ(got, std::vector<std::uint32_t>(want.begin(), want.end())) << "component " << c;
   }
 }
 
@@ -171,6 +185,44 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
       EXPECT_TRUE(std::find(comps.begin(), comps.end(), face_comp[f]) != comps.end());
     }
   }
+  // Dual-surface vertices go as their links; the page places them as link_point does (an open
+  // link's arc-length midpoint, a closed link's listed vertex): redone here from the arrays.
+  const auto vertex_link = ints(d, "dual_vertex_link"), closed_points = ints(d, "dual_closed_points");
+  const auto link_offsets = ints(d, "link_offsets"), chain = ints(d, "link_vertices"), closed = ints(d, "link_closed");
+  const std::vector<double> points = explorer_array(d, "points");
+  const auto at = [&](std::uint32_t id) { return Point3{points[3 * id], points[3 * id + 1], points[3 * id + 2]}; };
+  const auto dist = [](const Point3& a, const Point3& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); };
+  std::size_t k = 0, next_closed = 0;
+  for (const auto& analysis : s->duals) {
+    const DualSurface& dual = analysis->dual();
+    const auto p = dual.surface.points();
+    for (std::uint32_t v = 0; v < dual.vertex_link.size(); ++v, ++k) {
+      ASSERT_EQ(vertex_link[k], dual.vertex_link[v]);
+      const std::uint32_t l = vertex_link[k], first = link_offsets[l] + l, last = link_offsets[l + 1] + l;
+      Point3 got = at(chain[first]);
+      if (closed[l] != 0) {
+        got = at(closed_points[next_closed++]);
+      } else {
+        double total = 0, run = 0;
+        for (std::uint32_t i = first; i < last; ++i) total += dist(at(chain[i]), at(chain[i + 1]));
+        for (std::uint32_t i = first; i < last; ++i) {
+          const Point3 a = at(chain[i]), b = at(chain[i + 1]);
+          const double len = dist(a, b);
+          if (run + len >= total / 2) {
+            const double t = len > 0 ? (total / 2 - run) / len : 0;
+            got = {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+            break;
+          }
+          run += len;
+        }
+      }
+      EXPECT_NEAR(got.x, p[3 * v], 4 * point_tolerance(d));
+      EXPECT_NEAR(got.y, p[3 * v + 1], 4 * point_tolerance(d));
+      EXPECT_NEAR(got.z, p[3 * v + 2], 4 * point_tolerance(d));
+    }
+  }
+  EXPECT_EQ(k, vertex_link.size());
+  EXPECT_EQ(next_closed, closed_points.size());
   const auto line_sheet = ints(d, "chord_line_sheet"), line_chord = ints(d, "chord_line_chord"),
              line_main = ints(d, "chord_line_main");
   ASSERT_FALSE(line_sheet.empty());
