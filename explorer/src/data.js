@@ -111,16 +111,16 @@ function dualPoints(A) {
   return out;
 }
 
-// The chord skeletons' nodes, as chord_skeletons places them: a 2D link's node at the
+// The chord skeletons' points, as chord_skeletons places them: a 2D link's node at the
 // arc-length midpoint of its chain of dual-surface vertices, a hub at the mean of its list.
 function chordPoints(A) {
-  const D = A.dual_points, off = A.chord_node_offsets, V = A.chord_node_vertices, n = A.chord_node_hub.length;
+  const D = A.dual_points, off = A.chord_point_offsets, V = A.chord_point_vertices, n = A.chord_point_hub.length;
   const out = new Float32Array(3 * n);
   const dist = (a, b) => Math.hypot(D[3 * a] - D[3 * b], D[3 * a + 1] - D[3 * b + 1], D[3 * a + 2] - D[3 * b + 2]);
   for (let k = 0; k < n; ++k) {
     const first = off[k], last = off[k + 1];
     if (last === first) continue;
-    if (A.chord_node_hub[k]) {
+    if (A.chord_point_hub[k]) {
       for (let i = first; i < last; ++i) for (let x = 0; x < 3; ++x) out[3 * k + x] += D[3 * V[i] + x] / (last - first);
       continue;
     }
@@ -160,6 +160,23 @@ function componentLinks(A, components) {
   return { offsets, links: links.slice(0, n) };
 }
 
+// Each component's anchor for the exploded view: the mean of its links' dual-surface points
+// (every link is a vertex of a dual surface: the first one met stands for it).
+function linkCentroids(A) {
+  const D = A.dual_points, links = A.dual_vertex_link, n = A.component_link_offsets.length - 1;
+  const at = new Uint32Array(A.link_closed.length).fill(0xffffffff);
+  for (let k = 0; k < links.length; ++k) if (at[links[k]] === 0xffffffff) at[links[k]] = k;
+  const out = new Float32Array(3 * n);
+  for (let c = 0; c < n; ++c) {
+    const first = A.component_link_offsets[c], last = A.component_link_offsets[c + 1];
+    for (let i = first; i < last; ++i) {
+      const k = at[A.component_links[i]];
+      for (let x = 0; x < 3; ++x) out[3 * c + x] += D[3 * k + x] / (last - first);
+    }
+  }
+  return out;
+}
+
 // Arrays the page computes from others, each the first time it is read.
 function lazy(A, names, make) {
   let made = null;
@@ -172,12 +189,15 @@ function deriveArrays(A, blob) {
   if (!A.link_vertices) return;
   lazy(A, ['link_edges', 'link_ends'], () => { const { pairs, ends } = linkEdges(A); return { link_edges: pairs, link_ends: ends }; });
   lazy(A, ['dual_points'], () => ({ dual_points: dualPoints(A) }));
-  lazy(A, ['chord_points'], () => ({ chord_points: chordPoints(A) }));
+  // Each polyline point is sent on its own, in line order: the lines' point ids count up.
+  lazy(A, ['chord_points', 'chord_line_points'], () => ({ chord_points: chordPoints(A),
+    chord_line_points: Uint32Array.from({ length: A.chord_point_hub.length }, (_, i) => i) }));
   if (blob.derived && blob.derived.component_links_from_dual_faces) {
     lazy(A, ['component_link_offsets', 'component_links'], () => {
       const { offsets, links } = componentLinks(A, blob.report.base_complex.components);
       return { component_link_offsets: offsets, component_links: links };
     });
+    lazy(A, ['component_centroids'], () => ({ component_centroids: linkCentroids(A) }));
   }
 }
 

@@ -15,7 +15,7 @@ export function pageMeta(html) {
   const raw = gunzipSync(Buffer.from(m[1].trim(), 'base64'));
   const n = raw.readUInt32LE(0);
   const meta = JSON.parse(raw.subarray(4, 4 + n).toString('utf8'));
-  // The sheets' component lists travel as delta-coded u32 arrays in byte planes: put them back.
+  // The sheets' component lists travel as zigzag-coded u32 arrays in byte planes: put them back.
   const base = Math.ceil((4 + n) / 4) * 4;
   const u32 = (name) => {
     const { count, offset, encoding, planes } = meta.arrays[name];
@@ -23,7 +23,8 @@ export function pageMeta(html) {
     for (let i = 0, prev = 0; i < count; ++i) {
       let u = 0;
       for (let b = 0; b < planes; ++b) u += raw[base + offset + b * count + i] * 2 ** (8 * b);
-      prev = encoding === 'delta' ? (prev + u) % 2 ** 32 : u;
+      if (encoding === 'zigzag') prev = (prev + (u % 2 ? -(u + 1) / 2 : u / 2) + 2 ** 32) % 2 ** 32;
+      else prev = encoding === 'delta' ? (prev + u) % 2 ** 32 : u;
       out.push(prev);
     }
     return out;

@@ -337,7 +337,7 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
   a.u32("dual_closed_points", closed_points);
   a.u32_delta("dual_face_offsets", face_offsets);
   a.u32_zigzag("dual_face_points", face_points);
-  a.u32_delta("dual_face_component", face_component);
+  a.u32_zigzag("dual_face_component", face_component);
   a.u32_delta("sheet_dual_faces", sheet_faces);
   std::sort(face_links.begin(), face_links.end());
   add_component_links(*in.bc, face_links, a, flags);
@@ -347,14 +347,15 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
 // (per chord: its 2D links, then a hub per visit that is not a plain two-link crossing), each
 // as the dual-surface vertices it is made of: a 2D link's vertex chain (closed: back to its
 // front), whose arc-length midpoint it is, or a hub's component's face corners, whose mean it is.
+// `offsets` gets each node's end in `vertices` (CSR offsets when it starts as {0}).
 void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, std::vector<std::uint32_t>& offsets,
                      std::vector<std::uint32_t>& vertices, std::vector<std::uint8_t>& hub) {
   const QuadBaseComplex& q = analysis.complex();
   const BaseComplexSheets& chords = analysis.chords().sheets();
   const PolygonSurface& surface = analysis.dual().surface;
   const auto node = [&](bool is_hub) {
-    offsets.push_back(static_cast<std::uint32_t>(vertices.size()));
     hub.push_back(is_hub ? 1 : 0);
+    offsets.push_back(static_cast<std::uint32_t>(vertices.size()));
   };
   for (std::uint32_t k = 0; k < chords.sheet_count(); ++k) {
     for (std::uint32_t l : chords.links(k)) {
@@ -377,34 +378,45 @@ void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, st
 }
 
 // Chord skeletons of every dual surface: polylines with their sheet, chord and main flag. Their
-// points are not sent: the page computes them from the dual-surface vertices (chord nodes).
+// points are not sent: each polyline point goes as its node's dual-surface vertices (in line
+// order, so that neighbouring nodes sit side by side; a node shared by two lines goes twice)
+// and the page computes it. `chord_line_offsets` count those points.
 void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
-  std::vector<std::uint32_t> offsets{0}, line_points, line_sheet, line_chord;
-  std::vector<std::uint32_t> node_offsets{0}, node_vertices;
-  std::vector<std::uint8_t> line_main, node_hub;
-  std::uint32_t node_base = 0, vertex_base = 0;
+  std::vector<std::uint32_t> offsets{0}, line_sheet, line_chord;
+  std::vector<std::uint32_t> point_offsets{0}, point_vertices;
+  std::vector<std::uint8_t> line_main, point_hub;
+  std::vector<std::uint32_t> node_offsets, node_vertices;  // one surface's nodes, reused
+  std::vector<std::uint8_t> node_hub;
+  std::uint32_t vertex_base = 0;
   for (const auto& analysis : *in.duals) {
     const ChordSkeletons& k = analysis->skeletons();
     const auto& main = analysis->chords().main().main;
+    node_offsets.assign(1, 0);
+    node_vertices.clear();
+    node_hub.clear();
     add_chord_nodes(*analysis, vertex_base, node_offsets, node_vertices, node_hub);
-    if (node_hub.size() != node_base + k.points.size() / 3)
+    if (node_hub.size() != k.points.size() / 3)
       throw std::logic_error("explorer: chord nodes out of step with the skeleton points");
+    const auto put = [&](std::uint32_t node) {
+      point_vertices.insert(point_vertices.end(), node_vertices.begin() + node_offsets[node],
+                            node_vertices.begin() + node_offsets[node + 1]);
+      point_offsets.push_back(static_cast<std::uint32_t>(point_vertices.size()));
+      point_hub.push_back(node_hub[node]);
+    };
     for (std::uint32_t line = 0; line < k.line_chord.size(); ++line) {
-      for (std::uint32_t p : k.lines[line]) line_points.push_back(node_base + p);
-      if (k.line_closed[line] != 0 && !k.lines[line].empty()) line_points.push_back(node_base + k.lines[line][0]);
-      offsets.push_back(static_cast<std::uint32_t>(line_points.size()));
+      for (std::uint32_t p : k.lines[line]) put(p);
+      if (k.line_closed[line] != 0 && !k.lines[line].empty()) put(k.lines[line][0]);
+      offsets.push_back(static_cast<std::uint32_t>(point_hub.size()));
       line_sheet.push_back(analysis->dual().sheet);
       line_chord.push_back(k.line_chord[line]);
       line_main.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]) ? 1 : 0);
     }
-    node_base = static_cast<std::uint32_t>(node_hub.size());
     vertex_base += static_cast<std::uint32_t>(analysis->dual().vertex_link.size());
   }
-  a.u32_delta("chord_node_offsets", node_offsets);
-  a.u32_zigzag("chord_node_vertices", node_vertices);
-  a.u8("chord_node_hub", node_hub);
+  a.u32_delta("chord_point_offsets", point_offsets);
+  a.u32_zigzag("chord_point_vertices", point_vertices);
+  a.u8("chord_point_hub", point_hub);
   a.u32_delta("chord_line_offsets", offsets);
-  a.u32_zigzag("chord_line_points", line_points);
   a.u32_delta("chord_line_sheet", line_sheet);
   a.u32("chord_line_chord", line_chord);
   a.u8("chord_line_main", line_main);
@@ -524,9 +536,9 @@ void add_sheet_lists(const SheetDecomposition& d, Arrays& a) {
     side_offsets.push_back(static_cast<std::uint32_t>(sides.size()));
   }
   a.u32_delta("sheet_component_offsets", comp_offsets);
-  a.u32_delta("sheet_components", comps);
+  a.u32_zigzag("sheet_components", comps);
   a.u32_delta("sheet_side_patch_offsets", side_offsets);
-  a.u32_delta("sheet_side_patches", sides);
+  a.u32_zigzag("sheet_side_patches", sides);
 }
 
 // gzip at zlib's fastest level: on fine base complexes the payload is tens of megabytes, and
@@ -576,8 +588,10 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   add_check_elements(in, a);
   if (in.analysed()) {
     add_structure(in, table, a);
-    add_component_centroids(in, a);
     add_dual_surfaces(in, table, a, derived);
+    // With the links from the dual faces, the page anchors each component at the mean of its
+    // links' dual-surface points; otherwise the centroids are sent.
+    if (!derived.at("component_links_from_dual_faces").get<bool>()) add_component_centroids(in, a);
     add_chord_skeletons(in, a);
     if (in.constraints != nullptr) add_constraints(in, table, a);
     add_fine_dual(in, table, a);

@@ -99,8 +99,8 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   ASSERT_EQ(link_offsets.size(), r.at("base_complex").at("links").get<std::size_t>() + 1);
   EXPECT_EQ(link_offsets.back(), r.at("base_complex").at("complex_edges").get<std::uint32_t>());
   EXPECT_EQ(explorer_array(d, "corners").size(), r.at("base_complex").at("corners").get<std::size_t>());
-  EXPECT_EQ(explorer_array(d, "component_centroids").size(),
-            3 * r.at("base_complex").at("components").get<std::size_t>());
+  // The page anchors the exploded view at each component's links (derived below): no centroids.
+  EXPECT_FALSE(d.meta.at("arrays").contains("component_centroids"));
   EXPECT_EQ(d.meta.at("summary"), nlohmann::json({"line one", "line two"}));
   // Each link as its vertex chain in walking order from its front to its back (the page's
   // link edges and link ends): link l's chain starts at link_offsets[l] + l.
@@ -223,6 +223,55 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
   }
   EXPECT_EQ(k, vertex_link.size());
   EXPECT_EQ(next_closed, closed_points.size());
+  // Each chord polyline point goes as the dual-surface vertices of its node: the arc-length
+  // midpoint of a 2D link's chain or the mean of a hub's list gives back the skeleton's point.
+  std::vector<double> surface_points;  // every dual surface's points, sheet after sheet
+  for (const auto& analysis : s->duals) {
+    const auto p = analysis->dual().surface.points();
+    surface_points.insert(surface_points.end(), p.begin(), p.end());
+  }
+  const auto vertex = [&](std::uint32_t v) { return Point3{surface_points[3 * v], surface_points[3 * v + 1], surface_points[3 * v + 2]}; };
+  const auto point_offsets = ints(d, "chord_point_offsets"), point_vertices = ints(d, "chord_point_vertices"),
+             point_hub = ints(d, "chord_point_hub"), line_offsets = ints(d, "chord_line_offsets");
+  std::size_t point = 0;
+  for (const auto& analysis : s->duals) {
+    const ChordSkeletons& sk = analysis->skeletons();
+    for (std::uint32_t line = 0; line < sk.line_chord.size(); ++line) {
+      std::vector<std::uint32_t> ids(sk.lines[line].begin(), sk.lines[line].end());
+      if (sk.line_closed[line] != 0) ids.push_back(ids.front());
+      for (std::uint32_t id : ids) {
+        const std::uint32_t first = point_offsets[point], last = point_offsets[point + 1];
+        ASSERT_LT(first, last);
+        Point3 got = vertex(point_vertices[first]);
+        if (point_hub[point] != 0) {
+          got = {};
+          for (std::uint32_t i = first; i < last; ++i) {
+            const Point3 q = vertex(point_vertices[i]);
+            got = {got.x + q.x / (last - first), got.y + q.y / (last - first), got.z + q.z / (last - first)};
+          }
+        } else {
+          double total = 0, run = 0;
+          for (std::uint32_t i = first; i + 1 < last; ++i) total += dist(vertex(point_vertices[i]), vertex(point_vertices[i + 1]));
+          for (std::uint32_t i = first; i + 1 < last; ++i) {
+            const Point3 a = vertex(point_vertices[i]), b = vertex(point_vertices[i + 1]);
+            const double len = dist(a, b);
+            if (run + len >= total / 2 && len > 0) {
+              const double t = (total / 2 - run) / len;
+              got = {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+              break;
+            }
+            run += len;
+          }
+        }
+        EXPECT_NEAR(got.x, sk.points[3 * id], 1e-9);
+        EXPECT_NEAR(got.y, sk.points[3 * id + 1], 1e-9);
+        EXPECT_NEAR(got.z, sk.points[3 * id + 2], 1e-9);
+        ++point;
+      }
+    }
+  }
+  EXPECT_EQ(point, point_hub.size());
+  EXPECT_EQ(line_offsets.back(), point_hub.size());
   const auto line_sheet = ints(d, "chord_line_sheet"), line_chord = ints(d, "chord_line_chord"),
              line_main = ints(d, "chord_line_main");
   ASSERT_FALSE(line_sheet.empty());
