@@ -201,12 +201,20 @@ function deriveArrays(A, blob) {
   }
 }
 
+// The relations travel as one array per key: back into one object per relation.
+function relationList(columns) {
+  const keys = Object.keys(columns);
+  const n = keys.length ? columns[keys[0]].length : 0;
+  return Array.from({ length: n }, (_, i) => Object.fromEntries(keys.map((k) => [k, columns[k][i]])));
+}
+
 export async function loadData(doc = document) {
   const { blob, arrays } = await unpack(doc.getElementById('hexproof-data').textContent);
   const report = blob.report;
   const sheets = report.sheets ? report.sheets.list : [];
   restoreSheetLists(sheets, arrays);
   deriveArrays(arrays, blob);
+  if (report.relations && report.relations.columns) report.relations.list = relationList(report.relations.columns);
   const relations = report.relations && report.relations.list ? report.relations.list : [];
   const n = sheets.length;
   const relationOf = new Map();  // a * n + b (a < b) -> relation

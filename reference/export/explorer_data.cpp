@@ -501,6 +501,18 @@ void add_fine_dual(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   a.f32("fine_chord_points", f.chord_points);
 }
 
+// The relation list as one array per key ({"a": [...], "b": [...], ...}): the same values
+// without each entry's key names, a quarter of the JSON on fine base complexes. The page puts
+// the entries back (`relations.list`).
+nlohmann::json relation_columns(const nlohmann::json& list) {
+  nlohmann::json columns = nlohmann::json::object();
+  if (list.empty()) return columns;
+  for (const auto& [key, value] : list[0].items()) columns[key] = nlohmann::json::array();
+  for (const auto& entry : list)
+    for (auto& [key, column] : columns.items()) column.push_back(entry.at(key));
+  return columns;
+}
+
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
 nlohmann::json report_sections(const ExplorerInputs& in) {
   nlohmann::json doc = in.validation_json;
@@ -515,7 +527,7 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
   // Without the sheets' links, side patches and visits (the largest lists on fine base
   // complexes): the page takes components and side patches as arrays (add_sheet_lists).
   add_sheet_sections(doc, *in.sheets, false);
-  doc["relations"]["list"] = relation_list_json(*in.sheets);
+  doc["relations"]["columns"] = relation_columns(relation_list_json(*in.sheets));
   for (auto& sheet : doc["sheets"]["list"]) sheet.erase("components");
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
   // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.

@@ -13,6 +13,7 @@
 #include "reference/io/base64.h"
 #include "reference/io/gzip.h"
 #include "reference/io/mesh_io.h"
+#include "reference/report/sheets_report.h"
 #include "support/analysis.h"
 #include "support/test_meshes.h"
 
@@ -169,6 +170,24 @@ TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
               std::vector<std::uint32_t>(want_c.begin(), want_c.end()));
     EXPECT_EQ(std::vector<std::uint32_t>(sides.begin() + side_offsets[i], sides.begin() + side_offsets[i + 1]),
               std::vector<std::uint32_t>(want_s.begin(), want_s.end()));
+  }
+}
+
+// The relation list travels as one array per key: entry i of every column is relation i.
+TEST(ExplorerData, RelationColumnsDecodeToTheRelationList) {
+  const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  const nlohmann::json& relations = d.meta.at("report").at("relations");
+  const nlohmann::json want = relation_list_json(*s->sheets);
+  ASSERT_FALSE(relations.contains("list"));
+  ASSERT_GT(want.size(), 0u);
+  EXPECT_EQ(relations.at("count").get<std::size_t>(), want.size());
+  const nlohmann::json& columns = relations.at("columns");
+  ASSERT_EQ(columns.size(), want[0].size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    nlohmann::json entry = nlohmann::json::object();
+    for (const auto& [key, column] : columns.items()) entry[key] = column.at(i);
+    EXPECT_EQ(entry, want[i]) << "relation " << i;
   }
 }
 
