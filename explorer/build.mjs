@@ -3,6 +3,7 @@
 //   node build.mjs [--page dist/explorer.html] [--cpp FILE.cpp]
 import { build } from 'esbuild';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -16,11 +17,20 @@ const result = await build({
   entryPoints: [join(here, 'src/main.js')], bundle: true, minify: true, format: 'iife', write: false,
   target: ['chrome100', 'firefox100'], legalComments: 'none', logLevel: 'warning',
 });
-// Nothing in the script or style may close its element early.
-const script = result.outputFiles[0].text.replaceAll('</script', '<\\/script');
+// The bundle goes into the page gzipped and in base64 (a quarter of its size: on a small mesh
+// it is most of the page), with a loader that inflates it and runs it as an inline script
+// (allowed by the page's script-src 'unsafe-inline'; no eval, no request). Base64 cannot close
+// the element early.
+const bundle = gzipSync(Buffer.from(result.outputFiles[0].text, 'utf8'), { level: 9 }).toString('base64');
+const loader = `(async()=>{const t=atob(document.getElementById('hexproof-code').textContent.trim());`
+  + 'const b=new Uint8Array(t.length);for(let i=0;i<t.length;++i)b[i]=t.charCodeAt(i);'
+  + "const c=await new Response(new Blob([b]).stream().pipeThrough(new DecompressionStream('gzip'))).text();"
+  + "const s=document.createElement('script');s.textContent=c;document.body.appendChild(s);})();";
+
 const style = readFileSync(join(here, 'src/style.css'), 'utf8');
 const page = readFileSync(join(here, 'src/template.html'), 'utf8')
-  .replace('/*__STYLE__*/', () => style).replace('/*__SCRIPT__*/', () => script);
+  .replace('/*__STYLE__*/', () => style)
+  .replace('/*__CODE__*/', () => bundle).replace('/*__LOADER__*/', () => loader);
 if (page.split('__HEXPROOF_EXPLORER_DATA__').length !== 2) throw new Error('the data placeholder must occur once');
 
 const pagePath = arg('--page', join(here, 'dist/explorer.html'));
