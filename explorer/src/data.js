@@ -51,6 +51,7 @@ async function unpack(text) {
 }
 
 // Each sheet's component and side-patch lists travel as CSR arrays: back into the sheet objects.
+// (Components only when they are not the dual faces' own, blob.derived.sheet_components_from_dual_faces.)
 function restoreSheetLists(sheets, arrays) {
   const lists = [['components', 'sheet_component_offsets', 'sheet_components'],
     ['side_patches', 'sheet_side_patch_offsets', 'sheet_side_patches']];
@@ -59,6 +60,12 @@ function restoreSheetLists(sheets, arrays) {
     if (!offsets) continue;
     sheets.forEach((s, i) => { s[key] = Array.from(ids.subarray(offsets[i], offsets[i + 1])); });
   }
+  // Or each sheet's components are those of its dual faces, increasing.
+  if (arrays.sheet_components || !arrays.sheet_dual_faces) return;
+  sheets.forEach((s, i) => {
+    const faces = arrays.dual_face_component.subarray(arrays.sheet_dual_faces[i], arrays.sheet_dual_faces[i + 1]);
+    s.components = [...new Set(faces)].sort((a, b) => a - b);
+  });
 }
 
 // Links travel as vertex chains (link l's edge k joins chain entries offsets[l] + l + k and the

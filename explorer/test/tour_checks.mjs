@@ -32,6 +32,9 @@ export function pageMeta(html) {
   if (meta.arrays.sheet_components) {
     const offsets = u32('sheet_component_offsets'), ids = u32('sheet_components');
     meta.report.sheets.list.forEach((s, i) => { s.components = ids.slice(offsets[i], offsets[i + 1]); });
+  } else if (meta.arrays.sheet_dual_faces) {  // the components of each sheet's dual faces
+    const first = u32('sheet_dual_faces'), comp = u32('dual_face_component');
+    meta.report.sheets.list.forEach((s, i) => { s.components = sorted(new Set(comp.slice(first[i], first[i + 1]))); });
   }
   return meta;
 }

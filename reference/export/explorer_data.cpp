@@ -538,17 +538,36 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
 // Each sheet's component and side-patch lists (the largest part of the meta JSON on fine base
 // complexes) as typed arrays, CSR over sheets: `sheet_component_offsets`/`sheet_components` and
 // `sheet_side_patch_offsets`/`sheet_side_patches`; the page puts them back into its sheet list.
-void add_sheet_lists(const SheetDecomposition& d, Arrays& a) {
+// Whether every sheet's components are exactly its dual faces' components, increasing: then
+// the page takes them from `dual_face_component` and they are not sent.
+bool components_from_dual_faces(const SheetDecomposition& d, const DualSurfaceAnalyses& duals) {
+  if (duals.size() != d.sheets().sheet_count()) return false;
+  std::vector<std::uint32_t> seen;
+  for (std::uint32_t s = 0; s < duals.size(); ++s) {
+    seen = duals[s]->dual().face_component;
+    std::sort(seen.begin(), seen.end());
+    seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+    const auto want = d.sheets().components(s);
+    if (!std::equal(seen.begin(), seen.end(), want.begin(), want.end())) return false;
+  }
+  return true;
+}
+
+void add_sheet_lists(const SheetDecomposition& d, const DualSurfaceAnalyses& duals, Arrays& a, nlohmann::json& flags) {
+  const bool derived = components_from_dual_faces(d, duals);
+  flags["sheet_components_from_dual_faces"] = derived;
   std::vector<std::uint32_t> comp_offsets{0}, comps, side_offsets{0}, sides;
   for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
     const auto c = d.sheets().components(s), p = d.side_patches(s);
-    comps.insert(comps.end(), c.begin(), c.end());
+    if (!derived) comps.insert(comps.end(), c.begin(), c.end());
     sides.insert(sides.end(), p.begin(), p.end());
     comp_offsets.push_back(static_cast<std::uint32_t>(comps.size()));
     side_offsets.push_back(static_cast<std::uint32_t>(sides.size()));
   }
-  a.u32_delta("sheet_component_offsets", comp_offsets);
-  a.u32_zigzag("sheet_components", comps);
+  if (!derived) {
+    a.u32_delta("sheet_component_offsets", comp_offsets);
+    a.u32_zigzag("sheet_components", comps);
+  }
   a.u32_delta("sheet_side_patch_offsets", side_offsets);
   a.u32_zigzag("sheet_side_patches", sides);
 }
@@ -608,7 +627,7 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
     if (in.constraints != nullptr) add_constraints(in, table, a);
     add_fine_dual(in, table, a);
   }
-  if (in.analysed()) add_sheet_lists(*in.sheets, a);
+  if (in.analysed()) add_sheet_lists(*in.sheets, *in.duals, a, derived);
   nlohmann::json report = report_sections(in);
   const Frame& f = a.frame;
   nlohmann::json meta = {{"format", "hexproof-explorer-4"}, {"title", in.title},  {"summary", lines_of(in.summary)},

@@ -156,18 +156,23 @@ TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
   const auto& list = d.meta.at("report").at("sheets").at("list");
-  const auto comp_offsets = ints(d, "sheet_component_offsets"), comps = ints(d, "sheet_components");
   const auto side_offsets = ints(d, "sheet_side_patch_offsets"), sides = ints(d, "sheet_side_patches");
+  // Rocket's sheets' components are those of their dual faces: taken from there, not sent.
+  ASSERT_TRUE(d.meta.at("derived").at("sheet_components_from_dual_faces").get<bool>());
+  EXPECT_FALSE(d.meta.at("arrays").contains("sheet_components"));
+  const auto first_face = ints(d, "sheet_dual_faces"), face_comp = ints(d, "dual_face_component");
   const SheetDecomposition& sd = *s->sheets;
   ASSERT_EQ(list.size(), sd.sheets().sheet_count());
-  ASSERT_EQ(comp_offsets.size(), list.size() + 1);
+  ASSERT_EQ(first_face.size(), list.size() + 1);
   ASSERT_EQ(side_offsets.size(), list.size() + 1);
   for (std::uint32_t i = 0; i < list.size(); ++i) {
     EXPECT_FALSE(list[i].contains("components"));
     EXPECT_FALSE(list[i].contains("side_patches"));
     const auto want_c = sd.sheets().components(i), want_s = sd.side_patches(i);
-    EXPECT_EQ(std::vector<std::uint32_t>(comps.begin() + comp_offsets[i], comps.begin() + comp_offsets[i + 1]),
-              std::vector<std::uint32_t>(want_c.begin(), want_c.end()));
+    std::vector<std::uint32_t> comps(face_comp.begin() + first_face[i], face_comp.begin() + first_face[i + 1]);
+    std::sort(comps.begin(), comps.end());
+    comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
+    EXPECT_EQ(comps, std::vector<std::uint32_t>(want_c.begin(), want_c.end()));
     EXPECT_EQ(std::vector<std::uint32_t>(sides.begin() + side_offsets[i], sides.begin() + side_offsets[i + 1]),
               std::vector<std::uint32_t>(want_s.begin(), want_s.end()));
   }
