@@ -58,7 +58,6 @@ export function createMatrix(container, store) {
           const g = Math.round(150 - 110 * t);
           const sq = el('rect', { x: x - side / 2, y: y - side / 2, width: side, height: side,
             fill: `rgb(${g},${g},${g})`, class: 'entry diagonal', 'data-i': i, 'data-j': j, 'data-value': diag[ki] }, svg);
-          el('title', {}, sq).textContent = `sheet ${i}: c = ${diag[ki]}`;
           return;
         }
         const rel = model.relation(i, j);
@@ -66,8 +65,16 @@ export function createMatrix(container, store) {
         const t = maxEntry > 0 ? rel.m / maxEntry : 0;
         const dot = el('circle', { cx: x, cy: y, r: cell * (0.15 + 0.3 * t), fill: relationCss(rel.kind, t),
           class: `entry ${rel.kind}`, 'data-i': i, 'data-j': j, 'data-value': rel.m }, svg);
-        el('title', {}, dot).textContent = `sheets ${i}, ${j}: ${rel.kind}, m = ${rel.m}`;
       });
+    });
+    // Each entry's tooltip is made when the pointer first reaches it (a matrix of hundreds of
+    // sheets has tens of thousands of entries: half as many elements to lay out at first).
+    svg.addEventListener('pointerover', (e) => {
+      const t = e.target.closest('.entry');
+      if (!t || t.querySelector('title')) return;
+      const i = Number(t.dataset.i), j = Number(t.dataset.j);
+      const rel = i === j ? null : model.relation(i, j);
+      el('title', {}, t).textContent = rel ? `sheets ${i}, ${j}: ${rel.kind}, m = ${rel.m}` : `sheet ${i}: c = ${t.dataset.value}`;
     });
     svg.addEventListener('click', (e) => {
       const t = e.target.closest('.entry');
