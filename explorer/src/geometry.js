@@ -25,9 +25,13 @@ export function groupedSegments(points, offsets, pairs, colorOfGroup) {
     const c = colorOfGroup(g);
     for (let s = offsets[g]; s < offsets[g + 1]; ++s) {
       for (let k = 0; k < 2; ++k) {
-        const v = pairs[2 * s + k];
-        pos.set([points[3 * v], points[3 * v + 1], points[3 * v + 2]], 6 * s + 3 * k);
-        col.set([c.r, c.g, c.b], 6 * s + 3 * k);
+        const v = pairs[2 * s + k], at = 6 * s + 3 * k;
+        pos[at] = points[3 * v];
+        pos[at + 1] = points[3 * v + 1];
+        pos[at + 2] = points[3 * v + 2];
+        col[at] = c.r;
+        col[at + 1] = c.g;
+        col[at + 2] = c.b;
       }
     }
   }
@@ -52,9 +56,8 @@ export function fatLines(pos, { col = null, color = null, width = 3, clipping = 
   if (col) geometry.setColors(col);
   const material = new LineMaterial({ linewidth: width, vertexColors: !!col, worldUnits: false,
     color: color || 0xffffff, clippingPlanes: clipping });
-  const lines = new LineSegments2(geometry, material);
-  lines.computeLineDistances();
-  return lines;
+  // No dashes: the per-segment distances (computeLineDistances) are not needed.
+  return new LineSegments2(geometry, material);
 }
 
 // Fans polygons (CSR offsets over vertex ids) into triangles: positions (9 floats per triangle)
@@ -68,8 +71,11 @@ export function fanTriangles(points, offsets, ids, first, last) {
   for (let f = first; f < last; ++f) {
     const o = offsets[f], n = offsets[f + 1] - o;
     for (let k = 1; k + 1 < n; ++k, ++t) {
-      for (const [slot, v] of [[0, ids[o]], [1, ids[o + k]], [2, ids[o + k + 1]]]) {
-        pos.set([points[3 * v], points[3 * v + 1], points[3 * v + 2]], 9 * t + 3 * slot);
+      for (let slot = 0; slot < 3; ++slot) {
+        const v = ids[slot === 0 ? o : o + k + slot - 1], at = 9 * t + 3 * slot;
+        pos[at] = points[3 * v];
+        pos[at + 1] = points[3 * v + 1];
+        pos[at + 2] = points[3 * v + 2];
         poly[3 * t + slot] = f;
       }
     }

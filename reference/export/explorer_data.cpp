@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <tbb/parallel_invoke.h>
 #include <zlib.h>
 #include <bit>
 
@@ -601,10 +602,9 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-}  // namespace
 
-ExplorerData explorer_data(const ExplorerInputs& in) {
-  if (in.mesh == nullptr || in.topo == nullptr) throw std::invalid_argument("explorer_data: mesh and topology needed");
+// The typed arrays of the page (`derived` gets which lists the page rebuilds from others).
+Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
   const std::vector<FaceId> faces = boundary_faces(*in.topo);
   VertexTable table(in.mesh->vertex_count());
   for (FaceId f : faces)
@@ -612,23 +612,31 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   if (in.analysed()) mark_structure(in, table);
   table.number();
   Arrays a;
-  nlohmann::json derived = nlohmann::json::object();  // which arrays the page derives
   a.frame = frame_of(*in.mesh);
   a.f32("points", table.points(*in.mesh));
   add_boundary(in, faces, table, a);
   add_check_elements(in, a);
-  if (in.analysed()) {
-    add_structure(in, table, a);
-    add_dual_surfaces(in, table, a, derived);
-    // With the links from the dual faces, the page anchors each component at the mean of its
-    // links' dual-surface points; otherwise the centroids are sent.
-    if (!derived.at("component_links_from_dual_faces").get<bool>()) add_component_centroids(in, a);
-    add_chord_skeletons(in, a);
-    if (in.constraints != nullptr) add_constraints(in, table, a);
-    add_fine_dual(in, table, a);
-  }
-  if (in.analysed()) add_sheet_lists(*in.sheets, *in.duals, a, derived);
-  nlohmann::json report = report_sections(in);
+  if (!in.analysed()) return a;
+  add_structure(in, table, a);
+  add_dual_surfaces(in, table, a, derived);
+  // With the links from the dual faces, the page anchors each component at the mean of its
+  // links' dual-surface points; otherwise the centroids are sent.
+  if (!derived.at("component_links_from_dual_faces").get<bool>()) add_component_centroids(in, a);
+  add_chord_skeletons(in, a);
+  if (in.constraints != nullptr) add_constraints(in, table, a);
+  add_fine_dual(in, table, a);
+  add_sheet_lists(*in.sheets, *in.duals, a, derived);
+  return a;
+}
+
+}  // namespace
+
+ExplorerData explorer_data(const ExplorerInputs& in) {
+  if (in.mesh == nullptr || in.topo == nullptr) throw std::invalid_argument("explorer_data: mesh and topology needed");
+  // The arrays and the report sections read the same inputs and nothing else: side by side.
+  Arrays a;
+  nlohmann::json derived = nlohmann::json::object(), report;
+  tbb::parallel_invoke([&] { a = page_arrays(in, derived); }, [&] { report = report_sections(in); });
   const Frame& f = a.frame;
   nlohmann::json meta = {{"format", "hexproof-explorer-4"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
