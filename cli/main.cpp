@@ -15,6 +15,7 @@
 #include "cli/error_exit.h"
 #include "cli/exit_codes.h"
 #include "cli/memory_limit.h"
+#include "cli/option_values.h"
 #include "cli/output.h"
 #include "reference/io/temp_registry.h"
 
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
       hexproof::cli::add_tour_command(app),
       hexproof::cli::add_survey_command(app),
   };
+  hexproof::cli::refuse_options_as_values(app);
 
   try {
     app.parse(argc, argv);

@@ -192,5 +192,24 @@ TEST(Messages, AUtf8ByteOrderMarkIsSkippedInEveryTextFormat) {
   expect_in(run("validate " + o.string()), {o.string() + ":24:", "polyhedron 0 has 4 faces"});
 }
 
+TEST(Messages, AnOptionIsNotTakenAsTheValueOfTheOptionBeforeIt) {
+  // `--json --progress` used to write the report to a file named "--progress".
+  const fs::path mesh = grid_file("msg_option_value.mesh");
+  const CliRun r = run("analyze " + mesh.string() + " --json --progress");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  expect_in(r, {"--json", "got the option --progress where a value was expected"});
+  EXPECT_FALSE(fs::exists("--progress"));
+  const CliRun o = run("explore " + mesh.string() + " -o --profile paper");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  expect_in(o, {"got the option --profile"});
+  // What must still pass: '-' for stdout, a negative number, a flag followed by an option.
+  const CliRun stdout_json = run("analyze " + mesh.string() + " --json - --progress");
+  EXPECT_EQ(stdout_json.exit_code, 0) << stdout_json.output;
+  expect_in(stdout_json, {"\"hexes\"", "hexproof: write JSON"});
+  const CliRun angle = run("constraints " + mesh.string() + " --angle -1");
+  EXPECT_EQ(angle.exit_code, 2);
+  EXPECT_EQ(angle.output.find("where a value was expected"), std::string::npos) << angle.output;
+}
+
 }  // namespace
 }  // namespace hexproof
