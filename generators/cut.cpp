@@ -26,7 +26,11 @@
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
 
-namespace hexproof {
+using namespace hexproof::detail;
+
+using namespace hexproof::validators;
+
+namespace hexproof::generators {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -404,4 +408,4 @@ CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOpti
   return r;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -24,7 +24,7 @@
 #include "generators/surfaces.h"
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 struct CutOptions {
   int layers = 2;          // new sheets: 2 (pillow diced, the middle quads on the surface) or 1
@@ -58,4 +58,4 @@ std::vector<std::uint8_t> hexes_inside_surface(const HexMesh& mesh, const Triang
 // the surface; InputError when the surface is not a closed manifold or the mesh is not manifold.
 CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOptions& options = {});
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

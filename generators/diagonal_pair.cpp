@@ -1,6 +1,6 @@
 #include "generators/diagonal_pair.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 HexMesh make_diagonal_pair() {
   HexMesh m;
@@ -12,4 +12,4 @@ HexMesh make_diagonal_pair() {
   return m;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -4,7 +4,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // A square prism [0,2]^2 x [0,1] cut along its diagonal into two hexes, each a triangular prism
 // with a fourth, flat corner at the diagonal's midpoint (1, 1). Vertices 0-4 are the bottom
@@ -14,4 +14,4 @@ namespace hexproof {
 // share two edges.
 HexMesh make_diagonal_pair();
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

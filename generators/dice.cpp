@@ -9,7 +9,7 @@
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -250,4 +250,4 @@ HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_
   return out;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -11,7 +11,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // `diced` flags the fine dual sheets (FineDual numbering) to split; empty means all sheets.
 // Throws UsageError when k is 0 or the flags have the wrong size, InputError when the mesh is
@@ -22,4 +22,4 @@ HexMesh dice(const HexMesh& mesh, std::uint32_t k, const std::vector<std::uint8_
 // Throws UsageError when a-b is not an edge of the mesh.
 std::uint32_t sheet_of_edge(const HexMesh& mesh, std::uint32_t a, std::uint32_t b);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -8,7 +8,7 @@
 #include "reference/dual/fine_dual.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 HexMesh extract_sheet(const HexMesh& mesh, std::uint32_t a, std::uint32_t b) {
   const std::uint32_t sheet = sheet_of_edge(mesh, a, b);
@@ -88,4 +88,4 @@ HexMesh extract_sheet(const HexMesh& mesh, std::uint32_t a, std::uint32_t b) {
   return result;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -8,7 +8,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // Thrown, with the reason, when the collapse would degenerate the mesh.
 class ExtractionRefused : public std::runtime_error {
@@ -22,4 +22,4 @@ class ExtractionRefused : public std::runtime_error {
 // hexes on the same eight vertices). Merged vertices go to the middle of the collapsed edge.
 HexMesh extract_sheet(const HexMesh& mesh, std::uint32_t a, std::uint32_t b);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

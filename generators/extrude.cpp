@@ -6,7 +6,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 HexMesh extrude(const QuadMesh2& base, std::uint32_t layers, double height) {
   if (layers == 0) throw UsageError("extrude needs at least one layer");
@@ -46,4 +46,4 @@ QuadMesh2 polygon_fan(std::uint32_t k) {
   return m;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

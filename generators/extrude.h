@@ -9,7 +9,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 struct QuadMesh2 {
   std::vector<double> xy;                           // 2 per point
@@ -24,4 +24,4 @@ HexMesh extrude(const QuadMesh2& base, std::uint32_t layers, double height = 1.0
 // the centre (valence k).
 QuadMesh2 polygon_fan(std::uint32_t k);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -7,7 +7,7 @@
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 // Flags the owners of the boundary quads whose centroid passes `inside`.
@@ -59,4 +59,4 @@ HexMesh graft(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, doub
   return pillow(mesh, shrink, o);
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

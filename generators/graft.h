@@ -15,7 +15,7 @@
 #include "generators/pillow.h"
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // Flags the hexes with a boundary quad whose centroid is in the box {x0, y0, z0, x1, y1, z1}.
 std::vector<std::uint8_t> hexes_under_boundary_box(const HexMesh& mesh, const std::array<double, 6>& box);
@@ -28,4 +28,4 @@ std::vector<std::uint8_t> hexes_under_boundary_ball(const HexMesh& mesh, const s
 // empty or holds every hex.
 HexMesh graft(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, double inset = 0.25, int smooth_passes = 0);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -6,7 +6,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 HexMesh make_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz) {
   if (nx == 0 || ny == 0 || nz == 0) throw UsageError("grid sizes must be positive");
@@ -53,4 +53,4 @@ HexMesh warp_grid(HexMesh grid, GridWarp warp) {
   return grid;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -5,7 +5,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // An nx x ny x nz grid of unit cubes filling [0,nx] x [0,ny] x [0,nz]. Vertex (i,j,k) has id
 // i + (nx+1)*(j + (ny+1)*k); hex (i,j,k) has id i + nx*(j + ny*k). All hexes positively
@@ -19,4 +19,4 @@ enum class GridWarp { kNone, kAffine, kSmooth };
 // varying along the two others, whose Jacobian stays positive (|d/dx| <= 0.15 * 2 pi / 8 < 1).
 HexMesh warp_grid(HexMesh grid, GridWarp warp);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

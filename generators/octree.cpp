@@ -15,7 +15,7 @@
 #include "generators/octree_templates.h"
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 constexpr std::uint64_t kAxisBits = 21;
@@ -366,4 +366,4 @@ OctreeMesh octree_around_surface(const TriangleSurface& surface, const OctreeOpt
                      });
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -19,7 +19,7 @@
 #include "generators/surfaces.h"
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 struct OctreeBox {
   std::array<double, 3> origin{0, 0, 0};
@@ -68,4 +68,4 @@ struct OctreeOptions {
 // point, UsageError when a size is 0.
 OctreeMesh octree_around_surface(const TriangleSurface& surface, const OctreeOptions& options = {});
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

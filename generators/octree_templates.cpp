@@ -7,7 +7,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 struct P3 {
@@ -213,4 +213,4 @@ std::size_t template_hex_count(TemplateKind kind) {
   return 0;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

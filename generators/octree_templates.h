@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <span>
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // A template point in sixths of the cell edge: 0..6 along x, y, z.
 using SixthPoint = std::array<std::uint8_t, 3>;
@@ -38,4 +38,4 @@ CellTemplate cell_template(std::uint8_t marked_corners);
 // Hexes per template kind: 1, 4, 11, 22 (0 for kRefine).
 std::size_t template_hex_count(TemplateKind kind);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

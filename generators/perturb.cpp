@@ -10,7 +10,7 @@
 #include "reference/mesh/reference_cell.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 double min_corner_determinant(const HexMesh& m, HexId h) {
@@ -74,4 +74,4 @@ HexMesh mirror(const HexMesh& mesh, int axis) {
   return out;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -6,7 +6,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // Moves each vertex by a random vector of length up to `amplitude` times the shortest edge at
 // it; a move that would make some corner determinant of a hex at the vertex non-positive is
@@ -17,4 +17,4 @@ HexMesh perturb(const HexMesh& mesh, double amplitude, std::uint64_t seed);
 // renumbered (corners swapped across its local x axis) so that it stays positively oriented.
 HexMesh mirror(const HexMesh& mesh, int axis);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -9,7 +9,9 @@
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
 
-namespace hexproof {
+using namespace hexproof::validators;
+
+namespace hexproof::generators {
 namespace {
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
@@ -237,4 +239,4 @@ HexMesh pad(const HexMesh& mesh, double inset) {
   return pillow(mesh, std::vector<std::uint8_t>(mesh.hex_count(), 1), {true, inset, 0});
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -10,7 +10,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 struct PillowOptions {
   // Also pillow the shrink set's quads on the mesh boundary (always true for padding).
@@ -36,4 +36,4 @@ std::size_t pillowed_quad_count(const HexMesh& mesh, const std::vector<std::uint
 // Pillow of the whole mesh: one padding layer under the boundary.
 HexMesh pad(const HexMesh& mesh, double inset = 0.25);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

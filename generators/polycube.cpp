@@ -8,7 +8,7 @@
 #include "generators/random.h"
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 // Whether the 2x2x2 block of cells around a lattice point, given as 8 occupancy bits (bit
@@ -151,4 +151,4 @@ HexMesh make_polycube(const std::vector<Voxel>& voxels, std::uint32_t n) {
   return m;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -8,7 +8,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 using Voxel = std::array<std::int32_t, 3>;
 
@@ -28,4 +28,4 @@ HexMesh make_polycube(const std::vector<Voxel>& voxels, std::uint32_t subdivisio
 // seed, same voxels in the same order.
 std::vector<Voxel> random_voxels(std::uint32_t count, std::uint64_t seed);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

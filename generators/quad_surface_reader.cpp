@@ -17,7 +17,7 @@
 #include "reference/io/medit_reader.h"
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -160,4 +160,4 @@ QuadSurface read_quad_surface(const std::filesystem::path& path) {
   throw ParseError::in_file(name, "unknown quad surface format " + io::quoted(ext) + " (expected .mesh or .obj)");
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

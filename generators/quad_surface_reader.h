@@ -5,7 +5,7 @@
 
 #include "generators/sweep.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // Reads a quad surface: Medit .mesh (read by reference/io/medit_reader.h: Vertices and
 // Quadrilaterals, 1-based; Dimension 2 or 3; edges, corners, hexahedra and the like are skipped,
@@ -14,4 +14,4 @@ namespace hexproof {
 // uses are dropped. Throws ParseError naming the file and the line of the problem.
 QuadSurface read_quad_surface(const std::filesystem::path& path);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

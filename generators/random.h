@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace hexproof {
+namespace hexproof::generators {
 
 class SplitMix64 {
  public:
@@ -39,4 +39,4 @@ void shuffle(std::vector<T>& v, SplitMix64& rng) {
   for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.below(i)]);
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -5,7 +5,7 @@
 
 #include "generators/random.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 const std::array<std::array<std::uint8_t, 8>, 24>& cube_rotations() {
   // Closure of two quarter turns (about z and about x) under composition.
@@ -56,4 +56,4 @@ HexMesh relabel(const HexMesh& mesh, std::uint64_t seed, Relabelling* used) {
   return out;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

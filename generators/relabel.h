@@ -9,7 +9,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // The 24 rotations of the reference cube as corner permutations: renumbered[i] = old[p[i]].
 const std::array<std::array<std::uint8_t, 8>, 24>& cube_rotations();
@@ -23,4 +23,4 @@ struct Relabelling {
 // Applies a relabelling drawn from `seed` (same seed, same result on every platform).
 HexMesh relabel(const HexMesh& mesh, std::uint64_t seed, Relabelling* used = nullptr);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -6,7 +6,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 HexMesh revolve_square(std::uint32_t m, std::uint32_t steps, std::uint32_t quarter_turns, double r0) {
   if (m == 0 || steps < 3) throw UsageError("revolve needs m >= 1 and at least 3 steps");
@@ -48,4 +48,4 @@ HexMesh revolve_square(std::uint32_t m, std::uint32_t steps, std::uint32_t quart
   return mesh;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -7,7 +7,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // An m x m grid cross-section on [r0, r0 + 1] x [-0.5, 0.5] in the (r, z) plane, swept through
 // `steps` >= 3 steps around the z axis while turning by `quarter_turns` * 90 degrees about its
@@ -15,4 +15,4 @@ namespace hexproof {
 // Local hex axes: x radial, y around the loop, z vertical (positively oriented).
 HexMesh revolve_square(std::uint32_t m, std::uint32_t steps, std::uint32_t quarter_turns, double r0 = 2.0);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

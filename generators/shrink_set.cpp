@@ -5,7 +5,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 Point3 hex_centroid(const HexMesh& mesh, HexId h) {
   Point3 c;
@@ -41,4 +41,4 @@ std::vector<std::uint8_t> hexes_in_sphere(const HexMesh& mesh, const std::array<
   return in;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -8,7 +8,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // box = {x0, y0, z0, x1, y1, z1}; throws UsageError when x0 > x1 (or y, z).
 std::vector<std::uint8_t> hexes_in_box(const HexMesh& mesh, const std::array<double, 6>& box);
@@ -18,4 +18,4 @@ std::vector<std::uint8_t> hexes_in_sphere(const HexMesh& mesh, const std::array<
 // The centroid of hex h.
 Point3 hex_centroid(const HexMesh& mesh, HexId h);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -4,7 +4,7 @@
 
 #include "generators/grid.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 HexMesh make_slit_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std::uint32_t at, std::uint32_t depth) {
   if (at == 0 || at >= nx) throw std::invalid_argument("slit: the plane x = at must cut the grid (0 < at < nx)");
@@ -37,4 +37,4 @@ HexMesh make_slit_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std
   return m;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

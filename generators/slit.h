@@ -6,7 +6,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // make_grid(nx, ny, nz) cut along the plane x = `at` over 0 <= y <= `depth`, every z: the hexes
 // with x >= at get their own copies of the plane's vertices with 0 < y < depth (appended after the
@@ -16,4 +16,4 @@ namespace hexproof {
 // Throws std::invalid_argument unless 0 < at < nx and 2 <= depth <= ny.
 HexMesh make_slit_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std::uint32_t at, std::uint32_t depth);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -6,7 +6,9 @@
 #include "reference/mesh/reference_cell.h"
 #include "validators/geometric_checks.h"
 
-namespace hexproof {
+using namespace hexproof::validators;
+
+namespace hexproof::generators {
 
 double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::uint32_t v) {
   double smallest = 1e300;
@@ -54,4 +56,4 @@ std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const
   return kept;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

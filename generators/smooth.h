@@ -9,7 +9,7 @@
 #include "reference/mesh/hex_mesh.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // Which moves smooth_vertices keeps.
 enum class SmoothRule {
@@ -27,4 +27,4 @@ std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const
 // The smallest scaled Jacobian over the hexes at vertex v (1e300 when it has none).
 double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::uint32_t v);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -9,7 +9,7 @@
 
 #include <stdexcept>
 
-namespace hexproof {
+namespace hexproof::generators {
 
 TriangleSurface read_surface(const std::filesystem::path& path) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -45,4 +45,4 @@ TriangleSurface read_surface(const std::filesystem::path& path) {
   return s;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -6,10 +6,10 @@
 
 #include "generators/surfaces.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // Reads a closed triangle (or polygon, triangulated) surface with CGAL. Throws
 // std::runtime_error naming the file when it cannot be read or is not a closed surface.
 TriangleSurface read_surface(const std::filesystem::path& path);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -10,7 +10,7 @@
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -120,4 +120,4 @@ TriangleSurface builtin_surface(const std::string& name) {
   throw UsageError("unknown shape '" + name + "' (expected sphere, ellipsoid, torus or box-hole)");
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace hexproof {
+namespace hexproof::generators {
 
 struct TriangleSurface {
   std::vector<double> points;                           // 3 per point
@@ -26,4 +26,4 @@ TriangleSurface box_hole_surface();
 // "sphere", "ellipsoid", "torus" or "box-hole"; throws UsageError otherwise.
 TriangleSurface builtin_surface(const std::string& name);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

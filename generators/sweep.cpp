@@ -10,7 +10,9 @@
 #include "reference/mesh/errors.h"
 #include "validators/geometric_checks.h"
 
-namespace hexproof {
+using namespace hexproof::validators;
+
+namespace hexproof::generators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -395,4 +397,4 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
   return m;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -14,7 +14,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 struct QuadSurface {
   std::vector<double> points;                       // 3 per point
@@ -59,4 +59,4 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& options);
 // revolution: (x, y, z) becomes (radius + x, -z, y), so the plane z = 0 becomes y = 0.
 QuadSurface place_for_revolve(QuadSurface surface, double radius);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -9,7 +9,7 @@
 
 #include "generators/tets_to_hexes.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
   tetgenio in, out;  // tetgenio frees its arrays with delete[]: allocate them with new[]
@@ -58,4 +58,4 @@ HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
   return split_tets(points, tets);
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

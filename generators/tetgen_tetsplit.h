@@ -7,7 +7,7 @@
 #include "generators/surfaces.h"
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 struct TetgenOptions {
   double max_radius_edge = 1.414;  // TetGen -q: quality bound (0: no quality refinement)
@@ -18,4 +18,4 @@ struct TetgenOptions {
 // surface).
 HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options = {});
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

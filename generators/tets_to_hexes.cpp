@@ -5,7 +5,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -104,4 +104,4 @@ HexMesh split_tets(const std::vector<double>& points, const std::vector<u32>& te
   return m;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

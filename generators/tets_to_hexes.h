@@ -9,11 +9,11 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // `points` holds 3 coordinates per point, `tets` 4 point ids per tet. Negatively oriented tets
 // are flipped first so every hex comes out positively oriented. Throws InputError
 // on an out-of-range id or a tet with a repeated vertex.
 HexMesh split_tets(const std::vector<double>& points, const std::vector<std::uint32_t>& tets);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -8,7 +8,7 @@
 #include "validators/parallel_flags.h"
 #include "validators/vertex_star.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -177,4 +177,4 @@ void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
   report.checks.push_back(std::move(vertices));
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

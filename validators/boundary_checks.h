@@ -9,7 +9,7 @@
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 // Appends boundary_edge_not_in_two_faces and boundary_vertex_not_one_cycle, and sets
 // report.euler_boundary.
@@ -21,4 +21,4 @@ void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
 // each).
 std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, const Topology& topo);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -7,7 +7,7 @@
 
 #include "validators/coincident_points.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 using V3 = std::array<double, 3>;
@@ -140,4 +140,4 @@ CheckResult moved_boundary_check(const HexMesh& output, const Topology& otopo, c
   return c;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

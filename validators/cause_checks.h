@@ -11,7 +11,7 @@
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 // `coincident_vertices` (vertices used by a hex at exactly the point of a used vertex of lower
 // id) and `hex_at_coincident_vertices` (hexes with such a corner). Registered in validate().
@@ -32,4 +32,4 @@ CheckResult far_outside_check(const HexMesh& output, const Box3& input_box);
 CheckResult moved_boundary_check(const HexMesh& output, const Topology& output_topo, const HexMesh& input,
                                  const Topology& input_topo);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

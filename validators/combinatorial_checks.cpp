@@ -8,7 +8,7 @@
 #include "validators/parallel_flags.h"
 #include "validators/vertex_star.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -199,4 +199,4 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
   }
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -9,7 +9,7 @@
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 // Appends, in this order: hex_repeated_vertex, face_shared_by_more_than_two_hexes, hex_doublet,
 // interior_face_doublet, boundary_face_doublet, vertex_link_not_sphere_or_disk,
@@ -20,4 +20,4 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
 // of the cell complex), E and F are Topology's edges and faces.
 std::int64_t volume_euler_characteristic(const Topology& topo);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -1,6 +1,6 @@
 #include "validators/edge_valence_checks.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 CheckResult interior_valence_2_check(const Topology& topo) {
   CheckResult c = CheckResult::make("interior_edge_of_valence_2", "edge",
@@ -16,4 +16,4 @@ void add_edge_valence_checks(const Topology& topo, ValidationReport& report) {
   report.checks.push_back(interior_valence_2_check(topo));
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

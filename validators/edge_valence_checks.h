@@ -8,11 +8,11 @@
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 // `interior_edge_of_valence_2` (an error, element "edge"): the edges off the boundary whose fan
 // is closed with exactly two hex slots. Registered in validate() after the Mitchell checks.
 CheckResult interior_valence_2_check(const Topology& topo);
 void add_edge_valence_checks(const Topology& topo, ValidationReport& report);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

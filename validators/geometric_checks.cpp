@@ -10,7 +10,7 @@
 
 #include "reference/mesh/reference_cell.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -245,4 +245,4 @@ void add_geometric_checks(const HexMesh& mesh, ValidationReport& report) {
   report.checks.push_back(std::move(degenerate));
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -10,7 +10,7 @@
 #include "reference/mesh/hex_mesh.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 // What the geometric checks compute for one hex with corner points p (reference_cell.h order).
 struct HexGeometry {
@@ -40,4 +40,4 @@ std::span<const double> scaled_jacobian_bin_edges();
 // Appends inverted_hex and degenerate_hex and fills report.quality.
 void add_geometric_checks(const HexMesh& mesh, ValidationReport& report);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -7,7 +7,7 @@
 #include "validators/parallel_flags.h"
 #include "validators/vertex_star.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -100,4 +100,4 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
   for (CheckResult* c : {&m1, &m2, &m3, &m4, &m5, &m6, &m7}) report.checks.push_back(std::move(*c));
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

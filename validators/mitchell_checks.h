@@ -8,7 +8,7 @@
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 // Appends, in order: mitchell_1_edge_has_two_distinct_vertices,
 // mitchell_2_every_vertex_in_a_hex (a warning), mitchell_3_interior_face_in_two_distinct_hexes,
@@ -16,4 +16,4 @@ namespace hexproof {
 // mitchell_6_hex_has_six_distinct_faces, mitchell_7_vertex_pair_has_one_edge_fan.
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -9,7 +9,7 @@
 #include "validators/geometric_checks.h"
 #include "validators/mitchell_checks.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 std::string plural(const std::string& element, std::uint64_t n) {
@@ -106,4 +106,4 @@ std::string format_summary(const ValidationReport& r) {
   return out.str();
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

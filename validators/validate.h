@@ -10,14 +10,14 @@
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 struct ValidateOptions {
   // Run the geometric checks (Jacobians, exact orientation, quality statistics). Off, the report
   // has only the combinatorial checks and quality.computed is false.
   bool geometry = true;
   // Hears the fraction done after each family of checks.
-  StepProgress progress;
+  detail::StepProgress progress;
 };
 
 // Validates a mesh and its topology (built from that same mesh by Topology::build). Never throws
@@ -30,4 +30,4 @@ ValidationReport validate(const HexMesh& mesh, const Topology& topo, const Valid
 // Ends with a newline.
 std::string format_summary(const ValidationReport& report);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -1,6 +1,6 @@
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 bool ValidationReport::valid() const {
   for (const CheckResult& c : checks) {
@@ -70,4 +70,4 @@ nlohmann::json to_json(const ValidationReport& r) {
   return j;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

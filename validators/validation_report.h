@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace hexproof {
+namespace hexproof::validators {
 
 enum class Severity { kError, kWarning, kInfo };
 
@@ -73,4 +73,4 @@ struct ValidationReport {
 nlohmann::json to_json(const ValidationReport& report);
 const char* severity_name(Severity s);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators
