@@ -14,7 +14,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace hexproof {
+namespace hexproof::detail {
 
 template <class T>
 struct BufferAllocator {
@@ -63,4 +63,4 @@ struct BufferAllocator {
 template <class T>
 using Buffer = std::vector<T, BufferAllocator<T>>;
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -12,7 +12,7 @@
 
 #include "reference/common/csr.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 // A view for the duration of one call: it refers to the complex's own lists, so it must not
 // outlive the complex, and no stage keeps one.
@@ -41,4 +41,4 @@ struct CellComplexView {
   }
 };
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-namespace hexproof {
+namespace hexproof::detail {
 
 template <class T = std::uint32_t>
 struct Csr {
@@ -38,4 +38,4 @@ struct Csr {
   void close_row() { offsets.push_back(static_cast<std::uint32_t>(items.size())); }
 };
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -1,6 +1,6 @@
 #include "reference/common/edge_chains.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 EdgeChains trace_edge_chains(const Topology& topo, std::span<const EdgeId> members,
                              std::span<const std::uint8_t> stop) {
@@ -8,4 +8,4 @@ EdgeChains trace_edge_chains(const Topology& topo, std::span<const EdgeId> membe
       topo.vertex_count(), topo.edge_count(), [&](EdgeId e) { return topo.edge_vertices(e); }, members, stop);
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

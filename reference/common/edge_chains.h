@@ -13,7 +13,7 @@
 #include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 struct EdgeChain {
   bool closed = false;
@@ -124,4 +124,4 @@ EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends e
   return out;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -6,7 +6,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 void require_manifold_topology(const Topology& topo, const char* stage) {
   const std::string prefix = std::string(stage) + " requires a manifold mesh: ";
@@ -31,4 +31,4 @@ void require_manifold_topology(const Topology& topo, const char* stage) {
   }
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -6,11 +6,11 @@
 
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 // Throws InvalidMeshError "<stage> requires a manifold mesh: ..." naming the first problem:
 // a hex with a repeated vertex, a face used by three or more hexes, or an edge whose hexes do
 // not form a single fan. O(hexes) when the mesh is fine.
 void require_manifold_topology(const Topology& topo, const char* stage);
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -14,7 +14,7 @@
 #include "reference/common/csr.h"
 #include "reference/common/union_find.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 struct ParallelClasses {
   static constexpr std::uint32_t kNone = UnionFind::kNone;
@@ -76,4 +76,4 @@ ParallelClasses parallel_classes(std::size_t element_count, std::size_t slot_cou
   return out;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

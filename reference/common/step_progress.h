@@ -5,7 +5,7 @@
 
 #include <functional>
 
-namespace hexproof {
+namespace hexproof::detail {
 
 struct StepProgress {
   std::function<void(double fraction)> sink;
@@ -14,4 +14,4 @@ struct StepProgress {
   }
 };
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

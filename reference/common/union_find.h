@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace hexproof {
+namespace hexproof::detail {
 
 class UnionFind {
  public:
@@ -59,4 +59,4 @@ class UnionFind {
   std::vector<std::uint32_t> parent_;
 };
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -11,7 +11,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof::vec3 {
+namespace hexproof::detail::vec3 {
 
 using Vec = std::array<double, 3>;
 
@@ -42,4 +42,4 @@ inline double angle_deg(const Vec& a, const Vec& b) {
   return std::acos(c) * 180.0 / std::numbers::pi;
 }
 
-}  // namespace hexproof::vec3
+}  // namespace hexproof::detail::vec3
