@@ -23,6 +23,10 @@
 #include "reference/topology/topology.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -36,7 +40,7 @@ int measure(const std::string& path) {
   const hexproof::Topology topo = hexproof::Topology::build(r.mesh);
   const double topo_s = seconds_since(t0);
   t0 = Clock::now();
-  const hexproof::ValidationReport report = hexproof::validate(r.mesh, topo);
+  const hexproof::validators::ValidationReport report = hexproof::validators::validate(r.mesh, topo);
   const double validate_s = seconds_since(t0);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -93,7 +97,7 @@ int main(int argc, char** argv) {
   int failures = 0;
   if (grid > 0) {
     const auto path = std::filesystem::temp_directory_path() / ("hexproof_bench_grid_" + std::to_string(grid) + ".vtk");
-    hexproof::write_mesh(hexproof::make_grid(grid, grid, grid), path);
+    hexproof::write_mesh(hexproof::generators::make_grid(grid, grid, grid), path);
     failures += measure_in_child(path.string()) != 0;
     std::filesystem::remove(path);
   }

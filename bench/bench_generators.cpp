@@ -16,6 +16,8 @@
 #include "generators/surfaces.h"
 #include "generators/tetgen_tetsplit.h"
 
+using namespace hexproof::generators;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;

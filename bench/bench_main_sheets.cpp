@@ -21,6 +21,10 @@
 #include "reference/sheets/sheet_decomposition.h"
 #include "reference/topology/topology.h"
 
+using namespace hexproof::detail;
+
+using namespace hexproof::generators;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -30,8 +34,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 // through block (i, j, k) is the layer of its coordinate d, cut into random runs so that the
 // number of sheets reaches `target`.
 void synthetic(std::uint32_t target) {
-  using hexproof::Csr;
-  hexproof::SplitMix64 rng(target);
+  using hexproof::detail::Csr;
+  hexproof::generators::SplitMix64 rng(target);
   const std::uint32_t n = 12;  // 12^3 = 1728 components
   const std::uint32_t comps = n * n * n;
   std::vector<std::uint32_t> sheet_of(3 * comps);
@@ -84,7 +88,7 @@ void synthetic(std::uint32_t target) {
   auto t0 = Clock::now();
   const hexproof::ClassRelations rel = hexproof::class_relations(cells, sides, neighbours);
   const double rel_s = seconds_since(t0);
-  const hexproof::Csr<std::uint32_t> no_side_cells;  // only the xu2018-code profile reads them
+  const hexproof::detail::Csr<std::uint32_t> no_side_cells;  // only the xu2018-code profile reads them
   const hexproof::ComplexityMatrix matrix(
       hexproof::MatrixInput{rel, cells, sides, no_side_cells, std::vector<std::uint32_t>(sheets, 0),
                             std::vector<std::uint32_t>(sheets, 0)},

@@ -18,6 +18,8 @@
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/topology.h"
 
+using namespace hexproof::generators;
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -56,7 +58,7 @@ int main(int argc, char** argv) {
       meshes.push_back(arg);
     }
   }
-  if (grid > 0) measure("grid " + std::to_string(grid) + "^3", hexproof::make_grid(grid, grid, grid));
+  if (grid > 0) measure("grid " + std::to_string(grid) + "^3", hexproof::generators::make_grid(grid, grid, grid));
   if (meshes.empty()) {
     const std::filesystem::path shared(HEXPROOF_SHARED_CORPUS);
     for (const char* m : {"2024_Tong_HybridOctreeHex/genus3.vtk", "2024_Tong_HybridOctreeHex/dancer2.vtk",

@@ -27,6 +27,8 @@
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::cli {
 
 namespace {

@@ -5,6 +5,8 @@
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::cli {
 
 nlohmann::json AnalyzedMesh::with_source(nlohmann::json doc) const {

@@ -6,6 +6,8 @@
 #include "reference/export/explorer_page.h"
 #include "validators/validation_report.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::cli {
 
 ExplorerInputs explorer_inputs(const AnalyzedMesh& m) {

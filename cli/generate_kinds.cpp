@@ -11,6 +11,8 @@
 #include "reference/topology/topology.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::cli::generate {
 namespace {
 

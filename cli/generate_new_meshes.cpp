@@ -18,6 +18,8 @@
 #include "generators/tetgen_tetsplit.h"
 #include "reference/mesh/errors.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::cli::generate {
 namespace {
 

@@ -7,6 +7,8 @@
 #include "generators/relabel.h"
 #include "reference/io/mesh_io.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::cli::generate {
 
 Command add_relabel(CLI::App& generate) {

@@ -20,6 +20,8 @@
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::cli::generate {
 namespace {
 

@@ -11,6 +11,8 @@
 #include "reference/mesh/seams.h"
 #include "reference/report/analysis_report.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::cli {
 
 Command add_validate_command(CLI::App& app) {

@@ -4,6 +4,10 @@
 
 #include "reference/mesh/errors.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::detail;
+
 namespace hexproof::cli {
 
 nlohmann::json ValidatedMesh::json() const {

@@ -20,7 +20,7 @@ struct ValidatedMesh {
   ReadResult read;
   std::optional<UnglueReport> unglued;  // with --unglue: what was split
   Topology topo;  // views read.mesh: the struct is held by pointer and never moved
-  ValidationReport report;
+  validators::ValidationReport report;
 
   // The validation report as JSON, with `file` and `format` (and `unglued` with --unglue).
   nlohmann::json json() const;

@@ -16,6 +16,8 @@
 #include "properties/structure_properties.h"
 #include "properties/topology_properties.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::properties {
 namespace {}  // namespace
 

@@ -4,6 +4,8 @@
 
 #include "reference/common/union_find.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof::properties {
 namespace {
 std::string str(std::size_t x) { return std::to_string(x); }

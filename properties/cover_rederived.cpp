@@ -5,6 +5,8 @@
 #include <numeric>
 #include <utility>
 
+using namespace hexproof::detail;
+
 namespace hexproof::properties {
 namespace {
 

@@ -17,6 +17,8 @@
 #include "reference/io/mesh_io.h"
 #include "reference/report/compare_reports.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::properties {
 namespace fs = std::filesystem;
 namespace {

@@ -7,6 +7,8 @@
 #include "validators/mitchell_checks.h"
 #include "validators/validation_report.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::properties {
 namespace {
 std::string str(std::size_t x) { return std::to_string(x); }

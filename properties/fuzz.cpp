@@ -21,6 +21,10 @@
 #include "validators/cause_checks.h"
 #include "validators/validate.h"
 
+using namespace hexproof::generators;
+
+using namespace hexproof::validators;
+
 namespace hexproof::properties {
 namespace fs = std::filesystem;
 namespace {

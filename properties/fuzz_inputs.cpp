@@ -13,6 +13,8 @@
 
 #include "reference/io/atomic_file.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::properties {
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;

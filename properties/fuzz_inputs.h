@@ -22,17 +22,17 @@ struct SurfaceRecipe {
   std::uint64_t seed = 0;      // the bump's direction
 };
 
-SurfaceRecipe random_surface_recipe(SplitMix64& rng);
+SurfaceRecipe random_surface_recipe(generators::SplitMix64& rng);
 std::string describe(const SurfaceRecipe& r);
-TriangleSurface build_surface(const SurfaceRecipe& r);
+generators::TriangleSurface build_surface(const SurfaceRecipe& r);
 // Coarser surfaces for shrinking a finding: a lower level, no bump, a sphere for another shape.
 std::vector<SurfaceRecipe> coarser_surfaces(const SurfaceRecipe& r);
 
 // With CGAL: whether the surface is closed, a 2-manifold and free of self-intersections.
-bool surface_is_closed_and_embedded(const TriangleSurface& s);
+bool surface_is_closed_and_embedded(const generators::TriangleSurface& s);
 // Writes with CGAL's polygon-soup writer (.off, .obj, .stl, .ply by extension), or as a Medit
 // surface (Vertices and Triangles) for .mesh. Throws
 // std::runtime_error when the file cannot be written.
-void write_surface(const TriangleSurface& s, const std::filesystem::path& path);
+void write_surface(const generators::TriangleSurface& s, const std::filesystem::path& path);
 
 }  // namespace hexproof::properties

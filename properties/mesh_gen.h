@@ -27,7 +27,7 @@ inline rc::Shrinkable<MeshRecipe> shrinkable_recipe(MeshRecipe r) {
 inline rc::Gen<MeshRecipe> mesh_recipes(RecipeLimits limits = {}) {
   return rc::Gen<MeshRecipe>([limits](const rc::Random& random, int size) {
     rc::Random rnd = random;
-    SplitMix64 rng(rnd.next());
+    generators::SplitMix64 rng(rnd.next());
     RecipeLimits l = limits;
     l.scale = limits.scale * std::clamp(size, 0, 100) / 100.0;
     return shrinkable_recipe(random_recipe(rng, l));

@@ -19,6 +19,10 @@
 #include "reference/topology/topology.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof::properties {
 
 std::vector<std::uint8_t> hex_ball(const Topology& topo, std::uint32_t start, std::uint32_t radius) {

@@ -49,7 +49,7 @@ struct MeshRecipe {
   // kPolycube: the voxels (the first at the origin, each later one a face neighbour of an
   // earlier one) and the subdivision. kOctree: a grid of size[0] x size[1] x size[2] cells, the
   // cells listed in `voxels` refined once, the others given transition templates.
-  std::vector<Voxel> voxels;
+  std::vector<generators::Voxel> voxels;
   std::uint32_t subdivisions = 1;
   // kTetsplit: the shape, its refinement level (0 or 1) and whether TetGen refines for quality.
   TetShape shape = TetShape::kSphere;
@@ -78,7 +78,7 @@ struct RecipeLimits {
 
 // A random recipe whose mesh is valid (positively oriented, manifold): polycubes are grown
 // face to face and rejected when two voxels meet along an edge or corner only.
-MeshRecipe random_recipe(SplitMix64& rng, const RecipeLimits& limits = {});
+MeshRecipe random_recipe(generators::SplitMix64& rng, const RecipeLimits& limits = {});
 
 // Strictly simpler recipes (fewer ops, smaller sizes, fewer voxels, simpler shapes), most
 // reducing first. Repeated application terminates: each candidate has a smaller weight().
@@ -88,6 +88,6 @@ std::uint64_t weight(const MeshRecipe& r);
 
 // True when the polycube's voxels meet only across whole faces or not at all (no two voxels
 // share just an edge or a corner without a face path around it): its mesh is manifold.
-bool polycube_is_manifold(const std::vector<Voxel>& voxels);
+bool polycube_is_manifold(const std::vector<generators::Voxel>& voxels);
 
 }  // namespace hexproof::properties

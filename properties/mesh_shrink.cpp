@@ -10,6 +10,8 @@
 #include "reference/topology/topology.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::properties {
 namespace {
 

@@ -13,6 +13,12 @@
 #include "reference/mesh/reference_cell.h"
 #include "validators/validate.h"
 
+using namespace hexproof::detail;
+
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof::properties {
 namespace {
 

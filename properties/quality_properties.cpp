@@ -6,6 +6,8 @@
 
 #include "validators/geometric_checks.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::properties {
 namespace {
 

@@ -4,6 +4,8 @@
 
 #include "reference/common/union_find.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof::properties {
 
 std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const FineDual& fine,

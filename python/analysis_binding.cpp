@@ -16,6 +16,8 @@
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::python {
 namespace {
 

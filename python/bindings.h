@@ -32,7 +32,7 @@ struct InvalidMesh {
 // (m, 8) integer vertex ids in [0, n). Throws py::value_error with hexproof's messages.
 HexMesh mesh_from_arrays(const py::array& vertices, const py::array& hexes);
 
-// The names of the failed checks of hexproof::validate on `mesh`, empty when it is valid.
+// The names of the failed checks of hexproof::validators::validate on `mesh`, empty when it is valid.
 std::vector<std::string> failed_checks(const HexMesh& mesh);
 
 }  // namespace hexproof::python

@@ -30,6 +30,8 @@
 #include "reference/dual/fine_dual.h"
 #include "reference/topology/topology.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::python {
 namespace {
 

@@ -10,6 +10,8 @@
 #include "reference/io/writer_checks.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::python {
 namespace {
 

@@ -12,6 +12,8 @@
 #include "generators/pillow.h"
 #include "tour/highlight_helpers.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::tour {
 namespace {
 

@@ -6,6 +6,8 @@
 
 #include "generators/diagonal_pair.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::tour {
 namespace {
 

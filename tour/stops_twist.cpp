@@ -5,6 +5,8 @@
 #include "generators/revolve.h"
 #include "tour/highlight_helpers.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::tour {
 namespace {
 

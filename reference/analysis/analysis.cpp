@@ -9,6 +9,10 @@
 #include "reference/mesh/errors.h"
 #include "reference/topology/analysable.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::detail;
+
 namespace hexproof {
 
 // Declared in stage order: members are built one after the other and each may view the

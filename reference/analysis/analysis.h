@@ -63,7 +63,7 @@ class Analysis {
   const AnalysisOptions& options() const;
   const HexMesh& mesh() const;
   const Topology& topology() const;
-  const ValidationReport& validation() const;
+  const validators::ValidationReport& validation() const;
 
   // False when the structure is not defined on this mesh (see require_analysable); then only
   // mesh(), topology() and validation() may be called, and refusal() says why.

@@ -52,7 +52,7 @@ struct ComponentInfo {
 class BaseComplex {
  public:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  static constexpr std::uint32_t kBoundarySide = CellComplexView::kOutside;  // a patch side with no component
+  static constexpr std::uint32_t kBoundarySide = detail::CellComplexView::kOutside;  // a patch side with no component
 
   // Requires a manifold topology (no hex with a repeated vertex, no face on three or more
   // hexes, every edge's hexes one fan) and `sing` built from `topo`. Throws InvalidMeshError
@@ -116,7 +116,7 @@ class BaseComplex {
   bool link_is_loop(std::uint32_t l) const { return !links_[l].closed && links_[l].front == links_[l].back; }
 
   // Components as cells, links as elements, patches as sides (valid while this object lives).
-  CellComplexView cell_view() const;
+  detail::CellComplexView cell_view() const;
 
  private:
   std::vector<std::uint8_t> separation_;
@@ -124,18 +124,18 @@ class BaseComplex {
   std::vector<VertexId> corners_;
   std::size_t separation_face_count_ = 0;
   std::vector<std::uint32_t> component_of_hex_, patch_of_face_, link_of_edge_;
-  Csr<HexId> component_hexes_;
-  Csr<FaceId> patch_faces_;
-  Csr<EdgeId> link_edges_;
+  detail::Csr<HexId> component_hexes_;
+  detail::Csr<FaceId> patch_faces_;
+  detail::Csr<EdgeId> link_edges_;
   std::vector<Link> links_;
   std::vector<ComponentInfo> components_;
   std::vector<std::array<std::uint32_t, 2>> patch_sides_;
-  Csr<std::uint32_t> patch_links_, component_patches_, component_links_;
-  std::vector<std::uint32_t> direction_of_slot_;  // 3 per hex
-  Csr<std::uint32_t> component_direction_links_;  // rows 3*c + d
+  detail::Csr<std::uint32_t> patch_links_, component_patches_, component_links_;
+  std::vector<std::uint32_t> direction_of_slot_;          // 3 per hex
+  detail::Csr<std::uint32_t> component_direction_links_;  // rows 3*c + d
   BlockOccurrences blocks_;
-  Csr<VertexId> identified_corners_;
-  Csr<std::uint32_t> identified_links_, identified_patches_, loop_links_;
+  detail::Csr<VertexId> identified_corners_;
+  detail::Csr<std::uint32_t> identified_links_, identified_patches_, loop_links_;
 
   // The steps of build, in order; each fills the members it names.
   std::vector<std::uint8_t> find_complex_faces(const Topology& topo, const SingularityGraph& sing);  // separation_

@@ -30,10 +30,10 @@ struct BlockEdge {
 };
 
 struct BlockOccurrences {
-  Csr<BlockEdge> edges;                 // per component, by link then by first hex slot
-  Csr<std::uint32_t> faces;             // per component: its block faces, increasing
+  detail::Csr<BlockEdge> edges;                 // per component, by link then by first hex slot
+  detail::Csr<std::uint32_t> faces;             // per component: its block faces, increasing
   std::vector<std::uint32_t> face_patch;  // block face -> patch
-  Csr<VertexId> corners;                // per component: the vertex of each block corner, sorted
+  detail::Csr<VertexId> corners;                // per component: the vertex of each block corner, sorted
 };
 
 // Inputs are the base complex's fine-level maps (BaseComplex::kNone where not a member).

@@ -13,6 +13,8 @@
 #include "reference/mesh/errors.h"
 #include "reference/mesh/reference_cell.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

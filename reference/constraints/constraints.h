@@ -83,7 +83,7 @@ struct ConstraintOptions {
   // 180 - this (degrees) makes a near-doublet. Defaults to the feature angle when negative.
   double near_doublet_deg = -1;
   // Hears the fraction done after each measure.
-  StepProgress progress;
+  detail::StepProgress progress;
 };
 
 struct ConstraintReport {

@@ -7,6 +7,8 @@
 
 #include "reference/mesh/errors.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

@@ -39,11 +39,11 @@ struct BoundaryFeatures {
   std::vector<FaceId> boundary_faces;          // increasing id
   std::vector<std::uint32_t> surface_of_face;  // per mesh face; kNone for interior faces
   std::uint32_t surface_count = 0;             // surfaces numbered by their smallest face
-  Csr<FaceId> surface_faces;                   // per surface, increasing
+  detail::Csr<FaceId> surface_faces;           // per surface, increasing
 
   std::vector<EdgeId> feature_edges;           // increasing id
   std::vector<std::uint8_t> is_feature_edge;   // per mesh edge
-  EdgeChains curves;                           // chains of feature edges between feature vertices
+  detail::EdgeChains curves;                   // chains of feature edges between feature vertices
   std::vector<VertexId> vertices;              // feature vertices, increasing id
   std::vector<std::uint32_t> feature_valence;  // per feature vertex (parallel to `vertices`)
 };

@@ -5,6 +5,8 @@
 #include "reference/common/manifold_precondition.h"
 #include "reference/common/union_find.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

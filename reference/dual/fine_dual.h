@@ -43,7 +43,7 @@ class FineDual {
   // Requires a manifold topology: no hex with a repeated vertex, no face on three or more
   // hexes, every edge's hexes one fan. Throws InvalidMeshError naming the first offender
   // otherwise (require_manifold_topology). `progress` hears the fraction done after each step.
-  static FineDual build(const Topology& topo, const StepProgress& progress = {});
+  static FineDual build(const Topology& topo, const detail::StepProgress& progress = {});
 
   std::size_t sheet_count() const { return sheets_.size(); }
   const DualSheet& sheet(std::uint32_t s) const { return sheets_[s]; }
@@ -59,10 +59,10 @@ class FineDual {
 
  private:
   friend class FineDualBuilder;
-  ParallelClasses sheet_classes_, chord_classes_;
+  detail::ParallelClasses sheet_classes_, chord_classes_;
   std::vector<DualSheet> sheets_;
   std::vector<DualChord> chords_;
-  Csr<HexId> sheet_hexes_, chord_hexes_;
+  detail::Csr<HexId> sheet_hexes_, chord_hexes_;
 };
 
 }  // namespace hexproof

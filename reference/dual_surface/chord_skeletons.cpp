@@ -5,6 +5,8 @@
 
 #include "reference/common/edge_chains.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

@@ -17,7 +17,7 @@ namespace hexproof {
 
 struct ChordSkeletons {
   std::vector<double> points;             // 3 per point
-  Csr<std::uint32_t> lines;               // per polyline, its points in order
+  detail::Csr<std::uint32_t> lines;       // per polyline, its points in order
   std::vector<std::uint32_t> line_chord;  // per polyline
   std::vector<std::uint8_t> line_closed;  // per polyline: 1 when it closes on itself
 };

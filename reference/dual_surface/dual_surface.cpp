@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

@@ -5,6 +5,8 @@
 
 #include "reference/common/union_find.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 
 PolygonSurface PolygonSurface::build(std::vector<double> points, Csr<std::uint32_t> faces,

@@ -19,7 +19,7 @@ class PolygonSurface {
   // `points` holds 3 coordinates per vertex; `faces` lists each face's vertices in cyclic order.
   // `side_keys` (empty, or aligned with `faces`) tells apart distinct edges joining the same two
   // vertices: sides are one edge when both their vertices and their keys agree.
-  static PolygonSurface build(std::vector<double> points, Csr<std::uint32_t> faces,
+  static PolygonSurface build(std::vector<double> points, detail::Csr<std::uint32_t> faces,
                               const std::vector<std::uint32_t>& side_keys = {});
 
   std::size_t vertex_count() const { return points_.size() / 3; }
@@ -27,7 +27,7 @@ class PolygonSurface {
   std::size_t edge_count() const { return edges_.size(); }
   std::span<const double> points() const { return points_; }
   std::span<const std::uint32_t> face_vertices(std::uint32_t f) const { return faces_[f]; }
-  const Csr<std::uint32_t>& faces() const { return faces_; }
+  const detail::Csr<std::uint32_t>& faces() const { return faces_; }
   // Side k of face f joins its corners k and k+1.
   std::span<const std::uint32_t> face_edges(std::uint32_t f) const { return face_edges_[f]; }
   std::array<VertexId, 2> edge_vertices(EdgeId e) const { return edges_[e.value]; }
@@ -54,7 +54,7 @@ class PolygonSurface {
 
  private:
   std::vector<double> points_;
-  Csr<std::uint32_t> faces_, face_edges_, edge_faces_, vertex_faces_, vertex_edges_;
+  detail::Csr<std::uint32_t> faces_, face_edges_, edge_faces_, vertex_faces_, vertex_edges_;
   std::vector<std::array<VertexId, 2>> edges_;
   std::size_t boundary_edges_ = 0, non_manifold_edges_ = 0, pieces_ = 0, boundary_loops_ = 0;
   bool orientable_ = true;

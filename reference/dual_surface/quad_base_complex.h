@@ -40,7 +40,7 @@ class QuadBaseComplex {
   std::size_t component_count() const { return component_faces_.size(); }
   bool vertex_singular(VertexId v) const { return singular_[v.value] != 0; }
   bool vertex_is_corner(VertexId v) const { return corner_[v.value] != 0; }
-  bool edge_in_complex(EdgeId e) const { return chains_.chain_of_edge[e.value] != EdgeChains::kNone; }
+  bool edge_in_complex(EdgeId e) const { return chains_.chain_of_edge[e.value] != detail::EdgeChains::kNone; }
 
   std::uint32_t component_of_face(std::uint32_t f) const { return component_of_face_[f]; }
   std::span<const std::uint32_t> component_faces(std::uint32_t c) const { return component_faces_[c]; }
@@ -59,7 +59,7 @@ class QuadBaseComplex {
   std::size_t non_manifold_link_count() const { return non_manifold_links_; }
 
   // Components as cells, links as both elements and sides (valid while this object lives).
-  CellComplexView cell_view() const;
+  detail::CellComplexView cell_view() const;
 
  private:
   // The steps of build, in order.
@@ -73,9 +73,9 @@ class QuadBaseComplex {
 
   std::vector<std::uint8_t> singular_, corner_;
   std::size_t singular_count_ = 0, corner_count_ = 0, non_manifold_links_ = 0;
-  EdgeChains chains_;
+  detail::EdgeChains chains_;
   std::vector<std::uint32_t> component_of_face_, directions_;
-  Csr<std::uint32_t> component_faces_, component_links_, direction_links_;
+  detail::Csr<std::uint32_t> component_faces_, component_links_, direction_links_;
   std::vector<std::array<std::uint32_t, 2>> link_sides_;
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 
 CellMasks::CellMasks(const Csr<std::uint32_t>& class_cells, std::size_t cell_count)

@@ -15,7 +15,7 @@ namespace hexproof {
 
 struct CellMasks {
   // `class_cells`: per class, cell ids below `cell_count` (increasing ids give the fewest words).
-  CellMasks(const Csr<std::uint32_t>& class_cells, std::size_t cell_count);
+  CellMasks(const detail::Csr<std::uint32_t>& class_cells, std::size_t cell_count);
 
   std::size_t class_count() const { return offsets.size() - 1; }
   std::span<const std::uint32_t> words(std::uint32_t c) const {

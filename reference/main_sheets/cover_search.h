@@ -28,7 +28,7 @@ enum class RedundancyOrder {
 
 // The search's arguments; it reads them during the call and keeps nothing.
 struct CoverSearchInput {
-  const Csr<std::uint32_t>& class_cells;  // per class, increasing cell ids
+  const detail::Csr<std::uint32_t>& class_cells;  // per class, increasing cell ids
   std::size_t cell_count = 0;
   const ClassRelations& relations;  // neighbours and shared-cell counts
   RedundancyOrder redundancy = RedundancyOrder::kSmallestFirst;

@@ -33,10 +33,10 @@ MetricProfile profile_from_name(const std::string& name);
 // the three lists are only read while it is built, so the matrix never points into them.
 struct MatrixInput {
   ClassRelations relations;
-  const Csr<std::uint32_t>& class_cells;  // per class, its cells
-  const Csr<std::uint32_t>& class_sides;  // per class, its side patches
-  const Csr<std::uint32_t>& side_cells;   // per side patch, the cells on either side (xu2018-code)
-  std::vector<std::uint32_t> i2, i3;      // per class
+  const detail::Csr<std::uint32_t>& class_cells;  // per class, its cells
+  const detail::Csr<std::uint32_t>& class_sides;  // per class, its side patches
+  const detail::Csr<std::uint32_t>& side_cells;   // per side patch, the cells on either side (xu2018-code)
+  std::vector<std::uint32_t> i2, i3;              // per class
 };
 
 struct SubsetMetrics {

@@ -5,6 +5,8 @@
 #include "reference/common/union_find.h"
 #include "reference/mesh/reference_cell.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 
 namespace {

@@ -15,7 +15,7 @@ namespace hexproof {
 
 struct StarPieces {
   // Per vertex, its hex corners as half-vertex ids 8 * hex + local corner, increasing.
-  Csr<std::uint32_t> corners;
+  detail::Csr<std::uint32_t> corners;
   // Parallel to corners.items: the corner's piece, 0.. numbered by each piece's smallest hex.
   std::vector<std::uint32_t> piece;
   // Per vertex, how many pieces its star has (0 for an unused vertex).

@@ -18,7 +18,7 @@ struct UnglueReport {
   // Per split vertex, the ids of its new copies (pieces 1, 2, ... of its star; piece 0, the one
   // holding its smallest hex, keeps the original id). New ids follow the mesh's old vertices in
   // order of original id, then piece.
-  Csr<std::uint32_t> copies;
+  detail::Csr<std::uint32_t> copies;
 
   std::size_t new_vertices() const { return copies.total(); }
 };

@@ -4,6 +4,8 @@
 
 #include "reference/common/union_find.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

@@ -25,11 +25,11 @@ struct ClassRelation {
 };
 
 struct ClassRelations {
-  std::vector<ClassRelation> list;       // sorted by (a, b)
-  Csr<std::uint32_t> shared_side_items;  // per relation, the shared sides (increasing)
-  Csr<std::uint32_t> shared_cell_items;  // per relation, the shared cells (increasing)
+  std::vector<ClassRelation> list;               // sorted by (a, b)
+  detail::Csr<std::uint32_t> shared_side_items;  // per relation, the shared sides (increasing)
+  detail::Csr<std::uint32_t> shared_cell_items;  // per relation, the shared cells (increasing)
   // Per class, its related classes (increasing) and the index of each relation in `list`.
-  Csr<std::uint32_t> neighbours, neighbour_relation;
+  detail::Csr<std::uint32_t> neighbours, neighbour_relation;
 
   // Index in `list` of the relation between a and b, or kNone.
   std::uint32_t find(std::uint32_t a, std::uint32_t b) const;
@@ -40,8 +40,9 @@ struct ClassRelations {
 // `cell_neighbours` lists, per cell, the cells it touches (through a patch). Sides flagged in
 // `weak_sides` (may be empty) are counted in shared_sides but do not make two classes
 // adjacent on their own (the released code's rule for patches on the mesh boundary).
-ClassRelations class_relations(const Csr<std::uint32_t>& class_cells, const Csr<std::uint32_t>& class_sides,
-                               const Csr<std::uint32_t>& cell_neighbours,
+ClassRelations class_relations(const detail::Csr<std::uint32_t>& class_cells,
+                               const detail::Csr<std::uint32_t>& class_sides,
+                               const detail::Csr<std::uint32_t>& cell_neighbours,
                                const std::vector<std::uint8_t>& weak_sides = {});
 
 }  // namespace hexproof

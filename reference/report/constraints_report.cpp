@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

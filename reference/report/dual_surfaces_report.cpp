@@ -4,6 +4,8 @@
 
 #include "reference/report/sheets_report.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

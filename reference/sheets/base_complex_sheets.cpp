@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 
 BaseComplexSheets BaseComplexSheets::build(const CellComplexView& complex) {

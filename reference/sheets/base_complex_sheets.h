@@ -26,7 +26,7 @@ struct SheetVisit {
 
 class BaseComplexSheets {
  public:
-  static BaseComplexSheets build(const CellComplexView& complex);
+  static BaseComplexSheets build(const detail::CellComplexView& complex);
   static BaseComplexSheets build(const BaseComplex& bc) { return build(bc.cell_view()); }
 
   std::size_t sheet_count() const { return classes_.class_count; }
@@ -43,12 +43,12 @@ class BaseComplexSheets {
   std::uint32_t sheet_of(std::uint32_t c, std::uint32_t d) const { return classes_.class_of_slot[3 * c + d]; }
   std::uint32_t sheet_of_link(std::uint32_t l) const { return classes_.class_of_element[l]; }
 
-  static constexpr std::uint32_t kNone = ParallelClasses::kNone;
+  static constexpr std::uint32_t kNone = detail::ParallelClasses::kNone;
 
  private:
-  ParallelClasses classes_;
-  Csr<SheetVisit> visits_;
-  Csr<std::uint32_t> components_, side_patches_;
+  detail::ParallelClasses classes_;
+  detail::Csr<SheetVisit> visits_;
+  detail::Csr<std::uint32_t> components_, side_patches_;
   std::vector<std::uint32_t> i2_, i3_;
 };
 

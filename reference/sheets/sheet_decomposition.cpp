@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 
 SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricProfile profile)

@@ -19,7 +19,7 @@ namespace hexproof {
 class SheetDecomposition {
  public:
   // Any block complex: base-complex sheets in 3D, chords of a dual surface in 2D.
-  SheetDecomposition(const CellComplexView& complex, MetricProfile profile);
+  SheetDecomposition(const detail::CellComplexView& complex, MetricProfile profile);
   SheetDecomposition(const BaseComplex& bc, MetricProfile profile) : SheetDecomposition(bc.cell_view(), profile) {}
 
   MetricProfile profile() const { return profile_; }
@@ -27,7 +27,7 @@ class SheetDecomposition {
   // Side patches under the profile (paper: no link of the sheet; xu2018-code: on the mesh
   // boundary or facing a component outside the sheet).
   std::span<const std::uint32_t> side_patches(std::uint32_t s) const { return sides_[s]; }
-  const Csr<std::uint32_t>& sheet_components() const { return components_; }
+  const detail::Csr<std::uint32_t>& sheet_components() const { return components_; }
   const ClassRelations& relations() const { return matrix_->relations(); }
   const ComplexityMatrix& matrix() const { return *matrix_; }
   const MainSelection& main() const { return main_; }
@@ -35,7 +35,7 @@ class SheetDecomposition {
  private:
   MetricProfile profile_;
   BaseComplexSheets sheets_;
-  Csr<std::uint32_t> components_, sides_, component_neighbours_, patch_components_;
+  detail::Csr<std::uint32_t> components_, sides_, component_neighbours_, patch_components_;
   std::optional<ComplexityMatrix> matrix_;  // owns the relations
   MainSelection main_;
 };

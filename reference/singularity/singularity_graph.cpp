@@ -5,6 +5,8 @@
 #include "reference/common/edge_chains.h"
 #include "reference/common/manifold_precondition.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 using u32 = std::uint32_t;

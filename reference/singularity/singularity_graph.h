@@ -59,8 +59,8 @@ class SingularityGraph {
   std::vector<VertexId> singular_vertices_;
   std::vector<VertexId> kind_change_vertices_;
   std::vector<SingularCurve> curves_;
-  Csr<EdgeId> curve_edges_;
-  Csr<VertexId> curve_vertices_;
+  detail::Csr<EdgeId> curve_edges_;
+  detail::Csr<VertexId> curve_vertices_;
 };
 
 // Whether an edge is irregular by the valence rule alone.

@@ -12,6 +12,8 @@
 #include "reference/mesh/errors.h"
 #include "reference/topology/fan_orderer.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

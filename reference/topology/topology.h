@@ -47,9 +47,9 @@ class Topology {
   // the mesh exceeds the 32-bit id limits (the readers reject both earlier).
   // The steps run in parallel (TBB); the numbering is the same whatever the thread count.
   // `progress` hears the fraction done after each step.
-  static Topology build(const HexMesh& mesh, const StepProgress& progress = {});
+  static Topology build(const HexMesh& mesh, const detail::StepProgress& progress = {});
   // The Topology views the mesh's hex array: building from a temporary would dangle.
-  static Topology build(const HexMesh&& mesh, const StepProgress& progress = {}) = delete;
+  static Topology build(const HexMesh&& mesh, const detail::StepProgress& progress = {}) = delete;
 
   std::size_t vertex_count() const { return vertex_hex_offsets_.size() - 1; }
   std::size_t hex_count() const { return hex_faces_.size() / 6; }
@@ -118,19 +118,19 @@ class Topology {
   friend class TopologyBuilder;
   static constexpr std::uint8_t kBoundary = 1, kNonManifold = 2, kClosed = 4;
 
-  Buffer<std::uint32_t> hex_faces_;  // 6 per hex
-  Buffer<std::uint32_t> hex_edges_;  // 12 per hex
+  detail::Buffer<std::uint32_t> hex_faces_;  // 6 per hex
+  detail::Buffer<std::uint32_t> hex_edges_;  // 12 per hex
   // Face -> half-faces: two slots per face (the second kNoHalfFace on the boundary); a face
   // used by three or more hexes has kOverused there and its row of `overflow_` in the first.
   static constexpr std::uint32_t kNoHalfFace = 0xFFFFFFFFu, kOverused = 0xFFFFFFFEu;
-  Buffer<HalfFace> face_slots_;
-  Csr<HalfFace> overflow_;
-  Buffer<std::uint32_t> edge_offsets_;  // edge -> fan slots (CSR)
-  Buffer<FanSlot> fan_items_;
-  Buffer<std::uint8_t> edge_flags_;
-  Buffer<std::uint32_t> vertex_hex_offsets_;  // vertex -> hexes (CSR)
-  Buffer<std::uint32_t> vertex_hex_items_;
-  Buffer<std::uint8_t> vertex_boundary_;
+  detail::Buffer<HalfFace> face_slots_;
+  detail::Csr<HalfFace> overflow_;
+  detail::Buffer<std::uint32_t> edge_offsets_;  // edge -> fan slots (CSR)
+  detail::Buffer<FanSlot> fan_items_;
+  detail::Buffer<std::uint8_t> edge_flags_;
+  detail::Buffer<std::uint32_t> vertex_hex_offsets_;  // vertex -> hexes (CSR)
+  detail::Buffer<std::uint32_t> vertex_hex_items_;
+  detail::Buffer<std::uint8_t> vertex_boundary_;
   std::vector<FaceId> overused_faces_;
   std::vector<EdgeId> non_manifold_edges_;
   std::size_t boundary_face_count_ = 0;

@@ -13,6 +13,8 @@
 #include "reference/io/mesh_io.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

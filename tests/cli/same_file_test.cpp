@@ -19,6 +19,8 @@
 #include "generators/grid.h"
 #include "reference/io/mesh_io.h"
 
+using namespace hexproof::generators;
+
 extern char** environ;
 
 namespace hexproof {

@@ -17,6 +17,8 @@
 #include "reference/topology/analysable.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -12,6 +12,8 @@
 #include "reference/report/constraints_report.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

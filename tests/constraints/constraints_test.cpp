@@ -15,6 +15,8 @@
 #include "reference/topology/analysable.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

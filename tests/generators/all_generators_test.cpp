@@ -29,6 +29,10 @@
 #include "reference/io/mesh_io.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

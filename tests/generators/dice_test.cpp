@@ -11,6 +11,10 @@
 #include "reference/sheets/sheet_decomposition.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

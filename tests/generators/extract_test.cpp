@@ -13,6 +13,10 @@
 #include "support/test_meshes.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

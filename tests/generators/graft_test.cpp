@@ -8,6 +8,10 @@
 #include "reference/dual/fine_dual.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -13,6 +13,10 @@
 #include "reference/topology/topology.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

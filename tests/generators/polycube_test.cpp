@@ -8,6 +8,10 @@
 #include "generators/pillow.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

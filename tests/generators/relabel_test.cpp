@@ -6,6 +6,8 @@
 
 #include "generators/grid.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -19,7 +19,7 @@ namespace hexproof::testing {
 // A 3x2x2 grid whose coordinates are replaced by doubles that do not print exactly in a few
 // digits: random mantissas over many magnitudes, -0, subnormals, the largest finite double.
 inline HexMesh awkward_grid() {
-  HexMesh m = make_grid(3, 2, 2);
+  HexMesh m = generators::make_grid(3, 2, 2);
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-300, 300);
@@ -70,6 +70,7 @@ inline void check_round_trips(const Target& t) {
   for (std::size_t i = 0; i < awkward.coords.size(); ++i) {
     EXPECT_EQ(std::signbit(r.mesh.coords[i]), std::signbit(awkward.coords[i])) << i;  // -0 stays -0
   }
+  using generators::make_grid;
   for (const HexMesh& m : {make_grid(1, 1, 1), make_grid(4, 3, 2), make_grid(10, 1, 7), hex_ring(7), HexMesh{}}) {
     EXPECT_EQ(round_trip(m, t, "grid").mesh, m);
   }

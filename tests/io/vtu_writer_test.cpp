@@ -4,6 +4,8 @@
 #include "io_test_util.h"
 #include "round_trip_util.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -5,6 +5,8 @@
 #include "reference/io/gzip.h"
 #include "round_trip_util.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

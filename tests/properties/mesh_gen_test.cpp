@@ -9,6 +9,10 @@
 #include "reference/topology/topology.h"
 #include "validators/validate.h"
 
+using namespace hexproof::generators;
+
+using namespace hexproof::validators;
+
 namespace hexproof {
 namespace {
 

@@ -5,6 +5,8 @@
 #include "generators/grid.h"
 #include "generators/polycube.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::properties {
 namespace {
 

@@ -15,6 +15,8 @@
 #include "reference/analysis/analysis.h"
 #include "validators/geometric_checks.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof {
 namespace {
 

@@ -15,6 +15,8 @@
 #include "generators/polycube.h"
 #include "generators/relabel.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

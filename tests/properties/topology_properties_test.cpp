@@ -9,6 +9,8 @@
 #include "generators/grid.h"
 #include "generators/relabel.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -13,6 +13,8 @@
 #include "reference/mesh/unglue.h"
 #include "reference/topology/topology.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -8,6 +8,8 @@
 
 #include "generators/polycube.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

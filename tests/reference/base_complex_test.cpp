@@ -13,6 +13,8 @@
 #include "support/analysis.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

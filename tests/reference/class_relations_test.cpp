@@ -12,6 +12,10 @@
 #include "reference/sheets/base_complex_sheets.h"
 #include "support/analysis.h"
 
+using namespace hexproof::detail;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

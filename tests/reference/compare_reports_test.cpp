@@ -11,6 +11,8 @@
 #include "reference/report/structure_report.h"
 #include "support/analysis.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -9,6 +9,8 @@
 
 #include "reference/matrix/complexity_matrix.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

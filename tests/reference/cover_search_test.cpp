@@ -13,6 +13,10 @@
 #include "generators/random.h"
 #include "reference/main_sheets/cell_masks.h"
 
+using namespace hexproof::detail;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -8,6 +8,8 @@
 #include "reference/common/csr.h"
 #include "reference/mesh/ids.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

@@ -11,6 +11,8 @@
 #include "reference/topology/topology.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

@@ -16,6 +16,8 @@
 #include "support/analysis.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -8,6 +8,8 @@
 #include "generators/revolve.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -15,6 +15,10 @@
 #include "reference/singularity/singularity_graph.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::detail;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

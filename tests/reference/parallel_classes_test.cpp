@@ -6,6 +6,8 @@
 
 #include "reference/common/parallel_classes.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

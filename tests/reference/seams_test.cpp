@@ -10,6 +10,8 @@
 #include "reference/mesh/star_pieces.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

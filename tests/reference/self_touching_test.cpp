@@ -18,6 +18,8 @@
 #include "reference/sheets/sheet_decomposition.h"
 #include "support/analysis.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -10,6 +10,8 @@
 #include "generators/tets_to_hexes.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

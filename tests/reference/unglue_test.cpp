@@ -10,6 +10,8 @@
 #include "reference/mesh/unglue.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -6,6 +6,8 @@
 
 #include "reference/common/union_find.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

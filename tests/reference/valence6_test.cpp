@@ -20,6 +20,8 @@
 #include "support/analysis.h"
 #include "validators/geometric_checks.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof {
 namespace {
 

@@ -11,6 +11,8 @@
 #include "tour/tour_page.h"
 #include "tour/tour_stop.h"
 
+using namespace hexproof::validators;
+
 namespace hexproof::tour {
 namespace {
 

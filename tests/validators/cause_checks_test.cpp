@@ -5,6 +5,10 @@
 #include "generators/grid.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+using namespace hexproof::validators;
+
 namespace hexproof::validators {
 namespace {
 

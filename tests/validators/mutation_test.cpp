@@ -9,6 +9,10 @@
 #include "support/test_meshes.h"
 #include "validators/validate.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 

@@ -11,33 +11,33 @@
 
 namespace hexproof::testing {
 
-inline ValidationReport validate_mesh(const HexMesh& mesh, bool geometry = true) {
+inline validators::ValidationReport validate_mesh(const HexMesh& mesh, bool geometry = true) {
   const Topology topo = Topology::build(mesh);
-  ValidateOptions options;
+  validators::ValidateOptions options;
   options.geometry = geometry;
-  return validate(mesh, topo, options);
+  return validators::validate(mesh, topo, options);
 }
 
 // Names of the error checks that failed.
-inline std::set<std::string> failed_checks(const ValidationReport& r) {
+inline std::set<std::string> failed_checks(const validators::ValidationReport& r) {
   std::set<std::string> out;
-  for (const CheckResult& c : r.checks) {
+  for (const validators::CheckResult& c : r.checks) {
     if (c.failed()) out.insert(c.name);
   }
   return out;
 }
 
 // Names of the warnings that fired.
-inline std::set<std::string> warnings(const ValidationReport& r) {
+inline std::set<std::string> warnings(const validators::ValidationReport& r) {
   std::set<std::string> out;
-  for (const CheckResult& c : r.checks) {
-    if (c.severity != Severity::kError && c.count > 0) out.insert(c.name);
+  for (const validators::CheckResult& c : r.checks) {
+    if (c.severity != validators::Severity::kError && c.count > 0) out.insert(c.name);
   }
   return out;
 }
 
-inline const CheckResult& check(const ValidationReport& r, const std::string& name) {
-  const CheckResult* c = r.find(name);
+inline const validators::CheckResult& check(const validators::ValidationReport& r, const std::string& name) {
+  const validators::CheckResult* c = r.find(name);
   if (c == nullptr) throw std::runtime_error("no check named " + name);
   return *c;
 }

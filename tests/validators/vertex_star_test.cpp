@@ -6,6 +6,10 @@
 #include "reference/mesh/reference_cell.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::validators;
+
+using namespace hexproof::generators;
+
 namespace hexproof::validators {
 namespace {
 
