@@ -17,6 +17,8 @@
 #include "support/analysis.h"
 #include "support/test_meshes.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 
