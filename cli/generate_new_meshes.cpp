@@ -71,7 +71,7 @@ Command add_grid(CLI::App& generate) {
   return {kind, [a] {
             const GridWarp warp = a->warp == "affine"   ? GridWarp::kAffine
                                   : a->warp == "smooth" ? GridWarp::kSmooth
-                                                        : GridWarp::kNone;
+                                                        : GridWarp::kIdentity;
             return write_generated(a->out, {}, "", [&] { return warp_grid(make_grid(a->nx, a->ny, a->nz), warp); });
           }};
 }

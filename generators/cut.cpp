@@ -22,6 +22,7 @@
 #include "reference/common/vec3.h"
 #include "reference/dual/fine_dual.h"
 #include "reference/mesh/errors.h"
+#include "reference/mesh/ids.h"
 #include "reference/mesh/reference_cell.h"
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
@@ -33,7 +34,6 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Surface = CGAL::Surface_mesh<Point>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Surface>>>;
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
 using vec3::Vec;
 using vec3::operator+;

@@ -12,7 +12,7 @@ namespace hexproof {
 // oriented. Throws UsageError when a size is 0 or the mesh would exceed the id limits.
 HexMesh make_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz);
 
-enum class GridWarp { kNone, kAffine, kSmooth };
+enum class GridWarp { kIdentity, kAffine, kSmooth };
 
 // Moves the grid's points without tangling it: kAffine applies a fixed shear and stretch
 // (determinant 1.2 > 0); kSmooth adds a sine displacement of at most 0.15 cell along each axis,

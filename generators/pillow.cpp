@@ -6,13 +6,12 @@
 
 #include "generators/smooth.h"
 #include "reference/mesh/errors.h"
+#include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
 
 namespace hexproof {
 namespace {
-
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
 // Moving the inner copies towards the average centroid of their shrink-set hexes is right on
 // fine meshes but can leave a coarse, curved or concave shrink set (a ring of six hexes, the

@@ -85,7 +85,7 @@ std::string chords_cover_quad_slots(const DualSurfaceAnalysis& a) {
   for (std::uint32_t c = 0; c < q.component_count(); ++c) {
     for (std::uint32_t d = 0; d < q.component_directions(c); ++d) {
       const bool has_links = !q.component_direction_links(c, d).empty();
-      const bool has_chord = chords.sheet_of(c, d) != BaseComplexSheets::kNone;
+      const bool has_chord = chords.sheet_of(c, d) != kNone;
       if (has_links != has_chord)
         return sheet_name(a.dual()) + ": 2D component " + std::to_string(c) + " direction " + std::to_string(d) +
                (has_links ? " has links but no chord" : " has a chord but no links");

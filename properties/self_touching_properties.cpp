@@ -15,13 +15,13 @@ std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const Fine
     for (EdgeId e : bc.link_edges(l)) uf.unite(l, nl + fine.sheet_of_edge(e));
   }
   // The two partitions of the links agree when the map class -> sheet is a bijection.
-  std::vector<std::uint32_t> sheet_of_class(nl + fine.sheet_count(), BaseComplexSheets::kNone);
-  std::vector<std::uint32_t> class_of_sheet(sheets.sheet_count(), BaseComplexSheets::kNone);
+  std::vector<std::uint32_t> sheet_of_class(nl + fine.sheet_count(), kNone);
+  std::vector<std::uint32_t> class_of_sheet(sheets.sheet_count(), kNone);
   for (std::uint32_t l = 0; l < nl; ++l) {
     const std::uint32_t r = uf.find(l), s = sheets.sheet_of_link(l);
-    if (s == BaseComplexSheets::kNone) return "link " + std::to_string(l) + " is in no base-complex sheet";
-    if (sheet_of_class[r] == BaseComplexSheets::kNone) sheet_of_class[r] = s;
-    if (class_of_sheet[s] == BaseComplexSheets::kNone) class_of_sheet[s] = r;
+    if (s == kNone) return "link " + std::to_string(l) + " is in no base-complex sheet";
+    if (sheet_of_class[r] == kNone) sheet_of_class[r] = s;
+    if (class_of_sheet[s] == kNone) class_of_sheet[s] = r;
     if (sheet_of_class[r] != s || class_of_sheet[s] != r)
       return "link " + std::to_string(l) + " is in base-complex sheet " + std::to_string(s) +
              ", but the links it shares fine sheets with are in sheet " + std::to_string(sheet_of_class[r]);

@@ -72,7 +72,7 @@ HexMesh grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, const std::st
   if (warp != "none" && warp != "affine" && warp != "smooth") {
     throw py::value_error("warp must be none, affine or smooth, got '" + warp + "'");
   }
-  const GridWarp w = warp == "affine" ? GridWarp::kAffine : warp == "smooth" ? GridWarp::kSmooth : GridWarp::kNone;
+  const GridWarp w = warp == "affine" ? GridWarp::kAffine : warp == "smooth" ? GridWarp::kSmooth : GridWarp::kIdentity;
   return warp_grid(make_grid(nx, ny, nz), w);
 }
 

@@ -21,7 +21,7 @@ Highlight twisted_sheets(const Analysis& an, bool moebius) {
       const DualSheet& s = d.sheet(d.sheet_of_slot(HexId(h), axis));
       if (!(moebius ? !s.orientable : s.self_intersecting())) continue;
       const std::uint32_t bc_sheet = sheet_through_hex(an, h, axis);
-      if (bc_sheet != BaseComplexSheets::kNone) out.push_back(bc_sheet);
+      if (bc_sheet != kNone) out.push_back(bc_sheet);
     }
   }
   return Highlight{sorted_unique(out), "", fine};

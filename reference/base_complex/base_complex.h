@@ -51,7 +51,6 @@ struct ComponentInfo {
 
 class BaseComplex {
  public:
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   static constexpr std::uint32_t kBoundarySide = CellComplexView::kOutside;  // a patch side with no component
 
   // Requires a manifold topology (no hex with a repeated vertex, no face on three or more

@@ -4,12 +4,12 @@
 #include <tuple>
 
 #include "reference/common/union_find.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 namespace {
 
 using u32 = std::uint32_t;
-constexpr u32 kNone = 0xFFFFFFFFu;
 
 // The hex across the interior face (h, lf), with that face's local index in it.
 std::pair<HexId, int> across(const Topology& topo, HexId h, int lf) {

@@ -36,7 +36,7 @@ struct BlockOccurrences {
   Csr<VertexId> corners;                // per component: the vertex of each block corner, sorted
 };
 
-// Inputs are the base complex's fine-level maps (BaseComplex::kNone where not a member).
+// Inputs are the base complex's fine-level maps (kNone where not a member).
 struct BlockInputs {
   std::span<const std::uint8_t> face_in_complex;
   std::span<const std::uint32_t> link_of_edge, patch_of_face, component_of_hex;

@@ -25,8 +25,6 @@ struct EdgeChains {
   Csr<EdgeId> edges;                         // per chain, in walking order front -> back
   Csr<VertexId> vertices;                    // per chain; edges + 1 on open chains, edges on closed ones
   std::vector<std::uint32_t> chain_of_edge;  // kNone for edges outside every chain
-
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 };
 
 // Chains over any graph: `vertex_count` vertices, `edge_count` edges, `ends(EdgeId)` giving an
@@ -63,11 +61,11 @@ EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends e
   };
 
   EdgeChains out;
-  out.chain_of_edge.assign(edge_count, EdgeChains::kNone);
+  out.chain_of_edge.assign(edge_count, kNone);
   std::vector<EdgeId> forward, backward, chain;
   std::vector<VertexId> verts;
   for (EdgeId start : members) {
-    if (out.chain_of_edge[start.value] != EdgeChains::kNone) continue;
+    if (out.chain_of_edge[start.value] != kNone) continue;
     const auto id = static_cast<std::uint32_t>(out.chains.size());
     const std::array<VertexId, 2> start_ends = ends(start);
     // Follows the chain from v (reached through `start`) until a stop or back at `start`.

@@ -13,12 +13,11 @@
 
 #include "reference/common/csr.h"
 #include "reference/common/union_find.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 
 struct ParallelClasses {
-  static constexpr std::uint32_t kNone = UnionFind::kNone;
-
   std::uint32_t class_count = 0;
   std::vector<std::uint32_t> class_of_element;  // kNone for elements in no slot
   std::vector<std::uint32_t> class_of_slot;     // kNone for empty slots
@@ -35,10 +34,10 @@ ParallelClasses parallel_class_ids(std::size_t element_count, std::size_t slot_c
   UnionFind uf(element_count);
   std::vector<std::uint8_t> used(element_count, 0);
   for (std::size_t s = 0; s < slot_count; ++s) {
-    std::uint32_t first = UnionFind::kNone;
+    std::uint32_t first = kNone;
     each_element(s, [&](std::uint32_t e) {
       used[e] = 1;
-      if (first == UnionFind::kNone) {
+      if (first == kNone) {
         first = e;
       } else {
         uf.unite(first, e);
@@ -47,7 +46,7 @@ ParallelClasses parallel_class_ids(std::size_t element_count, std::size_t slot_c
   }
   ParallelClasses out;
   out.class_count = uf.dense_ids(out.class_of_element, [&](std::uint32_t e) { return used[e] != 0; });
-  out.class_of_slot.assign(slot_count, ParallelClasses::kNone);
+  out.class_of_slot.assign(slot_count, kNone);
   for (std::size_t s = 0; s < slot_count; ++s) {
     bool done = false;
     each_element(s, [&](std::uint32_t e) {
@@ -64,12 +63,12 @@ ParallelClasses parallel_classes(std::size_t element_count, std::size_t slot_cou
   ParallelClasses out = parallel_class_ids(element_count, slot_count, each_element);
   out.class_slots = Csr<std::uint32_t>::build(out.class_count, [&](auto emit) {
     for (std::size_t s = 0; s < slot_count; ++s) {
-      if (out.class_of_slot[s] != ParallelClasses::kNone) emit(out.class_of_slot[s], static_cast<std::uint32_t>(s));
+      if (out.class_of_slot[s] != kNone) emit(out.class_of_slot[s], static_cast<std::uint32_t>(s));
     }
   });
   out.class_elements = Csr<std::uint32_t>::build(out.class_count, [&](auto emit) {
     for (std::size_t e = 0; e < element_count; ++e) {
-      if (out.class_of_element[e] != ParallelClasses::kNone)
+      if (out.class_of_element[e] != kNone)
         emit(out.class_of_element[e], static_cast<std::uint32_t>(e));
     }
   });

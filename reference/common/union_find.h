@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "reference/mesh/ids.h"
+
 namespace hexproof {
 
 class UnionFind {
@@ -35,7 +37,6 @@ class UnionFind {
 
   // Dense class ids 0..k-1 numbered by each class's smallest member; `member` filters which
   // elements take part (others get kNone). Returns k.
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   template <class Member>
   std::uint32_t dense_ids(std::vector<std::uint32_t>& id_of, Member member) {
     id_of.assign(parent_.size(), kNone);

@@ -11,13 +11,13 @@
 
 #include "reference/common/union_find.h"
 #include "reference/mesh/errors.h"
+#include "reference/mesh/ids.h"
 #include "reference/mesh/reference_cell.h"
 
 namespace hexproof {
 namespace {
 
 using namespace vec3;  // NOLINT: the small vector helpers read better unqualified
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
 // Running min / sum / max, turned into Stats at the end.
 struct Acc {

@@ -104,10 +104,10 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
 
   // Surfaces: boundary faces joined across non-feature boundary edges, flooded from the
   // smallest unvisited face so that surfaces are numbered by their smallest face.
-  out.surface_of_face.assign(nf, BoundaryFeatures::kNone);
+  out.surface_of_face.assign(nf, kNone);
   std::vector<FaceId> stack;
   for (FaceId seed : out.boundary_faces) {
-    if (out.surface_of_face[seed.value] != BoundaryFeatures::kNone) continue;
+    if (out.surface_of_face[seed.value] != kNone) continue;
     const std::uint32_t s = out.surface_count++;
     out.surface_of_face[seed.value] = s;
     stack.assign(1, seed);
@@ -117,7 +117,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
       for (EdgeId e : topo.face_edges(f)) {
         if (out.is_feature_edge[e.value]) continue;
         for (FaceId g : boundary_faces_of_edge(topo, e)) {
-          if (out.surface_of_face[g.value] == BoundaryFeatures::kNone) {
+          if (out.surface_of_face[g.value] == kNone) {
             out.surface_of_face[g.value] = s;
             stack.push_back(g);
           }
@@ -132,7 +132,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   // Feature vertices: curve ends and junctions (feature valence 1 or 3+), sharp turns of a
   // curve (valence 2, unless the features come from tags), and tagged corners.
   std::vector<std::uint32_t> valence(nv, 0);
-  std::vector<std::uint32_t> first_other(nv, BoundaryFeatures::kNone), second_other(nv, BoundaryFeatures::kNone);
+  std::vector<std::uint32_t> first_other(nv, kNone), second_other(nv, kNone);
   for (EdgeId e : out.feature_edges) {
     const auto ends = topo.edge_vertices(e);
     for (int k = 0; k < 2; ++k) {

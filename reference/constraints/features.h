@@ -28,8 +28,6 @@ struct FeatureOptions {
 };
 
 struct BoundaryFeatures {
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-
   double angle_deg = 30.0;
   bool from_tags = false;
   std::uint32_t tag_edges_not_on_boundary = 0;  // tagged edges that are no boundary edge of the mesh

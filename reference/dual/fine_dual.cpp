@@ -100,10 +100,10 @@ class FineDualBuilder {
     const u32 ns = d.sheet_classes_.class_count;
     d.sheets_.resize(ns);
     for (const u32 s : d.sheet_classes_.class_of_element) {
-      if (s != ParallelClasses::kNone) ++d.sheets_[s].edge_count;
+      if (s != kNone) ++d.sheets_[s].edge_count;
     }
     for (const u32 s : d.sheet_classes_.class_of_slot) {
-      if (s != ParallelClasses::kNone) ++d.sheets_[s].slot_count;
+      if (s != kNone) ++d.sheets_[s].slot_count;
     }
     d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
       for (u32 h = 0; h < nh_; ++h) {
@@ -198,18 +198,18 @@ class FineDualBuilder {
   ChordStarts chord_starts() const {
     const ParallelClasses& classes = d_.chord_classes_;
     const u32 nc = classes.class_count;
-    ChordStarts st{std::vector<u32>(nc, ParallelClasses::kNone), std::vector<u32>(nc, ParallelClasses::kNone),
+    ChordStarts st{std::vector<u32>(nc, kNone), std::vector<u32>(nc, kNone),
                    std::vector<std::uint8_t>(nc, 0)};
     for (u32 f = 0; f < nf_; ++f) {
       const u32 c = classes.class_of_element[f];
-      if (c == ParallelClasses::kNone || st.open[c] != 0) continue;
+      if (c == kNone || st.open[c] != 0) continue;
       const bool boundary = topo_.face_on_boundary(FaceId(f));
-      if (st.face[c] == ParallelClasses::kNone || boundary) st.face[c] = f;
+      if (st.face[c] == kNone || boundary) st.face[c] = f;
       st.open[c] = boundary ? 1 : 0;
     }
     for (std::size_t slot = 0; slot < classes.class_of_slot.size(); ++slot) {
       const u32 c = classes.class_of_slot[slot];
-      if (c != ParallelClasses::kNone && st.slot[c] == ParallelClasses::kNone) st.slot[c] = static_cast<u32>(slot);
+      if (c != kNone && st.slot[c] == kNone) st.slot[c] = static_cast<u32>(slot);
     }
     return st;
   }

@@ -30,33 +30,33 @@ bool order_by_block_edges(const BaseComplex& bc, std::uint32_t c, std::uint32_t 
   order.clear();
   sides.clear();
   const auto all = bc.block_edges(c);
-  std::uint32_t count = 0, first = BaseComplex::kNone;
+  std::uint32_t count = 0, first = kNone;
   for (std::uint32_t i = 0; i < all.size(); ++i) {
     if (all[i].direction != d) continue;
     ++count;
-    if (first == BaseComplex::kNone) first = i;
+    if (first == kNone) first = i;
   }
   if (count < 3) return false;
   // The other block edge of direction d on block face f, or kNone when not exactly one.
   auto next_on = [&](std::uint32_t from, std::uint32_t f) {
-    std::uint32_t found = BaseComplex::kNone;
+    std::uint32_t found = kNone;
     for (std::uint32_t i = 0; i < all.size(); ++i) {
       if (i == from || all[i].direction != d || (all[i].faces[0] != f && all[i].faces[1] != f)) continue;
-      if (found != BaseComplex::kNone) return BaseComplex::kNone;
+      if (found != kNone) return kNone;
       found = i;
     }
     return found;
   };
   const auto start_faces = all[first].faces;
   const std::uint32_t a = next_on(first, start_faces[0]), b = next_on(first, start_faces[1]);
-  if (a == BaseComplex::kNone || b == BaseComplex::kNone) return false;
+  if (a == kNone || b == kNone) return false;
   std::uint32_t face = all[b].link < all[a].link ? start_faces[1] : start_faces[0];
   std::uint32_t at = first;
   for (std::uint32_t k = 0; k < count; ++k) {
     order.push_back(all[at].link);
     sides.push_back(bc.block_face_patch(face));
     const std::uint32_t next = next_on(at, face);
-    if (next == BaseComplex::kNone) return false;
+    if (next == kNone) return false;
     face = all[next].faces[0] == face ? all[next].faces[1] : all[next].faces[0];
     at = next;
   }
@@ -73,21 +73,21 @@ bool order_by_links(const BaseComplex& bc, std::uint32_t c, const std::vector<st
       const auto pl = bc.patch_links(p);
       if (std::find(pl.begin(), pl.end(), a) != pl.end() && std::find(pl.begin(), pl.end(), b) != pl.end()) return p;
     }
-    return BaseComplex::kNone;
+    return kNone;
   };
-  auto share_patch = [&](std::uint32_t a, std::uint32_t b) { return shared_patch(a, b) != BaseComplex::kNone; };
+  auto share_patch = [&](std::uint32_t a, std::uint32_t b) { return shared_patch(a, b) != kNone; };
   order.assign(1, ring[0]);
   sides.clear();
   if (ring.size() < 3) return false;
   while (order.size() < ring.size()) {
-    std::uint32_t next = BaseComplex::kNone;
+    std::uint32_t next = kNone;
     for (std::uint32_t l : ring) {
       if (std::find(order.begin(), order.end(), l) == order.end() && share_patch(order.back(), l)) {
         next = l;
         break;
       }
     }
-    if (next == BaseComplex::kNone) return false;
+    if (next == kNone) return false;
     order.push_back(next);
   }
   if (!share_patch(order.back(), order.front())) return false;

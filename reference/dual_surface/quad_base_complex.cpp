@@ -14,7 +14,7 @@ u32 side_of(const PolygonSurface& s, u32 f, u32 e) {
   for (u32 k = 0; k < fe.size(); ++k) {
     if (fe[k] == e) return k;
   }
-  return QuadBaseComplex::kNone;
+  return kNone;
 }
 
 bool is_quad(const PolygonSurface& s, u32 f) { return s.face_vertices(f).size() == 4; }
@@ -31,7 +31,7 @@ u32 straight_on(const PolygonSurface& s, u32 v, u32 from) {
     }
     if (!shares_face) return e;
   }
-  return QuadBaseComplex::kNone;
+  return kNone;
 }
 
 bool touches_boundary(const PolygonSurface& s, u32 v) {
@@ -180,7 +180,7 @@ void QuadBaseComplex::component_link_rows(const PolygonSurface& s, const std::ve
       const auto fe = s.face_edges(f);
       for (u32 k = 0; k < fe.size(); ++k) {
         const u32 l = link_of_edge[fe[k]];
-        if (l == EdgeChains::kNone) continue;
+        if (l == kNone) continue;
         scratch.emplace_back(3, l);
         if (is_quad(s, f)) scratch.emplace_back(direction_of_slot[2 * f + k % 2], l);
       }

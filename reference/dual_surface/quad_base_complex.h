@@ -25,13 +25,12 @@
 #include "reference/common/csr.h"
 #include "reference/common/edge_chains.h"
 #include "reference/dual_surface/polygon_surface.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 
 class QuadBaseComplex {
  public:
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-
   static QuadBaseComplex build(const PolygonSurface& surface);
 
   std::size_t singular_vertex_count() const { return singular_count_; }
@@ -40,7 +39,7 @@ class QuadBaseComplex {
   std::size_t component_count() const { return component_faces_.size(); }
   bool vertex_singular(VertexId v) const { return singular_[v.value] != 0; }
   bool vertex_is_corner(VertexId v) const { return corner_[v.value] != 0; }
-  bool edge_in_complex(EdgeId e) const { return chains_.chain_of_edge[e.value] != EdgeChains::kNone; }
+  bool edge_in_complex(EdgeId e) const { return chains_.chain_of_edge[e.value] != kNone; }
 
   std::uint32_t component_of_face(std::uint32_t f) const { return component_of_face_[f]; }
   std::span<const std::uint32_t> component_faces(std::uint32_t c) const { return component_faces_[c]; }

@@ -13,6 +13,7 @@
 #include "reference/export/explorer_constraints.h"
 #include "reference/export/explorer_fine_dual.h"
 #include "reference/io/base64.h"
+#include "reference/mesh/ids.h"
 #include "reference/report/constraints_report.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
@@ -20,7 +21,6 @@
 namespace hexproof {
 namespace {
 
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 static_assert(std::endian::native == std::endian::little, "the page reads the arrays as little-endian");
 
 // Typed arrays go into the blob as little-endian 4-byte words, each array at a 4-aligned offset

@@ -87,7 +87,7 @@ std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint
         continue;
       }
       const std::uint32_t idx = rel.find(std::min(members[i], members[j]), std::max(members[i], members[j]));
-      if (idx == ClassRelations::kNone) continue;
+      if (idx == kNone) continue;
       const double v = matrix.value(idx);
       const double t = max_entry > 0 ? v / max_entry : 0;
       const RelationKind kind = rel.list[idx].kind;

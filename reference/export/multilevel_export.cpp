@@ -59,12 +59,12 @@ void write_fine_dual_vtu(const HexMesh& mesh, const Topology& topo, const BaseCo
     const std::uint32_t c = bc.component_of_hex(HexId(h));
     for (int axis = 0; axis < 3; ++axis) {
       const std::uint32_t d = bc.hex_direction(HexId(h), axis);
-      const std::uint32_t s = d < 3 ? sheets.sheets().sheet_of(c, d) : BaseComplexSheets::kNone;
+      const std::uint32_t s = d < 3 ? sheets.sheets().sheet_of(c, d) : kNone;
       for (int le : kAxisRing[axis]) quads.point_ids.push_back(point_of_edge[topo.hex_edge(HexId(h), le).value]);
       quads.offsets.push_back(static_cast<std::uint32_t>(quads.point_ids.size()));
-      sheet.push_back(s == BaseComplexSheets::kNone ? -1 : static_cast<std::int64_t>(s));
+      sheet.push_back(s == kNone ? -1 : static_cast<std::int64_t>(s));
       component.push_back(c);
-      main.push_back(s != BaseComplexSheets::kNone && is_main[s]);
+      main.push_back(s != kNone && is_main[s]);
     }
   }
   quads.cell_types.assign(3 * nh, kVtkQuad);

@@ -511,7 +511,7 @@ void locate_appended_data(XmlScanner& xml, const XmlTag& tag, File& f) {
   }
 }
 
-enum class Section { kNone, kPoints, kCells, kData };
+enum class Section { kOutside, kPoints, kCells, kData };
 
 // The array a <DataArray> in `section` fills, or nullptr for one that is only listed.
 ArrayRef* target_of(XmlScanner& xml, const XmlTag& tag, const ArrayRef& array, Section section, PieceArrays& p) {
@@ -535,7 +535,7 @@ ArrayRef* target_of(XmlScanner& xml, const XmlTag& tag, const ArrayRef& array, S
 // hold anything.
 PieceArrays scan_piece(XmlScanner& xml, File& f, std::vector<std::string>& skipped) {
   PieceArrays p;
-  Section section = Section::kNone;
+  Section section = Section::kOutside;
   std::vector<std::string_view> open{"VTKFile"};
   XmlTag tag;
   while (xml.next(tag)) {
@@ -548,7 +548,7 @@ PieceArrays scan_piece(XmlScanner& xml, File& f, std::vector<std::string>& skipp
       if (open.empty()) p.closed = true;
       if (tag.name == "Points" || tag.name == "Cells" || tag.name == "PointData" || tag.name == "CellData" ||
           tag.name == "FieldData") {
-        section = Section::kNone;
+        section = Section::kOutside;
       }
       if (open.empty()) break;
       continue;

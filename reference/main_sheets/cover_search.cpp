@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "reference/main_sheets/cell_masks.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 namespace {
@@ -97,7 +98,7 @@ class Search {
       stack_.assign(1, start);
       while (!stack_.empty()) {
         const u32 n = first_untaken(stack_.back());
-        if (n == kNoClass) {
+        if (n == kNone) {
           stack_.pop_back();
           continue;
         }
@@ -135,7 +136,7 @@ class Search {
         continue;
       }
       const u32 n = first_untaken(stack.back());
-      if (n == kNoClass) {
+      if (n == kNone) {
         stack.pop_back();
         continue;
       }
@@ -168,7 +169,6 @@ class Search {
   }
 
  private:
-  static constexpr u32 kNoClass = 0xFFFFFFFFu;
   void reset() {
     taken_.assign(in_.class_cells.size(), 0);
     cursor_.assign(ranked_.offsets.begin(), ranked_.offsets.end() - 1);
@@ -195,12 +195,12 @@ class Search {
     return 0;  // unreachable while some coverable cell is uncovered
   }
   // The preferred untaken neighbour of `cur` (least overlap, more cells, lower id), or
-  // kNoClass. Classes are only ever taken during a walk, so the row's cursor only moves on.
+  // kNone. Classes are only ever taken during a walk, so the row's cursor only moves on.
   u32 first_untaken(u32 cur) {
     u32& k = cursor_[cur];
     const u32 end = ranked_.offsets[cur + 1];
     while (k < end && taken_[ranked_.ids[k]]) ++k;
-    return k < end ? ranked_.ids[k] : kNoClass;
+    return k < end ? ranked_.ids[k] : kNone;
   }
   // All untaken neighbours of `cur` with the least overlap, more cells first, then lower id.
   // The list lives in a scratch vector reused from call to call.
@@ -208,7 +208,7 @@ class Search {
     std::vector<u32>& out = neighbours_scratch_;
     out.clear();
     const u32 first = first_untaken(cur);
-    if (first == kNoClass) return out;
+    if (first == kNone) return out;
     const u32 end = ranked_.offsets[cur + 1];
     const u32 overlap = ranked_.overlap[cursor_[cur]];
     for (u32 k = cursor_[cur]; k < end && ranked_.overlap[k] == overlap; ++k) {

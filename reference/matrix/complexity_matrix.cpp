@@ -60,7 +60,7 @@ ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
 
 double ComplexityMatrix::entry(std::uint32_t i, std::uint32_t j) const {
   const std::uint32_t r = relations_.find(std::min(i, j), std::max(i, j));
-  return r == ClassRelations::kNone ? 0.0 : value_[r];
+  return r == kNone ? 0.0 : value_[r];
 }
 
 double ComplexityMatrix::score(std::span<const std::uint32_t> members) const {

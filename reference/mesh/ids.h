@@ -8,15 +8,19 @@
 
 namespace hexproof {
 
+// The one "no such id" value of every 32-bit id space (mesh elements, components, patches, links,
+// sheets, chords, relations, classes); a default StrongId holds it.
+inline constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
 template <class Tag>
 struct StrongId {
-  std::uint32_t value = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t value = kNone;
 
   constexpr StrongId() = default;
   constexpr explicit StrongId(std::uint32_t v) : value(v) {}
 
   static constexpr StrongId invalid() { return StrongId(); }
-  constexpr bool valid() const { return value != std::numeric_limits<std::uint32_t>::max(); }
+  constexpr bool valid() const { return value != kNone; }
   constexpr auto operator<=>(const StrongId&) const = default;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reference/common/csr.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 
@@ -33,7 +34,6 @@ struct ClassRelations {
 
   // Index in `list` of the relation between a and b, or kNone.
   std::uint32_t find(std::uint32_t a, std::uint32_t b) const;
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 };
 
 // `class_cells` and `class_sides` list, per class, increasing cell and side ids;

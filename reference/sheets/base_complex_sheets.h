@@ -16,6 +16,7 @@
 #include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
 #include "reference/common/parallel_classes.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 
@@ -42,8 +43,6 @@ class BaseComplexSheets {
   // Sheet of direction d of component c (kNone for a direction without links).
   std::uint32_t sheet_of(std::uint32_t c, std::uint32_t d) const { return classes_.class_of_slot[3 * c + d]; }
   std::uint32_t sheet_of_link(std::uint32_t l) const { return classes_.class_of_element[l]; }
-
-  static constexpr std::uint32_t kNone = ParallelClasses::kNone;
 
  private:
   ParallelClasses classes_;

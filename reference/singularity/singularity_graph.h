@@ -33,7 +33,7 @@ class SingularityGraph {
   // otherwise (require_manifold_topology).
   static SingularityGraph build(const Topology& topo);
 
-  bool edge_irregular(EdgeId e) const { return curve_of_edge_[e.value] != kNoCurve; }
+  bool edge_irregular(EdgeId e) const { return curve_of_edge_[e.value] != kNone; }
   // The sizes of the topology it was built from.
   std::size_t edge_count() const { return curve_of_edge_.size(); }
   std::size_t vertex_count() const { return vertex_singular_.size(); }
@@ -49,8 +49,6 @@ class SingularityGraph {
   // Vertices of curve c in walking order (edges + 1 for open curves, edges for closed ones).
   std::span<const VertexId> curve_vertices(std::uint32_t c) const { return curve_vertices_[c]; }
   std::uint32_t curve_of_edge(EdgeId e) const { return curve_of_edge_[e.value]; }
-
-  static constexpr std::uint32_t kNoCurve = 0xFFFFFFFFu;
 
  private:
   std::vector<std::uint32_t> curve_of_edge_;

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
 
 namespace hexproof::detail {
@@ -19,7 +20,6 @@ class FanOrderer {
 
  private:
   using u32 = std::uint32_t;
-  static constexpr u32 kNone = 0xFFFFFFFFu;
   struct Link {
     u32 face, slot, side;
     auto operator<=>(const Link&) const = default;

@@ -79,7 +79,7 @@ TEST(AllGenerators, FromScratchAreValidAndDeterministic) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     SplitMix64 rng(seed);
     const auto n = static_cast<std::uint32_t>(1 + rng.below(4));
-    for (GridWarp w : {GridWarp::kNone, GridWarp::kAffine, GridWarp::kSmooth}) {
+    for (GridWarp w : {GridWarp::kIdentity, GridWarp::kAffine, GridWarp::kSmooth}) {
       check("grid", [&] { return warp_grid(make_grid(n, n + 1, 2), w); });
     }
     const auto count = static_cast<std::uint32_t>(2 + rng.below(20));

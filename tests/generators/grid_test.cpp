@@ -23,7 +23,7 @@ TEST(Grid, WarpsKeepTheGridValid) {
 // Grids of several sizes validate, with and without each warp.
 TEST(Grid, ManySizesAndWarpsValidate) {
   for (std::uint32_t n = 1; n <= 4; ++n) {
-    for (GridWarp w : {GridWarp::kNone, GridWarp::kAffine, GridWarp::kSmooth}) {
+    for (GridWarp w : {GridWarp::kIdentity, GridWarp::kAffine, GridWarp::kSmooth}) {
       const HexMesh m = warp_grid(make_grid(n, n + 1, 2), w);
       const Topology t = Topology::build(m);
       EXPECT_TRUE(validate(m, t).valid()) << n;

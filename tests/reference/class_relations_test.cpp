@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "generators/polycube.h"
+#include "reference/mesh/ids.h"
 #include "reference/relations/class_relations.h"
 #include "reference/sheets/base_complex_sheets.h"
 #include "support/analysis.h"
@@ -15,7 +16,6 @@
 namespace hexproof {
 namespace {
 
-constexpr std::uint32_t kNone = ClassRelations::kNone;
 using Rows = std::initializer_list<std::initializer_list<std::uint32_t>>;
 
 Csr<std::uint32_t> csr(Rows rows) {

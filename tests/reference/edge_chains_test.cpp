@@ -8,13 +8,12 @@
 #include <vector>
 
 #include "reference/common/edge_chains.h"
+#include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
 #include "support/test_meshes.h"
 
 namespace hexproof {
 namespace {
-
-constexpr std::uint32_t kNone = EdgeChains::kNone;
 
 struct Graph {
   std::size_t vertex_count = 0;

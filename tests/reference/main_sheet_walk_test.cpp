@@ -51,7 +51,7 @@ TEST(MainSheetWalk, PlusOfFiveHexesWorkedByHand) {
   }
   for (const auto& [x, y] : {std::pair{0u, 3u}, {0u, 5u}, {1u, 4u}, {4u, 6u}}) {
     const std::uint32_t r = d.relations().find(x, y);
-    ASSERT_NE(r, ClassRelations::kNone);
+    ASSERT_NE(r, kNone);
     EXPECT_EQ(d.relations().list[r].kind, RelationKind::kAdjacent);
     EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0 / 8);
   }

@@ -5,11 +5,10 @@
 #include <vector>
 
 #include "reference/common/parallel_classes.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 namespace {
-
-constexpr std::uint32_t kNone = ParallelClasses::kNone;
 
 using Slots = std::vector<std::vector<std::uint32_t>>;
 

@@ -89,7 +89,7 @@ TEST(SheetDecomposition, LShapeWorkedByHand) {
   ASSERT_EQ(d.main().main.size(), 2u);
   EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(2.0) / 6.0 / 2.0);
   const std::uint32_t rel = d.relations().find(d.main().main[0], d.main().main[1]);
-  ASSERT_NE(rel, ClassRelations::kNone);
+  ASSERT_NE(rel, kNone);
   EXPECT_EQ(d.relations().list[rel].kind, RelationKind::kAdjacent);
 }
 

@@ -5,11 +5,10 @@
 #include <vector>
 
 #include "reference/common/union_find.h"
+#include "reference/mesh/ids.h"
 
 namespace hexproof {
 namespace {
-
-constexpr std::uint32_t kNone = UnionFind::kNone;
 
 TEST(UnionFind, EmptySet) {
   UnionFind uf(0);
