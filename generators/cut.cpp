@@ -87,11 +87,11 @@ std::vector<std::uint8_t> pillow_sheets(const HexMesh& pillowed, const std::vect
   const Topology topo = Topology::build(pillowed);
   const FineDual dual = FineDual::build(topo);
   std::vector<std::uint8_t> flags(dual.sheet_count(), 0);
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    const auto ends = topo.edge_vertices(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    const auto ends = topo.edge_vertices(e);
     const std::uint32_t a = ends[0].value, b = ends[1].value;
     if ((a < copy_of.size() && copy_of[a] == b) || (b < copy_of.size() && copy_of[b] == a)) {
-      flags[dual.sheet_of_edge(EdgeId(e))] = 1;
+      flags[dual.sheet_of_edge(e)] = 1;
     }
   }
   return flags;
@@ -165,19 +165,19 @@ std::vector<Column> make_columns(const HexMesh& mesh, const Topology& before, co
   Tree tree(faces(s).first, faces(s).second, s);
   tree.accelerate_distance_queries();
   std::vector<Column> columns;
-  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    if (copy_of[v] == kNone) continue;
+  for (VertexId v : mesh.vertices()) {
+    if (copy_of[v.value] == kNone) continue;
     ++r.interface_vertices;
-    if (before.vertex_on_boundary(VertexId(v))) {
+    if (before.vertex_on_boundary(v)) {
       ++r.on_mesh_boundary;
       continue;
     }
     Column c;
-    c.surface_vertex = layers == 1 ? v : middle_of[v];
-    c.outer = v;
-    c.inner = copy_of[v];
+    c.surface_vertex = layers == 1 ? v.value : middle_of[v.value];
+    c.outer = v.value;
+    c.inner = copy_of[v.value];
     c.members = {c.surface_vertex, c.outer, c.inner};
-    if (layers == 1) c.members = {v, copy_of[v], kNone};
+    if (layers == 1) c.members = {v.value, copy_of[v.value], kNone};
     const Vec p = at(out, c.surface_vertex);
     const auto [q, face] = tree.closest_point_and_primitive(Point(p[0], p[1], p[2]));
     c.surface_point = {q.x(), q.y(), q.z()};
@@ -185,10 +185,10 @@ std::vector<Column> make_columns(const HexMesh& mesh, const Topology& before, co
     const auto h = s.halfedge(face);
     const Point a = s.point(s.source(h)), b = s.point(s.target(h)), d = s.point(s.target(s.next(h)));
     const Kernel::Vector_3 fn = CGAL::cross_product(b - a, d - a);
-    const Vec pillow_dir = at(out, v) - at(out, copy_of[v]);
+    const Vec pillow_dir = at(out, v.value) - at(out, copy_of[v.value]);
     const Vec n = unit({fn.x(), fn.y(), fn.z()});
     c.normal = dot(n, pillow_dir) < 0 ? -1.0 * n : n;
-    c.edge = shortest_edge(mesh, before, v);
+    c.edge = shortest_edge(mesh, before, v.value);
     columns.push_back(c);
   }
   return columns;

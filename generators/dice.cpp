@@ -39,27 +39,27 @@ SharedPoints add_shared_points(const HexMesh& mesh, const Topology& topo, const 
   SharedPoints sp;
   sp.edge_first.resize(ne);
   sp.edge_n = edge_split;
-  for (u32 e = 0; e < ne; ++e) {
-    sp.edge_first[e] = static_cast<u32>(out.vertex_count());
-    const auto ends = topo.edge_vertices(EdgeId(e));
-    for (u32 i = 1; i < sp.edge_n[e]; ++i) {
+  for (EdgeId e : topo.edges()) {
+    sp.edge_first[e.value] = static_cast<u32>(out.vertex_count());
+    const auto ends = topo.edge_vertices(e);
+    for (u32 i = 1; i < sp.edge_n[e.value]; ++i) {
       const P3 p =
-          lerp(point_of(mesh, ends[0].value), point_of(mesh, ends[1].value), static_cast<double>(i) / sp.edge_n[e]);
+          lerp(point_of(mesh, ends[0].value), point_of(mesh, ends[1].value), static_cast<double>(i) / sp.edge_n[e.value]);
       out.add_vertex(p.x, p.y, p.z);
     }
   }
   sp.face_first.resize(nf);
   sp.face_nu.resize(nf);
   sp.face_nv.resize(nf);
-  for (u32 f = 0; f < nf; ++f) {
-    const auto fe = topo.face_edges(FaceId(f));
-    sp.face_nu[f] = sp.edge_n[fe[0].value];
-    sp.face_nv[f] = sp.edge_n[fe[3].value];
-    sp.face_first[f] = static_cast<u32>(out.vertex_count());
-    const auto c = topo.face_vertices(FaceId(f));
-    for (u32 j = 1; j < sp.face_nv[f]; ++j) {
-      for (u32 i = 1; i < sp.face_nu[f]; ++i) {
-        const double s = static_cast<double>(i) / sp.face_nu[f], t = static_cast<double>(j) / sp.face_nv[f];
+  for (FaceId f : topo.faces()) {
+    const auto fe = topo.face_edges(f);
+    sp.face_nu[f.value] = sp.edge_n[fe[0].value];
+    sp.face_nv[f.value] = sp.edge_n[fe[3].value];
+    sp.face_first[f.value] = static_cast<u32>(out.vertex_count());
+    const auto c = topo.face_vertices(f);
+    for (u32 j = 1; j < sp.face_nv[f.value]; ++j) {
+      for (u32 i = 1; i < sp.face_nu[f.value]; ++i) {
+        const double s = static_cast<double>(i) / sp.face_nu[f.value], t = static_cast<double>(j) / sp.face_nv[f.value];
         const P3 p = lerp(lerp(point_of(mesh, c[0].value), point_of(mesh, c[1].value), s),
                           lerp(point_of(mesh, c[3].value), point_of(mesh, c[2].value), s), t);
         out.add_vertex(p.x, p.y, p.z);
@@ -207,10 +207,10 @@ std::uint32_t sheet_of_edge(const HexMesh& mesh, std::uint32_t a, std::uint32_t 
   }
   const Topology topo = Topology::build(mesh);
   const FineDual dual = FineDual::build(topo);
-  for (u32 e = 0; e < topo.edge_count(); ++e) {
-    const auto v = topo.edge_vertices(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    const auto v = topo.edge_vertices(e);
     if ((v[0].value == a && v[1].value == b) || (v[0].value == b && v[1].value == a))
-      return dual.sheet_of_edge(EdgeId(e));
+      return dual.sheet_of_edge(e);
   }
   throw UsageError("vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not joined by an edge");
 }

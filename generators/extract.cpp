@@ -25,9 +25,9 @@ HexMesh extract_sheet(const HexMesh& mesh, std::uint32_t a, std::uint32_t b) {
   std::vector<std::uint8_t> used(nv, 0);
   HexMesh out;
   out.coords = mesh.coords;
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    if (dual.sheet_of_edge(EdgeId(e)) != sheet) continue;
-    const auto ends = topo.edge_vertices(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    if (dual.sheet_of_edge(e) != sheet) continue;
+    const auto ends = topo.edge_vertices(e);
     for (VertexId v : ends) {
       if (used[v.value]++) {
         throw ExtractionRefused("two edges of the sheet meet at vertex " + std::to_string(v.value) +
@@ -69,8 +69,8 @@ HexMesh extract_sheet(const HexMesh& mesh, std::uint32_t a, std::uint32_t b) {
   const Topology check = Topology::build(result);
   if (!check.overused_faces().empty()) throw ExtractionRefused("the collapse would put a face on three hexes");
   if (!check.non_manifold_edges().empty()) throw ExtractionRefused("the collapse would split the hexes around an edge");
-  for (std::uint32_t f = 0; f < check.face_count(); ++f) {
-    const auto hf = check.face_halffaces(FaceId(f));
+  for (FaceId f : check.faces()) {
+    const auto hf = check.face_halffaces(f);
     if (hf.size() == 2 && hf[0].hex() == hf[1].hex())
       throw ExtractionRefused("the collapse would glue a hex to itself");
   }

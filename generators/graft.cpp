@@ -15,16 +15,16 @@ template <class Inside>
 std::vector<std::uint8_t> owners_of_boundary_quads(const HexMesh& mesh, Inside inside) {
   const Topology topo = Topology::build(mesh);
   std::vector<std::uint8_t> shrink(mesh.hex_count(), 0);
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (!topo.face_on_boundary(FaceId(f))) continue;
+  for (FaceId f : topo.faces()) {
+    if (!topo.face_on_boundary(f)) continue;
     Point3 c;
-    for (VertexId v : topo.face_vertices(FaceId(f))) {
+    for (VertexId v : topo.face_vertices(f)) {
       const Point3 p = mesh.point(v);
       c.x += p.x / 4;
       c.y += p.y / 4;
       c.z += p.z / 4;
     }
-    if (inside(c)) shrink[topo.face_halffaces(FaceId(f))[0].hex().value] = 1;
+    if (inside(c)) shrink[topo.face_halffaces(f)[0].hex().value] = 1;
   }
   return shrink;
 }

@@ -37,25 +37,25 @@ HexMesh perturb(const HexMesh& mesh, double amplitude, std::uint64_t seed) {
   HexMesh out = mesh;
   const Topology topo = Topology::build(out);
   SplitMix64 rng(seed);
-  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) {
+  for (VertexId v : out.vertices()) {
     // Shortest edge at v, over its hexes.
     double shortest = 1e300;
-    for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) {
+    for (std::uint32_t h : topo.vertex_hexes(v)) {
       const auto hv = out.hex(HexId(h));
       for (const auto& e : cell::kEdgeVertices) {
-        if (hv[e[0]] != v && hv[e[1]] != v) continue;
+        if (hv[e[0]] != v.value && hv[e[1]] != v.value) continue;
         const Point3 a = out.point(VertexId(hv[e[0]])), b = out.point(VertexId(hv[e[1]]));
         shortest = std::min(shortest, std::hypot(a.x - b.x, a.y - b.y, a.z - b.z));
       }
     }
     const double d[3] = {rng.unit() * 2 - 1, rng.unit() * 2 - 1, rng.unit() * 2 - 1};
-    if (topo.vertex_hexes(VertexId(v)).empty() || shortest == 1e300) continue;
-    const double* base = &mesh.coords[3 * v];
+    if (topo.vertex_hexes(v).empty() || shortest == 1e300) continue;
+    const double* base = &mesh.coords[3 * v.value];
     double scale = amplitude * shortest / std::sqrt(3.0);
     for (int attempt = 0; attempt <= 8; ++attempt, scale /= 2) {
-      for (int k = 0; k < 3; ++k) out.coords[3 * v + k] = base[k] + (attempt == 8 ? 0.0 : scale * d[k]);
+      for (int k = 0; k < 3; ++k) out.coords[3 * v.value + k] = base[k] + (attempt == 8 ? 0.0 : scale * d[k]);
       bool ok = true;
-      for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) ok = ok && min_corner_determinant(out, HexId(h)) > 0;
+      for (std::uint32_t h : topo.vertex_hexes(v)) ok = ok && min_corner_determinant(out, HexId(h)) > 0;
       if (ok || attempt == 8) break;
     }
   }

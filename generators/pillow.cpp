@@ -55,18 +55,18 @@ void repair_inner_copies(const HexMesh& mesh, const Topology& topo, const std::v
       for (int d = 0; d < 3; ++d) inward[3 * v + d] -= n[d];
     }
   }
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    if (copy_of[v] == kNone) continue;
-    for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) {
+  for (VertexId v : mesh.vertices()) {
+    if (copy_of[v.value] == kNone) continue;
+    for (std::uint32_t h : topo.vertex_hexes(v)) {
       const auto hv = mesh.hex(HexId(h));
       for (const auto& e : cell::kEdgeVertices) {
-        if (hv[e[0]] != v && hv[e[1]] != v) continue;
+        if (hv[e[0]] != v.value && hv[e[1]] != v.value) continue;
         const Point3 p = mesh.point(VertexId(hv[e[0]])), q = mesh.point(VertexId(hv[e[1]]));
-        step[v] = std::min(step[v], std::hypot(p.x - q.x, p.y - q.y, p.z - q.z));
+        step[v.value] = std::min(step[v.value], std::hypot(p.x - q.x, p.y - q.y, p.z - q.z));
       }
     }
-    const double len = std::hypot(inward[3 * v], inward[3 * v + 1], inward[3 * v + 2]);
-    for (int d = 0; d < 3; ++d) inward[3 * v + d] = len > 0 ? inward[3 * v + d] / len : 0.0;
+    const double len = std::hypot(inward[3 * v.value], inward[3 * v.value + 1], inward[3 * v.value + 2]);
+    for (int d = 0; d < 3; ++d) inward[3 * v.value + d] = len > 0 ? inward[3 * v.value + d] / len : 0.0;
   }
   std::vector<std::uint32_t> original(out.vertex_count() - nv);  // inner copy -> original vertex
   for (std::uint32_t v = 0; v < nv; ++v) {
@@ -140,8 +140,8 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
 
   // Pillowed quads, as the shrink-set half-face facing out of the shrink set.
   std::vector<HalfFace> quads;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    const auto hf = topo.face_halffaces(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    const auto hf = topo.face_halffaces(f);
     if (hf.size() == 1) {
       if (options.boundary_quads && shrink[hf[0].hex().value]) quads.push_back(hf[0]);
     } else if (shrink[hf[0].hex().value] != shrink[hf[1].hex().value]) {
@@ -157,30 +157,30 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
   out.coords = mesh.coords;
   std::vector<double> centre(3 * nv, 0.0);
   std::vector<std::uint32_t> count(nv, 0);
-  for (std::uint32_t h = 0; h < nh; ++h) {
-    if (!shrink[h]) continue;
+  for (HexId h : mesh.hexes()) {
+    if (!shrink[h.value]) continue;
     double c[3] = {0, 0, 0};
-    for (std::uint32_t v : mesh.hex(HexId(h))) {
+    for (std::uint32_t v : mesh.hex(h)) {
       for (int d = 0; d < 3; ++d) c[d] += mesh.coords[3 * v + d] / 8.0;
     }
-    for (std::uint32_t v : mesh.hex(HexId(h))) {
+    for (std::uint32_t v : mesh.hex(h)) {
       if (copy_of[v] == 0xFFFFFFFFu) continue;
       for (int d = 0; d < 3; ++d) centre[3 * v + d] += c[d];
       ++count[v];
     }
   }
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    if (copy_of[v] == 0xFFFFFFFFu) continue;
-    copy_of[v] = static_cast<std::uint32_t>(out.vertex_count());
+  for (VertexId v : mesh.vertices()) {
+    if (copy_of[v.value] == 0xFFFFFFFFu) continue;
+    copy_of[v.value] = static_cast<std::uint32_t>(out.vertex_count());
     double offset[3];
     for (int d = 0; d < 3; ++d) {
-      const double x = mesh.coords[3 * v + d];
-      offset[d] = options.inset * (centre[3 * v + d] / count[v] - x);
+      const double x = mesh.coords[3 * v.value + d];
+      offset[d] = options.inset * (centre[3 * v.value + d] / count[v.value] - x);
     }
     // Without the boundary quads the copy of a boundary vertex stays on the boundary (it is a
     // corner of the shrink set's own boundary quads): slide it along the boundary faces there.
-    if (!options.boundary_quads && topo.vertex_on_boundary(VertexId(v))) slide_along_boundary(mesh, topo, v, offset);
-    const double* x = &mesh.coords[3 * std::size_t{v}];
+    if (!options.boundary_quads && topo.vertex_on_boundary(v)) slide_along_boundary(mesh, topo, v.value, offset);
+    const double* x = &mesh.coords[3 * std::size_t{v.value}];
     out.add_vertex(x[0] + offset[0], x[1] + offset[1], x[2] + offset[2]);
   }
   out.hex_vertices = mesh.hex_vertices;
@@ -221,8 +221,8 @@ std::size_t pillowed_quad_count(const HexMesh& mesh, const std::vector<std::uint
     throw UsageError("pillow: shrink flags must have one entry per hex");
   const Topology topo = Topology::build(mesh);
   std::size_t n = 0;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    const auto hf = topo.face_halffaces(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    const auto hf = topo.face_halffaces(f);
     if (hf.size() == 1) {
       n += boundary_quads && shrink[hf[0].hex().value];
     } else if (hf.size() == 2) {

@@ -103,9 +103,9 @@ TriangleSurface box_hole_surface() {
   const Topology topo = Topology::build(m);
   TriangleSurface s;
   s.points = m.coords;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (!topo.face_on_boundary(FaceId(f))) continue;
-    const auto v = topo.face_vertices(FaceId(f));  // outward (the boundary face's only half-face)
+  for (FaceId f : topo.faces()) {
+    if (!topo.face_on_boundary(f)) continue;
+    const auto v = topo.face_vertices(f);  // outward (the boundary face's only half-face)
     s.triangles.push_back({v[0].value, v[1].value, v[2].value});
     s.triangles.push_back({v[0].value, v[2].value, v[3].value});
   }

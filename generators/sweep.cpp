@@ -385,10 +385,10 @@ HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
                  id(l + 1, q[3])});
     }
   }
-  for (std::size_t h = 0; h < m.hex_count(); ++h) {
-    const double sj = hex_geometry(hex_points(m, HexId(static_cast<u32>(h)))).scaled_jacobian;
+  for (HexId h : m.hexes()) {
+    const double sj = hex_geometry(hex_points(m, h)).scaled_jacobian;
     if (!(sj > 0)) {
-      throw InputError("sweep: hex " + std::to_string(h) + " would be inverted or flat (scaled Jacobian " +
+      throw InputError("sweep: hex " + std::to_string(h.value) + " would be inverted or flat (scaled Jacobian " +
                                   std::to_string(sj) + "): a non-convex or badly warped quad, or too much twist");
     }
   }

@@ -11,11 +11,11 @@ std::string str(std::size_t x) { return std::to_string(x); }
 
 std::string euler_volume_is_half_boundary(const Topology& topo) {
   std::int64_t used = 0, boundary_vertices = 0, boundary_edges = 0;
-  for (std::uint32_t v = 0; v < topo.vertex_count(); ++v) {
-    used += !topo.vertex_hexes(VertexId(v)).empty();
-    boundary_vertices += topo.vertex_on_boundary(VertexId(v));
+  for (VertexId v : topo.vertices()) {
+    used += !topo.vertex_hexes(v).empty();
+    boundary_vertices += topo.vertex_on_boundary(v);
   }
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) boundary_edges += topo.edge_on_boundary(EdgeId(e));
+  for (EdgeId e : topo.edges()) boundary_edges += topo.edge_on_boundary(e);
   const auto volume = used - static_cast<std::int64_t>(topo.edge_count()) +
                       static_cast<std::int64_t>(topo.face_count()) - static_cast<std::int64_t>(topo.hex_count());
   const auto boundary = boundary_vertices - boundary_edges + static_cast<std::int64_t>(topo.boundary_face_count());
@@ -25,10 +25,10 @@ std::string euler_volume_is_half_boundary(const Topology& topo) {
   // Per boundary component: group boundary faces through boundary edges.
   std::vector<std::uint32_t> bface_index(topo.face_count(), 0xFFFFFFFFu);
   std::vector<std::uint32_t> bfaces;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (topo.face_on_boundary(FaceId(f))) {
-      bface_index[f] = static_cast<std::uint32_t>(bfaces.size());
-      bfaces.push_back(f);
+  for (FaceId f : topo.faces()) {
+    if (topo.face_on_boundary(f)) {
+      bface_index[f.value] = static_cast<std::uint32_t>(bfaces.size());
+      bfaces.push_back(f.value);
     }
   }
   UnionFind uf(bfaces.size());
@@ -44,8 +44,8 @@ std::string euler_volume_is_half_boundary(const Topology& topo) {
   }
   std::vector<std::int64_t> chi(bfaces.size(), 0);
   for (std::uint32_t i = 0; i < bfaces.size(); ++i) ++chi[uf.find(i)];
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    if (topo.edge_on_boundary(EdgeId(e))) --chi[uf.find(first_face_of_edge[e])];
+  for (EdgeId e : topo.edges()) {
+    if (topo.edge_on_boundary(e)) --chi[uf.find(first_face_of_edge[e.value])];
   }
   std::vector<std::uint8_t> seen(topo.vertex_count(), 0);
   for (std::uint32_t i = 0; i < bfaces.size(); ++i) {
@@ -92,7 +92,7 @@ std::string links_are_chains_between_corners(const Topology& topo, const BaseCom
   if (edges != bc.complex_edge_count())
     return "links hold " + str(edges) + " edges, the complex " + str(bc.complex_edge_count());
   std::size_t flagged = 0;
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) flagged += bc.edge_in_complex(EdgeId(e));
+  for (EdgeId e : topo.edges()) flagged += bc.edge_in_complex(e);
   if (flagged != edges) return str(flagged) + " edges are flagged complex, links hold " + str(edges);
   return {};
 }
@@ -113,11 +113,11 @@ std::string singularities_lie_on_the_complex(const Topology& topo, const Singula
 
 std::string components_are_face_connected_cells(const Topology& topo, const BaseComplex& bc) {
   UnionFind uf(topo.hex_count());
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    const auto hf = topo.face_halffaces(FaceId(f));
-    if (hf.size() != 2 || bc.face_in_complex(FaceId(f))) continue;
+  for (FaceId f : topo.faces()) {
+    const auto hf = topo.face_halffaces(f);
+    if (hf.size() != 2 || bc.face_in_complex(f)) continue;
     if (bc.component_of_hex(hf[0].hex()) != bc.component_of_hex(hf[1].hex()))
-      return "face " + str(f) + " is outside the complex but separates two components";
+      return "face " + str(f.value) + " is outside the complex but separates two components";
     uf.unite(hf[0].hex().value, hf[1].hex().value);
   }
   for (std::uint32_t c = 0; c < bc.component_count(); ++c) {

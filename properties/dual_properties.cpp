@@ -18,18 +18,18 @@ std::string every_hex_on_three_sheet_slots(const Topology& topo, const FineDual&
   if (slots != 3 * topo.hex_count())
     return "sheets hold " + str(slots) + " slots, the mesh has 3 H = " + str(3 * topo.hex_count());
   std::vector<std::uint32_t> twice(dual.sheet_count(), 0), thrice(dual.sheet_count(), 0);
-  for (std::uint32_t h = 0; h < topo.hex_count(); ++h) {
+  for (HexId h : topo.hexes()) {
     std::uint32_t sheet[3];
     for (int a = 0; a < 3; ++a) {
-      sheet[a] = dual.sheet_of_slot(HexId(h), a);
-      if (sheet[a] >= dual.sheet_count()) return "hex " + str(h) + " axis " + str(a) + " has no sheet";
+      sheet[a] = dual.sheet_of_slot(h, a);
+      if (sheet[a] >= dual.sheet_count()) return "hex " + str(h.value) + " axis " + str(a) + " has no sheet";
       for (int k = 0; k < 4; ++k) {
-        if (dual.sheet_of_edge(topo.hex_edge(HexId(h), 4 * a + k)) != sheet[a])
-          return "hex " + str(h) + ": an edge along axis " + str(a) + " is on another sheet than the slot";
+        if (dual.sheet_of_edge(topo.hex_edge(h, 4 * a + k)) != sheet[a])
+          return "hex " + str(h.value) + ": an edge along axis " + str(a) + " is on another sheet than the slot";
       }
       const auto hexes = dual.sheet_hexes(sheet[a]);
-      if (!std::binary_search(hexes.begin(), hexes.end(), HexId(h)))
-        return "sheet " + str(sheet[a]) + " does not list hex " + str(h);
+      if (!std::binary_search(hexes.begin(), hexes.end(), h))
+        return "sheet " + str(sheet[a]) + " does not list hex " + str(h.value);
     }
     const bool ab = sheet[0] == sheet[1], bc = sheet[1] == sheet[2], ac = sheet[0] == sheet[2];
     if (ab && bc) {
@@ -49,9 +49,9 @@ std::string every_hex_on_three_sheet_slots(const Topology& topo, const FineDual&
 
 std::string sheet_edges_partition_mesh_edges(const Topology& topo, const FineDual& dual) {
   std::vector<std::uint32_t> count(dual.sheet_count(), 0);
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    const std::uint32_t s = dual.sheet_of_edge(EdgeId(e));
-    if (s >= dual.sheet_count()) return "edge " + str(e) + " is on no sheet";
+  for (EdgeId e : topo.edges()) {
+    const std::uint32_t s = dual.sheet_of_edge(e);
+    if (s >= dual.sheet_count()) return "edge " + str(e.value) + " is on no sheet";
     ++count[s];
   }
   for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
@@ -65,17 +65,17 @@ std::string sheet_edges_partition_mesh_edges(const Topology& topo, const FineDua
 
 std::string chord_faces_partition_faces(const Topology& topo, const FineDual& dual) {
   std::vector<std::uint32_t> count(dual.chord_count(), 0);
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    const std::uint32_t c = dual.chord_of_face(FaceId(f));
-    if (c >= dual.chord_count()) return "face " + str(f) + " is on no chord";
+  for (FaceId f : topo.faces()) {
+    const std::uint32_t c = dual.chord_of_face(f);
+    if (c >= dual.chord_count()) return "face " + str(f.value) + " is on no chord";
     ++count[c];
   }
-  for (std::uint32_t h = 0; h < topo.hex_count(); ++h) {
+  for (HexId h : topo.hexes()) {
     for (int a = 0; a < 3; ++a) {
-      const std::uint32_t c = dual.chord_of_slot(HexId(h), a);
-      if (dual.chord_of_face(topo.hex_face(HexId(h), 2 * a)) != c ||
-          dual.chord_of_face(topo.hex_face(HexId(h), 2 * a + 1)) != c)
-        return "hex " + str(h) + ": chord slot " + str(a) + " is not the chord of its two faces across that axis";
+      const std::uint32_t c = dual.chord_of_slot(h, a);
+      if (dual.chord_of_face(topo.hex_face(h, 2 * a)) != c ||
+          dual.chord_of_face(topo.hex_face(h, 2 * a + 1)) != c)
+        return "hex " + str(h.value) + ": chord slot " + str(a) + " is not the chord of its two faces across that axis";
     }
   }
   for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {

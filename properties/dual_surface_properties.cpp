@@ -8,10 +8,10 @@ std::string sheet_name(const DualSurface& d) { return "dual surface of sheet " +
 
 bool manifold(const PolygonSurface& s) {
   if (s.non_manifold_edge_count() != 0) return false;
-  for (std::uint32_t v = 0; v < s.vertex_count(); ++v) {
+  for (VertexId v : s.vertices()) {
     std::size_t boundary = 0;
-    for (std::uint32_t e : s.vertex_edges(VertexId(v))) boundary += s.edge_on_boundary(EdgeId(e));
-    const std::size_t faces = s.vertex_faces(VertexId(v)).size(), edges = s.vertex_edges(VertexId(v)).size();
+    for (std::uint32_t e : s.vertex_edges(v)) boundary += s.edge_on_boundary(EdgeId(e));
+    const std::size_t faces = s.vertex_faces(v).size(), edges = s.vertex_edges(v).size();
     if (faces == 0) return false;  // a vertex of no face: the surface is not complete there
     if (boundary == 0 ? edges != faces : (boundary != 2 || edges != faces + 1)) return false;
   }
@@ -69,10 +69,10 @@ std::string quad_valences_match_euler(const PolygonSurface& s) {
   }
   if (!manifold(s)) return {};
   std::int64_t sum = 0;
-  for (std::uint32_t v = 0; v < s.vertex_count(); ++v) {
+  for (VertexId v : s.vertices()) {
     bool boundary = false;
-    for (std::uint32_t e : s.vertex_edges(VertexId(v))) boundary |= s.edge_on_boundary(EdgeId(e));
-    sum += (boundary ? 2 : 4) - static_cast<std::int64_t>(s.vertex_faces(VertexId(v)).size());
+    for (std::uint32_t e : s.vertex_edges(v)) boundary |= s.edge_on_boundary(EdgeId(e));
+    sum += (boundary ? 2 : 4) - static_cast<std::int64_t>(s.vertex_faces(v).size());
   }
   if (sum != 4 * s.euler_characteristic())
     return "valence defect sum " + std::to_string(sum) + " != 4 chi = " + std::to_string(4 * s.euler_characteristic());

@@ -107,29 +107,29 @@ std::string corners_need_no_bend_rule(const Topology& topo, const SingularityGra
   const std::uint32_t none = 0xFFFFFFFFu;
   std::vector<std::uint32_t> count(topo.vertex_count(), 0);
   std::vector<std::array<std::uint32_t, 2>> first_two(topo.vertex_count(), {none, none});
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    if (!bc.edge_in_complex(EdgeId(e))) continue;
-    for (const FanSlot s : topo.edge_fan(EdgeId(e))) {
+  for (EdgeId e : topo.edges()) {
+    if (!bc.edge_in_complex(e)) continue;
+    for (const FanSlot s : topo.edge_fan(e)) {
       for (const FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
         if (!bc.face_in_complex(f))
-          return "face " + str(f.value) + " around complex edge " + str(e) + " is not a complex face";
+          return "face " + str(f.value) + " around complex edge " + str(e.value) + " is not a complex face";
       }
     }
-    for (const VertexId v : topo.edge_vertices(EdgeId(e))) {
-      if (count[v.value] < 2) first_two[v.value][count[v.value]] = e;
+    for (const VertexId v : topo.edge_vertices(e)) {
+      if (count[v.value] < 2) first_two[v.value][count[v.value]] = e.value;
       ++count[v.value];
     }
   }
-  for (std::uint32_t v = 0; v < topo.vertex_count(); ++v) {
-    const bool by_count = sing.vertex_singular(VertexId(v)) || (count[v] != 0 && count[v] != 2);
-    if (by_count != bc.vertex_is_corner(VertexId(v)))
-      return "vertex " + str(v) + " (" + str(count[v]) + " complex edges, " +
-             (sing.vertex_singular(VertexId(v)) ? "singular" : "not singular") + ") is " +
-             (bc.vertex_is_corner(VertexId(v)) ? "" : "not ") + "a corner";
-    if (count[v] != 2) continue;
-    const EdgeId a(first_two[v][0]), b(first_two[v][1]);
+  for (VertexId v : topo.vertices()) {
+    const bool by_count = sing.vertex_singular(v) || (count[v.value] != 0 && count[v.value] != 2);
+    if (by_count != bc.vertex_is_corner(v))
+      return "vertex " + str(v.value) + " (" + str(count[v.value]) + " complex edges, " +
+             (sing.vertex_singular(v) ? "singular" : "not singular") + ") is " +
+             (bc.vertex_is_corner(v) ? "" : "not ") + "a corner";
+    if (count[v.value] != 2) continue;
+    const EdgeId a(first_two[v.value][0]), b(first_two[v.value][1]);
     if (const auto f = face_with_both(topo, a, b))
-      return "complex edges " + str(a.value) + " and " + str(b.value) + " bend at vertex " + str(v) + " in face " +
+      return "complex edges " + str(a.value) + " and " + str(b.value) + " bend at vertex " + str(v.value) + " in face " +
              str(f->value) + " with no third complex edge";
   }
   return {};

@@ -22,8 +22,8 @@ bool connected_through_faces(const Topology& topo) {
     return x;
   };
   std::size_t groups = n;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    const auto hf = topo.face_halffaces(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    const auto hf = topo.face_halffaces(f);
     for (std::size_t i = 1; i < hf.size(); ++i) {
       const std::uint32_t a = root(hf[0].hex().value), b = root(hf[i].hex().value);
       if (a != b) {
@@ -76,18 +76,18 @@ bool fair(const HexMesh& mesh, const Baseline& before) {
 HexMesh sub_mesh(const HexMesh& mesh, const std::vector<std::uint8_t>& keep) {
   constexpr std::uint32_t kUnused = 0xFFFFFFFFu;
   std::vector<std::uint32_t> new_id(mesh.vertex_count(), kUnused);
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h)
-    if (keep[h])
-      for (std::uint32_t v : mesh.hex(HexId(static_cast<std::uint32_t>(h)))) new_id[v] = 0;
+  for (HexId h : mesh.hexes())
+    if (keep[h.value])
+      for (std::uint32_t v : mesh.hex(h)) new_id[v] = 0;
   HexMesh out;
   for (std::size_t v = 0; v < new_id.size(); ++v) {
     if (new_id[v] == kUnused) continue;
     new_id[v] = static_cast<std::uint32_t>(out.vertex_count());
     out.add_vertex(mesh.coords[3 * v], mesh.coords[3 * v + 1], mesh.coords[3 * v + 2]);
   }
-  for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
-    if (!keep[h]) continue;
-    for (std::uint32_t v : mesh.hex(HexId(static_cast<std::uint32_t>(h)))) out.hex_vertices.push_back(new_id[v]);
+  for (HexId h : mesh.hexes()) {
+    if (!keep[h.value]) continue;
+    for (std::uint32_t v : mesh.hex(h)) out.hex_vertices.push_back(new_id[v]);
   }
   return out;
 }

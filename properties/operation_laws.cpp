@@ -50,7 +50,7 @@ struct FineCounts {
 FineCounts fine_counts(const HexMesh& m) {
   const Topology t = Topology::build(m);
   FineCounts c;
-  for (std::uint32_t v = 0; v < t.vertex_count(); ++v) c.vertices += !t.vertex_hexes(VertexId(v)).empty();
+  for (VertexId v : t.vertices()) c.vertices += !t.vertex_hexes(v).empty();
   c.edges = t.edge_count();
   c.faces = t.face_count();
   c.hexes = t.hex_count();
@@ -79,8 +79,8 @@ std::size_t vertex_connected_groups(const std::vector<std::array<VertexId, 4>>& 
 // A vertex w >= first_new joined to `a` by a hex edge of m, at the given point (or any, when
 // `at` is null). 0xFFFFFFFF when there is none.
 std::uint32_t new_neighbour(const HexMesh& m, std::uint32_t a, std::uint32_t first_new, const double* at) {
-  for (std::uint32_t h = 0; h < m.hex_count(); ++h) {
-    const auto hv = m.hex(HexId(h));
+  for (HexId h : m.hexes()) {
+    const auto hv = m.hex(h);
     for (const auto& e : cell::kEdgeVertices) {
       for (int side = 0; side < 2; ++side) {
         if (hv[e[side]] != a) continue;
@@ -229,8 +229,8 @@ std::string padding_moves_boundary_singularities_inside(const HexMesh& mesh) {
     if (after->topo.edge_on_boundary(e)) return "padded mesh has an irregular boundary edge " + str(e.value);
   }
   std::vector<std::array<VertexId, 4>> quads;
-  for (std::uint32_t f = 0; f < before->topo.face_count(); ++f) {
-    if (before->topo.face_on_boundary(FaceId(f))) quads.push_back(before->topo.face_vertices(FaceId(f)));
+  for (FaceId f : before->topo.faces()) {
+    if (before->topo.face_on_boundary(f)) quads.push_back(before->topo.face_vertices(f));
   }
   const std::size_t shells = vertex_connected_groups(quads, mesh.vertex_count());
   if (after->dual.sheet_count() != before->dual.sheet_count() + shells)
@@ -248,12 +248,12 @@ std::string pillow_adds_sheets_and_hexes(const HexMesh& mesh, const std::vector<
   const Topology topo = Topology::build(mesh);
   std::vector<std::array<VertexId, 4>> quads;
   std::vector<std::uint8_t> on_quad(mesh.vertex_count(), 0);
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    const auto hf = topo.face_halffaces(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    const auto hf = topo.face_halffaces(f);
     const bool pillowed =
         hf.size() == 1 ? shrink[hf[0].hex().value] != 0 : shrink[hf[0].hex().value] != shrink[hf[1].hex().value];
     if (!pillowed) continue;
-    quads.push_back(topo.face_vertices(FaceId(f)));
+    quads.push_back(topo.face_vertices(f));
     for (VertexId v : quads.back()) on_quad[v.value] = 1;
   }
   const std::size_t groups = vertex_connected_groups(quads, mesh.vertex_count());
@@ -292,9 +292,9 @@ std::string dice_one_sheet_scales_its_hexes(const HexMesh& mesh, std::uint32_t s
   const HexMesh out = dice(mesh, k, flags);
   if (auto v = must_be_valid(out, "the diced mesh"); !v.empty()) return v;
   std::uint64_t expected = 0;
-  for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
+  for (HexId h : mesh.hexes()) {
     std::uint64_t x = 1;
-    for (int ax = 0; ax < 3; ++ax) x *= a->dual.sheet_of_slot(HexId(h), ax) == sheet ? k : 1;
+    for (int ax = 0; ax < 3; ++ax) x *= a->dual.sheet_of_slot(h, ax) == sheet ? k : 1;
     expected += x;
   }
   if (out.hex_count() != expected)
@@ -320,10 +320,10 @@ std::string extract_undoes_dice(const HexMesh& mesh, std::uint32_t sheet) {
   if (!a->dual.sheet(sheet).orientable) return {};
   // An edge a-b of the sheet.
   std::uint32_t ea = 0, eb = 0;
-  for (std::uint32_t e = 0; e < a->topo.edge_count(); ++e) {
-    if (a->dual.sheet_of_edge(EdgeId(e)) == sheet) {
-      ea = a->topo.edge_vertices(EdgeId(e))[0].value;
-      eb = a->topo.edge_vertices(EdgeId(e))[1].value;
+  for (EdgeId e : a->topo.edges()) {
+    if (a->dual.sheet_of_edge(e) == sheet) {
+      ea = a->topo.edge_vertices(e)[0].value;
+      eb = a->topo.edge_vertices(e)[1].value;
       break;
     }
   }

@@ -42,9 +42,9 @@ std::string patches_have_consistent_sides(const Topology& topo, const BaseComple
   }
   if (faces != bc.complex_face_count())
     return "patches hold " + str(faces) + " faces, the complex " + str(bc.complex_face_count());
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (topo.face_on_boundary(FaceId(f)) && !bc.face_in_complex(FaceId(f)))
-      return "boundary face " + str(f) + " not in the complex";
+  for (FaceId f : topo.faces()) {
+    if (topo.face_on_boundary(f) && !bc.face_in_complex(f))
+      return "boundary face " + str(f.value) + " not in the complex";
   }
   return {};
 }
@@ -72,7 +72,7 @@ bool base_complex_is_cell_complex(const Topology& topo, const BaseComplex& bc) {
 std::string euler_identity_on_cell_complexes(const Topology& topo, const BaseComplex& bc) {
   if (!base_complex_is_cell_complex(topo, bc)) return {};
   std::size_t used = 0;
-  for (std::uint32_t v = 0; v < topo.vertex_count(); ++v) used += !topo.vertex_hexes(VertexId(v)).empty();
+  for (VertexId v : topo.vertices()) used += !topo.vertex_hexes(v).empty();
   const auto mesh_chi = static_cast<std::int64_t>(used) - static_cast<std::int64_t>(topo.edge_count()) +
                         static_cast<std::int64_t>(topo.face_count()) - static_cast<std::int64_t>(topo.hex_count());
   const auto bc_chi = static_cast<std::int64_t>(bc.corner_count()) - static_cast<std::int64_t>(bc.link_count()) +
@@ -104,13 +104,13 @@ std::string singular_curves_are_uniform_chains(const Topology& topo, const Singu
 }
 
 std::string chords_lie_on_their_two_sheets(const Topology& topo, const FineDual& dual) {
-  for (std::uint32_t h = 0; h < topo.hex_count(); ++h) {
+  for (HexId h : topo.hexes()) {
     for (int a = 0; a < 3; ++a) {
-      const std::uint32_t c = dual.chord_of_slot(HexId(h), a);
-      std::array<std::uint32_t, 2> s = {dual.sheet_of_slot(HexId(h), (a + 1) % 3),
-                                        dual.sheet_of_slot(HexId(h), (a + 2) % 3)};
+      const std::uint32_t c = dual.chord_of_slot(h, a);
+      std::array<std::uint32_t, 2> s = {dual.sheet_of_slot(h, (a + 1) % 3),
+                                        dual.sheet_of_slot(h, (a + 2) % 3)};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
-      if (dual.chord(c).sheets != s) return "chord " + str(c) + " leaves its sheets at hex " + str(h);
+      if (dual.chord(c).sheets != s) return "chord " + str(c) + " leaves its sheets at hex " + str(h.value);
     }
   }
   for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
@@ -124,8 +124,8 @@ std::string chords_lie_on_their_two_sheets(const Topology& topo, const FineDual&
 
 std::string sheets_closed_or_reach_boundary(const Topology& topo, const FineDual& dual) {
   std::vector<std::uint8_t> has_boundary(dual.sheet_count(), 0);
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    if (topo.edge_on_boundary(EdgeId(e))) has_boundary[dual.sheet_of_edge(EdgeId(e))] = 1;
+  for (EdgeId e : topo.edges()) {
+    if (topo.edge_on_boundary(e)) has_boundary[dual.sheet_of_edge(e)] = 1;
   }
   for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
     if (dual.sheet(s).closed == (has_boundary[s] != 0))

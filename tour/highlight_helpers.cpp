@@ -45,9 +45,9 @@ std::uint32_t fine_sheet_along_edge(const Analysis& an, std::uint32_t a, std::ui
 }
 
 std::uint32_t vertex_at(const HexMesh& mesh, double x, double y, double z) {
-  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    const Point3 p = mesh.point(VertexId(v));
-    if (std::abs(p.x - x) < 1e-9 && std::abs(p.y - y) < 1e-9 && std::abs(p.z - z) < 1e-9) return v;
+  for (VertexId v : mesh.vertices()) {
+    const Point3 p = mesh.point(v);
+    if (std::abs(p.x - x) < 1e-9 && std::abs(p.y - y) < 1e-9 && std::abs(p.z - z) < 1e-9) return v.value;
   }
   throw std::invalid_argument("tour: no vertex at the asked position");
 }

@@ -73,10 +73,10 @@ std::array<double, 3> project(const Point3& p) {
 std::string thumbnail_svg(const HexMesh& mesh, const Topology& topo, const std::vector<std::uint8_t>& lit_hexes) {
   std::vector<ProjectedQuad> quads;
   double lo_u = std::numeric_limits<double>::max(), hi_u = -lo_u, lo_w = lo_u, hi_w = -lo_u;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (!topo.face_on_boundary(FaceId(f))) continue;
+  for (FaceId f : topo.faces()) {
+    if (!topo.face_on_boundary(f)) continue;
     ProjectedQuad q{0, {}, false};
-    const auto vs = topo.face_vertices(FaceId(f));
+    const auto vs = topo.face_vertices(f);
     for (int k = 0; k < 4; ++k) {
       const auto p = project(mesh.point(vs[k]));
       q.xy[2 * k] = p[0];
@@ -85,7 +85,7 @@ std::string thumbnail_svg(const HexMesh& mesh, const Topology& topo, const std::
       lo_u = std::min(lo_u, p[0]), hi_u = std::max(hi_u, p[0]);
       lo_w = std::min(lo_w, p[1]), hi_w = std::max(hi_w, p[1]);
     }
-    const std::uint32_t h = topo.face_halffaces(FaceId(f))[0].hex().value;
+    const std::uint32_t h = topo.face_halffaces(f)[0].hex().value;
     q.lit = h < lit_hexes.size() && lit_hexes[h] != 0;
     quads.push_back(q);
   }

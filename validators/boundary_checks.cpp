@@ -38,8 +38,8 @@ class BoundaryFaceIndex {
   explicit BoundaryFaceIndex(const Topology& topo) {
     const std::size_t nf = topo.face_count();
     bits_.assign((nf + 63) / 64, 0);
-    for (std::size_t f = 0; f < nf; ++f) {
-      if (topo.face_on_boundary(FaceId(static_cast<u32>(f)))) bits_[f / 64] |= std::uint64_t{1} << (f % 64);
+    for (FaceId f : topo.faces()) {
+      if (topo.face_on_boundary(f)) bits_[f.value / 64] |= std::uint64_t{1} << (f.value % 64);
     }
     before_.resize(bits_.size());
     u32 running = 0;

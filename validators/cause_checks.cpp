@@ -87,9 +87,9 @@ void add_cause_checks(const HexMesh& mesh, const Topology& topo, ValidationRepor
   const std::vector<std::uint8_t> coincident = validators::coincident_point_flags(mesh.coords, used);
   for (std::uint32_t v = 0; v < coincident.size(); ++v)
     if (coincident[v]) same.add(v);
-  for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
-    const auto vs = mesh.hex(HexId(h));
-    if (std::any_of(vs.begin(), vs.end(), [&](std::uint32_t v) { return coincident[v] != 0; })) hexes.add(h);
+  for (HexId h : mesh.hexes()) {
+    const auto vs = mesh.hex(h);
+    if (std::any_of(vs.begin(), vs.end(), [&](std::uint32_t v) { return coincident[v] != 0; })) hexes.add(h.value);
   }
   report.checks.push_back(std::move(same));
   report.checks.push_back(std::move(hexes));
@@ -117,9 +117,9 @@ CheckResult moved_boundary_check(const HexMesh& output, const Topology& otopo, c
       CheckResult::make("boundary_vertex_off_input_boundary", "vertex",
                         "A boundary vertex of the output is not on the input's boundary surface.", Severity::kWarning);
   std::vector<std::array<V3, 3>> triangles;
-  for (std::uint32_t f = 0; f < itopo.face_count(); ++f) {
-    if (!itopo.face_on_boundary(FaceId(f))) continue;
-    const auto q = itopo.face_vertices(FaceId(f));
+  for (FaceId f : itopo.faces()) {
+    if (!itopo.face_on_boundary(f)) continue;
+    const auto q = itopo.face_vertices(f);
     const V3 a = point(input, q[0].value), b = point(input, q[1].value), cc = point(input, q[2].value),
              d = point(input, q[3].value);
     triangles.push_back({a, b, cc});
@@ -127,9 +127,9 @@ CheckResult moved_boundary_check(const HexMesh& output, const Topology& otopo, c
   }
   const double tol = 1e-6 * bounding_box(input.coords).diagonal();
   std::vector<std::uint8_t> on_boundary(output.vertex_count(), 0);
-  for (std::uint32_t f = 0; f < otopo.face_count(); ++f)
-    if (otopo.face_on_boundary(FaceId(f)))
-      for (VertexId v : otopo.face_vertices(FaceId(f))) on_boundary[v.value] = 1;
+  for (FaceId f : otopo.faces())
+    if (otopo.face_on_boundary(f))
+      for (VertexId v : otopo.face_vertices(f)) on_boundary[v.value] = 1;
   for (std::uint32_t v = 0; v < output.vertex_count(); ++v) {
     if (!on_boundary[v]) continue;
     const V3 p = point(output, v);

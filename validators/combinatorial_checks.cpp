@@ -73,8 +73,8 @@ bool link_is_sphere_or_disk(const validators::VertexStar& star, const Topology& 
 
 std::int64_t volume_euler_characteristic(const Topology& topo) {
   std::int64_t referenced = 0;
-  for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
-    if (!topo.vertex_hexes(VertexId(static_cast<u32>(v))).empty()) ++referenced;
+  for (VertexId v : topo.vertices()) {
+    if (!topo.vertex_hexes(v).empty()) ++referenced;
   }
   return referenced - static_cast<std::int64_t>(topo.edge_count()) + static_cast<std::int64_t>(topo.face_count()) -
          static_cast<std::int64_t>(topo.hex_count());

@@ -156,18 +156,18 @@ void add_geometric_checks(const HexMesh& mesh, ValidationReport& report) {
 
   // Per vertex: 0 finite, 1 non-finite, 2 non-finite and used by a hex (reported).
   std::vector<std::uint8_t> bad_vertex(mesh.vertex_count(), 0);
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    bad_vertex[v] = finite(mesh.point(VertexId(static_cast<std::uint32_t>(v)))) ? 0 : 1;
+  for (VertexId v : mesh.vertices()) {
+    bad_vertex[v.value] = finite(mesh.point(v)) ? 0 : 1;
   }
 
   // Hexes touching a non-finite vertex get no geometry; mark those vertices first, so the
   // parallel pass below only reads shared data.
   std::vector<std::uint8_t> skip_hex(mesh.hex_count(), 0);
   if (std::find(bad_vertex.begin(), bad_vertex.end(), 1) != bad_vertex.end()) {
-    for (std::size_t h = 0; h < mesh.hex_count(); ++h) {
-      for (std::uint32_t v : mesh.hex(HexId(static_cast<std::uint32_t>(h)))) {
+    for (HexId h : mesh.hexes()) {
+      for (std::uint32_t v : mesh.hex(h)) {
         if (bad_vertex[v]) {
-          skip_hex[h] = 1;
+          skip_hex[h.value] = 1;
           bad_vertex[v] = 2;
         }
       }

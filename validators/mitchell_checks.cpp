@@ -53,8 +53,8 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
   for (std::size_t e = 0; e < edge_flags.size(); ++e) {
     if (edge_flags[e]) m1.add(e);
   }
-  for (std::size_t v = 0; v < topo.vertex_count(); ++v) {
-    if (topo.vertex_hexes(VertexId(static_cast<u32>(v))).empty()) m2.add(v);
+  for (VertexId v : topo.vertices()) {
+    if (topo.vertex_hexes(v).empty()) m2.add(v.value);
   }
   constexpr std::uint8_t kM3 = 1, kM5 = 2;
   const std::vector<std::uint8_t> face_flags =

@@ -63,14 +63,14 @@ std::vector<EdgeId> find_complex_edges(const Topology& topo, const SingularityGr
                                        const std::vector<std::uint8_t>& in_complex) {
   std::vector<EdgeId> complex_edges;
   std::vector<u32> around;
-  for (u32 e = 0; e < topo.edge_count(); ++e) {
-    bool member = sing.edge_irregular(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    bool member = sing.edge_irregular(e);
     if (!member) {
-      faces_around(topo, EdgeId(e), around);
+      faces_around(topo, e, around);
       const auto n = std::count_if(around.begin(), around.end(), [&](u32 f) { return in_complex[f] != 0; });
       member = n != 0 && n != 2;
     }
-    if (member) complex_edges.push_back(EdgeId(e));
+    if (member) complex_edges.push_back(e);
   }
   return complex_edges;
 }
@@ -116,9 +116,9 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
 std::vector<std::uint8_t> BaseComplex::find_complex_faces(const Topology& topo, const SingularityGraph& sing) {
   separation_ = trace_separation_faces(topo, sing);
   std::vector<std::uint8_t> in_complex(topo.face_count(), 0);
-  for (u32 f = 0; f < topo.face_count(); ++f) {
-    in_complex[f] = separation_[f] || topo.face_on_boundary(FaceId(f));
-    separation_face_count_ += separation_[f];
+  for (FaceId f : topo.faces()) {
+    in_complex[f.value] = separation_[f.value] || topo.face_on_boundary(f);
+    separation_face_count_ += separation_[f.value];
   }
   return in_complex;
 }
@@ -133,11 +133,11 @@ void BaseComplex::find_corners(const Topology& topo, const SingularityGraph& sin
     for (VertexId v : topo.edge_vertices(e)) ++complex_edges_at[v.value];
   }
   corner_.assign(topo.vertex_count(), 0);
-  for (u32 v = 0; v < topo.vertex_count(); ++v) {
-    const u32 n = complex_edges_at[v];
-    if (sing.vertex_singular(VertexId(v)) || (n != 0 && n != 2)) {
-      corner_[v] = 1;
-      corners_.push_back(VertexId(v));
+  for (VertexId v : topo.vertices()) {
+    const u32 n = complex_edges_at[v.value];
+    if (sing.vertex_singular(v) || (n != 0 && n != 2)) {
+      corner_[v.value] = 1;
+      corners_.push_back(v);
     }
   }
 }
@@ -154,15 +154,15 @@ void BaseComplex::trace_links(const Topology& topo, const std::vector<EdgeId>& c
 void BaseComplex::find_components(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
   const std::size_t nh = topo.hex_count();
   UnionFind uf(nh);
-  for (u32 f = 0; f < topo.face_count(); ++f) {
-    if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
-    const auto hf = topo.face_halffaces(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    if (in_complex[f.value] || topo.face_use_count(f) != 2) continue;
+    const auto hf = topo.face_halffaces(f);
     uf.unite(hf[0].hex().value, hf[1].hex().value);
   }
   const u32 count = uf.dense_ids(component_of_hex_, [](u32) { return true; });
   components_.resize(count);
   component_hexes_ = Csr<HexId>::build(count, [&](auto emit) {
-    for (u32 h = 0; h < nh; ++h) emit(component_of_hex_[h], HexId(h));
+    for (HexId h : topo.hexes()) emit(component_of_hex_[h.value], h);
   });
 }
 
@@ -171,9 +171,9 @@ void BaseComplex::find_patches(const Topology& topo, const std::vector<std::uint
   const std::size_t nf = topo.face_count();
   UnionFind uf(nf);
   std::vector<u32> around;
-  for (u32 e = 0; e < topo.edge_count(); ++e) {
-    if (link_of_edge_[e] != kNone) continue;
-    faces_around(topo, EdgeId(e), around);
+  for (EdgeId e : topo.edges()) {
+    if (link_of_edge_[e.value] != kNone) continue;
+    faces_around(topo, e, around);
     u32 first = kNone;
     for (u32 f : around) {
       if (!in_complex[f]) continue;
@@ -186,8 +186,8 @@ void BaseComplex::find_patches(const Topology& topo, const std::vector<std::uint
   }
   const u32 count = uf.dense_ids(patch_of_face_, [&](u32 f) { return in_complex[f] != 0; });
   patch_faces_ = Csr<FaceId>::build(count, [&](auto emit) {
-    for (u32 f = 0; f < nf; ++f) {
-      if (patch_of_face_[f] != kNone) emit(patch_of_face_[f], FaceId(f));
+    for (FaceId f : topo.faces()) {
+      if (patch_of_face_[f.value] != kNone) emit(patch_of_face_[f.value], f);
     }
   });
 }
@@ -266,9 +266,9 @@ void BaseComplex::count_component_corners(const Topology& topo) {
 void BaseComplex::find_directions(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
   const std::size_t nh = topo.hex_count();
   UnionFind uf(3 * nh);
-  for (u32 f = 0; f < topo.face_count(); ++f) {
-    if (in_complex[f] || topo.face_use_count(FaceId(f)) != 2) continue;
-    const auto hf = topo.face_halffaces(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    if (in_complex[f.value] || topo.face_use_count(f) != 2) continue;
+    const auto hf = topo.face_halffaces(f);
     const u32 h1 = hf[0].hex().value, h2 = hf[1].hex().value;
     const int f1 = hf[0].local(), f2 = hf[1].local();
     uf.unite(3 * h1 + cell::face_axis(f1), 3 * h2 + cell::face_axis(f2));

@@ -59,18 +59,18 @@ std::vector<u32> find_block_faces(const Context& cx, BlockOccurrences& out) {
   const std::size_t nf = topo.face_count();
   auto slot = [&](HexId h, int lf) { return halfface_slot(topo, h, lf); };
   UnionFind uf(2 * nf);
-  for (u32 h = 0; h < topo.hex_count(); ++h) {
+  for (HexId h : topo.hexes()) {
     for (int lf = 0; lf < 6; ++lf) {
-      if (!cx.complex_face(HexId(h), lf)) continue;
+      if (!cx.complex_face(h, lf)) continue;
       for (int k = 0; k < 4; ++k) {
         const int le = cell::kFaceEdges[lf][k];
         const int g = other_face_at_edge(le, lf);
-        if (cx.complex_face(HexId(h), g)) continue;  // the block face bends here: a block edge
-        const auto [h2, g2] = across(topo, HexId(h), g);
-        const int le2 = local_edge_of(topo, h2, topo.hex_edge(HexId(h), le));
+        if (cx.complex_face(h, g)) continue;  // the block face bends here: a block edge
+        const auto [h2, g2] = across(topo, h, g);
+        const int le2 = local_edge_of(topo, h2, topo.hex_edge(h, le));
         if (le2 < 0) continue;  // never on a manifold mesh: the two hexes share the face holding e
         const int lf2 = other_face_at_edge(le2, g2);
-        if (cx.complex_face(h2, lf2)) uf.unite(slot(HexId(h), lf), slot(h2, lf2));
+        if (cx.complex_face(h2, lf2)) uf.unite(slot(h, lf), slot(h2, lf2));
       }
     }
   }
@@ -99,10 +99,10 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
   const std::size_t ne = topo.edge_count();
   std::vector<u32> base(ne, kNone);
   u32 slots = 0;
-  for (u32 e = 0; e < ne; ++e) {
-    if (cx.in.link_of_edge[e] == kNone) continue;
-    base[e] = slots;
-    slots += topo.edge_valence(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    if (cx.in.link_of_edge[e.value] == kNone) continue;
+    base[e.value] = slots;
+    slots += topo.edge_valence(e);
   }
   auto qualifies = [&](HexId h, int le) {
     return cx.complex_face(h, cell::kEdgeFaces[le][0]) && cx.complex_face(h, cell::kEdgeFaces[le][1]);
@@ -116,14 +116,14 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
   };
   UnionFind uf(slots);
   std::vector<std::uint8_t> member(slots, 0);
-  for (u32 e = 0; e < ne; ++e) {
-    if (base[e] == kNone) continue;
-    const auto fan = topo.edge_fan(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    if (base[e.value] == kNone) continue;
+    const auto fan = topo.edge_fan(e);
     for (std::size_t i = 0; i < fan.size(); ++i) {
       const HexId h = fan[i].hex();
       const int le = fan[i].local_edge();
       if (!qualifies(h, le)) continue;
-      member[base[e] + i] = 1;
+      member[base[e.value] + i] = 1;
       for (int end = 0; end < 2; ++end) {
         const int lv = cell::kEdgeVertices[le][end];
         const int p = face_at_corner(cell::edge_axis(le), lv);
@@ -138,8 +138,8 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
         }
         if (le2 < 0) continue;  // never on a manifold mesh: h2 holds v
         const EdgeId e2 = topo.hex_edge(h2, le2);
-        if (cx.in.link_of_edge[e2.value] != cx.in.link_of_edge[e] || !qualifies(h2, le2)) continue;
-        uf.unite(base[e] + static_cast<u32>(i), slot_of(e2, h2, le2));
+        if (cx.in.link_of_edge[e2.value] != cx.in.link_of_edge[e.value] || !qualifies(h2, le2)) continue;
+        uf.unite(base[e.value] + static_cast<u32>(i), slot_of(e2, h2, le2));
       }
     }
   }
@@ -150,17 +150,17 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
   };
   std::vector<Record> records;
   std::vector<std::uint8_t> done(slots, 0);
-  for (u32 e = 0; e < ne; ++e) {
-    if (base[e] == kNone) continue;
-    const auto fan = topo.edge_fan(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    if (base[e.value] == kNone) continue;
+    const auto fan = topo.edge_fan(e);
     for (std::size_t i = 0; i < fan.size(); ++i) {
-      const u32 s = base[e] + static_cast<u32>(i);
+      const u32 s = base[e.value] + static_cast<u32>(i);
       if (!member[s] || done[uf.find(s)]) continue;
       done[uf.find(s)] = 1;
       const HexId h = fan[i].hex();
       const int le = fan[i].local_edge();
       BlockEdge b;
-      b.link = cx.in.link_of_edge[e];
+      b.link = cx.in.link_of_edge[e.value];
       b.direction = cx.in.direction_of_slot[3 * h.value + cell::edge_axis(le)];
       for (int k = 0; k < 2; ++k) b.faces[k] = block_face_of[halfface_slot(topo, h, cell::kEdgeFaces[le][k])];
       if (b.faces[1] < b.faces[0]) std::swap(b.faces[0], b.faces[1]);
@@ -179,11 +179,11 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
 void find_block_corners(const Context& cx, BlockOccurrences& out) {
   const Topology& topo = cx.topo;
   out.corners = Csr<VertexId>::build(cx.in.component_count, [&](auto emit) {
-    for (u32 h = 0; h < topo.hex_count(); ++h) {
+    for (HexId h : topo.hexes()) {
       for (int lv = 0; lv < 8; ++lv) {
         bool all = true;
-        for (int a = 0; a < 3 && all; ++a) all = cx.complex_face(HexId(h), face_at_corner(a, lv));
-        if (all) emit(cx.in.component_of_hex[h], VertexId(topo.hex_vertices(HexId(h))[lv]));
+        for (int a = 0; a < 3 && all; ++a) all = cx.complex_face(h, face_at_corner(a, lv));
+        if (all) emit(cx.in.component_of_hex[h.value], VertexId(topo.hex_vertices(h)[lv]));
       }
     }
   });

@@ -10,13 +10,13 @@ namespace hexproof {
 
 void require_manifold_topology(const Topology& topo, const char* stage) {
   const std::string prefix = std::string(stage) + " requires a manifold mesh: ";
-  for (std::uint32_t h = 0; h < topo.hex_count(); ++h) {
-    const auto v = topo.hex_vertices(HexId(h));
+  for (HexId h : topo.hexes()) {
+    const auto v = topo.hex_vertices(h);
     std::array<std::uint32_t, 8> s;
     std::copy(v.begin(), v.end(), s.begin());
     std::sort(s.begin(), s.end());
     if (const auto r = std::adjacent_find(s.begin(), s.end()); r != s.end())
-      throw InvalidMeshError(prefix + "hex " + std::to_string(h) + " has a repeated vertex (" + std::to_string(*r) +
+      throw InvalidMeshError(prefix + "hex " + std::to_string(h.value) + " has a repeated vertex (" + std::to_string(*r) +
                              ")");
   }
   if (!topo.overused_faces().empty()) {

@@ -329,10 +329,10 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
       });
   progress.done(0.85);
   const std::vector<std::uint8_t> regular = regular_edges(mesh, topo);
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    SheetQuality& q = r.sheets[dual.sheet_of_edge(EdgeId(e))];
+  for (EdgeId e : topo.edges()) {
+    SheetQuality& q = r.sheets[dual.sheet_of_edge(e)];
     ++q.edges;
-    q.regular_edges += regular[e];
+    q.regular_edges += regular[e.value];
   }
   for (std::uint32_t s = 0; s < ns; ++s) {
     r.sheets[s].orthogonality = orth[s].stats();
@@ -344,18 +344,18 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
 
 void find_doublets(const HexMesh& mesh, const Topology& topo, double near_deg, ConstraintReport& r) {
   // Hexes sharing two or more faces ([SJ08] Fig. 17, in 3D).
-  for (std::uint32_t hi = 0; hi < topo.hex_count(); ++hi) {
+  for (HexId hi : topo.hexes()) {
     // Neighbours with a larger id, kNone where there is none; six entries, sorted in place.
     std::array<std::uint32_t, 6> nb{};
     for (int lf = 0; lf < 6; ++lf) {
-      const HalfFace o = across(topo, HexId(hi), lf);
-      nb[lf] = o.id != kNone && o.hex().value > hi ? o.hex().value : kNone;
+      const HalfFace o = across(topo, hi, lf);
+      nb[lf] = o.id != kNone && o.hex().value > hi.value ? o.hex().value : kNone;
     }
     std::sort(nb.begin(), nb.end());
     for (std::size_t i = 0; i < nb.size() && nb[i] != kNone;) {
       std::size_t j = i;
       while (j < nb.size() && nb[j] == nb[i]) ++j;
-      if (j - i >= 2) r.hex_doublets.push_back({{HexId(hi), HexId(nb[i])}, static_cast<std::uint32_t>(j - i)});
+      if (j - i >= 2) r.hex_doublets.push_back({{hi, HexId(nb[i])}, static_cast<std::uint32_t>(j - i)});
       i = j;
     }
   }

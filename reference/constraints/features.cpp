@@ -68,8 +68,8 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   out.from_tags = options.tags != nullptr;
   const std::size_t ne = topo.edge_count(), nf = topo.face_count(), nv = topo.vertex_count();
 
-  for (std::uint32_t f = 0; f < nf; ++f) {
-    if (topo.face_on_boundary(FaceId(f))) out.boundary_faces.push_back(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    if (topo.face_on_boundary(f)) out.boundary_faces.push_back(f);
   }
 
   // Feature edges.
@@ -93,13 +93,13 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
       tagged_corner[v] = 1;
     }
   } else {
-    for (std::uint32_t e = 0; e < ne; ++e) {
-      if (!topo.edge_on_boundary(EdgeId(e))) continue;
-      if (boundary_edge_turn_deg(mesh, topo, EdgeId(e)) > options.angle_deg) out.is_feature_edge[e] = 1;
+    for (EdgeId e : topo.edges()) {
+      if (!topo.edge_on_boundary(e)) continue;
+      if (boundary_edge_turn_deg(mesh, topo, e) > options.angle_deg) out.is_feature_edge[e.value] = 1;
     }
   }
-  for (std::uint32_t e = 0; e < ne; ++e) {
-    if (out.is_feature_edge[e]) out.feature_edges.push_back(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    if (out.is_feature_edge[e.value]) out.feature_edges.push_back(e);
   }
 
   // Surfaces: boundary faces joined across non-feature boundary edges, flooded from the
@@ -143,18 +143,18 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
     }
   }
   std::vector<std::uint8_t> stop(nv, 0);
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    bool feature = tagged_corner[v] || valence[v] == 1 || valence[v] >= 3;
-    if (!feature && valence[v] == 2 && !options.tags) {
-      const Point3 p = mesh.point(VertexId(v));
+  for (VertexId v : topo.vertices()) {
+    bool feature = tagged_corner[v.value] || valence[v.value] == 1 || valence[v.value] >= 3;
+    if (!feature && valence[v.value] == 2 && !options.tags) {
+      const Point3 p = mesh.point(v);
       const double turn =
-          angle_deg(sub(p, mesh.point(VertexId(first_other[v]))), sub(mesh.point(VertexId(second_other[v])), p));
+          angle_deg(sub(p, mesh.point(VertexId(first_other[v.value]))), sub(mesh.point(VertexId(second_other[v.value])), p));
       feature = turn > options.angle_deg;
     }
     if (feature) {
-      stop[v] = 1;
-      out.vertices.push_back(VertexId(v));
-      out.feature_valence.push_back(valence[v]);
+      stop[v.value] = 1;
+      out.vertices.push_back(v);
+      out.feature_valence.push_back(valence[v.value]);
     }
   }
   out.curves = trace_edge_chains(topo, out.feature_edges, stop);

@@ -106,12 +106,12 @@ class FineDualBuilder {
       if (s != kNone) ++d.sheets_[s].slot_count;
     }
     d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
-      for (u32 h = 0; h < nh_; ++h) {
-        const u32* slot = &d.sheet_classes_.class_of_slot[3 * h];
+      for (HexId h : topo_.hexes()) {
+        const u32* slot = &d.sheet_classes_.class_of_slot[3 * h.value];
         for (int a = 0; a < 3; ++a) {
           bool first = true;
           for (int b = 0; b < a; ++b) first = first && slot[b] != slot[a];
-          if (first) emit(slot[a], HexId(h));
+          if (first) emit(slot[a], h);
         }
       }
     });
@@ -144,11 +144,11 @@ class FineDualBuilder {
       }
     }
     std::vector<std::uint8_t> loop_root_seen(ne_, 0);
-    for (u32 e = 0; e < ne_; ++e) {
-      if (!topo.edge_on_boundary(EdgeId(e))) continue;
-      const u32 s = d.sheet_classes_.class_of_element[e];
+    for (EdgeId e : topo.edges()) {
+      if (!topo.edge_on_boundary(e)) continue;
+      const u32 s = d.sheet_classes_.class_of_element[e.value];
       d.sheets_[s].closed = false;
-      const u32 r = loops.find(e);
+      const u32 r = loops.find(e.value);
       if (loop_root_seen[r] == 0) {
         loop_root_seen[r] = 1;
         ++d.sheets_[s].boundary_loops;
@@ -163,15 +163,15 @@ class FineDualBuilder {
     FineDual& d = d_;
     const Topology& topo = topo_;
     ParityUnionFind parity(ne_);
-    for (u32 h = 0; h < nh_; ++h) {
-      const auto vertices = topo.hex_vertices(HexId(h));
+    for (HexId h : topo.hexes()) {
+      const auto vertices = topo.hex_vertices(h);
       for (int a = 0; a < 3; ++a) {
         std::uint8_t sign0 = 0;
         u32 e0 = 0;
         for (int k = 0; k < 4; ++k) {
           const int le = 4 * a + k;
           const std::uint8_t sign = vertices[cell::kEdgeVertices[le][0]] < vertices[cell::kEdgeVertices[le][1]];
-          const u32 e = topo.hex_edge(HexId(h), le).value;
+          const u32 e = topo.hex_edge(h, le).value;
           if (k == 0) {
             sign0 = sign;
             e0 = e;

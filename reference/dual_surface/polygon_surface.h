@@ -25,6 +25,8 @@ class PolygonSurface {
   std::size_t vertex_count() const { return points_.size() / 3; }
   std::size_t face_count() const { return faces_.size(); }
   std::size_t edge_count() const { return edges_.size(); }
+  IdRange<VertexId> vertices() const { return id_range<VertexId>(vertex_count()); }
+  IdRange<EdgeId> edges() const { return id_range<EdgeId>(edge_count()); }
   std::span<const double> points() const { return points_; }
   std::span<const std::uint32_t> face_vertices(std::uint32_t f) const { return faces_[f]; }
   const Csr<std::uint32_t>& faces() const { return faces_; }

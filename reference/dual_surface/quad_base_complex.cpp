@@ -49,8 +49,8 @@ QuadBaseComplex QuadBaseComplex::build(const PolygonSurface& s) {
   const std::vector<std::uint8_t> in_complex = q.complex_edges(s);
   q.mark_corners(s, in_complex);
   std::vector<EdgeId> members;
-  for (u32 e = 0; e < s.edge_count(); ++e) {
-    if (in_complex[e]) members.push_back(EdgeId(e));
+  for (EdgeId e : s.edges()) {
+    if (in_complex[e.value]) members.push_back(e);
   }
   q.chains_ = trace_chains(
       s.vertex_count(), s.edge_count(), [&](EdgeId e) { return s.edge_vertices(e); }, members, q.corner_);
@@ -63,23 +63,23 @@ QuadBaseComplex QuadBaseComplex::build(const PolygonSurface& s) {
 void QuadBaseComplex::mark_singular_vertices(const PolygonSurface& s) {
   const std::size_t nv = s.vertex_count();
   singular_.assign(nv, 0);
-  for (u32 v = 0; v < nv; ++v) {
+  for (VertexId v : s.vertices()) {
     std::size_t boundary = 0;
     bool odd = false;
-    for (u32 e : s.vertex_edges(VertexId(v))) {
+    for (u32 e : s.vertex_edges(v)) {
       boundary += s.edge_on_boundary(EdgeId(e));
       odd |= s.edge_non_manifold(EdgeId(e));
     }
-    for (u32 f : s.vertex_faces(VertexId(v))) odd |= !is_quad(s, f);
-    const std::size_t valence = s.vertex_faces(VertexId(v)).size();
+    for (u32 f : s.vertex_faces(v)) odd |= !is_quad(s, f);
+    const std::size_t valence = s.vertex_faces(v).size();
     // A manifold star: as many edges as faces inside, one more on the boundary.
-    const std::size_t star_edges = s.vertex_edges(VertexId(v)).size();
+    const std::size_t star_edges = s.vertex_edges(v).size();
     if (boundary == 0) {
       odd |= valence != 4 || star_edges != valence;
     } else {
       odd |= boundary != 2 || valence != 2 || star_edges != valence + 1;
     }
-    singular_[v] = odd ? 1 : 0;
+    singular_[v.value] = odd ? 1 : 0;
     singular_count_ += odd;
   }
 }
@@ -87,19 +87,19 @@ void QuadBaseComplex::mark_singular_vertices(const PolygonSurface& s) {
 // Per edge, whether it is a complex edge: boundary, non-manifold, a side of a non-quad, or on a
 // separatrix.
 std::vector<std::uint8_t> QuadBaseComplex::complex_edges(const PolygonSurface& s) const {
-  const std::size_t nv = s.vertex_count(), ne = s.edge_count(), nf = s.face_count();
+  const std::size_t ne = s.edge_count(), nf = s.face_count();
   std::vector<std::uint8_t> in_complex(ne, 0);
-  for (u32 e = 0; e < ne; ++e) in_complex[e] = s.edge_faces(EdgeId(e)).size() != 2;
+  for (EdgeId e : s.edges()) in_complex[e.value] = s.edge_faces(e).size() != 2;
   for (u32 f = 0; f < nf; ++f) {
     if (!is_quad(s, f)) {
       for (u32 e : s.face_edges(f)) in_complex[e] = 1;
     }
   }
-  for (u32 v = 0; v < nv; ++v) {
-    if (!singular_[v]) continue;
-    for (u32 first : s.vertex_edges(VertexId(v))) {
+  for (VertexId v : s.vertices()) {
+    if (!singular_[v.value]) continue;
+    for (u32 first : s.vertex_edges(v)) {
       if (s.edge_faces(EdgeId(first)).size() != 2) continue;
-      u32 e = first, at = v;
+      u32 e = first, at = v.value;
       while (e != kNone && !in_complex[e]) {
         in_complex[e] = 1;
         const auto ends = s.edge_vertices(EdgeId(e));
@@ -115,21 +115,21 @@ std::vector<std::uint8_t> QuadBaseComplex::complex_edges(const PolygonSurface& s
 void QuadBaseComplex::mark_corners(const PolygonSurface& s, const std::vector<std::uint8_t>& in_complex) {
   const std::size_t nv = s.vertex_count();
   corner_.assign(nv, 0);
-  for (u32 v = 0; v < nv; ++v) {
+  for (VertexId v : s.vertices()) {
     u32 count = 0, a = kNone, b = kNone;
-    for (u32 e : s.vertex_edges(VertexId(v))) {
+    for (u32 e : s.vertex_edges(v)) {
       if (!in_complex[e]) continue;
       (count == 0 ? a : b) = e;
       ++count;
     }
-    bool corner = singular_[v] || (count != 0 && count != 2);
+    bool corner = singular_[v.value] || (count != 0 && count != 2);
     if (!corner && count == 2) {
       for (u32 f : s.edge_faces(EdgeId(a))) {
         const auto fe = s.face_edges(f);
         corner |= std::find(fe.begin(), fe.end(), b) != fe.end();
       }
     }
-    corner_[v] = corner ? 1 : 0;
+    corner_[v.value] = corner ? 1 : 0;
     corner_count_ += corner;
   }
 }
@@ -138,14 +138,14 @@ void QuadBaseComplex::mark_corners(const PolygonSurface& s, const std::vector<st
 // Returns the component-local direction of every slot (kNone on non-quads).
 std::vector<u32> QuadBaseComplex::components_and_directions(const PolygonSurface& s,
                                                             const std::vector<std::uint8_t>& in_complex) {
-  const std::size_t ne = s.edge_count(), nf = s.face_count();
+  const std::size_t nf = s.face_count();
   UnionFind faces(nf), slots(2 * nf);
-  for (u32 e = 0; e < ne; ++e) {
-    if (in_complex[e]) continue;
-    const auto ef = s.edge_faces(EdgeId(e));
+  for (EdgeId e : s.edges()) {
+    if (in_complex[e.value]) continue;
+    const auto ef = s.edge_faces(e);
     const u32 f = ef[0], g = ef[1];
     faces.unite(f, g);
-    const u32 i = side_of(s, f, e) % 2, j = side_of(s, g, e) % 2;
+    const u32 i = side_of(s, f, e.value) % 2, j = side_of(s, g, e.value) % 2;
     slots.unite(2 * f + i, 2 * g + j);
     slots.unite(2 * f + (1 - i), 2 * g + (1 - j));
   }

@@ -90,8 +90,8 @@ struct Arrays {
 // The quantization frame: the mesh's finite bounding box, 2^16 steps over its largest side.
 Frame frame_of(const HexMesh& mesh) {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    const Point3 p = mesh.point(VertexId(v));
+  for (VertexId v : mesh.vertices()) {
+    const Point3 p = mesh.point(v);
     const double c[3] = {p.x, p.y, p.z};
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(c[k])) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
@@ -140,8 +140,8 @@ class VertexTable {
 std::vector<FaceId> boundary_faces(const Topology& topo) {
   std::vector<FaceId> out;
   out.reserve(topo.boundary_face_count());
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f)
-    if (topo.face_on_boundary(FaceId(f))) out.push_back(FaceId(f));
+  for (FaceId f : topo.faces())
+    if (topo.face_on_boundary(f)) out.push_back(f);
   return out;
 }
 

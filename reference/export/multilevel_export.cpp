@@ -28,10 +28,10 @@ void write_sheets_vtu(const HexMesh& mesh, const BaseComplex& bc, const SheetDec
     for (const SheetVisit& v : sheets.sheets().visits(s)) multiplicity[v.component] = v.multiplicity;
     IntArray a{"main_sheet_" + std::to_string(s), 1, {}};
     a.values.reserve(nh);
-    for (std::uint32_t h = 0; h < nh; ++h) {
-      const std::int64_t m = multiplicity[bc.component_of_hex(HexId(h))];
+    for (HexId h : mesh.hexes()) {
+      const std::int64_t m = multiplicity[bc.component_of_hex(h)];
       a.values.push_back(m);
-      if (m > 0 && first.values[h] < 0) first.values[h] = s;  // main ids increase: first is smallest
+      if (m > 0 && first.values[h.value] < 0) first.values[h.value] = s;  // main ids increase: first is smallest
     }
     fields.cell_ints.push_back(std::move(a));
   }
@@ -49,18 +49,18 @@ void write_fine_dual_vtu(const HexMesh& mesh, const Topology& topo, const BaseCo
   Polylines quads;
   std::vector<std::int64_t> sheet, component, main;
   std::uint32_t next = 0;
-  for (std::uint32_t e = 0; e < ne; ++e) {
-    const auto ends = topo.edge_vertices(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    const auto ends = topo.edge_vertices(e);
     const Point3 a = mesh.point(ends[0]), b = mesh.point(ends[1]);
     quads.points.insert(quads.points.end(), {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2});
-    point_of_edge[e] = next++;
+    point_of_edge[e.value] = next++;
   }
-  for (std::uint32_t h = 0; h < nh; ++h) {
-    const std::uint32_t c = bc.component_of_hex(HexId(h));
+  for (HexId h : mesh.hexes()) {
+    const std::uint32_t c = bc.component_of_hex(h);
     for (int axis = 0; axis < 3; ++axis) {
-      const std::uint32_t d = bc.hex_direction(HexId(h), axis);
+      const std::uint32_t d = bc.hex_direction(h, axis);
       const std::uint32_t s = d < 3 ? sheets.sheets().sheet_of(c, d) : kNone;
-      for (int le : kAxisRing[axis]) quads.point_ids.push_back(point_of_edge[topo.hex_edge(HexId(h), le).value]);
+      for (int le : kAxisRing[axis]) quads.point_ids.push_back(point_of_edge[topo.hex_edge(h, le).value]);
       quads.offsets.push_back(static_cast<std::uint32_t>(quads.point_ids.size()));
       sheet.push_back(s == kNone ? -1 : static_cast<std::int64_t>(s));
       component.push_back(c);

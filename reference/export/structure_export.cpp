@@ -14,10 +14,10 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
   IntArray component{"component", 1, {}}, singular{"singular_edge_count", 1, {}};
   component.values.reserve(mesh.hex_count());
   singular.values.reserve(mesh.hex_count());
-  for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
-    component.values.push_back(bc.component_of_hex(HexId(h)));
+  for (HexId h : mesh.hexes()) {
+    component.values.push_back(bc.component_of_hex(h));
     std::int64_t n = 0;
-    for (int e = 0; e < 12; ++e) n += sing.edge_irregular(topo.hex_edge(HexId(h), e));
+    for (int e = 0; e < 12; ++e) n += sing.edge_irregular(topo.hex_edge(h, e));
     singular.values.push_back(n);
   }
   fields.cell_ints = {std::move(component), std::move(singular)};

@@ -36,6 +36,8 @@ struct HexMesh {
 
   std::size_t vertex_count() const { return coords.size() / 3; }
   std::size_t hex_count() const { return hex_vertices.size() / 8; }
+  IdRange<VertexId> vertices() const { return id_range<VertexId>(vertex_count()); }
+  IdRange<HexId> hexes() const { return id_range<HexId>(hex_count()); }
 
   Point3 point(VertexId v) const {
     const double* p = &coords[3 * std::size_t{v.value}];

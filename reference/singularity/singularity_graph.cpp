@@ -17,10 +17,10 @@ bool is_irregular_edge(const Topology& topo, EdgeId e) {
 SingularityGraph SingularityGraph::build(const Topology& topo) {
   require_manifold_topology(topo, "the singularity graph");
   SingularityGraph g;
-  const std::size_t ne = topo.edge_count(), nv = topo.vertex_count();
+  const std::size_t nv = topo.vertex_count();
   g.vertex_singular_.assign(nv, 0);
-  for (u32 e = 0; e < ne; ++e) {
-    if (is_irregular_edge(topo, EdgeId(e))) g.irregular_edges_.push_back(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    if (is_irregular_edge(topo, e)) g.irregular_edges_.push_back(e);
   }
   // Vertex -> irregular edges, in increasing edge order.
   const Csr<EdgeId> at_vertex = Csr<EdgeId>::build(nv, [&](auto emit) {
@@ -36,18 +36,18 @@ SingularityGraph SingularityGraph::build(const Topology& topo) {
     const bool b0 = topo.vertex_on_boundary(ends[0]), b1 = topo.vertex_on_boundary(ends[1]);
     if (b0 != b1) g.vertex_singular_[(b0 ? ends[0] : ends[1]).value] = 1;  // rule (a)
   }
-  for (u32 v = 0; v < nv; ++v) {
-    const auto edges = at_vertex[v];
+  for (VertexId v : topo.vertices()) {
+    const auto edges = at_vertex[v.value];
     if (edges.empty()) continue;
     if (edges.size() != 2) {
-      g.vertex_singular_[v] = 1;  // rule (b)
+      g.vertex_singular_[v.value] = 1;  // rule (b)
     } else if (!same_kind(edges[0], edges[1])) {
-      g.vertex_singular_[v] = 1;  // rule (c)
-      g.kind_change_vertices_.push_back(VertexId(v));
+      g.vertex_singular_[v.value] = 1;  // rule (c)
+      g.kind_change_vertices_.push_back(v);
     }
   }
-  for (u32 v = 0; v < nv; ++v) {
-    if (g.vertex_singular_[v]) g.singular_vertices_.push_back(VertexId(v));
+  for (VertexId v : topo.vertices()) {
+    if (g.vertex_singular_[v.value]) g.singular_vertices_.push_back(v);
   }
 
   // Curves: chains of irregular edges through non-singular vertices.

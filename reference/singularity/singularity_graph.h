@@ -37,6 +37,8 @@ class SingularityGraph {
   // The sizes of the topology it was built from.
   std::size_t edge_count() const { return curve_of_edge_.size(); }
   std::size_t vertex_count() const { return vertex_singular_.size(); }
+  IdRange<EdgeId> edges() const { return id_range<EdgeId>(edge_count()); }
+  IdRange<VertexId> vertices() const { return id_range<VertexId>(vertex_count()); }
   bool vertex_singular(VertexId v) const { return vertex_singular_[v.value] != 0; }
   std::span<const EdgeId> irregular_edges() const { return irregular_edges_; }
   std::span<const VertexId> singular_vertices() const { return singular_vertices_; }

@@ -9,13 +9,13 @@
 namespace hexproof {
 
 void require_analysable(const HexMesh& mesh, const Topology& topo) {
-  for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
-    auto v = mesh.hex(HexId(h));
+  for (HexId h : mesh.hexes()) {
+    auto v = mesh.hex(h);
     std::array<std::uint32_t, 8> s;
     std::copy(v.begin(), v.end(), s.begin());
     std::sort(s.begin(), s.end());
     if (std::adjacent_find(s.begin(), s.end()) != s.end()) {
-      throw InvalidMeshError("hex " + std::to_string(h) + " has a repeated vertex (" +
+      throw InvalidMeshError("hex " + std::to_string(h.value) + " has a repeated vertex (" +
                              std::to_string(*std::adjacent_find(s.begin(), s.end())) +
                              "); run `hexproof validate` for details");
     }

@@ -55,6 +55,11 @@ class Topology {
   std::size_t hex_count() const { return hex_faces_.size() / 6; }
   std::size_t face_count() const { return face_slots_.size() / 2; }
   std::size_t edge_count() const { return edge_offsets_.size() - 1; }
+  // Every id of each kind, for `for (FaceId f : topo.faces())`.
+  IdRange<VertexId> vertices() const { return id_range<VertexId>(vertex_count()); }
+  IdRange<HexId> hexes() const { return id_range<HexId>(hex_count()); }
+  IdRange<FaceId> faces() const { return id_range<FaceId>(face_count()); }
+  IdRange<EdgeId> edges() const { return id_range<EdgeId>(edge_count()); }
 
   // --- hexes -------------------------------------------------------------------------------
   std::span<const std::uint32_t, 8> hex_vertices(HexId h) const {

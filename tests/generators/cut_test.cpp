@@ -77,11 +77,11 @@ TEST(Cut, OneSheetGridCutBySphere) {
   // the shrink set), and none moves away from it.
   EXPECT_GT(r.projected, r.interface_vertices / 3) << r.partly_projected << " partly, " << r.not_projected << " not";
   ASSERT_EQ(r.projected_vertices.size(), r.projected);
-  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
-    const Point3 a = g.point(VertexId(v)), b = r.mesh.point(VertexId(v));
+  for (VertexId v : g.vertices()) {
+    const Point3 a = g.point(v), b = r.mesh.point(v);
     const double before = std::abs(std::hypot(a.x - 3, a.y - 3, a.z - 3) - 2);
     const double after = std::abs(std::hypot(b.x - 3, b.y - 3, b.z - 3) - 2);
-    EXPECT_LE(after, before + 0.03) << "vertex " << v;
+    EXPECT_LE(after, before + 0.03) << "vertex " << v.value;
   }
   for (std::uint32_t v : r.projected_vertices) {
     const Point3 p = r.mesh.point(VertexId(v));
@@ -100,17 +100,17 @@ TEST(Cut, OneSheetGridCutBySphere) {
 // The domain keeps its shape: every boundary vertex of the cut 4^3 grid is still on a face of
 // the box (inner copies slide along it), and the old boundary vertices did not move.
 void expect_box_boundary_kept(const HexMesh& g, const HexMesh& cut_mesh, const Topology& t) {
-  for (std::uint32_t v = 0; v < cut_mesh.vertex_count(); ++v) {
-    if (!t.vertex_on_boundary(VertexId(v))) continue;
-    const Point3 p = cut_mesh.point(VertexId(v));
-    EXPECT_NEAR(std::min({p.x, 4 - p.x, p.y, 4 - p.y, p.z, 4 - p.z}), 0.0, 1e-12) << "vertex " << v;
+  for (VertexId v : cut_mesh.vertices()) {
+    if (!t.vertex_on_boundary(v)) continue;
+    const Point3 p = cut_mesh.point(v);
+    EXPECT_NEAR(std::min({p.x, 4 - p.x, p.y, 4 - p.y, p.z, 4 - p.z}), 0.0, 1e-12) << "vertex " << v.value;
   }
-  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
-    const Point3 p = g.point(VertexId(v));
+  for (VertexId v : g.vertices()) {
+    const Point3 p = g.point(v);
     if (p.x == 0 || p.y == 0 || p.z == 0 || p.x == 4 || p.y == 4 || p.z == 4) {
-      EXPECT_EQ(cut_mesh.point(VertexId(v)).x, p.x);
-      EXPECT_EQ(cut_mesh.point(VertexId(v)).y, p.y);
-      EXPECT_EQ(cut_mesh.point(VertexId(v)).z, p.z);
+      EXPECT_EQ(cut_mesh.point(v).x, p.x);
+      EXPECT_EQ(cut_mesh.point(v).y, p.y);
+      EXPECT_EQ(cut_mesh.point(v).z, p.z);
     }
   }
 }
@@ -160,14 +160,14 @@ TEST(Cut, TwoSheetsGridCutBySphere) {
   // Only interface vertices move (the rest of the input keeps its place), and they end up
   // outside the sphere, a gap away, so the old hexes stay outside it.
   std::vector<std::uint8_t> in_shrink(g.vertex_count(), 0), in_rest(g.vertex_count(), 0);
-  for (std::uint32_t h = 0; h < g.hex_count(); ++h) {
-    for (std::uint32_t v : g.hex(HexId(h))) (inside[h] ? in_shrink : in_rest)[v] = 1;
+  for (HexId h : g.hexes()) {
+    for (std::uint32_t v : g.hex(h)) (inside[h.value] ? in_shrink : in_rest)[v] = 1;
   }
-  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
-    const Point3 a = g.point(VertexId(v)), b = r.mesh.point(VertexId(v));
+  for (VertexId v : g.vertices()) {
+    const Point3 a = g.point(v), b = r.mesh.point(v);
     if (a.x == b.x && a.y == b.y && a.z == b.z) continue;
-    EXPECT_TRUE(in_shrink[v] && in_rest[v]) << "vertex " << v << " off the interface moved";
-    EXPECT_GT(std::hypot(b.x - 3, b.y - 3, b.z - 3), 2.0 - 0.03) << "vertex " << v;
+    EXPECT_TRUE(in_shrink[v.value] && in_rest[v.value]) << "vertex " << v.value << " off the interface moved";
+    EXPECT_GT(std::hypot(b.x - 3, b.y - 3, b.z - 3), 2.0 - 0.03) << "vertex " << v.value;
   }
 }
 

@@ -35,11 +35,11 @@ TEST(Graft, CapturesALoopAroundABoundaryPatch) {
   EXPECT_TRUE(r.valid()) << format_summary(r);
   EXPECT_GT(r.quality.min_scaled_jacobian, 0.0);
   // The domain keeps its shape: every boundary vertex is still on a face of the box.
-  for (std::uint32_t v = 0; v < m.vertex_count(); ++v) {
-    if (!t.vertex_on_boundary(VertexId(v))) continue;
-    const Point3 p = m.point(VertexId(v));
+  for (VertexId v : m.vertices()) {
+    if (!t.vertex_on_boundary(v)) continue;
+    const Point3 p = m.point(v);
     const double gap = std::min({p.x, 4 - p.x, p.y, 4 - p.y, p.z, 2 - p.z});
-    EXPECT_NEAR(gap, 0.0, 1e-12) << "vertex " << v;
+    EXPECT_NEAR(gap, 0.0, 1e-12) << "vertex " << v.value;
   }
 }
 

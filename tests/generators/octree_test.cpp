@@ -32,9 +32,9 @@ void expect_conforming_box(const HexMesh& m, const std::array<double, 3>& lo, co
   EXPECT_EQ(r.euler_volume, 1);
   double area = 0;
   std::size_t off_box = 0;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (!topo.face_on_boundary(FaceId(f))) continue;
-    const auto v = topo.face_vertices(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    if (!topo.face_on_boundary(f)) continue;
+    const auto v = topo.face_vertices(f);
     std::array<Point3, 4> p{};
     for (int k = 0; k < 4; ++k) p[k] = m.point(v[k]);
     bool on_a_side = false;

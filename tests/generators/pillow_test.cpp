@@ -24,12 +24,12 @@ std::size_t sheet_count(const HexMesh& m) {
 std::size_t shrink_boundary_quads(const HexMesh& m, const std::vector<std::uint8_t>& shrink) {
   const Topology t = Topology::build(m);
   std::size_t n = 0;
-  for (std::uint32_t h = 0; h < m.hex_count(); ++h) {
-    if (!shrink[h]) continue;
+  for (HexId h : m.hexes()) {
+    if (!shrink[h.value]) continue;
     for (int f = 0; f < 6; ++f) {
-      const auto hf = t.face_halffaces(t.hex_face(HexId(h), f));
+      const auto hf = t.face_halffaces(t.hex_face(h, f));
       bool inside_neighbour = false;
-      for (const HalfFace& x : hf) inside_neighbour |= x.hex() != HexId(h) && shrink[x.hex().value];
+      for (const HalfFace& x : hf) inside_neighbour |= x.hex() != h && shrink[x.hex().value];
       n += !inside_neighbour;
     }
   }
@@ -122,8 +122,8 @@ TEST(Pillow, NoWorseSmoothingNeverLowersTheWorstHex) {
   }
   const Topology t = Topology::build(g);
   std::vector<std::uint32_t> inner;
-  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
-    if (!t.vertex_on_boundary(VertexId(v))) inner.push_back(v);
+  for (VertexId v : g.vertices()) {
+    if (!t.vertex_on_boundary(v)) inner.push_back(v.value);
   }
   auto worst = [&](const HexMesh& m) { return validate(m, t).quality.min_scaled_jacobian; };
   HexMesh plain = g, careful = g;

@@ -42,15 +42,15 @@ TEST(Relabel, KeepsPointsAndHexesUpToIds) {
   Relabelling r;
   const HexMesh m = relabel(grid, 42, &r);
   ASSERT_EQ(m.vertex_count(), grid.vertex_count());
-  for (std::uint32_t v = 0; v < grid.vertex_count(); ++v) {
-    EXPECT_EQ(m.point(VertexId(r.new_vertex_of[v])).x, grid.point(VertexId(v)).x);
+  for (VertexId v : grid.vertices()) {
+    EXPECT_EQ(m.point(VertexId(r.new_vertex_of[v.value])).x, grid.point(v).x);
   }
-  for (std::uint32_t h = 0; h < grid.hex_count(); ++h) {
+  for (HexId h : grid.hexes()) {
     std::set<std::uint32_t> before, after;
-    for (auto v : grid.hex(HexId(h))) before.insert(r.new_vertex_of[v]);
-    for (auto v : m.hex(HexId(r.new_hex_of[h]))) after.insert(v);
+    for (auto v : grid.hex(h)) before.insert(r.new_vertex_of[v]);
+    for (auto v : m.hex(HexId(r.new_hex_of[h.value]))) after.insert(v);
     EXPECT_EQ(before, after);
-    EXPECT_GT(signed_volume_corner0(m, r.new_hex_of[h]), 0.0);
+    EXPECT_GT(signed_volume_corner0(m, r.new_hex_of[h.value]), 0.0);
   }
 }
 

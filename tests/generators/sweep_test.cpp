@@ -24,8 +24,8 @@ ValidationReport validated(const HexMesh& m) {
 std::size_t interior_edges_of_valence(const HexMesh& m, std::uint32_t valence) {
   const Topology t = Topology::build(m);
   std::size_t n = 0;
-  for (std::uint32_t e = 0; e < t.edge_count(); ++e) {
-    n += !t.edge_on_boundary(EdgeId(e)) && t.edge_valence(EdgeId(e)) == valence;
+  for (EdgeId e : t.edges()) {
+    n += !t.edge_on_boundary(e) && t.edge_valence(e) == valence;
   }
   return n;
 }

@@ -39,13 +39,13 @@ std::string to_ovm(const HexMesh& m, const OvmOptions& o = {}) {
     const auto e = it->second;
     return 2 * e + (edges[e].first == a ? 0u : 1u);
   };
-  for (std::uint32_t h = 0; h < m.hex_count(); ++h) {
+  for (HexId h : m.hexes()) {
     std::vector<std::uint32_t> cell;
     for (int j = 0; j < 6; ++j) {
       const int f = (o.first_face + j) % 6;
       std::vector<std::uint32_t> loop;  // inward: the outward reference face run backwards
       for (int k = 0; k < 4; ++k) {
-        loop.push_back(m.hex(HexId(h))[cell::kFaceVertices[f][(4 - k + o.rotate_loops) % 4]]);
+        loop.push_back(m.hex(h)[cell::kFaceVertices[f][(4 - k + o.rotate_loops) % 4]]);
       }
       std::vector<std::uint32_t> key = loop;
       std::sort(key.begin(), key.end());
@@ -105,13 +105,13 @@ std::string to_ovm(const HexMesh& m, const OvmOptions& o = {}) {
 void expect_same_hexes_positive(const HexMesh& expected, const HexMesh& got) {
   ASSERT_EQ(got.coords, expected.coords);
   ASSERT_EQ(got.hex_count(), expected.hex_count());
-  for (std::uint32_t h = 0; h < got.hex_count(); ++h) {
-    auto a = std::vector<std::uint32_t>(expected.hex(HexId(h)).begin(), expected.hex(HexId(h)).end());
-    auto b = std::vector<std::uint32_t>(got.hex(HexId(h)).begin(), got.hex(HexId(h)).end());
+  for (HexId h : got.hexes()) {
+    auto a = std::vector<std::uint32_t>(expected.hex(h).begin(), expected.hex(h).end());
+    auto b = std::vector<std::uint32_t>(got.hex(h).begin(), got.hex(h).end());
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
-    EXPECT_EQ(a, b) << "hex " << h;
-    EXPECT_GT(testing::min_corner_jacobian(got, h), 0) << "hex " << h;
+    EXPECT_EQ(a, b) << "hex " << h.value;
+    EXPECT_GT(testing::min_corner_jacobian(got, h.value), 0) << "hex " << h.value;
   }
 }
 

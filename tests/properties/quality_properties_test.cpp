@@ -89,8 +89,8 @@ TEST(CrosscheckFeatured, PerturbedFanHasOneWorstCornerAndSingularEnds) {
   ASSERT_EQ(m.hex_count(), 3u);
   double worst = 2, runner_up = 2;
   int worst_corner = -1;
-  for (std::size_t h = 0; h < m.hex_count(); ++h) {
-    const auto t = properties::scaled_jacobian_terms(hex_points(m, HexId(static_cast<std::uint32_t>(h))));
+  for (HexId h : m.hexes()) {
+    const auto t = properties::scaled_jacobian_terms(hex_points(m, h));
     for (std::size_t c = 0; c < t.size(); ++c) {
       if (t[c] < worst) {
         runner_up = worst;

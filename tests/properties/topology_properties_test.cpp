@@ -50,8 +50,8 @@ RC_GTEST_PROP(TopologyProperties, RelabellingKeepsCountsAndValenceHistogram, ())
   RC_ASSERT(a.boundary_face_count() == b.boundary_face_count());
   auto histogram = [](const Topology& t) {
     std::vector<std::size_t> h(16, 0);
-    for (std::uint32_t e = 0; e < t.edge_count(); ++e) {
-      ++h[std::min<std::size_t>(15, t.edge_valence(EdgeId(e)) + (t.edge_on_boundary(EdgeId(e)) ? 8 : 0))];
+    for (EdgeId e : t.edges()) {
+      ++h[std::min<std::size_t>(15, t.edge_valence(e) + (t.edge_on_boundary(e) ? 8 : 0))];
     }
     return h;
   };

@@ -44,9 +44,9 @@ void expect_invariants(const Analysis& a) {
     }
   }
   EXPECT_EQ(faces, a.bc.complex_face_count());
-  for (std::uint32_t f = 0; f < a.topo.face_count(); ++f) {
-    if (a.topo.face_on_boundary(FaceId(f))) {
-      EXPECT_TRUE(a.bc.face_in_complex(FaceId(f)));
+  for (FaceId f : a.topo.faces()) {
+    if (a.topo.face_on_boundary(f)) {
+      EXPECT_TRUE(a.bc.face_in_complex(f));
     }
   }
 }
@@ -86,25 +86,25 @@ TEST(BaseComplex, BoxGridIsOneCube) {
 TEST(BaseComplex, TwoComplexEdgesSharingAFaceBringAThird) {
   const Analysis a = analyse(make_grid(2, 1, 1));
   auto vertex_at = [&](double x, double y, double z) {
-    for (std::uint32_t v = 0; v < a.mesh.vertex_count(); ++v) {
-      const Point3 p = a.mesh.point(VertexId(v));
-      if (p.x == x && p.y == y && p.z == z) return VertexId(v);
+    for (VertexId v : a.mesh.vertices()) {
+      const Point3 p = a.mesh.point(v);
+      if (p.x == x && p.y == y && p.z == z) return v;
     }
     ADD_FAILURE() << "no vertex at " << x << ", " << y << ", " << z;
     return VertexId(0);
   };
   auto complex_edges_at = [&](VertexId v) {
     std::vector<EdgeId> out;
-    for (std::uint32_t e = 0; e < a.topo.edge_count(); ++e) {
-      const auto ends = a.topo.edge_vertices(EdgeId(e));
-      if ((ends[0] == v || ends[1] == v) && a.bc.edge_in_complex(EdgeId(e))) out.push_back(EdgeId(e));
+    for (EdgeId e : a.topo.edges()) {
+      const auto ends = a.topo.edge_vertices(e);
+      if ((ends[0] == v || ends[1] == v) && a.bc.edge_in_complex(e)) out.push_back(e);
     }
     return out;
   };
   auto faces_holding = [&](EdgeId e1, EdgeId e2) {
     std::size_t n = 0;
-    for (std::uint32_t f = 0; f < a.topo.face_count(); ++f) {
-      const auto fe = a.topo.face_edges(FaceId(f));
+    for (FaceId f : a.topo.faces()) {
+      const auto fe = a.topo.face_edges(f);
       n += std::count(fe.begin(), fe.end(), e1) && std::count(fe.begin(), fe.end(), e2);
     }
     return n;

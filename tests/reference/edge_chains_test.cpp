@@ -133,7 +133,7 @@ TEST(EdgeChains, EveryEdgeOfOneHexIsItsOwnChain) {
   const HexMesh mesh = testing::single_hex();
   const Topology topo = Topology::build(mesh);
   std::vector<EdgeId> all;
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) all.push_back(EdgeId(e));
+  for (EdgeId e : topo.edges()) all.push_back(e);
   const std::vector<std::uint8_t> stop(topo.vertex_count(), 0);
   const EdgeChains c = trace_edge_chains(topo, all, stop);
   ASSERT_EQ(c.chains.size(), 12u);

@@ -68,9 +68,9 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
              comp = ints(d, "boundary_face_component");
   ASSERT_EQ(quads.size(), 4 * topo.boundary_face_count());
   std::size_t q = 0;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (!topo.face_on_boundary(FaceId(f))) continue;
-    const auto vs = topo.face_vertices(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    if (!topo.face_on_boundary(f)) continue;
+    const auto vs = topo.face_vertices(f);
     for (int k = 0; k < 4; ++k) {
       const Point3 p = s->a.mesh.point(vs[k]);
       const std::uint32_t v = quads[4 * q + k];
@@ -78,7 +78,7 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
       EXPECT_NEAR(points[3 * v + 1], p.y, point_tolerance(d));
       EXPECT_NEAR(points[3 * v + 2], p.z, point_tolerance(d));
     }
-    const HexId h = topo.face_halffaces(FaceId(f))[0].hex();
+    const HexId h = topo.face_halffaces(f)[0].hex();
     EXPECT_EQ(hex[q], h.value);
     EXPECT_EQ(comp[q], s->a.bc.component_of_hex(h));
     ++q;

@@ -15,12 +15,12 @@ namespace {
 // hex along one axis lies on the sheets of the two other axes.
 void expect_slot_invariants(const Topology& t, const FineDual& d) {
   std::vector<std::size_t> visits(d.chord_count(), 0);
-  for (std::uint32_t h = 0; h < t.hex_count(); ++h) {
+  for (HexId h : t.hexes()) {
     for (int a = 0; a < 3; ++a) {
-      const std::uint32_t c = d.chord_of_slot(HexId(h), a);
+      const std::uint32_t c = d.chord_of_slot(h, a);
       ASSERT_LT(c, d.chord_count());
-      ASSERT_LT(d.sheet_of_slot(HexId(h), a), d.sheet_count());
-      std::array<std::uint32_t, 2> s = {d.sheet_of_slot(HexId(h), (a + 1) % 3), d.sheet_of_slot(HexId(h), (a + 2) % 3)};
+      ASSERT_LT(d.sheet_of_slot(h, a), d.sheet_count());
+      std::array<std::uint32_t, 2> s = {d.sheet_of_slot(h, (a + 1) % 3), d.sheet_of_slot(h, (a + 2) % 3)};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
       EXPECT_EQ(d.chord(c).sheets, s);
       ++visits[c];

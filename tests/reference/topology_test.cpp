@@ -95,12 +95,12 @@ TEST(Topology, GridCountsAndValences) {
 TEST(Topology, FanSlotsShareFacesInOrder) {
   const HexMesh m = make_grid(3, 3, 3);
   const Topology t = Topology::build(m);
-  for (std::uint32_t e = 0; e < t.edge_count(); ++e) {
-    const auto fan = t.edge_fan(EdgeId(e));
+  for (EdgeId e : t.edges()) {
+    const auto fan = t.edge_fan(e);
     for (std::size_t i = 0; i + 1 < fan.size(); ++i) {
-      EXPECT_EQ(t.fan_face_after(fan[i]), t.fan_face_before(fan[i + 1])) << "edge " << e;
+      EXPECT_EQ(t.fan_face_after(fan[i]), t.fan_face_before(fan[i + 1])) << "edge " << e.value;
     }
-    if (t.edge_fan_closed(EdgeId(e))) {
+    if (t.edge_fan_closed(e)) {
       EXPECT_EQ(t.fan_face_after(fan.back()), t.fan_face_before(fan.front()));
     } else {
       EXPECT_TRUE(t.face_on_boundary(t.fan_face_before(fan.front())));
@@ -111,8 +111,8 @@ TEST(Topology, FanSlotsShareFacesInOrder) {
   // counter-clockwise order seen from +z are (0,0),(1,0),(1,1),(0,1) in (i,j), up to rotation.
   const auto vid = [](int i, int j, int k) { return static_cast<std::uint32_t>(i + 4 * (j + 4 * k)); };
   EdgeId target;
-  for (std::uint32_t e = 0; e < t.edge_count(); ++e) {
-    if (t.edge_vertices(EdgeId(e)) == std::array{VertexId(vid(1, 1, 1)), VertexId(vid(1, 1, 2))}) target = EdgeId(e);
+  for (EdgeId e : t.edges()) {
+    if (t.edge_vertices(e) == std::array{VertexId(vid(1, 1, 1)), VertexId(vid(1, 1, 2))}) target = e;
   }
   ASSERT_TRUE(target.valid());
   std::vector<std::uint32_t> order;
@@ -138,11 +138,11 @@ TEST(Topology, DoubletEdgeIsInteriorValenceTwo) {
   const Topology t = Topology::build(m);
   EXPECT_TRUE(t.is_manifold());
   std::size_t interior = 0;
-  for (std::uint32_t e = 0; e < t.edge_count(); ++e) {
-    if (!t.edge_on_boundary(EdgeId(e))) {
+  for (EdgeId e : t.edges()) {
+    if (!t.edge_on_boundary(e)) {
       ++interior;
-      EXPECT_EQ(t.edge_valence(EdgeId(e)), 2u);
-      EXPECT_EQ(t.edge_vertices(EdgeId(e)), (std::array{VertexId(2), VertexId(6)}));
+      EXPECT_EQ(t.edge_valence(e), 2u);
+      EXPECT_EQ(t.edge_vertices(e), (std::array{VertexId(2), VertexId(6)}));
     }
   }
   EXPECT_EQ(interior, 1u);

@@ -129,8 +129,8 @@ void expect_hand_counts(int n) {
   const testing::Analysis a = testing::analyse(ring_pinched_to_an_edge(n));
   const HandCounts h = hand_counts(n);
   std::size_t irregular = 0, singular = 0;
-  for (std::uint32_t e = 0; e < a.sing.edge_count(); ++e) irregular += a.sing.edge_irregular(EdgeId(e));
-  for (std::uint32_t v = 0; v < a.sing.vertex_count(); ++v) singular += a.sing.vertex_singular(VertexId(v));
+  for (EdgeId e : a.sing.edges()) irregular += a.sing.edge_irregular(e);
+  for (VertexId v : a.sing.vertices()) singular += a.sing.vertex_singular(v);
   EXPECT_EQ(irregular, h.irregular_edges);
   EXPECT_EQ(singular, h.singular_vertices);
   EXPECT_EQ(a.sing.curve_count(), h.curves);
@@ -147,10 +147,10 @@ void expect_hand_counts(int n) {
 TEST(Valence6, RingPinchedToAnEdgeIsUntangled) {
   for (int n : {3, 4, 6, 9}) {
     const HexMesh m = ring_pinched_to_an_edge(n);
-    for (std::uint32_t h = 0; h < m.hex_count(); ++h) {
-      const HexGeometry g = hex_geometry(hex_points(m, HexId(h)));
-      EXPECT_FALSE(g.inverted() || g.degenerate()) << "n = " << n << ", hex " << h;
-      EXPECT_GT(g.scaled_jacobian, 0.0) << "n = " << n << ", hex " << h;
+    for (HexId h : m.hexes()) {
+      const HexGeometry g = hex_geometry(hex_points(m, h));
+      EXPECT_FALSE(g.inverted() || g.degenerate()) << "n = " << n << ", hex " << h.value;
+      EXPECT_GT(g.scaled_jacobian, 0.0) << "n = " << n << ", hex " << h.value;
     }
   }
 }

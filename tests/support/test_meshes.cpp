@@ -64,10 +64,10 @@ HexMesh glued(const HexMesh& a, const HexMesh& b,
   HexMesh m = a;
   std::vector<std::uint32_t> map(b.vertex_count(), 0xFFFFFFFFu);
   for (const auto& [va, vb] : identify) map.at(vb) = va;
-  for (std::size_t v = 0; v < b.vertex_count(); ++v) {
-    if (map[v] != 0xFFFFFFFFu) continue;
-    map[v] = static_cast<std::uint32_t>(m.vertex_count());
-    const Point3 p = b.point(VertexId(static_cast<std::uint32_t>(v)));
+  for (VertexId v : b.vertices()) {
+    if (map[v.value] != 0xFFFFFFFFu) continue;
+    map[v.value] = static_cast<std::uint32_t>(m.vertex_count());
+    const Point3 p = b.point(v);
     m.add_vertex(p.x, p.y, p.z);
   }
   for (std::uint32_t id : b.hex_vertices) m.hex_vertices.push_back(map[id]);

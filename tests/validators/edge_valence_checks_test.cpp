@@ -42,10 +42,10 @@ TEST(EdgeValenceChecks, PassesOnGridsAndRings) {
   const HexMesh g = make_grid(2, 2, 2);
   const Topology topo = Topology::build(g);
   std::size_t interior = 0;
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    if (topo.edge_on_boundary(EdgeId(e))) continue;
+  for (EdgeId e : topo.edges()) {
+    if (topo.edge_on_boundary(e)) continue;
     ++interior;
-    EXPECT_EQ(topo.edge_fan(EdgeId(e)).size(), 4u);
+    EXPECT_EQ(topo.edge_fan(e).size(), 4u);
   }
   EXPECT_EQ(interior, 6u);
 }
