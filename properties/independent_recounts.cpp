@@ -60,12 +60,12 @@ std::string relation_counts_recounted(const BaseComplex& bc, const SheetDecompos
 }
 
 std::string open_curves_end_at_singular_vertices(const SingularityGraph& sing) {
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     const SingularCurve& curve = sing.curve(c);
     if (curve.closed) continue;
     for (const VertexId v : {curve.front, curve.back}) {
       if (!sing.vertex_singular(v))
-        return "open curve " + str(c) + " ends at vertex " + str(v.value) + ", which is not singular";
+        return "open curve " + str(c.value) + " ends at vertex " + str(v.value) + ", which is not singular";
     }
   }
   return {};

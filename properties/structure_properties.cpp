@@ -83,21 +83,21 @@ std::string euler_identity_on_cell_complexes(const Topology& topo, const BaseCom
 }
 
 std::string singular_curves_are_uniform_chains(const Topology& topo, const SingularityGraph& sing) {
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     const auto edges = sing.curve_edges(c);
     const auto verts = sing.curve_vertices(c);
     for (std::size_t i = 0; i < edges.size(); ++i) {
-      if (!sing.edge_irregular(edges[i])) return "curve " + str(c) + " has a regular edge";
-      if (topo.edge_valence(edges[i]) != sing.curve(c).valence) return "curve " + str(c) + " mixes valences";
+      if (!sing.edge_irregular(edges[i])) return "curve " + str(c.value) + " has a regular edge";
+      if (topo.edge_valence(edges[i]) != sing.curve(c).valence) return "curve " + str(c.value) + " mixes valences";
       if (topo.edge_on_boundary(edges[i]) != sing.curve(c).on_boundary)
-        return "curve " + str(c) + " mixes boundary status";
+        return "curve " + str(c.value) + " mixes boundary status";
       const auto ends = topo.edge_vertices(edges[i]);
       const VertexId a = verts[i], b = verts[(i + 1) % verts.size()];
       if (!((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)))
-        return "curve " + str(c) + " is not a chain";
+        return "curve " + str(c.value) + " is not a chain";
     }
     for (std::size_t i = 1; i + 1 < verts.size(); ++i) {
-      if (sing.vertex_singular(verts[i])) return "curve " + str(c) + " passes through a singular vertex";
+      if (sing.vertex_singular(verts[i])) return "curve " + str(c.value) + " passes through a singular vertex";
     }
   }
   return {};

@@ -212,11 +212,11 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   const SingularityGraph& sing = *in.sing;
   const BaseComplex& bc = *in.bc;
   add_edge_groups(
-      *in.topo, table, sing.curve_count(), [&](std::uint32_t c) { return sing.curve_edges(c); }, "curve_offsets",
+      *in.topo, table, sing.curve_count(), [&](std::uint32_t c) { return sing.curve_edges(CurveId(c)); }, "curve_offsets",
       "curve_edges", a);
   std::vector<std::uint32_t> valence;
   std::vector<std::uint8_t> on_boundary;
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     valence.push_back(sing.curve(c).valence);
     on_boundary.push_back(sing.curve(c).on_boundary ? 1 : 0);
   }

@@ -26,12 +26,12 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
   Polylines lines;
   lines.points = mesh.coords;
   std::vector<std::int64_t> valence, curve, boundary;
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     for (VertexId v : sing.curve_vertices(c)) lines.point_ids.push_back(v.value);
     if (sing.curve(c).closed) lines.point_ids.push_back(sing.curve_vertices(c)[0].value);  // close the loop
     lines.offsets.push_back(static_cast<std::uint32_t>(lines.point_ids.size()));
     valence.push_back(sing.curve(c).valence);
-    curve.push_back(c);
+    curve.push_back(c.value);
     boundary.push_back(sing.curve(c).on_boundary ? 1 : 0);
   }
   lines.cell_ints = {{"valence", valence}, {"curve", curve}, {"boundary", boundary}};

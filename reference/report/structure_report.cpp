@@ -46,7 +46,7 @@ std::map<std::string, std::size_t> valence_histogram(const Topology& topo, const
 
 namespace {
 
-void write_curve(JsonWriter& w, const SingularityGraph& sing, std::uint32_t c) {
+void write_curve(JsonWriter& w, const SingularityGraph& sing, CurveId c) {
   const SingularCurve& k = sing.curve(c);
   w.begin_object();
   w.key("boundary");
@@ -57,7 +57,7 @@ void write_curve(JsonWriter& w, const SingularityGraph& sing, std::uint32_t c) {
   w.array(sing.curve_edges(c));
   write_ends(w, k.closed, k.front, k.back);
   w.key("id");
-  w.value(c);
+  w.value(c.value);
   w.key("valence");
   w.value(k.valence);
   w.key("vertices");
@@ -70,7 +70,7 @@ void write_curve(JsonWriter& w, const SingularityGraph& sing, std::uint32_t c) {
 nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& sing, bool lists,
                                   DeferredJson* deferred) {
   std::size_t closed = 0;
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) closed += sing.curve(c).closed;
+  for (CurveId c : sing.curves()) closed += sing.curve(c).closed;
   nlohmann::json out = {{"edges", sing.irregular_edges().size()},
                         {"vertices", sing.singular_vertices().size()},
                         {"edges_by_valence", valence_histogram(topo, sing)},
@@ -82,7 +82,7 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
     out["singular_vertex_list"] = ids(sing.singular_vertices());
     // The writer runs when the report is written: `sing` must outlive `deferred`.
     out["curves"] = defer_list_or_build(deferred, sing.curve_count(), [&sing](JsonWriter& w, std::size_t c) {
-      write_curve(w, sing, static_cast<std::uint32_t>(c));
+      write_curve(w, sing, CurveId(static_cast<std::uint32_t>(c)));
     });
   }
   return out;
@@ -244,7 +244,7 @@ std::string structure_summary(const Topology& topo, const SingularityGraph& sing
     out << ")";
   }
   std::size_t closed = 0;
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) closed += sing.curve(c).closed;
+  for (CurveId c : sing.curves()) closed += sing.curve(c).closed;
   out << "\nsingular vertices: " << sing.singular_vertices().size() << "\nsingular curves: " << sing.curve_count()
       << " (" << sing.curve_count() - closed << " open, " << closed << " closed)\n";
   std::size_t smallest = 0, largest = 0, others = 0, self_touching = 0;

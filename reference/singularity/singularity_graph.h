@@ -45,12 +45,13 @@ class SingularityGraph {
   std::span<const VertexId> kind_change_vertices() const { return kind_change_vertices_; }
 
   std::size_t curve_count() const { return curves_.size(); }
-  const SingularCurve& curve(std::uint32_t c) const { return curves_[c]; }
+  IdRange<CurveId> curves() const { return id_range<CurveId>(curve_count()); }
+  const SingularCurve& curve(CurveId c) const { return curves_[c.value]; }
   // Edges of curve c in walking order, front to back.
-  std::span<const EdgeId> curve_edges(std::uint32_t c) const { return curve_edges_[c]; }
+  std::span<const EdgeId> curve_edges(CurveId c) const { return curve_edges_[c.value]; }
   // Vertices of curve c in walking order (edges + 1 for open curves, edges for closed ones).
-  std::span<const VertexId> curve_vertices(std::uint32_t c) const { return curve_vertices_[c]; }
-  std::uint32_t curve_of_edge(EdgeId e) const { return curve_of_edge_[e.value]; }
+  std::span<const VertexId> curve_vertices(CurveId c) const { return curve_vertices_[c.value]; }
+  CurveId curve_of_edge(EdgeId e) const { return CurveId(curve_of_edge_[e.value]); }  // invalid() off curves
 
  private:
   std::vector<std::uint32_t> curve_of_edge_;

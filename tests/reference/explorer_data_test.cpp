@@ -93,7 +93,7 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   ASSERT_EQ(curve_offsets.size(), r.at("singularities").at("curve_count").get<std::size_t>() + 1);
   EXPECT_EQ(curve_offsets.back(), r.at("singularities").at("edges").get<std::uint32_t>());
   EXPECT_EQ(explorer_array(d, "curve_edges").size(), 2 * s->a.sing.irregular_edges().size());
-  for (std::uint32_t c = 0; c < s->a.sing.curve_count(); ++c) EXPECT_EQ(valence[c], s->a.sing.curve(c).valence);
+  for (CurveId c : s->a.sing.curves()) EXPECT_EQ(valence[c.value], s->a.sing.curve(c).valence);
   EXPECT_EQ(explorer_array(d, "singular_vertices").size(), r.at("singularities").at("vertices").get<std::size_t>());
   const auto link_offsets = ints(d, "link_offsets");
   ASSERT_EQ(link_offsets.size(), r.at("base_complex").at("links").get<std::size_t>() + 1);

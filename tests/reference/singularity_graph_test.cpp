@@ -15,7 +15,7 @@ namespace {
 
 std::size_t curves_with(const SingularityGraph& g, std::uint32_t valence, bool boundary) {
   std::size_t n = 0;
-  for (std::uint32_t c = 0; c < g.curve_count(); ++c)
+  for (CurveId c : g.curves())
     n += g.curve(c).valence == valence && g.curve(c).on_boundary == boundary;
   return n;
 }
@@ -31,7 +31,7 @@ TEST(SingularityGraph, BoxGridHasTwelveValenceOneCurves) {
   EXPECT_EQ(g.singular_vertices().size(), 8u);
   ASSERT_EQ(g.curve_count(), 12u);
   EXPECT_EQ(curves_with(g, 1, true), 12u);
-  for (std::uint32_t c = 0; c < 12; ++c) {
+  for (CurveId c : g.curves()) {
     EXPECT_FALSE(g.curve(c).closed);
     EXPECT_EQ(g.curve_edges(c).size(), n);
     EXPECT_EQ(g.curve_vertices(c).size(), n + 1);
@@ -49,7 +49,7 @@ TEST(SingularityGraph, RingHasFourClosedCurves) {
   const SingularityGraph g = SingularityGraph::build(t);
   EXPECT_EQ(g.singular_vertices().size(), 0u);
   ASSERT_EQ(g.curve_count(), 4u);
-  for (std::uint32_t c = 0; c < 4; ++c) {
+  for (CurveId c : g.curves()) {
     EXPECT_TRUE(g.curve(c).closed);
     EXPECT_EQ(g.curve_edges(c).size(), 6u);
     EXPECT_EQ(g.curve_vertices(c).size(), 6u);
@@ -78,7 +78,7 @@ TEST(SingularityGraph, ExtrudedFanHasInteriorCurveOfValenceK) {
     const Topology t = Topology::build(m);
     const SingularityGraph g = SingularityGraph::build(t);
     ASSERT_EQ(curves_with(g, k, false), 1u) << k;
-    for (std::uint32_t c = 0; c < g.curve_count(); ++c) {
+    for (CurveId c : g.curves()) {
       if (g.curve(c).on_boundary) continue;
       EXPECT_EQ(g.curve_edges(c).size(), 2u);
       EXPECT_FALSE(g.curve(c).closed);

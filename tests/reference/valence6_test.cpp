@@ -89,7 +89,7 @@ Full full(HexMesh m) {
 
 std::uint32_t curves_of_valence(const SingularityGraph& s, std::uint32_t valence) {
   std::uint32_t n = 0;
-  for (std::uint32_t c = 0; c < s.curve_count(); ++c) n += s.curve(c).valence == valence;
+  for (CurveId c : s.curves()) n += s.curve(c).valence == valence;
   return n;
 }
 
@@ -162,7 +162,7 @@ TEST(Valence6, CountsOfTheRingPinchedToAnEdge) {
 // The valence-6 edge e: interior, 6 hexes, one curve from e0 to e1.
 EdgeId pinch_edge(const testing::Analysis& a) {
   const std::uint32_t e0 = 0, e1 = 1;  // grid[0][0][1], grid[0][1][1]: the first two vertices
-  for (std::uint32_t c = 0; c < a.sing.curve_count(); ++c) {
+  for (CurveId c : a.sing.curves()) {
     if (a.sing.curve(c).valence != 6) continue;
     const auto edges = a.sing.curve_edges(c);
     EXPECT_EQ(edges.size(), 1u);
