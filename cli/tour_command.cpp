@@ -28,7 +28,7 @@ std::vector<std::uint8_t> lit_hexes(const Analysis& an, const tour::Highlight& h
     if (s >= an.sheets().sheets().sheet_count()) continue;
     for (std::uint32_t c : an.sheets().sheets().components(s)) component[c] = 1;
   }
-  for (std::uint32_t x = 0; x < lit.size(); ++x) lit[x] = component[an.base_complex().component_of_hex(HexId(x))];
+  for (std::uint32_t x = 0; x < lit.size(); ++x) lit[x] = component[an.base_complex().component_of_hex(HexId(x)).value];
   return lit;
 }
 

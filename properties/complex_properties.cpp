@@ -66,27 +66,27 @@ std::string euler_volume_is_half_boundary(const Topology& topo) {
 
 std::string links_are_chains_between_corners(const Topology& topo, const BaseComplex& bc) {
   std::size_t edges = 0;
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+  for (LinkId l : bc.links()) {
     const auto le = bc.link_edges(l);
-    if (le.empty()) return "link " + str(l) + " is empty";
+    if (le.empty()) return "link " + str(l.value) + " is empty";
     edges += le.size();
     for (EdgeId e : le) {
       if (bc.link_of_edge(e) != l)
-        return "edge " + str(e.value) + " listed in link " + str(l) + " but mapped elsewhere";
+        return "edge " + str(e.value) + " listed in link " + str(l.value) + " but mapped elsewhere";
     }
     // Walk the chain from `front`.
     VertexId at = bc.link(l).front;
     for (std::size_t i = 0; i < le.size(); ++i) {
       const auto ends = topo.edge_vertices(le[i]);
-      if (ends[0] != at && ends[1] != at) return "link " + str(l) + " is not a chain at edge " + str(le[i].value);
-      if (i > 0 && bc.vertex_is_corner(at)) return "link " + str(l) + " passes through corner " + str(at.value);
+      if (ends[0] != at && ends[1] != at) return "link " + str(l.value) + " is not a chain at edge " + str(le[i].value);
+      if (i > 0 && bc.vertex_is_corner(at)) return "link " + str(l.value) + " passes through corner " + str(at.value);
       at = ends[0] == at ? ends[1] : ends[0];
     }
-    if (at != bc.link(l).back) return "link " + str(l) + " does not end at its back vertex";
+    if (at != bc.link(l).back) return "link " + str(l.value) + " does not end at its back vertex";
     if (bc.link(l).closed) {
-      if (bc.link(l).front != bc.link(l).back) return "closed link " + str(l) + " does not close";
+      if (bc.link(l).front != bc.link(l).back) return "closed link " + str(l.value) + " does not close";
     } else if (!bc.vertex_is_corner(bc.link(l).front) || !bc.vertex_is_corner(bc.link(l).back)) {
-      return "open link " + str(l) + " does not end at corners";
+      return "open link " + str(l.value) + " does not end at corners";
     }
   }
   if (edges != bc.complex_edge_count())
@@ -120,11 +120,11 @@ std::string components_are_face_connected_cells(const Topology& topo, const Base
       return "face " + str(f.value) + " is outside the complex but separates two components";
     uf.unite(hf[0].hex().value, hf[1].hex().value);
   }
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     const auto hexes = bc.component_hexes(c);
     for (HexId h : hexes) {
       if (uf.find(h.value) != uf.find(hexes[0].value))
-        return "component " + str(c) + " is not face-connected inside (hex " + str(h.value) + ")";
+        return "component " + str(c.value) + " is not face-connected inside (hex " + str(h.value) + ")";
     }
   }
   return {};

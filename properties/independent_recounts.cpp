@@ -28,7 +28,7 @@ std::uint32_t patch_connected_groups(const BaseComplex& bc, const std::vector<st
     return it != shared.end() && *it == c ? it - shared.begin() : -1;
   };
   for (std::size_t i = 0; i < shared.size(); ++i) {
-    for (const std::uint32_t p : bc.component_patches(shared[i])) {
+    for (PatchId p : bc.component_patches(shared[i])) {
       const auto sides = bc.patch_components(p);
       const std::uint32_t other = sides[0] == shared[i] ? sides[1] : sides[0];
       if (other == BaseComplex::kBoundarySide || other == shared[i]) continue;
@@ -79,7 +79,7 @@ std::string irregular_edges_surrounded_by_complex_faces(const Topology& topo, co
       for (const FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
         if (!bc.face_in_complex(f))
           return "face " + str(f.value) + " around irregular edge " + str(e.value) + " is inside component " +
-                 str(bc.component_of_hex(s.hex()));
+                 str(bc.component_of_hex(s.hex()).value);
       }
     }
   }

@@ -18,12 +18,12 @@ bool holds_link_of(const BaseComplex& bc, const BaseComplexSheets& sh, u32 patch
 // The patches of component c holding none of `links`.
 std::vector<u32> patches_free_of(const BaseComplex& bc, u32 c, std::span<const u32> links) {
   std::vector<u32> out;
-  for (const u32 p : bc.component_patches(c)) {
+  for (PatchId p : bc.component_patches(c)) {
     const auto pl = bc.patch_links(p);
     const bool holds = std::any_of(pl.begin(), pl.end(), [&](u32 l) {
       return std::find(links.begin(), links.end(), l) != links.end();
     });
-    if (!holds) out.push_back(p);
+    if (!holds) out.push_back(p.value);
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -50,8 +50,8 @@ std::string side_patches_recounted(const BaseComplex& bc, const SheetDecompositi
   for (u32 s = 0; s < sh.sheet_count(); ++s) {
     std::vector<u32> sides;
     for (const u32 c : sh.components(s)) {
-      for (const u32 p : bc.component_patches(c)) {
-        if (!holds_link_of(bc, sh, p, s)) sides.push_back(p);
+      for (PatchId p : bc.component_patches(c)) {
+        if (!holds_link_of(bc, sh, p.value, s)) sides.push_back(p.value);
       }
     }
     std::sort(sides.begin(), sides.end());
@@ -71,23 +71,23 @@ std::string side_patches_recounted(const BaseComplex& bc, const SheetDecompositi
 
 std::string cube_sheet_sides_are_parallel_pairs(const BaseComplex& bc, const SheetDecomposition& d) {
   const BaseComplexSheets& sh = d.sheets();
-  for (u32 c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     const ComponentInfo& info = bc.component(c);
     if (info.kind != ComponentKind::kCube || info.touches_itself) continue;
     std::vector<u32> patches(bc.component_patches(c).begin(), bc.component_patches(c).end());
     std::sort(patches.begin(), patches.end());
     std::array<std::vector<u32>, 3> faces;
     std::array<u32, 3> sheet{};
-    const std::string where = "cube component " + str(c);
+    const std::string where = "cube component " + str(c.value);
     for (u32 dir = 0; dir < 3; ++dir) {
-      faces[dir] = patches_free_of(bc, c, bc.component_direction_links(c, dir));
+      faces[dir] = patches_free_of(bc, c.value, bc.component_direction_links(c, dir));
       if (faces[dir].size() != 2)
         return where + ": " + str(faces[dir].size()) + " patches hold no link of direction " + str(dir) + ", not 2";
       if (share_a_link(bc, faces[dir][0], faces[dir][1]))
         return where + ": its two patches across direction " + str(dir) + " share a link";
-      sheet[dir] = sh.sheet_of(c, dir);
+      sheet[dir] = sh.sheet_of(c.value, dir);
       const auto visits = sh.visits(sheet[dir]);
-      const auto v = std::find_if(visits.begin(), visits.end(), [&](const SheetVisit& x) { return x.component == c; });
+      const auto v = std::find_if(visits.begin(), visits.end(), [&](const SheetVisit& x) { return x.component == c.value; });
       if (v == visits.end()) return where + ": sheet " + str(sheet[dir]) + " of its direction does not visit it";
       if (v->multiplicity == 1 && sides_in(sh.side_patches(sheet[dir]), patches) != faces[dir])
         return where + ": sheet " + str(sheet[dir]) + " does not have exactly the two patches across direction " +

@@ -12,10 +12,10 @@ std::string str(std::size_t x) { return std::to_string(x); }
 
 std::string components_partition_hexes(const Topology& topo, const BaseComplex& bc) {
   std::vector<std::uint32_t> seen(topo.hex_count(), 0);
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     for (HexId h : bc.component_hexes(c)) {
       if (bc.component_of_hex(h) != c)
-        return "hex " + str(h.value) + " listed in component " + str(c) + " but mapped elsewhere";
+        return "hex " + str(h.value) + " listed in component " + str(c.value) + " but mapped elsewhere";
       ++seen[h.value];
     }
   }
@@ -27,17 +27,17 @@ std::string components_partition_hexes(const Topology& topo, const BaseComplex& 
 
 std::string patches_have_consistent_sides(const Topology& topo, const BaseComplex& bc) {
   std::size_t faces = 0;
-  for (std::uint32_t p = 0; p < bc.patch_count(); ++p) {
+  for (PatchId p : bc.patches()) {
     const auto sides = bc.patch_components(p);
     for (FaceId f : bc.patch_faces(p)) {
       ++faces;
       if (bc.patch_of_face(f) != p)
-        return "face " + str(f.value) + " listed in patch " + str(p) + " but mapped elsewhere";
+        return "face " + str(f.value) + " listed in patch " + str(p.value) + " but mapped elsewhere";
       const auto hf = topo.face_halffaces(f);
-      std::array<std::uint32_t, 2> s = {bc.component_of_hex(hf[0].hex()),
-                                        hf.size() == 2 ? bc.component_of_hex(hf[1].hex()) : BaseComplex::kBoundarySide};
+      std::array<ComponentId, 2> s = {bc.component_of_hex(hf[0].hex()),
+                                      hf.size() == 2 ? bc.component_of_hex(hf[1].hex()) : ComponentId(BaseComplex::kBoundarySide)};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
-      if (s != sides) return "patch " + str(p) + " has other sides at face " + str(f.value);
+      if (s != sides) return "patch " + str(p.value) + " has other sides at face " + str(f.value);
     }
   }
   if (faces != bc.complex_face_count())
@@ -50,13 +50,13 @@ std::string patches_have_consistent_sides(const Topology& topo, const BaseComple
 }
 
 bool base_complex_is_cell_complex(const Topology& topo, const BaseComplex& bc) {
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     if (bc.component(c).kind != ComponentKind::kCube || bc.component(c).touches_itself) return false;
   }
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+  for (LinkId l : bc.links()) {
     if (bc.link(l).closed) return false;
   }
-  for (std::uint32_t p = 0; p < bc.patch_count(); ++p) {
+  for (PatchId p : bc.patches()) {
     std::set<std::uint32_t> v, e;
     for (FaceId f : bc.patch_faces(p)) {
       for (VertexId x : topo.face_vertices(f)) v.insert(x.value);
@@ -145,8 +145,8 @@ std::string main_sheets_cover_and_are_irredundant(const BaseComplex& bc, const S
   for (std::uint32_t s : main) {
     for (std::uint32_t c : d.sheets().components(s)) ++count[c];
   }
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
-    if (on_some[c] && count[c] == 0) return "component " + str(c) + " is not covered by the main sheets";
+  for (ComponentId c : bc.components()) {
+    if (on_some[c.value] && count[c.value] == 0) return "component " + str(c.value) + " is not covered by the main sheets";
   }
   if (d.profile() != MetricProfile::kPaper) return {};
   for (std::uint32_t s : main) {

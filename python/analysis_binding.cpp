@@ -73,8 +73,8 @@ py::dict arrays(const Analysis& a) {
     d["vertex_singular"] = flags(nv, [&](std::size_t v) { return s.vertex_singular(VertexId(std::uint32_t(v))); });
     d["edge_curve"] = ids(ne, 1, [&](std::size_t e) { return s.curve_of_edge(EdgeId(std::uint32_t(e))).value; });
     d["vertex_corner"] = flags(nv, [&](std::size_t v) { return b.vertex_is_corner(VertexId(std::uint32_t(v))); });
-    d["edge_link"] = ids(ne, 1, [&](std::size_t e) { return b.link_of_edge(EdgeId(std::uint32_t(e))); });
-    d["hex_component"] = ids(nh, 1, [&](std::size_t h) { return b.component_of_hex(HexId(std::uint32_t(h))); });
+    d["edge_link"] = ids(ne, 1, [&](std::size_t e) { return b.link_of_edge(EdgeId(std::uint32_t(e))).value; });
+    d["hex_component"] = ids(nh, 1, [&](std::size_t h) { return b.component_of_hex(HexId(std::uint32_t(h))).value; });
   }
   if (a.has(AnalysisStage::kSheets)) {
     const FineDual& f = a.fine_dual();

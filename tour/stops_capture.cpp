@@ -31,7 +31,7 @@ std::vector<std::uint32_t> new_fine_sheets(const Analysis& an, std::uint32_t old
 std::vector<std::uint32_t> new_sheets(const Analysis& an, std::uint32_t old_hexes) {
   const BaseComplex& bc = an.base_complex();
   std::vector<std::uint8_t> old_component(bc.component_count(), 0);
-  for (std::uint32_t h = 0; h < old_hexes; ++h) old_component[bc.component_of_hex(HexId(h))] = 1;
+  for (std::uint32_t h = 0; h < old_hexes; ++h) old_component[bc.component_of_hex(HexId(h)).value] = 1;
   std::vector<std::uint32_t> out;
   const BaseComplexSheets& sheets = an.sheets().sheets();
   for (std::uint32_t i = 0; i < sheets.sheet_count(); ++i) {

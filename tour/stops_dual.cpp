@@ -99,7 +99,7 @@ Stop pillow_stop() {
   s.highlight = [](const Analysis& an) {
     // Hex 0 is a grid hex (pillowing keeps the old hexes first): the pillow sheet is the one
     // sheet that does not visit its component.
-    const std::uint32_t inner = an.base_complex().component_of_hex(HexId(0));
+    const std::uint32_t inner = an.base_complex().component_of_hex(HexId(0)).value;
     Highlight h;
     const auto& sheets = an.sheets().sheets();
     for (std::uint32_t i = 0; i < sheets.sheet_count(); ++i) {

@@ -356,7 +356,7 @@ void BaseComplex::classify_components() {
     for (u32 f : blocks_.faces[c]) patches.push_back(blocks_.face_patch[f]);
     push_repeated_row(identified_patches_, patches);
     for (u32 l : component_links_[c]) {
-      if (link_is_loop(l)) loop_links_.push_row_item(l);
+      if (link_is_loop(LinkId(l))) loop_links_.push_row_item(l);
     }
     loop_links_.close_row();
     info.self_touching = info.touches_itself || !identified_corners_[c].empty() || !identified_links_[c].empty() ||
@@ -390,9 +390,9 @@ CellComplexView BaseComplex::cell_view() const {
           std::cref(patch_links_), patch_sides_};
 }
 
-std::uint32_t BaseComplex::edge_direction(const Topology& topo, EdgeId e, std::uint32_t c) const {
+std::uint32_t BaseComplex::edge_direction(const Topology& topo, EdgeId e, ComponentId c) const {
   for (FanSlot s : topo.edge_fan(e)) {
-    if (component_of_hex_[s.hex().value] == c) {
+    if (component_of_hex_[s.hex().value] == c.value) {
       return direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
     }
   }

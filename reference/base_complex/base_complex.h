@@ -73,46 +73,53 @@ class BaseComplex {
   std::size_t separation_face_count() const { return separation_face_count_; }
   std::size_t complex_face_count() const { return patch_faces_.total(); }
   std::size_t complex_edge_count() const { return link_edges_.total(); }
+  IdRange<ComponentId> components() const { return id_range<ComponentId>(component_count()); }
+  IdRange<PatchId> patches() const { return id_range<PatchId>(patch_count()); }
+  IdRange<LinkId> links() const { return id_range<LinkId>(link_count()); }
 
   // --- entities ----------------------------------------------------------------------------
   std::span<const VertexId> corners() const { return corners_; }
-  std::uint32_t component_of_hex(HexId h) const { return component_of_hex_[h.value]; }
-  std::uint32_t patch_of_face(FaceId f) const { return patch_of_face_[f.value]; }
-  std::uint32_t link_of_edge(EdgeId e) const { return link_of_edge_[e.value]; }
-  std::span<const HexId> component_hexes(std::uint32_t c) const { return component_hexes_[c]; }
-  std::span<const FaceId> patch_faces(std::uint32_t p) const { return patch_faces_[p]; }
-  std::span<const EdgeId> link_edges(std::uint32_t l) const { return link_edges_[l]; }  // in order
-  const Link& link(std::uint32_t l) const { return links_[l]; }
-  const ComponentInfo& component(std::uint32_t c) const { return components_[c]; }
+  ComponentId component_of_hex(HexId h) const { return ComponentId(component_of_hex_[h.value]); }
+  PatchId patch_of_face(FaceId f) const { return PatchId(patch_of_face_[f.value]); }  // invalid() outside
+  LinkId link_of_edge(EdgeId e) const { return LinkId(link_of_edge_[e.value]); }      // invalid() outside
+  std::span<const HexId> component_hexes(ComponentId c) const { return component_hexes_[c.value]; }
+  std::span<const FaceId> patch_faces(PatchId p) const { return patch_faces_[p.value]; }
+  std::span<const EdgeId> link_edges(LinkId l) const { return link_edges_[l.value]; }  // in order
+  const Link& link(LinkId l) const { return links_[l.value]; }
+  const ComponentInfo& component(ComponentId c) const { return components_[c.value]; }
 
   // --- relations ---------------------------------------------------------------------------
   // The components on the two sides of a patch, smaller first; kBoundarySide for the outside.
-  std::array<std::uint32_t, 2> patch_components(std::uint32_t p) const { return patch_sides_[p]; }
-  std::span<const std::uint32_t> patch_links(std::uint32_t p) const { return patch_links_[p]; }
-  std::span<const std::uint32_t> component_patches(std::uint32_t c) const { return component_patches_[c]; }
-  std::span<const std::uint32_t> component_links(std::uint32_t c) const { return component_links_[c]; }
+  std::array<ComponentId, 2> patch_components(PatchId p) const {
+    return {ComponentId(patch_sides_[p.value][0]), ComponentId(patch_sides_[p.value][1])};
+  }
+  IdSpan<LinkId> patch_links(PatchId p) const { return IdSpan<LinkId>(patch_links_[p.value]); }
+  IdSpan<PatchId> component_patches(ComponentId c) const { return IdSpan<PatchId>(component_patches_[c.value]); }
+  IdSpan<LinkId> component_links(ComponentId c) const { return IdSpan<LinkId>(component_links_[c.value]); }
 
   // --- parameter directions ----------------------------------------------------------------
   // Component-local direction (0..directions-1) of local axis `axis` (0,1,2) of hex h.
   std::uint32_t hex_direction(HexId h, int axis) const { return direction_of_slot_[3 * h.value + axis]; }
   // Direction of component c along which fine edge e runs, or kNone if no hex of c has e.
-  std::uint32_t edge_direction(const Topology& topo, EdgeId e, std::uint32_t c) const;
+  std::uint32_t edge_direction(const Topology& topo, EdgeId e, ComponentId c) const;
   // The links of component c running along its direction d (4 each for a cube-like block).
-  std::span<const std::uint32_t> component_direction_links(std::uint32_t c, std::uint32_t d) const {
-    return component_direction_links_[3 * c + d];
+  IdSpan<LinkId> component_direction_links(ComponentId c, std::uint32_t d) const {
+    return IdSpan<LinkId>(component_direction_links_[3 * c.value + d]);
   }
   // --- the component as a parametric block (block_occurrences.h) --------------------------
-  std::span<const BlockEdge> block_edges(std::uint32_t c) const { return blocks_.edges[c]; }
-  std::uint32_t block_face_patch(std::uint32_t block_face) const { return blocks_.face_patch[block_face]; }
-  std::span<const std::uint32_t> block_faces(std::uint32_t c) const { return blocks_.faces[c]; }
+  std::span<const BlockEdge> block_edges(ComponentId c) const { return blocks_.edges[c.value]; }
+  PatchId block_face_patch(std::uint32_t block_face) const { return PatchId(blocks_.face_patch[block_face]); }
+  std::span<const std::uint32_t> block_faces(ComponentId c) const { return blocks_.faces[c.value]; }
   // Vertices, links and patches met twice or more by the block, increasing; links of the
   // component that leave a corner and come back to it.
-  std::span<const VertexId> identified_corners(std::uint32_t c) const { return identified_corners_[c]; }
-  std::span<const std::uint32_t> identified_links(std::uint32_t c) const { return identified_links_[c]; }
-  std::span<const std::uint32_t> identified_patches(std::uint32_t c) const { return identified_patches_[c]; }
-  std::span<const std::uint32_t> loop_links(std::uint32_t c) const { return loop_links_[c]; }
+  std::span<const VertexId> identified_corners(ComponentId c) const { return identified_corners_[c.value]; }
+  IdSpan<LinkId> identified_links(ComponentId c) const { return IdSpan<LinkId>(identified_links_[c.value]); }
+  IdSpan<PatchId> identified_patches(ComponentId c) const { return IdSpan<PatchId>(identified_patches_[c.value]); }
+  IdSpan<LinkId> loop_links(ComponentId c) const { return IdSpan<LinkId>(loop_links_[c.value]); }
   // An open link whose two ends are one corner.
-  bool link_is_loop(std::uint32_t l) const { return !links_[l].closed && links_[l].front == links_[l].back; }
+  bool link_is_loop(LinkId l) const {
+    return !links_[l.value].closed && links_[l.value].front == links_[l.value].back;
+  }
 
   // Components as cells, links as elements, patches as sides (valid while this object lives).
   CellComplexView cell_view() const;

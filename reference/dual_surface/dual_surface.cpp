@@ -25,7 +25,7 @@ Point3 hex_centroid(const HexMesh& mesh, HexId h) {
 // A link met by two block edges gives a repeated vertex (a block glued to itself), never a
 // lost corner. Starts at the first block edge (smallest link) and turns towards the smaller
 // next link, as the link ordering below does. False when the block edges do not form one cycle.
-bool order_by_block_edges(const BaseComplex& bc, std::uint32_t c, std::uint32_t d, std::vector<std::uint32_t>& order,
+bool order_by_block_edges(const BaseComplex& bc, ComponentId c, std::uint32_t d, std::vector<std::uint32_t>& order,
                           std::vector<std::uint32_t>& sides) {
   order.clear();
   sides.clear();
@@ -54,7 +54,7 @@ bool order_by_block_edges(const BaseComplex& bc, std::uint32_t c, std::uint32_t 
   std::uint32_t at = first;
   for (std::uint32_t k = 0; k < count; ++k) {
     order.push_back(all[at].link);
-    sides.push_back(bc.block_face_patch(face));
+    sides.push_back(bc.block_face_patch(face).value);
     const std::uint32_t next = next_on(at, face);
     if (next == kNone) return false;
     face = all[next].faces[0] == face ? all[next].faces[1] : all[next].faces[0];
@@ -66,12 +66,12 @@ bool order_by_block_edges(const BaseComplex& bc, std::uint32_t c, std::uint32_t 
 // The older ordering by distinct links, for visits whose block edges do not close up (a block
 // edge split by a corner): from the smallest link, step to the smaller unvisited link sharing a
 // patch of the component with the current one; the side is the smallest such patch.
-bool order_by_links(const BaseComplex& bc, std::uint32_t c, const std::vector<std::uint32_t>& ring,
+bool order_by_links(const BaseComplex& bc, ComponentId c, const std::vector<std::uint32_t>& ring,
                     std::vector<std::uint32_t>& order, std::vector<std::uint32_t>& sides) {
   auto shared_patch = [&](std::uint32_t a, std::uint32_t b) {
-    for (std::uint32_t p : bc.component_patches(c)) {
-      const auto pl = bc.patch_links(p);
-      if (std::find(pl.begin(), pl.end(), a) != pl.end() && std::find(pl.begin(), pl.end(), b) != pl.end()) return p;
+    for (PatchId p : bc.component_patches(c)) {
+      const auto pl = bc.patch_links(p).raw();
+      if (std::find(pl.begin(), pl.end(), a) != pl.end() && std::find(pl.begin(), pl.end(), b) != pl.end()) return p.value;
     }
     return kNone;
   };
@@ -97,7 +97,7 @@ bool order_by_links(const BaseComplex& bc, std::uint32_t c, const std::vector<st
 
 }  // namespace
 
-Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, std::uint32_t link,
+Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, LinkId link,
                   const Point3& reference) {
   const auto edges = bc.link_edges(link);
   const Link& info = bc.link(link);
@@ -173,13 +173,13 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   Csr<std::uint32_t> faces;
   std::vector<std::uint32_t> ring, order, sides, side_patch;
   for (const SheetVisit& visit : sheets.visits(sheet)) {
-    const std::uint32_t c = visit.component;
+    const ComponentId c(visit.component);
     if (visit.multiplicity >= 2) out.crossings += visit.multiplicity * (visit.multiplicity - 1) / 2;
     const Point3 centre = hex_centroid(mesh, bc.component_hexes(c)[0]);
     for (std::uint32_t d = 0; d < 3; ++d) {
-      if (d >= bc.component(c).directions || sheets.sheet_of(c, d) != sheet) continue;
+      if (d >= bc.component(c).directions || sheets.sheet_of(c.value, d) != sheet) continue;
       ++out.visits;
-      ring.assign(bc.component_direction_links(c, d).begin(), bc.component_direction_links(c, d).end());
+      ring.assign(bc.component_direction_links(c, d).raw().begin(), bc.component_direction_links(c, d).raw().end());
       for (std::uint32_t l : ring) {
         const std::uint32_t k = vertex_of(l);
         if (!has_reference[k]) {
@@ -188,7 +188,7 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
         }
       }
       if (!order_by_block_edges(bc, c, d, order, sides) && !order_by_links(bc, c, ring, order, sides)) {
-        out.unordered_components.push_back(c);
+        out.unordered_components.push_back(c.value);
         continue;
       }
       for (std::size_t k = 0; k < order.size(); ++k) {
@@ -197,14 +197,14 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
         side_patch.push_back(sides[k]);
       }
       faces.close_row();
-      out.face_component.push_back(c);
+      out.face_component.push_back(c.value);
       out.face_direction.push_back(d);
     }
   }
   std::vector<double> points;
   points.reserve(3 * links.size());
   for (std::size_t k = 0; k < links.size(); ++k) {
-    const Point3 p = link_point(mesh, topo, bc, links[k], reference[k]);
+    const Point3 p = link_point(mesh, topo, bc, LinkId(links[k]), reference[k]);
     points.insert(points.end(), {p.x, p.y, p.z});
   }
   out.surface = PolygonSurface::build(std::move(points), std::move(faces), side_patch);

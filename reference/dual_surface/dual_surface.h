@@ -42,7 +42,7 @@ struct DualSurface {
 
 // Point on a base-complex link: the arc-length midpoint of an open link; on a closed link, its
 // vertex nearest to `reference` (first such vertex in walking order).
-Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, std::uint32_t link,
+Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, LinkId link,
                   const Point3& reference);
 
 DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,

@@ -150,7 +150,7 @@ void mark_structure(const ExplorerInputs& in, VertexTable& table) {
   for (EdgeId e : in.sing->irregular_edges())
     for (VertexId v : topo.edge_vertices(e)) table.mark(v);
   for (VertexId v : in.sing->singular_vertices()) table.mark(v);
-  for (std::uint32_t l = 0; l < in.bc->link_count(); ++l)
+  for (LinkId l : in.bc->links())
     for (EdgeId e : in.bc->link_edges(l))
       for (VertexId v : topo.edge_vertices(e)) table.mark(v);
   for (VertexId v : in.bc->corners()) table.mark(v);
@@ -164,7 +164,7 @@ void add_boundary(const ExplorerInputs& in, const std::vector<FaceId>& faces, co
     for (VertexId v : in.topo->face_vertices(f)) quads.push_back(table[v]);
     const HexId h = in.topo->face_halffaces(f)[0].hex();
     hex.push_back(h.value);
-    component.push_back(in.analysed() ? in.bc->component_of_hex(h) : kNone);
+    component.push_back(in.analysed() ? in.bc->component_of_hex(h).value : kNone);
   }
   a.u32("boundary_quads", quads);
   a.u32("boundary_face_hex", hex);
@@ -191,7 +191,7 @@ void add_edge_groups(const Topology& topo, const VertexTable& table, std::size_t
 void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& a) {
   std::vector<std::uint32_t> offsets{0}, pairs;
   std::vector<std::uint8_t> closed;
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+  for (LinkId l : bc.links()) {
     VertexId at = bc.link(l).front;
     for (EdgeId e : bc.link_edges(l)) {
       const auto ends = topo.edge_vertices(e);
@@ -230,8 +230,8 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   a.u32_delta("corners", corners);
   // The exploded view moves each component's own copy of its links and corners.
   std::vector<std::uint32_t> component_link_offsets{0}, component_links;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
-    for (std::uint32_t l : bc.component_links(c)) component_links.push_back(l);
+  for (ComponentId c : bc.components()) {
+    for (LinkId l : bc.component_links(c)) component_links.push_back(l.value);
     component_link_offsets.push_back(static_cast<std::uint32_t>(component_links.size()));
   }
   a.u32_delta("component_link_offsets", component_link_offsets);
@@ -241,7 +241,7 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
 void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
   std::vector<float> out;
-  for (std::uint32_t c = 0; c < in.bc->component_count(); ++c) {
+  for (ComponentId c : in.bc->components()) {
     double s[3] = {0, 0, 0};
     const auto hexes = in.bc->component_hexes(c);
     for (HexId h : hexes)

@@ -29,7 +29,7 @@ void write_sheets_vtu(const HexMesh& mesh, const BaseComplex& bc, const SheetDec
     IntArray a{"main_sheet_" + std::to_string(s), 1, {}};
     a.values.reserve(nh);
     for (HexId h : mesh.hexes()) {
-      const std::int64_t m = multiplicity[bc.component_of_hex(h)];
+      const std::int64_t m = multiplicity[bc.component_of_hex(h).value];
       a.values.push_back(m);
       if (m > 0 && first.values[h.value] < 0) first.values[h.value] = s;  // main ids increase: first is smallest
     }
@@ -56,7 +56,7 @@ void write_fine_dual_vtu(const HexMesh& mesh, const Topology& topo, const BaseCo
     point_of_edge[e.value] = next++;
   }
   for (HexId h : mesh.hexes()) {
-    const std::uint32_t c = bc.component_of_hex(h);
+    const std::uint32_t c = bc.component_of_hex(h).value;
     for (int axis = 0; axis < 3; ++axis) {
       const std::uint32_t d = bc.hex_direction(h, axis);
       const std::uint32_t s = d < 3 ? sheets.sheets().sheet_of(c, d) : kNone;

@@ -15,7 +15,7 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
   component.values.reserve(mesh.hex_count());
   singular.values.reserve(mesh.hex_count());
   for (HexId h : mesh.hexes()) {
-    component.values.push_back(bc.component_of_hex(h));
+    component.values.push_back(bc.component_of_hex(h).value);
     std::int64_t n = 0;
     for (int e = 0; e < 12; ++e) n += sing.edge_irregular(topo.hex_edge(h, e));
     singular.values.push_back(n);

@@ -91,7 +91,7 @@ nlohmann::json singularities_json(const Topology& topo, const SingularityGraph& 
 namespace {
 
 // The per-entity lists of the base complex, written straight to the stream (keys in order).
-void write_component(JsonWriter& w, const BaseComplex& bc, std::uint32_t c) {
+void write_component(JsonWriter& w, const BaseComplex& bc, ComponentId c) {
   const ComponentInfo& info = bc.component(c);
   w.begin_object();
   w.key("block_corners");
@@ -109,7 +109,7 @@ void write_component(JsonWriter& w, const BaseComplex& bc, std::uint32_t c) {
   w.key("hexes");
   w.array(bc.component_hexes(c));
   w.key("id");
-  w.value(c);
+  w.value(c.value);
   w.key("identified_corners");
   w.array(bc.identified_corners(c));
   w.key("identified_links");
@@ -135,15 +135,15 @@ void write_component(JsonWriter& w, const BaseComplex& bc, std::uint32_t c) {
   w.end_object();
 }
 
-void write_patch(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std::uint32_t p) {
+void write_patch(JsonWriter& w, const Topology& topo, const BaseComplex& bc, PatchId p) {
   w.begin_object();
   w.key("components");
   w.begin_array();
-  for (std::uint32_t s : bc.patch_components(p)) {
-    if (s == BaseComplex::kBoundarySide) {
+  for (ComponentId s : bc.patch_components(p)) {
+    if (s.value == BaseComplex::kBoundarySide) {
       w.value("boundary");
     } else {
-      w.value(s);
+      w.value(s.value);
     }
   }
   w.end_array();
@@ -152,7 +152,7 @@ void write_patch(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std
   w.key("faces");
   w.array(bc.patch_faces(p));
   w.key("id");
-  w.value(p);
+  w.value(p.value);
   w.key("links");
   w.array(bc.patch_links(p));
   w.key("quads");
@@ -164,7 +164,7 @@ void write_patch(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std
   w.end_object();
 }
 
-void write_link(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std::uint32_t l) {
+void write_link(JsonWriter& w, const Topology& topo, const BaseComplex& bc, LinkId l) {
   const Link& k = bc.link(l);
   w.begin_object();
   w.key("closed");
@@ -183,7 +183,7 @@ void write_link(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std:
   w.end_array();
   write_ends(w, k.closed, k.front, k.back);
   w.key("id");
-  w.value(l);
+  w.value(l.value);
   w.end_object();
 }
 
@@ -191,7 +191,7 @@ void write_link(JsonWriter& w, const Topology& topo, const BaseComplex& bc, std:
 
 nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bool lists, DeferredJson* deferred) {
   std::size_t cubes = 0, rings = 0, others = 0, self_touching = 0;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     const ComponentInfo& info = bc.component(c);
     self_touching += info.self_touching;
     cubes += info.kind == ComponentKind::kCube;
@@ -199,9 +199,9 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
     others += info.kind == ComponentKind::kOther;
   }
   std::size_t smallest = 0, largest = 0;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     const std::size_t n = bc.component_hexes(c).size();
-    smallest = c == 0 ? n : std::min(smallest, n);
+    smallest = c.value == 0 ? n : std::min(smallest, n);
     largest = std::max(largest, n);
   }
   nlohmann::json out = {{"corners", bc.corner_count()},
@@ -218,13 +218,13 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
     // The writers run when the report is written: topo and bc must outlive `deferred`.
     out["corner_list"] = ids(bc.corners());
     out["component_list"] = defer_list_or_build(deferred, bc.component_count(), [&bc](JsonWriter& w, std::size_t c) {
-      write_component(w, bc, static_cast<std::uint32_t>(c));
+      write_component(w, bc, ComponentId(static_cast<std::uint32_t>(c)));
     });
     out["patch_list"] = defer_list_or_build(deferred, bc.patch_count(), [&topo, &bc](JsonWriter& w, std::size_t p) {
-      write_patch(w, topo, bc, static_cast<std::uint32_t>(p));
+      write_patch(w, topo, bc, PatchId(static_cast<std::uint32_t>(p)));
     });
     out["link_list"] = defer_list_or_build(deferred, bc.link_count(), [&topo, &bc](JsonWriter& w, std::size_t l) {
-      write_link(w, topo, bc, static_cast<std::uint32_t>(l));
+      write_link(w, topo, bc, LinkId(static_cast<std::uint32_t>(l)));
     });
   }
   return out;
@@ -248,9 +248,9 @@ std::string structure_summary(const Topology& topo, const SingularityGraph& sing
   out << "\nsingular vertices: " << sing.singular_vertices().size() << "\nsingular curves: " << sing.curve_count()
       << " (" << sing.curve_count() - closed << " open, " << closed << " closed)\n";
   std::size_t smallest = 0, largest = 0, others = 0, self_touching = 0;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     const std::size_t n = bc.component_hexes(c).size();
-    smallest = c == 0 ? n : std::min(smallest, n);
+    smallest = c.value == 0 ? n : std::min(smallest, n);
     largest = std::max(largest, n);
     others += bc.component(c).kind == ComponentKind::kOther;
     self_touching += bc.component(c).self_touching;

@@ -29,13 +29,13 @@ std::int64_t euler(const BaseComplex& bc) {
 // sides (or one and the boundary) agreeing on all its faces.
 void expect_invariants(const Analysis& a) {
   std::size_t hexes = 0;
-  for (std::uint32_t c = 0; c < a.bc.component_count(); ++c) {
+  for (ComponentId c : a.bc.components()) {
     for (HexId h : a.bc.component_hexes(c)) EXPECT_EQ(a.bc.component_of_hex(h), c);
     hexes += a.bc.component_hexes(c).size();
   }
   EXPECT_EQ(hexes, a.mesh.hex_count());
   std::size_t faces = 0;
-  for (std::uint32_t p = 0; p < a.bc.patch_count(); ++p) {
+  for (PatchId p : a.bc.patches()) {
     faces += a.bc.patch_faces(p).size();
     const auto sides = a.bc.patch_components(p);
     for (FaceId f : a.bc.patch_faces(p)) {
@@ -218,9 +218,9 @@ TEST(BaseComplex, RelabellingMapsComponentsToComponents) {
     EXPECT_EQ(a.bc.link_count(), b.bc.link_count());
     EXPECT_EQ(a.bc.patch_count(), b.bc.patch_count());
     EXPECT_EQ(a.sing.curve_count(), b.sing.curve_count());
-    for (std::uint32_t c = 0; c < a.bc.component_count(); ++c) {
+    for (ComponentId c : a.bc.components()) {
       const auto hexes = a.bc.component_hexes(c);
-      const std::uint32_t image = b.bc.component_of_hex(HexId(r.new_hex_of[hexes[0].value]));
+      const ComponentId image = b.bc.component_of_hex(HexId(r.new_hex_of[hexes[0].value]));
       EXPECT_EQ(b.bc.component_hexes(image).size(), hexes.size());
       for (HexId h : hexes) EXPECT_EQ(b.bc.component_of_hex(HexId(r.new_hex_of[h.value])), image);
     }

@@ -80,7 +80,7 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
     }
     const HexId h = topo.face_halffaces(f)[0].hex();
     EXPECT_EQ(hex[q], h.value);
-    EXPECT_EQ(comp[q], s->a.bc.component_of_hex(h));
+    EXPECT_EQ(comp[q], s->a.bc.component_of_hex(h).value);
     ++q;
   }
 }
@@ -110,10 +110,10 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   const auto pairs = ints(d, "link_edges");
   const std::vector<double> points = explorer_array(d, "points");
   std::vector<std::uint32_t> ends;
-  for (std::uint32_t l = 0; l < s->a.bc.link_count(); ++l) {
+  for (LinkId l : s->a.bc.links()) {
     const Link& k = s->a.bc.link(l);
-    EXPECT_EQ(closed[l], k.closed ? 1u : 0u);
-    const std::uint32_t first = link_offsets[l], last = link_offsets[l + 1];
+    EXPECT_EQ(closed[l.value], k.closed ? 1u : 0u);
+    const std::uint32_t first = link_offsets[l.value], last = link_offsets[l.value + 1];
     ASSERT_LT(first, last);
     for (std::uint32_t e = first; e + 1 < last; ++e) EXPECT_EQ(pairs[2 * e + 1], pairs[2 * e + 2]);
     const Point3 front = s->a.mesh.point(k.front), back = s->a.mesh.point(k.back);
@@ -123,9 +123,9 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
     if (!k.closed) ends.insert(ends.end(), {pairs[2 * first], pairs[2 * last - 1]});
   }
   const auto listed = ints(d, "component_links");
-  for (std::uint32_t c = 0; c < s->a.bc.component_count(); ++c) {
+  for (ComponentId c : s->a.bc.components()) {
     const auto links = s->a.bc.component_links(c);
-    EXPECT_EQ(std::vector<std::uint32_t>(listed.begin() + comp_links[c], listed.begin() + comp_links[c + 1]),
+    EXPECT_EQ(std::vector<std::uint32_t>(listed.begin() + comp_links[c.value], listed.begin() + comp_links[c.value + 1]),
               std::vector<std::uint32_t>(links.begin(), links.end()));
   }
   const auto corners = ints(d, "corners");

@@ -115,7 +115,7 @@ HexMesh ring_cut_once(int n) {
 
 std::uint32_t count_self_touching(const BaseComplex& bc) {
   std::uint32_t n = 0;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) n += bc.component(c).self_touching;
+  for (ComponentId c : bc.components()) n += bc.component(c).self_touching;
   return n;
 }
 
@@ -211,7 +211,7 @@ TEST(SelfTouching, RingCutOnceAndBlockBentRoundAnInteriorEdge) {
   EXPECT_EQ(bc.link_count(), 21u);
   EXPECT_EQ(bc.patch_count(), 14u);
   ASSERT_EQ(bc.component_count(), 3u);
-  const std::uint32_t lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n)),
+  const ComponentId lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n)),
                       wedge = bc.component_of_hex(HexId(2 * n));
   const ComponentInfo& r = bc.component(lower);
   EXPECT_EQ(r.kind, ComponentKind::kCube) << r.reason;

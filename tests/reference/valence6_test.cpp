@@ -198,8 +198,8 @@ TEST(Valence6, BentBlocksSharingAnInteriorValenceSixEdge) {
   EXPECT_EQ(x.a.topo.edge_valence(e), 6u);
   EXPECT_TRUE(bc.edge_in_complex(e));
   ASSERT_EQ(bc.component_count(), 4u);
-  const std::uint32_t lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n));
-  const std::uint32_t wedge_x = bc.component_of_hex(HexId(2 * n)), wedge_y = bc.component_of_hex(HexId(2 * n + 1));
+  const ComponentId lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n));
+  const ComponentId wedge_x = bc.component_of_hex(HexId(2 * n)), wedge_y = bc.component_of_hex(HexId(2 * n + 1));
   EXPECT_EQ(bc.component_hexes(lower).size(), static_cast<std::size_t>(n));
   EXPECT_EQ(bc.component_hexes(upper).size(), static_cast<std::size_t>(n));
   testing::expect_bent_block(bc, lower);

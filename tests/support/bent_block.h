@@ -25,8 +25,8 @@ inline void expect_bent_block(const BaseComplex& bc, std::uint32_t c) {
   EXPECT_EQ(bc.block_edges(c).size(), 12u);
   EXPECT_EQ(bc.component_links(c).size(), 11u);
   ASSERT_EQ(bc.loop_links(c).size(), 2u);
-  for (std::uint32_t l : bc.loop_links(c)) {
-    EXPECT_NE(s.reason.find(std::to_string(l)), std::string::npos) << s.reason;
+  for (LinkId l : bc.loop_links(c)) {
+    EXPECT_NE(s.reason.find(std::to_string(l.value)), std::string::npos) << s.reason;
   }
 }
 
