@@ -10,7 +10,9 @@
 #include "reference/topology/topology.h"
 #include "validators/geometric_checks.h"
 
-namespace hexproof {
+using namespace hexproof::validators;
+
+namespace hexproof::generators {
 namespace {
 
 // Moving the inner copies towards the average centroid of their shrink-set hexes is right on
@@ -236,4 +238,4 @@ HexMesh pad(const HexMesh& mesh, double inset) {
   return pillow(mesh, std::vector<std::uint8_t>(mesh.hex_count(), 1), {true, inset, 0});
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -15,7 +15,7 @@
 #include "reference/common/union_find.h"
 #include "reference/mesh/ids.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 struct ParallelClasses {
   std::uint32_t class_count = 0;
@@ -75,4 +75,4 @@ ParallelClasses parallel_classes(std::size_t element_count, std::size_t slot_cou
   return out;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

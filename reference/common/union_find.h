@@ -7,7 +7,7 @@
 
 #include "reference/mesh/ids.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 class UnionFind {
  public:
@@ -60,4 +60,4 @@ class UnionFind {
   std::vector<std::uint32_t> parent_;
 };
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -14,6 +14,8 @@
 #include "reference/mesh/ids.h"
 #include "reference/mesh/reference_cell.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 

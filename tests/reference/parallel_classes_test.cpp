@@ -7,6 +7,8 @@
 #include "reference/common/parallel_classes.h"
 #include "reference/mesh/ids.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 
