@@ -41,7 +41,7 @@ std::string dual_boundary_matches_sheet(const Topology& topo, const BaseComplex&
                                         const DualSurface& dual) {
   const auto links = sheets.links(dual.sheet);
   const bool reaches = std::any_of(links.begin(), links.end(),
-                                   [&](std::uint32_t l) { return topo.edge_on_boundary(bc.link_edges(l)[0]); });
+                                   [&](std::uint32_t l) { return topo.edge_on_boundary(bc.link_edges(LinkId(l))[0]); });
   const bool has_boundary = dual.surface.boundary_edge_count() > 0;
   if (dual.unordered_components.empty() && reaches != has_boundary)
     return sheet_name(dual) + (reaches ? " has a boundary link but no boundary edge"
@@ -82,12 +82,12 @@ std::string quad_valences_match_euler(const PolygonSurface& s) {
 std::string chords_cover_quad_slots(const DualSurfaceAnalysis& a) {
   const QuadBaseComplex& q = a.complex();
   const BaseComplexSheets& chords = a.chords().sheets();
-  for (ComponentId c : q.components()) {
-    for (std::uint32_t d = 0; d < q.component_directions(c.value); ++d) {
+  for (std::uint32_t c = 0; c < q.component_count(); ++c) {
+    for (std::uint32_t d = 0; d < q.component_directions(c); ++d) {
       const bool has_links = !q.component_direction_links(c, d).empty();
-      const bool has_chord = chords.sheet_of(c.value, d) != kNone;
+      const bool has_chord = chords.sheet_of(c, d) != kNone;
       if (has_links != has_chord)
-        return sheet_name(a.dual()) + ": 2D component " + std::to_string(c.value) + " direction " + std::to_string(d) +
+        return sheet_name(a.dual()) + ": 2D component " + std::to_string(c) + " direction " + std::to_string(d) +
                (has_links ? " has links but no chord" : " has a chord but no links");
     }
   }

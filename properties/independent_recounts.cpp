@@ -28,9 +28,9 @@ std::uint32_t patch_connected_groups(const BaseComplex& bc, const std::vector<st
     return it != shared.end() && *it == c ? it - shared.begin() : -1;
   };
   for (std::size_t i = 0; i < shared.size(); ++i) {
-    for (PatchId p : bc.component_patches(shared[i])) {
+    for (PatchId p : bc.component_patches(ComponentId(shared[i]))) {
       const auto sides = bc.patch_components(p);
-      const std::uint32_t other = sides[0] == shared[i] ? sides[1] : sides[0];
+      const std::uint32_t other = sides[0].value == shared[i] ? sides[1].value : sides[0].value;
       if (other == BaseComplex::kBoundarySide || other == shared[i]) continue;
       const std::ptrdiff_t j = index_of(other);
       if (j >= 0) parent[root(parent, static_cast<std::uint32_t>(i))] = root(parent, static_cast<std::uint32_t>(j));

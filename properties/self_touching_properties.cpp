@@ -14,7 +14,7 @@ std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const Fine
   // Links 0..nl-1, then fine sheets.
   UnionFind uf(nl + fine.sheet_count());
   for (std::uint32_t l = 0; l < nl; ++l) {
-    for (EdgeId e : bc.link_edges(l)) uf.unite(l, nl + fine.sheet_of_edge(e));
+    for (EdgeId e : bc.link_edges(LinkId(l))) uf.unite(l, nl + fine.sheet_of_edge(e));
   }
   // The two partitions of the links agree when the map class -> sheet is a bijection.
   std::vector<std::uint32_t> sheet_of_class(nl + fine.sheet_count(), kNone);
@@ -35,9 +35,9 @@ std::string every_visit_is_a_face(const BaseComplex& bc, const DualSurface& dual
   const std::string name = "dual surface of sheet " + std::to_string(dual.sheet);
   for (std::uint32_t c : dual.unordered_components) {
     // A ring's links all run along its one direction: 4 block edges unless a twist joined them.
-    const ComponentKind kind = bc.component(c).kind;
-    if (kind == ComponentKind::kCube || (kind == ComponentKind::kRing && bc.block_edges(c).size() == 4))
-      return name + ": a visit of " + component_kind_name(bc.component(c).kind) + " component " + std::to_string(c) +
+    const ComponentKind kind = bc.component(ComponentId(c)).kind;
+    if (kind == ComponentKind::kCube || (kind == ComponentKind::kRing && bc.block_edges(ComponentId(c)).size() == 4))
+      return name + ": a visit of " + component_kind_name(bc.component(ComponentId(c)).kind) + " component " + std::to_string(c) +
              " has no face";
   }
   if (dual.surface.face_count() + dual.unordered_components.size() != dual.visits)

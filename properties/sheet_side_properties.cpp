@@ -11,15 +11,15 @@ using u32 = std::uint32_t;
 std::string str(std::size_t x) { return std::to_string(x); }
 
 bool holds_link_of(const BaseComplex& bc, const BaseComplexSheets& sh, u32 patch, u32 sheet) {
-  const auto links = bc.patch_links(patch);
+  const auto links = bc.patch_links(PatchId(patch)).raw();
   return std::any_of(links.begin(), links.end(), [&](u32 l) { return sh.sheet_of_link(l) == sheet; });
 }
 
 // The patches of component c holding none of `links`.
 std::vector<u32> patches_free_of(const BaseComplex& bc, u32 c, std::span<const u32> links) {
   std::vector<u32> out;
-  for (PatchId p : bc.component_patches(c)) {
-    const auto pl = bc.patch_links(p);
+  for (PatchId p : bc.component_patches(ComponentId(c))) {
+    const auto pl = bc.patch_links(p).raw();
     const bool holds = std::any_of(pl.begin(), pl.end(), [&](u32 l) {
       return std::find(links.begin(), links.end(), l) != links.end();
     });
@@ -31,7 +31,7 @@ std::vector<u32> patches_free_of(const BaseComplex& bc, u32 c, std::span<const u
 }
 
 bool share_a_link(const BaseComplex& bc, u32 p, u32 q) {
-  const auto a = bc.patch_links(p), b = bc.patch_links(q);
+  const auto a = bc.patch_links(PatchId(p)).raw(), b = bc.patch_links(PatchId(q)).raw();
   return std::any_of(a.begin(), a.end(), [&](u32 l) { return std::find(b.begin(), b.end(), l) != b.end(); });
 }
 
@@ -50,7 +50,7 @@ std::string side_patches_recounted(const BaseComplex& bc, const SheetDecompositi
   for (u32 s = 0; s < sh.sheet_count(); ++s) {
     std::vector<u32> sides;
     for (const u32 c : sh.components(s)) {
-      for (PatchId p : bc.component_patches(c)) {
+      for (PatchId p : bc.component_patches(ComponentId(c))) {
         if (!holds_link_of(bc, sh, p.value, s)) sides.push_back(p.value);
       }
     }
@@ -74,13 +74,13 @@ std::string cube_sheet_sides_are_parallel_pairs(const BaseComplex& bc, const She
   for (ComponentId c : bc.components()) {
     const ComponentInfo& info = bc.component(c);
     if (info.kind != ComponentKind::kCube || info.touches_itself) continue;
-    std::vector<u32> patches(bc.component_patches(c).begin(), bc.component_patches(c).end());
+    std::vector<u32> patches(bc.component_patches(c).raw().begin(), bc.component_patches(c).raw().end());
     std::sort(patches.begin(), patches.end());
     std::array<std::vector<u32>, 3> faces;
     std::array<u32, 3> sheet{};
     const std::string where = "cube component " + str(c.value);
     for (u32 dir = 0; dir < 3; ++dir) {
-      faces[dir] = patches_free_of(bc, c.value, bc.component_direction_links(c, dir));
+      faces[dir] = patches_free_of(bc, c.value, bc.component_direction_links(c, dir).raw());
       if (faces[dir].size() != 2)
         return where + ": " + str(faces[dir].size()) + " patches hold no link of direction " + str(dir) + ", not 2";
       if (share_a_link(bc, faces[dir][0], faces[dir][1]))

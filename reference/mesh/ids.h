@@ -48,10 +48,12 @@ using QuadComponentId = StrongId<struct QuadComponentTag>;
 using QuadLinkId = StrongId<struct QuadLinkTag>;
 using ChordId = StrongId<struct ChordTag>;
 
-// The ids first, first+1, ..., last-1 of one id space, as a small view:
+// The ids first, first+1, ..., last-1 of one id space, as a small view (a view_base, not a
+// view_interface: clang 14 cannot check view_interface's constraints on a class still being
+// defined):
 // `for (FaceId f : topo.faces())`. Holds two integers, allocates nothing.
 template <class Id>
-class IdRange : public std::ranges::view_interface<IdRange<Id>> {
+class IdRange : public std::ranges::view_base {
  public:
   class iterator {
    public:
@@ -82,6 +84,7 @@ class IdRange : public std::ranges::view_interface<IdRange<Id>> {
   constexpr iterator begin() const { return iterator(first_); }
   constexpr iterator end() const { return iterator(last_); }
   constexpr std::size_t size() const { return last_ - first_; }
+  constexpr bool empty() const { return last_ == first_; }
 
  private:
   std::uint32_t first_ = 0, last_ = 0;
@@ -96,7 +99,7 @@ constexpr IdRange<Id> id_range(std::size_t count) {
 // A row of raw 32-bit ids (a CSR row, say) read as ids of one kind: `for (LinkId l :
 // bc.patch_links(p))`. `raw()` gives the integers back for writers and hot loops.
 template <class Id>
-class IdSpan : public std::ranges::view_interface<IdSpan<Id>> {
+class IdSpan : public std::ranges::view_base {
  public:
   class iterator {
    public:
@@ -149,6 +152,10 @@ class IdSpan : public std::ranges::view_interface<IdSpan<Id>> {
   constexpr iterator begin() const { return iterator(raw_.data()); }
   constexpr iterator end() const { return iterator(raw_.data() + raw_.size()); }
   constexpr std::size_t size() const { return raw_.size(); }
+  constexpr bool empty() const { return raw_.empty(); }
+  constexpr Id operator[](std::size_t i) const { return Id(raw_[i]); }
+  constexpr Id front() const { return Id(raw_.front()); }
+  constexpr Id back() const { return Id(raw_.back()); }
   constexpr std::span<const std::uint32_t> raw() const { return raw_; }
 
  private:

@@ -62,17 +62,17 @@ TEST(BaseComplex, BoxGridIsOneCube) {
   EXPECT_EQ(a.bc.link_count(), 12u);
   EXPECT_EQ(a.bc.patch_count(), 6u);
   ASSERT_EQ(a.bc.component_count(), 1u);
-  const ComponentInfo& c = a.bc.component(0);
+  const ComponentInfo& c = a.bc.component(ComponentId(0));
   EXPECT_EQ(c.kind, ComponentKind::kCube);
   EXPECT_EQ(c.corners, 8u);
   EXPECT_EQ(c.directions, 3u);
   EXPECT_FALSE(c.touches_itself);
-  for (std::uint32_t d = 0; d < 3; ++d) EXPECT_EQ(a.bc.component_direction_links(0, d).size(), 4u);
+  for (std::uint32_t d = 0; d < 3; ++d) EXPECT_EQ(a.bc.component_direction_links(ComponentId(0), d).size(), 4u);
   EXPECT_EQ(euler(a.bc), 1);  // a ball
   // The links of one direction are the box edges along one axis: same length.
   for (std::uint32_t d = 0; d < 3; ++d) {
-    const auto links = a.bc.component_direction_links(0, d);
-    for (std::uint32_t l : links) EXPECT_EQ(a.bc.link_edges(l).size(), a.bc.link_edges(links[0]).size());
+    const auto links = a.bc.component_direction_links(ComponentId(0), d);
+    for (LinkId l : links) EXPECT_EQ(a.bc.link_edges(l).size(), a.bc.link_edges(links[0]).size());
   }
 }
 
@@ -166,12 +166,12 @@ TEST(BaseComplex, RingIsOneRingComponent) {
   for (std::uint32_t l = 0; l < 4; ++l) EXPECT_TRUE(a.bc.link(l).closed);
   EXPECT_EQ(a.bc.patch_count(), 4u);
   ASSERT_EQ(a.bc.component_count(), 1u);
-  EXPECT_EQ(a.bc.component(0).kind, ComponentKind::kRing);
-  EXPECT_EQ(a.bc.component(0).corners, 0u);
-  EXPECT_EQ(a.bc.component(0).directions, 3u);
+  EXPECT_EQ(a.bc.component(ComponentId(0)).kind, ComponentKind::kRing);
+  EXPECT_EQ(a.bc.component(ComponentId(0)).corners, 0u);
+  EXPECT_EQ(a.bc.component(ComponentId(0)).directions, 3u);
   // All four closed links run around the ring: one direction holds all of them.
   std::size_t max_links = 0;
-  for (std::uint32_t d = 0; d < 3; ++d) max_links = std::max(max_links, a.bc.component_direction_links(0, d).size());
+  for (std::uint32_t d = 0; d < 3; ++d) max_links = std::max(max_links, a.bc.component_direction_links(ComponentId(0), d).size());
   EXPECT_EQ(max_links, 4u);
 }
 

@@ -154,9 +154,9 @@ TEST(SelfTouching, HandleGluedAlongAConcaveEdge) {
   EXPECT_EQ(bc.link_count(), 16u);
   EXPECT_EQ(bc.patch_count(), 10u);
   ASSERT_EQ(bc.component_count(), 2u);
-  const std::uint32_t handle = bc.component_hexes(0).size() == 4 ? 0 : 1;
+  const ComponentId handle(bc.component_hexes(ComponentId(0)).size() == 4 ? 0 : 1);
   testing::expect_bent_block(bc, handle);
-  const ComponentInfo& c = bc.component(1 - handle);
+  const ComponentInfo& c = bc.component(ComponentId(1 - handle.value));
   EXPECT_EQ(c.kind, ComponentKind::kCube);
   EXPECT_FALSE(c.self_touching);
   EXPECT_EQ(c.corners, 8u);

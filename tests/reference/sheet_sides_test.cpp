@@ -29,8 +29,8 @@ TEST(SheetSides, BoxSheetsTakeOppositeFaces) {
     ASSERT_EQ(sides.size(), 2u);
     all.insert(sides.begin(), sides.end());
     // Opposite faces share no link.
-    const auto l0 = a.bc.patch_links(sides[0]), l1 = a.bc.patch_links(sides[1]);
-    for (std::uint32_t l : l0) EXPECT_EQ(std::count(l1.begin(), l1.end(), l), 0);
+    const auto l0 = a.bc.patch_links(PatchId(sides[0])), l1 = a.bc.patch_links(PatchId(sides[1]));
+    for (LinkId l : l0) EXPECT_EQ(std::count(l1.begin(), l1.end(), l), 0);
   }
   EXPECT_EQ(all, (std::multiset<std::uint32_t>{0, 1, 2, 3, 4, 5}));
   for (std::uint32_t r = 0; r < 3; ++r) {

@@ -206,7 +206,7 @@ TEST(Valence6, BentBlocksSharingAnInteriorValenceSixEdge) {
   EXPECT_EQ(bc.component_hexes(upper).size(), static_cast<std::size_t>(n));
   testing::expect_bent_block(bc, lower);
   testing::expect_bent_block(bc, upper);
-  for (std::uint32_t w : {wedge_x, wedge_y}) {
+  for (ComponentId w : {wedge_x, wedge_y}) {
     EXPECT_EQ(bc.component(w).kind, ComponentKind::kCube) << bc.component(w).reason;
     EXPECT_FALSE(bc.component(w).self_touching);
     EXPECT_EQ(bc.component(w).corners, 8u);

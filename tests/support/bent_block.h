@@ -12,7 +12,7 @@
 
 namespace hexproof::testing {
 
-inline void expect_bent_block(const BaseComplex& bc, std::uint32_t c) {
+inline void expect_bent_block(const BaseComplex& bc, ComponentId c) {
   const ComponentInfo& s = bc.component(c);
   EXPECT_EQ(s.kind, ComponentKind::kCube) << s.reason;
   EXPECT_EQ(s.block_corners, 8u);
