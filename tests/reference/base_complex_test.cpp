@@ -42,7 +42,7 @@ void expect_invariants(const Analysis& a) {
     const auto sides = a.bc.patch_components(p);
     for (FaceId f : a.bc.patch_faces(p)) {
       EXPECT_EQ(a.bc.patch_of_face(f), p);
-      EXPECT_EQ(a.topo.face_on_boundary(f), sides[1] == BaseComplex::kBoundarySide);
+      EXPECT_EQ(a.topo.face_on_boundary(f), sides[1].value == BaseComplex::kBoundarySide);
     }
   }
   EXPECT_EQ(faces, a.bc.complex_face_count());
@@ -135,7 +135,7 @@ TEST(BaseComplex, LShapeHasThreeComponents) {
   EXPECT_EQ(a.bc.link_count(), 28u);
   EXPECT_EQ(a.bc.patch_count(), 16u);
   EXPECT_EQ(euler(a.bc), 1);
-  for (std::uint32_t c = 0; c < 3; ++c) {
+  for (ComponentId c : a.bc.components()) {
     EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube) << a.bc.component(c).reason;
     EXPECT_EQ(a.bc.component_hexes(c).size(), 8u);
   }
@@ -163,7 +163,7 @@ TEST(BaseComplex, RingIsOneRingComponent) {
   expect_invariants(a);
   EXPECT_EQ(a.bc.corner_count(), 0u);
   EXPECT_EQ(a.bc.link_count(), 4u);
-  for (std::uint32_t l = 0; l < 4; ++l) EXPECT_TRUE(a.bc.link(l).closed);
+  for (LinkId l : a.bc.links()) EXPECT_TRUE(a.bc.link(l).closed);
   EXPECT_EQ(a.bc.patch_count(), 4u);
   ASSERT_EQ(a.bc.component_count(), 1u);
   EXPECT_EQ(a.bc.component(ComponentId(0)).kind, ComponentKind::kRing);
@@ -182,7 +182,7 @@ TEST(BaseComplex, ExtrudedFanHasKComponents) {
     const Analysis a = analyse(extrude(polygon_fan(k), 2));
     expect_invariants(a);
     EXPECT_EQ(a.bc.component_count(), k);
-    for (std::uint32_t c = 0; c < k; ++c) {
+    for (ComponentId c : a.bc.components()) {
       EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube);
       EXPECT_EQ(a.bc.component_hexes(c).size(), 2u);
     }
@@ -199,10 +199,10 @@ TEST(BaseComplex, TwoSplitTetsHaveFiveComponents) {
   expect_invariants(a);
   ASSERT_EQ(a.bc.component_count(), 5u);
   std::vector<std::size_t> sizes;
-  for (std::uint32_t c = 0; c < 5; ++c) sizes.push_back(a.bc.component_hexes(c).size());
+  for (ComponentId c : a.bc.components()) sizes.push_back(a.bc.component_hexes(c).size());
   std::sort(sizes.begin(), sizes.end());
   EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 2, 2, 2}));
-  for (std::uint32_t c = 0; c < 5; ++c)
+  for (ComponentId c : a.bc.components())
     EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube) << a.bc.component(c).reason;
   EXPECT_EQ(euler(a.bc), 1);
 }

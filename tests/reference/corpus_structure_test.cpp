@@ -102,7 +102,7 @@ TEST(CorpusStructure, Val3AndVal5HaveOneComponentPerHexAroundTheEdge) {
     }
     EXPECT_EQ(interior, 1u);
     EXPECT_EQ(bc.component_count(), k);
-    for (std::uint32_t c = 0; c < k; ++c) EXPECT_EQ(bc.component(c).kind, ComponentKind::kCube);
+    for (ComponentId c : bc.components()) EXPECT_EQ(bc.component(c).kind, ComponentKind::kCube);
   }
 }
 

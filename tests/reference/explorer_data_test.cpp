@@ -126,7 +126,7 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   }
   const auto listed = ints(d, "component_links");
   for (ComponentId c : s->a.bc.components()) {
-    const auto links = s->a.bc.component_links(c);
+    const auto links = s->a.bc.component_links(c).raw();
     EXPECT_EQ(std::vector<std::uint32_t>(listed.begin() + comp_links[c.value], listed.begin() + comp_links[c.value + 1]),
               std::vector<std::uint32_t>(links.begin(), links.end()));
   }

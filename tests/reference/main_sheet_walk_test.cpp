@@ -43,7 +43,7 @@ using Ids = std::vector<std::uint32_t>;
 TEST(MainSheetWalk, PlusOfFiveHexesWorkedByHand) {
   const testing::Analysis a = testing::analyse(make_polycube({{1, 1, 0}, {0, 1, 0}, {2, 1, 0}, {1, 0, 0}, {1, 2, 0}}, 1));
   ASSERT_EQ(a.bc.component_count(), 5u);
-  for (std::uint32_t c = 0; c < 5; ++c) ASSERT_EQ(a.bc.component_hexes(c)[0].value, c);
+  for (ComponentId c : a.bc.components()) ASSERT_EQ(a.bc.component_hexes(c)[0].value, c.value);
   const SheetDecomposition d(a.bc, MetricProfile::kPaper);
   const std::vector<Ids> sheets = {{0, 3, 4}, {3}, {0, 1, 2, 3, 4}, {1}, {0, 1, 2}, {2}, {4}};
   ASSERT_EQ(d.sheets().sheet_count(), sheets.size());

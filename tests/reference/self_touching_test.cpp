@@ -185,7 +185,7 @@ TEST(SelfTouching, DoubleTorusHandles) {
   EXPECT_EQ(bc.patch_count(), 14u);
   ASSERT_EQ(bc.component_count(), 3u);
   EXPECT_EQ(count_self_touching(bc), 2u);
-  for (std::uint32_t c = 0; c < 3; ++c) {
+  for (ComponentId c : bc.components()) {
     EXPECT_EQ(bc.component(c).kind, ComponentKind::kCube) << bc.component(c).reason;
     EXPECT_EQ(bc.component(c).block_corners, 8u);
     EXPECT_EQ(bc.component(c).corners, bc.component_hexes(c).size() == 1 ? 8u : 6u);

@@ -281,8 +281,8 @@ TEST(SheetDecomposition, QuarterTurnRingWithPillowHasA2Intersection) {
   ASSERT_EQ(twisted.bc.component_count(), 8u);
   const SheetDecomposition d(twisted.bc, MetricProfile::kPaper);
   std::uint32_t arc = 0;
-  for (std::uint32_t c = 0; c < 8; ++c) {
-    if (twisted.bc.component_hexes(c).size() == 11) arc = c;
+  for (ComponentId c : twisted.bc.components()) {
+    if (twisted.bc.component_hexes(c).size() == 11) arc = c.value;
   }
   std::size_t non_simple = 0;
   for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
