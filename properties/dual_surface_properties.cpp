@@ -8,10 +8,10 @@ std::string sheet_name(const DualSurface& d) { return "dual surface of sheet " +
 
 bool manifold(const PolygonSurface& s) {
   if (s.non_manifold_edge_count() != 0) return false;
-  for (std::uint32_t v = 0; v < s.vertex_count(); ++v) {
+  for (VertexId v : s.vertices()) {
     std::size_t boundary = 0;
-    for (std::uint32_t e : s.vertex_edges(VertexId(v))) boundary += s.edge_on_boundary(EdgeId(e));
-    const std::size_t faces = s.vertex_faces(VertexId(v)).size(), edges = s.vertex_edges(VertexId(v)).size();
+    for (std::uint32_t e : s.vertex_edges(v)) boundary += s.edge_on_boundary(EdgeId(e));
+    const std::size_t faces = s.vertex_faces(v).size(), edges = s.vertex_edges(v).size();
     if (faces == 0) return false;  // a vertex of no face: the surface is not complete there
     if (boundary == 0 ? edges != faces : (boundary != 2 || edges != faces + 1)) return false;
   }
@@ -41,7 +41,7 @@ std::string dual_boundary_matches_sheet(const Topology& topo, const BaseComplex&
                                         const DualSurface& dual) {
   const auto links = sheets.links(dual.sheet);
   const bool reaches = std::any_of(links.begin(), links.end(),
-                                   [&](std::uint32_t l) { return topo.edge_on_boundary(bc.link_edges(l)[0]); });
+                                   [&](std::uint32_t l) { return topo.edge_on_boundary(bc.link_edges(LinkId(l))[0]); });
   const bool has_boundary = dual.surface.boundary_edge_count() > 0;
   if (dual.unordered_components.empty() && reaches != has_boundary)
     return sheet_name(dual) + (reaches ? " has a boundary link but no boundary edge"
@@ -69,10 +69,10 @@ std::string quad_valences_match_euler(const PolygonSurface& s) {
   }
   if (!manifold(s)) return {};
   std::int64_t sum = 0;
-  for (std::uint32_t v = 0; v < s.vertex_count(); ++v) {
+  for (VertexId v : s.vertices()) {
     bool boundary = false;
-    for (std::uint32_t e : s.vertex_edges(VertexId(v))) boundary |= s.edge_on_boundary(EdgeId(e));
-    sum += (boundary ? 2 : 4) - static_cast<std::int64_t>(s.vertex_faces(VertexId(v)).size());
+    for (std::uint32_t e : s.vertex_edges(v)) boundary |= s.edge_on_boundary(EdgeId(e));
+    sum += (boundary ? 2 : 4) - static_cast<std::int64_t>(s.vertex_faces(v).size());
   }
   if (sum != 4 * s.euler_characteristic())
     return "valence defect sum " + std::to_string(sum) + " != 4 chi = " + std::to_string(4 * s.euler_characteristic());
@@ -85,7 +85,7 @@ std::string chords_cover_quad_slots(const DualSurfaceAnalysis& a) {
   for (std::uint32_t c = 0; c < q.component_count(); ++c) {
     for (std::uint32_t d = 0; d < q.component_directions(c); ++d) {
       const bool has_links = !q.component_direction_links(c, d).empty();
-      const bool has_chord = chords.sheet_of(c, d) != BaseComplexSheets::kNone;
+      const bool has_chord = chords.sheet_of(c, d) != kNone;
       if (has_links != has_chord)
         return sheet_name(a.dual()) + ": 2D component " + std::to_string(c) + " direction " + std::to_string(d) +
                (has_links ? " has links but no chord" : " has a chord but no links");

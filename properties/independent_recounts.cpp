@@ -28,9 +28,9 @@ std::uint32_t patch_connected_groups(const BaseComplex& bc, const std::vector<st
     return it != shared.end() && *it == c ? it - shared.begin() : -1;
   };
   for (std::size_t i = 0; i < shared.size(); ++i) {
-    for (const std::uint32_t p : bc.component_patches(shared[i])) {
+    for (PatchId p : bc.component_patches(ComponentId(shared[i]))) {
       const auto sides = bc.patch_components(p);
-      const std::uint32_t other = sides[0] == shared[i] ? sides[1] : sides[0];
+      const std::uint32_t other = sides[0].value == shared[i] ? sides[1].value : sides[0].value;
       if (other == BaseComplex::kBoundarySide || other == shared[i]) continue;
       const std::ptrdiff_t j = index_of(other);
       if (j >= 0) parent[root(parent, static_cast<std::uint32_t>(i))] = root(parent, static_cast<std::uint32_t>(j));
@@ -60,12 +60,12 @@ std::string relation_counts_recounted(const BaseComplex& bc, const SheetDecompos
 }
 
 std::string open_curves_end_at_singular_vertices(const SingularityGraph& sing) {
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     const SingularCurve& curve = sing.curve(c);
     if (curve.closed) continue;
     for (const VertexId v : {curve.front, curve.back}) {
       if (!sing.vertex_singular(v))
-        return "open curve " + str(c) + " ends at vertex " + str(v.value) + ", which is not singular";
+        return "open curve " + str(c.value) + " ends at vertex " + str(v.value) + ", which is not singular";
     }
   }
   return {};
@@ -79,7 +79,7 @@ std::string irregular_edges_surrounded_by_complex_faces(const Topology& topo, co
       for (const FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
         if (!bc.face_in_complex(f))
           return "face " + str(f.value) + " around irregular edge " + str(e.value) + " is inside component " +
-                 str(bc.component_of_hex(s.hex()));
+                 str(bc.component_of_hex(s.hex()).value);
       }
     }
   }
@@ -107,29 +107,29 @@ std::string corners_need_no_bend_rule(const Topology& topo, const SingularityGra
   const std::uint32_t none = 0xFFFFFFFFu;
   std::vector<std::uint32_t> count(topo.vertex_count(), 0);
   std::vector<std::array<std::uint32_t, 2>> first_two(topo.vertex_count(), {none, none});
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    if (!bc.edge_in_complex(EdgeId(e))) continue;
-    for (const FanSlot s : topo.edge_fan(EdgeId(e))) {
+  for (EdgeId e : topo.edges()) {
+    if (!bc.edge_in_complex(e)) continue;
+    for (const FanSlot s : topo.edge_fan(e)) {
       for (const FaceId f : {topo.fan_face_before(s), topo.fan_face_after(s)}) {
         if (!bc.face_in_complex(f))
-          return "face " + str(f.value) + " around complex edge " + str(e) + " is not a complex face";
+          return "face " + str(f.value) + " around complex edge " + str(e.value) + " is not a complex face";
       }
     }
-    for (const VertexId v : topo.edge_vertices(EdgeId(e))) {
-      if (count[v.value] < 2) first_two[v.value][count[v.value]] = e;
+    for (const VertexId v : topo.edge_vertices(e)) {
+      if (count[v.value] < 2) first_two[v.value][count[v.value]] = e.value;
       ++count[v.value];
     }
   }
-  for (std::uint32_t v = 0; v < topo.vertex_count(); ++v) {
-    const bool by_count = sing.vertex_singular(VertexId(v)) || (count[v] != 0 && count[v] != 2);
-    if (by_count != bc.vertex_is_corner(VertexId(v)))
-      return "vertex " + str(v) + " (" + str(count[v]) + " complex edges, " +
-             (sing.vertex_singular(VertexId(v)) ? "singular" : "not singular") + ") is " +
-             (bc.vertex_is_corner(VertexId(v)) ? "" : "not ") + "a corner";
-    if (count[v] != 2) continue;
-    const EdgeId a(first_two[v][0]), b(first_two[v][1]);
+  for (VertexId v : topo.vertices()) {
+    const bool by_count = sing.vertex_singular(v) || (count[v.value] != 0 && count[v.value] != 2);
+    if (by_count != bc.vertex_is_corner(v))
+      return "vertex " + str(v.value) + " (" + str(count[v.value]) + " complex edges, " +
+             (sing.vertex_singular(v) ? "singular" : "not singular") + ") is " +
+             (bc.vertex_is_corner(v) ? "" : "not ") + "a corner";
+    if (count[v.value] != 2) continue;
+    const EdgeId a(first_two[v.value][0]), b(first_two[v.value][1]);
     if (const auto f = face_with_both(topo, a, b))
-      return "complex edges " + str(a.value) + " and " + str(b.value) + " bend at vertex " + str(v) + " in face " +
+      return "complex edges " + str(a.value) + " and " + str(b.value) + " bend at vertex " + str(v.value) + " in face " +
              str(f->value) + " with no third complex edge";
   }
   return {};

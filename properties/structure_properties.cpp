@@ -12,10 +12,10 @@ std::string str(std::size_t x) { return std::to_string(x); }
 
 std::string components_partition_hexes(const Topology& topo, const BaseComplex& bc) {
   std::vector<std::uint32_t> seen(topo.hex_count(), 0);
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     for (HexId h : bc.component_hexes(c)) {
       if (bc.component_of_hex(h) != c)
-        return "hex " + str(h.value) + " listed in component " + str(c) + " but mapped elsewhere";
+        return "hex " + str(h.value) + " listed in component " + str(c.value) + " but mapped elsewhere";
       ++seen[h.value];
     }
   }
@@ -27,36 +27,36 @@ std::string components_partition_hexes(const Topology& topo, const BaseComplex& 
 
 std::string patches_have_consistent_sides(const Topology& topo, const BaseComplex& bc) {
   std::size_t faces = 0;
-  for (std::uint32_t p = 0; p < bc.patch_count(); ++p) {
+  for (PatchId p : bc.patches()) {
     const auto sides = bc.patch_components(p);
     for (FaceId f : bc.patch_faces(p)) {
       ++faces;
       if (bc.patch_of_face(f) != p)
-        return "face " + str(f.value) + " listed in patch " + str(p) + " but mapped elsewhere";
+        return "face " + str(f.value) + " listed in patch " + str(p.value) + " but mapped elsewhere";
       const auto hf = topo.face_halffaces(f);
-      std::array<std::uint32_t, 2> s = {bc.component_of_hex(hf[0].hex()),
-                                        hf.size() == 2 ? bc.component_of_hex(hf[1].hex()) : BaseComplex::kBoundarySide};
+      std::array<ComponentId, 2> s = {bc.component_of_hex(hf[0].hex()),
+                                      hf.size() == 2 ? bc.component_of_hex(hf[1].hex()) : ComponentId(BaseComplex::kBoundarySide)};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
-      if (s != sides) return "patch " + str(p) + " has other sides at face " + str(f.value);
+      if (s != sides) return "patch " + str(p.value) + " has other sides at face " + str(f.value);
     }
   }
   if (faces != bc.complex_face_count())
     return "patches hold " + str(faces) + " faces, the complex " + str(bc.complex_face_count());
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (topo.face_on_boundary(FaceId(f)) && !bc.face_in_complex(FaceId(f)))
-      return "boundary face " + str(f) + " not in the complex";
+  for (FaceId f : topo.faces()) {
+    if (topo.face_on_boundary(f) && !bc.face_in_complex(f))
+      return "boundary face " + str(f.value) + " not in the complex";
   }
   return {};
 }
 
 bool base_complex_is_cell_complex(const Topology& topo, const BaseComplex& bc) {
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
+  for (ComponentId c : bc.components()) {
     if (bc.component(c).kind != ComponentKind::kCube || bc.component(c).touches_itself) return false;
   }
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+  for (LinkId l : bc.links()) {
     if (bc.link(l).closed) return false;
   }
-  for (std::uint32_t p = 0; p < bc.patch_count(); ++p) {
+  for (PatchId p : bc.patches()) {
     std::set<std::uint32_t> v, e;
     for (FaceId f : bc.patch_faces(p)) {
       for (VertexId x : topo.face_vertices(f)) v.insert(x.value);
@@ -72,7 +72,7 @@ bool base_complex_is_cell_complex(const Topology& topo, const BaseComplex& bc) {
 std::string euler_identity_on_cell_complexes(const Topology& topo, const BaseComplex& bc) {
   if (!base_complex_is_cell_complex(topo, bc)) return {};
   std::size_t used = 0;
-  for (std::uint32_t v = 0; v < topo.vertex_count(); ++v) used += !topo.vertex_hexes(VertexId(v)).empty();
+  for (VertexId v : topo.vertices()) used += !topo.vertex_hexes(v).empty();
   const auto mesh_chi = static_cast<std::int64_t>(used) - static_cast<std::int64_t>(topo.edge_count()) +
                         static_cast<std::int64_t>(topo.face_count()) - static_cast<std::int64_t>(topo.hex_count());
   const auto bc_chi = static_cast<std::int64_t>(bc.corner_count()) - static_cast<std::int64_t>(bc.link_count()) +
@@ -83,34 +83,34 @@ std::string euler_identity_on_cell_complexes(const Topology& topo, const BaseCom
 }
 
 std::string singular_curves_are_uniform_chains(const Topology& topo, const SingularityGraph& sing) {
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     const auto edges = sing.curve_edges(c);
     const auto verts = sing.curve_vertices(c);
     for (std::size_t i = 0; i < edges.size(); ++i) {
-      if (!sing.edge_irregular(edges[i])) return "curve " + str(c) + " has a regular edge";
-      if (topo.edge_valence(edges[i]) != sing.curve(c).valence) return "curve " + str(c) + " mixes valences";
+      if (!sing.edge_irregular(edges[i])) return "curve " + str(c.value) + " has a regular edge";
+      if (topo.edge_valence(edges[i]) != sing.curve(c).valence) return "curve " + str(c.value) + " mixes valences";
       if (topo.edge_on_boundary(edges[i]) != sing.curve(c).on_boundary)
-        return "curve " + str(c) + " mixes boundary status";
+        return "curve " + str(c.value) + " mixes boundary status";
       const auto ends = topo.edge_vertices(edges[i]);
       const VertexId a = verts[i], b = verts[(i + 1) % verts.size()];
       if (!((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)))
-        return "curve " + str(c) + " is not a chain";
+        return "curve " + str(c.value) + " is not a chain";
     }
     for (std::size_t i = 1; i + 1 < verts.size(); ++i) {
-      if (sing.vertex_singular(verts[i])) return "curve " + str(c) + " passes through a singular vertex";
+      if (sing.vertex_singular(verts[i])) return "curve " + str(c.value) + " passes through a singular vertex";
     }
   }
   return {};
 }
 
 std::string chords_lie_on_their_two_sheets(const Topology& topo, const FineDual& dual) {
-  for (std::uint32_t h = 0; h < topo.hex_count(); ++h) {
+  for (HexId h : topo.hexes()) {
     for (int a = 0; a < 3; ++a) {
-      const std::uint32_t c = dual.chord_of_slot(HexId(h), a);
-      std::array<std::uint32_t, 2> s = {dual.sheet_of_slot(HexId(h), (a + 1) % 3),
-                                        dual.sheet_of_slot(HexId(h), (a + 2) % 3)};
+      const std::uint32_t c = dual.chord_of_slot(h, a);
+      std::array<std::uint32_t, 2> s = {dual.sheet_of_slot(h, (a + 1) % 3),
+                                        dual.sheet_of_slot(h, (a + 2) % 3)};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
-      if (dual.chord(c).sheets != s) return "chord " + str(c) + " leaves its sheets at hex " + str(h);
+      if (dual.chord(c).sheets != s) return "chord " + str(c) + " leaves its sheets at hex " + str(h.value);
     }
   }
   for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
@@ -124,8 +124,8 @@ std::string chords_lie_on_their_two_sheets(const Topology& topo, const FineDual&
 
 std::string sheets_closed_or_reach_boundary(const Topology& topo, const FineDual& dual) {
   std::vector<std::uint8_t> has_boundary(dual.sheet_count(), 0);
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    if (topo.edge_on_boundary(EdgeId(e))) has_boundary[dual.sheet_of_edge(EdgeId(e))] = 1;
+  for (EdgeId e : topo.edges()) {
+    if (topo.edge_on_boundary(e)) has_boundary[dual.sheet_of_edge(e)] = 1;
   }
   for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) {
     if (dual.sheet(s).closed == (has_boundary[s] != 0))
@@ -145,8 +145,8 @@ std::string main_sheets_cover_and_are_irredundant(const BaseComplex& bc, const S
   for (std::uint32_t s : main) {
     for (std::uint32_t c : d.sheets().components(s)) ++count[c];
   }
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
-    if (on_some[c] && count[c] == 0) return "component " + str(c) + " is not covered by the main sheets";
+  for (ComponentId c : bc.components()) {
+    if (on_some[c.value] && count[c.value] == 0) return "component " + str(c.value) + " is not covered by the main sheets";
   }
   if (d.profile() != MetricProfile::kPaper) return {};
   for (std::uint32_t s : main) {

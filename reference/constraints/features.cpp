@@ -70,8 +70,8 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   out.from_tags = options.tags != nullptr;
   const std::size_t ne = topo.edge_count(), nf = topo.face_count(), nv = topo.vertex_count();
 
-  for (std::uint32_t f = 0; f < nf; ++f) {
-    if (topo.face_on_boundary(FaceId(f))) out.boundary_faces.push_back(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    if (topo.face_on_boundary(f)) out.boundary_faces.push_back(f);
   }
 
   // Feature edges.
@@ -95,21 +95,21 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
       tagged_corner[v] = 1;
     }
   } else {
-    for (std::uint32_t e = 0; e < ne; ++e) {
-      if (!topo.edge_on_boundary(EdgeId(e))) continue;
-      if (boundary_edge_turn_deg(mesh, topo, EdgeId(e)) > options.angle_deg) out.is_feature_edge[e] = 1;
+    for (EdgeId e : topo.edges()) {
+      if (!topo.edge_on_boundary(e)) continue;
+      if (boundary_edge_turn_deg(mesh, topo, e) > options.angle_deg) out.is_feature_edge[e.value] = 1;
     }
   }
-  for (std::uint32_t e = 0; e < ne; ++e) {
-    if (out.is_feature_edge[e]) out.feature_edges.push_back(EdgeId(e));
+  for (EdgeId e : topo.edges()) {
+    if (out.is_feature_edge[e.value]) out.feature_edges.push_back(e);
   }
 
   // Surfaces: boundary faces joined across non-feature boundary edges, flooded from the
   // smallest unvisited face so that surfaces are numbered by their smallest face.
-  out.surface_of_face.assign(nf, BoundaryFeatures::kNone);
+  out.surface_of_face.assign(nf, kNone);
   std::vector<FaceId> stack;
   for (FaceId seed : out.boundary_faces) {
-    if (out.surface_of_face[seed.value] != BoundaryFeatures::kNone) continue;
+    if (out.surface_of_face[seed.value] != kNone) continue;
     const std::uint32_t s = out.surface_count++;
     out.surface_of_face[seed.value] = s;
     stack.assign(1, seed);
@@ -119,7 +119,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
       for (EdgeId e : topo.face_edges(f)) {
         if (out.is_feature_edge[e.value]) continue;
         for (FaceId g : boundary_faces_of_edge(topo, e)) {
-          if (out.surface_of_face[g.value] == BoundaryFeatures::kNone) {
+          if (out.surface_of_face[g.value] == kNone) {
             out.surface_of_face[g.value] = s;
             stack.push_back(g);
           }
@@ -134,7 +134,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   // Feature vertices: curve ends and junctions (feature valence 1 or 3+), sharp turns of a
   // curve (valence 2, unless the features come from tags), and tagged corners.
   std::vector<std::uint32_t> valence(nv, 0);
-  std::vector<std::uint32_t> first_other(nv, BoundaryFeatures::kNone), second_other(nv, BoundaryFeatures::kNone);
+  std::vector<std::uint32_t> first_other(nv, kNone), second_other(nv, kNone);
   for (EdgeId e : out.feature_edges) {
     const auto ends = topo.edge_vertices(e);
     for (int k = 0; k < 2; ++k) {
@@ -145,18 +145,18 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
     }
   }
   std::vector<std::uint8_t> stop(nv, 0);
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    bool feature = tagged_corner[v] || valence[v] == 1 || valence[v] >= 3;
-    if (!feature && valence[v] == 2 && !options.tags) {
-      const Point3 p = mesh.point(VertexId(v));
+  for (VertexId v : topo.vertices()) {
+    bool feature = tagged_corner[v.value] || valence[v.value] == 1 || valence[v.value] >= 3;
+    if (!feature && valence[v.value] == 2 && !options.tags) {
+      const Point3 p = mesh.point(v);
       const double turn =
-          angle_deg(sub(p, mesh.point(VertexId(first_other[v]))), sub(mesh.point(VertexId(second_other[v])), p));
+          angle_deg(sub(p, mesh.point(VertexId(first_other[v.value]))), sub(mesh.point(VertexId(second_other[v.value])), p));
       feature = turn > options.angle_deg;
     }
     if (feature) {
-      stop[v] = 1;
-      out.vertices.push_back(VertexId(v));
-      out.feature_valence.push_back(valence[v]);
+      stop[v.value] = 1;
+      out.vertices.push_back(v);
+      out.feature_valence.push_back(valence[v.value]);
     }
   }
   out.curves = trace_edge_chains(topo, out.feature_edges, stop);

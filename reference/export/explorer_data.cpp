@@ -16,6 +16,7 @@
 #include "reference/export/explorer_constraints.h"
 #include "reference/export/explorer_fine_dual.h"
 #include "reference/io/base64.h"
+#include "reference/mesh/ids.h"
 #include "reference/report/constraints_report.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
@@ -23,7 +24,6 @@
 namespace hexproof {
 namespace {
 
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 static_assert(std::endian::native == std::endian::little, "the page reads the arrays as little-endian");
 
 // Typed arrays go into the blob as little-endian 4-byte words, each array at a 4-aligned offset
@@ -102,8 +102,8 @@ struct Arrays {
 // The quantization frame: the mesh's finite bounding box, 2^16 steps over its largest side.
 Frame frame_of(const HexMesh& mesh) {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (std::uint32_t v = 0; v < mesh.vertex_count(); ++v) {
-    const Point3 p = mesh.point(VertexId(v));
+  for (VertexId v : mesh.vertices()) {
+    const Point3 p = mesh.point(v);
     const double c[3] = {p.x, p.y, p.z};
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(c[k])) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
@@ -152,8 +152,8 @@ class VertexTable {
 std::vector<FaceId> boundary_faces(const Topology& topo) {
   std::vector<FaceId> out;
   out.reserve(topo.boundary_face_count());
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f)
-    if (topo.face_on_boundary(FaceId(f))) out.push_back(FaceId(f));
+  for (FaceId f : topo.faces())
+    if (topo.face_on_boundary(f)) out.push_back(f);
   return out;
 }
 
@@ -162,7 +162,7 @@ void mark_structure(const ExplorerInputs& in, VertexTable& table) {
   for (EdgeId e : in.sing->irregular_edges())
     for (VertexId v : topo.edge_vertices(e)) table.mark(v);
   for (VertexId v : in.sing->singular_vertices()) table.mark(v);
-  for (std::uint32_t l = 0; l < in.bc->link_count(); ++l)
+  for (LinkId l : in.bc->links())
     for (EdgeId e : in.bc->link_edges(l))
       for (VertexId v : topo.edge_vertices(e)) table.mark(v);
   for (VertexId v : in.bc->corners()) table.mark(v);
@@ -176,7 +176,7 @@ void add_boundary(const ExplorerInputs& in, const std::vector<FaceId>& faces, co
     for (VertexId v : in.topo->face_vertices(f)) quads.push_back(table[v]);
     const HexId h = in.topo->face_halffaces(f)[0].hex();
     hex.push_back(h.value);
-    component.push_back(in.analysed() ? in.bc->component_of_hex(h) : kNone);
+    component.push_back(in.analysed() ? in.bc->component_of_hex(h).value : kNone);
   }
   a.u32_zigzag("boundary_quads", quads);
   a.u32("boundary_face_hex", hex);
@@ -203,7 +203,7 @@ void add_edge_groups(const Topology& topo, const VertexTable& table, std::size_t
 void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& a) {
   std::vector<std::uint32_t> offsets{0}, chain;
   std::vector<std::uint8_t> closed;
-  for (std::uint32_t l = 0; l < bc.link_count(); ++l) {
+  for (LinkId l : bc.links()) {
     VertexId at = bc.link(l).front;
     chain.push_back(table[at]);
     for (EdgeId e : bc.link_edges(l)) {
@@ -211,7 +211,7 @@ void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& t
       at = ends[0] == at ? ends[1] : ends[0];
       chain.push_back(table[at]);
     }
-    offsets.push_back(static_cast<std::uint32_t>(chain.size() - (l + 1)));
+    offsets.push_back(static_cast<std::uint32_t>(chain.size() - (l.value + 1)));
     closed.push_back(bc.link(l).closed ? 1 : 0);
   }
   a.u32_delta("link_offsets", offsets);
@@ -223,11 +223,11 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   const SingularityGraph& sing = *in.sing;
   const BaseComplex& bc = *in.bc;
   add_edge_groups(
-      *in.topo, table, sing.curve_count(), [&](std::uint32_t c) { return sing.curve_edges(c); }, "curve_offsets",
+      *in.topo, table, sing.curve_count(), [&](std::uint32_t c) { return sing.curve_edges(CurveId(c)); }, "curve_offsets",
       "curve_edges", a);
   std::vector<std::uint32_t> valence;
   std::vector<std::uint8_t> on_boundary;
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     valence.push_back(sing.curve(c).valence);
     on_boundary.push_back(sing.curve(c).on_boundary ? 1 : 0);
   }
@@ -244,7 +244,7 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
 void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
   std::vector<float> out;
-  for (std::uint32_t c = 0; c < in.bc->component_count(); ++c) {
+  for (ComponentId c : in.bc->components()) {
     double s[3] = {0, 0, 0};
     const auto hexes = in.bc->component_hexes(c);
     for (HexId h : hexes)
@@ -263,7 +263,7 @@ void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
 // page places an open link's vertex at its arc-length midpoint, as link_point does).
 std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d, std::uint32_t k,
                                  const VertexTable& table) {
-  const Link& link = in.bc->link(d.vertex_link[k]);
+  const Link& link = in.bc->link(LinkId(d.vertex_link[k]));
   if (!link.closed) return kNone;
   const auto p = d.surface.points();
   const Point3 want{p[3 * k], p[3 * k + 1], p[3 * k + 2]};
@@ -273,7 +273,7 @@ std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d,
     return q.x == want.x && q.y == want.y && q.z == want.z;
   };
   if (same(at)) return table[at];
-  for (EdgeId e : in.bc->link_edges(d.vertex_link[k])) {
+  for (EdgeId e : in.bc->link_edges(LinkId(d.vertex_link[k]))) {
     const auto ends = in.topo->edge_vertices(e);
     at = ends[0] == at ? ends[1] : ends[0];
     if (same(at)) return table[at];
@@ -289,7 +289,7 @@ void add_component_links(const BaseComplex& bc, const std::vector<std::array<std
   std::size_t at = 0;
   bool derived = true;
   for (std::uint32_t c = 0; c < bc.component_count() && derived; ++c) {
-    const auto want = bc.component_links(c);
+    const auto want = bc.component_links(ComponentId(c)).raw();
     std::size_t k = 0;
     for (std::uint32_t prev = kNone; at < face_links.size() && face_links[at][0] == c; ++at) {
       if (face_links[at][1] == prev) continue;
@@ -302,8 +302,8 @@ void add_component_links(const BaseComplex& bc, const std::vector<std::array<std
   flags["component_links_from_dual_faces"] = derived;
   if (derived) return;
   std::vector<std::uint32_t> component_link_offsets{0}, component_links;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) {
-    for (std::uint32_t l : bc.component_links(c)) component_links.push_back(l);
+  for (ComponentId c : bc.components()) {
+    for (LinkId l : bc.component_links(c)) component_links.push_back(l.value);
     component_link_offsets.push_back(static_cast<std::uint32_t>(component_links.size()));
   }
   a.u32_delta("component_link_offsets", component_link_offsets);

@@ -14,10 +14,10 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
   IntArray component{"component", 1, {}}, singular{"singular_edge_count", 1, {}};
   component.values.reserve(mesh.hex_count());
   singular.values.reserve(mesh.hex_count());
-  for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
-    component.values.push_back(bc.component_of_hex(HexId(h)));
+  for (HexId h : mesh.hexes()) {
+    component.values.push_back(bc.component_of_hex(h).value);
     std::int64_t n = 0;
-    for (int e = 0; e < 12; ++e) n += sing.edge_irregular(topo.hex_edge(HexId(h), e));
+    for (int e = 0; e < 12; ++e) n += sing.edge_irregular(topo.hex_edge(h, e));
     singular.values.push_back(n);
   }
   fields.cell_ints = {std::move(component), std::move(singular)};
@@ -26,12 +26,12 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
   Polylines lines;
   lines.points = mesh.coords;
   std::vector<std::int64_t> valence, curve, boundary;
-  for (std::uint32_t c = 0; c < sing.curve_count(); ++c) {
+  for (CurveId c : sing.curves()) {
     for (VertexId v : sing.curve_vertices(c)) lines.point_ids.push_back(v.value);
     if (sing.curve(c).closed) lines.point_ids.push_back(sing.curve_vertices(c)[0].value);  // close the loop
     lines.offsets.push_back(static_cast<std::uint32_t>(lines.point_ids.size()));
     valence.push_back(sing.curve(c).valence);
-    curve.push_back(c);
+    curve.push_back(c.value);
     boundary.push_back(sing.curve(c).on_boundary ? 1 : 0);
   }
   lines.cell_ints = {{"valence", valence}, {"curve", curve}, {"boundary", boundary}};

@@ -33,24 +33,25 @@ class SingularityGraph {
   // otherwise (require_manifold_topology).
   static SingularityGraph build(const Topology& topo);
 
-  bool edge_irregular(EdgeId e) const { return curve_of_edge_[e.value] != kNoCurve; }
+  bool edge_irregular(EdgeId e) const { return curve_of_edge_[e.value] != kNone; }
   // The sizes of the topology it was built from.
   std::size_t edge_count() const { return curve_of_edge_.size(); }
   std::size_t vertex_count() const { return vertex_singular_.size(); }
+  IdRange<EdgeId> edges() const { return id_range<EdgeId>(edge_count()); }
+  IdRange<VertexId> vertices() const { return id_range<VertexId>(vertex_count()); }
   bool vertex_singular(VertexId v) const { return vertex_singular_[v.value] != 0; }
   std::span<const EdgeId> irregular_edges() const { return irregular_edges_; }
   std::span<const VertexId> singular_vertices() const { return singular_vertices_; }
   std::span<const VertexId> kind_change_vertices() const { return kind_change_vertices_; }
 
   std::size_t curve_count() const { return curves_.size(); }
-  const SingularCurve& curve(std::uint32_t c) const { return curves_[c]; }
+  IdRange<CurveId> curves() const { return id_range<CurveId>(curve_count()); }
+  const SingularCurve& curve(CurveId c) const { return curves_[c.value]; }
   // Edges of curve c in walking order, front to back.
-  std::span<const EdgeId> curve_edges(std::uint32_t c) const { return curve_edges_[c]; }
+  std::span<const EdgeId> curve_edges(CurveId c) const { return curve_edges_[c.value]; }
   // Vertices of curve c in walking order (edges + 1 for open curves, edges for closed ones).
-  std::span<const VertexId> curve_vertices(std::uint32_t c) const { return curve_vertices_[c]; }
-  std::uint32_t curve_of_edge(EdgeId e) const { return curve_of_edge_[e.value]; }
-
-  static constexpr std::uint32_t kNoCurve = 0xFFFFFFFFu;
+  std::span<const VertexId> curve_vertices(CurveId c) const { return curve_vertices_[c.value]; }
+  CurveId curve_of_edge(EdgeId e) const { return CurveId(curve_of_edge_[e.value]); }  // invalid() off curves
 
  private:
   std::vector<std::uint32_t> curve_of_edge_;

@@ -31,24 +31,24 @@ std::int64_t euler(const BaseComplex& bc) {
 // sides (or one and the boundary) agreeing on all its faces.
 void expect_invariants(const Analysis& a) {
   std::size_t hexes = 0;
-  for (std::uint32_t c = 0; c < a.bc.component_count(); ++c) {
+  for (ComponentId c : a.bc.components()) {
     for (HexId h : a.bc.component_hexes(c)) EXPECT_EQ(a.bc.component_of_hex(h), c);
     hexes += a.bc.component_hexes(c).size();
   }
   EXPECT_EQ(hexes, a.mesh.hex_count());
   std::size_t faces = 0;
-  for (std::uint32_t p = 0; p < a.bc.patch_count(); ++p) {
+  for (PatchId p : a.bc.patches()) {
     faces += a.bc.patch_faces(p).size();
     const auto sides = a.bc.patch_components(p);
     for (FaceId f : a.bc.patch_faces(p)) {
       EXPECT_EQ(a.bc.patch_of_face(f), p);
-      EXPECT_EQ(a.topo.face_on_boundary(f), sides[1] == BaseComplex::kBoundarySide);
+      EXPECT_EQ(a.topo.face_on_boundary(f), sides[1].value == BaseComplex::kBoundarySide);
     }
   }
   EXPECT_EQ(faces, a.bc.complex_face_count());
-  for (std::uint32_t f = 0; f < a.topo.face_count(); ++f) {
-    if (a.topo.face_on_boundary(FaceId(f))) {
-      EXPECT_TRUE(a.bc.face_in_complex(FaceId(f)));
+  for (FaceId f : a.topo.faces()) {
+    if (a.topo.face_on_boundary(f)) {
+      EXPECT_TRUE(a.bc.face_in_complex(f));
     }
   }
 }
@@ -62,17 +62,17 @@ TEST(BaseComplex, BoxGridIsOneCube) {
   EXPECT_EQ(a.bc.link_count(), 12u);
   EXPECT_EQ(a.bc.patch_count(), 6u);
   ASSERT_EQ(a.bc.component_count(), 1u);
-  const ComponentInfo& c = a.bc.component(0);
+  const ComponentInfo& c = a.bc.component(ComponentId(0));
   EXPECT_EQ(c.kind, ComponentKind::kCube);
   EXPECT_EQ(c.corners, 8u);
   EXPECT_EQ(c.directions, 3u);
   EXPECT_FALSE(c.touches_itself);
-  for (std::uint32_t d = 0; d < 3; ++d) EXPECT_EQ(a.bc.component_direction_links(0, d).size(), 4u);
+  for (std::uint32_t d = 0; d < 3; ++d) EXPECT_EQ(a.bc.component_direction_links(ComponentId(0), d).size(), 4u);
   EXPECT_EQ(euler(a.bc), 1);  // a ball
   // The links of one direction are the box edges along one axis: same length.
   for (std::uint32_t d = 0; d < 3; ++d) {
-    const auto links = a.bc.component_direction_links(0, d);
-    for (std::uint32_t l : links) EXPECT_EQ(a.bc.link_edges(l).size(), a.bc.link_edges(links[0]).size());
+    const auto links = a.bc.component_direction_links(ComponentId(0), d);
+    for (LinkId l : links) EXPECT_EQ(a.bc.link_edges(l).size(), a.bc.link_edges(links[0]).size());
   }
 }
 
@@ -88,25 +88,25 @@ TEST(BaseComplex, BoxGridIsOneCube) {
 TEST(BaseComplex, TwoComplexEdgesSharingAFaceBringAThird) {
   const Analysis a = analyse(make_grid(2, 1, 1));
   auto vertex_at = [&](double x, double y, double z) {
-    for (std::uint32_t v = 0; v < a.mesh.vertex_count(); ++v) {
-      const Point3 p = a.mesh.point(VertexId(v));
-      if (p.x == x && p.y == y && p.z == z) return VertexId(v);
+    for (VertexId v : a.mesh.vertices()) {
+      const Point3 p = a.mesh.point(v);
+      if (p.x == x && p.y == y && p.z == z) return v;
     }
     ADD_FAILURE() << "no vertex at " << x << ", " << y << ", " << z;
     return VertexId(0);
   };
   auto complex_edges_at = [&](VertexId v) {
     std::vector<EdgeId> out;
-    for (std::uint32_t e = 0; e < a.topo.edge_count(); ++e) {
-      const auto ends = a.topo.edge_vertices(EdgeId(e));
-      if ((ends[0] == v || ends[1] == v) && a.bc.edge_in_complex(EdgeId(e))) out.push_back(EdgeId(e));
+    for (EdgeId e : a.topo.edges()) {
+      const auto ends = a.topo.edge_vertices(e);
+      if ((ends[0] == v || ends[1] == v) && a.bc.edge_in_complex(e)) out.push_back(e);
     }
     return out;
   };
   auto faces_holding = [&](EdgeId e1, EdgeId e2) {
     std::size_t n = 0;
-    for (std::uint32_t f = 0; f < a.topo.face_count(); ++f) {
-      const auto fe = a.topo.face_edges(FaceId(f));
+    for (FaceId f : a.topo.faces()) {
+      const auto fe = a.topo.face_edges(f);
       n += std::count(fe.begin(), fe.end(), e1) && std::count(fe.begin(), fe.end(), e2);
     }
     return n;
@@ -135,7 +135,7 @@ TEST(BaseComplex, LShapeHasThreeComponents) {
   EXPECT_EQ(a.bc.link_count(), 28u);
   EXPECT_EQ(a.bc.patch_count(), 16u);
   EXPECT_EQ(euler(a.bc), 1);
-  for (std::uint32_t c = 0; c < 3; ++c) {
+  for (ComponentId c : a.bc.components()) {
     EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube) << a.bc.component(c).reason;
     EXPECT_EQ(a.bc.component_hexes(c).size(), 8u);
   }
@@ -163,15 +163,15 @@ TEST(BaseComplex, RingIsOneRingComponent) {
   expect_invariants(a);
   EXPECT_EQ(a.bc.corner_count(), 0u);
   EXPECT_EQ(a.bc.link_count(), 4u);
-  for (std::uint32_t l = 0; l < 4; ++l) EXPECT_TRUE(a.bc.link(l).closed);
+  for (LinkId l : a.bc.links()) EXPECT_TRUE(a.bc.link(l).closed);
   EXPECT_EQ(a.bc.patch_count(), 4u);
   ASSERT_EQ(a.bc.component_count(), 1u);
-  EXPECT_EQ(a.bc.component(0).kind, ComponentKind::kRing);
-  EXPECT_EQ(a.bc.component(0).corners, 0u);
-  EXPECT_EQ(a.bc.component(0).directions, 3u);
+  EXPECT_EQ(a.bc.component(ComponentId(0)).kind, ComponentKind::kRing);
+  EXPECT_EQ(a.bc.component(ComponentId(0)).corners, 0u);
+  EXPECT_EQ(a.bc.component(ComponentId(0)).directions, 3u);
   // All four closed links run around the ring: one direction holds all of them.
   std::size_t max_links = 0;
-  for (std::uint32_t d = 0; d < 3; ++d) max_links = std::max(max_links, a.bc.component_direction_links(0, d).size());
+  for (std::uint32_t d = 0; d < 3; ++d) max_links = std::max(max_links, a.bc.component_direction_links(ComponentId(0), d).size());
   EXPECT_EQ(max_links, 4u);
 }
 
@@ -182,7 +182,7 @@ TEST(BaseComplex, ExtrudedFanHasKComponents) {
     const Analysis a = analyse(extrude(polygon_fan(k), 2));
     expect_invariants(a);
     EXPECT_EQ(a.bc.component_count(), k);
-    for (std::uint32_t c = 0; c < k; ++c) {
+    for (ComponentId c : a.bc.components()) {
       EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube);
       EXPECT_EQ(a.bc.component_hexes(c).size(), 2u);
     }
@@ -199,10 +199,10 @@ TEST(BaseComplex, TwoSplitTetsHaveFiveComponents) {
   expect_invariants(a);
   ASSERT_EQ(a.bc.component_count(), 5u);
   std::vector<std::size_t> sizes;
-  for (std::uint32_t c = 0; c < 5; ++c) sizes.push_back(a.bc.component_hexes(c).size());
+  for (ComponentId c : a.bc.components()) sizes.push_back(a.bc.component_hexes(c).size());
   std::sort(sizes.begin(), sizes.end());
   EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 2, 2, 2}));
-  for (std::uint32_t c = 0; c < 5; ++c)
+  for (ComponentId c : a.bc.components())
     EXPECT_EQ(a.bc.component(c).kind, ComponentKind::kCube) << a.bc.component(c).reason;
   EXPECT_EQ(euler(a.bc), 1);
 }
@@ -220,9 +220,9 @@ TEST(BaseComplex, RelabellingMapsComponentsToComponents) {
     EXPECT_EQ(a.bc.link_count(), b.bc.link_count());
     EXPECT_EQ(a.bc.patch_count(), b.bc.patch_count());
     EXPECT_EQ(a.sing.curve_count(), b.sing.curve_count());
-    for (std::uint32_t c = 0; c < a.bc.component_count(); ++c) {
+    for (ComponentId c : a.bc.components()) {
       const auto hexes = a.bc.component_hexes(c);
-      const std::uint32_t image = b.bc.component_of_hex(HexId(r.new_hex_of[hexes[0].value]));
+      const ComponentId image = b.bc.component_of_hex(HexId(r.new_hex_of[hexes[0].value]));
       EXPECT_EQ(b.bc.component_hexes(image).size(), hexes.size());
       for (HexId h : hexes) EXPECT_EQ(b.bc.component_of_hex(HexId(r.new_hex_of[h.value])), image);
     }

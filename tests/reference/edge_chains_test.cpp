@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reference/common/edge_chains.h"
+#include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
 #include "support/test_meshes.h"
 
@@ -15,8 +16,6 @@ using namespace hexproof::detail;
 
 namespace hexproof {
 namespace {
-
-constexpr std::uint32_t kNone = EdgeChains::kNone;
 
 struct Graph {
   std::size_t vertex_count = 0;
@@ -136,7 +135,7 @@ TEST(EdgeChains, EveryEdgeOfOneHexIsItsOwnChain) {
   const HexMesh mesh = testing::single_hex();
   const Topology topo = Topology::build(mesh);
   std::vector<EdgeId> all;
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) all.push_back(EdgeId(e));
+  for (EdgeId e : topo.edges()) all.push_back(e);
   const std::vector<std::uint8_t> stop(topo.vertex_count(), 0);
   const EdgeChains c = trace_edge_chains(topo, all, stop);
   ASSERT_EQ(c.chains.size(), 12u);

@@ -71,9 +71,9 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
              comp = ints(d, "boundary_face_component");
   ASSERT_EQ(quads.size(), 4 * topo.boundary_face_count());
   std::size_t q = 0;
-  for (std::uint32_t f = 0; f < topo.face_count(); ++f) {
-    if (!topo.face_on_boundary(FaceId(f))) continue;
-    const auto vs = topo.face_vertices(FaceId(f));
+  for (FaceId f : topo.faces()) {
+    if (!topo.face_on_boundary(f)) continue;
+    const auto vs = topo.face_vertices(f);
     for (int k = 0; k < 4; ++k) {
       const Point3 p = s->a.mesh.point(vs[k]);
       const std::uint32_t v = quads[4 * q + k];
@@ -81,9 +81,9 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
       EXPECT_NEAR(points[3 * v + 1], p.y, point_tolerance(d));
       EXPECT_NEAR(points[3 * v + 2], p.z, point_tolerance(d));
     }
-    const HexId h = topo.face_halffaces(FaceId(f))[0].hex();
+    const HexId h = topo.face_halffaces(f)[0].hex();
     EXPECT_EQ(hex[q], h.value);
-    EXPECT_EQ(comp[q], s->a.bc.component_of_hex(h));
+    EXPECT_EQ(comp[q], s->a.bc.component_of_hex(h).value);
     ++q;
   }
 }
@@ -96,7 +96,7 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   ASSERT_EQ(curve_offsets.size(), r.at("singularities").at("curve_count").get<std::size_t>() + 1);
   EXPECT_EQ(curve_offsets.back(), r.at("singularities").at("edges").get<std::uint32_t>());
   EXPECT_EQ(explorer_array(d, "curve_edges").size(), 2 * s->a.sing.irregular_edges().size());
-  for (std::uint32_t c = 0; c < s->a.sing.curve_count(); ++c) EXPECT_EQ(valence[c], s->a.sing.curve(c).valence);
+  for (CurveId c : s->a.sing.curves()) EXPECT_EQ(valence[c.value], s->a.sing.curve(c).valence);
   EXPECT_EQ(explorer_array(d, "singular_vertices").size(), r.at("singularities").at("vertices").get<std::size_t>());
   const auto link_offsets = ints(d, "link_offsets");
   ASSERT_EQ(link_offsets.size(), r.at("base_complex").at("links").get<std::size_t>() + 1);
@@ -117,15 +117,16 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
     EXPECT_NEAR(points[3 * id + 2], p.z, point_tolerance(d));
   };
   const auto corners = ints(d, "corners");
-  for (std::uint32_t l = 0; l < s->a.bc.link_count(); ++l) {
-    const Link& k = s->a.bc.link(l);
+  for (LinkId id : s->a.bc.links()) {
+    const std::uint32_t l = id.value;
+    const Link& k = s->a.bc.link(id);
     EXPECT_EQ(closed[l], k.closed ? 1u : 0u);
     const std::uint32_t first = link_offsets[l] + l, last = link_offsets[l + 1] + l;
     ASSERT_LT(first, last);
     VertexId at = k.front;
     near(chain[first], s->a.mesh.point(at));
     for (std::uint32_t e = 0; e < last - first; ++e) {
-      const auto ends = s->a.topo.edge_vertices(s->a.bc.link_edges(l)[e]);
+      const auto ends = s->a.topo.edge_vertices(s->a.bc.link_edges(id)[e]);
       at = ends[0] == at ? ends[1] : ends[0];
       near(chain[first + e + 1], s->a.mesh.point(at));
     }

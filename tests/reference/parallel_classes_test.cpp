@@ -5,13 +5,12 @@
 #include <vector>
 
 #include "reference/common/parallel_classes.h"
+#include "reference/mesh/ids.h"
 
 using namespace hexproof::detail;
 
 namespace hexproof {
 namespace {
-
-constexpr std::uint32_t kNone = ParallelClasses::kNone;
 
 using Slots = std::vector<std::vector<std::uint32_t>>;
 

@@ -117,7 +117,7 @@ HexMesh ring_cut_once(int n) {
 
 std::uint32_t count_self_touching(const BaseComplex& bc) {
   std::uint32_t n = 0;
-  for (std::uint32_t c = 0; c < bc.component_count(); ++c) n += bc.component(c).self_touching;
+  for (ComponentId c : bc.components()) n += bc.component(c).self_touching;
   return n;
 }
 
@@ -154,9 +154,9 @@ TEST(SelfTouching, HandleGluedAlongAConcaveEdge) {
   EXPECT_EQ(bc.link_count(), 16u);
   EXPECT_EQ(bc.patch_count(), 10u);
   ASSERT_EQ(bc.component_count(), 2u);
-  const std::uint32_t handle = bc.component_hexes(0).size() == 4 ? 0 : 1;
+  const ComponentId handle(bc.component_hexes(ComponentId(0)).size() == 4 ? 0 : 1);
   testing::expect_bent_block(bc, handle);
-  const ComponentInfo& c = bc.component(1 - handle);
+  const ComponentInfo& c = bc.component(ComponentId(1 - handle.value));
   EXPECT_EQ(c.kind, ComponentKind::kCube);
   EXPECT_FALSE(c.self_touching);
   EXPECT_EQ(c.corners, 8u);
@@ -185,7 +185,7 @@ TEST(SelfTouching, DoubleTorusHandles) {
   EXPECT_EQ(bc.patch_count(), 14u);
   ASSERT_EQ(bc.component_count(), 3u);
   EXPECT_EQ(count_self_touching(bc), 2u);
-  for (std::uint32_t c = 0; c < 3; ++c) {
+  for (ComponentId c : bc.components()) {
     EXPECT_EQ(bc.component(c).kind, ComponentKind::kCube) << bc.component(c).reason;
     EXPECT_EQ(bc.component(c).block_corners, 8u);
     EXPECT_EQ(bc.component(c).corners, bc.component_hexes(c).size() == 1 ? 8u : 6u);
@@ -213,7 +213,7 @@ TEST(SelfTouching, RingCutOnceAndBlockBentRoundAnInteriorEdge) {
   EXPECT_EQ(bc.link_count(), 21u);
   EXPECT_EQ(bc.patch_count(), 14u);
   ASSERT_EQ(bc.component_count(), 3u);
-  const std::uint32_t lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n)),
+  const ComponentId lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n)),
                       wedge = bc.component_of_hex(HexId(2 * n));
   const ComponentInfo& r = bc.component(lower);
   EXPECT_EQ(r.kind, ComponentKind::kCube) << r.reason;

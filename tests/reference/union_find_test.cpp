@@ -5,13 +5,12 @@
 #include <vector>
 
 #include "reference/common/union_find.h"
+#include "reference/mesh/ids.h"
 
 using namespace hexproof::detail;
 
 namespace hexproof {
 namespace {
-
-constexpr std::uint32_t kNone = UnionFind::kNone;
 
 TEST(UnionFind, EmptySet) {
   UnionFind uf(0);

@@ -91,7 +91,7 @@ Full full(HexMesh m) {
 
 std::uint32_t curves_of_valence(const SingularityGraph& s, std::uint32_t valence) {
   std::uint32_t n = 0;
-  for (std::uint32_t c = 0; c < s.curve_count(); ++c) n += s.curve(c).valence == valence;
+  for (CurveId c : s.curves()) n += s.curve(c).valence == valence;
   return n;
 }
 
@@ -131,8 +131,8 @@ void expect_hand_counts(int n) {
   const testing::Analysis a = testing::analyse(ring_pinched_to_an_edge(n));
   const HandCounts h = hand_counts(n);
   std::size_t irregular = 0, singular = 0;
-  for (std::uint32_t e = 0; e < a.sing.edge_count(); ++e) irregular += a.sing.edge_irregular(EdgeId(e));
-  for (std::uint32_t v = 0; v < a.sing.vertex_count(); ++v) singular += a.sing.vertex_singular(VertexId(v));
+  for (EdgeId e : a.sing.edges()) irregular += a.sing.edge_irregular(e);
+  for (VertexId v : a.sing.vertices()) singular += a.sing.vertex_singular(v);
   EXPECT_EQ(irregular, h.irregular_edges);
   EXPECT_EQ(singular, h.singular_vertices);
   EXPECT_EQ(a.sing.curve_count(), h.curves);
@@ -149,10 +149,10 @@ void expect_hand_counts(int n) {
 TEST(Valence6, RingPinchedToAnEdgeIsUntangled) {
   for (int n : {3, 4, 6, 9}) {
     const HexMesh m = ring_pinched_to_an_edge(n);
-    for (std::uint32_t h = 0; h < m.hex_count(); ++h) {
-      const HexGeometry g = hex_geometry(hex_points(m, HexId(h)));
-      EXPECT_FALSE(g.inverted() || g.degenerate()) << "n = " << n << ", hex " << h;
-      EXPECT_GT(g.scaled_jacobian, 0.0) << "n = " << n << ", hex " << h;
+    for (HexId h : m.hexes()) {
+      const HexGeometry g = hex_geometry(hex_points(m, h));
+      EXPECT_FALSE(g.inverted() || g.degenerate()) << "n = " << n << ", hex " << h.value;
+      EXPECT_GT(g.scaled_jacobian, 0.0) << "n = " << n << ", hex " << h.value;
     }
   }
 }
@@ -164,7 +164,7 @@ TEST(Valence6, CountsOfTheRingPinchedToAnEdge) {
 // The valence-6 edge e: interior, 6 hexes, one curve from e0 to e1.
 EdgeId pinch_edge(const testing::Analysis& a) {
   const std::uint32_t e0 = 0, e1 = 1;  // grid[0][0][1], grid[0][1][1]: the first two vertices
-  for (std::uint32_t c = 0; c < a.sing.curve_count(); ++c) {
+  for (CurveId c : a.sing.curves()) {
     if (a.sing.curve(c).valence != 6) continue;
     const auto edges = a.sing.curve_edges(c);
     EXPECT_EQ(edges.size(), 1u);
@@ -200,13 +200,13 @@ TEST(Valence6, BentBlocksSharingAnInteriorValenceSixEdge) {
   EXPECT_EQ(x.a.topo.edge_valence(e), 6u);
   EXPECT_TRUE(bc.edge_in_complex(e));
   ASSERT_EQ(bc.component_count(), 4u);
-  const std::uint32_t lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n));
-  const std::uint32_t wedge_x = bc.component_of_hex(HexId(2 * n)), wedge_y = bc.component_of_hex(HexId(2 * n + 1));
+  const ComponentId lower = bc.component_of_hex(HexId(0)), upper = bc.component_of_hex(HexId(n));
+  const ComponentId wedge_x = bc.component_of_hex(HexId(2 * n)), wedge_y = bc.component_of_hex(HexId(2 * n + 1));
   EXPECT_EQ(bc.component_hexes(lower).size(), static_cast<std::size_t>(n));
   EXPECT_EQ(bc.component_hexes(upper).size(), static_cast<std::size_t>(n));
   testing::expect_bent_block(bc, lower);
   testing::expect_bent_block(bc, upper);
-  for (std::uint32_t w : {wedge_x, wedge_y}) {
+  for (ComponentId w : {wedge_x, wedge_y}) {
     EXPECT_EQ(bc.component(w).kind, ComponentKind::kCube) << bc.component(w).reason;
     EXPECT_FALSE(bc.component(w).self_touching);
     EXPECT_EQ(bc.component(w).corners, 8u);
