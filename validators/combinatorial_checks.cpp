@@ -6,6 +6,7 @@
 
 #include "reference/mesh/reference_cell.h"
 #include "validators/parallel_flags.h"
+#include "validators/simple_star.h"
 #include "validators/vertex_star.h"
 
 namespace hexproof {
@@ -36,37 +37,6 @@ std::array<u32, 4> halfface_cycle(const HexMesh& mesh, HalfFace hf) {
   const auto hv = mesh.hex(hf.hex());
   const auto& fv = cell::kFaceVertices[hf.local()];
   return {hv[fv[0]], hv[fv[1]], hv[fv[2]], hv[fv[3]]};
-}
-
-// Is the link of v (gathered in `star`) a sphere (no boundary) or a disk (with boundary)?
-bool link_is_sphere_or_disk(const validators::VertexStar& star, const Topology& topo, validators::SmallUnionFind& uf,
-                            std::vector<u32>& first_triangle_of_edge) {
-  const auto triangles = star.triangles();
-  const auto edges = star.link_edges();
-  bool has_boundary = false;
-  for (const validators::LinkEdge& le : edges) {
-    if (le.uses > 2) return false;  // a link edge in three triangles: not a surface
-    if (le.uses == 1) has_boundary = true;
-  }
-  for (u32 e : star.link_vertices()) {
-    if (!topo.edge_fan_manifold(EdgeId(e))) return false;  // triangles at a link vertex: not one fan
-  }
-  // Connected: triangles glued along shared link edges.
-  uf.reset(triangles.size());
-  first_triangle_of_edge.assign(edges.size(), 0xFFFFFFFFu);
-  for (u32 t = 0; t < triangles.size(); ++t) {
-    for (u32 le : triangles[t].edges) {
-      if (first_triangle_of_edge[le] == 0xFFFFFFFFu) {
-        first_triangle_of_edge[le] = t;
-      } else {
-        uf.unite(first_triangle_of_edge[le], t);
-      }
-    }
-  }
-  if (uf.components() != 1) return false;
-  const auto chi = static_cast<std::int64_t>(star.link_vertices().size()) - static_cast<std::int64_t>(edges.size()) +
-                   static_cast<std::int64_t>(triangles.size());
-  return chi == (has_boundary ? 1 : 2);
 }
 
 }  // namespace
@@ -135,7 +105,10 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
 
   // Vertices: links and face doublets (two link edges joining the same two link vertices).
   // The parallel pass flags vertices; the rare ones with doublets are revisited in order.
+  // Without repeated vertices the link tests read Topology directly (simple_star.h).
+  const bool simple = std::none_of(hex_flags.begin(), hex_flags.end(), [](std::uint8_t f) { return (f & 1) != 0; });
   struct VertexScratch {
+    validators::SimpleStar simple;
     validators::VertexStar star;
     validators::SmallUnionFind uf;
     std::vector<u32> first_triangle_of_edge;
@@ -153,8 +126,12 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
       validators::parallel_flags<VertexScratch>(mesh.vertex_count(), [&](std::size_t v, VertexScratch& s) {
         const VertexId vid(static_cast<u32>(v));
         if (topo.vertex_hexes(vid).empty()) return kUnreferenced;
+        if (simple) {
+          const validators::SimpleStarAnswer a = s.simple.test(mesh, topo, vid);
+          return static_cast<std::uint8_t>((a.link_ok ? 0 : kBadLink) | (a.has_doublet ? kDoublet : 0));
+        }
         if (!s.star.gather(mesh, topo, vid)) return std::uint8_t{0};  // hex with a repeated vertex: reported above
-        std::uint8_t out = link_is_sphere_or_disk(s.star, topo, s.uf, s.first_triangle_of_edge) ? 0 : kBadLink;
+        std::uint8_t out = validators::link_is_sphere_or_disk(s.star, topo, s.uf, s.first_triangle_of_edge) ? 0 : kBadLink;
         sort_by_ends(s);
         for (std::size_t i = 0; i + 1 < s.by_ends.size(); ++i) {
           if (s.by_ends[i].a == s.by_ends[i + 1].a && s.by_ends[i].b == s.by_ends[i + 1].b) out |= kDoublet;

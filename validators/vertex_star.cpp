@@ -106,6 +106,37 @@ void SmallUnionFind::unite(std::uint32_t a, std::uint32_t b) {
   --components_;
 }
 
+// Is the link of v (gathered in `star`) a sphere (no boundary) or a disk (with boundary)?
+bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, SmallUnionFind& uf,
+                            std::vector<std::uint32_t>& first_triangle_of_edge) {
+  const auto triangles = star.triangles();
+  const auto edges = star.link_edges();
+  bool has_boundary = false;
+  for (const LinkEdge& le : edges) {
+    if (le.uses > 2) return false;  // a link edge in three triangles: not a surface
+    if (le.uses == 1) has_boundary = true;
+  }
+  for (std::uint32_t e : star.link_vertices()) {
+    if (!topo.edge_fan_manifold(EdgeId(e))) return false;  // triangles at a link vertex: not one fan
+  }
+  // Connected: triangles glued along shared link edges.
+  uf.reset(triangles.size());
+  first_triangle_of_edge.assign(edges.size(), 0xFFFFFFFFu);
+  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+    for (std::uint32_t le : triangles[t].edges) {
+      if (first_triangle_of_edge[le] == 0xFFFFFFFFu) {
+        first_triangle_of_edge[le] = t;
+      } else {
+        uf.unite(first_triangle_of_edge[le], t);
+      }
+    }
+  }
+  if (uf.components() != 1) return false;
+  const auto chi = static_cast<std::int64_t>(star.link_vertices().size()) - static_cast<std::int64_t>(edges.size()) +
+                   static_cast<std::int64_t>(triangles.size());
+  return chi == (has_boundary ? 1 : 2);
+}
+
 BoundaryStarShape boundary_star_shape(const VertexStar& star, const Topology& topo, SmallUnionFind& uf,
                                       std::vector<std::uint32_t>& degree) {
   BoundaryStarShape shape;

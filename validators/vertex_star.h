@@ -79,6 +79,11 @@ class SmallUnionFind {
   std::size_t components_ = 0;
 };
 
+// Is the link of the gathered vertex a sphere (no boundary) or a disk (with boundary)? The
+// other two arguments are scratch.
+bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, SmallUnionFind& uf,
+                            std::vector<std::uint32_t>& first_triangle_of_edge);
+
 // Components of the boundary part of a star: link edges that are boundary faces, glued at the
 // link vertices they share. `max_degree`/`min_degree` are over link vertices that lie on at
 // least one boundary link edge (their count of boundary faces). All zero when v has no boundary

@@ -50,18 +50,31 @@ constexpr std::array<std::array<std::array<std::uint8_t, 2>, 2>, 3> make_edge_at
 }
 constexpr auto kEdgeAt = make_edge_at();
 
-double edge_length(const HexMesh& mesh, const Topology& topo, HexId h, int le) {
-  const auto v = topo.hex_vertices(h);
-  return norm(
-      sub(mesh.point(VertexId(v[cell::kEdgeVertices[le][1]])), mesh.point(VertexId(v[cell::kEdgeVertices[le][0]]))));
-}
-
-// Mean length of the four hex edges of direction a: the thickness of the layer crossing the hex.
-double thickness(const HexMesh& mesh, const Topology& topo, HexId h, int a) {
-  double t = 0;
-  for (int le = 4 * a; le < 4 * a + 4; ++le) t += edge_length(mesh, topo, h, le) / 4;
-  return t;
-}
+// The 8 corner points of a hex, read once for the measures that use several of its edges.
+struct HexCorners {
+  std::array<Point3, 8> p;
+  HexCorners(const HexMesh& mesh, HexId h) {
+    const auto v = mesh.hex(h);
+    for (int i = 0; i < 8; ++i) p[i] = mesh.point(VertexId(v[i]));
+  }
+  Vec edge(int le) const { return sub(p[cell::kEdgeVertices[le][1]], p[cell::kEdgeVertices[le][0]]); }
+  double length(int le) const { return norm(edge(le)); }
+  // Mean length of the four hex edges of direction a: the thickness of the layer crossing the hex.
+  double thickness(int a) const {
+    double t = 0;
+    for (int le = 4 * a; le < 4 * a + 4; ++le) t += length(le) / 4;
+    return t;
+  }
+  // The sum of the four edges of each direction, added in edge order.
+  std::array<Vec, 3> axes() const {
+    std::array<Vec, 3> out{};
+    for (int le = 0; le < 12; ++le) {
+      const Vec d = edge(le);
+      for (int k = 0; k < 3; ++k) out[cell::edge_axis(le)][k] += d[k];
+    }
+    return out;
+  }
+};
 
 // The other half-face of an interior face, or none (id kNone).
 HalfFace across(const Topology& topo, HexId h, int local_face) {
@@ -199,11 +212,12 @@ void measure_vertices(const Topology& topo, const FineDual& dual, ConstraintRepo
 // The hex's 12 edge lengths and 3 axis angles are measured once (angle_deg is symmetric).
 std::array<double, 9> hex_sheet_measures(const HexMesh& mesh, const Topology& topo, HexId h) {
   std::array<double, 9> out{};
-  const auto axes = hex_principal_axes(mesh, h);
+  const HexCorners corners(mesh, h);
+  const auto axes = corners.axes();
   std::array<double, 3> angle_without{};  // angle_without[c]: between the two axes other than c
   for (int c = 0; c < 3; ++c) angle_without[c] = angle_deg(axes[(c + 1) % 3], axes[(c + 2) % 3]);
   std::array<double, 12> length{};
-  for (int le = 0; le < 12; ++le) length[le] = edge_length(mesh, topo, h, le);
+  for (int le = 0; le < 12; ++le) length[le] = corners.length(le);
   for (int a = 0; a < 3; ++a) {
     // Orthogonality: the chord crossing the sheet here against the two chords lying in it.
     double o = std::numeric_limits<double>::infinity();
@@ -230,13 +244,13 @@ std::array<double, 9> hex_sheet_measures(const HexMesh& mesh, const Topology& to
       }
     }
     // Density: this layer's thickness against the next layers along the crossing chord.
-    double t0 = 0;  // thickness(mesh, topo, h, a) from the lengths above, summed in the same order
+    double t0 = 0;  // corners.thickness(a) from the lengths above, summed in the same order
     for (int le = 4 * a; le < 4 * a + 4; ++le) t0 += length[le] / 4;
     double d = std::numeric_limits<double>::infinity();
     for (int lf = 2 * a; lf < 2 * a + 2; ++lf) {
       const HalfFace other = across(topo, h, lf);
       if (other.id == kNone) continue;
-      const double t1 = thickness(mesh, topo, other.hex(), cell::face_axis(other.local()));
+      const double t1 = HexCorners(mesh, other.hex()).thickness(cell::face_axis(other.local()));
       if (t0 > 0 && t1 > 0) d = std::min(d, std::min(t0, t1) / std::max(t0, t1));
     }
     out[3 * a] = o;
@@ -392,14 +406,7 @@ std::uint32_t capturing_sheet(const Topology& topo, const FineDual& dual, FaceId
 }
 
 std::array<std::array<double, 3>, 3> hex_principal_axes(const HexMesh& mesh, HexId h) {
-  std::array<std::array<double, 3>, 3> axes{};
-  const auto v = mesh.hex(h);
-  for (int le = 0; le < 12; ++le) {
-    const Vec d =
-        sub(mesh.point(VertexId(v[cell::kEdgeVertices[le][1]])), mesh.point(VertexId(v[cell::kEdgeVertices[le][0]])));
-    for (int k = 0; k < 3; ++k) axes[cell::edge_axis(le)][k] += d[k];
-  }
-  return axes;
+  return HexCorners(mesh, h).axes();
 }
 
 ConstraintReport measure_constraints(const HexMesh& mesh, const Topology& topo, const FineDual& dual,
