@@ -117,24 +117,31 @@ void measure_surfaces(const Topology& topo, const FineDual& dual, ConstraintRepo
 
   // Patches: faces of one surface and one capturing sheet joined across non-feature edges.
   // Transition hexes: the hexes of two such neighbouring faces with different sheets.
-  UnionFind patches(topo.face_count());
+  // The union-find runs over boundary faces by their index in ft.boundary_faces (increasing
+  // with the face id, so each class's root is still its smallest face), not over every face.
+  auto index_of = [&](FaceId f) {
+    return static_cast<std::uint32_t>(std::lower_bound(ft.boundary_faces.begin(), ft.boundary_faces.end(), f) -
+                                      ft.boundary_faces.begin());
+  };
+  UnionFind patches(ft.boundary_faces.size());
   pairs.clear();
-  for (FaceId f : ft.boundary_faces) {
+  for (std::uint32_t i = 0; i < ft.boundary_faces.size(); ++i) {
+    const FaceId f = ft.boundary_faces[i];
     const std::uint32_t sheet = capturing_sheet(topo, dual, f);
     for (EdgeId e : topo.face_edges(f)) {
       if (ft.is_feature_edge[e.value]) continue;
       for (FaceId g : boundary_faces_of_edge(topo, e)) {
         if (g == f) continue;
         if (capturing_sheet(topo, dual, g) == sheet) {
-          patches.unite(f.value, g.value);
+          patches.unite(i, index_of(g));
         } else {
           pairs.push_back(std::uint64_t{ft.surface_of_face[f.value]} << 32 | topo.face_halffaces(f)[0].hex().value);
         }
       }
     }
   }
-  for (FaceId f : ft.boundary_faces) {
-    if (patches.find(f.value) == f.value) ++r.surfaces[ft.surface_of_face[f.value]].patches;
+  for (std::uint32_t i = 0; i < ft.boundary_faces.size(); ++i) {
+    if (patches.find(i) == i) ++r.surfaces[ft.surface_of_face[ft.boundary_faces[i].value]].patches;
   }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "reference/mesh/errors.h"
 
@@ -130,34 +131,42 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   });
 
   // Feature vertices: curve ends and junctions (feature valence 1 or 3+), sharp turns of a
-  // curve (valence 2, unless the features come from tags), and tagged corners.
-  std::vector<std::uint32_t> valence(nv, 0);
-  std::vector<std::uint32_t> first_other(nv, BoundaryFeatures::kNone), second_other(nv, BoundaryFeatures::kNone);
+  // curve (valence 2, unless the features come from tags), and tagged corners. Only the ends of
+  // feature edges and the tagged corners can be one: (vertex, other end) pairs in feature-edge
+  // order per vertex, instead of three arrays over all vertices.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ends_at;
+  ends_at.reserve(2 * out.feature_edges.size());
   for (EdgeId e : out.feature_edges) {
     const auto ends = topo.edge_vertices(e);
-    for (int k = 0; k < 2; ++k) {
-      const std::uint32_t v = ends[k].value, o = ends[1 - k].value;
-      if (valence[v] == 0) first_other[v] = o;
-      if (valence[v] == 1) second_other[v] = o;
-      ++valence[v];
-    }
+    ends_at.emplace_back(ends[0].value, ends[1].value);
+    ends_at.emplace_back(ends[1].value, ends[0].value);
   }
+  std::stable_sort(ends_at.begin(), ends_at.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::uint8_t> stop(nv, 0);
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    bool feature = tagged_corner[v] || valence[v] == 1 || valence[v] >= 3;
-    if (!feature && valence[v] == 2 && !options.tags) {
+  std::size_t next = 0;  // first pair of the next vertex in ends_at
+  auto consider = [&](std::uint32_t v) {
+    std::size_t end = next;
+    while (end < ends_at.size() && ends_at[end].first == v) ++end;
+    const auto valence = static_cast<std::uint32_t>(end - next);
+    bool feature = tagged_corner[v] || valence == 1 || valence >= 3;
+    if (!feature && valence == 2 && !options.tags) {
       const Point3 p = mesh.point(VertexId(v));
-      const double turn =
-          angle_deg(sub(p, mesh.point(VertexId(first_other[v]))), sub(mesh.point(VertexId(second_other[v])), p));
+      const double turn = angle_deg(sub(p, mesh.point(VertexId(ends_at[next].second))),
+                                    sub(mesh.point(VertexId(ends_at[next + 1].second)), p));
       feature = turn > options.angle_deg;
     }
+    next = end;
     if (feature) {
       stop[v] = 1;
       out.vertices.push_back(VertexId(v));
-      out.feature_valence.push_back(valence[v]);
+      out.feature_valence.push_back(valence);
     }
+  };
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (tagged_corner[v] || (next < ends_at.size() && ends_at[next].first == v)) consider(v);
   }
   out.curves = trace_edge_chains(topo, out.feature_edges, stop);
+  out.curves.chain_of_edge = std::vector<std::uint32_t>();  // nothing reads it; 4 bytes per mesh edge
   return out;
 }
 

@@ -43,7 +43,8 @@ struct BoundaryFeatures {
 
   std::vector<EdgeId> feature_edges;           // increasing id
   std::vector<std::uint8_t> is_feature_edge;   // per mesh edge
-  EdgeChains curves;                           // chains of feature edges between feature vertices
+  EdgeChains curves;                           // chains of feature edges between feature vertices;
+                                               // curves.chain_of_edge is left empty
   std::vector<VertexId> vertices;              // feature vertices, increasing id
   std::vector<std::uint32_t> feature_valence;  // per feature vertex (parallel to `vertices`)
 };
