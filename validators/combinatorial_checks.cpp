@@ -9,7 +9,7 @@
 #include "validators/simple_star.h"
 #include "validators/vertex_star.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 using u32 = std::uint32_t;
@@ -176,4 +176,4 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
   }
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -8,6 +8,8 @@
 
 #include "reference/mesh/errors.h"
 
+using namespace hexproof::detail;
+
 namespace hexproof {
 namespace {
 
