@@ -204,9 +204,21 @@ void check_size(const Tree& tree) {
   }
 }
 
-}  // namespace
+// The lattice the mesh's points lie on: `base_steps` steps of length `step` per level-0 cell.
+struct Lattice {
+  std::uint64_t base_steps;
+  double step;
+  std::uint32_t levels;
+  // Lattice steps along a cell of `level`.
+  std::uint64_t steps_of(std::uint32_t level) const {
+    std::uint64_t s = base_steps;
+    for (std::uint32_t l = 0; l < level; ++l) s /= 3;
+    return s;
+  }
+};
 
-OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineCriterion& refine) {
+// Checks the box and the level count (UsageError) and sizes the lattice.
+Lattice octree_lattice(const OctreeBox& box, std::uint32_t levels) {
   if (levels > kMaxOctreeLevels) {
     throw UsageError("octree: at most " + std::to_string(kMaxOctreeLevels) + " levels");
   }
@@ -221,80 +233,81 @@ OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineC
                                   " times do not fit the 21-bit lattice; use fewer cells or levels");
     }
   }
-  const double step = box.cell / static_cast<double>(base_steps);
-  auto steps_of = [&](std::uint32_t level) {  // lattice steps along a cell of `level`
-    std::uint64_t s = base_steps;
-    for (std::uint32_t l = 0; l < level; ++l) s /= 3;
-    return s;
-  };
-  OctreeMesh out;
-  OctreeStats& st = out.stats;
+  return {base_steps, box.cell / static_cast<double>(base_steps), levels};
+}
 
-  // The criterion, level by level: only cells that exist are asked.
-  Tree tree(box.cells, levels);
-  check_size(tree);
-  for (std::uint32_t level = 0; level < levels; ++level) {
-    const std::uint64_t cell_steps = steps_of(level);
+// The criterion, level by level: only cells that exist are asked.
+void refine_by_criterion(const OctreeBox& box, const Lattice& lattice, const RefineCriterion& refine, Tree& tree,
+                         OctreeStats& st) {
+  for (std::uint32_t level = 0; level < lattice.levels; ++level) {
+    const std::uint64_t cell_steps = lattice.steps_of(level);
     std::vector<std::uint64_t>& refined = tree.refined(level);
     for (std::uint64_t key : tree.leaves(level)) {
       const Cell c = unpack(key);
       std::array<double, 3> lo{}, hi{};
       for (int a = 0; a < 3; ++a) {
-        lo[a] = box.origin[a] + static_cast<double>(c[a] * cell_steps) * step;
-        hi[a] = box.origin[a] + static_cast<double>((c[a] + 1) * cell_steps) * step;
+        lo[a] = box.origin[a] + static_cast<double>(c[a] * cell_steps) * lattice.step;
+        hi[a] = box.origin[a] + static_cast<double>((c[a] + 1) * cell_steps) * lattice.step;
       }
       if (refine(lo, hi, level)) refined.push_back(key);
     }
     st.refined_by_criterion += refined.size();
     check_size(tree);
   }
-  for (;;) {
-    st.refined_for_balance += balance(tree);
-    check_size(tree);
-    const std::size_t more = refine_for_templates(tree);
-    if (more == 0) break;
-    st.refined_for_templates += more;
-  }
+}
 
-  // Leaves and their templates, then the mesh.
-  struct Leaf {
-    std::uint32_t level;
-    std::uint64_t key;
-    CellTemplate t;
-  };
+struct Leaf {
+  std::uint32_t level;
+  std::uint64_t key;
+  CellTemplate t;
+};
+
+void count_template(TemplateKind kind, OctreeStats& st) {
+  switch (kind) {
+    case TemplateKind::kWhole:
+      ++st.whole;
+      break;
+    case TemplateKind::kCorner:
+      ++st.corner;
+      break;
+    case TemplateKind::kEdge:
+      ++st.edge;
+      break;
+    case TemplateKind::kFace:
+      ++st.face;
+      break;
+    case TemplateKind::kRefine:
+      break;
+  }
+}
+
+// Every leaf with its template, level by level; throws std::length_error past the hex limit.
+std::vector<Leaf> leaf_templates(const Tree& tree, OctreeStats& st) {
   std::vector<Leaf> leaves;
   std::size_t hexes = 0;
-  for (std::uint32_t level = 0; level <= levels; ++level) {
+  for (std::uint32_t level = 0; level <= tree.levels(); ++level) {
     for (std::uint64_t key : tree.leaves(level)) {
       const CellTemplate t = cell_template(tree.marked_corners(level, key));
       if (t.kind == TemplateKind::kRefine) throw InternalError("octree: a leaf has no template after refining");
       leaves.push_back({level, key, t});
       hexes += t.hexes.size();
       ++st.leaves_per_level[level];
-      switch (t.kind) {
-        case TemplateKind::kWhole:
-          ++st.whole;
-          break;
-        case TemplateKind::kCorner:
-          ++st.corner;
-          break;
-        case TemplateKind::kEdge:
-          ++st.edge;
-          break;
-        case TemplateKind::kFace:
-          ++st.face;
-          break;
-        case TemplateKind::kRefine:
-          break;
-      }
+      count_template(t.kind, st);
     }
   }
   if (hexes > kMaxHexes) throw std::length_error("octree: " + std::to_string(hexes) + " hexes exceed the id limit");
+  return leaves;
+}
 
+// The templates' hexes on the lattice; points shared by neighbouring templates merge, numbered
+// by lattice position.
+void mesh_leaves(const OctreeBox& box, const Lattice& lattice, const std::vector<Leaf>& leaves, HexMesh& m) {
+  std::size_t hexes = 0;
+  for (const Leaf& leaf : leaves) hexes += leaf.t.hexes.size();
   std::vector<std::uint64_t> corner_keys;
   corner_keys.reserve(8 * hexes);
   for (const Leaf& leaf : leaves) {
-    const std::uint64_t cell_steps = steps_of(leaf.level);
+    const std::uint64_t cell_steps = lattice.steps_of(leaf.level);
     const std::uint64_t sixth = cell_steps / 6;
     const Cell c = unpack(leaf.key);
     for (const TemplateHex& h : leaf.t.hexes) {
@@ -307,18 +320,37 @@ OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineC
   std::vector<std::uint64_t> points = corner_keys;
   sort_unique(points);
   if (points.size() > kMaxVertices) throw std::length_error("octree: too many vertices");
-  HexMesh& m = out.mesh;
   m.coords.reserve(3 * points.size());
   for (std::uint64_t key : points) {
     const Cell p = unpack(key);
-    m.add_vertex(box.origin[0] + static_cast<double>(p[0]) * step, box.origin[1] + static_cast<double>(p[1]) * step,
-                 box.origin[2] + static_cast<double>(p[2]) * step);
+    m.add_vertex(box.origin[0] + static_cast<double>(p[0]) * lattice.step,
+                 box.origin[1] + static_cast<double>(p[1]) * lattice.step,
+                 box.origin[2] + static_cast<double>(p[2]) * lattice.step);
   }
   m.hex_vertices.reserve(corner_keys.size());
   for (std::uint64_t key : corner_keys) {
     m.hex_vertices.push_back(
         static_cast<std::uint32_t>(std::lower_bound(points.begin(), points.end(), key) - points.begin()));
   }
+}
+
+}  // namespace
+
+OctreeMesh octree_mesh(const OctreeBox& box, std::uint32_t levels, const RefineCriterion& refine) {
+  const Lattice lattice = octree_lattice(box, levels);
+  OctreeMesh out;
+  Tree tree(box.cells, levels);
+  check_size(tree);
+  refine_by_criterion(box, lattice, refine, tree, out.stats);
+  for (;;) {
+    out.stats.refined_for_balance += balance(tree);
+    check_size(tree);
+    const std::size_t more = refine_for_templates(tree);
+    if (more == 0) break;
+    out.stats.refined_for_templates += more;
+  }
+  const std::vector<Leaf> leaves = leaf_templates(tree, out.stats);
+  mesh_leaves(box, lattice, leaves, out.mesh);
   return out;
 }
 

@@ -244,6 +244,165 @@ QuadSurface annulus_quads(u32 n) {
   return s;
 }
 
+// The cross-section's own defects: no quad, a quad naming a missing point or repeating one, a
+// coordinate that is not finite.
+void check_cross_section(const QuadSurface& s) {
+  const u32 np = static_cast<u32>(s.points.size() / 3);
+  const std::size_t nq = s.quads.size();
+  if (nq == 0) throw InputError("sweep: the cross-section has no quad");
+  for (std::size_t q = 0; q < nq; ++q) {
+    for (int i = 0; i < 4; ++i) {
+      if (s.quads[q][i] >= np)
+        throw InputError("sweep: quad " + std::to_string(q) + " uses a missing point");
+      for (int j = 0; j < i; ++j) {
+        if (s.quads[q][i] == s.quads[q][j])
+          throw InputError("sweep: quad " + std::to_string(q) + " repeats a point");
+      }
+    }
+  }
+  for (double x : s.points) {
+    if (!std::isfinite(x)) throw InputError("sweep: a point is not finite");
+  }
+}
+
+// Throws UsageError for options out of range; returns whether the sweep is a closed loop.
+bool check_sweep_options(const SweepOptions& o) {
+  if (o.layers == 0) throw UsageError("sweep: at least one layer is needed");
+  const bool closed = o.revolve && std::abs(o.angle_degrees - 360) < 1e-9;
+  if (o.revolve && !(o.angle_degrees > 0 && o.angle_degrees <= 360 + 1e-9))
+    throw UsageError("sweep: the revolution angle must be in (0, 360] degrees");
+  if (closed && o.layers < 3) throw UsageError("sweep: a closed revolution needs at least 3 steps");
+  if (!o.revolve && !(o.height > 0)) throw UsageError("sweep: the height must be positive");
+  if (!std::isfinite(o.twist_degrees)) throw UsageError("sweep: the twist must be finite");
+  return closed;
+}
+
+// The surface's area-weighted average normal, each part first turned to agree with the first
+// part's side (parts are oriented independently).
+Vec average_normal(const QuadSurface& s, const std::vector<u32>& part, u32 parts) {
+  std::vector<Vec> part_sum(parts, Vec{0, 0, 0});
+  for (std::size_t q = 0; q < s.quads.size(); ++q) {
+    const Vec a = area_vector(s, s.quads[q]);
+    for (int k = 0; k < 3; ++k) part_sum[part[q]][k] += a[k];
+  }
+  Vec sum{0, 0, 0};
+  for (u32 p = 0; p < parts; ++p) {
+    const double sign = dot(part_sum[p], part_sum[0]) < 0 ? -1 : 1;
+    for (int k = 0; k < 3; ++k) sum[k] += sign * part_sum[p][k];
+  }
+  return sum;
+}
+
+// The unit extrusion direction (the given one, or the average normal); unused by a revolution.
+Vec sweep_direction(const QuadSurface& s, const std::vector<u32>& part, u32 parts, const SweepOptions& o) {
+  if (o.revolve) return o.direction;
+  Vec direction = o.direction;
+  if (norm(direction) == 0) {
+    direction = average_normal(s, part, parts);
+    if (norm(direction) < 1e-12) {
+      throw InputError("sweep: the surface has no average normal (closed?); give a direction");
+    }
+  }
+  const double n = norm(direction);
+  if (!(n > 0) || !std::isfinite(n)) throw UsageError("sweep: the direction must be a non-zero vector");
+  for (double& x : direction) x /= n;
+  return direction;
+}
+
+// Sweep velocity at a point: the direction for an extrusion, z x p for a revolution.
+struct SweepVelocity {
+  bool revolve;
+  Vec direction;
+  Vec at(const Vec& p) const { return revolve ? Vec{-p[1], p[0], 0.0} : direction; }
+};
+
+// Turns each part to face the sweep, then requires every quad to face it (InputError).
+void face_the_sweep(QuadSurface& s, const std::vector<u32>& part, u32 parts, const SweepVelocity& velocity) {
+  const std::size_t nq = s.quads.size();
+  std::vector<double> facing(parts, 0.0);
+  for (std::size_t q = 0; q < nq; ++q)
+    facing[part[q]] += dot(area_vector(s, s.quads[q]), velocity.at(centroid(s, s.quads[q])));
+  for (std::size_t q = 0; q < nq; ++q) {
+    if (facing[part[q]] < 0) std::swap(s.quads[q][1], s.quads[q][3]);
+  }
+  for (std::size_t q = 0; q < nq; ++q) {
+    if (!(dot(area_vector(s, s.quads[q]), velocity.at(centroid(s, s.quads[q]))) > 0)) {
+      throw InputError("sweep: quad " + std::to_string(q) +
+                                  " does not face the sweep direction: the hexes would fold");
+    }
+  }
+}
+
+// The twist axis: through the centroid of the points, along the sweep velocity there; `angle`
+// is the twist per layer in radians (the axis is normalised only when it is not zero).
+struct TwistAxis {
+  Vec centre;
+  Vec axis;
+  double angle;
+};
+
+TwistAxis twist_axis(const QuadSurface& s, const SweepVelocity& velocity, double twist_degrees) {
+  const u32 np = static_cast<u32>(s.points.size() / 3);
+  TwistAxis t{{0, 0, 0}, {0, 0, 0}, twist_degrees * std::numbers::pi / 180};
+  for (u32 p = 0; p < np; ++p) {
+    for (int k = 0; k < 3; ++k) t.centre[k] += s.points[3 * p + k] / np;
+  }
+  t.axis = velocity.at(t.centre);
+  if (t.angle != 0) {
+    const double n = norm(t.axis);
+    if (!(n > 0)) throw UsageError("sweep: the cross-section's centre is on the axis; cannot twist");
+    for (double& x : t.axis) x /= n;
+  }
+  return t;
+}
+
+// Vertex (p, l) gets id l * points + p: each layer twisted, then moved along the extrusion or
+// turned around z.
+void add_swept_points(const QuadSurface& s, const SweepOptions& o, const Vec& direction, const TwistAxis& twist,
+                      u32 vertex_layers, HexMesh& m) {
+  const u32 np = static_cast<u32>(s.points.size() / 3);
+  const double step_angle = o.angle_degrees * std::numbers::pi / 180 / o.layers;
+  m.coords.reserve(3 * std::size_t{vertex_layers} * np);
+  for (u32 l = 0; l < vertex_layers; ++l) {
+    for (u32 p = 0; p < np; ++p) {
+      Vec x = point(s, p);
+      if (twist.angle != 0) x = rotate(x, twist.centre, twist.axis, twist.angle * l);
+      if (o.revolve) {
+        const double a = step_angle * l, cs = std::cos(a), sn = std::sin(a);
+        x = {cs * x[0] - sn * x[1], sn * x[0] + cs * x[1], x[2]};
+      } else {
+        for (int k = 0; k < 3; ++k) x[k] += l * (o.height / o.layers) * direction[k];
+      }
+      m.add_vertex(x[0], x[1], x[2]);
+    }
+  }
+}
+
+// Hex (q, l) on quad q of layer l; a closed loop's last layer uses the first layer's points
+// through `image` (the symmetry the total twist maps the cross-section onto).
+void add_layer_hexes(const QuadSurface& s, u32 layers, bool closed, const std::vector<u32>& image, HexMesh& m) {
+  const u32 np = static_cast<u32>(s.points.size() / 3);
+  auto id = [&](u32 l, u32 p) { return closed && l == layers ? image[p] : l * np + p; };
+  m.hex_vertices.reserve(8 * std::size_t{layers} * s.quads.size());
+  for (u32 l = 0; l < layers; ++l) {
+    for (const auto& q : s.quads) {
+      m.add_hex({id(l, q[0]), id(l, q[1]), id(l, q[2]), id(l, q[3]), id(l + 1, q[0]), id(l + 1, q[1]), id(l + 1, q[2]),
+                 id(l + 1, q[3])});
+    }
+  }
+}
+
+// Every mesh sweep returns is geometrically valid: an inverted or flat hex is an InputError.
+void require_valid_hexes(const HexMesh& m) {
+  for (std::size_t h = 0; h < m.hex_count(); ++h) {
+    const double sj = hex_geometry(hex_points(m, HexId(static_cast<u32>(h)))).scaled_jacobian;
+    if (!(sj > 0)) {
+      throw InputError("sweep: hex " + std::to_string(h) + " would be inverted or flat (scaled Jacobian " +
+                                  std::to_string(sj) + "): a non-convex or badly warped quad, or too much twist");
+    }
+  }
+}
+
 }  // namespace
 
 QuadSurface builtin_quads(const std::string& name, std::uint32_t size) {
@@ -271,127 +430,23 @@ QuadSurface place_for_revolve(QuadSurface surface, double radius) {
 
 HexMesh sweep(const QuadSurface& base, const SweepOptions& o) {
   QuadSurface s = base;
-  const u32 np = static_cast<u32>(s.points.size() / 3);
-  const std::size_t nq = s.quads.size();
-  if (nq == 0) throw InputError("sweep: the cross-section has no quad");
-  for (std::size_t q = 0; q < nq; ++q) {
-    for (int i = 0; i < 4; ++i) {
-      if (s.quads[q][i] >= np)
-        throw InputError("sweep: quad " + std::to_string(q) + " uses a missing point");
-      for (int j = 0; j < i; ++j) {
-        if (s.quads[q][i] == s.quads[q][j])
-          throw InputError("sweep: quad " + std::to_string(q) + " repeats a point");
-      }
-    }
-  }
-  for (double x : s.points) {
-    if (!std::isfinite(x)) throw InputError("sweep: a point is not finite");
-  }
-  if (o.layers == 0) throw UsageError("sweep: at least one layer is needed");
-  const bool closed = o.revolve && std::abs(o.angle_degrees - 360) < 1e-9;
-  if (o.revolve && !(o.angle_degrees > 0 && o.angle_degrees <= 360 + 1e-9))
-    throw UsageError("sweep: the revolution angle must be in (0, 360] degrees");
-  if (closed && o.layers < 3) throw UsageError("sweep: a closed revolution needs at least 3 steps");
-  if (!o.revolve && !(o.height > 0)) throw UsageError("sweep: the height must be positive");
-  if (!std::isfinite(o.twist_degrees)) throw UsageError("sweep: the twist must be finite");
+  check_cross_section(s);
+  const bool closed = check_sweep_options(o);
   const std::vector<u32> part = orient_consistently(s);
-  const u32 parts = nq == 0 ? 0 : *std::max_element(part.begin(), part.end()) + 1;
-
-  // Sweep velocity at a point: the direction for an extrusion, z x p for a revolution.
-  Vec direction = o.direction;
-  if (!o.revolve && norm(direction) == 0) {
-    // The average normal, with each part first turned to agree with the largest one's side.
-    Vec sum{0, 0, 0};
-    for (std::size_t q = 0; q < nq; ++q) {
-      const Vec a = area_vector(s, s.quads[q]);
-      for (int k = 0; k < 3; ++k) sum[k] += a[k];
-    }
-    if (parts > 1) {
-      // Parts are oriented independently: align each with the first part's average normal.
-      std::vector<Vec> part_sum(parts, Vec{0, 0, 0});
-      for (std::size_t q = 0; q < nq; ++q) {
-        const Vec a = area_vector(s, s.quads[q]);
-        for (int k = 0; k < 3; ++k) part_sum[part[q]][k] += a[k];
-      }
-      sum = {0, 0, 0};
-      for (u32 p = 0; p < parts; ++p) {
-        const double sign = dot(part_sum[p], part_sum[0]) < 0 ? -1 : 1;
-        for (int k = 0; k < 3; ++k) sum[k] += sign * part_sum[p][k];
-      }
-    }
-    direction = sum;
-    if (norm(direction) < 1e-12) {
-      throw InputError("sweep: the surface has no average normal (closed?); give a direction");
-    }
-  }
-  if (!o.revolve) {
-    const double n = norm(direction);
-    if (!(n > 0) || !std::isfinite(n)) throw UsageError("sweep: the direction must be a non-zero vector");
-    for (double& x : direction) x /= n;
-  }
-  auto velocity = [&](const Vec& p) -> Vec { return o.revolve ? Vec{-p[1], p[0], 0.0} : direction; };
-  // Turn each part to face the sweep, then require every quad to face it.
-  {
-    std::vector<double> facing(parts, 0.0);
-    for (std::size_t q = 0; q < nq; ++q)
-      facing[part[q]] += dot(area_vector(s, s.quads[q]), velocity(centroid(s, s.quads[q])));
-    for (std::size_t q = 0; q < nq; ++q) {
-      if (facing[part[q]] < 0) std::swap(s.quads[q][1], s.quads[q][3]);
-    }
-    for (std::size_t q = 0; q < nq; ++q) {
-      if (!(dot(area_vector(s, s.quads[q]), velocity(centroid(s, s.quads[q]))) > 0)) {
-        throw InputError("sweep: quad " + std::to_string(q) +
-                                    " does not face the sweep direction: the hexes would fold");
-      }
-    }
-  }
-  // The twist axis: through the centroid of the points, along the sweep velocity there.
-  Vec c{0, 0, 0};
-  for (u32 p = 0; p < np; ++p) {
-    for (int k = 0; k < 3; ++k) c[k] += s.points[3 * p + k] / np;
-  }
-  Vec twist_axis = velocity(c);
-  const double twist = o.twist_degrees * std::numbers::pi / 180;
-  if (twist != 0) {
-    const double n = norm(twist_axis);
-    if (!(n > 0)) throw UsageError("sweep: the cross-section's centre is on the axis; cannot twist");
-    for (double& x : twist_axis) x /= n;
-  }
+  const u32 parts = *std::max_element(part.begin(), part.end()) + 1;
+  const SweepVelocity velocity{o.revolve, sweep_direction(s, part, parts, o)};
+  face_the_sweep(s, part, parts, velocity);
+  const TwistAxis axis = twist_axis(s, velocity, o.twist_degrees);
+  const u32 np = static_cast<u32>(s.points.size() / 3);
   const u32 vertex_layers = closed ? o.layers : o.layers + 1;
-  if (std::size_t{vertex_layers} * np > kMaxVertices || std::size_t{o.layers} * nq > kMaxHexes)
+  if (std::size_t{vertex_layers} * np > kMaxVertices || std::size_t{o.layers} * s.quads.size() > kMaxHexes)
     throw std::length_error("sweep: the result would exceed the id limits");
-  const double step_angle = o.angle_degrees * std::numbers::pi / 180 / o.layers;
   HexMesh m;
-  m.coords.reserve(3 * std::size_t{vertex_layers} * np);
-  for (u32 l = 0; l < vertex_layers; ++l) {
-    for (u32 p = 0; p < np; ++p) {
-      Vec x = point(s, p);
-      if (twist != 0) x = rotate(x, c, twist_axis, twist * l);
-      if (o.revolve) {
-        const double a = step_angle * l, cs = std::cos(a), sn = std::sin(a);
-        x = {cs * x[0] - sn * x[1], sn * x[0] + cs * x[1], x[2]};
-      } else {
-        for (int k = 0; k < 3; ++k) x[k] += l * (o.height / o.layers) * direction[k];
-      }
-      m.add_vertex(x[0], x[1], x[2]);
-    }
-  }
-  const std::vector<u32> image = closed ? twist_symmetry(s, c, twist_axis, twist * o.layers) : std::vector<u32>{};
-  auto id = [&](u32 l, u32 p) { return closed && l == o.layers ? image[p] : l * np + p; };
-  m.hex_vertices.reserve(8 * std::size_t{o.layers} * nq);
-  for (u32 l = 0; l < o.layers; ++l) {
-    for (const auto& q : s.quads) {
-      m.add_hex({id(l, q[0]), id(l, q[1]), id(l, q[2]), id(l, q[3]), id(l + 1, q[0]), id(l + 1, q[1]), id(l + 1, q[2]),
-                 id(l + 1, q[3])});
-    }
-  }
-  for (std::size_t h = 0; h < m.hex_count(); ++h) {
-    const double sj = hex_geometry(hex_points(m, HexId(static_cast<u32>(h)))).scaled_jacobian;
-    if (!(sj > 0)) {
-      throw InputError("sweep: hex " + std::to_string(h) + " would be inverted or flat (scaled Jacobian " +
-                                  std::to_string(sj) + "): a non-convex or badly warped quad, or too much twist");
-    }
-  }
+  add_swept_points(s, o, velocity.direction, axis, vertex_layers, m);
+  const std::vector<u32> image = closed ? twist_symmetry(s, axis.centre, axis.axis, axis.angle * o.layers)
+                                        : std::vector<u32>{};
+  add_layer_hexes(s, o.layers, closed, image, m);
+  require_valid_hexes(m);
   return m;
 }
 

@@ -30,11 +30,8 @@ std::string ids(const std::vector<std::uint32_t>& v) {
 }
 const char* yes(bool b) { return b ? "yes" : "**no**"; }
 
-}  // namespace
-
-std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows) {
-  const BoundaryFeatures& ft = r.features;
-  std::string md = "## Constraints ([SJ08])\n\n";
+// The sentence that says how the features were found and how many there are.
+void append_features(const BoundaryFeatures& ft, std::string& md) {
   md += "Boundary features ";
   if (ft.from_tags) {
     md += "from the file's tags";
@@ -50,7 +47,10 @@ std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows
   md += "** curves, **";
   md += std::to_string(ft.vertices.size());
   md += "** vertices (`features.vtu`). Definitions: docs/constraints.md.\n\n";
+}
 
+// The three boundary constraints, satisfied / total.
+void append_constraint_summary(const ConstraintReport& r, std::string& md) {
   md += "| boundary constraint | satisfied |\n|---|---|\n";
   md += "| 1. each surface captured by one sheet | ";
   md += std::to_string(r.surfaces_satisfied());
@@ -65,7 +65,10 @@ std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows
   md += " / ";
   md += std::to_string(r.vertices.size());
   md += " |\n\n";
+}
 
+// One row per feature surface (at most max_rows).
+void append_surface_table(const ConstraintReport& r, std::size_t max_rows, std::string& md) {
   md += "| surface | quads | sheets | patches | transition hexes | one sheet |\n|---|---|---|---|---|---|\n";
   for (std::size_t s = 0; s < r.surfaces.size() && s < max_rows; ++s) {
     const SurfaceCapture& c = r.surfaces[s];
@@ -89,8 +92,10 @@ std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows
     md += " more surfaces)\n";
   }
   md += "\n";
+}
 
-  // Sheets, worst minimum orthogonality first.
+// One row per sheet, worst minimum orthogonality first (at most max_rows).
+void append_sheet_quality(const ConstraintReport& r, std::size_t max_rows, std::string& md) {
   std::vector<std::uint32_t> order = worst_sheets(r, SheetMeasure::kOrthogonality, r.sheets.size());
   std::vector<std::uint8_t> listed(r.sheets.size(), 0);
   for (std::uint32_t s : order) listed[s] = 1;
@@ -123,6 +128,9 @@ std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows
     md += std::to_string(r.sheets.size() - max_rows);
     md += " more sheets)\n";
   }
+}
+
+void append_doublets(const ConstraintReport& r, std::string& md) {
   md += "\nDoublets: ";
   md += std::to_string(r.hex_doublets.size());
   md += " hex pairs sharing two or more faces, ";
@@ -134,6 +142,17 @@ std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows
   md += " degrees): ";
   md += std::to_string(r.near_doublets.size());
   md += ".\n\n";
+}
+
+}  // namespace
+
+std::string constraints_markdown(const ConstraintReport& r, std::size_t max_rows) {
+  std::string md = "## Constraints ([SJ08])\n\n";
+  append_features(r.features, md);
+  append_constraint_summary(r, md);
+  append_surface_table(r, max_rows, md);
+  append_sheet_quality(r, max_rows, md);
+  append_doublets(r, md);
   return md;
 }
 

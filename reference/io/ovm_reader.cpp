@@ -96,30 +96,24 @@ void expect_keyword(LineReader& in, std::string_view keyword) {
   if (!iequals(token, keyword)) in.fail("expected " + std::string(keyword) + ", found " + quoted(token));
 }
 
-}  // namespace
-
-ReadResult read_ovm(std::string_view text, const std::string& path) {
-  if (text.starts_with("OVMB")) {
-    throw ParseError::at_byte(path, 0, "binary OpenVolumeMesh (.ovmb) is not supported; save the mesh as ASCII .ovm");
+void read_header(LineReader& in) {
+  const std::string_view magic = in.at_end() ? std::string_view() : in.next("header");
+  if (!iequals(magic, "OVM") || !iequals(in.at_end() ? std::string_view() : in.next("header"), "ASCII")) {
+    in.fail("not an OpenVolumeMesh file: expected 'OVM ASCII' on the first line");
   }
-  LineReader in(text, path, '#');
-  ReadResult result;
-  result.info.format = MeshFormat::kOvm;
-  result.info.format_detail = "ovm ascii";
-  HexMesh& mesh = result.mesh;
+}
 
-  {
-    const std::string_view magic = in.at_end() ? std::string_view() : in.next("header");
-    if (!iequals(magic, "OVM") || !iequals(in.at_end() ? std::string_view() : in.next("header"), "ASCII")) {
-      in.fail("not an OpenVolumeMesh file: expected 'OVM ASCII' on the first line");
-    }
-  }
-
+// The Vertices section into mesh.coords; returns the vertex count.
+std::uint64_t read_vertices(LineReader& in, HexMesh& mesh) {
   expect_keyword(in, "Vertices");
   const std::uint64_t nv = in.read_count("Vertices", 3, kMaxVertices);
   mesh.coords.reserve(3 * nv);
   for (std::uint64_t i = 0; i < 3 * nv; ++i) mesh.coords.push_back(in.read_double("vertex coordinate"));
+  return nv;
+}
 
+// The Edges section: two vertex ids per edge, each checked against the vertex count.
+std::vector<std::uint32_t> read_edges(LineReader& in, std::uint64_t nv) {
   expect_keyword(in, "Edges");
   const std::uint64_t ne = in.read_count("Edges", 2, std::uint64_t{1} << 31);
   std::vector<std::uint32_t> edge_vertices;
@@ -134,17 +128,28 @@ ReadResult read_ovm(std::string_view text, const std::string& path) {
       edge_vertices.push_back(static_cast<std::uint32_t>(v));
     }
   }
+  return edge_vertices;
+}
+
+// Face f's vertex loop is loops[offsets[f], offsets[f+1]).
+struct FaceLoops {
+  std::vector<std::uint64_t> offsets;
+  std::vector<std::uint32_t> loops;
+  std::uint64_t count() const { return offsets.size() - 1; }
+};
+
+// The Faces section: each face's half-edges must chain head to tail and close a loop.
+FaceLoops read_faces(LineReader& in, const std::vector<std::uint32_t>& edge_vertices) {
   // Half-edge h = 2e + orientation runs from tail(h) to head(h): edge e's vertices are
   // edge_vertices[2e] and [2e+1], so the tail of h is edge_vertices[h] either way.
   const auto tail = [&](std::uint64_t h) { return edge_vertices[h]; };
   const auto head = [&](std::uint64_t h) { return edge_vertices[h ^ 1]; };
-
+  const std::uint64_t half_edges = edge_vertices.size();
   expect_keyword(in, "Faces");
   const std::uint64_t nf = in.read_count("Faces", 4, std::uint64_t{1} << 31);
-  std::vector<std::uint64_t> face_offsets;  // face f's vertex loop is face_loops[offsets[f], offsets[f+1])
-  std::vector<std::uint32_t> face_loops;
-  face_offsets.reserve(nf + 1);
-  face_offsets.push_back(0);
+  FaceLoops faces;
+  faces.offsets.reserve(nf + 1);
+  faces.offsets.push_back(0);
   for (std::uint64_t f = 0; f < nf; ++f) {
     const std::int64_t k = in.read_int("face valence");
     if (k < 3) in.fail("face " + std::to_string(f) + " has " + std::to_string(k) + " half-edges (at least 3 needed)");
@@ -154,9 +159,9 @@ ReadResult read_ovm(std::string_view text, const std::string& path) {
     std::uint64_t first = 0, previous = 0;
     for (std::int64_t j = 0; j < k; ++j) {
       const std::int64_t h = in.read_int("half-edge");
-      if (h < 0 || static_cast<std::uint64_t>(h) >= 2 * ne) {
+      if (h < 0 || static_cast<std::uint64_t>(h) >= half_edges) {
         in.fail("face " + std::to_string(f) + " references half-edge " + std::to_string(h) + " but the file has " +
-                std::to_string(2 * ne) + " half-edges");
+                std::to_string(half_edges) + " half-edges");
       }
       const auto he = static_cast<std::uint64_t>(h);
       if (j == 0) {
@@ -165,13 +170,38 @@ ReadResult read_ovm(std::string_view text, const std::string& path) {
         in.fail("face " + std::to_string(f) + ": half-edge " + std::to_string(he) + " does not start where half-edge " +
                 std::to_string(previous) + " ends");
       }
-      face_loops.push_back(tail(he));
+      faces.loops.push_back(tail(he));
       previous = he;
     }
     if (head(previous) != tail(first)) in.fail("face " + std::to_string(f) + ": its half-edges do not close a loop");
-    face_offsets.push_back(face_loops.size());
+    faces.offsets.push_back(faces.loops.size());
   }
+  return faces;
+}
 
+// Polyhedron p's j-th half-face as a quad with its outward orientation; fails unless the face
+// has 4 sides.
+Quad polyhedron_quad(LineReader& in, const FaceLoops& faces, std::uint64_t p, std::uint64_t line) {
+  const std::int64_t hf = in.read_int("half-face");
+  if (hf < 0 || static_cast<std::uint64_t>(hf) >= 2 * faces.count()) {
+    in.fail("polyhedron " + std::to_string(p) + " references half-face " + std::to_string(hf) +
+            " but the file has " + std::to_string(2 * faces.count()) + " half-faces");
+  }
+  const auto f = static_cast<std::uint64_t>(hf) / 2;
+  const std::uint64_t begin = faces.offsets[f], size = faces.offsets[f + 1] - begin;
+  if (size != 4) {
+    in.fail_at_line(line, "polyhedron " + std::to_string(p) + " is not a hexahedron: its face " +
+                              std::to_string(f) + " has " + std::to_string(size) + " sides");
+  }
+  // Half-face 2f+1 runs the loop backwards; flip again if half-faces point inward.
+  const bool reversed = ((hf & 1) != 0) != !kHalfFacesPointOutward;
+  Quad quad{};
+  for (int c = 0; c < 4; ++c) quad[c] = faces.loops[begin + (reversed ? (4 - c) % 4 : c)];
+  return quad;
+}
+
+// The Polyhedra section: each must be 6 quads that close a hexahedron.
+void read_polyhedra(LineReader& in, const FaceLoops& faces, HexMesh& mesh) {
   expect_keyword(in, "Polyhedra");
   const std::uint64_t np = in.read_count("Polyhedra", 2, kMaxHexes);
   mesh.hex_vertices.reserve(8 * np);
@@ -183,24 +213,7 @@ ReadResult read_ovm(std::string_view text, const std::string& path) {
               " faces: not a hexahedron (hexproof reads all-hex meshes only)");
     }
     std::array<Quad, 6> quads;
-    for (int j = 0; j < 6; ++j) {
-      const std::int64_t hf = in.read_int("half-face");
-      if (hf < 0 || static_cast<std::uint64_t>(hf) >= 2 * nf) {
-        in.fail("polyhedron " + std::to_string(p) + " references half-face " + std::to_string(hf) +
-                " but the file has " + std::to_string(2 * nf) + " half-faces");
-      }
-      const auto f = static_cast<std::uint64_t>(hf) / 2;
-      const std::uint64_t begin = face_offsets[f], size = face_offsets[f + 1] - begin;
-      if (size != 4) {
-        in.fail_at_line(line, "polyhedron " + std::to_string(p) + " is not a hexahedron: its face " +
-                                  std::to_string(f) + " has " + std::to_string(size) + " sides");
-      }
-      // Half-face 2f+1 runs the loop backwards; flip again if half-faces point inward.
-      const bool reversed = ((hf & 1) != 0) != !kHalfFacesPointOutward;
-      for (int c = 0; c < 4; ++c) {
-        quads[j][c] = face_loops[begin + (reversed ? (4 - c) % 4 : c)];
-      }
-    }
+    for (Quad& quad : quads) quad = polyhedron_quad(in, faces, p, line);
     std::array<std::uint32_t, 8> hex;
     const std::string problem = hex_from_quads(quads, hex);
     if (!problem.empty()) {
@@ -208,6 +221,23 @@ ReadResult read_ovm(std::string_view text, const std::string& path) {
     }
     mesh.add_hex(hex);
   }
+}
+
+}  // namespace
+
+ReadResult read_ovm(std::string_view text, const std::string& path) {
+  if (text.starts_with("OVMB")) {
+    throw ParseError::at_byte(path, 0, "binary OpenVolumeMesh (.ovmb) is not supported; save the mesh as ASCII .ovm");
+  }
+  LineReader in(text, path, '#');
+  ReadResult result;
+  result.info.format = MeshFormat::kOvm;
+  result.info.format_detail = "ovm ascii";
+  read_header(in);
+  const std::uint64_t nv = read_vertices(in, result.mesh);
+  const std::vector<std::uint32_t> edge_vertices = read_edges(in, nv);
+  const FaceLoops faces = read_faces(in, edge_vertices);
+  read_polyhedra(in, faces, result.mesh);
   if (!in.at_end()) {
     in.next("property");
     result.info.skipped.push_back("properties from line " + std::to_string(in.line()));

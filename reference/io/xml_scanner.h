@@ -33,7 +33,9 @@ class XmlScanner {
   XmlScanner(std::string_view text, std::string path) : text_(text), path_(std::move(path)) {}
 
   // The next start, end or empty-element tag, skipping the XML declaration, processing
-  // instructions, comments and DOCTYPE. False at the end of the text.
+  // instructions, comments and DOCTYPE. False at the end of the text. Throws ParseError (with
+  // the line) for an unterminated or malformed construct, a CDATA section or more than
+  // kMaxAttributes attributes.
   bool next(XmlTag& tag);
   // The text between the previous tag (or the start) and the tag next() returned last, in
   // pieces: comments and processing instructions in between are left out.
@@ -43,10 +45,17 @@ class XmlScanner {
   std::string_view text() const { return text_; }
   const std::string& path() const { return path_; }
 
+  // Throws ParseError naming the path and the line of `offset`.
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
 
  private:
   std::size_t find(std::string_view what, std::size_t from, std::size_t opened_at, const char* construct) const;
+  // Past the comment, processing instruction or DOCTYPE opening at `lt`; npos for a tag.
+  std::size_t skip_markup(std::size_t lt) const;
+  // Reads the tag opening at `lt` into `tag`; returns the offset just past its '>'.
+  std::size_t read_tag(std::size_t lt, XmlTag& tag) const;
+  // Reads the attribute name="value" starting at `i` into `tag`; returns the offset past it.
+  std::size_t read_attribute(std::size_t i, std::size_t lt, XmlTag& tag) const;
 
   std::string_view text_;
   std::string path_;
