@@ -54,8 +54,8 @@ std::vector<std::uint8_t> hexes_inside_surface(const HexMesh& mesh, const Triang
 // The old hexes keep their ids, the new ones follow (one per interface quad, two with two
 // layers). With two layers, interface vertices on the mesh boundary keep their place and so does their middle
 // vertex (half way to the inner copy, which slides along the boundary). Throws
-// UsageError when layers is not 1 or 2 or when no hex centroid, or every one, is inside
-// the surface; InputError when the surface is not a closed manifold or the mesh is not manifold.
+// UsageError when layers is not 1 or 2, the inset is outside (0, 1), or when no hex centroid,
+// or every one, is inside the surface; InputError when the surface is not a closed manifold or the mesh is not manifold.
 CutResult cut(const HexMesh& mesh, const TriangleSurface& surface, const CutOptions& options = {});
 
 }  // namespace hexproof

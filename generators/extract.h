@@ -10,14 +10,16 @@
 
 namespace hexproof {
 
-// Thrown, with the reason, when the collapse would degenerate the mesh.
+// Thrown, with the reason, when the collapse would degenerate the mesh (or the mesh is not
+// manifold). A std::runtime_error: the command line reports it and exits 2.
 class ExtractionRefused : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// Collapses the sheet (FineDual numbering) through the mesh edge a-b. Refuses when the sheet
-// crosses itself, when two of its edges share a vertex, when a remaining hex would lose a
+// Collapses the sheet (FineDual numbering) through the mesh edge a-b. Throws UsageError when
+// a-b is not an edge of the mesh (as sheet_of_edge does). Throws ExtractionRefused when the
+// mesh is not manifold, when the sheet crosses itself, when two of its edges share a vertex, when a remaining hex would lose a
 // corner, or when the result is not a manifold mesh (a face on three hexes, a split fan, two
 // hexes on the same eight vertices). Merged vertices go to the middle of the collapsed edge.
 HexMesh extract_sheet(const HexMesh& mesh, std::uint32_t a, std::uint32_t b);

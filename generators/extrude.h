@@ -17,11 +17,11 @@ struct QuadMesh2 {
 };
 
 // `layers` >= 1 layers of height `height` each. Vertex (p, l) gets id l * points + p; hex
-// (q, l) gets id l * quads + q.
+// (q, l) gets id l * quads + q. Throws UsageError when layers is 0.
 HexMesh extrude(const QuadMesh2& base, std::uint32_t layers, double height = 1.0);
 
 // A regular k-gon (k >= 3) split into k quads around its centre: corners, side midpoints and
-// the centre (valence k).
+// the centre (valence k). Throws UsageError when k < 3.
 QuadMesh2 polygon_fan(std::uint32_t k);
 
 }  // namespace hexproof

@@ -18,14 +18,16 @@
 namespace hexproof {
 
 // Flags the hexes with a boundary quad whose centroid is in the box {x0, y0, z0, x1, y1, z1}.
+// Throws UsageError when x0 > x1 (or y, z).
 std::vector<std::uint8_t> hexes_under_boundary_box(const HexMesh& mesh, const std::array<double, 6>& box);
-// The same for the ball of centre c and radius r.
+// The same for the ball of centre c and radius r; throws UsageError when the radius is negative
+// or not finite.
 std::vector<std::uint8_t> hexes_under_boundary_ball(const HexMesh& mesh, const std::array<double, 3>& centre,
                                                     double radius);
 
 // The pillow of `shrink` without its boundary quads (copies of boundary vertices slide along the
 // boundary, so the domain keeps its shape). Throws UsageError when the shrink set is
-// empty or holds every hex.
+// empty or holds every hex, and otherwise as pillow does (flag count, inset, manifold mesh).
 HexMesh graft(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, double inset = 0.25, int smooth_passes = 0);
 
 }  // namespace hexproof

@@ -10,11 +10,13 @@ namespace hexproof {
 
 // Moves each vertex by a random vector of length up to `amplitude` times the shortest edge at
 // it; a move that would make some corner determinant of a hex at the vertex non-positive is
-// halved, up to 8 times, then dropped. Same seed, same result.
+// halved, up to 8 times, then dropped. Same seed, same result. Throws UsageError when
+// amplitude is negative or NaN.
 HexMesh perturb(const HexMesh& mesh, double amplitude, std::uint64_t seed);
 
 // Reflects the mesh in the plane `axis` = 0 (x), 1 (y) or 2 (z) through the origin; each hex is
 // renumbered (corners swapped across its local x axis) so that it stays positively oriented.
+// Throws UsageError unless axis is 0, 1 or 2.
 HexMesh mirror(const HexMesh& mesh, int axis);
 
 }  // namespace hexproof

@@ -136,6 +136,8 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
                std::vector<std::uint32_t>* inner_copy_of) {
   const std::size_t nh = mesh.hex_count(), nv = mesh.vertex_count();
   if (shrink.size() != nh) throw UsageError("pillow: shrink flags must have one entry per hex");
+  if (!(options.inset > 0 && options.inset < 1)) throw UsageError("pillow: the inset must be in (0, 1)");
+  if (options.smooth_passes < 0) throw UsageError("pillow: the smoothing passes must be >= 0");
   const Topology topo = Topology::build(mesh);
   if (!topo.is_manifold()) throw InputError("pillow: the mesh is not manifold");
 

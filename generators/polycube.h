@@ -13,8 +13,9 @@ namespace hexproof {
 using Voxel = std::array<std::int32_t, 3>;
 
 // Hexes are ordered voxel by voxel (in the given order), then k, j, i inside a voxel; vertices
-// by their lattice position (z, then y, then x). Duplicate voxels are rejected with
-// UsageError; voxels need not be connected.
+// by their lattice position (z, then y, then x). Throws UsageError when `subdivisions` is 0, the
+// list is empty or has a duplicate voxel, or a voxel lies too far out for the lattice; voxels
+// need not be connected.
 HexMesh make_polycube(const std::vector<Voxel>& voxels, std::uint32_t subdivisions);
 
 // A random face-connected set of up to `count` voxels grown from (0,0,0): each step adds an

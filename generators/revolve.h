@@ -12,7 +12,8 @@ namespace hexproof {
 // An m x m grid cross-section on [r0, r0 + 1] x [-0.5, 0.5] in the (r, z) plane, swept through
 // `steps` >= 3 steps around the z axis while turning by `quarter_turns` * 90 degrees about its
 // centre; the last layer is glued to the first with the matching rotation of grid points.
-// Local hex axes: x radial, y around the loop, z vertical (positively oriented).
+// Local hex axes: x radial, y around the loop, z vertical (positively oriented). Throws
+// UsageError when m is 0, steps < 3, or r0 <= 0.5 (the cross-section would reach the axis).
 HexMesh revolve_square(std::uint32_t m, std::uint32_t steps, std::uint32_t quarter_turns, double r0 = 2.0);
 
 }  // namespace hexproof

@@ -8,6 +8,10 @@
 namespace hexproof {
 
 Point3 hex_centroid(const HexMesh& mesh, HexId h) {
+  if (h.value >= mesh.hex_count()) {
+    throw UsageError("hex " + std::to_string(h.value) + " does not exist: the mesh has " +
+                     std::to_string(mesh.hex_count()) + " hexes");
+  }
   Point3 c;
   for (std::uint32_t v : mesh.hex(h)) {
     c.x += mesh.coords[3 * std::size_t{v}] / 8;

@@ -15,7 +15,8 @@ std::vector<std::uint8_t> hexes_in_box(const HexMesh& mesh, const std::array<dou
 // Throws UsageError when the radius is negative or not finite.
 std::vector<std::uint8_t> hexes_in_sphere(const HexMesh& mesh, const std::array<double, 3>& centre, double radius);
 
-// The centroid of hex h.
+// The centroid of hex h (the average of its 8 corners). Throws UsageError when h >=
+// mesh.hex_count().
 Point3 hex_centroid(const HexMesh& mesh, HexId h);
 
 }  // namespace hexproof

@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "generators/grid.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 
 HexMesh make_slit_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std::uint32_t at, std::uint32_t depth) {
-  if (at == 0 || at >= nx) throw std::invalid_argument("slit: the plane x = at must cut the grid (0 < at < nx)");
-  if (depth < 2 || depth > ny) throw std::invalid_argument("slit: the depth must be between 2 and ny");
+  if (at == 0 || at >= nx) throw UsageError("slit: the plane x = at must cut the grid (0 < at < nx)");
+  if (depth < 2 || depth > ny) throw UsageError("slit: the depth must be between 2 and ny");
   HexMesh m = make_grid(nx, ny, nz);
   const std::size_t grid_vertices = m.vertex_count();
   auto id = [&](std::size_t i, std::size_t j, std::size_t k) {

@@ -13,7 +13,7 @@ namespace hexproof {
 // grid's vertices, in grid vertex order). The mouth y = 0 stays glued: its nz + 1 vertices have
 // hexes in two separate fans and its nz edges lie in two hexes that share no face. The tip
 // y = depth is an ordinary crack front when depth < ny, a second glued mouth when depth == ny.
-// Throws std::invalid_argument unless 0 < at < nx and 2 <= depth <= ny.
+// Throws UsageError unless 0 < at < nx and 2 <= depth <= ny (and as make_grid does).
 HexMesh make_slit_grid(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std::uint32_t at, std::uint32_t depth);
 
 }  // namespace hexproof

@@ -3,12 +3,28 @@
 #include <algorithm>
 #include <vector>
 
+#include "reference/mesh/errors.h"
 #include "reference/mesh/reference_cell.h"
 #include "validators/geometric_checks.h"
 
 namespace hexproof {
+namespace {
 
-double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::uint32_t v) {
+// Throws UsageError unless `topo` has the mesh's counts and every id of `vertices` is a vertex.
+void check_smoothing_input(const HexMesh& mesh, const Topology& topo, std::span<const std::uint32_t> vertices) {
+  if (topo.vertex_count() != mesh.vertex_count() || topo.hex_count() != mesh.hex_count()) {
+    throw UsageError("smooth: the topology was built from another mesh");
+  }
+  for (std::uint32_t v : vertices) {
+    if (v >= mesh.vertex_count()) {
+      throw UsageError("smooth: vertex " + std::to_string(v) + " does not exist: the mesh has " +
+                       std::to_string(mesh.vertex_count()) + " vertices");
+    }
+  }
+}
+
+// min_scaled_jacobian_at without the checks, for the smoothing loop.
+double smallest_scaled_jacobian(const HexMesh& mesh, const Topology& topo, std::uint32_t v) {
   double smallest = 1e300;
   for (std::uint32_t h : topo.vertex_hexes(VertexId(v))) {
     smallest = std::min(smallest, hex_geometry(hex_points(mesh, HexId(h))).scaled_jacobian);
@@ -16,8 +32,16 @@ double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::ui
   return smallest;
 }
 
+}  // namespace
+
+double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::uint32_t v) {
+  check_smoothing_input(mesh, topo, std::span<const std::uint32_t>(&v, 1));
+  return smallest_scaled_jacobian(mesh, topo, v);
+}
+
 std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const std::uint32_t> vertices, int passes,
                             SmoothRule rule) {
+  check_smoothing_input(mesh, topo, vertices);
   std::size_t kept = 0;
   std::vector<std::uint32_t> neighbours;  // reused for every vertex
   for (int pass = 0; pass < passes; ++pass) {
@@ -37,13 +61,13 @@ std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const
       for (std::uint32_t n : neighbours) {
         for (int k = 0; k < 3; ++k) target[k] += mesh.coords[3 * std::size_t{n} + k];
       }
-      const double before = rule == SmoothRule::kNoWorse ? min_scaled_jacobian_at(mesh, topo, v) : 0.0;
+      const double before = rule == SmoothRule::kNoWorse ? smallest_scaled_jacobian(mesh, topo, v) : 0.0;
       double old[3];
       for (int k = 0; k < 3; ++k) {
         old[k] = mesh.coords[3 * std::size_t{v} + k];
         mesh.coords[3 * std::size_t{v} + k] = target[k] / static_cast<double>(neighbours.size());
       }
-      const double after = min_scaled_jacobian_at(mesh, topo, v);
+      const double after = smallest_scaled_jacobian(mesh, topo, v);
       if (after > 0 && after >= before) {
         ++kept;
       } else {

@@ -20,11 +20,13 @@ enum class SmoothRule {
 // `passes` sweeps over `vertices` in the given order (Gauss-Seidel, so the result is
 // deterministic), moving each to the average of its edge neighbours. A move is kept only when
 // the rule holds afterwards; otherwise the vertex stays. `topo` is the topology of `mesh` (only
-// coordinates change). Returns the number of moves kept.
+// coordinates change). Returns the number of moves kept. Throws UsageError when `topo` does not
+// have the mesh's vertex and hex counts or a vertex id is >= mesh.vertex_count().
 std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const std::uint32_t> vertices, int passes,
                             SmoothRule rule = SmoothRule::kPositive);
 
-// The smallest scaled Jacobian over the hexes at vertex v (1e300 when it has none).
+// The smallest scaled Jacobian over the hexes at vertex v (1e300 when it has none). Throws
+// UsageError as smooth_vertices does.
 double min_scaled_jacobian_at(const HexMesh& mesh, const Topology& topo, std::uint32_t v);
 
 }  // namespace hexproof

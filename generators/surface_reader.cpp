@@ -7,7 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <stdexcept>
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 
@@ -18,12 +18,12 @@ TriangleSurface read_surface(const std::filesystem::path& path) {
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   if (!CGAL::IO::read_polygon_soup(path.string(), points, polygons) || points.empty()) {
-    throw std::runtime_error(path.string() + ": cannot read a surface (expected .off, .obj or .stl)");
+    throw ParseError::in_file(path.string(), "cannot read a surface (expected .off, .obj or .stl)");
   }
   PMP::orient_polygon_soup(points, polygons);
   CGAL::Surface_mesh<Point> mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if (!CGAL::is_closed(mesh)) throw std::runtime_error(path.string() + ": the surface is not closed");
+  if (!CGAL::is_closed(mesh)) throw InputError(path.string() + ": the surface is not closed");
   PMP::triangulate_faces(mesh);
   TriangleSurface s;
   std::vector<std::uint32_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 0);
@@ -39,7 +39,7 @@ TriangleSurface read_surface(const std::filesystem::path& path) {
       if (k < 3) t[k] = index[v.idx()];
       ++k;
     }
-    if (k != 3) throw std::runtime_error(path.string() + ": a face is not a triangle after triangulation");
+    if (k != 3) throw InternalError(path.string() + ": a face is not a triangle after triangulation");
     s.triangles.push_back(t);
   }
   return s;

@@ -8,8 +8,9 @@
 
 namespace hexproof {
 
-// Reads a closed triangle (or polygon, triangulated) surface with CGAL. Throws
-// std::runtime_error naming the file when it cannot be read or is not a closed surface.
+// Reads a closed triangle (or polygon, triangulated) surface with CGAL (.off, .obj, .stl).
+// Throws ParseError naming the file when CGAL cannot read it (or it has no point), InputError
+// naming the file when the surface is not closed.
 TriangleSurface read_surface(const std::filesystem::path& path);
 
 }  // namespace hexproof

@@ -23,6 +23,9 @@ void normalise(double* p) {
 }  // namespace
 
 TriangleSurface sphere_surface(int levels) {
+  if (levels < 0 || levels > kMaxSphereLevels) {
+    throw UsageError("sphere: the subdivision level must be between 0 and " + std::to_string(kMaxSphereLevels));
+  }
   TriangleSurface s;
   const double t = (1 + std::sqrt(5.0)) / 2;
   const double v[12][3] = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
@@ -63,6 +66,9 @@ TriangleSurface sphere_surface(int levels) {
 }
 
 TriangleSurface ellipsoid_surface(double a, double b, double c, int levels) {
+  for (double axis : {a, b, c}) {
+    if (!(axis > 0) || !std::isfinite(axis)) throw UsageError("ellipsoid: the semi-axes must be positive and finite");
+  }
   TriangleSurface s = sphere_surface(levels);
   for (std::size_t i = 0; i < s.points.size(); i += 3) {
     s.points[i] *= a;
@@ -73,6 +79,8 @@ TriangleSurface ellipsoid_surface(double a, double b, double c, int levels) {
 }
 
 TriangleSurface torus_surface(double R, double r, int nu, int nv) {
+  if (!(r > 0) || !(R > r) || !std::isfinite(R)) throw UsageError("torus: the radii must satisfy 0 < r < R (finite)");
+  if (nu < 3 || nv < 3 || nu > 4096 || nv > 4096) throw UsageError("torus: the sample counts must be between 3 and 4096");
   TriangleSurface s;
   for (int i = 0; i < nu; ++i) {
     const double u = 2 * std::numbers::pi * i / nu;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "generators/tets_to_hexes.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 
@@ -45,10 +46,10 @@ HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
   try {
     tetrahedralize(sw.data(), &in, &out);
   } catch (int code) {
-    throw std::runtime_error("TetGen failed (code " + std::to_string(code) +
-                             "): the surface may be open or self-intersecting");
+    throw InputError("TetGen failed (code " + std::to_string(code) +
+                     "): the surface may be open or self-intersecting");
   }
-  if (out.numberoftetrahedra <= 0) throw std::runtime_error("TetGen produced no tetrahedra");
+  if (out.numberoftetrahedra <= 0) throw InputError("TetGen produced no tetrahedra");
   std::vector<double> points(out.pointlist, out.pointlist + 3 * out.numberofpoints);
   std::vector<std::uint32_t> tets(4 * static_cast<std::size_t>(out.numberoftetrahedra));
   for (std::size_t t = 0; t < static_cast<std::size_t>(out.numberoftetrahedra); ++t) {

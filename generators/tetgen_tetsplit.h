@@ -14,8 +14,9 @@ struct TetgenOptions {
   double max_volume = 0;           // TetGen -a: volume bound (0: none)
 };
 
-// Throws std::runtime_error with TetGen's complaint when it fails (e.g. a self-intersecting
-// surface).
+// Tetrahedralizes the closed surface and splits every tet into 4 hexes. Throws InputError with
+// TetGen's complaint when it fails (e.g. an open or self-intersecting surface) or produces no
+// tetrahedron; the split itself throws as split_tets does.
 HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options = {});
 
 }  // namespace hexproof

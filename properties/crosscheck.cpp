@@ -15,6 +15,7 @@
 #include "properties/reference_report.h"
 #include "reference/io/atomic_file.h"
 #include "reference/io/mesh_io.h"
+#include "reference/mesh/errors.h"
 #include "reference/report/compare_reports.h"
 
 namespace hexproof::properties {
@@ -75,7 +76,14 @@ Run run_mesh(const CrosscheckOptions& o, HexMesh mesh, const fs::path& work) {
   co.tolerance = o.tolerance;
   co.keys = o.keys;
   co.ignore = o.ignore;
-  const ReportComparison cmp = compare_reports(r.reference, other, co);
+  ReportComparison cmp;
+  try {
+    cmp = compare_reports(r.reference, other, co);
+  } catch (const InputError& e) {
+    r.outcome.kind = CaseOutcome::Kind::kBadOutput;
+    r.outcome.differences = {std::string("its output does not follow the report schema: ") + e.what()};
+    return r;
+  }
   r.outcome.not_compared = cmp.not_compared;
   for (const ReportDifference& d : cmp.items)
     (explanation_of(o.explained, d) ? r.outcome.explained : r.outcome.differences).push_back(d.line());

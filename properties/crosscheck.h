@@ -76,7 +76,7 @@ MeshRecipe crosscheck_recipe(std::uint64_t seed, std::size_t index, std::size_t 
 // curve ending at a vertex with one irregular edge and one worst scaled-Jacobian corner).
 std::vector<MeshRecipe> crosscheck_featured_cases();
 
-// Throws std::invalid_argument when the command lacks {mesh} or {out}; every failure of the
+// Throws UsageError when the command lacks {mesh} or {out}; every failure of the
 // other tool (exit status, signal, timeout, unreadable output) is an outcome, not an error.
 CrosscheckResult run_crosscheck(const CrosscheckOptions& options);
 

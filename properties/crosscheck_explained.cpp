@@ -3,6 +3,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof::properties {
 namespace {
 
@@ -36,29 +38,29 @@ bool ExplainedDifference::explains(const ReportDifference& d) const {
 
 std::vector<ExplainedDifference> read_explained(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path.string() + ": cannot open");
+  if (!in) throw ParseError::in_file(path.string(), "cannot open");
   std::vector<ExplainedDifference> rows;
   std::string line;
   bool header = true;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string> f = split_tabs(line);
-    const std::string where = path.string() + ":" + std::to_string(n) + ": ";
     if (header) {
       if (f.size() < 2 || f[0] != "key" || f[1] != "rule")
-        throw std::invalid_argument(where + "the header must be key<TAB>rule<TAB>reason");
+        throw ParseError::at_line(path.string(), n, "the header must be key<TAB>rule<TAB>reason");
       header = false;
       continue;
     }
-    if (f.size() < 2 || f[0].empty()) throw std::invalid_argument(where + "expected key<TAB>rule<TAB>reason");
+    if (f.size() < 2 || f[0].empty()) throw ParseError::at_line(path.string(), n, "expected key<TAB>rule<TAB>reason");
     bool known = false;
     for (const char* r : kRules) known |= f[1] == r;
     if (!known)
-      throw std::invalid_argument(where + "unknown rule '" + f[1] +
-                                  "' (any, other>reference, other<reference, other>=reference, other<=reference)");
+      throw ParseError::at_line(path.string(), n,
+                                "unknown rule '" + f[1] +
+                                    "' (any, other>reference, other<reference, other>=reference, other<=reference)");
     rows.push_back({f[0], f[1], f.size() > 2 ? f[2] : ""});
   }
-  if (header) throw std::invalid_argument(path.string() + ": no header line key<TAB>rule<TAB>reason");
+  if (header) throw ParseError::in_file(path.string(), "no header line key<TAB>rule<TAB>reason");
   return rows;
 }
 

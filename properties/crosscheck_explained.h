@@ -20,7 +20,8 @@ struct ExplainedDifference {
   bool explains(const ReportDifference& d) const;
 };
 
-// Throws std::invalid_argument naming the file and line of a malformed row or unknown rule.
+// Reads the rows of a --explained file. Throws ParseError naming the file (and the line of a
+// malformed header, a malformed row or an unknown rule) when it cannot be opened or read.
 std::vector<ExplainedDifference> read_explained(const std::filesystem::path& path);
 
 // The row that explains `d`, or nullptr.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "properties/child_process.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof::properties {
 
@@ -29,7 +30,7 @@ std::string fill_command(const std::string& command, const std::map<std::string,
                          const std::vector<std::string>& required) {
   for (const std::string& key : required) {
     if (command.find("{" + key + "}") == std::string::npos)
-      throw std::invalid_argument(std::string("the command has no {").append(key).append("} placeholder: ").append(command));
+      throw UsageError(std::string("the command has no {").append(key).append("} placeholder: ").append(command));
   }
   std::string out;
   for (std::size_t i = 0; i < command.size();) {

@@ -14,8 +14,8 @@ namespace hexproof::properties {
 // Single-quotes `s` for /bin/sh ('it'\''s').
 std::string shell_quote(const std::string& s);
 
-// Replaces every {key} of `values` in `command` by the quoted value. Throws
-// std::invalid_argument naming the first placeholder of `required` that does not occur.
+// Replaces every {key} of `values` in `command` by the quoted value. Throws UsageError naming
+// the first placeholder of `required` that does not occur.
 std::string fill_command(const std::string& command, const std::map<std::string, std::string>& values,
                          const std::vector<std::string>& required);
 

@@ -46,7 +46,7 @@ struct FuzzResult {
   std::vector<FuzzFinding> findings;
 };
 
-// Throws std::invalid_argument when the command lacks {in} or {out}.
+// Throws UsageError when the command lacks {in} or {out}.
 FuzzResult run_fuzz(const FuzzOptions& options);
 
 }  // namespace hexproof::properties

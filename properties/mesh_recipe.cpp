@@ -16,6 +16,7 @@
 #include "generators/surfaces.h"
 #include "generators/tetgen_tetsplit.h"
 #include "reference/dual/fine_dual.h"
+#include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 #include "validators/validate.h"
 
@@ -94,7 +95,7 @@ TriangleSurface surface_of(const MeshRecipe& r) {
     case TetShape::kBoxHole:
       return box_hole_surface();
   }
-  throw std::invalid_argument("unknown tet-split shape");
+  throw InternalError("mesh recipe: unknown tet-split shape");
 }
 
 HexMesh build_base(const MeshRecipe& r) {
@@ -123,7 +124,7 @@ HexMesh build_base(const MeshRecipe& r) {
       return octree_mesh(box, 1, refined).mesh;
     }
   }
-  throw std::invalid_argument("unknown base kind");
+  throw InternalError("mesh recipe: unknown base kind");
 }
 
 // Hexes within `radius` face steps of `start`.

@@ -63,7 +63,7 @@ struct MeshRecipe {
 // One line naming the base and the operations, e.g. "grid 2x1x3 | dice sheet(h4,a1) x2 | relabel 17".
 std::string describe(const MeshRecipe& r);
 
-// Builds the mesh. Throws std::invalid_argument (or the generators' exceptions) only for
+// Builds the mesh. Throws the generators' exceptions (UsageError, InputError) only for
 // recipes that no generator function draws (e.g. a hand-written polycube with touching
 // voxels); an operation that would not apply (a pillow of an empty set) is skipped.
 HexMesh build_mesh(const MeshRecipe& r);

@@ -149,16 +149,21 @@ void bind_analysis(py::module_& m) {
            py::arg("lists") = true, "The JSON report (hexproof analyze --json without file and format)")
       .def("summary", &analysis_summary, "The text hexproof analyze prints after its file: line")
       .def("arrays", &arrays, "Per-element results as NumPy arrays")
-      .def_property_readonly("analysed", &Analysis::analysed)
-      .def_property_readonly("refusal", &Analysis::refusal)
-      .def_property_readonly("valid", [](const Analysis& a) { return a.validation().valid(); })
-      .def("failed_checks", [](const Analysis& a) {
-        std::vector<std::string> failed;
-        for (const CheckResult& c : a.validation().checks) {
-          if (c.failed()) failed.push_back(c.name);
-        }
-        return failed;
-      });
+      .def_property_readonly("analysed", &Analysis::analysed,
+                             "False when the structure is not defined on the mesh (refusal says why)")
+      .def_property_readonly("refusal", &Analysis::refusal, "Why the structure was not analysed ('' when it was)")
+      .def_property_readonly(
+          "valid", [](const Analysis& a) { return a.validation().valid(); }, "Whether no validity check failed")
+      .def(
+          "failed_checks",
+          [](const Analysis& a) {
+            std::vector<std::string> failed;
+            for (const CheckResult& c : a.validation().checks) {
+              if (c.failed()) failed.push_back(c.name);
+            }
+            return failed;
+          },
+          "Names of the failed validity checks, in report order");
   m.def("_analyze", &run, py::arg("mesh"), py::arg("profile"), py::arg("last_stage"), py::arg("angle"),
         py::arg("use_feature_tags"), py::arg("threads"), py::arg("progress"));
   m.def(

@@ -12,7 +12,8 @@
 namespace hexproof {
 
 // Appends boundary_edge_not_in_two_faces and boundary_vertex_not_one_cycle, and sets
-// report.euler_boundary.
+// report.euler_boundary. `topo` must be Topology::build(mesh) (validate() checks it); any mesh,
+// manifold or not, is accepted: defects become failed checks.
 void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
 
 // The boundary faces (faces used by one hex) split into components connected through shared

@@ -21,14 +21,15 @@ struct Box3 {
   std::array<double, 3> lo{}, hi{};
   double diagonal() const;
 };
-// The bounding box of the vertices used by a hex (or of all points for a point list).
+// The bounding box of a point list (3 coordinates per point); all zero for an empty list.
 Box3 bounding_box(const std::vector<double>& coords);
 
 // `vertex_far_outside_input`: vertices farther than one box diagonal from `input_box`.
 CheckResult far_outside_check(const HexMesh& output, const Box3& input_box);
 
 // `boundary_vertex_off_input_boundary`: boundary vertices of `output` farther than 1e-6 box
-// diagonals from every boundary quad of `input` (each split into two triangles).
+// diagonals from every boundary quad of `input` (each split into two triangles). Each topology
+// must be the one of its mesh.
 CheckResult moved_boundary_check(const HexMesh& output, const Topology& output_topo, const HexMesh& input,
                                  const Topology& input_topo);
 

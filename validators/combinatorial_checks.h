@@ -13,7 +13,8 @@ namespace hexproof {
 
 // Appends, in this order: hex_repeated_vertex, face_shared_by_more_than_two_hexes, hex_doublet,
 // interior_face_doublet, boundary_face_doublet, vertex_link_not_sphere_or_disk,
-// inconsistent_orientation, unreferenced_vertex (a warning). Sets report.euler_volume.
+// inconsistent_orientation, unreferenced_vertex (a warning). Sets report.euler_volume. `topo`
+// must be Topology::build(mesh) (validate() checks it); any mesh is accepted.
 void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
 
 // V - E + F - H where V counts only vertices used by at least one hex (a stray point is not part

@@ -30,14 +30,19 @@ struct HexGeometry {
   double signed_corner_jacobian(int corner) const;
 };
 
+// The geometry of one hex. The points must be finite (add_geometric_checks reports hexes with a
+// non-finite corner as non_finite_coordinate and never passes them here); never throws.
 HexGeometry hex_geometry(const std::array<Point3, 8>& p);
+// The 8 corner points of hex h. Requires h < mesh.hex_count() and the hex's vertex ids in range
+// (as Topology::build checks); not checked, since it runs once per hex in the geometric loop.
 std::array<Point3, 8> hex_points(const HexMesh& mesh, HexId h);
 
 // Bin edges of the scaled Jacobian histogram: bins are [e_i, e_{i+1}) except the last, which is
 // closed; values below -1 count in the first bin and above 1 in the last.
 std::span<const double> scaled_jacobian_bin_edges();
 
-// Appends inverted_hex and degenerate_hex and fills report.quality.
+// Appends non_finite_coordinate, inverted_hex and degenerate_hex and fills report.quality.
+// Requires the hexes' vertex ids in range (Topology::build checks them first in validate()).
 void add_geometric_checks(const HexMesh& mesh, ValidationReport& report);
 
 }  // namespace hexproof

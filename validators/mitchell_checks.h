@@ -13,7 +13,8 @@ namespace hexproof {
 // Appends, in order: mitchell_1_edge_has_two_distinct_vertices,
 // mitchell_2_every_vertex_in_a_hex (a warning), mitchell_3_interior_face_in_two_distinct_hexes,
 // mitchell_4_boundary_star_is_one_disk, mitchell_5_face_has_four_distinct_edges,
-// mitchell_6_hex_has_six_distinct_faces, mitchell_7_vertex_pair_has_one_edge_fan.
+// mitchell_6_hex_has_six_distinct_faces, mitchell_7_vertex_pair_has_one_edge_fan. `topo` must
+// be Topology::build(mesh) (validate() checks it); any mesh is accepted.
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
 
 }  // namespace hexproof

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "reference/mesh/errors.h"
 #include "validators/boundary_checks.h"
 #include "validators/cause_checks.h"
 #include "validators/combinatorial_checks.h"
@@ -29,6 +30,11 @@ void print_check(std::ostringstream& out, const CheckResult& c) {
 }  // namespace
 
 ValidationReport validate(const HexMesh& mesh, const Topology& topo, const ValidateOptions& options) {
+  if (topo.vertex_count() != mesh.vertex_count() || topo.hex_count() != mesh.hex_count()) {
+    throw UsageError("validate: the topology was built from another mesh (" + std::to_string(topo.vertex_count()) +
+                     " vertices and " + std::to_string(topo.hex_count()) + " hexes, the mesh has " +
+                     std::to_string(mesh.vertex_count()) + " and " + std::to_string(mesh.hex_count()) + ")");
+  }
   ValidationReport r;
   r.vertices = mesh.vertex_count();
   r.hexes = mesh.hex_count();

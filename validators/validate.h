@@ -21,7 +21,8 @@ struct ValidateOptions {
 };
 
 // Validates a mesh and its topology (built from that same mesh by Topology::build). Never throws
-// on a bad mesh: every defect becomes a failed check. Checks come in this order: combinatorial,
+// on a bad mesh: every defect becomes a failed check. Throws UsageError when `topo` does not
+// have the mesh's vertex and hex counts (built from another mesh). Checks come in this order: combinatorial,
 // boundary, Mitchell's, geometric (see the add_*_checks functions for the names).
 ValidationReport validate(const HexMesh& mesh, const Topology& topo, const ValidateOptions& options = {});
 

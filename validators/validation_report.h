@@ -70,6 +70,7 @@ struct ValidationReport {
   const CheckResult* find(const std::string& name) const;
 };
 
+// The report as docs/report.schema.json describes it (the keys scripts rely on are listed above).
 nlohmann::json to_json(const ValidationReport& report);
 const char* severity_name(Severity s);
 

@@ -38,6 +38,8 @@ class VertexStar {
   // Gathers the star of v. Returns false when some hex at v uses v at two corners (a hex with a
   // repeated vertex): the star is then not a cone over a surface and vertex-local checks skip v
   // (the hex is reported by hex_repeated_vertex). Also false for an unreferenced vertex.
+  // Requires v < mesh.vertex_count() and `topo` built from `mesh` (not checked: it runs once
+  // per vertex inside the validators, which loop over the topology's own vertices).
   bool gather(const HexMesh& mesh, const Topology& topo, VertexId v);
 
   // Link triangles, one per hex corner at v, in increasing hex order: hex and its three link
@@ -51,7 +53,7 @@ class VertexStar {
   std::span<const LinkEdge> link_edges() const { return link_edges_; }
   // Distinct edges at v (the link vertices), in increasing edge id order.
   std::span<const std::uint32_t> link_vertices() const { return link_vertices_; }
-  // Index of an edge id in link_vertices().
+  // Index of an edge id in link_vertices(); the edge must be one of them (binary search).
   std::uint32_t link_vertex_index(std::uint32_t edge) const;
 
  private:

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "reference/io/atomic_file.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 namespace {
@@ -24,10 +25,23 @@ std::string colour(RelationKind k, double strength) {
   return "hsl(" + std::to_string(hue) + "," + fmt("%.0f", saturation) + "%,45%)";
 }
 
+// The members index the matrix's rows: each must be a class of it, and none twice.
+void check_members(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members) {
+  std::vector<std::uint32_t> sorted(members.begin(), members.end());
+  std::sort(sorted.begin(), sorted.end());
+  if (!sorted.empty() && sorted.back() >= matrix.size()) {
+    throw UsageError("matrix view: class " + std::to_string(sorted.back()) + " but the matrix has " +
+                     std::to_string(matrix.size()) + " classes");
+  }
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    throw UsageError("matrix view: a class is listed twice");
+}
+
 }  // namespace
 
 std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members_in,
                        const std::string& title, const std::string& label_prefix) {
+  check_members(matrix, members_in);
   const SubsetMetrics metrics = matrix.evaluate(members_in);
   const std::vector<std::uint32_t>& members = metrics.members;  // increasing ids
   const std::size_t n = members.size();

@@ -15,9 +15,10 @@
 namespace hexproof {
 
 // The matrix restricted to `members` (e.g. all sheets, or the main sheets), titled `title`.
+// Throws UsageError when a member is >= matrix.size() or listed twice.
 std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
                        const std::string& label_prefix = "S");
-// Throws std::runtime_error naming the path when it cannot be written.
+// Throws as matrix_svg does, and std::runtime_error naming the path when it cannot be written.
 void write_matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
                       const std::filesystem::path& path, const std::string& label_prefix = "S");
 

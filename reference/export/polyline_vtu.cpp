@@ -39,9 +39,27 @@ void append_array(std::string& out, const char* type, const std::string& name, i
   out += "\n        </DataArray>\n";
 }
 
+// Offsets that start at 0, never decrease and end at the id count; ids that name points.
+void check_lines(const Polylines& lines) {
+  const std::size_t np = lines.points.size() / 3;
+  if (lines.points.size() % 3 != 0) throw UsageError("polylines: the point list is not 3 coordinates per point");
+  if (lines.offsets.empty() || lines.offsets.front() != 0 || lines.offsets.back() != lines.point_ids.size())
+    throw UsageError("polylines: the offsets must run from 0 to the number of point ids");
+  for (std::size_t l = 0; l + 1 < lines.offsets.size(); ++l) {
+    if (lines.offsets[l + 1] < lines.offsets[l]) throw UsageError("polylines: the offsets decrease at line " + std::to_string(l));
+  }
+  for (std::uint32_t p : lines.point_ids) {
+    if (p >= np) {
+      throw UsageError("polylines: point id " + std::to_string(p) + " but there are " + std::to_string(np) +
+                       " points");
+    }
+  }
+}
+
 }  // namespace
 
 std::string polylines_vtu(const Polylines& lines) {
+  check_lines(lines);
   const std::size_t np = lines.points.size() / 3, nl = lines.line_count();
   std::string out;
   out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n";

@@ -23,8 +23,12 @@ struct Polylines {
   std::size_t line_count() const { return offsets.size() - 1; }
 };
 
+// The .vtu text. Throws UsageError when the lines are not well formed: offsets not running from
+// 0 to point_ids.size() without decreasing, a point id without its point, or cell_types or a
+// cell array whose length is not line_count().
 std::string polylines_vtu(const Polylines& lines);
-// Throws std::runtime_error naming the path when it cannot be written.
+// Throws as polylines_vtu does, and std::runtime_error naming the path when it cannot be
+// written.
 void write_polylines_vtu(const Polylines& lines, const std::filesystem::path& path);
 
 }  // namespace hexproof

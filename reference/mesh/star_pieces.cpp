@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "reference/common/union_find.h"
+#include "reference/mesh/errors.h"
 #include "reference/mesh/reference_cell.h"
 
 namespace hexproof {
@@ -69,6 +70,13 @@ std::array<std::uint32_t, 4> face_key(const HexMesh& mesh, std::uint32_t hex, in
 StarPieces star_pieces(const HexMesh& mesh) {
   StarPieces s;
   const auto& hv = mesh.hex_vertices;
+  const std::size_t nv = mesh.vertex_count();
+  for (std::size_t i = 0; i < hv.size(); ++i) {
+    if (hv[i] >= nv) {
+      throw InvalidMeshError("hex " + std::to_string(i / 8) + " references vertex " + std::to_string(hv[i]) +
+                             " but the mesh has " + std::to_string(nv) + " vertices");
+    }
+  }
   s.corners = Csr<std::uint32_t>::build(mesh.vertex_count(), [&](auto emit) {
     for (std::uint32_t i = 0; i < hv.size(); ++i) emit(hv[i], i);
   });

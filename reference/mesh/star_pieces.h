@@ -22,14 +22,16 @@ struct StarPieces {
   std::vector<std::uint32_t> piece_count;
 };
 
-// Requires every hex vertex id to be below mesh.vertex_count() (the readers check it).
+// Requires every hex vertex id to be below mesh.vertex_count() (the readers guarantee it);
+// throws InvalidMeshError, as Topology::build does, naming the first hex that breaks it.
 // Sorting one small buffer per vertex, reused: no allocation per vertex.
 StarPieces star_pieces(const HexMesh& mesh);
 
-// The local faces of the reference cell through local corner c (three of them).
+// The local faces of the reference cell through local corner c (three of them); c in 0..7.
 const std::array<std::uint8_t, 3>& faces_at_corner(int c);
 
-// A face's four vertex ids in increasing order: equal keys are the same face.
+// A face's four vertex ids in increasing order: equal keys are the same face. Requires hex <
+// mesh.hex_count() and local_face in 0..5 (not checked: it runs once per face in the loops).
 std::array<std::uint32_t, 4> face_key(const HexMesh& mesh, std::uint32_t hex, int local_face);
 
 }  // namespace hexproof

@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 namespace {
 
@@ -92,6 +94,7 @@ class Comparer {
       IdSet s;
       for (const Json& x : item[field]) {
         if (x.is_array()) {  // an edge as a vertex pair: order-free key
+          if (x.size() != 2) throw InputError(std::string("a report lists an edge that is not a vertex pair in ") + field);
           const auto a = x[0].get<std::uint64_t>(), b = x[1].get<std::uint64_t>();
           s.push_back(std::min(a, b) * 0x100000000ull + std::max(a, b));
         } else {
@@ -99,7 +102,7 @@ class Comparer {
         }
       }
       std::sort(s.begin(), s.end());
-      out[s].push_back(item.contains(id) ? item[id].get<std::uint64_t>() : out.size());
+      out[s].push_back(item.contains(id) ? item.at(id).get<std::uint64_t>() : out.size());
     }
     return out;
   }
@@ -165,13 +168,13 @@ std::map<std::uint64_t, std::uint64_t> compare_sheets(Comparer& c, const Json* r
     const std::string key = std::string("sheets.list.") + k;
     if (!c.wanted(key)) continue;
     for (const Json& s : *ref_sheets) {
-      const auto it = sheets.find(s["id"].get<std::uint64_t>());
+      const auto it = sheets.find(s.at("id").get<std::uint64_t>());
       if (it == sheets.end() || !by_id.count(it->second)) continue;
       const Json& theirs = *by_id[it->second];
       if (!theirs.contains(k)) continue;
       ++c.out_.compared;
       if (s.value(k, 0) != theirs.value(k, 0)) {
-        c.differ(key, "sheet " + s["id"].dump() + " reference " + s[k].dump() + ", other " + theirs[k].dump(),
+        c.differ(key, "sheet " + s.at("id").dump() + " reference " + s.at(k).dump() + ", other " + theirs[k].dump(),
                  s.value(k, 0), theirs.value(k, 0));
       }
     }
@@ -184,21 +187,21 @@ void compare_matrix(Comparer& c, const Json* ref_rel, const Json* other_rel,
                     const std::map<std::uint64_t, std::uint64_t>& sheets, double tolerance) {
   std::map<std::pair<std::uint64_t, std::uint64_t>, double> theirs;
   for (const Json& r : *other_rel) {
-    const auto a = r["a"].get<std::uint64_t>(), b = r["b"].get<std::uint64_t>();
-    theirs[{std::min(a, b), std::max(a, b)}] = r["m"].get<double>();
+    const auto a = r.at("a").get<std::uint64_t>(), b = r.at("b").get<std::uint64_t>();
+    theirs[{std::min(a, b), std::max(a, b)}] = r.at("m").get<double>();
   }
   std::size_t wrong = 0;
   std::string first;
   for (const Json& r : *ref_rel) {
-    const auto ia = sheets.find(r["a"].get<std::uint64_t>()), ib = sheets.find(r["b"].get<std::uint64_t>());
+    const auto ia = sheets.find(r.at("a").get<std::uint64_t>()), ib = sheets.find(r.at("b").get<std::uint64_t>());
     if (ia == sheets.end() || ib == sheets.end()) continue;
     ++c.out_.compared;
     const auto key = std::pair{std::min(ia->second, ib->second), std::max(ia->second, ib->second)};
     const auto it = theirs.find(key);
-    const double x = r["m"].get<double>(), y = it == theirs.end() ? 0.0 : it->second;
+    const double x = r.at("m").get<double>(), y = it == theirs.end() ? 0.0 : it->second;
     if (std::abs(x - y) > tolerance * std::max({1.0, std::abs(x), std::abs(y)})) {
       if (wrong++ == 0)
-        first = "(" + r["a"].dump() + ", " + r["b"].dump() + "): reference " + std::to_string(x) + ", other " +
+        first = "(" + r.at("a").dump() + ", " + r.at("b").dump() + "): reference " + std::to_string(x) + ", other " +
                 std::to_string(y);
     }
   }
@@ -226,7 +229,7 @@ void compare_dual_surfaces(Comparer& c, const Json& ref_list, const Json& other_
       if (it == theirs.end() || !it->second->contains(field)) continue;
       ++c.out_.compared;
       if (d[field] != (*it->second)[field] && wrong++ == 0)
-        first = "sheet " + d["sheet"].dump() + " reference " + d[field].dump() + ", other " + (*it->second)[field].dump();
+        first = "sheet " + d.at("sheet").dump() + " reference " + d[field].dump() + ", other " + (*it->second)[field].dump();
     }
     if (wrong) c.differ(key, std::to_string(wrong) + " sheets differ, first " + first);
   }
@@ -259,22 +262,8 @@ void compare_constraint_sheet_totals(Comparer& c, const Json& reference, const J
   }
 }
 
-}  // namespace
-
-bool key_selected(const std::string& key, const std::string& selector) {
-  return key == selector || (key.size() > selector.size() && key.compare(0, selector.size(), selector) == 0 &&
-                             key[selector.size()] == '.');
-}
-
-ReportComparison compare_reports(const Json& reference, const Json& other, double tolerance) {
-  CompareOptions o;
-  o.tolerance = tolerance;
-  return compare_reports(reference, other, o);
-}
-
-ReportComparison compare_reports(const Json& reference, const Json& other, const CompareOptions& options) {
-  ReportComparison out;
-  Comparer c(reference, other, options, out);
+// The scalar counts both reports carry, compared one by one.
+void compare_counts(Comparer& c) {
   for (auto path : {std::initializer_list<const char*>{"mesh", "vertices"},
                     {"mesh", "hexes"},
                     {"singularities", "edges"},
@@ -310,45 +299,87 @@ ReportComparison compare_reports(const Json& reference, const Json& other, const
                     {"constraints", "near_doublets", "count"}}) {
     c.number(path);
   }
-  // Singular curves by their edges, components by their hexes.
+}
+
+// Singular curves by their vertex sets.
+void compare_curves(Comparer& c, const Json& reference, const Json& other) {
   if (const Json* curves = at(reference, {"singularities", "curves"}); curves && c.wanted("singularities.curves")) {
     const Json* theirs = at(other, {"singularities", "curves"});
     if (c.present_in_other("singularities.curves", theirs, "a list"))
       c.match("singularities.curves", "by vertex sets", Comparer::sets(curves, "vertices"),
               Comparer::sets(theirs, "vertices"));
   }
-  compare_constraint_sheet_totals(c, reference, other);
-  const Json* ref_sheets = at(reference, {"sheets", "list"});
-  const Json* ref_duals = at(reference, {"dual_surfaces", "list"});
-  const bool want_duals = ref_duals && c.wanted("dual_surfaces.list");
-  const bool want_sheets = ref_sheets && (c.wanted("sheets.list") || c.wanted("relations.list") || want_duals);
-  std::map<std::uint64_t, std::uint64_t> comp;
+}
+
+// Components by their hexes: compared when asked for, otherwise matched quietly when the sheets
+// need the correspondence. Returns reference component -> other component.
+std::map<std::uint64_t, std::uint64_t> match_components(Comparer& c, const Json& reference, const Json& other,
+                                                        bool want_sheets) {
   const Json* ref_comps = at(reference, {"base_complex", "component_list"});
   const Json* other_comps = at(other, {"base_complex", "component_list"});
   const bool want_comps = ref_comps && c.wanted("base_complex.component_list");
   if (want_comps && c.present_in_other("base_complex.component_list", other_comps, "a list")) {
-    comp = c.match("base_complex.component_list", "by hex sets", Comparer::sets(ref_comps, "hexes"),
+    return c.match("base_complex.component_list", "by hex sets", Comparer::sets(ref_comps, "hexes"),
                    Comparer::sets(other_comps, "hexes"));
-  } else if (want_sheets && ref_comps && other_comps) {
-    comp = c.match("base_complex.component_list", "", Comparer::sets(ref_comps, "hexes"),
+  }
+  if (want_sheets && ref_comps && other_comps) {
+    return c.match("base_complex.component_list", "", Comparer::sets(ref_comps, "hexes"),
                    Comparer::sets(other_comps, "hexes"), false);  // only for the sheets' correspondence
   }
-  if (want_sheets) {
-    const Json* other_sheets = at(other, {"sheets", "list"});
-    // Sheets are matched through the components: without the other's component list they cannot be.
-    const Json* usable = other_comps ? other_sheets : nullptr;
-    if (c.present_in_other("sheets.list", usable, "a list")) {
-      const auto sheets = compare_sheets(c, ref_sheets, other_sheets, comp);
-      const Json* ref_rel = at(reference, {"relations", "list"});
-      const Json* other_rel = at(other, {"relations", "list"});
-      if (ref_rel && c.wanted("relations.list") && c.present_in_other("relations.list", other_rel, "a list"))
-        compare_matrix(c, ref_rel, other_rel, sheets, options.tolerance);
-      const Json* other_duals = at(other, {"dual_surfaces", "list"});
-      if (want_duals && c.present_in_other("dual_surfaces.list", other_duals, "a list"))
-        compare_dual_surfaces(c, *ref_duals, *other_duals, sheets);
-    } else if (want_duals) {
-      out.not_compared.push_back("dual_surfaces.list");  // matched through the sheets, which are not
-    }
+  return {};
+}
+
+// The components, then the sheets matched through them, and the relations and dual surfaces
+// matched through the sheets.
+void compare_sheet_lists(Comparer& c, const Json& reference, const Json& other, double tolerance,
+                         ReportComparison& out) {
+  const Json* ref_sheets = at(reference, {"sheets", "list"});
+  const Json* ref_duals = at(reference, {"dual_surfaces", "list"});
+  const bool want_duals = ref_duals && c.wanted("dual_surfaces.list");
+  const bool want_sheets = ref_sheets && (c.wanted("sheets.list") || c.wanted("relations.list") || want_duals);
+  const std::map<std::uint64_t, std::uint64_t> comp = match_components(c, reference, other, want_sheets);
+  if (!want_sheets) return;
+  const Json* other_comps = at(other, {"base_complex", "component_list"});
+  const Json* other_sheets = at(other, {"sheets", "list"});
+  // Sheets are matched through the components: without the other's component list they cannot be.
+  const Json* usable = other_comps ? other_sheets : nullptr;
+  if (c.present_in_other("sheets.list", usable, "a list")) {
+    const auto sheets = compare_sheets(c, ref_sheets, other_sheets, comp);
+    const Json* ref_rel = at(reference, {"relations", "list"});
+    const Json* other_rel = at(other, {"relations", "list"});
+    if (ref_rel && c.wanted("relations.list") && c.present_in_other("relations.list", other_rel, "a list"))
+      compare_matrix(c, ref_rel, other_rel, sheets, tolerance);
+    const Json* other_duals = at(other, {"dual_surfaces", "list"});
+    if (want_duals && c.present_in_other("dual_surfaces.list", other_duals, "a list"))
+      compare_dual_surfaces(c, *ref_duals, *other_duals, sheets);
+  } else if (want_duals) {
+    out.not_compared.push_back("dual_surfaces.list");  // matched through the sheets, which are not
+  }
+}
+
+}  // namespace
+
+bool key_selected(const std::string& key, const std::string& selector) {
+  return key == selector || (key.size() > selector.size() && key.compare(0, selector.size(), selector) == 0 &&
+                             key[selector.size()] == '.');
+}
+
+ReportComparison compare_reports(const Json& reference, const Json& other, double tolerance) {
+  CompareOptions o;
+  o.tolerance = tolerance;
+  return compare_reports(reference, other, o);
+}
+
+ReportComparison compare_reports(const Json& reference, const Json& other, const CompareOptions& options) {
+  ReportComparison out;
+  Comparer c(reference, other, options, out);
+  try {
+    compare_counts(c);
+    compare_curves(c, reference, other);
+    compare_constraint_sheet_totals(c, reference, other);
+    compare_sheet_lists(c, reference, other, options.tolerance, out);
+  } catch (const nlohmann::json::exception& e) {  // a list entry that is not what the schema says
+    throw InputError(std::string("a report does not follow the schema: ") + e.what());
   }
   if (out.compared == 0 && out.items.empty())
     c.differ("report", "nothing to compare: the other report has none of the reference's keys");

@@ -41,8 +41,14 @@ struct ReportComparison {
 // True when `key` is `selector` or lies below it.
 bool key_selected(const std::string& key, const std::string& selector);
 
+// Compares `other` with `reference` (a report hexproof wrote) key by key, then the matched
+// lists. A key `other` lacks is listed in `not_compared` (or is a difference when
+// `options.keys` asks for it), a scalar of another type is a difference. Throws InputError when
+// a list entry of either report does not follow docs/report.schema.json (a relation without
+// "m", an edge that is not a vertex pair, an id that is not an integer).
 ReportComparison compare_reports(const nlohmann::json& reference, const nlohmann::json& other,
                                  const CompareOptions& options);
+// The same with default options and the given tolerance.
 ReportComparison compare_reports(const nlohmann::json& reference, const nlohmann::json& other, double tolerance = 1e-9);
 
 }  // namespace hexproof

@@ -9,6 +9,7 @@
 #include "generators/shrink_set.h"
 #include "generators/smooth.h"
 #include "reference/dual/fine_dual.h"
+#include "reference/mesh/errors.h"
 #include "support/test_meshes.h"
 #include "validators/validate.h"
 
@@ -46,6 +47,26 @@ void expect_one_new_sheet(const HexMesh& before, const std::vector<std::uint8_t>
 }
 
 // A 2x2x2 block in the middle of a 4^3 grid: 8 hexes, 24 boundary quads, one new sheet.
+// The inset is a fraction of the way to the centroid: 0 would leave the new hexes flat and 1
+// would put the inner copies on top of each other, so both are refused, as are wrong flags.
+TEST(Pillow, OptionsOutOfRangeAreUsageErrors) {
+  const HexMesh m = make_grid(2, 2, 2);
+  const std::vector<std::uint8_t> one(m.hex_count(), 1);
+  PillowOptions o;
+  o.inset = 0.0;
+  EXPECT_THROW(pillow(m, one, o), UsageError);
+  o.inset = 1.0;
+  EXPECT_THROW(pillow(m, one, o), UsageError);
+  o.inset = 0.25;
+  o.smooth_passes = -1;
+  EXPECT_THROW(pillow(m, one, o), UsageError);
+  EXPECT_THROW(pillow(m, std::vector<std::uint8_t>(3, 1)), UsageError);
+  EXPECT_THROW(pillowed_quad_count(m, std::vector<std::uint8_t>(3, 1), true), UsageError);
+  EXPECT_THROW(pad(m, 1.5), UsageError);
+  // Inside the range the whole 2 x 2 x 2 block gets one hex per boundary quad (24).
+  EXPECT_EQ(pad(m, 0.5).hex_count(), 8u + 24u);
+}
+
 TEST(Pillow, BoxRegionAddsOneSheetAndOneHexPerQuad) {
   const HexMesh g = make_grid(4, 4, 4);
   const auto shrink = hexes_in_box(g, {0.9, 0.9, 0.9, 3.1, 3.1, 3.1});

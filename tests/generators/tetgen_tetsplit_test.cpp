@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "generators/surface_reader.h"
+#include "reference/mesh/errors.h"
 #include "support/test_meshes.h"
 #include "validators/validate.h"
 
@@ -43,7 +44,7 @@ TEST(Tetsplit, ReadsAnOffSurfaceWithCgal) {
   const HexMesh m = tetsplit(s);
   const Topology t = Topology::build(m);
   EXPECT_TRUE(validate(m, t).valid());
-  EXPECT_THROW(read_surface(testing::write_temp("junk.off", "not a surface")), std::runtime_error);
+  EXPECT_THROW(read_surface(testing::write_temp("junk.off", "not a surface")), ParseError);
 }
 
 TEST(Tetsplit, UnknownShapeIsRefused) { EXPECT_THROW(builtin_surface("teapot"), std::invalid_argument); }

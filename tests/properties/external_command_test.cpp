@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof::properties {
 namespace {
 
@@ -31,7 +33,7 @@ TEST(FillCommand, PlaceholdersAreQuotedAndRequiredOnesChecked) {
   try {
     fill_command("mesher {in}", {{"in", "x"}, {"out", "y"}}, {"in", "out"});
     ADD_FAILURE() << "no error";
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {  // a caller's mistake: exit 2, not an internal error
     EXPECT_NE(std::string(e.what()).find("{out}"), std::string::npos) << e.what();
   }
 }

@@ -7,6 +7,7 @@
 
 #include "generators/polycube.h"
 #include "properties/reference_report.h"
+#include "reference/mesh/errors.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
 #include "support/analysis.h"
@@ -86,6 +87,24 @@ TEST(CompareReports, MatrixEntryDifferenceIsFound) {
   ASSERT_EQ(c.differences.size(), 1u);
   EXPECT_NE(c.differences[0].find("matrix"), std::string::npos) << c.differences[0];
   EXPECT_TRUE(compare_reports(ref, other, 0.9).agree());  // within a loose tolerance
+}
+
+// List entries that break the schema are refused with InputError (crosscheck counts them as bad
+// output) instead of being read past: a relation without "m", a curve edge that is not a pair,
+// a sheet id that is a string.
+TEST(CompareReports, MalformedListEntriesAreInputErrors) {
+  const nlohmann::json ref = report_of(kPlus);
+  nlohmann::json no_m = renumbered(ref);
+  ASSERT_FALSE(no_m["relations"]["list"].empty());
+  no_m["relations"]["list"][0].erase("m");
+  EXPECT_THROW(compare_reports(ref, no_m), InputError);
+  nlohmann::json single = renumbered(ref);
+  ASSERT_FALSE(single["singularities"]["curves"].empty());
+  single["singularities"]["curves"][0]["vertices"] = nlohmann::json::array({nlohmann::json::array({1})});
+  EXPECT_THROW(compare_reports(ref, single), InputError);
+  nlohmann::json text_id = renumbered(ref);
+  text_id["sheets"]["list"][0]["components"] = nlohmann::json::array({"zero"});
+  EXPECT_THROW(compare_reports(ref, text_id), InputError);
 }
 
 // An adapter that writes counts only: what it lacks is not compared, and listed.

@@ -6,6 +6,7 @@
 #include "generators/polycube.h"
 #include "generators/slit.h"
 #include "reference/analysis/analysis.h"
+#include "reference/mesh/errors.h"
 #include "reference/mesh/seams.h"
 #include "reference/mesh/star_pieces.h"
 #include "support/test_meshes.h"
@@ -20,6 +21,20 @@ TEST(Seams, ManifoldMeshesHaveNone) {
   EXPECT_TRUE(find_seams(testing::hex_ring(5)).empty());
   EXPECT_TRUE(find_seams(make_polycube({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, 2)).empty());
   EXPECT_EQ(describe_seams(find_seams(make_grid(2, 2, 2))), "");
+}
+
+// A hex naming a vertex the mesh does not have is refused as Topology::build refuses it, before
+// any array is indexed with it (find_seams and unglue start here).
+TEST(Seams, StarPiecesRefuseAMissingVertex) {
+  HexMesh m = make_grid(1, 1, 1);
+  m.hex_vertices[5] = 8;  // the grid has vertices 0..7
+  try {
+    star_pieces(m);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidMeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("hex 0 references vertex 8"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(find_seams(m), InvalidMeshError);
 }
 
 TEST(Seams, StarPiecesOfAGridAreOnePerVertex) {

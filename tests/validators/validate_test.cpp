@@ -6,6 +6,7 @@
 
 #include "generators/grid.h"
 #include "reference/io/mesh_io.h"
+#include "reference/mesh/errors.h"
 #include "support/test_meshes.h"
 #include "validators/report_helpers.h"
 
@@ -47,6 +48,16 @@ std::vector<std::string> names(const ValidationReport& r) {
   std::vector<std::string> out;
   for (const CheckResult& c : r.checks) out.push_back(c.name);
   return out;
+}
+
+// The topology indexes the mesh's arrays: one built from another mesh is refused up front.
+TEST(Validate, ATopologyOfAnotherMeshIsAUsageError) {
+  const HexMesh mesh = make_grid(2, 1, 1);
+  const HexMesh other = make_grid(1, 1, 1);
+  const Topology wrong = Topology::build(other);
+  EXPECT_THROW(validate(mesh, wrong), UsageError);
+  const Topology right = Topology::build(mesh);
+  EXPECT_TRUE(validate(mesh, right).valid());
 }
 
 TEST(Validate, GridPassesEveryCheck) {
