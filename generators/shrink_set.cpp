@@ -5,7 +5,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 Point3 hex_centroid(const HexMesh& mesh, HexId h) {
   if (h.value >= mesh.hex_count()) {
@@ -45,4 +45,4 @@ std::vector<std::uint8_t> hexes_in_sphere(const HexMesh& mesh, const std::array<
   return in;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

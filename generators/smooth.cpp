@@ -7,7 +7,9 @@
 #include "reference/mesh/reference_cell.h"
 #include "validators/geometric_checks.h"
 
-namespace hexproof {
+using namespace hexproof::validators;
+
+namespace hexproof::generators {
 namespace {
 
 // Throws UsageError unless `topo` has the mesh's counts and every id of `vertices` is a vertex.
@@ -78,4 +80,4 @@ std::size_t smooth_vertices(HexMesh& mesh, const Topology& topo, std::span<const
   return kept;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

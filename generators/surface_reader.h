@@ -6,11 +6,11 @@
 
 #include "generators/surfaces.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 
 // Reads a closed triangle (or polygon, triangulated) surface with CGAL (.off, .obj, .stl).
 // Throws ParseError naming the file when CGAL cannot read it (or it has no point), InputError
 // naming the file when the surface is not closed.
 TriangleSurface read_surface(const std::filesystem::path& path);
 
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -18,6 +18,8 @@
 #include "reference/mesh/errors.h"
 #include "reference/report/compare_reports.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof::properties {
 namespace fs = std::filesystem;
 namespace {

@@ -8,7 +8,7 @@
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 
 // Appends, in order: mitchell_1_edge_has_two_distinct_vertices,
 // mitchell_2_every_vertex_in_a_hex (a warning), mitchell_3_interior_face_in_two_distinct_hexes,
@@ -17,4 +17,4 @@ namespace hexproof {
 // be Topology::build(mesh) (validate() checks it); any mesh is accepted.
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -10,7 +10,7 @@
 #include "validators/geometric_checks.h"
 #include "validators/mitchell_checks.h"
 
-namespace hexproof {
+namespace hexproof::validators {
 namespace {
 
 std::string plural(const std::string& element, std::uint64_t n) {
@@ -112,4 +112,4 @@ std::string format_summary(const ValidationReport& r) {
   return out.str();
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::validators

@@ -6,7 +6,7 @@
 #include "generators/grid.h"
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 TEST(ShrinkSet, CentroidOfAHexThatExistsAndOfOneThatDoesNot) {
@@ -27,4 +27,4 @@ TEST(ShrinkSet, BoxAndSphereSelectByCentroid) {
 }
 
 }  // namespace
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -6,7 +6,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 TEST(SlitGrid, APlaneOutsideTheGridIsAUsageError) {
@@ -28,4 +28,4 @@ TEST(SlitGrid, TheBoundsThemselvesAreAccepted) {
 }
 
 }  // namespace
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -10,7 +10,7 @@
 #include "reference/mesh/errors.h"
 #include "reference/topology/topology.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 TEST(Smooth, AVertexThatDoesNotExistIsAUsageError) {
@@ -43,4 +43,4 @@ TEST(Smooth, TheCentreOfAGridStaysWhereItIs) {
 }
 
 }  // namespace
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -10,7 +10,7 @@
 #include "reference/mesh/errors.h"
 #include "support/test_meshes.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 TEST(SurfaceReader, AnUnreadableFileIsAParseErrorNamingIt) {
@@ -46,4 +46,4 @@ TEST(SurfaceReader, AClosedSurfaceReads) {
 }
 
 }  // namespace
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -8,7 +8,7 @@
 
 #include "reference/mesh/errors.h"
 
-namespace hexproof {
+namespace hexproof::generators {
 namespace {
 
 TEST(Surfaces, SphereLevelsAreBounded) {
@@ -36,4 +36,4 @@ TEST(Surfaces, TorusNeedsTubeInsideItsRadiusAndEnoughSamples) {
 }
 
 }  // namespace
-}  // namespace hexproof
+}  // namespace hexproof::generators

@@ -11,6 +11,8 @@
 #include "reference/analysis/analysis.h"
 #include "reference/mesh/errors.h"
 
+using namespace hexproof::generators;
+
 namespace hexproof {
 namespace {
 
