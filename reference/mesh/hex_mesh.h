@@ -37,8 +37,6 @@ struct HexMesh {
   std::size_t vertex_count() const { return coords.size() / 3; }
   std::size_t hex_count() const { return hex_vertices.size() / 8; }
 
-  // Unchecked accessors for the inner loops: v < vertex_count(), h < hex_count(). Topology::build
-  // checks once that every hex's vertex ids are in range.
   Point3 point(VertexId v) const {
     const double* p = &coords[3 * std::size_t{v.value}];
     return {p[0], p[1], p[2]};
