@@ -150,6 +150,7 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
   };
   std::vector<Record> records;
   std::vector<std::uint8_t> done(slots, 0);
+  std::vector<u32> per_component(cx.in.component_count + 1, 0);
   for (u32 e = 0; e < ne; ++e) {
     if (base[e] == kNone) continue;
     const auto fan = topo.edge_fan(EdgeId(e));
@@ -165,14 +166,24 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
       for (int k = 0; k < 2; ++k) b.faces[k] = block_face_of[halfface_slot(topo, h, cell::kEdgeFaces[le][k])];
       if (b.faces[1] < b.faces[0]) std::swap(b.faces[0], b.faces[1]);
       records.push_back({cx.in.component_of_hex[h.value], b.link, uf.find(s), b});
+      ++per_component[records.back().component + 1];
     }
   }
-  std::sort(records.begin(), records.end(), [](const Record& a, const Record& b) {
-    return std::tie(a.component, a.link, a.slot) < std::tie(b.component, b.link, b.slot);
-  });
-  out.edges = Csr<BlockEdge>::build(cx.in.component_count, [&](auto emit) {
-    for (const Record& r : records) emit(r.component, r.edge);
-  });
+  // Grouped by component with a counting pass, then each component's few records sorted: the
+  // order of one sort of all records by (component, link, slot), without its cost.
+  for (std::size_t c = 0; c < cx.in.component_count; ++c) per_component[c + 1] += per_component[c];
+  std::vector<Record> grouped(records.size());
+  {
+    std::vector<u32> cursor(per_component.begin(), per_component.end() - 1);
+    for (const Record& r : records) grouped[cursor[r.component]++] = r;
+  }
+  out.edges.offsets = std::move(per_component);
+  out.edges.items.resize(grouped.size());
+  for (std::size_t c = 0; c < cx.in.component_count; ++c) {
+    const auto first = grouped.begin() + out.edges.offsets[c], last = grouped.begin() + out.edges.offsets[c + 1];
+    std::sort(first, last, [](const Record& a, const Record& b) { return std::tie(a.link, a.slot) < std::tie(b.link, b.slot); });
+    for (auto it = first; it != last; ++it) out.edges.items[static_cast<std::size_t>(it - grouped.begin())] = it->edge;
+  }
 }
 
 // Block corners: hex corners whose three hex faces are complex.

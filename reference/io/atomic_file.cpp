@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -93,12 +94,31 @@ struct AtomicFile::Buffer : std::streambuf {
   int fd;
   int error = 0;
   char data[1 << 16];
+  std::uint64_t written = 0, queued = 0;  // bytes written; bytes already handed to writeback
 
   bool drain() {
     const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
     setp(data, data + sizeof data);
     if (error != 0) return false;
-    return write_all(fd, data, n, &error);
+    return write_all_counted(data, n);
+  }
+  bool write_all_counted(const char* s, std::size_t n) {
+    if (!write_all(fd, s, n, &error)) return false;
+    written += n;
+    start_writeback();
+    return true;
+  }
+  // Starts the disk writes of each full block as soon as it is written, so that commit()'s
+  // fsync of a large file waits for the last block only instead of the whole file (writing
+  // and formatting overlap). Only a hint: durability still comes from the fsync.
+  void start_writeback() {
+#ifdef __linux__
+    constexpr std::uint64_t kBlock = std::uint64_t{8} << 20;
+    if (written - queued < kBlock) return;
+    const std::uint64_t end = written - written % kBlock;
+    ::sync_file_range(fd, static_cast<off_t>(queued), static_cast<off_t>(end - queued), SYNC_FILE_RANGE_WRITE);
+    queued = end;
+#endif
   }
   int overflow(int c) override {
     if (!drain()) return traits_type::eof();
@@ -111,7 +131,7 @@ struct AtomicFile::Buffer : std::streambuf {
   int sync() override { return drain() ? 0 : -1; }
   std::streamsize xsputn(const char* s, std::streamsize n) override {
     if (n < static_cast<std::streamsize>(sizeof data)) return std::streambuf::xsputn(s, n);
-    if (!drain() || !write_all(fd, s, static_cast<std::size_t>(n), &error)) return 0;
+    if (!drain() || !write_all_counted(s, static_cast<std::size_t>(n))) return 0;
     return n;
   }
 };

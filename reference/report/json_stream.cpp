@@ -133,26 +133,8 @@ void JsonWriter::newline(std::size_t indent) {
   }
 }
 
-void JsonWriter::before_value_in_level() {
-  if (levels_.empty()) return;
-  Level& l = levels_.back();
-  if (l.object) throw std::logic_error("JsonWriter: a value in an object needs a key");
-  if (!l.first) put(',');
-  l.first = false;
-  if (pretty_) newline(2 * levels_.size());
-}
-
-void JsonWriter::open(char c, bool object) {
-  put(c);
-  levels_.emplace_back();
-  levels_.back().object = object;
-}
-
-void JsonWriter::close(char c) {
-  const bool empty = levels_.back().first;
-  levels_.pop_back();
-  if (!empty && pretty_) newline(2 * levels_.size());
-  put(c);
+void JsonWriter::object_value_without_key() {
+  throw std::logic_error("JsonWriter: a value in an object needs a key");
 }
 
 void JsonWriter::begin_object() {
@@ -200,17 +182,23 @@ bool plain_ascii(std::string_view s) {
 
 }  // namespace
 
-void JsonWriter::key(std::string_view k) {
-  if (levels_.empty() || !levels_.back().object) throw std::logic_error("JsonWriter: a key outside an object");
-  Level& l = levels_.back();
-  if (!l.first && !key_less(l.last_key, k))
-    throw std::logic_error("JsonWriter: key '" + std::string(k) + "' after '" + l.last_key + "'");
-  l.last_key.assign(k);
+// `lasting`: `k` outlives the writer (a source literal), so the order check keeps a view of it.
+void JsonWriter::key_text(std::string_view k, bool lasting) {
+  if (depth_ == 0 || !levels_[depth_ - 1].object) throw std::logic_error("JsonWriter: a key outside an object");
+  Level& l = levels_[depth_ - 1];
+  if (!l.first && !key_less(l.last_key(), k))
+    throw std::logic_error("JsonWriter: key '" + std::string(k) + "' after '" + std::string(l.last_key()) + "'");
+  l.last_owned = !lasting;
+  if (lasting) {
+    l.last_literal = k;
+  } else {
+    l.owned.assign(k);
+  }
   const bool first = l.first;
   l.first = false;
   pending_ = true;
   // The compact form of a plain key, `,"key":`, in one copy.
-  if (!pretty_ && k.size() + 4 <= kBufferSize && plain_ascii(k)) {
+  if (!pretty_ && k.size() + 4 <= kBufferSize && (lasting || plain_ascii(k))) {
     char* p = room(k.size() + 4);
     if (!first) *p++ = ',';
     *p++ = '"';
@@ -222,7 +210,7 @@ void JsonWriter::key(std::string_view k) {
     return;
   }
   if (!first) put(',');
-  if (pretty_) newline(2 * levels_.size());
+  if (pretty_) newline(2 * depth_);
   write_string(k);
   if (pretty_) {
     put(": ", 2);
@@ -299,7 +287,7 @@ bool JsonWriter::has_placeholder(const nlohmann::json& v) const {
 
 void JsonWriter::emit(const nlohmann::json& v) {
   if (!has_placeholder(v)) {
-    ser_->dump.dump(v, pretty_, false, 2, static_cast<unsigned>(2 * levels_.size()));
+    ser_->dump.dump(v, pretty_, false, 2, static_cast<unsigned>(2 * depth_));
     return;
   }
   if (v.is_binary()) {

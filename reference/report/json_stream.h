@@ -65,6 +65,26 @@ template <class T>
 concept UnsignedId = std::is_unsigned_v<decltype(id_value(std::declval<T>()))> &&
                      !std::same_as<decltype(id_value(std::declval<T>())), bool>;
 
+// A key spelled in the source. It is checked when the program is compiled to be plain
+// (printable ASCII other than '"' and '\\', which nlohmann writes as it is) and it lives as
+// long as the program, so writing it is one copy and remembering it for the order check none.
+class JsonKey {
+ public:
+  template <std::size_t N>
+  consteval JsonKey(const char (&s)[N])  // NOLINT(google-explicit-constructor): w.key("name")
+      : text_(s, N - 1) {
+    for (const char c : text_) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u >= 0x80 || c == '"' || c == '\\') not_plain();
+    }
+  }
+  std::string_view text() const { return text_; }
+
+ private:
+  static void not_plain() {}  // not constexpr: a key that is not plain fails to compile
+  std::string_view text_;
+};
+
 // Writes values in nlohmann's format, pretty (indent 2) or compact. Keys of one object must come
 // in increasing order (as nlohmann's std::map keeps them); a key out of order throws
 // std::logic_error, since the bytes would then differ from the DOM's.
@@ -84,7 +104,13 @@ class JsonWriter {
   void end_object();
   void begin_array();
   void end_array();
-  void key(std::string_view k);
+  void key(JsonKey k) { key_text(k.text(), /*lasting=*/true); }
+  // A key known only when running (a string, a view): checked for escaping and copied.
+  template <class S>
+    requires(std::convertible_to<const S&, std::string_view> && !std::is_array_v<S>)
+  void key(const S& k) {
+    key_text(std::string_view(k), /*lasting=*/false);
+  }
   // A whole value (an array element, or the value of the last key); placeholders in it are
   // replaced by their deferred writers.
   void value(const nlohmann::json& v);
@@ -116,7 +142,7 @@ class JsonWriter {
           first = false;
           pos_ = static_cast<std::size_t>(std::to_chars(p, p + 23, id_value(x)).ptr - buf_.get());
         }
-        levels_.back().first = first;
+        levels_[depth_ - 1].first = first;
         end_array();
         return;
       }
@@ -126,10 +152,15 @@ class JsonWriter {
   }
 
  private:
+  // One open object or array. Levels are reused (never destroyed while writing), so opening
+  // one costs no allocation; the last key is a view of a source literal, or a copy in `owned`.
   struct Level {
-    bool object = false, first = true;
-    std::string last_key;
+    bool object = false, first = true, last_owned = false;
+    std::string_view last_literal;
+    std::string owned;
+    std::string_view last_key() const { return last_owned ? std::string_view(owned) : last_literal; }
   };
+  void key_text(std::string_view k, bool lasting);
   void before_value() {
     if (pending_) {
       pending_ = false;
@@ -137,13 +168,31 @@ class JsonWriter {
     }
     before_value_in_level();
   }
-  void before_value_in_level();
+  void before_value_in_level() {
+    if (depth_ == 0) return;
+    Level& l = levels_[depth_ - 1];
+    if (l.object) object_value_without_key();
+    if (!l.first) put(',');
+    l.first = false;
+    if (pretty_) newline(2 * depth_);
+  }
+  [[noreturn]] static void object_value_without_key();
   void write_deferred(const DeferredJson::Deferred& d);
   void write_list_in_chunks(const DeferredJson::Deferred& d);
   std::string render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const;
   void newline(std::size_t indent);
-  void open(char c, bool object);
-  void close(char c);
+  void open(char c, bool object) {
+    put(c);
+    if (depth_ == levels_.size()) levels_.emplace_back();
+    Level& l = levels_[depth_++];
+    l.object = object;
+    l.first = true;
+  }
+  void close(char c) {
+    const bool empty = levels_[--depth_].first;
+    if (!empty && pretty_) newline(2 * depth_);
+    put(c);
+  }
   void emit(const nlohmann::json& v);
   bool has_placeholder(const nlohmann::json& v) const;
   void write_unsigned(std::uint64_t v) {
@@ -170,7 +219,8 @@ class JsonWriter {
   bool pretty_;
   const DeferredJson* deferred_;
   bool parallel_lists_;
-  std::vector<Level> levels_;
+  std::vector<Level> levels_;  // levels_[0, depth_) are open
+  std::size_t depth_ = 0;
   bool pending_ = false;  // a key (or a placeholder) already placed the next value
   std::unique_ptr<char[]> buf_;
   std::size_t pos_ = 0;

@@ -175,5 +175,46 @@ TEST(JsonStream, KeysOutOfOrderAreRefused) {
   EXPECT_THROW(w.key("a"), std::logic_error);
 }
 
+// Source literals and keys known only when running share one order check; a running key is
+// remembered by copy (its buffer may change after the call), and levels reopened after a close
+// start their order afresh.
+TEST(JsonStream, LiteralAndRunningKeysAreCheckedInOneOrder) {
+  for (const bool pretty : {false, true}) {
+    std::ostringstream out;
+    JsonWriter w(out, pretty, nullptr);
+    w.begin_array();
+    for (int round = 0; round < 2; ++round) {
+      w.begin_object();
+      std::string running = "b";
+      w.key("a");
+      w.value(1u);
+      w.key(running);
+      w.value(2u);
+      running = "zz";  // the writer kept "b", not a view of this buffer
+      w.key("c");
+      w.begin_object();
+      w.key("a");
+      w.value(true);
+      w.end_object();
+      w.key(std::string("d\\"));
+      w.value(3u);
+      w.end_object();
+    }
+    w.end_array();
+    w.finish();
+    const nlohmann::json one = {{"a", 1}, {"b", 2}, {"c", {{"a", true}}}, {"d\\", 3}};
+    const nlohmann::json expected = {one, one};
+    EXPECT_EQ(out.str(), pretty ? expected.dump(2) : expected.dump());
+  }
+  std::ostringstream out;
+  JsonWriter w(out, false, nullptr);
+  w.begin_object();
+  w.key(std::string("m"));
+  EXPECT_THROW(w.key("l"), std::logic_error);
+  w.begin_object();
+  w.key("m");
+  EXPECT_THROW(w.key(std::string_view("b")), std::logic_error);
+}
+
 }  // namespace
 }  // namespace hexproof
