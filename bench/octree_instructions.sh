@@ -10,11 +10,11 @@ mesh=$1
 shift
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-stages='candidate_covers|select_main|analyse_dual_surfaces|write_json_stream'
+stages='BaseComplex::build|SheetDecomposition::SheetDecomposition|candidate_covers|select_main|analyse_dual_surfaces|write_json_stream'
 for bin in "$@"; do
   valgrind --tool=callgrind --callgrind-out-file="$out/cg" "$bin" --threads 1 analyze "$mesh" \
     --json "$out/report.json" >/dev/null 2>"$out/log"
   echo "== $bin on $mesh: report sha256 $(sha256sum "$out/report.json" | cut -c1-16)"
   callgrind_annotate --inclusive=yes "$out/cg" 2>/dev/null | grep -E "PROGRAM TOTALS|:hexproof::($stages)\(" | grep -v lambda |
-    sed -E 's/^ *([0-9,]+) +\(([0-9. %]+)\) +(\?\?\?:)?(hexproof::)?([a-z_]+).*/  \1 instructions (\2) \5/'
+    sed -E 's/^ *([0-9,]+) +\(([0-9. %]+)\) +(\?\?\?:)?(hexproof::)?([A-Za-z_:]+).*/  \1 instructions (\2) \5/'
 done

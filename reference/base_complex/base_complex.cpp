@@ -1,7 +1,10 @@
 #include "reference/base_complex/base_complex.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
+
+#include <tbb/parallel_invoke.h>
 
 #include "reference/common/edge_chains.h"
 #include "reference/common/manifold_precondition.h"
@@ -100,14 +103,18 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
   bc.trace_links(topo, complex_edges);
   bc.find_components(topo, in_complex);
   bc.find_patches(topo, in_complex);
-  bc.find_patch_sides(topo);
-  bc.index_patch_and_component_links(topo);
-  bc.count_component_corners(topo);
   bc.find_directions(topo, in_complex);
-  bc.index_direction_links(topo);
+  // The block occurrences read only the maps built so far; the indexes below write other
+  // members (patch sides and links, corner counts, direction links), so the two run at once.
   const BlockInputs in{in_complex,           bc.link_of_edge_,      bc.patch_of_face_,
                        bc.component_of_hex_, bc.direction_of_slot_, bc.components_.size()};
-  bc.blocks_ = find_block_occurrences(topo, in);
+  tbb::parallel_invoke([&] { bc.blocks_ = find_block_occurrences(topo, in); },
+                       [&] {
+                         bc.find_patch_sides(topo);
+                         bc.index_patch_and_component_links(topo);
+                         bc.count_component_corners(topo);
+                         bc.index_direction_links(topo);
+                       });
   bc.classify_components();
   return bc;
 }
@@ -295,24 +302,31 @@ void BaseComplex::find_directions(const Topology& topo, const std::vector<std::u
   }
 }
 
-// The links of each (component, direction), from the fan of each link's first edge.
+// The links of each (component, direction), from the fan of each link's first edge. Rows
+// 3c..3c+2 are gathered per component and appended in row order (one walk, not two).
 void BaseComplex::index_direction_links(const Topology& topo) {
   const std::size_t nc = components_.size();
-  component_direction_links_ = Csr<u32>::build(3 * nc, [&](auto emit) {
-    for (u32 c = 0; c < nc; ++c) {
-      for (u32 l : component_links_[c]) {
-        u32 seen_mask = 0;
-        for (FanSlot s : topo.edge_fan(link_edges_[l][0])) {
-          if (component_of_hex_[s.hex().value] != c) continue;
-          const u32 d = direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
-          if (d < 3 && !(seen_mask & (1u << d))) {
-            seen_mask |= 1u << d;
-            emit(3 * c + d, l);
-          }
+  component_direction_links_ = {};
+  component_direction_links_.offsets.reserve(3 * nc + 1);
+  std::array<std::vector<u32>, 3> rows;
+  for (u32 c = 0; c < nc; ++c) {
+    for (auto& r : rows) r.clear();
+    for (u32 l : component_links_[c]) {
+      u32 seen_mask = 0;
+      for (FanSlot s : topo.edge_fan(link_edges_[l][0])) {
+        if (component_of_hex_[s.hex().value] != c) continue;
+        const u32 d = direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
+        if (d < 3 && !(seen_mask & (1u << d))) {
+          seen_mask |= 1u << d;
+          rows[d].push_back(l);
         }
       }
     }
-  });
+    for (const auto& r : rows) {
+      component_direction_links_.items.insert(component_direction_links_.items.end(), r.begin(), r.end());
+      component_direction_links_.close_row();
+    }
+  }
 }
 
 namespace {

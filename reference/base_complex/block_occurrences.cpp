@@ -29,15 +29,22 @@ int other_face_at_edge(int le, int f) {
   return cell::kEdgeFaces[le][0] == f ? cell::kEdgeFaces[le][1] : cell::kEdgeFaces[le][0];
 }
 
-bool face_has_vertex(int f, int lv) {
+constexpr bool face_has_vertex(int f, int lv) {
   for (auto x : cell::kFaceVertices[f]) {
     if (x == lv) return true;
   }
   return false;
 }
 
-// The face of the hex perpendicular to `axis` that holds local vertex lv.
-int face_at_corner(int axis, int lv) { return face_has_vertex(2 * axis, lv) ? 2 * axis : 2 * axis + 1; }
+// The face of the hex perpendicular to `axis` that holds local vertex lv, by (lv, axis).
+constexpr auto kCornerFaces = [] {
+  std::array<std::array<std::uint8_t, 3>, 8> t{};
+  for (int lv = 0; lv < 8; ++lv) {
+    for (int axis = 0; axis < 3; ++axis) t[lv][axis] = static_cast<std::uint8_t>(face_has_vertex(2 * axis, lv) ? 2 * axis : 2 * axis + 1);
+  }
+  return t;
+}();
+int face_at_corner(int axis, int lv) { return kCornerFaces[lv][axis]; }
 
 // Half-face slot of (face, k): 2 * face + k, k the position of (h, lf) among the face's uses.
 u32 halfface_slot(const Topology& topo, HexId h, int lf) {

@@ -137,17 +137,6 @@ void JsonWriter::object_value_without_key() {
   throw std::logic_error("JsonWriter: a value in an object needs a key");
 }
 
-void JsonWriter::begin_object() {
-  before_value();
-  open('{', true);
-}
-void JsonWriter::end_object() { close('}'); }
-void JsonWriter::begin_array() {
-  before_value();
-  open('[', false);
-}
-void JsonWriter::end_array() { close(']'); }
-
 namespace {
 
 // std::string_view's operator<, without a call for the common case of an early difference.
@@ -186,8 +175,10 @@ bool plain_ascii(std::string_view s) {
 void JsonWriter::key_text(std::string_view k, bool lasting) {
   if (depth_ == 0 || !levels_[depth_ - 1].object) throw std::logic_error("JsonWriter: a key outside an object");
   Level& l = levels_[depth_ - 1];
-  if (!l.first && !key_less(l.last_key(), k))
+  const std::uint64_t prefix = key_prefix(k);
+  if (!l.first && !(l.last_prefix < prefix || (l.last_prefix == prefix && key_less(l.last_key(), k))))
     throw std::logic_error("JsonWriter: key '" + std::string(k) + "' after '" + std::string(l.last_key()) + "'");
+  l.last_prefix = prefix;
   l.last_owned = !lasting;
   if (lasting) {
     l.last_literal = k;
@@ -397,12 +388,13 @@ void write_json_stream(const nlohmann::json& doc, const DeferredJson& deferred, 
                        std::size_t indent_limit) {
   bool pretty = true;
   // The compact size decides the layout: count it, stopping at the limit (a large report is
-  // then written compact, and this pass cost at most `indent_limit` bytes of work).
+  // then written compact, and this pass cost at most `indent_limit` bytes of work, its lists
+  // rendered on all threads; the stop passes out of the pipeline as its exception).
   {
     CountingBuf counter(indent_limit);
     std::ostream sink(&counter);
     try {
-      JsonWriter w(sink, false, &deferred);
+      JsonWriter w(sink, false, &deferred, /*parallel_lists=*/true);
       w.value(doc);
       w.finish();
     } catch (const CountingBuf::Reached&) {

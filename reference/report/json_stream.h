@@ -7,6 +7,7 @@
 #include <charconv>
 #include <concepts>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <ostream>
@@ -65,6 +66,15 @@ template <class T>
 concept UnsignedId = std::is_unsigned_v<decltype(id_value(std::declval<T>()))> &&
                      !std::same_as<decltype(id_value(std::declval<T>())), bool>;
 
+// The first eight bytes of a key, zero-padded, as one big-endian number: when two keys'
+// numbers differ, they order the keys as their bytes do (padding sorts before every byte, as a
+// shorter prefix sorts first), so most order checks are one comparison.
+constexpr std::uint64_t key_prefix(std::string_view s) {
+  std::uint64_t w = 0;
+  for (std::size_t i = 0; i < 8 && i < s.size(); ++i) w |= std::uint64_t{static_cast<unsigned char>(s[i])} << (56 - 8 * i);
+  return w;
+}
+
 // A key spelled in the source. It is checked when the program is compiled to be plain
 // (printable ASCII other than '"' and '\\', which nlohmann writes as it is) and it lives as
 // long as the program, so writing it is one copy and remembering it for the order check none.
@@ -72,17 +82,19 @@ class JsonKey {
  public:
   template <std::size_t N>
   consteval JsonKey(const char (&s)[N])  // NOLINT(google-explicit-constructor): w.key("name")
-      : text_(s, N - 1) {
+      : text_(s, N - 1), prefix_(key_prefix(text_)) {
     for (const char c : text_) {
       const auto u = static_cast<unsigned char>(c);
       if (u < 0x20 || u >= 0x80 || c == '"' || c == '\\') not_plain();
     }
   }
   std::string_view text() const { return text_; }
+  std::uint64_t prefix() const { return prefix_; }
 
  private:
   static void not_plain() {}  // not constexpr: a key that is not plain fails to compile
   std::string_view text_;
+  std::uint64_t prefix_;
 };
 
 // Writes values in nlohmann's format, pretty (indent 2) or compact. Keys of one object must come
@@ -100,11 +112,40 @@ class JsonWriter {
   JsonWriter(const JsonWriter&) = delete;
   JsonWriter& operator=(const JsonWriter&) = delete;
 
-  void begin_object();
-  void end_object();
-  void begin_array();
-  void end_array();
-  void key(JsonKey k) { key_text(k.text(), /*lasting=*/true); }
+  void begin_object() {
+    before_value();
+    open('{', true);
+  }
+  void end_object() { close('}'); }
+  void begin_array() {
+    before_value();
+    open('[', false);
+  }
+  void end_array() { close(']'); }
+  // A compact key in order is `,"key":` in one copy of a length known when compiling.
+  void key(JsonKey k) {
+    const std::string_view t = k.text();
+    if (!pretty_ && depth_ != 0 && t.size() + 4 <= kBufferSize) {
+      Level& l = levels_[depth_ - 1];
+      if (l.object && (l.first || l.last_prefix < k.prefix())) {
+        char* p = room(t.size() + 4);
+        if (!l.first) *p++ = ',';
+        *p++ = '"';
+        std::memcpy(p, t.data(), t.size());
+        p += t.size();
+        *p++ = '"';
+        *p++ = ':';
+        pos_ = static_cast<std::size_t>(p - buf_.get());
+        l.first = false;
+        l.last_owned = false;
+        l.last_literal = t;
+        l.last_prefix = k.prefix();
+        pending_ = true;
+        return;
+      }
+    }
+    key_text(t, /*lasting=*/true);
+  }
   // A key known only when running (a string, a view): checked for escaping and copied.
   template <class S>
     requires(std::convertible_to<const S&, std::string_view> && !std::is_array_v<S>)
@@ -156,6 +197,7 @@ class JsonWriter {
   // one costs no allocation; the last key is a view of a source literal, or a copy in `owned`.
   struct Level {
     bool object = false, first = true, last_owned = false;
+    std::uint64_t last_prefix = 0;  // key_prefix of the last key
     std::string_view last_literal;
     std::string owned;
     std::string_view last_key() const { return last_owned ? std::string_view(owned) : last_literal; }

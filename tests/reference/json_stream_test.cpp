@@ -214,6 +214,11 @@ TEST(JsonStream, LiteralAndRunningKeysAreCheckedInOneOrder) {
   w.begin_object();
   w.key("m");
   EXPECT_THROW(w.key(std::string_view("b")), std::logic_error);
+  w.begin_object();
+  w.key("identified_links");  // the first eight bytes are equal: the whole keys decide
+  EXPECT_THROW(w.key("identified_corners"), std::logic_error);
+  w.key("identified_patches");
+  EXPECT_THROW(w.key(std::string("identified_")), std::logic_error);
 }
 
 }  // namespace
