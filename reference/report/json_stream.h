@@ -66,6 +66,15 @@ template <class T>
 concept UnsignedId = std::is_unsigned_v<decltype(id_value(std::declval<T>()))> &&
                      !std::same_as<decltype(id_value(std::declval<T>())), bool>;
 
+// The writer's per-value steps are forced inline: GCC otherwise keeps some of them as calls, and
+// then a literal key's length is no longer a constant (a memcpy call per key) -- about a fifth
+// of the report's instructions.
+#if defined(__GNUC__)
+#define HEXPROOF_JSON_INLINE [[gnu::always_inline]] inline
+#else
+#define HEXPROOF_JSON_INLINE inline
+#endif
+
 // The first eight bytes of a key, zero-padded, as one big-endian number: when two keys'
 // numbers differ, they order the keys as their bytes do (padding sorts before every byte, as a
 // shorter prefix sorts first), so most order checks are one comparison.
@@ -112,18 +121,18 @@ class JsonWriter {
   JsonWriter(const JsonWriter&) = delete;
   JsonWriter& operator=(const JsonWriter&) = delete;
 
-  void begin_object() {
+  HEXPROOF_JSON_INLINE void begin_object() {
     before_value();
     open('{', true);
   }
-  void end_object() { close('}'); }
-  void begin_array() {
+  HEXPROOF_JSON_INLINE void end_object() { close('}'); }
+  HEXPROOF_JSON_INLINE void begin_array() {
     before_value();
     open('[', false);
   }
-  void end_array() { close(']'); }
+  HEXPROOF_JSON_INLINE void end_array() { close(']'); }
   // A compact key in order is `,"key":` in one copy of a length known when compiling.
-  void key(JsonKey k) {
+  HEXPROOF_JSON_INLINE void key(JsonKey k) {
     const std::string_view t = k.text();
     if (!pretty_ && depth_ != 0 && t.size() + 4 <= kBufferSize) {
       Level& l = levels_[depth_ - 1];
@@ -157,7 +166,7 @@ class JsonWriter {
   void value(const nlohmann::json& v);
   template <std::integral T>
     requires(!std::same_as<T, bool>)
-  void value(T v) {
+  HEXPROOF_JSON_INLINE void value(T v) {
     if constexpr (std::is_signed_v<T>) {
       write_signed(v);
     } else {
@@ -203,14 +212,14 @@ class JsonWriter {
     std::string_view last_key() const { return last_owned ? std::string_view(owned) : last_literal; }
   };
   void key_text(std::string_view k, bool lasting);
-  void before_value() {
+  HEXPROOF_JSON_INLINE void before_value() {
     if (pending_) {
       pending_ = false;
       return;
     }
     before_value_in_level();
   }
-  void before_value_in_level() {
+  HEXPROOF_JSON_INLINE void before_value_in_level() {
     if (depth_ == 0) return;
     Level& l = levels_[depth_ - 1];
     if (l.object) object_value_without_key();
@@ -223,21 +232,21 @@ class JsonWriter {
   void write_list_in_chunks(const DeferredJson::Deferred& d);
   std::string render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const;
   void newline(std::size_t indent);
-  void open(char c, bool object) {
+  HEXPROOF_JSON_INLINE void open(char c, bool object) {
     put(c);
     if (depth_ == levels_.size()) levels_.emplace_back();
     Level& l = levels_[depth_++];
     l.object = object;
     l.first = true;
   }
-  void close(char c) {
+  HEXPROOF_JSON_INLINE void close(char c) {
     const bool empty = levels_[--depth_].first;
     if (!empty && pretty_) newline(2 * depth_);
     put(c);
   }
   void emit(const nlohmann::json& v);
   bool has_placeholder(const nlohmann::json& v) const;
-  void write_unsigned(std::uint64_t v) {
+  HEXPROOF_JSON_INLINE void write_unsigned(std::uint64_t v) {
     before_value();
     char* p = room(24);
     pos_ = static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - buf_.get());
@@ -245,12 +254,12 @@ class JsonWriter {
   void write_signed(std::int64_t v);
   void write_string(std::string_view s);
   // The output buffer: `room(n)` makes n bytes free at `buf_ + pos_` (flushing if needed).
-  void put(char c) {
+  HEXPROOF_JSON_INLINE void put(char c) {
     if (pos_ == kBufferSize) flush_buffer();
     buf_[pos_++] = c;
   }
   void put(const char* s, std::size_t n);
-  char* room(std::size_t n) {
+  HEXPROOF_JSON_INLINE char* room(std::size_t n) {
     if (kBufferSize - pos_ < n) flush_buffer();
     return buf_.get() + pos_;
   }
