@@ -7,6 +7,7 @@
 #include <charconv>
 #include <concepts>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <ostream>
@@ -65,6 +66,46 @@ template <class T>
 concept UnsignedId = std::is_unsigned_v<decltype(id_value(std::declval<T>()))> &&
                      !std::same_as<decltype(id_value(std::declval<T>())), bool>;
 
+// The writer's per-value steps are forced inline: GCC otherwise keeps some of them as calls, and
+// then a literal key's length is no longer a constant (a memcpy call per key) -- about a fifth
+// of the report's instructions.
+#if defined(__GNUC__)
+#define HEXPROOF_JSON_INLINE [[gnu::always_inline]] inline
+#else
+#define HEXPROOF_JSON_INLINE inline
+#endif
+
+// The first eight bytes of a key, zero-padded, as one big-endian number: when two keys'
+// numbers differ, they order the keys as their bytes do (padding sorts before every byte, as a
+// shorter prefix sorts first), so most order checks are one comparison.
+constexpr std::uint64_t key_prefix(std::string_view s) {
+  std::uint64_t w = 0;
+  for (std::size_t i = 0; i < 8 && i < s.size(); ++i) w |= std::uint64_t{static_cast<unsigned char>(s[i])} << (56 - 8 * i);
+  return w;
+}
+
+// A key spelled in the source. It is checked when the program is compiled to be plain
+// (printable ASCII other than '"' and '\\', which nlohmann writes as it is) and it lives as
+// long as the program, so writing it is one copy and remembering it for the order check none.
+class JsonKey {
+ public:
+  template <std::size_t N>
+  consteval JsonKey(const char (&s)[N])  // NOLINT(google-explicit-constructor): w.key("name")
+      : text_(s, N - 1), prefix_(key_prefix(text_)) {
+    for (const char c : text_) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u >= 0x80 || c == '"' || c == '\\') not_plain();
+    }
+  }
+  std::string_view text() const { return text_; }
+  std::uint64_t prefix() const { return prefix_; }
+
+ private:
+  static void not_plain() {}  // not constexpr: a key that is not plain fails to compile
+  std::string_view text_;
+  std::uint64_t prefix_;
+};
+
 // Writes values in nlohmann's format, pretty (indent 2) or compact. Keys of one object must come
 // in increasing order (as nlohmann's std::map keeps them); a key out of order throws
 // std::logic_error, since the bytes would then differ from the DOM's.
@@ -80,17 +121,52 @@ class JsonWriter {
   JsonWriter(const JsonWriter&) = delete;
   JsonWriter& operator=(const JsonWriter&) = delete;
 
-  void begin_object();
-  void end_object();
-  void begin_array();
-  void end_array();
-  void key(std::string_view k);
+  HEXPROOF_JSON_INLINE void begin_object() {
+    before_value();
+    open('{', true);
+  }
+  HEXPROOF_JSON_INLINE void end_object() { close('}'); }
+  HEXPROOF_JSON_INLINE void begin_array() {
+    before_value();
+    open('[', false);
+  }
+  HEXPROOF_JSON_INLINE void end_array() { close(']'); }
+  // A compact key in order is `,"key":` in one copy of a length known when compiling.
+  HEXPROOF_JSON_INLINE void key(JsonKey k) {
+    const std::string_view t = k.text();
+    if (!pretty_ && depth_ != 0 && t.size() + 4 <= kBufferSize) {
+      Level& l = levels_[depth_ - 1];
+      if (l.object && (l.first || l.last_prefix < k.prefix())) {
+        char* p = room(t.size() + 4);
+        if (!l.first) *p++ = ',';
+        *p++ = '"';
+        std::memcpy(p, t.data(), t.size());
+        p += t.size();
+        *p++ = '"';
+        *p++ = ':';
+        pos_ = static_cast<std::size_t>(p - buf_.get());
+        l.first = false;
+        l.last_owned = false;
+        l.last_literal = t;
+        l.last_prefix = k.prefix();
+        pending_ = true;
+        return;
+      }
+    }
+    key_text(t, /*lasting=*/true);
+  }
+  // A key known only when running (a string, a view): checked for escaping and copied.
+  template <class S>
+    requires(std::convertible_to<const S&, std::string_view> && !std::is_array_v<S>)
+  void key(const S& k) {
+    key_text(std::string_view(k), /*lasting=*/false);
+  }
   // A whole value (an array element, or the value of the last key); placeholders in it are
   // replaced by their deferred writers.
   void value(const nlohmann::json& v);
   template <std::integral T>
     requires(!std::same_as<T, bool>)
-  void value(T v) {
+  HEXPROOF_JSON_INLINE void value(T v) {
     if constexpr (std::is_signed_v<T>) {
       write_signed(v);
     } else {
@@ -116,7 +192,7 @@ class JsonWriter {
           first = false;
           pos_ = static_cast<std::size_t>(std::to_chars(p, p + 23, id_value(x)).ptr - buf_.get());
         }
-        levels_.back().first = first;
+        levels_[depth_ - 1].first = first;
         end_array();
         return;
       }
@@ -126,27 +202,51 @@ class JsonWriter {
   }
 
  private:
+  // One open object or array. Levels are reused (never destroyed while writing), so opening
+  // one costs no allocation; the last key is a view of a source literal, or a copy in `owned`.
   struct Level {
-    bool object = false, first = true;
-    std::string last_key;
+    bool object = false, first = true, last_owned = false;
+    std::uint64_t last_prefix = 0;  // key_prefix of the last key
+    std::string_view last_literal;
+    std::string owned;
+    std::string_view last_key() const { return last_owned ? std::string_view(owned) : last_literal; }
   };
-  void before_value() {
+  void key_text(std::string_view k, bool lasting);
+  HEXPROOF_JSON_INLINE void before_value() {
     if (pending_) {
       pending_ = false;
       return;
     }
     before_value_in_level();
   }
-  void before_value_in_level();
+  HEXPROOF_JSON_INLINE void before_value_in_level() {
+    if (depth_ == 0) return;
+    Level& l = levels_[depth_ - 1];
+    if (l.object) object_value_without_key();
+    if (!l.first) put(',');
+    l.first = false;
+    if (pretty_) newline(2 * depth_);
+  }
+  [[noreturn]] static void object_value_without_key();
   void write_deferred(const DeferredJson::Deferred& d);
   void write_list_in_chunks(const DeferredJson::Deferred& d);
   std::string render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const;
   void newline(std::size_t indent);
-  void open(char c, bool object);
-  void close(char c);
+  HEXPROOF_JSON_INLINE void open(char c, bool object) {
+    put(c);
+    if (depth_ == levels_.size()) levels_.emplace_back();
+    Level& l = levels_[depth_++];
+    l.object = object;
+    l.first = true;
+  }
+  HEXPROOF_JSON_INLINE void close(char c) {
+    const bool empty = levels_[--depth_].first;
+    if (!empty && pretty_) newline(2 * depth_);
+    put(c);
+  }
   void emit(const nlohmann::json& v);
   bool has_placeholder(const nlohmann::json& v) const;
-  void write_unsigned(std::uint64_t v) {
+  HEXPROOF_JSON_INLINE void write_unsigned(std::uint64_t v) {
     before_value();
     char* p = room(24);
     pos_ = static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - buf_.get());
@@ -154,12 +254,12 @@ class JsonWriter {
   void write_signed(std::int64_t v);
   void write_string(std::string_view s);
   // The output buffer: `room(n)` makes n bytes free at `buf_ + pos_` (flushing if needed).
-  void put(char c) {
+  HEXPROOF_JSON_INLINE void put(char c) {
     if (pos_ == kBufferSize) flush_buffer();
     buf_[pos_++] = c;
   }
   void put(const char* s, std::size_t n);
-  char* room(std::size_t n) {
+  HEXPROOF_JSON_INLINE char* room(std::size_t n) {
     if (kBufferSize - pos_ < n) flush_buffer();
     return buf_.get() + pos_;
   }
@@ -170,7 +270,8 @@ class JsonWriter {
   bool pretty_;
   const DeferredJson* deferred_;
   bool parallel_lists_;
-  std::vector<Level> levels_;
+  std::vector<Level> levels_;  // levels_[0, depth_) are open
+  std::size_t depth_ = 0;
   bool pending_ = false;  // a key (or a placeholder) already placed the next value
   std::unique_ptr<char[]> buf_;
   std::size_t pos_ = 0;
