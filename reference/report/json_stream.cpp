@@ -388,13 +388,14 @@ void write_json_stream(const nlohmann::json& doc, const DeferredJson& deferred, 
                        std::size_t indent_limit) {
   bool pretty = true;
   // The compact size decides the layout: count it, stopping at the limit (a large report is
-  // then written compact, and this pass cost at most `indent_limit` bytes of work, its lists
-  // rendered on all threads; the stop passes out of the pipeline as its exception).
+  // then written compact, and this pass cost at most `indent_limit` bytes of work). Its lists
+  // are rendered on one thread: the stop is an exception, and a TBB pipeline cancelled by one
+  // does not free the chunks still in flight (LeakSanitizer, JsonStream.* under ASan).
   {
     CountingBuf counter(indent_limit);
     std::ostream sink(&counter);
     try {
-      JsonWriter w(sink, false, &deferred, /*parallel_lists=*/true);
+      JsonWriter w(sink, false, &deferred, /*parallel_lists=*/false);
       w.value(doc);
       w.finish();
     } catch (const CountingBuf::Reached&) {
