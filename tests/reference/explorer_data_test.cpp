@@ -149,7 +149,7 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
     auto& got = links_of[c];
     std::sort(got.begin(), got.end());
     got.erase(std::unique(got.begin(), got.end()), got.end());
-    const auto want = s->a.bc.component_links(c);
+    const auto want = s->a.bc.component_links(ComponentId(c)).raw();
     EXPECT_EQ(got, std::vector<std::uint32_t>(want.begin(), want.end())) << "component " << c;
   }
 }
