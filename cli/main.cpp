@@ -36,6 +36,7 @@ int thread_count(int option) {
 
 int main(int argc, char** argv) {
   hexproof::io::remove_temps_on_signals();  // Ctrl-C or kill mid-write leaves no temporary file
+  hexproof::cli::return_large_blocks_when_freed();
   CLI::App app{std::string("hexproof: analyse hexahedral meshes and check them against the constraints every "
                             "valid hex mesh satisfies.\n") +
                hexproof::cli::kExitCodesHelp};

@@ -1,6 +1,9 @@
 #include "cli/memory_limit.h"
 
 #include <sys/resource.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <charconv>
 #include <cmath>
@@ -40,6 +43,13 @@ bool limit_memory(std::uint64_t bytes) {
   limit.rlim_cur = static_cast<rlim_t>(bytes);
   limit.rlim_max = static_cast<rlim_t>(bytes);
   return ::setrlimit(RLIMIT_DATA, &limit) == 0;
+}
+
+void return_large_blocks_when_freed() {
+#if defined(__GLIBC__)
+  // Setting the threshold also fixes it (no more raising) and sets the trim threshold to match.
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
 }
 
 }  // namespace hexproof::cli

@@ -20,4 +20,11 @@ std::optional<std::uint64_t> parse_byte_size(std::string_view text);
 // set, when the system refuses.
 bool limit_memory(std::uint64_t bytes);
 
+// Makes every allocation of at least 1 MiB its own mapping, returned to the system when freed.
+// glibc otherwise raises that threshold each time such a block is freed, so a stage's freed
+// per-element arrays stay in the heap (and, with worker threads, in their arenas), where the
+// next stage's arrays cannot always reuse them: the peak RSS of a 1M-hex grid was 438 B/hex with
+// one thread and 486 with two, against 418 with this. A no-op on other C libraries.
+void return_large_blocks_when_freed();
+
 }  // namespace hexproof::cli
