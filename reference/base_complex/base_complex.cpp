@@ -155,7 +155,7 @@ void BaseComplex::find_corners(const Topology& topo, const SingularityGraph& sin
 void BaseComplex::trace_links(const Topology& topo, const std::vector<EdgeId>& complex_edges) {
   EdgeChains chains = trace_edge_chains(topo, complex_edges, corner_);
   for (const EdgeChain& c : chains.chains) links_.push_back({c.closed, c.front, c.back});
-  link_of_edge_ = std::move(chains.chain_of_edge);
+  link_of_edge_ = SparseIdMap::from_dense(chains.chain_of_edge);
   link_edges_ = std::move(chains.edges);
 }
 
@@ -193,12 +193,14 @@ void BaseComplex::find_patches(const Topology& topo, const std::vector<std::uint
       }
     }
   }
-  const u32 count = uf.dense_ids(patch_of_face_, [&](u32 f) { return in_complex[f] != 0; });
+  std::vector<u32> patch_of_face;
+  const u32 count = uf.dense_ids(patch_of_face, [&](u32 f) { return in_complex[f] != 0; });
   patch_faces_ = Csr<FaceId>::build(count, [&](auto emit) {
     for (FaceId f : topo.faces()) {
-      if (patch_of_face_[f.value] != kNone) emit(patch_of_face_[f.value], f);
+      if (patch_of_face[f.value] != kNone) emit(patch_of_face[f.value], f);
     }
   });
+  patch_of_face_ = SparseIdMap::from_dense(patch_of_face);
 }
 
 // Patch sides, checked on every face of the patch; a patch with one component on both sides

@@ -24,6 +24,7 @@
 #include "reference/base_complex/block_occurrences.h"
 #include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
+#include "reference/common/sparse_id_map.h"
 #include "reference/mesh/ids.h"
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/topology.h"
@@ -60,9 +61,9 @@ class BaseComplex {
   static BaseComplex build(const Topology& topo, const SingularityGraph& sing);
 
   // --- fine-level membership ---------------------------------------------------------------
-  bool face_in_complex(FaceId f) const { return patch_of_face_[f.value] != kNone; }
+  bool face_in_complex(FaceId f) const { return patch_of_face_.contains(f.value); }
   bool face_separating(FaceId f) const { return separation_[f.value] != 0; }
-  bool edge_in_complex(EdgeId e) const { return link_of_edge_[e.value] != kNone; }
+  bool edge_in_complex(EdgeId e) const { return link_of_edge_.contains(e.value); }
   bool vertex_is_corner(VertexId v) const { return corner_[v.value] != 0; }
 
   // --- counts ------------------------------------------------------------------------------
@@ -129,7 +130,8 @@ class BaseComplex {
   std::vector<std::uint8_t> corner_;
   std::vector<VertexId> corners_;
   std::size_t separation_face_count_ = 0;
-  std::vector<std::uint32_t> component_of_hex_, patch_of_face_, link_of_edge_;
+  std::vector<std::uint32_t> component_of_hex_;
+  detail::SparseIdMap patch_of_face_, link_of_edge_;  // most faces and edges are inside blocks
   detail::Csr<HexId> component_hexes_;
   detail::Csr<FaceId> patch_faces_;
   detail::Csr<EdgeId> link_edges_;

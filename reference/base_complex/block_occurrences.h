@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "reference/common/csr.h"
+#include "reference/common/sparse_id_map.h"
 #include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
 
@@ -39,7 +40,9 @@ struct BlockOccurrences {
 // Inputs are the base complex's fine-level maps (kNone where not a member).
 struct BlockInputs {
   std::span<const std::uint8_t> face_in_complex;
-  std::span<const std::uint32_t> link_of_edge, patch_of_face, component_of_hex;
+  const detail::SparseIdMap& link_of_edge;
+  const detail::SparseIdMap& patch_of_face;
+  std::span<const std::uint32_t> component_of_hex;
   std::span<const std::uint32_t> direction_of_slot;  // 3 per hex
   std::size_t component_count = 0;
 };

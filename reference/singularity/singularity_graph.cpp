@@ -64,7 +64,7 @@ SingularityGraph SingularityGraph::build(const Topology& topo) {
     curve.on_boundary = topo.edge_on_boundary(first);
     g.curves_.push_back(curve);
   }
-  g.curve_of_edge_ = std::move(chains.chain_of_edge);
+  g.curve_of_edge_ = SparseIdMap::from_dense(chains.chain_of_edge);
   g.curve_edges_ = std::move(chains.edges);
   g.curve_vertices_ = std::move(chains.vertices);
   return g;

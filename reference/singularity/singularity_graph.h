@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "reference/common/csr.h"
+#include "reference/common/sparse_id_map.h"
 #include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
 
@@ -33,7 +34,7 @@ class SingularityGraph {
   // otherwise (require_manifold_topology).
   static SingularityGraph build(const Topology& topo);
 
-  bool edge_irregular(EdgeId e) const { return curve_of_edge_[e.value] != kNone; }
+  bool edge_irregular(EdgeId e) const { return curve_of_edge_.contains(e.value); }
   // The sizes of the topology it was built from.
   std::size_t edge_count() const { return curve_of_edge_.size(); }
   std::size_t vertex_count() const { return vertex_singular_.size(); }
@@ -54,7 +55,7 @@ class SingularityGraph {
   CurveId curve_of_edge(EdgeId e) const { return CurveId(curve_of_edge_[e.value]); }  // invalid() off curves
 
  private:
-  std::vector<std::uint32_t> curve_of_edge_;
+  detail::SparseIdMap curve_of_edge_;  // most edges are regular
   std::vector<std::uint8_t> vertex_singular_;
   std::vector<EdgeId> irregular_edges_;
   std::vector<VertexId> singular_vertices_;
