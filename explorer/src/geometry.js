@@ -1,9 +1,7 @@
 // Typed-array helpers that turn the blob's arrays into three.js geometry: bounds, segments of
 // grouped edges, polygons fanned into triangles.
 import * as THREE from 'three';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
-import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import { FatLineMaterial, fatLineMesh } from './fat_lines.js';
 
 export function bounds(points) {
   const box = new THREE.Box3();
@@ -50,14 +48,11 @@ export function polylineSegments(points, offsets, ids, lines) {
   return new Float32Array(out);
 }
 
+// Segments (6 floats each) `width` pixels wide, coloured per end (`col`) or all alike (`color`).
 export function fatLines(pos, { col = null, color = null, width = 3, clipping = [] } = {}) {
-  const geometry = new LineSegmentsGeometry();
-  geometry.setPositions(pos);
-  if (col) geometry.setColors(col);
-  const material = new LineMaterial({ linewidth: width, vertexColors: !!col, worldUnits: false,
-    color: color || 0xffffff, clippingPlanes: clipping });
-  // No dashes: the per-segment distances (computeLineDistances) are not needed.
-  return new LineSegments2(geometry, material);
+  const material = new FatLineMaterial({ linewidth: width, vertexColors: !!col, color: color ?? 0xffffff,
+    clippingPlanes: clipping });
+  return fatLineMesh(pos, col, material);
 }
 
 // Fans polygons (CSR offsets over vertex ids) into triangles: positions (9 floats per triangle)

@@ -437,7 +437,7 @@ export function createScene(container, store) {
     render,
     // The exploded copies drawn: link segments and corner dots (0 when not exploded).
     explodedCounts: () => ({
-      linkSegments: exploded.links && exploded.links.visible ? exploded.links.geometry.attributes.instanceStart.count : 0,
+      linkSegments: exploded.links && exploded.links.visible ? exploded.links.userData.segments : 0,
       corners: exploded.corners && exploded.corners.visible ? exploded.corners.geometry.attributes.position.count : 0,
     }),
     litFeatureFaces: () => ({ faces: litFeature.faces, sheets: [...litFeature.sheets] }),
