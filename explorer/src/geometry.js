@@ -2,6 +2,7 @@
 // grouped edges, polygons fanned into triangles.
 import * as THREE from 'three';
 import { FatLineMaterial, fatLineMesh } from './fat_lines.js';
+import { DotMaterial, dotMesh } from './round_dots.js';
 
 export function bounds(points) {
   const box = new THREE.Box3();
@@ -103,36 +104,18 @@ export function quadEdges(points, quads) {
   return new Float32Array(out);
 }
 
-// A round dot sprite, drawn once on a small canvas (no image file to fetch).
-let disc = null;
-function discTexture() {
-  if (disc) return disc;
-  const c = document.createElement('canvas');
-  c.width = c.height = 64;
-  const g = c.getContext('2d');
-  g.fillStyle = '#fff';
-  g.beginPath();
-  g.arc(32, 32, 30, 0, 2 * Math.PI);
-  g.fill();
-  disc = new THREE.CanvasTexture(c);
-  return disc;
-}
-
-// Round dots of `size` pixels at the given points (ids into `points`, or null for every point),
-// one vertex each: cheap even for the tens of thousands of corners of an octree mesh.
+// Round dots of `size` pixels at the given points (ids into `points`, or null for every point):
+// cheap even for the tens of thousands of corners of an octree mesh (round_dots.js).
 export function dots(points, ids, size, color, clipping) {
   const count = ids ? ids.length : points.length / 3;
   const pos = new Float32Array(3 * count);
   for (let i = 0; i < count; ++i) {
     const v = ids ? ids[i] : i;
-    pos.set([points[3 * v], points[3 * v + 1], points[3 * v + 2]], 3 * i);
+    pos[3 * i] = points[3 * v];
+    pos[3 * i + 1] = points[3 * v + 1];
+    pos[3 * i + 2] = points[3 * v + 2];
   }
-  const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-  g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * count).fill(1), 3));
-  const m = new THREE.PointsMaterial({ size, sizeAttenuation: false, map: discTexture(), alphaTest: 0.5,
-    color, vertexColors: true, clippingPlanes: clipping });
-  return new THREE.Points(g, m);
+  return dotMesh(pos, new DotMaterial({ size, color, clippingPlanes: clipping }));
 }
 
 // Quads (12 floats each) as a translucent surface with dark edges: a feature surface, a fine sheet.

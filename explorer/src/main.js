@@ -53,6 +53,15 @@ async function main() {
   createLegend(byId('legend'), model);
   createChecksPanel(byId('checks'), store);
   createSummary(byId('summary'), store);
+  // The 3D view's first frame before the panels: on fine base complexes the matrix alone is
+  // tens of thousands of SVG elements, and software WebGL rasterizes that frame meanwhile.
+  timed('firstUpdate', () => store.update({}));
+  const animationFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+  await scene.nextFrame();
+  await animationFrame();  // the frame drawn is on screen once the next one starts
+  timings.firstFrame = Math.round(performance.now());  // from navigation start, the rest from t0
+  document.body.dataset.firstFrame = 'true';
+  await animationFrame();  // lets watchers of the page see that before the panels are built
   if (model.analysed) {
     timed('sheetList', () => createSheetList(byId('sheets'), store));
     timed('matrix', () => createMatrix(byId('matrix'), store));
@@ -66,7 +75,7 @@ async function main() {
   }
   const constraintView = createConstraintScene(scene, store);
   const fineDualView = createFineDualScene(scene, store);
-  timed('firstUpdate', () => store.update({}));
+  timed('panelsUpdate', () => store.update({}));
   if (model.tour) {
     byId('tour').hidden = false;
     // Small meshes whose insides matter: more room around them, the boundary nearly clear.
@@ -123,7 +132,7 @@ async function main() {
     stepMain: (k) => store.actions.stepMain(k),
   });
   await scene.nextFrame();
-  timings.firstFrame = Math.round(performance.now() - t0);
+  timings.ready = Math.round(performance.now() - t0);
   document.body.dataset.ready = 'true';
 }
 

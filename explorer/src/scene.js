@@ -300,7 +300,7 @@ export function createScene(container, store) {
         const on = A.check_point_check[i] === sel;
         litMarkers += on && L.checks ? 1 : 0;
         const c = sel < 0 || on ? CHECK : faint;
-        colors.setXYZ(i, c.r, c.g, c.b);
+        for (let k = 0; k < 4; ++k) colors.setXYZ(4 * i + k, c.r, c.g, c.b);
       }
       colors.needsUpdate = true;
       // The selected check's markers again on top: another check may list the same elements.
@@ -438,7 +438,7 @@ export function createScene(container, store) {
     // The exploded copies drawn: link segments and corner dots (0 when not exploded).
     explodedCounts: () => ({
       linkSegments: exploded.links && exploded.links.visible ? exploded.links.userData.segments : 0,
-      corners: exploded.corners && exploded.corners.visible ? exploded.corners.geometry.attributes.position.count : 0,
+      corners: exploded.corners && exploded.corners.visible ? exploded.corners.userData.dots : 0,
     }),
     litFeatureFaces: () => ({ faces: litFeature.faces, sheets: [...litFeature.sheets] }),
     clipping,

@@ -1,6 +1,7 @@
 // Size and speed of the explorer page (a benchmark, not a test; figures in docs/performance.md):
 // for each mesh, the page's bytes per hex, the time `explore` spends writing it against the time
-// of the analysis stages, and the time to the first frame in headless Chromium.
+// of the analysis stages, the time to the first frame in headless Chromium and the time until
+// the whole page (matrix and panels too) is ready.
 //   node test/bench_explorer.mjs HEXPROOF WORK_DIR MESH...
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, statSync } from 'node:fs';
@@ -33,10 +34,13 @@ for (const mesh of meshes) {
   const t0 = Date.now();
   await page.goto(pathToFileURL(html).href);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 300000 });
-  const firstFrame = (Date.now() - t0) / 1000;
+  const ready = (Date.now() - t0) / 1000;
   const script = await page.evaluate(() => window.hexproofExplorer.timings());
+  // The page's own clock: the 3D view's first frame is on screen when the frame after it
+  // starts (timings().firstFrame, from navigation start), before the panels are built.
+  const firstFrame = script.firstFrame / 1000;
   await page.close();
   console.log(JSON.stringify({ mesh: basename(mesh), bytes, bytesPerHex: hexes ? bytes / hexes : null,
-    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, firstFrameSeconds: firstFrame, scriptMs: script, load: os.loadavg()[0] }));
+    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, firstFrameSeconds: firstFrame, readySeconds: ready, scriptMs: script, load: os.loadavg()[0] }));
 }
 await context.close();
