@@ -9,12 +9,12 @@
 #include <string_view>
 
 #include <tbb/parallel_invoke.h>
-#include <zlib.h>
 #include <bit>
 
 #include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/export/explorer_constraints.h"
 #include "reference/export/explorer_fine_dual.h"
+#include "reference/export/explorer_gzip.h"
 #include "reference/io/base64.h"
 #include "reference/mesh/ids.h"
 #include "reference/report/constraints_report.h"
@@ -573,24 +573,6 @@ void add_sheet_lists(const SheetDecomposition& d, const DualSurfaceAnalyses& dua
   a.u32_zigzag("sheet_side_patches", sides);
 }
 
-// gzip at zlib's fastest level: on fine base complexes the payload is tens of megabytes, and
-// the default level takes three times longer for a few percent. No name, mtime 0: deterministic.
-std::string gzip_fast(const std::string& data) {
-  z_stream z{};
-  if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("explorer payload: deflateInit2 failed");
-  std::string out(deflateBound(&z, static_cast<uLong>(data.size())), '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  z.avail_in = static_cast<uInt>(data.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = static_cast<uInt>(out.size());
-  const int rc = deflate(&z, Z_FINISH);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  if (rc != Z_STREAM_END) throw std::runtime_error("explorer payload: deflate failed");
-  return out;
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -654,7 +636,7 @@ std::string explorer_payload(const ExplorerData& data) {
   packed.resize((packed.size() + 3) / 4 * 4, '\0');
   packed += data.bytes;
   if (packed.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
-  return io::base64_encode(gzip_fast(packed));
+  return io::base64_encode(gzip_blocks(packed));
 }
 
 std::vector<double> explorer_array(const ExplorerData& data, const std::string& name) {
