@@ -42,15 +42,19 @@ case "$mode" in
     ctest --test-dir build --output-on-failure --no-tests=error -j "$jobs" -LE fuzz
     ;;
   sanitize)
+    # -O1 -g1 (line tables): the sanitizers' reports keep file and line, and the build takes half
+    # the time of -O2 -g (the CGAL readers 80 s instead of 210 s each).
     cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXPROOF_WERROR=ON \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DHEXPROOF_SANITIZE=ON -DHEXPROOF_TESTS=ON "${launcher[@]}"
     cmake --build build-asan -j "$jobs"
     export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     # Left out here, run by the Release suite: installed packages, the browser and the Python
     # module (built without the sanitizers), the Memory tests, which run hexproof under
-    # `ulimit -v`, where ASan cannot map its shadow memory, and the slow whole-corpus survey.
-    ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop|install|browser|python|slow' \
+    # `ulimit -v`, where ASan cannot map its shadow memory, the slow whole-corpus survey, and the
+    # tests of the project's scripts (no C++ of ours runs in them).
+    ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" -LE 'fuzz|interop|install|browser|python|slow|tools' \
       -E '^Memory\.'
     ;;
   tidy)
@@ -58,11 +62,15 @@ case "$mode" in
     [ -f build/compile_commands.json ] || cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DHEXPROOF_WERROR=ON -DHEXPROOF_TESTS=ON "${launcher[@]}"
     # -Wno-unknown-warning-option: the commands are gcc's, whose -Wno-restrict clang lacks.
-    run-clang-tidy -p build -j "$jobs" -quiet -extra-arg=-Wno-unknown-warning-option \
+    # scripts/tidy.py skips a file whose preprocessed text, flags and checks are those of an
+    # earlier clean check (the cache is in ~/.cache/hexproof-tidy).
+    python3 scripts/tidy.py build --jobs "$jobs" \
       "^$(pwd)/(reference|validators|generators|cli|properties|tour|python|examples|bench)/.*\.cpp$"
     ;;
   fuzz)
+    # Line tables only: the crash reports keep file and line, without full debug information.
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
       -DHEXPROOF_WERROR=ON -DHEXPROOF_FUZZ=ON -DHEXPROOF_TESTS=OFF -DHEXPROOF_FUZZ_SECONDS="$fuzz_seconds" "${launcher[@]}"
     # Only the harnesses: the rest of the tree is built and tested by the other two modes.
     cmake --build build-fuzz -j "$jobs" --target hexproof_fuzzers

@@ -2,15 +2,27 @@ find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
 
+# Test code is compiled at -O1 even in Release: the code under test is the libraries' (built with
+# the configuration's flags), and -O3 on gtest's macros only makes the build slower (about 40% of
+# each test file's compile time, which CI pays for every changed file).
+add_library(hexproof_test_flags INTERFACE)
+target_compile_options(hexproof_test_flags INTERFACE $<$<CONFIG:Release>:-O1>)
+
+# The meshes the suites share, compiled once.
+add_library(hexproof_test_support STATIC support/test_meshes.cpp)
+target_include_directories(hexproof_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexproof_test_support PRIVATE hexproof_warnings hexproof_test_flags hexproof_paths
+  PUBLIC hexproof_reference GTest::gtest)
+
 # One test executable per source folder, tests mirroring sources one to one.
 function(hexproof_test_suite name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(${name} ${sources} support/test_meshes.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARGN} hexproof_warnings hexproof_paths GTest::gtest_main)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} hexproof_test_support hexproof_warnings hexproof_test_flags
+    hexproof_paths GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
@@ -69,6 +81,14 @@ if(HEXPROOF_SYSTEM_PYTHON)
   add_test(NAME golden COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tools/golden.py check
     $<TARGET_FILE:hexproof> ${CMAKE_SOURCE_DIR})
   set_tests_properties(golden PROPERTIES LABELS interop)
+endif()
+
+# scripts/tidy.py (CI's clang-tidy step) reruns exactly the files whose inputs changed.
+if(HEXPROOF_SYSTEM_PYTHON)
+  add_test(NAME tidy_cache
+    COMMAND ${HEXPROOF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tidy_cache_test.py ${CMAKE_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/tidy-cache-test)
+  set_tests_properties(tidy_cache PROPERTIES LABELS tools)
 endif()
 
 # The installed package: cmake --install, then examples/ built with find_package(hexproof) and
