@@ -42,6 +42,7 @@ function timed(name, f) {
 
 async function main() {
   const t0 = performance.now();
+  timings.start = Math.round(t0);  // from navigation start: the page code inflated and run
   const model = await loadData();
   timings.load = Math.round(performance.now() - t0);
   const store = createState(model);
@@ -58,6 +59,7 @@ async function main() {
   timed('firstUpdate', () => store.update({}));
   const animationFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
   await scene.nextFrame();
+  timings.drawn = Math.round(performance.now() - t0);  // drawing commands issued
   await animationFrame();  // the frame drawn is on screen once the next one starts
   timings.firstFrame = Math.round(performance.now());  // from navigation start, the rest from t0
   document.body.dataset.firstFrame = 'true';
