@@ -82,7 +82,9 @@ export function fatLineMesh(pos, col, material) {
       }
       side[4 * s + k] = k === 0 || k === 3 ? 1 : -1;
     }
-    index.set([4 * s, 4 * s + 1, 4 * s + 2, 4 * s + 1, 4 * s + 3, 4 * s + 2], 6 * s);
+    const v = 4 * s, i = 6 * s;  // triangles (0, 1, 2) and (1, 3, 2) of the segment's four
+    index[i] = v, index[i + 1] = v + 1, index[i + 2] = v + 2;
+    index[i + 3] = v + 1, index[i + 4] = v + 3, index[i + 5] = v + 2;
   }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.BufferAttribute(here, 3));

@@ -62,9 +62,14 @@ export function dotMesh(pos, material) {
   const index = new (4 * n > 65535 ? Uint32Array : Uint16Array)(6 * n);
   const square = [-1, -1, 1, -1, -1, 1, 1, 1];
   for (let i = 0; i < n; ++i) {
-    for (let k = 0; k < 4; ++k) at.set(pos.subarray(3 * i, 3 * i + 3), 12 * i + 3 * k);
-    corner.set(square, 8 * i);
-    index.set([4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 1, 4 * i + 3, 4 * i + 2], 6 * i);
+    for (let k = 0; k < 4; ++k) {
+      for (let c = 0; c < 3; ++c) at[12 * i + 3 * k + c] = pos[3 * i + c];
+      corner[8 * i + 2 * k] = square[2 * k];
+      corner[8 * i + 2 * k + 1] = square[2 * k + 1];
+    }
+    const v = 4 * i, j = 6 * i;  // triangles (0, 1, 2) and (1, 3, 2) of the dot's square
+    index[j] = v, index[j + 1] = v + 1, index[j + 2] = v + 2;
+    index[j + 3] = v + 1, index[j + 4] = v + 3, index[j + 5] = v + 2;
   }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.BufferAttribute(at, 3));

@@ -98,6 +98,9 @@ async function testAnalysed(context, name, { report, html }, extra = async () =>
   const n = report.sheets.count;
   let s = await state(page);
   check(s.analysed && s.sheets === n, `${name}: state has the report's ${n} sheets`);
+  const t = await page.evaluate(() => ({ ...window.hexproofExplorer.timings(), shown: document.body.dataset.firstFrame }));
+  check(t.shown === 'true' && t.firstFrame > 0 && t.firstFrame <= t.start + t.ready,
+    `${name}: the 3D view's first frame was on screen before the panels were built`);
   check(same(s.mainSheets, report.main_sheets.ids), `${name}: main sheets ${report.main_sheets.ids}`);
   check(await page.locator('.sheet-item').count() === n, `${name}: sheet list has ${n} entries`);
   check(await page.locator('svg.matrix .entry.diagonal').count() === n, `${name}: matrix has ${n} diagonal squares`);
