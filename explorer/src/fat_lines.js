@@ -71,20 +71,23 @@ export function fatLineMesh(pos, col, material) {
   const here = new Float32Array(12 * n), other = new Float32Array(12 * n), side = new Float32Array(4 * n);
   const colour = col ? new Float32Array(12 * n) : null;
   const index = new (4 * n > 65535 ? Uint32Array : Uint16Array)(6 * n);
+  // Per segment: vertices start (+, -), end (-, +); both sides of the end see the direction
+  // reversed. Triangles (0, 1, 2) and (1, 3, 2).
   for (let s = 0; s < n; ++s) {
-    // Vertices: start (+, -), end (-, +); both sides of the end see the direction reversed.
-    for (let k = 0; k < 4; ++k) {
-      const end = k < 2 ? 0 : 1, at = 12 * s + 3 * k;
-      for (let c = 0; c < 3; ++c) {
-        here[at + c] = pos[6 * s + 3 * end + c];
-        other[at + c] = pos[6 * s + 3 * (1 - end) + c];
-        if (colour) colour[at + c] = col[6 * s + 3 * end + c];
+    const p = 6 * s, v = 12 * s;
+    for (let c = 0; c < 3; ++c) {
+      const a = pos[p + c], b = pos[p + 3 + c];
+      here[v + c] = a, here[v + 3 + c] = a, here[v + 6 + c] = b, here[v + 9 + c] = b;
+      other[v + c] = b, other[v + 3 + c] = b, other[v + 6 + c] = a, other[v + 9 + c] = a;
+      if (colour) {
+        const ca = col[p + c], cb = col[p + 3 + c];
+        colour[v + c] = ca, colour[v + 3 + c] = ca, colour[v + 6 + c] = cb, colour[v + 9 + c] = cb;
       }
-      side[4 * s + k] = k === 0 || k === 3 ? 1 : -1;
     }
-    const v = 4 * s, i = 6 * s;  // triangles (0, 1, 2) and (1, 3, 2) of the segment's four
-    index[i] = v, index[i + 1] = v + 1, index[i + 2] = v + 2;
-    index[i + 3] = v + 1, index[i + 4] = v + 3, index[i + 5] = v + 2;
+    side[4 * s] = 1, side[4 * s + 1] = -1, side[4 * s + 2] = -1, side[4 * s + 3] = 1;
+    const q = 4 * s, i = 6 * s;
+    index[i] = q, index[i + 1] = q + 1, index[i + 2] = q + 2;
+    index[i + 3] = q + 1, index[i + 4] = q + 3, index[i + 5] = q + 2;
   }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.BufferAttribute(here, 3));
