@@ -50,6 +50,111 @@ std::int64_t volume_euler_characteristic(const Topology& topo) {
          static_cast<std::int64_t>(topo.hex_count());
 }
 
+namespace {
+
+constexpr std::uint8_t kRepeatedVertex = 1, kHexDoublet = 2;
+
+// Per hex: repeated vertices, and neighbours met across two or more faces.
+std::vector<std::uint8_t> hex_flags(const HexMesh& mesh, const Topology& topo) {
+  struct Scratch {
+    std::vector<u32> neighbours;
+  };
+  return parallel_flags<Scratch>(mesh.hex_count(), [&](std::size_t h, Scratch& s) {
+    const HexId hid(static_cast<u32>(h));
+    std::uint8_t out = has_repeated_vertex(mesh.hex(hid)) ? kRepeatedVertex : 0;
+    s.neighbours.clear();
+    for (int f = 0; f < 6; ++f) {
+      for (HalfFace hf : topo.face_halffaces(topo.hex_face(hid, f))) {
+        if (hf.hex() != hid) s.neighbours.push_back(hf.hex().value);
+      }
+    }
+    std::sort(s.neighbours.begin(), s.neighbours.end());
+    if (std::adjacent_find(s.neighbours.begin(), s.neighbours.end()) != s.neighbours.end()) out |= kHexDoublet;
+    return out;
+  });
+}
+
+// Per face: 1 when the two hexes at an interior face do not run through it in opposite order.
+std::vector<std::uint8_t> orientation_flags(const HexMesh& mesh, const Topology& topo) {
+  return parallel_flags<NoScratch>(topo.face_count(), [&](std::size_t f, NoScratch&) {
+    const auto hfs = topo.face_halffaces(FaceId(static_cast<u32>(f)));
+    if (hfs.size() != 2) return std::uint8_t{0};
+    return std::uint8_t{!opposite_cycles(halfface_cycle(mesh, hfs[0]), halfface_cycle(mesh, hfs[1]))};
+  });
+}
+
+constexpr std::uint8_t kUnreferenced = 1, kBadLink = 2, kDoublet = 4;
+
+struct VertexScratch {
+  SimpleStar simple;
+  VertexStar star;
+  SmallUnionFind uf;
+  std::vector<u32> first_triangle_of_edge;
+  std::vector<LinkEdge> by_ends;
+};
+
+// Link edges of the gathered star sorted by their two ends (then face): equal ends side by side.
+void sort_by_ends(VertexScratch& s) {
+  s.by_ends.assign(s.star.link_edges().begin(), s.star.link_edges().end());
+  std::sort(s.by_ends.begin(), s.by_ends.end(), [](const LinkEdge& x, const LinkEdge& y) {
+    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
+  });
+}
+
+// Per vertex: unreferenced, link not a sphere or disk, face doublet (two link edges joining the
+// same two link vertices). Without repeated vertices (`simple`) the link tests read Topology
+// directly (simple_star.h); otherwise the star is gathered.
+std::vector<std::uint8_t> vertex_flags(const HexMesh& mesh, const Topology& topo, bool simple) {
+  return parallel_flags<VertexScratch>(mesh.vertex_count(), [&](std::size_t v, VertexScratch& s) {
+    const VertexId vid(static_cast<u32>(v));
+    if (topo.vertex_hexes(vid).empty()) return kUnreferenced;
+    if (simple) {
+      const SimpleStarAnswer a = s.simple.test(mesh, topo, vid);
+      return static_cast<std::uint8_t>((a.link_ok ? 0 : kBadLink) | (a.has_doublet ? kDoublet : 0));
+    }
+    if (!s.star.gather(mesh, topo, vid)) return std::uint8_t{0};  // hex with a repeated vertex: reported above
+    std::uint8_t out = link_is_sphere_or_disk(s.star, topo, s.uf, s.first_triangle_of_edge) ? 0 : kBadLink;
+    sort_by_ends(s);
+    for (std::size_t i = 0; i + 1 < s.by_ends.size(); ++i) {
+      if (s.by_ends[i].a == s.by_ends[i + 1].a && s.by_ends[i].b == s.by_ends[i + 1].b) out |= kDoublet;
+    }
+    return out;
+  });
+}
+
+// The faces of the doublets at the (rare) flagged vertices, revisited in order: each pair of
+// faces with the same two link ends, split by whether both are on the boundary; sorted, unique.
+void doublet_faces(const HexMesh& mesh, const Topology& topo, const std::vector<std::uint8_t>& flags,
+                   std::vector<u32>& interior, std::vector<u32>& boundary) {
+  VertexScratch s;
+  for (std::size_t v = 0; v < flags.size(); ++v) {
+    if (!(flags[v] & kDoublet)) continue;
+    s.star.gather(mesh, topo, VertexId(static_cast<u32>(v)));
+    sort_by_ends(s);
+    const auto& by_ends = s.by_ends;
+    for (std::size_t i = 0; i < by_ends.size();) {
+      std::size_t j = i;
+      while (j < by_ends.size() && by_ends[j].a == by_ends[i].a && by_ends[j].b == by_ends[i].b) ++j;
+      for (std::size_t p = i; p < j; ++p) {
+        for (std::size_t q = p + 1; q < j; ++q) {
+          const u32 f = by_ends[p].face, g = by_ends[q].face;
+          const bool both_boundary = topo.face_on_boundary(FaceId(f)) && topo.face_on_boundary(FaceId(g));
+          auto& out = both_boundary ? boundary : interior;
+          out.push_back(f);
+          out.push_back(g);
+        }
+      }
+      i = j;
+    }
+  }
+  for (auto* faces : {&interior, &boundary}) {
+    std::sort(faces->begin(), faces->end());
+    faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
+  }
+}
+
+}  // namespace
+
 void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
   CheckResult repeated = CheckResult::make("hex_repeated_vertex", "hex", "A hex lists the same vertex at two corners.");
   CheckResult overused =
@@ -68,106 +173,26 @@ void add_combinatorial_checks(const HexMesh& mesh, const Topology& topo, Validat
   CheckResult unreferenced =
       CheckResult::make("unreferenced_vertex", "vertex", "A vertex is used by no hex.", Severity::kWarning);
 
-  // Hexes: repeated vertices, and neighbours met across two or more faces.
-  struct HexScratch {
-    std::vector<u32> neighbours;
-  };
-  const std::vector<std::uint8_t> hex_flags =
-      validators::parallel_flags<HexScratch>(mesh.hex_count(), [&](std::size_t h, HexScratch& s) {
-        const HexId hid(static_cast<u32>(h));
-        std::uint8_t out = has_repeated_vertex(mesh.hex(hid)) ? 1 : 0;
-        s.neighbours.clear();
-        for (int f = 0; f < 6; ++f) {
-          for (HalfFace hf : topo.face_halffaces(topo.hex_face(hid, f))) {
-            if (hf.hex() != hid) s.neighbours.push_back(hf.hex().value);
-          }
-        }
-        std::sort(s.neighbours.begin(), s.neighbours.end());
-        if (std::adjacent_find(s.neighbours.begin(), s.neighbours.end()) != s.neighbours.end()) out |= 2;
-        return out;
-      });
-  for (std::size_t h = 0; h < hex_flags.size(); ++h) {
-    if (hex_flags[h] & 1) repeated.add(h);
-    if (hex_flags[h] & 2) hex_doublet.add(h);
+  const std::vector<std::uint8_t> hexes = hex_flags(mesh, topo);
+  for (std::size_t h = 0; h < hexes.size(); ++h) {
+    if (hexes[h] & kRepeatedVertex) repeated.add(h);
+    if (hexes[h] & kHexDoublet) hex_doublet.add(h);
   }
-
-  // Faces: overuse (recorded by Topology) and orientation across interior faces.
-  for (FaceId f : topo.overused_faces()) overused.add(f.value);
-  const std::vector<std::uint8_t> face_flags =
-      validators::parallel_flags<validators::NoScratch>(topo.face_count(), [&](std::size_t f, validators::NoScratch&) {
-        const auto hfs = topo.face_halffaces(FaceId(static_cast<u32>(f)));
-        if (hfs.size() != 2) return std::uint8_t{0};
-        return std::uint8_t{!opposite_cycles(halfface_cycle(mesh, hfs[0]), halfface_cycle(mesh, hfs[1]))};
-      });
-  for (std::size_t f = 0; f < face_flags.size(); ++f) {
-    if (face_flags[f]) orientation.add(f);
+  for (FaceId f : topo.overused_faces()) overused.add(f.value);  // recorded by Topology
+  const std::vector<std::uint8_t> faces = orientation_flags(mesh, topo);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f]) orientation.add(f);
   }
-
-  // Vertices: links and face doublets (two link edges joining the same two link vertices).
-  // The parallel pass flags vertices; the rare ones with doublets are revisited in order.
-  // Without repeated vertices the link tests read Topology directly (simple_star.h).
-  const bool simple = std::none_of(hex_flags.begin(), hex_flags.end(), [](std::uint8_t f) { return (f & 1) != 0; });
-  struct VertexScratch {
-    validators::SimpleStar simple;
-    validators::VertexStar star;
-    validators::SmallUnionFind uf;
-    std::vector<u32> first_triangle_of_edge;
-    std::vector<validators::LinkEdge> by_ends;
-  };
-  // Link edges of the gathered star sorted by their two ends (then face): equal ends side by side.
-  auto sort_by_ends = [](VertexScratch& s) {
-    s.by_ends.assign(s.star.link_edges().begin(), s.star.link_edges().end());
-    std::sort(s.by_ends.begin(), s.by_ends.end(), [](const validators::LinkEdge& x, const validators::LinkEdge& y) {
-      return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
-    });
-  };
-  constexpr std::uint8_t kUnreferenced = 1, kBadLink = 2, kDoublet = 4;
-  const std::vector<std::uint8_t> vertex_flags =
-      validators::parallel_flags<VertexScratch>(mesh.vertex_count(), [&](std::size_t v, VertexScratch& s) {
-        const VertexId vid(static_cast<u32>(v));
-        if (topo.vertex_hexes(vid).empty()) return kUnreferenced;
-        if (simple) {
-          const validators::SimpleStarAnswer a = s.simple.test(mesh, topo, vid);
-          return static_cast<std::uint8_t>((a.link_ok ? 0 : kBadLink) | (a.has_doublet ? kDoublet : 0));
-        }
-        if (!s.star.gather(mesh, topo, vid)) return std::uint8_t{0};  // hex with a repeated vertex: reported above
-        std::uint8_t out = validators::link_is_sphere_or_disk(s.star, topo, s.uf, s.first_triangle_of_edge) ? 0 : kBadLink;
-        sort_by_ends(s);
-        for (std::size_t i = 0; i + 1 < s.by_ends.size(); ++i) {
-          if (s.by_ends[i].a == s.by_ends[i + 1].a && s.by_ends[i].b == s.by_ends[i + 1].b) out |= kDoublet;
-        }
-        return out;
-      });
-  VertexScratch s;
-  std::vector<u32> interior_doublet_faces, boundary_doublet_faces;
-  for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
-    if (vertex_flags[v] & kUnreferenced) unreferenced.add(v);
-    if (vertex_flags[v] & kBadLink) link.add(v);
-    if (!(vertex_flags[v] & kDoublet)) continue;
-    s.star.gather(mesh, topo, VertexId(static_cast<u32>(v)));
-    sort_by_ends(s);
-    const auto& by_ends = s.by_ends;
-    for (std::size_t i = 0; i < by_ends.size();) {
-      std::size_t j = i;
-      while (j < by_ends.size() && by_ends[j].a == by_ends[i].a && by_ends[j].b == by_ends[i].b) ++j;
-      for (std::size_t p = i; p < j; ++p) {
-        for (std::size_t q = p + 1; q < j; ++q) {
-          const u32 f = by_ends[p].face, g = by_ends[q].face;
-          const bool both_boundary = topo.face_on_boundary(FaceId(f)) && topo.face_on_boundary(FaceId(g));
-          auto& out = both_boundary ? boundary_doublet_faces : interior_doublet_faces;
-          out.push_back(f);
-          out.push_back(g);
-        }
-      }
-      i = j;
-    }
+  const bool simple = std::none_of(hexes.begin(), hexes.end(), [](std::uint8_t f) { return (f & kRepeatedVertex) != 0; });
+  const std::vector<std::uint8_t> vertices = vertex_flags(mesh, topo, simple);
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    if (vertices[v] & kUnreferenced) unreferenced.add(v);
+    if (vertices[v] & kBadLink) link.add(v);
   }
-  for (auto* faces : {&interior_doublet_faces, &boundary_doublet_faces}) {
-    std::sort(faces->begin(), faces->end());
-    faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
-  }
-  for (u32 f : interior_doublet_faces) interior_doublet.add(f);
-  for (u32 f : boundary_doublet_faces) boundary_doublet.add(f);
+  std::vector<u32> interior_faces, boundary_faces;
+  doublet_faces(mesh, topo, vertices, interior_faces, boundary_faces);
+  for (u32 f : interior_faces) interior_doublet.add(f);
+  for (u32 f : boundary_faces) boundary_doublet.add(f);
 
   report.euler_volume = volume_euler_characteristic(topo);
   for (CheckResult* c :

@@ -1,8 +1,44 @@
 #include "validators/simple_star.h"
 
 #include <algorithm>
+#include <span>
 
 namespace hexproof::validators {
+
+namespace {
+
+// Index of `value` in `list`, appended when absent.
+std::uint32_t index_of(std::vector<std::uint32_t>& list, std::uint32_t value) {
+  for (std::uint32_t i = 0; i < list.size(); ++i) {
+    if (list[i] == value) return i;
+  }
+  list.push_back(value);
+  return static_cast<std::uint32_t>(list.size() - 1);
+}
+
+int corner_of(std::span<const std::uint32_t, 8> hv, std::uint32_t v) {
+  int c = 0;
+  while (hv[c] != v) ++c;  // v is a corner of every hex at v
+  return c;
+}
+
+}  // namespace
+
+bool SimpleStar::has_doublet() {
+  if (edges_.size() <= kLocalEdges) {
+    // Local edge indices below 16: a pair is one bit of 256.
+    std::array<std::uint64_t, kLocalEdges * kLocalEdges / 64> seen{};
+    for (const auto& [a, b] : local_ends_) {
+      const std::uint32_t bit = std::min(a, b) * kLocalEdges + std::max(a, b);
+      const std::uint64_t mask = std::uint64_t{1} << (bit % 64);
+      if (seen[bit / 64] & mask) return true;
+      seen[bit / 64] |= mask;
+    }
+    return false;
+  }
+  std::sort(ends_.begin(), ends_.end());
+  return std::adjacent_find(ends_.begin(), ends_.end()) != ends_.end();
+}
 
 SimpleStarAnswer SimpleStar::test(const HexMesh& mesh, const Topology& topo, VertexId v) {
   SimpleStarAnswer out;
@@ -10,17 +46,17 @@ SimpleStarAnswer SimpleStar::test(const HexMesh& mesh, const Topology& topo, Ver
   const CornerTables& tables = corner_tables();
   edges_.clear();
   ends_.clear();
+  local_ends_.clear();
   uf_.reset(hexes.size());
   std::int64_t single_uses = 0, double_uses = 0;  // corner faces used by one hex, by two
   bool link_ok = true;
   for (std::uint32_t t = 0; t < hexes.size(); ++t) {
     const HexId h(hexes[t]);
-    const auto hv = mesh.hex(h);
-    const int corner = static_cast<int>(std::find(hv.begin(), hv.end(), v.value) - hv.begin());
-    std::array<std::uint32_t, 3> e{};
+    const int corner = corner_of(mesh.hex(h), v.value);
+    std::array<std::uint32_t, 3> e{}, local{};
     for (int k = 0; k < 3; ++k) {
       e[k] = topo.hex_edge(h, tables.edges[corner][k]).value;
-      if (std::find(edges_.begin(), edges_.end(), e[k]) == edges_.end()) edges_.push_back(e[k]);
+      local[k] = index_of(edges_, e[k]);
     }
     for (int k = 0; k < 3; ++k) {
       const auto halffaces = topo.face_halffaces(topo.hex_face(h, tables.faces[corner][k]));
@@ -37,8 +73,9 @@ SimpleStarAnswer SimpleStar::test(const HexMesh& mesh, const Topology& topo, Ver
       }
       // Each face once, at its first half-face's hex.
       if (halffaces[0].hex() == h) {
-        const std::uint32_t a = e[k], b = e[(k + 1) % 3];
-        ends_.push_back(std::uint64_t{std::min(a, b)} << 32 | std::max(a, b));
+        const int k1 = (k + 1) % 3;
+        ends_.push_back(std::uint64_t{std::min(e[k], e[k1])} << 32 | std::max(e[k], e[k1]));
+        local_ends_.push_back({static_cast<std::uint8_t>(local[k]), static_cast<std::uint8_t>(local[k1])});
       }
     }
   }
@@ -50,16 +87,7 @@ SimpleStarAnswer SimpleStar::test(const HexMesh& mesh, const Topology& topo, Ver
     const auto chi = static_cast<std::int64_t>(edges_.size()) - faces + static_cast<std::int64_t>(hexes.size());
     out.link_ok = chi == (single_uses > 0 ? 1 : 2);
   }
-  // Pair by pair on a small star, sorted on a large one.
-  constexpr std::size_t kPairwise = 32;
-  if (ends_.size() <= kPairwise) {
-    for (std::size_t i = 0; i < ends_.size() && !out.has_doublet; ++i) {
-      for (std::size_t j = i + 1; j < ends_.size(); ++j) out.has_doublet |= ends_[i] == ends_[j];
-    }
-  } else {
-    std::sort(ends_.begin(), ends_.end());
-    out.has_doublet = std::adjacent_find(ends_.begin(), ends_.end()) != ends_.end();
-  }
+  out.has_doublet = has_doublet();
   return out;
 }
 

@@ -29,6 +29,11 @@ class SimpleStar {
  private:
   std::vector<std::uint32_t> edges_;                 // distinct edges at v (link vertices)
   std::vector<std::uint64_t> ends_;  // per face at v: its two edges at v, smaller << 32 | larger
+  // The same pairs as indices into edges_ (truncated to a byte; read only when edges_ has at
+  // most kLocalEdges entries, so then exact).
+  std::vector<std::array<std::uint8_t, 2>> local_ends_;
+  static constexpr std::uint32_t kLocalEdges = 16;
+  bool has_doublet();  // two entries of ends_ equal
   SmallUnionFind uf_;
 };
 

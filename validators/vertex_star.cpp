@@ -83,29 +83,6 @@ std::uint32_t VertexStar::link_vertex_index(std::uint32_t edge) const {
                                     link_vertices_.begin());
 }
 
-void SmallUnionFind::reset(std::size_t n) {
-  parent_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<std::uint32_t>(i);
-  components_ = n;
-}
-
-std::uint32_t SmallUnionFind::find(std::uint32_t x) {
-  while (parent_[x] != x) {
-    parent_[x] = parent_[parent_[x]];
-    x = parent_[x];
-  }
-  return x;
-}
-
-void SmallUnionFind::unite(std::uint32_t a, std::uint32_t b) {
-  a = find(a);
-  b = find(b);
-  if (a == b) return;
-  if (a < b) std::swap(a, b);
-  parent_[a] = b;
-  --components_;
-}
-
 // Is the link of v (gathered in `star`) a sphere (no boundary) or a disk (with boundary)?
 bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, SmallUnionFind& uf,
                             std::vector<std::uint32_t>& first_triangle_of_edge) {

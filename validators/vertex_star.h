@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "reference/mesh/hex_mesh.h"
@@ -69,11 +70,29 @@ class VertexStar {
 };
 
 // A tiny union-find over 0..n-1 for the small graphs of one vertex star.
+// Inline: the vertex-link tests call it a few times per hex corner.
 class SmallUnionFind {
  public:
-  void reset(std::size_t n);
-  std::uint32_t find(std::uint32_t x);
-  void unite(std::uint32_t a, std::uint32_t b);
+  void reset(std::size_t n) {
+    parent_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<std::uint32_t>(i);
+    components_ = n;
+  }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) {
+      parent_[x] = parent_[parent_[x]];
+      x = parent_[x];
+    }
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (a < b) std::swap(a, b);
+    parent_[a] = b;
+    --components_;
+  }
   std::size_t components() const { return components_; }
 
  private:
