@@ -123,7 +123,7 @@ std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, co
       for (int c = 0; c < 8; ++c) {
         if (hv[c] != v) continue;
         for (int k = 0; k < 3; ++k) {
-          const FaceId f = topo.hex_face(HexId(h), validators::corner_tables().faces[c][k]);
+          const FaceId f = topo.hex_face(HexId(h), corner_tables().faces[c][k]);
           if (topo.face_on_boundary(f)) components.push_back(component(f.value));
         }
       }
@@ -135,7 +135,27 @@ std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, co
   return chi;
 }
 
+std::vector<std::uint8_t> boundary_star_flags(const HexMesh& mesh, const Topology& topo) {
+  struct Scratch {
+    VertexStar star;
+    SmallUnionFind uf;
+    std::vector<u32> degree;
+  };
+  return parallel_flags<Scratch>(topo.vertex_count(), [&](std::size_t v, Scratch& s) {
+    const VertexId vid(static_cast<u32>(v));
+    if (!topo.vertex_on_boundary(vid) || !s.star.gather(mesh, topo, vid)) return std::uint8_t{0};
+    const BoundaryStarShape shape = boundary_star_shape(s.star, topo, s.uf, s.degree);
+    const bool pinched = shape.min_degree == 2 && shape.max_degree == 2 && shape.components > 1;
+    return static_cast<std::uint8_t>((pinched ? kPinchedStar : 0) | (shape.one_cycle() ? 0 : kStarNotOneCycle));
+  });
+}
+
 void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
+  add_boundary_checks(mesh, topo, boundary_star_flags(mesh, topo), report);
+}
+
+void add_boundary_checks(const HexMesh& mesh, const Topology& topo, const std::vector<std::uint8_t>& star_flags,
+                         ValidationReport& report) {
   CheckResult edges = CheckResult::make("boundary_edge_not_in_two_faces", "edge",
                                         "A boundary edge lies in a number of boundary faces other than two.");
   CheckResult vertices =
@@ -146,30 +166,17 @@ void add_boundary_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
     std::vector<u32> faces;
   };
   const std::vector<std::uint8_t> edge_flags =
-      validators::parallel_flags<EdgeScratch>(topo.edge_count(), [&](std::size_t e, EdgeScratch& s) {
+      parallel_flags<EdgeScratch>(topo.edge_count(), [&](std::size_t e, EdgeScratch& s) {
         boundary_faces_at_edge(topo, EdgeId(static_cast<u32>(e)), s.faces);
         return std::uint8_t{!s.faces.empty() && s.faces.size() != 2};
       });
   for (std::size_t e = 0; e < edge_flags.size(); ++e) {
     if (edge_flags[e]) edges.add(e);
   }
-
-  struct VertexScratch {
-    validators::VertexStar star;
-    validators::SmallUnionFind uf;
-    std::vector<u32> degree;
-  };
-  const std::vector<std::uint8_t> vertex_flags =
-      validators::parallel_flags<VertexScratch>(topo.vertex_count(), [&](std::size_t v, VertexScratch& s) {
-        const VertexId vid(static_cast<u32>(v));
-        if (!topo.vertex_on_boundary(vid) || !s.star.gather(mesh, topo, vid)) return std::uint8_t{0};
-        const validators::BoundaryStarShape shape = validators::boundary_star_shape(s.star, topo, s.uf, s.degree);
-        // Only the pinch is this check's business; an edge with other than two boundary faces is
-        // reported by boundary_edge_not_in_two_faces.
-        return std::uint8_t{shape.min_degree == 2 && shape.max_degree == 2 && shape.components > 1};
-      });
-  for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
-    if (vertex_flags[v]) vertices.add(v);
+  // Only the pinch is this check's business; an edge with other than two boundary faces is
+  // reported by boundary_edge_not_in_two_faces.
+  for (std::size_t v = 0; v < star_flags.size(); ++v) {
+    if (star_flags[v] & kPinchedStar) vertices.add(v);
   }
 
   report.euler_boundary = boundary_euler_characteristics(mesh, topo);

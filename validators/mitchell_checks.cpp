@@ -4,8 +4,8 @@
 #include <array>
 #include <vector>
 
+#include "validators/boundary_checks.h"
 #include "validators/parallel_flags.h"
-#include "validators/vertex_star.h"
 
 namespace hexproof::validators {
 namespace {
@@ -21,6 +21,10 @@ bool all_distinct(std::array<u32, N> a) {
 }  // namespace
 
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
+  add_mitchell_checks(topo, boundary_star_flags(mesh, topo), report);
+}
+
+void add_mitchell_checks(const Topology& topo, const std::vector<std::uint8_t>& star_flags, ValidationReport& report) {
   CheckResult m1 =
       CheckResult::make("mitchell_1_edge_has_two_distinct_vertices", "edge",
                         "An edge joins a vertex to itself (dual: a 2-cell not between two distinct 3-cells).");
@@ -72,19 +76,8 @@ void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationRe
     if (face_flags[f] & kM3) m3.add(f);
     if (face_flags[f] & kM5) m5.add(f);
   }
-  struct VertexScratch {
-    validators::VertexStar star;
-    validators::SmallUnionFind uf;
-    std::vector<u32> degree;
-  };
-  const std::vector<std::uint8_t> vertex_flags =
-      parallel_flags<VertexScratch>(topo.vertex_count(), [&](std::size_t v, VertexScratch& s) {
-        const VertexId vid(static_cast<u32>(v));
-        if (!topo.vertex_on_boundary(vid) || !s.star.gather(mesh, topo, vid)) return std::uint8_t{0};
-        return std::uint8_t{!validators::boundary_star_shape(s.star, topo, s.uf, s.degree).one_cycle()};
-      });
-  for (std::size_t v = 0; v < vertex_flags.size(); ++v) {
-    if (vertex_flags[v]) m4.add(v);
+  for (std::size_t v = 0; v < star_flags.size(); ++v) {
+    if (star_flags[v] & kStarNotOneCycle) m4.add(v);
   }
   const std::vector<std::uint8_t> hex_flags =
       parallel_flags<NoScratch>(topo.hex_count(), [&](std::size_t h, NoScratch&) {

@@ -4,6 +4,9 @@
 // correspondence and the choices made where the text is ambiguous are in docs/definitions.md.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "reference/mesh/hex_mesh.h"
 #include "reference/topology/topology.h"
 #include "validators/validation_report.h"
@@ -16,5 +19,8 @@ namespace hexproof::validators {
 // mitchell_6_hex_has_six_distinct_faces, mitchell_7_vertex_pair_has_one_edge_fan. `topo` must
 // be Topology::build(mesh) (validate() checks it); any mesh is accepted.
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
+// The same with `star_flags` = boundary_star_flags(mesh, topo) (boundary_checks.h), so that
+// validate() finds each boundary star's shape once for both families.
+void add_mitchell_checks(const Topology& topo, const std::vector<std::uint8_t>& star_flags, ValidationReport& report);
 
 }  // namespace hexproof::validators

@@ -44,9 +44,10 @@ ValidationReport validate(const HexMesh& mesh, const Topology& topo, const Valid
   // Fractions: the families' shares of the time on a large grid.
   add_combinatorial_checks(mesh, topo, r);
   options.progress.done(options.geometry ? 0.35 : 0.6);
-  add_boundary_checks(mesh, topo, r);
+  const std::vector<std::uint8_t> star_flags = boundary_star_flags(mesh, topo);  // read by both families
+  add_boundary_checks(mesh, topo, star_flags, r);
   options.progress.done(options.geometry ? 0.5 : 0.8);
-  add_mitchell_checks(mesh, topo, r);
+  add_mitchell_checks(topo, star_flags, r);
   add_edge_valence_checks(topo, r);
   options.progress.done(options.geometry ? 0.6 : 1.0);
   if (options.geometry) {
