@@ -64,50 +64,41 @@ double boundary_edge_interior_deg(const HexMesh& mesh, const Topology& topo, Edg
   return dot(na, far) <= 0 ? 180.0 - turn : 180.0 + turn;
 }
 
-BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, const FeatureOptions& options) {
-  if (!topo.is_manifold()) throw InvalidMeshError("boundary features need a manifold mesh");
-  BoundaryFeatures out;
-  out.angle_deg = options.angle_deg;
-  out.from_tags = options.tags != nullptr;
-  const std::size_t ne = topo.edge_count(), nf = topo.face_count(), nv = topo.vertex_count();
+namespace {
 
-  for (FaceId f : topo.faces()) {
-    if (topo.face_on_boundary(f)) out.boundary_faces.push_back(f);
+// Feature edges and corners from the reader's tags; tags off the boundary are counted, not used.
+void mark_tagged_features(const Topology& topo, const FeatureTags& tags, BoundaryFeatures& out,
+                          std::vector<std::uint8_t>& tagged_corner) {
+  out.tags_dropped_by_reader = tags.dropped;
+  for (const auto& t : tags.edges) {
+    const EdgeId e = find_edge(topo, t[0], t[1]);
+    if (!e.valid() || !topo.edge_on_boundary(e)) {
+      ++out.tag_edges_not_on_boundary;
+      continue;
+    }
+    out.is_feature_edge[e.value] = 1;
   }
+  for (std::uint32_t v : tags.corners) {
+    if (v >= topo.vertex_count() || !topo.vertex_on_boundary(VertexId(v))) {
+      ++out.tag_corners_not_on_boundary;
+      continue;
+    }
+    tagged_corner[v] = 1;
+  }
+}
 
-  // Feature edges.
-  out.is_feature_edge.assign(ne, 0);
-  std::vector<std::uint8_t> tagged_corner(nv, 0);
-  if (options.tags) {
-    out.tags_dropped_by_reader = options.tags->dropped;
-    for (const auto& t : options.tags->edges) {
-      const EdgeId e = find_edge(topo, t[0], t[1]);
-      if (!e.valid() || !topo.edge_on_boundary(e)) {
-        ++out.tag_edges_not_on_boundary;
-        continue;
-      }
-      out.is_feature_edge[e.value] = 1;
-    }
-    for (std::uint32_t v : options.tags->corners) {
-      if (v >= nv || !topo.vertex_on_boundary(VertexId(v))) {
-        ++out.tag_corners_not_on_boundary;
-        continue;
-      }
-      tagged_corner[v] = 1;
-    }
-  } else {
-    for (EdgeId e : topo.edges()) {
-      if (!topo.edge_on_boundary(e)) continue;
-      if (boundary_edge_turn_deg(mesh, topo, e) > options.angle_deg) out.is_feature_edge[e.value] = 1;
-    }
-  }
+// Feature edges from the geometry: boundary edges whose two faces turn by more than the angle.
+void mark_sharp_edges(const HexMesh& mesh, const Topology& topo, double angle_deg, BoundaryFeatures& out) {
   for (EdgeId e : topo.edges()) {
-    if (out.is_feature_edge[e.value]) out.feature_edges.push_back(e);
+    if (!topo.edge_on_boundary(e)) continue;
+    if (boundary_edge_turn_deg(mesh, topo, e) > angle_deg) out.is_feature_edge[e.value] = 1;
   }
+}
 
-  // Surfaces: boundary faces joined across non-feature boundary edges, flooded from the
-  // smallest unvisited face so that surfaces are numbered by their smallest face.
-  out.surface_of_face.assign(nf, kNone);
+// Surfaces: boundary faces joined across non-feature boundary edges, flooded from the smallest
+// unvisited face so that surfaces are numbered by their smallest face.
+void flood_surfaces(const Topology& topo, BoundaryFeatures& out) {
+  out.surface_of_face.assign(topo.face_count(), kNone);
   std::vector<FaceId> stack;
   for (FaceId seed : out.boundary_faces) {
     if (out.surface_of_face[seed.value] != kNone) continue;
@@ -131,11 +122,17 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   out.surface_faces = Csr<FaceId>::build(out.surface_count, [&](auto emit) {
     for (FaceId f : out.boundary_faces) emit(out.surface_of_face[f.value], f);
   });
+}
 
-  // Feature vertices: curve ends and junctions (feature valence 1 or 3+), sharp turns of a
-  // curve (valence 2, unless the features come from tags), and tagged corners. Only the ends of
-  // feature edges and the tagged corners can be one: (vertex, other end) pairs in feature-edge
-  // order per vertex, instead of three arrays over all vertices.
+// Feature vertices: curve ends and junctions (feature valence 1 or 3+), sharp turns of a curve
+// (valence 2, unless the features come from tags), and tagged corners. Only the ends of feature
+// edges and the tagged corners can be one: (vertex, other end) pairs in feature-edge order per
+// vertex, instead of three arrays over all vertices. Returns the per-vertex flag the curve
+// tracing stops at.
+std::vector<std::uint8_t> find_feature_vertices(const HexMesh& mesh, const Topology& topo,
+                                                const FeatureOptions& options,
+                                                const std::vector<std::uint8_t>& tagged_corner,
+                                                BoundaryFeatures& out) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ends_at;
   ends_at.reserve(2 * out.feature_edges.size());
   for (EdgeId e : out.feature_edges) {
@@ -144,6 +141,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
     ends_at.emplace_back(ends[1].value, ends[0].value);
   }
   std::stable_sort(ends_at.begin(), ends_at.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::size_t nv = topo.vertex_count();
   std::vector<std::uint8_t> stop(nv, 0);
   std::size_t next = 0;  // first pair of the next vertex in ends_at
   auto consider = [&](std::uint32_t v) {
@@ -167,6 +165,31 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (tagged_corner[v] || (next < ends_at.size() && ends_at[next].first == v)) consider(v);
   }
+  return stop;
+}
+
+}  // namespace
+
+BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, const FeatureOptions& options) {
+  if (!topo.is_manifold()) throw InvalidMeshError("boundary features need a manifold mesh");
+  BoundaryFeatures out;
+  out.angle_deg = options.angle_deg;
+  out.from_tags = options.tags != nullptr;
+  for (FaceId f : topo.faces()) {
+    if (topo.face_on_boundary(f)) out.boundary_faces.push_back(f);
+  }
+  out.is_feature_edge.assign(topo.edge_count(), 0);
+  std::vector<std::uint8_t> tagged_corner(topo.vertex_count(), 0);
+  if (options.tags) {
+    mark_tagged_features(topo, *options.tags, out, tagged_corner);
+  } else {
+    mark_sharp_edges(mesh, topo, options.angle_deg, out);
+  }
+  for (EdgeId e : topo.edges()) {
+    if (out.is_feature_edge[e.value]) out.feature_edges.push_back(e);
+  }
+  flood_surfaces(topo, out);
+  const std::vector<std::uint8_t> stop = find_feature_vertices(mesh, topo, options, tagged_corner, out);
   out.curves = trace_edge_chains(topo, out.feature_edges, stop);
   out.curves.chain_of_edge = std::vector<std::uint32_t>();  // nothing reads it; 4 bytes per mesh edge
   return out;
