@@ -24,7 +24,7 @@ void add_curves_and_vertices(const HexMesh& mesh, const Topology& topo, const Bo
   }
   for (VertexId v : ft.vertices) {
     a.vertices.push_back(v);
-    for (std::uint32_t h : topo.vertex_hexes(v)) append_hex_centre(a.vertex_hex_centres, mesh, HexId(h));
+    for (std::uint32_t h : topo.vertex_hexes(v)) detail::append_hex_centre(a.vertex_hex_centres, mesh, HexId(h));
     a.vertex_hex_offsets.push_back(static_cast<std::uint32_t>(a.vertex_hex_centres.size() / 3));
   }
 }
@@ -35,8 +35,8 @@ void add_chords(const HexMesh& mesh, const FineDual& dual, const ConstraintRepor
   a.chord_ids.erase(std::unique(a.chord_ids.begin(), a.chord_ids.end()), a.chord_ids.end());
   for (std::uint32_t c : a.chord_ids) {
     const auto hexes = dual.chord_hexes(c);
-    for (HexId h : hexes) append_hex_centre(a.chord_points, mesh, h);
-    if (dual.chord(c).closed && !hexes.empty()) append_hex_centre(a.chord_points, mesh, hexes[0]);
+    for (HexId h : hexes) detail::append_hex_centre(a.chord_points, mesh, h);
+    if (dual.chord(c).closed && !hexes.empty()) detail::append_hex_centre(a.chord_points, mesh, hexes[0]);
     a.chord_offsets.push_back(static_cast<std::uint32_t>(a.chord_points.size() / 3));
   }
 }

@@ -29,8 +29,8 @@ void add_sheets_and_chords(const HexMesh& mesh, const FineDual& dual, ExplorerFi
   }
   for (std::uint32_t c = 0; c < dual.chord_count(); ++c) {
     const auto hexes = dual.chord_hexes(c);
-    for (HexId h : hexes) append_hex_centre(a.chord_points, mesh, h);
-    if (dual.chord(c).closed && !hexes.empty()) append_hex_centre(a.chord_points, mesh, hexes[0]);
+    for (HexId h : hexes) detail::append_hex_centre(a.chord_points, mesh, h);
+    if (dual.chord(c).closed && !hexes.empty()) detail::append_hex_centre(a.chord_points, mesh, hexes[0]);
     a.chord_offsets.push_back(static_cast<std::uint32_t>(a.chord_points.size() / 3));
   }
   a.carried = true;

@@ -1,12 +1,13 @@
 // The centre of a hex (mean of its 8 corners) appended as 3 floats: where the explorer draws a
 // hex's dot, a chord's polyline passes and a feature vertex's hexes are marked.
+// Internal (hexproof::detail): a helper of the explorer export, not part of the library API.
 #pragma once
 
 #include <vector>
 
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 inline void append_hex_centre(std::vector<float>& out, const HexMesh& mesh, HexId h) {
   double s[3] = {0, 0, 0};
@@ -17,4 +18,4 @@ inline void append_hex_centre(std::vector<float>& out, const HexMesh& mesh, HexI
   out.insert(out.end(), {static_cast<float>(s[0] / 8), static_cast<float>(s[1] / 8), static_cast<float>(s[2] / 8)});
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail
