@@ -4,6 +4,7 @@
 #include <bit>
 #include <vector>
 
+#include "reference/common/union_find.h"
 #include "reference/mesh/reference_cell.h"
 #include "validators/parallel_flags.h"
 #include "validators/vertex_star.h"
@@ -58,37 +59,13 @@ class BoundaryFaceIndex {
   std::vector<u32> before_;
 };
 
-// Union-find over boundary faces with path halving; roots are the smallest member.
-class FaceUnionFind {
- public:
-  explicit FaceUnionFind(std::size_t n) : parent_(n) {
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<u32>(i);
-  }
-  u32 find(u32 x) {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
-    }
-    return x;
-  }
-  void unite(u32 a, u32 b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (a < b) std::swap(a, b);
-    parent_[a] = b;
-  }
-
- private:
-  std::vector<u32> parent_;
-};
 
 }  // namespace
 
 std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, const Topology& topo) {
   const BoundaryFaceIndex index(topo);
   const std::size_t nb = topo.boundary_face_count();
-  FaceUnionFind uf(nb);
+  detail::UnionFind uf(nb);
   std::vector<u32> faces;
   for (std::size_t e = 0; e < topo.edge_count(); ++e) {
     const EdgeId eid(static_cast<u32>(e));
@@ -138,7 +115,7 @@ std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, co
 std::vector<std::uint8_t> boundary_star_flags(const HexMesh& mesh, const Topology& topo) {
   struct Scratch {
     VertexStar star;
-    SmallUnionFind uf;
+    detail::UnionFind uf;
     std::vector<u32> degree;
   };
   return parallel_flags<Scratch>(topo.vertex_count(), [&](std::size_t v, Scratch& s) {

@@ -88,7 +88,7 @@ constexpr std::uint8_t kUnreferenced = 1, kBadLink = 2, kDoublet = 4;
 struct VertexScratch {
   SimpleStar simple;
   VertexStar star;
-  SmallUnionFind uf;
+  detail::UnionFind uf;
   std::vector<u32> first_triangle_of_edge;
   std::vector<LinkEdge> by_ends;
 };

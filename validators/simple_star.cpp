@@ -82,7 +82,7 @@ SimpleStarAnswer SimpleStar::test(const HexMesh& mesh, const Topology& topo, Ver
   for (std::uint32_t e : edges_) {
     if (!topo.edge_fan_manifold(EdgeId(e))) link_ok = false;  // triangles at a link vertex: not one fan
   }
-  if (link_ok && uf_.components() == 1) {
+  if (link_ok && uf_.classes() == 1) {
     const std::int64_t faces = single_uses + double_uses / 2;
     const auto chi = static_cast<std::int64_t>(edges_.size()) - faces + static_cast<std::int64_t>(hexes.size());
     out.link_ok = chi == (single_uses > 0 ? 1 : 2);

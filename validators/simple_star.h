@@ -34,7 +34,7 @@ class SimpleStar {
   std::vector<std::array<std::uint8_t, 2>> local_ends_;
   static constexpr std::uint32_t kLocalEdges = 16;
   bool has_doublet();  // two entries of ends_ equal
-  SmallUnionFind uf_;
+  detail::UnionFind uf_;
 };
 
 }  // namespace hexproof::validators

@@ -84,7 +84,7 @@ std::uint32_t VertexStar::link_vertex_index(std::uint32_t edge) const {
 }
 
 // Is the link of v (gathered in `star`) a sphere (no boundary) or a disk (with boundary)?
-bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, SmallUnionFind& uf,
+bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, detail::UnionFind& uf,
                             std::vector<std::uint32_t>& first_triangle_of_edge) {
   const auto triangles = star.triangles();
   const auto edges = star.link_edges();
@@ -108,13 +108,13 @@ bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, SmallU
       }
     }
   }
-  if (uf.components() != 1) return false;
+  if (uf.classes() != 1) return false;
   const auto chi = static_cast<std::int64_t>(star.link_vertices().size()) - static_cast<std::int64_t>(edges.size()) +
                    static_cast<std::int64_t>(triangles.size());
   return chi == (has_boundary ? 1 : 2);
 }
 
-BoundaryStarShape boundary_star_shape(const VertexStar& star, const Topology& topo, SmallUnionFind& uf,
+BoundaryStarShape boundary_star_shape(const VertexStar& star, const Topology& topo, detail::UnionFind& uf,
                                       std::vector<std::uint32_t>& degree) {
   BoundaryStarShape shape;
   const auto vertices = star.link_vertices();
@@ -139,7 +139,7 @@ BoundaryStarShape boundary_star_shape(const VertexStar& star, const Topology& to
     shape.min_degree = std::min(shape.min_degree, d);
     shape.max_degree = std::max(shape.max_degree, d);
   }
-  shape.components = uf.components() - isolated;
+  shape.components = uf.classes() - isolated;
   return shape;
 }
 

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "reference/common/union_find.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/topology/topology.h"
 
@@ -69,40 +70,10 @@ class VertexStar {
   std::vector<std::uint8_t> fill_;
 };
 
-// A tiny union-find over 0..n-1 for the small graphs of one vertex star.
-// Inline: the vertex-link tests call it a few times per hex corner.
-class SmallUnionFind {
- public:
-  void reset(std::size_t n) {
-    parent_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<std::uint32_t>(i);
-    components_ = n;
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
-    }
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (a < b) std::swap(a, b);
-    parent_[a] = b;
-    --components_;
-  }
-  std::size_t components() const { return components_; }
-
- private:
-  std::vector<std::uint32_t> parent_;
-  std::size_t components_ = 0;
-};
 
 // Is the link of the gathered vertex a sphere (no boundary) or a disk (with boundary)? The
 // other two arguments are scratch.
-bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, SmallUnionFind& uf,
+bool link_is_sphere_or_disk(const VertexStar& star, const Topology& topo, detail::UnionFind& uf,
                             std::vector<std::uint32_t>& first_triangle_of_edge);
 
 // Components of the boundary part of a star: link edges that are boundary faces, glued at the
@@ -115,7 +86,7 @@ struct BoundaryStarShape {
   std::uint32_t min_degree = 0, max_degree = 0;
   bool one_cycle() const { return boundary_faces > 0 && components == 1 && min_degree == 2 && max_degree == 2; }
 };
-BoundaryStarShape boundary_star_shape(const VertexStar& star, const Topology& topo, SmallUnionFind& scratch,
+BoundaryStarShape boundary_star_shape(const VertexStar& star, const Topology& topo, detail::UnionFind& scratch,
                                       std::vector<std::uint32_t>& degree_scratch);
 
 }  // namespace hexproof::validators

@@ -11,8 +11,13 @@ namespace hexproof::detail {
 
 class UnionFind {
  public:
-  explicit UnionFind(std::size_t n) : parent_(n) {
+  UnionFind() = default;
+  explicit UnionFind(std::size_t n) { reset(n); }
+  // Back to n singletons, keeping the storage: the validators reuse one for every vertex star.
+  void reset(std::size_t n) {
+    parent_.resize(n);
     for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<std::uint32_t>(i);
+    classes_ = n;
   }
   std::uint32_t find(std::uint32_t x) {
     while (parent_[x] != x) {
@@ -26,6 +31,7 @@ class UnionFind {
     a = find(a);
     b = find(b);
     if (a == b) return false;
+    --classes_;
     if (a < b) {
       parent_[b] = a;
     } else {
@@ -34,6 +40,8 @@ class UnionFind {
     return true;
   }
   std::size_t size() const { return parent_.size(); }
+  // The number of classes.
+  std::size_t classes() const { return classes_; }
 
   // Dense class ids 0..k-1 numbered by each class's smallest member; `member` filters which
   // elements take part (others get kNone). Returns k.
@@ -58,6 +66,7 @@ class UnionFind {
 
  private:
   std::vector<std::uint32_t> parent_;
+  std::size_t classes_ = 0;
 };
 
 }  // namespace hexproof::detail

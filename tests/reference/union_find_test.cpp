@@ -41,6 +41,33 @@ TEST(UnionFind, RootIsTheSmallestMemberWhateverTheUnionOrder) {
   EXPECT_FALSE(uf.unite(5, 0));
 }
 
+TEST(UnionFind, ClassesCountsEveryJoinOnce) {
+  UnionFind uf(5);
+  EXPECT_EQ(uf.classes(), 5u);
+  uf.unite(0, 1);
+  uf.unite(1, 0);  // already one class
+  uf.unite(3, 4);
+  uf.unite(4, 1);  // {0, 1, 3, 4}, {2}
+  EXPECT_EQ(uf.classes(), 2u);
+}
+
+TEST(UnionFind, ResetGivesSingletonsAgainWhateverTheSizeBefore) {
+  UnionFind uf;
+  EXPECT_EQ(uf.size(), 0u);
+  EXPECT_EQ(uf.classes(), 0u);
+  uf.reset(4);
+  uf.unite(3, 2);
+  uf.unite(1, 0);
+  EXPECT_EQ(uf.classes(), 2u);
+  uf.reset(3);  // smaller: the old joins are gone
+  EXPECT_EQ(uf.size(), 3u);
+  EXPECT_EQ(uf.classes(), 3u);
+  for (std::uint32_t i = 0; i < 3; ++i) EXPECT_EQ(uf.find(i), i);
+  uf.reset(6);  // larger
+  EXPECT_EQ(uf.classes(), 6u);
+  for (std::uint32_t i = 0; i < 6; ++i) EXPECT_EQ(uf.find(i), i);
+}
+
 TEST(UnionFind, DenseIdsFollowTheSmallestMember) {
   // Classes {0, 6}, {1}, {2, 5}, {3, 4}: numbered 0, 1, 2, 3 by 0, 1, 2, 3.
   UnionFind uf(7);

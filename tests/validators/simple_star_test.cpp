@@ -16,7 +16,7 @@ namespace {
 SimpleStarAnswer gathered_answer(const HexMesh& m, const Topology& t, VertexId v) {
   VertexStar star;
   EXPECT_TRUE(star.gather(m, t, v));
-  SmallUnionFind uf;
+  detail::UnionFind uf;
   std::vector<std::uint32_t> scratch;
   SimpleStarAnswer a;
   a.link_ok = link_is_sphere_or_disk(star, t, uf, scratch);

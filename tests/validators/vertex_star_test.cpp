@@ -49,7 +49,7 @@ TEST(VertexStar, GridCentreIsOctahedron) {
     EXPECT_EQ(le.uses, 2u);
     EXPECT_LT(le.a, le.b);
   }
-  SmallUnionFind uf;
+  detail::UnionFind uf;
   std::vector<std::uint32_t> degree;
   EXPECT_EQ(boundary_star_shape(star, t, uf, degree).boundary_faces, 0u);
 }
@@ -60,7 +60,7 @@ TEST(VertexStar, GridCornerBoundaryIsOneCycle) {
   const Topology t = Topology::build(m);
   VertexStar star;
   ASSERT_TRUE(star.gather(m, t, VertexId(0)));
-  SmallUnionFind uf;
+  detail::UnionFind uf;
   std::vector<std::uint32_t> degree;
   const BoundaryStarShape s = boundary_star_shape(star, t, uf, degree);
   EXPECT_EQ(s.boundary_faces, 3u);
