@@ -3,15 +3,12 @@
 // software WebGL (SwiftShader, headless Chromium) sets up every instance as a draw of its own:
 // on an octree mesh's 40k singular edges that was seconds of the first frame.
 import * as THREE from 'three';
+import { fragmentHead, fragmentTail, vertexHead, vertexTail } from './screen_space_shader.js';
 
-const vertexShader = /* glsl */ `
-#include <common>
-#include <clipping_planes_pars_vertex>
+const vertexShader = /* glsl */ `${vertexHead}
 uniform float linewidth;
-uniform vec2 resolution;
 attribute vec3 other;
 attribute float side;
-varying vec3 vColor;
 void main() {
   vec4 here = modelViewMatrix * vec4(position, 1.0);
   vec4 there = modelViewMatrix * vec4(other, 1.0);
@@ -26,26 +23,14 @@ void main() {
   // Half the width on each side, in clip units (2 / resolution per pixel).
   clip.xy += vec2(-dir.y, dir.x) * side * linewidth / resolution * clip.w;
   gl_Position = clip;
-#ifdef USE_COLOR
-  vColor = color;
-#else
-  vColor = vec3(1.0);
-#endif
-#include <clipping_planes_vertex>
-}`;
+${vertexTail}}`;
 
-const fragmentShader = /* glsl */ `
-#include <common>
-#include <clipping_planes_pars_fragment>
-uniform vec3 diffuse;
+const fragmentShader = /* glsl */ `${fragmentHead}
 uniform float opacity;
-varying vec3 vColor;
 void main() {
 #include <clipping_planes_fragment>
   gl_FragColor = vec4(diffuse * vColor, opacity);
-#include <tonemapping_fragment>
-#include <colorspace_fragment>
-}`;
+${fragmentTail}}`;
 
 // The material: `linewidth` in pixels and `resolution` (the view's size in CSS pixels) as on
 // three.js's LineMaterial, so the scene sets them the same way.

@@ -2,14 +2,11 @@
 // Point sprites with a disc texture cost software WebGL (SwiftShader) about a second per frame
 // for an octree mesh's 23k singular vertices; these quads draw in a small part of that.
 import * as THREE from 'three';
+import { fragmentHead, fragmentTail, vertexHead, vertexTail } from './screen_space_shader.js';
 
-const vertexShader = /* glsl */ `
-#include <common>
-#include <clipping_planes_pars_vertex>
+const vertexShader = /* glsl */ `${vertexHead}
 uniform float size;
-uniform vec2 resolution;
 attribute vec2 corner;
-varying vec3 vColor;
 varying vec2 vCorner;
 void main() {
   vec4 mvPosition = modelViewMatrix * vec4(position, 1.0);
@@ -18,27 +15,15 @@ void main() {
   clip.xy += corner * size / resolution * clip.w;
   gl_Position = clip;
   vCorner = corner;
-#ifdef USE_COLOR
-  vColor = color;
-#else
-  vColor = vec3(1.0);
-#endif
-#include <clipping_planes_vertex>
-}`;
+${vertexTail}}`;
 
-const fragmentShader = /* glsl */ `
-#include <common>
-#include <clipping_planes_pars_fragment>
-uniform vec3 diffuse;
-varying vec3 vColor;
+const fragmentShader = /* glsl */ `${fragmentHead}
 varying vec2 vCorner;
 void main() {
 #include <clipping_planes_fragment>
   if (dot(vCorner, vCorner) > 1.0) discard;
   gl_FragColor = vec4(diffuse * vColor, 1.0);
-#include <tonemapping_fragment>
-#include <colorspace_fragment>
-}`;
+${fragmentTail}}`;
 
 // `size` in pixels as on PointsMaterial; the view's size is read from the renderer at each draw.
 export class DotMaterial extends THREE.ShaderMaterial {
