@@ -26,7 +26,7 @@ std::vector<std::uint8_t> lit_hexes(const Analysis& an, const tour::Highlight& h
   std::vector<std::uint8_t> component(an.base_complex().component_count(), 0);
   for (std::uint32_t s : h.sheets) {
     if (s >= an.sheets().sheets().sheet_count()) continue;
-    for (std::uint32_t c : an.sheets().sheets().components(s)) component[c] = 1;
+    for (std::uint32_t c : an.sheets().sheets().components(SheetId(s)).raw()) component[c] = 1;
   }
   for (std::uint32_t x = 0; x < lit.size(); ++x) lit[x] = component[an.base_complex().component_of_hex(HexId(x)).value];
   return lit;

@@ -23,7 +23,8 @@ std::string list(const Set& s) {
 // decomposition's neighbour lists), as (neighbour, shared components) pairs.
 class Walker {
  public:
-  explicit Walker(const SheetDecomposition& d) : comps_(d.sheet_components()), adj_(comps_.size()) {
+  template <class Decomposition>
+  explicit Walker(const Decomposition& d) : comps_(d.sheet_components()), adj_(comps_.size()) {
     for (const ClassRelation& r : d.relations().list) {
       adj_[r.a].push_back({r.b, r.shared_cells});
       adj_[r.b].push_back({r.a, r.shared_cells});
@@ -135,7 +136,8 @@ class Walker {
 
 // Drops, in the profile's order (paper: smallest sheet first; xu2018-code: largest first; equal
 // sizes: higher id first), each sheet whose components all lie in another sheet still kept.
-Set without_redundant(const Set& set, const SheetDecomposition& d) {
+template <class Decomposition>
+Set without_redundant(const Set& set, const Decomposition& d) {
   const Csr<u32>& comps = d.sheet_components();
   const bool largest_first = d.profile() == MetricProfile::kXu2018Code;
   std::vector<u32> count;
@@ -165,7 +167,8 @@ Set without_redundant(const Set& set, const SheetDecomposition& d) {
 
 }  // namespace
 
-std::vector<Set> rederived_candidate_covers(const SheetDecomposition& d) {
+template <class Ids>
+std::vector<Set> rederived_candidate_covers(const ClassDecomposition<Ids>& d) {
   std::vector<Set> found;
   Walker walker(d);
   const auto add = [&](Set s) {
@@ -179,7 +182,8 @@ std::vector<Set> rederived_candidate_covers(const SheetDecomposition& d) {
   return found;
 }
 
-std::string main_sheets_rederived(const SheetDecomposition& d) {
+template <class Ids>
+std::string main_sheets_rederived(const ClassDecomposition<Ids>& d) {
   std::vector<Set> candidates = rederived_candidate_covers(d);
   Set all(d.sheet_components().size());
   std::iota(all.begin(), all.end(), 0u);
@@ -208,5 +212,10 @@ std::string main_sheets_rederived(const SheetDecomposition& d) {
   }
   return {};
 }
+
+template std::vector<Set> rederived_candidate_covers(const SheetDecomposition& d);
+template std::vector<Set> rederived_candidate_covers(const ChordDecomposition& d);
+template std::string main_sheets_rederived(const SheetDecomposition& d);
+template std::string main_sheets_rederived(const ChordDecomposition& d);
 
 }  // namespace hexproof::properties

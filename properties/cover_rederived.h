@@ -14,10 +14,13 @@ namespace hexproof::properties {
 
 // The distinct candidate covers in order of first discovery (start sheet 0, 1, ...; for each,
 // the depth-first walk then the breadth-first one), each after redundancy removal, increasing.
-std::vector<std::vector<std::uint32_t>> rederived_candidate_covers(const SheetDecomposition& d);
+// Sheets or chords alike (instantiated for both).
+template <class Ids>
+std::vector<std::vector<std::uint32_t>> rederived_candidate_covers(const ClassDecomposition<Ids>& d);
 
 // The main set, the candidate count and the ranked top candidates equal the re-derived ones
 // (candidates ranked by the matrix's score, then fewer sheets, then smaller id list).
-std::string main_sheets_rederived(const SheetDecomposition& d);
+template <class Ids>
+std::string main_sheets_rederived(const ClassDecomposition<Ids>& d);
 
 }  // namespace hexproof::properties

@@ -4,13 +4,13 @@
 
 namespace hexproof::properties {
 namespace {
-std::string sheet_name(const DualSurface& d) { return "dual surface of sheet " + std::to_string(d.sheet); }
+std::string sheet_name(const DualSurface& d) { return "dual surface of sheet " + std::to_string(d.sheet.value); }
 
 bool manifold(const PolygonSurface& s) {
   if (s.non_manifold_edge_count() != 0) return false;
-  for (VertexId v : s.vertices()) {
+  for (SurfaceVertexId v : s.vertices()) {
     std::size_t boundary = 0;
-    for (std::uint32_t e : s.vertex_edges(v)) boundary += s.edge_on_boundary(EdgeId(e));
+    for (std::uint32_t e : s.vertex_edges(v)) boundary += s.edge_on_boundary(SurfaceEdgeId(e));
     const std::size_t faces = s.vertex_faces(v).size(), edges = s.vertex_edges(v).size();
     if (faces == 0) return false;  // a vertex of no face: the surface is not complete there
     if (boundary == 0 ? edges != faces : (boundary != 2 || edges != faces + 1)) return false;
@@ -41,7 +41,7 @@ std::string dual_boundary_matches_sheet(const Topology& topo, const BaseComplex&
                                         const DualSurface& dual) {
   const auto links = sheets.links(dual.sheet);
   const bool reaches = std::any_of(links.begin(), links.end(),
-                                   [&](std::uint32_t l) { return topo.edge_on_boundary(bc.link_edges(LinkId(l))[0]); });
+                                   [&](LinkId l) { return topo.edge_on_boundary(bc.link_edges(l)[0]); });
   const bool has_boundary = dual.surface.boundary_edge_count() > 0;
   if (dual.unordered_components.empty() && reaches != has_boundary)
     return sheet_name(dual) + (reaches ? " has a boundary link but no boundary edge"
@@ -69,9 +69,9 @@ std::string quad_valences_match_euler(const PolygonSurface& s) {
   }
   if (!manifold(s)) return {};
   std::int64_t sum = 0;
-  for (VertexId v : s.vertices()) {
+  for (SurfaceVertexId v : s.vertices()) {
     bool boundary = false;
-    for (std::uint32_t e : s.vertex_edges(v)) boundary |= s.edge_on_boundary(EdgeId(e));
+    for (std::uint32_t e : s.vertex_edges(v)) boundary |= s.edge_on_boundary(SurfaceEdgeId(e));
     sum += (boundary ? 2 : 4) - static_cast<std::int64_t>(s.vertex_faces(v).size());
   }
   if (sum != 4 * s.euler_characteristic())
@@ -81,13 +81,13 @@ std::string quad_valences_match_euler(const PolygonSurface& s) {
 
 std::string chords_cover_quad_slots(const DualSurfaceAnalysis& a) {
   const QuadBaseComplex& q = a.complex();
-  const BaseComplexSheets& chords = a.chords().sheets();
-  for (std::uint32_t c = 0; c < q.component_count(); ++c) {
+  const QuadChords& chords = a.chords().sheets();
+  for (QuadComponentId c : q.components()) {
     for (std::uint32_t d = 0; d < q.component_directions(c); ++d) {
       const bool has_links = !q.component_direction_links(c, d).empty();
-      const bool has_chord = chords.sheet_of(c, d) != kNone;
+      const bool has_chord = chords.sheet_of(c, d).valid();
       if (has_links != has_chord)
-        return sheet_name(a.dual()) + ": 2D component " + std::to_string(c) + " direction " + std::to_string(d) +
+        return sheet_name(a.dual()) + ": 2D component " + std::to_string(c.value) + " direction " + std::to_string(d) +
                (has_links ? " has links but no chord" : " has a chord but no links");
     }
   }

@@ -43,8 +43,8 @@ std::string check_subset(const SheetDecomposition& d, const SubsetMetrics& m, co
     }
     double c = sum;
     if (d.profile() == MetricProfile::kPaper) {
-      const double i3 = d.sheets().i3(a);
-      c = (nonzero ? sum / static_cast<double>(nonzero) : 0.0) + d.sheets().i2(a) + (i3 + 1) * (i3 + 1);
+      const double i3 = d.sheets().i3(SheetId(a));
+      c = (nonzero ? sum / static_cast<double>(nonzero) : 0.0) + d.sheets().i2(SheetId(a)) + (i3 + 1) * (i3 + 1);
     }
     if (diagonal && !close(c, m.diagonal[i]))
       return std::string(which) + " matrix: c_" + str(a) + " = " + num(m.diagonal[i]) + ", the profile gives " + num(c);
@@ -117,7 +117,7 @@ std::string main_selection_well_formed(const SheetDecomposition& d) {
     if (i > 0 && main[i] <= main[i - 1]) return "main sheets not increasing and distinct";
   }
   bool any = false;
-  for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) any |= !d.sheets().components(s).empty();
+  for (SheetId s : d.sheets().sheet_ids()) any |= !d.sheets().components(s).empty();
   if (any == main.empty()) return any ? "no main sheet although sheets exist" : "main sheets without any sheet";
   if (d.main().main_metrics.members != main) return "main metrics are not those of the main set";
   if (d.main().all_metrics.members != all_sheets(d)) return "full metrics are not those of every sheet";

@@ -122,9 +122,9 @@ StructureFingerprint structure_fingerprint(const HexMesh& mesh) {
   f.sheets = d.sheets().sheet_count();
   f.main_sheets = d.main().main.size();
   for (std::uint32_t s = 0; s < f.sheets; ++s) {
-    f.sheet_sizes.push_back(d.sheets().components(s).size());
-    f.i2 += d.sheets().i2(s);
-    f.i3 += d.sheets().i3(s);
+    f.sheet_sizes.push_back(d.sheets().components(SheetId(s)).size());
+    f.i2 += d.sheets().i2(SheetId(s));
+    f.i3 += d.sheets().i3(SheetId(s));
   }
   std::sort(f.sheet_sizes.begin(), f.sheet_sizes.end());
   f.complexity_all = d.main().all_metrics.frobenius;

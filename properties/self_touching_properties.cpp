@@ -20,7 +20,7 @@ std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const Fine
   std::vector<std::uint32_t> sheet_of_class(nl + fine.sheet_count(), kNone);
   std::vector<std::uint32_t> class_of_sheet(sheets.sheet_count(), kNone);
   for (std::uint32_t l = 0; l < nl; ++l) {
-    const std::uint32_t r = uf.find(l), s = sheets.sheet_of_link(l);
+    const std::uint32_t r = uf.find(l), s = sheets.sheet_of_link(LinkId(l)).value;
     if (s == kNone) return "link " + std::to_string(l) + " is in no base-complex sheet";
     if (sheet_of_class[r] == kNone) sheet_of_class[r] = s;
     if (class_of_sheet[s] == kNone) class_of_sheet[s] = r;
@@ -32,7 +32,7 @@ std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const Fine
 }
 
 std::string every_visit_is_a_face(const BaseComplex& bc, const DualSurface& dual) {
-  const std::string name = "dual surface of sheet " + std::to_string(dual.sheet);
+  const std::string name = "dual surface of sheet " + std::to_string(dual.sheet.value);
   for (std::uint32_t c : dual.unordered_components) {
     // A ring's links all run along its one direction: 4 block edges unless a twist joined them.
     const ComponentKind kind = bc.component(ComponentId(c)).kind;

@@ -10,9 +10,9 @@ namespace {
 using u32 = std::uint32_t;
 std::string str(std::size_t x) { return std::to_string(x); }
 
-bool holds_link_of(const BaseComplex& bc, const BaseComplexSheets& sh, u32 patch, u32 sheet) {
-  const auto links = bc.patch_links(PatchId(patch)).raw();
-  return std::any_of(links.begin(), links.end(), [&](u32 l) { return sh.sheet_of_link(l) == sheet; });
+bool holds_link_of(const BaseComplex& bc, const BaseComplexSheets& sh, u32 patch, SheetId sheet) {
+  const auto links = bc.patch_links(PatchId(patch));
+  return std::any_of(links.begin(), links.end(), [&](LinkId l) { return sh.sheet_of_link(l) == sheet; });
 }
 
 // The patches of component c holding none of `links`.
@@ -35,9 +35,9 @@ bool share_a_link(const BaseComplex& bc, u32 p, u32 q) {
   return std::any_of(a.begin(), a.end(), [&](u32 l) { return std::find(b.begin(), b.end(), l) != b.end(); });
 }
 
-std::vector<u32> sides_in(std::span<const u32> sides, const std::vector<u32>& patches_of_c) {
+std::vector<u32> sides_in(IdSpan<PatchId> sides, const std::vector<u32>& patches_of_c) {
   std::vector<u32> out;
-  for (const u32 p : sides) {
+  for (const u32 p : sides.raw()) {
     if (std::binary_search(patches_of_c.begin(), patches_of_c.end(), p)) out.push_back(p);
   }
   return out;
@@ -47,23 +47,23 @@ std::vector<u32> sides_in(std::span<const u32> sides, const std::vector<u32>& pa
 
 std::string side_patches_recounted(const BaseComplex& bc, const SheetDecomposition& d) {
   const BaseComplexSheets& sh = d.sheets();
-  for (u32 s = 0; s < sh.sheet_count(); ++s) {
+  for (SheetId s : sh.sheet_ids()) {
     std::vector<u32> sides;
-    for (const u32 c : sh.components(s)) {
-      for (PatchId p : bc.component_patches(ComponentId(c))) {
+    for (ComponentId c : sh.components(s)) {
+      for (PatchId p : bc.component_patches(c)) {
         if (!holds_link_of(bc, sh, p.value, s)) sides.push_back(p.value);
       }
     }
     std::sort(sides.begin(), sides.end());
     sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
-    const auto listed = sh.side_patches(s);
+    const auto listed = sh.side_patches(s).raw();
     if (!std::equal(sides.begin(), sides.end(), listed.begin(), listed.end()))
-      return "sheet " + str(s) + " lists " + str(listed.size()) + " side patches, " + str(sides.size()) +
+      return "sheet " + str(s.value) + " lists " + str(listed.size()) + " side patches, " + str(sides.size()) +
              " of its components' patches hold none of its links";
     if (d.profile() == MetricProfile::kPaper) {
-      const auto profiled = d.side_patches(s);
+      const auto profiled = d.side_patches(s).raw();
       if (!std::equal(sides.begin(), sides.end(), profiled.begin(), profiled.end()))
-        return "sheet " + str(s) + ": the paper profile's side patches differ from the paper's rule";
+        return "sheet " + str(s.value) + ": the paper profile's side patches differ from the paper's rule";
     }
   }
   return {};
@@ -77,7 +77,7 @@ std::string cube_sheet_sides_are_parallel_pairs(const BaseComplex& bc, const She
     std::vector<u32> patches(bc.component_patches(c).raw().begin(), bc.component_patches(c).raw().end());
     std::sort(patches.begin(), patches.end());
     std::array<std::vector<u32>, 3> faces;
-    std::array<u32, 3> sheet{};
+    std::array<SheetId, 3> sheet{};
     const std::string where = "cube component " + str(c.value);
     for (u32 dir = 0; dir < 3; ++dir) {
       faces[dir] = patches_free_of(bc, c.value, bc.component_direction_links(c, dir).raw());
@@ -85,12 +85,12 @@ std::string cube_sheet_sides_are_parallel_pairs(const BaseComplex& bc, const She
         return where + ": " + str(faces[dir].size()) + " patches hold no link of direction " + str(dir) + ", not 2";
       if (share_a_link(bc, faces[dir][0], faces[dir][1]))
         return where + ": its two patches across direction " + str(dir) + " share a link";
-      sheet[dir] = sh.sheet_of(c.value, dir);
+      sheet[dir] = sh.sheet_of(c, dir);
       const auto visits = sh.visits(sheet[dir]);
-      const auto v = std::find_if(visits.begin(), visits.end(), [&](const SheetVisit& x) { return x.component == c.value; });
-      if (v == visits.end()) return where + ": sheet " + str(sheet[dir]) + " of its direction does not visit it";
+      const auto v = std::find_if(visits.begin(), visits.end(), [&](const SheetVisit& x) { return x.component == c; });
+      if (v == visits.end()) return where + ": sheet " + str(sheet[dir].value) + " of its direction does not visit it";
       if (v->multiplicity == 1 && sides_in(sh.side_patches(sheet[dir]), patches) != faces[dir])
-        return where + ": sheet " + str(sheet[dir]) + " does not have exactly the two patches across direction " +
+        return where + ": sheet " + str(sheet[dir].value) + " does not have exactly the two patches across direction " +
                str(dir) + " as its sides there";
     }
     for (u32 i = 0; i < 3; ++i) {
@@ -101,7 +101,7 @@ std::string cube_sheet_sides_are_parallel_pairs(const BaseComplex& bc, const She
         std::vector<u32> common;
         std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
         if (!common.empty())
-          return where + ": sheets " + str(sheet[i]) + " and " + str(sheet[j]) + " cross there and share side patch " +
+          return where + ": sheets " + str(sheet[i].value) + " and " + str(sheet[j].value) + " cross there and share side patch " +
                  str(common[0]);
       }
     }
@@ -109,7 +109,7 @@ std::string cube_sheet_sides_are_parallel_pairs(const BaseComplex& bc, const She
   if (d.profile() != MetricProfile::kPaper) return {};
   for (std::size_t r = 0; r < d.relations().list.size(); ++r) {
     const ClassRelation& x = d.relations().list[r];
-    const auto a = sh.side_patches(x.a), b = sh.side_patches(x.b);
+    const auto a = sh.side_patches(SheetId(x.a)).raw(), b = sh.side_patches(SheetId(x.b)).raw();
     std::vector<u32> common;
     std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
     if (common.empty() && d.matrix().p(static_cast<u32>(r)) != 0)

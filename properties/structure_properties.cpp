@@ -140,17 +140,17 @@ std::string main_sheets_cover_and_are_irredundant(const BaseComplex& bc, const S
   const auto& main = d.main().main;
   std::vector<std::uint32_t> count(bc.component_count(), 0), on_some(bc.component_count(), 0);
   for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
-    for (std::uint32_t c : d.sheets().components(s)) on_some[c] = 1;
+    for (std::uint32_t c : d.sheets().components(SheetId(s)).raw()) on_some[c] = 1;
   }
   for (std::uint32_t s : main) {
-    for (std::uint32_t c : d.sheets().components(s)) ++count[c];
+    for (std::uint32_t c : d.sheets().components(SheetId(s)).raw()) ++count[c];
   }
   for (ComponentId c : bc.components()) {
     if (on_some[c.value] && count[c.value] == 0) return "component " + str(c.value) + " is not covered by the main sheets";
   }
   if (d.profile() != MetricProfile::kPaper) return {};
   for (std::uint32_t s : main) {
-    const auto comps = d.sheets().components(s);
+    const auto comps = d.sheets().components(SheetId(s)).raw();
     if (std::all_of(comps.begin(), comps.end(), [&](std::uint32_t c) { return count[c] >= 2; })) {
       return "main sheet " + str(s) + " is removable";
     }

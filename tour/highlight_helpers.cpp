@@ -13,7 +13,7 @@ namespace hexproof::tour {
 std::uint32_t sheet_through_hex(const Analysis& an, std::uint32_t hex, int axis) {
   const BaseComplex& bc = an.base_complex();
   const HexId h(hex);
-  return an.sheets().sheets().sheet_of(bc.component_of_hex(h).value, bc.hex_direction(h, axis));
+  return an.sheets().sheets().sheet_of(bc.component_of_hex(h), bc.hex_direction(h, axis)).value;
 }
 
 namespace {

@@ -38,7 +38,7 @@ std::vector<std::uint32_t> new_sheets(const Analysis& an, std::uint32_t old_hexe
   const BaseComplexSheets& sheets = an.sheets().sheets();
   for (std::uint32_t i = 0; i < sheets.sheet_count(); ++i) {
     bool all_new = true;
-    for (std::uint32_t c : sheets.components(i)) all_new = all_new && old_component[c] == 0;
+    for (std::uint32_t c : sheets.components(SheetId(i)).raw()) all_new = all_new && old_component[c] == 0;
     if (all_new) out.push_back(i);
   }
   return out;

@@ -106,7 +106,7 @@ Stop pillow_stop() {
     const auto& sheets = an.sheets().sheets();
     for (std::uint32_t i = 0; i < sheets.sheet_count(); ++i) {
       bool visits_inner = false;
-      for (std::uint32_t c : sheets.components(i)) visits_inner = visits_inner || c == inner;
+      for (std::uint32_t c : sheets.components(SheetId(i)).raw()) visits_inner = visits_inner || c == inner;
       if (!visits_inner) h.sheets.push_back(i);
     }
     for (std::uint32_t f = 0; f < an.fine_dual().sheet_count(); ++f) {

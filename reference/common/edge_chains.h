@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "reference/common/csr.h"
@@ -15,65 +16,79 @@
 
 namespace hexproof::detail {
 
-struct EdgeChain {
+// Written over the graph's id types: mesh vertices and edges by default, the vertices and edges
+// of a polygon surface for the links of a dual surface's 2D base complex.
+template <class Vertex = VertexId>
+struct EdgeChainOf {
   bool closed = false;
-  VertexId front, back;  // ends; on a closed chain both are its first vertex
+  Vertex front, back;  // ends; on a closed chain both are its first vertex
 };
 
-struct EdgeChains {
-  std::vector<EdgeChain> chains;
-  Csr<EdgeId> edges;                         // per chain, in walking order front -> back
-  Csr<VertexId> vertices;                    // per chain; edges + 1 on open chains, edges on closed ones
+template <class Vertex = VertexId, class Edge = EdgeId>
+struct EdgeChainsOf {
+  std::vector<EdgeChainOf<Vertex>> chains;
+  Csr<Edge> edges;                           // per chain, in walking order front -> back
+  Csr<Vertex> vertices;                      // per chain; edges + 1 on open chains, edges on closed ones
   std::vector<std::uint32_t> chain_of_edge;  // kNone for edges outside every chain
 };
 
-// Chains over any graph: `vertex_count` vertices, `edge_count` edges, `ends(EdgeId)` giving an
-// edge's two vertices (smaller id first). `members` lists the chain edges in increasing id
+using EdgeChain = EdgeChainOf<>;
+using EdgeChains = EdgeChainsOf<>;
+
+// The vertex id type of a graph whose `ends(Edge)` gives an edge's two vertices.
+template <class Ends, class Edge>
+using EndVertex = typename std::invoke_result_t<Ends&, Edge>::value_type;
+
+// Chains over any graph: `vertex_count` vertices, `edge_count` edges (of id type Edge),
+// `ends(Edge)` giving an edge's two vertices (smaller id first). `members` lists the chain edges in increasing id
 // order. A vertex with exactly two member edges passes a chain through unless `stop[v]` is
 // set; every other vertex ends chains. Chains are numbered by their smallest edge. Open chains
 // run from the end with the smaller vertex id; closed ones start at the smaller vertex of
 // their smallest edge and leave it along that edge. An open chain whose two ends are one stop
 // vertex (a loop through it) has no smaller end: like a closed one, it is walked so that its
 // smallest edge goes from its smaller vertex to its larger one.
-template <class Ends>
-EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends ends, std::span<const EdgeId> members,
-                        std::span<const std::uint8_t> stop);
+template <class Edge = EdgeId, class Ends>
+EdgeChainsOf<EndVertex<Ends, Edge>, Edge> trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends ends,
+                                                       std::type_identity_t<std::span<const Edge>> members,
+                                                       std::span<const std::uint8_t> stop);
 
 // The chains of mesh edges.
 EdgeChains trace_edge_chains(const Topology& topo, std::span<const EdgeId> members, std::span<const std::uint8_t> stop);
 
-template <class Ends>
-EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends ends, std::span<const EdgeId> members,
-                        std::span<const std::uint8_t> stop) {
-  const Csr<EdgeId> at_vertex = Csr<EdgeId>::build(vertex_count, [&](auto emit) {
-    for (EdgeId e : members) {
-      for (VertexId v : ends(e)) emit(v.value, e);
+template <class Edge, class Ends>
+EdgeChainsOf<EndVertex<Ends, Edge>, Edge> trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends ends,
+                                                       std::type_identity_t<std::span<const Edge>> members,
+                                                       std::span<const std::uint8_t> stop) {
+  using Vertex = EndVertex<Ends, Edge>;
+  const Csr<Edge> at_vertex = Csr<Edge>::build(vertex_count, [&](auto emit) {
+    for (Edge e : members) {
+      for (Vertex v : ends(e)) emit(v.value, e);
     }
   });
-  auto passes = [&](VertexId v) { return !stop[v.value] && at_vertex[v.value].size() == 2; };
-  auto other_end = [&](EdgeId e, VertexId v) {
-    const std::array<VertexId, 2> ev = ends(e);
+  auto passes = [&](Vertex v) { return !stop[v.value] && at_vertex[v.value].size() == 2; };
+  auto other_end = [&](Edge e, Vertex v) {
+    const std::array<Vertex, 2> ev = ends(e);
     return ev[0] == v ? ev[1] : ev[0];
   };
-  auto next_edge = [&](VertexId v, EdgeId from) {
+  auto next_edge = [&](Vertex v, Edge from) {
     const auto edges = at_vertex[v.value];
     return edges[0] == from ? edges[1] : edges[0];
   };
 
-  EdgeChains out;
+  EdgeChainsOf<Vertex, Edge> out;
   out.chain_of_edge.assign(edge_count, kNone);
-  std::vector<EdgeId> forward, backward, chain;
-  std::vector<VertexId> verts;
-  for (EdgeId start : members) {
+  std::vector<Edge> forward, backward, chain;
+  std::vector<Vertex> verts;
+  for (Edge start : members) {
     if (out.chain_of_edge[start.value] != kNone) continue;
     const auto id = static_cast<std::uint32_t>(out.chains.size());
-    const std::array<VertexId, 2> start_ends = ends(start);
+    const std::array<Vertex, 2> start_ends = ends(start);
     // Follows the chain from v (reached through `start`) until a stop or back at `start`.
     // Sets `closed` when the walk comes back round to `start`.
-    auto walk = [&](VertexId v, std::vector<EdgeId>& path, bool& closed) {
+    auto walk = [&](Vertex v, std::vector<Edge>& path, bool& closed) {
       path.clear();
       closed = false;
-      EdgeId e = start;
+      Edge e = start;
       while (passes(v)) {
         e = next_edge(v, e);
         if (e == start) {
@@ -85,10 +100,10 @@ EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends e
       }
       return v;
     };
-    EdgeChain c;
+    EdgeChainOf<Vertex> c;
     bool unused = false;
-    VertexId last = walk(start_ends[1], forward, c.closed);
-    VertexId first = start_ends[0];
+    Vertex last = walk(start_ends[1], forward, c.closed);
+    Vertex first = start_ends[0];
     chain.clear();
     if (c.closed) {
       chain.push_back(start);
@@ -104,7 +119,7 @@ EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends e
       }
     }
     verts.clear();
-    VertexId v = first;
+    Vertex v = first;
     verts.push_back(v);
     for (std::size_t i = 0; i < chain.size(); ++i) {
       out.chain_of_edge[chain[i].value] = id;
@@ -113,9 +128,9 @@ EdgeChains trace_chains(std::size_t vertex_count, std::size_t edge_count, Ends e
     }
     c.front = verts.front();
     c.back = c.closed ? verts.front() : verts.back();
-    for (EdgeId e : chain) out.edges.push_row_item(e);
+    for (Edge e : chain) out.edges.push_row_item(e);
     out.edges.close_row();
-    for (VertexId x : verts) out.vertices.push_row_item(x);
+    for (Vertex x : verts) out.vertices.push_row_item(x);
     out.vertices.close_row();
     out.chains.push_back(c);
   }

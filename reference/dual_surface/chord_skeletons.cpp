@@ -10,19 +10,23 @@ using namespace hexproof::detail;
 namespace hexproof {
 namespace {
 
+// The graph of one chord's skeleton: nodes (link midpoints, component centres) and segments.
+using NodeId = StrongId<struct SkeletonNodeTag>;
+using SegmentId = StrongId<struct SkeletonSegmentTag>;
+
 struct P {
   double x = 0, y = 0, z = 0;
 };
 
-P point(const PolygonSurface& s, VertexId v) {
+P point(const PolygonSurface& s, SurfaceVertexId v) {
   const auto p = s.points();
   return {p[3 * v.value], p[3 * v.value + 1], p[3 * v.value + 2]};
 }
 
 // Arc-length midpoint of a link's polyline (closed links close back on their front); `pts` is scratch.
-P link_midpoint(const PolygonSurface& s, const QuadBaseComplex& q, std::uint32_t l, std::vector<P>& pts) {
+P link_midpoint(const PolygonSurface& s, const QuadBaseComplex& q, QuadLinkId l, std::vector<P>& pts) {
   pts.clear();
-  for (VertexId v : q.link_vertices(l)) pts.push_back(point(s, v));
+  for (SurfaceVertexId v : q.link_vertices(l)) pts.push_back(point(s, v));
   if (q.link_closed(l)) pts.push_back(pts.front());
   auto len = [](const P& a, const P& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); };
   double total = 0;
@@ -40,12 +44,12 @@ P link_midpoint(const PolygonSurface& s, const QuadBaseComplex& q, std::uint32_t
   return pts.front();
 }
 
-P component_centre(const PolygonSurface& s, const QuadBaseComplex& q, std::uint32_t c) {
+P component_centre(const PolygonSurface& s, const QuadBaseComplex& q, QuadComponentId c) {
   P out;
   std::size_t n = 0;
   for (std::uint32_t f : q.component_faces(c)) {
     for (std::uint32_t v : s.face_vertices(f)) {
-      const P p = point(s, VertexId(v));
+      const P p = point(s, SurfaceVertexId(v));
       out.x += p.x;
       out.y += p.y;
       out.z += p.z;
@@ -59,25 +63,25 @@ P component_centre(const PolygonSurface& s, const QuadBaseComplex& q, std::uint3
 }  // namespace
 
 ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComplex& complex,
-                               const BaseComplexSheets& chords) {
+                               const QuadChords& chords) {
   ChordSkeletons out;
   std::vector<double> nodes;  // this chord's graph: link midpoints, then component centres
-  std::vector<std::array<VertexId, 2>> segments;
-  std::vector<EdgeId> members;
+  std::vector<std::array<NodeId, 2>> segments;
+  std::vector<SegmentId> members;
   std::vector<P> scratch;  // one link's points, reused
-  for (std::uint32_t k = 0; k < chords.sheet_count(); ++k) {
+  for (ChordId k : chords.sheet_ids()) {
     const auto links = chords.links(k);  // increasing: node i is links[i]
     nodes.clear();
     segments.clear();
-    for (std::uint32_t l : links) {
+    for (QuadLinkId l : links) {
       const P m = link_midpoint(surface, complex, l, scratch);
       nodes.insert(nodes.end(), {m.x, m.y, m.z});
     }
-    auto node_of = [&](std::uint32_t l) {
-      return VertexId(static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin()));
+    auto node_of = [&](QuadLinkId l) {
+      return NodeId(static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin()));
     };
-    for (const SheetVisit& visit : chords.visits(k)) {
-      const std::uint32_t c = visit.component;
+    for (const ChordVisit& visit : chords.visits(k)) {
+      const QuadComponentId c = visit.component;
       for (std::uint32_t d = 0; d < 2; ++d) {
         if (d >= complex.component_directions(c) || chords.sheet_of(c, d) != k) continue;
         const auto parallel = complex.component_direction_links(c, d);
@@ -86,9 +90,9 @@ ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComp
           continue;
         }
         const P centre = component_centre(surface, complex, c);
-        const auto hub = VertexId(static_cast<std::uint32_t>(nodes.size() / 3));
+        const auto hub = NodeId(static_cast<std::uint32_t>(nodes.size() / 3));
         nodes.insert(nodes.end(), {centre.x, centre.y, centre.z});
-        for (std::uint32_t l : parallel) segments.push_back({std::min(hub, node_of(l)), std::max(hub, node_of(l))});
+        for (QuadLinkId l : parallel) segments.push_back({std::min(hub, node_of(l)), std::max(hub, node_of(l))});
       }
     }
     for (auto& seg : segments) {
@@ -96,17 +100,17 @@ ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComp
     }
     std::sort(segments.begin(), segments.end());
     members.clear();
-    for (std::uint32_t i = 0; i < segments.size(); ++i) members.push_back(EdgeId(i));
+    for (std::uint32_t i = 0; i < segments.size(); ++i) members.push_back(SegmentId(i));
     const std::vector<std::uint8_t> no_stop(nodes.size() / 3, 0);
-    const EdgeChains chains = trace_chains(
-        nodes.size() / 3, segments.size(), [&](EdgeId e) { return segments[e.value]; }, members, no_stop);
+    const auto chains = trace_chains<SegmentId>(
+        nodes.size() / 3, segments.size(), [&](SegmentId e) { return segments[e.value]; }, members, no_stop);
     const auto base = static_cast<std::uint32_t>(out.points.size() / 3);
     out.points.insert(out.points.end(), nodes.begin(), nodes.end());
     for (std::size_t c = 0; c < chains.chains.size(); ++c) {
-      for (VertexId v : chains.vertices[c]) out.lines.push_row_item(base + v.value);
+      for (NodeId v : chains.vertices[c]) out.lines.push_row_item(base + v.value);
       if (chains.chains[c].closed) out.lines.push_row_item(base + chains.vertices[c][0].value);
       out.lines.close_row();
-      out.line_chord.push_back(k);
+      out.line_chord.push_back(k.value);
       out.line_closed.push_back(chains.chains[c].closed ? 1 : 0);
     }
   }

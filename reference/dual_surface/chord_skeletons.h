@@ -23,6 +23,6 @@ struct ChordSkeletons {
 };
 
 ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComplex& complex,
-                               const BaseComplexSheets& chords);
+                               const QuadChords& chords);
 
 }  // namespace hexproof

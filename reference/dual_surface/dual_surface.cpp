@@ -159,10 +159,10 @@ Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& 
 }
 
 DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
-                               const BaseComplexSheets& sheets, std::uint32_t sheet) {
+                               const BaseComplexSheets& sheets, SheetId sheet) {
   DualSurface out;
   out.sheet = sheet;
-  const auto links = sheets.links(sheet);  // increasing: vertex k of the surface is links[k]
+  const auto links = sheets.links(sheet).raw();  // increasing: vertex k of the surface is links[k]
   auto vertex_of = [&](std::uint32_t l) {
     return static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
   };
@@ -175,11 +175,11 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   Csr<std::uint32_t> faces;
   std::vector<std::uint32_t> ring, order, sides, side_patch;
   for (const SheetVisit& visit : sheets.visits(sheet)) {
-    const ComponentId c(visit.component);
+    const ComponentId c = visit.component;
     if (visit.multiplicity >= 2) out.crossings += visit.multiplicity * (visit.multiplicity - 1) / 2;
     const Point3 centre = hex_centroid(mesh, bc.component_hexes(c)[0]);
     for (std::uint32_t d = 0; d < 3; ++d) {
-      if (d >= bc.component(c).directions || sheets.sheet_of(c.value, d) != sheet) continue;
+      if (d >= bc.component(c).directions || sheets.sheet_of(c, d) != sheet) continue;
       ++out.visits;
       ring.assign(bc.component_direction_links(c, d).raw().begin(), bc.component_direction_links(c, d).raw().end());
       for (std::uint32_t l : ring) {

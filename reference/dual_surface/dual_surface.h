@@ -25,7 +25,7 @@
 namespace hexproof {
 
 struct DualSurface {
-  std::uint32_t sheet = 0;
+  SheetId sheet{0};
   PolygonSurface surface;
   std::vector<std::uint32_t> vertex_link;     // the base-complex link of each vertex
   std::vector<std::uint32_t> face_component;  // the component of each face
@@ -46,6 +46,6 @@ Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& 
                   const Point3& reference);
 
 DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
-                               const BaseComplexSheets& sheets, std::uint32_t sheet);
+                               const BaseComplexSheets& sheets, SheetId sheet);
 
 }  // namespace hexproof

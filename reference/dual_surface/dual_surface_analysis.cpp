@@ -17,7 +17,7 @@ std::vector<std::unique_ptr<DualSurfaceAnalysis>> analyse_dual_surfaces(const He
   // built in parallel, each into its own slot, so the result is the same for any thread count.
   std::vector<std::unique_ptr<DualSurfaceAnalysis>> out(sheets.sheets().sheet_count());
   tbb::parallel_for(std::uint32_t{0}, static_cast<std::uint32_t>(out.size()), [&](std::uint32_t s) {
-    out[s] = std::make_unique<DualSurfaceAnalysis>(build_dual_surface(mesh, topo, bc, sheets.sheets(), s),
+    out[s] = std::make_unique<DualSurfaceAnalysis>(build_dual_surface(mesh, topo, bc, sheets.sheets(), SheetId(s)),
                                                    sheets.profile());
   });
   return out;

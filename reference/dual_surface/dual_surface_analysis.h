@@ -23,7 +23,7 @@ class DualSurfaceAnalysis {
 
   const DualSurface& dual() const { return dual_; }
   const QuadBaseComplex& complex() const { return complex_; }
-  const SheetDecomposition& chords() const { return chords_; }
+  const ChordDecomposition& chords() const { return chords_; }
   const ChordSkeletons& skeletons() const { return skeletons_; }
   // ||M||_F of the main chords' matrix: the dual surface's complexity ([Xu18] §4.4).
   double complexity() const { return chords_.main().main_metrics.frobenius; }
@@ -31,7 +31,7 @@ class DualSurfaceAnalysis {
  private:
   DualSurface dual_;
   QuadBaseComplex complex_;
-  SheetDecomposition chords_;
+  ChordDecomposition chords_;
   ChordSkeletons skeletons_;
 };
 

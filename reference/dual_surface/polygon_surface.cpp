@@ -38,7 +38,7 @@ PolygonSurface PolygonSurface::build(std::vector<double> points, Csr<std::uint32
   s.face_edges_.items.assign(s.faces_.total(), 0);
   for (std::size_t i = 0; i < uses.size(); ++i) {
     if (i == 0 || uses[i].lo != uses[i - 1].lo || uses[i].hi != uses[i - 1].hi || uses[i].key != uses[i - 1].key) {
-      s.edges_.push_back({VertexId(uses[i].lo), VertexId(uses[i].hi)});
+      s.edges_.push_back({SurfaceVertexId(uses[i].lo), SurfaceVertexId(uses[i].hi)});
     }
     const auto e = static_cast<std::uint32_t>(s.edges_.size() - 1);
     edge_of_use[i] = e;

@@ -25,20 +25,20 @@ class PolygonSurface {
   std::size_t vertex_count() const { return points_.size() / 3; }
   std::size_t face_count() const { return faces_.size(); }
   std::size_t edge_count() const { return edges_.size(); }
-  IdRange<VertexId> vertices() const { return id_range<VertexId>(vertex_count()); }
-  IdRange<EdgeId> edges() const { return id_range<EdgeId>(edge_count()); }
+  IdRange<SurfaceVertexId> vertices() const { return id_range<SurfaceVertexId>(vertex_count()); }
+  IdRange<SurfaceEdgeId> edges() const { return id_range<SurfaceEdgeId>(edge_count()); }
   std::span<const double> points() const { return points_; }
   std::span<const std::uint32_t> face_vertices(std::uint32_t f) const { return faces_[f]; }
   const detail::Csr<std::uint32_t>& faces() const { return faces_; }
   // Side k of face f joins its corners k and k+1.
   std::span<const std::uint32_t> face_edges(std::uint32_t f) const { return face_edges_[f]; }
-  std::array<VertexId, 2> edge_vertices(EdgeId e) const { return edges_[e.value]; }
+  std::array<SurfaceVertexId, 2> edge_vertices(SurfaceEdgeId e) const { return edges_[e.value]; }
   // Faces using the edge (a face using it twice appears twice), increasing.
-  std::span<const std::uint32_t> edge_faces(EdgeId e) const { return edge_faces_[e.value]; }
-  std::span<const std::uint32_t> vertex_faces(VertexId v) const { return vertex_faces_[v.value]; }
-  std::span<const std::uint32_t> vertex_edges(VertexId v) const { return vertex_edges_[v.value]; }
-  bool edge_on_boundary(EdgeId e) const { return edge_faces(e).size() == 1; }
-  bool edge_non_manifold(EdgeId e) const { return edge_faces(e).size() > 2; }
+  std::span<const std::uint32_t> edge_faces(SurfaceEdgeId e) const { return edge_faces_[e.value]; }
+  std::span<const std::uint32_t> vertex_faces(SurfaceVertexId v) const { return vertex_faces_[v.value]; }
+  std::span<const std::uint32_t> vertex_edges(SurfaceVertexId v) const { return vertex_edges_[v.value]; }
+  bool edge_on_boundary(SurfaceEdgeId e) const { return edge_faces(e).size() == 1; }
+  bool edge_non_manifold(SurfaceEdgeId e) const { return edge_faces(e).size() > 2; }
 
   // --- whole-surface measures --------------------------------------------------------------
   std::size_t boundary_edge_count() const { return boundary_edges_; }
@@ -57,7 +57,7 @@ class PolygonSurface {
  private:
   std::vector<double> points_;
   detail::Csr<std::uint32_t> faces_, face_edges_, edge_faces_, vertex_faces_, vertex_edges_;
-  std::vector<std::array<VertexId, 2>> edges_;
+  std::vector<std::array<SurfaceVertexId, 2>> edges_;
   std::size_t boundary_edges_ = 0, non_manifold_edges_ = 0, pieces_ = 0, boundary_loops_ = 0;
   bool orientable_ = true;
 };

@@ -24,10 +24,10 @@ bool is_quad(const PolygonSurface& s, u32 f) { return s.face_vertices(f).size() 
 // The edge leaving regular interior vertex v straight on from edge `from`: the one sharing no
 // face with it.
 u32 straight_on(const PolygonSurface& s, u32 v, u32 from) {
-  for (u32 e : s.vertex_edges(VertexId(v))) {
+  for (u32 e : s.vertex_edges(SurfaceVertexId(v))) {
     if (e == from) continue;
     bool shares_face = false;
-    for (u32 f : s.edge_faces(EdgeId(e))) {
+    for (u32 f : s.edge_faces(SurfaceEdgeId(e))) {
       const auto fe = s.face_edges(f);
       shares_face |= std::find(fe.begin(), fe.end(), from) != fe.end();
     }
@@ -37,8 +37,8 @@ u32 straight_on(const PolygonSurface& s, u32 v, u32 from) {
 }
 
 bool touches_boundary(const PolygonSurface& s, u32 v) {
-  for (u32 x : s.vertex_edges(VertexId(v))) {
-    if (s.edge_on_boundary(EdgeId(x))) return true;
+  for (u32 x : s.vertex_edges(SurfaceVertexId(v))) {
+    if (s.edge_on_boundary(SurfaceEdgeId(x))) return true;
   }
   return false;
 }
@@ -50,12 +50,12 @@ QuadBaseComplex QuadBaseComplex::build(const PolygonSurface& s) {
   q.mark_singular_vertices(s);
   const std::vector<std::uint8_t> in_complex = q.complex_edges(s);
   q.mark_corners(s, in_complex);
-  std::vector<EdgeId> members;
-  for (EdgeId e : s.edges()) {
+  std::vector<SurfaceEdgeId> members;
+  for (SurfaceEdgeId e : s.edges()) {
     if (in_complex[e.value]) members.push_back(e);
   }
-  q.chains_ = trace_chains(
-      s.vertex_count(), s.edge_count(), [&](EdgeId e) { return s.edge_vertices(e); }, members, q.corner_);
+  q.chains_ = trace_chains<SurfaceEdgeId>(
+      s.vertex_count(), s.edge_count(), [&](SurfaceEdgeId e) { return s.edge_vertices(e); }, members, q.corner_);
   const std::vector<u32> direction_of_slot = q.components_and_directions(s, in_complex);
   q.component_link_rows(s, direction_of_slot);
   q.link_sides(s);
@@ -65,12 +65,12 @@ QuadBaseComplex QuadBaseComplex::build(const PolygonSurface& s) {
 void QuadBaseComplex::mark_singular_vertices(const PolygonSurface& s) {
   const std::size_t nv = s.vertex_count();
   singular_.assign(nv, 0);
-  for (VertexId v : s.vertices()) {
+  for (SurfaceVertexId v : s.vertices()) {
     std::size_t boundary = 0;
     bool odd = false;
     for (u32 e : s.vertex_edges(v)) {
-      boundary += s.edge_on_boundary(EdgeId(e));
-      odd |= s.edge_non_manifold(EdgeId(e));
+      boundary += s.edge_on_boundary(SurfaceEdgeId(e));
+      odd |= s.edge_non_manifold(SurfaceEdgeId(e));
     }
     for (u32 f : s.vertex_faces(v)) odd |= !is_quad(s, f);
     const std::size_t valence = s.vertex_faces(v).size();
@@ -91,20 +91,20 @@ void QuadBaseComplex::mark_singular_vertices(const PolygonSurface& s) {
 std::vector<std::uint8_t> QuadBaseComplex::complex_edges(const PolygonSurface& s) const {
   const std::size_t ne = s.edge_count(), nf = s.face_count();
   std::vector<std::uint8_t> in_complex(ne, 0);
-  for (EdgeId e : s.edges()) in_complex[e.value] = s.edge_faces(e).size() != 2;
+  for (SurfaceEdgeId e : s.edges()) in_complex[e.value] = s.edge_faces(e).size() != 2;
   for (u32 f = 0; f < nf; ++f) {
     if (!is_quad(s, f)) {
       for (u32 e : s.face_edges(f)) in_complex[e] = 1;
     }
   }
-  for (VertexId v : s.vertices()) {
+  for (SurfaceVertexId v : s.vertices()) {
     if (!singular_[v.value]) continue;
     for (u32 first : s.vertex_edges(v)) {
-      if (s.edge_faces(EdgeId(first)).size() != 2) continue;
+      if (s.edge_faces(SurfaceEdgeId(first)).size() != 2) continue;
       u32 e = first, at = v.value;
       while (e != kNone && !in_complex[e]) {
         in_complex[e] = 1;
-        const auto ends = s.edge_vertices(EdgeId(e));
+        const auto ends = s.edge_vertices(SurfaceEdgeId(e));
         at = ends[0].value == at ? ends[1].value : ends[0].value;
         if (singular_[at] || touches_boundary(s, at)) break;
         e = straight_on(s, at, e);
@@ -117,7 +117,7 @@ std::vector<std::uint8_t> QuadBaseComplex::complex_edges(const PolygonSurface& s
 void QuadBaseComplex::mark_corners(const PolygonSurface& s, const std::vector<std::uint8_t>& in_complex) {
   const std::size_t nv = s.vertex_count();
   corner_.assign(nv, 0);
-  for (VertexId v : s.vertices()) {
+  for (SurfaceVertexId v : s.vertices()) {
     u32 count = 0, a = kNone, b = kNone;
     for (u32 e : s.vertex_edges(v)) {
       if (!in_complex[e]) continue;
@@ -126,7 +126,7 @@ void QuadBaseComplex::mark_corners(const PolygonSurface& s, const std::vector<st
     }
     bool corner = singular_[v.value] || (count != 0 && count != 2);
     if (!corner && count == 2) {
-      for (u32 f : s.edge_faces(EdgeId(a))) {
+      for (u32 f : s.edge_faces(SurfaceEdgeId(a))) {
         const auto fe = s.face_edges(f);
         corner |= std::find(fe.begin(), fe.end(), b) != fe.end();
       }
@@ -142,7 +142,7 @@ std::vector<u32> QuadBaseComplex::components_and_directions(const PolygonSurface
                                                             const std::vector<std::uint8_t>& in_complex) {
   const std::size_t nf = s.face_count();
   UnionFind faces(nf), slots(2 * nf);
-  for (EdgeId e : s.edges()) {
+  for (SurfaceEdgeId e : s.edges()) {
     if (in_complex[e.value]) continue;
     const auto ef = s.edge_faces(e);
     const u32 f = ef[0], g = ef[1];

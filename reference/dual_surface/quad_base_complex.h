@@ -33,27 +33,38 @@ class QuadBaseComplex {
  public:
   static QuadBaseComplex build(const PolygonSurface& surface);
 
+  // Ids: surface vertices and edges are those of the PolygonSurface it was built from; 2D
+  // components and links are its own. Every accessor takes an id smaller than its count
+  // (unchecked: the ids come from this object or from that surface).
   std::size_t singular_vertex_count() const { return singular_count_; }
   std::size_t corner_count() const { return corner_count_; }
   std::size_t link_count() const { return chains_.chains.size(); }
   std::size_t component_count() const { return component_faces_.size(); }
-  bool vertex_singular(VertexId v) const { return singular_[v.value] != 0; }
-  bool vertex_is_corner(VertexId v) const { return corner_[v.value] != 0; }
-  bool edge_in_complex(EdgeId e) const { return chains_.chain_of_edge[e.value] != kNone; }
+  IdRange<QuadLinkId> links() const { return id_range<QuadLinkId>(link_count()); }
+  IdRange<QuadComponentId> components() const { return id_range<QuadComponentId>(component_count()); }
+  bool vertex_singular(SurfaceVertexId v) const { return singular_[v.value] != 0; }
+  bool vertex_is_corner(SurfaceVertexId v) const { return corner_[v.value] != 0; }
+  bool edge_in_complex(SurfaceEdgeId e) const { return chains_.chain_of_edge[e.value] != kNone; }
 
-  std::uint32_t component_of_face(std::uint32_t f) const { return component_of_face_[f]; }
-  std::span<const std::uint32_t> component_faces(std::uint32_t c) const { return component_faces_[c]; }
-  std::uint32_t component_directions(std::uint32_t c) const { return directions_[c]; }
-  // Links bounding component c (increasing), and those running along its direction d.
-  std::span<const std::uint32_t> component_links(std::uint32_t c) const { return component_links_[c]; }
-  std::span<const std::uint32_t> component_direction_links(std::uint32_t c, std::uint32_t d) const {
-    return direction_links_[3 * c + d];
+  // The component holding surface face f.
+  QuadComponentId component_of_face(std::uint32_t f) const { return QuadComponentId(component_of_face_[f]); }
+  // Surface faces of component c, increasing.
+  std::span<const std::uint32_t> component_faces(QuadComponentId c) const { return component_faces_[c.value]; }
+  // Directions of component c: 2 for a component of quads, 0 for one non-quad face.
+  std::uint32_t component_directions(QuadComponentId c) const { return directions_[c.value]; }
+  // Links bounding component c (increasing), and those running along its direction d (0..2).
+  IdSpan<QuadLinkId> component_links(QuadComponentId c) const { return IdSpan<QuadLinkId>(component_links_[c.value]); }
+  IdSpan<QuadLinkId> component_direction_links(QuadComponentId c, std::uint32_t d) const {
+    return IdSpan<QuadLinkId>(direction_links_[3 * c.value + d]);
   }
-  std::span<const EdgeId> link_edges(std::uint32_t l) const { return chains_.edges[l]; }
-  std::span<const VertexId> link_vertices(std::uint32_t l) const { return chains_.vertices[l]; }
-  bool link_closed(std::uint32_t l) const { return chains_.chains[l].closed; }
-  // The components on the two sides of a link, smaller first; CellComplexView::kOutside for none.
-  std::array<std::uint32_t, 2> link_components(std::uint32_t l) const { return link_sides_[l]; }
+  // Surface edges and vertices of link l in walking order (vertices: one more than edges on an
+  // open link, as many on a closed one).
+  std::span<const SurfaceEdgeId> link_edges(QuadLinkId l) const { return chains_.edges[l.value]; }
+  std::span<const SurfaceVertexId> link_vertices(QuadLinkId l) const { return chains_.vertices[l.value]; }
+  bool link_closed(QuadLinkId l) const { return chains_.chains[l.value].closed; }
+  // The components on the two sides of a link as raw QuadComponentIds, smaller first;
+  // CellComplexView::kOutside for none.
+  std::array<std::uint32_t, 2> link_components(QuadLinkId l) const { return link_sides_[l.value]; }
   // Links on a non-manifold edge: only two of their sides are recorded in link_components.
   std::size_t non_manifold_link_count() const { return non_manifold_links_; }
 
@@ -72,7 +83,7 @@ class QuadBaseComplex {
 
   std::vector<std::uint8_t> singular_, corner_;
   std::size_t singular_count_ = 0, corner_count_ = 0, non_manifold_links_ = 0;
-  detail::EdgeChains chains_;
+  detail::EdgeChainsOf<SurfaceVertexId, SurfaceEdgeId> chains_;
   std::vector<std::uint32_t> component_of_face_, directions_;
   detail::Csr<std::uint32_t> component_faces_, component_links_, direction_links_;
   std::vector<std::array<std::uint32_t, 2>> link_sides_;

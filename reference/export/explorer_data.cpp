@@ -352,21 +352,21 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
 void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, std::vector<std::uint32_t>& offsets,
                      std::vector<std::uint32_t>& vertices, std::vector<std::uint8_t>& hub) {
   const QuadBaseComplex& q = analysis.complex();
-  const BaseComplexSheets& chords = analysis.chords().sheets();
+  const QuadChords& chords = analysis.chords().sheets();
   const PolygonSurface& surface = analysis.dual().surface;
   const auto node = [&](bool is_hub) {
     hub.push_back(is_hub ? 1 : 0);
     offsets.push_back(static_cast<std::uint32_t>(vertices.size()));
   };
-  for (std::uint32_t k = 0; k < chords.sheet_count(); ++k) {
-    for (std::uint32_t l : chords.links(k)) {
+  for (ChordId k : chords.sheet_ids()) {
+    for (QuadLinkId l : chords.links(k)) {
       const auto chain = q.link_vertices(l);
-      for (VertexId v : chain) vertices.push_back(base + v.value);
+      for (SurfaceVertexId v : chain) vertices.push_back(base + v.value);
       if (q.link_closed(l) && !chain.empty()) vertices.push_back(base + chain[0].value);
       node(false);
     }
-    for (const SheetVisit& visit : chords.visits(k)) {
-      const std::uint32_t c = visit.component;
+    for (const ChordVisit& visit : chords.visits(k)) {
+      const QuadComponentId c = visit.component;
       for (std::uint32_t d = 0; d < 2; ++d) {
         if (d >= q.component_directions(c) || chords.sheet_of(c, d) != k) continue;
         if (q.component_direction_links(c, d).size() == 2) continue;
@@ -408,7 +408,7 @@ void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
       for (std::uint32_t p : k.lines[line]) put(p);
       if (k.line_closed[line] != 0 && !k.lines[line].empty()) put(k.lines[line][0]);
       offsets.push_back(static_cast<std::uint32_t>(point_hub.size()));
-      line_sheet.push_back(analysis->dual().sheet);
+      line_sheet.push_back(analysis->dual().sheet.value);
       line_chord.push_back(k.line_chord[line]);
       line_main.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]) ? 1 : 0);
     }
@@ -548,7 +548,7 @@ bool components_from_dual_faces(const SheetDecomposition& d, const DualSurfaceAn
     seen = duals[s]->dual().face_component;
     std::sort(seen.begin(), seen.end());
     seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
-    const auto want = d.sheets().components(s);
+    const auto want = d.sheets().components(SheetId(s)).raw();
     if (!std::equal(seen.begin(), seen.end(), want.begin(), want.end())) return false;
   }
   return true;
@@ -558,8 +558,9 @@ void add_sheet_lists(const SheetDecomposition& d, const DualSurfaceAnalyses& dua
   const bool derived = components_from_dual_faces(d, duals);
   flags["sheet_components_from_dual_faces"] = derived;
   std::vector<std::uint32_t> comp_offsets{0}, comps, side_offsets{0}, sides;
-  for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
-    const auto c = d.sheets().components(s), p = d.side_patches(s);
+  for (SheetId s : d.sheets().sheet_ids()) {
+    const auto c = d.sheets().components(s).raw();
+    const auto p = d.side_patches(s).raw();
     if (!derived) comps.insert(comps.end(), c.begin(), c.end());
     sides.insert(sides.end(), p.begin(), p.end());
     comp_offsets.push_back(static_cast<std::uint32_t>(comps.size()));

@@ -25,7 +25,7 @@ void write_sheets_vtu(const HexMesh& mesh, const BaseComplex& bc, const SheetDec
   std::vector<std::int64_t> multiplicity(nc);
   for (std::uint32_t s : main) {
     std::fill(multiplicity.begin(), multiplicity.end(), 0);
-    for (const SheetVisit& v : sheets.sheets().visits(s)) multiplicity[v.component] = v.multiplicity;
+    for (const SheetVisit& v : sheets.sheets().visits(SheetId(s))) multiplicity[v.component.value] = v.multiplicity;
     IntArray a{"main_sheet_" + std::to_string(s), 1, {}};
     a.values.reserve(nh);
     for (HexId h : mesh.hexes()) {
@@ -59,7 +59,7 @@ void write_fine_dual_vtu(const HexMesh& mesh, const Topology& topo, const BaseCo
     const std::uint32_t c = bc.component_of_hex(h).value;
     for (int axis = 0; axis < 3; ++axis) {
       const std::uint32_t d = bc.hex_direction(h, axis);
-      const std::uint32_t s = d < 3 ? sheets.sheets().sheet_of(c, d) : kNone;
+      const std::uint32_t s = d < 3 ? sheets.sheets().sheet_of(ComponentId(c), d).value : kNone;
       for (int le : kAxisRing[axis]) quads.point_ids.push_back(point_of_edge[topo.hex_edge(h, le).value]);
       quads.offsets.push_back(static_cast<std::uint32_t>(quads.point_ids.size()));
       sheet.push_back(s == kNone ? -1 : static_cast<std::int64_t>(s));
@@ -83,9 +83,9 @@ void write_coarse_dual_vtu(const DualSurfaceAnalyses& duals, const std::filesyst
       for (std::uint32_t v : s.face_vertices(f)) faces.point_ids.push_back(base + v);
       faces.offsets.push_back(static_cast<std::uint32_t>(faces.point_ids.size()));
       faces.cell_types.push_back(s.face_vertices(f).size() == 4 ? kVtkQuad : kVtkPolygon);
-      sheet.push_back(a->dual().sheet);
+      sheet.push_back(a->dual().sheet.value);
       component.push_back(a->dual().face_component[f]);
-      component_2d.push_back(a->complex().component_of_face(f));
+      component_2d.push_back(a->complex().component_of_face(f).value);
     }
   }
   faces.cell_ints = {
@@ -105,7 +105,7 @@ void write_chords_vtu(const DualSurfaceAnalyses& duals, const std::filesystem::p
       for (std::uint32_t p : k.lines[line]) lines.point_ids.push_back(base + p);
       lines.offsets.push_back(static_cast<std::uint32_t>(lines.point_ids.size()));
       chord.push_back(k.line_chord[line]);
-      sheet.push_back(a->dual().sheet);
+      sheet.push_back(a->dual().sheet.value);
       main_chord.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]));
     }
   }

@@ -36,11 +36,12 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
          " | " + num(main_set.frobenius) + " |\n| ‖M - diag(M)‖_F | " + num(all.off_diagonal_frobenius) + " | " +
          num(main_set.off_diagonal_frobenius) + " |\n\n";
   out += "## Sheets\n\n| sheet | components | I2 | I3 | side patches | c_i | main |\n|---|---|---|---|---|---|---|\n";
-  for (std::uint32_t s = 0; s < sh.sheet_count() && s < kMaxRows; ++s) {
-    const bool main = std::find(d.main().main.begin(), d.main().main.end(), s) != d.main().main.end();
-    out += "| " + std::to_string(s) + " | " + std::to_string(sh.components(s).size()) + " | " +
+  for (SheetId s : sh.sheet_ids()) {
+    if (s.value >= kMaxRows) break;
+    const bool main = std::find(d.main().main.begin(), d.main().main.end(), s.value) != d.main().main.end();
+    out += "| " + std::to_string(s.value) + " | " + std::to_string(sh.components(s).size()) + " | " +
            std::to_string(sh.i2(s)) + " | " + std::to_string(sh.i3(s)) + " | " +
-           std::to_string(d.side_patches(s).size()) + " | " + num(all.diagonal[s]) + " | " + (main ? "yes" : "") +
+           std::to_string(d.side_patches(s).size()) + " | " + num(all.diagonal[s.value]) + " | " + (main ? "yes" : "") +
            " |\n";
   }
   if (sh.sheet_count() > kMaxRows)
@@ -65,7 +66,7 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
     for (std::size_t i = 0; i < extras.duals->size() && i < kMaxRows; ++i) {
       const DualSurfaceAnalysis& a = *(*extras.duals)[i];
       const PolygonSurface& s = a.dual().surface;
-      out += "| " + std::to_string(a.dual().sheet) + " | " + std::to_string(s.face_count()) + " | " +
+      out += "| " + std::to_string(a.dual().sheet.value) + " | " + std::to_string(s.face_count()) + " | " +
              std::to_string(s.boundary_loop_count()) + " | " + std::to_string(s.euler_characteristic()) + " | " +
              (s.orientable() ? "yes" : "no") + " | " + std::to_string(a.dual().crossings) + " | " +
              std::to_string(a.complex().component_count()) + " | " + std::to_string(a.chords().sheets().sheet_count()) +

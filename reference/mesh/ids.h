@@ -48,6 +48,10 @@ using QuadComponentId = StrongId<struct QuadComponentTag>;
 using QuadLinkId = StrongId<struct QuadLinkTag>;
 using ChordId = StrongId<struct ChordTag>;
 
+// The polygon surface a dual surface is drawn as: its own vertices and edges, not the mesh's.
+using SurfaceVertexId = StrongId<struct SurfaceVertexTag>;
+using SurfaceEdgeId = StrongId<struct SurfaceEdgeTag>;
+
 // The ids first, first+1, ..., last-1 of one id space, as a small view (a view_base, not a
 // view_interface: clang 14 cannot check view_interface's constraints on a class still being
 // defined):

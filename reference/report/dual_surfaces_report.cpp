@@ -10,7 +10,7 @@ namespace hexproof {
 namespace {
 
 // Writers of one surface's entry, keys in sorted order (the order nlohmann's DOM would use).
-void write_relations(JsonWriter& w, const SheetDecomposition& d, bool lists) {
+void write_relations(JsonWriter& w, const ChordDecomposition& d, bool lists) {
   std::size_t kinds[3] = {0, 0, 0};
   for (const ClassRelation& r : d.relations().list) ++kinds[static_cast<int>(r.kind)];
   w.begin_object();
@@ -39,7 +39,7 @@ void write_relations(JsonWriter& w, const SheetDecomposition& d, bool lists) {
 
 // Each chord's skeleton: its polylines (in line order), each a list of [x, y, z] points.
 void write_chord_list(JsonWriter& w, const DualSurfaceAnalysis& a) {
-  const BaseComplexSheets& ch = a.chords().sheets();
+  const QuadChords& ch = a.chords().sheets();
   const ChordSkeletons& sk = a.skeletons();
   // Lines grouped by chord, in increasing line order within a chord.
   const Csr<std::uint32_t> chord_lines = Csr<std::uint32_t>::build(ch.sheet_count(), [&](auto emit) {
@@ -48,19 +48,19 @@ void write_chord_list(JsonWriter& w, const DualSurfaceAnalysis& a) {
     }
   });
   w.begin_array();
-  for (std::uint32_t k = 0; k < ch.sheet_count(); ++k) {
+  for (ChordId k : ch.sheet_ids()) {
     w.begin_object();
     w.key("components");
-    w.array(ch.components(k));
+    w.array(ch.components(k).raw());
     w.key("i2");
     w.value(ch.i2(k));
     w.key("id");
-    w.value(k);
+    w.value(k.value);
     w.key("links");
-    w.array(ch.links(k));
+    w.array(ch.links(k).raw());
     w.key("skeleton");
     w.begin_array();
-    for (std::uint32_t line : chord_lines[k]) {
+    for (std::uint32_t line : chord_lines[k.value]) {
       w.begin_array();
       for (std::uint32_t p : sk.lines[line]) w.array(std::span<const double>(sk.points).subspan(3 * std::size_t{p}, 3));
       w.end_array();
@@ -72,11 +72,11 @@ void write_chord_list(JsonWriter& w, const DualSurfaceAnalysis& a) {
 }
 
 void write_chords(JsonWriter& w, const DualSurfaceAnalysis& a, bool lists) {
-  const SheetDecomposition& d = a.chords();
-  const BaseComplexSheets& ch = d.sheets();
+  const ChordDecomposition& d = a.chords();
+  const QuadChords& ch = d.sheets();
   const MainSelection& m = d.main();
   std::size_t non_simple = 0;
-  for (std::uint32_t k = 0; k < ch.sheet_count(); ++k) non_simple += !ch.simple(k);
+  for (ChordId k : ch.sheet_ids()) non_simple += !ch.simple(k);
   w.begin_object();
   w.key("complexity");
   w.begin_object();
@@ -144,7 +144,7 @@ void write_dual_surface(JsonWriter& w, const DualSurfaceAnalysis& a, bool lists)
   w.key("pieces");
   w.value(s.piece_count());
   w.key("sheet");
-  w.value(dual.sheet);
+  w.value(dual.sheet.value);
   w.key("unordered_components");
   w.array(dual.unordered_components);
   w.key("vertices");

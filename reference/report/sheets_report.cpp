@@ -97,22 +97,22 @@ nlohmann::json dual_json(const FineDual& dual, bool lists, DeferredJson* deferre
 namespace {
 
 // One sheet's entry (keys in sorted order); without `lists`, no links, side patches or visits.
-void write_sheet(JsonWriter& w, const SheetDecomposition& d, std::uint32_t s, bool lists) {
+void write_sheet(JsonWriter& w, const SheetDecomposition& d, SheetId s, bool lists) {
   const BaseComplexSheets& sh = d.sheets();
   w.begin_object();
   w.key("components");
-  w.array(sh.components(s));
+  w.array(sh.components(s).raw());
   w.key("i2");
   w.value(sh.i2(s));
   w.key("i3");
   w.value(sh.i3(s));
   w.key("id");
-  w.value(s);
+  w.value(s.value);
   if (lists) {
     w.key("links");
-    w.array(sh.links(s));
+    w.array(sh.links(s).raw());
     w.key("side_patches");
-    w.array(d.side_patches(s));
+    w.array(d.side_patches(s).raw());
   }
   w.key("simple");
   w.value(sh.simple(s));
@@ -122,7 +122,7 @@ void write_sheet(JsonWriter& w, const SheetDecomposition& d, std::uint32_t s, bo
     for (const SheetVisit& v : sh.visits(s)) {
       w.begin_object();
       w.key("component");
-      w.value(v.component);
+      w.value(v.component.value);
       w.key("multiplicity");
       w.value(v.multiplicity);
       w.end_object();
@@ -153,8 +153,9 @@ nlohmann::json relation_list_json(const SheetDecomposition& d) {
   });
 }
 
-void write_relation_keys(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r) {
-  const ClassRelation& x = d.relations().list[r];
+void write_relation_keys(JsonWriter& w, const ClassRelations& relations, const ComplexityMatrix& matrix,
+                         std::uint32_t r) {
+  const ClassRelation& x = relations.list[r];
   w.key("I");
   w.value(x.groups);
   w.key("a");
@@ -164,15 +165,15 @@ void write_relation_keys(JsonWriter& w, const SheetDecomposition& d, std::uint32
   w.key("kind");
   w.value(relation_kind_name(x.kind));
   w.key("m");
-  w.value(d.matrix().value(r));
+  w.value(matrix.value(r));
 }
 
 void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists, DeferredJson* deferred) {
   const BaseComplexSheets& sh = d.sheets();
   std::size_t non_simple = 0;
-  for (std::uint32_t s = 0; s < sh.sheet_count(); ++s) non_simple += !sh.simple(s);
+  for (SheetId s : sh.sheet_ids()) non_simple += !sh.simple(s);
   nlohmann::json list = defer_list_or_build(deferred, sh.sheet_count(), [&d, lists](JsonWriter& w, std::size_t s) {
-    write_sheet(w, d, static_cast<std::uint32_t>(s), lists);
+    write_sheet(w, d, SheetId(static_cast<std::uint32_t>(s)), lists);
   });
   doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", std::move(list)}};
 
@@ -221,9 +222,9 @@ std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d) {
                 profile_name(d.profile()));
   out << line;
   std::string non_simple;
-  for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
+  for (SheetId s : d.sheets().sheet_ids()) {
     if (d.sheets().simple(s)) continue;
-    non_simple += (non_simple.empty() ? "" : ", ") + std::string("sheet ") + std::to_string(s) + " (" +
+    non_simple += (non_simple.empty() ? "" : ", ") + std::string("sheet ") + std::to_string(s.value) + " (" +
                   std::to_string(d.sheets().i2(s)) + ", " + std::to_string(d.sheets().i3(s)) + ")";
   }
   out << "non-simple sheets (I2, I3): " << (non_simple.empty() ? "none" : non_simple) << "\n";

@@ -25,6 +25,12 @@ nlohmann::json relation_list_json(const SheetDecomposition& d);
 
 // The keys every relation entry starts with (I, a, b, kind, m), inside an object the caller
 // opened: the sheets' and the chords' relation lists add their own after them.
-void write_relation_keys(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r);
+// Relation r of `relations`, with its entry m from `matrix`.
+void write_relation_keys(JsonWriter& w, const ClassRelations& relations, const ComplexityMatrix& matrix,
+                         std::uint32_t r);
+template <class Ids>
+void write_relation_keys(JsonWriter& w, const ClassDecomposition<Ids>& d, std::uint32_t r) {
+  write_relation_keys(w, d.relations(), d.matrix(), r);
+}
 
 }  // namespace hexproof

@@ -6,8 +6,9 @@ using namespace hexproof::detail;
 
 namespace hexproof {
 
-BaseComplexSheets BaseComplexSheets::build(const CellComplexView& complex) {
-  BaseComplexSheets out;
+template <class Ids>
+BlockClasses<Ids> BlockClasses<Ids>::build(const CellComplexView& complex) {
+  BlockClasses out;
   const std::size_t nc = complex.cell_count;
   out.classes_ = parallel_classes(complex.element_count, 3 * nc, [&](std::size_t slot, auto emit) {
     for (std::uint32_t l : complex.direction_elements[slot]) emit(l);
@@ -23,7 +24,7 @@ BaseComplexSheets BaseComplexSheets::build(const CellComplexView& complex) {
       std::size_t j = i;
       while (j < slots.size() && slots[j] / 3 == slots[i] / 3) ++j;
       const auto m = static_cast<std::uint32_t>(j - i);
-      out.visits_.push_row_item({slots[i] / 3, m});
+      out.visits_.push_row_item({CellId(slots[i] / 3), m});
       out.components_.push_row_item(slots[i] / 3);
       out.i2_[s] += m == 2;
       out.i3_[s] += m == 3;
@@ -46,5 +47,8 @@ BaseComplexSheets BaseComplexSheets::build(const CellComplexView& complex) {
   }
   return out;
 }
+
+template class BlockClasses<SheetIds>;
+template class BlockClasses<ChordIds>;
 
 }  // namespace hexproof

@@ -6,13 +6,16 @@
 // returns to a component it has visited, it does so through another direction of that
 // component, and the links of the earlier visit never take part in the parallel test of the
 // later one. A sheet visiting a component through 2 (3) directions makes a 2- (3-)intersection.
+//
+// The same routine gives the chords of a dual surface from its 2D base complex (2D components,
+// 2D links that are also the sides): `BlockClasses` is written once over the id types, and
+// `BaseComplexSheets` / `QuadChords` name its two uses.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "reference/base_complex/base_complex.h"
 #include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
 #include "reference/common/parallel_classes.h"
@@ -20,35 +23,73 @@
 
 namespace hexproof {
 
-struct SheetVisit {
-  std::uint32_t component;
-  std::uint32_t multiplicity;  // directions of the component that belong to the sheet (1..3)
+// The id spaces of one use of BlockClasses: the classes, the cells they visit, the elements
+// they are classes of, and the sides that bound the cells.
+template <class Class, class Cell, class Element, class Side>
+struct ClassIds {
+  using ClassId = Class;
+  using CellId = Cell;
+  using ElementId = Element;
+  using SideId = Side;
 };
+// Sheets: classes of base-complex links in components, bounded by patches.
+using SheetIds = ClassIds<SheetId, ComponentId, LinkId, PatchId>;
+// Chords: classes of 2D links in 2D components, whose sides are the 2D links themselves.
+using ChordIds = ClassIds<ChordId, QuadComponentId, QuadLinkId, QuadLinkId>;
 
-class BaseComplexSheets {
+// One visit of a class to a cell.
+template <class CellId>
+struct ClassVisit {
+  CellId component;
+  std::uint32_t multiplicity;  // directions of the cell that belong to the class (1..3)
+};
+using SheetVisit = ClassVisit<ComponentId>;
+using ChordVisit = ClassVisit<QuadComponentId>;
+
+template <class Ids>
+class BlockClasses {
  public:
-  static BaseComplexSheets build(const detail::CellComplexView& complex);
-  static BaseComplexSheets build(const BaseComplex& bc) { return build(bc.cell_view()); }
+  using ClassId = typename Ids::ClassId;
+  using CellId = typename Ids::CellId;
+  using ElementId = typename Ids::ElementId;
+  using SideId = typename Ids::SideId;
+  using Visit = ClassVisit<CellId>;
 
+  // The classes of `complex`, numbered by their smallest element. The view's ids must be those
+  // of the Ids spaces (a BaseComplex's view for sheets, a QuadBaseComplex's for chords).
+  static BlockClasses build(const detail::CellComplexView& complex);
+
+  // Every accessor below takes an id of this object's own spaces, smaller than its count: the
+  // ids are not checked (they come from this object or from the complex it was built on).
   std::size_t sheet_count() const { return classes_.class_count; }
-  // Components of the sheet, increasing, with multiplicity.
-  std::span<const SheetVisit> visits(std::uint32_t s) const { return visits_[s]; }
-  std::span<const std::uint32_t> components(std::uint32_t s) const { return components_[s]; }
-  std::span<const std::uint32_t> links(std::uint32_t s) const { return classes_.class_elements[s]; }
-  // Patches of its components that contain none of its links, increasing.
-  std::span<const std::uint32_t> side_patches(std::uint32_t s) const { return side_patches_[s]; }
-  std::uint32_t i2(std::uint32_t s) const { return i2_[s]; }
-  std::uint32_t i3(std::uint32_t s) const { return i3_[s]; }
-  bool simple(std::uint32_t s) const { return i2_[s] == 0 && i3_[s] == 0; }
-  // Sheet of direction d of component c (kNone for a direction without links).
-  std::uint32_t sheet_of(std::uint32_t c, std::uint32_t d) const { return classes_.class_of_slot[3 * c + d]; }
-  std::uint32_t sheet_of_link(std::uint32_t l) const { return classes_.class_of_element[l]; }
+  IdRange<ClassId> sheet_ids() const { return id_range<ClassId>(sheet_count()); }
+  // Cells of the class, increasing, with multiplicity.
+  std::span<const Visit> visits(ClassId s) const { return visits_[s.value]; }
+  // Cells of the class, increasing.
+  IdSpan<CellId> components(ClassId s) const { return IdSpan<CellId>(components_[s.value]); }
+  // Elements of the class, increasing.
+  IdSpan<ElementId> links(ClassId s) const { return IdSpan<ElementId>(classes_.class_elements[s.value]); }
+  // Sides of its cells that contain none of its elements, increasing.
+  IdSpan<SideId> side_patches(ClassId s) const { return IdSpan<SideId>(side_patches_[s.value]); }
+  // Cells the class visits through exactly 2 (3) directions: its 2- (3-)intersections.
+  std::uint32_t i2(ClassId s) const { return i2_[s.value]; }
+  std::uint32_t i3(ClassId s) const { return i3_[s.value]; }
+  bool simple(ClassId s) const { return i2(s) == 0 && i3(s) == 0; }
+  // Class of direction d (0..2) of cell c; invalid for a direction without elements.
+  ClassId sheet_of(CellId c, std::uint32_t d) const { return ClassId(classes_.class_of_slot[3 * c.value + d]); }
+  // Class of an element; invalid for an element in no class.
+  ClassId sheet_of_link(ElementId l) const { return ClassId(classes_.class_of_element[l.value]); }
 
  private:
   detail::ParallelClasses classes_;
-  detail::Csr<SheetVisit> visits_;
+  detail::Csr<Visit> visits_;
   detail::Csr<std::uint32_t> components_, side_patches_;
   std::vector<std::uint32_t> i2_, i3_;
 };
+
+using BaseComplexSheets = BlockClasses<SheetIds>;
+using QuadChords = BlockClasses<ChordIds>;
+extern template class BlockClasses<SheetIds>;
+extern template class BlockClasses<ChordIds>;
 
 }  // namespace hexproof

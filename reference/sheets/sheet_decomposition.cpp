@@ -6,12 +6,13 @@ using namespace hexproof::detail;
 
 namespace hexproof {
 
-SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricProfile profile)
-    : profile_(profile), sheets_(BaseComplexSheets::build(complex)) {
+template <class Ids>
+ClassDecomposition<Ids>::ClassDecomposition(const CellComplexView& complex, MetricProfile profile)
+    : profile_(profile), sheets_(Classes::build(complex)) {
   const std::size_t ns = sheets_.sheet_count(), nc = complex.cell_count, np = complex.side_count;
   constexpr std::uint32_t kOutside = CellComplexView::kOutside;
   for (std::uint32_t s = 0; s < ns; ++s) {
-    for (std::uint32_t c : sheets_.components(s)) components_.push_row_item(c);
+    for (std::uint32_t c : sheets_.components(ClassId(s)).raw()) components_.push_row_item(c);
     components_.close_row();
   }
   // Components across each patch (one or two), and component neighbours through patches.
@@ -33,13 +34,13 @@ SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricPro
   std::vector<std::uint8_t> weak(np, 0);
   if (profile_ == MetricProfile::kPaper) {
     for (std::uint32_t s = 0; s < ns; ++s) {
-      for (std::uint32_t p : sheets_.side_patches(s)) sides_.push_row_item(p);
+      for (std::uint32_t p : sheets_.side_patches(ClassId(s)).raw()) sides_.push_row_item(p);
       sides_.close_row();
     }
   } else {
     std::vector<std::uint32_t> scratch;
     for (std::uint32_t s = 0; s < ns; ++s) {
-      const auto comps = sheets_.components(s);
+      const auto comps = sheets_.components(ClassId(s)).raw();
       scratch.clear();
       for (std::uint32_t c : comps) {
         for (std::uint32_t p : complex.cell_sides[c]) {
@@ -59,8 +60,8 @@ SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricPro
   MatrixInput input{class_relations(components_, sides_, component_neighbours_, weak), components_, sides_,
                     patch_components_, {}, {}};
   for (std::uint32_t s = 0; s < ns; ++s) {
-    input.i2.push_back(sheets_.i2(s));
-    input.i3.push_back(sheets_.i3(s));
+    input.i2.push_back(sheets_.i2(ClassId(s)));
+    input.i3.push_back(sheets_.i3(ClassId(s)));
   }
   matrix_.emplace(std::move(input), profile_);
   const CoverSearchInput search{
@@ -68,5 +69,8 @@ SheetDecomposition::SheetDecomposition(const CellComplexView& complex, MetricPro
       profile_ == MetricProfile::kPaper ? RedundancyOrder::kSmallestFirst : RedundancyOrder::kLargestFirst};
   main_ = select_main(*matrix_, search, /*include_all_set=*/profile_ == MetricProfile::kXu2018Code);
 }
+
+template class ClassDecomposition<SheetIds>;
+template class ClassDecomposition<ChordIds>;
 
 }  // namespace hexproof

@@ -3,6 +3,7 @@
 // sheets. See docs/definitions.md ("Sheets", "Matrix profiles") for every choice.
 #pragma once
 
+#include <concepts>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -16,28 +17,48 @@
 
 namespace hexproof {
 
-class SheetDecomposition {
+// Written once over the id types (see BlockClasses): `SheetDecomposition` for the sheets of a
+// base complex, `ChordDecomposition` for the chords of a dual surface's 2D base complex. The
+// relations, matrix and main selection are generic over classes: their class indices are this
+// object's ClassIds, their cell indices its CellIds and their side indices its SideIds.
+template <class Ids>
+class ClassDecomposition {
  public:
-  // Any block complex: base-complex sheets in 3D, chords of a dual surface in 2D.
-  SheetDecomposition(const detail::CellComplexView& complex, MetricProfile profile);
-  SheetDecomposition(const BaseComplex& bc, MetricProfile profile) : SheetDecomposition(bc.cell_view(), profile) {}
+  using Classes = BlockClasses<Ids>;
+  using ClassId = typename Ids::ClassId;
+  using SideId = typename Ids::SideId;
+
+  // Any block complex whose ids are those of Ids: a BaseComplex's cell view for sheets, a
+  // QuadBaseComplex's for chords. Keeps no reference to the complex.
+  ClassDecomposition(const detail::CellComplexView& complex, MetricProfile profile);
+  ClassDecomposition(const BaseComplex& bc, MetricProfile profile)
+    requires std::same_as<Ids, SheetIds>
+      : ClassDecomposition(bc.cell_view(), profile) {}
 
   MetricProfile profile() const { return profile_; }
-  const BaseComplexSheets& sheets() const { return sheets_; }
-  // Side patches under the profile (paper: no link of the sheet; xu2018-code: on the mesh
-  // boundary or facing a component outside the sheet).
-  std::span<const std::uint32_t> side_patches(std::uint32_t s) const { return sides_[s]; }
+  const Classes& sheets() const { return sheets_; }
+  // Side patches of class s under the profile (paper: no link of the sheet; xu2018-code: on
+  // the mesh boundary or facing a component outside the sheet), increasing.
+  IdSpan<SideId> side_patches(ClassId s) const { return IdSpan<SideId>(sides_[s.value]); }
+  // Per class, its cells (increasing, raw CellIds): the rows the relations were built from.
   const detail::Csr<std::uint32_t>& sheet_components() const { return components_; }
   const ClassRelations& relations() const { return matrix_->relations(); }
   const ComplexityMatrix& matrix() const { return *matrix_; }
   const MainSelection& main() const { return main_; }
+  // The main classes (main().main), increasing.
+  IdSpan<ClassId> main_classes() const { return IdSpan<ClassId>(main_.main); }
 
  private:
   MetricProfile profile_;
-  BaseComplexSheets sheets_;
+  Classes sheets_;
   detail::Csr<std::uint32_t> components_, sides_, component_neighbours_, patch_components_;
   std::optional<ComplexityMatrix> matrix_;  // owns the relations
   MainSelection main_;
 };
+
+using SheetDecomposition = ClassDecomposition<SheetIds>;
+using ChordDecomposition = ClassDecomposition<ChordIds>;
+extern template class ClassDecomposition<SheetIds>;
+extern template class ClassDecomposition<ChordIds>;
 
 }  // namespace hexproof

@@ -190,10 +190,10 @@ TEST(ClassRelations, LShapeMesh) {
   const BaseComplexSheets sheets = BaseComplexSheets::build(view);
   ASSERT_EQ(sheets.sheet_count(), 5u);
   Csr<std::uint32_t> cells, sides;
-  for (std::uint32_t s = 0; s < 5; ++s) {
-    for (std::uint32_t c : sheets.components(s)) cells.push_row_item(c);
+  for (SheetId s : sheets.sheet_ids()) {
+    for (std::uint32_t c : sheets.components(s).raw()) cells.push_row_item(c);
     cells.close_row();
-    for (std::uint32_t p : sheets.side_patches(s)) sides.push_row_item(p);
+    for (std::uint32_t p : sheets.side_patches(s).raw()) sides.push_row_item(p);
     sides.close_row();
   }
   const auto neighbours = Csr<std::uint32_t>::build(3, [&](auto emit) {

@@ -129,7 +129,7 @@ TEST(DualSurface, SelfIntersectingSheetHasNonManifoldEdges) {
   const Multi x = multi(pillow(ring, shrink));
   std::size_t crossing_sheets = 0;
   for (const auto& a : x.duals) {
-    const std::uint32_t s = a->dual().sheet;
+    const SheetId s = a->dual().sheet;
     if (x.sheets->sheets().simple(s)) {
       EXPECT_EQ(a->dual().non_manifold_edges(), 0u);
       continue;

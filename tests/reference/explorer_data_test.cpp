@@ -171,7 +171,8 @@ TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
   for (std::uint32_t i = 0; i < list.size(); ++i) {
     EXPECT_FALSE(list[i].contains("components"));
     EXPECT_FALSE(list[i].contains("side_patches"));
-    const auto want_c = sd.sheets().components(i), want_s = sd.side_patches(i);
+    const auto want_c = sd.sheets().components(SheetId(i)).raw();
+    const auto want_s = sd.side_patches(SheetId(i)).raw();
     std::vector<std::uint32_t> comps(face_comp.begin() + first_face[i], face_comp.begin() + first_face[i + 1]);
     std::sort(comps.begin(), comps.end());
     comps.erase(std::unique(comps.begin(), comps.end()), comps.end());

@@ -125,8 +125,8 @@ std::uint32_t count_self_touching(const BaseComplex& bc) {
 // the link classes joined by shared fine dual sheets.
 void expect_faces_and_sheets(const Full& x) {
   for (const auto& d : x.duals) {
-    EXPECT_TRUE(d->dual().unordered_components.empty()) << "sheet " << d->dual().sheet;
-    EXPECT_EQ(every_visit_is_a_face(x.a.bc, d->dual()), "") << "sheet " << d->dual().sheet;
+    EXPECT_TRUE(d->dual().unordered_components.empty()) << "sheet " << d->dual().sheet.value;
+    EXPECT_EQ(every_visit_is_a_face(x.a.bc, d->dual()), "") << "sheet " << d->dual().sheet.value;
   }
   const FineDual fine = FineDual::build(x.a.topo);
   EXPECT_EQ(sheets_are_fine_sheet_link_classes(x.a.bc, fine, x.sheets->sheets()), "");

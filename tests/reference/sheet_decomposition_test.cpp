@@ -35,10 +35,10 @@ TEST(SheetDecomposition, BoxGridWorkedByHand) {
   const SheetDecomposition d(b.bc, MetricProfile::kPaper);
   ASSERT_EQ(d.sheets().sheet_count(), 3u);
   for (std::uint32_t s = 0; s < 3; ++s) {
-    EXPECT_EQ(d.sheets().components(s).size(), 1u);
-    EXPECT_EQ(d.sheets().links(s).size(), 4u);
-    EXPECT_EQ(d.side_patches(s).size(), 2u);
-    EXPECT_TRUE(d.sheets().simple(s));
+    EXPECT_EQ(d.sheets().components(SheetId(s)).size(), 1u);
+    EXPECT_EQ(d.sheets().links(SheetId(s)).size(), 4u);
+    EXPECT_EQ(d.side_patches(SheetId(s)).size(), 2u);
+    EXPECT_TRUE(d.sheets().simple(SheetId(s)));
   }
   ASSERT_EQ(d.relations().list.size(), 3u);
   for (const ClassRelation& r : d.relations().list) {
@@ -59,8 +59,8 @@ TEST(SheetDecomposition, RingHasOneSheet) {
   const Built b = build(testing::hex_ring(6));
   const SheetDecomposition d(b.bc, MetricProfile::kPaper);
   ASSERT_EQ(d.sheets().sheet_count(), 1u);
-  EXPECT_EQ(d.sheets().links(0).size(), 4u);
-  EXPECT_EQ(d.side_patches(0).size(), 0u);
+  EXPECT_EQ(d.sheets().links(SheetId(0)).size(), 4u);
+  EXPECT_EQ(d.side_patches(SheetId(0)).size(), 0u);
   EXPECT_TRUE(d.relations().list.empty());
   EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0}));
   EXPECT_DOUBLE_EQ(d.main().all_metrics.frobenius, 1.0);
@@ -77,7 +77,7 @@ TEST(SheetDecomposition, LShapeWorkedByHand) {
   const SheetDecomposition d(b.bc, MetricProfile::kPaper);
   ASSERT_EQ(d.sheets().sheet_count(), 5u);
   std::vector<std::size_t> sizes;
-  for (std::uint32_t s = 0; s < 5; ++s) sizes.push_back(d.sheets().components(s).size());
+  for (std::uint32_t s = 0; s < 5; ++s) sizes.push_back(d.sheets().components(SheetId(s)).size());
   std::sort(sizes.begin(), sizes.end());
   EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 2, 2, 3}));
   EXPECT_EQ(d.relations().list.size(), 9u);
@@ -108,9 +108,9 @@ TEST(SheetDecomposition, PaddedBoxWorkedByHand) {
   ASSERT_EQ(d.sheets().sheet_count(), 4u);
   std::uint32_t pad_sheet = 0;
   for (std::uint32_t s = 0; s < 4; ++s) {
-    if (d.sheets().components(s).size() == 6) pad_sheet = s;
+    if (d.sheets().components(SheetId(s)).size() == 6) pad_sheet = s;
   }
-  EXPECT_EQ(d.side_patches(pad_sheet).size(), 12u);
+  EXPECT_EQ(d.side_patches(SheetId(pad_sheet)).size(), 12u);
   ASSERT_EQ(d.relations().list.size(), 6u);
   for (std::size_t r = 0; r < 6; ++r) {
     const ClassRelation& x = d.relations().list[r];
@@ -121,7 +121,7 @@ TEST(SheetDecomposition, PaddedBoxWorkedByHand) {
   }
   for (std::uint32_t s = 0; s < 4; ++s) {
     if (s != pad_sheet) {
-      EXPECT_EQ(d.side_patches(s).size(), 10u);
+      EXPECT_EQ(d.side_patches(SheetId(s)).size(), 10u);
     }
   }
   const double cx = (1.2 + 1.2 + 12.0 / 11.0) / 3 + 1, cpad = 12.0 / 11.0 + 1;
@@ -150,7 +150,7 @@ TEST(SheetDecomposition, Xu2018ProfileOnBox) {
     EXPECT_DOUBLE_EQ(d.matrix().p(r), 0.5);
     EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0);
   }
-  for (std::uint32_t s = 0; s < 3; ++s) EXPECT_EQ(d.side_patches(s).size(), 6u);
+  for (std::uint32_t s = 0; s < 3; ++s) EXPECT_EQ(d.side_patches(SheetId(s)).size(), 6u);
   for (double c : d.main().all_metrics.diagonal) EXPECT_DOUBLE_EQ(c, 2.0);
   EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0, 1, 2}));
   EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(6.0) / 3);
@@ -181,7 +181,7 @@ TEST(SheetDecomposition, LShapeBothProfilesIntersectingAcrossBoundarySides) {
     std::size_t boundary_sharing = 0;
     for (std::uint32_t r = 0; r < 9; ++r) {
       const ClassRelation& x = d.relations().list[r];
-      const std::size_t na = d.sheets().components(x.a).size(), nb = d.sheets().components(x.b).size();
+      const std::size_t na = d.sheets().components(SheetId(x.a)).size(), nb = d.sheets().components(SheetId(x.b)).size();
       if (x.shared_cells == 0) {
         EXPECT_EQ(x.kind, RelationKind::kAdjacent);
         EXPECT_EQ(na + nb, 3u);  // X1 with X2, Y1 with Y2
@@ -236,7 +236,7 @@ TEST(SheetDecomposition, Xu2018ProfileCountsBoundarySidesInP) {
   ASSERT_EQ(d.relations().list.size(), 6u);
   for (std::uint32_t r = 0; r < 6; ++r) {
     const ClassRelation& x = d.relations().list[r];
-    const bool with_pad = d.sheets().components(x.a).size() == 6 || d.sheets().components(x.b).size() == 6;
+    const bool with_pad = d.sheets().components(SheetId(x.a)).size() == 6 || d.sheets().components(SheetId(x.b)).size() == 6;
     EXPECT_EQ(x.kind, RelationKind::kHybrid);
     EXPECT_EQ(x.groups, 1u);
     EXPECT_EQ(x.shared_sides, 6u);
@@ -286,28 +286,28 @@ TEST(SheetDecomposition, QuarterTurnRingWithPillowHasA2Intersection) {
   }
   std::size_t non_simple = 0;
   for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
-    if (d.sheets().simple(s)) continue;
+    if (d.sheets().simple(SheetId(s))) continue;
     ++non_simple;
     std::uint32_t twice = 0, arc_multiplicity = 0;
-    for (const SheetVisit& v : d.sheets().visits(s)) {
+    for (const SheetVisit& v : d.sheets().visits(SheetId(s))) {
       twice += v.multiplicity == 2;
-      if (v.component == arc) arc_multiplicity = v.multiplicity;
+      if (v.component.value == arc) arc_multiplicity = v.multiplicity;
     }
-    EXPECT_EQ(d.sheets().i2(s), twice);
-    EXPECT_GT(d.sheets().i2(s), 0u);
+    EXPECT_EQ(d.sheets().i2(SheetId(s)), twice);
+    EXPECT_GT(d.sheets().i2(SheetId(s)), 0u);
     EXPECT_EQ(arc_multiplicity, 2u);  // the arc is crossed in both cross-section directions
     // The diagonal entry counts the 2-intersections: c = mean + I2 + (I3 + 1)^2.
     const auto& all = d.main().all_metrics;
     const std::size_t row =
         static_cast<std::size_t>(std::find(all.members.begin(), all.members.end(), s) - all.members.begin());
-    EXPECT_GE(all.diagonal[row], d.sheets().i2(s) + 1.0);
+    EXPECT_GE(all.diagonal[row], d.sheets().i2(SheetId(s)) + 1.0);
   }
   EXPECT_EQ(non_simple, 1u);
-  EXPECT_EQ(d.sheets().i2(0), 4u);  // regression value, reviewed against the JSON report
+  EXPECT_EQ(d.sheets().i2(SheetId(0)), 4u);  // regression value, reviewed against the JSON report
 
   const Built plain = analyse(0);
   const SheetDecomposition dp(plain.bc, MetricProfile::kPaper);
-  for (std::uint32_t s = 0; s < dp.sheets().sheet_count(); ++s) EXPECT_TRUE(dp.sheets().simple(s));
+  for (std::uint32_t s = 0; s < dp.sheets().sheet_count(); ++s) EXPECT_TRUE(dp.sheets().simple(SheetId(s)));
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ TEST(SheetSides, BoxSheetsTakeOppositeFaces) {
   ASSERT_EQ(a.bc.patch_count(), 6u);
   std::multiset<std::uint32_t> all;
   for (std::uint32_t s = 0; s < 3; ++s) {
-    const auto sides = d.side_patches(s);
+    const auto sides = d.side_patches(SheetId(s)).raw();
     ASSERT_EQ(sides.size(), 2u);
     all.insert(sides.begin(), sides.end());
     // Opposite faces share no link.
@@ -51,7 +51,7 @@ TEST(SheetSides, LShapeSidesInEachCube) {
   const SheetDecomposition d(a.bc, MetricProfile::kPaper);
   ASSERT_EQ(a.bc.patch_count(), 16u);
   std::multiset<std::size_t> side_counts;
-  for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) side_counts.insert(d.side_patches(s).size());
+  for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) side_counts.insert(d.side_patches(SheetId(s)).size());
   EXPECT_EQ(side_counts, (std::multiset<std::size_t>{2, 2, 4, 4, 6}));
   std::size_t adjacent = 0;
   for (const ClassRelation& r : d.relations().list) {

@@ -234,8 +234,8 @@ TEST(Valence6, BentBlocksSharingAnInteriorValenceSixEdge) {
   }
   EXPECT_EQ(vertical, 2u);
   for (const auto& d : x.duals) {
-    EXPECT_TRUE(d->dual().unordered_components.empty()) << "sheet " << d->dual().sheet;
-    EXPECT_EQ(every_visit_is_a_face(bc, d->dual()), "") << "sheet " << d->dual().sheet;
+    EXPECT_TRUE(d->dual().unordered_components.empty()) << "sheet " << d->dual().sheet.value;
+    EXPECT_EQ(every_visit_is_a_face(bc, d->dual()), "") << "sheet " << d->dual().sheet.value;
   }
   const FineDual fine = FineDual::build(x.a.topo);
   EXPECT_EQ(sheets_are_fine_sheet_link_classes(bc, fine, x.sheets->sheets()), "");
