@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
+
+#include "reference/mesh/errors.h"
 
 using namespace hexproof::detail;
 
@@ -39,11 +42,22 @@ std::string fmt(double v) {
   return buf;
 }
 
-}  // namespace
+// The report must come from this topology: its per-edge feature flags and its near-doublet
+// edges and hexes are ids of `topo`.
+void require_report_of(const Topology& topo, const ConstraintReport& r) {
+  const bool edges_match = r.features.is_feature_edge.size() == topo.edge_count();
+  const bool doublets_inside = std::all_of(r.near_doublets.begin(), r.near_doublets.end(), [&](const NearDoublet& d) {
+    return d.edge.value < topo.edge_count() && d.hex.value < topo.hex_count();
+  });
+  if (!edges_match || !doublets_inside)
+    throw UsageError("constraints_to_json: the constraint report was measured on another topology (" +
+                     std::to_string(r.features.is_feature_edge.size()) + " edges, this one has " +
+                     std::to_string(topo.edge_count()) + ")");
+}
 
-json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool lists) {
+// Which features there are and whether the boundary constraints hold.
+void add_feature_counts(json& out, const ConstraintReport& r) {
   const BoundaryFeatures& ft = r.features;
-  json out;
   out["feature_source"] = ft.from_tags ? "tags" : "dihedral";
   out["angle_deg"] = ft.angle_deg;
   out["surfaces"] = ft.surface_count;
@@ -58,7 +72,10 @@ json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool l
                      {"curves_satisfied", r.curves_satisfied()},
                      {"vertices_satisfied", r.vertices_satisfied()},
                      {"satisfied", r.boundary_satisfied()}};
+}
 
+// Surfaces captured by several sheets (always), and every surface (with `lists`).
+void add_surfaces(json& out, const ConstraintReport& r, bool lists) {
   json multi = json::array(), surfaces = json::array();
   for (std::uint32_t s = 0; s < r.surfaces.size(); ++s) {
     const SurfaceCapture& c = r.surfaces[s];
@@ -83,7 +100,11 @@ json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool l
   }
   out["surfaces_multi_sheet"] = multi;
   out["surface_list"] = surfaces;
+}
 
+// Every feature curve and feature vertex (empty lists without `lists`).
+void add_curves_and_vertices(json& out, const ConstraintReport& r, bool lists) {
+  const BoundaryFeatures& ft = r.features;
   json curves = json::array();
   if (lists) {
     for (std::uint32_t c = 0; c < r.curves.size(); ++c) {
@@ -115,7 +136,10 @@ json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool l
     }
   }
   out["vertex_list"] = vertices;
+}
 
+// Per-sheet quality and the worst sheets of each measure.
+void add_sheet_quality(json& out, const ConstraintReport& r) {
   json sheets = json::array();
   for (std::uint32_t s = 0; s < r.sheets.size(); ++s) {
     const SheetQuality& q = r.sheets[s];
@@ -137,32 +161,45 @@ json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool l
                          {"keystone", worst_sheets(r, SheetMeasure::kKeystone, kWorst)},
                          {"density", worst_sheets(r, SheetMeasure::kDensity, kWorst)},
                          {"regularity", worst_sheets(r, SheetMeasure::kRegularity, kWorst)}};
+}
 
-  const bool long_lists = lists;
+// Doublets and near-doublets: counts always, the capped lists with `lists`.
+void add_doublets(json& out, const Topology& topo, const ConstraintReport& r, bool lists) {
   json doublets = {{"hex_pairs", r.hex_doublets.size()}, {"boundary_face_pairs", r.face_doublets.size()}};
   doublets["hex_list"] =
-      long_lists
-          ? capped(r.hex_doublets,
-                   [](const HexDoublet& d) {
-                     return json{{"hexes", {d.hexes[0].value, d.hexes[1].value}}, {"shared_faces", d.shared_faces}};
-                   })
-          : json::array();
+      lists ? capped(r.hex_doublets,
+                     [](const HexDoublet& d) {
+                       return json{{"hexes", {d.hexes[0].value, d.hexes[1].value}}, {"shared_faces", d.shared_faces}};
+                     })
+            : json::array();
   doublets["face_list"] =
-      long_lists ? capped(r.face_doublets,
-                          [](const FaceDoublet& d) {
-                            return json{{"faces", {d.faces[0].value, d.faces[1].value}}, {"vertex", d.vertex.value}};
-                          })
-                 : json::array();
+      lists ? capped(r.face_doublets,
+                     [](const FaceDoublet& d) {
+                       return json{{"faces", {d.faces[0].value, d.faces[1].value}}, {"vertex", d.vertex.value}};
+                     })
+            : json::array();
   out["doublets"] = doublets;
   json near = {{"threshold_deg", r.near_doublet_deg}, {"count", r.near_doublets.size()}};
-  near["list"] = long_lists ? capped(r.near_doublets,
-                                     [&](const NearDoublet& d) {
-                                       return json{{"hex", d.hex.value},
-                                                   {"edge", edge_ends(topo, d.edge)},
-                                                   {"interior_deg", d.interior_deg}};
-                                     })
-                            : json::array();
+  near["list"] = lists ? capped(r.near_doublets,
+                                [&](const NearDoublet& d) {
+                                  return json{{"hex", d.hex.value},
+                                              {"edge", edge_ends(topo, d.edge)},
+                                              {"interior_deg", d.interior_deg}};
+                                })
+                       : json::array();
   out["near_doublets"] = near;
+}
+
+}  // namespace
+
+json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool lists) {
+  require_report_of(topo, r);
+  json out;
+  add_feature_counts(out, r);
+  add_surfaces(out, r, lists);
+  add_curves_and_vertices(out, r, lists);
+  add_sheet_quality(out, r);
+  add_doublets(out, topo, r, lists);
   return out;
 }
 

@@ -19,6 +19,8 @@ inline constexpr std::size_t kConstraintListLimit = 1000;
 // `sheets` (per-sheet quality list); the rest is described in docs/constraints.md. With
 // `lists` false the per-surface, per-curve and per-vertex lists and the long lists are left
 // empty (counts, `surfaces_multi_sheet` and `sheets` stay).
+// `report` must have been measured on `topo` (measure_constraints): throws UsageError when its
+// per-edge flags or near-doublet ids do not fit `topo`.
 nlohmann::json constraints_to_json(const Topology& topo, const ConstraintReport& report, bool lists = true);
 
 // Lines like "features: 6 surfaces, 12 curves, 8 vertices (dihedral angle > 30 deg)".

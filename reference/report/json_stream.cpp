@@ -10,6 +10,8 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_pipeline.h>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 
 nlohmann::json DeferredJson::add(Writer w) {
@@ -134,7 +136,7 @@ void JsonWriter::newline(std::size_t indent) {
 }
 
 void JsonWriter::object_value_without_key() {
-  throw std::logic_error("JsonWriter: a value in an object needs a key");
+  throw InternalError("JsonWriter: a value in an object needs a key");
 }
 
 namespace {
@@ -173,11 +175,11 @@ bool plain_ascii(std::string_view s) {
 
 // `lasting`: `k` outlives the writer (a source literal), so the order check keeps a view of it.
 void JsonWriter::key_text(std::string_view k, bool lasting) {
-  if (depth_ == 0 || !levels_[depth_ - 1].object) throw std::logic_error("JsonWriter: a key outside an object");
+  if (depth_ == 0 || !levels_[depth_ - 1].object) throw InternalError("JsonWriter: a key outside an object");
   Level& l = levels_[depth_ - 1];
   const std::uint64_t prefix = key_prefix(k);
   if (!l.first && !(l.last_prefix < prefix || (l.last_prefix == prefix && key_less(l.last_key(), k))))
-    throw std::logic_error("JsonWriter: key '" + std::string(k) + "' after '" + std::string(l.last_key()) + "'");
+    throw InternalError("JsonWriter: key '" + std::string(k) + "' after '" + std::string(l.last_key()) + "'");
   l.last_prefix = prefix;
   l.last_owned = !lasting;
   if (lasting) {
@@ -283,7 +285,7 @@ void JsonWriter::emit(const nlohmann::json& v) {
   }
   if (v.is_binary()) {
     const DeferredJson::Deferred* d = deferred_ != nullptr ? deferred_->find(v) : nullptr;
-    if (d == nullptr) throw std::logic_error("JsonWriter: a placeholder without its writer");
+    if (d == nullptr) throw InternalError("JsonWriter: a placeholder without its writer");
     write_deferred(*d);
     return;
   }

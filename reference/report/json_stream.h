@@ -108,7 +108,8 @@ class JsonKey {
 
 // Writes values in nlohmann's format, pretty (indent 2) or compact. Keys of one object must come
 // in increasing order (as nlohmann's std::map keeps them); a key out of order throws
-// std::logic_error, since the bytes would then differ from the DOM's.
+// InternalError (a bug in hexproof's writer code, never the input's fault), since the bytes
+// would then differ from the DOM's.
 class JsonWriter {
  public:
   // Output is buffered: call finish() at the end (the destructor does not write, so that an

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <map>
 #include <sstream>
+#include <string>
+
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 namespace {
@@ -230,7 +233,26 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
   return out;
 }
 
+namespace {
+
+// The singularity graph and the base complex must have been built from `topo`: the one has an
+// entry per mesh edge and vertex, the other's components hold every hex once.
+void require_built_on(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc, const char* what) {
+  std::size_t hexes = 0;
+  for (ComponentId c : bc.components()) hexes += bc.component_hexes(c).size();
+  if (sing.edge_count() != topo.edge_count() || sing.vertex_count() != topo.vertex_count())
+    throw UsageError(std::string(what) + ": the singularity graph was built on another topology (" +
+                     std::to_string(sing.edge_count()) + " edges, this one has " + std::to_string(topo.edge_count()) +
+                     ")");
+  if (hexes != topo.hex_count())
+    throw UsageError(std::string(what) + ": the base complex was built on another topology (" +
+                     std::to_string(hexes) + " hexes, this one has " + std::to_string(topo.hex_count()) + ")");
+}
+
+}  // namespace
+
 std::string structure_summary(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc) {
+  require_built_on(topo, sing, bc, "structure_summary");
   std::ostringstream out;
   out << "singular edges: " << sing.irregular_edges().size();
   const auto hist = valence_histogram(topo, sing);

@@ -25,6 +25,7 @@ nlohmann::json base_complex_json(const Topology& topo, const BaseComplex& bc, bo
                                  DeferredJson* deferred = nullptr);
 
 // A few lines for people: singular edges by valence, curves, V_B, E_B, F_B, H_B, sizes.
+// `sing` and `bc` must have been built from `topo`: throws UsageError when their sizes do not fit.
 std::string structure_summary(const Topology& topo, const SingularityGraph& sing, const BaseComplex& bc);
 
 }  // namespace hexproof

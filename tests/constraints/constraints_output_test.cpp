@@ -9,6 +9,7 @@
 #include "reference/constraints/constraints.h"
 #include "reference/export/constraints_md.h"
 #include "reference/export/features_vtu.h"
+#include "reference/mesh/errors.h"
 #include "reference/report/constraints_report.h"
 #include "support/test_meshes.h"
 
@@ -54,6 +55,16 @@ TEST(ConstraintsOutput, JsonHasFixedKeysAndIsDeterministic) {
   const nlohmann::json counts = constraints_to_json(t, r, /*lists=*/false);
   EXPECT_TRUE(counts["surface_list"].empty());
   EXPECT_EQ(counts["sheets"].size(), 9u);
+}
+
+// The report's edge flags and near-doublet ids are those of the topology it was measured on:
+// written against another one, it is refused instead of read out of range.
+TEST(ConstraintsOutput, ReportOfAnotherTopologyIsRefused) {
+  const HexMesh small = make_grid(1, 1, 1), large = make_grid(2, 2, 2);
+  const Topology ts = Topology::build(small), tl = Topology::build(large);
+  const ConstraintReport r = measure_constraints(small, ts, FineDual::build(ts));
+  EXPECT_NO_THROW((void)constraints_to_json(ts, r));
+  EXPECT_THROW((void)constraints_to_json(tl, r), UsageError);
 }
 
 TEST(ConstraintsOutput, MultiSheetSurfaceListsItsTransitionHexes) {

@@ -11,6 +11,7 @@
 
 #include "generators/pillow.h"
 #include "generators/polycube.h"
+#include "reference/mesh/errors.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/report/dual_surfaces_report.h"
 #include "reference/report/sheets_report.h"
@@ -174,7 +175,7 @@ TEST(JsonStream, KeysOutOfOrderAreRefused) {
   w.begin_object();
   w.key("b");
   w.value(1u);
-  EXPECT_THROW(w.key("a"), std::logic_error);
+  EXPECT_THROW(w.key("a"), InternalError);
 }
 
 // Source literals and keys known only when running share one order check; a running key is
@@ -212,15 +213,15 @@ TEST(JsonStream, LiteralAndRunningKeysAreCheckedInOneOrder) {
   JsonWriter w(out, false, nullptr);
   w.begin_object();
   w.key(std::string("m"));
-  EXPECT_THROW(w.key("l"), std::logic_error);
+  EXPECT_THROW(w.key("l"), InternalError);
   w.begin_object();
   w.key("m");
-  EXPECT_THROW(w.key(std::string_view("b")), std::logic_error);
+  EXPECT_THROW(w.key(std::string_view("b")), InternalError);
   w.begin_object();
   w.key("identified_links");  // the first eight bytes are equal: the whole keys decide
-  EXPECT_THROW(w.key("identified_corners"), std::logic_error);
+  EXPECT_THROW(w.key("identified_corners"), InternalError);
   w.key("identified_patches");
-  EXPECT_THROW(w.key(std::string("identified_")), std::logic_error);
+  EXPECT_THROW(w.key(std::string("identified_")), InternalError);
 }
 
 }  // namespace
