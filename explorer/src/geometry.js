@@ -1,9 +1,8 @@
 // Typed-array helpers that turn the blob's arrays into three.js geometry: bounds, segments of
 // grouped edges, polygons fanned into triangles.
 import * as THREE from 'three';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
-import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import { FatLineMaterial, fatLineMesh } from './fat_lines.js';
+import { DotMaterial, dotMesh } from './round_dots.js';
 
 export function bounds(points) {
   const box = new THREE.Box3();
@@ -50,14 +49,11 @@ export function polylineSegments(points, offsets, ids, lines) {
   return new Float32Array(out);
 }
 
+// Segments (6 floats each) `width` pixels wide, coloured per end (`col`) or all alike (`color`).
 export function fatLines(pos, { col = null, color = null, width = 3, clipping = [] } = {}) {
-  const geometry = new LineSegmentsGeometry();
-  geometry.setPositions(pos);
-  if (col) geometry.setColors(col);
-  const material = new LineMaterial({ linewidth: width, vertexColors: !!col, worldUnits: false,
-    color: color || 0xffffff, clippingPlanes: clipping });
-  // No dashes: the per-segment distances (computeLineDistances) are not needed.
-  return new LineSegments2(geometry, material);
+  const material = new FatLineMaterial({ linewidth: width, vertexColors: !!col, color: color ?? 0xffffff,
+    clippingPlanes: clipping });
+  return fatLineMesh(pos, col, material);
 }
 
 // Fans polygons (CSR offsets over vertex ids) into triangles: positions (9 floats per triangle)
@@ -108,36 +104,18 @@ export function quadEdges(points, quads) {
   return new Float32Array(out);
 }
 
-// A round dot sprite, drawn once on a small canvas (no image file to fetch).
-let disc = null;
-function discTexture() {
-  if (disc) return disc;
-  const c = document.createElement('canvas');
-  c.width = c.height = 64;
-  const g = c.getContext('2d');
-  g.fillStyle = '#fff';
-  g.beginPath();
-  g.arc(32, 32, 30, 0, 2 * Math.PI);
-  g.fill();
-  disc = new THREE.CanvasTexture(c);
-  return disc;
-}
-
-// Round dots of `size` pixels at the given points (ids into `points`, or null for every point),
-// one vertex each: cheap even for the tens of thousands of corners of an octree mesh.
+// Round dots of `size` pixels at the given points (ids into `points`, or null for every point):
+// cheap even for the tens of thousands of corners of an octree mesh (round_dots.js).
 export function dots(points, ids, size, color, clipping) {
   const count = ids ? ids.length : points.length / 3;
   const pos = new Float32Array(3 * count);
   for (let i = 0; i < count; ++i) {
     const v = ids ? ids[i] : i;
-    pos.set([points[3 * v], points[3 * v + 1], points[3 * v + 2]], 3 * i);
+    pos[3 * i] = points[3 * v];
+    pos[3 * i + 1] = points[3 * v + 1];
+    pos[3 * i + 2] = points[3 * v + 2];
   }
-  const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-  g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * count).fill(1), 3));
-  const m = new THREE.PointsMaterial({ size, sizeAttenuation: false, map: discTexture(), alphaTest: 0.5,
-    color, vertexColors: true, clippingPlanes: clipping });
-  return new THREE.Points(g, m);
+  return dotMesh(pos, new DotMaterial({ size, color, clippingPlanes: clipping }));
 }
 
 // Quads (12 floats each) as a translucent surface with dark edges: a feature surface, a fine sheet.
