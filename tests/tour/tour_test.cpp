@@ -63,7 +63,7 @@ void expect_stop(const std::string& name, const Expected& e) {
   EXPECT_EQ(h.sheets.size(), e.highlighted_sheets);
   std::set<std::uint32_t> lit;
   for (std::uint32_t s : h.sheets) {
-    for (std::uint32_t c : an.sheets().sheets().components(s)) lit.insert(c);
+    for (std::uint32_t c : an.sheets().sheets().components(SheetId(s)).raw()) lit.insert(c);
   }
   EXPECT_EQ(lit.size(), e.highlighted_components);
 }
