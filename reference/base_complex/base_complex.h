@@ -52,6 +52,8 @@ struct ComponentInfo {
 
 class BaseComplex {
  public:
+  // Accessors take ids below the matching count (component_count(), patch_count(), ...) and
+  // fine-level ids of the topology it was built from; none is range-checked.
   static constexpr std::uint32_t kBoundarySide = detail::CellComplexView::kOutside;  // a patch side with no component
 
   // Requires a manifold topology (no hex with a repeated vertex, no face on three or more
@@ -141,7 +143,7 @@ class BaseComplex {
   detail::Csr<std::uint32_t> patch_links_, component_patches_, component_links_;
   std::vector<std::uint32_t> direction_of_slot_;          // 3 per hex
   detail::Csr<std::uint32_t> component_direction_links_;  // rows 3*c + d
-  BlockOccurrences blocks_;
+  detail::BlockOccurrences blocks_;
   detail::Csr<VertexId> identified_corners_;
   detail::Csr<std::uint32_t> identified_links_, identified_patches_, loop_links_;
 

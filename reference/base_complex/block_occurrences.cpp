@@ -8,7 +8,7 @@
 
 using namespace hexproof::detail;
 
-namespace hexproof {
+namespace hexproof::detail {
 namespace {
 
 using u32 = std::uint32_t;
@@ -223,4 +223,4 @@ BlockOccurrences find_block_occurrences(const Topology& topo, const BlockInputs&
   return out;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

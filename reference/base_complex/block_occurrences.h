@@ -24,24 +24,29 @@
 
 namespace hexproof {
 
+// One block edge of a component (public: BaseComplex::block_edges hands them out).
 struct BlockEdge {
   std::uint32_t link = 0;
   std::uint32_t direction = 0;               // component direction it runs along
   std::array<std::uint32_t, 2> faces = {};   // block faces on its two sides (ids of face_patch)
 };
 
+}  // namespace hexproof
+
+namespace hexproof::detail {
+
 struct BlockOccurrences {
-  detail::Csr<BlockEdge> edges;                 // per component, by link then by first hex slot
-  detail::Csr<std::uint32_t> faces;             // per component: its block faces, increasing
+  Csr<BlockEdge> edges;                 // per component, by link then by first hex slot
+  Csr<std::uint32_t> faces;             // per component: its block faces, increasing
   std::vector<std::uint32_t> face_patch;  // block face -> patch
-  detail::Csr<VertexId> corners;                // per component: the vertex of each block corner, sorted
+  Csr<VertexId> corners;                // per component: the vertex of each block corner, sorted
 };
 
 // Inputs are the base complex's fine-level maps (kNone where not a member).
 struct BlockInputs {
   std::span<const std::uint8_t> face_in_complex;
-  const detail::SparseIdMap& link_of_edge;
-  const detail::SparseIdMap& patch_of_face;
+  const SparseIdMap& link_of_edge;
+  const SparseIdMap& patch_of_face;
   std::span<const std::uint32_t> component_of_hex;
   std::span<const std::uint32_t> direction_of_slot;  // 3 per hex
   std::size_t component_count = 0;
@@ -49,4 +54,4 @@ struct BlockInputs {
 
 BlockOccurrences find_block_occurrences(const Topology& topo, const BlockInputs& in);
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

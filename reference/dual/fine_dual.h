@@ -40,6 +40,8 @@ struct DualChord {
 
 class FineDual {
  public:
+  // Accessors take sheet ids below sheet_count() and chord ids below chord_count(), hex, face and
+  // edge ids of the topology it was built from; none is range-checked (they run in every loop).
   // Requires a manifold topology: no hex with a repeated vertex, no face on three or more
   // hexes, every edge's hexes one fan. Throws InvalidMeshError naming the first offender
   // otherwise (require_manifold_topology). `progress` hears the fraction done after each step.

@@ -16,6 +16,8 @@ namespace hexproof {
 
 class PolygonSurface {
  public:
+  // Accessors take vertex, face and edge ids below vertex_count(), face_count() and
+  // edge_count(); none is range-checked. The object owns all its data and may be moved.
   // `points` holds 3 coordinates per vertex; `faces` lists each face's vertices in cyclic order.
   // `side_keys` (empty, or aligned with `faces`) tells apart distinct edges joining the same two
   // vertices: sides are one edge when both their vertices and their keys agree.

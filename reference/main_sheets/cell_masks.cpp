@@ -5,7 +5,7 @@
 
 using namespace hexproof::detail;
 
-namespace hexproof {
+namespace hexproof::detail {
 
 CellMasks::CellMasks(const Csr<std::uint32_t>& class_cells, std::size_t cell_count)
     : word_count((cell_count + 63) / 64) {
@@ -99,4 +99,4 @@ bool SlicedCounts::all_at_least_two(const CellMasks& m, std::uint32_t c) const {
 
 void SlicedCounts::clear() { std::fill(bits_.begin(), bits_.end(), 0); }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

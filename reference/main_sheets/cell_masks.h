@@ -11,11 +11,11 @@
 
 #include "reference/common/csr.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 struct CellMasks {
   // `class_cells`: per class, cell ids below `cell_count` (increasing ids give the fewest words).
-  CellMasks(const detail::Csr<std::uint32_t>& class_cells, std::size_t cell_count);
+  CellMasks(const Csr<std::uint32_t>& class_cells, std::size_t cell_count);
 
   std::size_t class_count() const { return offsets.size() - 1; }
   std::span<const std::uint32_t> words(std::uint32_t c) const {
@@ -51,4 +51,4 @@ class SlicedCounts {
   std::vector<std::uint64_t> bits_;  // plane-major: bits_[p * words_ + w]
 };
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

@@ -12,6 +12,9 @@
 #include "reference/mesh/ids.h"
 
 namespace hexproof {
+using detail::CellMasks;
+using detail::SlicedCounts;
+
 namespace {
 
 using u32 = std::uint32_t;

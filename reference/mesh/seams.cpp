@@ -6,6 +6,10 @@
 #include "reference/mesh/star_pieces.h"
 
 namespace hexproof {
+using detail::face_key;
+using detail::faces_at_corner;
+using detail::StarPieces;
+using detail::star_pieces;
 
 namespace {
 

@@ -8,7 +8,7 @@
 
 using namespace hexproof::detail;
 
-namespace hexproof {
+namespace hexproof::detail {
 
 namespace {
 
@@ -112,4 +112,4 @@ StarPieces star_pieces(const HexMesh& mesh) {
   return s;
 }
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

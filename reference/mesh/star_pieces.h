@@ -11,11 +11,11 @@
 #include "reference/common/csr.h"
 #include "reference/mesh/hex_mesh.h"
 
-namespace hexproof {
+namespace hexproof::detail {
 
 struct StarPieces {
   // Per vertex, its hex corners as half-vertex ids 8 * hex + local corner, increasing.
-  detail::Csr<std::uint32_t> corners;
+  Csr<std::uint32_t> corners;
   // Parallel to corners.items: the corner's piece, 0.. numbered by each piece's smallest hex.
   std::vector<std::uint32_t> piece;
   // Per vertex, how many pieces its star has (0 for an unused vertex).
@@ -34,4 +34,4 @@ const std::array<std::uint8_t, 3>& faces_at_corner(int c);
 // mesh.hex_count() and local_face in 0..5 (not checked: it runs once per face in the loops).
 std::array<std::uint32_t, 4> face_key(const HexMesh& mesh, std::uint32_t hex, int local_face);
 
-}  // namespace hexproof
+}  // namespace hexproof::detail

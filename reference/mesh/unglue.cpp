@@ -5,6 +5,8 @@
 #include "reference/mesh/star_pieces.h"
 
 namespace hexproof {
+using detail::StarPieces;
+using detail::star_pieces;
 
 UnglueReport unglue(HexMesh& mesh) {
   const StarPieces s = star_pieces(mesh);

@@ -29,6 +29,8 @@ struct SingularCurve {
 
 class SingularityGraph {
  public:
+  // Accessors take edge, vertex and curve ids below edge_count(), vertex_count() and
+  // curve_count(); none is range-checked (they run in every per-element loop).
   // Requires a manifold topology: no hex with a repeated vertex, no face on three or more
   // hexes, every edge's hexes one fan. Throws InvalidMeshError naming the first offender
   // otherwise (require_manifold_topology).

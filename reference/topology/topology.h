@@ -43,6 +43,8 @@ struct FanSlot {
 
 class Topology {
  public:
+  // Accessors take ids below the matching count (vertex_count(), hex_count(), face_count(),
+  // edge_count()); none is range-checked (they run in every per-element loop).
   // Builds the connectivity. Throws InvalidMeshError only when a vertex id is out of range or
   // the mesh exceeds the 32-bit id limits (the readers reject both earlier).
   // The steps run in parallel (TBB); the numbering is the same whatever the thread count.

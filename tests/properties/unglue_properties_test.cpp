@@ -40,7 +40,7 @@ RC_GTEST_PROP(UnglueProperties, OpensEverySeamOfARandomPolycube, ()) {
   HexMesh m = relabel(make_polycube(voxels, 2), seed);
   const HexMesh before = m;
   std::size_t extra_fans = 0;
-  for (auto n : star_pieces(m).piece_count) extra_fans += n > 1 ? n - 1 : 0;
+  for (auto n : detail::star_pieces(m).piece_count) extra_fans += n > 1 ? n - 1 : 0;
   const UnglueReport r = unglue(m);
   RC_ASSERT(r.new_vertices() == extra_fans);
   RC_ASSERT(m.vertex_count() == before.vertex_count() + extra_fans);

@@ -31,7 +31,7 @@ TEST(Seams, StarPiecesRefuseAMissingVertex) {
   HexMesh m = make_grid(1, 1, 1);
   m.hex_vertices[5] = 8;  // the grid has vertices 0..7
   try {
-    star_pieces(m);
+    detail::star_pieces(m);
     ADD_FAILURE() << "no error";
   } catch (const InvalidMeshError& e) {
     EXPECT_NE(std::string(e.what()).find("hex 0 references vertex 8"), std::string::npos) << e.what();
@@ -41,7 +41,7 @@ TEST(Seams, StarPiecesRefuseAMissingVertex) {
 
 TEST(Seams, StarPiecesOfAGridAreOnePerVertex) {
   const HexMesh g = make_grid(2, 2, 1);
-  const StarPieces s = star_pieces(g);
+  const detail::StarPieces s = detail::star_pieces(g);
   for (std::uint32_t v = 0; v < g.vertex_count(); ++v) EXPECT_EQ(s.piece_count[v], 1u) << v;
   EXPECT_EQ(s.corners.total(), 8 * g.hex_count());
   // The centre vertex (1,1,0) of the 2x2x1 grid is a corner of all four hexes.
