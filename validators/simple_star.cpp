@@ -1,7 +1,11 @@
 #include "validators/simple_star.h"
 
 #include <algorithm>
+#include <bit>
 #include <span>
+#include <utility>
+
+#include "reference/mesh/reference_cell.h"
 
 namespace hexproof::validators {
 
@@ -16,10 +20,12 @@ std::uint32_t index_of(std::vector<std::uint32_t>& list, std::uint32_t value) {
   return static_cast<std::uint32_t>(list.size() - 1);
 }
 
+// v is a corner of every hex at v, and (no repeated vertices) only one: found without a branch
+// per corner, as the corner differs from hex to hex.
 int corner_of(std::span<const std::uint32_t, 8> hv, std::uint32_t v) {
-  int c = 0;
-  while (hv[c] != v) ++c;  // v is a corner of every hex at v
-  return c;
+  unsigned at = 0;
+  for (int c = 0; c < 8; ++c) at |= unsigned{hv[c] == v} << c;
+  return std::countr_zero(at);
 }
 
 }  // namespace
@@ -41,6 +47,11 @@ bool SimpleStar::has_doublet() {
 }
 
 SimpleStarAnswer SimpleStar::test(const HexMesh& mesh, const Topology& topo, VertexId v) {
+  if (topo.is_manifold() && !topo.vertex_on_boundary(v)) return test_interior(mesh, topo, v);
+  return test_general(mesh, topo, v);
+}
+
+SimpleStarAnswer SimpleStar::test_general(const HexMesh& mesh, const Topology& topo, VertexId v) {
   SimpleStarAnswer out;
   const auto hexes = topo.vertex_hexes(v);
   const CornerTables& tables = corner_tables();
@@ -89,6 +100,80 @@ SimpleStarAnswer SimpleStar::test(const HexMesh& mesh, const Topology& topo, Ver
   }
   out.has_doublet = has_doublet();
   return out;
+}
+
+SimpleStarAnswer SimpleStar::test_interior(const HexMesh& mesh, const Topology& topo, VertexId v) {
+  const auto hexes = topo.vertex_hexes(v);
+  edges_.clear();
+  corners_.resize(hexes.size());
+  for (std::size_t t = 0; t < hexes.size(); ++t) {
+    const auto hv = mesh.hex(HexId(hexes[t]));
+    const auto& n = cell::kCornerNeighbours[corner_of(hv, v.value)];
+    corners_[t] = {index_of(edges_, hv[n[0]]), index_of(edges_, hv[n[1]]), index_of(edges_, hv[n[2]])};
+  }
+  SimpleStarAnswer out;
+  // Euler characteristic V - 3F/2 + F of a sphere: 2V - F = 4.
+  out.link_ok = 2 * edges_.size() == hexes.size() + 4 && connected_link();
+  // Each face at v gives its neighbour pair at its two hexes: fewer distinct pairs than the
+  // 3F/2 faces means two faces share a pair.
+  out.has_doublet = distinct_face_pairs() < 3 * hexes.size() / 2;
+  return out;
+}
+
+bool SimpleStar::connected_link() {
+  const std::size_t n = edges_.size();
+  if (n <= 64) {
+    // The pieces met so far, as disjoint bit sets of link vertices: a triangle merges every
+    // piece it touches into one.
+    pieces_.clear();
+    for (const auto& t : corners_) {
+      std::uint64_t merged = std::uint64_t{1} << t[0] | std::uint64_t{1} << t[1] | std::uint64_t{1} << t[2];
+      std::size_t kept = 0;
+      for (const std::uint64_t p : pieces_) {
+        if ((p & merged) != 0) {
+          merged |= p;
+        } else {
+          pieces_[kept++] = p;
+        }
+      }
+      pieces_.resize(kept);
+      pieces_.push_back(merged);
+    }
+    return pieces_.size() == 1;
+  }
+  uf_.reset(n);
+  for (const auto& t : corners_) {
+    uf_.unite(t[0], t[1]);
+    uf_.unite(t[0], t[2]);
+  }
+  return uf_.classes() == 1;
+}
+
+std::size_t SimpleStar::distinct_face_pairs() {
+  auto ordered = [](std::uint32_t a, std::uint32_t b) { return std::pair{std::min(a, b), std::max(a, b)}; };
+  if (edges_.size() <= kLocalEdges) {
+    // A pair of local indices below 16 is one bit of 256.
+    std::array<std::uint64_t, kLocalEdges * kLocalEdges / 64> seen{};
+    for (const auto& t : corners_) {
+      for (int k = 0; k < 3; ++k) {
+        const auto [a, b] = ordered(t[k], t[(k + 1) % 3]);
+        const std::uint32_t bit = a * kLocalEdges + b;
+        seen[bit / 64] |= std::uint64_t{1} << (bit % 64);
+      }
+    }
+    std::size_t count = 0;
+    for (const std::uint64_t w : seen) count += static_cast<std::size_t>(std::popcount(w));
+    return count;
+  }
+  ends_.clear();
+  for (const auto& t : corners_) {
+    for (int k = 0; k < 3; ++k) {
+      const auto [a, b] = ordered(t[k], t[(k + 1) % 3]);
+      ends_.push_back(std::uint64_t{a} << 32 | b);
+    }
+  }
+  std::sort(ends_.begin(), ends_.end());
+  return static_cast<std::size_t>(std::unique(ends_.begin(), ends_.end()) - ends_.begin());
 }
 
 }  // namespace hexproof::validators
