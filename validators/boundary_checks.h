@@ -7,6 +7,7 @@
 
 #include "reference/mesh/hex_mesh.h"
 #include "reference/topology/topology.h"
+#include "validators/boundary_surface.h"
 #include "validators/validation_report.h"
 
 namespace hexproof::validators {
@@ -30,6 +31,8 @@ void add_boundary_checks(const HexMesh& mesh, const Topology& topo, const std::v
 // edges; for each component, in order of its smallest face id, V - E + F counted over that
 // component's own vertices, edges and faces (a vertex where two components touch counts once in
 // each).
-std::vector<std::int64_t> boundary_euler_characteristics(const HexMesh& mesh, const Topology& topo);
+std::vector<std::int64_t> boundary_euler_characteristics(const Topology& topo);
+// The same from the boundary gathered already (`surface` built from `topo`).
+std::vector<std::int64_t> boundary_euler_characteristics(const Topology& topo, const BoundarySurface& surface);
 
 }  // namespace hexproof::validators

@@ -22,17 +22,17 @@ using Chis = std::vector<std::int64_t>;
 
 TEST(BoundaryChecks, EulerOfGridAndRingBoundaries) {
   const HexMesh grid = make_grid(3, 2, 2);
-  EXPECT_EQ(boundary_euler_characteristics(grid, Topology::build(grid)), Chis{2});
+  EXPECT_EQ(boundary_euler_characteristics(Topology::build(grid)), Chis{2});
   const HexMesh ring = testing::hex_ring(5);
-  EXPECT_EQ(boundary_euler_characteristics(ring, Topology::build(ring)), Chis{0});
+  EXPECT_EQ(boundary_euler_characteristics(Topology::build(ring)), Chis{0});
   const HexMesh cube = testing::single_hex();
-  EXPECT_EQ(boundary_euler_characteristics(cube, Topology::build(cube)), Chis{2});
+  EXPECT_EQ(boundary_euler_characteristics(Topology::build(cube)), Chis{2});
 }
 
 // Two separate cubes: two components, numbered by their smallest face id.
 TEST(BoundaryChecks, EulerPerComponent) {
   const HexMesh m = testing::glued(testing::single_hex(), testing::translated(testing::single_hex(), 3, 0, 0), {});
-  EXPECT_EQ(boundary_euler_characteristics(m, Topology::build(m)), (Chis{2, 2}));
+  EXPECT_EQ(boundary_euler_characteristics(Topology::build(m)), (Chis{2, 2}));
   const ValidationReport r = validate_mesh(m);
   EXPECT_EQ(failed_checks(r), Names{});
   EXPECT_EQ(r.euler_boundary, (Chis{2, 2}));
