@@ -18,13 +18,52 @@ bool all_distinct(std::array<u32, N> a) {
   return std::adjacent_find(a.begin(), a.end()) == a.end();
 }
 
+// Conditions 1, 3, 5 and 6 by a pass over every edge, face and hex.
+void add_repeated_vertex_conditions(const Topology& topo, CheckResult& m1, CheckResult& m3, CheckResult& m5,
+                                    CheckResult& m6) {
+  const std::vector<std::uint8_t> edge_flags =
+      parallel_flags<NoScratch>(topo.edge_count(), [&](std::size_t e, NoScratch&) {
+        const auto ends = topo.edge_vertices(EdgeId(static_cast<u32>(e)));
+        return std::uint8_t{ends[0] == ends[1]};
+      });
+  for (std::size_t e = 0; e < edge_flags.size(); ++e) {
+    if (edge_flags[e]) m1.add(e);
+  }
+  constexpr std::uint8_t kM3 = 1, kM5 = 2;
+  const std::vector<std::uint8_t> face_flags =
+      parallel_flags<NoScratch>(topo.face_count(), [&](std::size_t f, NoScratch&) {
+        const FaceId fid(static_cast<u32>(f));
+        const auto hfs = topo.face_halffaces(fid);
+        std::uint8_t out = 0;
+        if (hfs.size() >= 2 && (hfs.size() != 2 || hfs[0].hex() == hfs[1].hex())) out |= kM3;
+        const auto edges = topo.face_edges(fid);
+        if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value}))
+          out |= kM5;
+        return out;
+      });
+  for (std::size_t f = 0; f < face_flags.size(); ++f) {
+    if (face_flags[f] & kM3) m3.add(f);
+    if (face_flags[f] & kM5) m5.add(f);
+  }
+  const std::vector<std::uint8_t> hex_flags =
+      parallel_flags<NoScratch>(topo.hex_count(), [&](std::size_t h, NoScratch&) {
+        std::array<u32, 6> faces{};
+        for (int f = 0; f < 6; ++f) faces[f] = topo.hex_face(HexId(static_cast<u32>(h)), f).value;
+        return std::uint8_t{!all_distinct(faces)};
+      });
+  for (std::size_t h = 0; h < hex_flags.size(); ++h) {
+    if (hex_flags[h]) m6.add(h);
+  }
+}
+
 }  // namespace
 
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
   add_mitchell_checks(topo, boundary_star_flags(mesh, topo), report);
 }
 
-void add_mitchell_checks(const Topology& topo, const std::vector<std::uint8_t>& star_flags, ValidationReport& report) {
+void add_mitchell_checks(const Topology& topo, const std::vector<std::uint8_t>& star_flags, ValidationReport& report,
+                         bool repeated_vertices) {
   CheckResult m1 =
       CheckResult::make("mitchell_1_edge_has_two_distinct_vertices", "edge",
                         "An edge joins a vertex to itself (dual: a 2-cell not between two distinct 3-cells).");
@@ -47,46 +86,20 @@ void add_mitchell_checks(const Topology& topo, const std::vector<std::uint8_t>& 
                                      "The hexes around the vertex pair of an edge do not form one fan, so the pair is "
                                      "joined by two or more edges (dual: two 3-cells sharing two or more 2-cells).");
 
-  using validators::NoScratch;
-  using validators::parallel_flags;
-  const std::vector<std::uint8_t> edge_flags =
-      parallel_flags<NoScratch>(topo.edge_count(), [&](std::size_t e, NoScratch&) {
-        const auto ends = topo.edge_vertices(EdgeId(static_cast<u32>(e)));
-        return std::uint8_t{ends[0] == ends[1]};
-      });
-  for (std::size_t e = 0; e < edge_flags.size(); ++e) {
-    if (edge_flags[e]) m1.add(e);
+  if (repeated_vertices) {
+    add_repeated_vertex_conditions(topo, m1, m3, m5, m6);
+  } else {
+    for (FaceId f : topo.overused_faces()) m3.add(f.value);
   }
-  for (VertexId v : topo.vertices()) {
-    if (topo.vertex_hexes(v).empty()) m2.add(v.value);
-  }
-  constexpr std::uint8_t kM3 = 1, kM5 = 2;
-  const std::vector<std::uint8_t> face_flags =
-      parallel_flags<NoScratch>(topo.face_count(), [&](std::size_t f, NoScratch&) {
-        const FaceId fid(static_cast<u32>(f));
-        const auto hfs = topo.face_halffaces(fid);
-        std::uint8_t out = 0;
-        if (hfs.size() >= 2 && (hfs.size() != 2 || hfs[0].hex() == hfs[1].hex())) out |= kM3;
-        const auto edges = topo.face_edges(fid);
-        if (!all_distinct(std::array<u32, 4>{edges[0].value, edges[1].value, edges[2].value, edges[3].value}))
-          out |= kM5;
-        return out;
+  const std::vector<std::uint8_t> unused =
+      parallel_flags<NoScratch>(topo.vertex_count(), [&](std::size_t v, NoScratch&) {
+        return std::uint8_t{topo.vertex_hexes(VertexId(static_cast<u32>(v))).empty()};
       });
-  for (std::size_t f = 0; f < face_flags.size(); ++f) {
-    if (face_flags[f] & kM3) m3.add(f);
-    if (face_flags[f] & kM5) m5.add(f);
+  for (std::size_t v = 0; v < unused.size(); ++v) {
+    if (unused[v]) m2.add(v);
   }
   for (std::size_t v = 0; v < star_flags.size(); ++v) {
     if (star_flags[v] & kStarNotOneCycle) m4.add(v);
-  }
-  const std::vector<std::uint8_t> hex_flags =
-      parallel_flags<NoScratch>(topo.hex_count(), [&](std::size_t h, NoScratch&) {
-        std::array<u32, 6> faces{};
-        for (int f = 0; f < 6; ++f) faces[f] = topo.hex_face(HexId(static_cast<u32>(h)), f).value;
-        return std::uint8_t{!all_distinct(faces)};
-      });
-  for (std::size_t h = 0; h < hex_flags.size(); ++h) {
-    if (hex_flags[h]) m6.add(h);
   }
   for (EdgeId e : topo.non_manifold_edges()) m7.add(e.value);
 

@@ -20,7 +20,12 @@ namespace hexproof::validators {
 // be Topology::build(mesh) (validate() checks it); any mesh is accepted.
 void add_mitchell_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report);
 // The same with `star_flags` = boundary_star_flags(mesh, topo) (boundary_checks.h), so that
-// validate() finds each boundary star's shape once for both families.
-void add_mitchell_checks(const Topology& topo, const std::vector<std::uint8_t>& star_flags, ValidationReport& report);
+// validate() finds each boundary star's shape once for both families. When no hex of the mesh
+// repeats a vertex (`repeated_vertices` false, known from the combinatorial checks), conditions
+// 1, 5 and 6 cannot fail and 3 fails exactly at the faces in three or more hexes (hexes with
+// eight distinct vertices have distinct edges and faces, and are distinct from their
+// neighbours), so those passes are skipped.
+void add_mitchell_checks(const Topology& topo, const std::vector<std::uint8_t>& star_flags, ValidationReport& report,
+                         bool repeated_vertices = true);
 
 }  // namespace hexproof::validators

@@ -27,6 +27,14 @@ void print_check(std::ostringstream& out, const CheckResult& c) {
   out << "\n    " << c.description << '\n';
 }
 
+// Whether some hex repeats a vertex, from the combinatorial checks already in `r`.
+bool any_repeated_vertex(const ValidationReport& r) {
+  for (const CheckResult& c : r.checks) {
+    if (c.name == "hex_repeated_vertex") return c.count > 0;
+  }
+  return true;
+}
+
 }  // namespace
 
 ValidationReport validate(const HexMesh& mesh, const Topology& topo, const ValidateOptions& options) {
@@ -47,7 +55,7 @@ ValidationReport validate(const HexMesh& mesh, const Topology& topo, const Valid
   const std::vector<std::uint8_t> star_flags = boundary_star_flags(mesh, topo);  // read by both families
   add_boundary_checks(mesh, topo, star_flags, r);
   options.progress.done(options.geometry ? 0.5 : 0.8);
-  add_mitchell_checks(topo, star_flags, r);
+  add_mitchell_checks(topo, star_flags, r, any_repeated_vertex(r));
   add_edge_valence_checks(topo, r);
   options.progress.done(options.geometry ? 0.6 : 1.0);
   if (options.geometry) {

@@ -4,6 +4,7 @@
 
 #include "generators/grid.h"
 #include "support/test_meshes.h"
+#include "validators/boundary_checks.h"
 #include "validators/report_helpers.h"
 
 using namespace hexproof::validators;
@@ -105,6 +106,27 @@ TEST(MitchellChecks, Condition7TwoFansOnOneVertexPair) {
   EXPECT_EQ(failed_checks(r), (Names{"mitchell_7_vertex_pair_has_one_edge_fan", "vertex_link_not_sphere_or_disk"}));
   EXPECT_EQ(check(r, "mitchell_7_vertex_pair_has_one_edge_fan").count, 1u);
   EXPECT_EQ(check(r, "vertex_link_not_sphere_or_disk").examples, (Ids{lower, upper}));
+}
+
+// Without repeated vertices the short path (conditions 1, 5 and 6 skipped, 3 from the overused
+// faces) gives the same results as the full passes, also on non-manifold meshes.
+TEST(MitchellChecks, ShortPathWithoutRepeatedVerticesAgrees) {
+  std::size_t failures = 0;
+  for (const HexMesh& m : {make_grid(2, 3, 2), testing::three_hexes_on_one_face(), testing::cubes_sharing_edge(),
+                           testing::cubes_sharing_vertex(), testing::doublet()}) {
+    const Topology t = Topology::build(m);
+    ValidationReport full, short_path;
+    add_mitchell_checks(t, boundary_star_flags(m, t), full, /*repeated_vertices=*/true);
+    add_mitchell_checks(t, boundary_star_flags(m, t), short_path, /*repeated_vertices=*/false);
+    ASSERT_EQ(full.checks.size(), short_path.checks.size());
+    for (std::size_t i = 0; i < full.checks.size(); ++i) {
+      EXPECT_EQ(full.checks[i].name, short_path.checks[i].name);
+      EXPECT_EQ(full.checks[i].count, short_path.checks[i].count) << full.checks[i].name;
+      EXPECT_EQ(full.checks[i].examples, short_path.checks[i].examples) << full.checks[i].name;
+      failures += full.checks[i].count;
+    }
+  }
+  EXPECT_GT(failures, 0u);  // the defects are there (condition 3 among them)
 }
 
 }  // namespace
