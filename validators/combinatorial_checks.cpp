@@ -54,6 +54,21 @@ namespace {
 
 constexpr std::uint8_t kRepeatedVertex = 1, kHexDoublet = 2;
 
+// Whether a list has two equal entries: pairwise for the few neighbours of a hex across faces in
+// at most two hexes (six, or twelve with repeated vertices), sorted otherwise.
+bool has_repeat(std::vector<u32>& list) {
+  if (list.size() <= 12) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      for (std::size_t j = i + 1; j < list.size(); ++j) {
+        if (list[i] == list[j]) return true;
+      }
+    }
+    return false;
+  }
+  std::sort(list.begin(), list.end());
+  return std::adjacent_find(list.begin(), list.end()) != list.end();
+}
+
 // Per hex: repeated vertices, and neighbours met across two or more faces.
 std::vector<std::uint8_t> hex_flags(const HexMesh& mesh, const Topology& topo) {
   struct Scratch {
@@ -68,8 +83,7 @@ std::vector<std::uint8_t> hex_flags(const HexMesh& mesh, const Topology& topo) {
         if (hf.hex() != hid) s.neighbours.push_back(hf.hex().value);
       }
     }
-    std::sort(s.neighbours.begin(), s.neighbours.end());
-    if (std::adjacent_find(s.neighbours.begin(), s.neighbours.end()) != s.neighbours.end()) out |= kHexDoublet;
+    if (has_repeat(s.neighbours)) out |= kHexDoublet;
     return out;
   });
 }
