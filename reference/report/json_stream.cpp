@@ -362,51 +362,65 @@ std::string JsonWriter::render_entries(const DeferredJson::Deferred& d, std::siz
 
 namespace {
 
-// Counts bytes and stops the walk, by throwing, once `limit` is reached.
-class CountingBuf : public std::streambuf {
+// Holds the first `limit` bytes written; once they are reached, writes them to `out` and passes
+// everything after straight through. A write `out` refuses sets its badbit (as a direct write
+// would).
+class HoldThenPass : public std::streambuf {
  public:
-  explicit CountingBuf(std::size_t limit) : limit_(limit) {}
-  struct Reached {};
-  std::size_t count() const { return count_; }
+  HoldThenPass(std::ostream& out, std::size_t limit) : out_(out), limit_(limit) {}
+  bool passing() const { return passing_; }
 
  protected:
-  std::streamsize xsputn(const char*, std::streamsize n) override {
-    count_ += static_cast<std::size_t>(n);
-    if (count_ >= limit_) throw Reached{};
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    if (passing_) return pass(s, n);
+    held_.append(s, static_cast<std::size_t>(n));
+    if (held_.size() >= limit_) {
+      passing_ = true;
+      const auto size = static_cast<std::streamsize>(held_.size());
+      const bool ok = pass(held_.data(), size) == size;
+      std::string().swap(held_);
+      if (!ok) return 0;
+    }
     return n;
   }
   int_type overflow(int_type c) override {
-    if (++count_ >= limit_) throw Reached{};
-    return c;
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    const char ch = traits_type::to_char_type(c);
+    return xsputn(&ch, 1) == 1 ? c : traits_type::eof();
   }
 
  private:
-  std::size_t limit_, count_ = 0;
+  std::streamsize pass(const char* s, std::streamsize n) {
+    std::streambuf* buf = out_.rdbuf();
+    const std::streamsize done = buf == nullptr ? 0 : buf->sputn(s, n);
+    if (done != n) out_.setstate(std::ios::badbit);
+    return done;
+  }
+  std::ostream& out_;
+  std::size_t limit_;
+  bool passing_ = false;
+  std::string held_;
 };
 
 }  // namespace
 
+// The layout depends on the compact size, known only once written: the compact form is written
+// first, held back until `indent_limit` bytes; a report that reaches them is already on its way
+// out in its final form (one pass), a smaller one is written again indented.
 void write_json_stream(const nlohmann::json& doc, const DeferredJson& deferred, std::ostream& out,
                        std::size_t indent_limit) {
-  bool pretty = true;
-  // The compact size decides the layout: count it, stopping at the limit (a large report is
-  // then written compact, and this pass cost at most `indent_limit` bytes of work). Its lists
-  // are rendered on one thread: the stop is an exception, and a TBB pipeline cancelled by one
-  // does not free the chunks still in flight (LeakSanitizer, JsonStream.* under ASan).
+  HoldThenPass hold(out, indent_limit);
   {
-    CountingBuf counter(indent_limit);
-    std::ostream sink(&counter);
-    try {
-      JsonWriter w(sink, false, &deferred, /*parallel_lists=*/false);
-      w.value(doc);
-      w.finish();
-    } catch (const CountingBuf::Reached&) {
-      pretty = false;
-    }
+    std::ostream compact(&hold);
+    JsonWriter w(compact, /*pretty=*/false, &deferred, /*parallel_lists=*/true);
+    w.value(doc);
+    w.finish();
   }
-  JsonWriter w(out, pretty, &deferred, /*parallel_lists=*/true);
-  w.value(doc);
-  w.finish();
+  if (!hold.passing()) {
+    JsonWriter w(out, /*pretty=*/true, &deferred, /*parallel_lists=*/true);
+    w.value(doc);
+    w.finish();
+  }
   out << '\n';
 }
 

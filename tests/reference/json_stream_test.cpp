@@ -53,6 +53,37 @@ TEST(JsonStream, WholeDomIsWrittenAsNlohmannDumpsIt) {
   EXPECT_EQ(streamed(doc, {}, 10), doc.dump() + "\n");  // compact past the limit
 }
 
+// The layout switches to compact exactly when the compact form reaches the limit, including
+// when it does so in the middle of the writer's buffer or of a deferred list.
+TEST(JsonStream, CompactExactlyFromTheLimit) {
+  const nlohmann::json doc = awkward_document();
+  const std::size_t size = doc.dump().size();
+  EXPECT_EQ(streamed(doc, {}, size + 1), doc.dump(2) + "\n");
+  EXPECT_EQ(streamed(doc, {}, size), doc.dump() + "\n");
+  EXPECT_EQ(streamed(doc, {}, 1), doc.dump() + "\n");
+  DeferredJson deferred;
+  nlohmann::json with = {{"before", 1}};
+  with["list"] = deferred.add_list(100000, [](JsonWriter& w, std::size_t i) { w.value(i); });
+  nlohmann::json without = {{"before", 1}, {"list", nlohmann::json::array()}};
+  for (std::size_t i = 0; i < 100000; ++i) without["list"].push_back(i);
+  const std::size_t list_size = without.dump().size();  // over the writer's 64 KB buffer
+  for (std::size_t limit : {std::size_t{5}, std::size_t{70000}, list_size, list_size + 1}) {
+    EXPECT_EQ(streamed(with, deferred, limit), (limit <= list_size ? without.dump() : without.dump(2)) + "\n")
+        << "limit " << limit;
+  }
+}
+
+// A stream that refuses bytes past the held part ends bad, as a direct write would leave it.
+TEST(JsonStream, RefusedBytesLeaveTheStreamBad) {
+  struct Refusing : std::streambuf {
+    int_type overflow(int_type) override { return traits_type::eof(); }
+    std::streamsize xsputn(const char*, std::streamsize) override { return 0; }
+  } refusing;
+  std::ostream out(&refusing);
+  write_json_stream(awkward_document(), {}, out, 8);
+  EXPECT_TRUE(out.bad());
+}
+
 // Keys and strings with a character that needs escaping (or is not ASCII) at every place of
 // an eight-byte word and of the tail are escaped as nlohmann escapes them, and plain ones are
 // copied as they are.
