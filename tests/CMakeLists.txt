@@ -8,7 +8,9 @@ include(GoogleTest)
 add_library(hexproof_test_flags INTERFACE)
 target_compile_options(hexproof_test_flags INTERFACE $<$<CONFIG:Release>:-O1>)
 
-# The meshes the suites share, compiled once.
+# The meshes the suites share, compiled once. The checkout's paths (hexproof_paths) are compiled
+# into this library alone: a -D on every test file would make ccache miss them all in another
+# checkout (CI's clone), since it hashes the command line.
 add_library(hexproof_test_support STATIC support/test_meshes.cpp)
 target_include_directories(hexproof_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexproof_test_support PRIVATE hexproof_warnings hexproof_test_flags hexproof_paths
@@ -22,7 +24,7 @@ function(hexproof_test_suite name folder)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} hexproof_test_support hexproof_warnings hexproof_test_flags
-    hexproof_paths GTest::gtest_main)
+    GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
@@ -38,9 +40,14 @@ hexproof_test_suite(tour_tests tour hexproof_tour hexproof_generators)
 hexproof_test_suite(cli_tests cli hexproof_io hexproof_generators)
 # CLI tests too long for every iteration (the survey of the whole shared corpus): label `slow`.
 hexproof_test_suite(slow_cli_tests slow hexproof_io hexproof_generators)
+# The binary's path, likewise in one source file.
+add_library(hexproof_cli_test_support STATIC support/hexproof_binary.cpp)
+target_include_directories(hexproof_cli_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hexproof_cli_test_support PRIVATE HEXPROOF_BINARY="$<TARGET_FILE:hexproof>")
+target_link_libraries(hexproof_cli_test_support PRIVATE hexproof_warnings hexproof_test_flags)
 foreach(t cli_tests slow_cli_tests)
   if(TARGET ${t})
-    target_compile_definitions(${t} PRIVATE HEXPROOF_BINARY="$<TARGET_FILE:hexproof>")
+    target_link_libraries(${t} PRIVATE hexproof_cli_test_support)
     add_dependencies(${t} hexproof)
   endif()
 endforeach()

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cli/run_hexproof.h"
+#include "support/test_meshes.h"
 
 #include <chrono>
 #include <cstdio>
@@ -25,7 +26,7 @@ using testing::CliRun;
 CliRun hexproof(const std::string& args) { return testing::run_hexproof(args); }
 
 std::string standin(const std::string& script) {
-  return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + script + " " + HEXPROOF_BINARY;
+  return std::string("/usr/bin/python3 ") + testing::source_dir().string() + "/tests/standins/" + script + " " + testing::hexproof_binary();
 }
 
 using testing::process_with;
@@ -134,7 +135,7 @@ TEST(Crosscheck, MergedCrossingFacesAreFoundByTheSearch) {
 
 TEST(Crosscheck, HexproofItselfAgrees) {
   const fs::path out = fresh_dir("self");
-  const CliRun r = hexproof("crosscheck --impl '" + std::string(HEXPROOF_BINARY) +
+  const CliRun r = hexproof("crosscheck --impl '" + testing::hexproof_binary() +
                             " analyze {mesh} --json {out}' --cases 12 --seed 3 --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("all 12 cases agree"), std::string::npos) << r.output;
@@ -167,7 +168,7 @@ TEST(Crosscheck, MiscountedCurvesAreFoundAndShrunk) {
   EXPECT_EQ(again.exit_code, 1) << again.output;
   // reference.json is what the README says: `hexproof analyze mesh.mesh --json -` in that folder.
   const std::string cmd =
-      "cd " + case_dir.string() + " && " + HEXPROOF_BINARY + " analyze mesh.mesh --json - 2>/dev/null";
+      "cd " + case_dir.string() + " && " + testing::hexproof_binary() + " analyze mesh.mesh --json - 2>/dev/null";
   std::string text;
   if (FILE* p = popen(cmd.c_str(), "r")) {
     char buf[4096];
@@ -201,7 +202,7 @@ TEST(Crosscheck, AHangingImplementationTimesOut) {
   const auto start = std::chrono::steady_clock::now();
   const std::string tag = "sleeper-tag-crosscheck-" + std::to_string(getpid());
   const CliRun r =
-      hexproof("crosscheck --impl '/usr/bin/python3 " + std::string(HEXPROOF_SOURCE_DIR) +
+      hexproof("crosscheck --impl '/usr/bin/python3 " + testing::source_dir().string() +
                "/tests/standins/sleeper.py " + tag + " {mesh} {out}' --cases 3 --timeout 0.5 --out " + out.string());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.exit_code, 1) << r.output;
@@ -220,7 +221,7 @@ TEST(Crosscheck, AHangingImplementationTimesOut) {
 TEST(Compare, ACountsOnlyReportAgreesOnRocket) {
   const fs::path dir = fresh_dir("counts");
   fs::create_directories(dir);
-  const std::string mesh = std::string(HEXPROOF_SOURCE_DIR) + "/corpus/2023_Zoccheddu_HexBox/Rocket.mesh";
+  const std::string mesh = testing::source_dir().string() + "/corpus/2023_Zoccheddu_HexBox/Rocket.mesh";
   const std::string ref = (dir / "reference.json").string(), other = (dir / "other.json").string();
   ASSERT_EQ(hexproof("analyze " + mesh + " --json " + ref).exit_code, 0);
   ASSERT_EQ(std::system((standin("counts_only.py") + " " + mesh + " " + other).c_str()), 0);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cli/run_hexproof.h"
+#include "support/test_meshes.h"
 
 #include <chrono>
 #include <cstdio>
@@ -25,7 +26,7 @@ using testing::CliRun;
 CliRun hexproof(const std::string& args) { return testing::run_hexproof(args); }
 
 std::string script(const std::string& name) {
-  return std::string("/usr/bin/python3 ") + HEXPROOF_SOURCE_DIR + "/tests/standins/" + name;
+  return std::string("/usr/bin/python3 ") + testing::source_dir().string() + "/tests/standins/" + name;
 }
 
 using testing::process_with;

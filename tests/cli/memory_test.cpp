@@ -25,7 +25,7 @@ constexpr const char* kAddressSpaceKiB = "1000000";  // about 1 GB: the project'
 
 CliRun run_capped(const std::string& args) {
   return testing::run_hexproof("--version >/dev/null && ulimit -v " + std::string(kAddressSpaceKiB) + " && " +
-                               HEXPROOF_BINARY + " " + args);
+                               testing::hexproof_binary() + " " + args);
 }
 
 void expect_in(const CliRun& r, std::initializer_list<std::string> pieces) {
@@ -134,7 +134,7 @@ TEST(Memory, DevicesAndFifosAreRefusedWithoutBlocking) {
     const auto start = std::chrono::steady_clock::now();
     // `timeout` ends a hexproof that blocks in open() (exit 124), failing the test instead of hanging it.
     const CliRun r = testing::run_hexproof("--version >/dev/null && ulimit -v " + std::string(kAddressSpaceKiB) +
-                                           " && timeout 20 " + HEXPROOF_BINARY + " validate " + path);
+                                           " && timeout 20 " + testing::hexproof_binary() + " validate " + path);
     EXPECT_EQ(r.exit_code, 2) << path << "\n" << r.output;
     expect_in(r, {path, "is not a regular file"});
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10)) << path;

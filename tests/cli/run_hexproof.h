@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/hexproof_binary.h"
+
 namespace hexproof::testing {
 
 struct CliRun {
@@ -18,9 +20,9 @@ struct CliRun {
   std::string output;  // stdout (and stderr when merged)
 };
 
-// Runs `HEXPROOF_BINARY args` through the shell; stderr joins the output or is discarded.
+// Runs `hexproof args` (the binary under test) through the shell; stderr joins the output or is discarded.
 inline CliRun run_hexproof(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = std::string(HEXPROOF_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  const std::string cmd = testing::hexproof_binary() + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {};
   CliRun r;

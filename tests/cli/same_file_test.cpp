@@ -53,7 +53,7 @@ Spellings make_input(const std::string& name, const std::string& file = "in.mesh
 
 // Runs hexproof from inside `dir`, so that relative spellings mean what a user typed.
 CliRun run_in(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && " + HEXPROOF_BINARY + " " + args + " 2>&1";
+  const std::string cmd = "cd '" + dir.string() + "' && " + testing::hexproof_binary() + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return {};
   CliRun r;
@@ -132,7 +132,7 @@ TEST(SameFile, AnotherFileWithTheSameBytesIsNotRefused) {
 }
 
 pid_t spawn_hexproof(const std::vector<std::string>& args) {
-  std::vector<std::string> storage = {HEXPROOF_BINARY};
+  std::vector<std::string> storage = {testing::hexproof_binary()};
   storage.insert(storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : storage) argv.push_back(a.data());
@@ -141,7 +141,7 @@ pid_t spawn_hexproof(const std::vector<std::string>& args) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = -1;
-  if (posix_spawn(&pid, HEXPROOF_BINARY, &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  if (posix_spawn(&pid, testing::hexproof_binary().c_str(), &actions, nullptr, argv.data(), environ) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&actions);
   return pid;
 }

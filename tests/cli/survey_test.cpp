@@ -32,16 +32,16 @@ using testing::slurp;
 
 fs::path fresh_dir(const std::string& name) { return testing::fresh_dir("survey-test", name); }
 
-const std::string kStandin = std::string(HEXPROOF_SOURCE_DIR) + "/tests/standins/survey_child.sh";
+const std::string kStandin = testing::source_dir().string() + "/tests/standins/survey_child.sh";
 
 using testing::CsvRow;
 
 // The environment that makes the survey run the stand-in child (tests/standins/survey_child.sh).
 std::string standin_env() {
-  return "HEXPROOF_SURVEY_EXE='" + kStandin + "' HEXPROOF_STANDIN_REAL='" + std::string(HEXPROOF_BINARY) + "' ";
+  return "HEXPROOF_SURVEY_EXE='" + kStandin + "' HEXPROOF_STANDIN_REAL='" + testing::hexproof_binary() + "' ";
 }
 CliRun run_env(const std::string& env, const std::string& args) {
-  const std::string cmd = env + std::string(HEXPROOF_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = env + testing::hexproof_binary() + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   CliRun r;
   if (!p) return r;
@@ -171,7 +171,7 @@ TEST(Memory, SurveyRecordsAMeshPastItsMemoryLimitAsOutOfMemory) {
 // Starts `hexproof args` in the background; returns its pid.
 pid_t start_background(const std::string& env, const std::string& args, const fs::path& log) {
   const fs::path pid_file = log.string() + ".pid";
-  const std::string cmd = "(" + env + std::string(HEXPROOF_BINARY) + " " + args + " > '" + log.string() +
+  const std::string cmd = "(" + env + testing::hexproof_binary() + " " + args + " > '" + log.string() +
                           "' 2>&1 & echo $! > '" + pid_file.string() + "')";
   if (std::system(cmd.c_str()) != 0) return -1;
   return static_cast<pid_t>(std::stol(slurp(pid_file)));

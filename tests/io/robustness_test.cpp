@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "io_test_util.h"
+#include "support/test_meshes.h"
 #include "reference/io/gzip.h"
 
 namespace hexproof {
@@ -28,7 +29,7 @@ std::vector<Sample> samples() {
       {"ring.mesh.gz", MeshFormat::kMedit, write_mesh_bytes(m, MeshFormat::kMedit, true)},
   };
   // The fuzz seeds cover the other layouts (ASCII and 5.1 VTK, zlib and appended VTU, OVM).
-  const auto seeds = std::filesystem::path(HEXPROOF_SOURCE_DIR) / "fuzz" / "seeds";
+  const auto seeds = testing::source_dir() / "fuzz" / "seeds";
   const std::pair<const char*, MeshFormat> dirs[] = {{"medit", MeshFormat::kMedit},
                                                      {"vtk_legacy", MeshFormat::kVtkLegacy},
                                                      {"vtu", MeshFormat::kVtu},

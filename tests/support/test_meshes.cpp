@@ -153,7 +153,8 @@ std::vector<LinkTriangle> torus_link() {
   return out;
 }
 
-std::filesystem::path shipped_corpus() { return std::filesystem::path(HEXPROOF_SOURCE_DIR) / "corpus"; }
+std::filesystem::path source_dir() { return std::filesystem::path(HEXPROOF_SOURCE_DIR); }
+std::filesystem::path shipped_corpus() { return source_dir() / "corpus"; }
 std::filesystem::path shared_corpus() { return std::filesystem::path(HEXPROOF_SHARED_CORPUS); }
 // A fresh clone may lack the shared corpus, and its tests then skip; where it must be there (CI
 // sets HEXPROOF_REQUIRE_SHARED_CORPUS), its absence fails the asking test instead.

@@ -56,7 +56,9 @@ HexMesh star_from_link(const std::vector<LinkTriangle>& link);
 std::vector<LinkTriangle> octahedron_link();
 std::vector<LinkTriangle> torus_link();
 
-// Where the shipped corpus lives (corpus/ in the source tree).
+// The source tree, and the shipped corpus in it (corpus/). The paths are compiled into
+// test_meshes.cpp alone, so that the test files compile to the same objects in any checkout.
+std::filesystem::path source_dir();
 std::filesystem::path shipped_corpus();
 // The shared corpus (../shared/corpus), which may be absent on a fresh clone.
 std::filesystem::path shared_corpus();

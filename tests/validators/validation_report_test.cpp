@@ -77,7 +77,7 @@ void expect_required_present(const nlohmann::json& schema, const nlohmann::json&
 }
 
 TEST(ValidationReport, SchemaRequiredKeysArePresent) {
-  std::ifstream in(std::filesystem::path(HEXPROOF_SOURCE_DIR) / "docs" / "report.schema.json");
+  std::ifstream in(testing::source_dir() / "docs" / "report.schema.json");
   ASSERT_TRUE(in) << "docs/report.schema.json missing";
   const nlohmann::json schema = nlohmann::json::parse(in);
   for (bool geometry : {true, false}) {
