@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "validators/coincident_points.h"
+#include "validators/parallel_flags.h"
 
 namespace hexproof::validators {
 namespace {
@@ -74,7 +75,6 @@ Box3 bounding_box(const std::vector<double>& coords) {
 }
 
 void add_cause_checks(const HexMesh& mesh, const Topology& topo, ValidationReport& report) {
-  (void)topo;
   CheckResult same = CheckResult::make(
       "coincident_vertices", "vertex",
       "A vertex used by a hex lies exactly at the point of another vertex id of the mesh (a likely cause of "
@@ -83,13 +83,19 @@ void add_cause_checks(const HexMesh& mesh, const Topology& topo, ValidationRepor
   CheckResult hexes =
       CheckResult::make("hex_at_coincident_vertices", "hex",
                         "A hex has a corner at a point that another vertex id also has.", Severity::kWarning);
-  const std::vector<std::uint8_t> used = used_vertices(mesh);
+  // A vertex is used exactly when some hex lists it, i.e. its hex list is not empty.
+  const std::vector<std::uint8_t> used = parallel_flags<NoScratch>(mesh.vertex_count(), [&](std::size_t v, NoScratch&) {
+    return std::uint8_t{!topo.vertex_hexes(VertexId(static_cast<std::uint32_t>(v))).empty()};
+  });
   const std::vector<std::uint8_t> coincident = validators::coincident_point_flags(mesh.coords, used);
   for (std::uint32_t v = 0; v < coincident.size(); ++v)
     if (coincident[v]) same.add(v);
-  for (HexId h : mesh.hexes()) {
-    const auto vs = mesh.hex(h);
-    if (std::any_of(vs.begin(), vs.end(), [&](std::uint32_t v) { return coincident[v] != 0; })) hexes.add(h.value);
+  const std::vector<std::uint8_t> at = parallel_flags<NoScratch>(mesh.hex_count(), [&](std::size_t h, NoScratch&) {
+    const auto vs = mesh.hex(HexId(static_cast<std::uint32_t>(h)));
+    return std::uint8_t{std::any_of(vs.begin(), vs.end(), [&](std::uint32_t v) { return coincident[v] != 0; })};
+  });
+  for (std::size_t h = 0; h < at.size(); ++h) {
+    if (at[h]) hexes.add(h);
   }
   report.checks.push_back(std::move(same));
   report.checks.push_back(std::move(hexes));

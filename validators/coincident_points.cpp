@@ -77,16 +77,23 @@ std::vector<std::uint8_t> coincident_point_flags(std::span<const double> coords,
   std::vector<std::uint8_t> flags(n, 0);
   const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(n, 1));
   auto bucket_of = [&](std::size_t v) { return static_cast<std::size_t>(point_hash(&coords[3 * v]) & (buckets - 1)); };
+  // The hashes in parallel, then a counting sort of the candidates by bucket.
+  std::vector<u32> bucket(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      if (candidate[v] != 0) bucket[v] = static_cast<u32>(bucket_of(v));
+    }
+  });
   std::vector<u32> offsets(buckets + 1, 0);
   for (std::size_t v = 0; v < n; ++v) {
-    if (candidate[v] != 0) ++offsets[bucket_of(v) + 1];
+    if (candidate[v] != 0) ++offsets[bucket[v] + std::size_t{1}];
   }
   for (std::size_t b = 0; b < buckets; ++b) offsets[b + 1] += offsets[b];
   std::vector<u32> items(offsets[buckets]);
   {
     std::vector<u32> cursor(offsets.begin(), offsets.end() - 1);
     for (std::size_t v = 0; v < n; ++v) {
-      if (candidate[v] != 0) items[cursor[bucket_of(v)]++] = static_cast<u32>(v);
+      if (candidate[v] != 0) items[cursor[bucket[v]]++] = static_cast<u32>(v);
     }
   }
   // Each vertex is in one bucket, so the tasks write disjoint flags.
