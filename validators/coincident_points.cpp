@@ -1,6 +1,7 @@
 #include "validators/coincident_points.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstring>
 
@@ -77,24 +78,27 @@ std::vector<std::uint8_t> coincident_point_flags(std::span<const double> coords,
   std::vector<std::uint8_t> flags(n, 0);
   const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(n, 1));
   auto bucket_of = [&](std::size_t v) { return static_cast<std::size_t>(point_hash(&coords[3 * v]) & (buckets - 1)); };
-  // The hashes in parallel, then a counting sort of the candidates by bucket.
-  std::vector<u32> bucket(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v < r.end(); ++v) {
-      if (candidate[v] != 0) bucket[v] = static_cast<u32>(bucket_of(v));
-    }
-  });
+  // A counting sort of the candidates by bucket, both passes in parallel: the counts are the same
+  // whatever the order of the increments, and the order of a bucket's items does not matter
+  // (flag_bucket compares all pairs, or sorts by point and id).
+  auto each_candidate = [&](auto f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t v = r.begin(); v < r.end(); ++v) {
+        if (candidate[v] != 0) f(v, bucket_of(v));
+      }
+    });
+  };
   std::vector<u32> offsets(buckets + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) {
-    if (candidate[v] != 0) ++offsets[bucket[v] + std::size_t{1}];
-  }
+  each_candidate([&](std::size_t, std::size_t b) {
+    std::atomic_ref<u32>(offsets[b + 1]).fetch_add(1, std::memory_order_relaxed);
+  });
   for (std::size_t b = 0; b < buckets; ++b) offsets[b + 1] += offsets[b];
   std::vector<u32> items(offsets[buckets]);
   {
     std::vector<u32> cursor(offsets.begin(), offsets.end() - 1);
-    for (std::size_t v = 0; v < n; ++v) {
-      if (candidate[v] != 0) items[cursor[bucket[v]]++] = static_cast<u32>(v);
-    }
+    each_candidate([&](std::size_t v, std::size_t b) {
+      items[std::atomic_ref<u32>(cursor[b]).fetch_add(1, std::memory_order_relaxed)] = static_cast<u32>(v);
+    });
   }
   // Each vertex is in one bucket, so the tasks write disjoint flags.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buckets, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
