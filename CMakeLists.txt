@@ -31,6 +31,9 @@ endif()
 
 include(GNUInstallDirs)
 find_package(ZLIB REQUIRED)
+# libdeflate (Debian's libdeflate-dev ships a pkg-config file only): the explorer page's gzip.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)

@@ -24,4 +24,4 @@ file(GLOB HEXPROOF_REPORT_SOURCES CONFIGURE_DEPENDS report/*.cpp export/*.cpp)
 add_library(hexproof_report ${HEXPROOF_REPORT_SOURCES})
 # TBB: the JSON writer renders chunks of the large lists in parallel.
 target_link_libraries(hexproof_report PUBLIC hexproof_reference hexproof_io hexproof_analysis nlohmann_json::nlohmann_json
-  PRIVATE hexproof_warnings ZLIB::ZLIB TBB::tbb)
+  PRIVATE hexproof_warnings ZLIB::ZLIB TBB::tbb PkgConfig::LIBDEFLATE)

@@ -11,6 +11,7 @@ HEXPROOF_PACKAGES=(
   libtet1.5-dev                       # TetGen (tet-split generator)
   librapidcheck-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev zlib1g-dev libeigen3-dev
+  libdeflate-dev                       # the explorer page's gzip (fast, deterministic)
   python3 python3-meshio python3-vtk9 python3-jsonschema  # independent readers and checkers
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest  # the Python module and its tests
   librsvg2-bin                         # PNG copies of the SVG pictures

@@ -36,18 +36,45 @@ function decodeArray(buffer, at, { type, count, encoding, planes }, frame) {
   return out;
 }
 
-async function unpack(text) {
-  const raw = atob(text.trim());
+// One gzip member of the payload (base64) inflated.
+async function inflate(part) {
+  const raw = atob(part);
   const packed = new Uint8Array(raw.length);
   for (let i = 0; i < raw.length; ++i) packed[i] = raw.charCodeAt(i);
   const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream('gzip'));
-  const buffer = await new Response(stream).arrayBuffer();
-  const n = new DataView(buffer).getUint32(0, true);
-  const meta = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, n)));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+// The payload's pieces (one gzip member each, in base64, separated by newlines) inflate into
+// one buffer. The first piece holds the meta and the arrays the first frame draws (on large
+// pages; on small ones it is the whole payload): those are decoded at once, the others by
+// `rest()`, which inflates the other pieces the first time it is called.
+async function unpack(text) {
+  const parts = text.trim().split(/\s+/);
+  const first = await inflate(parts[0]);
+  const n = new DataView(first.buffer, first.byteOffset, first.byteLength).getUint32(0, true);
+  const meta = JSON.parse(new TextDecoder().decode(first.subarray(4, 4 + n)));
   const base = Math.ceil((4 + n) / 4) * 4;
   const arrays = {};
-  for (const [name, entry] of Object.entries(meta.arrays)) arrays[name] = decodeArray(buffer, base + entry.offset, entry, meta.frame);
-  return { blob: meta, arrays };
+  const decodeWithin = (buffer, size) => {
+    for (const [name, entry] of Object.entries(meta.arrays)) {
+      const end = base + entry.offset + (entry.type === 'u8' ? 1 : entry.planes) * entry.count;
+      if (!(name in arrays) && end <= size) arrays[name] = decodeArray(buffer, base + entry.offset, entry, meta.frame);
+    }
+  };
+  decodeWithin(first.buffer, first.byteLength);
+  let whole = null;
+  const rest = () => {
+    whole = whole || Promise.all(parts.slice(1).map(inflate)).then((pieces) => {
+      const all = new Uint8Array(pieces.reduce((s, p) => s + p.length, first.length));
+      all.set(first);
+      let at = first.length;
+      for (const p of pieces) { all.set(p, at); at += p.length; }
+      decodeWithin(all.buffer, all.length);
+    });
+    return whole;
+  };
+  return { blob: meta, arrays, rest };
 }
 
 // Each sheet's component and side-patch lists travel as CSR arrays: back into the sheet objects.
@@ -71,14 +98,22 @@ function restoreSheetLists(sheets, arrays) {
 // Links travel as vertex chains (link l's edge k joins chain entries offsets[l] + l + k and the
 // next one): back into one vertex pair per edge, and each link's two corner ends (0xffffffff
 // for a closed link).
-function linkEdges(A) {
-  const n = A.link_closed.length, off = A.link_offsets, chain = A.link_vertices;
-  const pairs = new Uint32Array(2 * off[n]), ends = new Uint32Array(2 * n).fill(0xffffffff);
+// (Singular curves travel the same way: curve_vertices over curve_offsets.)
+function chainPairs(off, chain) {
+  const n = off.length - 1, pairs = new Uint32Array(2 * off[n]);
   for (let l = 0; l < n; ++l) {
     for (let e = off[l]; e < off[l + 1]; ++e) {
       pairs[2 * e] = chain[e + l];
       pairs[2 * e + 1] = chain[e + l + 1];
     }
+  }
+  return pairs;
+}
+
+function linkEdges(A) {
+  const n = A.link_closed.length, off = A.link_offsets, chain = A.link_vertices;
+  const pairs = chainPairs(off, chain), ends = new Uint32Array(2 * n).fill(0xffffffff);
+  for (let l = 0; l < n; ++l) {
     if (A.link_closed[l] || off[l] === off[l + 1]) continue;
     ends[2 * l] = chain[off[l] + l];
     ends[2 * l + 1] = chain[off[l + 1] + l];
@@ -216,17 +251,18 @@ function relationList(columns) {
 }
 
 export async function loadData(doc = document) {
-  const { blob, arrays } = await unpack(doc.getElementById('hexproof-data').textContent);
+  const { blob, arrays, rest } = await unpack(doc.getElementById('hexproof-data').textContent);
+  // The singular curves are in the first frame: their edge pairs are rebuilt at once.
+  if (arrays.curve_vertices) arrays.curve_edges = chainPairs(arrays.curve_offsets, arrays.curve_vertices);
   const report = blob.report;
   const sheets = report.sheets ? report.sheets.list : [];
-  restoreSheetLists(sheets, arrays);
-  deriveArrays(arrays, blob);
   if (report.relations && report.relations.columns) report.relations.list = relationList(report.relations.columns);
   const relations = report.relations && report.relations.list ? report.relations.list : [];
   const n = sheets.length;
   const relationOf = new Map();  // a * n + b (a < b) -> relation
   for (const r of relations) relationOf.set(r.a * n + r.b, r);
   const main = report.main_sheets ? report.main_sheets.ids : [];
+  let completed = null;
   return {
     title: blob.title,
     summary: blob.summary,
@@ -234,11 +270,21 @@ export async function loadData(doc = document) {
     reason: blob.reason,
     tour: blob.tour || null,  // only on pages of `hexproof tour`
     report,
-    arrays,
+    arrays,  // the first frame's arrays at first, every array once complete() has resolved
     sheets,
     relations,
     main,
     componentCount: report.base_complex ? report.base_complex.components : 0,
+    // An array's length (known before it is decoded), 0 when the page has no such array.
+    count(name) { return blob.arrays[name] ? blob.arrays[name].count : 0; },
+    // Every array decoded, the sheets' lists and the derived arrays in place (once).
+    complete() {
+      completed = completed || rest().then(() => {
+        restoreSheetLists(sheets, arrays);
+        deriveArrays(arrays, blob);
+      });
+      return completed;
+    },
     relation(i, j) {
       if (i === j) return null;
       const a = Math.min(i, j), b = Math.max(i, j);

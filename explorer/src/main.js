@@ -44,9 +44,14 @@ async function main() {
   const t0 = performance.now();
   timings.start = Math.round(t0);  // from navigation start: the page code inflated and run
   const model = await loadData();
-  timings.load = Math.round(performance.now() - t0);
+  document.body.classList.add('loading');
   const store = createState(model);
   store.actions = makeActions(store);
+  // The first frame draws from the first piece of the payload alone when it shows the boundary
+  // and the singular structure only (fine base complexes, state.js); otherwise it waits for all.
+  const early = store.get().layers;
+  if (early.links || early.corners || early.sheets) await model.complete();
+  timings.load = Math.round(performance.now() - t0);
   header(model);
   if (!model.analysed) document.body.classList.add('unanalysed');
   const scene = timed('scene', () => createScene(byId('view3d'), store));
@@ -64,6 +69,9 @@ async function main() {
   timings.firstFrame = Math.round(performance.now());  // from navigation start, the rest from t0
   document.body.dataset.firstFrame = 'true';
   await animationFrame();  // lets watchers of the page see that before the panels are built
+  await model.complete();
+  timings.complete = Math.round(performance.now() - t0);  // every array decoded
+  document.body.classList.remove('loading');
   if (model.analysed) {
     timed('sheetList', () => createSheetList(byId('sheets'), store));
     timed('matrix', () => createMatrix(byId('matrix'), store));

@@ -17,7 +17,7 @@ export function createScene(container, store) {
   const A = model.arrays;
   // Multisampling costs most on software rasterizers; fine structures do without it.
   const primitives = A.boundary_quads.length / 4 + (A.link_offsets ? A.link_offsets[A.link_offsets.length - 1] : 0)
-    + (A.dual_face_component ? A.dual_face_component.length : 0);
+    + model.count('dual_face_component');
   const renderer = new THREE.WebGLRenderer({ antialias: primitives < 60000, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.localClippingEnabled = true;
@@ -111,14 +111,19 @@ export function createScene(container, store) {
   // Per sheet: its chords (thin, dark) and its main chords (thick, red), built the first time
   // the sheet is shown with the chords layer on (fine base complexes have hundreds of thousands
   // of skeleton points; the first frame does not wait for them).
+  // The lines by sheet are sorted out at the first call (the first frame may come before the
+  // chord arrays are decoded, data.js).
   function buildChords() {
-    const bySheet = model.sheets.map(() => ({ main: [], other: [] }));
-    for (let l = 0; l < A.chord_line_sheet.length; ++l) {
-      bySheet[A.chord_line_sheet[l]][A.chord_line_main[l] ? 'main' : 'other'].push(l);
-    }
-    const built = bySheet.map(() => null);
+    let bySheet = null;
+    const built = model.sheets.map(() => null);
     return (s) => {
       if (built[s]) return built[s];
+      if (!bySheet) {
+        bySheet = model.sheets.map(() => ({ main: [], other: [] }));
+        for (let l = 0; l < A.chord_line_sheet.length; ++l) {
+          bySheet[A.chord_line_sheet[l]][A.chord_line_main[l] ? 'main' : 'other'].push(l);
+        }
+      }
       const { main, other } = bySheet[s];
       const seg = (lines) => polylineSegments(A.chord_points, A.chord_line_offsets, A.chord_line_points, lines);
       built[s] = {

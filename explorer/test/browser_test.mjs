@@ -1,5 +1,6 @@
 // Browser test of the explorer (ctest label `browser`): hexproof writes the page for Rocket.mesh,
-// a swept mesh with a self-intersecting sheet and an invalid mesh; Debian's headless Chromium
+// a swept mesh with a self-intersecting sheet, an invalid mesh and a generated octree (a payload
+// in pieces); Debian's headless Chromium
 // opens each from file:// and the checks compare what the page shows with `analyze --json`.
 // The tour's stops are checked too (tour_checks.mjs).
 //   node test/browser_test.mjs HEXPROOF CORPUS_DIR WORK_DIR [--screenshot FILE.png] [--tour-screenshots DIR]
@@ -239,6 +240,35 @@ async function testExplode(page, name, report) {
   check(back.exploded.linkSegments === 0 && back.exploded.corners === 0, `${name}: no exploded copies at 0`);
 }
 
+// A page in several pieces (a fine base complex): the first frame is drawn from the first piece
+// before the rest is inflated, then the page holds every array: the report's sheets in the
+// list, a sheet drawn alone with its panel values and its chords.
+async function testPieces(context, name, { report, html }) {
+  const pieces = /<script id="hexproof-data"[^>]*>([^<]*)</.exec(readFileSync(html, 'utf8'))[1].trim().split('\n').length;
+  check(pieces > 1, `${name}: the payload is in ${pieces} pieces`);
+  const { page, errors, requests } = await openPage(context, html);
+  const t = await page.evaluate(() => window.hexproofExplorer.timings());
+  check(t.firstFrame > 0 && t.firstFrame <= t.start + t.complete, `${name}: first frame before the last pieces were decoded`);
+  let s = await state(page);
+  const n = report.sheets.count;
+  check(s.sheets === n && same(s.drawnSheets, []), `${name}: ${n} sheets, none drawn at first (fine base complex)`);
+  check(await page.locator('.sheet-item').count() === n, `${name}: sheet list has ${n} entries`);
+  const pick = report.main_sheets.ids[0] ?? 0;
+  await page.locator('input[data-layer="chords"]').check();
+  await page.locator(`.sheet-item[data-sheet="${pick}"]`).click();
+  s = await state(page);
+  check(s.selected.kind === 'sheet' && same(s.drawnSheets, [pick]), `${name}: sheet ${pick} alone after a list click`);
+  const values = await page.$$eval('#info .num', (es) => es.map((e) => Number(e.dataset.value)));
+  const sheet = report.sheets.list[pick];
+  check(values.includes(sheet.components.length) && values.includes(report.matrix.diagonal[pick]),
+    `${name}: sheet panel shows its ${sheet.components.length} components and c_i`);
+  const stats = await page.evaluate(canvasStats);
+  check(stats.colours >= 20, `${name}: 3D canvas not blank (${stats.colours} colours)`);
+  check(errors.length === 0, `${name}: no console error ${errors.join(' | ')}`);
+  check(requests.length === 0, `${name}: no network request ${requests.join(' ')}`);
+  await page.close();
+}
+
 async function testInvalid(context, name, { report, html }) {
   const { page, errors, requests } = await openPage(context, html);
   const failed = await page.$$eval('#checks li.failed', (es) => es.map((e) => e.dataset.check));
@@ -258,6 +288,9 @@ const sweep = prepare('sweep', sweepMesh);
 check(sweep.report.dual_surfaces.self_intersecting > 0 || sweep.report.dual.self_intersecting_sheets > 0,
   'sweep: the generated mesh has a self-intersecting sheet');
 const invalid = prepare('invalid', invalidMesh());
+const octreeMesh = join(work, 'octree.vtk');
+run(['generate', 'octree', '--shape', 'torus', '--levels', '2', '--resolution', '4', '-o', octreeMesh]);
+const octree = prepare('octree', octreeMesh);
 
 const profile = mkdtempSync(join(work, 'chromium-'));
 const context = await chromium.launchPersistentContext(profile, {
@@ -283,6 +316,7 @@ try {
   await testAnalysed(context, 'sweep', sweep);
   if (invalid.report.analysis.done) await testAnalysed(context, 'invalid', invalid);
   await testInvalid(context, 'invalid', invalid);
+  await testPieces(context, 'octree', octree);
   // What each stop highlights, worked out by hand (as in tests/tour/tour_test.cpp).
   await testTour(context, { run, work, check, same, openPage, state }, {
     grid: { sheets: 3, components: 1, fine: [9, 9, 9] },

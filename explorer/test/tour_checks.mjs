@@ -12,7 +12,8 @@ import { gunzipSync } from 'node:zlib';
 export function pageMeta(html) {
   const text = readFileSync(html, 'utf8');
   const m = text.match(/<script id="hexproof-data" type="application\/octet-stream">([^<]*)<\/script>/);
-  const raw = gunzipSync(Buffer.from(m[1].trim(), 'base64'));
+  // One gzip member in base64 per piece, the pieces separated by newlines.
+  const raw = Buffer.concat(m[1].trim().split(/\s+/).map((p) => gunzipSync(Buffer.from(p, 'base64'))));
   const n = raw.readUInt32LE(0);
   const meta = JSON.parse(raw.subarray(4, 4 + n).toString('utf8'));
   // The sheets' component lists travel as zigzag-coded u32 arrays in byte planes: put them back.

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <bit>
 
@@ -17,6 +19,7 @@
 #include "reference/export/explorer_gzip.h"
 #include "reference/io/base64.h"
 #include "reference/mesh/ids.h"
+#include "reference/relations/class_relations.h"
 #include "reference/report/constraints_report.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
@@ -56,6 +59,8 @@ struct Arrays {
   nlohmann::json meta = nlohmann::json::object();
   std::string bytes;
   Frame frame;
+  std::size_t first_end = 0;  // the end in `bytes` of the arrays the first frame draws
+  void end_first_frame() { first_end = bytes.size(); }
   // Only the low planes that hold a set bit are stored: `planes` in the meta (0 to 4).
   void words(const char* name, const char* type, const char* encoding, const std::vector<std::uint32_t>& values) {
     std::uint32_t all = 0;
@@ -168,33 +173,17 @@ void mark_structure(const ExplorerInputs& in, VertexTable& table) {
   for (VertexId v : in.bc->corners()) table.mark(v);
 }
 
-// Boundary quads in face-id order, with their hex and (when analysed) their hex's component.
+// Boundary quads in face-id order, with (when analysed) their hex's component.
 void add_boundary(const ExplorerInputs& in, const std::vector<FaceId>& faces, const VertexTable& table, Arrays& a) {
-  std::vector<std::uint32_t> quads, hex, component;
+  std::vector<std::uint32_t> quads, component;
   quads.reserve(4 * faces.size());
   for (FaceId f : faces) {
     for (VertexId v : in.topo->face_vertices(f)) quads.push_back(table[v]);
     const HexId h = in.topo->face_halffaces(f)[0].hex();
-    hex.push_back(h.value);
     component.push_back(in.analysed() ? in.bc->component_of_hex(h).value : kNone);
   }
   a.u32_zigzag("boundary_quads", quads);
-  a.u32("boundary_face_hex", hex);
   a.u32("boundary_face_component", component);
-}
-
-// Edges as vertex pairs grouped by their owner (CSR offsets over pairs).
-template <class EdgesOf>
-void add_edge_groups(const Topology& topo, const VertexTable& table, std::size_t groups, EdgesOf edges_of,
-                     const char* offsets_name, const char* pairs_name, Arrays& a) {
-  std::vector<std::uint32_t> offsets{0}, pairs;
-  for (std::uint32_t g = 0; g < groups; ++g) {
-    for (EdgeId e : edges_of(g))
-      for (VertexId v : topo.edge_vertices(e)) pairs.push_back(table[v]);
-    offsets.push_back(static_cast<std::uint32_t>(pairs.size() / 2));
-  }
-  a.u32_delta(offsets_name, offsets);
-  a.u32_zigzag(pairs_name, pairs);
 }
 
 // Base-complex links as vertex chains in walking order from the link's front (a closed link
@@ -215,16 +204,28 @@ void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& t
     closed.push_back(bc.link(l).closed ? 1 : 0);
   }
   a.u32_delta("link_offsets", offsets);
-  a.u32_zigzag("link_vertices", chain);
   a.u8("link_closed", closed);
+  // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends here.
+  a.end_first_frame();
+  a.u32_zigzag("link_vertices", chain);
 }
 
 void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
   const SingularityGraph& sing = *in.sing;
   const BaseComplex& bc = *in.bc;
-  add_edge_groups(
-      *in.topo, table, sing.curve_count(), [&](std::uint32_t c) { return sing.curve_edges(CurveId(c)); }, "curve_offsets",
-      "curve_edges", a);
+  // Singular curves as vertex chains in walking order, as the links (a closed one back to its
+  // front): curve c's edge k joins chain entries curve_offsets[c] + c + k and the next one.
+  std::vector<std::uint32_t> curve_offsets{0}, curve_chain;
+  for (CurveId c : sing.curves()) {
+    const auto vs = sing.curve_vertices(c);
+    for (VertexId v : vs) curve_chain.push_back(table[v]);
+    if (sing.curve(c).closed && !vs.empty()) curve_chain.push_back(table[vs[0]]);
+    curve_offsets.push_back(curve_offsets.back() + static_cast<std::uint32_t>(sing.curve_edges(c).size()));
+    if (curve_chain.size() != curve_offsets.back() + c.value + 1)
+      throw std::logic_error("explorer: a singular curve's vertices out of step with its edges");
+  }
+  a.u32_delta("curve_offsets", curve_offsets);
+  a.u32_zigzag("curve_vertices", curve_chain);
   std::vector<std::uint32_t> valence;
   std::vector<std::uint8_t> on_boundary;
   for (CurveId c : sing.curves()) {
@@ -237,8 +238,8 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   for (VertexId v : sing.singular_vertices()) singular.push_back(table[v]);
   for (VertexId v : bc.corners()) corners.push_back(table[v]);
   a.u32_delta("singular_vertices", singular);
-  add_links(*in.topo, bc, table, a);
   a.u32_delta("corners", corners);
+  add_links(*in.topo, bc, table, a);
 }
 
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
@@ -283,21 +284,16 @@ std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d,
 
 // Each component's links, when they are exactly the links of its dual-surface faces (every
 // block of a base complex whose visits all got faces): then the page derives them and they are
-// not sent. Otherwise (or for a component with no face) the lists go as arrays.
-void add_component_links(const BaseComplex& bc, const std::vector<std::array<std::uint32_t, 2>>& face_links,
-                         Arrays& a, nlohmann::json& flags) {
-  std::size_t at = 0;
+// not sent. Otherwise (or for a component with no face) the lists go as arrays. `corner_links`
+// holds, per component (CSR `corner_offsets`), the links of its faces' corners in any order.
+void add_component_links(const BaseComplex& bc, const std::vector<std::uint32_t>& corner_offsets,
+                         std::vector<std::uint32_t>& corner_links, Arrays& a, nlohmann::json& flags) {
   bool derived = true;
   for (std::uint32_t c = 0; c < bc.component_count() && derived; ++c) {
+    const auto first = corner_links.begin() + corner_offsets[c], last = corner_links.begin() + corner_offsets[c + 1];
+    std::sort(first, last);
     const auto want = bc.component_links(ComponentId(c)).raw();
-    std::size_t k = 0;
-    for (std::uint32_t prev = kNone; at < face_links.size() && face_links[at][0] == c; ++at) {
-      if (face_links[at][1] == prev) continue;
-      prev = face_links[at][1];
-      derived = derived && k < want.size() && want[k] == prev;
-      ++k;
-    }
-    derived = derived && k == want.size();
+    derived = std::equal(first, std::unique(first, last), want.begin(), want.end());
   }
   flags["component_links_from_dual_faces"] = derived;
   if (derived) return;
@@ -310,12 +306,33 @@ void add_component_links(const BaseComplex& bc, const std::vector<std::array<std
   a.u32_delta("component_links", component_links);
 }
 
+// The links of every dual face's corners grouped by the face's component (a counting sort:
+// CSR offsets over components, then the links), for add_component_links.
+void corner_links_by_component(const DualSurfaceAnalyses& duals, std::size_t components,
+                               std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& links) {
+  offsets.assign(components + 1, 0);
+  for (const auto& analysis : duals) {
+    const DualSurface& d = analysis->dual();
+    for (std::uint32_t f = 0; f < d.surface.face_count(); ++f)
+      if (d.face_component[f] < components) offsets[d.face_component[f] + 1] += static_cast<std::uint32_t>(d.surface.face_vertices(f).size());
+  }
+  for (std::size_t c = 0; c < components; ++c) offsets[c + 1] += offsets[c];
+  std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+  links.resize(offsets.back());
+  for (const auto& analysis : duals) {
+    const DualSurface& d = analysis->dual();
+    for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
+      if (d.face_component[f] >= components) continue;
+      for (std::uint32_t v : d.surface.face_vertices(f)) links[fill[d.face_component[f]]++] = d.vertex_link[v];
+    }
+  }
+}
+
 // The dual surface of every base-complex sheet, concatenated in sheet order. Its vertices go as
 // their links (`dual_vertex_link`) and the page places them (closed links: `dual_closed_points`).
 void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Arrays& a, nlohmann::json& flags) {
   std::vector<std::uint32_t> vertex_link, closed_points;
   std::vector<std::uint32_t> face_offsets{0}, face_points, face_component, sheet_faces{0};
-  std::vector<std::array<std::uint32_t, 2>> face_links;  // (component, link) of every face corner
   for (const auto& analysis : *in.duals) {
     const DualSurface& d = analysis->dual();
     const auto base = static_cast<std::uint32_t>(vertex_link.size());
@@ -327,7 +344,6 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
     for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
       for (std::uint32_t v : d.surface.face_vertices(f)) {
         face_points.push_back(base + v);
-        face_links.push_back({d.face_component[f], d.vertex_link[v]});
       }
       face_offsets.push_back(static_cast<std::uint32_t>(face_points.size()));
       face_component.push_back(d.face_component[f]);
@@ -340,8 +356,9 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
   a.u32_zigzag("dual_face_points", face_points);
   a.u32_zigzag("dual_face_component", face_component);
   a.u32_delta("sheet_dual_faces", sheet_faces);
-  std::sort(face_links.begin(), face_links.end());
-  add_component_links(*in.bc, face_links, a, flags);
+  std::vector<std::uint32_t> corner_offsets, corner_links;
+  corner_links_by_component(*in.duals, in.bc->component_count(), corner_offsets, corner_links);
+  add_component_links(*in.bc, corner_offsets, corner_links, a, flags);
 }
 
 // The nodes of one dual surface's chord skeletons, in the order chord_skeletons numbers them
@@ -502,15 +519,46 @@ void add_fine_dual(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   a.f32("fine_chord_points", f.chord_points);
 }
 
-// The relation list as one array per key ({"a": [...], "b": [...], ...}): the same values
-// without each entry's key names, a quarter of the JSON on fine base complexes. The page puts
-// the entries back (`relations.list`).
-nlohmann::json relation_columns(const nlohmann::json& list) {
+// An id as its number, whether it is a plain integer or a strong id.
+template <class T>
+std::uint64_t id_number(T v) {
+  if constexpr (std::is_integral_v<T>) {
+    return v;
+  } else {
+    return v.value;
+  }
+}
+
+// The relation list as one array per key ({"I": [...], "a": [...], ...}): the values
+// relation_list_json writes (the same accessors; a test compares the two), without each entry's
+// key names, a quarter of the JSON on fine base complexes, and made straight from the relations
+// (no JSON text to parse). The page puts the entries back (`relations.list`).
+nlohmann::json relation_columns(const SheetDecomposition& d) {
+  const auto& list = d.relations().list;
   nlohmann::json columns = nlohmann::json::object();
   if (list.empty()) return columns;
-  for (const auto& [key, value] : list[0].items()) columns[key] = nlohmann::json::array();
-  for (const auto& entry : list)
-    for (auto& [key, column] : columns.items()) column.push_back(entry.at(key));
+  nlohmann::json I = nlohmann::json::array(), a = nlohmann::json::array(), b = nlohmann::json::array(),
+                 kind = nlohmann::json::array(), m = nlohmann::json::array(), p = nlohmann::json::array(),
+                 cells = nlohmann::json::array(), sides = nlohmann::json::array();
+  for (std::uint32_t r = 0; r < list.size(); ++r) {
+    const ClassRelation& x = list[r];
+    I.push_back(x.groups);
+    a.push_back(id_number(x.a));
+    b.push_back(id_number(x.b));
+    kind.push_back(relation_kind_name(x.kind));
+    m.push_back(d.matrix().value(r));
+    p.push_back(d.matrix().p(r));
+    cells.push_back(x.shared_cells);
+    sides.push_back(x.shared_sides);
+  }
+  columns["I"] = std::move(I);
+  columns["a"] = std::move(a);
+  columns["b"] = std::move(b);
+  columns["kind"] = std::move(kind);
+  columns["m"] = std::move(m);
+  columns["p"] = std::move(p);
+  columns["shared_components"] = std::move(cells);
+  columns["shared_side_patches"] = std::move(sides);
   return columns;
 }
 
@@ -528,7 +576,7 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
   // Without the sheets' links, side patches and visits (the largest lists on fine base
   // complexes): the page takes components and side patches as arrays (add_sheet_lists).
   add_sheet_sections(doc, *in.sheets, false);
-  doc["relations"]["columns"] = relation_columns(relation_list_json(*in.sheets));
+  doc["relations"]["columns"] = relation_columns(*in.sheets);
   for (auto& sheet : doc["sheets"]["list"]) sheet.erase("components");
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
   // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
@@ -599,7 +647,10 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
   a.f32("points", table.points(*in.mesh));
   add_boundary(in, faces, table, a);
   add_check_elements(in, a);
-  if (!in.analysed()) return a;
+  if (!in.analysed()) {
+    a.end_first_frame();
+    return a;
+  }
   add_structure(in, table, a);
   add_dual_surfaces(in, table, a, derived);
   // With the links from the dual faces, the page anchors each component at the mean of its
@@ -621,11 +672,11 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   nlohmann::json derived = nlohmann::json::object(), report;
   tbb::parallel_invoke([&] { a = page_arrays(in, derived); }, [&] { report = report_sections(in); });
   const Frame& f = a.frame;
-  nlohmann::json meta = {{"format", "hexproof-explorer-4"}, {"title", in.title},  {"summary", lines_of(in.summary)},
+  nlohmann::json meta = {{"format", "hexproof-explorer-5"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
                          {"frame", {{"origin", {f.origin[0], f.origin[1], f.origin[2]}}, {"step", f.step}}},
                          {"derived", std::move(derived)},    {"arrays", std::move(a.meta)}};
-  return {std::move(meta), std::move(a.bytes)};
+  return {std::move(meta), std::move(a.bytes), a.first_end};
 }
 
 std::string explorer_payload(const ExplorerData& data) {
@@ -637,7 +688,15 @@ std::string explorer_payload(const ExplorerData& data) {
   packed.resize((packed.size() + 3) / 4 * 4, '\0');
   packed += data.bytes;
   if (packed.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
-  return io::base64_encode(gzip_blocks(packed));
+  const std::size_t first = packed.size() - data.bytes.size() + std::min(data.first_bytes, data.bytes.size());
+  std::vector<std::string> pieces = gzip_pieces(packed, payload_cuts(packed.size(), first, kExplorerPieceBytes));
+  tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t k) { pieces[k] = io::base64_encode(pieces[k]); });
+  std::string out;
+  for (const std::string& p : pieces) {
+    if (!out.empty()) out += '\n';
+    out += p;
+  }
+  return out;
 }
 
 std::vector<double> explorer_array(const ExplorerData& data, const std::string& name) {

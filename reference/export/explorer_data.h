@@ -3,6 +3,7 @@
 // come from. Layout of every array: docs/explorer.md ("Data").
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,7 +41,7 @@ struct ExplorerInputs {
   bool analysed() const { return bc != nullptr; }
 };
 
-// The blob: `meta` is {"format": "hexproof-explorer-3", "title", "summary": [lines],
+// The blob: `meta` is {"format": "hexproof-explorer-5", "title", "summary": [lines],
 // "analysed", "reason", "report": {...JSON report sections...}, "frame": {"origin", "step"},
 // "arrays": {name: {"type": "f32"|"u32"|"u8", "count", "offset", "encoding":
 // "plain"|"delta"|"quantized"}}}; `bytes` holds the arrays, each at its 4-aligned offset, 4-byte
@@ -48,11 +49,16 @@ struct ExplorerInputs {
 struct ExplorerData {
   nlohmann::json meta;
   std::string bytes;
+  std::size_t first_bytes = 0;  // bytes[0, first_bytes): the arrays the page's first frame draws
 };
 ExplorerData explorer_data(const ExplorerInputs& in);
 
-// What the page carries: base64 of gzip(meta length as u32 LE, meta JSON, zero padding to a
-// multiple of 4, bytes). Only base64 characters, so nothing in it can end the script element.
+// What the page carries: the packed payload (meta length as u32 LE, meta JSON, zero padding to
+// a multiple of 4, bytes) cut into pieces, each one gzip member in base64, separated by '\n'.
+// Up to kExplorerPieceBytes packed bytes it is one piece; beyond, the first piece ends with the
+// first frame's arrays (`first_bytes`) and the others are kExplorerPieceBytes long, deflated
+// side by side. Only base64 characters and newlines, so nothing in it can end the script element.
+inline constexpr std::size_t kExplorerPieceBytes = std::size_t{1} << 20;
 std::string explorer_payload(const ExplorerData& data);
 
 // One typed array decoded back (for tests and tools), as the page decodes it: the values as

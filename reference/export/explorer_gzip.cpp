@@ -1,78 +1,56 @@
 #include "reference/export/explorer_gzip.h"
 
-#include <algorithm>
-#include <cstdint>
+#include <libdeflate.h>
+
+#include <memory>
 #include <stdexcept>
-#include <vector>
 
 #include <tbb/parallel_for.h>
-#include <zlib.h>
 
 namespace hexproof {
 namespace {
 
-constexpr std::size_t kBlock = std::size_t{1} << 20;  // 1 MB: a few blocks per thread on large pages
-constexpr std::size_t kWindow = 32768;                // deflate's window: the dictionary of a block
+constexpr int kLevel = 6;  // genus3.vtk's 8.6 MB payload: 2.17 MB in 0.14 s on one thread (zlib level 1: 2.45 MB, 0.27 s)
 
-struct Deflated {
-  std::string bytes;
-  uLong crc = 0;
+struct CompressorFree {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
-// Raw deflate of data[begin, end), primed with the window before it; every block but the last
-// ends on a byte boundary (a sync flush) so the blocks concatenate into one deflate stream.
-Deflated deflate_block(std::string_view data, std::size_t begin, std::size_t end) {
-  z_stream z{};
-  if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("explorer payload: deflateInit2 failed");
-  const auto* in = reinterpret_cast<const Bytef*>(data.data());
-  if (begin > 0) {
-    const std::size_t from = begin - std::min(begin, kWindow);
-    deflateSetDictionary(&z, in + from, static_cast<uInt>(begin - from));
-  }
-  Deflated out;
-  out.bytes.resize(deflateBound(&z, static_cast<uLong>(end - begin)) + 16);
-  z.next_in = const_cast<Bytef*>(in + begin);
-  z.avail_in = static_cast<uInt>(end - begin);
-  z.next_out = reinterpret_cast<Bytef*>(out.bytes.data());
-  z.avail_out = static_cast<uInt>(out.bytes.size());
-  const bool last = end == data.size();
-  const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
-  const bool done = last ? rc == Z_STREAM_END : rc == Z_OK && z.avail_in == 0 && z.avail_out > 0;
-  out.bytes.resize(z.total_out);
-  deflateEnd(&z);
-  if (!done) throw std::runtime_error("explorer payload: deflate failed");
-  out.crc = crc32(0L, in + begin, static_cast<uInt>(end - begin));
+std::string gzip_piece(std::string_view piece) {
+  const std::unique_ptr<libdeflate_compressor, CompressorFree> z(libdeflate_alloc_compressor(kLevel));
+  if (!z) throw std::runtime_error("explorer payload: out of memory for the compressor");
+  std::string out(libdeflate_gzip_compress_bound(z.get(), piece.size()), '\0');
+  const std::size_t n = libdeflate_gzip_compress(z.get(), piece.data(), piece.size(), out.data(), out.size());
+  if (n == 0) throw std::runtime_error("explorer payload: gzip failed");
+  out.resize(n);
   return out;
-}
-
-void put_le32(std::string& out, std::uint32_t v) {
-  for (int b = 0; b < 4; ++b) out += static_cast<char>((v >> (8 * b)) & 0xFFu);
 }
 
 }  // namespace
 
-std::string gzip_blocks(std::string_view data) {
+std::vector<std::string> gzip_pieces(std::string_view data, const std::vector<std::size_t>& cuts) {
   if (data.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
-  const std::size_t blocks = std::max<std::size_t>(1, (data.size() + kBlock - 1) / kBlock);
-  std::vector<Deflated> parts(blocks);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    parts[b] = deflate_block(data, b * kBlock, std::min(data.size(), (b + 1) * kBlock));
-  });
-  // gzip header: magic, deflate, no flags, mtime 0, no extra flags, OS unknown (255).
-  std::string out("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\xff", 10);
-  std::size_t size = out.size() + 8;
-  for (const Deflated& p : parts) size += p.bytes.size();
-  out.reserve(size);
-  uLong crc = 0;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    out += parts[b].bytes;
-    const std::size_t length = std::min(data.size(), (b + 1) * kBlock) - std::min(data.size(), b * kBlock);
-    crc = b == 0 ? parts[b].crc : crc32_combine(crc, parts[b].crc, static_cast<z_off_t>(length));
+  std::vector<std::size_t> ends;
+  for (std::size_t c : cuts) {
+    if (c > data.size() || (!ends.empty() && c <= ends.back())) throw std::invalid_argument("gzip_pieces: bad cut");
+    if (c > 0) ends.push_back(c);
   }
-  put_le32(out, static_cast<std::uint32_t>(crc));
-  put_le32(out, static_cast<std::uint32_t>(data.size()));
+  if (ends.empty() || ends.back() < data.size()) ends.push_back(data.size());
+  std::vector<std::string> out(ends.size());
+  tbb::parallel_for(std::size_t{0}, ends.size(), [&](std::size_t k) {
+    const std::size_t begin = k == 0 ? 0 : ends[k - 1];
+    out[k] = gzip_piece(data.substr(begin, ends[k] - begin));
+  });
   return out;
+}
+
+std::vector<std::size_t> payload_cuts(std::size_t size, std::size_t first, std::size_t block) {
+  std::vector<std::size_t> cuts;
+  if (size <= block || block == 0) return cuts;
+  std::size_t at = first > 0 && first < size ? first : 0;
+  if (at > 0) cuts.push_back(at);
+  for (at += block; at < size; at += block) cuts.push_back(at);
+  return cuts;
 }
 
 }  // namespace hexproof

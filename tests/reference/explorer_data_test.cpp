@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <string_view>
 
 #include "generators/grid.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
@@ -67,8 +68,7 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
   const Topology& topo = s->a.topo;
   const std::vector<double> points = explorer_array(d, "points");
-  const auto quads = ints(d, "boundary_quads"), hex = ints(d, "boundary_face_hex"),
-             comp = ints(d, "boundary_face_component");
+  const auto quads = ints(d, "boundary_quads"), comp = ints(d, "boundary_face_component");
   ASSERT_EQ(quads.size(), 4 * topo.boundary_face_count());
   std::size_t q = 0;
   for (FaceId f : topo.faces()) {
@@ -82,7 +82,6 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
       EXPECT_NEAR(points[3 * v + 2], p.z, point_tolerance(d));
     }
     const HexId h = topo.face_halffaces(f)[0].hex();
-    EXPECT_EQ(hex[q], h.value);
     EXPECT_EQ(comp[q], s->a.bc.component_of_hex(h).value);
     ++q;
   }
@@ -95,7 +94,27 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   const auto curve_offsets = ints(d, "curve_offsets"), valence = ints(d, "curve_valence");
   ASSERT_EQ(curve_offsets.size(), r.at("singularities").at("curve_count").get<std::size_t>() + 1);
   EXPECT_EQ(curve_offsets.back(), r.at("singularities").at("edges").get<std::uint32_t>());
-  EXPECT_EQ(explorer_array(d, "curve_edges").size(), 2 * s->a.sing.irregular_edges().size());
+  // Each curve as its vertex chain (curve c's starts at curve_offsets[c] + c): consecutive
+  // entries are the ends of its edges, in walking order.
+  const auto curve_chain = ints(d, "curve_vertices");
+  ASSERT_EQ(curve_chain.size(), curve_offsets.back() + s->a.sing.curve_count());
+  const std::vector<double> curve_points = explorer_array(d, "points");
+  const auto same_point = [&](std::uint32_t id, VertexId v) {
+    const Point3 p = s->a.mesh.point(v);
+    return std::abs(curve_points[3 * id] - p.x) <= point_tolerance(d) &&
+           std::abs(curve_points[3 * id + 1] - p.y) <= point_tolerance(d) &&
+           std::abs(curve_points[3 * id + 2] - p.z) <= point_tolerance(d);
+  };
+  for (CurveId c : s->a.sing.curves()) {
+    const auto edges = s->a.sing.curve_edges(c);
+    ASSERT_EQ(curve_offsets[c.value + 1] - curve_offsets[c.value], edges.size());
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const auto ends = s->a.topo.edge_vertices(edges[k]);
+      const std::uint32_t a = curve_chain[curve_offsets[c.value] + c.value + k], b = curve_chain[curve_offsets[c.value] + c.value + k + 1];
+      EXPECT_TRUE((same_point(a, ends[0]) && same_point(b, ends[1])) || (same_point(a, ends[1]) && same_point(b, ends[0])))
+          << "curve " << c.value << " edge " << k;
+    }
+  }
   for (CurveId c : s->a.sing.curves()) EXPECT_EQ(valence[c.value], s->a.sing.curve(c).valence);
   EXPECT_EQ(explorer_array(d, "singular_vertices").size(), r.at("singularities").at("vertices").get<std::size_t>());
   const auto link_offsets = ints(d, "link_offsets");
@@ -420,6 +439,23 @@ TEST(ExplorerData, SameInputsSameBytes) {
             explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})))));
 }
 
+// A payload piece by piece, as the page unpacks it: base64, gunzip, concatenated.
+std::string unpacked(const std::string& payload, std::size_t* pieces = nullptr) {
+  std::string raw;
+  std::size_t count = 0;
+  for (std::size_t at = 0; at <= payload.size(); ++count) {
+    const std::size_t end = std::min(payload.find('\n', at), payload.size());
+    const std::string_view text = std::string_view(payload).substr(at, end - at);
+    std::string packed;
+    io::Base64Reader reader(text);
+    EXPECT_TRUE(reader.read(text.size() / 4 * 3 - (text.ends_with("==") ? 2 : text.ends_with("=") ? 1 : 0), packed));
+    raw += io::gunzip(packed, "payload", 1u << 30);
+    at = end + 1;
+  }
+  if (pieces != nullptr) *pieces = count;
+  return raw;
+}
+
 // The payload unpacked as the page does: base64, gunzip, meta length, meta, aligned arrays.
 TEST(ExplorerPage, PayloadUnpacksToTheMetaAndArrays) {
   const auto s = stages(make_grid(2, 1, 1));
@@ -430,11 +466,9 @@ TEST(ExplorerPage, PayloadUnpacksToTheMetaAndArrays) {
             std::string::npos);
   const std::string page = explorer_page("<script>__HEXPROOF_EXPLORER_DATA__</script>", payload);
   EXPECT_EQ(page, "<script>" + payload + "</script>");
-  std::string packed;
-  io::Base64Reader reader(payload);
-  ASSERT_TRUE(reader.read(payload.size() / 4 * 3 - (payload.ends_with("==") ? 2 : payload.ends_with("=") ? 1 : 0),
-                          packed));
-  const std::string raw = io::gunzip(packed, "payload", 1u << 30);
+  std::size_t pieces = 0;
+  const std::string raw = unpacked(payload, &pieces);
+  EXPECT_EQ(pieces, 1u);  // a small payload is one gzip member
   std::uint32_t n = 0;
   std::memcpy(&n, raw.data(), 4);
   const nlohmann::json meta = nlohmann::json::parse(raw.substr(4, n));
@@ -442,6 +476,41 @@ TEST(ExplorerPage, PayloadUnpacksToTheMetaAndArrays) {
   EXPECT_EQ(meta, d.meta);
   EXPECT_EQ(raw.substr((4 + n + 3) / 4 * 4), d.bytes);
   EXPECT_THROW(explorer_page("<html>", payload), std::invalid_argument);
+}
+
+// A large payload: a first piece that ends right after the first frame's arrays, then pieces of
+// kExplorerPieceBytes, which inflate back to the packed bytes.
+TEST(ExplorerPage, LargePayloadSplitsAfterTheFirstFrameArrays) {
+  const auto s = stages(make_grid(2, 1, 1));
+  ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  ASSERT_GT(d.first_bytes, 0u);
+  ASSERT_LE(d.first_bytes, d.bytes.size());
+  // The first frame's arrays come first: every one of them ends within first_bytes, and the
+  // link chains (not drawn first on fine base complexes) start after.
+  for (const char* name : {"points", "boundary_quads", "boundary_face_component", "curve_vertices", "singular_vertices",
+                           "link_offsets"}) {
+    const auto& e = d.meta.at("arrays").at(name);
+    EXPECT_LE(e.at("offset").get<std::size_t>() + e.at("planes").get<std::size_t>() * e.at("count").get<std::size_t>(),
+              d.first_bytes)
+        << name;
+  }
+  EXPECT_GE(d.meta.at("arrays").at("link_vertices").at("offset").get<std::size_t>(), d.first_bytes);
+  // Made large by a long title (in the meta, before the arrays) and arrays bytes after them.
+  const std::size_t extra = 2 * kExplorerPieceBytes + 12345;
+  d.bytes.append(extra, '\x5a');
+  for (std::size_t i = d.bytes.size() - extra; i < d.bytes.size(); i += 7) d.bytes[i] = static_cast<char>(i * 31);
+  std::size_t pieces = 0;
+  const std::string payload = explorer_payload(d);
+  const std::string raw = unpacked(payload, &pieces);
+  std::uint32_t n = 0;
+  std::memcpy(&n, raw.data(), 4);
+  const std::size_t base = (4 + n + 3) / 4 * 4;
+  EXPECT_EQ(raw.substr(base), d.bytes);
+  EXPECT_EQ(pieces, 1 + (d.bytes.size() - d.first_bytes + kExplorerPieceBytes - 1) / kExplorerPieceBytes);
+  // The first piece is exactly the meta and the first frame's arrays.
+  const std::string first = unpacked(payload.substr(0, payload.find('\n')));
+  EXPECT_EQ(first.size(), base + d.first_bytes);
+  EXPECT_EQ(payload, explorer_payload(d));
 }
 
 }  // namespace
