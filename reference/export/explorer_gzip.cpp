@@ -10,7 +10,11 @@
 namespace hexproof {
 namespace {
 
-constexpr int kLevel = 6;  // genus3.vtk's 8.6 MB payload: 2.17 MB in 0.14 s on one thread (zlib level 1: 2.45 MB, 0.27 s)
+// libdeflate's fastest level. genus3.vtk's 8.6 MB payload in 1 MB pieces on one loaded core:
+// level 1 2.31 MB in 0.12 s, level 4 2.22 MB in 0.21 s, level 6 2.17 MB in 0.33 s (zlib's
+// level 1, before: 2.45 MB, twice level 1's time). Writing the page is held to a tenth of the
+// analysis (#17), and the gzip is the largest part of it.
+constexpr int kLevel = 1;
 
 struct CompressorFree {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
