@@ -71,8 +71,10 @@ struct Arrays {
                   {"encoding", encoding}, {"planes", planes}};
     const std::size_t n = values.size(), at = bytes.size();
     bytes.resize(at + planes * n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t b = 0; b < planes; ++b) bytes[at + b * n + i] = static_cast<char>((values[i] >> (8 * b)) & 0xFFu);
+    for (std::size_t b = 0; b < planes; ++b) {
+      char* plane = bytes.data() + at + b * n;
+      for (std::size_t i = 0; i < n; ++i) plane[i] = static_cast<char>((values[i] >> (8 * b)) & 0xFFu);
+    }
   }
   void u32(const char* name, const std::vector<std::uint32_t>& v) { words(name, "u32", "plain", v); }
   void u32_delta(const char* name, const std::vector<std::uint32_t>& v) {
@@ -96,6 +98,17 @@ struct Arrays {
       prev[i % 3] = q;
     }
     words(name, "f32", "quantized", d);
+  }
+  // Another set's arrays after these (each still 4-aligned): the same bytes as if they had been
+  // added here one by one, so sets made side by side join into a deterministic layout.
+  void append(Arrays&& other) {
+    bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
+    const std::size_t shift = bytes.size();
+    for (auto& [name, entry] : other.meta.items()) {
+      entry["offset"] = entry.at("offset").get<std::size_t>() + shift;
+      meta[name] = std::move(entry);
+    }
+    bytes += other.bytes;
   }
   void u8(const char* name, const std::vector<std::uint8_t>& v) {
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
@@ -642,24 +655,43 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
     for (VertexId v : in.topo->face_vertices(f)) table.mark(v);
   if (in.analysed()) mark_structure(in, table);
   table.number();
-  Arrays a;
-  a.frame = frame_of(*in.mesh);
-  a.f32("points", table.points(*in.mesh));
-  add_boundary(in, faces, table, a);
-  add_check_elements(in, a);
+  Arrays a, duals, rest;
+  a.frame = duals.frame = rest.frame = frame_of(*in.mesh);
+  // The first frame's arrays first (the page's first piece), then the others; three sets made
+  // side by side (they read the same inputs and nothing else) and joined in this order.
+  const auto first = [&] {
+    a.f32("points", table.points(*in.mesh));
+    add_boundary(in, faces, table, a);
+    add_check_elements(in, a);
+    if (in.analysed()) {
+      add_structure(in, table, a);
+    } else {
+      a.end_first_frame();
+    }
+  };
   if (!in.analysed()) {
-    a.end_first_frame();
+    first();
     return a;
   }
-  add_structure(in, table, a);
-  add_dual_surfaces(in, table, a, derived);
-  // With the links from the dual faces, the page anchors each component at the mean of its
-  // links' dual-surface points; otherwise the centroids are sent.
-  if (!derived.at("component_links_from_dual_faces").get<bool>()) add_component_centroids(in, a);
-  add_chord_skeletons(in, a);
-  if (in.constraints != nullptr) add_constraints(in, table, a);
-  add_fine_dual(in, table, a);
-  add_sheet_lists(*in.sheets, *in.duals, a, derived);
+  nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
+  tbb::parallel_invoke(first,
+                       [&] {
+                         add_dual_surfaces(in, table, duals, dual_flags);
+                         // With the links from the dual faces, the page anchors each component at
+                         // the mean of its links' dual-surface points; otherwise the centroids are sent.
+                         if (!dual_flags.at("component_links_from_dual_faces").get<bool>())
+                           add_component_centroids(in, duals);
+                       },
+                       [&] {
+                         add_chord_skeletons(in, rest);
+                         if (in.constraints != nullptr) add_constraints(in, table, rest);
+                         add_fine_dual(in, table, rest);
+                         add_sheet_lists(*in.sheets, *in.duals, rest, rest_flags);
+                       });
+  a.append(std::move(duals));
+  a.append(std::move(rest));
+  derived.update(dual_flags);
+  derived.update(rest_flags);
   return a;
 }
 
