@@ -4,6 +4,7 @@
 # against the analysis stages' time, and the time to the first frame in headless Chromium.
 # A benchmark, not a test: it asserts nothing.
 # usage: bench/explorer_page.sh [HEXPROOF] [--large]   (--large adds a 510k-hex generated octree)
+# What one page's payload is made of, array by array: node explorer/test/payload_sizes.mjs PAGE.html
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/hexproof}
