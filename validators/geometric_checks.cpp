@@ -17,6 +17,13 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
+// The per-hex helpers are forced inline: GCC otherwise keeps normalise as a call, 15 per hex.
+#if defined(__GNUC__)
+#define HEXPROOF_GEOMETRY_INLINE [[gnu::always_inline]] inline
+#else
+#define HEXPROOF_GEOMETRY_INLINE inline
+#endif
+
 struct Vec {
   double x, y, z;
 };
@@ -29,7 +36,7 @@ double det(const Vec& a, const Vec& b, const Vec& c) {
 
 // Scales v to unit length; false when v is the zero vector. Dividing by the largest component
 // first keeps tiny or huge edges from underflowing or overflowing the squared length.
-bool normalise(Vec& v) {
+HEXPROOF_GEOMETRY_INLINE bool normalise(Vec& v) {
   const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
   if (m == 0) return false;
   v = {v.x / m, v.y / m, v.z / m};
