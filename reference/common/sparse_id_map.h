@@ -34,6 +34,25 @@ class SparseIdMap {
     return m;
   }
 
+  // The map over ids 0..size-1 in which ids[k] (strictly increasing, below size) has values[k]
+  // and no other id has a value: built without a dense array.
+  static SparseIdMap from_sorted(std::size_t size, std::span<const std::uint32_t> ids,
+                                 std::span<const std::uint32_t> values) {
+    SparseIdMap m;
+    m.size_ = size;
+    const std::size_t words = (size + 63) / 64;
+    m.bits_.assign(words, 0);
+    m.rank_.assign(words, 0);
+    for (const std::uint32_t id : ids) m.bits_[id / 64] |= std::uint64_t{1} << (id % 64);
+    std::uint32_t running = 0;
+    for (std::size_t w = 0; w < words; ++w) {
+      m.rank_[w] = running;
+      running += static_cast<std::uint32_t>(std::popcount(m.bits_[w]));
+    }
+    m.values_.assign(values.begin(), values.end());
+    return m;
+  }
+
   std::size_t size() const { return size_; }
   // How many ids have a value.
   std::size_t count() const { return values_.size(); }

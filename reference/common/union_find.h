@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "reference/mesh/ids.h"
@@ -61,6 +63,35 @@ class UnionFind {
     for (std::uint32_t i = 0; i < parent_.size(); ++i) {
       if (!member(i)) id_of[i] = kNone;
     }
+    return next;
+  }
+
+  // dense_ids written over the parent array itself and moved out into `id_of`, for a large
+  // union-find (no second array of n ids); the union-find is empty afterwards. Requires each
+  // class's smallest element to be a member when any of its elements is one (true when
+  // non-members are never united); throws std::logic_error otherwise.
+  template <class Member>
+  std::uint32_t take_dense_ids(std::vector<std::uint32_t>& id_of, Member member) {
+    // Every parent is below its child (the smaller root wins, and path halving only moves a
+    // parent lower), so one increasing pass meets each element's parent first, already
+    // replaced by its class id.
+    std::uint32_t next = 0;
+    for (std::uint32_t i = 0; i < parent_.size(); ++i) {
+      const std::uint32_t p = parent_[i];
+      if (p == i) {
+        parent_[i] = member(i) ? next++ : kNone;
+        continue;
+      }
+      parent_[i] = parent_[p];
+      if (parent_[i] == kNone && member(i))
+        throw std::logic_error("UnionFind::take_dense_ids: a class's smallest element is not a member");
+    }
+    for (std::uint32_t i = 0; i < parent_.size(); ++i) {
+      if (!member(i)) parent_[i] = kNone;
+    }
+    id_of = std::move(parent_);
+    parent_ = {};
+    classes_ = 0;
     return next;
   }
 

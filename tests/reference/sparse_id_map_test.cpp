@@ -14,7 +14,22 @@ using namespace hexproof::detail;
 namespace hexproof {
 namespace {
 
+// from_sorted (the ids with a value and their values) gives the map from_dense gives.
+void expect_sorted_same_as_dense(const std::vector<std::uint32_t>& dense) {
+  std::vector<std::uint32_t> ids, values;
+  for (std::uint32_t i = 0; i < dense.size(); ++i) {
+    if (dense[i] == kNone) continue;
+    ids.push_back(i);
+    values.push_back(dense[i]);
+  }
+  const SparseIdMap m = SparseIdMap::from_sorted(dense.size(), ids, values);
+  ASSERT_EQ(m.size(), dense.size());
+  EXPECT_EQ(m.count(), ids.size());
+  for (std::size_t i = 0; i < dense.size(); ++i) EXPECT_EQ(m[i], dense[i]) << "id " << i << " of " << dense.size();
+}
+
 void expect_same_as_dense(const std::vector<std::uint32_t>& dense) {
+  expect_sorted_same_as_dense(dense);
   const SparseIdMap m = SparseIdMap::from_dense(dense);
   ASSERT_EQ(m.size(), dense.size());
   std::size_t members = 0;

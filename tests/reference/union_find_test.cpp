@@ -2,6 +2,7 @@
 // smallest member of each class, with non-members left out.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include "reference/common/union_find.h"
@@ -100,6 +101,41 @@ TEST(UnionFind, NonMemberRootGetsNoIdAndTheClassIsNumberedByItsSmallestMember) {
   EXPECT_EQ(uf.dense_ids(ids, [](std::uint32_t x) { return x >= 2; }), 4u);
   // Classes among members: {2} (from {1, 2}), {3}, {4}, {5} (from {0, 5}).
   EXPECT_EQ(ids, (std::vector<std::uint32_t>{kNone, kNone, 0, 1, 2, 3}));
+}
+
+// take_dense_ids numbers like dense_ids, in place, when non-members are never united: random
+// unions (with path halving on the way) over members, non-members left as singletons.
+TEST(UnionFind, TakeDenseIdsEqualsDenseIds) {
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    std::uint32_t x = seed * 2654435761u;
+    auto next = [&](std::uint32_t n) {
+      x = x * 1664525u + 1013904223u;
+      return (x >> 8) % n;
+    };
+    const std::uint32_t n = 50 + next(200);
+    std::vector<std::uint8_t> member(n);
+    for (auto& m : member) m = next(4) != 0;
+    UnionFind a(n);
+    for (std::uint32_t k = 0; k < n / 2; ++k) {
+      const std::uint32_t i = next(n), j = next(n);
+      if (member[i] && member[j]) a.unite(i, j);
+      (void)a.find(next(n));
+    }
+    UnionFind b = a;
+    auto is_member = [&](std::uint32_t i) { return member[i] != 0; };
+    std::vector<std::uint32_t> want, got;
+    const std::uint32_t count = a.dense_ids(want, is_member);
+    EXPECT_EQ(b.take_dense_ids(got, is_member), count);
+    EXPECT_EQ(got, want);
+    EXPECT_EQ(b.size(), 0u);
+  }
+}
+
+TEST(UnionFind, TakeDenseIdsRefusesANonMemberRootOfMembers) {
+  UnionFind uf(3);
+  uf.unite(0, 2);
+  std::vector<std::uint32_t> ids;
+  EXPECT_THROW(uf.take_dense_ids(ids, [](std::uint32_t i) { return i != 0; }), std::logic_error);
 }
 
 }  // namespace
