@@ -28,7 +28,8 @@ HexMesh padded_cube() { return pad(make_grid(2, 2, 2)); }
 // the grid's vertex ids) diced into three.
 HexMesh diced_cube() {
   const HexMesh padded = padded_cube();
-  std::vector<std::uint8_t> flags(FineDual::build(Topology::build(padded)).sheet_count(), 0);
+  const Topology topo = Topology::build(padded);
+  std::vector<std::uint8_t> flags(FineDual::build(topo).sheet_count(), 0);
   flags[sheet_of_edge(padded, 0, 1)] = 1;
   return dice(padded, 3, flags);
 }

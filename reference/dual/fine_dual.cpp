@@ -4,6 +4,7 @@
 
 #include "reference/common/manifold_precondition.h"
 #include "reference/common/union_find.h"
+#include "reference/mesh/errors.h"
 
 using namespace hexproof::detail;
 
@@ -59,8 +60,12 @@ class ParityUnionFind {
 // The steps of FineDual::build, one function each, in the order they run.
 class FineDualBuilder {
  public:
-  FineDualBuilder(const Topology& topo, const StepProgress& progress)
-      : topo_(topo), progress_(progress), nh_(topo.hex_count()), ne_(topo.edge_count()), nf_(topo.face_count()) {}
+  FineDualBuilder(const Topology& topo, const StepProgress& progress, DualHexLists lists)
+      : topo_(topo), progress_(progress), nh_(topo.hex_count()), ne_(topo.edge_count()), nf_(topo.face_count()) {
+    d_.lists_ = lists;
+    d_.hex_edges_ = topo.hex_edges();
+    d_.hex_faces_ = topo.hex_faces();
+  }
 
   FineDual run() {
     build_classes();
@@ -78,47 +83,60 @@ class FineDualBuilder {
 
  private:
   // Sheets: classes of mesh edges under "opposite in a face of the hex", one slot per hex
-  // axis; chords: classes of faces under "opposite in the hex". Only the numbering: each
-  // class's slot and element lists would cost 8 bytes per slot and element, and the counts and
-  // first members the later steps need come from one pass each.
+  // axis; chords: classes of faces under "opposite in the hex". Numbered by their smallest
+  // element, as parallel_class_ids would (every edge and face lies in some hex, so every
+  // element is in a slot), but in the union-find's own array and with no class per slot: a
+  // slot's class is its first element's (FineDual::sheet_of_slot), so no step needs one.
   void build_classes() {
     const Topology& topo = topo_;
-    d_.sheet_classes_ = parallel_class_ids(ne_, 3 * nh_, [&](std::size_t slot, auto emit) {
-      const HexId h(static_cast<u32>(slot / 3));
-      const int axis = static_cast<int>(slot % 3);
-      for (int k = 0; k < 4; ++k) emit(topo.hex_edge(h, 4 * axis + k).value);
-    });
-    d_.chord_classes_ = parallel_class_ids(nf_, 3 * nh_, [&](std::size_t slot, auto emit) {
-      const HexId h(static_cast<u32>(slot / 3));
-      const int axis = static_cast<int>(slot % 3);
-      emit(topo.hex_face(h, 2 * axis).value);
-      emit(topo.hex_face(h, 2 * axis + 1).value);
-    });
+    {
+      UnionFind uf(ne_);
+      for (HexId h : topo.hexes()) {
+        for (int le = 0; le < 12; ++le) {
+          if (le % 4 != 0) uf.unite(topo.hex_edge(h, le - le % 4).value, topo.hex_edge(h, le).value);
+        }
+      }
+      sheet_count_ = uf.take_dense_ids(d_.sheet_of_edge_, [](u32) { return true; });
+    }
+    UnionFind uf(nf_);
+    for (HexId h : topo.hexes()) {
+      for (int axis = 0; axis < 3; ++axis) uf.unite(topo.hex_face(h, 2 * axis).value, topo.hex_face(h, 2 * axis + 1).value);
+    }
+    chord_count_ = uf.take_dense_ids(d_.chord_of_face_, [](u32) { return true; });
+  }
+
+  std::array<u32, 3> sheet_slots(HexId h) const {
+    return {d_.sheet_of_slot(h, 0), d_.sheet_of_slot(h, 1), d_.sheet_of_slot(h, 2)};
   }
 
   // Each sheet's edges, slots and distinct hexes, and the hexes it crosses two or three times.
   void count_sheet_hexes() {
     FineDual& d = d_;
-    const u32 ns = d.sheet_classes_.class_count;
+    const u32 ns = sheet_count_;
     d.sheets_.resize(ns);
-    for (const u32 s : d.sheet_classes_.class_of_element) {
-      if (s != kNone) ++d.sheets_[s].edge_count;
+    for (const u32 s : d.sheet_of_edge_) ++d.sheets_[s].edge_count;
+    for (HexId h : topo_.hexes()) {
+      for (const u32 s : sheet_slots(h)) ++d.sheets_[s].slot_count;
     }
-    for (const u32 s : d.sheet_classes_.class_of_slot) {
-      if (s != kNone) ++d.sheets_[s].slot_count;
-    }
-    d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
+    // Each hex once per distinct sheet among its three slots.
+    auto each_sheet_hex = [&](auto emit) {
       for (HexId h : topo_.hexes()) {
-        const u32* slot = &d.sheet_classes_.class_of_slot[3 * h.value];
+        const std::array<u32, 3> slot = sheet_slots(h);
         for (int a = 0; a < 3; ++a) {
           bool first = true;
           for (int b = 0; b < a; ++b) first = first && slot[b] != slot[a];
           if (first) emit(slot[a], h);
         }
       }
-    });
-    for (u32 h = 0; h < nh_; ++h) {
-      const u32* slot = &d.sheet_classes_.class_of_slot[3 * h];
+    };
+    if (d.has_hex_lists()) {
+      d.sheet_hexes_ = Csr<HexId>::build(ns, each_sheet_hex);
+      for (u32 s = 0; s < ns; ++s) d.sheets_[s].hex_count = static_cast<u32>(d.sheet_hexes_[s].size());
+    } else {
+      each_sheet_hex([&](u32 s, HexId) { ++d.sheets_[s].hex_count; });
+    }
+    for (HexId h : topo_.hexes()) {
+      const std::array<u32, 3> slot = sheet_slots(h);
       if (slot[0] == slot[1] && slot[1] == slot[2]) {
         ++d.sheets_[slot[0]].hexes_crossed_three_times;
       } else {
@@ -127,7 +145,6 @@ class FineDualBuilder {
         }
       }
     }
-    for (u32 s = 0; s < ns; ++s) d.sheets_[s].hex_count = static_cast<u32>(d.sheet_hexes_[s].size());
   }
 
   // Dual-surface edges (one per opposite pair of sheet edges in a face), the loops each sheet
@@ -135,20 +152,20 @@ class FineDualBuilder {
   void find_boundary_loops() {
     FineDual& d = d_;
     const Topology& topo = topo_;
-    const u32 ns = d.sheet_classes_.class_count;
+    const u32 ns = sheet_count_;
     dual_edges_.assign(ns, 0);
     UnionFind loops(ne_);
     for (u32 f = 0; f < nf_; ++f) {
       const auto edges = topo.face_edges(FaceId(f));
       for (int k = 0; k < 2; ++k) {
-        ++dual_edges_[d.sheet_classes_.class_of_element[edges[k].value]];
+        ++dual_edges_[d.sheet_of_edge_[edges[k].value]];
         if (topo.face_on_boundary(FaceId(f))) loops.unite(edges[k].value, edges[k + 2].value);
       }
     }
     std::vector<std::uint8_t> loop_root_seen(ne_, 0);
     for (EdgeId e : topo.edges()) {
       if (!topo.edge_on_boundary(e)) continue;
-      const u32 s = d.sheet_classes_.class_of_element[e.value];
+      const u32 s = d.sheet_of_edge_[e.value];
       d.sheets_[s].closed = false;
       const u32 r = loops.find(e.value);
       if (loop_root_seen[r] == 0) {
@@ -178,7 +195,7 @@ class FineDualBuilder {
             sign0 = sign;
             e0 = e;
           } else if (!parity.unite(e0, e, sign0 ^ sign)) {
-            d.sheets_[d.sheet_classes_.class_of_element[e0]].orientable = false;
+            d.sheets_[d.sheet_of_edge_[e0]].orientable = false;
           }
         }
       }
@@ -198,20 +215,21 @@ class FineDualBuilder {
     std::vector<std::uint8_t> open;
   };
   ChordStarts chord_starts() const {
-    const ParallelClasses& classes = d_.chord_classes_;
-    const u32 nc = classes.class_count;
+    const u32 nc = chord_count_;
     ChordStarts st{std::vector<u32>(nc, kNone), std::vector<u32>(nc, kNone),
                    std::vector<std::uint8_t>(nc, 0)};
     for (u32 f = 0; f < nf_; ++f) {
-      const u32 c = classes.class_of_element[f];
-      if (c == kNone || st.open[c] != 0) continue;
+      const u32 c = d_.chord_of_face_[f];
+      if (st.open[c] != 0) continue;
       const bool boundary = topo_.face_on_boundary(FaceId(f));
       if (st.face[c] == kNone || boundary) st.face[c] = f;
       st.open[c] = boundary ? 1 : 0;
     }
-    for (std::size_t slot = 0; slot < classes.class_of_slot.size(); ++slot) {
-      const u32 c = classes.class_of_slot[slot];
-      if (c != kNone && st.slot[c] == kNone) st.slot[c] = static_cast<u32>(slot);
+    for (HexId h : topo_.hexes()) {
+      for (int a = 0; a < 3; ++a) {
+        const u32 c = d_.chord_of_slot(h, a);
+        if (st.slot[c] == kNone) st.slot[c] = 3 * h.value + static_cast<u32>(a);
+      }
     }
     return st;
   }
@@ -221,12 +239,14 @@ class FineDualBuilder {
   void walk_chords() {
     FineDual& d = d_;
     const Topology& topo = topo_;
-    const u32 nc = d.chord_classes_.class_count;
+    const u32 nc = chord_count_;
     d.chords_.resize(nc);
     const ChordStarts starts = chord_starts();
-    // The walks visit every chord slot once: 3 per hex.
-    d.chord_hexes_.items.reserve(3 * nh_);
-    d.chord_hexes_.offsets.reserve(std::size_t{nc} + 1);
+    const bool lists = d.has_hex_lists();
+    if (lists) {  // the walks visit every chord slot once: 3 per hex
+      d.chord_hexes_.items.reserve(3 * nh_);
+      d.chord_hexes_.offsets.reserve(std::size_t{nc} + 1);
+    }
     for (u32 c = 0; c < nc; ++c) {
       const u32 start = starts.face[c];
       const bool open = starts.open[c] != 0;
@@ -237,7 +257,7 @@ class FineDualBuilder {
       const std::size_t limit = 3 * nh_ + 1;
       for (std::size_t step = 0; step < limit; ++step) {
         const HexId h = in.hex();
-        d.chord_hexes_.push_row_item(h);
+        if (lists) d.chord_hexes_.push_row_item(h);
         ++ch.length;
         const FaceId out = topo.hex_face(h, cell::opposite_face(in.local()));
         const auto hfs = topo.face_halffaces(out);
@@ -246,12 +266,11 @@ class FineDualBuilder {
         in = hfs[0].id == out_half ? hfs[1] : hfs[0];
         if (!open && out.value == start) break;
       }
-      d.chord_hexes_.close_row();
+      if (lists) d.chord_hexes_.close_row();
       const u32 slot0 = starts.slot[c];
       const HexId h0(slot0 / 3);
       const int axis = static_cast<int>(slot0 % 3);
-      std::array<u32, 2> s = {d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 1) % 3],
-                              d.sheet_classes_.class_of_slot[3 * h0.value + (axis + 2) % 3]};
+      std::array<u32, 2> s = {d.sheet_of_slot(h0, (axis + 1) % 3), d.sheet_of_slot(h0, (axis + 2) % 3)};
       if (s[1] < s[0]) std::swap(s[0], s[1]);
       ch.sheets = s;
     }
@@ -261,8 +280,8 @@ class FineDualBuilder {
   // A chord passes through a hex twice when two of the hex's three chord slots are its own.
   void mark_self_intersecting_chords() {
     FineDual& d = d_;
-    for (std::size_t h = 0; h < nh_; ++h) {
-      const u32* slot = &d.chord_classes_.class_of_slot[3 * h];
+    for (HexId h : topo_.hexes()) {
+      const std::array<u32, 3> slot = {d.chord_of_slot(h, 0), d.chord_of_slot(h, 1), d.chord_of_slot(h, 2)};
       for (int a = 0; a < 3; ++a) {
         if (slot[a] == slot[(a + 1) % 3]) d.chords_[slot[a]].self_intersecting = true;
       }
@@ -273,12 +292,18 @@ class FineDualBuilder {
   const StepProgress& progress_;
   const std::size_t nh_, ne_, nf_;
   FineDual d_;
+  u32 sheet_count_ = 0, chord_count_ = 0;
   std::vector<std::int64_t> dual_edges_;  // per sheet, from find_boundary_loops to find_orientability
 };
 
-FineDual FineDual::build(const Topology& topo, const StepProgress& progress) {
+FineDual FineDual::build(const Topology& topo, const StepProgress& progress, DualHexLists lists) {
   require_manifold_topology(topo, "the fine dual");
-  return FineDualBuilder(topo, progress).run();
+  return FineDualBuilder(topo, progress, lists).run();
+}
+
+std::span<const HexId> FineDual::hex_list(const Csr<HexId>& lists, std::uint32_t row) const {
+  if (!has_hex_lists()) throw InternalError("hexproof::FineDual: built without its hex lists (DualHexLists::kCountsOnly)");
+  return lists[row];
 }
 
 }  // namespace hexproof

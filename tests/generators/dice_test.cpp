@@ -34,7 +34,8 @@ TEST(Dice, AllSheetsOfAGridMultiplyByKCubed) {
 TEST(Dice, OneSheetAddsOneParallelSheet) {
   const HexMesh g = make_grid(2, 2, 2);
   const std::uint32_t s = sheet_of_edge(g, 0, 1);  // the first x edge: the sheet of the layer i = 0
-  std::vector<std::uint8_t> flags(FineDual::build(Topology::build(g)).sheet_count(), 0);
+  const Topology topo = Topology::build(g);
+  std::vector<std::uint8_t> flags(FineDual::build(topo).sheet_count(), 0);
   flags[s] = 1;
   const HexMesh m = dice(g, 2, flags);
   EXPECT_EQ(m.hex_count(), 12u);

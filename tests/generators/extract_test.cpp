@@ -34,7 +34,8 @@ TEST(Extract, RemovesOneLayerOfAGrid) {
 TEST(Extract, UndoesDice) {
   const HexMesh base = make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 2);
   const std::uint32_t s = sheet_of_edge(base, 0, 1);
-  std::vector<std::uint8_t> flags(FineDual::build(Topology::build(base)).sheet_count(), 0);
+  const Topology topo = Topology::build(base);
+  std::vector<std::uint8_t> flags(FineDual::build(topo).sheet_count(), 0);
   flags[s] = 1;
   const HexMesh diced = dice(base, 2, flags);
   ASSERT_GT(diced.hex_count(), base.hex_count());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "generators/grid.h"
+#include "reference/common/parallel_classes.h"
 #include "generators/polycube.h"
 #include "generators/relabel.h"
 #include "generators/revolve.h"
@@ -167,6 +168,92 @@ TEST(FineDual, UntwistedSweepIsOrientable) {
     EXPECT_FALSE(d.sheet(s).self_intersecting());
   }
   EXPECT_EQ(d.sheet_count(), 2u + 2 + 6);
+}
+
+// The FineDual keeps only the class of each edge and face and reads a slot's class through the
+// topology's hex arrays: both must equal the full numbering (class of every slot and element)
+// computed directly, on meshes with self-intersecting, Moebius, closed and relabelled sheets.
+void expect_classes_match_full_numbering(const Topology& t, const FineDual& d) {
+  const std::size_t nh = t.hex_count();
+  const detail::ParallelClasses sheets =
+      detail::parallel_class_ids(t.edge_count(), 3 * nh, [&](std::size_t slot, auto emit) {
+        for (int k = 0; k < 4; ++k) emit(t.hex_edge(HexId(static_cast<std::uint32_t>(slot / 3)), 4 * static_cast<int>(slot % 3) + k).value);
+      });
+  const detail::ParallelClasses chords =
+      detail::parallel_class_ids(t.face_count(), 3 * nh, [&](std::size_t slot, auto emit) {
+        const HexId h(static_cast<std::uint32_t>(slot / 3));
+        const int axis = static_cast<int>(slot % 3);
+        emit(t.hex_face(h, 2 * axis).value);
+        emit(t.hex_face(h, 2 * axis + 1).value);
+      });
+  ASSERT_EQ(sheets.class_count, d.sheet_count());
+  ASSERT_EQ(chords.class_count, d.chord_count());
+  for (HexId h : t.hexes()) {
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(d.sheet_of_slot(h, a), sheets.class_of_slot[3 * h.value + a]);
+      EXPECT_EQ(d.chord_of_slot(h, a), chords.class_of_slot[3 * h.value + a]);
+    }
+  }
+  for (EdgeId e : t.edges()) EXPECT_EQ(d.sheet_of_edge(e), sheets.class_of_element[e.value]);
+  for (FaceId f : t.faces()) EXPECT_EQ(d.chord_of_face(f), chords.class_of_element[f.value]);
+}
+
+TEST(FineDual, SlotAndElementClassesMatchTheFullNumbering) {
+  const std::vector<HexMesh> meshes = {
+      make_grid(2, 3, 4),
+      testing::hex_ring(5),
+      revolve_square(1, 8, 1),
+      revolve_square(2, 9, 2),
+      relabel(make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 1, 1}}, 2), 7),
+  };
+  for (const HexMesh& m : meshes) {
+    const Topology t = Topology::build(m);
+    expect_classes_match_full_numbering(t, FineDual::build(t));
+  }
+}
+
+// Built without its hex lists, the fine dual has the same counts (hexes of each sheet, length
+// of each chord, self-intersections) and refuses to hand out the lists.
+TEST(FineDual, CountsOnlyKeepsEveryCount) {
+  for (const HexMesh& m : {revolve_square(1, 8, 1), revolve_square(2, 9, 2), testing::hex_ring(6), make_grid(2, 3, 4)}) {
+    const Topology t = Topology::build(m);
+    const FineDual full = FineDual::build(t);
+    const FineDual counts = FineDual::build(t, {}, DualHexLists::kCountsOnly);
+    EXPECT_TRUE(full.has_hex_lists());
+    EXPECT_FALSE(counts.has_hex_lists());
+    ASSERT_EQ(counts.sheet_count(), full.sheet_count());
+    ASSERT_EQ(counts.chord_count(), full.chord_count());
+    for (std::uint32_t s = 0; s < full.sheet_count(); ++s) {
+      const DualSheet &a = full.sheet(s), &b = counts.sheet(s);
+      EXPECT_EQ(b.hex_count, a.hex_count);
+      EXPECT_EQ(b.hex_count, full.sheet_hexes(s).size());
+      EXPECT_EQ(b.slot_count, a.slot_count);
+      EXPECT_EQ(b.hexes_crossed_twice, a.hexes_crossed_twice);
+      EXPECT_EQ(b.euler, a.euler);
+      EXPECT_EQ(b.orientable, a.orientable);
+      EXPECT_EQ(b.boundary_loops, a.boundary_loops);
+    }
+    for (std::uint32_t c = 0; c < full.chord_count(); ++c) {
+      EXPECT_EQ(counts.chord(c).length, full.chord(c).length);
+      EXPECT_EQ(counts.chord(c).closed, full.chord(c).closed);
+      EXPECT_EQ(counts.chord(c).sheets, full.chord(c).sheets);
+      EXPECT_EQ(counts.chord(c).self_intersecting, full.chord(c).self_intersecting);
+    }
+    expect_classes_match_full_numbering(t, counts);
+    EXPECT_THROW((void)counts.sheet_hexes(0), std::logic_error);
+    EXPECT_THROW((void)counts.chord_hexes(0), std::logic_error);
+  }
+}
+
+// A slot's class is read through the topology's arrays: moving the Topology (its arrays stay
+// where they are) keeps the FineDual valid.
+TEST(FineDual, StaysValidWhenItsTopologyMoves) {
+  const HexMesh m = revolve_square(1, 8, 1);
+  Topology t = Topology::build(m);
+  const FineDual d = FineDual::build(t);
+  const Topology moved = std::move(t);
+  expect_classes_match_full_numbering(moved, d);
+  expect_slot_invariants(moved, d);
 }
 
 }  // namespace
