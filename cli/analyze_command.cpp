@@ -92,8 +92,13 @@ Command add_analyze_command(CLI::App& app) {
   return {cmd, [a]() {
             refuse_outputs_over_inputs({a->mesh}, {a->json}, a->out);
             Progress progress(a->progress);
-            const AnalyzedMesh m =
-                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress, a->input);
+            AnalysisOptions options = analysis_options(a->profile, a->angle, a->no_tags);
+            // What only some outputs read is not kept without them: the vertex-to-hex map after
+            // validation (the --out explorer's feature vertices; about 37 bytes per hex) and the
+            // fine dual's hex lists (JSON lists and --out; about 24 bytes per hex).
+            options.keep_vertex_hexes = !a->out.empty();
+            options.keep_dual_hex_lists = !a->out.empty() || (!a->json.empty() && !a->no_lists);
+            const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress, a->input);
             const Analysis& an = m.analysis;
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {

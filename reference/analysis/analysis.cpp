@@ -116,7 +116,8 @@ void run_structure_stages(Analysis::State& s) {
   if (o.last_stage < AnalysisStage::kSheets) return;
   {
     StageScope scope(o, "dual sheets and chords");
-    s.dual = FineDual::build(s.topo, StepProgress{o.stage_fraction});
+    s.dual = FineDual::build(s.topo, StepProgress{o.stage_fraction},
+                             o.keep_dual_hex_lists ? DualHexLists::kKeep : DualHexLists::kCountsOnly);
   }
   {
     StageScope scope(o, "base-complex sheets, relations, main sheets");
@@ -158,6 +159,7 @@ Analysis analyze(HexMesh mesh, const AnalysisOptions& options) {
     v.progress.sink = options.stage_fraction;
     s->validation = validate(s->mesh, s->topo, v);
   }
+  if (!options.keep_vertex_hexes) s->topo.release_vertex_hexes();
   if (options.last_stage == AnalysisStage::kValidation) return Analysis(std::move(s));
   try {
     require_analysable(s->mesh, s->topo);

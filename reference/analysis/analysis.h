@@ -43,6 +43,12 @@ struct AnalysisOptions {
   // False skips the validity checks (validation() is then an empty report), for callers that
   // have validated the mesh already or only need the structure.
   bool validate = true;
+  // False frees the topology's vertex-to-hex map once validation is done (no later stage reads
+  // it; about 37 bytes per hex): topology().vertex_hexes() must not be called on the result.
+  bool keep_vertex_hexes = true;
+  // False builds the fine dual without its sheet and chord hex lists (DualHexLists::kCountsOnly,
+  // about 24 bytes per hex), for callers that read only its counts (the JSON without lists).
+  bool keep_dual_hex_lists = true;
   // Worker threads for the parallel stages; 0 means every core. Results never depend on it.
   unsigned threads = 0;
   // Called with a stage's name when it starts and again, with `done` set, when it ends.

@@ -193,9 +193,29 @@ void measure_curves(const Topology& topo, const FineDual& dual, ConstraintReport
   }
 }
 
+// The hexes at each of `vertices` (increasing ids), each hex once and in increasing order, from
+// one pass over the hexes: the topology's vertex-to-hex map may have been released after
+// validation (AnalysisOptions::keep_vertex_hexes), and only these few vertices need it.
+Csr<HexId> hexes_at_vertices(const Topology& topo, const std::vector<VertexId>& vertices) {
+  std::vector<std::uint8_t> wanted(topo.vertex_count(), 0);
+  for (VertexId v : vertices) wanted[v.value] = 1;
+  return Csr<HexId>::build(vertices.size(), [&](auto emit) {
+    for (HexId h : topo.hexes()) {
+      const auto corners = topo.hex_vertices(h);
+      for (int i = 0; i < 8; ++i) {
+        if (!wanted[corners[i]] || std::find(corners.begin(), corners.begin() + i, corners[i]) != corners.begin() + i)
+          continue;
+        const auto at = std::lower_bound(vertices.begin(), vertices.end(), VertexId(corners[i]));
+        emit(static_cast<std::size_t>(at - vertices.begin()), h);
+      }
+    }
+  });
+}
+
 void measure_vertices(const Topology& topo, const FineDual& dual, ConstraintReport& r) {
   const BoundaryFeatures& ft = r.features;
   r.vertices.assign(ft.vertices.size(), {});
+  const Csr<HexId> hexes_at = hexes_at_vertices(topo, ft.vertices);
   std::vector<std::array<std::uint32_t, 3>> triples;
   for (std::size_t i = 0; i < ft.vertices.size(); ++i) {
     VertexCapture& out = r.vertices[i];
@@ -203,12 +223,11 @@ void measure_vertices(const Topology& topo, const FineDual& dual, ConstraintRepo
     out.curves = ft.feature_valence[i];
     out.needed = out.curves >= 3 ? out.curves - 2 : 1;
     out.node = topo.vertex_on_boundary(v);
-    const auto hexes = topo.vertex_hexes(v);
+    const auto hexes = hexes_at[i];
     out.centroids = static_cast<std::uint32_t>(hexes.size());
     triples.clear();
-    for (std::uint32_t h : hexes) {
-      std::array<std::uint32_t, 3> t{dual.sheet_of_slot(HexId(h), 0), dual.sheet_of_slot(HexId(h), 1),
-                                     dual.sheet_of_slot(HexId(h), 2)};
+    for (HexId h : hexes) {
+      std::array<std::uint32_t, 3> t{dual.sheet_of_slot(h, 0), dual.sheet_of_slot(h, 1), dual.sheet_of_slot(h, 2)};
       std::sort(t.begin(), t.end());
       triples.push_back(t);
     }

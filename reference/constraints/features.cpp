@@ -12,22 +12,7 @@ using namespace hexproof::detail;
 
 namespace hexproof {
 namespace {
-
 using namespace vec3;  // NOLINT: the small vector helpers read better unqualified
-
-// The mesh edge joining a and b, or invalid.
-EdgeId find_edge(const Topology& topo, std::uint32_t a, std::uint32_t b) {
-  if (a >= topo.vertex_count() || b >= topo.vertex_count() || a == b) return EdgeId::invalid();
-  for (std::uint32_t h : topo.vertex_hexes(VertexId(a))) {
-    for (int le = 0; le < 12; ++le) {
-      const EdgeId e = topo.hex_edge(HexId(h), le);
-      const auto ends = topo.edge_vertices(e);
-      if ((ends[0].value == a && ends[1].value == b) || (ends[0].value == b && ends[1].value == a)) return e;
-    }
-  }
-  return EdgeId::invalid();
-}
-
 }  // namespace
 
 std::array<FaceId, 2> boundary_faces_of_edge(const Topology& topo, EdgeId e) {
@@ -71,7 +56,8 @@ void mark_tagged_features(const Topology& topo, const FeatureTags& tags, Boundar
                           std::vector<std::uint8_t>& tagged_corner) {
   out.tags_dropped_by_reader = tags.dropped;
   for (const auto& t : tags.edges) {
-    const EdgeId e = find_edge(topo, t[0], t[1]);
+    const bool in_range = t[0] < topo.vertex_count() && t[1] < topo.vertex_count();
+    const EdgeId e = in_range ? topo.edge_between(VertexId(t[0]), VertexId(t[1])) : EdgeId::invalid();
     if (!e.valid() || !topo.edge_on_boundary(e)) {
       ++out.tag_edges_not_on_boundary;
       continue;

@@ -329,6 +329,26 @@ std::array<VertexId, 2> Topology::edge_vertices(EdgeId e) const {
   return {VertexId(std::min(a, b)), VertexId(std::max(a, b))};
 }
 
+EdgeId Topology::edge_between(VertexId a, VertexId b) const {
+  if (a == b) return EdgeId::invalid();
+  const std::array<VertexId, 2> want = {std::min(a, b), std::max(a, b)};
+  u32 lo = 0, hi = static_cast<u32>(edge_count());
+  while (lo < hi) {
+    const u32 mid = lo + (hi - lo) / 2;
+    if (edge_vertices(EdgeId(mid)) < want) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo < edge_count() && edge_vertices(EdgeId(lo)) == want ? EdgeId(lo) : EdgeId::invalid();
+}
+
+void Topology::release_vertex_hexes() {
+  vertex_hex_offsets_ = detail::Buffer<u32>();  // not `= {}`, which would keep the capacity
+  vertex_hex_items_ = detail::Buffer<u32>();
+}
+
 std::size_t Topology::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(hex_faces_) + bytes(hex_edges_) + bytes(face_slots_) + bytes(overflow_.offsets) +

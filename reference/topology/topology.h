@@ -53,7 +53,7 @@ class Topology {
   // The Topology views the mesh's hex array: building from a temporary would dangle.
   static Topology build(const HexMesh&& mesh, const detail::StepProgress& progress = {}) = delete;
 
-  std::size_t vertex_count() const { return vertex_hex_offsets_.size() - 1; }
+  std::size_t vertex_count() const { return vertex_boundary_.size(); }
   std::size_t hex_count() const { return hex_faces_.size() / 6; }
   std::size_t face_count() const { return face_slots_.size() / 2; }
   std::size_t edge_count() const { return edge_offsets_.size() - 1; }
@@ -107,12 +107,21 @@ class Topology {
   // Edges whose fan is not a single chain or cycle, in increasing id order.
   std::span<const EdgeId> non_manifold_edges() const { return non_manifold_edges_; }
 
+  // The edge joining a and b (either order), or EdgeId::invalid(): a binary search, since edges
+  // are numbered by their sorted vertex pair.
+  EdgeId edge_between(VertexId a, VertexId b) const;
+
   // --- vertices ----------------------------------------------------------------------------
+  // Requires has_vertex_hexes() (true unless release_vertex_hexes() was called).
   std::span<const std::uint32_t> vertex_hexes(VertexId v) const {
     return {vertex_hex_items_.data() + vertex_hex_offsets_[v.value],
             vertex_hex_items_.data() + vertex_hex_offsets_[v.value + 1]};
   }
   bool vertex_on_boundary(VertexId v) const { return vertex_boundary_[v.value] != 0; }
+  bool has_vertex_hexes() const { return !vertex_hex_offsets_.empty(); }
+  // Frees the vertex-to-hex map (about 37 bytes per hex on a grid), for a pipeline whose later
+  // stages never read it (hexproof::analyze after validation, AnalysisOptions::keep_vertex_hexes).
+  void release_vertex_hexes();
 
   // --- whole mesh --------------------------------------------------------------------------
   std::size_t boundary_face_count() const { return boundary_face_count_; }

@@ -352,5 +352,19 @@ TEST(Constraints, TagsReplaceTheAngleTest) {
   EXPECT_EQ(r->r.features.vertices.size(), 8u);
 }
 
+// Tags on a grid name edges by their two ends in either order, and vertices out of range are
+// counted as not on the boundary (the edge is found by Topology::edge_between).
+TEST(Constraints, TaggedEdgesAreFoundInEitherOrder) {
+  const HexMesh g = make_grid(2, 2, 2);  // vertex (i, j, k) = i + 3 j + 9 k
+  FeatureTags tags;
+  tags.edges = {{1, 0}, {0, 3}, {13, 4}, {0, 99}};  // {13, 4}: interior edge; {0, 99}: no vertex 99
+  ConstraintOptions o;
+  o.features.tags = &tags;
+  const auto r = measure(g, o);
+  EXPECT_EQ(r->r.features.feature_edges.size(), 2u);
+  EXPECT_EQ(r->r.features.tag_edges_not_on_boundary, 2u);
+  EXPECT_EQ(r->r.features.feature_edges[0], r->topo.edge_between(VertexId(0), VertexId(1)));
+}
+
 }  // namespace
 }  // namespace hexproof

@@ -6,7 +6,10 @@
 #include <utility>
 #include <vector>
 
+#include "generators/grid.h"
 #include "generators/polycube.h"
+#include "generators/revolve.h"
+#include "reference/report/analysis_report.h"
 
 using namespace hexproof::generators;
 
@@ -63,6 +66,29 @@ TEST(Analysis, MovedAnalysisKeepsEveryStage) {
 }
 
 // The decomposition owns its matrix's relations: a copy stays whole after the original dies.
+// Without the vertex-to-hex map after validation and without the fine dual's hex lists (what
+// `hexproof analyze --json --no-lists` asks for), the report without lists is the same bytes.
+TEST(Analysis, LeanOptionsGiveTheSameReportWithoutLists) {
+  const std::vector<HexMesh> meshes = {l_shape(), make_grid(3, 2, 4), revolve_square(1, 8, 1),
+                                       make_polycube({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}}, 2)};
+  AnalysisOptions lean;
+  lean.keep_vertex_hexes = false;
+  lean.keep_dual_hex_lists = false;
+  for (const HexMesh& m : meshes) {
+    const Analysis full = analyze(m);
+    const Analysis small = analyze(m, lean);
+    ASSERT_TRUE(small.analysed());
+    EXPECT_EQ(analysis_json(small, false).dump(), analysis_json(full, false).dump());
+    EXPECT_TRUE(full.topology().has_vertex_hexes());
+    EXPECT_FALSE(small.topology().has_vertex_hexes());
+    EXPECT_TRUE(full.fine_dual().has_hex_lists());
+    EXPECT_FALSE(small.fine_dual().has_hex_lists());
+    EXPECT_THROW((void)small.fine_dual().sheet_hexes(0), std::logic_error);
+    EXPECT_THROW((void)small.fine_dual().chord_hexes(0), std::logic_error);
+    EXPECT_EQ(small.validation().valid(), full.validation().valid());
+  }
+}
+
 TEST(Analysis, CopiedSheetDecompositionOutlivesItsSource) {
   AnalysisOptions options;
   options.last_stage = AnalysisStage::kSheets;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "generators/grid.h"
+#include "generators/relabel.h"
 #include "support/test_meshes.h"
 
 using namespace hexproof::generators;
@@ -187,6 +188,49 @@ TEST(Topology, DegenerateHexDoesNotCrash) {
   const Topology t = Topology::build(m);
   EXPECT_EQ(t.hex_count(), 1u);
   EXPECT_LE(t.edge_count(), 12u);
+}
+
+// edge_between finds every edge from its two ends in either order (a binary search over the
+// sorted vertex pairs), and nothing for pairs that are no edge: diagonals, a vertex with itself.
+TEST(Topology, EdgeBetweenFindsEveryEdgeAndOnlyEdges) {
+  for (const HexMesh& m : {make_grid(3, 2, 2), relabel(make_grid(2, 3, 2), 5), testing::hex_ring(5)}) {
+    const Topology t = Topology::build(m);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (EdgeId e : t.edges()) {
+      const auto ends = t.edge_vertices(e);
+      EXPECT_EQ(t.edge_between(ends[0], ends[1]), e);
+      EXPECT_EQ(t.edge_between(ends[1], ends[0]), e);
+      edges.emplace(ends[0].value, ends[1].value);
+    }
+    for (HexId h : t.hexes()) {
+      const auto v = t.hex_vertices(h);
+      for (int i = 0; i < 8; ++i) {
+        EXPECT_FALSE(t.edge_between(VertexId(v[i]), VertexId(v[i])).valid());
+        for (int j = i + 1; j < 8; ++j) {
+          const auto pair = std::minmax(v[i], v[j]);
+          EXPECT_EQ(t.edge_between(VertexId(v[i]), VertexId(v[j])).valid(), edges.count(pair) == 1)
+              << v[i] << "-" << v[j];
+        }
+      }
+    }
+  }
+}
+
+// Releasing the vertex-to-hex map keeps every count and every other incidence.
+TEST(Topology, ReleasedVertexHexesKeepTheRest) {
+  const HexMesh m = make_grid(3, 2, 2);
+  const Topology full = Topology::build(m);
+  Topology t = Topology::build(m);
+  ASSERT_TRUE(t.has_vertex_hexes());
+  EXPECT_EQ(t.vertex_hexes(VertexId(0)).size(), 1u);  // a corner of the grid
+  t.release_vertex_hexes();
+  EXPECT_FALSE(t.has_vertex_hexes());
+  EXPECT_LT(t.memory_bytes(), full.memory_bytes());
+  EXPECT_EQ(t.vertex_count(), full.vertex_count());
+  EXPECT_EQ(t.edge_count(), full.edge_count());
+  EXPECT_EQ(t.face_count(), full.face_count());
+  for (VertexId v : t.vertices()) EXPECT_EQ(t.vertex_on_boundary(v), full.vertex_on_boundary(v));
+  for (EdgeId e : t.edges()) EXPECT_EQ(t.edge_vertices(e), full.edge_vertices(e));
 }
 
 TEST(Topology, OutOfRangeVertexThrows) {
