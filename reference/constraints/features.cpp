@@ -82,32 +82,42 @@ void mark_sharp_edges(const HexMesh& mesh, const Topology& topo, double angle_de
 }
 
 // Surfaces: boundary faces joined across non-feature boundary edges, flooded from the smallest
-// unvisited face so that surfaces are numbered by their smallest face.
+// unvisited face so that surfaces are numbered by their smallest face. The flood numbers the
+// boundary faces by their index in out.boundary_faces (a binary search), and surface_of_face is
+// sparse: a dense array over every face would be 12 bytes per hex on a grid.
 void flood_surfaces(const Topology& topo, BoundaryFeatures& out) {
-  out.surface_of_face.assign(topo.face_count(), kNone);
-  std::vector<FaceId> stack;
-  for (FaceId seed : out.boundary_faces) {
-    if (out.surface_of_face[seed.value] != kNone) continue;
+  const std::vector<FaceId>& faces = out.boundary_faces;
+  auto index_of = [&](FaceId f) {
+    return static_cast<std::size_t>(std::lower_bound(faces.begin(), faces.end(), f) - faces.begin());
+  };
+  std::vector<std::uint32_t> surface(faces.size(), kNone);  // per boundary face
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < faces.size(); ++seed) {
+    if (surface[seed] != kNone) continue;
     const std::uint32_t s = out.surface_count++;
-    out.surface_of_face[seed.value] = s;
+    surface[seed] = s;
     stack.assign(1, seed);
     while (!stack.empty()) {
-      const FaceId f = stack.back();
+      const FaceId f = faces[stack.back()];
       stack.pop_back();
       for (EdgeId e : topo.face_edges(f)) {
         if (out.is_feature_edge[e.value]) continue;
         for (FaceId g : boundary_faces_of_edge(topo, e)) {
-          if (out.surface_of_face[g.value] == kNone) {
-            out.surface_of_face[g.value] = s;
-            stack.push_back(g);
+          const std::size_t i = index_of(g);
+          if (surface[i] == kNone) {
+            surface[i] = s;
+            stack.push_back(i);
           }
         }
       }
     }
   }
   out.surface_faces = Csr<FaceId>::build(out.surface_count, [&](auto emit) {
-    for (FaceId f : out.boundary_faces) emit(out.surface_of_face[f.value], f);
+    for (std::size_t i = 0; i < faces.size(); ++i) emit(surface[i], faces[i]);
   });
+  std::vector<std::uint32_t> ids(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) ids[i] = faces[i].value;
+  out.surface_of_face = SparseIdMap::from_sorted(topo.face_count(), ids, surface);
 }
 
 // Feature vertices: curve ends and junctions (feature valence 1 or 3+), sharp turns of a curve
@@ -156,6 +166,47 @@ std::vector<std::uint8_t> find_feature_vertices(const HexMesh& mesh, const Topol
 
 }  // namespace
 
+// The chains of the feature edges, traced on those edges alone: their ends renumbered in
+// increasing order (so every "smaller id" choice of trace_chains is the same) and each edge
+// by its index in `edges` (increasing with its id, so the chain numbering is the same too).
+// trace_edge_chains would hold an offset per mesh vertex and a chain id per mesh edge (16
+// bytes per hex on a grid) for the few boundary edges that are features.
+EdgeChains detail::trace_feature_curves(const Topology& topo, std::span<const EdgeId> edges,
+                                        std::span<const std::uint8_t> stop) {
+  std::vector<VertexId> vertex_of;  // local vertex -> mesh vertex, increasing
+  vertex_of.reserve(2 * edges.size());
+  for (EdgeId e : edges) {
+    for (VertexId v : topo.edge_vertices(e)) vertex_of.push_back(v);
+  }
+  std::sort(vertex_of.begin(), vertex_of.end());
+  vertex_of.erase(std::unique(vertex_of.begin(), vertex_of.end()), vertex_of.end());
+  auto local = [&](VertexId v) {
+    return VertexId(static_cast<std::uint32_t>(std::lower_bound(vertex_of.begin(), vertex_of.end(), v) - vertex_of.begin()));
+  };
+  std::vector<std::array<VertexId, 2>> local_ends;
+  local_ends.reserve(edges.size());
+  std::vector<EdgeId> members;
+  members.reserve(edges.size());
+  for (EdgeId e : edges) {
+    const auto ends = topo.edge_vertices(e);
+    local_ends.push_back({local(ends[0]), local(ends[1])});
+    members.push_back(EdgeId(static_cast<std::uint32_t>(members.size())));
+  }
+  std::vector<std::uint8_t> local_stop(vertex_of.size());
+  for (std::size_t i = 0; i < vertex_of.size(); ++i) local_stop[i] = stop[vertex_of[i].value];
+  EdgeChains c = trace_chains<EdgeId>(
+      vertex_of.size(), edges.size(), [&](EdgeId e) -> std::array<VertexId, 2> { return local_ends[e.value]; },
+      members, local_stop);
+  for (EdgeId& e : c.edges.items) e = edges[e.value];
+  for (VertexId& v : c.vertices.items) v = vertex_of[v.value];
+  for (EdgeChain& chain : c.chains) {
+    chain.front = vertex_of[chain.front.value];
+    chain.back = vertex_of[chain.back.value];
+  }
+  c.chain_of_edge = std::vector<std::uint32_t>();  // local ids; nothing reads it
+  return c;
+}
+
 BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, const FeatureOptions& options) {
   if (!topo.is_manifold()) throw InvalidMeshError("boundary features need a manifold mesh");
   BoundaryFeatures out;
@@ -176,8 +227,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   }
   flood_surfaces(topo, out);
   const std::vector<std::uint8_t> stop = find_feature_vertices(mesh, topo, options, tagged_corner, out);
-  out.curves = trace_edge_chains(topo, out.feature_edges, stop);
-  out.curves.chain_of_edge = std::vector<std::uint32_t>();  // nothing reads it; 4 bytes per mesh edge
+  out.curves = trace_feature_curves(topo, out.feature_edges, stop);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reference/common/edge_chains.h"
+#include "reference/common/sparse_id_map.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/mesh/ids.h"
 #include "reference/topology/topology.h"
@@ -35,7 +36,7 @@ struct BoundaryFeatures {
   std::uint32_t tags_dropped_by_reader = 0;  // FeatureTagSet::dropped
 
   std::vector<FaceId> boundary_faces;          // increasing id
-  std::vector<std::uint32_t> surface_of_face;  // per mesh face; kNone for interior faces
+  detail::SparseIdMap surface_of_face;         // per mesh face; kNone for interior faces
   std::uint32_t surface_count = 0;             // surfaces numbered by their smallest face
   detail::Csr<FaceId> surface_faces;           // per surface, increasing
 
@@ -57,6 +58,12 @@ double boundary_edge_turn_deg(const HexMesh& mesh, const Topology& topo, EdgeId 
 // Interior angle of the solid at a boundary edge (degrees, 0..360): 90 at a convex box edge,
 // 180 on a flat part, 270 at a concave edge. -1 when a normal is degenerate.
 double boundary_edge_interior_deg(const HexMesh& mesh, const Topology& topo, EdgeId e);
+
+namespace detail {
+// trace_edge_chains(topo, edges, stop) (chain_of_edge left empty), traced on the given edges
+// alone: memory in the number of those edges, not of the mesh's vertices and edges.
+EdgeChains trace_feature_curves(const Topology& topo, std::span<const EdgeId> edges, std::span<const std::uint8_t> stop);
+}  // namespace detail
 
 // Requires an analysable mesh (require_analysable). Deterministic: no hash order anywhere.
 BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, const FeatureOptions& options = {});

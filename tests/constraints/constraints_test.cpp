@@ -366,5 +366,50 @@ TEST(Constraints, TaggedEdgesAreFoundInEitherOrder) {
   EXPECT_EQ(r->r.features.feature_edges[0], r->topo.edge_between(VertexId(0), VertexId(1)));
 }
 
+// The feature curves traced on the feature edges alone are trace_edge_chains' chains: same
+// numbering, ends, closedness, edge and vertex order, with the features' own stops, with no
+// stop (closed loops) and with every vertex a stop, on the feature edges and on all boundary edges.
+void expect_same_chains(const Topology& t, const std::vector<EdgeId>& edges, const std::vector<std::uint8_t>& stop) {
+  const detail::EdgeChains a = detail::trace_edge_chains(t, edges, stop);
+  const detail::EdgeChains b = detail::trace_feature_curves(t, edges, stop);
+  ASSERT_EQ(a.chains.size(), b.chains.size());
+  for (std::size_t c = 0; c < a.chains.size(); ++c) {
+    EXPECT_EQ(a.chains[c].closed, b.chains[c].closed);
+    EXPECT_EQ(a.chains[c].front, b.chains[c].front);
+    EXPECT_EQ(a.chains[c].back, b.chains[c].back);
+  }
+  EXPECT_EQ(a.edges.offsets, b.edges.offsets);
+  EXPECT_EQ(a.edges.items, b.edges.items);
+  EXPECT_EQ(a.vertices.offsets, b.vertices.offsets);
+  EXPECT_EQ(a.vertices.items, b.vertices.items);
+  EXPECT_TRUE(b.chain_of_edge.empty());
+}
+
+TEST(Constraints, FeatureCurvesTracedAloneMatchTraceEdgeChains) {
+  // The ring of 16 blocks turns by 22.5 degrees per block: its four circles are closed curves.
+  const std::vector<HexMesh> meshes = {make_grid(3, 4, 5), testing::hex_ring(16),
+                                       make_polycube({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 1, 1}}, 2)};
+  std::size_t closed = 0;
+  for (const HexMesh& m : meshes) {
+    const auto r = measure(m);
+    const Topology& t = r->topo;
+    std::vector<std::uint8_t> stop(t.vertex_count(), 0);
+    for (VertexId v : r->r.features.vertices) stop[v.value] = 1;
+    std::vector<EdgeId> boundary;
+    for (EdgeId e : t.edges()) {
+      if (t.edge_on_boundary(e)) boundary.push_back(e);
+    }
+    for (const auto* edges : {&r->r.features.feature_edges, &boundary}) {
+      expect_same_chains(t, *edges, stop);
+      expect_same_chains(t, *edges, std::vector<std::uint8_t>(t.vertex_count(), 0));
+      expect_same_chains(t, *edges, std::vector<std::uint8_t>(t.vertex_count(), 1));
+    }
+    for (const auto& c : detail::trace_feature_curves(t, r->r.features.feature_edges,
+                                                      std::vector<std::uint8_t>(t.vertex_count(), 0)).chains)
+      closed += c.closed;
+  }
+  EXPECT_GT(closed, 0u);
+}
+
 }  // namespace
 }  // namespace hexproof
