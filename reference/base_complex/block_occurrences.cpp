@@ -83,8 +83,10 @@ std::vector<u32> find_block_faces(const Context& cx, BlockOccurrences& out) {
       }
     }
   }
+  // In place: the union-find and a second array of 2 ids per face would be 24 bytes per hex
+  // more at the base complex's peak. Non-member slots are never united.
   std::vector<u32> id_of;
-  const u32 count = uf.dense_ids(id_of, [&](u32 s) {
+  const u32 count = uf.take_dense_ids(id_of, [&](u32 s) {
     const auto hf = topo.face_halffaces(FaceId(s / 2));
     return cx.in.face_in_complex[s / 2] != 0 && (s % 2) < hf.size();
   });
