@@ -108,13 +108,19 @@ std::vector<u32> find_block_faces(const Context& cx, BlockOccurrences& out) {
 void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, BlockOccurrences& out) {
   const Topology& topo = cx.topo;
   const std::size_t ne = topo.edge_count();
-  std::vector<u32> base(ne, kNone);
+  // The first slot of each link edge; sparse, as the links usually are a few of the edges (a
+  // dense array would be 12 bytes per hex at the base complex's peak).
   u32 slots = 0;
-  for (EdgeId e : topo.edges()) {
-    if (cx.in.link_of_edge[e.value] == kNone) continue;
-    base[e.value] = slots;
-    slots += topo.edge_valence(e);
-  }
+  const SparseIdMap base = [&] {
+    std::vector<u32> link_edges, first_slot;
+    for (EdgeId e : topo.edges()) {
+      if (cx.in.link_of_edge[e.value] == kNone) continue;
+      link_edges.push_back(e.value);
+      first_slot.push_back(slots);
+      slots += topo.edge_valence(e);
+    }
+    return SparseIdMap::from_sorted(ne, link_edges, first_slot);
+  }();
   auto qualifies = [&](HexId h, int le) {
     return cx.complex_face(h, cell::kEdgeFaces[le][0]) && cx.complex_face(h, cell::kEdgeFaces[le][1]);
   };
