@@ -53,6 +53,15 @@ class Topology {
   // The Topology views the mesh's hex array: building from a temporary would dangle.
   static Topology build(const HexMesh&& mesh, const detail::StepProgress& progress = {}) = delete;
 
+  // Move-only: a FineDual views this object's arrays, which a move keeps in place and a copy
+  // would not (the copy's FineDual would dangle once the original died).
+  Topology() = default;
+  Topology(const Topology&) = delete;
+  Topology& operator=(const Topology&) = delete;
+  Topology(Topology&&) noexcept = default;
+  Topology& operator=(Topology&&) noexcept = default;
+  ~Topology() = default;
+
   std::size_t vertex_count() const { return vertex_boundary_.size(); }
   std::size_t hex_count() const { return hex_faces_.size() / 6; }
   std::size_t face_count() const { return face_slots_.size() / 2; }
