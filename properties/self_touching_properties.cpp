@@ -33,11 +33,11 @@ std::string sheets_are_fine_sheet_link_classes(const BaseComplex& bc, const Fine
 
 std::string every_visit_is_a_face(const BaseComplex& bc, const DualSurface& dual) {
   const std::string name = "dual surface of sheet " + std::to_string(dual.sheet.value);
-  for (std::uint32_t c : dual.unordered_components) {
+  for (ComponentId c : dual.unordered_components) {
     // A ring's links all run along its one direction: 4 block edges unless a twist joined them.
-    const ComponentKind kind = bc.component(ComponentId(c)).kind;
-    if (kind == ComponentKind::kCube || (kind == ComponentKind::kRing && bc.block_edges(ComponentId(c)).size() == 4))
-      return name + ": a visit of " + component_kind_name(bc.component(ComponentId(c)).kind) + " component " + std::to_string(c) +
+    const ComponentKind kind = bc.component(c).kind;
+    if (kind == ComponentKind::kCube || (kind == ComponentKind::kRing && bc.block_edges(c).size() == 4))
+      return name + ": a visit of " + component_kind_name(kind) + " component " + std::to_string(c.value) +
              " has no face";
   }
   if (dual.surface.face_count() + dual.unordered_components.size() != dual.visits)

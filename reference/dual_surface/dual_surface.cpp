@@ -166,7 +166,7 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   auto vertex_of = [&](std::uint32_t l) {
     return static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
   };
-  out.vertex_link.assign(links.begin(), links.end());
+  for (std::uint32_t l : links) out.vertex_link.emplace_back(l);
 
   // A closed link takes its point near the first hex of the first component of the sheet that
   // contains it (so the four loops of a ring block give one cross-section).
@@ -190,7 +190,7 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
         }
       }
       if (!order_by_block_edges(bc, c, d, order, sides) && !order_by_links(bc, c, ring, order, sides)) {
-        out.unordered_components.push_back(c.value);
+        out.unordered_components.push_back(c);
         continue;
       }
       for (std::size_t k = 0; k < order.size(); ++k) {
@@ -199,7 +199,7 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
         side_patch.push_back(sides[k]);
       }
       faces.close_row();
-      out.face_component.push_back(c.value);
+      out.face_component.push_back(c);
       out.face_direction.push_back(d);
     }
   }

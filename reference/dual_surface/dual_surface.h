@@ -27,14 +27,14 @@ namespace hexproof {
 struct DualSurface {
   SheetId sheet{0};
   PolygonSurface surface;
-  std::vector<std::uint32_t> vertex_link;     // the base-complex link of each vertex
-  std::vector<std::uint32_t> face_component;  // the component of each face
-  std::vector<std::uint32_t> face_direction;  // the component direction of each face
+  std::vector<LinkId> vertex_link;            // the base-complex link of each surface vertex
+  std::vector<ComponentId> face_component;    // the base-complex component of each surface face
+  std::vector<std::uint32_t> face_direction;  // the component direction of each face (0..2)
   std::uint32_t visits = 0;                   // (component, direction) visits of the sheet
   std::uint32_t crossings = 0;                // pairs of faces crossing inside one component
   // Visits whose links do not close up into one cycle through shared patches (components that
   // are not blocks): they get no face and are listed here, never silently dropped.
-  std::vector<std::uint32_t> unordered_components;
+  std::vector<ComponentId> unordered_components;
 
   // Non-manifold edges of the surface as drawn: the crossings plus edges of more than two faces.
   std::size_t non_manifold_edges() const { return crossings + surface.non_manifold_edge_count(); }

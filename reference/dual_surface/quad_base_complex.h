@@ -62,9 +62,12 @@ class QuadBaseComplex {
   std::span<const SurfaceEdgeId> link_edges(QuadLinkId l) const { return chains_.edges[l.value]; }
   std::span<const SurfaceVertexId> link_vertices(QuadLinkId l) const { return chains_.vertices[l.value]; }
   bool link_closed(QuadLinkId l) const { return chains_.chains[l.value].closed; }
-  // The components on the two sides of a link as raw QuadComponentIds, smaller first;
-  // CellComplexView::kOutside for none.
-  std::array<std::uint32_t, 2> link_components(QuadLinkId l) const { return link_sides_[l.value]; }
+  // The components on the two sides of a link, smaller first; the second holds
+  // CellComplexView::kOutside (not a valid component, not kNone) when the link has one side.
+  std::array<QuadComponentId, 2> link_components(QuadLinkId l) const {
+    const auto& sides = link_sides_[l.value];
+    return {QuadComponentId(sides[0]), QuadComponentId(sides[1])};
+  }
   // Links on a non-manifold edge: only two of their sides are recorded in link_components.
   std::size_t non_manifold_link_count() const { return non_manifold_links_; }
 

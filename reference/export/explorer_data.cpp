@@ -263,7 +263,7 @@ void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
 // page places an open link's vertex at its arc-length midpoint, as link_point does).
 std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d, std::uint32_t k,
                                  const VertexTable& table) {
-  const Link& link = in.bc->link(LinkId(d.vertex_link[k]));
+  const Link& link = in.bc->link(d.vertex_link[k]);
   if (!link.closed) return kNone;
   const auto p = d.surface.points();
   const Point3 want{p[3 * k], p[3 * k + 1], p[3 * k + 2]};
@@ -273,7 +273,7 @@ std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d,
     return q.x == want.x && q.y == want.y && q.z == want.z;
   };
   if (same(at)) return table[at];
-  for (EdgeId e : in.bc->link_edges(LinkId(d.vertex_link[k]))) {
+  for (EdgeId e : in.bc->link_edges(d.vertex_link[k])) {
     const auto ends = in.topo->edge_vertices(e);
     at = ends[0] == at ? ends[1] : ends[0];
     if (same(at)) return table[at];
@@ -320,17 +320,17 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
     const DualSurface& d = analysis->dual();
     const auto base = static_cast<std::uint32_t>(vertex_link.size());
     for (std::uint32_t k = 0; k < d.vertex_link.size(); ++k) {
-      vertex_link.push_back(d.vertex_link[k]);
+      vertex_link.push_back(d.vertex_link[k].value);
       const std::uint32_t v = closed_link_vertex(in, d, k, table);
       if (v != kNone) closed_points.push_back(v);
     }
     for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
       for (std::uint32_t v : d.surface.face_vertices(f)) {
         face_points.push_back(base + v);
-        face_links.push_back({d.face_component[f], d.vertex_link[v]});
+        face_links.push_back({d.face_component[f].value, d.vertex_link[v].value});
       }
       face_offsets.push_back(static_cast<std::uint32_t>(face_points.size()));
-      face_component.push_back(d.face_component[f]);
+      face_component.push_back(d.face_component[f].value);
     }
     sheet_faces.push_back(static_cast<std::uint32_t>(face_component.size()));
   }
@@ -545,7 +545,8 @@ bool components_from_dual_faces(const SheetDecomposition& d, const DualSurfaceAn
   if (duals.size() != d.sheets().sheet_count()) return false;
   std::vector<std::uint32_t> seen;
   for (std::uint32_t s = 0; s < duals.size(); ++s) {
-    seen = duals[s]->dual().face_component;
+    seen.clear();
+    for (ComponentId c : duals[s]->dual().face_component) seen.push_back(c.value);
     std::sort(seen.begin(), seen.end());
     seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
     const auto want = d.sheets().components(SheetId(s)).raw();

@@ -84,7 +84,7 @@ void write_coarse_dual_vtu(const DualSurfaceAnalyses& duals, const std::filesyst
       faces.offsets.push_back(static_cast<std::uint32_t>(faces.point_ids.size()));
       faces.cell_types.push_back(s.face_vertices(f).size() == 4 ? kVtkQuad : kVtkPolygon);
       sheet.push_back(a->dual().sheet.value);
-      component.push_back(a->dual().face_component[f]);
+      component.push_back(a->dual().face_component[f].value);
       component_2d.push_back(a->complex().component_of_face(f).value);
     }
   }

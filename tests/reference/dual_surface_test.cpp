@@ -185,7 +185,7 @@ TEST(DualSurface, RingWithOneLoopLinkHasAnUnorderedVisit) {
   const DualSurface& d = x.duals[0]->dual();
   EXPECT_EQ(d.surface.face_count(), 0u);
   EXPECT_EQ(d.surface.vertex_count(), 1u);
-  EXPECT_EQ(d.unordered_components, (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(d.unordered_components, (std::vector<ComponentId>{ComponentId(0)}));
   expect_properties(x);
 }
 

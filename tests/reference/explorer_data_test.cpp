@@ -225,7 +225,7 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
     const DualSurface& dual = analysis->dual();
     const auto p = dual.surface.points();
     for (std::uint32_t v = 0; v < dual.vertex_link.size(); ++v, ++k) {
-      ASSERT_EQ(vertex_link[k], dual.vertex_link[v]);
+      ASSERT_EQ(vertex_link[k], dual.vertex_link[v].value);
       const std::uint32_t l = vertex_link[k], first = link_offsets[l] + l, last = link_offsets[l + 1] + l;
       Point3 got = at(chain[first]);
       if (closed[l] != 0) {
