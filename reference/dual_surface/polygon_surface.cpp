@@ -14,19 +14,25 @@ PolygonSurface PolygonSurface::build(std::vector<double> points, Csr<std::uint32
   PolygonSurface s;
   s.points_ = std::move(points);
   s.faces_ = std::move(faces);
-  const std::size_t nv = s.vertex_count(), nf = s.faces_.size();
+  s.number_edges(side_keys);
+  s.count_pieces_and_loops();
+  s.orient();
+  return s;
+}
 
+void PolygonSurface::number_edges(const std::vector<std::uint32_t>& side_keys) {
+  const std::size_t nv = vertex_count(), nf = faces_.size();
   // Edges numbered by sorted vertex pair: sort (lo, hi, face, side) records.
   struct Use {
     std::uint32_t lo, hi, key, face, side;
   };
   std::vector<Use> uses;
-  uses.reserve(s.faces_.total());
+  uses.reserve(faces_.total());
   for (std::uint32_t f = 0; f < nf; ++f) {
-    const auto fv = s.faces_[f];
+    const auto fv = faces_[f];
     for (std::uint32_t k = 0; k < fv.size(); ++k) {
       const std::uint32_t a = fv[k], b = fv[(k + 1) % fv.size()];
-      const std::uint32_t key = side_keys.empty() ? 0 : side_keys[s.faces_.offsets[f] + k];
+      const std::uint32_t key = side_keys.empty() ? 0 : side_keys[faces_.offsets[f] + k];
       uses.push_back({std::min(a, b), std::max(a, b), key, f, k});
     }
   }
@@ -34,61 +40,72 @@ PolygonSurface PolygonSurface::build(std::vector<double> points, Csr<std::uint32
     return std::tie(x.lo, x.hi, x.key, x.face, x.side) < std::tie(y.lo, y.hi, y.key, y.face, y.side);
   });
   std::vector<std::uint32_t> edge_of_use(uses.size());
-  s.face_edges_.offsets = s.faces_.offsets;
-  s.face_edges_.items.assign(s.faces_.total(), 0);
+  face_edges_.offsets = faces_.offsets;
+  face_edges_.items.assign(faces_.total(), 0);
   for (std::size_t i = 0; i < uses.size(); ++i) {
     if (i == 0 || uses[i].lo != uses[i - 1].lo || uses[i].hi != uses[i - 1].hi || uses[i].key != uses[i - 1].key) {
-      s.edges_.push_back({SurfaceVertexId(uses[i].lo), SurfaceVertexId(uses[i].hi)});
+      edges_.push_back({SurfaceVertexId(uses[i].lo), SurfaceVertexId(uses[i].hi)});
     }
-    const auto e = static_cast<std::uint32_t>(s.edges_.size() - 1);
+    const auto e = static_cast<std::uint32_t>(edges_.size() - 1);
     edge_of_use[i] = e;
-    s.face_edges_.items[s.faces_.offsets[uses[i].face] + uses[i].side] = e;
+    face_edges_.items[faces_.offsets[uses[i].face] + uses[i].side] = e;
   }
-  const std::size_t ne = s.edges_.size();
+  const std::size_t ne = edges_.size();
   // Uses are sorted by edge, then face: rows come out increasing.
-  s.edge_faces_ = Csr<std::uint32_t>::build(ne, [&](auto emit) {
+  edge_faces_ = Csr<std::uint32_t>::build(ne, [&](auto emit) {
     for (std::size_t i = 0; i < uses.size(); ++i) emit(edge_of_use[i], uses[i].face);
   });
-  s.vertex_faces_ = Csr<std::uint32_t>::build(nv, [&](auto emit) {
+  vertex_faces_ = Csr<std::uint32_t>::build(nv, [&](auto emit) {
     for (std::uint32_t f = 0; f < nf; ++f) {
-      const auto fv = s.faces_[f];
+      const auto fv = faces_[f];
       for (std::uint32_t k = 0; k < fv.size(); ++k) {
         // A face visiting a vertex twice is listed twice: keeps valence honest.
         emit(fv[k], f);
       }
     }
   });
-  s.vertex_edges_ = Csr<std::uint32_t>::build(nv, [&](auto emit) {
+  vertex_edges_ = Csr<std::uint32_t>::build(nv, [&](auto emit) {
     for (std::uint32_t e = 0; e < ne; ++e) {
-      emit(s.edges_[e][0].value, e);
-      emit(s.edges_[e][1].value, e);
+      emit(edges_[e][0].value, e);
+      emit(edges_[e][1].value, e);
     }
   });
+}
 
-  // Pieces, orientation (a face gets a flip bit relative to its piece's first face) and
-  // boundary loops.
+// Boundary and non-manifold edges, pieces (faces joined across edges) and boundary loops.
+void PolygonSurface::count_pieces_and_loops() {
+  const std::size_t nv = vertex_count(), nf = faces_.size(), ne = edges_.size();
   UnionFind pieces(nf), loops(nv);
-  std::vector<std::uint8_t> flip(nf, 0), seen(nf, 0), on_boundary(nv, 0);
+  std::vector<std::uint8_t> on_boundary(nv, 0);
+  for (std::uint32_t e = 0; e < ne; ++e) {
+    const auto ef = edge_faces_[e];
+    if (ef.size() == 1) {
+      ++boundary_edges_;
+      loops.unite(edges_[e][0].value, edges_[e][1].value);
+      on_boundary[edges_[e][0].value] = on_boundary[edges_[e][1].value] = 1;
+    }
+    if (ef.size() > 2) ++non_manifold_edges_;
+    for (std::size_t i = 1; i < ef.size(); ++i) pieces.unite(ef[0], ef[i]);
+  }
+  std::vector<std::uint32_t> ids;
+  pieces_ = pieces.dense_ids(ids, [](std::uint32_t) { return true; });
+  boundary_loops_ = loops.dense_ids(ids, [&](std::uint32_t v) { return on_boundary[v] != 0; });
+}
+
+// Orientation: breadth-first over manifold interior edges, a face gets a flip bit relative to
+// its piece's first face; a conflict makes the surface non-orientable.
+void PolygonSurface::orient() {
+  const std::size_t nf = faces_.size();
+  std::vector<std::uint8_t> flip(nf, 0), seen(nf, 0);
   auto walks_forward = [&](std::uint32_t f, std::uint32_t e) {
     // True when face f walks edge e from its smaller to its larger vertex (first use of e).
-    const auto fv = s.faces_[f];
-    const auto fe = s.face_edges_[f];
+    const auto fv = faces_[f];
+    const auto fe = face_edges_[f];
     for (std::uint32_t k = 0; k < fe.size(); ++k) {
-      if (fe[k] == e) return fv[k] == s.edges_[e][0].value;
+      if (fe[k] == e) return fv[k] == edges_[e][0].value;
     }
     return true;
   };
-  for (std::uint32_t e = 0; e < ne; ++e) {
-    const auto ef = s.edge_faces_[e];
-    if (ef.size() == 1) {
-      ++s.boundary_edges_;
-      loops.unite(s.edges_[e][0].value, s.edges_[e][1].value);
-      on_boundary[s.edges_[e][0].value] = on_boundary[s.edges_[e][1].value] = 1;
-    }
-    if (ef.size() > 2) ++s.non_manifold_edges_;
-    for (std::size_t i = 1; i < ef.size(); ++i) pieces.unite(ef[0], ef[i]);
-  }
-  // Breadth-first orientation over manifold interior edges.
   std::vector<std::uint32_t> queue;
   for (std::uint32_t start = 0; start < nf; ++start) {
     if (seen[start]) continue;
@@ -96,15 +113,15 @@ PolygonSurface PolygonSurface::build(std::vector<double> points, Csr<std::uint32
     queue.assign(1, start);
     for (std::size_t qi = 0; qi < queue.size(); ++qi) {
       const std::uint32_t f = queue[qi];
-      for (std::uint32_t e : s.face_edges_[f]) {
-        const auto ef = s.edge_faces_[e];
+      for (std::uint32_t e : face_edges_[f]) {
+        const auto ef = edge_faces_[e];
         if (ef.size() != 2) continue;
         const std::uint32_t g = ef[0] == f ? ef[1] : ef[0];
         // Consistent orientations walk a shared edge in opposite directions.
         const bool same_dir = walks_forward(f, e) == walks_forward(g, e);
         const std::uint8_t want = static_cast<std::uint8_t>(flip[f] ^ (same_dir ? 1 : 0));
         if (g == f) {
-          if (same_dir) s.orientable_ = false;
+          if (same_dir) orientable_ = false;
           continue;
         }
         if (!seen[g]) {
@@ -112,15 +129,11 @@ PolygonSurface PolygonSurface::build(std::vector<double> points, Csr<std::uint32
           flip[g] = want;
           queue.push_back(g);
         } else if (flip[g] != want) {
-          s.orientable_ = false;
+          orientable_ = false;
         }
       }
     }
   }
-  std::vector<std::uint32_t> ids;
-  s.pieces_ = pieces.dense_ids(ids, [](std::uint32_t) { return true; });
-  s.boundary_loops_ = loops.dense_ids(ids, [&](std::uint32_t v) { return on_boundary[v] != 0; });
-  return s;
 }
 
 }  // namespace hexproof

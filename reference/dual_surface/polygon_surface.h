@@ -57,6 +57,11 @@ class PolygonSurface {
   bool orientable() const { return orientable_; }
 
  private:
+  // The steps of build, in order.
+  void number_edges(const std::vector<std::uint32_t>& side_keys);
+  void count_pieces_and_loops();
+  void orient();
+
   std::vector<double> points_;
   detail::Csr<std::uint32_t> faces_, face_edges_, edge_faces_, vertex_faces_, vertex_edges_;
   std::vector<std::array<SurfaceVertexId, 2>> edges_;
