@@ -86,21 +86,21 @@ void synthetic(std::uint32_t target) {
     }
   });
   auto t0 = Clock::now();
-  const hexproof::ClassRelations rel = hexproof::class_relations(cells, sides, neighbours);
+  const hexproof::SheetRelations rel = hexproof::SheetRelations::build(cells, sides, neighbours);
   const double rel_s = seconds_since(t0);
   const hexproof::detail::Csr<std::uint32_t> no_side_cells;  // only the xu2018-code profile reads them
-  const hexproof::ComplexityMatrix matrix(
-      hexproof::MatrixInput{rel, cells, sides, no_side_cells, std::vector<std::uint32_t>(sheets, 0),
+  const hexproof::SheetMatrix matrix(
+      hexproof::MatrixInput<hexproof::SheetIds>{rel, cells, sides, no_side_cells, std::vector<std::uint32_t>(sheets, 0),
                             std::vector<std::uint32_t>(sheets, 0)},
       hexproof::MetricProfile::kPaper);
-  const hexproof::CoverSearchInput search{cells, comps, matrix.relations()};
+  const hexproof::CoverSearchInput<hexproof::SheetIds> search{cells, comps, matrix.relations()};
   t0 = Clock::now();
-  const hexproof::MainSelection main = hexproof::select_main(matrix, search, false);
+  const hexproof::MainSelection<hexproof::SheetIds> main = hexproof::select_main(matrix, search, false);
   const double main_s = seconds_since(t0);
   std::printf(
       "synthetic  sheets %5u  components %5u  relations %7zu  relations %.3f s  main sheets %.3f s  "
       "(%zu candidates, %zu main)\n",
-      sheets, comps, rel.list.size(), rel_s, main_s, main.candidate_count, main.main.size());
+      sheets, comps, rel.list().size(), rel_s, main_s, main.candidate_count, main.main.size());
 }
 
 void corpus_mesh(const std::filesystem::path& path) {

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     std::printf("components: %zu\n", static_cast<std::size_t>(a.base_complex().component_count()));
     std::printf("base-complex sheets: %zu\n", static_cast<std::size_t>(a.sheets().sheets().sheet_count()));
     std::printf("main sheets:");
-    for (const auto s : a.sheets().main().main) std::printf(" %u", static_cast<unsigned>(s));
+    for (const hexproof::SheetId s : a.sheets().main().main) std::printf(" %u", static_cast<unsigned>(s.value));
     std::printf("\n||M||_F of the main sheets: %.4f\n", a.sheets().main().main_metrics.frobenius);
     return 0;
   } catch (const std::exception& e) {

@@ -25,9 +25,9 @@ class Walker {
  public:
   template <class Decomposition>
   explicit Walker(const Decomposition& d) : comps_(d.sheet_components()), adj_(comps_.size()) {
-    for (const ClassRelation& r : d.relations().list) {
-      adj_[r.a].push_back({r.b, r.shared_cells});
-      adj_[r.b].push_back({r.a, r.shared_cells});
+    for (const auto& r : d.relations().list()) {
+      adj_[r.a.value].push_back({r.b.value, r.shared_cells});
+      adj_[r.b.value].push_back({r.a.value, r.shared_cells});
     }
     u32 cells = 0;
     for (u32 c : comps_.items) cells = std::max(cells, c + 1);
@@ -165,10 +165,9 @@ Set without_redundant(const Set& set, const Decomposition& d) {
   return kept;
 }
 
-}  // namespace
-
+// The candidate covers as raw class ids.
 template <class Ids>
-std::vector<Set> rederived_candidate_covers(const ClassDecomposition<Ids>& d) {
+std::vector<Set> raw_candidate_covers(const ClassDecomposition<Ids>& d) {
   std::vector<Set> found;
   Walker walker(d);
   const auto add = [&](Set s) {
@@ -182,9 +181,27 @@ std::vector<Set> rederived_candidate_covers(const ClassDecomposition<Ids>& d) {
   return found;
 }
 
+template <class Id>
+std::vector<Id> typed(const Set& s) {
+  std::vector<Id> out;
+  out.reserve(s.size());
+  for (u32 c : s) out.emplace_back(c);
+  return out;
+}
+
+}  // namespace
+
+template <class Ids>
+std::vector<std::vector<typename Ids::ClassId>> rederived_candidate_covers(const ClassDecomposition<Ids>& d) {
+  std::vector<std::vector<typename Ids::ClassId>> out;
+  for (const Set& s : raw_candidate_covers(d)) out.push_back(typed<typename Ids::ClassId>(s));
+  return out;
+}
+
 template <class Ids>
 std::string main_sheets_rederived(const ClassDecomposition<Ids>& d) {
-  std::vector<Set> candidates = rederived_candidate_covers(d);
+  using ClassId = typename Ids::ClassId;
+  std::vector<Set> candidates = raw_candidate_covers(d);
   Set all(d.sheet_components().size());
   std::iota(all.begin(), all.end(), 0u);
   // The released code's profile also ranks the set of every sheet (empty when there is none).
@@ -193,28 +210,30 @@ std::string main_sheets_rederived(const ClassDecomposition<Ids>& d) {
     candidates.push_back(all);
   std::vector<std::pair<double, Set>> ranked;
   ranked.reserve(candidates.size());
-  for (Set& c : candidates) ranked.emplace_back(d.matrix().score(c), std::move(c));
+  for (Set& c : candidates) ranked.emplace_back(d.matrix().score(typed<ClassId>(c)), std::move(c));
   std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
     if (a.first != b.first) return a.first > b.first;
     if (a.second.size() != b.second.size()) return a.second.size() < b.second.size();
     return a.second < b.second;
   });
-  const MainSelection& m = d.main();
+  const auto& m = d.main();
   const Set expected = ranked.empty() ? Set{} : ranked.front().second;
-  if (m.main != expected) return "main sheets " + list(m.main) + ", the documented walk and ranking give " + list(expected);
+  const Set main = raw_ids(m.main);
+  if (main != expected) return "main sheets " + list(main) + ", the documented walk and ranking give " + list(expected);
   if (m.candidate_count != ranked.size())
     return std::to_string(m.candidate_count) + " candidate covers, the documented walks give " +
            std::to_string(ranked.size());
   for (std::size_t i = 0; i < m.top.size() && i < ranked.size(); ++i) {
-    if (m.top[i].members != ranked[i].second)
-      return "candidate " + std::to_string(i) + " is " + list(m.top[i].members) + ", the documented ranking gives " +
+    const Set members = raw_ids(m.top[i].members);
+    if (members != ranked[i].second)
+      return "candidate " + std::to_string(i) + " is " + list(members) + ", the documented ranking gives " +
              list(ranked[i].second);
   }
   return {};
 }
 
-template std::vector<Set> rederived_candidate_covers(const SheetDecomposition& d);
-template std::vector<Set> rederived_candidate_covers(const ChordDecomposition& d);
+template std::vector<std::vector<SheetId>> rederived_candidate_covers(const SheetDecomposition& d);
+template std::vector<std::vector<ChordId>> rederived_candidate_covers(const ChordDecomposition& d);
 template std::string main_sheets_rederived(const SheetDecomposition& d);
 template std::string main_sheets_rederived(const ChordDecomposition& d);
 

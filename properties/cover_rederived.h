@@ -16,7 +16,7 @@ namespace hexproof::properties {
 // the depth-first walk then the breadth-first one), each after redundancy removal, increasing.
 // Sheets or chords alike (instantiated for both).
 template <class Ids>
-std::vector<std::vector<std::uint32_t>> rederived_candidate_covers(const ClassDecomposition<Ids>& d);
+std::vector<std::vector<typename Ids::ClassId>> rederived_candidate_covers(const ClassDecomposition<Ids>& d);
 
 // The main set, the candidate count and the ranked top candidates equal the re-derived ones
 // (candidates ranked by the matrix's score, then fewer sheets, then smaller id list).

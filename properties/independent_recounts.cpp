@@ -45,12 +45,11 @@ std::uint32_t patch_connected_groups(const BaseComplex& bc, const std::vector<st
 
 std::string relation_counts_recounted(const BaseComplex& bc, const SheetDecomposition& d) {
   const auto& comps = d.sheet_components();
-  for (std::size_t r = 0; r < d.relations().list.size(); ++r) {
-    const ClassRelation& rel = d.relations().list[r];
+  for (const SheetDecomposition::Relation& rel : d.relations().list()) {
     std::vector<std::uint32_t> shared;
-    const auto a = comps[rel.a], b = comps[rel.b];
+    const auto a = comps[rel.a.value], b = comps[rel.b.value];
     std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(shared));
-    const std::string pair = "sheets " + str(rel.a) + " and " + str(rel.b);
+    const std::string pair = "sheets " + str(rel.a.value) + " and " + str(rel.b.value);
     if (shared.size() != rel.shared_cells)
       return pair + " share " + str(shared.size()) + " components, the relation says " + str(rel.shared_cells);
     const std::uint32_t groups = patch_connected_groups(bc, shared);

@@ -16,24 +16,24 @@ std::string num(double x) {
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)}); }
 
 // The off-diagonal entries of row `a` restricted to `members` (sorted).
-std::vector<double> row(const SheetDecomposition& d, std::uint32_t a, const std::vector<std::uint32_t>& members) {
+std::vector<double> row(const SheetDecomposition& d, SheetId a, const std::vector<SheetId>& members) {
   std::vector<double> out;
-  for (std::uint32_t b : members) {
+  for (SheetId b : members) {
     if (b != a) out.push_back(d.matrix().entry(a, b));
   }
   return out;
 }
 
-std::vector<std::uint32_t> all_sheets(const SheetDecomposition& d) {
-  std::vector<std::uint32_t> v(d.sheets().sheet_count());
-  for (std::uint32_t i = 0; i < v.size(); ++i) v[i] = i;
-  return v;
+std::vector<SheetId> all_sheets(const SheetDecomposition& d) {
+  const auto ids = d.sheets().sheet_ids();
+  return {ids.begin(), ids.end()};
 }
 
-std::string check_subset(const SheetDecomposition& d, const SubsetMetrics& m, const char* which, bool diagonal) {
+std::string check_subset(const SheetDecomposition& d, const SheetDecomposition::Metrics& m, const char* which,
+                         bool diagonal) {
   double off = 0, diag = 0;
   for (std::size_t i = 0; i < m.members.size(); ++i) {
-    const std::uint32_t a = m.members[i];
+    const SheetId a = m.members[i];
     double sum = 0;
     std::size_t nonzero = 0;
     for (double v : row(d, a, m.members)) {
@@ -43,11 +43,11 @@ std::string check_subset(const SheetDecomposition& d, const SubsetMetrics& m, co
     }
     double c = sum;
     if (d.profile() == MetricProfile::kPaper) {
-      const double i3 = d.sheets().i3(SheetId(a));
-      c = (nonzero ? sum / static_cast<double>(nonzero) : 0.0) + d.sheets().i2(SheetId(a)) + (i3 + 1) * (i3 + 1);
+      const double i3 = d.sheets().i3(a);
+      c = (nonzero ? sum / static_cast<double>(nonzero) : 0.0) + d.sheets().i2(a) + (i3 + 1) * (i3 + 1);
     }
     if (diagonal && !close(c, m.diagonal[i]))
-      return std::string(which) + " matrix: c_" + str(a) + " = " + num(m.diagonal[i]) + ", the profile gives " + num(c);
+      return std::string(which) + " matrix: c_" + str(a.value) + " = " + num(m.diagonal[i]) + ", the profile gives " + num(c);
     diag += m.diagonal[i] * m.diagonal[i];
   }
   if (!diagonal) {
@@ -67,11 +67,11 @@ std::string check_subset(const SheetDecomposition& d, const SubsetMetrics& m, co
 }  // namespace
 
 std::string matrix_entries_follow_the_formula(const SheetDecomposition& d) {
-  const ComplexityMatrix& m = d.matrix();
-  for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) {
-    const ClassRelation& x = d.relations().list[r];
+  const SheetDecomposition::Matrix& m = d.matrix();
+  for (std::uint32_t r = 0; r < d.relations().list().size(); ++r) {
+    const SheetDecomposition::Relation& x = d.relations().list()[r];
     const double p = m.p(r), I = x.groups;
-    const std::string at = "(" + str(x.a) + ", " + str(x.b) + ")";
+    const std::string at = "(" + str(x.a.value) + ", " + str(x.b.value) + ")";
     if (!(x.a < x.b)) return "relation " + at + " is not ordered";
     if (p < 0 || (d.profile() == MetricProfile::kPaper && p > 0.5 + 1e-12)) return "p = " + num(p) + " at " + at;
     if (x.groups > x.shared_cells) return "I exceeds the shared cells at " + at;
@@ -101,7 +101,7 @@ std::string frobenius_norms_add_up(const SheetDecomposition& d) {
 }
 
 std::string norms_ordered(const SheetDecomposition& d) {
-  for (const SubsetMetrics* m : {&d.main().all_metrics, &d.main().main_metrics}) {
+  for (const SheetDecomposition::Metrics* m : {&d.main().all_metrics, &d.main().main_metrics}) {
     if (m->off_diagonal_frobenius > m->frobenius + 1e-12) return "||M - diag||_F exceeds ||M||_F";
   }
   const double k = static_cast<double>(d.main().main.size());
@@ -113,7 +113,7 @@ std::string norms_ordered(const SheetDecomposition& d) {
 std::string main_selection_well_formed(const SheetDecomposition& d) {
   const auto& main = d.main().main;
   for (std::size_t i = 0; i < main.size(); ++i) {
-    if (main[i] >= d.sheets().sheet_count()) return "main sheet " + str(main[i]) + " out of range";
+    if (main[i].value >= d.sheets().sheet_count()) return "main sheet " + str(main[i].value) + " out of range";
     if (i > 0 && main[i] <= main[i - 1]) return "main sheets not increasing and distinct";
   }
   bool any = false;
@@ -129,7 +129,7 @@ std::string main_selection_well_formed(const SheetDecomposition& d) {
 }
 
 std::string effectiveness_bounded(const SheetDecomposition& d) {
-  const MainSelection& s = d.main();
+  const SheetDecomposition::Main& s = d.main();
   if (s.all_metrics.members.empty()) return s.effectiveness == 0 ? std::string() : "effectiveness without sheets";
   if (d.profile() == MetricProfile::kXu2018Code) {
     // Every entry, diagonal included, comes from relations: with none among the main sheets

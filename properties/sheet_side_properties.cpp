@@ -107,16 +107,16 @@ std::string cube_sheet_sides_are_parallel_pairs(const BaseComplex& bc, const She
     }
   }
   if (d.profile() != MetricProfile::kPaper) return {};
-  for (std::size_t r = 0; r < d.relations().list.size(); ++r) {
-    const ClassRelation& x = d.relations().list[r];
-    const auto a = sh.side_patches(SheetId(x.a)).raw(), b = sh.side_patches(SheetId(x.b)).raw();
+  for (std::size_t r = 0; r < d.relations().list().size(); ++r) {
+    const SheetDecomposition::Relation& x = d.relations().list()[r];
+    const auto a = sh.side_patches(x.a).raw(), b = sh.side_patches(x.b).raw();
     std::vector<u32> common;
     std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
     if (common.empty() && d.matrix().p(static_cast<u32>(r)) != 0)
-      return "sheets " + str(x.a) + " and " + str(x.b) + " share no side patch but p = " +
+      return "sheets " + str(x.a.value) + " and " + str(x.b.value) + " share no side patch but p = " +
              std::to_string(d.matrix().p(static_cast<u32>(r)));
     if (common.size() != x.shared_sides)
-      return "sheets " + str(x.a) + " and " + str(x.b) + " share " + str(common.size()) + " side patches, the relation says " +
+      return "sheets " + str(x.a.value) + " and " + str(x.b.value) + " share " + str(common.size()) + " side patches, the relation says " +
              str(x.shared_sides);
   }
   return {};

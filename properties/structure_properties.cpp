@@ -142,27 +142,28 @@ std::string main_sheets_cover_and_are_irredundant(const BaseComplex& bc, const S
   for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) {
     for (std::uint32_t c : d.sheets().components(SheetId(s)).raw()) on_some[c] = 1;
   }
-  for (std::uint32_t s : main) {
-    for (std::uint32_t c : d.sheets().components(SheetId(s)).raw()) ++count[c];
+  for (const SheetId s : main) {
+    for (std::uint32_t c : d.sheets().components(s).raw()) ++count[c];
   }
   for (ComponentId c : bc.components()) {
     if (on_some[c.value] && count[c.value] == 0) return "component " + str(c.value) + " is not covered by the main sheets";
   }
   if (d.profile() != MetricProfile::kPaper) return {};
-  for (std::uint32_t s : main) {
-    const auto comps = d.sheets().components(SheetId(s)).raw();
+  for (const SheetId s : main) {
+    const auto comps = d.sheets().components(s).raw();
     if (std::all_of(comps.begin(), comps.end(), [&](std::uint32_t c) { return count[c] >= 2; })) {
-      return "main sheet " + str(s) + " is removable";
+      return "main sheet " + str(s.value) + " is removable";
     }
   }
   return {};
 }
 
 std::string matrix_symmetric_nonnegative(const SheetDecomposition& d) {
-  const ComplexityMatrix& m = d.matrix();
-  for (const ClassRelation& r : d.relations().list) {
-    if (m.entry(r.a, r.b) != m.entry(r.b, r.a)) return "M is not symmetric at (" + str(r.a) + ", " + str(r.b) + ")";
-    if (m.entry(r.a, r.b) < 0) return "negative entry at (" + str(r.a) + ", " + str(r.b) + ")";
+  const SheetDecomposition::Matrix& m = d.matrix();
+  for (const SheetDecomposition::Relation& r : d.relations().list()) {
+    const std::string at = "(" + str(r.a.value) + ", " + str(r.b.value) + ")";
+    if (m.entry(r.a, r.b) != m.entry(r.b, r.a)) return "M is not symmetric at " + at;
+    if (m.entry(r.a, r.b) < 0) return "negative entry at " + at;
   }
   for (double c : d.main().all_metrics.diagonal) {
     if (c < 0) return "negative diagonal entry";

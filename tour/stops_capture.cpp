@@ -131,7 +131,7 @@ Stop polycube_stop() {
       "Press ▶ in the Main sheets panel, one main sheet at a time, until all 4 components are covered; then click a "
       "green disk of the matrix.",
       "[Xu18] §4.2, §4.3, §5"};
-  s.highlight = [](const Analysis& an) { return Highlight{an.sheets().main().main, "", {}}; };
+  s.highlight = [](const Analysis& an) { return Highlight{raw_ids(an.sheets().main().main), "", {}}; };
   return s;
 }
 

@@ -410,7 +410,7 @@ void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
       offsets.push_back(static_cast<std::uint32_t>(point_hub.size()));
       line_sheet.push_back(analysis->dual().sheet.value);
       line_chord.push_back(k.line_chord[line]);
-      line_main.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]) ? 1 : 0);
+      line_main.push_back(std::binary_search(main.begin(), main.end(), ChordId(k.line_chord[line])) ? 1 : 0);
     }
     vertex_base += static_cast<std::uint32_t>(analysis->dual().vertex_link.size());
   }

@@ -26,8 +26,9 @@ std::string colour(RelationKind k, double strength) {
 }
 
 // The members index the matrix's rows: each must be a class of it, and none twice.
-void check_members(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members) {
-  std::vector<std::uint32_t> sorted(members.begin(), members.end());
+template <class Ids>
+void check_members(const ComplexityMatrix<Ids>& matrix, std::span<const typename Ids::ClassId> members) {
+  std::vector<std::uint32_t> sorted = raw_ids(members);
   std::sort(sorted.begin(), sorted.end());
   if (!sorted.empty() && sorted.back() >= matrix.size()) {
     throw UsageError("matrix view: class " + std::to_string(sorted.back()) + " but the matrix has " +
@@ -37,15 +38,48 @@ void check_members(const ComplexityMatrix& matrix, std::span<const std::uint32_t
     throw UsageError("matrix view: a class is listed twice");
 }
 
+// The legend right of the matrix, its left edge at lx: the three relation colours, the
+// diagonal's square and ||M||_F.
+void append_legend(std::string& out, double lx, double margin, double frobenius) {
+  const char* names[3] = {"adjacent", "intersecting", "hybrid"};
+  const RelationKind kinds[3] = {RelationKind::kAdjacent, RelationKind::kIntersecting, RelationKind::kHybrid};
+  for (int k = 0; k < 3; ++k) {
+    const double ly = margin + 20.0 * k;
+    out += fmt("<circle cx=\"%.0f\" cy=\"%.0f\" r=\"6\" ", lx, ly) + "fill=\"" + colour(kinds[k], 1.0) + "\"/>\n";
+    out += fmt("<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\" dominant-baseline=\"middle\">",
+               lx + 12, ly) +
+           names[k] + "</text>\n";
+  }
+  out += fmt("<rect x=\"%.0f\" y=\"%.0f\" width=\"12\" height=\"12\" fill=\"rgb(60,60,60)\"/>\n", lx - 6, margin + 54);
+  out +=
+      fmt("<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\" dominant-baseline=\"middle\">c_i "
+          "(diagonal)</text>\n",
+          lx + 12, margin + 60);
+  out += fmt("<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"11\">||M||_F = %.4f</text>\n", lx - 6,
+             margin + 90, frobenius);
+}
+
+// A row's label left of the matrix and the same label, turned, above its column.
+void append_labels(std::string& out, const std::string& label, double margin, double y, double cell) {
+  out += fmt("<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"%.0f\" text-anchor=\"end\" "
+             "dominant-baseline=\"middle\">",
+             margin - 4, y, std::min(cell * 0.6, 11.0)) +
+         label + "</text>\n";
+  out += fmt("<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"%.0f\" text-anchor=\"start\" ", y,
+             margin - 4, std::min(cell * 0.6, 11.0)) +
+         fmt("transform=\"rotate(-90 %.1f %.1f)\">", y, margin - 4) + label + "</text>\n";
+}
+
 }  // namespace
 
-std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members_in,
+template <class Ids>
+std::string matrix_svg(const ComplexityMatrix<Ids>& matrix, std::span<const typename Ids::ClassId> members_in,
                        const std::string& title, const std::string& label_prefix) {
   check_members(matrix, members_in);
-  const SubsetMetrics metrics = matrix.evaluate(members_in);
-  const std::vector<std::uint32_t>& members = metrics.members;  // increasing ids
+  const SubsetMetrics<Ids> metrics = matrix.evaluate(members_in);
+  const auto& members = metrics.members;  // increasing ids
   const std::size_t n = members.size();
-  const ClassRelations& rel = matrix.relations();
+  const ClassRelations<Ids>& rel = matrix.relations();
   // Importance order: row sum of off-diagonal entries within the set, highest first.
   std::vector<double> row_sum(n, 0);
   std::vector<std::size_t> order(n);
@@ -77,16 +111,7 @@ std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint
   for (std::size_t r = 0; r < n; ++r) {
     const std::size_t i = order[r];
     const double y = margin + cell * (static_cast<double>(r) + 0.5);
-    if (labels) {
-      const std::string label = label_prefix + std::to_string(members[i]);
-      out += fmt("<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"%.0f\" text-anchor=\"end\" "
-                 "dominant-baseline=\"middle\">",
-                 margin - 4, y, std::min(cell * 0.6, 11.0)) +
-             label + "</text>\n";
-      out += fmt("<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"%.0f\" text-anchor=\"start\" ", y,
-                 margin - 4, std::min(cell * 0.6, 11.0)) +
-             fmt("transform=\"rotate(-90 %.1f %.1f)\">", y, margin - 4) + label + "</text>\n";
-    }
+    if (labels) append_labels(out, label_prefix + std::to_string(members[i].value), margin, y, cell);
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t j = order[c];
       const double x = margin + cell * (static_cast<double>(c) + 0.5);
@@ -100,42 +125,33 @@ std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint
                fmt("<title>c = %.4g</title></rect>\n", metrics.diagonal[i]);
         continue;
       }
-      const std::uint32_t idx = rel.find(std::min(members[i], members[j]), std::max(members[i], members[j]));
+      const std::uint32_t idx = rel.find(members[i], members[j]);
       if (idx == kNone) continue;
       const double v = matrix.value(idx);
       const double t = max_entry > 0 ? v / max_entry : 0;
-      const RelationKind kind = rel.list[idx].kind;
+      const RelationKind kind = rel.list()[idx].kind;
       out += std::string("<circle class=\"") + relation_kind_name(kind) + "\" " +
              fmt("cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" ", x, y, cell * (0.15 + 0.3 * t));
       out += "fill=\"" + colour(kind, t) + "\">" + fmt("<title>m = %.4g</title></circle>\n", v);
     }
   }
-  // Legend.
-  const double lx = size + 15;
-  const char* names[3] = {"adjacent", "intersecting", "hybrid"};
-  const RelationKind kinds[3] = {RelationKind::kAdjacent, RelationKind::kIntersecting, RelationKind::kHybrid};
-  for (int k = 0; k < 3; ++k) {
-    const double ly = margin + 20.0 * k;
-    out += fmt("<circle cx=\"%.0f\" cy=\"%.0f\" r=\"6\" ", lx, ly) + "fill=\"" + colour(kinds[k], 1.0) + "\"/>\n";
-    out += fmt("<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\" dominant-baseline=\"middle\">",
-               lx + 12, ly) +
-           names[k] + "</text>\n";
-  }
-  out += fmt("<rect x=\"%.0f\" y=\"%.0f\" width=\"12\" height=\"12\" fill=\"rgb(60,60,60)\"/>\n", lx - 6, margin + 54);
-  out +=
-      fmt("<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\" dominant-baseline=\"middle\">c_i "
-          "(diagonal)</text>\n",
-          lx + 12, margin + 60);
-  out += fmt("<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"11\">||M||_F = %.4f</text>\n", lx - 6,
-             margin + 90, metrics.frobenius);
+  append_legend(out, size + 15, margin, metrics.frobenius);
   out += "</svg>\n";
   return out;
 }
 
-void write_matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
-                      const std::filesystem::path& path, const std::string& label_prefix) {
+template <class Ids>
+void write_matrix_svg(const ComplexityMatrix<Ids>& matrix, std::span<const typename Ids::ClassId> members,
+                      const std::string& title, const std::filesystem::path& path, const std::string& label_prefix) {
   const std::string text = matrix_svg(matrix, members, title, label_prefix);
   io::write_file_atomically(path, text);
 }
+
+template std::string matrix_svg(const SheetMatrix&, std::span<const SheetId>, const std::string&, const std::string&);
+template std::string matrix_svg(const ChordMatrix&, std::span<const ChordId>, const std::string&, const std::string&);
+template void write_matrix_svg(const SheetMatrix&, std::span<const SheetId>, const std::string&,
+                               const std::filesystem::path&, const std::string&);
+template void write_matrix_svg(const ChordMatrix&, std::span<const ChordId>, const std::string&,
+                               const std::filesystem::path&, const std::string&);
 
 }  // namespace hexproof

@@ -16,10 +16,21 @@ namespace hexproof {
 
 // The matrix restricted to `members` (e.g. all sheets, or the main sheets), titled `title`.
 // Throws UsageError when a member is >= matrix.size() or listed twice.
-std::string matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
-                       const std::string& label_prefix = "S");
+template <class Ids>
+std::string matrix_svg(const ComplexityMatrix<Ids>& matrix, std::span<const typename Ids::ClassId> members,
+                       const std::string& title, const std::string& label_prefix = "S");
 // Throws as matrix_svg does, and std::runtime_error naming the path when it cannot be written.
-void write_matrix_svg(const ComplexityMatrix& matrix, std::span<const std::uint32_t> members, const std::string& title,
-                      const std::filesystem::path& path, const std::string& label_prefix = "S");
+template <class Ids>
+void write_matrix_svg(const ComplexityMatrix<Ids>& matrix, std::span<const typename Ids::ClassId> members,
+                      const std::string& title, const std::filesystem::path& path, const std::string& label_prefix = "S");
+
+extern template std::string matrix_svg(const SheetMatrix&, std::span<const SheetId>, const std::string&,
+                                       const std::string&);
+extern template std::string matrix_svg(const ChordMatrix&, std::span<const ChordId>, const std::string&,
+                                       const std::string&);
+extern template void write_matrix_svg(const SheetMatrix&, std::span<const SheetId>, const std::string&,
+                                      const std::filesystem::path&, const std::string&);
+extern template void write_matrix_svg(const ChordMatrix&, std::span<const ChordId>, const std::string&,
+                                      const std::filesystem::path&, const std::string&);
 
 }  // namespace hexproof

@@ -23,9 +23,10 @@ void write_sheets_vtu(const HexMesh& mesh, const BaseComplex& bc, const SheetDec
   MeshFields fields;
   IntArray first{"main_sheet", 1, std::vector<std::int64_t>(nh, -1)};
   std::vector<std::int64_t> multiplicity(nc);
-  for (std::uint32_t s : main) {
+  for (const SheetId sheet : main) {
+    const std::uint32_t s = sheet.value;
     std::fill(multiplicity.begin(), multiplicity.end(), 0);
-    for (const SheetVisit& v : sheets.sheets().visits(SheetId(s))) multiplicity[v.component.value] = v.multiplicity;
+    for (const SheetVisit& v : sheets.sheets().visits(sheet)) multiplicity[v.component.value] = v.multiplicity;
     IntArray a{"main_sheet_" + std::to_string(s), 1, {}};
     a.values.reserve(nh);
     for (HexId h : mesh.hexes()) {
@@ -43,7 +44,7 @@ void write_fine_dual_vtu(const HexMesh& mesh, const Topology& topo, const BaseCo
                          const SheetDecomposition& sheets, const std::filesystem::path& path) {
   const std::size_t ne = topo.edge_count(), nh = mesh.hex_count();
   std::vector<std::uint8_t> is_main(sheets.sheets().sheet_count(), 0);
-  for (std::uint32_t s : sheets.main().main) is_main[s] = 1;
+  for (const SheetId s : sheets.main().main) is_main[s.value] = 1;
   // One point per mesh edge used, at its midpoint, numbered in edge order.
   std::vector<std::uint32_t> point_of_edge(ne, 0xFFFFFFFFu);
   Polylines quads;
@@ -106,7 +107,7 @@ void write_chords_vtu(const DualSurfaceAnalyses& duals, const std::filesystem::p
       lines.offsets.push_back(static_cast<std::uint32_t>(lines.point_ids.size()));
       chord.push_back(k.line_chord[line]);
       sheet.push_back(a->dual().sheet.value);
-      main_chord.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]));
+      main_chord.push_back(std::binary_search(main.begin(), main.end(), ChordId(k.line_chord[line])));
     }
   }
   lines.cell_ints = {{"chord", std::move(chord)}, {"sheet", std::move(sheet)}, {"main_chord", std::move(main_chord)}};
@@ -124,10 +125,11 @@ std::vector<std::string> write_multilevel_files(const HexMesh& mesh, const Topol
   write_coarse_dual_vtu(duals, dir / "dual_surfaces_coarse.vtu");
   write_chords_vtu(duals, dir / "chords.vtu");
   std::vector<std::string> svgs;
-  for (std::uint32_t s : sheets.main().main) {
+  for (const SheetId sheet : sheets.main().main) {
+    const std::uint32_t s = sheet.value;
     const DualSurfaceAnalysis& a = *duals[s];
-    std::vector<std::uint32_t> all(a.chords().sheets().sheet_count());
-    for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
+    const auto chords = a.chords().sheets().sheet_ids();
+    const std::vector<ChordId> all(chords.begin(), chords.end());
     const std::string name = "chord_matrix_sheet_" + std::to_string(s) + ".svg";
     write_matrix_svg(a.chords().matrix(), all,
                      "Chords of sheet " + std::to_string(s) + " (" + profile_name(a.chords().profile()) + ")",

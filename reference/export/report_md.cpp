@@ -29,8 +29,8 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
       "## Matrix view\n\nAll sheets:\n\n![matrix of all sheets](matrix.svg)\n\nMain sheets:\n\n"
       "![matrix of the main sheets](main_matrix.svg)\n\n";
   const BaseComplexSheets& sh = d.sheets();
-  const SubsetMetrics& all = d.main().all_metrics;
-  const SubsetMetrics& main_set = d.main().main_metrics;
+  const SheetDecomposition::Metrics& all = d.main().all_metrics;
+  const SheetDecomposition::Metrics& main_set = d.main().main_metrics;
   // [Xu18] Table 1 prints the off-diagonal norm; the full one adds the profile's diagonal.
   out += "## Complexity\n\n| norm | all sheets | main sheets |\n|---|---|---|\n| ‖M‖_F | " + num(all.frobenius) +
          " | " + num(main_set.frobenius) + " |\n| ‖M - diag(M)‖_F | " + num(all.off_diagonal_frobenius) + " | " +
@@ -38,7 +38,7 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
   out += "## Sheets\n\n| sheet | components | I2 | I3 | side patches | c_i | main |\n|---|---|---|---|---|---|---|\n";
   for (SheetId s : sh.sheet_ids()) {
     if (s.value >= kMaxRows) break;
-    const bool main = std::find(d.main().main.begin(), d.main().main.end(), s.value) != d.main().main.end();
+    const bool main = std::find(d.main().main.begin(), d.main().main.end(), s) != d.main().main.end();
     out += "| " + std::to_string(s.value) + " | " + std::to_string(sh.components(s).size()) + " | " +
            std::to_string(sh.i2(s)) + " | " + std::to_string(sh.i3(s)) + " | " +
            std::to_string(d.side_patches(s).size()) + " | " + num(all.diagonal[s.value]) + " | " + (main ? "yes" : "") +
@@ -46,17 +46,17 @@ void write_report_md(const std::string& mesh_name, const std::string& summary, c
   }
   if (sh.sheet_count() > kMaxRows)
     out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(sh.sheet_count()) + ")\n";
-  const ClassRelations& rel = d.relations();
+  const SheetDecomposition::Relations& rel = d.relations();
   out += "\n## Relations\n\n| a | b | kind | shared components | I | p | m |\n|---|---|---|---|---|---|---|\n";
-  for (std::size_t r = 0; r < rel.list.size() && r < kMaxRows; ++r) {
-    const ClassRelation& x = rel.list[r];
-    out += "| " + std::to_string(x.a) + " | " + std::to_string(x.b) + " | " + relation_kind_name(x.kind) + " | " +
+  for (std::size_t r = 0; r < rel.list().size() && r < kMaxRows; ++r) {
+    const SheetDecomposition::Relation& x = rel.list()[r];
+    out += "| " + std::to_string(x.a.value) + " | " + std::to_string(x.b.value) + " | " + relation_kind_name(x.kind) + " | " +
            std::to_string(x.shared_cells) + " | " + std::to_string(x.groups) + " | " +
            num(d.matrix().p(static_cast<std::uint32_t>(r))) + " | " +
            num(d.matrix().value(static_cast<std::uint32_t>(r))) + " |\n";
   }
-  if (rel.list.size() > kMaxRows)
-    out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(rel.list.size()) + ")\n";
+  if (rel.list().size() > kMaxRows)
+    out += "\n(first " + std::to_string(kMaxRows) + " of " + std::to_string(rel.list().size()) + ")\n";
   if (extras.duals != nullptr) {
     out +=
         "\n## Dual surfaces\n\nOne per sheet: faces = visits, chi = Euler characteristic, crossings = "

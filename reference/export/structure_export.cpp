@@ -40,8 +40,8 @@ void write_structure_files(const HexMesh& mesh, const Topology& topo, const Sing
 
 void write_matrix_files(const SheetDecomposition& sheets, const std::filesystem::path& dir) {
   io::make_output_folder(dir);
-  std::vector<std::uint32_t> all(sheets.sheets().sheet_count());
-  for (std::uint32_t s = 0; s < all.size(); ++s) all[s] = s;
+  const auto ids = sheets.sheets().sheet_ids();
+  const std::vector<SheetId> all(ids.begin(), ids.end());
   const std::string profile = profile_name(sheets.profile());
   write_matrix_svg(sheets.matrix(), all, "All sheets (" + profile + ")", dir / "matrix.svg");
   write_matrix_svg(sheets.matrix(), sheets.main().main, "Main sheets (" + profile + ")", dir / "main_matrix.svg");

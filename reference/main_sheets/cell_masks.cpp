@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 using namespace hexproof::detail;
 
 namespace hexproof::detail {
@@ -13,7 +15,7 @@ CellMasks::CellMasks(const Csr<std::uint32_t>& class_cells, std::size_t cell_cou
   for (std::uint32_t c = 0; c < class_cells.size(); ++c) {
     const auto cells = class_cells[c];
     for (const std::uint32_t cell : cells) {
-      if (cell >= cell_count) throw std::invalid_argument("CellMasks: a cell id beyond the cell count");
+      if (cell >= cell_count) throw UsageError("CellMasks: a cell id beyond the cell count");
       ++per_cell[cell];
       const std::uint32_t w = cell / 64;
       if (offsets.back() == word.size() || word.back() != w) {

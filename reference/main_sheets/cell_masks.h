@@ -14,7 +14,8 @@
 namespace hexproof::detail {
 
 struct CellMasks {
-  // `class_cells`: per class, cell ids below `cell_count` (increasing ids give the fewest words).
+  // `class_cells`: per class, cell ids below `cell_count` (increasing ids give the fewest words);
+  // throws UsageError for a cell id not below it.
   CellMasks(const Csr<std::uint32_t>& class_cells, std::size_t cell_count);
 
   std::size_t class_count() const { return offsets.size() - 1; }

@@ -19,6 +19,13 @@ namespace {
 
 using u32 = std::uint32_t;
 
+// What the walks and the redundancy pass read of a CoverSearchInput, without its id types.
+struct Classes {
+  const detail::Csr<u32>& class_cells;
+  std::size_t cell_count;
+  RedundancyOrder redundancy;
+};
+
 // Covered cells as a bitset, filled a class's words at a time. A walk is complete once every
 // word holds all the coverable cells it can (counted per word: no popcount needed).
 class Coverage {
@@ -56,20 +63,24 @@ class Coverage {
 // cells, then lower id. Built once per search input and shared by every start, so a walk finds
 // its next class by skipping taken entries instead of rescanning and re-sorting the row.
 struct RankedNeighbours {
-  explicit RankedNeighbours(const CoverSearchInput& in) {
-    const ClassRelations& rel = in.relations;
+  template <class Ids>
+  RankedNeighbours(const Classes& in, const ClassRelations<Ids>& rel) {
+    using ClassId = typename Ids::ClassId;
     const u32 n = static_cast<u32>(in.class_cells.size());
-    offsets.assign(rel.neighbours.offsets.begin(), rel.neighbours.offsets.end());
-    ids.resize(rel.neighbours.items.size());
+    offsets.assign(1, 0);
+    for (u32 c = 0; c < n; ++c) {
+      offsets.push_back(offsets.back() + static_cast<u32>(rel.neighbours(ClassId(c)).size()));
+    }
+    ids.resize(offsets.back());
     overlap.resize(ids.size());
     std::vector<u32> order;
     for (u32 c = 0; c < n; ++c) {
-      const auto nb = rel.neighbours[c];
-      const auto idx = rel.neighbour_relation[c];
+      const auto nb = rel.neighbours(ClassId(c)).raw();
+      const auto idx = rel.neighbour_relations(ClassId(c));
       order.resize(nb.size());
       for (u32 k = 0; k < nb.size(); ++k) order[k] = k;
       auto size = [&](u32 k) { return in.class_cells[nb[k]].size(); };
-      auto shared = [&](u32 k) { return rel.list[idx[k]].shared_cells; };
+      auto shared = [&](u32 k) { return rel.list()[idx[k]].shared_cells; };
       std::sort(order.begin(), order.end(), [&](u32 x, u32 y) {
         if (shared(x) != shared(y)) return shared(x) < shared(y);
         if (size(x) != size(y)) return size(x) > size(y);
@@ -86,7 +97,7 @@ struct RankedNeighbours {
 
 class Search {
  public:
-  Search(const CoverSearchInput& in, const CellMasks& masks, const RankedNeighbours& ranked)
+  Search(const Classes& in, const CellMasks& masks, const RankedNeighbours& ranked)
       : in_(in), masks_(masks), ranked_(ranked) {}
 
   // The walk's classes in the order it takes them when coverage is ignored, run until the
@@ -229,7 +240,7 @@ class Search {
     return s;
   }
 
-  const CoverSearchInput& in_;
+  const Classes& in_;
   const CellMasks& masks_;
   const RankedNeighbours& ranked_;
   std::vector<std::uint8_t> taken_;
@@ -243,7 +254,7 @@ class Search {
 // The redundancy pass's state, reused from call to call: the classes in removal order (by
 // size as the input asks, higher ids first among equals), and the counters.
 struct RedundancyScratch {
-  RedundancyScratch(const CoverSearchInput& in, const CellMasks& masks)
+  RedundancyScratch(const Classes& in, const CellMasks& masks)
       : counts(masks.word_count, masks.max_classes), in_set(in.class_cells.size(), 0), removed(in_set.size(), 0) {
     order.resize(in_set.size());
     for (u32 c = 0; c < order.size(); ++c) order[c] = c;
@@ -286,7 +297,7 @@ std::vector<u32> remove_redundant(const std::vector<u32>& set, const CellMasks& 
 
 // One worker's state: a search and the redundancy counters, reused from start to start.
 struct CoverWorker {
-  CoverWorker(const CoverSearchInput& in, const CellMasks& m, const RankedNeighbours& ranked)
+  CoverWorker(const Classes& in, const CellMasks& m, const RankedNeighbours& ranked)
       : masks(m), search(in, m, ranked), scratch(in, m) {}
 
   // A walk followed by the redundancy pass. When the walk's order ignoring coverage reaches
@@ -316,17 +327,8 @@ struct CoverWorker {
   RedundancyScratch scratch;
 };
 
-}  // namespace
-
-std::vector<u32> remove_redundant(std::vector<u32> set, const CoverSearchInput& in) {
-  std::sort(set.begin(), set.end());
-  set.erase(std::unique(set.begin(), set.end()), set.end());
-  const CellMasks masks(in.class_cells, in.cell_count);
-  RedundancyScratch scratch(in, masks);
-  return remove_redundant(set, masks, scratch);
-}
-
-std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
+// Candidate covers as raw class ids (see candidate_covers).
+std::vector<std::vector<u32>> candidate_covers_raw(const Classes& in, const RankedNeighbours& ranked) {
   std::vector<std::vector<u32>> found;
   const u32 n = static_cast<u32>(in.class_cells.size());
   if (n == 0) return found;
@@ -335,7 +337,6 @@ std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
   // does not depend on the thread count or on scheduling.
   std::vector<std::vector<u32>> walks(2 * std::size_t{n});
   const CellMasks masks(in.class_cells, in.cell_count);
-  const RankedNeighbours ranked(in);
   SlicedCounts all_counts(masks.word_count, masks.max_classes);
   for (u32 c = 0; c < n; ++c) all_counts.add(masks, c);
   tbb::enumerable_thread_specific<std::optional<CoverWorker>> workers;
@@ -356,5 +357,46 @@ std::vector<std::vector<u32>> candidate_covers(const CoverSearchInput& in) {
   }
   return found;
 }
+
+template <class Ids>
+Classes classes_of(const CoverSearchInput<Ids>& in) {
+  return {in.class_cells, in.cell_count, in.redundancy};
+}
+
+template <class Id>
+std::vector<Id> as_ids(const std::vector<u32>& raw) {
+  std::vector<Id> out;
+  out.reserve(raw.size());
+  for (u32 c : raw) out.emplace_back(c);
+  return out;
+}
+
+}  // namespace
+
+template <class Ids>
+std::vector<typename Ids::ClassId> remove_redundant(std::vector<typename Ids::ClassId> set,
+                                                    const CoverSearchInput<Ids>& input) {
+  std::vector<u32> raw = raw_ids(set);
+  std::sort(raw.begin(), raw.end());
+  raw.erase(std::unique(raw.begin(), raw.end()), raw.end());
+  const Classes in = classes_of(input);
+  const CellMasks masks(in.class_cells, in.cell_count);
+  RedundancyScratch scratch(in, masks);
+  return as_ids<typename Ids::ClassId>(remove_redundant(raw, masks, scratch));
+}
+
+template <class Ids>
+std::vector<std::vector<typename Ids::ClassId>> candidate_covers(const CoverSearchInput<Ids>& input) {
+  const Classes in = classes_of(input);
+  const RankedNeighbours ranked(in, input.relations);
+  std::vector<std::vector<typename Ids::ClassId>> out;
+  for (const std::vector<u32>& set : candidate_covers_raw(in, ranked)) out.push_back(as_ids<typename Ids::ClassId>(set));
+  return out;
+}
+
+template std::vector<std::vector<SheetId>> candidate_covers(const CoverSearchInput<SheetIds>&);
+template std::vector<std::vector<ChordId>> candidate_covers(const CoverSearchInput<ChordIds>&);
+template std::vector<SheetId> remove_redundant(std::vector<SheetId>, const CoverSearchInput<SheetIds>&);
+template std::vector<ChordId> remove_redundant(std::vector<ChordId>, const CoverSearchInput<ChordIds>&);
 
 }  // namespace hexproof

@@ -26,21 +26,32 @@ enum class RedundancyOrder {
   kLargestFirst    // the released code (descending size)
 };
 
-// The search's arguments; it reads them during the call and keeps nothing.
+// The search's arguments; it reads them during the call and keeps nothing. Classes are the
+// ClassIds of `Ids` (SheetIds, ChordIds); class_cells holds raw cell ids.
+template <class Ids>
 struct CoverSearchInput {
   const detail::Csr<std::uint32_t>& class_cells;  // per class, increasing cell ids
   std::size_t cell_count = 0;
-  const ClassRelations& relations;  // neighbours and shared-cell counts
+  const ClassRelations<Ids>& relations;  // neighbours and shared-cell counts
   RedundancyOrder redundancy = RedundancyOrder::kSmallestFirst;
 };
 
 // Distinct candidate sets (each increasing), in order of first discovery (start class, then
 // DFS before BFS).
-std::vector<std::vector<std::uint32_t>> candidate_covers(const CoverSearchInput& input);
+template <class Ids>
+std::vector<std::vector<typename Ids::ClassId>> candidate_covers(const CoverSearchInput<Ids>& input);
 
 // Removes redundant classes from `set` (taken as a set: order and repeats do not matter) in the
 // input's order (among classes of equal size, higher ids first); the result is increasing.
+// Every class of `set` must be below the input's class count (unchecked).
 // Exposed for tests and for the property catalogue.
-std::vector<std::uint32_t> remove_redundant(std::vector<std::uint32_t> set, const CoverSearchInput& input);
+template <class Ids>
+std::vector<typename Ids::ClassId> remove_redundant(std::vector<typename Ids::ClassId> set,
+                                                    const CoverSearchInput<Ids>& input);
+
+extern template std::vector<std::vector<SheetId>> candidate_covers(const CoverSearchInput<SheetIds>&);
+extern template std::vector<std::vector<ChordId>> candidate_covers(const CoverSearchInput<ChordIds>&);
+extern template std::vector<SheetId> remove_redundant(std::vector<SheetId>, const CoverSearchInput<SheetIds>&);
+extern template std::vector<ChordId> remove_redundant(std::vector<ChordId>, const CoverSearchInput<ChordIds>&);
 
 }  // namespace hexproof

@@ -1,27 +1,30 @@
 #include "reference/main_sheets/main_selection.h"
 
 #include <algorithm>
-#include <numeric>
 
 namespace hexproof {
 
-MainSelection select_main(const ComplexityMatrix& matrix, const CoverSearchInput& search, bool include_all_set) {
-  MainSelection out;
-  std::vector<std::uint32_t> all(matrix.size());
-  std::iota(all.begin(), all.end(), 0u);
+template <class Ids>
+MainSelection<Ids> select_main(const ComplexityMatrix<Ids>& matrix, const CoverSearchInput<Ids>& search,
+                               bool include_all_set) {
+  using ClassId = typename Ids::ClassId;
+  using Ranked = RankedCandidate<Ids>;
+  MainSelection<Ids> out;
+  const auto classes = matrix.classes();
+  const std::vector<ClassId> all(classes.begin(), classes.end());
   out.all_metrics = matrix.evaluate(all);
-  std::vector<std::vector<std::uint32_t>> candidates = candidate_covers(search);
+  std::vector<std::vector<ClassId>> candidates = candidate_covers(search);
   if (include_all_set && std::find(candidates.begin(), candidates.end(), all) == candidates.end()) {
     candidates.push_back(all);
   }
   out.candidate_count = candidates.size();
-  std::vector<RankedCandidate> ranked;
+  std::vector<Ranked> ranked;
   ranked.reserve(candidates.size());
   for (auto& c : candidates) {
     const double s = matrix.score(c);
     ranked.push_back({std::move(c), s});
   }
-  std::sort(ranked.begin(), ranked.end(), [](const RankedCandidate& a, const RankedCandidate& b) {
+  std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
     if (a.score != b.score) return a.score > b.score;
     if (a.members.size() != b.members.size()) return a.members.size() < b.members.size();
     return a.members < b.members;
@@ -33,5 +36,10 @@ MainSelection select_main(const ComplexityMatrix& matrix, const CoverSearchInput
   out.top = std::move(ranked);
   return out;
 }
+
+template MainSelection<SheetIds> select_main(const ComplexityMatrix<SheetIds>&, const CoverSearchInput<SheetIds>&,
+                                             bool);
+template MainSelection<ChordIds> select_main(const ComplexityMatrix<ChordIds>&, const CoverSearchInput<ChordIds>&,
+                                             bool);
 
 }  // namespace hexproof

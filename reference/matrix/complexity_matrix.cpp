@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 
 const char* profile_name(MetricProfile p) { return p == MetricProfile::kPaper ? "paper" : "xu2018-code"; }
@@ -24,33 +26,34 @@ double entry_value(RelationKind kind, double p, std::uint32_t groups) {
 MetricProfile profile_from_name(const std::string& name) {
   if (name == "paper") return MetricProfile::kPaper;
   if (name == "xu2018-code") return MetricProfile::kXu2018Code;
-  throw std::invalid_argument("unknown profile '" + name + "' (expected paper or xu2018-code)");
+  throw UsageError("unknown profile '" + name + "' (expected paper or xu2018-code)");
 }
 
-ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
+template <class Ids>
+ComplexityMatrix<Ids>::ComplexityMatrix(MatrixInput<Ids> input, MetricProfile profile)
     : relations_(std::move(input.relations)), i2_(std::move(input.i2)), i3_(std::move(input.i3)), profile_(profile) {
-  const std::size_t n = relations_.neighbours.size();
+  const std::size_t n = relations_.class_count();
   if (input.class_cells.size() != n || input.class_sides.size() != n || i2_.size() != n || i3_.size() != n) {
-    throw std::invalid_argument("ComplexityMatrix: the per-class lists do not match the relations' class count");
+    throw UsageError("ComplexityMatrix: the per-class lists do not match the relations' class count");
   }
-  const ClassRelations& rel = relations_;
-  p_.resize(rel.list.size());
-  value_.resize(rel.list.size());
+  const auto list = relations_.list();
+  p_.resize(list.size());
+  value_.resize(list.size());
   std::vector<std::uint32_t> cells;
-  for (std::size_t r = 0; r < rel.list.size(); ++r) {
-    const ClassRelation& x = rel.list[r];
+  for (std::uint32_t r = 0; r < list.size(); ++r) {
+    const auto& x = list[r];
     double p = 0;
     if (profile_ == MetricProfile::kPaper) {
-      const double denom = static_cast<double>(input.class_sides[x.a].size() + input.class_sides[x.b].size());
+      const double denom = static_cast<double>(input.class_sides[x.a.value].size() + input.class_sides[x.b.value].size());
       p = denom > 0 ? x.shared_sides / denom : 0.0;
     } else {
       cells.clear();
-      for (std::uint32_t side : rel.shared_side_items[r]) {
+      for (std::uint32_t side : relations_.shared_side_ids(r).raw()) {
         for (std::uint32_t c : input.side_cells[side]) cells.push_back(c);
       }
       std::sort(cells.begin(), cells.end());
       cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-      const double denom = static_cast<double>(input.class_cells[x.a].size() + input.class_cells[x.b].size());
+      const double denom = static_cast<double>(input.class_cells[x.a.value].size() + input.class_cells[x.b.value].size());
       p = denom > 0 ? static_cast<double>(cells.size()) / denom : 0.0;
     }
     p_[r] = p;
@@ -58,27 +61,30 @@ ComplexityMatrix::ComplexityMatrix(MatrixInput input, MetricProfile profile)
   }
 }
 
-double ComplexityMatrix::entry(std::uint32_t i, std::uint32_t j) const {
-  const std::uint32_t r = relations_.find(std::min(i, j), std::max(i, j));
+template <class Ids>
+double ComplexityMatrix<Ids>::entry(ClassId i, ClassId j) const {
+  const std::uint32_t r = relations_.find(i, j);
   return r == kNone ? 0.0 : value_[r];
 }
 
-double ComplexityMatrix::score(std::span<const std::uint32_t> members) const {
+template <class Ids>
+double ComplexityMatrix<Ids>::score(std::span<const ClassId> members) const {
   if (members.empty()) return 0;
-  std::vector<std::uint32_t> sorted(members.begin(), members.end());
+  std::vector<std::uint32_t> sorted;
+  sorted.reserve(members.size());
+  for (ClassId c : members) sorted.push_back(c.value);
   std::sort(sorted.begin(), sorted.end());
-  const ClassRelations& rel = relations_;
   // Membership as a flag per class (a candidate holds a large share of the classes, so this is
   // cheaper than a search per neighbour); the sum runs in the same order as before.
-  std::vector<std::uint8_t> member(rel.neighbours.size(), 0);
+  std::vector<std::uint8_t> member(relations_.class_count(), 0);
   for (std::uint32_t a : sorted) {
     if (a < member.size()) member[a] = 1;
   }
   double sum = 0;
   for (std::uint32_t a : sorted) {
     if (a >= member.size()) continue;
-    const auto nb = rel.neighbours[a];
-    const auto idx = rel.neighbour_relation[a];
+    const auto nb = relations_.neighbours(ClassId(a)).raw();
+    const auto idx = relations_.neighbour_relations(ClassId(a));
     for (std::size_t k = 0; k < nb.size(); ++k) {
       if (nb[k] > a && member[nb[k]]) sum += 2 * value_[idx[k]] * value_[idx[k]];
     }
@@ -86,17 +92,17 @@ double ComplexityMatrix::score(std::span<const std::uint32_t> members) const {
   return std::sqrt(sum) / static_cast<double>(sorted.size());
 }
 
-SubsetMetrics ComplexityMatrix::evaluate(std::span<const std::uint32_t> members) const {
-  SubsetMetrics m;
+template <class Ids>
+SubsetMetrics<Ids> ComplexityMatrix<Ids>::evaluate(std::span<const ClassId> members) const {
+  Metrics m;
   m.members.assign(members.begin(), members.end());
   std::sort(m.members.begin(), m.members.end());
-  const ClassRelations& rel = relations_;
   double off = 0, diag = 0;
   m.diagonal.resize(m.members.size());
   for (std::size_t i = 0; i < m.members.size(); ++i) {
-    const std::uint32_t a = m.members[i];
-    const auto nb = rel.neighbours[a];
-    const auto idx = rel.neighbour_relation[a];
+    const ClassId a = m.members[i];
+    const auto nb = relations_.neighbours(a);
+    const auto idx = relations_.neighbour_relations(a);
     double row_sum = 0;
     std::size_t nonzero = 0;
     for (std::size_t k = 0; k < nb.size(); ++k) {
@@ -111,8 +117,8 @@ SubsetMetrics ComplexityMatrix::evaluate(std::span<const std::uint32_t> members)
     double c;
     if (profile_ == MetricProfile::kPaper) {
       const double mean = nonzero ? row_sum / static_cast<double>(nonzero) : 0.0;
-      const double i3 = i3_[a];
-      c = mean + i2_[a] + (i3 + 1) * (i3 + 1);
+      const double three = i3(a);
+      c = mean + i2(a) + (three + 1) * (three + 1);
     } else {
       c = row_sum;
     }
@@ -124,5 +130,8 @@ SubsetMetrics ComplexityMatrix::evaluate(std::span<const std::uint32_t> members)
   m.score = m.members.empty() ? 0.0 : m.off_diagonal_frobenius / static_cast<double>(m.members.size());
   return m;
 }
+
+template class ComplexityMatrix<SheetIds>;
+template class ComplexityMatrix<ChordIds>;
 
 }  // namespace hexproof

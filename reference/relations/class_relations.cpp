@@ -48,16 +48,19 @@ const char* relation_kind_name(RelationKind k) {
   return "adjacent";
 }
 
-std::uint32_t ClassRelations::find(std::uint32_t a, std::uint32_t b) const {
-  if (a == b || a >= neighbours.size()) return kNone;
-  const auto n = neighbours[a];
-  const auto it = std::lower_bound(n.begin(), n.end(), b);
-  if (it == n.end() || *it != b) return kNone;
-  return neighbour_relation[a][static_cast<std::size_t>(it - n.begin())];
+template <class Ids>
+std::uint32_t ClassRelations<Ids>::find(ClassId a, ClassId b) const {
+  if (a == b || a.value >= neighbours_.size()) return kNone;
+  const auto n = neighbours_[a.value];
+  const auto it = std::lower_bound(n.begin(), n.end(), b.value);
+  if (it == n.end() || *it != b.value) return kNone;
+  return neighbour_relation_[a.value][static_cast<std::size_t>(it - n.begin())];
 }
 
-ClassRelations class_relations(const Csr<u32>& class_cells, const Csr<u32>& class_sides,
-                               const Csr<u32>& cell_neighbours, const std::vector<std::uint8_t>& weak_sides) {
+template <class Ids>
+ClassRelations<Ids> ClassRelations<Ids>::build(const Csr<u32>& class_cells, const Csr<u32>& class_sides,
+                                               const Csr<u32>& cell_neighbours,
+                                               const std::vector<std::uint8_t>& weak_sides) {
   const auto by_cell = pairs_sharing(class_cells);
   const auto by_side = pairs_sharing(class_sides);
   // Merge the two sorted triple lists into one relation per (a, b).
@@ -79,9 +82,9 @@ ClassRelations class_relations(const Csr<u32>& class_cells, const Csr<u32>& clas
     const bool strong_side =
         std::any_of(sides.begin(), sides.end(), [&](u32 x) { return x >= weak_sides.size() || !weak_sides[x]; });
     if (cells.empty() && !strong_side) continue;  // only weak sides in common: no relation
-    ClassRelation rel;
-    rel.a = k.first;
-    rel.b = k.second;
+    Relation rel;
+    rel.a = ClassId(k.first);
+    rel.b = ClassId(k.second);
     rel.shared_cells = static_cast<u32>(cells.size());
     rel.shared_sides = static_cast<u32>(sides.size());
     rel.kind = cells.empty()  ? RelationKind::kAdjacent
@@ -98,27 +101,30 @@ ClassRelations class_relations(const Csr<u32>& class_cells, const Csr<u32>& clas
       }
       for (std::size_t x = 0; x < cells.size(); ++x) rel.groups += uf.find(static_cast<u32>(x)) == x;
     }
-    r.list.push_back(rel);
-    for (u32 x : cells) r.shared_cell_items.push_row_item(x);
-    r.shared_cell_items.close_row();
-    for (u32 x : sides) r.shared_side_items.push_row_item(x);
-    r.shared_side_items.close_row();
+    r.list_.push_back(rel);
+    for (u32 x : cells) r.shared_cell_items_.push_row_item(x);
+    r.shared_cell_items_.close_row();
+    for (u32 x : sides) r.shared_side_items_.push_row_item(x);
+    r.shared_side_items_.close_row();
   }
   const std::size_t n = class_cells.size();
-  r.neighbours = Csr<u32>::build(n, [&](auto emit) {
-    for (const ClassRelation& rel : r.list) {
-      emit(rel.a, rel.b);
-      emit(rel.b, rel.a);
+  r.neighbours_ = Csr<u32>::build(n, [&](auto emit) {
+    for (const Relation& rel : r.list_) {
+      emit(rel.a.value, rel.b.value);
+      emit(rel.b.value, rel.a.value);
     }
   });
   // Same emission order, so items line up with `neighbours` (rows sorted since list is).
-  r.neighbour_relation = Csr<u32>::build(n, [&](auto emit) {
-    for (u32 x = 0; x < r.list.size(); ++x) {
-      emit(r.list[x].a, x);
-      emit(r.list[x].b, x);
+  r.neighbour_relation_ = Csr<u32>::build(n, [&](auto emit) {
+    for (u32 x = 0; x < r.list_.size(); ++x) {
+      emit(r.list_[x].a.value, x);
+      emit(r.list_[x].b.value, x);
     }
   });
   return r;
 }
+
+template class ClassRelations<SheetIds>;
+template class ClassRelations<ChordIds>;
 
 }  // namespace hexproof

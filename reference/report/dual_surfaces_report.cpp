@@ -12,12 +12,12 @@ namespace {
 // Writers of one surface's entry, keys in sorted order (the order nlohmann's DOM would use).
 void write_relations(JsonWriter& w, const ChordDecomposition& d, bool lists) {
   std::size_t kinds[3] = {0, 0, 0};
-  for (const ClassRelation& r : d.relations().list) ++kinds[static_cast<int>(r.kind)];
+  for (const ChordDecomposition::Relation& r : d.relations().list()) ++kinds[static_cast<int>(r.kind)];
   w.begin_object();
   w.key("adjacent");
   w.value(kinds[0]);
   w.key("count");
-  w.value(d.relations().list.size());
+  w.value(d.relations().list().size());
   w.key("hybrid");
   w.value(kinds[2]);
   w.key("intersecting");
@@ -25,11 +25,11 @@ void write_relations(JsonWriter& w, const ChordDecomposition& d, bool lists) {
   if (lists) {
     w.key("list");
     w.begin_array();
-    for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) {
+    for (std::uint32_t r = 0; r < d.relations().list().size(); ++r) {
       w.begin_object();
       write_relation_keys(w, d, r);
       w.key("shared_side_links");
-      w.value(d.relations().list[r].shared_sides);
+      w.value(d.relations().list()[r].shared_sides);
       w.end_object();
     }
     w.end_array();
@@ -74,7 +74,7 @@ void write_chord_list(JsonWriter& w, const DualSurfaceAnalysis& a) {
 void write_chords(JsonWriter& w, const DualSurfaceAnalysis& a, bool lists) {
   const ChordDecomposition& d = a.chords();
   const QuadChords& ch = d.sheets();
-  const MainSelection& m = d.main();
+  const ChordDecomposition::Main& m = d.main();
   std::size_t non_simple = 0;
   for (ChordId k : ch.sheet_ids()) non_simple += !ch.simple(k);
   w.begin_object();

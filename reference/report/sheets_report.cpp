@@ -6,8 +6,8 @@
 namespace hexproof {
 namespace {
 
-nlohmann::json metrics_json(const SubsetMetrics& m) {
-  return {{"members", m.members},
+nlohmann::json metrics_json(const SheetDecomposition::Metrics& m) {
+  return {{"members", raw_ids(m.members)},
           {"diagonal", m.diagonal},
           {"frobenius", m.frobenius},
           {"off_diagonal_frobenius", m.off_diagonal_frobenius},
@@ -133,7 +133,7 @@ void write_sheet(JsonWriter& w, const SheetDecomposition& d, SheetId s, bool lis
 }
 
 void write_relation(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r) {
-  const ClassRelation& x = d.relations().list[r];
+  const SheetDecomposition::Relation& x = d.relations().list()[r];
   w.begin_object();
   write_relation_keys(w, d, r);
   w.key("p");
@@ -148,24 +148,9 @@ void write_relation(JsonWriter& w, const SheetDecomposition& d, std::uint32_t r)
 }  // namespace
 
 nlohmann::json relation_list_json(const SheetDecomposition& d) {
-  return defer_list_or_build(nullptr, d.relations().list.size(), [&d](JsonWriter& w, std::size_t r) {
+  return defer_list_or_build(nullptr, d.relations().list().size(), [&d](JsonWriter& w, std::size_t r) {
     write_relation(w, d, static_cast<std::uint32_t>(r));
   });
-}
-
-void write_relation_keys(JsonWriter& w, const ClassRelations& relations, const ComplexityMatrix& matrix,
-                         std::uint32_t r) {
-  const ClassRelation& x = relations.list[r];
-  w.key("I");
-  w.value(x.groups);
-  w.key("a");
-  w.value(x.a);
-  w.key("b");
-  w.value(x.b);
-  w.key("kind");
-  w.value(relation_kind_name(x.kind));
-  w.key("m");
-  w.value(matrix.value(r));
 }
 
 void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists, DeferredJson* deferred) {
@@ -178,22 +163,22 @@ void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool l
   doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", std::move(list)}};
 
   std::size_t kinds[3] = {0, 0, 0};
-  const ClassRelations& rel = d.relations();
-  for (const ClassRelation& x : rel.list) ++kinds[static_cast<int>(x.kind)];
+  const SheetDecomposition::Relations& rel = d.relations();
+  for (const SheetDecomposition::Relation& x : rel.list()) ++kinds[static_cast<int>(x.kind)];
   doc["relations"] = {
-      {"count", rel.list.size()}, {"adjacent", kinds[0]}, {"intersecting", kinds[1]}, {"hybrid", kinds[2]}};
+      {"count", rel.list().size()}, {"adjacent", kinds[0]}, {"intersecting", kinds[1]}, {"hybrid", kinds[2]}};
   if (lists) {
-    doc["relations"]["list"] = defer_list_or_build(deferred, rel.list.size(), [&d](JsonWriter& w, std::size_t r) {
+    doc["relations"]["list"] = defer_list_or_build(deferred, rel.list().size(), [&d](JsonWriter& w, std::size_t r) {
       write_relation(w, d, static_cast<std::uint32_t>(r));
     });
   }
-  const MainSelection& m = d.main();
+  const SheetDecomposition::Main& m = d.main();
   doc["matrix"] = {{"size", sh.sheet_count()},
                    {"diagonal", m.all_metrics.diagonal},
                    {"entries", "relations.list[].m (symmetric; zero elsewhere)"}};
   nlohmann::json top = nlohmann::json::array();
-  for (const RankedCandidate& c : m.top) top.push_back({{"ids", c.members}, {"score", c.score}});
-  doc["main_sheets"] = {{"ids", m.main},
+  for (const auto& c : m.top) top.push_back({{"ids", raw_ids(c.members)}, {"score", c.score}});
+  doc["main_sheets"] = {{"ids", raw_ids(m.main)},
                         {"count", m.main.size()},
                         {"matrix", metrics_json(m.main_metrics)},
                         {"candidates", m.candidate_count},
@@ -212,7 +197,7 @@ std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d) {
   for (std::uint32_t s = 0; s < dual.sheet_count(); ++s) self += dual.sheet(s).self_intersecting();
   out << "dual: " << dual.sheet_count() << " sheets (" << self << " self-intersecting), " << dual.chord_count()
       << " chords\n";
-  const MainSelection& m = d.main();
+  const SheetDecomposition::Main& m = d.main();
   char line[256];
   std::snprintf(line, sizeof line,
                 "base-complex sheets: %zu, main sheets: %zu, ||M||_F all %.4f, main %.4f, ||M - diag(M)||_F all "

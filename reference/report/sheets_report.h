@@ -25,12 +25,20 @@ nlohmann::json relation_list_json(const SheetDecomposition& d);
 
 // The keys every relation entry starts with (I, a, b, kind, m), inside an object the caller
 // opened: the sheets' and the chords' relation lists add their own after them.
-// Relation r of `relations`, with its entry m from `matrix`.
-void write_relation_keys(JsonWriter& w, const ClassRelations& relations, const ComplexityMatrix& matrix,
-                         std::uint32_t r);
+// Relation r of d's relations, with its entry m from d's matrix.
 template <class Ids>
 void write_relation_keys(JsonWriter& w, const ClassDecomposition<Ids>& d, std::uint32_t r) {
-  write_relation_keys(w, d.relations(), d.matrix(), r);
+  const auto& x = d.relations().list()[r];
+  w.key("I");
+  w.value(x.groups);
+  w.key("a");
+  w.value(x.a.value);
+  w.key("b");
+  w.value(x.b.value);
+  w.key("kind");
+  w.value(relation_kind_name(x.kind));
+  w.key("m");
+  w.value(d.matrix().value(r));
 }
 
 }  // namespace hexproof

@@ -19,23 +19,12 @@
 #include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
 #include "reference/common/parallel_classes.h"
+#include "reference/mesh/class_ids.h"
 #include "reference/mesh/ids.h"
 
 namespace hexproof {
 
-// The id spaces of one use of BlockClasses: the classes, the cells they visit, the elements
-// they are classes of, and the sides that bound the cells.
-template <class Class, class Cell, class Element, class Side>
-struct ClassIds {
-  using ClassId = Class;
-  using CellId = Cell;
-  using ElementId = Element;
-  using SideId = Side;
-};
-// Sheets: classes of base-complex links in components, bounded by patches.
-using SheetIds = ClassIds<SheetId, ComponentId, LinkId, PatchId>;
-// Chords: classes of 2D links in 2D components, whose sides are the 2D links themselves.
-using ChordIds = ClassIds<ChordId, QuadComponentId, QuadLinkId, QuadLinkId>;
+// The id spaces of a use (SheetIds, ChordIds) are in reference/mesh/class_ids.h.
 
 // One visit of a class to a cell.
 template <class CellId>

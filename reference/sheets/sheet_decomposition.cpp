@@ -57,14 +57,14 @@ ClassDecomposition<Ids>::ClassDecomposition(const CellComplexView& complex, Metr
     }
     for (std::uint32_t p = 0; p < np; ++p) weak[p] = complex.side_cells[p][1] == kOutside;
   }
-  MatrixInput input{class_relations(components_, sides_, component_neighbours_, weak), components_, sides_,
-                    patch_components_, {}, {}};
+  MatrixInput<Ids> input{Relations::build(components_, sides_, component_neighbours_, weak), components_, sides_,
+                         patch_components_, {}, {}};
   for (std::uint32_t s = 0; s < ns; ++s) {
     input.i2.push_back(sheets_.i2(ClassId(s)));
     input.i3.push_back(sheets_.i3(ClassId(s)));
   }
   matrix_.emplace(std::move(input), profile_);
-  const CoverSearchInput search{
+  const CoverSearchInput<Ids> search{
       components_, nc, matrix_->relations(),
       profile_ == MetricProfile::kPaper ? RedundancyOrder::kSmallestFirst : RedundancyOrder::kLargestFirst};
   main_ = select_main(*matrix_, search, /*include_all_set=*/profile_ == MetricProfile::kXu2018Code);

@@ -27,6 +27,11 @@ class ClassDecomposition {
   using Classes = BlockClasses<Ids>;
   using ClassId = typename Ids::ClassId;
   using SideId = typename Ids::SideId;
+  using Relations = ClassRelations<Ids>;
+  using Relation = ClassRelation<ClassId>;
+  using Matrix = ComplexityMatrix<Ids>;
+  using Metrics = SubsetMetrics<Ids>;
+  using Main = MainSelection<Ids>;
 
   // Any block complex whose ids are those of Ids: a BaseComplex's cell view for sheets, a
   // QuadBaseComplex's for chords. Keeps no reference to the complex.
@@ -42,18 +47,18 @@ class ClassDecomposition {
   IdSpan<SideId> side_patches(ClassId s) const { return IdSpan<SideId>(sides_[s.value]); }
   // Per class, its cells (increasing, raw CellIds): the rows the relations were built from.
   const detail::Csr<std::uint32_t>& sheet_components() const { return components_; }
-  const ClassRelations& relations() const { return matrix_->relations(); }
-  const ComplexityMatrix& matrix() const { return *matrix_; }
-  const MainSelection& main() const { return main_; }
+  const Relations& relations() const { return matrix_->relations(); }
+  const Matrix& matrix() const { return *matrix_; }
+  const Main& main() const { return main_; }
   // The main classes (main().main), increasing.
-  IdSpan<ClassId> main_classes() const { return IdSpan<ClassId>(main_.main); }
+  std::span<const ClassId> main_classes() const { return main_.main; }
 
  private:
   MetricProfile profile_;
   Classes sheets_;
   detail::Csr<std::uint32_t> components_, sides_, component_neighbours_, patch_components_;
-  std::optional<ComplexityMatrix> matrix_;  // owns the relations
-  MainSelection main_;
+  std::optional<Matrix> matrix_;  // owns the relations
+  Main main_;
 };
 
 using SheetDecomposition = ClassDecomposition<SheetIds>;

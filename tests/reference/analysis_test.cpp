@@ -32,9 +32,9 @@ Snapshot snapshot(const Analysis& a) {
   s.components = a.base_complex().component_count();
   const SheetDecomposition& d = a.sheets();
   s.sheets = d.sheets().sheet_count();
-  s.relations = d.relations().list.size();
+  s.relations = d.relations().list().size();
   for (std::uint32_t r = 0; r < s.relations; ++r) s.matrix_values.push_back(d.matrix().value(r));
-  s.main = d.main().main;
+  s.main = raw_ids(d.main().main);
   s.duals = a.dual_surfaces().size();
   for (const auto& dual : a.dual_surfaces()) s.chords += dual->chords().sheets().sheet_count();
   return s;
@@ -75,11 +75,11 @@ TEST(Analysis, CopiedSheetDecompositionOutlivesItsSource) {
   copies.reserve(8);  // moves the copy to new storage as well
   const SheetDecomposition& d = copies.front();
   const SheetDecomposition& ref = a.sheets();
-  ASSERT_EQ(d.relations().list.size(), ref.relations().list.size());
+  ASSERT_EQ(d.relations().list().size(), ref.relations().list().size());
   EXPECT_EQ(&d.matrix().relations(), &d.relations());
-  for (std::uint32_t r = 0; r < d.relations().list.size(); ++r) {
+  for (std::uint32_t r = 0; r < d.relations().list().size(); ++r) {
     EXPECT_EQ(d.matrix().value(r), ref.matrix().value(r));
-    EXPECT_EQ(d.matrix().entry(d.relations().list[r].a, d.relations().list[r].b), ref.matrix().value(r));
+    EXPECT_EQ(d.matrix().entry(d.relations().list()[r].a, d.relations().list()[r].b), ref.matrix().value(r));
   }
   EXPECT_EQ(d.main().main, ref.main().main);
 }

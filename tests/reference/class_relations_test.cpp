@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <initializer_list>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "generators/polycube.h"
@@ -31,6 +33,11 @@ Csr<std::uint32_t> csr(Rows rows) {
   return c;
 }
 std::vector<std::uint32_t> row(const Csr<std::uint32_t>& c, std::size_t i) { return {c[i].begin(), c[i].end()}; }
+template <class Id>
+std::vector<std::uint32_t> raw_row(IdSpan<Id> ids) {
+  return {ids.raw().begin(), ids.raw().end()};
+}
+std::vector<std::uint32_t> raw_row(std::span<const std::uint32_t> items) { return {items.begin(), items.end()}; }
 
 // Cells 0..4, neighbours 0-1, 1-2 and 3-4; sides 0..4, sides 3 and 4 weak (on the boundary).
 //   class 0: cells {0, 1, 2}  sides {0, 1}
@@ -45,10 +52,11 @@ struct Sample {
   std::vector<std::uint8_t> weak{0, 0, 0, 1, 1};
 };
 
-void expect_relation(const ClassRelation& r, std::uint32_t a, std::uint32_t b, RelationKind kind,
+template <class ClassId>
+void expect_relation(const ClassRelation<ClassId>& r, std::uint32_t a, std::uint32_t b, RelationKind kind,
                      std::uint32_t shared_cells, std::uint32_t groups, std::uint32_t shared_sides) {
-  EXPECT_EQ(r.a, a);
-  EXPECT_EQ(r.b, b);
+  EXPECT_EQ(r.a.value, a);
+  EXPECT_EQ(r.b.value, b);
   EXPECT_EQ(r.kind, kind) << a << "-" << b << " is " << relation_kind_name(r.kind);
   EXPECT_EQ(r.shared_cells, shared_cells) << a << "-" << b;
   EXPECT_EQ(r.groups, groups) << a << "-" << b;
@@ -63,70 +71,70 @@ TEST(ClassRelations, KindNames) {
 
 TEST(ClassRelations, NoClasses) {
   const Csr<std::uint32_t> none;
-  const ClassRelations r = class_relations(none, none, none);
-  EXPECT_TRUE(r.list.empty());
-  EXPECT_EQ(r.neighbours.size(), 0u);
-  EXPECT_EQ(r.find(0, 1), kNone);
+  const SheetRelations r = SheetRelations::build(none, none, none);
+  EXPECT_TRUE(r.list().empty());
+  EXPECT_EQ(r.class_count(), 0u);
+  EXPECT_EQ(r.find(SheetId(0), SheetId(1)), kNone);
 }
 
 TEST(ClassRelations, DisjointClassesAreUnrelated) {
-  const ClassRelations r = class_relations(csr({{0}, {1}, {}}), csr({{0}, {1}, {2}}), csr({{1}, {0}}));
-  EXPECT_TRUE(r.list.empty());
-  ASSERT_EQ(r.neighbours.size(), 3u);
-  for (std::size_t c = 0; c < 3; ++c) EXPECT_TRUE(r.neighbours[c].empty());
-  EXPECT_EQ(r.find(0, 1), kNone);
+  const SheetRelations r = SheetRelations::build(csr({{0}, {1}, {}}), csr({{0}, {1}, {2}}), csr({{1}, {0}}));
+  EXPECT_TRUE(r.list().empty());
+  ASSERT_EQ(r.class_count(), 3u);
+  for (SheetId c : id_range<SheetId>(3)) EXPECT_TRUE(r.neighbours(c).empty());
+  EXPECT_EQ(r.find(SheetId(0), SheetId(1)), kNone);
 }
 
 TEST(ClassRelations, KindsAndGroupsWithWeakSides) {
   const Sample s;
-  const ClassRelations r = class_relations(s.cells, s.sides, s.neighbours, s.weak);
-  ASSERT_EQ(r.list.size(), 4u);  // 2-3 share only a weak side: no relation
-  expect_relation(r.list[0], 0, 1, RelationKind::kHybrid, 2, 2, 1);
-  expect_relation(r.list[1], 0, 2, RelationKind::kAdjacent, 0, 0, 1);
-  expect_relation(r.list[2], 0, 3, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[3], 3, 4, RelationKind::kIntersecting, 1, 1, 1);  // weak side counted, not adjacent
-  EXPECT_EQ(row(r.shared_cell_items, 0), (std::vector<std::uint32_t>{0, 2}));
-  EXPECT_TRUE(r.shared_cell_items[1].empty());
-  EXPECT_EQ(row(r.shared_cell_items, 2), (std::vector<std::uint32_t>{1}));
-  EXPECT_EQ(row(r.shared_cell_items, 3), (std::vector<std::uint32_t>{4}));
-  EXPECT_EQ(row(r.shared_side_items, 0), (std::vector<std::uint32_t>{1}));
-  EXPECT_EQ(row(r.shared_side_items, 1), (std::vector<std::uint32_t>{0}));
-  EXPECT_TRUE(r.shared_side_items[2].empty());
-  EXPECT_EQ(row(r.shared_side_items, 3), (std::vector<std::uint32_t>{4}));
+  const SheetRelations r = SheetRelations::build(s.cells, s.sides, s.neighbours, s.weak);
+  ASSERT_EQ(r.list().size(), 4u);  // 2-3 share only a weak side: no relation
+  expect_relation(r.list()[0], 0, 1, RelationKind::kHybrid, 2, 2, 1);
+  expect_relation(r.list()[1], 0, 2, RelationKind::kAdjacent, 0, 0, 1);
+  expect_relation(r.list()[2], 0, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[3], 3, 4, RelationKind::kIntersecting, 1, 1, 1);  // weak side counted, not adjacent
+  EXPECT_EQ(raw_row(r.shared_cell_ids(0)), (std::vector<std::uint32_t>{0, 2}));
+  EXPECT_TRUE(r.shared_cell_ids(1).empty());
+  EXPECT_EQ(raw_row(r.shared_cell_ids(2)), (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(raw_row(r.shared_cell_ids(3)), (std::vector<std::uint32_t>{4}));
+  EXPECT_EQ(raw_row(r.shared_side_ids(0)), (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(raw_row(r.shared_side_ids(1)), (std::vector<std::uint32_t>{0}));
+  EXPECT_TRUE(r.shared_side_ids(2).empty());
+  EXPECT_EQ(raw_row(r.shared_side_ids(3)), (std::vector<std::uint32_t>{4}));
 }
 
 TEST(ClassRelations, WithoutWeakSidesEverySharedSideMakesAdjacency) {
   const Sample s;
-  const ClassRelations r = class_relations(s.cells, s.sides, s.neighbours);
-  ASSERT_EQ(r.list.size(), 5u);
-  expect_relation(r.list[0], 0, 1, RelationKind::kHybrid, 2, 2, 1);
-  expect_relation(r.list[1], 0, 2, RelationKind::kAdjacent, 0, 0, 1);
-  expect_relation(r.list[2], 0, 3, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[3], 2, 3, RelationKind::kAdjacent, 0, 0, 1);
-  expect_relation(r.list[4], 3, 4, RelationKind::kHybrid, 1, 1, 1);
+  const SheetRelations r = SheetRelations::build(s.cells, s.sides, s.neighbours);
+  ASSERT_EQ(r.list().size(), 5u);
+  expect_relation(r.list()[0], 0, 1, RelationKind::kHybrid, 2, 2, 1);
+  expect_relation(r.list()[1], 0, 2, RelationKind::kAdjacent, 0, 0, 1);
+  expect_relation(r.list()[2], 0, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[3], 2, 3, RelationKind::kAdjacent, 0, 0, 1);
+  expect_relation(r.list()[4], 3, 4, RelationKind::kHybrid, 1, 1, 1);
 }
 
 TEST(ClassRelations, NeighbourListsAndFind) {
   const Sample s;
-  const ClassRelations r = class_relations(s.cells, s.sides, s.neighbours, s.weak);
-  ASSERT_EQ(r.neighbours.size(), 5u);
-  EXPECT_EQ(row(r.neighbours, 0), (std::vector<std::uint32_t>{1, 2, 3}));
-  EXPECT_EQ(row(r.neighbours, 1), (std::vector<std::uint32_t>{0}));
-  EXPECT_EQ(row(r.neighbours, 2), (std::vector<std::uint32_t>{0}));
-  EXPECT_EQ(row(r.neighbours, 3), (std::vector<std::uint32_t>{0, 4}));
-  EXPECT_EQ(row(r.neighbours, 4), (std::vector<std::uint32_t>{3}));
-  EXPECT_EQ(row(r.neighbour_relation, 0), (std::vector<std::uint32_t>{0, 1, 2}));
-  EXPECT_EQ(row(r.neighbour_relation, 1), (std::vector<std::uint32_t>{0}));
-  EXPECT_EQ(row(r.neighbour_relation, 2), (std::vector<std::uint32_t>{1}));
-  EXPECT_EQ(row(r.neighbour_relation, 3), (std::vector<std::uint32_t>{2, 3}));
-  EXPECT_EQ(row(r.neighbour_relation, 4), (std::vector<std::uint32_t>{3}));
-  EXPECT_EQ(r.find(0, 3), 2u);
-  EXPECT_EQ(r.find(3, 0), 2u);  // either order
-  EXPECT_EQ(r.find(4, 3), 3u);
-  EXPECT_EQ(r.find(2, 3), kNone);  // weak side only
-  EXPECT_EQ(r.find(1, 2), kNone);
-  EXPECT_EQ(r.find(2, 2), kNone);
-  EXPECT_EQ(r.find(9, 0), kNone);  // out of range
+  const SheetRelations r = SheetRelations::build(s.cells, s.sides, s.neighbours, s.weak);
+  ASSERT_EQ(r.class_count(), 5u);
+  EXPECT_EQ(raw_row(r.neighbours(SheetId(0))), (std::vector<std::uint32_t>{1, 2, 3}));
+  EXPECT_EQ(raw_row(r.neighbours(SheetId(1))), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(raw_row(r.neighbours(SheetId(2))), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(raw_row(r.neighbours(SheetId(3))), (std::vector<std::uint32_t>{0, 4}));
+  EXPECT_EQ(raw_row(r.neighbours(SheetId(4))), (std::vector<std::uint32_t>{3}));
+  EXPECT_EQ(raw_row(r.neighbour_relations(SheetId(0))), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(raw_row(r.neighbour_relations(SheetId(1))), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(raw_row(r.neighbour_relations(SheetId(2))), (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(raw_row(r.neighbour_relations(SheetId(3))), (std::vector<std::uint32_t>{2, 3}));
+  EXPECT_EQ(raw_row(r.neighbour_relations(SheetId(4))), (std::vector<std::uint32_t>{3}));
+  EXPECT_EQ(r.find(SheetId(0), SheetId(3)), 2u);
+  EXPECT_EQ(r.find(SheetId(3), SheetId(0)), 2u);  // either order
+  EXPECT_EQ(r.find(SheetId(4), SheetId(3)), 3u);
+  EXPECT_EQ(r.find(SheetId(2), SheetId(3)), kNone);  // weak side only
+  EXPECT_EQ(r.find(SheetId(1), SheetId(2)), kNone);
+  EXPECT_EQ(r.find(SheetId(2), SheetId(2)), kNone);
+  EXPECT_EQ(r.find(SheetId(9), SheetId(0)), kNone);  // out of range
 }
 
 TEST(ClassRelations, GroupsJoinSharedCellsThroughNeighbours) {
@@ -134,25 +142,46 @@ TEST(ClassRelations, GroupsJoinSharedCellsThroughNeighbours) {
   // {3, 4}. Joining 2-3 makes one group.
   const auto cells = csr({{0, 1, 2, 3, 4}, {0, 1, 2, 3, 4}});
   const auto sides = csr({{}, {}});
-  ClassRelations r = class_relations(cells, sides, csr({{1}, {0, 2}, {1}, {4}, {3}}));
-  ASSERT_EQ(r.list.size(), 1u);
-  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 5, 2, 0);
-  r = class_relations(cells, sides, csr({{1}, {0, 2}, {1, 3}, {2, 4}, {3}}));
-  ASSERT_EQ(r.list.size(), 1u);
-  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 5, 1, 0);
+  SheetRelations r = SheetRelations::build(cells, sides, csr({{1}, {0, 2}, {1}, {4}, {3}}));
+  ASSERT_EQ(r.list().size(), 1u);
+  expect_relation(r.list()[0], 0, 1, RelationKind::kIntersecting, 5, 2, 0);
+  r = SheetRelations::build(cells, sides, csr({{1}, {0, 2}, {1, 3}, {2, 4}, {3}}));
+  ASSERT_EQ(r.list().size(), 1u);
+  expect_relation(r.list()[0], 0, 1, RelationKind::kIntersecting, 5, 1, 0);
   // Neighbours only through a cell one class lacks do not join: 0 and 2 via 1.
-  r = class_relations(csr({{0, 1, 2}, {0, 2}}), sides, csr({{1}, {0, 2}, {1}}));
-  ASSERT_EQ(r.list.size(), 1u);
-  EXPECT_EQ(r.list[0].groups, 2u);
+  r = SheetRelations::build(csr({{0, 1, 2}, {0, 2}}), sides, csr({{1}, {0, 2}, {1}}));
+  ASSERT_EQ(r.list().size(), 1u);
+  EXPECT_EQ(r.list()[0].groups, 2u);
 }
 
 TEST(ClassRelations, ThreeClassesSharingOneCellArePairwiseRelated) {
-  const ClassRelations r =
-      class_relations(csr({{7}, {7}, {7}}), csr({{}, {}, {}}), Csr<std::uint32_t>::build(8, [](auto) {}));
-  ASSERT_EQ(r.list.size(), 3u);
-  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[1], 0, 2, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[2], 1, 2, RelationKind::kIntersecting, 1, 1, 0);
+  const SheetRelations r =
+      SheetRelations::build(csr({{7}, {7}, {7}}), csr({{}, {}, {}}), Csr<std::uint32_t>::build(8, [](auto) {}));
+  ASSERT_EQ(r.list().size(), 3u);
+  expect_relation(r.list()[0], 0, 1, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[1], 0, 2, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[2], 1, 2, RelationKind::kIntersecting, 1, 1, 0);
+}
+
+// For chords the same lists give the same relations, numbered by ChordId, their cells
+// QuadComponentIds and their sides QuadLinkIds (the sides of a 2D complex are its links).
+static_assert(std::is_same_v<decltype(ChordRelations::Relation::a), ChordId>);
+static_assert(std::is_same_v<decltype(std::declval<ChordRelations>().shared_side_ids(0)[0]), QuadLinkId>);
+static_assert(std::is_same_v<decltype(std::declval<ChordRelations>().shared_cell_ids(0)[0]), QuadComponentId>);
+static_assert(!std::is_invocable_v<decltype(&ChordRelations::find), const ChordRelations&, SheetId, SheetId>);
+static_assert(!std::is_invocable_v<decltype(&ChordRelations::neighbours), const ChordRelations&, std::uint32_t>);
+
+TEST(ClassRelations, ChordsAreNumberedByChordIds) {
+  const Sample s;
+  const ChordRelations c = ChordRelations::build(s.cells, s.sides, s.neighbours, s.weak);
+  ASSERT_EQ(c.list().size(), 4u);
+  expect_relation(c.list()[3], 3, 4, RelationKind::kIntersecting, 1, 1, 1);
+  EXPECT_EQ(c.find(ChordId(4), ChordId(3)), 3u);
+  EXPECT_EQ(c.shared_side_ids(3)[0], QuadLinkId(4));
+  EXPECT_EQ(c.shared_cell_ids(0)[1], QuadComponentId(2));
+  std::vector<ChordId> around;
+  for (ChordId n : c.neighbours(ChordId(0))) around.push_back(n);
+  EXPECT_EQ(around, (std::vector<ChordId>{ChordId(1), ChordId(2), ChordId(3)}));
 }
 
 // The L of three unit blocks A = 0, B = 1 (beside A along x) and C = 2 (beside A along y),
@@ -164,20 +193,20 @@ TEST(ClassRelations, LShapeOfThreeBlocks) {
   const auto sheets = csr({{0, 1, 2}, {0, 2}, {1}, {0, 1}, {2}});
   const auto sides = csr({{0, 1, 2, 3, 4, 5}, {6, 7, 8, 9}, {7, 10}, {11, 12, 13, 14}, {12, 15}});
   const auto blocks = csr({{1, 2}, {0}, {0}});
-  const ClassRelations r = class_relations(sheets, sides, blocks);
-  ASSERT_EQ(r.list.size(), 9u);
-  expect_relation(r.list[0], 0, 1, RelationKind::kIntersecting, 2, 1, 0);  // A and C touch: one group
-  expect_relation(r.list[1], 0, 2, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[2], 0, 3, RelationKind::kIntersecting, 2, 1, 0);
-  expect_relation(r.list[3], 0, 4, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[4], 1, 2, RelationKind::kAdjacent, 0, 0, 1);  // the A|B face
-  expect_relation(r.list[5], 1, 3, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[6], 1, 4, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[7], 2, 3, RelationKind::kIntersecting, 1, 1, 0);
-  expect_relation(r.list[8], 3, 4, RelationKind::kAdjacent, 0, 0, 1);  // the A|C face
-  EXPECT_EQ(r.find(2, 4), kNone);                                      // B and C: nothing in common
-  EXPECT_EQ(row(r.shared_side_items, 4), (std::vector<std::uint32_t>{7}));
-  EXPECT_EQ(row(r.shared_side_items, 8), (std::vector<std::uint32_t>{12}));
+  const SheetRelations r = SheetRelations::build(sheets, sides, blocks);
+  ASSERT_EQ(r.list().size(), 9u);
+  expect_relation(r.list()[0], 0, 1, RelationKind::kIntersecting, 2, 1, 0);  // A and C touch: one group
+  expect_relation(r.list()[1], 0, 2, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[2], 0, 3, RelationKind::kIntersecting, 2, 1, 0);
+  expect_relation(r.list()[3], 0, 4, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[4], 1, 2, RelationKind::kAdjacent, 0, 0, 1);  // the A|B face
+  expect_relation(r.list()[5], 1, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[6], 1, 4, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[7], 2, 3, RelationKind::kIntersecting, 1, 1, 0);
+  expect_relation(r.list()[8], 3, 4, RelationKind::kAdjacent, 0, 0, 1);  // the A|C face
+  EXPECT_EQ(r.find(SheetId(2), SheetId(4)), kNone);                                      // B and C: nothing in common
+  EXPECT_EQ(raw_row(r.shared_side_ids(4)), (std::vector<std::uint32_t>{7}));
+  EXPECT_EQ(raw_row(r.shared_side_ids(8)), (std::vector<std::uint32_t>{12}));
 }
 
 // The same L as a mesh (three 2 x 2 x 2 blocks): class_relations on its real sheets, paper side
@@ -217,12 +246,12 @@ TEST(ClassRelations, LShapeMesh) {
   };
   const std::uint32_t z = sheet_with({a, bb, cc}), x1 = sheet_with({a, cc}), x2 = sheet_with({bb});
   const std::uint32_t y1 = sheet_with({a, bb}), y2 = sheet_with({cc});
-  const ClassRelations r = class_relations(cells, sides, neighbours);
-  ASSERT_EQ(r.list.size(), 9u);
-  auto relation = [&](std::uint32_t s, std::uint32_t t) -> const ClassRelation& {
-    const std::uint32_t i = r.find(s, t);
+  const SheetRelations r = SheetRelations::build(cells, sides, neighbours);
+  ASSERT_EQ(r.list().size(), 9u);
+  auto relation = [&](std::uint32_t s, std::uint32_t t) -> const SheetRelations::Relation& {
+    const std::uint32_t i = r.find(SheetId(s), SheetId(t));
     EXPECT_NE(i, kNone) << s << "-" << t;
-    return r.list[i == kNone ? 0 : i];
+    return r.list()[i == kNone ? 0 : i];
   };
   auto lo = [](std::uint32_t s, std::uint32_t t) { return std::min(s, t); };
   auto hi = [](std::uint32_t s, std::uint32_t t) { return std::max(s, t); };
@@ -232,9 +261,11 @@ TEST(ClassRelations, LShapeMesh) {
   }
   expect_relation(relation(x1, x2), lo(x1, x2), hi(x1, x2), RelationKind::kAdjacent, 0, 0, 1);
   expect_relation(relation(y1, y2), lo(y1, y2), hi(y1, y2), RelationKind::kAdjacent, 0, 0, 1);
-  EXPECT_EQ(r.find(x2, y2), kNone);
+  EXPECT_EQ(r.find(SheetId(x2), SheetId(y2)), kNone);
   // The side shared by X1 and X2 is the A|B face, the one by Y1 and Y2 the A|C face.
-  const auto shared_side = [&](std::uint32_t s, std::uint32_t t) { return r.shared_side_items[r.find(s, t)][0]; };
+  const auto shared_side = [&](std::uint32_t s, std::uint32_t t) {
+    return r.shared_side_ids(r.find(SheetId(s), SheetId(t)))[0].value;
+  };
   EXPECT_EQ(view.side_cells[shared_side(x1, x2)], (std::array<std::uint32_t, 2>{lo(a, bb), hi(a, bb)}));
   EXPECT_EQ(view.side_cells[shared_side(y1, y2)], (std::array<std::uint32_t, 2>{lo(a, cc), hi(a, cc)}));
 }

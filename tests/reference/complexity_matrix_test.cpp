@@ -5,6 +5,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "reference/matrix/complexity_matrix.h"
@@ -26,18 +27,28 @@ Csr<std::uint32_t> csr(Rows rows) {
   return c;
 }
 
+// Sheet ids from integers.
+std::vector<SheetId> sheets(std::initializer_list<std::uint32_t> raw) {
+  std::vector<SheetId> out;
+  for (std::uint32_t s : raw) out.emplace_back(s);
+  return out;
+}
+
 // Lists owned here; the matrix copies the relations and reads the lists while it is built.
-struct Example {
+// Ids: the id spaces the matrix numbers its classes by.
+template <class Ids>
+struct ExampleOf {
   Csr<std::uint32_t> class_cells, class_sides, side_cells, cell_neighbours;
   std::vector<std::uint8_t> weak;
   std::vector<std::uint32_t> i2, i3;
-  ClassRelations relations;
+  ClassRelations<Ids> relations;
 
-  void relate() { relations = class_relations(class_cells, class_sides, cell_neighbours, weak); }
-  ComplexityMatrix matrix(MetricProfile profile) const {
-    return ComplexityMatrix(MatrixInput{relations, class_cells, class_sides, side_cells, i2, i3}, profile);
+  void relate() { relations = ClassRelations<Ids>::build(class_cells, class_sides, cell_neighbours, weak); }
+  ComplexityMatrix<Ids> matrix(MetricProfile profile) const {
+    return ComplexityMatrix<Ids>(MatrixInput<Ids>{relations, class_cells, class_sides, side_cells, i2, i3}, profile);
   }
 };
+using Example = ExampleOf<SheetIds>;
 
 // Cells 0..5 (neighbours 0-1, 1-2, 2-3), sides 0..4:
 //   class 0: cells {0, 1}     sides {0, 1}      I2 = 0, I3 = 0
@@ -46,8 +57,9 @@ struct Example {
 // Side cells: 0 {0, 3}, 1 {1, 2}, 2 {3}, 3 {5}, 4 {4}.
 // Relations: 0-1 hybrid (cell 1, side 1, I = 1), 0-2 adjacent (side 0), 1-2 intersecting (cells
 // 3 and 5, not neighbours: I = 2).
-Example three_classes() {
-  Example e;
+template <class Ids = SheetIds>
+ExampleOf<Ids> three_classes() {
+  ExampleOf<Ids> e;
   e.class_cells = csr({{0, 1}, {1, 3, 5}, {3, 5}});
   e.class_sides = csr({{0, 1}, {1, 2, 3}, {0, 4}});
   e.side_cells = csr({{0, 3}, {1, 2}, {3}, {5}, {4}});
@@ -76,16 +88,16 @@ TEST(ComplexityMatrix, ProfileNames) {
 
 TEST(ComplexityMatrix, ExampleRelations) {
   const Example e = three_classes();
-  ASSERT_EQ(e.relations.list.size(), 3u);
-  EXPECT_EQ(e.relations.list[0].kind, RelationKind::kHybrid);
-  EXPECT_EQ(e.relations.list[1].kind, RelationKind::kAdjacent);
-  EXPECT_EQ(e.relations.list[2].kind, RelationKind::kIntersecting);
-  EXPECT_EQ(e.relations.list[2].groups, 2u);
+  ASSERT_EQ(e.relations.list().size(), 3u);
+  EXPECT_EQ(e.relations.list()[0].kind, RelationKind::kHybrid);
+  EXPECT_EQ(e.relations.list()[1].kind, RelationKind::kAdjacent);
+  EXPECT_EQ(e.relations.list()[2].kind, RelationKind::kIntersecting);
+  EXPECT_EQ(e.relations.list()[2].groups, 2u);
 }
 
 TEST(ComplexityMatrix, PaperProfileEntries) {
   const Example e = three_classes();
-  const ComplexityMatrix m = e.matrix(MetricProfile::kPaper);
+  const SheetMatrix m = e.matrix(MetricProfile::kPaper);
   EXPECT_EQ(m.size(), 3u);
   EXPECT_EQ(m.profile(), MetricProfile::kPaper);
   // p = shared sides / (sides of a + sides of b).
@@ -95,18 +107,18 @@ TEST(ComplexityMatrix, PaperProfileEntries) {
   EXPECT_NEAR(m.value(0), 1.2, kEps);   // (0.2 + 1) * 1
   EXPECT_NEAR(m.value(1), 0.25, kEps);  // p
   EXPECT_NEAR(m.value(2), 2.0, kEps);   // I
-  EXPECT_NEAR(m.entry(1, 0), 1.2, kEps);
-  EXPECT_NEAR(m.entry(0, 2), 0.25, kEps);
-  EXPECT_NEAR(m.entry(2, 1), 2.0, kEps);
-  EXPECT_EQ(m.entry(1, 1), 0.0);
+  EXPECT_NEAR(m.entry(SheetId(1), SheetId(0)), 1.2, kEps);
+  EXPECT_NEAR(m.entry(SheetId(0), SheetId(2)), 0.25, kEps);
+  EXPECT_NEAR(m.entry(SheetId(2), SheetId(1)), 2.0, kEps);
+  EXPECT_EQ(m.entry(SheetId(1), SheetId(1)), 0.0);
 }
 
 TEST(ComplexityMatrix, PaperProfileWholeSet) {
   const Example e = three_classes();
-  const ComplexityMatrix m = e.matrix(MetricProfile::kPaper);
-  const std::vector<std::uint32_t> all{2, 0, 1};
-  const SubsetMetrics s = m.evaluate(all);
-  EXPECT_EQ(s.members, (std::vector<std::uint32_t>{0, 1, 2}));
+  const SheetMatrix m = e.matrix(MetricProfile::kPaper);
+  const std::vector<SheetId> all = sheets({2, 0, 1});
+  const SubsetMetrics<SheetIds> s = m.evaluate(all);
+  EXPECT_EQ(s.members, sheets({0, 1, 2}));
   ASSERT_EQ(s.diagonal.size(), 3u);
   // c_i = mean of the row's nonzero entries + I2 + (I3 + 1)^2.
   EXPECT_NEAR(s.diagonal[0], (1.2 + 0.25) / 2 + 0 + 1, kEps);  // 1.725
@@ -122,7 +134,7 @@ TEST(ComplexityMatrix, PaperProfileWholeSet) {
 
 TEST(ComplexityMatrix, Xu2018ProfileWholeSet) {
   const Example e = three_classes();
-  const ComplexityMatrix m = e.matrix(MetricProfile::kXu2018Code);
+  const SheetMatrix m = e.matrix(MetricProfile::kXu2018Code);
   // p = cells on either side of the shared sides / (cells of a + cells of b).
   EXPECT_NEAR(m.p(0), 2.0 / 5, kEps);  // side 1: cells {1, 2}
   EXPECT_NEAR(m.p(1), 2.0 / 4, kEps);  // side 0: cells {0, 3}
@@ -130,8 +142,8 @@ TEST(ComplexityMatrix, Xu2018ProfileWholeSet) {
   EXPECT_NEAR(m.value(0), 1.4, kEps);
   EXPECT_NEAR(m.value(1), 0.5, kEps);
   EXPECT_NEAR(m.value(2), 2.0, kEps);
-  const std::vector<std::uint32_t> all{0, 1, 2};
-  const SubsetMetrics s = m.evaluate(all);
+  const std::vector<SheetId> all = sheets({0, 1, 2});
+  const SubsetMetrics<SheetIds> s = m.evaluate(all);
   // c_i = sum of the row's absolute values.
   EXPECT_NEAR(s.diagonal[0], 1.9, kEps);
   EXPECT_NEAR(s.diagonal[1], 3.4, kEps);
@@ -144,10 +156,10 @@ TEST(ComplexityMatrix, Xu2018ProfileWholeSet) {
 
 TEST(ComplexityMatrix, SubsetRowsOnlySeeTheSubset) {
   const Example e = three_classes();
-  const ComplexityMatrix paper = e.matrix(MetricProfile::kPaper);
-  const std::vector<std::uint32_t> pair{2, 0};
-  SubsetMetrics s = paper.evaluate(pair);
-  EXPECT_EQ(s.members, (std::vector<std::uint32_t>{0, 2}));
+  const SheetMatrix paper = e.matrix(MetricProfile::kPaper);
+  const std::vector<SheetId> pair = sheets({2, 0});
+  SubsetMetrics<SheetIds> s = paper.evaluate(pair);
+  EXPECT_EQ(s.members, sheets({0, 2}));
   // Rows see only the 0-2 entry 0.25.
   EXPECT_NEAR(s.diagonal[0], 0.25 + 0 + 1, kEps);
   EXPECT_NEAR(s.diagonal[1], 0.25 + 0 + 4, kEps);
@@ -156,7 +168,7 @@ TEST(ComplexityMatrix, SubsetRowsOnlySeeTheSubset) {
   EXPECT_NEAR(s.score, std::sqrt(0.125) / 2, kEps);
   EXPECT_NEAR(paper.score(pair), s.score, kEps);
 
-  const ComplexityMatrix xu = e.matrix(MetricProfile::kXu2018Code);
+  const SheetMatrix xu = e.matrix(MetricProfile::kXu2018Code);
   s = xu.evaluate(pair);
   EXPECT_NEAR(s.diagonal[0], 0.5, kEps);
   EXPECT_NEAR(s.diagonal[1], 0.5, kEps);
@@ -167,15 +179,15 @@ TEST(ComplexityMatrix, SubsetRowsOnlySeeTheSubset) {
 
 TEST(ComplexityMatrix, LoneClassAndEmptySet) {
   const Example e = three_classes();
-  const ComplexityMatrix paper = e.matrix(MetricProfile::kPaper);
-  const std::vector<std::uint32_t> one{1};
-  SubsetMetrics s = paper.evaluate(one);
+  const SheetMatrix paper = e.matrix(MetricProfile::kPaper);
+  const std::vector<SheetId> one = sheets({1});
+  SubsetMetrics<SheetIds> s = paper.evaluate(one);
   // The mean of an empty row is 0: c = 0 + I2 + (I3 + 1)^2 = 2.
   EXPECT_NEAR(s.diagonal[0], 2.0, kEps);
   EXPECT_NEAR(s.frobenius, 2.0, kEps);
   EXPECT_EQ(s.off_diagonal_frobenius, 0.0);
   EXPECT_EQ(s.score, 0.0);
-  const ComplexityMatrix xu = e.matrix(MetricProfile::kXu2018Code);
+  const SheetMatrix xu = e.matrix(MetricProfile::kXu2018Code);
   EXPECT_EQ(xu.evaluate(one).frobenius, 0.0);
 
   s = paper.evaluate({});
@@ -199,20 +211,55 @@ TEST(ComplexityMatrix, IntersectingPairWithWeakSharedSideIgnoresP) {
   e.i3 = {0, 0};
   e.weak = {1};
   e.relate();
-  ASSERT_EQ(e.relations.list.size(), 1u);
-  EXPECT_EQ(e.relations.list[0].kind, RelationKind::kIntersecting);
-  const ComplexityMatrix xu = e.matrix(MetricProfile::kXu2018Code);
+  ASSERT_EQ(e.relations.list().size(), 1u);
+  EXPECT_EQ(e.relations.list()[0].kind, RelationKind::kIntersecting);
+  const SheetMatrix xu = e.matrix(MetricProfile::kXu2018Code);
   EXPECT_NEAR(xu.p(0), 2.0 / 3, kEps);
   EXPECT_NEAR(xu.value(0), 1.0, kEps);
-  const ComplexityMatrix paper = e.matrix(MetricProfile::kPaper);
+  const SheetMatrix paper = e.matrix(MetricProfile::kPaper);
   EXPECT_NEAR(paper.p(0), 0.5, kEps);
   EXPECT_NEAR(paper.value(0), 1.0, kEps);
 
   e.weak.clear();
   e.relate();
-  EXPECT_EQ(e.relations.list[0].kind, RelationKind::kHybrid);
+  EXPECT_EQ(e.relations.list()[0].kind, RelationKind::kHybrid);
   EXPECT_NEAR(e.matrix(MetricProfile::kXu2018Code).value(0), 5.0 / 3, kEps);
   EXPECT_NEAR(e.matrix(MetricProfile::kPaper).value(0), 1.5, kEps);
+}
+
+// The same routine numbers chords by ChordId: a chord matrix takes chord ids only (neither raw
+// integers nor sheet ids), and gives the entries and metrics the sheet matrix gives for the
+// same lists.
+static_assert(std::is_invocable_v<decltype(&ChordMatrix::entry), const ChordMatrix&, ChordId, ChordId>);
+static_assert(!std::is_invocable_v<decltype(&ChordMatrix::entry), const ChordMatrix&, SheetId, SheetId>);
+static_assert(!std::is_invocable_v<decltype(&ChordMatrix::entry), const ChordMatrix&, std::uint32_t, std::uint32_t>);
+static_assert(!std::is_invocable_v<decltype(&SheetMatrix::i2), const SheetMatrix&, ChordId>);
+static_assert(std::is_same_v<decltype(ChordMatrix::Metrics::members), std::vector<ChordId>>);
+static_assert(std::is_same_v<decltype(ChordMatrix::Relations::Relation::a), ChordId>);
+
+TEST(ComplexityMatrix, ChordMatrixIsIndexedByChordIds) {
+  const ExampleOf<ChordIds> e = three_classes<ChordIds>();
+  const ChordMatrix chords = e.matrix(MetricProfile::kPaper);
+  const SheetMatrix sheet_matrix = three_classes().matrix(MetricProfile::kPaper);
+  ASSERT_EQ(chords.size(), 3u);
+  std::vector<ChordId> all;
+  for (ChordId c : chords.classes()) all.push_back(c);
+  EXPECT_EQ(all, (std::vector<ChordId>{ChordId(0), ChordId(1), ChordId(2)}));
+  EXPECT_NEAR(chords.entry(ChordId(1), ChordId(0)), 1.2, kEps);
+  EXPECT_NEAR(chords.entry(ChordId(2), ChordId(1)), 2.0, kEps);
+  EXPECT_EQ(chords.i2(ChordId(1)), 1u);
+  EXPECT_EQ(chords.i3(ChordId(2)), 1u);
+  const auto& relation = chords.relations().list()[2];
+  EXPECT_EQ(relation.a, ChordId(1));
+  EXPECT_EQ(relation.b, ChordId(2));
+  EXPECT_EQ(chords.relations().find(ChordId(2), ChordId(0)), 1u);
+  const std::vector<ChordId> pair{ChordId(2), ChordId(0)};
+  const SubsetMetrics<ChordIds> s = chords.evaluate(pair);
+  EXPECT_EQ(s.members, (std::vector<ChordId>{ChordId(0), ChordId(2)}));
+  const SubsetMetrics<SheetIds> t = sheet_matrix.evaluate(sheets({2, 0}));
+  EXPECT_EQ(s.diagonal, t.diagonal);
+  EXPECT_EQ(s.frobenius, t.frobenius);
+  EXPECT_NEAR(chords.score(pair), std::sqrt(0.125) / 2, kEps);
 }
 
 }  // namespace

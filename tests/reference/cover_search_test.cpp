@@ -22,12 +22,21 @@ namespace {
 
 using u32 = std::uint32_t;
 
+using Input = CoverSearchInput<SheetIds>;
+
 struct Decomposition {
   Csr<u32> cells;
   std::size_t cell_count = 0;
-  ClassRelations relations;
-  CoverSearchInput input() const { return {cells, cell_count, relations, RedundancyOrder::kSmallestFirst}; }
+  SheetRelations relations;
+  Input input() const { return {cells, cell_count, relations, RedundancyOrder::kSmallestFirst}; }
 };
+
+// The search's sets as integers, for comparing with the plain transcription.
+std::vector<std::vector<u32>> raw_sets(const std::vector<std::vector<SheetId>>& sets) {
+  std::vector<std::vector<u32>> out;
+  for (const auto& s : sets) out.push_back(raw_ids(s));
+  return out;
+}
 
 // Random classes over `cell_count` cells, each cell in 1..max_per_cell classes (some cells
 // in none), cells clustered in runs so that masks hold several cells per word.
@@ -53,7 +62,7 @@ Decomposition random_decomposition(std::uint64_t seed, u32 classes, std::size_t 
       emit(c + 1, c);
     }
   });
-  d.relations = class_relations(d.cells, no_sides, neighbours);
+  d.relations = SheetRelations::build(d.cells, no_sides, neighbours);
   return d;
 }
 
@@ -74,14 +83,14 @@ Decomposition layers(u32 a, u32 b, u32 c) {
   }
   const Csr<u32> no_sides = Csr<u32>::build(d.cells.size(), [](auto) {});
   const Csr<u32> no_neighbours = Csr<u32>::build(d.cell_count, [](auto) {});
-  d.relations = class_relations(d.cells, no_sides, no_neighbours);
+  d.relations = SheetRelations::build(d.cells, no_sides, no_neighbours);
   return d;
 }
 
 // The rules of cover_search.h, written the slow and obvious way.
 class PlainSearch {
  public:
-  explicit PlainSearch(const CoverSearchInput& in) : in_(in) {}
+  explicit PlainSearch(const Input& in) : in_(in) {}
 
   std::vector<u32> walk(u32 start, bool depth_first) {
     const std::size_t n = in_.class_cells.size();
@@ -164,11 +173,13 @@ class PlainSearch {
   }
   // Untaken neighbours with the least overlap, larger first, then lower id.
   std::vector<u32> best(u32 cur) const {
-    const ClassRelations& rel = in_.relations;
+    const SheetRelations& rel = in_.relations;
     std::vector<std::pair<u32, u32>> options;  // (overlap, class)
-    for (std::size_t k = 0; k < rel.neighbours[cur].size(); ++k) {
-      const u32 c = rel.neighbours[cur][k];
-      if (!taken_[c]) options.push_back({rel.list[rel.neighbour_relation[cur][k]].shared_cells, c});
+    const auto neighbours = rel.neighbours(SheetId(cur));
+    const auto relations = rel.neighbour_relations(SheetId(cur));
+    for (std::size_t k = 0; k < neighbours.size(); ++k) {
+      const u32 c = neighbours[k].value;
+      if (!taken_[c]) options.push_back({rel.list()[relations[k]].shared_cells, c});
     }
     std::vector<u32> out;
     if (options.empty()) return out;
@@ -180,12 +191,12 @@ class PlainSearch {
     return out;
   }
 
-  const CoverSearchInput& in_;
+  const Input& in_;
   std::vector<bool> taken_, covered_;
   std::vector<u32> set_;
 };
 
-std::vector<std::vector<u32>> plain_candidates(const CoverSearchInput& in) {
+std::vector<std::vector<u32>> plain_candidates(const Input& in) {
   PlainSearch s(in);
   std::vector<std::vector<u32>> found;
   for (u32 start = 0; start < in.class_cells.size(); ++start) {
@@ -201,14 +212,16 @@ TEST(CoverSearch, MatchesThePlainRulesOnRandomDecompositions) {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const u32 classes = 3 + static_cast<u32>(seed % 37);
     const Decomposition d = random_decomposition(seed, classes, 50 + 17 * seed, 1 + seed % 4);
-    const CoverSearchInput in = d.input();
+    const Input in = d.input();
     const auto expected = plain_candidates(in);
     ASSERT_FALSE(expected.empty());
-    EXPECT_EQ(candidate_covers(in), expected) << "seed " << seed;
+    EXPECT_EQ(raw_sets(candidate_covers(in)), expected) << "seed " << seed;
     const PlainSearch plain(in);
     std::vector<u32> all(classes);
     for (u32 c = 0; c < classes; ++c) all[c] = c;
-    EXPECT_EQ(remove_redundant(all, in), plain.redundancy(all)) << "seed " << seed;
+    std::vector<SheetId> all_ids;
+    for (u32 c = classes; c-- > 0;) all_ids.emplace_back(c);  // any order: taken as a set
+    EXPECT_EQ(raw_ids(remove_redundant(all_ids, in)), plain.redundancy(all)) << "seed " << seed;
   }
 }
 
@@ -216,9 +229,9 @@ TEST(CoverSearch, MatchesThePlainRulesWhereEveryChoiceIsATie) {
   for (const auto& dims : {std::array<u32, 3>{3, 3, 3}, {2, 5, 3}, {4, 4, 6}, {1, 7, 2}}) {
     const Decomposition d = layers(dims[0], dims[1], dims[2]);
     for (RedundancyOrder order : {RedundancyOrder::kSmallestFirst, RedundancyOrder::kLargestFirst}) {
-      CoverSearchInput in = d.input();
+      Input in = d.input();
       in.redundancy = order;
-      const auto found = candidate_covers(in);
+      const auto found = raw_sets(candidate_covers(in));
       EXPECT_FALSE(found.empty());
       EXPECT_EQ(found, plain_candidates(in)) << dims[0] << "x" << dims[1] << "x" << dims[2];
     }

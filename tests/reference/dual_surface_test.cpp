@@ -70,10 +70,10 @@ TEST(DualSurface, BoxSheetsAreSingleQuads) {
     EXPECT_EQ(a->complex().link_count(), 4u);
     EXPECT_EQ(a->complex().component_count(), 1u);
     ASSERT_EQ(a->chords().sheets().sheet_count(), 2u);
-    ASSERT_EQ(a->chords().relations().list.size(), 1u);
-    EXPECT_EQ(a->chords().relations().list[0].kind, RelationKind::kIntersecting);
+    ASSERT_EQ(a->chords().relations().list().size(), 1u);
+    EXPECT_EQ(a->chords().relations().list()[0].kind, RelationKind::kIntersecting);
     EXPECT_DOUBLE_EQ(a->chords().main().all_metrics.frobenius, std::sqrt(10.0));
-    EXPECT_EQ(a->chords().main().main, (std::vector<std::uint32_t>{0}));
+    EXPECT_EQ(raw_ids(a->chords().main().main), (std::vector<std::uint32_t>{0}));
     EXPECT_DOUBLE_EQ(a->complexity(), 1.0);
     EXPECT_EQ(a->skeletons().line_chord, (std::vector<std::uint32_t>{0, 1}));
   }

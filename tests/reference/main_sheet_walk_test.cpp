@@ -18,6 +18,12 @@ namespace {
 
 using Ids = std::vector<std::uint32_t>;
 
+std::vector<Ids> raw_sets(const std::vector<std::vector<SheetId>>& sets) {
+  std::vector<Ids> out;
+  for (const auto& s : sets) out.push_back(raw_ids(s));
+  return out;
+}
+
 // Voxels C = (1,1), W = (0,1), E = (2,1), S = (1,0), N = (1,2), one hex each: every hex is its
 // own component, numbered as the voxels, C 0, W 1, E 2, S 3, N 4. Sheets (numbered by smallest
 // member): 0 the x-links through the column S-C-N {0,3,4}, 1 the y-links of S alone {3}, 2 the
@@ -52,28 +58,28 @@ TEST(MainSheetWalk, PlusOfFiveHexesWorkedByHand) {
     EXPECT_EQ(Ids(c.begin(), c.end()), sheets[s]) << "sheet " << s;
   }
   for (const auto& [x, y] : {std::pair{0u, 3u}, {0u, 5u}, {1u, 4u}, {4u, 6u}}) {
-    const std::uint32_t r = d.relations().find(x, y);
+    const std::uint32_t r = d.relations().find(SheetId(x), SheetId(y));
     ASSERT_NE(r, kNone);
-    EXPECT_EQ(d.relations().list[r].kind, RelationKind::kAdjacent);
+    EXPECT_EQ(d.relations().list()[r].kind, RelationKind::kAdjacent);
     EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0 / 8);
   }
 
-  const CoverSearchInput search{d.sheet_components(), a.bc.component_count(), d.relations()};
+  const CoverSearchInput<SheetIds> search{d.sheet_components(), a.bc.component_count(), d.relations()};
   const std::vector<Ids> discovered = {{2}, {0, 3, 5}, {1, 4, 6}};
-  EXPECT_EQ(candidate_covers(search), discovered);
-  EXPECT_EQ(properties::rederived_candidate_covers(d), discovered);
+  EXPECT_EQ(raw_sets(candidate_covers(search)), discovered);
+  EXPECT_EQ(raw_sets(properties::rederived_candidate_covers(d)), discovered);
 
-  const MainSelection& m = d.main();
-  EXPECT_EQ(m.main, (Ids{0, 3, 5}));
+  const auto& m = d.main();
+  EXPECT_EQ(raw_ids(m.main), (Ids{0, 3, 5}));
   EXPECT_EQ(m.candidate_count, 3u);
   ASSERT_EQ(m.top.size(), 3u);
-  EXPECT_EQ(m.top[1].members, (Ids{1, 4, 6}));
-  EXPECT_EQ(m.top[2].members, (Ids{2}));
+  EXPECT_EQ(raw_ids(m.top[1].members), (Ids{1, 4, 6}));
+  EXPECT_EQ(raw_ids(m.top[2].members), (Ids{2}));
   EXPECT_DOUBLE_EQ(m.top[0].score, 1.0 / 12);
   EXPECT_DOUBLE_EQ(m.top[1].score, 1.0 / 12);
   EXPECT_EQ(m.top[2].score, 0.0);
   // The pair the reversed tie-break would choose scores higher but is no candidate of the rule.
-  EXPECT_DOUBLE_EQ(d.matrix().score(Ids{0, 4}), std::sqrt(2.0) / 2);
+  EXPECT_DOUBLE_EQ(d.matrix().score(std::vector<SheetId>{SheetId(0), SheetId(4)}), std::sqrt(2.0) / 2);
   EXPECT_EQ(properties::main_sheets_rederived(d), "");
 }
 
@@ -85,7 +91,7 @@ TEST(MainSheetWalk, PlusOfFiveHexesInTheXu2018Profile) {
   EXPECT_EQ(properties::main_sheets_rederived(d), "");
   // The three walk covers and the set of all seven, which scores highest.
   EXPECT_EQ(d.main().candidate_count, 4u);
-  EXPECT_EQ(d.main().main, (Ids{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(raw_ids(d.main().main), (Ids{0, 1, 2, 3, 4, 5, 6}));
 }
 
 }  // namespace

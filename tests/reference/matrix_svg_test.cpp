@@ -18,9 +18,10 @@ namespace {
 
 TEST(MatrixSvg, MembersMustBeDistinctClassesOfTheMatrix) {
   const Analysis a = analyze(make_grid(2, 2, 2));
-  const ComplexityMatrix& m = a.sheets().matrix();
+  const SheetMatrix& m = a.sheets().matrix();
   ASSERT_EQ(m.size(), 3u);  // a grid's base complex is one cube: three sheets
-  const std::vector<std::uint32_t> all{0, 1, 2}, missing{0, 3}, twice{1, 1};
+  const std::vector<SheetId> all{SheetId(0), SheetId(1), SheetId(2)}, missing{SheetId(0), SheetId(3)},
+      twice{SheetId(1), SheetId(1)};
   const std::string svg = matrix_svg(m, all, "all");
   EXPECT_NE(svg.find("<svg "), std::string::npos) << svg.substr(0, 80);
   EXPECT_THROW(matrix_svg(m, missing, "missing"), UsageError);

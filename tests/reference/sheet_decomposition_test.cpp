@@ -21,9 +21,9 @@ namespace {
 using Built = testing::Analysis;
 Built build(HexMesh m) { return testing::analyse(std::move(m)); }
 
-std::size_t count_kind(const ClassRelations& r, RelationKind k) {
+std::size_t count_kind(const SheetRelations& r, RelationKind k) {
   return static_cast<std::size_t>(
-      std::count_if(r.list.begin(), r.list.end(), [&](const ClassRelation& x) { return x.kind == k; }));
+      std::count_if(r.list().begin(), r.list().end(), [&](const auto& x) { return x.kind == k; }));
 }
 
 // Box: three sheets (one per direction), each the single component; every pair shares it
@@ -40,15 +40,15 @@ TEST(SheetDecomposition, BoxGridWorkedByHand) {
     EXPECT_EQ(d.side_patches(SheetId(s)).size(), 2u);
     EXPECT_TRUE(d.sheets().simple(SheetId(s)));
   }
-  ASSERT_EQ(d.relations().list.size(), 3u);
-  for (const ClassRelation& r : d.relations().list) {
+  ASSERT_EQ(d.relations().list().size(), 3u);
+  for (const auto& r : d.relations().list()) {
     EXPECT_EQ(r.kind, RelationKind::kIntersecting);
     EXPECT_EQ(r.groups, 1u);
     EXPECT_EQ(r.shared_sides, 0u);
   }
   EXPECT_DOUBLE_EQ(d.main().all_metrics.frobenius, std::sqrt(18.0));
   for (double c : d.main().all_metrics.diagonal) EXPECT_DOUBLE_EQ(c, 2.0);
-  EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(raw_ids(d.main().main), (std::vector<std::uint32_t>{0}));
   EXPECT_DOUBLE_EQ(d.main().main_metrics.frobenius, 1.0);
   EXPECT_DOUBLE_EQ(d.main().effectiveness, 1.0 / std::sqrt(18.0));
 }
@@ -61,8 +61,8 @@ TEST(SheetDecomposition, RingHasOneSheet) {
   ASSERT_EQ(d.sheets().sheet_count(), 1u);
   EXPECT_EQ(d.sheets().links(SheetId(0)).size(), 4u);
   EXPECT_EQ(d.side_patches(SheetId(0)).size(), 0u);
-  EXPECT_TRUE(d.relations().list.empty());
-  EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0}));
+  EXPECT_TRUE(d.relations().list().empty());
+  EXPECT_EQ(raw_ids(d.main().main), (std::vector<std::uint32_t>{0}));
   EXPECT_DOUBLE_EQ(d.main().all_metrics.frobenius, 1.0);
 }
 
@@ -80,11 +80,11 @@ TEST(SheetDecomposition, LShapeWorkedByHand) {
   for (std::uint32_t s = 0; s < 5; ++s) sizes.push_back(d.sheets().components(SheetId(s)).size());
   std::sort(sizes.begin(), sizes.end());
   EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 2, 2, 3}));
-  EXPECT_EQ(d.relations().list.size(), 9u);
+  EXPECT_EQ(d.relations().list().size(), 9u);
   EXPECT_EQ(count_kind(d.relations(), RelationKind::kIntersecting), 7u);
   EXPECT_EQ(count_kind(d.relations(), RelationKind::kAdjacent), 2u);
-  for (std::size_t r = 0; r < d.relations().list.size(); ++r) {
-    if (d.relations().list[r].kind == RelationKind::kAdjacent) {
+  for (std::size_t r = 0; r < d.relations().list().size(); ++r) {
+    if (d.relations().list()[r].kind == RelationKind::kAdjacent) {
       EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0 / 6.0);
     }
   }
@@ -92,7 +92,7 @@ TEST(SheetDecomposition, LShapeWorkedByHand) {
   EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(2.0) / 6.0 / 2.0);
   const std::uint32_t rel = d.relations().find(d.main().main[0], d.main().main[1]);
   ASSERT_NE(rel, kNone);
-  EXPECT_EQ(d.relations().list[rel].kind, RelationKind::kAdjacent);
+  EXPECT_EQ(d.relations().list()[rel].kind, RelationKind::kAdjacent);
 }
 
 // Padded box: inner block + 6 slabs = 7 components; sheets x, y, z (inner block and the 4
@@ -111,12 +111,12 @@ TEST(SheetDecomposition, PaddedBoxWorkedByHand) {
     if (d.sheets().components(SheetId(s)).size() == 6) pad_sheet = s;
   }
   EXPECT_EQ(d.side_patches(SheetId(pad_sheet)).size(), 12u);
-  ASSERT_EQ(d.relations().list.size(), 6u);
+  ASSERT_EQ(d.relations().list().size(), 6u);
   for (std::size_t r = 0; r < 6; ++r) {
-    const ClassRelation& x = d.relations().list[r];
+    const auto& x = d.relations().list()[r];
     EXPECT_EQ(x.kind, RelationKind::kHybrid);
     EXPECT_EQ(x.groups, 1u);
-    const bool with_pad = x.a == pad_sheet || x.b == pad_sheet;
+    const bool with_pad = x.a.value == pad_sheet || x.b.value == pad_sheet;
     EXPECT_DOUBLE_EQ(d.matrix().value(r), with_pad ? 12.0 / 11.0 : 1.2);
   }
   for (std::uint32_t s = 0; s < 4; ++s) {
@@ -130,7 +130,7 @@ TEST(SheetDecomposition, PaddedBoxWorkedByHand) {
   // Best cover: two axis sheets (score sqrt(2 * 1.44) / 2) beat the padding sheet with one
   // axis sheet (sqrt(2) * 12/11 / 2).
   ASSERT_EQ(d.main().main.size(), 2u);
-  EXPECT_TRUE(std::find(d.main().main.begin(), d.main().main.end(), pad_sheet) == d.main().main.end());
+  EXPECT_TRUE(std::find(d.main().main.begin(), d.main().main.end(), SheetId(pad_sheet)) == d.main().main.end());
   EXPECT_NEAR(d.main().main_metrics.score, std::sqrt(2 * 1.44) / 2, 1e-12);
 }
 
@@ -144,15 +144,15 @@ TEST(SheetDecomposition, PaddedBoxWorkedByHand) {
 TEST(SheetDecomposition, Xu2018ProfileOnBox) {
   const Built b = build(make_grid(2, 2, 2));
   const SheetDecomposition d(b.bc, MetricProfile::kXu2018Code);
-  ASSERT_EQ(d.relations().list.size(), 3u);
+  ASSERT_EQ(d.relations().list().size(), 3u);
   for (std::size_t r = 0; r < 3; ++r) {
-    EXPECT_EQ(d.relations().list[r].kind, RelationKind::kIntersecting);
+    EXPECT_EQ(d.relations().list()[r].kind, RelationKind::kIntersecting);
     EXPECT_DOUBLE_EQ(d.matrix().p(r), 0.5);
     EXPECT_DOUBLE_EQ(d.matrix().value(r), 1.0);
   }
   for (std::uint32_t s = 0; s < 3; ++s) EXPECT_EQ(d.side_patches(SheetId(s)).size(), 6u);
   for (double c : d.main().all_metrics.diagonal) EXPECT_DOUBLE_EQ(c, 2.0);
-  EXPECT_EQ(d.main().main, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(raw_ids(d.main().main), (std::vector<std::uint32_t>{0, 1, 2}));
   EXPECT_DOUBLE_EQ(d.main().main_metrics.score, std::sqrt(6.0) / 3);
   EXPECT_DOUBLE_EQ(d.main().all_metrics.off_diagonal_frobenius, std::sqrt(6.0));
   EXPECT_DOUBLE_EQ(d.main().all_metrics.frobenius, std::sqrt(6.0 + 3 * 4.0));
@@ -177,11 +177,11 @@ TEST(SheetDecomposition, LShapeBothProfilesIntersectingAcrossBoundarySides) {
     SCOPED_TRACE(profile_name(profile));
     const SheetDecomposition d(b.bc, profile);
     ASSERT_EQ(d.sheets().sheet_count(), 5u);
-    ASSERT_EQ(d.relations().list.size(), 9u);
+    ASSERT_EQ(d.relations().list().size(), 9u);
     std::size_t boundary_sharing = 0;
     for (std::uint32_t r = 0; r < 9; ++r) {
-      const ClassRelation& x = d.relations().list[r];
-      const std::size_t na = d.sheets().components(SheetId(x.a)).size(), nb = d.sheets().components(SheetId(x.b)).size();
+      const auto& x = d.relations().list()[r];
+      const std::size_t na = d.sheets().components(x.a).size(), nb = d.sheets().components(x.b).size();
       if (x.shared_cells == 0) {
         EXPECT_EQ(x.kind, RelationKind::kAdjacent);
         EXPECT_EQ(na + nb, 3u);  // X1 with X2, Y1 with Y2
@@ -205,7 +205,7 @@ TEST(SheetDecomposition, LShapeBothProfilesIntersectingAcrossBoundarySides) {
       }
     }
     EXPECT_EQ(boundary_sharing, paper ? 0u : 7u);
-    const SubsetMetrics& all = d.main().all_metrics;
+    const auto& all = d.main().all_metrics;
     EXPECT_NEAR(all.off_diagonal_frobenius, std::sqrt(2 * (7 + (paper ? 2.0 / 36 : 8.0 / 9))), 1e-12);
     if (!paper) {
       std::vector<double> rows;
@@ -233,10 +233,10 @@ TEST(SheetDecomposition, Xu2018ProfileCountsBoundarySidesInP) {
   const Built b = build(pad(make_grid(2, 2, 2)));
   const SheetDecomposition d(b.bc, MetricProfile::kXu2018Code);
   ASSERT_EQ(d.sheets().sheet_count(), 4u);
-  ASSERT_EQ(d.relations().list.size(), 6u);
+  ASSERT_EQ(d.relations().list().size(), 6u);
   for (std::uint32_t r = 0; r < 6; ++r) {
-    const ClassRelation& x = d.relations().list[r];
-    const bool with_pad = d.sheets().components(SheetId(x.a)).size() == 6 || d.sheets().components(SheetId(x.b)).size() == 6;
+    const auto& x = d.relations().list()[r];
+    const bool with_pad = d.sheets().components(x.a).size() == 6 || d.sheets().components(x.b).size() == 6;
     EXPECT_EQ(x.kind, RelationKind::kHybrid);
     EXPECT_EQ(x.groups, 1u);
     EXPECT_EQ(x.shared_sides, 6u);
@@ -299,7 +299,7 @@ TEST(SheetDecomposition, QuarterTurnRingWithPillowHasA2Intersection) {
     // The diagonal entry counts the 2-intersections: c = mean + I2 + (I3 + 1)^2.
     const auto& all = d.main().all_metrics;
     const std::size_t row =
-        static_cast<std::size_t>(std::find(all.members.begin(), all.members.end(), s) - all.members.begin());
+        static_cast<std::size_t>(std::find(all.members.begin(), all.members.end(), SheetId(s)) - all.members.begin());
     EXPECT_GE(all.diagonal[row], d.sheets().i2(SheetId(s)) + 1.0);
   }
   EXPECT_EQ(non_simple, 1u);

@@ -34,7 +34,7 @@ TEST(SheetSides, BoxSheetsTakeOppositeFaces) {
   }
   EXPECT_EQ(all, (std::multiset<std::uint32_t>{0, 1, 2, 3, 4, 5}));
   for (std::uint32_t r = 0; r < 3; ++r) {
-    EXPECT_EQ(d.relations().list[r].shared_sides, 0u);
+    EXPECT_EQ(d.relations().list()[r].shared_sides, 0u);
     EXPECT_EQ(d.matrix().p(r), 0.0);
   }
   EXPECT_EQ(properties::side_patches_recounted(a.bc, d), "");
@@ -54,7 +54,7 @@ TEST(SheetSides, LShapeSidesInEachCube) {
   for (std::uint32_t s = 0; s < d.sheets().sheet_count(); ++s) side_counts.insert(d.side_patches(SheetId(s)).size());
   EXPECT_EQ(side_counts, (std::multiset<std::size_t>{2, 2, 4, 4, 6}));
   std::size_t adjacent = 0;
-  for (const ClassRelation& r : d.relations().list) {
+  for (const auto& r : d.relations().list()) {
     if (r.shared_cells > 0) {
       EXPECT_EQ(r.shared_sides, 0u);
     } else {
