@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "generators/grid.h"
 #include "generators/pillow.h"
@@ -101,6 +102,29 @@ TEST(DualSurface, BoxSheetsAreSingleQuads) {
   }
   EXPECT_TRUE(found_vertical);
   expect_properties(x);
+}
+
+// The same box, read through the typed ids: the quad's face lies in base-complex component 0,
+// its vertices sit on the sheet's four links (increasing), and each of its 2D links has the one
+// 2D component on one side and nothing (CellComplexView::kOutside) on the other.
+TEST(DualSurface, BoxSheetIdsNameTheirSpaces) {
+  const Multi x = multi(make_grid(3, 3, 2));
+  static_assert(std::is_same_v<decltype(x.duals[0]->dual().vertex_link)::value_type, LinkId>);
+  static_assert(std::is_same_v<decltype(x.duals[0]->dual().face_component)::value_type, ComponentId>);
+  static_assert(std::is_same_v<decltype(x.duals[0]->complex().link_components(QuadLinkId(0)))::value_type,
+                               QuadComponentId>);
+  for (const auto& a : x.duals) {
+    const DualSurface& d = a->dual();
+    EXPECT_EQ(d.face_component, (std::vector<ComponentId>{ComponentId(0)}));
+    const auto links = x.sheets->sheets().links(d.sheet);
+    EXPECT_EQ(d.vertex_link, (std::vector<LinkId>(links.begin(), links.end())));
+    EXPECT_EQ(d.vertex_link.size(), 4u);
+    for (QuadLinkId l : a->complex().links()) {
+      const auto sides = a->complex().link_components(l);
+      EXPECT_EQ(sides[0], QuadComponentId(0));
+      EXPECT_EQ(sides[1].value, detail::CellComplexView::kOutside);
+    }
+  }
 }
 
 // Ring: the single sheet's parallel links are the 4 closed loops, so its dual surface is one
