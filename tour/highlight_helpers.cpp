@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "reference/mesh/errors.h"
 #include "reference/mesh/reference_cell.h"
 
 namespace hexproof::tour {
@@ -28,8 +29,8 @@ std::pair<std::uint32_t, int> hex_slot_of_edge(const Analysis& an, std::uint32_t
       if ((p == a && q == b) || (p == b && q == a)) return {h, cell::edge_axis(e)};
     }
   }
-  throw std::invalid_argument("tour: vertices " + std::to_string(a) + " and " + std::to_string(b) +
-                              " are not joined by a hex edge");
+  throw UsageError("tour: vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                   " are not joined by a hex edge");
 }
 
 }  // namespace
@@ -49,7 +50,7 @@ std::uint32_t vertex_at(const HexMesh& mesh, double x, double y, double z) {
     const Point3 p = mesh.point(v);
     if (std::abs(p.x - x) < 1e-9 && std::abs(p.y - y) < 1e-9 && std::abs(p.z - z) < 1e-9) return v.value;
   }
-  throw std::invalid_argument("tour: no vertex at the asked position");
+  throw UsageError("tour: no vertex at the asked position");
 }
 
 std::vector<std::uint32_t> sorted_unique(std::vector<std::uint32_t> ids) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "reference/mesh/errors.h"
 #include "tour/stops.h"
 
 namespace hexproof::tour {
@@ -48,7 +49,7 @@ Stop make_stop(std::string_view name) {
   }
   std::string known;
   for (const std::string& n : stop_names()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("no tour stop '" + std::string(name) + "' (the stops: " + known + ")");
+  throw UsageError("no tour stop '" + std::string(name) + "' (the stops: " + known + ")");
 }
 
 }  // namespace hexproof::tour

@@ -46,7 +46,8 @@ struct Stop {
 
 // The stops in tour order.
 const std::vector<std::string>& stop_names();
-// Builds one stop; throws std::invalid_argument naming the known stops for an unknown name.
+// Builds one stop; throws UsageError (a std::invalid_argument) naming the known stops for an
+// unknown name.
 Stop make_stop(std::string_view name);
 
 }  // namespace hexproof::tour

@@ -9,6 +9,7 @@
 #include "reference/common/edge_chains.h"
 #include "reference/common/manifold_precondition.h"
 #include "reference/common/union_find.h"
+#include "reference/mesh/errors.h"
 
 using namespace hexproof::detail;
 
@@ -97,7 +98,7 @@ const char* component_kind_name(ComponentKind k) {
 BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sing) {
   require_manifold_topology(topo, "the base complex");
   if (sing.edge_count() != topo.edge_count() || sing.vertex_count() != topo.vertex_count())
-    throw std::invalid_argument("the base complex: the singularity graph was built from another topology");
+    throw UsageError("the base complex: the singularity graph was built from another topology");
   BaseComplex bc;
   const std::vector<std::uint8_t> in_complex = bc.find_complex_faces(topo, sing);
   const std::vector<EdgeId> complex_edges = find_complex_edges(topo, sing, in_complex);
@@ -217,8 +218,8 @@ void BaseComplex::find_patch_sides(const Topology& topo) {
       if (i == 0) {
         patch_sides_[p] = sides;
       } else if (sides != patch_sides_[p]) {
-        throw std::logic_error("base complex: patch " + std::to_string(p) + " separates different components " +
-                               "along its faces");
+        throw InternalError("base complex: patch " + std::to_string(p) + " separates different components " +
+                            "along its faces");
       }
     }
     if (patch_sides_[p][0] == patch_sides_[p][1]) components_[patch_sides_[p][0]].touches_itself = true;

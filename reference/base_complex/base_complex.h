@@ -59,7 +59,7 @@ class BaseComplex {
   // Requires a manifold topology (no hex with a repeated vertex, no face on three or more
   // hexes, every edge's hexes one fan) and `sing` built from `topo`. Throws InvalidMeshError
   // naming the first offender for the first (require_manifold_topology), and
-  // std::invalid_argument when `sing` has another topology's edge or vertex count.
+  // UsageError (a std::invalid_argument) when `sing` has another topology's edge or vertex count.
   static BaseComplex build(const Topology& topo, const SingularityGraph& sing);
 
   // --- fine-level membership ---------------------------------------------------------------
