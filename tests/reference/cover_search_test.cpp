@@ -34,6 +34,7 @@ struct Decomposition {
 // The search's sets as integers, for comparing with the plain transcription.
 std::vector<std::vector<u32>> raw_sets(const std::vector<std::vector<SheetId>>& sets) {
   std::vector<std::vector<u32>> out;
+  out.reserve(sets.size());
   for (const auto& s : sets) out.push_back(raw_ids(s));
   return out;
 }

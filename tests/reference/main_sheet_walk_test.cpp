@@ -20,6 +20,7 @@ using Ids = std::vector<std::uint32_t>;
 
 std::vector<Ids> raw_sets(const std::vector<std::vector<SheetId>>& sets) {
   std::vector<Ids> out;
+  out.reserve(sets.size());
   for (const auto& s : sets) out.push_back(raw_ids(s));
   return out;
 }
