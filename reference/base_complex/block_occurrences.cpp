@@ -101,6 +101,34 @@ std::vector<u32> find_block_faces(const Context& cx, BlockOccurrences& out) {
   return id_of;
 }
 
+// One block edge found by find_block_edges, with the keys that order it.
+struct BlockEdgeRecord {
+  u32 component, link, slot;
+  BlockEdge edge;
+};
+
+// The records as out.edges, per component by (link, slot). `per_component[c + 1]` holds
+// component c's record count.
+void order_block_edges(const std::vector<BlockEdgeRecord>& records, std::vector<u32> per_component,
+                       std::size_t component_count, BlockOccurrences& out) {
+  using Record = BlockEdgeRecord;
+  // Grouped by component with a counting pass, then each component's few records sorted: the
+  // order of one sort of all records by (component, link, slot), without its cost.
+  for (std::size_t c = 0; c < component_count; ++c) per_component[c + 1] += per_component[c];
+  std::vector<Record> grouped(records.size());
+  {
+    std::vector<u32> cursor(per_component.begin(), per_component.end() - 1);
+    for (const Record& r : records) grouped[cursor[r.component]++] = r;
+  }
+  out.edges.offsets = std::move(per_component);
+  out.edges.items.resize(grouped.size());
+  for (std::size_t c = 0; c < component_count; ++c) {
+    const auto first = grouped.begin() + out.edges.offsets[c], last = grouped.begin() + out.edges.offsets[c + 1];
+    std::sort(first, last, [](const Record& a, const Record& b) { return std::tie(a.link, a.slot) < std::tie(b.link, b.slot); });
+    for (auto it = first; it != last; ++it) out.edges.items[static_cast<std::size_t>(it - grouped.begin())] = it->edge;
+  }
+}
+
 // Block edges: (hex, local edge) slots on links with both hex faces complex, chained along
 // the link through non-complex hex faces. Slots are numbered per link edge through its fan.
 void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, BlockOccurrences& out) {
@@ -153,11 +181,7 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
     }
   }
   // One record per class, from its smallest slot; ordered per component by (link, slot).
-  struct Record {
-    u32 component, link, slot;
-    BlockEdge edge;
-  };
-  std::vector<Record> records;
+  std::vector<BlockEdgeRecord> records;
   std::vector<std::uint8_t> done(slots, 0);
   std::vector<u32> per_component(cx.in.component_count + 1, 0);
   for (EdgeId e : topo.edges()) {
@@ -178,21 +202,7 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
       ++per_component[records.back().component + 1];
     }
   }
-  // Grouped by component with a counting pass, then each component's few records sorted: the
-  // order of one sort of all records by (component, link, slot), without its cost.
-  for (std::size_t c = 0; c < cx.in.component_count; ++c) per_component[c + 1] += per_component[c];
-  std::vector<Record> grouped(records.size());
-  {
-    std::vector<u32> cursor(per_component.begin(), per_component.end() - 1);
-    for (const Record& r : records) grouped[cursor[r.component]++] = r;
-  }
-  out.edges.offsets = std::move(per_component);
-  out.edges.items.resize(grouped.size());
-  for (std::size_t c = 0; c < cx.in.component_count; ++c) {
-    const auto first = grouped.begin() + out.edges.offsets[c], last = grouped.begin() + out.edges.offsets[c + 1];
-    std::sort(first, last, [](const Record& a, const Record& b) { return std::tie(a.link, a.slot) < std::tie(b.link, b.slot); });
-    for (auto it = first; it != last; ++it) out.edges.items[static_cast<std::size_t>(it - grouped.begin())] = it->edge;
-  }
+  order_block_edges(records, std::move(per_component), cx.in.component_count, out);
 }
 
 // Block corners: hex corners whose three hex faces are complex.
