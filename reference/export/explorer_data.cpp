@@ -549,14 +549,14 @@ std::uint64_t id_number(T v) {
 // key names, a quarter of the JSON on fine base complexes, and made straight from the relations
 // (no JSON text to parse). The page puts the entries back (`relations.list`).
 nlohmann::json relation_columns(const SheetDecomposition& d) {
-  const auto& list = d.relations().list;
+  const auto list = d.relations().list();
   nlohmann::json columns = nlohmann::json::object();
   if (list.empty()) return columns;
   nlohmann::json I = nlohmann::json::array(), a = nlohmann::json::array(), b = nlohmann::json::array(),
                  kind = nlohmann::json::array(), m = nlohmann::json::array(), p = nlohmann::json::array(),
                  cells = nlohmann::json::array(), sides = nlohmann::json::array();
   for (std::uint32_t r = 0; r < list.size(); ++r) {
-    const ClassRelation& x = list[r];
+    const auto& x = list[r];
     I.push_back(x.groups);
     a.push_back(id_number(x.a));
     b.push_back(id_number(x.b));
