@@ -277,7 +277,7 @@ void add_component_centroids(const ExplorerInputs& in, Arrays& a) {
 // page places an open link's vertex at its arc-length midpoint, as link_point does).
 std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d, std::uint32_t k,
                                  const VertexTable& table) {
-  const Link& link = in.bc->link(LinkId(d.vertex_link[k]));
+  const Link& link = in.bc->link(d.vertex_link[k]);
   if (!link.closed) return kNone;
   const auto p = d.surface.points();
   const Point3 want{p[3 * k], p[3 * k + 1], p[3 * k + 2]};
@@ -287,7 +287,7 @@ std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d,
     return q.x == want.x && q.y == want.y && q.z == want.z;
   };
   if (same(at)) return table[at];
-  for (EdgeId e : in.bc->link_edges(LinkId(d.vertex_link[k]))) {
+  for (EdgeId e : in.bc->link_edges(d.vertex_link[k])) {
     const auto ends = in.topo->edge_vertices(e);
     at = ends[0] == at ? ends[1] : ends[0];
     if (same(at)) return table[at];
@@ -327,7 +327,8 @@ void corner_links_by_component(const DualSurfaceAnalyses& duals, std::size_t com
   for (const auto& analysis : duals) {
     const DualSurface& d = analysis->dual();
     for (std::uint32_t f = 0; f < d.surface.face_count(); ++f)
-      if (d.face_component[f] < components) offsets[d.face_component[f] + 1] += static_cast<std::uint32_t>(d.surface.face_vertices(f).size());
+      if (d.face_component[f].value < components)
+        offsets[d.face_component[f].value + 1] += static_cast<std::uint32_t>(d.surface.face_vertices(f).size());
   }
   for (std::size_t c = 0; c < components; ++c) offsets[c + 1] += offsets[c];
   std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
@@ -335,8 +336,9 @@ void corner_links_by_component(const DualSurfaceAnalyses& duals, std::size_t com
   for (const auto& analysis : duals) {
     const DualSurface& d = analysis->dual();
     for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
-      if (d.face_component[f] >= components) continue;
-      for (std::uint32_t v : d.surface.face_vertices(f)) links[fill[d.face_component[f]]++] = d.vertex_link[v];
+      const std::uint32_t c = d.face_component[f].value;
+      if (c >= components) continue;
+      for (std::uint32_t v : d.surface.face_vertices(f)) links[fill[c]++] = d.vertex_link[v].value;
     }
   }
 }
@@ -350,7 +352,7 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
     const DualSurface& d = analysis->dual();
     const auto base = static_cast<std::uint32_t>(vertex_link.size());
     for (std::uint32_t k = 0; k < d.vertex_link.size(); ++k) {
-      vertex_link.push_back(d.vertex_link[k]);
+      vertex_link.push_back(d.vertex_link[k].value);
       const std::uint32_t v = closed_link_vertex(in, d, k, table);
       if (v != kNone) closed_points.push_back(v);
     }
@@ -359,7 +361,7 @@ void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Array
         face_points.push_back(base + v);
       }
       face_offsets.push_back(static_cast<std::uint32_t>(face_points.size()));
-      face_component.push_back(d.face_component[f]);
+      face_component.push_back(d.face_component[f].value);
     }
     sheet_faces.push_back(static_cast<std::uint32_t>(face_component.size()));
   }
@@ -440,7 +442,7 @@ void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
       offsets.push_back(static_cast<std::uint32_t>(point_hub.size()));
       line_sheet.push_back(analysis->dual().sheet.value);
       line_chord.push_back(k.line_chord[line]);
-      line_main.push_back(std::binary_search(main.begin(), main.end(), k.line_chord[line]) ? 1 : 0);
+      line_main.push_back(std::binary_search(main.begin(), main.end(), ChordId(k.line_chord[line])) ? 1 : 0);
     }
     vertex_base += static_cast<std::uint32_t>(analysis->dual().vertex_link.size());
   }
@@ -547,14 +549,14 @@ std::uint64_t id_number(T v) {
 // key names, a quarter of the JSON on fine base complexes, and made straight from the relations
 // (no JSON text to parse). The page puts the entries back (`relations.list`).
 nlohmann::json relation_columns(const SheetDecomposition& d) {
-  const auto& list = d.relations().list;
+  const auto list = d.relations().list();
   nlohmann::json columns = nlohmann::json::object();
   if (list.empty()) return columns;
   nlohmann::json I = nlohmann::json::array(), a = nlohmann::json::array(), b = nlohmann::json::array(),
                  kind = nlohmann::json::array(), m = nlohmann::json::array(), p = nlohmann::json::array(),
                  cells = nlohmann::json::array(), sides = nlohmann::json::array();
   for (std::uint32_t r = 0; r < list.size(); ++r) {
-    const ClassRelation& x = list[r];
+    const auto& x = list[r];
     I.push_back(x.groups);
     a.push_back(id_number(x.a));
     b.push_back(id_number(x.b));
@@ -606,7 +608,8 @@ bool components_from_dual_faces(const SheetDecomposition& d, const DualSurfaceAn
   if (duals.size() != d.sheets().sheet_count()) return false;
   std::vector<std::uint32_t> seen;
   for (std::uint32_t s = 0; s < duals.size(); ++s) {
-    seen = duals[s]->dual().face_component;
+    seen.clear();
+    for (ComponentId c : duals[s]->dual().face_component) seen.push_back(c.value);
     std::sort(seen.begin(), seen.end());
     seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
     const auto want = d.sheets().components(SheetId(s)).raw();
