@@ -6,6 +6,7 @@
 #include <cstring>
 #include <exception>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -32,42 +33,29 @@ int thread_count(int option) {
   const auto r = std::from_chars(env, env + std::strlen(env), n);
   return r.ec == std::errc() && *r.ptr == '\0' && n > 0 ? n : -1;
 }
-}  // namespace
 
-int main(int argc, char** argv) {
-  hexproof::io::remove_temps_on_signals();  // Ctrl-C or kill mid-write leaves no temporary file
-  hexproof::cli::return_large_blocks_when_freed();
-  CLI::App app{std::string("hexproof: analyse hexahedral meshes and check them against the constraints every "
-                            "valid hex mesh satisfies.\n") +
-               hexproof::cli::kExitCodesHelp};
+// The options before (or, through fallthrough, after) the command.
+struct GlobalOptions {
+  int threads = 0;
+  std::string max_memory;
+};
+
+void add_global_options(CLI::App& app, GlobalOptions& g) {
   app.set_version_flag("--version", "hexproof 0.1.0");
   app.require_subcommand(1);
-  int threads_option = 0;
-  app.add_option("--threads", threads_option,
+  app.add_option("--threads", g.threads,
                  "Worker threads, before or after the command (default: all cores, or HEXPROOF_THREADS); the "
                  "output does not depend on it")
       ->check(CLI::Range(1, 4096));
-  std::string max_memory;
-  app.add_option("--max-memory", max_memory,
+  app.add_option("--max-memory", g.max_memory,
                  "Stop with \"out of memory\" (exit 2, naming the input) rather than allocate more than SIZE "
                  "(bytes, or with K, M, G: 512M, 1.5G); default: no cap but the system's")
       ->type_name("SIZE");
   app.fallthrough();  // `hexproof analyze MESH --threads 2` reaches the options above
-  const hexproof::cli::Command commands[] = {
-      hexproof::cli::add_analyze_command(app),
-      hexproof::cli::add_validate_command(app),
-      hexproof::cli::add_convert_command(app),
-      hexproof::cli::add_compare_command(app),
-      hexproof::cli::add_generate_command(app),
-      hexproof::cli::add_constraints_command(app),
-      hexproof::cli::add_crosscheck_command(app),
-      hexproof::cli::add_fuzz_command(app),
-      hexproof::cli::add_explore_command(app),
-      hexproof::cli::add_tour_command(app),
-      hexproof::cli::add_survey_command(app),
-  };
-  hexproof::cli::refuse_options_as_values(app);
+}
 
+// Parses the command line; an exit code when the run ends here (help, version, a bad option).
+std::optional<int> parse(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -80,27 +68,28 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitUnreadable;
   }
+  return std::nullopt;
+}
 
-  const int threads = thread_count(threads_option);
-  if (threads < 0) {
-    std::fprintf(stderr, "hexproof: error: HEXPROOF_THREADS must be a positive integer\n");
-    return kExitUnreadable;
+// Sets the memory cap of --max-memory; false (with the message printed) when it cannot be set.
+bool apply_memory_limit(const std::string& max_memory) {
+  if (max_memory.empty()) return true;
+  const std::optional<std::uint64_t> bytes = hexproof::cli::parse_byte_size(max_memory);
+  if (!bytes || *bytes < hexproof::cli::kMinMemoryLimit) {
+    std::fprintf(stderr, "hexproof: error: --max-memory %s: give a size of at least 64M (bytes, or with K, M, G)\n",
+                 max_memory.c_str());
+    return false;
   }
-  if (!max_memory.empty()) {
-    const std::optional<std::uint64_t> bytes = hexproof::cli::parse_byte_size(max_memory);
-    if (!bytes || *bytes < hexproof::cli::kMinMemoryLimit) {
-      std::fprintf(stderr, "hexproof: error: --max-memory %s: give a size of at least 64M (bytes, or with K, M, G)\n",
-                   max_memory.c_str());
-      return kExitUnreadable;
-    }
-    if (!hexproof::cli::limit_memory(*bytes)) {
-      std::fprintf(stderr, "hexproof: error: --max-memory %s: the system refused the limit: %s\n", max_memory.c_str(),
-                   std::strerror(errno));
-      return kExitUnreadable;
-    }
+  if (!hexproof::cli::limit_memory(*bytes)) {
+    std::fprintf(stderr, "hexproof: error: --max-memory %s: the system refused the limit: %s\n", max_memory.c_str(),
+                 std::strerror(errno));
+    return false;
   }
-  std::optional<tbb::global_control> limit;
-  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  return true;
+}
+
+// Runs the parsed command; whatever escapes it becomes a message and an exit code.
+int run(std::span<const hexproof::cli::Command> commands, const std::string& max_memory) {
   try {
     for (const auto& c : commands) {
       if (c.app->parsed()) return c.run();
@@ -116,4 +105,41 @@ int main(int argc, char** argv) {
     return e.code;
   }
   return kExitUnreadable;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  hexproof::io::remove_temps_on_signals();  // Ctrl-C or kill mid-write leaves no temporary file
+  hexproof::cli::return_large_blocks_when_freed();
+  CLI::App app{std::string("hexproof: analyse hexahedral meshes and check them against the constraints every "
+                            "valid hex mesh satisfies.\n") +
+               hexproof::cli::kExitCodesHelp};
+  GlobalOptions global;
+  add_global_options(app, global);
+  const hexproof::cli::Command commands[] = {
+      hexproof::cli::add_analyze_command(app),
+      hexproof::cli::add_validate_command(app),
+      hexproof::cli::add_convert_command(app),
+      hexproof::cli::add_compare_command(app),
+      hexproof::cli::add_generate_command(app),
+      hexproof::cli::add_constraints_command(app),
+      hexproof::cli::add_crosscheck_command(app),
+      hexproof::cli::add_fuzz_command(app),
+      hexproof::cli::add_explore_command(app),
+      hexproof::cli::add_tour_command(app),
+      hexproof::cli::add_survey_command(app),
+  };
+  hexproof::cli::refuse_options_as_values(app);
+  if (const std::optional<int> code = parse(app, argc, argv)) return *code;
+
+  const int threads = thread_count(global.threads);
+  if (threads < 0) {
+    std::fprintf(stderr, "hexproof: error: HEXPROOF_THREADS must be a positive integer\n");
+    return kExitUnreadable;
+  }
+  if (!apply_memory_limit(global.max_memory)) return kExitUnreadable;
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  return run(commands, global.max_memory);
 }

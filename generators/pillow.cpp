@@ -131,34 +131,34 @@ void slide_along_boundary(const HexMesh& mesh, const Topology& topo, std::uint32
   }
 }
 
-}  // namespace
-
-HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options,
-               std::vector<std::uint32_t>* inner_copy_of) {
-  const std::size_t nh = mesh.hex_count(), nv = mesh.vertex_count();
-  if (shrink.size() != nh) throw UsageError("pillow: shrink flags must have one entry per hex");
-  if (!(options.inset > 0 && options.inset < 1)) throw UsageError("pillow: the inset must be in (0, 1)");
-  if (options.smooth_passes < 0) throw UsageError("pillow: the smoothing passes must be >= 0");
-  const Topology topo = Topology::build(mesh);
-  if (!topo.is_manifold()) throw InputError("pillow: the mesh is not manifold");
-
-  // Pillowed quads, as the shrink-set half-face facing out of the shrink set.
+// The pillowed quads, as the shrink-set half-face facing out of the shrink set (boundary faces
+// of the shrink set too when `boundary_quads`).
+std::vector<HalfFace> pillowed_quads(const Topology& topo, const std::vector<std::uint8_t>& shrink,
+                                     bool boundary_quads) {
   std::vector<HalfFace> quads;
   for (FaceId f : topo.faces()) {
     const auto hf = topo.face_halffaces(f);
     if (hf.size() == 1) {
-      if (options.boundary_quads && shrink[hf[0].hex().value]) quads.push_back(hf[0]);
-    } else if (shrink[hf[0].hex().value] != shrink[hf[1].hex().value]) {
+      if (boundary_quads && shrink[hf[0].hex().value]) quads.push_back(hf[0]);
+    } else if (hf.size() == 2 && shrink[hf[0].hex().value] != shrink[hf[1].hex().value]) {
       quads.push_back(shrink[hf[0].hex().value] ? hf[0] : hf[1]);
     }
   }
-  // Inner copies of the quads' vertices, numbered in increasing original id.
+  return quads;
+}
+
+// Adds to `out` an inner copy of every vertex of the quads, numbered in increasing original id,
+// moved by `inset` towards the mean centre of its shrink-set hexes; returns vertex -> copy
+// (0xFFFFFFFF where none).
+std::vector<std::uint32_t> add_inner_copies(const HexMesh& mesh, const Topology& topo,
+                                            const std::vector<std::uint8_t>& shrink,
+                                            const std::vector<HalfFace>& quads, const PillowOptions& options,
+                                            HexMesh& out) {
+  const std::size_t nv = mesh.vertex_count();
   std::vector<std::uint32_t> copy_of(nv, 0xFFFFFFFFu);
   for (HalfFace hf : quads) {
     for (VertexId v : topo.face_vertices(topo.hex_face(hf.hex(), hf.local()))) copy_of[v.value] = 0;
   }
-  HexMesh out;
-  out.coords = mesh.coords;
   std::vector<double> centre(3 * nv, 0.0);
   std::vector<std::uint32_t> count(nv, 0);
   for (HexId h : mesh.hexes()) {
@@ -187,16 +187,22 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
     const double* x = &mesh.coords[3 * std::size_t{v.value}];
     out.add_vertex(x[0] + offset[0], x[1] + offset[1], x[2] + offset[2]);
   }
+  return copy_of;
+}
+
+// The shrink-set hexes moved onto the inner copies, and a new hex behind each quad: the inner
+// copy as its bottom, the original quad as its top (the quad's outward order keeps the new hex
+// positively oriented).
+void add_pillow_hexes(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink,
+                      const std::vector<HalfFace>& quads, const std::vector<std::uint32_t>& copy_of, HexMesh& out) {
   out.hex_vertices = mesh.hex_vertices;
-  for (std::uint32_t h = 0; h < nh; ++h) {
+  for (std::uint32_t h = 0; h < mesh.hex_count(); ++h) {
     if (!shrink[h]) continue;
     for (int i = 0; i < 8; ++i) {
       std::uint32_t& v = out.hex_vertices[8 * std::size_t{h} + i];
       if (copy_of[v] != 0xFFFFFFFFu) v = copy_of[v];
     }
   }
-  // New hex behind each quad: inner copy as its bottom, the original quad as its top; the
-  // quad's outward order keeps the new hex positively oriented.
   for (HalfFace hf : quads) {
     const auto hex = mesh.hex(hf.hex());
     std::array<std::uint32_t, 8> v{};
@@ -207,33 +213,43 @@ HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, con
     }
     out.add_hex(v);
   }
+}
+
+// Smooths the inner copies (vertices from `first_copy` on) that are not on the boundary.
+void smooth_inner_copies(HexMesh& out, std::size_t first_copy, int passes) {
+  const Topology result = Topology::build(out);
+  std::vector<std::uint32_t> inner;
+  for (auto v = static_cast<std::uint32_t>(first_copy); v < out.vertex_count(); ++v) {
+    if (!result.vertex_on_boundary(VertexId(v))) inner.push_back(v);
+  }
+  smooth_vertices(out, result, inner, passes);
+}
+
+}  // namespace
+
+HexMesh pillow(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, const PillowOptions& options,
+               std::vector<std::uint32_t>* inner_copy_of) {
+  if (shrink.size() != mesh.hex_count()) throw UsageError("pillow: shrink flags must have one entry per hex");
+  if (!(options.inset > 0 && options.inset < 1)) throw UsageError("pillow: the inset must be in (0, 1)");
+  if (options.smooth_passes < 0) throw UsageError("pillow: the smoothing passes must be >= 0");
+  const Topology topo = Topology::build(mesh);
+  if (!topo.is_manifold()) throw InputError("pillow: the mesh is not manifold");
+
+  const std::vector<HalfFace> quads = pillowed_quads(topo, shrink, options.boundary_quads);
+  HexMesh out;
+  out.coords = mesh.coords;
+  const std::vector<std::uint32_t> copy_of = add_inner_copies(mesh, topo, shrink, quads, options, out);
+  add_pillow_hexes(mesh, shrink, quads, copy_of, out);
   repair_inner_copies(mesh, topo, quads, copy_of, options.inset, out);
   if (inner_copy_of) *inner_copy_of = copy_of;
-  if (options.smooth_passes > 0) {
-    const Topology result = Topology::build(out);
-    std::vector<std::uint32_t> inner;
-    for (auto v = static_cast<std::uint32_t>(nv); v < out.vertex_count(); ++v) {
-      if (!result.vertex_on_boundary(VertexId(v))) inner.push_back(v);
-    }
-    smooth_vertices(out, result, inner, options.smooth_passes);
-  }
+  if (options.smooth_passes > 0) smooth_inner_copies(out, mesh.vertex_count(), options.smooth_passes);
   return out;
 }
 
 std::size_t pillowed_quad_count(const HexMesh& mesh, const std::vector<std::uint8_t>& shrink, bool boundary_quads) {
   if (shrink.size() != mesh.hex_count())
     throw UsageError("pillow: shrink flags must have one entry per hex");
-  const Topology topo = Topology::build(mesh);
-  std::size_t n = 0;
-  for (FaceId f : topo.faces()) {
-    const auto hf = topo.face_halffaces(f);
-    if (hf.size() == 1) {
-      n += boundary_quads && shrink[hf[0].hex().value];
-    } else if (hf.size() == 2) {
-      n += shrink[hf[0].hex().value] != shrink[hf[1].hex().value];
-    }
-  }
-  return n;
+  return pillowed_quads(Topology::build(mesh), shrink, boundary_quads).size();
 }
 
 HexMesh pad(const HexMesh& mesh, double inset) {

@@ -18,6 +18,7 @@
 #include "reference/export/explorer_fine_dual.h"
 #include "reference/export/explorer_gzip.h"
 #include "reference/io/base64.h"
+#include "reference/mesh/errors.h"
 #include "reference/mesh/ids.h"
 #include "reference/relations/class_relations.h"
 #include "reference/report/constraints_report.h"
@@ -235,7 +236,7 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
     if (sing.curve(c).closed && !vs.empty()) curve_chain.push_back(table[vs[0]]);
     curve_offsets.push_back(curve_offsets.back() + static_cast<std::uint32_t>(sing.curve_edges(c).size()));
     if (curve_chain.size() != curve_offsets.back() + c.value + 1)
-      throw std::logic_error("explorer: a singular curve's vertices out of step with its edges");
+      throw InternalError("explorer: a singular curve's vertices out of step with its edges");
   }
   a.u32_delta("curve_offsets", curve_offsets);
   a.u32_zigzag("curve_vertices", curve_chain);
@@ -429,7 +430,7 @@ void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
     node_hub.clear();
     add_chord_nodes(*analysis, vertex_base, node_offsets, node_vertices, node_hub);
     if (node_hub.size() != k.points.size() / 3)
-      throw std::logic_error("explorer: chord nodes out of step with the skeleton points");
+      throw InternalError("explorer: chord nodes out of step with the skeleton points");
     const auto put = [&](std::uint32_t node) {
       point_vertices.insert(point_vertices.end(), node_vertices.begin() + node_offsets[node],
                             node_vertices.begin() + node_offsets[node + 1]);
@@ -701,7 +702,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
 }  // namespace
 
 ExplorerData explorer_data(const ExplorerInputs& in) {
-  if (in.mesh == nullptr || in.topo == nullptr) throw std::invalid_argument("explorer_data: mesh and topology needed");
+  if (in.mesh == nullptr || in.topo == nullptr) throw UsageError("explorer_data: mesh and topology needed");
   // The arrays and the report sections read the same inputs and nothing else: side by side.
   Arrays a;
   nlohmann::json derived = nlohmann::json::object(), report;

@@ -7,6 +7,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "reference/mesh/errors.h"
+
 namespace hexproof {
 namespace {
 
@@ -36,7 +38,7 @@ std::vector<std::string> gzip_pieces(std::string_view data, const std::vector<st
   if (data.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
   std::vector<std::size_t> ends;
   for (std::size_t c : cuts) {
-    if (c > data.size() || (!ends.empty() && c <= ends.back())) throw std::invalid_argument("gzip_pieces: bad cut");
+    if (c > data.size() || (!ends.empty() && c <= ends.back())) throw UsageError("gzip_pieces: bad cut");
     if (c > 0) ends.push_back(c);
   }
   if (ends.empty() || ends.back() < data.size()) ends.push_back(data.size());

@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "reference/io/atomic_file.h"
+#include "reference/mesh/errors.h"
 
 namespace hexproof {
 
 std::string explorer_page(std::string_view page_template, std::string_view payload) {
   const std::size_t at = page_template.find(kExplorerDataPlaceholder);
-  if (at == std::string_view::npos) throw std::invalid_argument("explorer page template has no data placeholder");
+  if (at == std::string_view::npos) throw UsageError("explorer page template has no data placeholder");
   std::string out;
   out.reserve(page_template.size() + payload.size());
   out.append(page_template.substr(0, at));
