@@ -77,7 +77,8 @@ async function unpack(text) {
   return { blob: meta, arrays, rest };
 }
 
-// Each sheet's component and side-patch lists travel as CSR arrays: back into the sheet objects.
+// Each sheet's component and side-patch lists travel as CSR arrays: back into the sheet objects
+// (`side_patches`: the first ones, `side_patch_count`: how many).
 // (Components only when they are not the dual faces' own, blob.derived.sheet_components_from_dual_faces.)
 function restoreSheetLists(sheets, arrays) {
   const lists = [['components', 'sheet_component_offsets', 'sheet_components'],
@@ -87,6 +88,8 @@ function restoreSheetLists(sheets, arrays) {
     if (!offsets) continue;
     sheets.forEach((s, i) => { s[key] = Array.from(ids.subarray(offsets[i], offsets[i + 1])); });
   }
+  // Only each sheet's first side patches travel (as many as the panel lists), with the count.
+  if (arrays.sheet_side_patch_counts) sheets.forEach((s, i) => { s.side_patch_count = arrays.sheet_side_patch_counts[i]; });
   // Or each sheet's components are those of its dual faces, increasing.
   if (arrays.sheet_components || !arrays.sheet_dual_faces) return;
   sheets.forEach((s, i) => {
@@ -153,31 +156,74 @@ function dualPoints(A) {
   return out;
 }
 
+// The sides of the dual-surface polygons (side i joins corner i and the next corner of its
+// polygon), as reference/export/explorer_chord_nodes.cpp numbers them: their ends, and the side
+// across a quad from a side, seen from the polygon beyond (the opposite side's one other side
+// with the same ends, else the opposite side itself; -1 when the polygon is not a quad).
+function polygonSides(A) {
+  const F = A.dual_face_offsets, P = A.dual_face_points, n = P.length, nv = A.dual_vertex_link.length;
+  const face = new Uint32Array(n);
+  for (let f = 0; f + 1 < F.length; ++f) face.fill(f, F[f], F[f + 1]);
+  const next = (s) => (s + 1 < F[face[s] + 1] ? s + 1 : F[face[s]]);
+  const low = (s) => Math.min(P[s], P[next(s)]), high = (s) => Math.max(P[s], P[next(s)]);
+  const lowOffsets = new Uint32Array(nv + 1), bySide = new Uint32Array(n);
+  for (let s = 0; s < n; ++s) lowOffsets[low(s) + 1] += 1;
+  for (let v = 0; v < nv; ++v) lowOffsets[v + 1] += lowOffsets[v];
+  const fill = lowOffsets.slice(0, nv);
+  for (let s = 0; s < n; ++s) bySide[fill[low(s)]++] = s;
+  const across = (side) => {
+    const first = F[face[side]];
+    if (F[face[side] + 1] - first !== 4) return -1;
+    const opposite = first + ((side - first + 2) % 4), lo = low(opposite), hi = high(opposite);
+    let other = -1, others = 0;
+    for (let i = lowOffsets[lo]; i < lowOffsets[lo + 1]; ++i) {
+      const s = bySide[i];
+      if (s !== opposite && high(s) === hi) { other = s; others += 1; }
+    }
+    return others === 1 ? other : opposite;
+  };
+  return { ends: (s) => [P[s], P[next(s)]], across };
+}
+
 // The chord skeletons' points, as chord_skeletons places them: a 2D link's node at the
 // arc-length midpoint of its chain of dual-surface vertices, a hub at the mean of its list.
+// Each point goes as a code (explorer_chord_nodes.h): 0 the edge across the quad from the point
+// before, 1 the edge of the next `chord_point_sides` entry, 2 the next chain and 3 the next hub
+// of `chord_point_offsets`/`chord_point_vertices`.
 function chordPoints(A) {
-  const D = A.dual_points, off = A.chord_point_offsets, V = A.chord_point_vertices, n = A.chord_point_hub.length;
-  const out = new Float32Array(3 * n);
+  const D = A.dual_points, off = A.chord_point_offsets, V = A.chord_point_vertices, code = A.chord_point_code;
+  const n = code.length, out = new Float32Array(3 * n), sides = polygonSides(A);
   const dist = (a, b) => Math.hypot(D[3 * a] - D[3 * b], D[3 * a + 1] - D[3 * b + 1], D[3 * a + 2] - D[3 * b + 2]);
-  for (let k = 0; k < n; ++k) {
-    const first = off[k], last = off[k + 1];
-    if (last === first) continue;
-    if (A.chord_point_hub[k]) {
-      for (let i = first; i < last; ++i) for (let x = 0; x < 3; ++x) out[3 * k + x] += D[3 * V[i] + x] / (last - first);
-      continue;
-    }
+  const midpoint = (k, chain) => {
     let total = 0;
-    for (let i = first; i + 1 < last; ++i) total += dist(V[i], V[i + 1]);
-    let run = 0, a = V[first], b = V[first], t = 0;
-    for (let i = first; i + 1 < last; ++i) {
-      const d = dist(V[i], V[i + 1]);
+    for (let i = 0; i + 1 < chain.length; ++i) total += dist(chain[i], chain[i + 1]);
+    let run = 0, a = chain[0], b = chain[0], t = 0;
+    for (let i = 0; i + 1 < chain.length; ++i) {
+      const d = dist(chain[i], chain[i + 1]);
       if (run + d >= total / 2 && d > 0) {
-        [a, b, t] = [V[i], V[i + 1], (total / 2 - run) / d];
+        [a, b, t] = [chain[i], chain[i + 1], (total / 2 - run) / d];
         break;
       }
       run += d;
     }
     for (let x = 0; x < 3; ++x) out[3 * k + x] = D[3 * a + x] + t * (D[3 * b + x] - D[3 * a + x]);
+  };
+  let at = -1, side = 0, list = 0;
+  for (let k = 0; k < n; ++k) {
+    if (code[k] <= 1) {
+      at = code[k] === 1 ? A.chord_point_sides[side++] : sides.across(at);
+      midpoint(k, sides.ends(at));
+      continue;
+    }
+    at = -1;
+    const first = off[list], last = off[list + 1];
+    list += 1;
+    if (last === first) continue;
+    if (code[k] === 3) {
+      for (let i = first; i < last; ++i) for (let x = 0; x < 3; ++x) out[3 * k + x] += D[3 * V[i] + x] / (last - first);
+      continue;
+    }
+    midpoint(k, V.subarray(first, last));
   }
   return out;
 }
@@ -233,7 +279,7 @@ function deriveArrays(A, blob) {
   lazy(A, ['dual_points'], () => ({ dual_points: dualPoints(A) }));
   // Each polyline point is sent on its own, in line order: the lines' point ids count up.
   lazy(A, ['chord_points', 'chord_line_points'], () => ({ chord_points: chordPoints(A),
-    chord_line_points: Uint32Array.from({ length: A.chord_point_hub.length }, (_, i) => i) }));
+    chord_line_points: Uint32Array.from({ length: A.chord_point_code.length }, (_, i) => i) }));
   if (blob.derived && blob.derived.component_links_from_dual_faces) {
     lazy(A, ['component_link_offsets', 'component_links'], () => {
       const { offsets, links } = componentLinks(A, blob.report.base_complex.components);
@@ -243,11 +289,14 @@ function deriveArrays(A, blob) {
   }
 }
 
-// The relations travel as one array per key: back into one object per relation.
-function relationList(columns) {
-  const keys = Object.keys(columns);
-  const n = keys.length ? columns[keys[0]].length : 0;
-  return Array.from({ length: n }, (_, i) => Object.fromEntries(keys.map((k) => [k, columns[k][i]])));
+// The relations travel as arrays (a, b, kind, I, shared components and side patches) and JSON
+// columns (m, p): back into one object per relation, in the keys' order of the JSON report.
+function relationList(relations, A) {
+  const names = relations.kind_names, columns = relations.columns || {};
+  const n = A.relation_a ? A.relation_a.length : 0;
+  return Array.from({ length: n }, (_, i) => ({ I: A.relation_I[i], a: A.relation_a[i], b: A.relation_b[i],
+    kind: names[A.relation_kind[i]], m: columns.m[i], p: columns.p[i],
+    shared_components: A.relation_shared_components[i], shared_side_patches: A.relation_shared_side_patches[i] }));
 }
 
 export async function loadData(doc = document) {
@@ -256,11 +305,18 @@ export async function loadData(doc = document) {
   if (arrays.curve_vertices) arrays.curve_edges = chainPairs(arrays.curve_offsets, arrays.curve_vertices);
   const report = blob.report;
   const sheets = report.sheets ? report.sheets.list : [];
-  if (report.relations && report.relations.columns) report.relations.list = relationList(report.relations.columns);
-  const relations = report.relations && report.relations.list ? report.relations.list : [];
+  // The relations are put back with the other arrays, by complete().
+  const relations = [];
   const n = sheets.length;
   const relationOf = new Map();  // a * n + b (a < b) -> relation
-  for (const r of relations) relationOf.set(r.a * n + r.b, r);
+  const restoreRelations = () => {
+    if (!report.relations || !report.relations.columns) return;
+    report.relations.list = relationList(report.relations, arrays);
+    for (const r of report.relations.list) {
+      relations.push(r);
+      relationOf.set(r.a * n + r.b, r);
+    }
+  };
   const main = report.main_sheets ? report.main_sheets.ids : [];
   let completed = null;
   return {
@@ -272,15 +328,18 @@ export async function loadData(doc = document) {
     report,
     arrays,  // the first frame's arrays at first, every array once complete() has resolved
     sheets,
-    relations,
+    relations,  // filled by complete()
     main,
     componentCount: report.base_complex ? report.base_complex.components : 0,
+    // How many of a sheet's side patches travel (sheet.side_patches; sheet.side_patch_count counts them all).
+    listedSidePatches: blob.derived ? blob.derived.sheet_side_patches_listed : 0,
     // An array's length (known before it is decoded), 0 when the page has no such array.
     count(name) { return blob.arrays[name] ? blob.arrays[name].count : 0; },
     // Every array decoded, the sheets' lists and the derived arrays in place (once).
     complete() {
       completed = completed || rest().then(() => {
         restoreSheetLists(sheets, arrays);
+        restoreRelations();
         deriveArrays(arrays, blob);
       });
       return completed;

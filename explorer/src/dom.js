@@ -17,7 +17,7 @@ export function num(v) {
   return h('span', { class: 'num', 'data-value': v, title: String(v) }, text);
 }
 
-export function idList(ids, limit = 40) {
+export function idList(ids, limit = 40, count = ids.length) {
   const shown = ids.slice(0, limit).join(', ');
-  return ids.length > limit ? `${shown}, … (${ids.length})` : shown || '(none)';
+  return count > limit ? `${shown}, … (${count})` : shown || '(none)';
 }

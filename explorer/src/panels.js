@@ -33,7 +33,7 @@ function sheetPanel(model, i) {
   return [h('h3', {}, h('span', { class: 'swatch', style: `background:${cssColor(idColor(i))}` }), `Sheet ${i}`),
     table([['components', h('span', {}, num(s.components.length), ': ', idList(s.components))],
       ['I2', num(s.i2)], ['I3', num(s.i3)],
-      ['side patches', h('span', {}, num(s.side_patches.length), ': ', idList(s.side_patches))],
+      ['side patches', h('span', {}, num(s.side_patch_count), ': ', idList(s.side_patches, model.listedSidePatches, s.side_patch_count))],
       ['c_i', num(model.report.matrix.diagonal[i])],
       ['main sheet', model.isMain(i) ? 'yes' : 'no']])];
 }

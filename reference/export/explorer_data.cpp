@@ -14,6 +14,7 @@
 #include <bit>
 
 #include "reference/dual_surface/dual_surface_analysis.h"
+#include "reference/export/explorer_chord_nodes.h"
 #include "reference/export/explorer_constraints.h"
 #include "reference/export/explorer_fine_dual.h"
 #include "reference/export/explorer_gzip.h"
@@ -344,34 +345,48 @@ void corner_links_by_component(const DualSurfaceAnalyses& duals, std::size_t com
   }
 }
 
+// Every sheet's dual-surface polygons, concatenated in sheet order, as dual-vertex ids (each
+// sheet's vertices after the sheet before's): the dual surfaces' arrays and the chord nodes' sides.
+struct DualFaces {
+  std::vector<std::uint32_t> offsets{0}, points, component, sheet_faces{0};
+  std::size_t vertex_count = 0;
+};
+
+DualFaces dual_faces(const DualSurfaceAnalyses& duals) {
+  DualFaces out;
+  for (const auto& analysis : duals) {
+    const DualSurface& d = analysis->dual();
+    const auto base = static_cast<std::uint32_t>(out.vertex_count);
+    for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
+      for (std::uint32_t v : d.surface.face_vertices(f)) out.points.push_back(base + v);
+      out.offsets.push_back(static_cast<std::uint32_t>(out.points.size()));
+      out.component.push_back(d.face_component[f].value);
+    }
+    out.sheet_faces.push_back(static_cast<std::uint32_t>(out.component.size()));
+    out.vertex_count += d.vertex_link.size();
+  }
+  return out;
+}
+
 // The dual surface of every base-complex sheet, concatenated in sheet order. Its vertices go as
 // their links (`dual_vertex_link`) and the page places them (closed links: `dual_closed_points`).
-void add_dual_surfaces(const ExplorerInputs& in, const VertexTable& table, Arrays& a, nlohmann::json& flags) {
+void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const VertexTable& table, Arrays& a,
+                       nlohmann::json& flags) {
   std::vector<std::uint32_t> vertex_link, closed_points;
-  std::vector<std::uint32_t> face_offsets{0}, face_points, face_component, sheet_faces{0};
   for (const auto& analysis : *in.duals) {
     const DualSurface& d = analysis->dual();
-    const auto base = static_cast<std::uint32_t>(vertex_link.size());
     for (std::uint32_t k = 0; k < d.vertex_link.size(); ++k) {
       vertex_link.push_back(d.vertex_link[k].value);
       const std::uint32_t v = closed_link_vertex(in, d, k, table);
       if (v != kNone) closed_points.push_back(v);
     }
-    for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
-      for (std::uint32_t v : d.surface.face_vertices(f)) {
-        face_points.push_back(base + v);
-      }
-      face_offsets.push_back(static_cast<std::uint32_t>(face_points.size()));
-      face_component.push_back(d.face_component[f].value);
-    }
-    sheet_faces.push_back(static_cast<std::uint32_t>(face_component.size()));
   }
   a.u32_zigzag("dual_vertex_link", vertex_link);
   a.u32("dual_closed_points", closed_points);
-  a.u32_delta("dual_face_offsets", face_offsets);
-  a.u32_zigzag("dual_face_points", face_points);
-  a.u32_zigzag("dual_face_component", face_component);
-  a.u32_delta("sheet_dual_faces", sheet_faces);
+  a.u32_delta("dual_face_offsets", faces.offsets);
+  a.u32_zigzag("dual_face_points", faces.points);
+  a.u32_zigzag("dual_face_component", faces.component);
+  a.u32_delta("sheet_dual_faces", faces.sheet_faces);
   std::vector<std::uint32_t> corner_offsets, corner_links;
   corner_links_by_component(*in.duals, in.bc->component_count(), corner_offsets, corner_links);
   add_component_links(*in.bc, corner_offsets, corner_links, a, flags);
@@ -412,13 +427,14 @@ void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, st
 }
 
 // Chord skeletons of every dual surface: polylines with their sheet, chord and main flag. Their
-// points are not sent: each polyline point goes as its node's dual-surface vertices (in line
-// order, so that neighbouring nodes sit side by side; a node shared by two lines goes twice)
-// and the page computes it. `chord_line_offsets` count those points.
-void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
+// points are not sent: each polyline point's node (in line order, so that neighbouring nodes
+// sit side by side; a node shared by two lines goes twice) goes as a code, mostly "the edge
+// across the quad from the point before" (explorer_chord_nodes.h), and the page computes the
+// point. `chord_line_offsets` count those points.
+void add_chord_skeletons(const ExplorerInputs& in, const DualFaces& faces, Arrays& a) {
   std::vector<std::uint32_t> offsets{0}, line_sheet, line_chord;
-  std::vector<std::uint32_t> point_offsets{0}, point_vertices;
-  std::vector<std::uint8_t> line_main, point_hub;
+  std::vector<std::uint8_t> line_main;
+  ChordNodeLists points;
   std::vector<std::uint32_t> node_offsets, node_vertices;  // one surface's nodes, reused
   std::vector<std::uint8_t> node_hub;
   std::uint32_t vertex_base = 0;
@@ -432,24 +448,26 @@ void add_chord_skeletons(const ExplorerInputs& in, Arrays& a) {
     if (node_hub.size() != k.points.size() / 3)
       throw InternalError("explorer: chord nodes out of step with the skeleton points");
     const auto put = [&](std::uint32_t node) {
-      point_vertices.insert(point_vertices.end(), node_vertices.begin() + node_offsets[node],
-                            node_vertices.begin() + node_offsets[node + 1]);
-      point_offsets.push_back(static_cast<std::uint32_t>(point_vertices.size()));
-      point_hub.push_back(node_hub[node]);
+      points.vertices.insert(points.vertices.end(), node_vertices.begin() + node_offsets[node],
+                             node_vertices.begin() + node_offsets[node + 1]);
+      points.offsets.push_back(static_cast<std::uint32_t>(points.vertices.size()));
+      points.hub.push_back(node_hub[node]);
     };
     for (std::uint32_t line = 0; line < k.line_chord.size(); ++line) {
       for (std::uint32_t p : k.lines[line]) put(p);
       if (k.line_closed[line] != 0 && !k.lines[line].empty()) put(k.lines[line][0]);
-      offsets.push_back(static_cast<std::uint32_t>(point_hub.size()));
+      offsets.push_back(static_cast<std::uint32_t>(points.hub.size()));
       line_sheet.push_back(analysis->dual().sheet.value);
       line_chord.push_back(k.line_chord[line]);
       line_main.push_back(std::binary_search(main.begin(), main.end(), ChordId(k.line_chord[line])) ? 1 : 0);
     }
     vertex_base += static_cast<std::uint32_t>(analysis->dual().vertex_link.size());
   }
-  a.u32_delta("chord_point_offsets", point_offsets);
-  a.u32_zigzag("chord_point_vertices", point_vertices);
-  a.u8("chord_point_hub", point_hub);
+  const ChordNodeCodes codes = encode_chord_nodes(PolygonSides(faces.offsets, faces.points, faces.vertex_count), points);
+  a.u8("chord_point_code", codes.code);
+  a.u32_zigzag("chord_point_sides", codes.sides);
+  a.u32_delta("chord_point_offsets", codes.list_offsets);
+  a.u32_zigzag("chord_point_vertices", codes.list_vertices);
   a.u32_delta("chord_line_offsets", offsets);
   a.u32_delta("chord_line_sheet", line_sheet);
   a.u32("chord_line_chord", line_chord);
@@ -545,37 +563,45 @@ std::uint64_t id_number(T v) {
   }
 }
 
-// The relation list as one array per key ({"I": [...], "a": [...], ...}): the values
-// relation_list_json writes (the same accessors; a test compares the two), without each entry's
-// key names, a quarter of the JSON on fine base complexes, and made straight from the relations
-// (no JSON text to parse). The page puts the entries back (`relations.list`).
+// The relation list (relation_list_json's values, the same accessors; a test compares the two)
+// without each entry's key names, made straight from the relations: m and p (doubles) as JSON
+// columns {"m": [...], "p": [...]}, the integer keys as typed arrays (add_relation_arrays), a
+// fifth of the meta JSON on fine base complexes. The page puts the entries back (`relations.list`).
 nlohmann::json relation_columns(const SheetDecomposition& d) {
-  const auto list = d.relations().list();
+  const auto n = static_cast<std::uint32_t>(d.relations().list().size());
   nlohmann::json columns = nlohmann::json::object();
-  if (list.empty()) return columns;
-  nlohmann::json I = nlohmann::json::array(), a = nlohmann::json::array(), b = nlohmann::json::array(),
-                 kind = nlohmann::json::array(), m = nlohmann::json::array(), p = nlohmann::json::array(),
-                 cells = nlohmann::json::array(), sides = nlohmann::json::array();
-  for (std::uint32_t r = 0; r < list.size(); ++r) {
-    const auto& x = list[r];
-    I.push_back(x.groups);
-    a.push_back(id_number(x.a));
-    b.push_back(id_number(x.b));
-    kind.push_back(relation_kind_name(x.kind));
+  if (n == 0) return columns;
+  nlohmann::json m = nlohmann::json::array(), p = nlohmann::json::array();
+  for (std::uint32_t r = 0; r < n; ++r) {
     m.push_back(d.matrix().value(r));
     p.push_back(d.matrix().p(r));
+  }
+  columns["m"] = std::move(m);
+  columns["p"] = std::move(p);
+  return columns;
+}
+
+// The relations' integer keys, one array each: `relation_a` (increasing), `relation_b`,
+// `relation_kind` (0 adjacent, 1 intersecting, 2 hybrid), `relation_I`, `relation_shared_components`,
+// `relation_shared_side_patches`.
+void add_relation_arrays(const SheetDecomposition& d, Arrays& a) {
+  const auto list = d.relations().list();
+  std::vector<std::uint32_t> ra, rb, groups, cells, sides;
+  std::vector<std::uint8_t> kind;
+  for (const auto& x : list) {
+    ra.push_back(static_cast<std::uint32_t>(id_number(x.a)));
+    rb.push_back(static_cast<std::uint32_t>(id_number(x.b)));
+    kind.push_back(static_cast<std::uint8_t>(x.kind));
+    groups.push_back(x.groups);
     cells.push_back(x.shared_cells);
     sides.push_back(x.shared_sides);
   }
-  columns["I"] = std::move(I);
-  columns["a"] = std::move(a);
-  columns["b"] = std::move(b);
-  columns["kind"] = std::move(kind);
-  columns["m"] = std::move(m);
-  columns["p"] = std::move(p);
-  columns["shared_components"] = std::move(cells);
-  columns["shared_side_patches"] = std::move(sides);
-  return columns;
+  a.u32_delta("relation_a", ra);
+  a.u32_zigzag("relation_b", rb);
+  a.u8("relation_kind", kind);
+  a.u32("relation_I", groups);
+  a.u32("relation_shared_components", cells);
+  a.u32("relation_shared_side_patches", sides);
 }
 
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
@@ -593,6 +619,9 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
   // complexes): the page takes components and side patches as arrays (add_sheet_lists).
   add_sheet_sections(doc, *in.sheets, false);
   doc["relations"]["columns"] = relation_columns(*in.sheets);
+  doc["relations"]["kind_names"] = {relation_kind_name(RelationKind::kAdjacent),
+                                    relation_kind_name(RelationKind::kIntersecting),
+                                    relation_kind_name(RelationKind::kHybrid)};
   for (auto& sheet : doc["sheets"]["list"]) sheet.erase("components");
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
   // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
@@ -619,17 +648,23 @@ bool components_from_dual_faces(const SheetDecomposition& d, const DualSurfaceAn
   return true;
 }
 
+// The side patches are shown only in the sheet panel, as their count and the first
+// kExplorerListedIds ids (explorer/src/dom.js, idList): only those go, with each sheet's count.
+inline constexpr std::size_t kExplorerListedIds = 40;
+
 void add_sheet_lists(const SheetDecomposition& d, const DualSurfaceAnalyses& duals, Arrays& a, nlohmann::json& flags) {
   const bool derived = components_from_dual_faces(d, duals);
   flags["sheet_components_from_dual_faces"] = derived;
-  std::vector<std::uint32_t> comp_offsets{0}, comps, side_offsets{0}, sides;
+  flags["sheet_side_patches_listed"] = kExplorerListedIds;
+  std::vector<std::uint32_t> comp_offsets{0}, comps, side_offsets{0}, sides, side_counts;
   for (SheetId s : d.sheets().sheet_ids()) {
     const auto c = d.sheets().components(s).raw();
     const auto p = d.side_patches(s).raw();
     if (!derived) comps.insert(comps.end(), c.begin(), c.end());
-    sides.insert(sides.end(), p.begin(), p.end());
+    sides.insert(sides.end(), p.begin(), p.begin() + static_cast<std::ptrdiff_t>(std::min(p.size(), kExplorerListedIds)));
     comp_offsets.push_back(static_cast<std::uint32_t>(comps.size()));
     side_offsets.push_back(static_cast<std::uint32_t>(sides.size()));
+    side_counts.push_back(static_cast<std::uint32_t>(p.size()));
   }
   if (!derived) {
     a.u32_delta("sheet_component_offsets", comp_offsets);
@@ -637,6 +672,7 @@ void add_sheet_lists(const SheetDecomposition& d, const DualSurfaceAnalyses& dua
   }
   a.u32_delta("sheet_side_patch_offsets", side_offsets);
   a.u32_zigzag("sheet_side_patches", sides);
+  a.u32("sheet_side_patch_counts", side_counts);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -678,19 +714,21 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
     return a;
   }
   nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
+  const DualFaces polygons = dual_faces(*in.duals);
   tbb::parallel_invoke(first,
                        [&] {
-                         add_dual_surfaces(in, table, duals, dual_flags);
+                         add_dual_surfaces(in, polygons, table, duals, dual_flags);
                          // With the links from the dual faces, the page anchors each component at
                          // the mean of its links' dual-surface points; otherwise the centroids are sent.
                          if (!dual_flags.at("component_links_from_dual_faces").get<bool>())
                            add_component_centroids(in, duals);
                        },
                        [&] {
-                         add_chord_skeletons(in, rest);
+                         add_chord_skeletons(in, polygons, rest);
                          if (in.constraints != nullptr) add_constraints(in, table, rest);
                          add_fine_dual(in, table, rest);
                          add_sheet_lists(*in.sheets, *in.duals, rest, rest_flags);
+                         add_relation_arrays(*in.sheets, rest);
                        });
   a.append(std::move(duals));
   a.append(std::move(rest));
@@ -708,7 +746,7 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   nlohmann::json derived = nlohmann::json::object(), report;
   tbb::parallel_invoke([&] { a = page_arrays(in, derived); }, [&] { report = report_sections(in); });
   const Frame& f = a.frame;
-  nlohmann::json meta = {{"format", "hexproof-explorer-5"}, {"title", in.title},  {"summary", lines_of(in.summary)},
+  nlohmann::json meta = {{"format", "hexproof-explorer-6"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
                          {"frame", {{"origin", {f.origin[0], f.origin[1], f.origin[2]}}, {"step", f.step}}},
                          {"derived", std::move(derived)},    {"arrays", std::move(a.meta)}};

@@ -10,6 +10,7 @@
 
 #include "generators/grid.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
+#include "reference/export/explorer_chord_nodes.h"
 #include "reference/export/explorer_page.h"
 #include "reference/io/base64.h"
 #include "reference/io/gzip.h"
@@ -178,7 +179,11 @@ TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
   const auto& list = d.meta.at("report").at("sheets").at("list");
-  const auto side_offsets = ints(d, "sheet_side_patch_offsets"), sides = ints(d, "sheet_side_patches");
+  const auto side_offsets = ints(d, "sheet_side_patch_offsets"), sides = ints(d, "sheet_side_patches"),
+             side_counts = ints(d, "sheet_side_patch_counts");
+  // The side patches the sheet panel lists (the first 40) and their count.
+  const auto listed = d.meta.at("derived").at("sheet_side_patches_listed").get<std::size_t>();
+  EXPECT_EQ(listed, 40u);
   // Rocket's sheets' components are those of their dual faces: taken from there, not sent.
   ASSERT_TRUE(d.meta.at("derived").at("sheet_components_from_dual_faces").get<bool>());
   EXPECT_FALSE(d.meta.at("arrays").contains("sheet_components"));
@@ -196,12 +201,14 @@ TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
     std::sort(comps.begin(), comps.end());
     comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
     EXPECT_EQ(comps, std::vector<std::uint32_t>(want_c.begin(), want_c.end()));
+    EXPECT_EQ(side_counts[i], want_s.size());
     EXPECT_EQ(std::vector<std::uint32_t>(sides.begin() + side_offsets[i], sides.begin() + side_offsets[i + 1]),
-              std::vector<std::uint32_t>(want_s.begin(), want_s.end()));
+              std::vector<std::uint32_t>(want_s.begin(), want_s.begin() + std::min(want_s.size(), listed)));
   }
 }
 
-// The relation list travels as one array per key: entry i of every column is relation i.
+// The relation list travels as arrays (the integer keys) and JSON columns (m, p): entry i of
+// every one is relation i.
 TEST(ExplorerData, RelationColumnsDecodeToTheRelationList) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
@@ -211,10 +218,20 @@ TEST(ExplorerData, RelationColumnsDecodeToTheRelationList) {
   ASSERT_GT(want.size(), 0u);
   EXPECT_EQ(relations.at("count").get<std::size_t>(), want.size());
   const nlohmann::json& columns = relations.at("columns");
-  ASSERT_EQ(columns.size(), want[0].size());
+  const nlohmann::json& names = relations.at("kind_names");
+  const auto ra = ints(d, "relation_a"), rb = ints(d, "relation_b"), kind = ints(d, "relation_kind"),
+             groups = ints(d, "relation_I"), cells = ints(d, "relation_shared_components"),
+             sides = ints(d, "relation_shared_side_patches");
+  ASSERT_EQ(ra.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
-    nlohmann::json entry = nlohmann::json::object();
-    for (const auto& [key, column] : columns.items()) entry[key] = column.at(i);
+    const nlohmann::json entry = {{"I", groups[i]},
+                                  {"a", ra[i]},
+                                  {"b", rb[i]},
+                                  {"kind", names.at(kind[i])},
+                                  {"m", columns.at("m").at(i)},
+                                  {"p", columns.at("p").at(i)},
+                                  {"shared_components", cells[i]},
+                                  {"shared_side_patches", sides[i]}};
     EXPECT_EQ(entry, want[i]) << "relation " << i;
   }
 }
@@ -270,16 +287,20 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
   }
   EXPECT_EQ(k, vertex_link.size());
   EXPECT_EQ(next_closed, closed_points.size());
-  // Each chord polyline point goes as the dual-surface vertices of its node: the arc-length
-  // midpoint of a 2D link's chain or the mean of a hub's list gives back the skeleton's point.
+  // Each chord polyline point goes as its node's code (explorer_chord_nodes.h), decoded to the
+  // dual-surface vertices of the node: the arc-length midpoint of a 2D link's chain (one
+  // polygon side's ends for most) or the mean of a hub's list gives back the skeleton's point.
   std::vector<double> surface_points;  // every dual surface's points, sheet after sheet
   for (const auto& analysis : s->duals) {
     const auto p = analysis->dual().surface.points();
     surface_points.insert(surface_points.end(), p.begin(), p.end());
   }
   const auto vertex = [&](std::uint32_t v) { return Point3{surface_points[3 * v], surface_points[3 * v + 1], surface_points[3 * v + 2]}; };
-  const auto point_offsets = ints(d, "chord_point_offsets"), point_vertices = ints(d, "chord_point_vertices"),
-             point_hub = ints(d, "chord_point_hub"), line_offsets = ints(d, "chord_line_offsets");
+  const ChordNodeLists nodes = explorer_chord_nodes(d);
+  const auto& point_offsets = nodes.offsets;
+  const auto& point_vertices = nodes.vertices;
+  const auto& point_hub = nodes.hub;
+  const auto line_offsets = ints(d, "chord_line_offsets");
   std::size_t point = 0;
   for (const auto& analysis : s->duals) {
     const ChordSkeletons& sk = analysis->skeletons();
