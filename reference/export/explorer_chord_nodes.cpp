@@ -11,23 +11,17 @@ namespace hexproof {
 
 PolygonSides::PolygonSides(std::span<const std::uint32_t> face_offsets, std::span<const std::uint32_t> face_points,
                            std::size_t vertex_count)
-    : offsets_(face_offsets), points_(face_points), face_of_side_(face_points.size()), low_offsets_(vertex_count + 1, 0) {
-  for (std::uint32_t f = 0; f + 1 < offsets_.size(); ++f)
-    for (std::uint32_t i = offsets_[f]; i < offsets_[f + 1]; ++i) face_of_side_[i] = f;
-  const auto low = [&](std::uint32_t s) {
-    const auto e = ends(s);
-    return std::min(e[0], e[1]);
-  };
+    : points_(face_points), next_(face_points.size()), low_offsets_(vertex_count + 1, 0) {
+  for (std::size_t f = 0; f + 1 < face_offsets.size(); ++f) {
+    const std::uint32_t first = face_offsets[f], last = face_offsets[f + 1];
+    for (std::uint32_t i = first; i < last; ++i) next_[i] = i + 1 < last ? i + 1 : first;
+  }
+  const auto low = [&](std::uint32_t s) { return std::min(points_[s], points_[next_[s]]); };
   for (std::uint32_t s = 0; s < points_.size(); ++s) ++low_offsets_[low(s) + 1];
   for (std::size_t v = 0; v < vertex_count; ++v) low_offsets_[v + 1] += low_offsets_[v];
   low_sides_.resize(points_.size());
   std::vector<std::uint32_t> fill(low_offsets_.begin(), low_offsets_.end() - 1);
   for (std::uint32_t s = 0; s < points_.size(); ++s) low_sides_[fill[low(s)]++] = s;
-}
-
-std::uint32_t PolygonSides::next(std::uint32_t side) const {
-  const std::uint32_t f = face_of_side_[side];
-  return side + 1 < offsets_[f + 1] ? side + 1 : offsets_[f];
 }
 
 std::vector<std::uint32_t> PolygonSides::joining(std::uint32_t a, std::uint32_t b) const {
@@ -42,9 +36,9 @@ std::vector<std::uint32_t> PolygonSides::joining(std::uint32_t a, std::uint32_t 
 }
 
 std::uint32_t PolygonSides::across(std::uint32_t side) const {
-  const std::uint32_t f = face_of_side_[side], first = offsets_[f];
-  if (offsets_[f + 1] - first != 4) return kNone;
-  const std::uint32_t opposite = first + (side - first + 2) % 4;
+  // A quad: four steps round its polygon come back to the side, two do not.
+  const std::uint32_t opposite = next_[next_[side]];
+  if (opposite == side || next_[next_[opposite]] != side) return kNone;
   const auto e = ends(opposite);
   const std::uint32_t lo = std::min(e[0], e[1]), hi = std::max(e[0], e[1]);
   std::uint32_t other = kNone, others = 0;

@@ -25,7 +25,7 @@ class PolygonSides {
   PolygonSides(std::span<const std::uint32_t> face_offsets, std::span<const std::uint32_t> face_points,
                std::size_t vertex_count);
   std::size_t side_count() const { return points_.size(); }
-  std::array<std::uint32_t, 2> ends(std::uint32_t side) const { return {points_[side], points_[next(side)]}; }
+  std::array<std::uint32_t, 2> ends(std::uint32_t side) const { return {points_[side], points_[next_[side]]}; }
   // The sides joining a and b (either way round), increasing.
   std::vector<std::uint32_t> joining(std::uint32_t a, std::uint32_t b) const;
   // The side across the quad from `side`, seen from the polygon beyond it: the opposite side's
@@ -34,9 +34,8 @@ class PolygonSides {
   std::uint32_t across(std::uint32_t side) const;
 
  private:
-  std::uint32_t next(std::uint32_t side) const;
-  std::span<const std::uint32_t> offsets_, points_;
-  std::vector<std::uint32_t> face_of_side_;
+  std::span<const std::uint32_t> points_;  // the caller's, which must outlive this
+  std::vector<std::uint32_t> next_;          // per side, the next side of its polygon
   std::vector<std::uint32_t> low_offsets_, low_sides_;  // sides by their smaller end (CSR)
 };
 
