@@ -11,118 +11,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include "reference/mesh/reference_cell.h"
+#include "validators/hex_measures.h"
 
 namespace hexproof::validators {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-// The per-hex helpers are forced inline: GCC otherwise keeps normalise as a call, 15 per hex.
-#if defined(__GNUC__)
-#define HEXPROOF_GEOMETRY_INLINE [[gnu::always_inline]] inline
-#else
-#define HEXPROOF_GEOMETRY_INLINE inline
-#endif
-
-struct Vec {
-  double x, y, z;
-};
-
-Vec operator-(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-
-double det(const Vec& a, const Vec& b, const Vec& c) {
-  return a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x);
-}
-
-// Scales v to unit length; false when v is the zero vector. Dividing by the largest component
-// first keeps tiny or huge edges from underflowing or overflowing the squared length.
-HEXPROOF_GEOMETRY_INLINE bool normalise(Vec& v) {
-  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (m == 0) return false;
-  v = {v.x / m, v.y / m, v.z / m};
-  const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-  v = {v.x / len, v.y / len, v.z / len};
-  return true;
-}
-
-// Determinant of the three vectors after normalisation; 0 when one of them is zero.
-double unit_det(Vec a, Vec b, Vec c) {
-  if (!normalise(a) || !normalise(b) || !normalise(c)) return 0;
-  return det(a, b, c);
-}
-
-// The 12 edge vectors of a hex (first to second vertex of cell::kEdgeVertices), as differences
-// and normalised once. Each edge meets two corners: p[n] - p[c] is exactly +-edge (a - b is
-// exactly -(b - a) in IEEE arithmetic), so a corner takes its vectors from here with a sign.
-struct HexEdges {
-  std::array<Vec, 12> raw{};
-  std::array<Vec, 12> unit{};
-  std::array<bool, 12> nonzero{};
-  // Local edge between corner c and its k-th neighbour, and whether it points away from c.
-  struct CornerEdge {
-    std::uint8_t edge;
-    bool outward;
-  };
-  static constexpr std::array<std::array<CornerEdge, 3>, 8> kEdge = [] {
-    std::array<std::array<CornerEdge, 3>, 8> t{};
-    for (int c = 0; c < 8; ++c) {
-      for (int k = 0; k < 3; ++k) {
-        for (int e = 0; e < 12; ++e) {
-          const auto& ev = cell::kEdgeVertices[e];
-          const int n = cell::kCornerNeighbours[c][k];
-          if ((ev[0] == c && ev[1] == n) || (ev[1] == c && ev[0] == n)) t[c][k] = {static_cast<std::uint8_t>(e), ev[0] == c};
-        }
-      }
-    }
-    return t;
-  }();
-
-  explicit HexEdges(const std::array<Point3, 8>& p) {
-    for (int e = 0; e < 12; ++e) {
-      raw[e] = p[cell::kEdgeVertices[e][1]] - p[cell::kEdgeVertices[e][0]];
-      unit[e] = raw[e];
-      nonzero[e] = normalise(unit[e]);
-    }
-  }
-  // p[n] - p[c] for the k-th neighbour n of corner c, bit for bit.
-  Vec from_corner(int c, int k) const {
-    const CornerEdge ce = kEdge[c][k];
-    const Vec& d = raw[ce.edge];
-    return ce.outward ? d : Vec{-d.x, -d.y, -d.z};
-  }
-  // |unit_det(p[n0] - p[c], p[n1] - p[c], p[n2] - p[c])| without normalising again: negating
-  // one argument negates the determinant exactly (IEEE rounding is symmetric), so the edges'
-  // own directions give the same magnitude.
-  double corner_unit_det_magnitude(int c) const {
-    const auto& ce = kEdge[c];
-    if (!nonzero[ce[0].edge] || !nonzero[ce[1].edge] || !nonzero[ce[2].edge]) return 0;
-    return std::abs(det(unit[ce[0].edge], unit[ce[1].edge], unit[ce[2].edge]));
-  }
-  // Principal axis of a direction: the sum of its four edges, in edge order.
-  Vec axis(int direction) const {
-    Vec s{0, 0, 0};
-    for (int e = 4 * direction; e < 4 * direction + 4; ++e) s = {s.x + raw[e].x, s.y + raw[e].y, s.z + raw[e].z};
-    return s;
-  }
-};
-
-// The sign of det(a, b, d) when the floating-point value `value` = det(a, b, d) (the formula of
-// det above, on vectors that are rounded differences of points) decides it, else 2. Shewchuk's
-// forward error bound for orient3d, (7 + 56 eps) eps times the permanent (eps = 2^-53), covers
-// this formula, the differences' own rounding included; a permanent below 1e-200 may hide
-// underflow, and NaN or infinity fail both tests, so those go to the exact predicate.
-int filtered_sign(const Vec& a, const Vec& b, const Vec& d, double value) {
-  constexpr double kEps = 0x1p-53;
-  constexpr double kBound = (7.0 + 56.0 * kEps) * kEps;
-  const double permanent = std::abs(a.x) * (std::abs(b.y * d.z) + std::abs(b.z * d.y)) +
-                           std::abs(a.y) * (std::abs(b.x * d.z) + std::abs(b.z * d.x)) +
-                           std::abs(a.z) * (std::abs(b.x * d.y) + std::abs(b.y * d.x));
-  if (!(permanent >= 1e-200)) return 2;
-  const double bound = kBound * permanent;
-  if (value > bound) return 1;
-  if (value < -bound) return -1;
-  return 2;
-}
 
 int exact_sign(const Point3& o, const Point3& a, const Point3& b, const Point3& c) {
   const CGAL::Orientation s = CGAL::orientation(Kernel::Point_3(o.x, o.y, o.z), Kernel::Point_3(a.x, a.y, a.z),
@@ -155,24 +49,44 @@ std::array<Point3, 8> hex_points(const HexMesh& mesh, HexId h) {
   return p;
 }
 
-HexGeometry hex_geometry(const std::array<Point3, 8>& p) {
+namespace {
+
+// Lane l of a batch from the hex's corner points.
+void load_lane(const std::array<Point3, 8>& p, std::size_t l, detail::HexBatch& batch) {
+  for (int c = 0; c < 8; ++c) {
+    batch.x[c][l] = p[c].x;
+    batch.y[c][l] = p[c].y;
+    batch.z[c][l] = p[c].z;
+  }
+}
+
+// Lane l's geometry: the exact predicate decides the signs the filter left open, and the scaled
+// Jacobian takes the exact sign of each corner.
+HexGeometry finish_lane(const std::array<Point3, 8>& p, std::size_t l, const detail::HexBatchMeasures& m) {
   HexGeometry g;
   double scaled = std::numeric_limits<double>::infinity();
-  const HexEdges edges(p);
   for (int c = 0; c < 8; ++c) {
     const auto& n = cell::kCornerNeighbours[c];
-    const Vec a = edges.from_corner(c, 0), b = edges.from_corner(c, 1), d = edges.from_corner(c, 2);
-    g.corner_jacobian[c] = det(a, b, d);
-    const int sign = filtered_sign(a, b, d, g.corner_jacobian[c]);
-    g.corner_sign[c] = sign != 2 ? sign : exact_sign(p[c], p[n[0]], p[n[1]], p[n[2]]);
+    g.corner_jacobian[c] = m.corner_jacobian[c][l];
+    const double sign = m.filtered_sign[c][l];
+    g.corner_sign[c] = sign != detail::kUndecidedSign ? static_cast<int>(sign) : exact_sign(p[c], p[n[0]], p[n[1]], p[n[2]]);
     // The normalised determinant has the sign of the plain one in exact arithmetic; take the
     // exact sign so that rounding cannot turn an inverted corner into a positive value.
-    scaled = std::min(scaled, g.corner_sign[c] * edges.corner_unit_det_magnitude(c));
+    scaled = std::min(scaled, g.corner_sign[c] * m.unit_magnitude[c][l]);
   }
   // Centre: the three principal axes.
-  scaled = std::min(scaled, unit_det(edges.axis(0), edges.axis(1), edges.axis(2)));
-  g.scaled_jacobian = scaled;
+  g.scaled_jacobian = std::min(scaled, m.centre[l]);
   return g;
+}
+
+}  // namespace
+
+HexGeometry hex_geometry(const std::array<Point3, 8>& p) {
+  detail::HexBatch batch;
+  for (std::size_t l = 0; l < detail::kHexLanes; ++l) load_lane(p, l, batch);
+  detail::HexBatchMeasures m;
+  detail::measure_hex_batch(batch, m);
+  return finish_lane(p, 0, m);
 }
 
 std::span<const double> scaled_jacobian_bin_edges() { return kBinEdges; }
@@ -230,16 +144,35 @@ struct Partial {
 };
 
 // Fixed blocks of hexes measured in parallel (TBB), to be merged in block order: the same
-// numbers whatever the thread count.
+// numbers whatever the thread count. Inside a block, the measured hexes go through the
+// floating-point measures detail::kHexLanes at a time (hex_measures.h), in hex order.
 std::vector<Partial> measure_blocks(const HexMesh& mesh, const std::vector<std::uint8_t>& skip_hex) {
   constexpr std::size_t kBlock = 4096;
+  static_assert(kBlock % detail::kHexLanes == 0);
   const std::size_t blocks = (mesh.hex_count() + kBlock - 1) / kBlock;
   std::vector<Partial> partial(blocks);
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
     const std::size_t end = std::min(mesh.hex_count(), (b + 1) * kBlock);
+    std::array<std::uint32_t, detail::kHexLanes> hexes{};
+    std::array<std::array<Point3, 8>, detail::kHexLanes> points{};
+    detail::HexBatch batch;
+    detail::HexBatchMeasures m;
+    std::size_t lanes = 0;
+    auto flush = [&] {
+      // Unused lanes repeat the last hex: computed, never read.
+      for (std::size_t l = lanes; l < detail::kHexLanes; ++l) load_lane(points[lanes - 1], l, batch);
+      detail::measure_hex_batch(batch, m);
+      for (std::size_t l = 0; l < lanes; ++l) partial[b].add(hexes[l], finish_lane(points[l], l, m));
+      lanes = 0;
+    };
     for (std::size_t h = b * kBlock; h < end; ++h) {
-      if (!skip_hex[h]) partial[b].add(h, hex_geometry(hex_points(mesh, HexId(static_cast<std::uint32_t>(h)))));
+      if (skip_hex[h]) continue;
+      hexes[lanes] = static_cast<std::uint32_t>(h);
+      points[lanes] = hex_points(mesh, HexId(static_cast<std::uint32_t>(h)));
+      load_lane(points[lanes], lanes, batch);
+      if (++lanes == detail::kHexLanes) flush();
     }
+    if (lanes > 0) flush();
   });
   return partial;
 }
