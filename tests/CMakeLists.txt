@@ -29,7 +29,7 @@ function(hexproof_test_suite name folder)
 endfunction()
 
 hexproof_test_suite(reference_tests reference hexproof_reference hexproof_generators hexproof_properties hexproof_io
-  hexproof_report TBB::tbb)
+  hexproof_report TBB::tbb rapidcheck rapidcheck_gtest)
 hexproof_test_suite(io_tests io hexproof_io hexproof_generators)
 hexproof_test_suite(generator_tests generators hexproof_generators hexproof_io hexproof_validators hexproof_analysis)
 hexproof_test_suite(validator_tests validators hexproof_validators hexproof_io hexproof_generators TBB::tbb rapidcheck
