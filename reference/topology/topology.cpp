@@ -20,17 +20,30 @@ namespace {
 using u32 = std::uint32_t;
 constexpr std::size_t kGrain = 2048;  // vertices (or edges) per parallel task
 
+// Items (or hexes) per parallel task of the counting sorts.
+constexpr std::size_t kItemGrain = 1 << 14;
+
 // Counting sort of `item_count` items into buckets by key: fills offsets (keys + 1) and the
-// items, made by `make(i)`, in bucket order, stable in item order. `key_of(i)` < key_count.
+// items, made by `make(i)`, in bucket order. `key_of(i)` < key_count. Both passes run in
+// parallel with atomic counters, so the order inside a bucket depends on the scheduling: every
+// caller sorts each bucket by a total order afterwards (sort_and_number_runs, sorted_hex_lists).
 template <class Item, class KeyOf, class Make>
 void bucket_by_key(std::size_t key_count, std::size_t item_count, KeyOf key_of, Make make, Buffer<u32>& offsets,
                    Buffer<Item>& items) {
+  auto each_item = [&](auto f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, item_count, kItemGrain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) f(i);
+                      });
+  };
   offsets.assign(key_count + 1, 0);
-  for (std::size_t i = 0; i < item_count; ++i) ++offsets[key_of(i) + 1];
+  each_item([&](std::size_t i) { std::atomic_ref<u32>(offsets[key_of(i) + 1]).fetch_add(1, std::memory_order_relaxed); });
   for (std::size_t k = 0; k < key_count; ++k) offsets[k + 1] += offsets[k];
   items.resize(item_count);
   // Use offsets[k] as the cursor of bucket k, then shift back by one bucket.
-  for (std::size_t i = 0; i < item_count; ++i) items[offsets[key_of(i)]++] = make(i);
+  each_item([&](std::size_t i) {
+    items[std::atomic_ref<u32>(offsets[key_of(i)]).fetch_add(1, std::memory_order_relaxed)] = make(i);
+  });
   for (std::size_t k = key_count; k > 0; --k) offsets[k] = offsets[k - 1];
   offsets[0] = 0;
 }
@@ -111,11 +124,22 @@ struct EdgeKey {
   auto operator<=>(const EdgeKey&) const = default;
 };
 
+// The face's four vertex ids in increasing order: a five-exchange sorting network, far cheaper
+// than std::sort on four values (once per half-face).
 std::array<u32, 4> sorted_face(const u32* hex, int f) {
-  std::array<u32, 4> k{};
-  for (int i = 0; i < 4; ++i) k[i] = hex[cell::kFaceVertices[f][i]];
-  std::sort(k.begin(), k.end());
-  return k;
+  const auto& fv = cell::kFaceVertices[f];
+  u32 a = hex[fv[0]], b = hex[fv[1]], c = hex[fv[2]], d = hex[fv[3]];
+  auto exchange = [](u32& x, u32& y) {
+    const u32 lo = std::min(x, y), hi = std::max(x, y);
+    x = lo;
+    y = hi;
+  };
+  exchange(a, b);
+  exchange(c, d);
+  exchange(a, c);
+  exchange(b, d);
+  exchange(b, c);
+  return {a, b, c, d};
 }
 
 }  // namespace
@@ -213,7 +237,8 @@ class TopologyBuilder {
     count.fetch_add(1, std::memory_order_relaxed);
   }
 
-  // Vertex -> hexes, each hex once per distinct vertex, in increasing hex order.
+  // Vertex -> hexes, each hex once per distinct vertex, in increasing hex order: bucketed in
+  // parallel, then each vertex's list sorted.
   void build_vertex_hexes() {
     auto distinct_at = [&](std::size_t h, int i) {
       for (int j = 0; j < i; ++j) {
@@ -222,21 +247,17 @@ class TopologyBuilder {
       return true;
     };
     Buffer<u32>& off = t_.vertex_hex_offsets_;
-    off.assign(nv_ + 1, 0);
-    for (std::size_t h = 0; h < nh_; ++h) {
-      for (int i = 0; i < 8; ++i) {
-        if (distinct_at(h, i)) ++off[hv_[8 * h + i] + 1];
-      }
-    }
-    for (std::size_t v = 0; v < nv_; ++v) off[v + 1] += off[v];
-    t_.vertex_hex_items_.resize(off[nv_]);
-    for (std::size_t h = 0; h < nh_; ++h) {
-      for (int i = 0; i < 8; ++i) {
-        if (distinct_at(h, i)) t_.vertex_hex_items_[off[hv_[8 * h + i]]++] = static_cast<u32>(h);
-      }
-    }
-    for (std::size_t v = nv_; v > 0; --v) off[v] = off[v - 1];
-    off[0] = 0;
+    Buffer<u32>& items = t_.vertex_hex_items_;
+    // A corner whose vertex appeared at an earlier corner of its hex maps to key nv_ (dropped).
+    bucket_by_key(
+        nv_ + 1, 8 * nh_, [&](std::size_t c) { return distinct_at(c / 8, static_cast<int>(c % 8)) ? hv_[c] : nv_; },
+        [](std::size_t c) { return static_cast<u32>(c / 8); }, off, items);
+    off.resize(nv_ + 1);
+    items.resize(off[nv_]);
+    if (items.size() < 8 * nh_) items.shrink_to_fit();  // repeated vertices: give back the dropped corners
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv_, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t v = r.begin(); v < r.end(); ++v) std::sort(items.data() + off[v], items.data() + off[v + 1]);
+    });
   }
 
   // Edges: half-edges bucketed by their smaller vertex, each bucket sorted by the larger one;
