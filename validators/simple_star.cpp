@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <span>
+#include <optional>
 #include <utility>
 
 #include "reference/mesh/reference_cell.h"
@@ -103,6 +104,11 @@ SimpleStarAnswer SimpleStar::test_general(const HexMesh& mesh, const Topology& t
 }
 
 SimpleStarAnswer SimpleStar::test_interior(const HexMesh& mesh, const Topology& topo, VertexId v) {
+  if (const std::optional<SimpleStarAnswer> small = test_small_interior(mesh, topo, v)) return *small;
+  return test_interior_any_size(mesh, topo, v);
+}
+
+SimpleStarAnswer SimpleStar::test_interior_any_size(const HexMesh& mesh, const Topology& topo, VertexId v) {
   const auto hexes = topo.vertex_hexes(v);
   edges_.clear();
   corners_.resize(hexes.size());
@@ -117,6 +123,52 @@ SimpleStarAnswer SimpleStar::test_interior(const HexMesh& mesh, const Topology& 
   // Each face at v gives its neighbour pair at its two hexes: fewer distinct pairs than the
   // 3F/2 faces means two faces share a pair.
   out.has_doublet = distinct_face_pairs() < 3 * hexes.size() / 2;
+  return out;
+}
+
+// The same answers in one pass over the hexes, for links of at most kLocalEdges link vertices:
+// the link's edges as a 16 x 16 bit matrix, whose repeated entries count the repeated pairs and
+// whose closure from one link vertex tells whether the link is connected (triangles that share a
+// link vertex are joined by their edges through it).
+std::optional<SimpleStarAnswer> SimpleStar::test_small_interior(const HexMesh& mesh, const Topology& topo, VertexId v) {
+  const auto hexes = topo.vertex_hexes(v);
+  std::array<std::uint32_t, kLocalEdges> neighbours;
+  std::uint32_t count = 0;
+  auto local = [&](std::uint32_t w) -> std::uint32_t {
+    for (std::uint32_t i = 0; i < count; ++i) {
+      if (neighbours[i] == w) return i;
+    }
+    if (count == kLocalEdges) return kLocalEdges;  // too many: the general path
+    neighbours[count] = w;
+    return count++;
+  };
+  std::array<std::uint16_t, kLocalEdges> adjacent{};
+  std::size_t repeated = 0;  // pair insertions that found the pair already there
+  auto insert = [&](std::uint32_t a, std::uint32_t b) {
+    repeated += (adjacent[a] >> b) & 1u;
+    adjacent[a] |= static_cast<std::uint16_t>(1u << b);
+    adjacent[b] |= static_cast<std::uint16_t>(1u << a);
+  };
+  for (const std::uint32_t h : hexes) {
+    const auto hv = mesh.hex(HexId(h));
+    const auto& n = cell::kCornerNeighbours[corner_of(hv, v.value)];
+    const std::uint32_t a = local(hv[n[0]]), b = local(hv[n[1]]), c = local(hv[n[2]]);
+    if (a == kLocalEdges || b == kLocalEdges || c == kLocalEdges) return std::nullopt;
+    insert(a, b);
+    insert(b, c);
+    insert(c, a);
+  }
+  std::uint32_t reached = 1, grown = 0;
+  while (grown != reached) {
+    grown = reached;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      if ((grown >> i) & 1u) reached |= adjacent[i];
+    }
+  }
+  SimpleStarAnswer out;
+  const std::size_t faces = 3 * hexes.size();  // pair insertions, two per face at v
+  out.link_ok = 2 * count == hexes.size() + 4 && reached == (1u << count) - 1;
+  out.has_doublet = faces - repeated < faces / 2;
   return out;
 }
 

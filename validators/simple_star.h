@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "reference/mesh/hex_mesh.h"
@@ -37,7 +38,11 @@ class SimpleStar {
   // Any such vertex: reads the hexes' edges and faces and the faces' half-faces.
   SimpleStarAnswer test_general(const HexMesh& mesh, const Topology& topo, VertexId v);
   // Also requires topo.is_manifold() and v not on the boundary: reads the hexes' vertex rows.
+  // Takes test_small_interior's answer when it has one, test_interior_any_size's otherwise.
   SimpleStarAnswer test_interior(const HexMesh& mesh, const Topology& topo, VertexId v);
+  SimpleStarAnswer test_interior_any_size(const HexMesh& mesh, const Topology& topo, VertexId v);
+  // The same answer in fixed arrays, or none when the link has more than kLocalEdges vertices.
+  std::optional<SimpleStarAnswer> test_small_interior(const HexMesh& mesh, const Topology& topo, VertexId v);
 
  private:
   std::vector<std::uint32_t> edges_;                 // distinct edges at v (link vertices)

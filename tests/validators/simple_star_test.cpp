@@ -34,6 +34,7 @@ struct Compared {
   std::size_t disagreements = 0;  // answers that differ from the gathered star's
   std::size_t bad_links = 0;  // vertices whose link is not a sphere or disk
   std::size_t interior = 0;   // vertices that test_interior answered too
+  std::size_t small_interior = 0;  // of those, vertices test_small_interior answered
   std::size_t interior_doublets = 0;  // of those, vertices with a face doublet
 };
 
@@ -51,6 +52,11 @@ Compared compare_answers(const HexMesh& m) {
     std::vector<SimpleStarAnswer> got{simple.test(m, t, vid), simple.test_general(m, t, vid)};
     if (t.is_manifold() && !t.vertex_on_boundary(vid)) {
       got.push_back(simple.test_interior(m, t, vid));
+      got.push_back(simple.test_interior_any_size(m, t, vid));
+      if (const auto small = simple.test_small_interior(m, t, vid)) {
+        got.push_back(*small);
+        ++seen.small_interior;
+      }
       ++seen.interior;
       seen.interior_doublets += want.has_doublet;
     }
@@ -116,12 +122,13 @@ TEST(SimpleStar, DoubletsAgree) { expect_same_answers(testing::doublet()); }
 // Links built by hand, each the only interior vertex (the centre) of a manifold star: the
 // octahedron (a sphere), a torus (chi 0), a sphere next to a torus (chi 2 but two components:
 // only the connectivity test rejects it), two spheres (chi 4), spheres with more link vertices
-// than the shortcuts' bit sets hold (17 and 66 link vertices), and a sphere with a face doublet.
+// than the shortcuts' bit sets hold (16 fit, 17 and 66 do not), and a sphere with a face doublet.
 TEST(SimpleStar, HandBuiltLinks) {
   struct Case {
     const char* name;
     std::vector<testing::LinkTriangle> link;
     std::size_t bad, doublets;
+    bool small;  // at most 16 link vertices: test_small_interior answers
   };
   std::vector<testing::LinkTriangle> sphere_and_torus = testing::octahedron_link();
   for (testing::LinkTriangle t : testing::torus_link()) {
@@ -129,15 +136,16 @@ TEST(SimpleStar, HandBuiltLinks) {
     sphere_and_torus.push_back(t);
   }
   const std::vector<Case> cases{
-      {"octahedron", testing::octahedron_link(), 0, 0},
-      {"torus", testing::torus_link(), 1, 0},
-      {"sphere and torus", sphere_and_torus, 1, 0},
-      {"two spheres", joined(testing::octahedron_link(), bipyramid_link(4, 10)), 1, 0},
-      {"17 link vertices", bipyramid_link(15), 0, 0},
-      {"66 link vertices", bipyramid_link(64), 0, 0},
-      {"66 link vertices and a second sphere", joined(bipyramid_link(64), bipyramid_link(5, 100)), 1, 0},
-      {"doublet sphere", doublet_sphere_link(), 0, 1},
-      {"doublet sphere beside 17 link vertices", joined(bipyramid_link(15), doublet_sphere_link(50)), 1, 1},
+      {"octahedron", testing::octahedron_link(), 0, 0, true},
+      {"torus", testing::torus_link(), 1, 0, true},
+      {"sphere and torus", sphere_and_torus, 1, 0, true},
+      {"two spheres", joined(testing::octahedron_link(), bipyramid_link(4, 10)), 1, 0, true},
+      {"16 link vertices", bipyramid_link(14), 0, 0, true},
+      {"17 link vertices", bipyramid_link(15), 0, 0, false},
+      {"66 link vertices", bipyramid_link(64), 0, 0, false},
+      {"66 link vertices and a second sphere", joined(bipyramid_link(64), bipyramid_link(5, 100)), 1, 0, false},
+      {"doublet sphere", doublet_sphere_link(), 0, 1, true},
+      {"doublet sphere beside 17 link vertices", joined(bipyramid_link(15), doublet_sphere_link(50)), 1, 1, false},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -145,6 +153,7 @@ TEST(SimpleStar, HandBuiltLinks) {
     EXPECT_EQ(seen.interior, 1u);  // the centre took test_interior's path too
     EXPECT_EQ(seen.bad_links, c.bad);
     EXPECT_EQ(seen.interior_doublets, c.doublets);
+    EXPECT_EQ(seen.small_interior, c.small ? 1u : 0u);
   }
 }
 
