@@ -20,30 +20,28 @@ namespace {
 using u32 = std::uint32_t;
 constexpr std::size_t kGrain = 2048;  // vertices (or edges) per parallel task
 
-// Items (or hexes) per parallel task of the counting sorts.
-constexpr std::size_t kItemGrain = 1 << 14;
-
-// Counting sort of `item_count` items into buckets by key: fills offsets (keys + 1) and the
-// items, made by `make(i)`, in bucket order. `key_of(i)` < key_count. Both passes run in
-// parallel with atomic counters, so the order inside a bucket depends on the scheduling: every
-// caller sorts each bucket by a total order afterwards (sort_and_number_runs, sorted_hex_lists).
-template <class Item, class KeyOf, class Make>
-void bucket_by_key(std::size_t key_count, std::size_t item_count, KeyOf key_of, Make make, Buffer<u32>& offsets,
+// Counting sort of the items of every hex, `Per` of them (item i is hex i / Per's i % Per-th),
+// into buckets by key: fills offsets (keys + 1) and the items, made by `make(i)`, in bucket
+// order, stable in item order. `keys_of(h, keys)` writes hex h's Per keys, each < key_count.
+// Hex by hex, so that a key is a few instructions on the hex's row already loaded. Sequential:
+// an atomic increment costs about 12 times a plain one on this machine (measured: 12 ns), more
+// than counting and scattering in parallel would save.
+template <std::size_t Per, class Item, class KeysOf, class Make>
+void bucket_by_hex(std::size_t key_count, std::size_t hex_count, KeysOf keys_of, Make make, Buffer<u32>& offsets,
                    Buffer<Item>& items) {
-  auto each_item = [&](auto f) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, item_count, kItemGrain),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i < r.end(); ++i) f(i);
-                      });
-  };
+  std::array<u32, Per> keys;
   offsets.assign(key_count + 1, 0);
-  each_item([&](std::size_t i) { std::atomic_ref<u32>(offsets[key_of(i) + 1]).fetch_add(1, std::memory_order_relaxed); });
+  for (std::size_t h = 0; h < hex_count; ++h) {
+    keys_of(h, keys);
+    for (std::size_t j = 0; j < Per; ++j) ++offsets[keys[j] + 1];
+  }
   for (std::size_t k = 0; k < key_count; ++k) offsets[k + 1] += offsets[k];
-  items.resize(item_count);
+  items.resize(Per * hex_count);
   // Use offsets[k] as the cursor of bucket k, then shift back by one bucket.
-  each_item([&](std::size_t i) {
-    items[std::atomic_ref<u32>(offsets[key_of(i)]).fetch_add(1, std::memory_order_relaxed)] = make(i);
-  });
+  for (std::size_t h = 0; h < hex_count; ++h) {
+    keys_of(h, keys);
+    for (std::size_t j = 0; j < Per; ++j) items[offsets[keys[j]]++] = make(Per * h + j);
+  }
   for (std::size_t k = key_count; k > 0; --k) offsets[k] = offsets[k - 1];
   offsets[0] = 0;
 }
@@ -187,8 +185,11 @@ class TopologyBuilder {
   void build_faces() {
     Buffer<u32> offsets;
     Buffer<HalfFace> items;
-    bucket_by_key(
-        nv_, 6 * nh_, [&](std::size_t hf) { return min_face_vertex(hv_ + 8 * (hf / 6), static_cast<int>(hf % 6)); },
+    bucket_by_hex<6>(
+        nv_, nh_,
+        [&](std::size_t h, std::array<u32, 6>& keys) {
+          for (int f = 0; f < 6; ++f) keys[f] = min_face_vertex(hv_ + 8 * h, f);
+        },
         [](std::size_t hf) { return HalfFace{static_cast<u32>(hf)}; }, offsets, items);
     progress_.done(0.15);
     t_.hex_faces_.resize(6 * nh_);
@@ -237,27 +238,27 @@ class TopologyBuilder {
     count.fetch_add(1, std::memory_order_relaxed);
   }
 
-  // Vertex -> hexes, each hex once per distinct vertex, in increasing hex order: bucketed in
-  // parallel, then each vertex's list sorted.
+  // Vertex -> hexes, each hex once per distinct vertex, in increasing hex order (the sort is
+  // stable).
   void build_vertex_hexes() {
-    auto distinct_at = [&](std::size_t h, int i) {
-      for (int j = 0; j < i; ++j) {
-        if (hv_[8 * h + j] == hv_[8 * h + i]) return false;
-      }
-      return true;
-    };
     Buffer<u32>& off = t_.vertex_hex_offsets_;
     Buffer<u32>& items = t_.vertex_hex_items_;
-    // A corner whose vertex appeared at an earlier corner of its hex maps to key nv_ (dropped).
-    bucket_by_key(
-        nv_ + 1, 8 * nh_, [&](std::size_t c) { return distinct_at(c / 8, static_cast<int>(c % 8)) ? hv_[c] : nv_; },
+    // A corner whose vertex appeared at an earlier corner of its hex gets key nv_: dropped.
+    bucket_by_hex<8>(
+        nv_ + 1, nh_,
+        [&](std::size_t h, std::array<u32, 8>& keys) {
+          const u32* hex = hv_ + 8 * h;
+          for (int i = 0; i < 8; ++i) {
+            keys[i] = hex[i];
+            for (int j = 0; j < i; ++j) {
+              if (hex[j] == hex[i]) keys[i] = static_cast<u32>(nv_);
+            }
+          }
+        },
         [](std::size_t c) { return static_cast<u32>(c / 8); }, off, items);
     off.resize(nv_ + 1);
     items.resize(off[nv_]);
     if (items.size() < 8 * nh_) items.shrink_to_fit();  // repeated vertices: give back the dropped corners
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv_, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t v = r.begin(); v < r.end(); ++v) std::sort(items.data() + off[v], items.data() + off[v + 1]);
-    });
   }
 
   // Edges: half-edges bucketed by their smaller vertex, each bucket sorted by the larger one;
@@ -269,8 +270,12 @@ class TopologyBuilder {
       return std::pair{std::min(hex[ev[0]], hex[ev[1]]), std::max(hex[ev[0]], hex[ev[1]])};
     };
     Buffer<u32> offsets;
-    bucket_by_key(
-        nv_, 12 * nh_, [&](std::size_t he) { return ends(he).first; },
+    bucket_by_hex<12>(
+        nv_, nh_,
+        [&](std::size_t h, std::array<u32, 12>& keys) {
+          const u32* hex = hv_ + 8 * h;
+          for (int e = 0; e < 12; ++e) keys[e] = std::min(hex[cell::kEdgeVertices[e][0]], hex[cell::kEdgeVertices[e][1]]);
+        },
         [](std::size_t he) { return FanSlot{static_cast<u32>(he) * 2}; }, offsets, t_.fan_items_);
     progress_.done(0.65);
     t_.hex_edges_.resize(12 * nh_);
