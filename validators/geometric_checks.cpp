@@ -30,18 +30,6 @@ bool finite(const Point3& p) { return std::isfinite(p.x) && std::isfinite(p.y) &
 
 }  // namespace
 
-bool HexGeometry::inverted() const {
-  return std::any_of(corner_sign.begin(), corner_sign.end(), [](int s) { return s < 0; });
-}
-
-bool HexGeometry::degenerate() const {
-  return !inverted() && std::any_of(corner_sign.begin(), corner_sign.end(), [](int s) { return s == 0; });
-}
-
-double HexGeometry::signed_corner_jacobian(int corner) const {
-  return corner_sign[corner] == 0 ? 0.0 : corner_sign[corner] * std::abs(corner_jacobian[corner]);
-}
-
 std::array<Point3, 8> hex_points(const HexMesh& mesh, HexId h) {
   std::array<Point3, 8> p;
   const auto hv = mesh.hex(h);

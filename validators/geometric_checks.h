@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <span>
 
 #include "reference/mesh/hex_mesh.h"
@@ -23,11 +24,22 @@ struct HexGeometry {
   // principal axis) vectors; the sign of a corner's term is the exact sign. See definitions.md.
   double scaled_jacobian = 0;
 
-  bool inverted() const;    // some corner tetrahedron is negatively oriented (exactly)
-  bool degenerate() const;  // none negative, some exactly flat
+  // Defined here so that the per-hex statistics inline them.
+  bool inverted() const {  // some corner tetrahedron is negatively oriented (exactly)
+    bool any = false;
+    for (int s : corner_sign) any |= s < 0;
+    return any;
+  }
+  bool degenerate() const {  // none negative, some exactly flat
+    bool any = false;
+    for (int s : corner_sign) any |= s == 0;
+    return !inverted() && any;
+  }
   // The corner Jacobian with its sign replaced by the exact one (0 when exactly flat). This is
   // the value the statistics and the untangling objective use.
-  double signed_corner_jacobian(int corner) const;
+  double signed_corner_jacobian(int corner) const {
+    return corner_sign[corner] == 0 ? 0.0 : corner_sign[corner] * std::abs(corner_jacobian[corner]);
+  }
 };
 
 // The geometry of one hex. The points must be finite (add_geometric_checks reports hexes with a
