@@ -40,7 +40,8 @@ std::array<Point3, 8> hex_points(const HexMesh& mesh, HexId h) {
 namespace {
 
 // Lane l of a batch from the hex's corner points.
-void load_lane(const std::array<Point3, 8>& p, std::size_t l, detail::HexBatch& batch) {
+template <std::size_t N>
+void load_lane(const std::array<Point3, 8>& p, std::size_t l, detail::HexBatch<N>& batch) {
   for (int c = 0; c < 8; ++c) {
     batch.x[c][l] = p[c].x;
     batch.y[c][l] = p[c].y;
@@ -50,7 +51,8 @@ void load_lane(const std::array<Point3, 8>& p, std::size_t l, detail::HexBatch& 
 
 // Lane l's geometry: the exact predicate decides the signs the filter left open, and the scaled
 // Jacobian takes the exact sign of each corner.
-HexGeometry finish_lane(const std::array<Point3, 8>& p, std::size_t l, const detail::HexBatchMeasures& m) {
+template <std::size_t N>
+HexGeometry finish_lane(const std::array<Point3, 8>& p, std::size_t l, const detail::HexBatchMeasures<N>& m) {
   HexGeometry g;
   double scaled = std::numeric_limits<double>::infinity();
   for (int c = 0; c < 8; ++c) {
@@ -70,9 +72,9 @@ HexGeometry finish_lane(const std::array<Point3, 8>& p, std::size_t l, const det
 }  // namespace
 
 HexGeometry hex_geometry(const std::array<Point3, 8>& p) {
-  detail::HexBatch batch;
-  for (std::size_t l = 0; l < detail::kHexLanes; ++l) load_lane(p, l, batch);
-  detail::HexBatchMeasures m;
+  detail::HexBatch<2> batch;
+  for (std::size_t l = 0; l < 2; ++l) load_lane(p, l, batch);
+  detail::HexBatchMeasures<2> m;
   detail::measure_hex_batch(batch, m);
   return finish_lane(p, 0, m);
 }
@@ -143,8 +145,8 @@ std::vector<Partial> measure_blocks(const HexMesh& mesh, const std::vector<std::
     const std::size_t end = std::min(mesh.hex_count(), (b + 1) * kBlock);
     std::array<std::uint32_t, detail::kHexLanes> hexes{};
     std::array<std::array<Point3, 8>, detail::kHexLanes> points{};
-    detail::HexBatch batch;
-    detail::HexBatchMeasures m;
+    detail::HexBatch<detail::kHexLanes> batch;
+    detail::HexBatchMeasures<detail::kHexLanes> m;
     std::size_t lanes = 0;
     auto flush = [&] {
       // Unused lanes repeat the last hex: computed, never read.

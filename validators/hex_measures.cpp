@@ -22,8 +22,9 @@ using Lane = std::size_t;
 // The vectors of a hex: its 12 edges (first to second vertex of cell::kEdgeVertices), then its
 // 3 principal axes (the sum of the four edges of a direction, in edge order).
 constexpr int kVectors = 15, kFirstAxis = 12;
+template <std::size_t N>
 struct Vectors {
-  std::array<Lanes, kVectors> x, y, z;
+  std::array<Lanes<N>, kVectors> x, y, z;
 };
 
 // Local edge between corner c and its k-th neighbour, and whether it points away from c: then
@@ -49,11 +50,13 @@ constexpr std::array<std::array<CornerEdge, 3>, 8> kCornerEdges = [] {
 }();
 
 // c = b - a, lane by lane.
-void difference(const Lanes& b, const Lanes& a, Lanes& c) {
-  for (Lane l = 0; l < kHexLanes; ++l) c[l] = b[l] - a[l];
+template <std::size_t N>
+void difference(const Lanes<N>& b, const Lanes<N>& a, Lanes<N>& c) {
+  for (Lane l = 0; l < N; ++l) c[l] = b[l] - a[l];
 }
 
-void edges_and_axes(const HexBatch& in, Vectors& raw) {
+template <std::size_t N>
+void edges_and_axes(const HexBatch<N>& in, Vectors<N>& raw) {
   for (int e = 0; e < 12; ++e) {
     const int a = cell::kEdgeVertices[e][0], b = cell::kEdgeVertices[e][1];
     difference(in.x[b], in.x[a], raw.x[e]);
@@ -63,10 +66,10 @@ void edges_and_axes(const HexBatch& in, Vectors& raw) {
   // 0 + e is not e for e = -0: each sum starts from 0, as a hex at a time does.
   for (auto* coordinate : {&raw.x, &raw.y, &raw.z}) {
     for (int d = 0; d < 3; ++d) {
-      const Lanes &e0 = (*coordinate)[4 * d], &e1 = (*coordinate)[4 * d + 1], &e2 = (*coordinate)[4 * d + 2],
+      const Lanes<N> &e0 = (*coordinate)[4 * d], &e1 = (*coordinate)[4 * d + 1], &e2 = (*coordinate)[4 * d + 2],
                   &e3 = (*coordinate)[4 * d + 3];
-      Lanes& s = (*coordinate)[kFirstAxis + d];
-      for (Lane l = 0; l < kHexLanes; ++l) s[l] = (((0.0 + e0[l]) + e1[l]) + e2[l]) + e3[l];
+      Lanes<N>& s = (*coordinate)[kFirstAxis + d];
+      for (Lane l = 0; l < N; ++l) s[l] = (((0.0 + e0[l]) + e1[l]) + e2[l]) + e3[l];
     }
   }
 }
@@ -74,9 +77,10 @@ void edges_and_axes(const HexBatch& in, Vectors& raw) {
 // Each vector scaled to unit length, and its largest absolute component (0: the zero vector,
 // whose unit lanes are then NaN and never read). Dividing by that component first keeps tiny or
 // huge vectors from underflowing or overflowing the squared length.
-void normalise(const Vectors& raw, Vectors& unit, std::array<Lanes, kVectors>& largest) {
+template <std::size_t N>
+void normalise(const Vectors<N>& raw, Vectors<N>& unit, std::array<Lanes<N>, kVectors>& largest) {
   for (int v = 0; v < kVectors; ++v) {
-    for (Lane l = 0; l < kHexLanes; ++l) {
+    for (Lane l = 0; l < N; ++l) {
       const double m = std::max(std::max(std::abs(raw.x[v][l]), std::abs(raw.y[v][l])), std::abs(raw.z[v][l]));
       largest[v][l] = m;
       const double x = raw.x[v][l] / m, y = raw.y[v][l] / m, z = raw.z[v][l] / m;
@@ -112,8 +116,8 @@ void normalise(const Vectors& raw, Vectors& unit, std::array<Lanes, kVectors>& l
 }
 
 // p[n] - p[c] for the k-th neighbour of corner C, lane l: an edge or its exact negation.
-template <int C, int K>
-[[gnu::always_inline]] inline double from_corner(const std::array<Lanes, kVectors>& raw, Lane l) {
+template <int C, int K, std::size_t N>
+[[gnu::always_inline]] inline double from_corner(const std::array<Lanes<N>, kVectors>& raw, Lane l) {
   constexpr CornerEdge ce = kCornerEdges[C][K];
   if constexpr (ce.outward) {
     return raw[ce.edge][l];
@@ -122,14 +126,14 @@ template <int C, int K>
   }
 }
 
-template <int C>
-void measure_corner(const Vectors& raw, const Vectors& unit, const std::array<Lanes, kVectors>& largest,
-                    HexBatchMeasures& out) {
+template <int C, std::size_t N>
+void measure_corner(const Vectors<N>& raw, const Vectors<N>& unit, const std::array<Lanes<N>, kVectors>& largest,
+                    HexBatchMeasures<N>& out) {
   constexpr auto ce = kCornerEdges[C];
-  for (Lane l = 0; l < kHexLanes; ++l) {
-    const double ax = from_corner<C, 0>(raw.x, l), ay = from_corner<C, 0>(raw.y, l), az = from_corner<C, 0>(raw.z, l);
-    const double bx = from_corner<C, 1>(raw.x, l), by = from_corner<C, 1>(raw.y, l), bz = from_corner<C, 1>(raw.z, l);
-    const double dx = from_corner<C, 2>(raw.x, l), dy = from_corner<C, 2>(raw.y, l), dz = from_corner<C, 2>(raw.z, l);
+  for (Lane l = 0; l < N; ++l) {
+    const double ax = from_corner<C, 0, N>(raw.x, l), ay = from_corner<C, 0, N>(raw.y, l), az = from_corner<C, 0, N>(raw.z, l);
+    const double bx = from_corner<C, 1, N>(raw.x, l), by = from_corner<C, 1, N>(raw.y, l), bz = from_corner<C, 1, N>(raw.z, l);
+    const double dx = from_corner<C, 2, N>(raw.x, l), dy = from_corner<C, 2, N>(raw.y, l), dz = from_corner<C, 2, N>(raw.z, l);
     const double value = det(ax, ay, az, bx, by, bz, dx, dy, dz);
     out.corner_jacobian[C][l] = value;
     out.filtered_sign[C][l] = filtered_sign(ax, ay, az, bx, by, bz, dx, dy, dz, value);
@@ -143,9 +147,10 @@ void measure_corner(const Vectors& raw, const Vectors& unit, const std::array<La
   }
 }
 
-void measure_centre(const Vectors& unit, const std::array<Lanes, kVectors>& largest, HexBatchMeasures& out) {
+template <std::size_t N>
+void measure_centre(const Vectors<N>& unit, const std::array<Lanes<N>, kVectors>& largest, HexBatchMeasures<N>& out) {
   constexpr int a = kFirstAxis, b = kFirstAxis + 1, c = kFirstAxis + 2;
-  for (Lane l = 0; l < kHexLanes; ++l) {
+  for (Lane l = 0; l < N; ++l) {
     const double u = det(unit.x[a][l], unit.y[a][l], unit.z[a][l], unit.x[b][l], unit.y[b][l], unit.z[b][l],
                          unit.x[c][l], unit.y[c][l], unit.z[c][l]);
     const bool nonzero = (largest[a][l] != 0) & (largest[b][l] != 0) & (largest[c][l] != 0);
@@ -155,9 +160,10 @@ void measure_centre(const Vectors& unit, const std::array<Lanes, kVectors>& larg
 
 }  // namespace
 
-void measure_hex_batch(const HexBatch& in, HexBatchMeasures& out) {
-  Vectors raw, unit;
-  std::array<Lanes, kVectors> largest;
+template <std::size_t N>
+void measure_hex_batch(const HexBatch<N>& in, HexBatchMeasures<N>& out) {
+  Vectors<N> raw, unit;
+  std::array<Lanes<N>, kVectors> largest;
   edges_and_axes(in, raw);
   normalise(raw, unit, largest);
   [&]<int... C>(std::integer_sequence<int, C...>) {
@@ -165,5 +171,8 @@ void measure_hex_batch(const HexBatch& in, HexBatchMeasures& out) {
   }(std::make_integer_sequence<int, 8>{});
   measure_centre(unit, largest, out);
 }
+
+template void measure_hex_batch<kHexLanes>(const HexBatch<kHexLanes>&, HexBatchMeasures<kHexLanes>&);
+template void measure_hex_batch<2>(const HexBatch<2>&, HexBatchMeasures<2>&);
 
 }  // namespace hexproof::validators::detail

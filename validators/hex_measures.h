@@ -12,30 +12,37 @@
 
 namespace hexproof::validators::detail {
 
+// Lanes per batch of the geometric checks; hex_geometry's single hex takes a batch of 2 (one
+// SSE2 vector).
 inline constexpr std::size_t kHexLanes = 16;
-using Lanes = std::array<double, kHexLanes>;
+template <std::size_t N>
+using Lanes = std::array<double, N>;
 
 // The filter's answer where it cannot decide: the exact predicate must (geometric_checks.cpp).
 inline constexpr double kUndecidedSign = 2;
 
+template <std::size_t N>
 struct HexBatch {
   // Corner points in reference_cell.h order, one hex per lane; every lane is computed (fill the
   // unused ones with a copy of a used one) and must hold finite coordinates.
-  std::array<Lanes, 8> x{}, y{}, z{};
+  std::array<Lanes<N>, 8> x{}, y{}, z{};
 };
 
+template <std::size_t N>
 struct HexBatchMeasures {
   // det(p[n0] - p[c], p[n1] - p[c], p[n2] - p[c]) for the neighbours n of cell::kCornerNeighbours[c].
-  std::array<Lanes, 8> corner_jacobian{};
+  std::array<Lanes<N>, 8> corner_jacobian{};
   // +1 or -1 where Shewchuk's forward error bound proves that sign, else kUndecidedSign.
-  std::array<Lanes, 8> filtered_sign{};
+  std::array<Lanes<N>, 8> filtered_sign{};
   // |det| of the same three edge vectors scaled to unit length; 0 when one of them is zero.
-  std::array<Lanes, 8> unit_magnitude{};
+  std::array<Lanes<N>, 8> unit_magnitude{};
   // det of the three principal axes (sums of the four edges of a direction) scaled to unit
   // length; 0 when one of them is zero.
-  Lanes centre{};
+  Lanes<N> centre{};
 };
 
-void measure_hex_batch(const HexBatch& in, HexBatchMeasures& out);
+// Defined for N = kHexLanes and N = 2 (hex_measures.cpp).
+template <std::size_t N>
+void measure_hex_batch(const HexBatch<N>& in, HexBatchMeasures<N>& out);
 
 }  // namespace hexproof::validators::detail

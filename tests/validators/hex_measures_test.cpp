@@ -154,7 +154,7 @@ std::array<Point3, 8> generated_hex() {
   return p;
 }
 
-void load(const std::array<Point3, 8>& p, std::size_t lane, detail::HexBatch& batch) {
+void load(const std::array<Point3, 8>& p, std::size_t lane, detail::HexBatch<detail::kHexLanes>& batch) {
   for (int c = 0; c < 8; ++c) {
     batch.x[c][lane] = p[c].x;
     batch.y[c][lane] = p[c].y;
@@ -162,7 +162,8 @@ void load(const std::array<Point3, 8>& p, std::size_t lane, detail::HexBatch& ba
   }
 }
 
-void expect_lane_matches(const std::array<Point3, 8>& p, const detail::HexBatchMeasures& m, std::size_t lane) {
+void expect_lane_matches(const std::array<Point3, 8>& p, const detail::HexBatchMeasures<detail::kHexLanes>& m,
+                         std::size_t lane) {
   for (int c = 0; c < 8; ++c) {
     const CornerReference r = corner_reference(p, c);
     RC_ASSERT(bits(m.corner_jacobian[c][lane]) == bits(r.jacobian));
@@ -173,13 +174,13 @@ void expect_lane_matches(const std::array<Point3, 8>& p, const detail::HexBatchM
 }
 
 RC_GTEST_PROP(HexMeasures, EveryLaneMatchesTheHexAtATimeFormulas, ()) {
-  detail::HexBatch batch;
+  detail::HexBatch<detail::kHexLanes> batch;
   std::array<std::array<Point3, 8>, detail::kHexLanes> hexes;
   for (std::size_t l = 0; l < detail::kHexLanes; ++l) {
     hexes[l] = generated_hex();
     load(hexes[l], l, batch);
   }
-  detail::HexBatchMeasures m;
+  detail::HexBatchMeasures<detail::kHexLanes> m;
   detail::measure_hex_batch(batch, m);
   for (std::size_t l = 0; l < detail::kHexLanes; ++l) expect_lane_matches(hexes[l], m, l);
 }
