@@ -8,9 +8,12 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <condition_variable>
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -69,6 +72,87 @@ bool write_all(int fd, const char* data, std::size_t n, int* err) {
   return true;
 }
 
+// A file this large is written with its data made durable while it is written, and a replaced
+// one this large is freed off the caller's path (below that, neither is worth a thread).
+constexpr std::uint64_t kLargeFile = std::uint64_t{8} << 20;
+
+// Makes a large temporary's data durable while it is still being written. On this machine's
+// virtual disk an fsync costs in proportion to the bytes written since the last one (the host
+// writes them out then), whatever writeback was started before: 40-50 ms for 94 MB. So a
+// thread calls fdatasync each time another block has been queued, and commit()'s fsync is left
+// with the last block. The first error is kept: the kernel reports a writeback error to a
+// descriptor once, so the final fsync alone could miss it.
+class BackgroundSync {
+ public:
+  explicit BackgroundSync(int fd) : fd_(fd), thread_([this] { run(); }) {}
+  ~BackgroundSync() { stop(); }
+  BackgroundSync(const BackgroundSync&) = delete;
+  BackgroundSync& operator=(const BackgroundSync&) = delete;
+
+  // More data has been queued for writeback.
+  void poke() {
+    {
+      const std::lock_guard lock(m_);
+      pending_ = true;
+    }
+    cv_.notify_one();
+  }
+  // Waits for the thread; the first error of its fdatasync calls, 0 if none.
+  int stop() {
+    {
+      const std::lock_guard lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_one();
+    if (thread_.joinable()) thread_.join();
+    return error_;
+  }
+
+ private:
+  void run() {
+    std::unique_lock lock(m_);
+    for (;;) {
+      cv_.wait(lock, [this] { return pending_ || stop_; });
+      if (stop_) return;
+      pending_ = false;
+      lock.unlock();
+      const int err = ::fdatasync(fd_) == 0 ? 0 : errno;
+      lock.lock();
+      if (err != 0 && error_ == 0) error_ = err;
+    }
+  }
+  int fd_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool pending_ = false, stop_ = false;
+  int error_ = 0;
+  std::thread thread_;  // last: started once the members it reads exist
+};
+
+// An O_PATH descriptor of `target` when it is a large regular file that the rename will unlink
+// (its only name), else -1. Holding it keeps the rename from freeing the old file's blocks and
+// cached pages (60-70 ms for 94 MB on this machine); release_in_background() frees them later.
+// Nothing can be left behind: the kernel frees an unlinked file when its last descriptor
+// closes, at the latest when the process ends, however it ends.
+int hold_replaced_file(const std::filesystem::path& target) {
+  struct stat st {};
+  if (::lstat(target.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1) return -1;
+  if (static_cast<std::uint64_t>(st.st_size) < kLargeFile) return -1;
+  return ::open(target.c_str(), O_PATH | O_NOFOLLOW | O_CLOEXEC);
+}
+
+// Closes `fd` on a thread of its own, so that freeing the replaced file overlaps whatever the
+// caller does next (the rest of the command, its teardown). The thread touches nothing but the
+// descriptor, so it may outlive main(); the process's exit waits for a close in progress.
+void release_in_background(int fd) noexcept {
+  if (fd < 0) return;
+  try {
+    std::thread([fd] { ::close(fd); }).detach();
+  } catch (const std::system_error&) {
+    ::close(fd);
+  }
+}
+
 }  // namespace
 
 void refuse_same_file(const std::filesystem::path& input, const std::filesystem::path& output) {
@@ -95,6 +179,11 @@ struct AtomicFile::Buffer : std::streambuf {
   int error = 0;
   char data[1 << 16];
   std::uint64_t written = 0, queued = 0;  // bytes written; bytes already handed to writeback
+  bool durable_while_writing = false;     // a regular temporary, not a device written in place
+  std::unique_ptr<BackgroundSync> syncer;  // started with the first full block
+
+  // Waits for the background fdatasync calls; the first error of theirs (0 if none).
+  int stop_sync() { return syncer ? syncer->stop() : 0; }
 
   bool drain() {
     const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
@@ -113,12 +202,21 @@ struct AtomicFile::Buffer : std::streambuf {
   // and formatting overlap). Only a hint: durability still comes from the fsync.
   void start_writeback() {
 #ifdef __linux__
-    constexpr std::uint64_t kBlock = std::uint64_t{8} << 20;
-    if (written - queued < kBlock) return;
-    const std::uint64_t end = written - written % kBlock;
+    if (written - queued < kLargeFile) return;
+    const std::uint64_t end = written - written % kLargeFile;
     ::sync_file_range(fd, static_cast<off_t>(queued), static_cast<off_t>(end - queued), SYNC_FILE_RANGE_WRITE);
     queued = end;
 #endif
+    if (!durable_while_writing) return;
+    if (!syncer) {
+      try {
+        syncer = std::make_unique<BackgroundSync>(fd);
+      } catch (const std::system_error&) {  // no thread: commit()'s fsync does it all
+        durable_while_writing = false;
+        return;
+      }
+    }
+    syncer->poke();
   }
   int overflow(int c) override {
     if (!drain()) return traits_type::eof();
@@ -173,6 +271,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   register_temp(temp_.c_str());
   ::fchmod(fd_, mode_for(target_));
   buffer_ = std::make_unique<Buffer>(fd_);
+  buffer_->durable_while_writing = true;
   stream_ = std::make_unique<std::ostream>(buffer_.get());
 }
 
@@ -183,6 +282,7 @@ AtomicFile::~AtomicFile() {
 std::ostream& AtomicFile::stream() { return *stream_; }
 
 void AtomicFile::discard() noexcept {
+  if (buffer_) buffer_->stop_sync();  // its thread uses the descriptor
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   if (!temp_.empty()) {
@@ -201,11 +301,14 @@ void AtomicFile::commit() {
     if (err != 0) throw std::runtime_error("cannot write " + target_.string() + ": " + reason(err));
     return;
   }
+  if (const int sync_err = buffer_->stop_sync(); err == 0) err = sync_err;
   if (err == 0 && ::fsync(fd_) != 0) err = errno;
   const int fd = std::exchange(fd_, -1);
   if (::close(fd) != 0 && err == 0) err = errno;
+  const int replaced = err == 0 ? hold_replaced_file(target_) : -1;
   if (err == 0 && std::rename(temp_.c_str(), target_.c_str()) != 0) err = errno;
   if (err != 0) {
+    if (replaced >= 0) ::close(replaced);
     discard();
     throw std::runtime_error("cannot write " + target_.string() + ": " + reason(err));
   }
@@ -218,6 +321,8 @@ void AtomicFile::commit() {
     ::fsync(dir);
     ::close(dir);
   }
+  // After the folder's fsync, so that freeing the old file is no part of that journal commit.
+  release_in_background(replaced);
 }
 
 void make_output_folder(const std::filesystem::path& dir) {

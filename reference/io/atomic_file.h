@@ -2,6 +2,9 @@
 //
 // AtomicFile writes into a temporary file in the target's own folder (same file system, so the
 // final rename is atomic), flushes it to disk, and renames it over the target only in commit().
+// A large file (8 MB and more) is made durable while it is written (a thread of the AtomicFile's
+// own calls fdatasync after each 8 MB), so that commit()'s fsync waits for the last block only;
+// a large file it replaces is freed by a short-lived thread after the rename (see commit()).
 // A writer that throws or is destroyed before commit() removes the temporary; the old target,
 // if any, is untouched. When the target is a symbolic link, the file it points to is replaced
 // and the link kept. A target that exists and is not a regular file (/dev/stdout, a FIFO) is
@@ -55,8 +58,12 @@ class AtomicFile {
   const std::filesystem::path& temp_path() const { return temp_; }
   const std::filesystem::path& target() const { return target_; }
 
-  // Flushes, fsyncs and closes the temporary, then renames it over the target. Throws
-  // std::runtime_error naming the target and the reason (the temporary is removed).
+  // Flushes, fsyncs and closes the temporary, then renames it over the target and fsyncs the
+  // folder; the new file is durable under its name when commit() returns. Throws
+  // std::runtime_error naming the target and the reason (the temporary is removed, the target
+  // untouched). A replaced file of 8 MB or more is held open across the rename and closed on a
+  // detached thread, so that freeing its blocks overlaps the caller's next steps (the process's
+  // exit waits for it); it has no name left from the rename on, so nothing can be left behind.
   void commit();
 
  private:

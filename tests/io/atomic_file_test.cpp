@@ -6,10 +6,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "reference/io/mesh_io.h"
 #include "support/test_meshes.h"
@@ -78,6 +80,56 @@ TEST(AtomicFile, AThrowMidWriteLeavesTheOldFileAndNoTemporary) {
   }
   EXPECT_EQ(slurp(d / "out.json"), "the old report");
   EXPECT_EQ(entries(d), 1u);
+}
+
+// Past 8 MB a thread makes the data durable while it is written and a replaced file is freed
+// after the rename: the same promises hold on that path.
+constexpr std::size_t kLarge = std::size_t{20} << 20;
+
+// How many descriptors the process has open (a replaced file still held adds one).
+std::size_t open_descriptors() { return entries("/proc/self/fd"); }
+
+TEST(AtomicFile, ALargeFileThatThrowsMidWriteLeavesTheOldReportAndNoTemporary) {
+  const fs::path d = fresh("large-throw");
+  const std::string old(kLarge, 'o');
+  spit(d / "out.json", old);
+  const std::size_t fds = open_descriptors();
+  try {
+    AtomicFile f(d / "out.json");
+    f.write(std::string(kLarge, 'n'));  // past two blocks: the background fdatasync has started
+    f.stream().flush();
+    EXPECT_GE(fs::file_size(f.temp_path()), kLarge);
+    throw std::runtime_error("writer failed half-way");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(slurp(d / "out.json"), old);
+  EXPECT_EQ(entries(d), 1u);
+  EXPECT_EQ(open_descriptors(), fds);
+}
+
+TEST(AtomicFile, ALargeReportReplacesTheOldOneAndLeavesNoOtherName) {
+  const fs::path d = fresh("large-replace");
+  spit(d / "out.json", std::string(kLarge, 'o'));
+  const std::size_t fds = open_descriptors();
+  std::string text(kLarge + 12345, 'n');
+  text.back() = 'e';
+  write_file_atomically(d / "out.json", text);
+  EXPECT_EQ(slurp(d / "out.json"), text);
+  EXPECT_EQ(entries(d), 1u);  // neither the temporary nor a hidden name of the old report
+  // The old report's descriptor is closed by a thread of its own, soon.
+  for (int i = 0; i < 500 && open_descriptors() > fds; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(open_descriptors(), fds);
+}
+
+TEST(AtomicFile, ALargeFileOverALinkedTargetKeepsTheOtherName) {
+  const fs::path d = fresh("large-linked");
+  const std::string old(kLarge, 'o');
+  spit(d / "out.json", old);
+  fs::create_hard_link(d / "out.json", d / "kept.json");  // the old report has another name
+  write_file_atomically(d / "out.json", std::string(kLarge, 'n'));
+  EXPECT_EQ(slurp(d / "out.json"), std::string(kLarge, 'n'));
+  EXPECT_EQ(slurp(d / "kept.json"), old);
+  EXPECT_EQ(entries(d), 2u);
 }
 
 TEST(AtomicFile, AMeshWriterFailingMidWayLeavesTheOldMesh) {
