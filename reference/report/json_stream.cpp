@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <deque>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -325,30 +327,68 @@ void JsonWriter::write_deferred(const DeferredJson::Deferred& d) {
   end_array();
 }
 
+namespace {
+
+// The chunks' texts, recycled: a text keeps its capacity for a later chunk, so the pages of a
+// large chunk are not faulted in again for every chunk (nor, past malloc's mmap threshold,
+// mapped and unmapped). At most the pipeline's tokens are out at once; more are made if needed.
+class ChunkTexts {
+ public:
+  std::string* take() {
+    const std::lock_guard lock(m_);
+    if (free_.empty()) return &texts_.emplace_back();
+    std::string* t = free_.back();
+    free_.pop_back();
+    return t;
+  }
+  void give(std::string* t) {
+    const std::lock_guard lock(m_);
+    free_.push_back(t);
+  }
+
+ private:
+  std::mutex m_;
+  std::deque<std::string> texts_;  // stable addresses
+  std::vector<std::string*> free_;
+};
+
+}  // namespace
+
 // Compact: "[", the entries joined by ",", "]". Chunks of entries are rendered to strings in
 // parallel and written in chunk order; a bounded number in flight bounds the memory.
 void JsonWriter::write_list_in_chunks(const DeferredJson::Deferred& d) {
+  constexpr std::size_t kTokens = 8;
   const std::size_t n = d.count;
   const std::size_t chunk = std::clamp<std::size_t>(n / 256, 1, 1024);
   const std::size_t chunks = (n + chunk - 1) / chunk;
   put('[');
+  ChunkTexts texts;
   std::size_t next = 0;
   auto source = [&](tbb::flow_control& fc) -> std::size_t {
     if (next == chunks) fc.stop();
     return next++;
   };
-  auto render = [&](std::size_t k) { return render_entries(d, k * chunk, std::min(n, (k + 1) * chunk)); };
-  auto sink = [&](const std::string& text) { put(text.data(), text.size()); };
-  tbb::parallel_pipeline(8, tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order, source) &
-                                tbb::make_filter<std::size_t, std::string>(tbb::filter_mode::parallel, render) &
-                                tbb::make_filter<std::string, void>(tbb::filter_mode::serial_in_order, sink));
+  auto render = [&](std::size_t k) {
+    std::string* text = texts.take();
+    render_entries(d, k * chunk, std::min(n, (k + 1) * chunk), *text);
+    return text;
+  };
+  auto sink = [&](std::string* text) {
+    put(text->data(), text->size());
+    texts.give(text);
+  };
+  tbb::parallel_pipeline(kTokens,
+                         tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order, source) &
+                             tbb::make_filter<std::size_t, std::string*>(tbb::filter_mode::parallel, render) &
+                             tbb::make_filter<std::string*, void>(tbb::filter_mode::serial_in_order, sink));
   put(']');
 }
 
-// Entries [begin, end) of a list, compact, each preceded by a comma but the list's first.
-std::string JsonWriter::render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const {
-  std::string text;
-  text.reserve(std::size_t{1} << 14);
+// Entries [begin, end) of a list into `text` (replacing what it held), compact, each preceded
+// by a comma but the list's first.
+void JsonWriter::render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end,
+                                std::string& text) const {
+  text.clear();
   StringSink sink(text);
   std::ostream out(&sink);
   JsonWriter w(out, /*pretty=*/false, deferred_);
@@ -357,7 +397,6 @@ std::string JsonWriter::render_entries(const DeferredJson::Deferred& d, std::siz
     d.entry(w, i);
   }
   w.finish();
-  return text;
 }
 
 namespace {

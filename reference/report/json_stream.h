@@ -231,7 +231,7 @@ class JsonWriter {
   [[noreturn]] static void object_value_without_key();
   void write_deferred(const DeferredJson::Deferred& d);
   void write_list_in_chunks(const DeferredJson::Deferred& d);
-  std::string render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end) const;
+  void render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end, std::string& text) const;
   void newline(std::size_t indent);
   HEXPROOF_JSON_INLINE void open(char c, bool object) {
     put(c);
