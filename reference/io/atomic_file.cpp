@@ -138,7 +138,11 @@ int hold_replaced_file(const std::filesystem::path& target) {
   struct stat st {};
   if (::lstat(target.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1) return -1;
   if (static_cast<std::uint64_t>(st.st_size) < kLargeFile) return -1;
+#ifdef O_PATH
   return ::open(target.c_str(), O_PATH | O_NOFOLLOW | O_CLOEXEC);
+#else
+  return -1;  // the rename frees it, as before
+#endif
 }
 
 // Closes `fd` on a thread of its own, so that freeing the replaced file overlaps whatever the
