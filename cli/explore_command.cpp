@@ -2,9 +2,6 @@
 // explorer, one self-contained HTML page (docs/explorer.md), and prints its path.
 #include <cstdio>
 #include <filesystem>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 #include <iostream>
 #include <string>
 
@@ -13,24 +10,10 @@
 #include "cli/exit_codes.h"
 #include "cli/explorer_output.h"
 #include "cli/explorer_template.h"
+#include "cli/memory_limit.h"
 #include "cli/output.h"
 
 namespace hexproof::cli {
-namespace {
-
-// Freed heap memory stays with the process instead of going back to the system at once: the
-// analysis frees most of what it allocated before the page is written, and writing it reuses
-// that memory instead of faulting in fresh pages (genus3.vtk on one core: a quarter of the
-// writing time was page faults). Blocks of 1 MiB and more are still mapped and unmapped on their
-// own (main: return_large_blocks_when_freed), so the peak is unchanged. A no-op elsewhere.
-void keep_freed_heap_memory() {
-#if defined(__GLIBC__)
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-#endif
-}
-
-}  // namespace
 
 Command add_explore_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -62,7 +45,7 @@ Command add_explore_command(CLI::App& app) {
             std::filesystem::path out = a->output;
             if (out.empty()) out = std::filesystem::path(a->mesh).stem().string() + ".explorer.html";
             refuse_outputs_over_inputs({a->mesh}, {out.string()});
-            keep_freed_heap_memory();
+            keep_freed_memory();
             Progress progress(a->progress);
             const AnalyzedMesh m =
                 read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress, a->input);

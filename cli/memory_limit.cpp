@@ -52,4 +52,11 @@ void return_large_blocks_when_freed() {
 #endif
 }
 
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
+}
+
 }  // namespace hexproof::cli

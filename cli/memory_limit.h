@@ -27,4 +27,11 @@ bool limit_memory(std::uint64_t bytes);
 // one thread and 486 with two, against 418 with this. A no-op on other C libraries.
 void return_large_blocks_when_freed();
 
+// For a command whose last step allocates much after the analysis freed much (the explorer
+// page): freed memory stays with the process (trim threshold 1 GiB) and blocks up to 32 MiB come
+// from the heap, so the last step reuses the analysis's pages instead of faulting in fresh ones
+// (genus3.vtk on one core: a quarter of the page's writing time was page faults). Raises the
+// peak a little (193 -> 199 MB on genus3.vtk). A no-op on other C libraries.
+void keep_freed_memory();
+
 }  // namespace hexproof::cli
