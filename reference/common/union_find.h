@@ -11,6 +11,17 @@
 
 namespace hexproof::detail {
 
+// Replaces a parent array whose every parent is at or below its child (a root is its own
+// parent) by class ids: root_id(root) for each root, in increasing order, and the root's id for
+// every other element. One increasing pass meets each element's parent first, already replaced.
+template <class RootId>
+void number_classes_in_place(std::vector<std::uint32_t>& parent, RootId root_id) {
+  for (std::uint32_t i = 0; i < parent.size(); ++i) {
+    const std::uint32_t p = parent[i];
+    parent[i] = p == i ? root_id(i) : parent[p];
+  }
+}
+
 class UnionFind {
  public:
   UnionFind() = default;
@@ -72,27 +83,29 @@ class UnionFind {
   // non-members are never united); throws std::logic_error otherwise.
   template <class Member>
   std::uint32_t take_dense_ids(std::vector<std::uint32_t>& id_of, Member member) {
-    // Every parent is below its child (the smaller root wins, and path halving only moves a
-    // parent lower), so one increasing pass meets each element's parent first, already
-    // replaced by its class id.
     std::uint32_t next = 0;
-    for (std::uint32_t i = 0; i < parent_.size(); ++i) {
-      const std::uint32_t p = parent_[i];
-      if (p == i) {
-        parent_[i] = member(i) ? next++ : kNone;
-        continue;
-      }
-      parent_[i] = parent_[p];
-      if (parent_[i] == kNone && member(i))
+    take_class_ids(id_of, [&](std::uint32_t root) { return member(root) ? next++ : kNone; });
+    for (std::uint32_t i = 0; i < id_of.size(); ++i) {
+      if (!member(i)) {
+        id_of[i] = kNone;
+      } else if (id_of[i] == kNone) {
         throw std::logic_error("UnionFind::take_dense_ids: a class's smallest element is not a member");
+      }
     }
-    for (std::uint32_t i = 0; i < parent_.size(); ++i) {
-      if (!member(i)) parent_[i] = kNone;
-    }
+    return next;
+  }
+
+  // The class id of every element, written over the parent array and moved out into `id_of`:
+  // each root (its class's smallest element) gets `root_id(root)`, called for the roots in
+  // increasing order, and every other element its root's. The union-find is empty afterwards.
+  // Every parent is below its child (the smaller root wins, and path halving only moves a
+  // parent lower), as number_classes_in_place requires.
+  template <class RootId>
+  void take_class_ids(std::vector<std::uint32_t>& id_of, RootId root_id) {
+    number_classes_in_place(parent_, root_id);
     id_of = std::move(parent_);
     parent_ = {};
     classes_ = 0;
-    return next;
   }
 
  private:

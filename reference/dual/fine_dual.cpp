@@ -1,8 +1,10 @@
 #include "reference/dual/fine_dual.h"
 
 #include <algorithm>
+#include <span>
 
 #include "reference/common/manifold_precondition.h"
+#include "reference/common/parity_union_find.h"
 #include "reference/common/union_find.h"
 #include "reference/mesh/errors.h"
 
@@ -13,47 +15,11 @@ namespace {
 
 using u32 = std::uint32_t;
 
-// Union-find that also keeps the parity of each element relative to its root, to decide
-// whether edge orientations can be chosen consistently (orientability of a sheet).
-class ParityUnionFind {
- public:
-  explicit ParityUnionFind(std::size_t n) : parent_(n), parity_(n, 0) {
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<u32>(i);
-  }
-  std::pair<u32, std::uint8_t> find(u32 x) {
-    std::uint8_t p = 0;
-    u32 r = x;
-    while (parent_[r] != r) {
-      p ^= parity_[r];
-      r = parent_[r];
-    }
-    // Compress the path, keeping parities relative to the root.
-    std::uint8_t q = p;
-    while (parent_[x] != r) {
-      const u32 next = parent_[x];
-      const std::uint8_t px = parity_[x];
-      parent_[x] = r;
-      parity_[x] = q;
-      q ^= px;
-      x = next;
-    }
-    return {r, p};
-  }
-  // Records parity(a) ^ parity(b) == rel; returns false on a contradiction.
-  bool unite(u32 a, u32 b, std::uint8_t rel) {
-    auto [ra, pa] = find(a);
-    auto [rb, pb] = find(b);
-    if (ra == rb) return (pa ^ pb) == rel;
-    if (rb < ra) std::swap(ra, rb);
-    parent_[rb] = ra;
-    parity_[rb] = pa ^ pb ^ rel;
-    return true;
-  }
-
- private:
-  std::vector<u32> parent_;
-  std::vector<std::uint8_t> parity_;
-};
+// Whether local edge `le` of a hex with these corners runs from the smaller vertex id to the
+// larger: the edge's orientation in the hex against its own (smaller -> larger).
+std::uint8_t runs_up(std::span<const std::uint32_t, 8> corners, int le) {
+  return corners[cell::kEdgeVertices[le][0]] < corners[cell::kEdgeVertices[le][1]];
+}
 
 }  // namespace
 
@@ -87,56 +53,53 @@ class FineDualBuilder {
   // element, as parallel_class_ids would (every edge and face lies in some hex, so every
   // element is in a slot), but in the union-find's own array and with no class per slot: a
   // slot's class is its first element's (FineDual::sheet_of_slot), so no step needs one.
+  // The sheets' union-find keeps each edge's orientation relative to its class's root (within
+  // a slot the four edges run the same way along the hex axis): an edge where that cannot hold
+  // marks its sheet non-orientable (find_orientability), with no second union-find per edge.
   void build_classes() {
     const Topology& topo = topo_;
     {
-      UnionFind uf(ne_);
+      ParityUnionFind uf(ne_);
       for (HexId h : topo.hexes()) {
-        for (int le = 0; le < 12; ++le) {
-          if (le % 4 != 0) uf.unite(topo.hex_edge(h, le - le % 4).value, topo.hex_edge(h, le).value);
+        const auto corners = topo.hex_vertices(h);
+        for (int a = 0; a < 3; ++a) {
+          const u32 e0 = topo.hex_edge(h, 4 * a).value;
+          const std::uint8_t sign0 = runs_up(corners, 4 * a);
+          for (int le = 4 * a + 1; le < 4 * a + 4; ++le) {
+            if (!uf.unite(e0, topo.hex_edge(h, le).value, sign0 ^ runs_up(corners, le))) non_orientable_edges_.push_back(e0);
+          }
         }
       }
-      sheet_count_ = uf.take_dense_ids(d_.sheet_of_edge_, [](u32) { return true; });
+      sheet_count_ = uf.take_dense_ids(d_.sheet_of_edge_);
     }
     UnionFind uf(nf_);
     for (HexId h : topo.hexes()) {
       for (int axis = 0; axis < 3; ++axis) uf.unite(topo.hex_face(h, 2 * axis).value, topo.hex_face(h, 2 * axis + 1).value);
     }
-    chord_count_ = uf.take_dense_ids(d_.chord_of_face_, [](u32) { return true; });
+    u32 next = 0;
+    uf.take_class_ids(d_.chord_of_face_, [&](u32) { return next++; });
+    chord_count_ = next;
   }
 
   std::array<u32, 3> sheet_slots(HexId h) const {
     return {d_.sheet_of_slot(h, 0), d_.sheet_of_slot(h, 1), d_.sheet_of_slot(h, 2)};
   }
 
-  // Each sheet's edges, slots and distinct hexes, and the hexes it crosses two or three times.
+  // Each sheet's edges, slots and distinct hexes, and the hexes it crosses two or three times:
+  // one pass over the hexes (and the hex lists' own when kept).
   void count_sheet_hexes() {
     FineDual& d = d_;
     const u32 ns = sheet_count_;
     d.sheets_.resize(ns);
     for (const u32 s : d.sheet_of_edge_) ++d.sheets_[s].edge_count;
-    for (HexId h : topo_.hexes()) {
-      for (const u32 s : sheet_slots(h)) ++d.sheets_[s].slot_count;
-    }
-    // Each hex once per distinct sheet among its three slots.
-    auto each_sheet_hex = [&](auto emit) {
-      for (HexId h : topo_.hexes()) {
-        const std::array<u32, 3> slot = sheet_slots(h);
-        for (int a = 0; a < 3; ++a) {
-          bool first = true;
-          for (int b = 0; b < a; ++b) first = first && slot[b] != slot[a];
-          if (first) emit(slot[a], h);
-        }
-      }
-    };
-    if (d.has_hex_lists()) {
-      d.sheet_hexes_ = Csr<HexId>::build(ns, each_sheet_hex);
-      for (u32 s = 0; s < ns; ++s) d.sheets_[s].hex_count = static_cast<u32>(d.sheet_hexes_[s].size());
-    } else {
-      each_sheet_hex([&](u32 s, HexId) { ++d.sheets_[s].hex_count; });
-    }
+    const bool lists = d.has_hex_lists();
     for (HexId h : topo_.hexes()) {
       const std::array<u32, 3> slot = sheet_slots(h);
+      for (int a = 0; a < 3; ++a) {
+        DualSheet& sh = d.sheets_[slot[a]];
+        ++sh.slot_count;
+        if (!lists && first_of_its_sheet(slot, a)) ++sh.hex_count;
+      }
       if (slot[0] == slot[1] && slot[1] == slot[2]) {
         ++d.sheets_[slot[0]].hexes_crossed_three_times;
       } else {
@@ -145,61 +108,73 @@ class FineDualBuilder {
         }
       }
     }
+    if (!lists) return;
+    // Each hex once per distinct sheet among its three slots.
+    d.sheet_hexes_ = Csr<HexId>::build(ns, [&](auto emit) {
+      for (HexId h : topo_.hexes()) {
+        const std::array<u32, 3> slot = sheet_slots(h);
+        for (int a = 0; a < 3; ++a) {
+          if (first_of_its_sheet(slot, a)) emit(slot[a], h);
+        }
+      }
+    });
+    for (u32 s = 0; s < ns; ++s) d.sheets_[s].hex_count = static_cast<u32>(d.sheet_hexes_[s].size());
+  }
+  // Whether slot a is the first of the hex's slots on its sheet.
+  static bool first_of_its_sheet(const std::array<u32, 3>& slot, int a) {
+    for (int b = 0; b < a; ++b) {
+      if (slot[b] == slot[a]) return false;
+    }
+    return true;
   }
 
   // Dual-surface edges (one per opposite pair of sheet edges in a face), the loops each sheet
-  // draws on the boundary, and so whether it is closed.
+  // draws on the boundary, and so whether it is closed. Each slot of a sheet is a quad of its
+  // dual surface with 4 dual edges, and a dual edge is shared by the quads of its face's hexes
+  // (2 inside, 1 on the boundary): so a sheet has (4 slots + boundary dual edges) / 2 dual
+  // edges, and only the boundary faces need a visit. The loops' union-find runs over the
+  // boundary edges by their index in increasing id order (every edge of a boundary face is
+  // one), not over every edge.
   void find_boundary_loops() {
     FineDual& d = d_;
     const Topology& topo = topo_;
     const u32 ns = sheet_count_;
+    std::vector<u32> boundary_edges;
+    for (EdgeId e : topo.edges()) {
+      if (topo.edge_on_boundary(e)) boundary_edges.push_back(e.value);
+    }
+    auto index_of = [&](EdgeId e) {
+      return static_cast<u32>(std::lower_bound(boundary_edges.begin(), boundary_edges.end(), e.value) -
+                              boundary_edges.begin());
+    };
     dual_edges_.assign(ns, 0);
-    UnionFind loops(ne_);
-    for (u32 f = 0; f < nf_; ++f) {
-      const auto edges = topo.face_edges(FaceId(f));
+    UnionFind loops(boundary_edges.size());
+    for (FaceId f : topo.faces()) {
+      if (!topo.face_on_boundary(f)) continue;
+      const auto edges = topo.face_edges(f);
       for (int k = 0; k < 2; ++k) {
         ++dual_edges_[d.sheet_of_edge_[edges[k].value]];
-        if (topo.face_on_boundary(FaceId(f))) loops.unite(edges[k].value, edges[k + 2].value);
+        loops.unite(index_of(edges[k]), index_of(edges[k + 2]));
       }
     }
-    std::vector<std::uint8_t> loop_root_seen(ne_, 0);
-    for (EdgeId e : topo.edges()) {
-      if (!topo.edge_on_boundary(e)) continue;
-      const u32 s = d.sheet_of_edge_[e.value];
-      d.sheets_[s].closed = false;
-      const u32 r = loops.find(e.value);
+    for (u32 s = 0; s < ns; ++s) dual_edges_[s] = (4 * std::int64_t{d.sheets_[s].slot_count} + dual_edges_[s]) / 2;
+    std::vector<std::uint8_t> loop_root_seen(boundary_edges.size(), 0);
+    for (u32 i = 0; i < boundary_edges.size(); ++i) {
+      const u32 r = loops.find(i);
       if (loop_root_seen[r] == 0) {
         loop_root_seen[r] = 1;
-        ++d.sheets_[s].boundary_loops;
+        ++d.sheets_[d.sheet_of_edge_[boundary_edges[i]]].boundary_loops;
       }
     }
     for (u32 s = 0; s < ns; ++s) d.sheets_[s].closed = d.sheets_[s].boundary_loops == 0;
   }
 
-  // Orientability (within a slot the four edges run the same way along the hex axis), then
-  // each sheet's Euler characteristic and whether it is a ring.
+  // Orientability (the contradictions build_classes met), then each sheet's Euler
+  // characteristic and whether it is a ring.
   void find_orientability() {
     FineDual& d = d_;
-    const Topology& topo = topo_;
-    ParityUnionFind parity(ne_);
-    for (HexId h : topo.hexes()) {
-      const auto vertices = topo.hex_vertices(h);
-      for (int a = 0; a < 3; ++a) {
-        std::uint8_t sign0 = 0;
-        u32 e0 = 0;
-        for (int k = 0; k < 4; ++k) {
-          const int le = 4 * a + k;
-          const std::uint8_t sign = vertices[cell::kEdgeVertices[le][0]] < vertices[cell::kEdgeVertices[le][1]];
-          const u32 e = topo.hex_edge(h, le).value;
-          if (k == 0) {
-            sign0 = sign;
-            e0 = e;
-          } else if (!parity.unite(e0, e, sign0 ^ sign)) {
-            d.sheets_[d.sheet_of_edge_[e0]].orientable = false;
-          }
-        }
-      }
-    }
+    for (const u32 e : non_orientable_edges_) d.sheets_[d.sheet_of_edge_[e]].orientable = false;
+    non_orientable_edges_ = {};
     for (u32 s = 0; s < d.sheets_.size(); ++s) {
       DualSheet& sh = d.sheets_[s];
       sh.euler = static_cast<std::int64_t>(sh.edge_count) - dual_edges_[s] + static_cast<std::int64_t>(sh.slot_count);
@@ -294,6 +269,7 @@ class FineDualBuilder {
   FineDual d_;
   u32 sheet_count_ = 0, chord_count_ = 0;
   std::vector<std::int64_t> dual_edges_;  // per sheet, from find_boundary_loops to find_orientability
+  std::vector<u32> non_orientable_edges_;  // from build_classes to find_orientability
 };
 
 FineDual FineDual::build(const Topology& topo, const StepProgress& progress, DualHexLists lists) {
