@@ -63,20 +63,26 @@ void push_unique_row(Csr<u32>& csr, std::vector<u32>& v) {
   csr.close_row();
 }
 
+// The number of complex faces at each edge, saturating at 3 (only 0, 2 and "other" matter):
+// the faces around an edge are the faces holding it, so one pass over the complex faces
+// counts them, with no walk round every edge's fan.
+std::vector<std::uint8_t> complex_faces_at_edges(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
+  std::vector<std::uint8_t> count(topo.edge_count(), 0);
+  for (FaceId f : topo.faces()) {
+    if (!in_complex[f.value]) continue;
+    for (EdgeId e : topo.face_edges(f)) count[e.value] = static_cast<std::uint8_t>(std::min(count[e.value] + 1, 3));
+  }
+  return count;
+}
+
 // Complex edges: irregular edges, and edges around which the number of complex faces is
 // neither 0 nor 2.
 std::vector<EdgeId> find_complex_edges(const Topology& topo, const SingularityGraph& sing,
-                                       const std::vector<std::uint8_t>& in_complex) {
+                                       const std::vector<std::uint8_t>& complex_faces_at) {
   std::vector<EdgeId> complex_edges;
-  std::vector<u32> around;
   for (EdgeId e : topo.edges()) {
-    bool member = sing.edge_irregular(e);
-    if (!member) {
-      faces_around(topo, e, around);
-      const auto n = std::count_if(around.begin(), around.end(), [&](u32 f) { return in_complex[f] != 0; });
-      member = n != 0 && n != 2;
-    }
-    if (member) complex_edges.push_back(e);
+    const std::uint8_t n = complex_faces_at[e.value];
+    if (sing.edge_irregular(e) || (n != 0 && n != 2)) complex_edges.push_back(e);
   }
   return complex_edges;
 }
@@ -101,11 +107,13 @@ BaseComplex BaseComplex::build(const Topology& topo, const SingularityGraph& sin
     throw UsageError("the base complex: the singularity graph was built from another topology");
   BaseComplex bc;
   const std::vector<std::uint8_t> in_complex = bc.find_complex_faces(topo, sing);
-  const std::vector<EdgeId> complex_edges = find_complex_edges(topo, sing, in_complex);
+  std::vector<std::uint8_t> complex_faces_at = complex_faces_at_edges(topo, in_complex);
+  const std::vector<EdgeId> complex_edges = find_complex_edges(topo, sing, complex_faces_at);
   bc.find_corners(topo, sing, complex_edges);
   bc.trace_links(topo, complex_edges);
   bc.find_components(topo, in_complex);
-  bc.find_patches(topo, in_complex);
+  bc.find_patches(topo, in_complex, complex_faces_at);
+  complex_faces_at = {};
   bc.find_directions(topo, in_complex);
   // The block occurrences read only the maps built so far; the indexes below write other
   // members (patch sides and links, corner counts, direction links), so the two run at once.
@@ -176,13 +184,15 @@ void BaseComplex::find_components(const Topology& topo, const std::vector<std::u
   });
 }
 
-// Patches: complex faces joined across edges outside the complex.
-void BaseComplex::find_patches(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
+// Patches: complex faces joined across edges outside the complex (only edges with two or more
+// complex faces join any).
+void BaseComplex::find_patches(const Topology& topo, const std::vector<std::uint8_t>& in_complex,
+                               const std::vector<std::uint8_t>& complex_faces_at) {
   const std::size_t nf = topo.face_count();
   UnionFind uf(nf);
   std::vector<u32> around;
   for (EdgeId e : topo.edges()) {
-    if (link_of_edge_[e.value] != kNone) continue;
+    if (complex_faces_at[e.value] < 2 || link_of_edge_[e.value] != kNone) continue;
     faces_around(topo, e, around);
     u32 first = kNone;
     for (u32 f : around) {
@@ -274,7 +284,7 @@ void BaseComplex::count_component_corners(const Topology& topo) {
 }
 
 // Parameter directions: (hex, axis) slots joined across faces inside a component (the face
-// normal axis and the two in-face axes), numbered per component.
+// normal axis and the two in-face axes), numbered per component in the union-find's own array.
 void BaseComplex::find_directions(const Topology& topo, const std::vector<std::uint8_t>& in_complex) {
   const std::size_t nh = topo.hex_count();
   UnionFind uf(3 * nh);
@@ -287,24 +297,14 @@ void BaseComplex::find_directions(const Topology& topo, const std::vector<std::u
     for (int side = 0; side < 2; ++side) {
       const int le1 = cell::kFaceEdges[f1][side];
       const EdgeId e = topo.hex_edge(HexId(h1), le1);
-      for (int le2 = 0; le2 < 12; ++le2) {
+      for (const int le2 : cell::kFaceEdges[f2]) {  // e lies on the shared face
         if (topo.hex_edge(HexId(h2), le2) == e) uf.unite(3 * h1 + cell::edge_axis(le1), 3 * h2 + cell::edge_axis(le2));
       }
     }
   }
-  direction_of_slot_.assign(3 * nh, kNone);
-  std::vector<u32> local_of_root(3 * nh, kNone);
-  for (u32 c = 0; c < components_.size(); ++c) {
-    u32 next = 0;
-    for (HexId h : component_hexes_[c]) {
-      for (u32 a = 0; a < 3; ++a) {
-        const u32 r = uf.find(3 * h.value + a);
-        if (local_of_root[r] == kNone) local_of_root[r] = next++;
-        direction_of_slot_[3 * h.value + a] = local_of_root[r];
-      }
-    }
-    components_[c].directions = next;
-  }
+  // Numbered per component in increasing slot order, as a walk over each component's hexes
+  // would: a class lies in one component and its root is its smallest slot, met first.
+  uf.take_class_ids(direction_of_slot_, [&](u32 root) { return components_[component_of_hex_[root / 3]].directions++; });
 }
 
 // The links of each (component, direction), from the fan of each link's first edge. Rows

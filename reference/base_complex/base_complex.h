@@ -152,7 +152,8 @@ class BaseComplex {
   void find_corners(const Topology& topo, const SingularityGraph& sing, std::span<const EdgeId> complex_edges);
   void trace_links(const Topology& topo, const std::vector<EdgeId>& complex_edges);  // links_, link_of_edge_
   void find_components(const Topology& topo, const std::vector<std::uint8_t>& in_complex);
-  void find_patches(const Topology& topo, const std::vector<std::uint8_t>& in_complex);
+  void find_patches(const Topology& topo, const std::vector<std::uint8_t>& in_complex,
+                    const std::vector<std::uint8_t>& complex_faces_at);
   void find_patch_sides(const Topology& topo);  // patch_sides_, touches_itself
   void index_patch_and_component_links(const Topology& topo);
   void count_component_corners(const Topology& topo);
