@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <string>
 
@@ -62,6 +63,20 @@ TEST(ManifoldPrecondition, HexWithARepeatedVertex) {
   HexMesh m = testing::single_hex();
   m.hex_vertices[6] = m.hex_vertices[0];
   expect_every_stage_refuses(m, "hex 0 has a repeated vertex (" + std::to_string(m.hex_vertices[0]) + ")");
+}
+
+// The hexes are checked in parallel blocks: of several degenerate hexes far apart in a large
+// grid, the first (smallest id) is named, with its smallest repeated vertex.
+TEST(ManifoldPrecondition, NamesTheFirstOfSeveralHexesWithARepeatedVertex) {
+  HexMesh m = make_grid(40, 30, 30);  // 36,000 hexes: more than two blocks of the check
+  for (const std::uint32_t h : {35'000u, 20'001u, 30'000u}) {
+    m.hex_vertices[8 * h + 5] = m.hex_vertices[8 * h + 7];
+    m.hex_vertices[8 * h + 3] = m.hex_vertices[8 * h + 1];
+  }
+  const std::uint32_t a = m.hex_vertices[8 * 20'001 + 1], b = m.hex_vertices[8 * 20'001 + 7];
+  const Topology topo = Topology::build(m);
+  const std::string why = refusal([&] { require_manifold_topology(topo, "x"); });
+  EXPECT_EQ(why, "x requires a manifold mesh: hex 20001 has a repeated vertex (" + std::to_string(std::min(a, b)) + ")");
 }
 
 // A pinched vertex (two cubes touching at a corner) has manifold edges and faces: every stage
