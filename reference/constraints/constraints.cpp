@@ -8,6 +8,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "reference/common/union_find.h"
 #include "reference/mesh/errors.h"
@@ -236,10 +237,15 @@ void measure_vertices(const Topology& topo, const FineDual& dual, ConstraintRepo
   }
 }
 
-// Per hex and axis a: orthogonality, keystoning and density of the sheet crossing it there.
-// The hex's 12 edge lengths and 3 axis angles are measured once (angle_deg is symmetric).
-std::array<double, 9> hex_sheet_measures(const HexMesh& mesh, const Topology& topo, HexId h) {
-  std::array<double, 9> out{};
+// Per hex and axis a: orthogonality and keystoning of the sheet crossing it there, from its own
+// corners, and its thickness along a (HexCorners::thickness, from the same edge lengths). The
+// hex's 12 edge lengths and 3 axis angles are measured once (angle_deg is symmetric).
+struct HexShape {
+  std::array<double, 3> orthogonality, keystone, thickness;
+};
+
+HexShape hex_shape(const HexMesh& mesh, HexId h) {
+  HexShape out{};
   const HexCorners corners(mesh, h);
   const auto axes = corners.axes();
   std::array<double, 3> angle_without{};  // angle_without[c]: between the two axes other than c
@@ -271,21 +277,57 @@ std::array<double, 9> hex_sheet_measures(const HexMesh& mesh, const Topology& to
         if (l0 > 0 && l1 > 0) k = std::min(k, std::min(l0, l1) / std::max(l0, l1));
       }
     }
-    // Density: this layer's thickness against the next layers along the crossing chord.
-    double t0 = 0;  // corners.thickness(a) from the lengths above, summed in the same order
-    for (int le = 4 * a; le < 4 * a + 4; ++le) t0 += length[le] / 4;
-    double d = std::numeric_limits<double>::infinity();
-    for (int lf = 2 * a; lf < 2 * a + 2; ++lf) {
-      const HalfFace other = across(topo, h, lf);
-      if (other.id == kNone) continue;
-      const double t1 = HexCorners(mesh, other.hex()).thickness(cell::face_axis(other.local()));
-      if (t0 > 0 && t1 > 0) d = std::min(d, std::min(t0, t1) / std::max(t0, t1));
-    }
-    out[3 * a] = o;
-    out[3 * a + 1] = k;
-    out[3 * a + 2] = d;
+    double t = 0;  // corners.thickness(a) from the lengths above, summed in the same order
+    for (int le = 4 * a; le < 4 * a + 4; ++le) t += length[le] / 4;
+    out.orthogonality[a] = o;
+    out.keystone[a] = k;
+    out.thickness[a] = t;
   }
   return out;
+}
+
+// Runs `body(i)` for i in [begin, end) in parallel.
+template <class Body>
+void parallel_range(std::size_t begin, std::size_t end, Body body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) body(i);
+  });
+}
+
+// The sheet measures of the hexes [begin, end) into out[h - begin] (orthogonality, keystone,
+// density per axis), in two parallel passes: each hex's shape, then its density against the
+// thickness of the hexes across its faces, read from the first pass when they are in the block
+// (on most meshes most face neighbours are) and from their corners otherwise. `thickness` is
+// the block's scratch.
+void hex_sheet_measures(const HexMesh& mesh, const Topology& topo, std::size_t begin, std::size_t end,
+                        std::array<double, 9>* out, std::vector<std::array<double, 3>>& thickness) {
+  thickness.resize(end - begin);
+  parallel_range(begin, end, [&](std::size_t i) {
+    const HexShape shape = hex_shape(mesh, HexId(static_cast<std::uint32_t>(i)));
+    for (int a = 0; a < 3; ++a) {
+      out[i - begin][3 * a] = shape.orthogonality[a];
+      out[i - begin][3 * a + 1] = shape.keystone[a];
+    }
+    thickness[i - begin] = shape.thickness;
+  });
+  auto thickness_of = [&](HexId h, int a) {
+    return h.value >= begin && h.value < end ? thickness[h.value - begin][a] : HexCorners(mesh, h).thickness(a);
+  };
+  parallel_range(begin, end, [&](std::size_t i) {
+    const HexId h(static_cast<std::uint32_t>(i));
+    for (int a = 0; a < 3; ++a) {
+      // Density: this layer's thickness against the next layers along the crossing chord.
+      const double t0 = thickness[i - begin][a];
+      double d = std::numeric_limits<double>::infinity();
+      for (int lf = 2 * a; lf < 2 * a + 2; ++lf) {
+        const HalfFace other = across(topo, h, lf);
+        if (other.id == kNone) continue;
+        const double t1 = thickness_of(other.hex(), cell::face_axis(other.local()));
+        if (t0 > 0 && t1 > 0) d = std::min(d, std::min(t0, t1) / std::max(t0, t1));
+      }
+      out[i - begin][3 * a + 2] = d;
+    }
+  });
 }
 
 // Curvature across an interior face, for both of its in-face directions: the angle between
@@ -311,8 +353,10 @@ FaceCurvature face_curvature(const HexMesh& mesh, const Topology& topo, const Fi
       if (topo.hex_edge(h1, cell::kFaceEdges[l1][k]) == e) le1 = cell::kFaceEdges[l1][k];
     }
     if (le1 < 0) continue;
-    const auto ends = topo.edge_vertices(e);
-    const Vec along = sub(mesh.point(ends[1]), mesh.point(ends[0]));
+    // The edge from its smaller vertex id to its larger (Topology::edge_vertices), read from h0.
+    const auto corners = topo.hex_vertices(h0);
+    const std::uint32_t va = corners[cell::kEdgeVertices[le0][0]], vb = corners[cell::kEdgeVertices[le0][1]];
+    const Vec along = sub(mesh.point(VertexId(std::max(va, vb))), mesh.point(VertexId(std::min(va, vb))));
     auto normal = [&](const std::array<Vec, 3>& ax, int a) {
       Vec n = cross(ax[(a + 1) % 3], ax[(a + 2) % 3]);
       if (dot(n, along) < 0) n = {-n[0], -n[1], -n[2]};
@@ -325,19 +369,32 @@ FaceCurvature face_curvature(const HexMesh& mesh, const Topology& topo, const Fi
   return out;
 }
 
-// Runs `measure(i)` for i in [0, n) in parallel, a block at a time into a buffer, and hands
-// the results to `add(i, value)` in increasing i: the sums come out as a sequential loop's,
-// whatever the thread count, and the buffer stays small on a large mesh.
-template <class T, class Measure, class Add>
-void measure_in_blocks(std::size_t n, Measure measure, Add add) {
+// Runs `measure_block(begin, end, out)` (which fills out[0, end - begin), in parallel as it
+// likes) for blocks of [0, n) and hands the results to `add(i, value)` in increasing i: the sums
+// come out as a sequential loop's, whatever the thread count, and the buffers stay small on a
+// large mesh. One block's adds run beside the next block's measures (two buffers), so the
+// sequential adds do not leave the other threads idle.
+template <class T, class MeasureBlock, class Add>
+void measure_in_blocks(std::size_t n, MeasureBlock measure_block, Add add) {
   constexpr std::size_t kBlock = std::size_t{1} << 15;
-  std::vector<T> buffer(std::min(n, kBlock));
-  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+  std::array<std::vector<T>, 2> buffer;
+  for (auto& b : buffer) b.resize(std::min(n, kBlock));
+  auto measure = [&](std::size_t begin) {
+    measure_block(begin, std::min(n, begin + kBlock), buffer[(begin / kBlock) % 2].data());
+  };
+  auto add_block = [&](std::size_t begin) {
     const std::size_t end = std::min(n, begin + kBlock);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i < r.end(); ++i) buffer[i - begin] = measure(i);
-    });
-    for (std::size_t i = begin; i < end; ++i) add(i, buffer[i - begin]);
+    const std::vector<T>& in = buffer[(begin / kBlock) % 2];
+    for (std::size_t i = begin; i < end; ++i) add(i, in[i - begin]);
+  };
+  if (n == 0) return;
+  measure(0);
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    if (begin + kBlock < n) {
+      tbb::parallel_invoke([&] { add_block(begin); }, [&] { measure(begin + kBlock); });
+    } else {
+      add_block(begin);
+    }
   }
 }
 
@@ -350,8 +407,12 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
     r.sheets[s].hexes = dual.sheet(s).hex_count;
     r.sheets[s].slots = dual.sheet(s).slot_count;
   }
+  std::vector<std::array<double, 3>> thickness;  // the block's, scratch of hex_sheet_measures
   measure_in_blocks<std::array<double, 9>>(
-      topo.hex_count(), [&](std::size_t h) { return hex_sheet_measures(mesh, topo, HexId(static_cast<std::uint32_t>(h))); },
+      topo.hex_count(),
+      [&](std::size_t begin, std::size_t end, std::array<double, 9>* out) {
+        hex_sheet_measures(mesh, topo, begin, end, out, thickness);
+      },
       [&](std::size_t h, const std::array<double, 9>& m) {
         for (int a = 0; a < 3; ++a) {
           const std::uint32_t s = dual.sheet_of_slot(HexId(static_cast<std::uint32_t>(h)), a);
@@ -363,7 +424,11 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
   progress.done(0.55);
   measure_in_blocks<FaceCurvature>(
       topo.face_count(),
-      [&](std::size_t f) { return face_curvature(mesh, topo, dual, FaceId(static_cast<std::uint32_t>(f))); },
+      [&](std::size_t begin, std::size_t end, FaceCurvature* out) {
+        parallel_range(begin, end, [&](std::size_t f) {
+          out[f - begin] = face_curvature(mesh, topo, dual, FaceId(static_cast<std::uint32_t>(f)));
+        });
+      },
       [&](std::size_t, const FaceCurvature& c) {
         for (int side = 0; side < 2; ++side) {
           if (!std::isnan(c.angle[side])) curv[c.sheet[side]].add(c.angle[side]);
@@ -384,9 +449,11 @@ void measure_sheets(const HexMesh& mesh, const Topology& topo, const FineDual& d
   }
 }
 
-void find_doublets(const HexMesh& mesh, const Topology& topo, double near_deg, ConstraintReport& r) {
-  // Hexes sharing two or more faces ([SJ08] Fig. 17, in 3D).
-  for (HexId hi : topo.hexes()) {
+// The doublets of the hexes [begin, end): neighbours sharing two or more faces with a hex, each
+// pair from its smaller hex.
+void hex_doublets(const Topology& topo, std::size_t begin, std::size_t end, std::vector<HexDoublet>& out) {
+  for (std::size_t h = begin; h < end; ++h) {
+    const HexId hi(static_cast<std::uint32_t>(h));
     // Neighbours with a larger id, kNone where there is none; six entries, sorted in place.
     std::array<std::uint32_t, 6> nb{};
     for (int lf = 0; lf < 6; ++lf) {
@@ -397,9 +464,23 @@ void find_doublets(const HexMesh& mesh, const Topology& topo, double near_deg, C
     for (std::size_t i = 0; i < nb.size() && nb[i] != kNone;) {
       std::size_t j = i;
       while (j < nb.size() && nb[j] == nb[i]) ++j;
-      if (j - i >= 2) r.hex_doublets.push_back({{hi, HexId(nb[i])}, static_cast<std::uint32_t>(j - i)});
+      if (j - i >= 2) out.push_back({{hi, HexId(nb[i])}, static_cast<std::uint32_t>(j - i)});
       i = j;
     }
+  }
+}
+
+void find_doublets(const HexMesh& mesh, const Topology& topo, double near_deg, ConstraintReport& r) {
+  // Hexes sharing two or more faces ([SJ08] Fig. 17, in 3D): blocks of hexes in parallel,
+  // joined in block order (the order of one sequential pass).
+  {
+    constexpr std::size_t kBlock = std::size_t{1} << 14;
+    const std::size_t nh = topo.hex_count();
+    std::vector<std::vector<HexDoublet>> per_block((nh + kBlock - 1) / kBlock);
+    tbb::parallel_for(std::size_t{0}, per_block.size(), [&](std::size_t b) {
+      hex_doublets(topo, b * kBlock, std::min(nh, (b + 1) * kBlock), per_block[b]);
+    });
+    for (const auto& block : per_block) r.hex_doublets.insert(r.hex_doublets.end(), block.begin(), block.end());
   }
   // Boundary quads sharing two consecutive edges (the quad doublet of Fig. 17 on the surface).
   for (FaceId f : r.features.boundary_faces) {
