@@ -88,19 +88,22 @@ HalfFace across(const Topology& topo, HexId h, int local_face) {
 
 // The regular-edge test of the sheet regularity measure: interior edges of valence 4, boundary
 // edges whose valence is the ideal one for the solid's angle there (90 -> 1, 180 -> 2, 270 -> 3).
+// One flag per edge, in parallel (each edge's own byte).
 std::vector<std::uint8_t> regular_edges(const HexMesh& mesh, const Topology& topo) {
   std::vector<std::uint8_t> regular(topo.edge_count(), 0);
-  for (std::uint32_t e = 0; e < topo.edge_count(); ++e) {
-    const EdgeId id(e);
-    const std::uint32_t valence = topo.edge_valence(id);
-    if (!topo.edge_on_boundary(id)) {
-      regular[e] = valence == 4;
-      continue;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, topo.edge_count()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const EdgeId id(static_cast<std::uint32_t>(e));
+      const std::uint32_t valence = topo.edge_valence(id);
+      if (!topo.edge_on_boundary(id)) {
+        regular[e] = valence == 4;
+        continue;
+      }
+      const double interior = boundary_edge_interior_deg(mesh, topo, id);
+      const long ideal = interior < 0 ? 2 : std::max(1L, std::lround(interior / 90.0));
+      regular[e] = static_cast<long>(valence) == ideal;
     }
-    const double interior = boundary_edge_interior_deg(mesh, topo, id);
-    const long ideal = interior < 0 ? 2 : std::max(1L, std::lround(interior / 90.0));
-    regular[e] = static_cast<long>(valence) == ideal;
-  }
+  });
   return regular;
 }
 
@@ -200,15 +203,25 @@ void measure_curves(const Topology& topo, const FineDual& dual, ConstraintReport
 Csr<HexId> hexes_at_vertices(const Topology& topo, const std::vector<VertexId>& vertices) {
   std::vector<std::uint8_t> wanted(topo.vertex_count(), 0);
   for (VertexId v : vertices) wanted[v.value] = 1;
-  return Csr<HexId>::build(vertices.size(), [&](auto emit) {
-    for (HexId h : topo.hexes()) {
-      const auto corners = topo.hex_vertices(h);
+  // (vertex index, hex) pairs per block of hexes in parallel, joined in block order: the order
+  // of one pass over the hexes.
+  constexpr std::size_t kBlock = std::size_t{1} << 14;
+  const std::size_t nh = topo.hex_count();
+  std::vector<std::vector<std::pair<std::uint32_t, HexId>>> per_block((nh + kBlock - 1) / kBlock);
+  tbb::parallel_for(std::size_t{0}, per_block.size(), [&](std::size_t b) {
+    for (std::size_t h = b * kBlock; h < std::min(nh, (b + 1) * kBlock); ++h) {
+      const auto corners = topo.hex_vertices(HexId(static_cast<std::uint32_t>(h)));
       for (int i = 0; i < 8; ++i) {
         if (!wanted[corners[i]] || std::find(corners.begin(), corners.begin() + i, corners[i]) != corners.begin() + i)
           continue;
         const auto at = std::lower_bound(vertices.begin(), vertices.end(), VertexId(corners[i]));
-        emit(static_cast<std::size_t>(at - vertices.begin()), h);
+        per_block[b].emplace_back(static_cast<std::uint32_t>(at - vertices.begin()), HexId(static_cast<std::uint32_t>(h)));
       }
+    }
+  });
+  return Csr<HexId>::build(vertices.size(), [&](auto emit) {
+    for (const auto& block : per_block) {
+      for (const auto& [i, h] : block) emit(i, h);
     }
   });
 }

@@ -6,6 +6,9 @@
 #include <numbers>
 #include <utility>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "reference/mesh/errors.h"
 
 using namespace hexproof::detail;
@@ -74,11 +77,30 @@ void mark_tagged_features(const Topology& topo, const FeatureTags& tags, Boundar
 }
 
 // Feature edges from the geometry: boundary edges whose two faces turn by more than the angle.
+// In parallel: each edge writes its own byte.
 void mark_sharp_edges(const HexMesh& mesh, const Topology& topo, double angle_deg, BoundaryFeatures& out) {
-  for (EdgeId e : topo.edges()) {
-    if (!topo.edge_on_boundary(e)) continue;
-    if (boundary_edge_turn_deg(mesh, topo, e) > angle_deg) out.is_feature_edge[e.value] = 1;
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, topo.edge_count()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const EdgeId e(static_cast<std::uint32_t>(i));
+      if (topo.edge_on_boundary(e) && boundary_edge_turn_deg(mesh, topo, e) > angle_deg) out.is_feature_edge[i] = 1;
+    }
+  });
+}
+
+// The boundary faces in increasing id: blocks of faces in parallel, joined in block order.
+std::vector<FaceId> find_boundary_faces(const Topology& topo) {
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  const std::size_t nf = topo.face_count();
+  std::vector<std::vector<FaceId>> per_block((nf + kBlock - 1) / kBlock);
+  tbb::parallel_for(std::size_t{0}, per_block.size(), [&](std::size_t b) {
+    for (std::size_t f = b * kBlock; f < std::min(nf, (b + 1) * kBlock); ++f) {
+      if (topo.face_on_boundary(FaceId(static_cast<std::uint32_t>(f)))) per_block[b].push_back(FaceId(static_cast<std::uint32_t>(f)));
+    }
+  });
+  std::vector<FaceId> out;
+  out.reserve(topo.boundary_face_count());
+  for (const auto& block : per_block) out.insert(out.end(), block.begin(), block.end());
+  return out;
 }
 
 // Surfaces: boundary faces joined across non-feature boundary edges, flooded from the smallest
@@ -212,9 +234,7 @@ BoundaryFeatures detect_features(const HexMesh& mesh, const Topology& topo, cons
   BoundaryFeatures out;
   out.angle_deg = options.angle_deg;
   out.from_tags = options.tags != nullptr;
-  for (FaceId f : topo.faces()) {
-    if (topo.face_on_boundary(f)) out.boundary_faces.push_back(f);
-  }
+  out.boundary_faces = find_boundary_faces(topo);
   out.is_feature_edge.assign(topo.edge_count(), 0);
   std::vector<std::uint8_t> tagged_corner(topo.vertex_count(), 0);
   if (options.tags) {
