@@ -3,8 +3,8 @@
 // beside the next block's measures. On a mesh of more
 // than one block, with hex ids shuffled so that most face neighbours lie in other blocks, the
 // density measure is the definition's (recomputed here hex by hex, from the corners), and every
-// sheet measure is the same with one and with two threads. (The doublets found per block of
-// hexes: tests/constraints/constraints_test.cpp, DoubletIsFlagged.)
+// sheet measure is the same with one and with two threads; the features too. (The doublets
+// found per block of hexes: tests/constraints/constraints_test.cpp, DoubletIsFlagged.)
 #include "reference/constraints/constraints.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <tbb/global_control.h>
 
@@ -112,6 +113,32 @@ TEST(SheetQualityBlocks, SameMeasuresWithOneAndTwoThreads) {
     EXPECT_EQ(a.regular_edges, b.regular_edges);
   }
   EXPECT_EQ(one.near_doublets.size(), two.near_doublets.size());
+}
+
+// The boundary faces, the sharp edges and the hexes at the feature vertices are found in
+// parallel blocks too: on a shuffled box of several blocks of hexes and faces they are the
+// sequential definitions' (every boundary face in increasing id, a box's 6 surfaces, 12 curves
+// and 8 corners each in one hex), with one and with two threads.
+TEST(SheetQualityBlocks, FeaturesOfAShuffledBoxOfManyBlocks) {
+  const auto m = prepare(relabel(make_grid(40, 30, 30), 5));
+  for (const int threads : {1, 2}) {
+    const ConstraintReport r = measure_with_threads(*m, threads);
+    std::vector<FaceId> boundary;
+    for (FaceId f : m->topo.faces()) {
+      if (m->topo.face_on_boundary(f)) boundary.push_back(f);
+    }
+    EXPECT_EQ(r.features.boundary_faces, boundary);
+    EXPECT_EQ(r.features.surface_count, 6u);
+    EXPECT_EQ(r.features.feature_edges.size(), 4u * (40 + 30 + 30));
+    EXPECT_EQ(r.features.curves.chains.size(), 12u);
+    ASSERT_EQ(r.vertices.size(), 8u);
+    for (const VertexCapture& v : r.vertices) {
+      EXPECT_EQ(v.centroids, 1u);
+      EXPECT_TRUE(v.satisfied());
+    }
+    EXPECT_TRUE(r.boundary_satisfied());
+    EXPECT_TRUE(r.hex_doublets.empty());
+  }
 }
 
 }  // namespace
