@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 
+#include "reference/common/buffer.h"
 #include "reference/io/gzip.h"
 #include "reference/io/line_reader.h"
 #include "reference/io/medit_reader.h"
@@ -19,7 +20,10 @@
 namespace hexproof {
 namespace {
 
-std::string read_file(const std::filesystem::path& path) {
+// The whole file in a Buffer: no zero fill before the read overwrites it, and transparent huge
+// pages for a large file (a 65 MB binary VTK took 0.72 s to read, most of it zeroing and faulting
+// in 4 KiB pages, on a machine where page faults are dear).
+detail::Buffer<char> read_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ParseError::in_file(name, "is a directory, not a mesh file");
@@ -31,7 +35,7 @@ std::string read_file(const std::filesystem::path& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
   if (!file) throw ParseError::in_file(name, std::string("cannot open: ") + std::strerror(errno));
   // One read of the whole file when its size is known (regular files), chunks otherwise.
-  std::string bytes;
+  detail::Buffer<char> bytes;
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > 0) {
     bytes.resize(static_cast<std::size_t>(size));
@@ -40,7 +44,7 @@ std::string read_file(const std::filesystem::path& path) {
   char buffer[1 << 16];
   while (!std::ferror(file.get())) {
     const std::size_t got = std::fread(buffer, 1, sizeof buffer, file.get());
-    bytes.append(buffer, got);
+    bytes.insert(bytes.end(), buffer, buffer + got);
     if (got < sizeof buffer) break;
   }
   if (std::ferror(file.get())) throw ParseError::in_file(name, std::string("read error: ") + std::strerror(errno));
@@ -161,7 +165,8 @@ ReadResult read_mesh_file(const std::filesystem::path& path, const ReadOptions& 
   } catch (const ParseError& e) {
     unknown_extension = e;
   }
-  const std::string bytes = read_file(path);
+  const detail::Buffer<char> file = read_file(path);
+  const std::string_view bytes(file.data(), file.size());
   if (!format) {
     if (io::is_gzip(bytes)) {
       format = sniff_format(io::gunzip_head(bytes, name, kGzipHeadBytes));

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "reference/common/buffer.h"
 #include "reference/io/binary_values.h"
 #include "reference/io/line_reader.h"
 #include "reference/io/vtk_cell_types.h"
@@ -151,11 +152,14 @@ void skip_field(LineReader& in, bool binary, std::vector<std::string>& skipped) 
   skipped.push_back("FIELD " + field_name + " (" + std::to_string(arrays) + " arrays)");
 }
 
+// Buffers, not vectors: on a million-hex file these hold 80 MB only until the hexes are copied
+// out, and huge pages make their first touch far cheaper (read was a third of a 1M-hex grid's
+// page faults).
 struct Cells {
-  std::size_t offset = 0;             // of the CELLS keyword
-  std::vector<std::int64_t> offsets;  // cell i is connectivity[offsets[i], offsets[i+1])
-  std::vector<std::int64_t> connectivity;
-  std::vector<std::size_t> where;  // per cell, position of its record for messages
+  std::size_t offset = 0;                // of the CELLS keyword
+  detail::Buffer<std::int64_t> offsets;  // cell i is connectivity[offsets[i], offsets[i+1])
+  detail::Buffer<std::int64_t> connectivity;
+  detail::Buffer<std::size_t> where;  // per cell, position of its record for messages
 };
 
 // "CELLS n size": n records "k id_1 ... id_k", size integers in all.
@@ -465,7 +469,7 @@ class LegacyVtkParser {
   bool binary_ = false;
   bool have_points_ = false, have_cells_ = false, have_types_ = false;
   Cells cells_;
-  std::vector<std::int32_t> types_;
+  detail::Buffer<std::int32_t> types_;
   std::string previous_ = "the header";  // the section read last, to explain a garbled keyword
 };
 
