@@ -1,6 +1,7 @@
 #include "cli/analyzed_mesh.h"
 
 #include "cli/exit_codes.h"
+#include "cli/memory_limit.h"
 #include "cli/validated_mesh.h"
 #include "reference/report/analysis_report.h"
 #include "validators/validate.h"
@@ -37,6 +38,7 @@ AnalyzedMesh read_and_analyze(const std::string& path, AnalysisOptions options, 
   ReadResult r = read_input(path, input, unglued ? &*unglued : nullptr);
   progress.end();
   require_hexes(path, r.mesh);
+  if (keeps_freed_memory(r.mesh.hex_count())) keep_freed_memory();
   options.progress = [&progress](std::string_view stage, bool done) {
     if (done) progress.end();
     else progress.begin(std::string(stage));

@@ -52,6 +52,8 @@ void return_large_blocks_when_freed() {
 #endif
 }
 
+bool keeps_freed_memory(std::size_t hexes) { return hexes < 250'000; }
+
 void keep_freed_memory() {
 #if defined(__GLIBC__)
   mallopt(M_TRIM_THRESHOLD, 1 << 30);

@@ -2,6 +2,7 @@
 // either finishes within it or stops with "out of memory" naming that input.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -33,5 +34,11 @@ void return_large_blocks_when_freed();
 // (genus3.vtk on one core: a quarter of the page's writing time was page faults). Raises the
 // peak a little (193 -> 199 MB on genus3.vtk). A no-op on other C libraries.
 void keep_freed_memory();
+
+// Whether an analysis of `hexes` hexes keeps freed memory (keep_freed_memory): below 250,000
+// hexes it does, since there page faults cost more than the few megabytes it adds to the peak
+// (genus3.vtk, 45k hexes: 1.56 -> 1.25 s, 167 -> 177 MB); from there up the 300 bytes per hex
+// budget comes first (a 1M-hex grid would peak at 324 instead of 291 B/hex).
+bool keeps_freed_memory(std::size_t hexes);
 
 }  // namespace hexproof::cli
