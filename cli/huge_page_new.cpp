@@ -1,0 +1,61 @@
+// The hexproof binary's global operator new: a block of 4 MiB or more is marked for transparent
+// huge pages (madvise MADV_HUGEPAGE) on Linux, where THP is commonly "madvise only". The analysis
+// keeps its per-element arrays in std::vectors of megabytes; first touch of such an array page by
+// 4 KiB page was a third of the 1M-hex grid's analysis on a VM where page faults are dear (2.50 s
+// -> about 1.8 s with glibc's own glibc.malloc.hugetlb=1, the same peak). Only the binary: a
+// library user keeps their own operator new. Sanitizer builds keep theirs, which check new/delete
+// pairing.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#if defined(__linux__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#include <sys/mman.h>
+#if defined(MADV_HUGEPAGE)
+#define HEXPROOF_HUGE_PAGE_NEW 1
+#endif
+#endif
+
+#if defined(HEXPROOF_HUGE_PAGE_NEW)
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+void* allocate(std::size_t bytes) {
+  void* p = std::malloc(bytes == 0 ? 1 : bytes);
+  if (!p) throw std::bad_alloc();
+  if (bytes >= 2 * kHugePage) {
+    // The whole 2 MiB pages inside the block; malloc's own header and the block's tail stay small.
+    const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) / kHugePage * kHugePage;
+    const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kHugePage * kHugePage;
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint
+  }
+  return p;
+}
+
+}  // namespace
+
+void* operator new(std::size_t bytes) { return allocate(bytes); }
+void* operator new[](std::size_t bytes) { return allocate(bytes); }
+void* operator new(std::size_t bytes, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(bytes);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t bytes, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(bytes);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#endif
