@@ -19,6 +19,12 @@ namespace {
 
 using Lane = std::size_t;
 
+// All three non-zero, without branches (the lanes' loops stay vectorised): the comparisons as
+// integers, since clang warns on & of booleans.
+inline bool all_nonzero(double a, double b, double c) {
+  return (static_cast<int>(a != 0) & static_cast<int>(b != 0) & static_cast<int>(c != 0)) != 0;
+}
+
 // The vectors of a hex: its 12 edges (first to second vertex of cell::kEdgeVertices), then its
 // 3 principal axes (the sum of the four edges of a direction, in edge order).
 constexpr int kVectors = 15, kFirstAxis = 12;
@@ -142,7 +148,7 @@ void measure_corner(const Vectors<N>& raw, const Vectors<N>& unit, const std::ar
     const int e0 = ce[0].edge, e1 = ce[1].edge, e2 = ce[2].edge;
     const double u = det(unit.x[e0][l], unit.y[e0][l], unit.z[e0][l], unit.x[e1][l], unit.y[e1][l], unit.z[e1][l],
                          unit.x[e2][l], unit.y[e2][l], unit.z[e2][l]);
-    const bool nonzero = (largest[e0][l] != 0) & (largest[e1][l] != 0) & (largest[e2][l] != 0);
+    const bool nonzero = all_nonzero(largest[e0][l], largest[e1][l], largest[e2][l]);
     out.unit_magnitude[C][l] = nonzero ? std::abs(u) : 0.0;
   }
 }
@@ -153,7 +159,7 @@ void measure_centre(const Vectors<N>& unit, const std::array<Lanes<N>, kVectors>
   for (Lane l = 0; l < N; ++l) {
     const double u = det(unit.x[a][l], unit.y[a][l], unit.z[a][l], unit.x[b][l], unit.y[b][l], unit.z[b][l],
                          unit.x[c][l], unit.y[c][l], unit.z[c][l]);
-    const bool nonzero = (largest[a][l] != 0) & (largest[b][l] != 0) & (largest[c][l] != 0);
+    const bool nonzero = all_nonzero(largest[a][l], largest[b][l], largest[c][l]);
     out.centre[l] = nonzero ? u : 0.0;
   }
 }
