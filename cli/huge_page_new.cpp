@@ -27,9 +27,10 @@ void* allocate(std::size_t bytes) {
   if (!p) throw std::bad_alloc();
   if (bytes >= 2 * kHugePage) {
     // The whole 2 MiB pages inside the block; malloc's own header and the block's tail stay small.
-    const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) / kHugePage * kHugePage;
-    const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kHugePage * kHugePage;
-    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint
+    const std::size_t misalign = reinterpret_cast<std::uintptr_t>(p) % kHugePage;
+    const std::size_t skip = misalign == 0 ? 0 : kHugePage - misalign;
+    const std::size_t whole = (bytes - skip) / kHugePage * kHugePage;  // bytes >= 2 pages > skip
+    if (whole > 0) ::madvise(static_cast<char*>(p) + skip, whole, MADV_HUGEPAGE);  // only a hint
   }
   return p;
 }
