@@ -9,10 +9,10 @@
 #include <memory>
 #include <numbers>
 
+#include "constraints/structured_mesh.h"
 #include "generators/grid.h"
 #include "generators/pillow.h"
 #include "generators/polycube.h"
-#include "reference/topology/analysable.h"
 #include "support/test_meshes.h"
 
 using namespace hexproof::generators;
@@ -20,18 +20,12 @@ using namespace hexproof::generators;
 namespace hexproof {
 namespace {
 
-struct Measured {
-  HexMesh mesh;
-  Topology topo;
-  FineDual dual;
+struct Measured : testing::StructuredMesh {
   ConstraintReport r;
 };
 
 std::unique_ptr<Measured> measure(HexMesh m, const ConstraintOptions& options = {}) {
-  auto out = std::make_unique<Measured>(Measured{std::move(m), {}, {}, {}});
-  out->topo = Topology::build(out->mesh);
-  require_analysable(out->mesh, out->topo);
-  out->dual = FineDual::build(out->topo);
+  auto out = testing::structured<Measured>(std::move(m));
   out->r = measure_constraints(out->mesh, out->topo, out->dual, options);
   return out;
 }

@@ -17,29 +17,19 @@
 
 #include <tbb/global_control.h>
 
+#include "constraints/structured_mesh.h"
 #include "generators/grid.h"
 #include "generators/relabel.h"
 #include "reference/mesh/reference_cell.h"
-#include "reference/topology/analysable.h"
 
 using namespace hexproof::generators;
 
 namespace hexproof {
 namespace {
 
-struct Measured {
-  HexMesh mesh;
-  Topology topo;
-  FineDual dual;
-};
+using Measured = testing::StructuredMesh;
 
-std::unique_ptr<Measured> prepare(HexMesh m) {
-  auto out = std::make_unique<Measured>(Measured{std::move(m), {}, {}});
-  out->topo = Topology::build(out->mesh);
-  require_analysable(out->mesh, out->topo);
-  out->dual = FineDual::build(out->topo);
-  return out;
-}
+std::unique_ptr<Measured> prepare(HexMesh m) { return testing::structured(std::move(m)); }
 
 ConstraintReport measure_with_threads(const Measured& m, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
