@@ -38,7 +38,9 @@ void keep_freed_memory();
 // Whether an analysis of `hexes` hexes keeps freed memory (keep_freed_memory): below 250,000
 // hexes it does, since there page faults cost more than the few megabytes it adds to the peak
 // (genus3.vtk, 45k hexes: 1.56 -> 1.25 s, 167 -> 177 MB); from there up the 300 bytes per hex
-// budget comes first (a 1M-hex grid would peak at 324 instead of 291 B/hex).
+// budget comes first (a 1M-hex grid would peak at 324 instead of 291 B/hex). `explore` keeps
+// freed memory at every size: writing its page reuses the analysis's memory, and it has no
+// memory budget of its own.
 bool keeps_freed_memory(std::size_t hexes);
 
 }  // namespace hexproof::cli

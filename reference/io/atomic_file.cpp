@@ -147,7 +147,8 @@ int hold_replaced_file(const std::filesystem::path& target) {
 
 // Closes `fd` on a thread of its own, so that freeing the replaced file overlaps whatever the
 // caller does next (the rest of the command, its teardown). The thread touches nothing but the
-// descriptor, so it may outlive main(); the process's exit waits for a close in progress.
+// descriptor, so it may outlive main(); the process's exit waits for a close in progress (so a
+// short command's wall time, as its parent sees it, still includes the free).
 void release_in_background(int fd) noexcept {
   if (fd < 0) return;
   try {
@@ -205,17 +206,19 @@ struct AtomicFile::Buffer : std::streambuf {
   // fsync of a large file waits for the last block only instead of the whole file (writing
   // and formatting overlap). Only a hint: durability still comes from the fsync.
   void start_writeback() {
-#ifdef __linux__
     if (written - queued < kLargeFile) return;
     const std::uint64_t end = written - written % kLargeFile;
+#ifdef __linux__
     ::sync_file_range(fd, static_cast<off_t>(queued), static_cast<off_t>(end - queued), SYNC_FILE_RANGE_WRITE);
-    queued = end;
 #endif
+    queued = end;
     if (!durable_while_writing) return;
     if (!syncer) {
+      // No thread (or no memory for one): commit()'s fsync does it all. Nothing may escape
+      // here: the stream would swallow it, set badbit and drop every later write.
       try {
         syncer = std::make_unique<BackgroundSync>(fd);
-      } catch (const std::system_error&) {  // no thread: commit()'s fsync does it all
+      } catch (...) {
         durable_while_writing = false;
         return;
       }
@@ -298,6 +301,9 @@ void AtomicFile::discard() noexcept {
 void AtomicFile::commit() {
   stream_->flush();
   int err = buffer_->error;
+  // A stream left bad (an exception inside a writer, which the stream swallowed) dropped
+  // text without an errno: its file must not replace the target.
+  if (err == 0 && stream_->bad()) err = EIO;
   if (direct_) {
     const int fd = std::exchange(fd_, -1);
     if (::close(fd) != 0 && err == 0) err = errno;

@@ -61,9 +61,10 @@ class AtomicFile {
   // Flushes, fsyncs and closes the temporary, then renames it over the target and fsyncs the
   // folder; the new file is durable under its name when commit() returns. Throws
   // std::runtime_error naming the target and the reason (the temporary is removed, the target
-  // untouched). A replaced file of 8 MB or more is held open across the rename and closed on a
-  // detached thread, so that freeing its blocks overlaps the caller's next steps (the process's
-  // exit waits for it); it has no name left from the rename on, so nothing can be left behind.
+  // untouched), also when the stream was left bad. A replaced file of 8 MB or more is held open
+  // across the rename and closed on a detached thread, so that freeing its blocks overlaps the
+  // caller's next steps (the process's exit waits for it, so a free still running then is part
+  // of the command's time); it has no name left from the rename on, so nothing is left behind.
   void commit();
 
  private:

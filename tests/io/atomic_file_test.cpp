@@ -144,6 +144,26 @@ TEST(AtomicFile, AMeshWriterFailingMidWayLeavesTheOldMesh) {
   EXPECT_EQ(entries(d), 1u);
 }
 
+// A writer's exception caught inside the stream leaves it bad and drops the rest of the text:
+// the commit must fail rather than put the shortened file in the old one's place.
+TEST(AtomicFile, AStreamLeftBadIsNotCommitted) {
+  const fs::path d = fresh("bad-stream");
+  spit(d / "report.json", "old report");
+  {
+    AtomicFile f(d / "report.json");
+    f.stream() << "the first half";
+    f.stream().setstate(std::ios::badbit);
+    try {
+      f.commit();
+      ADD_FAILURE() << "no error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find((d / "report.json").string()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(slurp(d / "report.json"), "old report");
+  EXPECT_EQ(entries(d), 1u);
+}
+
 TEST(AtomicFile, ACommitThatCannotRenameNamesTheTargetAndCleansUp) {
   const fs::path d = fresh("rename");
   fs::create_directories(d / "sub");  // a folder where the file should go: rename fails
