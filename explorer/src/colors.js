@@ -12,13 +12,18 @@ export function cssColor(c) {
   return `#${c.getHexString()}`;
 }
 
-// Singular curves by valence: boundary valence 1 and 3, interior 3 and 5, others.
-const VALENCE = { 1: '#1f77b4', 2: '#7f7f7f', 3: '#2ca02c', 5: '#d62728', 6: '#9467bd' };
+// Singular curves by valence: boundary valence 1 and 3, interior 3 and 5, then 4, 6, 7 and 8
+// each its own (the legend lists every valence, so two valences must not share a colour; octree
+// meshes have 7 and 8), valences past 8 one colour.
+const VALENCE = {
+  1: '#1f77b4', 2: '#7f7f7f', 3: '#2ca02c', 4: '#17becf', 5: '#d62728', 6: '#9467bd', 7: '#8c564b', 8: '#e377c2',
+};
+const OTHER_VALENCE = '#bcbd22';
 export function valenceColor(valence) {
-  return new Color(VALENCE[valence] || '#8c564b');
+  return new Color(valenceCss(valence));
 }
 export function valenceCss(valence) {
-  return VALENCE[valence] || '#8c564b';
+  return VALENCE[valence] || OTHER_VALENCE;
 }
 
 // Matrix entries: hue by relation kind, saturation by strength (as in matrix.svg).
