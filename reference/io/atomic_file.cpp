@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -177,24 +178,53 @@ void protect_input(const std::filesystem::path& input) {
   if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
 }
 
-// A plain output buffer over the temporary's descriptor; the first error is kept for commit().
+// Past this many bytes a temporary's write() calls move to a thread of their own (below, the
+// thread would cost more than the copies it overlaps).
+constexpr std::uint64_t kThreadedAfter = std::uint64_t{1} << 20;
+
+// An output buffer over the temporary's descriptor; the first error is kept for commit().
+// A small file is written by the caller's own write() calls from a 64 KB array. Once a regular
+// temporary passes kThreadedAfter, the caller fills blocks of a small ring instead and a writer
+// thread writes them in order: copying into the page cache and starting the writeback (about
+// 0.06 s for a 94 MB report on this machine) then overlap the formatting of the next blocks.
 struct AtomicFile::Buffer : std::streambuf {
   explicit Buffer(int file) : fd(file) { setp(data, data + sizeof data); }
+  ~Buffer() override { stop_writer(/*abandon=*/true); }
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+
   int fd;
-  int error = 0;
+  int error = 0;  // the first write error; the writer thread's once it has stopped
   char data[1 << 16];
   std::uint64_t written = 0, queued = 0;  // bytes written; bytes already handed to writeback
   bool durable_while_writing = false;     // a regular temporary, not a device written in place
   std::unique_ptr<BackgroundSync> syncer;  // started with the first full block
 
+  // The writer thread's ring: kBlocks blocks of kBlock bytes, reused (no fresh pages per block).
+  static constexpr std::size_t kBlocks = 4, kBlock = std::size_t{256} << 10;
+  std::unique_ptr<char[]> ring;
+  std::size_t filling = 0;                 // the block the caller fills (its put area)
+  std::size_t sizes[kBlocks] = {};         // bytes of each filled block
+  std::size_t head = 0, count = 0;         // the filled blocks waiting: head, head+1, ... (mod kBlocks)
+  bool writing = false, stopping = false, abandon = false;
+  std::atomic<int> writer_error{0};        // for the caller's checks while the thread runs
+  std::mutex m;
+  std::condition_variable has_block, has_room;
+  std::thread writer;
+
+  bool threaded() const { return writer.joinable(); }
+
   // Waits for the background fdatasync calls; the first error of theirs (0 if none).
   int stop_sync() { return syncer ? syncer->stop() : 0; }
 
   bool drain() {
+    if (threaded()) return hand_over(/*wait_for_room=*/true);
     const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
     setp(data, data + sizeof data);
     if (error != 0) return false;
-    return write_all_counted(data, n);
+    if (!write_all_counted(data, n)) return false;
+    if (written >= kThreadedAfter && durable_while_writing) start_writer();
+    return true;
   }
   bool write_all_counted(const char* s, std::size_t n) {
     if (!write_all(fd, s, n, &error)) return false;
@@ -202,6 +232,74 @@ struct AtomicFile::Buffer : std::streambuf {
     start_writeback();
     return true;
   }
+
+  // Starts the writer thread and makes its first block the put area; without a thread (or the
+  // memory for its ring) the caller keeps writing itself. Nothing may escape (see below).
+  void start_writer() noexcept {
+    try {
+      ring = std::make_unique_for_overwrite<char[]>(kBlocks * kBlock);
+      writer = std::thread([this] { write_blocks(); });
+    } catch (...) {
+      ring.reset();
+      return;
+    }
+    filling = 0;
+    setp(ring.get(), ring.get() + kBlock);
+  }
+  // Queues the filled part of the put area and makes the next free block the put area, waiting
+  // for one if `wait_for_room`. False once the thread has met an error.
+  bool hand_over(bool wait_for_room) {
+    const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
+    std::unique_lock lock(m);
+    if (n > 0) {
+      sizes[filling] = n;
+      ++count;
+      has_block.notify_one();
+      filling = (filling + 1) % kBlocks;
+    }
+    if (wait_for_room) has_room.wait(lock, [this] { return count < kBlocks; });
+    setp(ring.get() + filling * kBlock, ring.get() + (filling + 1) * kBlock);
+    return writer_error.load(std::memory_order_relaxed) == 0;
+  }
+  // Waits until every queued block is written.
+  void wait_written() {
+    std::unique_lock lock(m);
+    has_room.wait(lock, [this] { return count == 0 && !writing; });
+  }
+  // The thread: writes the queued blocks in order; after an error it writes nothing more (the
+  // caller learns of it at its next block, commit() from `error`).
+  void write_blocks() {
+    std::unique_lock lock(m);
+    for (;;) {
+      has_block.wait(lock, [this] { return count > 0 || stopping; });
+      if (count == 0 || abandon) return;
+      const std::size_t b = head;
+      writing = true;
+      lock.unlock();
+      if (error == 0 && !write_all_counted(ring.get() + b * kBlock, sizes[b])) {
+        writer_error.store(error, std::memory_order_relaxed);
+      }
+      lock.lock();
+      writing = false;
+      head = (head + 1) % kBlocks;
+      --count;
+      has_room.notify_one();
+    }
+  }
+  // Ends the thread: after writing every queued block, or at once when `abandon` (the temporary
+  // is being discarded). The caller writes itself again afterwards.
+  void stop_writer(bool abandon_queued) noexcept {
+    if (!threaded()) return;
+    {
+      const std::lock_guard lock(m);
+      stopping = true;
+      abandon = abandon_queued;
+    }
+    has_block.notify_one();
+    writer.join();
+    setp(data, data + sizeof data);
+  }
+
   // Starts the disk writes of each full block as soon as it is written, so that commit()'s
   // fsync of a large file waits for the last block only instead of the whole file (writing
   // and formatting overlap). Only a hint: durability still comes from the fsync.
@@ -233,10 +331,21 @@ struct AtomicFile::Buffer : std::streambuf {
     }
     return traits_type::not_eof(c);
   }
-  int sync() override { return drain() ? 0 : -1; }
+  // A flush: every byte so far is in the file when it returns.
+  int sync() override {
+    if (!threaded()) return drain() ? 0 : -1;
+    const bool ok = hand_over(/*wait_for_room=*/false);
+    wait_written();
+    return ok && writer_error.load(std::memory_order_relaxed) == 0 ? 0 : -1;
+  }
   std::streamsize xsputn(const char* s, std::streamsize n) override {
-    if (n < static_cast<std::streamsize>(sizeof data)) return std::streambuf::xsputn(s, n);
-    if (!drain() || !write_all_counted(s, static_cast<std::size_t>(n))) return 0;
+    // Threaded, a large piece is copied into the blocks (the base class fills the put area and
+    // calls overflow() for each full block).
+    if (threaded() || n < static_cast<std::streamsize>(sizeof data)) return std::streambuf::xsputn(s, n);
+    if (!drain()) return 0;
+    if (threaded()) return std::streambuf::xsputn(s, n);
+    if (!write_all_counted(s, static_cast<std::size_t>(n))) return 0;
+    if (written >= kThreadedAfter && durable_while_writing) start_writer();
     return n;
   }
 };
@@ -289,7 +398,10 @@ AtomicFile::~AtomicFile() {
 std::ostream& AtomicFile::stream() { return *stream_; }
 
 void AtomicFile::discard() noexcept {
-  if (buffer_) buffer_->stop_sync();  // its thread uses the descriptor
+  if (buffer_) {  // their threads use the descriptor
+    buffer_->stop_writer(/*abandon=*/true);
+    buffer_->stop_sync();
+  }
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   if (!temp_.empty()) {
@@ -300,6 +412,7 @@ void AtomicFile::discard() noexcept {
 
 void AtomicFile::commit() {
   stream_->flush();
+  buffer_->stop_writer(/*abandon=*/false);  // nothing queued is left after the flush
   int err = buffer_->error;
   // A stream left bad (an exception inside a writer, which the stream swallowed) dropped
   // text without an errno: its file must not replace the target.

@@ -3,10 +3,15 @@
 #include "reference/io/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -130,6 +135,93 @@ TEST(AtomicFile, ALargeFileOverALinkedTargetKeepsTheOtherName) {
   EXPECT_EQ(slurp(d / "out.json"), std::string(kLarge, 'n'));
   EXPECT_EQ(slurp(d / "kept.json"), old);
   EXPECT_EQ(entries(d), 2u);
+}
+
+// Past 1 MB a writer thread does the write() calls from a ring of blocks: pieces of every size,
+// across the blocks' edges, arrive whole and in order.
+TEST(AtomicFile, PiecesOfEverySizeArriveInOrderThroughTheWriterThread) {
+  const fs::path d = fresh("pieces");
+  std::string expected;
+  {
+    AtomicFile f(d / "out.json");
+    std::uint32_t x = 12345;
+    while (expected.size() < (std::size_t{12} << 20)) {
+      x = x * 1103515245u + 12345u;
+      const std::size_t n = (x >> 8) % 3 == 0 ? (x >> 4) % 700000 : (x >> 4) % 300;
+      std::string piece(n, static_cast<char>('a' + expected.size() % 26));
+      if (n > 0) piece.back() = '|';
+      expected += piece;
+      if (n == 1) {
+        f.stream().put(piece[0]);  // through overflow(), one character
+      } else {
+        f.write(piece);
+      }
+    }
+    f.commit();
+  }
+  EXPECT_EQ(slurp(d / "out.json"), expected);
+  EXPECT_EQ(entries(d), 1u);
+}
+
+// Caps the size of files this process may write (so that a write() fails with EFBIG instead of
+// raising SIGXFSZ) while alive.
+class FileSizeCap {
+ public:
+  explicit FileSizeCap(rlim_t bytes) : old_signal_(std::signal(SIGXFSZ, SIG_IGN)) {
+    ::getrlimit(RLIMIT_FSIZE, &old_);
+    rlimit cap = old_;
+    cap.rlim_cur = bytes;
+    ::setrlimit(RLIMIT_FSIZE, &cap);
+  }
+  ~FileSizeCap() {
+    ::setrlimit(RLIMIT_FSIZE, &old_);
+    std::signal(SIGXFSZ, old_signal_);
+  }
+  FileSizeCap(const FileSizeCap&) = delete;
+  FileSizeCap& operator=(const FileSizeCap&) = delete;
+
+ private:
+  rlimit old_{};
+  void (*old_signal_)(int);
+};
+
+// A write() that fails on the writer thread (here: past the file size cap) is reported by
+// commit() with its reason, and the old report, the folder and the descriptors are as before.
+TEST(AtomicFile, AnErrorOnTheWriterThreadIsReportedAndTheTargetKept) {
+  const fs::path d = fresh("writer-error");
+  spit(d / "out.json", "the old report");
+  const std::size_t fds = open_descriptors();
+  {
+    const FileSizeCap cap(std::size_t{3} << 20);  // past kThreadedAfter: the thread's write fails
+    AtomicFile f(d / "out.json");
+    for (int i = 0; i < 40; ++i) f.write(std::string(std::size_t{1} << 18, 'n'));  // 10 MB
+    try {
+      f.commit();
+      ADD_FAILURE() << "no error";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("cannot write " + (d / "out.json").string()), std::string::npos) << what;
+      EXPECT_NE(what.find(std::strerror(EFBIG)), std::string::npos) << what;
+    }
+  }
+  EXPECT_EQ(slurp(d / "out.json"), "the old report");
+  EXPECT_EQ(entries(d), 1u);
+  EXPECT_EQ(open_descriptors(), fds);
+}
+
+// The same error met while the caller is still writing: the stream goes bad and a writer that
+// throws then leaves the old report too.
+TEST(AtomicFile, AnErrorOnTheWriterThreadMakesTheStreamBad) {
+  const fs::path d = fresh("writer-error-bad");
+  spit(d / "out.json", "the old report");
+  {
+    const FileSizeCap cap(std::size_t{2} << 20);
+    AtomicFile f(d / "out.json");
+    for (int i = 0; i < 200 && f.stream().good(); ++i) f.write(std::string(std::size_t{1} << 18, 'n'));
+    EXPECT_TRUE(f.stream().bad());
+  }
+  EXPECT_EQ(slurp(d / "out.json"), "the old report");
+  EXPECT_EQ(entries(d), 1u);
 }
 
 TEST(AtomicFile, AMeshWriterFailingMidWayLeavesTheOldMesh) {
