@@ -4,8 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <deque>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,25 +40,6 @@ nlohmann::json build_now(const DeferredJson::Writer& w) {
   return nlohmann::json::parse(text.str());
 }
 
-// Appends everything written to a string.
-class StringSink : public std::streambuf {
- public:
-  explicit StringSink(std::string& s) : s_(s) {}
-
- protected:
-  std::streamsize xsputn(const char* p, std::streamsize n) override {
-    s_.append(p, static_cast<std::size_t>(n));
-    return n;
-  }
-  int_type overflow(int_type c) override {
-    if (!traits_type::eq_int_type(c, traits_type::eof())) s_.push_back(traits_type::to_char_type(c));
-    return traits_type::not_eof(c);
-  }
-
- private:
-  std::string& s_;
-};
-
 }  // namespace
 
 nlohmann::json defer_or_build(DeferredJson* deferred, DeferredJson::Writer w) {
@@ -93,39 +72,69 @@ struct JsonWriter::Serializer {
 };
 
 JsonWriter::JsonWriter(std::ostream& out, bool pretty, const DeferredJson* deferred, bool parallel_lists)
-    : out_(out),
+    : out_(&out),
       pretty_(pretty),
       deferred_(deferred),
       parallel_lists_(parallel_lists),
-      buf_(std::make_unique_for_overwrite<char[]>(kBufferSize)),
+      own_(std::make_unique_for_overwrite<char[]>(kBufferSize)),
+      buf_(own_.get()),
+      end_(kBufferSize),
+      ser_(std::make_unique<Serializer>(*this)) {}
+
+JsonWriter::JsonWriter(std::string& text, const DeferredJson* deferred)
+    : out_(nullptr),
+      pretty_(false),
+      deferred_(deferred),
+      parallel_lists_(false),
+      text_(&text),
+      buf_(text.data()),
+      end_(text.size()),
       ser_(std::make_unique<Serializer>(*this)) {}
 
 JsonWriter::~JsonWriter() = default;
 
 // Straight to the stream buffer: an exception it throws (CountingBuf's) passes unchanged.
 void JsonWriter::flush_buffer() {
+  if (text_ != nullptr) {
+    grow_text(kBufferSize);
+    return;
+  }
   const auto n = static_cast<std::streamsize>(pos_);
   pos_ = 0;
   if (n == 0) return;
-  std::streambuf* buf = out_.rdbuf();
-  if (buf == nullptr || buf->sputn(buf_.get(), n) != n) out_.setstate(std::ios::badbit);
+  std::streambuf* buf = out_->rdbuf();
+  if (buf == nullptr || buf->sputn(buf_, n) != n) out_->setstate(std::ios::badbit);
+}
+
+// Doubling, so that a chunk's text grows a few times in all (and a recycled one not at all).
+void JsonWriter::grow_text(std::size_t n) {
+  if (end_ - pos_ >= n) return;
+  text_->resize(std::max({2 * text_->size(), pos_ + n, kBufferSize}));
+  buf_ = text_->data();
+  end_ = text_->size();
 }
 
 void JsonWriter::put(const char* s, std::size_t n) {
-  if (n > kBufferSize - pos_) {
-    flush_buffer();
-    if (n > kBufferSize) {
-      std::streambuf* buf = out_.rdbuf();
-      const auto m = static_cast<std::streamsize>(n);
-      if (buf == nullptr || buf->sputn(s, m) != m) out_.setstate(std::ios::badbit);
-      return;
+  if (n > end_ - pos_) {
+    if (text_ != nullptr) {
+      grow_text(n);
+    } else {
+      flush_buffer();
+      if (n > kBufferSize) {
+        std::streambuf* buf = out_->rdbuf();
+        const auto m = static_cast<std::streamsize>(n);
+        if (buf == nullptr || buf->sputn(s, m) != m) out_->setstate(std::ios::badbit);
+        return;
+      }
     }
   }
-  std::memcpy(buf_.get() + pos_, s, n);
+  std::memcpy(buf_ + pos_, s, n);
   pos_ += n;
 }
 
-void JsonWriter::finish() { flush_buffer(); }
+void JsonWriter::finish() {
+  if (text_ == nullptr) flush_buffer();
+}
 
 void JsonWriter::newline(std::size_t indent) {
   put('\n');
@@ -201,7 +210,7 @@ void JsonWriter::key_text(std::string_view k, bool lasting) {
     p += k.size();
     *p++ = '"';
     *p++ = ':';
-    pos_ = static_cast<std::size_t>(p - buf_.get());
+    pos_ = static_cast<std::size_t>(p - buf_);
     return;
   }
   if (!first) put(',');
@@ -327,76 +336,65 @@ void JsonWriter::write_deferred(const DeferredJson::Deferred& d) {
   end_array();
 }
 
-namespace {
-
-// The chunks' texts, recycled: a text keeps its capacity for a later chunk, so the pages of a
-// large chunk are not faulted in again for every chunk (nor, past malloc's mmap threshold,
-// mapped and unmapped). At most the pipeline's tokens are out at once; more are made if needed.
-class ChunkTexts {
- public:
-  std::string* take() {
-    const std::lock_guard lock(m_);
-    if (free_.empty()) return &texts_.emplace_back();
-    std::string* t = free_.back();
-    free_.pop_back();
-    return t;
-  }
-  void give(std::string* t) {
-    const std::lock_guard lock(m_);
-    free_.push_back(t);
-  }
-
- private:
-  std::mutex m_;
-  std::deque<std::string> texts_;  // stable addresses
-  std::vector<std::string*> free_;
+// The chunks' texts, kept for the writer's later lists: a text keeps its size, so the pages of
+// a large chunk are faulted in once, not again for every chunk or list.
+struct JsonWriter::ChunkTexts {
+  std::string text[kChunkTokens];
 };
 
-}  // namespace
-
-// Compact: "[", the entries joined by ",", "]". Chunks of entries are rendered to strings in
-// parallel and written in chunk order; a bounded number in flight bounds the memory.
+// Compact: "[", the entries joined by ",", "]". Chunks of entries are rendered into texts in
+// parallel and written in chunk order; a bounded number in flight bounds the memory. Chunk k
+// uses text k % kChunkTokens: it enters the pipeline only once fewer than kChunkTokens chunks
+// are in flight, and the last stage retires them in order, so chunk k - kChunkTokens is done.
 void JsonWriter::write_list_in_chunks(const DeferredJson::Deferred& d) {
-  constexpr std::size_t kTokens = 8;
   const std::size_t n = d.count;
   const std::size_t chunk = std::clamp<std::size_t>(n / 256, 1, 1024);
   const std::size_t chunks = (n + chunk - 1) / chunk;
   put('[');
-  ChunkTexts texts;
+  if (!chunk_texts_) chunk_texts_ = std::make_unique<ChunkTexts>();
+  struct Rendered {
+    const std::string* text;
+    std::size_t size;
+  };
   std::size_t next = 0;
   auto source = [&](tbb::flow_control& fc) -> std::size_t {
     if (next == chunks) fc.stop();
     return next++;
   };
   auto render = [&](std::size_t k) {
-    std::string* text = texts.take();
-    render_entries(d, k * chunk, std::min(n, (k + 1) * chunk), *text);
-    return text;
+    std::string& text = chunk_texts_->text[k % kChunkTokens];
+    return Rendered{&text, render_entries(d, k * chunk, std::min(n, (k + 1) * chunk), text)};
   };
-  auto sink = [&](std::string* text) {
-    put(text->data(), text->size());
-    texts.give(text);
-  };
-  tbb::parallel_pipeline(kTokens,
+  auto sink = [&](Rendered r) { put_through(r.text->data(), r.size); };
+  tbb::parallel_pipeline(kChunkTokens,
                          tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order, source) &
-                             tbb::make_filter<std::size_t, std::string*>(tbb::filter_mode::parallel, render) &
-                             tbb::make_filter<std::string*, void>(tbb::filter_mode::serial_in_order, sink));
+                             tbb::make_filter<std::size_t, Rendered>(tbb::filter_mode::parallel, render) &
+                             tbb::make_filter<Rendered, void>(tbb::filter_mode::serial_in_order, sink));
   put(']');
 }
 
-// Entries [begin, end) of a list into `text` (replacing what it held), compact, each preceded
-// by a comma but the list's first.
-void JsonWriter::render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end,
-                                std::string& text) const {
-  text.clear();
-  StringSink sink(text);
-  std::ostream out(&sink);
-  JsonWriter w(out, /*pretty=*/false, deferred_);
+// A chunk's text: past a few KB straight to the stream, not copied into the buffer first.
+void JsonWriter::put_through(const char* s, std::size_t n) {
+  if (n < kBufferSize / 16 || text_ != nullptr) {
+    put(s, n);
+    return;
+  }
+  flush_buffer();
+  std::streambuf* buf = out_->rdbuf();
+  const auto m = static_cast<std::streamsize>(n);
+  if (buf == nullptr || buf->sputn(s, m) != m) out_->setstate(std::ios::badbit);
+}
+
+// Entries [begin, end) of a list written into `text` from its start, compact, each preceded by
+// a comma but the list's first; returns the bytes written (the text's size may be larger).
+std::size_t JsonWriter::render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end,
+                                       std::string& text) const {
+  JsonWriter w(text, deferred_);
   for (std::size_t i = begin; i < end; ++i) {
     if (i > 0) w.put(',');
     d.entry(w, i);
   }
-  w.finish();
+  return w.pos_;
 }
 
 namespace {

@@ -145,7 +145,7 @@ class JsonWriter {
         p += t.size();
         *p++ = '"';
         *p++ = ':';
-        pos_ = static_cast<std::size_t>(p - buf_.get());
+        pos_ = static_cast<std::size_t>(p - buf_);
         l.first = false;
         l.last_owned = false;
         l.last_literal = t;
@@ -191,7 +191,7 @@ class JsonWriter {
           char* p = room(24);
           if (!first) *p++ = ',';
           first = false;
-          pos_ = static_cast<std::size_t>(std::to_chars(p, p + 23, id_value(x)).ptr - buf_.get());
+          pos_ = static_cast<std::size_t>(std::to_chars(p, p + 23, id_value(x)).ptr - buf_);
         }
         levels_[depth_ - 1].first = first;
         end_array();
@@ -231,7 +231,12 @@ class JsonWriter {
   [[noreturn]] static void object_value_without_key();
   void write_deferred(const DeferredJson::Deferred& d);
   void write_list_in_chunks(const DeferredJson::Deferred& d);
-  void render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end, std::string& text) const;
+  std::size_t render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end,
+                             std::string& text) const;
+  void put_through(const char* s, std::size_t n);
+  static constexpr std::size_t kChunkTokens = 8;  // chunks in flight
+  struct ChunkTexts;
+  std::unique_ptr<ChunkTexts> chunk_texts_;
   void newline(std::size_t indent);
   HEXPROOF_JSON_INLINE void open(char c, bool object) {
     put(c);
@@ -250,32 +255,39 @@ class JsonWriter {
   HEXPROOF_JSON_INLINE void write_unsigned(std::uint64_t v) {
     before_value();
     char* p = room(24);
-    pos_ = static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - buf_.get());
+    pos_ = static_cast<std::size_t>(std::to_chars(p, p + 24, v).ptr - buf_);
   }
   void write_signed(std::int64_t v);
   void write_string(std::string_view s);
-  // The output buffer: `room(n)` makes n bytes free at `buf_ + pos_` (flushing if needed).
+  // The output buffer: `room(n)` makes n <= kBufferSize bytes free at `buf_ + pos_`.
   HEXPROOF_JSON_INLINE void put(char c) {
-    if (pos_ == kBufferSize) flush_buffer();
+    if (pos_ == end_) flush_buffer();
     buf_[pos_++] = c;
   }
   void put(const char* s, std::size_t n);
   HEXPROOF_JSON_INLINE char* room(std::size_t n) {
-    if (kBufferSize - pos_ < n) flush_buffer();
-    return buf_.get() + pos_;
+    if (end_ - pos_ < n) flush_buffer();
+    return buf_ + pos_;
   }
+  // Makes at least kBufferSize bytes free: writes the buffer out, or grows the text.
   void flush_buffer();
+  void grow_text(std::size_t n);
+  // A writer of one chunk of a list, straight into `text` (from its start; it keeps its size,
+  // so a recycled text is not filled again): compact, without a stream.
+  JsonWriter(std::string& text, const DeferredJson* deferred);
 
   static constexpr std::size_t kBufferSize = std::size_t{1} << 16;
-  std::ostream& out_;
+  std::ostream* out_;  // null when writing into text_
   bool pretty_;
   const DeferredJson* deferred_;
   bool parallel_lists_;
   std::vector<Level> levels_;  // levels_[0, depth_) are open
   std::size_t depth_ = 0;
   bool pending_ = false;  // a key (or a placeholder) already placed the next value
-  std::unique_ptr<char[]> buf_;
-  std::size_t pos_ = 0;
+  std::string* text_ = nullptr;
+  std::unique_ptr<char[]> own_;  // the buffer of a writer to a stream
+  char* buf_;
+  std::size_t pos_ = 0, end_;  // bytes used; the buffer's size
   struct Serializer;  // nlohmann's, for DOM values and strings that need escaping
   std::unique_ptr<Serializer> ser_;
 };
