@@ -31,7 +31,7 @@ nlohmann::json analysis_json(const Analysis& a, bool lists, DeferredJson* deferr
     add_sheet_sections(doc, a.sheets(), lists, deferred);
   }
   if (a.has(AnalysisStage::kDualSurfaces)) doc["dual_surfaces"] = dual_surfaces_json(a.dual_surfaces(), lists, deferred);
-  if (a.has(AnalysisStage::kConstraints)) doc["constraints"] = constraints_to_json(a.topology(), a.constraints(), lists);
+  if (a.has(AnalysisStage::kConstraints)) doc["constraints"] = constraints_to_json(a.topology(), a.constraints(), lists, deferred);
   return doc;
 }
 

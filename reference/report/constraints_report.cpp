@@ -13,11 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-json stats_json(const Stats& s) {
-  if (s.count == 0) return {{"count", 0}, {"min", nullptr}, {"mean", nullptr}, {"max", nullptr}};
-  return {{"count", s.count}, {"min", s.min}, {"mean", s.mean}, {"max", s.max}};
-}
-
 template <class T, class F>
 json capped(const std::vector<T>& items, F each) {
   json a = json::array();
@@ -138,23 +133,58 @@ void add_curves_and_vertices(json& out, const ConstraintReport& r, bool lists) {
   out["vertex_list"] = vertices;
 }
 
-// Per-sheet quality and the worst sheets of each measure.
-void add_sheet_quality(json& out, const ConstraintReport& r) {
-  json sheets = json::array();
-  for (std::uint32_t s = 0; s < r.sheets.size(); ++s) {
-    const SheetQuality& q = r.sheets[s];
-    sheets.push_back({{"sheet", s},
-                      {"hexes", q.hexes},
-                      {"slots", q.slots},
-                      {"orthogonality_deg", stats_json(q.orthogonality)},
-                      {"curvature_deg", stats_json(q.curvature)},
-                      {"keystone", stats_json(q.keystone)},
-                      {"density", stats_json(q.density)},
-                      {"edges", q.edges},
-                      {"regular_edges", q.regular_edges},
-                      {"regularity", q.regularity()}});
+// Writers of a sheet's quality entry, keys in sorted order (the order nlohmann's DOM would use).
+void write_stats(JsonWriter& w, const Stats& s) {
+  w.begin_object();
+  w.key("count");
+  w.value(s.count);
+  if (s.count == 0) {
+    for (JsonKey k : {JsonKey("max"), JsonKey("mean"), JsonKey("min")}) {
+      w.key(k);
+      w.value(nlohmann::json());
+    }
+  } else {
+    w.key("max");
+    w.value(s.max);
+    w.key("mean");
+    w.value(s.mean);
+    w.key("min");
+    w.value(s.min);
   }
-  out["sheets"] = sheets;
+  w.end_object();
+}
+
+void write_sheet_quality(JsonWriter& w, const SheetQuality& q, std::uint32_t s) {
+  w.begin_object();
+  w.key("curvature_deg");
+  write_stats(w, q.curvature);
+  w.key("density");
+  write_stats(w, q.density);
+  w.key("edges");
+  w.value(q.edges);
+  w.key("hexes");
+  w.value(q.hexes);
+  w.key("keystone");
+  write_stats(w, q.keystone);
+  w.key("orthogonality_deg");
+  write_stats(w, q.orthogonality);
+  w.key("regular_edges");
+  w.value(q.regular_edges);
+  w.key("regularity");
+  w.value(q.regularity());
+  w.key("sheet");
+  w.value(s);
+  w.key("slots");
+  w.value(q.slots);
+  w.end_object();
+}
+
+// Per-sheet quality (a list written when the walk reaches it, in parallel chunks: one entry
+// per sheet, a few hundred KB on an octree mesh) and the worst sheets of each measure.
+void add_sheet_quality(json& out, const ConstraintReport& r, DeferredJson* deferred) {
+  out["sheets"] = defer_list_or_build(deferred, r.sheets.size(), [&r](JsonWriter& w, std::size_t s) {
+    write_sheet_quality(w, r.sheets[s], static_cast<std::uint32_t>(s));
+  });
   constexpr std::size_t kWorst = 5;
   out["worst_sheets"] = {{"orthogonality", worst_sheets(r, SheetMeasure::kOrthogonality, kWorst)},
                          {"curvature", worst_sheets(r, SheetMeasure::kCurvature, kWorst)},
@@ -192,13 +222,13 @@ void add_doublets(json& out, const Topology& topo, const ConstraintReport& r, bo
 
 }  // namespace
 
-json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool lists) {
+json constraints_to_json(const Topology& topo, const ConstraintReport& r, bool lists, DeferredJson* deferred) {
   require_report_of(topo, r);
   json out;
   add_feature_counts(out, r);
   add_surfaces(out, r, lists);
   add_curves_and_vertices(out, r, lists);
-  add_sheet_quality(out, r);
+  add_sheet_quality(out, r, deferred);
   add_doublets(out, topo, r, lists);
   return out;
 }

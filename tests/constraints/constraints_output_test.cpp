@@ -57,6 +57,30 @@ TEST(ConstraintsOutput, JsonHasFixedKeysAndIsDeterministic) {
   EXPECT_EQ(counts["sheets"].size(), 9u);
 }
 
+// The per-sheet list, streamed by its writer (the CLI's path), is the bytes of the DOM built at
+// once, also for a measure without values (count 0: min, mean and max null) and fractions.
+TEST(ConstraintsOutput, StreamedSheetListIsTheDomsBytes) {
+  const HexMesh m = make_grid(2, 3, 4);
+  const Topology t = Topology::build(m);
+  ConstraintReport r = measure_constraints(m, t, FineDual::build(t));
+  ASSERT_GE(r.sheets.size(), 2u);
+  r.sheets[0].curvature = Stats{};
+  r.sheets[1].keystone = Stats{3, 0.125, 1.0 / 3.0, 2.5};
+  r.sheets[1].regular_edges = r.sheets[1].edges / 3;
+  const nlohmann::json dom = constraints_to_json(t, r);
+  const nlohmann::json none = nullptr;
+  EXPECT_EQ(dom["sheets"][0]["curvature_deg"], (nlohmann::json{{"count", 0}, {"max", none}, {"mean", none}, {"min", none}}));
+  EXPECT_EQ(dom["sheets"][1]["keystone"]["mean"], 1.0 / 3.0);
+  DeferredJson deferred;
+  const nlohmann::json placeholders = constraints_to_json(t, r, /*lists=*/true, &deferred);
+  EXPECT_FALSE(deferred.empty());
+  for (const std::size_t indent_limit : {std::size_t{0}, std::size_t{1} << 30}) {
+    std::ostringstream streamed;
+    write_json_stream(placeholders, deferred, streamed, indent_limit);
+    EXPECT_EQ(streamed.str(), (indent_limit == 0 ? dom.dump() : dom.dump(2)) + "\n");
+  }
+}
+
 // The report's edge flags and near-doublet ids are those of the topology it was measured on:
 // written against another one, it is refused instead of read out of range.
 TEST(ConstraintsOutput, ReportOfAnotherTopologyIsRefused) {
