@@ -2,9 +2,12 @@
 //
 // AtomicFile writes into a temporary file in the target's own folder (same file system, so the
 // final rename is atomic), flushes it to disk, and renames it over the target only in commit().
-// A large file (8 MB and more) is made durable while it is written (a thread of the AtomicFile's
-// own calls fdatasync after each 8 MB), so that commit()'s fsync waits for the last block only;
-// a large file it replaces is freed by a short-lived thread after the rename (see commit()).
+// Past 1 MB its write() calls are made by a thread of its own from a ring of blocks the caller
+// fills, so that copying into the page cache overlaps the caller's next blocks (a write error
+// there makes the stream bad and commit() report it). A large file (8 MB and more) is made
+// durable while it is written (another thread of the AtomicFile's own calls fdatasync after
+// each 8 MB), so that commit()'s fsync waits for the last block only; a large file it replaces
+// is freed by a short-lived thread after the rename (see commit()).
 // A writer that throws or is destroyed before commit() removes the temporary; the old target,
 // if any, is untouched. When the target is a symbolic link, the file it points to is replaced
 // and the link kept. A target that exists and is not a regular file (/dev/stdout, a FIFO) is
@@ -50,7 +53,8 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  // Buffered stream into the temporary; errors are reported by commit().
+  // Buffered stream into the temporary; errors are reported by commit(). A flush returns once
+  // every byte so far has been written to the temporary (not yet made durable).
   std::ostream& stream();
   void write(std::string_view bytes) { stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }
 
