@@ -346,6 +346,11 @@ void JsonWriter::write_deferred(const DeferredJson::Deferred& d) {
   end_array();
 }
 
+// Chunks in flight: enough that one large entry (a dual surface of 2.7 MB on genus3.vtk, a chunk
+// of its own) is rendered while the other thread renders the chunks after it, not idle (8 left
+// the other thread waiting once it had rendered the next 7).
+constexpr std::size_t kChunkTokens = 16;
+
 // The chunks' texts, kept for the writer's later lists: a text keeps its size, so the pages of
 // a large chunk are faulted in once, not again for every chunk or list.
 struct JsonWriter::ChunkTexts {

@@ -234,7 +234,6 @@ class JsonWriter {
   std::size_t render_entries(const DeferredJson::Deferred& d, std::size_t begin, std::size_t end,
                              std::string& text) const;
   void put_through(const char* s, std::size_t n);
-  static constexpr std::size_t kChunkTokens = 8;  // chunks in flight
   struct ChunkTexts;
   std::unique_ptr<ChunkTexts> chunk_texts_;
   void newline(std::size_t indent);
