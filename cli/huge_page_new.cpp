@@ -6,7 +6,6 @@
 // library user keeps their own operator new. Sanitizer builds keep theirs, which check new/delete
 // pairing.
 #include <cstddef>
-#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -29,20 +28,15 @@
 #endif
 
 #if defined(HEXPROOF_HUGE_PAGE_NEW)
-namespace {
+#include "reference/common/huge_pages.h"
 
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
+namespace {
 
 void* allocate(std::size_t bytes) {
   void* p = std::malloc(bytes == 0 ? 1 : bytes);
   if (!p) throw std::bad_alloc();
-  if (bytes >= 2 * kHugePage) {
-    // The whole 2 MiB pages inside the block; malloc's own header and the block's tail stay small.
-    const std::size_t misalign = reinterpret_cast<std::uintptr_t>(p) % kHugePage;
-    const std::size_t skip = misalign == 0 ? 0 : kHugePage - misalign;
-    const std::size_t whole = (bytes - skip) / kHugePage * kHugePage;  // bytes >= 2 pages > skip
-    if (whole > 0) ::madvise(static_cast<char*>(p) + skip, whole, MADV_HUGEPAGE);  // only a hint
-  }
+  // The whole huge pages inside the block: malloc's own header and the block's tail stay small.
+  if (hexproof::detail::wants_huge_pages(bytes)) hexproof::detail::advise_huge_pages(p, bytes);
   return p;
 }
 

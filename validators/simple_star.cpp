@@ -166,9 +166,9 @@ std::optional<SimpleStarAnswer> SimpleStar::test_small_interior(const HexMesh& m
     }
   }
   SimpleStarAnswer out;
-  const std::size_t faces = 3 * hexes.size();  // pair insertions, two per face at v
+  const std::size_t insertions = 3 * hexes.size();  // pair insertions, two per face at v
   out.link_ok = 2 * count == hexes.size() + 4 && reached == (1u << count) - 1;
-  out.has_doublet = faces - repeated < faces / 2;
+  out.has_doublet = insertions - repeated < insertions / 2;
   return out;
 }
 

@@ -10,9 +10,7 @@
 #include <new>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "reference/common/huge_pages.h"
 
 namespace hexproof::detail {
 
@@ -23,23 +21,20 @@ struct BufferAllocator {
   template <class U>
   BufferAllocator(const BufferAllocator<U>&) noexcept {}  // NOLINT(google-explicit-constructor)
 
-  static constexpr std::size_t kHuge = std::size_t{2} << 20;
-
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes >= 2 * kHuge) {
-      const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-      void* p = std::aligned_alloc(kHuge, rounded);
+    if (wants_huge_pages(bytes)) {
+      // Aligned and rounded up to whole huge pages, so every page of the block is advised.
+      const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+      void* p = std::aligned_alloc(kHugePageBytes, rounded);
       if (!p) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-      madvise(p, rounded, MADV_HUGEPAGE);
-#endif
+      advise_huge_pages(p, rounded);
       return static_cast<T*>(p);
     }
     return std::allocator<T>().allocate(n);
   }
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) >= 2 * kHuge) {
+    if (wants_huge_pages(n * sizeof(T))) {
       std::free(p);
     } else {
       std::allocator<T>().deallocate(p, n);

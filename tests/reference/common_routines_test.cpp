@@ -11,6 +11,7 @@
 #include "reference/common/buffer.h"
 #include "reference/common/cell_complex_view.h"
 #include "reference/common/csr.h"
+#include "reference/common/huge_pages.h"
 #include "reference/common/step_progress.h"
 #include "reference/common/vec3.h"
 
@@ -28,6 +29,26 @@ TEST(Buffer, SmallAndHugeBlocksKeepTheirValuesWhenGrown) {
     b.push_back(5);
     EXPECT_EQ(b.back(), 5u);
   }
+}
+
+TEST(HugePages, OnlyWholePagesInsideTheBlockAreAdvised) {
+  constexpr std::size_t page = kHugePageBytes;
+  EXPECT_FALSE(wants_huge_pages(2 * page - 1));
+  EXPECT_TRUE(wants_huge_pages(2 * page));
+  // Aligned: every whole page from the start; the tail past the last whole page is left.
+  EXPECT_EQ(huge_page_span(4 * page, 2 * page + 5).skip, 0u);
+  EXPECT_EQ(huge_page_span(4 * page, 2 * page + 5).length, 2 * page);
+  // 16 bytes past a boundary (malloc's header): the first partial page is skipped.
+  const HugePageSpan s = huge_page_span(4 * page + 16, 3 * page);
+  EXPECT_EQ(s.skip, page - 16);
+  EXPECT_EQ(s.length, 2 * page);
+  // A block that ends before the next boundary, or holds no whole page after it.
+  EXPECT_EQ(huge_page_span(page + 16, page - 32).length, 0u);
+  EXPECT_EQ(huge_page_span(page + 16, page + 100).length, 0u);
+  // Advising is only a hint: a block of any size and place is accepted.
+  std::vector<char> block(3 * page);
+  advise_huge_pages(block.data() + 1, block.size() - 1);
+  advise_huge_pages(block.data(), 10);
 }
 
 TEST(StepProgress, ReportsEachStepAndIsSilentWithoutASink) {
