@@ -412,7 +412,9 @@ void AtomicFile::discard() noexcept {
 
 void AtomicFile::commit() {
   stream_->flush();
-  buffer_->stop_writer(/*abandon=*/false);  // nothing queued is left after the flush
+  // The flush handed the writer thread everything (a bad stream's flush does nothing; what it
+  // held back is never committed, below); the thread writes what is queued and ends.
+  buffer_->stop_writer(/*abandon=*/false);
   int err = buffer_->error;
   // A stream left bad (an exception inside a writer, which the stream swallowed) dropped
   // text without an errno: its file must not replace the target.
