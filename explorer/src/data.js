@@ -1,11 +1,14 @@
 // The page's data: the JSON blob hexproof wrote into the page, its typed arrays decoded, and
 // the lookups the views share (sheet list, relations by pair, main sheets).
 
+import { hexComplex } from './hex_complex.js';
+
 // The payload is base64 of gzip(meta length u32, meta JSON, padding to 4, the arrays' bytes).
 // 4-byte arrays are stored byte plane by byte plane (only the low `planes` that are not all zero); `delta` ones as differences,
 // `zigzag` ones as zigzagged signed differences, `quantized`
 // ones (points) as zigzag differences of coordinates quantized to meta.frame (docs/explorer.md).
-function decodeArray(buffer, at, { type, count, encoding, planes }, frame) {
+function decodeArray(buffer, at, entry, frame) {
+  const { type, count, encoding, planes } = entry;
   if (type === 'u8') return new Uint8Array(buffer, at, count);
   const bytes = new Uint8Array(buffer, at, planes * count);
   const words = new Uint32Array(count);
@@ -15,12 +18,12 @@ function decodeArray(buffer, at, { type, count, encoding, planes }, frame) {
   }
   if (type === 'u32') {
     if (encoding === 'delta') for (let i = 1; i < count; ++i) words[i] = words[i] + words[i - 1];
+    // Each value against the one `stride` before (1 unless the meta says).
     if (encoding === 'zigzag') {
-      let prev = 0;
+      const stride = entry.stride || 1;
       for (let i = 0; i < count; ++i) {
         const u = words[i];
-        prev = (prev + ((u >>> 1) ^ -(u & 1))) >>> 0;
-        words[i] = prev;
+        words[i] = ((i >= stride ? words[i - stride] : 0) + ((u >>> 1) ^ -(u & 1))) >>> 0;
       }
     }
     return words;
@@ -291,12 +294,24 @@ function deriveArrays(A, blob) {
 
 // The relations travel as arrays (a, b, kind, I, shared components and side patches) and JSON
 // columns (m, p): back into one object per relation, in the keys' order of the JSON report.
-function relationList(relations, A) {
+// With blob.derived.relation_p_from_side_patches the columns are not sent: p is the shared side
+// patches over the two sheets' side-patch counts and m is p, I or (p + 1) I by the kind, the
+// same IEEE operations as reference/matrix/complexity_matrix.cpp (hexproof checked that they give
+// the report's doubles).
+function relationList(relations, A, pDerived) {
   const names = relations.kind_names, columns = relations.columns || {};
-  const n = A.relation_a ? A.relation_a.length : 0;
-  return Array.from({ length: n }, (_, i) => ({ I: A.relation_I[i], a: A.relation_a[i], b: A.relation_b[i],
-    kind: names[A.relation_kind[i]], m: columns.m[i], p: columns.p[i],
-    shared_components: A.relation_shared_components[i], shared_side_patches: A.relation_shared_side_patches[i] }));
+  const n = A.relation_a ? A.relation_a.length : 0, sides = A.sheet_side_patch_counts;
+  const pOf = (i) => {
+    const denom = sides[A.relation_a[i]] + sides[A.relation_b[i]];
+    return denom > 0 ? A.relation_shared_side_patches[i] / denom : 0;
+  };
+  const mOf = (i, p) => [p, A.relation_I[i], (p + 1) * A.relation_I[i]][A.relation_kind[i]];
+  return Array.from({ length: n }, (_, i) => {
+    const p = pDerived ? pOf(i) : columns.p[i];
+    return { I: A.relation_I[i], a: A.relation_a[i], b: A.relation_b[i], kind: names[A.relation_kind[i]],
+      m: pDerived ? mOf(i, p) : columns.m[i], p,
+      shared_components: A.relation_shared_components[i], shared_side_patches: A.relation_shared_side_patches[i] };
+  });
 }
 
 export async function loadData(doc = document) {
@@ -305,13 +320,22 @@ export async function loadData(doc = document) {
   if (arrays.curve_vertices) arrays.curve_edges = chainPairs(arrays.curve_offsets, arrays.curve_vertices);
   const report = blob.report;
   const sheets = report.sheets ? report.sheets.list : [];
+  const derived = blob.derived || {};
+  // A base complex rebuilt from its components' corners (hex_complex.js): every link is one
+  // edge, its offsets and closed flags (the first frame's) are made here, the rest by complete().
+  const fromCorners = Boolean(derived.base_complex_from_corners);
+  if (fromCorners) {
+    const links = report.base_complex.links;
+    arrays.link_offsets = Uint32Array.from({ length: links + 1 }, (_, l) => l);
+    arrays.link_closed = new Uint8Array(links);
+  }
   // The relations are put back with the other arrays, by complete().
   const relations = [];
   const n = sheets.length;
   const relationOf = new Map();  // a * n + b (a < b) -> relation
   const restoreRelations = () => {
     if (!report.relations || !report.relations.columns) return;
-    report.relations.list = relationList(report.relations, arrays);
+    report.relations.list = relationList(report.relations, arrays, Boolean(derived.relation_p_from_side_patches));
     for (const r of report.relations.list) {
       relations.push(r);
       relationOf.set(r.a * n + r.b, r);
@@ -334,10 +358,15 @@ export async function loadData(doc = document) {
     // How many of a sheet's side patches travel (sheet.side_patches; sheet.side_patch_count counts them all).
     listedSidePatches: blob.derived ? blob.derived.sheet_side_patches_listed : 0,
     // An array's length (known before it is decoded), 0 when the page has no such array.
-    count(name) { return blob.arrays[name] ? blob.arrays[name].count : 0; },
+    // (The polygons rebuilt from the corners: 3 per hex.)
+    count(name) {
+      if (fromCorners && name === 'dual_face_component') return 3 * report.base_complex.components;
+      return blob.arrays[name] ? blob.arrays[name].count : 0;
+    },
     // Every array decoded, the sheets' lists and the derived arrays in place (once).
     complete() {
       completed = completed || rest().then(() => {
+        if (fromCorners) Object.assign(arrays, hexComplex(arrays.component_corners, report.base_complex.links));
         restoreSheetLists(sheets, arrays);
         restoreRelations();
         deriveArrays(arrays, blob);

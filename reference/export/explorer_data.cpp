@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
@@ -18,6 +19,7 @@
 #include "reference/export/explorer_constraints.h"
 #include "reference/export/explorer_fine_dual.h"
 #include "reference/export/explorer_gzip.h"
+#include "reference/export/explorer_hex_complex.h"
 #include "reference/io/base64.h"
 #include "reference/mesh/errors.h"
 #include "reference/mesh/ids.h"
@@ -84,12 +86,15 @@ struct Arrays {
     for (std::size_t i = 0; i < v.size(); ++i) d[i] = v[i] - (i > 0 ? v[i - 1] : 0u);
     words(name, "u32", "delta", d);
   }
-  // Lists of ids that go up and down (chains, polygons): signed differences, zigzagged.
-  void u32_zigzag(const char* name, const std::vector<std::uint32_t>& v) {
+  // Lists of ids that go up and down (chains, polygons): signed differences, zigzagged; with a
+  // `stride` (in the meta when not 1), each value against the one `stride` before (the same
+  // corner of the hex before, for `component_corners`).
+  void u32_zigzag(const char* name, const std::vector<std::uint32_t>& v, std::size_t stride = 1) {
     std::vector<std::uint32_t> d(v.size());
     for (std::size_t i = 0; i < v.size(); ++i)
-      d[i] = zigzag(std::int64_t{v[i]} - (i > 0 ? std::int64_t{v[i - 1]} : 0));
+      d[i] = zigzag(std::int64_t{v[i]} - (i >= stride ? std::int64_t{v[i - stride]} : 0));
     words(name, "u32", "zigzag", d);
+    if (stride != 1) meta[name]["stride"] = stride;
   }
   void f32(const char* name, const std::vector<float>& v) {
     std::vector<std::uint32_t> d(v.size());
@@ -204,7 +209,13 @@ void add_boundary(const ExplorerInputs& in, const std::vector<FaceId>& faces, co
 // Base-complex links as vertex chains in walking order from the link's front (a closed link
 // ends on its front again): link l's edges are its vertices k, k + 1 from `link_offsets[l] + l`
 // on, so the page rebuilds the edge pairs (`link_edges`) and each link's corner ends from them.
-void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& a) {
+// Without `chains` (the page rebuilds the links from the components' corners, explorer_hex_complex.h)
+// nothing is sent: every link is one edge, the page makes the offsets and closed flags itself.
+void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& a, bool chains) {
+  if (!chains) {
+    a.end_first_frame();
+    return;
+  }
   std::vector<std::uint32_t> offsets{0}, chain;
   std::vector<std::uint8_t> closed;
   for (LinkId l : bc.links()) {
@@ -225,7 +236,7 @@ void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& t
   a.u32_zigzag("link_vertices", chain);
 }
 
-void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
+void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a, bool link_chains) {
   const SingularityGraph& sing = *in.sing;
   const BaseComplex& bc = *in.bc;
   // Singular curves as vertex chains in walking order, as the links (a closed one back to its
@@ -254,7 +265,7 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   for (VertexId v : bc.corners()) corners.push_back(table[v]);
   a.u32_delta("singular_vertices", singular);
   a.u32_delta("corners", corners);
-  add_links(*in.topo, bc, table, a);
+  add_links(*in.topo, bc, table, a, link_chains);
 }
 
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
@@ -370,8 +381,8 @@ DualFaces dual_faces(const DualSurfaceAnalyses& duals) {
 
 // The dual surface of every base-complex sheet, concatenated in sheet order. Its vertices go as
 // their links (`dual_vertex_link`) and the page places them (closed links: `dual_closed_points`).
-void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const VertexTable& table, Arrays& a,
-                       nlohmann::json& flags) {
+// The dual surfaces' vertices (as their links) and polygons, as the analysis has them.
+void add_dual_surface_lists(const ExplorerInputs& in, const DualFaces& faces, const VertexTable& table, Arrays& a) {
   std::vector<std::uint32_t> vertex_link, closed_points;
   for (const auto& analysis : *in.duals) {
     const DualSurface& d = analysis->dual();
@@ -387,6 +398,55 @@ void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const V
   a.u32_zigzag("dual_face_points", faces.points);
   a.u32_zigzag("dual_face_component", faces.component);
   a.u32_delta("sheet_dual_faces", faces.sheet_faces);
+}
+
+// Each component's 8 corners (`points` ids) when the page's hex complex (explorer_hex_complex.h)
+// gives back exactly the links and dual surfaces: every component one hex (component c is hex
+// c), every link one edge (link l is edge l, which Topology numbers by its ends' sorted pair, as
+// the page does), each link's front its lower end, and the same sheets, dual vertices and polygons.
+std::optional<std::vector<std::uint32_t>> hex_complex_corners(const ExplorerInputs& in, const VertexTable& table,
+                                                              const DualFaces& polygons) {
+  const BaseComplex& bc = *in.bc;
+  const Topology& topo = *in.topo;
+  if (bc.component_count() != topo.hex_count() || bc.link_count() != topo.edge_count()) return std::nullopt;
+  for (ComponentId c : bc.components()) {
+    const auto hexes = bc.component_hexes(c);
+    if (hexes.size() != 1 || hexes[0].value != c.value) return std::nullopt;
+  }
+  for (LinkId l : bc.links()) {
+    const auto edges = bc.link_edges(l);
+    if (edges.size() != 1 || edges[0].value != l.value || bc.link(l).closed) return std::nullopt;
+  }
+  std::vector<std::uint32_t> corners;
+  corners.reserve(8 * topo.hex_count());
+  for (HexId h : topo.hexes())
+    for (std::uint32_t v : topo.hex_vertices(h)) {
+      if (table[VertexId(v)] == kNone) return std::nullopt;
+      corners.push_back(table[VertexId(v)]);
+    }
+  const HexComplexArrays got = hex_complex_arrays(corners, topo.hex_edges(), bc.link_count());
+  for (LinkId l : bc.links()) {
+    if (got.link_ends[2 * l.value] != table[bc.link(l).front] || got.link_ends[2 * l.value + 1] != table[bc.link(l).back])
+      return std::nullopt;
+  }
+  std::vector<std::uint32_t> vertex_link;
+  for (const auto& analysis : *in.duals)
+    for (LinkId l : analysis->dual().vertex_link) vertex_link.push_back(l.value);
+  if (got.dual_vertex_link != vertex_link || got.face_offsets != polygons.offsets || got.face_points != polygons.points ||
+      got.face_component != polygons.component || got.sheet_faces != polygons.sheet_faces)
+    return std::nullopt;
+  return corners;
+}
+
+// With `corners` (the page's hex complex gives them back exactly) only the corners go.
+void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const VertexTable& table,
+                       const std::optional<std::vector<std::uint32_t>>& corners, Arrays& a, nlohmann::json& flags) {
+  flags["base_complex_from_corners"] = corners.has_value();
+  if (corners) {
+    a.u32_zigzag("component_corners", *corners, 8);
+  } else {
+    add_dual_surface_lists(in, faces, table, a);
+  }
   std::vector<std::uint32_t> corner_offsets, corner_links;
   corner_links_by_component(*in.duals, in.bc->component_count(), corner_offsets, corner_links);
   add_component_links(*in.bc, corner_offsets, corner_links, a, flags);
@@ -604,8 +664,26 @@ void add_relation_arrays(const SheetDecomposition& d, Arrays& a) {
   a.u32("relation_shared_side_patches", sides);
 }
 
+// Whether the page may compute every relation's p and m from integers it already has, to the
+// same doubles: the paper profile's p is shared_side_patches / (the two sheets' side-patch
+// counts), one IEEE division as in the browser, and m is p, I or (p + 1) I (entry_value).
+bool relation_p_from_side_patches(const SheetDecomposition& d) {
+  if (d.profile() != MetricProfile::kPaper) return false;
+  const auto list = d.relations().list();
+  for (std::uint32_t r = 0; r < list.size(); ++r) {
+    const auto& x = list[r];
+    const double denom = static_cast<double>(d.side_patches(x.a).size() + d.side_patches(x.b).size());
+    const double p = denom > 0 ? static_cast<double>(x.shared_sides) / denom : 0.0;
+    if (std::bit_cast<std::uint64_t>(p) != std::bit_cast<std::uint64_t>(d.matrix().p(r)) ||
+        std::bit_cast<std::uint64_t>(entry_value(x.kind, p, x.groups)) != std::bit_cast<std::uint64_t>(d.matrix().value(r)))
+      return false;
+  }
+  return true;
+}
+
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
-nlohmann::json report_sections(const ExplorerInputs& in) {
+// `p_derived`: the relations' m and p are not sent (relation_p_from_side_patches).
+nlohmann::json report_sections(const ExplorerInputs& in, bool p_derived) {
   nlohmann::json doc = in.validation_json;
   if (!in.analysed()) {
     doc["analysis"] = {{"done", false}, {"reason", in.reason}};
@@ -615,14 +693,13 @@ nlohmann::json report_sections(const ExplorerInputs& in) {
   doc["singularities"] = singularities_json(*in.topo, *in.sing, false);
   doc["base_complex"] = base_complex_json(*in.topo, *in.bc, false);
   doc["dual"] = dual_json(*in.dual, false);
-  // Without the sheets' links, side patches and visits (the largest lists on fine base
-  // complexes): the page takes components and side patches as arrays (add_sheet_lists).
-  add_sheet_sections(doc, *in.sheets, false);
-  doc["relations"]["columns"] = relation_columns(*in.sheets);
+  // Without the sheets' components, links, side patches and visits (the largest lists on fine
+  // base complexes): the page takes components and side patches as arrays (add_sheet_lists).
+  add_sheet_sections(doc, *in.sheets, false, nullptr, false);
+  doc["relations"]["columns"] = p_derived ? nlohmann::json::object() : relation_columns(*in.sheets);
   doc["relations"]["kind_names"] = {relation_kind_name(RelationKind::kAdjacent),
                                     relation_kind_name(RelationKind::kIntersecting),
                                     relation_kind_name(RelationKind::kHybrid)};
-  for (auto& sheet : doc["sheets"]["list"]) sheet.erase("components");
   doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
   // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
   doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, true);
@@ -696,6 +773,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
   if (in.analysed()) mark_structure(in, table);
   table.number();
   Arrays a, duals, rest;
+  std::optional<std::vector<std::uint32_t>> corners;  // set below when the page rebuilds the base complex
   a.frame = duals.frame = rest.frame = frame_of(*in.mesh);
   // The first frame's arrays first (the page's first piece), then the others; three sets made
   // side by side (they read the same inputs and nothing else) and joined in this order.
@@ -704,7 +782,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
     add_boundary(in, faces, table, a);
     add_check_elements(in, a);
     if (in.analysed()) {
-      add_structure(in, table, a);
+      add_structure(in, table, a, !corners);
     } else {
       a.end_first_frame();
     }
@@ -715,9 +793,10 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
   }
   nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
   const DualFaces polygons = dual_faces(*in.duals);
+  corners = hex_complex_corners(in, table, polygons);
   tbb::parallel_invoke(first,
                        [&] {
-                         add_dual_surfaces(in, polygons, table, duals, dual_flags);
+                         add_dual_surfaces(in, polygons, table, corners, duals, dual_flags);
                          // With the links from the dual faces, the page anchors each component at
                          // the mean of its links' dual-surface points; otherwise the centroids are sent.
                          if (!dual_flags.at("component_links_from_dual_faces").get<bool>())
@@ -744,9 +823,11 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   // The arrays and the report sections read the same inputs and nothing else: side by side.
   Arrays a;
   nlohmann::json derived = nlohmann::json::object(), report;
-  tbb::parallel_invoke([&] { a = page_arrays(in, derived); }, [&] { report = report_sections(in); });
+  const bool p_derived = in.analysed() && relation_p_from_side_patches(*in.sheets);
+  tbb::parallel_invoke([&] { a = page_arrays(in, derived); }, [&] { report = report_sections(in, p_derived); });
+  if (in.analysed()) derived["relation_p_from_side_patches"] = p_derived;
   const Frame& f = a.frame;
-  nlohmann::json meta = {{"format", "hexproof-explorer-6"}, {"title", in.title},  {"summary", lines_of(in.summary)},
+  nlohmann::json meta = {{"format", "hexproof-explorer-7"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
                          {"frame", {{"origin", {f.origin[0], f.origin[1], f.origin[2]}}, {"step", f.step}}},
                          {"derived", std::move(derived)},    {"arrays", std::move(a.meta)}};
@@ -785,6 +866,7 @@ std::vector<double> explorer_array(const ExplorerData& data, const std::string& 
   const auto byte = [&](std::size_t at) { return static_cast<std::uint32_t>(static_cast<unsigned char>(data.bytes[at])); };
   const auto& frame = data.meta.at("frame");
   const double step = frame.at("step").get<double>();
+  const std::size_t stride = entry.contains("stride") ? entry.at("stride").get<std::size_t>() : 1;
   std::uint32_t prev = 0;
   std::int64_t q[3] = {0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
@@ -794,8 +876,8 @@ std::vector<double> explorer_array(const ExplorerData& data, const std::string& 
       q[i % 3] += unzigzag(u);
       out[i] = static_cast<float>(frame.at("origin")[i % 3].get<double>() + static_cast<double>(q[i % 3]) * step);
     } else if (encoding == "zigzag") {
-      prev = static_cast<std::uint32_t>(std::int64_t{prev} + unzigzag(u));
-      out[i] = prev;
+      const std::int64_t before = i >= stride ? static_cast<std::int64_t>(out[i - stride]) : 0;
+      out[i] = static_cast<double>(static_cast<std::uint32_t>(before + unzigzag(u)));
     } else {
       prev = encoding == "delta" ? prev + u : u;
       out[i] = prev;

@@ -41,7 +41,7 @@ struct ExplorerInputs {
   bool analysed() const { return bc != nullptr; }
 };
 
-// The blob: `meta` is {"format": "hexproof-explorer-6", "title", "summary": [lines],
+// The blob: `meta` is {"format": "hexproof-explorer-7", "title", "summary": [lines],
 // "analysed", "reason", "report": {...JSON report sections...}, "frame": {"origin", "step"},
 // "arrays": {name: {"type": "f32"|"u32"|"u8", "count", "offset", "encoding":
 // "plain"|"delta"|"quantized"}}}; `bytes` holds the arrays, each at its 4-aligned offset, 4-byte

@@ -96,12 +96,15 @@ nlohmann::json dual_json(const FineDual& dual, bool lists, DeferredJson* deferre
 
 namespace {
 
-// One sheet's entry (keys in sorted order); without `lists`, no links, side patches or visits.
-void write_sheet(JsonWriter& w, const SheetDecomposition& d, SheetId s, bool lists) {
+// One sheet's entry (keys in sorted order); without `lists`, no links, side patches or visits,
+// without `components` no components.
+void write_sheet(JsonWriter& w, const SheetDecomposition& d, SheetId s, bool lists, bool components) {
   const BaseComplexSheets& sh = d.sheets();
   w.begin_object();
-  w.key("components");
-  w.array(sh.components(s).raw());
+  if (components) {
+    w.key("components");
+    w.array(sh.components(s).raw());
+  }
   w.key("i2");
   w.value(sh.i2(s));
   w.key("i3");
@@ -153,13 +156,15 @@ nlohmann::json relation_list_json(const SheetDecomposition& d) {
   });
 }
 
-void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists, DeferredJson* deferred) {
+void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists, DeferredJson* deferred,
+                        bool components) {
   const BaseComplexSheets& sh = d.sheets();
   std::size_t non_simple = 0;
   for (SheetId s : sh.sheet_ids()) non_simple += !sh.simple(s);
-  nlohmann::json list = defer_list_or_build(deferred, sh.sheet_count(), [&d, lists](JsonWriter& w, std::size_t s) {
-    write_sheet(w, d, SheetId(static_cast<std::uint32_t>(s)), lists);
-  });
+  nlohmann::json list =
+      defer_list_or_build(deferred, sh.sheet_count(), [&d, lists, components](JsonWriter& w, std::size_t s) {
+        write_sheet(w, d, SheetId(static_cast<std::uint32_t>(s)), lists, components);
+      });
   doc["sheets"] = {{"count", sh.sheet_count()}, {"non_simple", non_simple}, {"list", std::move(list)}};
 
   std::size_t kinds[3] = {0, 0, 0};

@@ -16,8 +16,9 @@ namespace hexproof {
 nlohmann::json dual_json(const FineDual& dual, bool lists = true, DeferredJson* deferred = nullptr);
 // Adds sheets, relations, matrix, main_sheets, complexity and profile to `doc`. With
 // `deferred`, the sheet and relation lists are written later (`d` must outlive the writing).
+// Without `components`, no sheet gets its component list (the explorer sends them as arrays).
 void add_sheet_sections(nlohmann::json& doc, const SheetDecomposition& d, bool lists = true,
-                        DeferredJson* deferred = nullptr);
+                        DeferredJson* deferred = nullptr, bool components = true);
 std::string sheets_summary(const FineDual& dual, const SheetDecomposition& d);
 // The relations' list alone, entries as in add_sheet_sections (the explorer takes the sheet
 // sections without lists, then this one list).
