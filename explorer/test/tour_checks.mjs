@@ -8,6 +8,8 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { gunzipSync } from 'node:zlib';
 
+import { hexComplex } from '../src/hex_complex.js';
+
 // The meta object of a page's payload (docs/explorer.md, "Data"), decoded as the page does.
 export function pageMeta(html) {
   const text = readFileSync(html, 'utf8');
@@ -20,21 +22,26 @@ export function pageMeta(html) {
   const base = Math.ceil((4 + n) / 4) * 4;
   const u32 = (name) => {
     const { count, offset, encoding, planes } = meta.arrays[name];
-    const out = [];
+    const out = [], stride = meta.arrays[name].stride || 1;
     for (let i = 0, prev = 0; i < count; ++i) {
       let u = 0;
       for (let b = 0; b < planes; ++b) u += raw[base + offset + b * count + i] * 2 ** (8 * b);
-      if (encoding === 'zigzag') prev = (prev + (u % 2 ? -(u + 1) / 2 : u / 2) + 2 ** 32) % 2 ** 32;
+      const before = i >= stride ? out[i - stride] : 0;  // zigzag: against the value `stride` before
+      if (encoding === 'zigzag') prev = (before + (u % 2 ? -(u + 1) / 2 : u / 2) + 2 ** 32) % 2 ** 32;
       else prev = encoding === 'delta' ? (prev + u) % 2 ** 32 : u;
       out.push(prev);
     }
     return out;
   };
+  // A base complex that is the mesh goes as its components' corners: the dual faces rebuilt.
+  const faces = meta.derived && meta.derived.base_complex_from_corners
+    ? hexComplex(Uint32Array.from(u32('component_corners')), meta.report.base_complex.links) : null;
   if (meta.arrays.sheet_components) {
     const offsets = u32('sheet_component_offsets'), ids = u32('sheet_components');
     meta.report.sheets.list.forEach((s, i) => { s.components = ids.slice(offsets[i], offsets[i + 1]); });
-  } else if (meta.arrays.sheet_dual_faces) {  // the components of each sheet's dual faces
-    const first = u32('sheet_dual_faces'), comp = u32('dual_face_component');
+  } else if (faces || meta.arrays.sheet_dual_faces) {  // the components of each sheet's dual faces
+    const first = faces ? Array.from(faces.sheet_dual_faces) : u32('sheet_dual_faces');
+    const comp = faces ? Array.from(faces.dual_face_component) : u32('dual_face_component');
     meta.report.sheets.list.forEach((s, i) => { s.components = sorted(new Set(comp.slice(first[i], first[i + 1]))); });
   }
   return meta;

@@ -9,12 +9,15 @@
 #include <string_view>
 
 #include "generators/grid.h"
+#include "generators/tets_to_hexes.h"
 #include "reference/dual_surface/dual_surface_analysis.h"
 #include "reference/export/explorer_chord_nodes.h"
+#include "reference/export/explorer_hex_complex.h"
 #include "reference/export/explorer_page.h"
 #include "reference/io/base64.h"
 #include "reference/io/gzip.h"
 #include "reference/io/mesh_io.h"
+#include "reference/mesh/reference_cell.h"
 #include "reference/report/sheets_report.h"
 #include "support/analysis.h"
 #include "support/test_meshes.h"
@@ -207,33 +210,67 @@ TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
   }
 }
 
-// The relation list travels as arrays (the integer keys) and JSON columns (m, p): entry i of
-// every one is relation i.
-TEST(ExplorerData, RelationColumnsDecodeToTheRelationList) {
+// The page's sheet sections are analyze's without each sheet's component list (not written at
+// all, rather than written and erased).
+TEST(ExplorerData, SheetSectionsWithoutComponentsDropOnlyThem) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
-  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  nlohmann::json with, without;
+  add_sheet_sections(with, *s->sheets, false);
+  add_sheet_sections(without, *s->sheets, false, nullptr, false);
+  ASSERT_GT(with.at("sheets").at("list").size(), 0u);
+  for (auto& sheet : with["sheets"]["list"]) {
+    EXPECT_TRUE(sheet.contains("components"));
+    sheet.erase("components");
+  }
+  EXPECT_EQ(with, without);
+}
+
+// The relation list travels as arrays (the integer keys) and, unless the page can compute them
+// (the paper profile: p from the side-patch counts), JSON columns (m, p): entry i of every one
+// is relation i, and the page's m and p are the report's doubles.
+void expect_relation_list(const ExplorerData& d, const SheetDecomposition& sheets, bool p_derived) {
   const nlohmann::json& relations = d.meta.at("report").at("relations");
-  const nlohmann::json want = relation_list_json(*s->sheets);
+  const nlohmann::json want = relation_list_json(sheets);
   ASSERT_FALSE(relations.contains("list"));
   ASSERT_GT(want.size(), 0u);
   EXPECT_EQ(relations.at("count").get<std::size_t>(), want.size());
+  ASSERT_EQ(d.meta.at("derived").at("relation_p_from_side_patches").get<bool>(), p_derived);
   const nlohmann::json& columns = relations.at("columns");
+  EXPECT_EQ(columns.empty(), p_derived);
   const nlohmann::json& names = relations.at("kind_names");
   const auto ra = ints(d, "relation_a"), rb = ints(d, "relation_b"), kind = ints(d, "relation_kind"),
              groups = ints(d, "relation_I"), cells = ints(d, "relation_shared_components"),
-             sides = ints(d, "relation_shared_side_patches");
+             sides = ints(d, "relation_shared_side_patches"), side_counts = ints(d, "sheet_side_patch_counts");
   ASSERT_EQ(ra.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
+    // The page's computation (explorer/src/data.js, relationList).
+    const double denom = static_cast<double>(side_counts[ra[i]] + side_counts[rb[i]]);
+    const double p = denom > 0 ? sides[i] / denom : 0.0;
+    const double m = kind[i] == 0 ? p : kind[i] == 1 ? groups[i] : (p + 1) * groups[i];
     const nlohmann::json entry = {{"I", groups[i]},
                                   {"a", ra[i]},
                                   {"b", rb[i]},
                                   {"kind", names.at(kind[i])},
-                                  {"m", columns.at("m").at(i)},
-                                  {"p", columns.at("p").at(i)},
+                                  {"m", p_derived ? nlohmann::json(m) : columns.at("m").at(i)},
+                                  {"p", p_derived ? nlohmann::json(p) : columns.at("p").at(i)},
                                   {"shared_components", cells[i]},
                                   {"shared_side_patches", sides[i]}};
     EXPECT_EQ(entry, want[i]) << "relation " << i;
   }
+}
+
+TEST(ExplorerData, RelationColumnsDecodeToTheRelationList) {
+  const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  expect_relation_list(explorer_data(inputs(*s, validation_with_hexes({}))), *s->sheets, true);
+}
+
+// Under the xu2018-code profile p counts component cells, which the page does not have: the
+// columns travel.
+TEST(ExplorerData, RelationColumnsTravelUnderTheCodeProfile) {
+  auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  s->sheets = std::make_unique<SheetDecomposition>(s->a.bc, MetricProfile::kXu2018Code);
+  s->duals = analyse_dual_surfaces(s->a.mesh, s->a.topo, s->a.bc, *s->sheets);
+  expect_relation_list(explorer_data(inputs(*s, validation_with_hexes({}))), *s->sheets, false);
 }
 
 TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
@@ -428,6 +465,75 @@ TEST(ExplorerData, FineDualArraysGiveEachBoundaryEdgeItsSheetAndChord) {
     EXPECT_EQ(chord_offsets[chord[k] + 1] - chord_offsets[chord[k]], s->dual.chord(chord[k]).length);
     EXPECT_EQ(s->dual.chord_of_slot(slot.hex(), slot.local_edge() / 4), chord[k]);
   }
+}
+
+// A tet split into 4 hexes: every component one hex, every link one edge, so the page gets the
+// components' corners and rebuilds the links and dual surfaces (explorer_hex_complex.h). Redone
+// here as the page does it (links numbered by their ends' sorted pair), it gives back the
+// analysis's links, dual vertices and polygons; Rocket's blocks keep the lists.
+TEST(ExplorerData, BaseComplexThatIsTheMeshTravelsAsCorners) {
+  const auto s = stages(split_tets({0, 0, 0, 1, 0, 0, 0, 1, 0, 0.3, 0.3, 1}, {0, 1, 2, 3}));
+  ASSERT_EQ(s->a.bc.component_count(), 4u);
+  const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  ASSERT_TRUE(d.meta.at("derived").at("base_complex_from_corners").get<bool>());
+  for (const char* gone : {"link_offsets", "link_vertices", "link_closed", "dual_vertex_link", "dual_face_points",
+                           "dual_face_component", "sheet_dual_faces"})
+    EXPECT_FALSE(d.meta.at("arrays").contains(gone)) << gone;
+  EXPECT_EQ(d.meta.at("arrays").at("component_corners").at("stride").get<std::size_t>(), 8u);
+  const auto corners = ints(d, "component_corners");
+  ASSERT_EQ(corners.size(), 8 * s->a.topo.hex_count());
+  const std::vector<double> points = explorer_array(d, "points");
+  const auto near = [&](std::uint32_t id, VertexId v) {
+    const Point3 p = s->a.mesh.point(v);
+    return std::abs(points[3 * id] - p.x) <= point_tolerance(d) && std::abs(points[3 * id + 1] - p.y) <= point_tolerance(d) &&
+           std::abs(points[3 * id + 2] - p.z) <= point_tolerance(d);
+  };
+  for (HexId h : s->a.topo.hexes())
+    for (int k = 0; k < 8; ++k)
+      EXPECT_TRUE(near(corners[8 * h.value + k], VertexId(s->a.topo.hex_vertices(h)[k])))
+          << "hex " << h.value << " corner " << k << " id " << corners[8 * h.value + k] << " vertex " << s->a.topo.hex_vertices(h)[k];
+  // The links as the page numbers them: the rank of each local edge's sorted end pair.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::size_t i = 0; i < corners.size(); i += 8)
+    for (const auto& e : cell::kEdgeVertices) {
+      const std::uint32_t a = corners[i + e[0]], b = corners[i + e[1]];
+      pairs.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  auto unique = pairs;
+  std::sort(unique.begin(), unique.end());
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  ASSERT_EQ(unique.size(), s->a.bc.link_count());
+  std::vector<std::uint32_t> edge_link;
+  for (const auto& p : pairs)
+    edge_link.push_back(static_cast<std::uint32_t>(std::lower_bound(unique.begin(), unique.end(), p) - unique.begin()));
+  const HexComplexArrays got = hex_complex_arrays(corners, edge_link, unique.size());
+  for (LinkId l : s->a.bc.links()) {
+    EXPECT_TRUE(near(got.link_ends[2 * l.value], s->a.bc.link(l).front)) << "link " << l.value;
+    EXPECT_TRUE(near(got.link_ends[2 * l.value + 1], s->a.bc.link(l).back)) << "link " << l.value;
+  }
+  std::vector<std::uint32_t> vertex_link, face_points, face_component, sheet_faces{0};
+  std::uint32_t base = 0;
+  for (const auto& analysis : s->duals) {
+    const DualSurface& dual = analysis->dual();
+    for (LinkId l : dual.vertex_link) vertex_link.push_back(l.value);
+    for (std::uint32_t f = 0; f < dual.surface.face_count(); ++f) {
+      for (std::uint32_t v : dual.surface.face_vertices(f)) face_points.push_back(base + v);
+      face_component.push_back(dual.face_component[f].value);
+    }
+    sheet_faces.push_back(static_cast<std::uint32_t>(face_component.size()));
+    base += static_cast<std::uint32_t>(dual.vertex_link.size());
+  }
+  EXPECT_EQ(got.dual_vertex_link, vertex_link);
+  EXPECT_EQ(got.face_points, face_points);
+  EXPECT_EQ(got.face_component, face_component);
+  EXPECT_EQ(got.sheet_faces, sheet_faces);
+  EXPECT_EQ(got.face_offsets.back(), face_points.size());
+  // Rocket's components are blocks of many hexes: the lists travel, no corners.
+  const auto rocket = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  const ExplorerData r = explorer_data(inputs(*rocket, validation_with_hexes({})));
+  EXPECT_FALSE(r.meta.at("derived").at("base_complex_from_corners").get<bool>());
+  EXPECT_FALSE(r.meta.at("arrays").contains("component_corners"));
+  EXPECT_TRUE(r.meta.at("arrays").contains("dual_face_points"));
 }
 
 TEST(ExplorerData, CheckElementsPointAtTheirHexes) {
