@@ -209,15 +209,16 @@ void add_boundary(const ExplorerInputs& in, const std::vector<FaceId>& faces, co
 // Base-complex links as vertex chains in walking order from the link's front (a closed link
 // ends on its front again): link l's edges are its vertices k, k + 1 from `link_offsets[l] + l`
 // on, so the page rebuilds the edge pairs (`link_edges`) and each link's corner ends from them.
-// Without `chains` (the page rebuilds the links from the components' corners, explorer_hex_complex.h)
-// nothing is sent: every link is one edge, the page makes the offsets and closed flags itself.
-void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& a, bool chains) {
-  if (!chains) {
-    a.end_first_frame();
-    return;
-  }
+// Base-complex links as vertex chains in walking order from the link's front (a closed link
+// ends on its front again): link l's edges are its vertices k, k + 1 from `link_offsets[l] + l`
+// on, so the page rebuilds the edge pairs (`link_edges`) and each link's corner ends from them.
+// The offsets and closed flags go in `head` (the first frame's), the chains in `tail`; the page
+// gets neither when it rebuilds the links from the components' corners (explorer_hex_complex.h).
+void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& table, Arrays& head, Arrays& tail) {
   std::vector<std::uint32_t> offsets{0}, chain;
   std::vector<std::uint8_t> closed;
+  offsets.reserve(bc.link_count() + 1);
+  closed.reserve(bc.link_count());
   for (LinkId l : bc.links()) {
     VertexId at = bc.link(l).front;
     chain.push_back(table[at]);
@@ -229,14 +230,13 @@ void add_links(const Topology& topo, const BaseComplex& bc, const VertexTable& t
     offsets.push_back(static_cast<std::uint32_t>(chain.size() - (l.value + 1)));
     closed.push_back(bc.link(l).closed ? 1 : 0);
   }
-  a.u32_delta("link_offsets", offsets);
-  a.u8("link_closed", closed);
-  // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends here.
-  a.end_first_frame();
-  a.u32_zigzag("link_vertices", chain);
+  head.u32_delta("link_offsets", offsets);
+  head.u8("link_closed", closed);
+  tail.u32_zigzag("link_vertices", chain);
 }
 
-void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a, bool link_chains) {
+// Singular curves and vertices, corners (the links: add_links).
+void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a) {
   const SingularityGraph& sing = *in.sing;
   const BaseComplex& bc = *in.bc;
   // Singular curves as vertex chains in walking order, as the links (a closed one back to its
@@ -265,7 +265,6 @@ void add_structure(const ExplorerInputs& in, const VertexTable& table, Arrays& a
   for (VertexId v : bc.corners()) corners.push_back(table[v]);
   a.u32_delta("singular_vertices", singular);
   a.u32_delta("corners", corners);
-  add_links(*in.topo, bc, table, a, link_chains);
 }
 
 // Centroid of each component (mean of its hexes' vertex means): the exploded view's anchors.
@@ -772,44 +771,47 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
     for (VertexId v : in.topo->face_vertices(f)) table.mark(v);
   if (in.analysed()) mark_structure(in, table);
   table.number();
-  Arrays a, duals, rest;
-  std::optional<std::vector<std::uint32_t>> corners;  // set below when the page rebuilds the base complex
-  a.frame = duals.frame = rest.frame = frame_of(*in.mesh);
-  // The first frame's arrays first (the page's first piece), then the others; three sets made
-  // side by side (they read the same inputs and nothing else) and joined in this order.
+  Arrays a, link_head, link_tail, duals, chords, rest;
+  a.frame = link_head.frame = link_tail.frame = duals.frame = chords.frame = rest.frame = frame_of(*in.mesh);
+  // The first frame's arrays first (the page's first piece), then the others; sets made side by
+  // side (they read the same inputs and nothing else) and joined in a fixed order.
   const auto first = [&] {
     a.f32("points", table.points(*in.mesh));
     add_boundary(in, faces, table, a);
     add_check_elements(in, a);
-    if (in.analysed()) {
-      add_structure(in, table, a, !corners);
-    } else {
-      a.end_first_frame();
-    }
+    if (in.analysed()) add_structure(in, table, a);
   };
   if (!in.analysed()) {
     first();
+    a.end_first_frame();
     return a;
   }
   nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
   const DualFaces polygons = dual_faces(*in.duals);
-  corners = hex_complex_corners(in, table, polygons);
-  tbb::parallel_invoke(first,
+  std::optional<std::vector<std::uint32_t>> corners;  // when the page rebuilds the base complex
+  tbb::parallel_invoke(first, [&] { add_links(*in.topo, *in.bc, table, link_head, link_tail); },
                        [&] {
+                         corners = hex_complex_corners(in, table, polygons);
                          add_dual_surfaces(in, polygons, table, corners, duals, dual_flags);
                          // With the links from the dual faces, the page anchors each component at
                          // the mean of its links' dual-surface points; otherwise the centroids are sent.
                          if (!dual_flags.at("component_links_from_dual_faces").get<bool>())
                            add_component_centroids(in, duals);
                        },
+                       [&] { add_chord_skeletons(in, polygons, chords); },
                        [&] {
-                         add_chord_skeletons(in, polygons, rest);
                          if (in.constraints != nullptr) add_constraints(in, table, rest);
                          add_fine_dual(in, table, rest);
                          add_sheet_lists(*in.sheets, *in.duals, rest, rest_flags);
                          add_relation_arrays(*in.sheets, rest);
                        });
+  // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends
+  // with the links' offsets.
+  if (!corners) a.append(std::move(link_head));
+  a.end_first_frame();
+  if (!corners) a.append(std::move(link_tail));
   a.append(std::move(duals));
+  a.append(std::move(chords));
   a.append(std::move(rest));
   derived.update(dual_flags);
   derived.update(rest_flags);
