@@ -403,19 +403,27 @@ void add_dual_surface_lists(const ExplorerInputs& in, const DualFaces& faces, co
 // gives back exactly the links and dual surfaces: every component one hex (component c is hex
 // c), every link one edge (link l is edge l, which Topology numbers by its ends' sorted pair, as
 // the page does), each link's front its lower end, and the same sheets, dual vertices and polygons.
+// The cheap part of the test (before the arrays are made): the components and links.
+bool base_complex_is_mesh(const ExplorerInputs& in) {
+  const BaseComplex& bc = *in.bc;
+  const Topology& topo = *in.topo;
+  if (bc.component_count() != topo.hex_count() || bc.link_count() != topo.edge_count()) return false;
+  for (ComponentId c : bc.components()) {
+    const auto hexes = bc.component_hexes(c);
+    if (hexes.size() != 1 || hexes[0].value != c.value) return false;
+  }
+  for (LinkId l : bc.links()) {
+    const auto edges = bc.link_edges(l);
+    if (edges.size() != 1 || edges[0].value != l.value || bc.link(l).closed) return false;
+  }
+  return true;
+}
+
 std::optional<std::vector<std::uint32_t>> hex_complex_corners(const ExplorerInputs& in, const VertexTable& table,
                                                               const DualFaces& polygons) {
   const BaseComplex& bc = *in.bc;
   const Topology& topo = *in.topo;
-  if (bc.component_count() != topo.hex_count() || bc.link_count() != topo.edge_count()) return std::nullopt;
-  for (ComponentId c : bc.components()) {
-    const auto hexes = bc.component_hexes(c);
-    if (hexes.size() != 1 || hexes[0].value != c.value) return std::nullopt;
-  }
-  for (LinkId l : bc.links()) {
-    const auto edges = bc.link_edges(l);
-    if (edges.size() != 1 || edges[0].value != l.value || bc.link(l).closed) return std::nullopt;
-  }
+  if (!base_complex_is_mesh(in)) return std::nullopt;
   std::vector<std::uint32_t> corners;
   corners.reserve(8 * topo.hex_count());
   for (HexId h : topo.hexes())
@@ -789,7 +797,10 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
   nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
   const DualFaces polygons = dual_faces(*in.duals);
   std::optional<std::vector<std::uint32_t>> corners;  // when the page rebuilds the base complex
-  tbb::parallel_invoke(first, [&] { add_links(*in.topo, *in.bc, table, link_head, link_tail); },
+  // The links are made at once unless the page may well rebuild them (then only if it cannot).
+  const bool maybe_corners = base_complex_is_mesh(in);
+  const auto links = [&] { add_links(*in.topo, *in.bc, table, link_head, link_tail); };
+  tbb::parallel_invoke(first, [&] { if (!maybe_corners) links(); },
                        [&] {
                          corners = hex_complex_corners(in, table, polygons);
                          add_dual_surfaces(in, polygons, table, corners, duals, dual_flags);
@@ -805,6 +816,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
                          add_sheet_lists(*in.sheets, *in.duals, rest, rest_flags);
                          add_relation_arrays(*in.sheets, rest);
                        });
+  if (!corners && maybe_corners) links();
   // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends
   // with the links' offsets.
   if (!corners) a.append(std::move(link_head));
