@@ -28,7 +28,8 @@ HexComplexArrays hex_complex_arrays(std::span<const std::uint32_t> corners, std:
   std::iota(parent.begin(), parent.end(), 0u);
   for (std::size_t h = 0; h < hexes; ++h) {
     for (int e = 0; e < cell::kEdges; ++e) {
-      const std::uint32_t a = corners[8 * h + cell::kEdgeVertices[e][0]], b = corners[8 * h + cell::kEdgeVertices[e][1]];
+      const std::uint32_t a = corners[8 * h + cell::kEdgeVertices[e][0]],
+                          b = corners[8 * h + cell::kEdgeVertices[e][1]];
       const std::uint32_t l = edge_link[12 * h + e];
       out.link_ends[2 * l] = std::min(a, b);
       out.link_ends[2 * l + 1] = std::max(a, b);
@@ -36,7 +37,8 @@ HexComplexArrays hex_complex_arrays(std::span<const std::uint32_t> corners, std:
     // The smaller root wins, so every class's root is its smallest link.
     for (const auto& cycle : kAxisCycles) {
       for (int k = 1; k < 4; ++k) {
-        const std::uint32_t x = find_root(parent, edge_link[12 * h + cycle[0]]), y = find_root(parent, edge_link[12 * h + cycle[k]]);
+        const std::uint32_t x = find_root(parent, edge_link[12 * h + cycle[0]]),
+                            y = find_root(parent, edge_link[12 * h + cycle[k]]);
         parent[std::max(x, y)] = std::min(x, y);
       }
     }
