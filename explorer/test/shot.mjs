@@ -22,6 +22,8 @@ try {
   if (!(await chords.isChecked())) await chords.check();
   await page.waitForTimeout(3000);
   await page.locator('canvas').first().screenshot({ path: out });
+  const s = await page.evaluate(() => window.hexproofExplorer.state());
+  console.log(`drawn sheets ${s.drawnSheets}, selected ${JSON.stringify(s.selected)}`);
 } finally {
   await context.close();
 }
