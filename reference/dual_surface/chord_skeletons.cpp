@@ -1,6 +1,7 @@
 #include "reference/dual_surface/chord_skeletons.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "reference/common/edge_chains.h"
@@ -64,21 +65,36 @@ P component_centre(const PolygonSurface& s, const QuadBaseComplex& q, QuadCompon
 
 ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComplex& complex,
                                const QuadChords& chords) {
+  // One graph for all chords: each chord's nodes (link midpoints, then component centres) after
+  // the previous chord's, its segments (sorted) after theirs. Chords share no node, so the
+  // chains of the whole graph are those of each chord alone, numbered and walked the same
+  // way (only the order of ids matters, and a chord's ids keep theirs), in chord order, and
+  // one trace replaces a trace per chord.
   ChordSkeletons out;
-  std::vector<double> nodes;  // this chord's graph: link midpoints, then component centres
+  std::vector<double>& nodes = out.points;
   std::vector<std::array<NodeId, 2>> segments;
-  std::vector<SegmentId> members;
+  std::vector<std::uint32_t> segment_chord;
   std::vector<P> scratch;  // one link's points, reused
+  // Per 2D link, its index in its chord's links.
+  std::vector<std::uint32_t> position(complex.link_count(), kNone);
   for (ChordId k : chords.sheet_ids()) {
-    const auto links = chords.links(k);  // increasing: node i is links[i]
-    nodes.clear();
-    segments.clear();
+    const auto links = chords.links(k).raw();
+    for (std::uint32_t i = 0; i < links.size(); ++i) position[links[i]] = i;
+  }
+  for (ChordId k : chords.sheet_ids()) {
+    const auto links = chords.links(k);  // increasing: node base + i is links[i]
+    const auto base = static_cast<std::uint32_t>(nodes.size() / 3);
+    const std::size_t first_segment = segments.size();
     for (QuadLinkId l : links) {
       const P m = link_midpoint(surface, complex, l, scratch);
       nodes.insert(nodes.end(), {m.x, m.y, m.z});
     }
     auto node_of = [&](QuadLinkId l) {
-      return NodeId(static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin()));
+      std::uint32_t i = position[l.value];
+      if (i >= links.size() || links[i] != l) {
+        i = static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
+      }
+      return NodeId(base + i);
     };
     for (const ChordVisit& visit : chords.visits(k)) {
       const QuadComponentId c = visit.component;
@@ -95,24 +111,28 @@ ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComp
         for (QuadLinkId l : parallel) segments.push_back({std::min(hub, node_of(l)), std::max(hub, node_of(l))});
       }
     }
-    for (auto& seg : segments) {
-      if (seg[1] < seg[0]) std::swap(seg[0], seg[1]);
+    for (std::size_t i = first_segment; i < segments.size(); ++i) {
+      if (segments[i][1] < segments[i][0]) std::swap(segments[i][0], segments[i][1]);
     }
-    std::sort(segments.begin(), segments.end());
-    members.clear();
-    for (std::uint32_t i = 0; i < segments.size(); ++i) members.push_back(SegmentId(i));
-    const std::vector<std::uint8_t> no_stop(nodes.size() / 3, 0);
-    const auto chains = trace_chains<SegmentId>(
-        nodes.size() / 3, segments.size(), [&](SegmentId e) { return segments[e.value]; }, members, no_stop);
-    const auto base = static_cast<std::uint32_t>(out.points.size() / 3);
-    out.points.insert(out.points.end(), nodes.begin(), nodes.end());
-    for (std::size_t c = 0; c < chains.chains.size(); ++c) {
-      for (NodeId v : chains.vertices[c]) out.lines.push_row_item(base + v.value);
-      if (chains.chains[c].closed) out.lines.push_row_item(base + chains.vertices[c][0].value);
-      out.lines.close_row();
-      out.line_chord.push_back(k.value);
-      out.line_closed.push_back(chains.chains[c].closed ? 1 : 0);
-    }
+    std::sort(segments.begin() + static_cast<std::ptrdiff_t>(first_segment), segments.end());
+    segment_chord.resize(segments.size(), k.value);
+  }
+  std::vector<SegmentId> members(segments.size());
+  for (std::uint32_t i = 0; i < segments.size(); ++i) members[i] = SegmentId(i);
+  const std::vector<std::uint8_t> no_stop(nodes.size() / 3, 0);
+  const auto chains = trace_chains<SegmentId>(
+      nodes.size() / 3, segments.size(), [&](SegmentId e) { return segments[e.value]; }, members, no_stop);
+  const std::size_t nl = chains.chains.size();
+  out.lines.offsets.reserve(nl + 1);
+  out.lines.items.reserve(chains.vertices.total() + nl);
+  out.line_chord.reserve(nl);
+  out.line_closed.reserve(nl);
+  for (std::size_t c = 0; c < nl; ++c) {
+    for (NodeId v : chains.vertices[c]) out.lines.push_row_item(v.value);
+    if (chains.chains[c].closed) out.lines.push_row_item(chains.vertices[c][0].value);
+    out.lines.close_row();
+    out.line_chord.push_back(segment_chord[chains.edges[c][0].value]);
+    out.line_closed.push_back(chains.chains[c].closed ? 1 : 0);
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 using namespace hexproof::detail;
 
@@ -27,28 +28,29 @@ Point3 hex_centroid(const HexMesh& mesh, HexId h) {
 // A link met by two block edges gives a repeated vertex (a block glued to itself), never a
 // lost corner. Starts at the first block edge (smallest link) and turns towards the smaller
 // next link, as the link ordering below does. False when the block edges do not form one cycle.
-bool order_by_block_edges(const BaseComplex& bc, ComponentId c, std::uint32_t d, std::vector<std::uint32_t>& order,
-                          std::vector<std::uint32_t>& sides) {
+// `along` is scratch: the block edges of direction d, so the walk never scans the others.
+bool order_by_block_edges(const BaseComplex& bc, ComponentId c, std::uint32_t d, std::vector<std::uint32_t>& along,
+                          std::vector<std::uint32_t>& order, std::vector<std::uint32_t>& sides) {
   order.clear();
   sides.clear();
+  along.clear();
   const auto all = bc.block_edges(c);
-  std::uint32_t count = 0, first = kNone;
   for (std::uint32_t i = 0; i < all.size(); ++i) {
-    if (all[i].direction != d) continue;
-    ++count;
-    if (first == kNone) first = i;
+    if (all[i].direction == d) along.push_back(i);
   }
+  const auto count = static_cast<std::uint32_t>(along.size());
   if (count < 3) return false;
   // The other block edge of direction d on block face f, or kNone when not exactly one.
   auto next_on = [&](std::uint32_t from, std::uint32_t f) {
     std::uint32_t found = kNone;
-    for (std::uint32_t i = 0; i < all.size(); ++i) {
-      if (i == from || all[i].direction != d || (all[i].faces[0] != f && all[i].faces[1] != f)) continue;
+    for (std::uint32_t i : along) {
+      if (i == from || (all[i].faces[0] != f && all[i].faces[1] != f)) continue;
       if (found != kNone) return kNone;
       found = i;
     }
     return found;
   };
+  const std::uint32_t first = along[0];
   const auto start_faces = all[first].faces;
   const std::uint32_t a = next_on(first, start_faces[0]), b = next_on(first, start_faces[1]);
   if (a == kNone || b == kNone) return false;
@@ -68,7 +70,7 @@ bool order_by_block_edges(const BaseComplex& bc, ComponentId c, std::uint32_t d,
 // The older ordering by distinct links, for visits whose block edges do not close up (a block
 // edge split by a corner): from the smallest link, step to the smaller unvisited link sharing a
 // patch of the component with the current one; the side is the smallest such patch.
-bool order_by_links(const BaseComplex& bc, ComponentId c, const std::vector<std::uint32_t>& ring,
+bool order_by_links(const BaseComplex& bc, ComponentId c, std::span<const std::uint32_t> ring,
                     std::vector<std::uint32_t>& order, std::vector<std::uint32_t>& sides) {
   auto shared_patch = [&](std::uint32_t a, std::uint32_t b) {
     for (PatchId p : bc.component_patches(c)) {
@@ -158,22 +160,45 @@ Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& 
   return out;
 }
 
+std::vector<std::uint32_t> sheet_link_positions(const BaseComplex& bc, const BaseComplexSheets& sheets) {
+  std::vector<std::uint32_t> position(bc.link_count(), kNone);
+  for (SheetId s : sheets.sheet_ids()) {
+    const auto links = sheets.links(s).raw();
+    for (std::uint32_t k = 0; k < links.size(); ++k) position[links[k]] = k;
+  }
+  return position;
+}
+
 DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
-                               const BaseComplexSheets& sheets, SheetId sheet) {
+                               const BaseComplexSheets& sheets, SheetId sheet,
+                               std::span<const std::uint32_t> link_position) {
   DualSurface out;
   out.sheet = sheet;
   const auto links = sheets.links(sheet).raw();  // increasing: vertex k of the surface is links[k]
   auto vertex_of = [&](std::uint32_t l) {
+    const std::uint32_t k = link_position[l];
+    if (k < links.size() && links[k] == l) return k;
+    // A link of another sheet (not expected): where the search by value puts it, as before.
     return static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
   };
-  for (std::uint32_t l : links) out.vertex_link.emplace_back(l);
+  out.vertex_link.assign(sheets.links(sheet).begin(), sheets.links(sheet).end());
+
+  // Sized once: faces are at most the sheet's (component, direction) visits, almost all quads.
+  std::size_t slots = 0;
+  for (const SheetVisit& visit : sheets.visits(sheet)) slots += visit.multiplicity;
+  Csr<std::uint32_t> faces;
+  std::vector<std::uint32_t> side_patch;
+  faces.offsets.reserve(slots + 1);
+  faces.items.reserve(4 * slots);
+  side_patch.reserve(4 * slots);
+  out.face_component.reserve(slots);
+  out.face_direction.reserve(slots);
 
   // A closed link takes its point near the first hex of the first component of the sheet that
   // contains it (so the four loops of a ring block give one cross-section).
   std::vector<Point3> reference(links.size());
   std::vector<std::uint8_t> has_reference(links.size(), 0);
-  Csr<std::uint32_t> faces;
-  std::vector<std::uint32_t> ring, order, sides, side_patch;
+  std::vector<std::uint32_t> along, order, sides;
   for (const SheetVisit& visit : sheets.visits(sheet)) {
     const ComponentId c = visit.component;
     if (visit.multiplicity >= 2) out.crossings += visit.multiplicity * (visit.multiplicity - 1) / 2;
@@ -181,7 +206,7 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
     for (std::uint32_t d = 0; d < 3; ++d) {
       if (d >= bc.component(c).directions || sheets.sheet_of(c, d) != sheet) continue;
       ++out.visits;
-      ring.assign(bc.component_direction_links(c, d).raw().begin(), bc.component_direction_links(c, d).raw().end());
+      const auto ring = bc.component_direction_links(c, d).raw();
       for (std::uint32_t l : ring) {
         const std::uint32_t k = vertex_of(l);
         if (!has_reference[k]) {
@@ -189,7 +214,7 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
           reference[k] = centre;
         }
       }
-      if (!order_by_block_edges(bc, c, d, order, sides) && !order_by_links(bc, c, ring, order, sides)) {
+      if (!order_by_block_edges(bc, c, d, along, order, sides) && !order_by_links(bc, c, ring, order, sides)) {
         out.unordered_components.push_back(c);
         continue;
       }
@@ -203,11 +228,12 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
       out.face_direction.push_back(d);
     }
   }
-  std::vector<double> points;
-  points.reserve(3 * links.size());
+  std::vector<double> points(3 * links.size());
   for (std::size_t k = 0; k < links.size(); ++k) {
     const Point3 p = link_point(mesh, topo, bc, LinkId(links[k]), reference[k]);
-    points.insert(points.end(), {p.x, p.y, p.z});
+    points[3 * k] = p.x;
+    points[3 * k + 1] = p.y;
+    points[3 * k + 2] = p.z;
   }
   out.surface = PolygonSurface::build(std::move(points), std::move(faces), side_patch);
   return out;

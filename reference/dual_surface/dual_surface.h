@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,13 @@ struct DualSurface {
 Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, LinkId link,
                   const Point3& reference);
 
+// Per base-complex link, its index in the links of its sheet (kNone for a link in no sheet):
+// computed once for all sheets, so that each surface numbers its vertices without a search.
+std::vector<std::uint32_t> sheet_link_positions(const BaseComplex& bc, const BaseComplexSheets& sheets);
+
+// `link_position` is sheet_link_positions(bc, sheets).
 DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
-                               const BaseComplexSheets& sheets, SheetId sheet);
+                               const BaseComplexSheets& sheets, SheetId sheet,
+                               std::span<const std::uint32_t> link_position);
 
 }  // namespace hexproof

@@ -21,40 +21,63 @@ PolygonSurface PolygonSurface::build(std::vector<double> points, Csr<std::uint32
 }
 
 void PolygonSurface::number_edges(const std::vector<std::uint32_t>& side_keys) {
-  const std::size_t nv = vertex_count(), nf = faces_.size();
-  // Edges numbered by sorted vertex pair: sort (lo, hi, face, side) records.
+  const std::size_t nv = vertex_count(), nf = faces_.size(), nu = faces_.total();
+  // Edges numbered by sorted vertex pair: (hi, key, face, side) records bucketed by their smaller
+  // vertex, then each bucket (a few uses) sorted, which is the order of one sort of
+  // (lo, hi, key, face, side) without sorting everything.
   struct Use {
-    std::uint32_t lo, hi, key, face, side;
+    std::uint32_t hi, key, face, side;
   };
-  std::vector<Use> uses;
-  uses.reserve(faces_.total());
-  for (std::uint32_t f = 0; f < nf; ++f) {
-    const auto fv = faces_[f];
-    for (std::uint32_t k = 0; k < fv.size(); ++k) {
-      const std::uint32_t a = fv[k], b = fv[(k + 1) % fv.size()];
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  auto each_side = [&](auto visit) {
+    for (std::uint32_t f = 0; f < nf; ++f) {
+      const auto fv = faces_[f];
+      for (std::uint32_t k = 0; k < fv.size(); ++k) {
+        const std::uint32_t a = fv[k], b = fv[(k + 1) % fv.size()];
+        visit(std::min(a, b), std::max(a, b), f, k);
+      }
+    }
+  };
+  each_side([&](std::uint32_t lo, std::uint32_t, std::uint32_t, std::uint32_t) { ++start[lo + 1]; });
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<Use> uses(nu);
+  {
+    std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+    each_side([&](std::uint32_t lo, std::uint32_t hi, std::uint32_t f, std::uint32_t k) {
       const std::uint32_t key = side_keys.empty() ? 0 : side_keys[faces_.offsets[f] + k];
-      uses.push_back({std::min(a, b), std::max(a, b), key, f, k});
+      uses[cursor[lo]++] = {hi, key, f, k};
+    });
+  }
+  auto before = [](const Use& x, const Use& y) {
+    return std::tie(x.hi, x.key, x.face, x.side) < std::tie(y.hi, y.key, y.face, y.side);
+  };
+  // Uses of one edge are consecutive in the sorted buckets; a new edge starts where (lo, hi, key) changes.
+  std::size_t ne = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    std::sort(uses.begin() + start[v], uses.begin() + start[v + 1], before);
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      ne += i == start[v] || uses[i].hi != uses[i - 1].hi || uses[i].key != uses[i - 1].key;
     }
   }
-  std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) {
-    return std::tie(x.lo, x.hi, x.key, x.face, x.side) < std::tie(y.lo, y.hi, y.key, y.face, y.side);
-  });
-  std::vector<std::uint32_t> edge_of_use(uses.size());
+  edges_.reserve(ne);
   face_edges_.offsets = faces_.offsets;
-  face_edges_.items.assign(faces_.total(), 0);
-  for (std::size_t i = 0; i < uses.size(); ++i) {
-    if (i == 0 || uses[i].lo != uses[i - 1].lo || uses[i].hi != uses[i - 1].hi || uses[i].key != uses[i - 1].key) {
-      edges_.push_back({SurfaceVertexId(uses[i].lo), SurfaceVertexId(uses[i].hi)});
+  face_edges_.items.assign(nu, 0);
+  // Uses are sorted by edge, then face: the faces of every edge come out increasing.
+  edge_faces_.offsets.assign(1, 0);
+  edge_faces_.offsets.reserve(ne + 1);
+  edge_faces_.items.resize(nu);
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      const Use& u = uses[i];
+      if (i == start[v] || u.hi != uses[i - 1].hi || u.key != uses[i - 1].key) {
+        if (!edges_.empty()) edge_faces_.offsets.push_back(i);
+        edges_.push_back({SurfaceVertexId(v), SurfaceVertexId(u.hi)});
+      }
+      face_edges_.items[faces_.offsets[u.face] + u.side] = static_cast<std::uint32_t>(edges_.size() - 1);
+      edge_faces_.items[i] = u.face;
     }
-    const auto e = static_cast<std::uint32_t>(edges_.size() - 1);
-    edge_of_use[i] = e;
-    face_edges_.items[faces_.offsets[uses[i].face] + uses[i].side] = e;
   }
-  const std::size_t ne = edges_.size();
-  // Uses are sorted by edge, then face: rows come out increasing.
-  edge_faces_ = Csr<std::uint32_t>::build(ne, [&](auto emit) {
-    for (std::size_t i = 0; i < uses.size(); ++i) emit(edge_of_use[i], uses[i].face);
-  });
+  if (!edges_.empty()) edge_faces_.offsets.push_back(static_cast<std::uint32_t>(nu));
   vertex_faces_ = Csr<std::uint32_t>::build(nv, [&](auto emit) {
     for (std::uint32_t f = 0; f < nf; ++f) {
       const auto fv = faces_[f];

@@ -1,6 +1,7 @@
 #include "reference/dual_surface/quad_base_complex.h"
 
 #include <algorithm>
+#include <array>
 
 #include "reference/common/union_find.h"
 
@@ -175,26 +176,38 @@ std::vector<u32> QuadBaseComplex::components_and_directions(const PolygonSurface
 // Links per component (component_links_) and per (component, direction) (direction_links_).
 void QuadBaseComplex::component_link_rows(const PolygonSurface& s, const std::vector<u32>& direction_of_slot) {
   const auto& link_of_edge = chains_.chain_of_edge;
-  std::vector<std::pair<u32, u32>> scratch;  // (direction or 3 for "side only", link)
-  for (u32 c = 0; c < component_faces_.size(); ++c) {
-    scratch.clear();
+  const std::size_t nc = component_faces_.size(), nl = chains_.chains.size();
+  // Row 3 is "side only" (component_links_). A link met again by the same component and row is
+  // skipped by its stamp, so a row is only its distinct links, sorted (a few per component).
+  std::vector<u32> stamp(4 * nl, kNone);
+  std::array<std::vector<u32>, 4> rows;
+  auto add = [&](u32 c, u32 row, u32 l) {
+    if (stamp[4 * l + row] == c) return;
+    stamp[4 * l + row] = c;
+    rows[row].push_back(l);
+  };
+  // Sized for a manifold surface, where a link bounds at most two components.
+  component_links_.offsets.reserve(nc + 1);
+  component_links_.items.reserve(2 * nl);
+  direction_links_.offsets.reserve(3 * nc + 1);
+  direction_links_.items.reserve(2 * nl);
+  for (u32 c = 0; c < nc; ++c) {
+    for (auto& row : rows) row.clear();
     for (u32 f : component_faces_[c]) {
       const auto fe = s.face_edges(f);
       for (u32 k = 0; k < fe.size(); ++k) {
         const u32 l = link_of_edge[fe[k]];
         if (l == kNone) continue;
-        scratch.emplace_back(3, l);
-        if (is_quad(s, f)) scratch.emplace_back(direction_of_slot[2 * f + k % 2], l);
+        add(c, 3, l);
+        // A fourth direction or more (never on a block) has no row, as a direction of 3 is the side row.
+        if (is_quad(s, f) && direction_of_slot[2 * f + k % 2] < 3) add(c, direction_of_slot[2 * f + k % 2], l);
       }
     }
-    std::sort(scratch.begin(), scratch.end());
-    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
     for (u32 d = 0; d < 4; ++d) {
-      Csr<u32>& rows = d == 3 ? component_links_ : direction_links_;
-      for (const auto& [dir, l] : scratch) {
-        if (dir == d) rows.push_row_item(l);
-      }
-      rows.close_row();
+      Csr<u32>& out = d == 3 ? component_links_ : direction_links_;
+      std::sort(rows[d].begin(), rows[d].end());
+      out.items.insert(out.items.end(), rows[d].begin(), rows[d].end());
+      out.close_row();
     }
   }
 }
