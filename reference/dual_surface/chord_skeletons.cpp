@@ -75,6 +75,16 @@ ChordSkeletons chord_skeletons(const PolygonSurface& surface, const QuadBaseComp
   std::vector<std::array<NodeId, 2>> segments;
   std::vector<std::uint32_t> segment_chord;
   std::vector<P> scratch;  // one link's points, reused
+  // A node per link (each is in one chord at most) and per hub; a segment per parallel link or so.
+  std::size_t hubs = 0;
+  for (QuadComponentId c : complex.components()) {
+    for (std::uint32_t d = 0; d < 2 && d < complex.component_directions(c); ++d) {
+      hubs += chords.sheet_of(c, d).valid() && complex.component_direction_links(c, d).size() != 2;
+    }
+  }
+  nodes.reserve(3 * (complex.link_count() + hubs));
+  segments.reserve(complex.link_count());
+  segment_chord.reserve(complex.link_count());
   // Per 2D link, its index in its chord's links.
   std::vector<std::uint32_t> position(complex.link_count(), kNone);
   for (ChordId k : chords.sheet_ids()) {

@@ -195,24 +195,20 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   out.face_direction.reserve(slots);
 
   // A closed link takes its point near the first hex of the first component of the sheet that
-  // contains it (so the four loops of a ring block give one cross-section).
-  std::vector<Point3> reference(links.size());
-  std::vector<std::uint8_t> has_reference(links.size(), 0);
+  // contains it (so the four loops of a ring block give one cross-section). Only closed links
+  // use it: the component is noted here, its hex centre computed for those alone.
+  std::vector<std::uint32_t> reference_component(links.size(), kNone);
   std::vector<std::uint32_t> along, order, sides;
   for (const SheetVisit& visit : sheets.visits(sheet)) {
     const ComponentId c = visit.component;
     if (visit.multiplicity >= 2) out.crossings += visit.multiplicity * (visit.multiplicity - 1) / 2;
-    const Point3 centre = hex_centroid(mesh, bc.component_hexes(c)[0]);
     for (std::uint32_t d = 0; d < 3; ++d) {
       if (d >= bc.component(c).directions || sheets.sheet_of(c, d) != sheet) continue;
       ++out.visits;
       const auto ring = bc.component_direction_links(c, d).raw();
       for (std::uint32_t l : ring) {
         const std::uint32_t k = vertex_of(l);
-        if (!has_reference[k]) {
-          has_reference[k] = 1;
-          reference[k] = centre;
-        }
+        if (reference_component[k] == kNone) reference_component[k] = c.value;
       }
       if (!order_by_block_edges(bc, c, d, along, order, sides) && !order_by_links(bc, c, ring, order, sides)) {
         out.unordered_components.push_back(c);
@@ -230,7 +226,11 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   }
   std::vector<double> points(3 * links.size());
   for (std::size_t k = 0; k < links.size(); ++k) {
-    const Point3 p = link_point(mesh, topo, bc, LinkId(links[k]), reference[k]);
+    const std::uint32_t rc = reference_component[k];
+    const Point3 reference = rc != kNone && bc.link(LinkId(links[k])).closed
+                                 ? hex_centroid(mesh, bc.component_hexes(ComponentId(rc))[0])
+                                 : Point3{};
+    const Point3 p = link_point(mesh, topo, bc, LinkId(links[k]), reference);
     points[3 * k] = p.x;
     points[3 * k + 1] = p.y;
     points[3 * k + 2] = p.z;

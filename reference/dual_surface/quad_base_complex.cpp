@@ -52,6 +52,7 @@ QuadBaseComplex QuadBaseComplex::build(const PolygonSurface& s) {
   const std::vector<std::uint8_t> in_complex = q.complex_edges(s);
   q.mark_corners(s, in_complex);
   std::vector<SurfaceEdgeId> members;
+  members.reserve(static_cast<std::size_t>(std::count(in_complex.begin(), in_complex.end(), 1)));
   for (SurfaceEdgeId e : s.edges()) {
     if (in_complex[e.value]) members.push_back(e);
   }
