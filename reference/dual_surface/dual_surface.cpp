@@ -1,6 +1,7 @@
 #include "reference/dual_surface/dual_surface.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -129,35 +130,42 @@ Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& 
     });
     return best;
   }
+  // One walk for the segment lengths, then the half-length point: the same sums in the same
+  // order as two walks would make. Most links are one or two edges: the buffer is on the stack.
+  constexpr std::size_t kInline = 8;
+  std::array<Point3, kInline + 1> inline_points;
+  std::array<double, kInline> inline_lengths;
+  std::vector<Point3> heap_points;
+  std::vector<double> heap_lengths;
+  if (edges.size() > kInline) {
+    heap_points.resize(edges.size() + 1);
+    heap_lengths.resize(edges.size());
+  }
+  Point3* points = edges.size() > kInline ? heap_points.data() : inline_points.data();
+  double* lengths = edges.size() > kInline ? heap_lengths.data() : inline_lengths.data();
+  std::size_t n = 0;
   double total = 0;
-  Point3 prev = mesh.point(info.front);
-  bool first = true;
   each_vertex([&](VertexId v) {
-    const Point3 p = mesh.point(v);
-    if (!first) total += distance(prev, p);
-    first = false;
-    prev = p;
+    points[n] = mesh.point(v);
+    if (n > 0) {
+      lengths[n - 1] = distance(points[n - 1], points[n]);
+      total += lengths[n - 1];
+    }
+    ++n;
   });
   const double half = total / 2;
   double run = 0;
-  Point3 out = mesh.point(info.front);
-  bool done = false;
-  first = true;
-  each_vertex([&](VertexId v) {
-    const Point3 p = mesh.point(v);
-    if (!first && !done) {
-      const double len = distance(prev, p);
-      if (run + len >= half) {
-        const double t = len > 0 ? (half - run) / len : 0;
-        out = {prev.x + t * (p.x - prev.x), prev.y + t * (p.y - prev.y), prev.z + t * (p.z - prev.z)};
-        done = true;
-      }
-      run += len;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double len = lengths[i - 1];
+    if (run + len >= half) {
+      const Point3& prev = points[i - 1];
+      const Point3& p = points[i];
+      const double t = len > 0 ? (half - run) / len : 0;
+      return {prev.x + t * (p.x - prev.x), prev.y + t * (p.y - prev.y), prev.z + t * (p.z - prev.z)};
     }
-    first = false;
-    prev = p;
-  });
-  return out;
+    run += len;
+  }
+  return points[0];
 }
 
 std::vector<std::uint32_t> sheet_link_positions(const BaseComplex& bc, const BaseComplexSheets& sheets) {

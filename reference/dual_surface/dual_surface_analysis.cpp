@@ -1,6 +1,11 @@
 #include "reference/dual_surface/dual_surface_analysis.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+
+#include <algorithm>
+#include <numeric>
 
 namespace hexproof {
 
@@ -15,12 +20,26 @@ std::vector<std::unique_ptr<DualSurfaceAnalysis>> analyse_dual_surfaces(const He
                                                                         const SheetDecomposition& sheets) {
   // Every sheet's surface is independent of the others' (its inputs are read-only): they are
   // built in parallel, each into its own slot, so the result is the same for any thread count.
-  std::vector<std::unique_ptr<DualSurfaceAnalysis>> out(sheets.sheets().sheet_count());
-  const std::vector<std::uint32_t> link_position = sheet_link_positions(bc, sheets.sheets());
-  tbb::parallel_for(std::uint32_t{0}, static_cast<std::uint32_t>(out.size()), [&](std::uint32_t s) {
-    out[s] = std::make_unique<DualSurfaceAnalysis>(
-        build_dual_surface(mesh, topo, bc, sheets.sheets(), SheetId(s), link_position), sheets.profile());
+  // Largest first (by visits, ties by id), one surface per task: a big surface costs up to a
+  // tenth of the stage (genus3.vtk), and started last it would leave the other threads idle.
+  const BaseComplexSheets& classes = sheets.sheets();
+  std::vector<std::unique_ptr<DualSurfaceAnalysis>> out(classes.sheet_count());
+  const std::vector<std::uint32_t> link_position = sheet_link_positions(bc, classes);
+  std::vector<std::uint32_t> by_size(out.size());
+  std::iota(by_size.begin(), by_size.end(), 0u);
+  std::stable_sort(by_size.begin(), by_size.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return classes.visits(SheetId(a)).size() > classes.visits(SheetId(b)).size();
   });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, by_size.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          const SheetId s(by_size[i]);
+          out[s.value] = std::make_unique<DualSurfaceAnalysis>(
+              build_dual_surface(mesh, topo, bc, classes, s, link_position), sheets.profile());
+        }
+      },
+      tbb::simple_partitioner());
   return out;
 }
 
