@@ -1,5 +1,8 @@
 #include "reference/dual_surface/dual_surface.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -168,23 +171,31 @@ Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& 
   return points[0];
 }
 
-std::vector<std::uint32_t> sheet_link_positions(const BaseComplex& bc, const BaseComplexSheets& sheets) {
-  std::vector<std::uint32_t> position(bc.link_count(), kNone);
+SheetLinkTable sheet_link_table(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
+                                const BaseComplexSheets& sheets) {
+  SheetLinkTable t;
+  t.position.assign(bc.link_count(), kNone);
   for (SheetId s : sheets.sheet_ids()) {
     const auto links = sheets.links(s).raw();
-    for (std::uint32_t k = 0; k < links.size(); ++k) position[links[k]] = k;
+    for (std::uint32_t k = 0; k < links.size(); ++k) t.position[links[k]] = k;
   }
-  return position;
+  t.open_point.resize(bc.link_count());
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(bc.link_count()), 1024),
+                    [&](const tbb::blocked_range<std::uint32_t>& r) {
+                      for (std::uint32_t l = r.begin(); l < r.end(); ++l) {
+                        if (!bc.link(LinkId(l)).closed) t.open_point[l] = link_point(mesh, topo, bc, LinkId(l), {});
+                      }
+                    });
+  return t;
 }
 
 DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
-                               const BaseComplexSheets& sheets, SheetId sheet,
-                               std::span<const std::uint32_t> link_position) {
+                               const BaseComplexSheets& sheets, SheetId sheet, const SheetLinkTable& table) {
   DualSurface out;
   out.sheet = sheet;
   const auto links = sheets.links(sheet).raw();  // increasing: vertex k of the surface is links[k]
   auto vertex_of = [&](std::uint32_t l) {
-    const std::uint32_t k = link_position[l];
+    const std::uint32_t k = table.position[l];
     if (k < links.size() && links[k] == l) return k;
     // A link of another sheet (not expected): where the search by value puts it, as before.
     return static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
@@ -234,11 +245,13 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   }
   std::vector<double> points(3 * links.size());
   for (std::size_t k = 0; k < links.size(); ++k) {
+    const LinkId l(links[k]);
     const std::uint32_t rc = reference_component[k];
-    const Point3 reference = rc != kNone && bc.link(LinkId(links[k])).closed
-                                 ? hex_centroid(mesh, bc.component_hexes(ComponentId(rc))[0])
-                                 : Point3{};
-    const Point3 p = link_point(mesh, topo, bc, LinkId(links[k]), reference);
+    Point3 p = table.open_point[l.value];
+    if (bc.link(l).closed) {
+      const Point3 reference = rc != kNone ? hex_centroid(mesh, bc.component_hexes(ComponentId(rc))[0]) : Point3{};
+      p = link_point(mesh, topo, bc, l, reference);
+    }
     points[3 * k] = p.x;
     points[3 * k + 1] = p.y;
     points[3 * k + 2] = p.z;

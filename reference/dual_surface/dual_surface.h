@@ -14,7 +14,6 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -46,13 +45,19 @@ struct DualSurface {
 Point3 link_point(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc, LinkId link,
                   const Point3& reference);
 
-// Per base-complex link, its index in the links of its sheet (kNone for a link in no sheet):
-// computed once for all sheets, so that each surface numbers its vertices without a search.
-std::vector<std::uint32_t> sheet_link_positions(const BaseComplex& bc, const BaseComplexSheets& sheets);
+// What every dual surface needs of each base-complex link, computed once for all sheets (in
+// parallel, link by link, in id order): its index in the links of its sheet (kNone for a link
+// in no sheet), so that a surface numbers its vertices without a search, and the point of an
+// open link (link_point; a closed link's point depends on its sheet and is left to it).
+struct SheetLinkTable {
+  std::vector<std::uint32_t> position;
+  std::vector<Point3> open_point;
+};
+SheetLinkTable sheet_link_table(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
+                                const BaseComplexSheets& sheets);
 
-// `link_position` is sheet_link_positions(bc, sheets).
+// `links` is sheet_link_table(mesh, topo, bc, sheets).
 DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const BaseComplex& bc,
-                               const BaseComplexSheets& sheets, SheetId sheet,
-                               std::span<const std::uint32_t> link_position);
+                               const BaseComplexSheets& sheets, SheetId sheet, const SheetLinkTable& links);
 
 }  // namespace hexproof

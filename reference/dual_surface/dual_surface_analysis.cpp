@@ -24,7 +24,7 @@ std::vector<std::unique_ptr<DualSurfaceAnalysis>> analyse_dual_surfaces(const He
   // tenth of the stage (genus3.vtk), and started last it would leave the other threads idle.
   const BaseComplexSheets& classes = sheets.sheets();
   std::vector<std::unique_ptr<DualSurfaceAnalysis>> out(classes.sheet_count());
-  const std::vector<std::uint32_t> link_position = sheet_link_positions(bc, classes);
+  const SheetLinkTable link_table = sheet_link_table(mesh, topo, bc, classes);
   std::vector<std::uint32_t> by_size(out.size());
   std::iota(by_size.begin(), by_size.end(), 0u);
   std::stable_sort(by_size.begin(), by_size.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -36,7 +36,7 @@ std::vector<std::unique_ptr<DualSurfaceAnalysis>> analyse_dual_surfaces(const He
         for (std::size_t i = r.begin(); i < r.end(); ++i) {
           const SheetId s(by_size[i]);
           out[s.value] = std::make_unique<DualSurfaceAnalysis>(
-              build_dual_surface(mesh, topo, bc, classes, s, link_position), sheets.profile());
+              build_dual_surface(mesh, topo, bc, classes, s, link_table), sheets.profile());
         }
       },
       tbb::simple_partitioner());
