@@ -1,11 +1,13 @@
 #include "reference/dual_surface/dual_surface_analysis.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <type_traits>
 
 #include "generators/grid.h"
+#include "generators/octree.h"
 #include "generators/pillow.h"
 #include "generators/revolve.h"
 #include "properties/dual_surface_properties.h"
@@ -211,6 +213,47 @@ TEST(DualSurface, RingWithOneLoopLinkHasAnUnorderedVisit) {
   EXPECT_EQ(d.surface.vertex_count(), 1u);
   EXPECT_EQ(d.unordered_components, (std::vector<ComponentId>{ComponentId(0)}));
   expect_properties(x);
+}
+
+// The surfaces are built in parallel, largest first: each lands in its sheet's slot, and one
+// thread or two give the same surfaces, complexes, chords and skeletons (an octree mesh, with
+// sheets of very different sizes).
+TEST(DualSurface, SameSurfacesOnOneAndTwoThreads) {
+  OctreeBox box;
+  box.cells = {2, 2, 2};
+  auto refine = [](const std::array<double, 3>& lo, const std::array<double, 3>&, std::uint32_t level) {
+    return level == 0 ? lo[0] < 1 : lo[0] < 0.5 && lo[1] < 0.5;
+  };
+  const Built b = testing::analyse(octree_mesh(box, 2, refine).mesh);
+  const SheetDecomposition sheets(b.bc, MetricProfile::kPaper);
+  ASSERT_GT(sheets.sheets().sheet_count(), 3u);
+  auto run = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return analyse_dual_surfaces(b.mesh, b.topo, b.bc, sheets);
+  };
+  const auto one = run(1), two = run(2);
+  ASSERT_EQ(one.size(), sheets.sheets().sheet_count());
+  ASSERT_EQ(two.size(), one.size());
+  std::size_t faces = 0;
+  for (std::size_t s = 0; s < one.size(); ++s) {
+    const DualSurfaceAnalysis &a = *one[s], &c = *two[s];
+    EXPECT_EQ(a.dual().sheet, SheetId(static_cast<std::uint32_t>(s)));
+    EXPECT_EQ(c.dual().sheet, a.dual().sheet);
+    const PolygonSurface &p = a.dual().surface, &q = c.dual().surface;
+    faces += p.face_count();
+    EXPECT_EQ(std::vector<double>(p.points().begin(), p.points().end()),
+              std::vector<double>(q.points().begin(), q.points().end()));
+    EXPECT_EQ(p.faces().items, q.faces().items);
+    EXPECT_EQ(p.faces().offsets, q.faces().offsets);
+    EXPECT_EQ(p.edge_count(), q.edge_count());
+    EXPECT_EQ(a.complex().link_count(), c.complex().link_count());
+    EXPECT_EQ(a.chords().sheets().sheet_count(), c.chords().sheets().sheet_count());
+    EXPECT_EQ(raw_ids(a.chords().main().main), raw_ids(c.chords().main().main));
+    EXPECT_EQ(a.skeletons().points, c.skeletons().points);
+    EXPECT_EQ(a.skeletons().lines.items, c.skeletons().lines.items);
+    EXPECT_EQ(a.skeletons().line_chord, c.skeletons().line_chord);
+  }
+  EXPECT_GT(faces, one.size());
 }
 
 }  // namespace
