@@ -1,7 +1,9 @@
 #include "reference/base_complex/block_occurrences.h"
 
 #include <algorithm>
-#include <tuple>
+#include <span>
+
+#include <tbb/parallel_invoke.h>
 
 #include "reference/common/union_find.h"
 #include "reference/mesh/ids.h"
@@ -103,52 +105,52 @@ std::vector<u32> find_block_faces(const Context& cx, BlockOccurrences& out) {
   return id_of;
 }
 
-// One block edge found by find_block_edges, with the keys that order it.
-struct BlockEdgeRecord {
-  u32 component, link, slot;
-  BlockEdge edge;
-};
-
-// The records as out.edges, per component by (link, slot). `per_component[c + 1]` holds
-// component c's record count.
-void order_block_edges(const std::vector<BlockEdgeRecord>& records, std::vector<u32> per_component,
-                       std::size_t component_count, BlockOccurrences& out) {
-  using Record = BlockEdgeRecord;
-  // Grouped by component with a counting pass, then each component's few records sorted: the
-  // order of one sort of all records by (component, link, slot), without its cost.
-  for (std::size_t c = 0; c < component_count; ++c) per_component[c + 1] += per_component[c];
-  std::vector<Record> grouped(records.size());
-  {
-    std::vector<u32> cursor(per_component.begin(), per_component.end() - 1);
-    for (const Record& r : records) grouped[cursor[r.component]++] = r;
+// Sorts a component's block edges by link, keeping the order of equal links (their first
+// slots, which increase): the few edges of a block by insertion, a glued block's many by merge.
+void sort_by_link(std::span<BlockEdge> edges) {
+  auto by_link = [](const BlockEdge& a, const BlockEdge& b) { return a.link < b.link; };
+  if (edges.size() > 32) {
+    std::stable_sort(edges.begin(), edges.end(), by_link);
+    return;
   }
-  out.edges.offsets = std::move(per_component);
-  out.edges.items.resize(grouped.size());
-  for (std::size_t c = 0; c < component_count; ++c) {
-    const auto first = grouped.begin() + out.edges.offsets[c], last = grouped.begin() + out.edges.offsets[c + 1];
-    std::sort(first, last, [](const Record& a, const Record& b) { return std::tie(a.link, a.slot) < std::tie(b.link, b.slot); });
-    for (auto it = first; it != last; ++it) out.edges.items[static_cast<std::size_t>(it - grouped.begin())] = it->edge;
+  for (std::size_t i = 1; i < edges.size(); ++i) {
+    const BlockEdge x = edges[i];
+    std::size_t j = i;
+    for (; j > 0 && by_link(x, edges[j - 1]); --j) edges[j] = edges[j - 1];
+    edges[j] = x;
   }
 }
 
-// Block edges: (hex, local edge) slots on links with both hex faces complex, chained along
-// the link through non-complex hex faces. Slots are numbered per link edge through its fan.
-void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, BlockOccurrences& out) {
+// The slots (hex, local edge) of the link edges, numbered per link edge through its fan, and
+// their block-edge classes. The first slot of each link edge is a sparse map, as the links
+// usually are a few of the edges (a dense array would be 12 bytes per hex at the base
+// complex's peak).
+struct EdgeSlots {
+  SparseIdMap base;
+  std::vector<std::uint8_t> kind;  // kOff, or a member slot: kMember, kRoot (its class's smallest)
+  static constexpr std::uint8_t kOff = 0, kMember = 1, kRoot = 2;
+};
+
+// Block edges joined: (hex, local edge) slots on links with both hex faces complex, chained
+// along the link through non-complex hex faces. Needs no block face, so it runs beside them.
+EdgeSlots join_block_edge_slots(const Context& cx) {
   const Topology& topo = cx.topo;
   const std::size_t ne = topo.edge_count();
-  // The first slot of each link edge; sparse, as the links usually are a few of the edges (a
-  // dense array would be 12 bytes per hex at the base complex's peak).
+  EdgeSlots out;
   u32 slots = 0;
-  const SparseIdMap base = [&] {
+  {
     std::vector<u32> link_edges, first_slot;
+    link_edges.reserve(cx.in.link_of_edge.count());
+    first_slot.reserve(cx.in.link_of_edge.count());
     for (EdgeId e : topo.edges()) {
       if (cx.in.link_of_edge[e.value] == kNone) continue;
       link_edges.push_back(e.value);
       first_slot.push_back(slots);
       slots += topo.edge_valence(e);
     }
-    return SparseIdMap::from_sorted(ne, link_edges, first_slot);
-  }();
+    out.base = SparseIdMap::from_sorted(ne, link_edges, first_slot);
+  }
+  const SparseIdMap& base = out.base;
   auto qualifies = [&](HexId h, int le) {
     return cx.complex_face(h, cell::kEdgeFaces[le][0]) && cx.complex_face(h, cell::kEdgeFaces[le][1]);
   };
@@ -160,15 +162,16 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
     return kNone;
   };
   UnionFind uf(slots);
-  std::vector<std::uint8_t> member(slots, 0);
+  out.kind.assign(slots, EdgeSlots::kOff);
   for (EdgeId e : topo.edges()) {
-    if (base[e.value] == kNone) continue;
+    const u32 first = base[e.value];
+    if (first == kNone) continue;
     const auto fan = topo.edge_fan(e);
     for (std::size_t i = 0; i < fan.size(); ++i) {
       const HexId h = fan[i].hex();
       const int le = fan[i].local_edge();
       if (!qualifies(h, le)) continue;
-      member[base[e.value] + i] = 1;
+      out.kind[first + i] = EdgeSlots::kMember;
       for (int end = 0; end < 2; ++end) {
         const int lv = cell::kEdgeVertices[le][end];
         const int p = face_at_corner(cell::edge_axis(le), lv);
@@ -184,33 +187,53 @@ void find_block_edges(const Context& cx, const std::vector<u32>& block_face_of, 
         if (le2 < 0) continue;  // never on a manifold mesh: h2 holds v
         const EdgeId e2 = topo.hex_edge(h2, le2);
         if (cx.in.link_of_edge[e2.value] != cx.in.link_of_edge[e.value] || !qualifies(h2, le2)) continue;
-        uf.unite(base[e.value] + static_cast<u32>(i), slot_of(e2, h2, le2));
+        uf.unite(first + static_cast<u32>(i), slot_of(e2, h2, le2));
       }
     }
   }
-  // One record per class, from its smallest slot; ordered per component by (link, slot).
-  std::vector<BlockEdgeRecord> records;
-  std::vector<std::uint8_t> done(slots, 0);
-  std::vector<u32> per_component(cx.in.component_count + 1, 0);
-  for (EdgeId e : topo.edges()) {
-    if (base[e.value] == kNone) continue;
-    const auto fan = topo.edge_fan(e);
-    for (std::size_t i = 0; i < fan.size(); ++i) {
-      const u32 s = base[e.value] + static_cast<u32>(i);
-      if (!member[s] || done[uf.find(s)]) continue;
-      done[uf.find(s)] = 1;
-      const HexId h = fan[i].hex();
-      const int le = fan[i].local_edge();
-      BlockEdge b;
-      b.link = cx.in.link_of_edge[e.value];
-      b.direction = cx.in.direction_of_slot[3 * h.value + cell::edge_axis(le)];
-      for (int k = 0; k < 2; ++k) b.faces[k] = block_face_of[halfface_slot(topo, h, cell::kEdgeFaces[le][k])];
-      if (b.faces[1] < b.faces[0]) std::swap(b.faces[0], b.faces[1]);
-      records.push_back({cx.in.component_of_hex[h.value], b.link, uf.find(s), b});
-      ++per_component[records.back().component + 1];
-    }
+  // Each class is met first at its root, its smallest slot: no record of classes done.
+  for (u32 s = 0; s < slots; ++s) {
+    if (out.kind[s] == EdgeSlots::kMember && uf.find(s) == s) out.kind[s] = EdgeSlots::kRoot;
   }
-  order_block_edges(records, std::move(per_component), cx.in.component_count, out);
+  return out;
+}
+
+// One block edge per class, from its root slot; per component by (link, slot). Written in
+// place (a count, then a fill in slot order, then each component's few sorted by link): no
+// list of records and no second grouped copy (56 bytes per block edge of fresh memory).
+void find_block_edges(const Context& cx, const EdgeSlots& slots, const std::vector<u32>& block_face_of,
+                      BlockOccurrences& out) {
+  const Topology& topo = cx.topo;
+  const std::size_t nc = cx.in.component_count;
+  auto each_root = [&](auto f) {
+    for (EdgeId e : topo.edges()) {
+      const u32 first = slots.base[e.value];
+      if (first == kNone) continue;
+      const auto fan = topo.edge_fan(e);
+      for (std::size_t i = 0; i < fan.size(); ++i) {
+        if (slots.kind[first + i] == EdgeSlots::kRoot) f(e, fan[i]);
+      }
+    }
+  };
+  Csr<BlockEdge>& edges = out.edges;
+  edges.offsets.assign(nc + 1, 0);
+  each_root([&](EdgeId, FanSlot s) { ++edges.offsets[cx.in.component_of_hex[s.hex().value] + 1]; });
+  for (std::size_t c = 0; c < nc; ++c) edges.offsets[c + 1] += edges.offsets[c];
+  edges.items.resize(edges.offsets[nc]);
+  std::vector<u32> cursor(edges.offsets.begin(), edges.offsets.end() - 1);
+  each_root([&](EdgeId e, FanSlot s) {
+    const HexId h = s.hex();
+    const int le = s.local_edge();
+    BlockEdge b;
+    b.link = cx.in.link_of_edge[e.value];
+    b.direction = cx.in.direction_of_slot[3 * h.value + cell::edge_axis(le)];
+    for (int k = 0; k < 2; ++k) b.faces[k] = block_face_of[halfface_slot(topo, h, cell::kEdgeFaces[le][k])];
+    if (b.faces[1] < b.faces[0]) std::swap(b.faces[0], b.faces[1]);
+    edges.items[cursor[cx.in.component_of_hex[h.value]]++] = b;
+  });
+  for (std::size_t c = 0; c < nc; ++c) {
+    sort_by_link(std::span<BlockEdge>(edges.items.data() + edges.offsets[c], edges.offsets[c + 1] - edges.offsets[c]));
+  }
 }
 
 // Block corners: hex corners whose three hex faces are complex.
@@ -235,9 +258,12 @@ void find_block_corners(const Context& cx, BlockOccurrences& out) {
 BlockOccurrences find_block_occurrences(const Topology& topo, const BlockInputs& in) {
   BlockOccurrences out;
   const Context cx{topo, in};
-  const std::vector<u32> block_face_of = find_block_faces(cx, out);
-  find_block_edges(cx, block_face_of, out);
-  find_block_corners(cx, out);
+  // The block faces, the joined block-edge slots and the block corners read only the inputs.
+  std::vector<u32> block_face_of;
+  EdgeSlots slots;
+  tbb::parallel_invoke([&] { block_face_of = find_block_faces(cx, out); }, [&] { slots = join_block_edge_slots(cx); },
+                       [&] { find_block_corners(cx, out); });
+  find_block_edges(cx, slots, block_face_of, out);
   return out;
 }
 
