@@ -26,6 +26,22 @@ void faces_around(const Topology& topo, EdgeId e, std::vector<u32>& out) {
   for (FanSlot s : fan) out.push_back(topo.fan_face_after(s).value);
 }
 
+// The face opposite face lf of hex h in the fan of 4 round its regular interior edge e (local
+// edge le): the other face of h at e leads to the next hex, whose other face at e is it. Three
+// lookups instead of the fan's four faces.
+u32 straight_across(const Topology& topo, HexId h, int lf, int le, EdgeId e) {
+  const int g = cell::kEdgeFaces[le][0] == lf ? cell::kEdgeFaces[le][1] : cell::kEdgeFaces[le][0];
+  const auto hf = topo.face_halffaces(topo.hex_face(h, g));
+  const HalfFace next = hf[0].hex() == h && hf[0].local() == g ? hf[1] : hf[0];
+  for (const int le2 : cell::kFaceEdges[next.local()]) {
+    if (topo.hex_edge(next.hex(), le2) != e) continue;
+    const int g2 = next.local();
+    return topo.hex_face(next.hex(), cell::kEdgeFaces[le2][0] == g2 ? cell::kEdgeFaces[le2][1] : cell::kEdgeFaces[le2][0])
+        .value;
+  }
+  throw InternalError("base complex: a hex across a face does not hold the face's edge");
+}
+
 // Separation faces: interior faces around irregular edges, continued straight across regular
 // interior edges (to the face opposite in the valence-4 fan).
 std::vector<std::uint8_t> trace_separation_faces(const Topology& topo, const SingularityGraph& sing) {
@@ -44,12 +60,11 @@ std::vector<std::uint8_t> trace_separation_faces(const Topology& topo, const Sin
   while (!queue.empty()) {
     const u32 f = queue.back();
     queue.pop_back();
-    for (EdgeId e : topo.face_edges(FaceId(f))) {
+    const HalfFace hf = topo.face_halffaces(FaceId(f))[0];
+    for (const int le : cell::kFaceEdges[hf.local()]) {
+      const EdgeId e = topo.hex_edge(hf.hex(), le);
       if (sing.edge_irregular(e) || topo.edge_on_boundary(e)) continue;
-      const auto fan = topo.edge_fan(e);  // regular interior: a closed fan of 4
-      for (std::size_t i = 0; i < fan.size(); ++i) {
-        if (topo.fan_face_after(fan[i]).value == f) mark(topo.fan_face_after(fan[(i + 2) % fan.size()]).value);
-      }
+      mark(straight_across(topo, hf.hex(), hf.local(), le, e));
     }
   }
   return separation;
@@ -163,6 +178,7 @@ void BaseComplex::find_corners(const Topology& topo, const SingularityGraph& sin
 // Links: chains of complex edges through non-corner vertices.
 void BaseComplex::trace_links(const Topology& topo, const std::vector<EdgeId>& complex_edges) {
   EdgeChains chains = trace_edge_chains(topo, complex_edges, corner_);
+  links_.reserve(chains.chains.size());
   for (const EdgeChain& c : chains.chains) links_.push_back({c.closed, c.front, c.back});
   link_of_edge_ = SparseIdMap::from_dense(chains.chain_of_edge);
   link_edges_ = std::move(chains.edges);
@@ -236,10 +252,14 @@ void BaseComplex::find_patch_sides(const Topology& topo) {
   }
 }
 
-// Patch -> links, component -> patches, component -> links.
+// Patch -> links, component -> patches, component -> links. The rows are appended in order
+// into items reserved at a bound (4 links per face; a patch's links once per component side),
+// so that no growing row list is copied into fresh pages.
 void BaseComplex::index_patch_and_component_links(const Topology& topo) {
   const std::size_t np = patch_faces_.size();
   std::vector<u32> scratch;
+  patch_links_.offsets.reserve(np + 1);
+  patch_links_.items.reserve(4 * patch_faces_.total());
   for (u32 p = 0; p < np; ++p) {
     scratch.clear();
     for (FaceId f : patch_faces_[p]) {
@@ -257,6 +277,13 @@ void BaseComplex::index_patch_and_component_links(const Topology& topo) {
       if (s[1] != kBoundarySide && s[1] != s[0]) emit(s[1], p);
     }
   });
+  std::size_t bound = 0;
+  for (u32 p = 0; p < np; ++p) {
+    const auto s = patch_sides_[p];
+    bound += patch_links_[p].size() * (s[1] != kBoundarySide && s[1] != s[0] ? 2 : 1);
+  }
+  component_links_.offsets.reserve(nc + 1);
+  component_links_.items.reserve(bound);
   for (u32 c = 0; c < nc; ++c) {
     scratch.clear();
     for (u32 p : component_patches_[c]) {
@@ -313,6 +340,7 @@ void BaseComplex::index_direction_links(const Topology& topo) {
   const std::size_t nc = components_.size();
   component_direction_links_ = {};
   component_direction_links_.offsets.reserve(3 * nc + 1);
+  component_direction_links_.items.reserve(component_links_.total());  // a link once, unless a ring turns it
   std::array<std::vector<u32>, 3> rows;
   for (u32 c = 0; c < nc; ++c) {
     for (auto& r : rows) r.clear();
@@ -359,6 +387,10 @@ std::string id_list(std::span<const std::uint32_t> ids) {
 void BaseComplex::classify_components() {
   std::vector<VertexId> corners;
   std::vector<u32> links, patches;
+  identified_corners_.offsets.reserve(components_.size() + 1);
+  identified_links_.offsets.reserve(components_.size() + 1);
+  identified_patches_.offsets.reserve(components_.size() + 1);
+  loop_links_.offsets.reserve(components_.size() + 1);
   for (u32 c = 0; c < components_.size(); ++c) {
     ComponentInfo& info = components_[c];
     info.block_corners = static_cast<u32>(blocks_.corners[c].size());
