@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "reference/common/parallel_chunks.h"
+
 using namespace hexproof::detail;
 
 namespace hexproof {
@@ -16,7 +18,10 @@ BlockClasses<Ids> BlockClasses<Ids>::build(const CellComplexView& complex) {
   const std::uint32_t ns = out.classes_.class_count;
   out.i2_.assign(ns, 0);
   out.i3_.assign(ns, 0);
-  std::vector<std::uint32_t> scratch;
+  out.visits_.offsets.reserve(ns + 1);
+  out.visits_.items.reserve(out.classes_.class_slots.total());
+  out.components_.offsets.reserve(ns + 1);
+  out.components_.items.reserve(out.classes_.class_slots.total());
   for (std::uint32_t s = 0; s < ns; ++s) {
     // Slots are increasing, so the slots of one component are adjacent.
     const auto slots = out.classes_.class_slots[s];
@@ -32,19 +37,28 @@ BlockClasses<Ids> BlockClasses<Ids>::build(const CellComplexView& complex) {
     }
     out.visits_.close_row();
     out.components_.close_row();
-    scratch.clear();
-    for (std::uint32_t c : out.components_[s]) {
-      for (std::uint32_t p : complex.cell_sides[c]) {
-        bool touches = false;
-        complex.each_side_element(p, [&](std::uint32_t l) { touches |= out.classes_.class_of_element[l] == s; });
-        if (!touches) scratch.push_back(p);
-      }
-    }
-    std::sort(scratch.begin(), scratch.end());
-    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-    for (std::uint32_t p : scratch) out.side_patches_.push_row_item(p);
-    out.side_patches_.close_row();
   }
+  // The side patches, the costly part (every side of every cell, every element of the side),
+  // per chunk of classes in parallel; each row sorted in place in its chunk's items.
+  const auto parts = parallel_chunks<Csr<std::uint32_t>>(ns, 16, [&](std::size_t begin, std::size_t end) {
+    Csr<std::uint32_t> rows;
+    for (auto s = static_cast<std::uint32_t>(begin); s < end; ++s) {
+      const std::size_t first = rows.items.size();
+      for (std::uint32_t c : out.components_[s]) {
+        for (std::uint32_t p : complex.cell_sides[c]) {
+          bool touches = false;
+          complex.each_side_element(p, [&](std::uint32_t l) { touches |= out.classes_.class_of_element[l] == s; });
+          if (!touches) rows.items.push_back(p);
+        }
+      }
+      const auto row = rows.items.begin() + static_cast<std::ptrdiff_t>(first);
+      std::sort(row, rows.items.end());
+      rows.items.erase(std::unique(row, rows.items.end()), rows.items.end());
+      rows.close_row();
+    }
+    return rows;
+  });
+  out.side_patches_ = join_rows(parts);
   return out;
 }
 
