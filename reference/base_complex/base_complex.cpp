@@ -8,6 +8,7 @@
 
 #include "reference/common/edge_chains.h"
 #include "reference/common/manifold_precondition.h"
+#include "reference/common/parallel_chunks.h"
 #include "reference/common/union_find.h"
 #include "reference/mesh/errors.h"
 
@@ -17,6 +18,10 @@ namespace hexproof {
 namespace {
 
 using u32 = std::uint32_t;
+
+// Rows (patches, components) per parallel chunk: fixed, so the joined rows never depend on
+// the thread count.
+constexpr std::size_t kRowChunk = 4096;
 
 // The faces around an edge in fan order: k on a closed fan, k + 1 on an open one.
 void faces_around(const Topology& topo, EdgeId e, std::vector<u32>& out) {
@@ -68,14 +73,6 @@ std::vector<std::uint8_t> trace_separation_faces(const Topology& topo, const Sin
     }
   }
   return separation;
-}
-
-// Sorted, duplicate-free copy of `v` appended as one CSR row.
-void push_unique_row(Csr<u32>& csr, std::vector<u32>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-  for (u32 x : v) csr.push_row_item(x);
-  csr.close_row();
 }
 
 // The number of complex faces at each edge, saturating at 3 (only 0, 2 and "other" matter):
@@ -252,23 +249,17 @@ void BaseComplex::find_patch_sides(const Topology& topo) {
   }
 }
 
-// Patch -> links, component -> patches, component -> links. The rows are appended in order
-// into items reserved at a bound (4 links per face; a patch's links once per component side),
-// so that no growing row list is copied into fresh pages.
+// Patch -> links, component -> patches, component -> links; the link rows per chunk of
+// patches (components) in parallel.
 void BaseComplex::index_patch_and_component_links(const Topology& topo) {
   const std::size_t np = patch_faces_.size();
-  std::vector<u32> scratch;
-  patch_links_.offsets.reserve(np + 1);
-  patch_links_.items.reserve(4 * patch_faces_.total());
-  for (u32 p = 0; p < np; ++p) {
-    scratch.clear();
+  patch_links_ = parallel_unique_rows(np, kRowChunk, [&](std::size_t p, std::vector<u32>& items) {
     for (FaceId f : patch_faces_[p]) {
       for (EdgeId e : topo.face_edges(f)) {
-        if (link_of_edge_[e.value] != kNone) scratch.push_back(link_of_edge_[e.value]);
+        if (link_of_edge_[e.value] != kNone) items.push_back(link_of_edge_[e.value]);
       }
     }
-    push_unique_row(patch_links_, scratch);
-  }
+  });
   const std::size_t nc = components_.size();
   component_patches_ = Csr<u32>::build(nc, [&](auto emit) {
     for (u32 p = 0; p < np; ++p) {
@@ -277,20 +268,9 @@ void BaseComplex::index_patch_and_component_links(const Topology& topo) {
       if (s[1] != kBoundarySide && s[1] != s[0]) emit(s[1], p);
     }
   });
-  std::size_t bound = 0;
-  for (u32 p = 0; p < np; ++p) {
-    const auto s = patch_sides_[p];
-    bound += patch_links_[p].size() * (s[1] != kBoundarySide && s[1] != s[0] ? 2 : 1);
-  }
-  component_links_.offsets.reserve(nc + 1);
-  component_links_.items.reserve(bound);
-  for (u32 c = 0; c < nc; ++c) {
-    scratch.clear();
-    for (u32 p : component_patches_[c]) {
-      for (u32 l : patch_links_[p]) scratch.push_back(l);
-    }
-    push_unique_row(component_links_, scratch);
-  }
+  component_links_ = parallel_unique_rows(nc, kRowChunk, [&](std::size_t c, std::vector<u32>& items) {
+    for (u32 p : component_patches_[c]) items.insert(items.end(), patch_links_[p].begin(), patch_links_[p].end());
+  });
 }
 
 // |V_g| of each component: its distinct corner vertices.
@@ -334,32 +314,34 @@ void BaseComplex::find_directions(const Topology& topo, const std::vector<std::u
   uf.take_class_ids(direction_of_slot_, [&](u32 root) { return components_[component_of_hex_[root / 3]].directions++; });
 }
 
-// The links of each (component, direction), from the fan of each link's first edge. Rows
-// 3c..3c+2 are gathered per component and appended in row order (one walk, not two).
+// The links of each (component, direction), from the fan of each link's first edge: rows
+// 3c..3c+2 per component, per chunk of components in parallel.
 void BaseComplex::index_direction_links(const Topology& topo) {
   const std::size_t nc = components_.size();
-  component_direction_links_ = {};
-  component_direction_links_.offsets.reserve(3 * nc + 1);
-  component_direction_links_.items.reserve(component_links_.total());  // a link once, unless a ring turns it
-  std::array<std::vector<u32>, 3> rows;
-  for (u32 c = 0; c < nc; ++c) {
-    for (auto& r : rows) r.clear();
-    for (u32 l : component_links_[c]) {
-      u32 seen_mask = 0;
-      for (FanSlot s : topo.edge_fan(link_edges_[l][0])) {
-        if (component_of_hex_[s.hex().value] != c) continue;
-        const u32 d = direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
-        if (d < 3 && !(seen_mask & (1u << d))) {
-          seen_mask |= 1u << d;
-          rows[d].push_back(l);
+  const auto parts = parallel_chunks<Csr<u32>>(nc, kRowChunk, [&](std::size_t begin, std::size_t end) {
+    Csr<u32> part;
+    std::array<std::vector<u32>, 3> rows;
+    for (auto c = static_cast<u32>(begin); c < end; ++c) {
+      for (auto& r : rows) r.clear();
+      for (u32 l : component_links_[c]) {
+        u32 seen_mask = 0;
+        for (FanSlot s : topo.edge_fan(link_edges_[l][0])) {
+          if (component_of_hex_[s.hex().value] != c) continue;
+          const u32 d = direction_of_slot_[3 * s.hex().value + cell::edge_axis(s.local_edge())];
+          if (d < 3 && !(seen_mask & (1u << d))) {
+            seen_mask |= 1u << d;
+            rows[d].push_back(l);
+          }
         }
       }
+      for (const auto& r : rows) {
+        part.items.insert(part.items.end(), r.begin(), r.end());
+        part.close_row();
+      }
     }
-    for (const auto& r : rows) {
-      component_direction_links_.items.insert(component_direction_links_.items.end(), r.begin(), r.end());
-      component_direction_links_.close_row();
-    }
-  }
+    return part;
+  });
+  component_direction_links_ = join_rows(parts);
 }
 
 namespace {
@@ -382,57 +364,73 @@ std::string id_list(std::span<const std::uint32_t> ids) {
 
 }  // namespace
 
+// What a chunk of components finds glued: rows of the four identified lists.
+struct BaseComplex::Identified {
+  Csr<VertexId> corners;
+  Csr<u32> links, patches, loops;
+};
+
 // Kinds, from block corners and block edges (occurrences), not from distinct vertices and
-// links, so that a block glued to itself is still a cube (with self_touching set).
+// links, so that a block glued to itself is still a cube (with self_touching set). Per chunk
+// of components in parallel (each writes only its own components' infos and rows).
 void BaseComplex::classify_components() {
-  std::vector<VertexId> corners;
-  std::vector<u32> links, patches;
-  identified_corners_.offsets.reserve(components_.size() + 1);
-  identified_links_.offsets.reserve(components_.size() + 1);
-  identified_patches_.offsets.reserve(components_.size() + 1);
-  loop_links_.offsets.reserve(components_.size() + 1);
-  for (u32 c = 0; c < components_.size(); ++c) {
-    ComponentInfo& info = components_[c];
-    info.block_corners = static_cast<u32>(blocks_.corners[c].size());
-    corners.assign(blocks_.corners[c].begin(), blocks_.corners[c].end());
-    push_repeated_row(identified_corners_, corners);
-    std::array<std::size_t, 3> per_direction = {0, 0, 0};
-    links.clear();
-    for (const BlockEdge& b : blocks_.edges[c]) {
-      links.push_back(b.link);
-      if (b.direction < 3) ++per_direction[b.direction];
-    }
-    push_repeated_row(identified_links_, links);
-    patches.clear();
-    for (u32 f : blocks_.faces[c]) patches.push_back(blocks_.face_patch[f]);
-    push_repeated_row(identified_patches_, patches);
-    for (u32 l : component_links_[c]) {
-      if (link_is_loop(LinkId(l))) loop_links_.push_row_item(l);
-    }
-    loop_links_.close_row();
-    info.self_touching = info.touches_itself || !identified_corners_[c].empty() || !identified_links_[c].empty() ||
-                         !identified_patches_[c].empty() || !loop_links_[c].empty();
-    const auto [l0, l1, l2] = per_direction;
-    if (info.block_corners == 8 && info.directions == 3 && l0 == 4 && l1 == 4 && l2 == 4) {
-      info.kind = ComponentKind::kCube;
-    } else if (info.corners == 0) {
-      info.kind = ComponentKind::kRing;
-    } else {
-      info.kind = ComponentKind::kOther;
-      info.reason = std::to_string(info.block_corners) + " block corners on " + std::to_string(info.corners) +
-                    " distinct corners, " + std::to_string(info.directions) + " directions, block edges per direction " +
-                    std::to_string(l0) + "/" + std::to_string(l1) + "/" + std::to_string(l2);
-    }
-    if (info.self_touching) {
-      std::string glued = "self-touching " + std::string(component_kind_name(info.kind));
-      if (!loop_links_[c].empty()) glued += "; loop links " + id_list(loop_links_[c]);
-      if (!identified_links_[c].empty()) glued += "; links met twice " + id_list(identified_links_[c]);
-      if (!identified_patches_[c].empty()) glued += "; patches met twice " + id_list(identified_patches_[c]);
-      if (!identified_corners_[c].empty()) {
-        glued += "; " + std::to_string(identified_corners_[c].size()) + " corner vertices met twice";
-      }
-      info.reason = info.reason.empty() ? glued : info.reason + "; " + glued;
-    }
+  const auto parts = parallel_chunks<Identified>(components_.size(), kRowChunk, [&](std::size_t begin, std::size_t end) {
+    Identified part;
+    std::vector<VertexId> corners;
+    std::vector<u32> links, patches;
+    for (auto c = static_cast<u32>(begin); c < end; ++c) classify_component(c, part, corners, links, patches);
+    return part;
+  });
+  identified_corners_ = join_rows(parts, [](const Identified& p) -> const Csr<VertexId>& { return p.corners; });
+  identified_links_ = join_rows(parts, [](const Identified& p) -> const Csr<u32>& { return p.links; });
+  identified_patches_ = join_rows(parts, [](const Identified& p) -> const Csr<u32>& { return p.patches; });
+  loop_links_ = join_rows(parts, [](const Identified& p) -> const Csr<u32>& { return p.loops; });
+}
+
+// Component c's kind, with its identified rows appended to `part` (the last row of each).
+void BaseComplex::classify_component(u32 c, Identified& part, std::vector<VertexId>& corners, std::vector<u32>& links,
+                                     std::vector<u32>& patches) {
+  auto last_row = [](const auto& csr) { return csr[csr.size() - 1]; };
+  ComponentInfo& info = components_[c];
+  info.block_corners = static_cast<u32>(blocks_.corners[c].size());
+  corners.assign(blocks_.corners[c].begin(), blocks_.corners[c].end());
+  push_repeated_row(part.corners, corners);
+  std::array<std::size_t, 3> per_direction = {0, 0, 0};
+  links.clear();
+  for (const BlockEdge& b : blocks_.edges[c]) {
+    links.push_back(b.link);
+    if (b.direction < 3) ++per_direction[b.direction];
+  }
+  push_repeated_row(part.links, links);
+  patches.clear();
+  for (u32 f : blocks_.faces[c]) patches.push_back(blocks_.face_patch[f]);
+  push_repeated_row(part.patches, patches);
+  for (u32 l : component_links_[c]) {
+    if (link_is_loop(LinkId(l))) part.loops.push_row_item(l);
+  }
+  part.loops.close_row();
+  const auto id_corners = last_row(part.corners);
+  const auto id_links = last_row(part.links), id_patches = last_row(part.patches), loops = last_row(part.loops);
+  info.self_touching =
+      info.touches_itself || !id_corners.empty() || !id_links.empty() || !id_patches.empty() || !loops.empty();
+  const auto [l0, l1, l2] = per_direction;
+  if (info.block_corners == 8 && info.directions == 3 && l0 == 4 && l1 == 4 && l2 == 4) {
+    info.kind = ComponentKind::kCube;
+  } else if (info.corners == 0) {
+    info.kind = ComponentKind::kRing;
+  } else {
+    info.kind = ComponentKind::kOther;
+    info.reason = std::to_string(info.block_corners) + " block corners on " + std::to_string(info.corners) +
+                  " distinct corners, " + std::to_string(info.directions) + " directions, block edges per direction " +
+                  std::to_string(l0) + "/" + std::to_string(l1) + "/" + std::to_string(l2);
+  }
+  if (info.self_touching) {
+    std::string glued = "self-touching " + std::string(component_kind_name(info.kind));
+    if (!loops.empty()) glued += "; loop links " + id_list(loops);
+    if (!id_links.empty()) glued += "; links met twice " + id_list(id_links);
+    if (!id_patches.empty()) glued += "; patches met twice " + id_list(id_patches);
+    if (!id_corners.empty()) glued += "; " + std::to_string(id_corners.size()) + " corner vertices met twice";
+    info.reason = info.reason.empty() ? glued : info.reason + "; " + glued;
   }
 }
 

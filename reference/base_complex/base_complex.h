@@ -160,6 +160,9 @@ class BaseComplex {
   void find_directions(const Topology& topo, const std::vector<std::uint8_t>& in_complex);  // direction_of_slot_
   void index_direction_links(const Topology& topo);
   void classify_components();
+  struct Identified;
+  void classify_component(std::uint32_t c, Identified& part, std::vector<VertexId>& corners,
+                          std::vector<std::uint32_t>& links, std::vector<std::uint32_t>& patches);
 };
 
 const char* component_kind_name(ComponentKind k);

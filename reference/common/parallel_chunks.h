@@ -54,4 +54,24 @@ Csr<T> join_rows(const std::vector<Csr<T>>& parts) {
   return join_rows(parts, [](const Csr<T>& p) -> const Csr<T>& { return p; });
 }
 
+// Rows 0..rows-1 of sorted distinct values: gather(row, items) appends the row's values (in
+// any order, repeats allowed) to `items`, which holds the earlier rows of its chunk. Chunks of
+// `chunk` rows run in parallel and are joined in row order.
+template <class Gather>
+Csr<std::uint32_t> parallel_unique_rows(std::size_t rows, std::size_t chunk, Gather gather) {
+  const auto parts = parallel_chunks<Csr<std::uint32_t>>(rows, chunk, [&](std::size_t begin, std::size_t end) {
+    Csr<std::uint32_t> part;
+    for (std::size_t r = begin; r < end; ++r) {
+      const std::size_t first = part.items.size();
+      gather(r, part.items);
+      const auto row = part.items.begin() + static_cast<std::ptrdiff_t>(first);
+      std::sort(row, part.items.end());
+      part.items.erase(std::unique(row, part.items.end()), part.items.end());
+      part.close_row();
+    }
+    return part;
+  });
+  return join_rows(parts);
+}
+
 }  // namespace hexproof::detail

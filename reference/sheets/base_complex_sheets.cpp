@@ -39,26 +39,16 @@ BlockClasses<Ids> BlockClasses<Ids>::build(const CellComplexView& complex) {
     out.components_.close_row();
   }
   // The side patches, the costly part (every side of every cell, every element of the side),
-  // per chunk of classes in parallel; each row sorted in place in its chunk's items.
-  const auto parts = parallel_chunks<Csr<std::uint32_t>>(ns, 16, [&](std::size_t begin, std::size_t end) {
-    Csr<std::uint32_t> rows;
-    for (auto s = static_cast<std::uint32_t>(begin); s < end; ++s) {
-      const std::size_t first = rows.items.size();
-      for (std::uint32_t c : out.components_[s]) {
-        for (std::uint32_t p : complex.cell_sides[c]) {
-          bool touches = false;
-          complex.each_side_element(p, [&](std::uint32_t l) { touches |= out.classes_.class_of_element[l] == s; });
-          if (!touches) rows.items.push_back(p);
-        }
+  // per chunk of classes in parallel.
+  out.side_patches_ = parallel_unique_rows(ns, 16, [&](std::size_t s, std::vector<std::uint32_t>& items) {
+    for (std::uint32_t c : out.components_[s]) {
+      for (std::uint32_t p : complex.cell_sides[c]) {
+        bool touches = false;
+        complex.each_side_element(p, [&](std::uint32_t l) { touches |= out.classes_.class_of_element[l] == s; });
+        if (!touches) items.push_back(p);
       }
-      const auto row = rows.items.begin() + static_cast<std::ptrdiff_t>(first);
-      std::sort(row, rows.items.end());
-      rows.items.erase(std::unique(row, rows.items.end()), rows.items.end());
-      rows.close_row();
     }
-    return rows;
   });
-  out.side_patches_ = join_rows(parts);
   return out;
 }
 
