@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/error_exit.h"
 #include "cli/exit_codes.h"
+#include "cli/huge_page_heap.h"
 #include "cli/memory_limit.h"
 #include "cli/option_values.h"
 #include "cli/output.h"
@@ -110,6 +111,7 @@ int run(std::span<const hexproof::cli::Command> commands, const std::string& max
 }  // namespace
 
 int main(int argc, char** argv) {
+  hexproof::cli::restart_with_huge_page_heap(argv);  // before anything else: the process starts again
   hexproof::io::remove_temps_on_signals();  // Ctrl-C or kill mid-write leaves no temporary file
   hexproof::cli::return_large_blocks_when_freed();
   CLI::App app{std::string("hexproof: analyse hexahedral meshes and check them against the constraints every "

@@ -38,6 +38,10 @@ hexproof_test_suite(property_tests properties hexproof_properties hexproof_io ra
 hexproof_test_suite(constraint_tests constraints hexproof_reference hexproof_generators hexproof_io hexproof_report)
 hexproof_test_suite(tour_tests tour hexproof_tour hexproof_generators)
 hexproof_test_suite(cli_tests cli hexproof_io hexproof_generators)
+# The restart's tunable string is tested on its own, from the binary's source.
+if(TARGET cli_tests)
+  target_sources(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/huge_page_heap.cpp)
+endif()
 # CLI tests too long for every iteration (the survey of the whole shared corpus): label `slow`.
 hexproof_test_suite(slow_cli_tests slow hexproof_io hexproof_generators)
 # The binary's path, likewise in one source file.

@@ -20,9 +20,8 @@ struct CliRun {
   std::string output;  // stdout (and stderr when merged)
 };
 
-// Runs `hexproof args` (the binary under test) through the shell; stderr joins the output or is discarded.
-inline CliRun run_hexproof(const std::string& args, bool merge_stderr = true) {
-  const std::string cmd = testing::hexproof_binary() + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+// Runs a shell command line and collects its exit code and standard output.
+inline CliRun run_hexproof_command(const std::string& cmd) {
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {};
   CliRun r;
@@ -32,6 +31,16 @@ inline CliRun run_hexproof(const std::string& args, bool merge_stderr = true) {
   const int status = pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Runs `hexproof args` (the binary under test) through the shell; stderr joins the output or is discarded.
+inline CliRun run_hexproof(const std::string& args, bool merge_stderr = true) {
+  return run_hexproof_command(testing::hexproof_binary() + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+
+// Runs `hexproof args` with nothing in its environment but `env` (`env -i`), stderr merged.
+inline CliRun run_hexproof_with_env(const std::string& env, const std::string& args) {
+  return run_hexproof_command("env -i " + env + " " + testing::hexproof_binary() + " " + args + " 2>&1");
 }
 
 // The whole content of a file the command wrote ("" when it is missing).
