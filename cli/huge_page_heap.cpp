@@ -34,11 +34,38 @@ std::string huge_page_tunables(const char* current) {
   return out;
 }
 
+namespace {
+// Set across the restart: the restarted process knows it is one (whatever glibc does with
+// GLIBC_TUNABLES), and puts back what GLIBC_TUNABLES was, so that the programs it starts (a
+// survey's children, rsvg-convert) get the user's environment.
+constexpr const char* kRestarted = "HEXPROOF_HEAP_RESTARTED";
+constexpr const char* kTunablesBefore = "HEXPROOF_HEAP_TUNABLES_BEFORE";
+
+void put_back(const char* before) {
+  if (before == nullptr) {
+    ::unsetenv("GLIBC_TUNABLES");
+  } else {
+    ::setenv("GLIBC_TUNABLES", before, 1);
+  }
+}
+}  // namespace
+
 void restart_with_huge_page_heap(char** argv) {
 #if defined(HEXPROOF_HUGE_PAGE_HEAP)
+  if (std::getenv(kRestarted) != nullptr) {
+    const char* before = std::getenv(kTunablesBefore);
+    const std::string kept = before == nullptr ? std::string() : std::string(before);
+    put_back(before == nullptr ? nullptr : kept.c_str());
+    ::unsetenv(kTunablesBefore);
+    ::unsetenv(kRestarted);
+    return;
+  }
   if (argv == nullptr || argv[0] == nullptr) return;
   if (const char* off = std::getenv("HEXPROOF_HEAP_HUGE_PAGES"); off != nullptr && std::strcmp(off, "0") == 0) return;
-  if (getauxval(AT_SECURE) != 0) return;  // setuid: glibc ignores the tunable, the restart would repeat
+  if (getauxval(AT_SECURE) != 0) return;  // setuid: glibc ignores the tunable
+  // Started as `ld.so hexproof ...` (or statically linked): /proc/self/exe is the loader, which
+  // would take argv[1] for the program.
+  if (getauxval(AT_BASE) == 0) return;
   // valgrind runs its tools through a preloaded core; an exec would leave the tool behind.
   if (const char* preload = std::getenv("LD_PRELOAD"); preload != nullptr && std::strstr(preload, "vgpreload") != nullptr)
     return;
@@ -46,14 +73,18 @@ void restart_with_huge_page_heap(char** argv) {
   const std::string tunables = huge_page_tunables(before);
   if (tunables.empty()) return;
   const std::string kept = before == nullptr ? std::string() : std::string(before);
-  if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
+  if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0 || ::setenv(kRestarted, "1", 1) != 0 ||
+      (before != nullptr && ::setenv(kTunablesBefore, kept.c_str(), 1) != 0)) {
+    put_back(before == nullptr ? nullptr : kept.c_str());
+    ::unsetenv(kRestarted);
+    ::unsetenv(kTunablesBefore);
+    return;
+  }
   ::execv("/proc/self/exe", argv);
   // No restart (no /proc, say): the run goes on with the environment it was given.
-  if (before == nullptr) {
-    ::unsetenv("GLIBC_TUNABLES");
-  } else {
-    ::setenv("GLIBC_TUNABLES", kept.c_str(), 1);
-  }
+  put_back(before == nullptr ? nullptr : kept.c_str());
+  ::unsetenv(kRestarted);
+  ::unsetenv(kTunablesBefore);
 #else
   (void)argv;
 #endif

@@ -12,9 +12,11 @@ namespace hexproof::cli {
 
 // Re-executes the running binary (/proc/self/exe, the same arguments, descriptors and process
 // id) with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES, unless GLIBC_TUNABLES already names
-// that tunable (also after the restart), HEXPROOF_HEAP_HUGE_PAGES=0 is set, the process runs
-// setuid (glibc then drops tunables), under valgrind (whose tools would not follow the exec),
-// in a sanitizer build, or not on glibc/Linux. Returns only when it does not restart (also when
+// that tunable, HEXPROOF_HEAP_HUGE_PAGES=0 is set, the process runs setuid (glibc then drops
+// tunables), was started through the dynamic loader (`ld.so hexproof`), runs under valgrind
+// (whose tools would not follow the exec), in a sanitizer build, or not on glibc/Linux. The
+// restarted process knows itself by a variable of its own and puts GLIBC_TUNABLES back as it
+// was, so the programs it starts get the user's environment. Returns only when it does not restart (also when
 // the exec fails: the run goes on as it is). Call first thing in main, before any thread.
 void restart_with_huge_page_heap(char** argv);
 

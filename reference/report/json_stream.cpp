@@ -12,15 +12,7 @@
 
 #include "reference/mesh/errors.h"
 
-#include <chrono>
-#include <cstdio>
-#include <ctime>
 namespace hexproof {
-static double tl_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-static double tl_cpu() { timespec t{}; clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t); return t.tv_sec + 1e-9 * t.tv_nsec; }
-static double tl_tcpu() { timespec t{}; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); return t.tv_sec + 1e-9 * t.tv_nsec; }
-static bool tl_on = std::getenv("HEXPROOF_TL") != nullptr;
-#define TL(...) do { if (tl_on) std::fprintf(stderr, "TL %7.2f ms cpu %7.2f thr %7.2f: ", std::fmod(1e3 * tl_now(), 100000.0), 1e3 * tl_cpu(), 1e3 * tl_tcpu()), std::fprintf(stderr, __VA_ARGS__); } while (0)
 
 nlohmann::json DeferredJson::add(Writer w) {
   writers_.push_back({std::move(w), 0, nullptr});
@@ -332,8 +324,6 @@ void JsonWriter::write_deferred(const DeferredJson::Deferred& d) {
     d.whole(*this);
     return;
   }
-  TL("list %zu start\n", d.count);
-  struct E { std::size_t n; ~E() { TL("list %zu end\n", n); } } e_{d.count};
   // With one thread the chunks would only add a copy.
   if (parallel_lists_ && !pretty_ &&
       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1) {
@@ -461,7 +451,6 @@ class HoldThenPass : public std::streambuf {
 // out in its final form (one pass), a smaller one is written again indented.
 void write_json_stream(const nlohmann::json& doc, const DeferredJson& deferred, std::ostream& out,
                        std::size_t indent_limit) {
-  TL("write start\n");
   HoldThenPass hold(out, indent_limit);
   {
     std::ostream compact(&hold);
@@ -475,7 +464,6 @@ void write_json_stream(const nlohmann::json& doc, const DeferredJson& deferred, 
     w.finish();
   }
   out << '\n';
-  TL("write end\n");
 }
 
 }  // namespace hexproof

@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli/sanitized_build.h"
-#include "run_hexproof.h"
+#include "cli/run_hexproof.h"
+#include "support/test_meshes.h"
 
 namespace hexproof::cli {
 namespace {
@@ -50,6 +52,26 @@ TEST(HugePageHeap, TheBinaryRunsWithTheTunableUnlessTurnedOff) {
   EXPECT_EQ(first_entry_seen(""), restarted);
   EXPECT_EQ(first_entry_seen("HEXPROOF_HEAP_HUGE_PAGES=0"), "HEXPROOF_HEAP_HUGE_PAGES=0");
   EXPECT_EQ(first_entry_seen("GLIBC_TUNABLES=glibc.malloc.hugetlb=0"), "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
+}
+
+// The dynamic loader this test runs under (the binary has the same), from the process's maps.
+std::string dynamic_loader() {
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);) {
+    const std::size_t at = line.find('/');
+    if (at != std::string::npos && line.find("/ld-linux") != std::string::npos) return line.substr(at);
+  }
+  return "";
+}
+
+TEST(HugePageHeap, StartedThroughTheLoaderTheBinaryRunsWithoutARestart) {
+  // /proc/self/exe is then the loader: restarting it would take the command for the program.
+  const std::string loader = dynamic_loader();
+  ASSERT_FALSE(loader.empty()) << "no ld-linux in /proc/self/maps";
+  const auto mesh = testing::shipped_corpus() / "2023_Zoccheddu_HexBox" / "Rocket.mesh";
+  const auto r = testing::run_hexproof_command(loader + " " + testing::hexproof_binary() + " validate " + mesh.string() + " 2>&1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("385 hexes"), std::string::npos) << r.output;
 }
 
 }  // namespace
