@@ -9,6 +9,8 @@
 #include <limits>
 #include <span>
 
+#include "reference/mesh/errors.h"
+
 using namespace hexproof::detail;
 
 namespace hexproof {
@@ -197,8 +199,11 @@ DualSurface build_dual_surface(const HexMesh& mesh, const Topology& topo, const 
   auto vertex_of = [&](std::uint32_t l) {
     const std::uint32_t k = table.position[l];
     if (k < links.size() && links[k] == l) return k;
-    // A link of another sheet (not expected): where the search by value puts it, as before.
-    return static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
+    // A link of another sheet, where the search by value puts it; past the last, it has no
+    // vertex here, which the sheet's own links rule out (stopped rather than written past).
+    const auto at = static_cast<std::uint32_t>(std::lower_bound(links.begin(), links.end(), l) - links.begin());
+    if (at == links.size()) throw InternalError("dual surface: a link ring leaves the sheet's links");
+    return at;
   };
   out.vertex_link.assign(sheets.links(sheet).begin(), sheets.links(sheet).end());
 
