@@ -189,7 +189,7 @@ constexpr std::uint64_t kThreadedAfter = std::uint64_t{1} << 20;
 // 0.06 s for a 94 MB report on this machine) then overlap the formatting of the next blocks.
 struct AtomicFile::Buffer : std::streambuf {
   explicit Buffer(int file) : fd(file) { setp(data, data + sizeof data); }
-  ~Buffer() override { stop_writer(/*abandon=*/true); }
+  ~Buffer() override { stop_writer(/*abandon_queued=*/true); }
   Buffer(const Buffer&) = delete;
   Buffer& operator=(const Buffer&) = delete;
 
@@ -399,7 +399,7 @@ std::ostream& AtomicFile::stream() { return *stream_; }
 
 void AtomicFile::discard() noexcept {
   if (buffer_) {  // their threads use the descriptor
-    buffer_->stop_writer(/*abandon=*/true);
+    buffer_->stop_writer(/*abandon_queued=*/true);
     buffer_->stop_sync();
   }
   if (fd_ >= 0) ::close(fd_);
@@ -414,7 +414,7 @@ void AtomicFile::commit() {
   stream_->flush();
   // The flush handed the writer thread everything (a bad stream's flush does nothing; what it
   // held back is never committed, below); the thread writes what is queued and ends.
-  buffer_->stop_writer(/*abandon=*/false);
+  buffer_->stop_writer(/*abandon_queued=*/false);
   int err = buffer_->error;
   // A stream left bad (an exception inside a writer, which the stream swallowed) dropped
   // text without an errno: its file must not replace the target.
