@@ -34,6 +34,7 @@ std::string huge_page_tunables(const char* current) {
   return out;
 }
 
+#if defined(HEXPROOF_HUGE_PAGE_HEAP)
 namespace {
 // Set across the restart: the restarted process knows it is one (whatever glibc does with
 // GLIBC_TUNABLES), and puts back what GLIBC_TUNABLES was, so that the programs it starts (a
@@ -49,6 +50,7 @@ void put_back(const char* before) {
   }
 }
 }  // namespace
+#endif
 
 void restart_with_huge_page_heap(char** argv) {
 #if defined(HEXPROOF_HUGE_PAGE_HEAP)
