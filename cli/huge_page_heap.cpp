@@ -69,7 +69,8 @@ void restart_with_huge_page_heap(char** argv) {
   // would take argv[1] for the program.
   if (getauxval(AT_BASE) == 0) return;
   // valgrind runs its tools through a preloaded core; an exec would leave the tool behind.
-  if (const char* preload = std::getenv("LD_PRELOAD"); preload != nullptr && std::strstr(preload, "vgpreload") != nullptr)
+  if (const char* preload = std::getenv("LD_PRELOAD");
+      preload != nullptr && std::strstr(preload, "vgpreload") != nullptr)
     return;
   const char* before = std::getenv("GLIBC_TUNABLES");
   const std::string tunables = huge_page_tunables(before);

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "cli/sanitized_build.h"
 #include "cli/run_hexproof.h"
+#include "cli/sanitized_build.h"
 #include "support/test_meshes.h"
 
 namespace hexproof::cli {
@@ -69,7 +69,9 @@ TEST(HugePageHeap, StartedThroughTheLoaderTheBinaryRunsWithoutARestart) {
   const std::string loader = dynamic_loader();
   ASSERT_FALSE(loader.empty()) << "no ld-linux in /proc/self/maps";
   const auto mesh = testing::shipped_corpus() / "2023_Zoccheddu_HexBox" / "Rocket.mesh";
-  const auto r = testing::run_hexproof_command(loader + " " + testing::hexproof_binary() + " validate " + mesh.string() + " 2>&1");
+  // LeakSanitizer counts the loader's own bookkeeping of a program started this way as a leak.
+  const auto r = testing::run_hexproof_command("ASAN_OPTIONS=detect_leaks=0 " + loader + " " +
+                                               testing::hexproof_binary() + " validate " + mesh.string() + " 2>&1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("385 hexes"), std::string::npos) << r.output;
 }
