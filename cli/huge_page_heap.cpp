@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string_view>
 
 #include "cli/sanitized_build.h"
@@ -42,12 +43,20 @@ namespace {
 constexpr const char* kRestarted = "HEXPROOF_HEAP_RESTARTED";
 constexpr const char* kTunablesBefore = "HEXPROOF_HEAP_TUNABLES_BEFORE";
 
-void put_back(const char* before) {
-  if (before == nullptr) {
-    ::unsetenv("GLIBC_TUNABLES");
+std::optional<std::string> env_value(const char* name) {
+  const char* v = std::getenv(name);
+  return v == nullptr ? std::nullopt : std::optional<std::string>(v);
+}
+
+// GLIBC_TUNABLES as it was (`before`; nullopt: unset), and the restart's own variables gone.
+void put_back(const std::optional<std::string>& before) {
+  if (before) {
+    ::setenv("GLIBC_TUNABLES", before->c_str(), 1);
   } else {
-    ::setenv("GLIBC_TUNABLES", before, 1);
+    ::unsetenv("GLIBC_TUNABLES");
   }
+  ::unsetenv(kRestarted);
+  ::unsetenv(kTunablesBefore);
 }
 }  // namespace
 #endif
@@ -55,11 +64,7 @@ void put_back(const char* before) {
 void restart_with_huge_page_heap(char** argv) {
 #if defined(HEXPROOF_HUGE_PAGE_HEAP)
   if (std::getenv(kRestarted) != nullptr) {
-    const char* before = std::getenv(kTunablesBefore);
-    const std::string kept = before == nullptr ? std::string() : std::string(before);
-    put_back(before == nullptr ? nullptr : kept.c_str());
-    ::unsetenv(kTunablesBefore);
-    ::unsetenv(kRestarted);
+    put_back(env_value(kTunablesBefore));
     return;
   }
   if (argv == nullptr || argv[0] == nullptr) return;
@@ -72,22 +77,14 @@ void restart_with_huge_page_heap(char** argv) {
   if (const char* preload = std::getenv("LD_PRELOAD");
       preload != nullptr && std::strstr(preload, "vgpreload") != nullptr)
     return;
-  const char* before = std::getenv("GLIBC_TUNABLES");
-  const std::string tunables = huge_page_tunables(before);
+  const std::optional<std::string> before = env_value("GLIBC_TUNABLES");
+  const std::string tunables = huge_page_tunables(before ? before->c_str() : nullptr);
   if (tunables.empty()) return;
-  const std::string kept = before == nullptr ? std::string() : std::string(before);
-  if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0 || ::setenv(kRestarted, "1", 1) != 0 ||
-      (before != nullptr && ::setenv(kTunablesBefore, kept.c_str(), 1) != 0)) {
-    put_back(before == nullptr ? nullptr : kept.c_str());
-    ::unsetenv(kRestarted);
-    ::unsetenv(kTunablesBefore);
-    return;
-  }
-  ::execv("/proc/self/exe", argv);
+  if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) == 0 && ::setenv(kRestarted, "1", 1) == 0 &&
+      (!before || ::setenv(kTunablesBefore, before->c_str(), 1) == 0))
+    ::execv("/proc/self/exe", argv);
   // No restart (no /proc, say): the run goes on with the environment it was given.
-  put_back(before == nullptr ? nullptr : kept.c_str());
-  ::unsetenv(kRestarted);
-  ::unsetenv(kTunablesBefore);
+  put_back(before);
 #else
   (void)argv;
 #endif
