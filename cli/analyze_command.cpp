@@ -34,7 +34,8 @@ namespace hexproof::cli {
 namespace {
 
 // The files of `--out DIR`: ParaView files, matrix views (with PNG copies) and report.md.
-void write_out_dir(const AnalyzedMesh& m, const std::string& summary, const std::string& out) {
+void write_out_dir(const AnalyzedMesh& m, const std::string& summary, const std::string& out,
+                   ExplorerHeadStart& head_start) {
   const Analysis& an = m.analysis;
   const HexMesh& mesh = an.mesh();
   const Topology& topo = an.topology();
@@ -45,7 +46,7 @@ void write_out_dir(const AnalyzedMesh& m, const std::string& summary, const std:
   extras.chord_svgs = write_multilevel_files(mesh, topo, an.base_complex(), an.sheets(), an.dual_surfaces(), out);
   extras.sections = constraints_markdown(an.constraints());
   write_features_vtu(mesh, topo, an.fine_dual(), an.constraints().features, out);
-  extras.explorer = write_explorer_file(m, std::filesystem::path(out) / "explorer.html");
+  extras.explorer = write_explorer_file(m, std::filesystem::path(out) / "explorer.html", &head_start);
   write_report_md(std::filesystem::path(m.path).filename().string(), summary, an.sheets(), out, extras);
   std::vector<std::string> svgs = {"matrix.svg", "main_matrix.svg"};
   svgs.insert(svgs.end(), extras.chord_svgs.begin(), extras.chord_svgs.end());
@@ -98,7 +99,10 @@ Command add_analyze_command(CLI::App& app) {
             // fine dual's hex lists (JSON lists and --out; about 24 bytes per hex).
             options.keep_vertex_hexes = !a->out.empty();
             options.keep_dual_hex_lists = !a->out.empty() || (!a->json.empty() && !a->no_lists);
+            ExplorerHeadStart head_start;  // the --out page's dual-surface arrays, beside the constraints
+            if (!a->out.empty()) explorer_head_start(options, head_start);
             const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress, a->input);
+            const WaitBeforeAnalysisGoes wait{head_start};
             const Analysis& an = m.analysis;
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {
@@ -115,7 +119,7 @@ Command add_analyze_command(CLI::App& app) {
             const std::string summary = m.summary();
             if (!a->out.empty()) {
               progress.begin("write " + a->out);
-              write_out_dir(m, summary, a->out);
+              write_out_dir(m, summary, a->out, head_start);
               progress.end();
             }
             if (!a->json.empty()) {

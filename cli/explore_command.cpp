@@ -47,10 +47,13 @@ Command add_explore_command(CLI::App& app) {
             refuse_outputs_over_inputs({a->mesh}, {out.string()});
             keep_freed_memory();
             Progress progress(a->progress);
-            const AnalyzedMesh m =
-                read_and_analyze(a->mesh, analysis_options(a->profile, a->angle, a->no_tags), progress, a->input);
+            ExplorerHeadStart head_start;
+            AnalysisOptions options = analysis_options(a->profile, a->angle, a->no_tags);
+            explorer_head_start(options, head_start);
+            const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress, a->input);
+            const WaitBeforeAnalysisGoes wait{head_start};
             progress.begin("write " + out.string());
-            write_explorer_file(m, out);
+            write_explorer_file(m, out, &head_start);
             progress.end();
             if (!m.analysis.analysed())
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s (the page shows the validation)\n", a->mesh.c_str(),

@@ -30,13 +30,21 @@ ExplorerInputs explorer_inputs(const AnalyzedMesh& m) {
   return in;
 }
 
-bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path) {
+void explorer_head_start(AnalysisOptions& options, ExplorerHeadStart& head_start) {
+  if (!explorer_available()) return;
+  options.beside_constraints = [&head_start](const DualSurfaceAnalyses& duals) -> std::function<void()> {
+    head_start.start(duals);
+    return [&head_start] { head_start.wait(); };
+  };
+}
+
+bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path, ExplorerHeadStart* head_start) {
   if (!explorer_available()) {
     std::fprintf(stderr, "hexproof: note: built without the explorer (HEXPROOF_EXPLORER=OFF), no %s\n",
                  path.string().c_str());
     return false;
   }
-  write_explorer_page(explorer_template(), explorer_data(explorer_inputs(m)), path);
+  write_explorer_page(explorer_template(), explorer_data(explorer_inputs(m), head_start), path);
   return true;
 }
 

@@ -14,6 +14,25 @@ namespace hexproof::cli {
 ExplorerInputs explorer_inputs(const AnalyzedMesh& m);
 
 // Writes the page; returns false (with a note on stderr) in a build without the explorer.
-bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path);
+// `head_start`: the arrays made beside the analysis's constraints stage (explorer_head_start).
+bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path,
+                         ExplorerHeadStart* head_start = nullptr);
+
+// Sets `options` to make the page's dual-surface arrays in `head_start` beside the constraints
+// stage (a build without the explorer: nothing). `head_start` must be waited for (its wait(),
+// or write_explorer_file) before the analysis is destroyed; analyze waits for it when it throws.
+void explorer_head_start(AnalysisOptions& options, ExplorerHeadStart& head_start);
+
+// Waits for a head start when it goes: declared after the AnalyzedMesh, it goes before it.
+class WaitBeforeAnalysisGoes {
+ public:
+  explicit WaitBeforeAnalysisGoes(ExplorerHeadStart& head_start) : head_start_(head_start) {}
+  WaitBeforeAnalysisGoes(const WaitBeforeAnalysisGoes&) = delete;
+  WaitBeforeAnalysisGoes& operator=(const WaitBeforeAnalysisGoes&) = delete;
+  ~WaitBeforeAnalysisGoes() { head_start_.wait(); }
+
+ private:
+  ExplorerHeadStart& head_start_;
+};
 
 }  // namespace hexproof::cli

@@ -11,7 +11,7 @@
 namespace hexproof::cli {
 
 // Re-executes the running binary (/proc/self/exe, the same arguments, descriptors and process
-// id) with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES, unless GLIBC_TUNABLES already names
+// id) with glibc.malloc.hugetlb=1 (and a top pad, huge_page_tunables) added to GLIBC_TUNABLES, unless GLIBC_TUNABLES already names
 // that tunable, HEXPROOF_HEAP_HUGE_PAGES=0 is set, the process runs setuid (glibc then drops
 // tunables), was started through the dynamic loader (`ld.so hexproof`), runs under valgrind
 // (whose tools would not follow the exec), in a sanitizer build, or not on glibc/Linux. The
@@ -20,9 +20,12 @@ namespace hexproof::cli {
 // the exec fails: the run goes on as it is). Call first thing in main, before any thread.
 void restart_with_huge_page_heap(char** argv);
 
-// The GLIBC_TUNABLES value to restart with, given the current one (null when unset); empty when
-// the current value already names glibc.malloc.hugetlb (whatever its setting: the user's choice,
-// or this restart's own). Tunables are colon-separated name=value pairs.
-std::string huge_page_tunables(const char* current);
+// The GLIBC_TUNABLES value to restart with, given the current one (null when unset): the current
+// pairs, then glibc.malloc.hugetlb=1 and, unless the current value names it, a heap top pad of
+// 64 MiB (glibc.malloc.top_pad, see huge_page_heap.cpp). Empty when the current value already
+// names glibc.malloc.hugetlb (whatever its setting: the user's choice, or this restart's own).
+// Tunables are colon-separated name=value pairs.
+// Without `with_top_pad` (the process's memory is capped) only the huge-page tunable is added.
+std::string huge_page_tunables(const char* current, bool with_top_pad = true);
 
 }  // namespace hexproof::cli

@@ -39,6 +39,11 @@ std::optional<std::uint64_t> parse_byte_size(std::string_view text) {
 }
 
 bool limit_memory(std::uint64_t bytes) {
+#if defined(__GLIBC__)
+  // Under a cap the heap grows by glibc's default step again, not the huge-page restart's 64 MiB
+  // (cli/huge_page_heap.cpp): a step that size could take the room a thread's stack needs.
+  mallopt(M_TOP_PAD, 128 * 1024);
+#endif
   struct rlimit limit {};
   limit.rlim_cur = static_cast<rlim_t>(bytes);
   limit.rlim_max = static_cast<rlim_t>(bytes);

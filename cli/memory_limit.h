@@ -18,7 +18,7 @@ std::optional<std::uint64_t> parse_byte_size(std::string_view text);
 
 // Caps the process's data segment and private writable mappings (RLIMIT_DATA) at `bytes`: an
 // allocation past it fails with std::bad_alloc, which main reports. Returns false, with errno
-// set, when the system refuses.
+// set, when the system refuses. The heap's growth step goes back to glibc's default (128 KiB).
 bool limit_memory(std::uint64_t bytes);
 
 // Makes every allocation of at least 1 MiB its own mapping, returned to the system when freed.

@@ -1,5 +1,6 @@
 #include "reference/analysis/analysis.h"
 
+#include <exception>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -129,6 +130,16 @@ void run_structure_stages(Analysis::State& s) {
     s.duals = analyse_dual_surfaces(s.mesh, s.topo, s.bc, *s.sheets);
   }
   if (o.last_stage < AnalysisStage::kConstraints) return;
+  // The work beside the constraints reads the dual surfaces: if the constraints throw, it must
+  // end before they are freed.
+  std::function<void()> wait_beside;
+  if (o.beside_constraints) wait_beside = o.beside_constraints(s.duals);
+  struct WaitIfThrown {
+    std::function<void()>& wait;
+    ~WaitIfThrown() {
+      if (wait && std::uncaught_exceptions() > 0) wait();
+    }
+  } wait_if_thrown{wait_beside};
   StageScope scope(o, "constraints");
   ConstraintOptions c;
   c.features.angle_deg = o.constraint_angle_deg;

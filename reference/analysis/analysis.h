@@ -56,6 +56,13 @@ struct AnalysisOptions {
   // Called during the long stages (topology, validate, fine dual, constraints) with the
   // fraction of the current stage done, after each of its steps.
   std::function<void(double fraction)> stage_fraction;
+  // Work on the dual surfaces to run beside the constraints stage (which uses the cores only in
+  // part): called with them once they are made, it starts that work on TBB's threads and returns
+  // a function that waits for it. analyze() calls that function only when a later step throws
+  // (the dual surfaces are freed then); otherwise the caller must wait before the Analysis goes.
+  // The explorer's chord arrays (cli/explore_command.cpp) are made this way.
+  std::function<std::function<void()>(const std::vector<std::unique_ptr<DualSurfaceAnalysis>>& duals)>
+      beside_constraints;
 };
 
 // Everything computed on one mesh. Safe to move and return by value: the stages live in one

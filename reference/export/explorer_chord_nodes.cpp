@@ -26,13 +26,18 @@ PolygonSides::PolygonSides(std::span<const std::uint32_t> face_offsets, std::spa
 
 std::vector<std::uint32_t> PolygonSides::joining(std::uint32_t a, std::uint32_t b) const {
   std::vector<std::uint32_t> out;
+  joining(a, b, out);
+  return out;
+}
+
+void PolygonSides::joining(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& out) const {
+  out.clear();
   const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
-  if (lo + 1 >= low_offsets_.size()) return out;
+  if (lo + 1 >= low_offsets_.size()) return;
   for (std::uint32_t i = low_offsets_[lo]; i < low_offsets_[lo + 1]; ++i) {
     const auto e = ends(low_sides_[i]);
     if (std::max(e[0], e[1]) == hi) out.push_back(low_sides_[i]);
   }
-  return out;
 }
 
 std::uint32_t PolygonSides::across(std::uint32_t side) const {
@@ -52,10 +57,10 @@ std::uint32_t PolygonSides::across(std::uint32_t side) const {
 
 namespace {
 
-// The node of point p when it is one edge: its two vertices, else kNone twice.
-std::array<std::uint32_t, 2> edge_of(const ChordNodeLists& nodes, std::size_t p) {
-  const std::uint32_t first = nodes.offsets[p];
-  if (nodes.hub[p] != 0 || nodes.offsets[p + 1] - first != 2 || nodes.vertices[first] == nodes.vertices[first + 1])
+// Node k when it is one edge: its two vertices, else kNone twice.
+std::array<std::uint32_t, 2> edge_of(const ChordNodeLists& nodes, std::size_t k) {
+  const std::uint32_t first = nodes.offsets[k];
+  if (nodes.hub[k] != 0 || nodes.offsets[k + 1] - first != 2 || nodes.vertices[first] == nodes.vertices[first + 1])
     return {kNone, kNone};
   return {nodes.vertices[first], nodes.vertices[first + 1]};
 }
@@ -66,26 +71,27 @@ bool joins(const PolygonSides& sides, std::uint32_t side, std::array<std::uint32
   return (e[0] == want[0] && e[1] == want[1]) || (e[0] == want[1] && e[1] == want[0]);
 }
 
-}  // namespace
-
-ChordNodeCodes encode_chord_nodes(const PolygonSides& sides, const ChordNodeLists& nodes) {
+// The encoder over points 0..n-1 whose node is node_of(p).
+template <class NodeOf>
+ChordNodeCodes encode_points(const PolygonSides& sides, const ChordNodeLists& nodes, std::size_t n, NodeOf node_of) {
   ChordNodeCodes out;
-  const std::size_t n = nodes.hub.size();
   out.code.reserve(n);
+  std::vector<std::uint32_t> candidates;  // reused for every point
   std::uint32_t at = kNone;  // the previous point's side
   for (std::size_t p = 0; p < n; ++p) {
-    const auto edge = edge_of(nodes, p);
+    const std::uint32_t node = node_of(p);
+    const auto edge = edge_of(nodes, node);
     const std::uint32_t ahead = at == kNone ? kNone : sides.across(at);
     if (joins(sides, ahead, edge)) {
       out.code.push_back(kNodeAcross);
       at = ahead;
       continue;
     }
-    const std::vector<std::uint32_t> candidates =
-        edge[0] == kNone ? std::vector<std::uint32_t>{} : sides.joining(edge[0], edge[1]);
+    candidates.clear();
+    if (edge[0] != kNone) sides.joining(edge[0], edge[1], candidates);
     if (!candidates.empty()) {
       // The side whose quad leads on to the next point, so that it goes as kNodeAcross.
-      const auto next = p + 1 < n ? edge_of(nodes, p + 1) : std::array<std::uint32_t, 2>{kNone, kNone};
+      const auto next = p + 1 < n ? edge_of(nodes, node_of(p + 1)) : std::array<std::uint32_t, 2>{kNone, kNone};
       at = candidates[0];
       for (std::uint32_t c : candidates)
         if (joins(sides, sides.across(c), next)) {
@@ -97,12 +103,25 @@ ChordNodeCodes encode_chord_nodes(const PolygonSides& sides, const ChordNodeList
       continue;
     }
     at = kNone;
-    out.code.push_back(nodes.hub[p] != 0 ? kNodeHub : kNodeChain);
-    out.list_vertices.insert(out.list_vertices.end(), nodes.vertices.begin() + nodes.offsets[p],
-                             nodes.vertices.begin() + nodes.offsets[p + 1]);
+    out.code.push_back(nodes.hub[node] != 0 ? kNodeHub : kNodeChain);
+    out.list_vertices.insert(out.list_vertices.end(), nodes.vertices.begin() + nodes.offsets[node],
+                             nodes.vertices.begin() + nodes.offsets[node + 1]);
     out.list_offsets.push_back(static_cast<std::uint32_t>(out.list_vertices.size()));
   }
   return out;
+}
+
+}  // namespace
+
+ChordNodeCodes encode_chord_nodes(const PolygonSides& sides, const ChordNodeLists& nodes) {
+  return encode_points(sides, nodes, nodes.hub.size(), [](std::size_t p) { return static_cast<std::uint32_t>(p); });
+}
+
+ChordNodeCodes encode_chord_nodes(const PolygonSides& sides, const ChordNodeLists& nodes,
+                                  std::span<const std::uint32_t> point_nodes) {
+  for (std::uint32_t k : point_nodes)
+    if (k >= nodes.hub.size()) throw std::out_of_range("explorer chord nodes: a point names no node");
+  return encode_points(sides, nodes, point_nodes.size(), [&](std::size_t p) { return point_nodes[p]; });
 }
 
 ChordNodeLists decode_chord_nodes(const PolygonSides& sides, const ChordNodeCodes& codes) {

@@ -26,8 +26,10 @@ class PolygonSides {
                std::size_t vertex_count);
   std::size_t side_count() const { return points_.size(); }
   std::array<std::uint32_t, 2> ends(std::uint32_t side) const { return {points_[side], points_[next_[side]]}; }
-  // The sides joining a and b (either way round), increasing.
+  // The sides joining a and b (either way round), increasing; the second form into `out`
+  // (cleared first), so that a caller asking for many edges reuses one buffer.
   std::vector<std::uint32_t> joining(std::uint32_t a, std::uint32_t b) const;
+  void joining(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& out) const;
   // The side across the quad from `side`, seen from the polygon beyond it: the opposite side's
   // one other side with the same two ends, or the opposite side itself when it has none or more
   // than one (a boundary or non-manifold edge). kNone when `side`'s polygon is not a quad.
@@ -57,6 +59,10 @@ struct ChordNodeCodes {
 // A node of two distinct vertices that a polygon side joins goes as that side (or as
 // kNodeAcross when the previous point's side leads to it); every other node as its list.
 ChordNodeCodes encode_chord_nodes(const PolygonSides& sides, const ChordNodeLists& nodes);
+// The same for points that name their nodes: point p is node `point_nodes[p]` of `nodes` (a
+// node shared by two polylines is listed once and named twice).
+ChordNodeCodes encode_chord_nodes(const PolygonSides& sides, const ChordNodeLists& nodes,
+                                  std::span<const std::uint32_t> point_nodes);
 // Back to the lists, a side's node as the side's two ends (a chain of one edge: its midpoint is
 // the same either way round).
 ChordNodeLists decode_chord_nodes(const PolygonSides& sides, const ChordNodeCodes& codes);

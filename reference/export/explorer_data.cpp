@@ -2,16 +2,22 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 #include <bit>
 
 #include "reference/dual_surface/dual_surface_analysis.h"
@@ -59,63 +65,86 @@ std::uint32_t zigzag(std::int64_t d) {
 
 std::int64_t unzigzag(std::uint32_t u) { return static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1u); }
 
+// Arrays are encoded in blocks of this many values, side by side.
+inline constexpr std::size_t kEncodeBlock = std::size_t{1} << 16;
+
 struct Arrays {
   nlohmann::json meta = nlohmann::json::object();
   std::string bytes;
   Frame frame;
   std::size_t first_end = 0;  // the end in `bytes` of the arrays the first frame draws
   void end_first_frame() { first_end = bytes.size(); }
-  // Only the low planes that hold a set bit are stored: `planes` in the meta (0 to 4).
-  void words(const char* name, const char* type, const char* encoding, const std::vector<std::uint32_t>& values) {
-    std::uint32_t all = 0;
-    for (std::uint32_t v : values) all |= v;
+  // Only the low planes that hold a set bit are stored: `planes` in the meta (0 to 4). The
+  // array's value k is value(k), which is computed twice (once for the planes needed, once to
+  // store), in blocks on TBB's threads when the array is long (the bytes never depend on that).
+  template <class Value>
+  void words(const char* name, const char* type, const char* encoding, std::size_t n, Value value) {
+    const std::uint32_t all = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, kEncodeBlock), std::uint32_t{0},
+        [&](const tbb::blocked_range<std::size_t>& r, std::uint32_t acc) {
+          for (std::size_t i = r.begin(); i < r.end(); ++i) acc |= value(i);
+          return acc;
+        },
+        [](std::uint32_t x, std::uint32_t y) { return x | y; });
     const std::size_t planes = (std::bit_width(all) + 7) / 8;
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
-    meta[name] = {{"type", type},         {"count", values.size()}, {"offset", bytes.size()},
+    meta[name] = {{"type", type},         {"count", n}, {"offset", bytes.size()},
                   {"encoding", encoding}, {"planes", planes}};
-    const std::size_t n = values.size(), at = bytes.size();
+    const std::size_t at = bytes.size();
     bytes.resize(at + planes * n);
-    for (std::size_t b = 0; b < planes; ++b) {
-      char* plane = bytes.data() + at + b * n;
-      for (std::size_t i = 0; i < n; ++i) plane[i] = static_cast<char>((values[i] >> (8 * b)) & 0xFFu);
-    }
+    char* out = bytes.data() + at;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kEncodeBlock), [&](const tbb::blocked_range<std::size_t>& r) {
+      // A short run of values at a time, then plane by plane (straight loops the compiler vectorizes).
+      std::uint32_t run[1024];
+      for (std::size_t i = r.begin(); i < r.end(); i += std::size(run)) {
+        const std::size_t m = std::min(std::size(run), r.end() - i);
+        for (std::size_t j = 0; j < m; ++j) run[j] = value(i + j);
+        for (std::size_t b = 0; b < planes; ++b) {
+          char* plane = out + b * n + i;
+          for (std::size_t j = 0; j < m; ++j) plane[j] = static_cast<char>((run[j] >> (8 * b)) & 0xFFu);
+        }
+      }
+    });
   }
-  void u32(const char* name, const std::vector<std::uint32_t>& v) { words(name, "u32", "plain", v); }
+  void u32(const char* name, const std::vector<std::uint32_t>& v) {
+    words(name, "u32", "plain", v.size(), [&](std::size_t i) { return v[i]; });
+  }
   void u32_delta(const char* name, const std::vector<std::uint32_t>& v) {
-    std::vector<std::uint32_t> d(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) d[i] = v[i] - (i > 0 ? v[i - 1] : 0u);
-    words(name, "u32", "delta", d);
+    words(name, "u32", "delta", v.size(), [&](std::size_t i) { return v[i] - (i > 0 ? v[i - 1] : 0u); });
   }
   // Lists of ids that go up and down (chains, polygons): signed differences, zigzagged; with a
   // `stride` (in the meta when not 1), each value against the one `stride` before (the same
   // corner of the hex before, for `component_corners`).
   void u32_zigzag(const char* name, const std::vector<std::uint32_t>& v, std::size_t stride = 1) {
-    std::vector<std::uint32_t> d(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i)
-      d[i] = zigzag(std::int64_t{v[i]} - (i >= stride ? std::int64_t{v[i - stride]} : 0));
-    words(name, "u32", "zigzag", d);
+    words(name, "u32", "zigzag", v.size(), [&](std::size_t i) {
+      return zigzag(std::int64_t{v[i]} - (i >= stride ? std::int64_t{v[i - stride]} : 0));
+    });
     if (stride != 1) meta[name]["stride"] = stride;
   }
+  // Each coordinate against the same coordinate of the point before.
   void f32(const char* name, const std::vector<float>& v) {
-    std::vector<std::uint32_t> d(v.size());
-    std::int64_t prev[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::int64_t q = quantum(v[i], frame.origin[i % 3], frame.step);
-      d[i] = zigzag(q - prev[i % 3]);
-      prev[i % 3] = q;
-    }
-    words(name, "f32", "quantized", d);
+    std::vector<std::int64_t> q(v.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, v.size(), kEncodeBlock), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) q[i] = quantum(v[i], frame.origin[i % 3], frame.step);
+    });
+    words(name, "f32", "quantized", v.size(), [&](std::size_t i) { return zigzag(q[i] - (i >= 3 ? q[i - 3] : 0)); });
   }
   // Another set's arrays after these (each still 4-aligned): the same bytes as if they had been
   // added here one by one, so sets made side by side join into a deterministic layout.
-  void append(Arrays&& other) {
+  void append(const Arrays& other) {
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
     const std::size_t shift = bytes.size();
-    for (auto& [name, entry] : other.meta.items()) {
-      entry["offset"] = entry.at("offset").get<std::size_t>() + shift;
-      meta[name] = std::move(entry);
+    for (const auto& [name, entry] : other.meta.items()) {
+      nlohmann::json& e = meta[name] = entry;
+      e["offset"] = entry.at("offset").get<std::size_t>() + shift;
     }
     bytes += other.bytes;
+  }
+  // Room for `others` after these, so that appending them copies each once.
+  void reserve_for(std::initializer_list<const Arrays*> others) {
+    std::size_t total = bytes.size();
+    for (const Arrays* o : others) total = (total + 3) / 4 * 4 + o->bytes.size();
+    bytes.reserve(total);
   }
   void u8(const char* name, const std::vector<std::uint8_t>& v) {
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
@@ -313,14 +342,18 @@ std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d,
 // holds, per component (CSR `corner_offsets`), the links of its faces' corners in any order.
 void add_component_links(const BaseComplex& bc, const std::vector<std::uint32_t>& corner_offsets,
                          std::vector<std::uint32_t>& corner_links, Arrays& a, nlohmann::json& flags) {
-  bool derived = true;
-  for (std::uint32_t c = 0; c < bc.component_count() && derived; ++c) {
-    const auto first = corner_links.begin() + corner_offsets[c], last = corner_links.begin() + corner_offsets[c + 1];
-    std::sort(first, last);
-    const auto want = bc.component_links(ComponentId(c)).raw();
-    derived = std::equal(first, std::unique(first, last), want.begin(), want.end());
-  }
-  flags["component_links_from_dual_faces"] = derived;
+  std::atomic<bool> derived = true;
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(bc.component_count()), 1024),
+                    [&](const tbb::blocked_range<std::uint32_t>& r) {
+                      for (std::uint32_t c = r.begin(); c < r.end() && derived.load(std::memory_order_relaxed); ++c) {
+                        const auto first = corner_links.begin() + corner_offsets[c];
+                        const auto last = corner_links.begin() + corner_offsets[c + 1];
+                        std::sort(first, last);
+                        const auto want = bc.component_links(ComponentId(c)).raw();
+                        if (!std::equal(first, std::unique(first, last), want.begin(), want.end())) derived = false;
+                      }
+                    });
+  flags["component_links_from_dual_faces"] = derived.load();
   if (derived) return;
   std::vector<std::uint32_t> component_link_offsets{0}, component_links;
   for (ComponentId c : bc.components()) {
@@ -357,24 +390,37 @@ void corner_links_by_component(const DualSurfaceAnalyses& duals, std::size_t com
 
 // Every sheet's dual-surface polygons, concatenated in sheet order, as dual-vertex ids (each
 // sheet's vertices after the sheet before's): the dual surfaces' arrays and the chord nodes' sides.
+// `sheet_vertices` and `sheet_corners` are CSR offsets too: where each sheet's vertices and face
+// corners start in the concatenation.
 struct DualFaces {
-  std::vector<std::uint32_t> offsets{0}, points, component, sheet_faces{0};
+  std::vector<std::uint32_t> offsets{0}, points, component, sheet_faces{0}, sheet_vertices{0}, sheet_corners{0};
   std::size_t vertex_count = 0;
 };
 
+// Sized once from the surfaces' counts, then filled surface by surface in parallel.
 DualFaces dual_faces(const DualSurfaceAnalyses& duals) {
   DualFaces out;
   for (const auto& analysis : duals) {
     const DualSurface& d = analysis->dual();
-    const auto base = static_cast<std::uint32_t>(out.vertex_count);
-    for (std::uint32_t f = 0; f < d.surface.face_count(); ++f) {
-      for (std::uint32_t v : d.surface.face_vertices(f)) out.points.push_back(base + v);
-      out.offsets.push_back(static_cast<std::uint32_t>(out.points.size()));
-      out.component.push_back(d.face_component[f].value);
-    }
-    out.sheet_faces.push_back(static_cast<std::uint32_t>(out.component.size()));
-    out.vertex_count += d.vertex_link.size();
+    out.sheet_faces.push_back(out.sheet_faces.back() + static_cast<std::uint32_t>(d.surface.face_count()));
+    out.sheet_corners.push_back(out.sheet_corners.back() + static_cast<std::uint32_t>(d.surface.faces().total()));
+    out.sheet_vertices.push_back(out.sheet_vertices.back() + static_cast<std::uint32_t>(d.vertex_link.size()));
   }
+  out.vertex_count = out.sheet_vertices.back();
+  out.offsets.resize(std::size_t{out.sheet_faces.back()} + 1);
+  out.points.resize(out.sheet_corners.back());
+  out.component.resize(out.sheet_faces.back());
+  tbb::parallel_for(std::size_t{0}, duals.size(), [&](std::size_t s) {
+    const DualSurface& d = duals[s]->dual();
+    const detail::Csr<std::uint32_t>& faces = d.surface.faces();
+    const std::uint32_t vertex_base = out.sheet_vertices[s], corner_base = out.sheet_corners[s];
+    const std::uint32_t face_base = out.sheet_faces[s];
+    for (std::size_t i = 0; i < faces.items.size(); ++i) out.points[corner_base + i] = vertex_base + faces.items[i];
+    for (std::size_t f = 0; f < d.surface.face_count(); ++f) {
+      out.offsets[face_base + f + 1] = corner_base + faces.offsets[f + 1];
+      out.component[face_base + f] = d.face_component[f].value;
+    }
+  });
   return out;
 }
 
@@ -382,15 +428,19 @@ DualFaces dual_faces(const DualSurfaceAnalyses& duals) {
 // their links (`dual_vertex_link`) and the page places them (closed links: `dual_closed_points`).
 // The dual surfaces' vertices (as their links) and polygons, as the analysis has them.
 void add_dual_surface_lists(const ExplorerInputs& in, const DualFaces& faces, const VertexTable& table, Arrays& a) {
-  std::vector<std::uint32_t> vertex_link, closed_points;
-  for (const auto& analysis : *in.duals) {
-    const DualSurface& d = analysis->dual();
+  const DualSurfaceAnalyses& duals = *in.duals;
+  std::vector<std::uint32_t> vertex_link(faces.vertex_count);
+  std::vector<std::vector<std::uint32_t>> closed(duals.size());  // per surface
+  tbb::parallel_for(std::size_t{0}, duals.size(), [&](std::size_t s) {
+    const DualSurface& d = duals[s]->dual();
     for (std::uint32_t k = 0; k < d.vertex_link.size(); ++k) {
-      vertex_link.push_back(d.vertex_link[k].value);
+      vertex_link[faces.sheet_vertices[s] + k] = d.vertex_link[k].value;
       const std::uint32_t v = closed_link_vertex(in, d, k, table);
-      if (v != kNone) closed_points.push_back(v);
+      if (v != kNone) closed[s].push_back(v);
     }
-  }
+  });
+  std::vector<std::uint32_t> closed_points;
+  for (const auto& c : closed) closed_points.insert(closed_points.end(), c.begin(), c.end());
   a.u32_zigzag("dual_vertex_link", vertex_link);
   a.u32("dual_closed_points", closed_points);
   a.u32_delta("dual_face_offsets", faces.offsets);
@@ -449,14 +499,22 @@ std::optional<std::vector<std::uint32_t>> hex_complex_corners(const ExplorerInpu
 void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const VertexTable& table,
                        const std::optional<std::vector<std::uint32_t>>& corners, Arrays& a, nlohmann::json& flags) {
   flags["base_complex_from_corners"] = corners.has_value();
-  if (corners) {
-    a.u32_zigzag("component_corners", *corners, 8);
-  } else {
-    add_dual_surface_lists(in, faces, table, a);
-  }
-  std::vector<std::uint32_t> corner_offsets, corner_links;
-  corner_links_by_component(*in.duals, in.bc->component_count(), corner_offsets, corner_links);
-  add_component_links(*in.bc, corner_offsets, corner_links, a, flags);
+  // The component links apart, side by side with the surfaces' arrays, and joined after them.
+  Arrays component_links;
+  tbb::parallel_invoke(
+      [&] {
+        if (corners) {
+          a.u32_zigzag("component_corners", *corners, 8);
+        } else {
+          add_dual_surface_lists(in, faces, table, a);
+        }
+      },
+      [&] {
+        std::vector<std::uint32_t> corner_offsets, corner_links;
+        corner_links_by_component(*in.duals, in.bc->component_count(), corner_offsets, corner_links);
+        add_component_links(*in.bc, corner_offsets, corner_links, component_links, flags);
+      });
+  a.append(component_links);
 }
 
 // The nodes of one dual surface's chord skeletons, in the order chord_skeletons numbers them
@@ -493,44 +551,70 @@ void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, st
   }
 }
 
+// One dual surface's chord polylines, numbered within the surface: its vertices and its
+// polygons' corners (the sides) from 0. add_chord_skeletons shifts them into the page's numbering.
+struct SurfaceChordLines {
+  ChordNodeCodes codes;
+  std::vector<std::uint32_t> line_ends;  // per polyline, its end in codes.code
+  std::vector<std::uint32_t> line_chord;
+  std::vector<std::uint8_t> line_main;
+};
+
+SurfaceChordLines surface_chord_lines(const DualSurfaceAnalysis& analysis) {
+  const ChordSkeletons& k = analysis.skeletons();
+  const auto& main = analysis.chords().main().main;
+  ChordNodeLists nodes;
+  add_chord_nodes(analysis, 0, nodes.offsets, nodes.vertices, nodes.hub);
+  if (nodes.hub.size() != k.points.size() / 3) throw InternalError("explorer: chord nodes out of step with the skeleton points");
+  SurfaceChordLines out;
+  std::vector<std::uint32_t> point_nodes;  // each polyline point's node, in line order
+  for (std::uint32_t line = 0; line < k.line_chord.size(); ++line) {
+    point_nodes.insert(point_nodes.end(), k.lines[line].begin(), k.lines[line].end());
+    if (k.line_closed[line] != 0 && !k.lines[line].empty()) point_nodes.push_back(k.lines[line][0]);
+    out.line_ends.push_back(static_cast<std::uint32_t>(point_nodes.size()));
+    out.line_chord.push_back(k.line_chord[line]);
+    out.line_main.push_back(std::binary_search(main.begin(), main.end(), ChordId(k.line_chord[line])) ? 1 : 0);
+  }
+  const detail::Csr<std::uint32_t>& faces = analysis.dual().surface.faces();
+  out.codes = encode_chord_nodes(PolygonSides(faces.offsets, faces.items, analysis.dual().vertex_link.size()), nodes,
+                                 point_nodes);
+  return out;
+}
+
 // Chord skeletons of every dual surface: polylines with their sheet, chord and main flag. Their
 // points are not sent: each polyline point's node (in line order, so that neighbouring nodes
 // sit side by side; a node shared by two lines goes twice) goes as a code, mostly "the edge
 // across the quad from the point before" (explorer_chord_nodes.h), and the page computes the
-// point. `chord_line_offsets` count those points.
-void add_chord_skeletons(const ExplorerInputs& in, const DualFaces& faces, Arrays& a) {
+// point. `chord_line_offsets` count those points. Coded surface by surface in parallel: a
+// surface's first point never goes "across" from the surface before's last (their vertices
+// differ), so this gives the codes of one pass over all surfaces' polygons together.
+void add_chord_skeletons(const DualSurfaceAnalyses& duals, const DualFaces& faces, Arrays& a) {
+  std::vector<SurfaceChordLines> parts(duals.size());
+  tbb::parallel_for(std::size_t{0}, duals.size(), [&](std::size_t s) { parts[s] = surface_chord_lines(*duals[s]); });
+  std::size_t points = 0, sides = 0, lists = 0, list_vertices = 0, lines = 0;
+  for (const SurfaceChordLines& p : parts) {
+    points += p.codes.code.size(), sides += p.codes.sides.size(), lists += p.codes.list_offsets.size() - 1;
+    list_vertices += p.codes.list_vertices.size(), lines += p.line_ends.size();
+  }
+  ChordNodeCodes codes;
+  codes.code.reserve(points), codes.sides.reserve(sides), codes.list_offsets.reserve(lists + 1);
+  codes.list_vertices.reserve(list_vertices);
   std::vector<std::uint32_t> offsets{0}, line_sheet, line_chord;
   std::vector<std::uint8_t> line_main;
-  ChordNodeLists points;
-  std::vector<std::uint32_t> node_offsets, node_vertices;  // one surface's nodes, reused
-  std::vector<std::uint8_t> node_hub;
-  std::uint32_t vertex_base = 0;
-  for (const auto& analysis : *in.duals) {
-    const ChordSkeletons& k = analysis->skeletons();
-    const auto& main = analysis->chords().main().main;
-    node_offsets.assign(1, 0);
-    node_vertices.clear();
-    node_hub.clear();
-    add_chord_nodes(*analysis, vertex_base, node_offsets, node_vertices, node_hub);
-    if (node_hub.size() != k.points.size() / 3)
-      throw InternalError("explorer: chord nodes out of step with the skeleton points");
-    const auto put = [&](std::uint32_t node) {
-      points.vertices.insert(points.vertices.end(), node_vertices.begin() + node_offsets[node],
-                             node_vertices.begin() + node_offsets[node + 1]);
-      points.offsets.push_back(static_cast<std::uint32_t>(points.vertices.size()));
-      points.hub.push_back(node_hub[node]);
-    };
-    for (std::uint32_t line = 0; line < k.line_chord.size(); ++line) {
-      for (std::uint32_t p : k.lines[line]) put(p);
-      if (k.line_closed[line] != 0 && !k.lines[line].empty()) put(k.lines[line][0]);
-      offsets.push_back(static_cast<std::uint32_t>(points.hub.size()));
-      line_sheet.push_back(analysis->dual().sheet.value);
-      line_chord.push_back(k.line_chord[line]);
-      line_main.push_back(std::binary_search(main.begin(), main.end(), ChordId(k.line_chord[line])) ? 1 : 0);
-    }
-    vertex_base += static_cast<std::uint32_t>(analysis->dual().vertex_link.size());
+  offsets.reserve(lines + 1), line_sheet.reserve(lines), line_chord.reserve(lines), line_main.reserve(lines);
+  for (std::size_t s = 0; s < parts.size(); ++s) {
+    const SurfaceChordLines& p = parts[s];
+    const auto point_base = static_cast<std::uint32_t>(codes.code.size());
+    const auto list_base = static_cast<std::uint32_t>(codes.list_vertices.size());
+    codes.code.insert(codes.code.end(), p.codes.code.begin(), p.codes.code.end());
+    for (std::uint32_t side : p.codes.sides) codes.sides.push_back(faces.sheet_corners[s] + side);
+    for (std::size_t i = 1; i < p.codes.list_offsets.size(); ++i) codes.list_offsets.push_back(list_base + p.codes.list_offsets[i]);
+    for (std::uint32_t v : p.codes.list_vertices) codes.list_vertices.push_back(faces.sheet_vertices[s] + v);
+    for (std::uint32_t end : p.line_ends) offsets.push_back(point_base + end);
+    line_sheet.insert(line_sheet.end(), p.line_ends.size(), duals[s]->dual().sheet.value);
+    line_chord.insert(line_chord.end(), p.line_chord.begin(), p.line_chord.end());
+    line_main.insert(line_main.end(), p.line_main.begin(), p.line_main.end());
   }
-  const ChordNodeCodes codes = encode_chord_nodes(PolygonSides(faces.offsets, faces.points, faces.vertex_count), points);
   a.u8("chord_point_code", codes.code);
   a.u32_zigzag("chord_point_sides", codes.sides);
   a.u32_delta("chord_point_offsets", codes.list_offsets);
@@ -688,9 +772,24 @@ bool relation_p_from_side_patches(const SheetDecomposition& d) {
   return true;
 }
 
+}  // namespace
+
+// What ExplorerHeadStart makes: the dual surfaces' polygons and the chord skeletons' arrays.
+struct ExplorerHeadStart::Work {
+  const DualSurfaceAnalyses* duals = nullptr;
+  tbb::task_group group;
+  bool waited = false;
+  std::exception_ptr error;
+  DualFaces polygons;
+  Arrays chords;
+  nlohmann::json dual_surfaces;  // the report section, without the lists the page does not show
+};
+
+namespace {
+
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
 // `p_derived`: the relations' m and p are not sent (relation_p_from_side_patches).
-nlohmann::json report_sections(const ExplorerInputs& in, bool p_derived) {
+nlohmann::json report_sections(const ExplorerInputs& in, bool p_derived, const ExplorerHeadStart::Work* early) {
   nlohmann::json doc = in.validation_json;
   if (!in.analysed()) {
     doc["analysis"] = {{"done", false}, {"reason", in.reason}};
@@ -707,7 +806,7 @@ nlohmann::json report_sections(const ExplorerInputs& in, bool p_derived) {
   doc["relations"]["kind_names"] = {relation_kind_name(RelationKind::kAdjacent),
                                     relation_kind_name(RelationKind::kIntersecting),
                                     relation_kind_name(RelationKind::kHybrid)};
-  doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false);
+  doc["dual_surfaces"] = early != nullptr ? early->dual_surfaces : dual_surfaces_json(*in.duals, false);
   // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
   doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, true);
   return doc;
@@ -772,7 +871,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 
 // The typed arrays of the page (`derived` gets which lists the page rebuilds from others).
-Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
+Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const ExplorerHeadStart::Work* early) {
   const std::vector<FaceId> faces = boundary_faces(*in.topo);
   VertexTable table(in.mesh->vertex_count());
   for (FaceId f : faces)
@@ -795,7 +894,9 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
     return a;
   }
   nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
-  const DualFaces polygons = dual_faces(*in.duals);
+  std::optional<DualFaces> made_here;
+  if (early == nullptr) made_here.emplace(dual_faces(*in.duals));
+  const DualFaces& polygons = early != nullptr ? early->polygons : *made_here;
   std::optional<std::vector<std::uint32_t>> corners;  // when the page rebuilds the base complex
   // The links are made at once unless the page may well rebuild them (then only if it cannot).
   const bool maybe_corners = base_complex_is_mesh(in);
@@ -809,7 +910,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
                          if (!dual_flags.at("component_links_from_dual_faces").get<bool>())
                            add_component_centroids(in, duals);
                        },
-                       [&] { add_chord_skeletons(in, polygons, chords); },
+                       [&] { if (early == nullptr) add_chord_skeletons(*in.duals, polygons, chords); },
                        [&] {
                          if (in.constraints != nullptr) add_constraints(in, table, rest);
                          add_fine_dual(in, table, rest);
@@ -819,12 +920,14 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
   if (!corners && maybe_corners) links();
   // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends
   // with the links' offsets.
-  if (!corners) a.append(std::move(link_head));
+  const Arrays& chord_arrays = early != nullptr ? early->chords : chords;
+  a.reserve_for({&link_head, &link_tail, &duals, &chord_arrays, &rest});
+  if (!corners) a.append(link_head);
   a.end_first_frame();
-  if (!corners) a.append(std::move(link_tail));
-  a.append(std::move(duals));
-  a.append(std::move(chords));
-  a.append(std::move(rest));
+  if (!corners) a.append(link_tail);
+  a.append(duals);
+  a.append(chord_arrays);
+  a.append(rest);
   derived.update(dual_flags);
   derived.update(rest_flags);
   return a;
@@ -832,13 +935,48 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived) {
 
 }  // namespace
 
-ExplorerData explorer_data(const ExplorerInputs& in) {
+ExplorerHeadStart::ExplorerHeadStart() = default;
+ExplorerHeadStart::~ExplorerHeadStart() { wait(); }
+
+void ExplorerHeadStart::start(const DualSurfaceAnalyses& duals) {
+  if (work_) return;
+  work_ = std::make_unique<Work>();
+  work_->duals = &duals;
+  work_->group.run([w = work_.get()] {
+    tbb::parallel_invoke(
+        [w] {
+          w->polygons = dual_faces(*w->duals);
+          add_chord_skeletons(*w->duals, w->polygons, w->chords);
+        },
+        [w] { w->dual_surfaces = dual_surfaces_json(*w->duals, false); });
+  });
+}
+
+void ExplorerHeadStart::wait() noexcept {
+  if (!work_ || work_->waited) return;
+  try {
+    work_->group.wait();
+  } catch (...) {
+    work_->error = std::current_exception();
+  }
+  work_->waited = true;
+}
+
+const ExplorerHeadStart::Work* ExplorerHeadStart::take(const DualSurfaceAnalyses& duals) {
+  wait();
+  if (!work_ || work_->duals != &duals) return nullptr;
+  if (work_->error) std::rethrow_exception(work_->error);
+  return work_.get();
+}
+
+ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_start) {
   if (in.mesh == nullptr || in.topo == nullptr) throw UsageError("explorer_data: mesh and topology needed");
   // The arrays and the report sections read the same inputs and nothing else: side by side.
   Arrays a;
   nlohmann::json derived = nlohmann::json::object(), report;
   const bool p_derived = in.analysed() && relation_p_from_side_patches(*in.sheets);
-  tbb::parallel_invoke([&] { a = page_arrays(in, derived); }, [&] { report = report_sections(in, p_derived); });
+  const ExplorerHeadStart::Work* early = head_start != nullptr && in.analysed() ? head_start->take(*in.duals) : nullptr;
+  tbb::parallel_invoke([&] { a = page_arrays(in, derived, early); }, [&] { report = report_sections(in, p_derived, early); });
   if (in.analysed()) derived["relation_p_from_side_patches"] = p_derived;
   const Frame& f = a.frame;
   nlohmann::json meta = {{"format", "hexproof-explorer-7"}, {"title", in.title},  {"summary", lines_of(in.summary)},
@@ -848,20 +986,69 @@ ExplorerData explorer_data(const ExplorerInputs& in) {
   return {std::move(meta), std::move(a.bytes), a.first_end};
 }
 
+namespace {
+
+// The packed payload's start: the meta's length (u32), the meta, zero padding to 4 bytes.
+std::string payload_head(const ExplorerData& data) {
+  std::string head(4, '\0');
+  head += data.meta.dump();
+  const auto n = static_cast<std::uint32_t>(head.size() - 4);
+  std::memcpy(head.data(), &n, 4);
+  head.resize((head.size() + 3) / 4 * 4, '\0');
+  if (head.size() + data.bytes.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
+  return head;
+}
+
+std::string gzip_base64(std::string_view piece) { return io::base64_encode(gzip_each({piece}).front()); }
+
+}  // namespace
+
+std::vector<std::string> explorer_payload_pieces(const ExplorerData& data) {
+  // The packed payload is the head then the arrays' bytes; it is never put together: a piece
+  // inside either part is a view of it, and only a piece that straddles the two is copied.
+  const std::size_t first_bytes = std::min(data.first_bytes, data.bytes.size());
+  if (first_bytes < data.bytes.size() && data.bytes.size() >= kExplorerPieceBytes) {
+    // Then the payload is more than a piece and the first piece ends inside the bytes: the
+    // pieces after it are blocks of the bytes from first_bytes on, whatever the meta's length,
+    // so they are deflated while the meta is still being written.
+    std::vector<std::size_t> begins;
+    for (std::size_t at = first_bytes; at < data.bytes.size(); at += kExplorerPieceBytes) begins.push_back(at);
+    std::vector<std::string> out(begins.size() + 1);
+    tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) {
+      if (k == 0) {
+        out[0] = gzip_base64(payload_head(data).append(data.bytes, 0, first_bytes));
+      } else {
+        out[k] = gzip_base64(std::string_view(data.bytes).substr(begins[k - 1], kExplorerPieceBytes));
+      }
+    });
+    return out;
+  }
+  const std::string head = payload_head(data);
+  const std::size_t size = head.size() + data.bytes.size();
+  std::vector<std::size_t> ends = payload_cuts(size, head.size() + first_bytes, kExplorerPieceBytes);
+  ends.push_back(size);
+  std::vector<std::string_view> pieces;
+  std::string straddling;
+  for (std::size_t k = 0, begin = 0; k < ends.size(); begin = ends[k++]) {
+    const std::size_t end = ends[k];
+    if (end <= head.size()) {
+      pieces.push_back(std::string_view(head).substr(begin, end - begin));
+    } else if (begin >= head.size()) {
+      pieces.push_back(std::string_view(data.bytes).substr(begin - head.size(), end - begin));
+    } else {
+      straddling = head.substr(begin);
+      straddling.append(data.bytes, 0, end - head.size());
+      pieces.push_back(straddling);  // at most one piece straddles
+    }
+  }
+  std::vector<std::string> out = gzip_each(pieces);
+  tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) { out[k] = io::base64_encode(out[k]); });
+  return out;
+}
+
 std::string explorer_payload(const ExplorerData& data) {
-  const std::string meta = data.meta.dump();
-  const auto n = static_cast<std::uint32_t>(meta.size());
-  std::string packed(4, '\0');
-  std::memcpy(packed.data(), &n, 4);
-  packed += meta;
-  packed.resize((packed.size() + 3) / 4 * 4, '\0');
-  packed += data.bytes;
-  if (packed.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
-  const std::size_t first = packed.size() - data.bytes.size() + std::min(data.first_bytes, data.bytes.size());
-  std::vector<std::string> pieces = gzip_pieces(packed, payload_cuts(packed.size(), first, kExplorerPieceBytes));
-  tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t k) { pieces[k] = io::base64_encode(pieces[k]); });
   std::string out;
-  for (const std::string& p : pieces) {
+  for (const std::string& p : explorer_payload_pieces(data)) {
     if (!out.empty()) out += '\n';
     out += p;
   }

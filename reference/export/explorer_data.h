@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,32 @@ struct ExplorerData {
   std::string bytes;
   std::size_t first_bytes = 0;  // bytes[0, first_bytes): the arrays the page's first frame draws
 };
-ExplorerData explorer_data(const ExplorerInputs& in);
+
+// The part of the page that needs only the dual surfaces (their polygons and the chord
+// skeletons' codes: a third of the writing on fine base complexes), made on TBB's threads while
+// the analysis goes on with the constraints (AnalysisOptions::beside_constraints, which uses
+// cores the constraints leave idle). explorer_data takes it instead of making it again.
+class ExplorerHeadStart {
+ public:
+  ExplorerHeadStart();
+  ~ExplorerHeadStart();  // waits for the work
+  ExplorerHeadStart(const ExplorerHeadStart&) = delete;
+  ExplorerHeadStart& operator=(const ExplorerHeadStart&) = delete;
+  // Starts the work on `duals` (once; a second call is ignored).
+  void start(const DualSurfaceAnalyses& duals);
+  // Waits for the work; an error it met is kept for explorer_data to throw.
+  void wait() noexcept;
+  struct Work;
+  // The finished work when it was made from `duals` (explorer_data's), else null. Waits first;
+  // rethrows the work's error.
+  const Work* take(const DualSurfaceAnalyses& duals);
+
+ private:
+  std::unique_ptr<Work> work_;
+};
+
+// `head_start`, when given, is waited for and used for the arrays it holds.
+ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_start = nullptr);
 
 // What the page carries: the packed payload (meta length as u32 LE, meta JSON, zero padding to
 // a multiple of 4, bytes) cut into pieces, each one gzip member in base64, separated by '\n'.
@@ -60,6 +86,8 @@ ExplorerData explorer_data(const ExplorerInputs& in);
 // side by side. Only base64 characters and newlines, so nothing in it can end the script element.
 inline constexpr std::size_t kExplorerPieceBytes = std::size_t{1} << 20;
 std::string explorer_payload(const ExplorerData& data);
+// The same pieces one by one (each gzip member in base64), for a writer that streams them.
+std::vector<std::string> explorer_payload_pieces(const ExplorerData& data);
 
 // One typed array decoded back (for tests and tools), as the page decodes it: the values as
 // doubles (exact for u32 and u8; points within half a quantization step, meta.frame.step / 2,

@@ -36,17 +36,20 @@ std::string gzip_piece(std::string_view piece) {
 
 std::vector<std::string> gzip_pieces(std::string_view data, const std::vector<std::size_t>& cuts) {
   if (data.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
-  std::vector<std::size_t> ends;
+  std::vector<std::string_view> pieces;
+  std::size_t begin = 0;
   for (std::size_t c : cuts) {
-    if (c > data.size() || (!ends.empty() && c <= ends.back())) throw UsageError("gzip_pieces: bad cut");
-    if (c > 0) ends.push_back(c);
+    if (c > data.size() || (begin > 0 && c <= begin)) throw UsageError("gzip_pieces: bad cut");
+    if (c > 0) pieces.push_back(data.substr(begin, c - begin));
+    begin = c;
   }
-  if (ends.empty() || ends.back() < data.size()) ends.push_back(data.size());
-  std::vector<std::string> out(ends.size());
-  tbb::parallel_for(std::size_t{0}, ends.size(), [&](std::size_t k) {
-    const std::size_t begin = k == 0 ? 0 : ends[k - 1];
-    out[k] = gzip_piece(data.substr(begin, ends[k] - begin));
-  });
+  if (pieces.empty() || begin < data.size()) pieces.push_back(data.substr(begin));
+  return gzip_each(pieces);
+}
+
+std::vector<std::string> gzip_each(const std::vector<std::string_view>& pieces) {
+  std::vector<std::string> out(pieces.size());
+  tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t k) { out[k] = gzip_piece(pieces[k]); });
   return out;
 }
 

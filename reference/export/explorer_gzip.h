@@ -15,6 +15,8 @@ namespace hexproof {
 // inside the data; a last piece runs to the end), at libdeflate's fastest level: twice as fast
 // as zlib's and 6% smaller on the explorer's payloads. Each inflates back on its own.
 std::vector<std::string> gzip_pieces(std::string_view data, const std::vector<std::size_t>& cuts);
+// The same for pieces given one by one (each a gzip member of its own).
+std::vector<std::string> gzip_each(const std::vector<std::string_view>& pieces);
 
 // The cuts of an explorer payload: one piece when it is at most `block` bytes long; otherwise a
 // first piece [0, first) (what the page's first frame needs; empty `first` = none) and blocks of

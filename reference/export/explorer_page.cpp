@@ -18,9 +18,20 @@ std::string explorer_page(std::string_view page_template, std::string_view paylo
   return out;
 }
 
+// The page goes straight to the file, piece by piece (no copy of the whole page in memory).
 void write_explorer_page(std::string_view page_template, const ExplorerData& data, const std::filesystem::path& path) {
+  const std::size_t at = page_template.find(kExplorerDataPlaceholder);
+  if (at == std::string_view::npos) throw UsageError("explorer page template has no data placeholder");
+  const std::vector<std::string> pieces = explorer_payload_pieces(data);
   if (path.has_parent_path()) io::make_output_folder(path.parent_path());
-  io::write_file_atomically(path, explorer_page(page_template, explorer_payload(data)));
+  io::AtomicFile file(path);
+  file.write(page_template.substr(0, at));
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (k > 0) file.write("\n");
+    file.write(pieces[k]);
+  }
+  file.write(page_template.substr(at + kExplorerDataPlaceholder.size()));
+  file.commit();
 }
 
 }  // namespace hexproof

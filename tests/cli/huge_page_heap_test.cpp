@@ -17,14 +17,19 @@
 namespace hexproof::cli {
 namespace {
 
-TEST(HugePageHeap, TheTunableIsAddedOnceAndAUsersChoiceKept) {
-  EXPECT_EQ(huge_page_tunables(nullptr), "glibc.malloc.hugetlb=1");
-  EXPECT_EQ(huge_page_tunables(""), "glibc.malloc.hugetlb=1");
-  EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3"), "glibc.malloc.check=3:glibc.malloc.hugetlb=1");
-  EXPECT_EQ(huge_page_tunables("glibc.malloc.hugetlb=1"), "");  // after the restart: no second one
+TEST(HugePageHeap, TheTunablesAreAddedOnceAndAUsersChoiceKept) {
+  const std::string ours = "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864";
+  EXPECT_EQ(huge_page_tunables(nullptr), ours);
+  EXPECT_EQ(huge_page_tunables(""), ours);
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3"), "glibc.malloc.check=3:" + ours);
+  EXPECT_EQ(huge_page_tunables(ours.c_str()), "");  // after the restart: no second one
   EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3:glibc.malloc.hugetlb=0"), "");
+  // The user's own top pad stays the only one.
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.top_pad=0"), "glibc.malloc.top_pad=0:glibc.malloc.hugetlb=1");
   // A longer name that starts with the tunable's is another tunable.
-  EXPECT_EQ(huge_page_tunables("glibc.malloc.hugetlbx=2"), "glibc.malloc.hugetlbx=2:glibc.malloc.hugetlb=1");
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.hugetlbx=2"), "glibc.malloc.hugetlbx=2:" + ours);
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.top_padding=1"), "glibc.malloc.top_padding=1:" + ours);
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3", false), "glibc.malloc.check=3:glibc.malloc.hugetlb=1");
 }
 
 // The first entry of the environment the binary ran its command in, started with only `env`
@@ -46,6 +51,8 @@ TEST(HugePageHeap, TheBinaryRunsWithTheTunableUnlessTurnedOff) {
 #if defined(HEXPROOF_SANITIZED_BUILD)
   const std::string restarted = "";  // the sanitizer's allocator stays in charge: no restart
 #else
+  // glibc (2.36) ends the variable after the first pair it takes, so the quote (up to the NUL)
+  // shows that pair alone; huge_page_tunables' test holds the whole value.
   const std::string restarted = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
 #endif
   // An empty environment: the restart's variable is then its first entry.

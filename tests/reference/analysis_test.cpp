@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -87,6 +91,43 @@ TEST(Analysis, LeanOptionsGiveTheSameReportWithoutLists) {
     EXPECT_THROW((void)small.fine_dual().chord_hexes(0), std::logic_error);
     EXPECT_EQ(small.validation().valid(), full.validation().valid());
   }
+}
+
+// The work beside the constraints stage gets the analysis's own dual surfaces once, after their
+// stage and before the constraints'; its wait is the caller's when nothing throws. A run that
+// stops before the constraints starts none.
+TEST(Analysis, WorkBesideTheConstraintsGetsTheDualSurfaces) {
+  std::vector<std::string> events;
+  const std::vector<std::unique_ptr<DualSurfaceAnalysis>>* seen = nullptr;
+  AnalysisOptions options;
+  options.progress = [&](std::string_view stage, bool done) {
+    if (!done) events.emplace_back(stage);
+  };
+  options.beside_constraints = [&](const std::vector<std::unique_ptr<DualSurfaceAnalysis>>& duals) {
+    events.emplace_back("beside");
+    seen = &duals;
+    return std::function<void()>([&] { events.emplace_back("waited"); });
+  };
+  const Analysis a = analyze(l_shape(), options);
+  EXPECT_EQ(seen, &a.dual_surfaces());
+  ASSERT_GE(events.size(), 3u);
+  EXPECT_EQ(events[events.size() - 3], "dual surfaces, 2D base complexes, chords, main chords");
+  EXPECT_EQ(events[events.size() - 2], "beside");
+  EXPECT_EQ(events.back(), "constraints");
+  EXPECT_EQ(std::count(events.begin(), events.end(), "waited"), 0);
+  // The constraints stage throws (here its progress call): the work is waited for before the
+  // dual surfaces go.
+  events.clear();
+  AnalysisOptions throwing = options;
+  throwing.progress = [&](std::string_view stage, bool done) {
+    if (stage == "constraints" && !done) throw std::runtime_error("stop");
+  };
+  EXPECT_THROW((void)analyze(l_shape(), throwing), std::runtime_error);
+  EXPECT_EQ(events, (std::vector<std::string>{"beside", "waited"}));
+  events.clear();
+  options.last_stage = AnalysisStage::kDualSurfaces;
+  (void)analyze(l_shape(), options);
+  EXPECT_EQ(std::count(events.begin(), events.end(), "beside"), 0);
 }
 
 TEST(Analysis, CopiedSheetDecompositionOutlivesItsSource) {

@@ -71,6 +71,28 @@ TEST(ChordNodes, ASideIsChosenSoThatTheNextPointGoesAcross) {
   EXPECT_EQ(codes.sides, (std::vector<std::uint32_t>{5}));  // 2-6 as the second quad's side, not the third's
 }
 
+// Points that name their nodes code as the lists of those nodes written out point by point:
+// the strip's edges walked there and back (each node named twice), with a hub between.
+TEST(ChordNodes, PointsNamingNodesCodeAsTheirNodesWrittenOut) {
+  const PolygonSides sides(kOffsets, kPoints, 9);
+  const std::vector<std::vector<std::uint32_t>> node_vertices = {{4, 0}, {1, 5}, {6, 2}, {3, 8, 7}};
+  const ChordNodeLists nodes = lists(node_vertices, {0, 0, 0, 1});
+  const std::vector<std::uint32_t> point_nodes = {0, 1, 2, 3, 2, 1, 0};
+  std::vector<std::vector<std::uint32_t>> written;
+  std::vector<std::uint8_t> hub;
+  for (std::uint32_t k : point_nodes) written.push_back(node_vertices[k]), hub.push_back(nodes.hub[k]);
+  const ChordNodeCodes want = encode_chord_nodes(sides, lists(written, hub));
+  const ChordNodeCodes got = encode_chord_nodes(sides, nodes, point_nodes);
+  EXPECT_EQ(got.code, want.code);
+  EXPECT_EQ(got.code, (std::vector<std::uint8_t>{kNodeSide, kNodeAcross, kNodeAcross, kNodeHub, kNodeSide, kNodeAcross,
+                                                 kNodeAcross}));
+  EXPECT_EQ(got.sides, want.sides);
+  EXPECT_EQ(got.list_offsets, want.list_offsets);
+  EXPECT_EQ(got.list_vertices, want.list_vertices);
+  const std::vector<std::uint32_t> past_the_end = {0, 4};
+  EXPECT_THROW(encode_chord_nodes(sides, nodes, past_the_end), std::out_of_range);
+}
+
 TEST(ChordNodes, AcrossFromNothingIsRefused) {
   const PolygonSides sides(kOffsets, kPoints, 9);
   ChordNodeCodes codes;

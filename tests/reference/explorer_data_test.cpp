@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string_view>
 
@@ -566,6 +569,27 @@ TEST(ExplorerData, SameInputsSameBytes) {
             explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})))));
 }
 
+// The part made beside the constraints stage (ExplorerHeadStart) gives the same page; one made
+// from another analysis's dual surfaces is not used.
+TEST(ExplorerData, AHeadStartGivesTheSameBytes) {
+  const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
+  const std::string plain = explorer_payload(explorer_data(inputs(*s, validation_with_hexes({}))));
+  {
+    ExplorerHeadStart head_start;
+    head_start.start(s->duals);
+    head_start.start(s->duals);  // a second start is ignored
+    EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})), &head_start)), plain);
+  }
+  const auto other = stages(make_grid(2, 1, 1));
+  ExplorerHeadStart elsewhere;
+  elsewhere.start(other->duals);
+  elsewhere.wait();
+  EXPECT_EQ(elsewhere.take(s->duals), nullptr);
+  EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})), &elsewhere)), plain);
+  ExplorerHeadStart never_started;
+  EXPECT_EQ(never_started.take(s->duals), nullptr);
+}
+
 // A payload piece by piece, as the page unpacks it: base64, gunzip, concatenated.
 std::string unpacked(const std::string& payload, std::size_t* pieces = nullptr) {
   std::string raw;
@@ -638,6 +662,42 @@ TEST(ExplorerPage, LargePayloadSplitsAfterTheFirstFrameArrays) {
   const std::string first = unpacked(payload.substr(0, payload.find('\n')));
   EXPECT_EQ(first.size(), base + d.first_bytes);
   EXPECT_EQ(payload, explorer_payload(d));
+}
+
+// A meta longer than a piece (a long title) and arrays all drawn in the first frame: the pieces
+// cut the meta itself, one of them straddles the meta and the arrays, and they inflate back.
+TEST(ExplorerPage, AMetaLongerThanAPieceIsCutToo) {
+  const auto s = stages(make_grid(2, 1, 1));
+  ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  std::string title(2 * kExplorerPieceBytes + 999, 'x');
+  for (std::size_t i = 0; i < title.size(); i += 13) title[i] = static_cast<char>('a' + i % 26);
+  d.meta["title"] = title;
+  d.first_bytes = d.bytes.size();
+  std::size_t pieces = 0;
+  const std::string raw = unpacked(explorer_payload(d), &pieces);
+  std::uint32_t n = 0;
+  std::memcpy(&n, raw.data(), 4);
+  ASSERT_GT(n, 2 * kExplorerPieceBytes);
+  EXPECT_EQ(nlohmann::json::parse(raw.substr(4, n)), d.meta);
+  const std::size_t base = (4 + n + 3) / 4 * 4;
+  EXPECT_EQ(raw.substr(base), d.bytes);
+  EXPECT_EQ(pieces, (base + d.bytes.size() + kExplorerPieceBytes - 1) / kExplorerPieceBytes);
+  EXPECT_EQ(explorer_payload_pieces(d).size(), pieces);
+}
+
+// The page file is the template with the payload in place of its placeholder, written in pieces.
+TEST(ExplorerPage, TheWrittenPageIsTheTemplateWithThePayload) {
+  const auto s = stages(make_grid(2, 1, 1));
+  ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
+  d.bytes.append(kExplorerPieceBytes + 77, '\x11');  // more than one piece
+  const std::string page_template = "<html><script>__HEXPROOF_EXPLORER_DATA__</script></html>\n";
+  const std::filesystem::path path = testing::write_temp("explorer_page_folder", "").parent_path() / "written" / "page.html";
+  write_explorer_page(page_template, d, path);
+  std::ifstream in(path, std::ios::binary);
+  const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(written, explorer_page(page_template, explorer_payload(d)));
+  EXPECT_NE(written.find('\n'), written.rfind('\n'));  // the pieces' separator and the template's own
+  EXPECT_THROW(write_explorer_page("<html>", d, path), std::invalid_argument);
 }
 
 }  // namespace
