@@ -21,7 +21,7 @@ Command add_explore_command(CLI::App& app) {
   struct Args {
     std::string mesh, output, profile = "paper";
     double angle = 30.0;
-    bool no_tags = false, progress = false;
+    bool no_tags = false, progress = false, all_arrays = false;
     MeshInput input;
   };
   auto a = std::make_shared<Args>();
@@ -36,6 +36,9 @@ Command add_explore_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
   cmd->add_flag("--no-tags", a->no_tags, "Constraints: detect features from angles even with feature tags");
+  cmd->add_flag("--all-arrays", a->all_arrays,
+                "Send every array as the analysis has it, also those the page can rebuild from others (a larger "
+                "page, for checking the page's own rebuilding)");
   cmd->add_flag("--progress", a->progress, "Print stage timings to stderr");
   return {cmd, [a]() {
             if (!explorer_available()) {
@@ -53,7 +56,7 @@ Command add_explore_command(CLI::App& app) {
             const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress, a->input);
             const WaitBeforeAnalysisGoes wait{head_start};
             progress.begin("write " + out.string());
-            write_explorer_file(m, out, &head_start);
+            write_explorer_file(m, out, &head_start, !a->all_arrays);
             progress.end();
             if (!m.analysis.analysed())
               std::fprintf(stderr, "hexproof: cannot analyse %s: %s (the page shows the validation)\n", a->mesh.c_str(),

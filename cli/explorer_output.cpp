@@ -38,13 +38,16 @@ void explorer_head_start(AnalysisOptions& options, ExplorerHeadStart& head_start
   };
 }
 
-bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path, ExplorerHeadStart* head_start) {
+bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path, ExplorerHeadStart* head_start,
+                         bool derive) {
   if (!explorer_available()) {
     std::fprintf(stderr, "hexproof: note: built without the explorer (HEXPROOF_EXPLORER=OFF), no %s\n",
                  path.string().c_str());
     return false;
   }
-  write_explorer_page(explorer_template(), explorer_data(explorer_inputs(m), head_start), path);
+  ExplorerInputs in = explorer_inputs(m);
+  in.derive = derive;
+  write_explorer_page(explorer_template(), explorer_data(in, head_start), path);
   return true;
 }
 

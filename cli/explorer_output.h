@@ -15,8 +15,9 @@ ExplorerInputs explorer_inputs(const AnalyzedMesh& m);
 
 // Writes the page; returns false (with a note on stderr) in a build without the explorer.
 // `head_start`: the arrays made beside the analysis's constraints stage (explorer_head_start).
+// `derive`: ExplorerInputs::derive (false: `explore --all-arrays`).
 bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& path,
-                         ExplorerHeadStart* head_start = nullptr);
+                         ExplorerHeadStart* head_start = nullptr, bool derive = true);
 
 // Sets `options` to make the page's dual-surface arrays in `head_start` beside the constraints
 // stage (a build without the explorer: nothing). `head_start` must be waited for (its wait(),

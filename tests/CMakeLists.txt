@@ -123,6 +123,12 @@ endif()
 # The browser explorer in Debian's headless Chromium (playwright-core from explorer/node_modules):
 # label `browser`, so that runs without a browser (the sanitizer build) can leave it out.
 if(HEXPROOF_EXPLORER)
+  # The page's rebuilt arrays against a page that carries them all (node only, no browser).
+  add_test(NAME explorer_derived_arrays
+    COMMAND ${HEXPROOF_NODE} ${CMAKE_SOURCE_DIR}/explorer/test/derived_arrays.mjs $<TARGET_FILE:hexproof>
+      ${CMAKE_CURRENT_BINARY_DIR}/explorer_derived_arrays ${CMAKE_SOURCE_DIR}/corpus/2023_Zoccheddu_HexBox/Rocket.mesh
+      "generate:tetsplit --shape sphere" "generate:polycube --random 12 --subdiv 2 --pad")
+  set_tests_properties(explorer_derived_arrays PROPERTIES LABELS explorer TIMEOUT 300)
   find_program(HEXPROOF_CHROMIUM NAMES chromium PATHS /usr/bin NO_DEFAULT_PATH)
   if(HEXPROOF_CHROMIUM)
     add_test(NAME explorer_browser

@@ -299,7 +299,7 @@ function deriveArrays(A, blob) {
 // same IEEE operations as reference/matrix/complexity_matrix.cpp (hexproof checked that they give
 // the report's doubles).
 function relationList(relations, A, pDerived) {
-  const names = relations.kind_names, columns = relations.columns || {};
+  const names = relations.kind_names, columns = relations.columns;
   const n = A.relation_a ? A.relation_a.length : 0, sides = A.sheet_side_patch_counts;
   const pOf = (i) => {
     const denom = sides[A.relation_a[i]] + sides[A.relation_b[i]];

@@ -341,8 +341,8 @@ std::uint32_t closed_link_vertex(const ExplorerInputs& in, const DualSurface& d,
 // not sent. Otherwise (or for a component with no face) the lists go as arrays. `corner_links`
 // holds, per component (CSR `corner_offsets`), the links of its faces' corners in any order.
 void add_component_links(const BaseComplex& bc, const std::vector<std::uint32_t>& corner_offsets,
-                         std::vector<std::uint32_t>& corner_links, Arrays& a, nlohmann::json& flags) {
-  std::atomic<bool> derived = true;
+                         std::vector<std::uint32_t>& corner_links, bool derive, Arrays& a, nlohmann::json& flags) {
+  std::atomic<bool> derived = derive;
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(bc.component_count()), 1024),
                     [&](const tbb::blocked_range<std::uint32_t>& r) {
                       for (std::uint32_t c = r.begin(); c < r.end() && derived.load(std::memory_order_relaxed); ++c) {
@@ -455,6 +455,7 @@ void add_dual_surface_lists(const ExplorerInputs& in, const DualFaces& faces, co
 // the page does), each link's front its lower end, and the same sheets, dual vertices and polygons.
 // The cheap part of the test (before the arrays are made): the components and links.
 bool base_complex_is_mesh(const ExplorerInputs& in) {
+  if (!in.derive) return false;
   const BaseComplex& bc = *in.bc;
   const Topology& topo = *in.topo;
   if (bc.component_count() != topo.hex_count() || bc.link_count() != topo.edge_count()) return false;
@@ -512,7 +513,7 @@ void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const V
       [&] {
         std::vector<std::uint32_t> corner_offsets, corner_links;
         corner_links_by_component(*in.duals, in.bc->component_count(), corner_offsets, corner_links);
-        add_component_links(*in.bc, corner_offsets, corner_links, component_links, flags);
+        add_component_links(*in.bc, corner_offsets, corner_links, in.derive, component_links, flags);
       });
   a.append(component_links);
 }
@@ -835,8 +836,9 @@ bool components_from_dual_faces(const SheetDecomposition& d, const DualSurfaceAn
 // kExplorerListedIds ids (explorer/src/dom.js, idList): only those go, with each sheet's count.
 inline constexpr std::size_t kExplorerListedIds = 40;
 
-void add_sheet_lists(const SheetDecomposition& d, const DualSurfaceAnalyses& duals, Arrays& a, nlohmann::json& flags) {
-  const bool derived = components_from_dual_faces(d, duals);
+void add_sheet_lists(const SheetDecomposition& d, const DualSurfaceAnalyses& duals, bool derive, Arrays& a,
+                     nlohmann::json& flags) {
+  const bool derived = derive && components_from_dual_faces(d, duals);
   flags["sheet_components_from_dual_faces"] = derived;
   flags["sheet_side_patches_listed"] = kExplorerListedIds;
   std::vector<std::uint32_t> comp_offsets{0}, comps, side_offsets{0}, sides, side_counts;
@@ -914,7 +916,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
                        [&] {
                          if (in.constraints != nullptr) add_constraints(in, table, rest);
                          add_fine_dual(in, table, rest);
-                         add_sheet_lists(*in.sheets, *in.duals, rest, rest_flags);
+                         add_sheet_lists(*in.sheets, *in.duals, in.derive, rest, rest_flags);
                          add_relation_arrays(*in.sheets, rest);
                        });
   if (!corners && maybe_corners) links();
@@ -974,7 +976,7 @@ ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_sta
   // The arrays and the report sections read the same inputs and nothing else: side by side.
   Arrays a;
   nlohmann::json derived = nlohmann::json::object(), report;
-  const bool p_derived = in.analysed() && relation_p_from_side_patches(*in.sheets);
+  const bool p_derived = in.analysed() && in.derive && relation_p_from_side_patches(*in.sheets);
   const ExplorerHeadStart::Work* early = head_start != nullptr && in.analysed() ? head_start->take(*in.duals) : nullptr;
   tbb::parallel_invoke([&] { a = page_arrays(in, derived, early); }, [&] { report = report_sections(in, p_derived, early); });
   if (in.analysed()) derived["relation_p_from_side_patches"] = p_derived;

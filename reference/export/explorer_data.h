@@ -38,6 +38,10 @@ struct ExplorerInputs {
   const SheetDecomposition* sheets = nullptr;
   const DualSurfaceAnalyses* duals = nullptr;
   const ConstraintReport* constraints = nullptr;
+  // Leave out the arrays the page can rebuild from others (the `derived` flags of the meta).
+  // False sends every array as the analysis has it: a larger page, against which the page's own
+  // rebuilding is checked (`hexproof explore --all-arrays`, explorer/test/derived_arrays.mjs).
+  bool derive = true;
 
   bool analysed() const { return bc != nullptr; }
 };

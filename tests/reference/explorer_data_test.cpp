@@ -470,6 +470,26 @@ TEST(ExplorerData, FineDualArraysGiveEachBoundaryEdgeItsSheetAndChord) {
   }
 }
 
+// With `derive` off every array travels as the analysis has it, also those the page could
+// rebuild (the --all-arrays page that explorer/test/derived_arrays.mjs checks the page against).
+TEST(ExplorerData, WithoutDerivingEveryArrayTravels) {
+  const auto s = stages(split_tets({0, 0, 0, 1, 0, 0, 0, 1, 0, 0.3, 0.3, 1}, {0, 1, 2, 3}));
+  ExplorerInputs in = inputs(*s, validation_with_hexes({}));
+  in.derive = false;
+  const ExplorerData d = explorer_data(in);
+  for (const char* flag : {"base_complex_from_corners", "component_links_from_dual_faces",
+                           "sheet_components_from_dual_faces", "relation_p_from_side_patches"})
+    EXPECT_FALSE(d.meta.at("derived").at(flag).get<bool>()) << flag;
+  for (const char* kept : {"link_offsets", "link_vertices", "link_closed", "dual_vertex_link", "dual_face_points",
+                           "dual_face_component", "sheet_dual_faces", "component_links", "component_centroids",
+                           "sheet_components"})
+    EXPECT_TRUE(d.meta.at("arrays").contains(kept)) << kept;
+  EXPECT_FALSE(d.meta.at("arrays").contains("component_corners"));
+  EXPECT_EQ(d.meta.at("report").at("relations").at("columns").at("p").size(), s->sheets->relations().list().size());
+  // The same mesh with deriving on sends the corners instead (the next test).
+  EXPECT_TRUE(explorer_data(inputs(*s, validation_with_hexes({}))).meta.at("derived").at("base_complex_from_corners").get<bool>());
+}
+
 // A tet split into 4 hexes: every component one hex, every link one edge, so the page gets the
 // components' corners and rebuilds the links and dual surfaces (explorer_hex_complex.h). Redone
 // here as the page does it (links numbered by their ends' sorted pair), it gives back the
