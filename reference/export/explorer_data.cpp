@@ -9,6 +9,7 @@
 #include <exception>
 #include <initializer_list>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
@@ -31,6 +32,7 @@
 #include "reference/mesh/ids.h"
 #include "reference/relations/class_relations.h"
 #include "reference/report/constraints_report.h"
+#include "reference/report/json_stream.h"
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
 
@@ -783,14 +785,13 @@ struct ExplorerHeadStart::Work {
   std::exception_ptr error;
   DualFaces polygons;
   Arrays chords;
-  nlohmann::json dual_surfaces;  // the report section, without the lists the page does not show
 };
 
 namespace {
 
 // The report sections whose numbers the page shows, made by the same functions as analyze's JSON.
 // `p_derived`: the relations' m and p are not sent (relation_p_from_side_patches).
-nlohmann::json report_sections(const ExplorerInputs& in, bool p_derived, const ExplorerHeadStart::Work* early) {
+nlohmann::json report_sections(const ExplorerInputs& in, bool p_derived, DeferredJson& deferred) {
   nlohmann::json doc = in.validation_json;
   if (!in.analysed()) {
     doc["analysis"] = {{"done", false}, {"reason", in.reason}};
@@ -802,14 +803,14 @@ nlohmann::json report_sections(const ExplorerInputs& in, bool p_derived, const E
   doc["dual"] = dual_json(*in.dual, false);
   // Without the sheets' components, links, side patches and visits (the largest lists on fine
   // base complexes): the page takes components and side patches as arrays (add_sheet_lists).
-  add_sheet_sections(doc, *in.sheets, false, nullptr, false);
+  add_sheet_sections(doc, *in.sheets, false, &deferred, false);
   doc["relations"]["columns"] = p_derived ? nlohmann::json::object() : relation_columns(*in.sheets);
   doc["relations"]["kind_names"] = {relation_kind_name(RelationKind::kAdjacent),
                                     relation_kind_name(RelationKind::kIntersecting),
                                     relation_kind_name(RelationKind::kHybrid)};
-  doc["dual_surfaces"] = early != nullptr ? early->dual_surfaces : dual_surfaces_json(*in.duals, false);
+  doc["dual_surfaces"] = dual_surfaces_json(*in.duals, false, &deferred);
   // With its per-surface, per-curve and per-vertex lists: the constraints view shows them all.
-  doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, true);
+  doc["constraints"] = constraints_to_json(*in.topo, *in.constraints, true, &deferred);
   return doc;
 }
 
@@ -945,12 +946,8 @@ void ExplorerHeadStart::start(const DualSurfaceAnalyses& duals) {
   work_ = std::make_unique<Work>();
   work_->duals = &duals;
   work_->group.run([w = work_.get()] {
-    tbb::parallel_invoke(
-        [w] {
-          w->polygons = dual_faces(*w->duals);
-          add_chord_skeletons(*w->duals, w->polygons, w->chords);
-        },
-        [w] { w->dual_surfaces = dual_surfaces_json(*w->duals, false); });
+    w->polygons = dual_faces(*w->duals);
+    add_chord_skeletons(*w->duals, w->polygons, w->chords);
   });
 }
 
@@ -978,22 +975,44 @@ ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_sta
   nlohmann::json derived = nlohmann::json::object(), report;
   const bool p_derived = in.analysed() && in.derive && relation_p_from_side_patches(*in.sheets);
   const ExplorerHeadStart::Work* early = head_start != nullptr && in.analysed() ? head_start->take(*in.duals) : nullptr;
-  tbb::parallel_invoke([&] { a = page_arrays(in, derived, early); }, [&] { report = report_sections(in, p_derived, early); });
+  // The report's long lists are deferred: written straight into the payload (payload_head).
+  auto deferred = std::make_shared<DeferredJson>();
+  tbb::parallel_invoke([&] { a = page_arrays(in, derived, early); },
+                       [&] { report = report_sections(in, p_derived, *deferred); });
   if (in.analysed()) derived["relation_p_from_side_patches"] = p_derived;
   const Frame& f = a.frame;
   nlohmann::json meta = {{"format", "hexproof-explorer-7"}, {"title", in.title},  {"summary", lines_of(in.summary)},
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
                          {"frame", {{"origin", {f.origin[0], f.origin[1], f.origin[2]}}, {"step", f.step}}},
                          {"derived", std::move(derived)},    {"arrays", std::move(a.meta)}};
-  return {std::move(meta), std::move(a.bytes), a.first_end};
+  return {std::move(meta), std::move(a.bytes), a.first_end, std::move(deferred)};
+}
+
+nlohmann::json explorer_meta(const ExplorerData& data) {
+  if (!data.deferred || data.deferred->empty()) return data.meta;
+  std::ostringstream text;
+  JsonWriter w(text, /*pretty=*/false, data.deferred.get());
+  w.value(data.meta);
+  w.finish();
+  return nlohmann::json::parse(text.str());
 }
 
 namespace {
 
-// The packed payload's start: the meta's length (u32), the meta, zero padding to 4 bytes.
+// The packed payload's start: the meta's length (u32), the meta, zero padding to 4 bytes. The
+// meta's deferred lists are written as the walk reaches them, in parallel chunks (the bytes
+// are those of nlohmann's dump() of the whole document).
 std::string payload_head(const ExplorerData& data) {
   std::string head(4, '\0');
-  head += data.meta.dump();
+  if (data.deferred && !data.deferred->empty()) {
+    std::ostringstream text;
+    JsonWriter w(text, /*pretty=*/false, data.deferred.get(), /*parallel_lists=*/true);
+    w.value(data.meta);
+    w.finish();
+    head += std::move(text).str();
+  } else {
+    head += data.meta.dump();
+  }
   const auto n = static_cast<std::uint32_t>(head.size() - 4);
   std::memcpy(head.data(), &n, 4);
   head.resize((head.size() + 3) / 4 * 4, '\0');

@@ -16,6 +16,7 @@
 #include "reference/dual/fine_dual.h"
 #include "reference/mesh/hex_mesh.h"
 #include "reference/report/dual_surfaces_report.h"
+#include "reference/report/json_stream.h"
 #include "reference/sheets/sheet_decomposition.h"
 #include "reference/singularity/singularity_graph.h"
 #include "reference/topology/topology.h"
@@ -51,10 +52,14 @@ struct ExplorerInputs {
 // "arrays": {name: {"type": "f32"|"u32"|"u8", "count", "offset", "encoding":
 // "plain"|"delta"|"quantized"}}}; `bytes` holds the arrays, each at its 4-aligned offset, 4-byte
 // ones in byte planes (explorer_data.cpp, docs/explorer.md "Data"). Deterministic: the same inputs give the same bytes.
+// The report's long lists (the dual surfaces', the constraints' and the sheets' quality lists)
+// stand in `meta` as placeholders of `deferred`, whose writers read the analysis: it must
+// outlive the data until the payload is written. explorer_meta gives the whole meta.
 struct ExplorerData {
   nlohmann::json meta;
   std::string bytes;
   std::size_t first_bytes = 0;  // bytes[0, first_bytes): the arrays the page's first frame draws
+  std::shared_ptr<const DeferredJson> deferred;
 };
 
 // The part of the page that needs only the dual surfaces (their polygons and the chord
@@ -92,6 +97,9 @@ inline constexpr std::size_t kExplorerPieceBytes = std::size_t{1} << 20;
 std::string explorer_payload(const ExplorerData& data);
 // The same pieces one by one (each gzip member in base64), for a writer that streams them.
 std::vector<std::string> explorer_payload_pieces(const ExplorerData& data);
+
+// The meta as the page gets it, its deferred lists written out (for tests and tools).
+nlohmann::json explorer_meta(const ExplorerData& data);
 
 // One typed array decoded back (for tests and tools), as the page decodes it: the values as
 // doubles (exact for u32 and u8; points within half a quantization step, meta.frame.step / 2,

@@ -97,7 +97,7 @@ TEST(ExplorerData, BoundaryQuadsDecodeToTheMeshBoundary) {
 TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
-  const nlohmann::json& r = d.meta.at("report");
+  const nlohmann::json r = explorer_meta(d).at("report");
   const auto curve_offsets = ints(d, "curve_offsets"), valence = ints(d, "curve_valence");
   ASSERT_EQ(curve_offsets.size(), r.at("singularities").at("curve_count").get<std::size_t>() + 1);
   EXPECT_EQ(curve_offsets.back(), r.at("singularities").at("edges").get<std::uint32_t>());
@@ -184,7 +184,7 @@ TEST(ExplorerData, StructureArraysMatchTheReportCounts) {
 TEST(ExplorerData, SheetListsDecodeToTheDecomposition) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
-  const auto& list = d.meta.at("report").at("sheets").at("list");
+  const auto list = explorer_meta(d).at("report").at("sheets").at("list");
   const auto side_offsets = ints(d, "sheet_side_patch_offsets"), sides = ints(d, "sheet_side_patches"),
              side_counts = ints(d, "sheet_side_patch_counts");
   // The side patches the sheet panel lists (the first 40) and their count.
@@ -232,7 +232,7 @@ TEST(ExplorerData, SheetSectionsWithoutComponentsDropOnlyThem) {
 // (the paper profile: p from the side-patch counts), JSON columns (m, p): entry i of every one
 // is relation i, and the page's m and p are the report's doubles.
 void expect_relation_list(const ExplorerData& d, const SheetDecomposition& sheets, bool p_derived) {
-  const nlohmann::json& relations = d.meta.at("report").at("relations");
+  const nlohmann::json relations = explorer_meta(d).at("report").at("relations");
   const nlohmann::json want = relation_list_json(sheets);
   ASSERT_FALSE(relations.contains("list"));
   ASSERT_GT(want.size(), 0u);
@@ -279,7 +279,7 @@ TEST(ExplorerData, RelationColumnsTravelUnderTheCodeProfile) {
 TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
   const auto s = stages(read_mesh(testing::shipped_corpus() / "2023_Zoccheddu_HexBox/Rocket.mesh").mesh);
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
-  const nlohmann::json& list = d.meta.at("report").at("dual_surfaces").at("list");
+  const nlohmann::json list = explorer_meta(d).at("report").at("dual_surfaces").at("list");
   const auto sheet_faces = ints(d, "sheet_dual_faces"), face_comp = ints(d, "dual_face_component");
   ASSERT_EQ(sheet_faces.size(), d.meta.at("report").at("sheets").at("count").get<std::size_t>() + 1);
   for (std::uint32_t sh = 0; sh + 1 < sheet_faces.size(); ++sh) {
@@ -398,7 +398,7 @@ TEST(ExplorerData, DualSurfacesAndChordsDecodeToTheirSheets) {
 TEST(ExplorerData, ConstraintArraysMatchTheConstraintsSection) {
   const auto s = stages(make_grid(2, 3, 4));
   const ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
-  const nlohmann::json& c = d.meta.at("report").at("constraints");
+  const nlohmann::json c = explorer_meta(d).at("report").at("constraints");
   ASSERT_EQ(c.at("surface_list").size(), 6u);
   ASSERT_EQ(c.at("curve_list").size(), 12u);
   ASSERT_EQ(c.at("vertex_list").size(), 8u);
@@ -644,7 +644,11 @@ TEST(ExplorerPage, PayloadUnpacksToTheMetaAndArrays) {
   std::memcpy(&n, raw.data(), 4);
   const nlohmann::json meta = nlohmann::json::parse(raw.substr(4, n));
   EXPECT_EQ(meta.at("title"), "a</script>b");
-  EXPECT_EQ(meta, d.meta);
+  EXPECT_EQ(meta, explorer_meta(d));
+  // The report's lists were deferred and written straight in: the same text as the whole meta's dump().
+  ASSERT_TRUE(d.deferred && !d.deferred->empty());
+  EXPECT_NE(d.meta.dump(), meta.dump());  // placeholders in the meta itself
+  EXPECT_EQ(raw.substr(4, n), meta.dump());
   EXPECT_EQ(raw.substr((4 + n + 3) / 4 * 4), d.bytes);
   EXPECT_THROW(explorer_page("<html>", payload), std::invalid_argument);
 }
@@ -698,7 +702,7 @@ TEST(ExplorerPage, AMetaLongerThanAPieceIsCutToo) {
   std::uint32_t n = 0;
   std::memcpy(&n, raw.data(), 4);
   ASSERT_GT(n, 2 * kExplorerPieceBytes);
-  EXPECT_EQ(nlohmann::json::parse(raw.substr(4, n)), d.meta);
+  EXPECT_EQ(nlohmann::json::parse(raw.substr(4, n)), explorer_meta(d));
   const std::size_t base = (4 + n + 3) / 4 * 4;
   EXPECT_EQ(raw.substr(base), d.bytes);
   EXPECT_EQ(pieces, (base + d.bytes.size() + kExplorerPieceBytes - 1) / kExplorerPieceBytes);
