@@ -185,6 +185,8 @@ class VertexTable {
  public:
   explicit VertexTable(std::size_t vertex_count) : index_(vertex_count, kNone) {}
   void mark(VertexId v) { index_[v.value] = 0; }
+  // The same from several threads at once (each store the same value).
+  void mark_shared(VertexId v) { std::atomic_ref<std::uint32_t>(index_[v.value]).store(0, std::memory_order_relaxed); }
   void number() {
     std::uint32_t next = 0;
     for (std::uint32_t& i : index_)
@@ -218,9 +220,13 @@ void mark_structure(const ExplorerInputs& in, VertexTable& table) {
   for (EdgeId e : in.sing->irregular_edges())
     for (VertexId v : topo.edge_vertices(e)) table.mark(v);
   for (VertexId v : in.sing->singular_vertices()) table.mark(v);
-  for (LinkId l : in.bc->links())
-    for (EdgeId e : in.bc->link_edges(l))
-      for (VertexId v : topo.edge_vertices(e)) table.mark(v);
+  // The links' vertices (every mesh vertex on a fine base complex), marked in parallel blocks.
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(in.bc->link_count()), 4096),
+                    [&](const tbb::blocked_range<std::uint32_t>& r) {
+                      for (std::uint32_t l = r.begin(); l < r.end(); ++l)
+                        for (EdgeId e : in.bc->link_edges(LinkId(l)))
+                          for (VertexId v : topo.edge_vertices(e)) table.mark_shared(v);
+                    });
   for (VertexId v : in.bc->corners()) table.mark(v);
 }
 

@@ -34,13 +34,13 @@ HexComplexArrays hex_complex_arrays(std::span<const std::uint32_t> corners, std:
       out.link_ends[2 * l] = std::min(a, b);
       out.link_ends[2 * l + 1] = std::max(a, b);
     }
-    // The smaller root wins, so every class's root is its smallest link.
+    // The smallest of a cycle's four roots becomes the root of the others, so every class's
+    // root is its smallest link (four finds per cycle, not two per pair).
     for (const auto& cycle : kAxisCycles) {
-      for (int k = 1; k < 4; ++k) {
-        const std::uint32_t x = find_root(parent, edge_link[12 * h + cycle[0]]),
-                            y = find_root(parent, edge_link[12 * h + cycle[k]]);
-        parent[std::max(x, y)] = std::min(x, y);
-      }
+      std::array<std::uint32_t, 4> roots{};
+      for (int k = 0; k < 4; ++k) roots[k] = find_root(parent, edge_link[12 * h + cycle[k]]);
+      const std::uint32_t low = std::min(std::min(roots[0], roots[1]), std::min(roots[2], roots[3]));
+      for (const std::uint32_t r : roots) parent[r] = low;
     }
   }
   // Sheets numbered by their smallest link; each sheet's links (its dual vertices) increasing.
