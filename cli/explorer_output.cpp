@@ -2,21 +2,29 @@
 
 #include <cstdio>
 
+#include <tbb/parallel_invoke.h>
+
 #include "cli/explorer_template.h"
 #include "reference/export/explorer_page.h"
 #include "validators/validation_report.h"
 
 using namespace hexproof::validators;
 
+#include <chrono>
+#include <cstdio>
+namespace probe_ns { struct Probe{const char*n;std::chrono::steady_clock::time_point t=std::chrono::steady_clock::now();~Probe(){std::fprintf(stderr,"probe %s %.4f\n",n,std::chrono::duration<double>(std::chrono::steady_clock::now()-t).count());}}; }
+using probe_ns::Probe;
+#include <optional>
 namespace hexproof::cli {
 
 ExplorerInputs explorer_inputs(const AnalyzedMesh& m) {
   const Analysis& an = m.analysis;
   ExplorerInputs in;
   in.title = std::filesystem::path(m.path).filename().string();
-  in.summary = m.summary();
   in.reason = an.refusal();
-  in.validation_json = m.with_source(to_json(an.validation()));
+  // Two independent texts of a millisecond each, side by side.
+  tbb::parallel_invoke([&] { in.summary = m.summary(); },
+                       [&] { in.validation_json = m.with_source(to_json(an.validation())); });
   in.mesh = &an.mesh();
   in.topo = &an.topology();
   if (an.has(AnalysisStage::kConstraints)) {
@@ -45,7 +53,9 @@ bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& pat
                  path.string().c_str());
     return false;
   }
+  std::optional<Probe> pin; pin.emplace(Probe{"inputs"});
   ExplorerInputs in = explorer_inputs(m);
+  pin.reset();
   in.derive = derive;
   write_explorer_page(explorer_template(), explorer_data(in, head_start), path);
   return true;

@@ -36,6 +36,10 @@
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
 
+#include <chrono>
+#include <cstdio>
+namespace probe_ns { struct Probe{const char*n;std::chrono::steady_clock::time_point t=std::chrono::steady_clock::now();~Probe(){std::fprintf(stderr,"probe %s %.4f\n",n,std::chrono::duration<double>(std::chrono::steady_clock::now()-t).count());}}; }
+using probe_ns::Probe;
 namespace hexproof {
 namespace {
 
@@ -184,8 +188,7 @@ void push_point(std::vector<float>& out, const Point3& p) {
 class VertexTable {
  public:
   explicit VertexTable(std::size_t vertex_count) : index_(vertex_count, kNone) {}
-  void mark(VertexId v) { index_[v.value] = 0; }
-  // The same from several threads at once (each store the same value).
+  // Marks v as drawn; from several threads at once (each stores the same value).
   void mark_shared(VertexId v) { std::atomic_ref<std::uint32_t>(index_[v.value]).store(0, std::memory_order_relaxed); }
   void number() {
     std::uint32_t next = 0;
@@ -218,16 +221,23 @@ std::vector<FaceId> boundary_faces(const Topology& topo) {
 void mark_structure(const ExplorerInputs& in, VertexTable& table) {
   const Topology& topo = *in.topo;
   for (EdgeId e : in.sing->irregular_edges())
-    for (VertexId v : topo.edge_vertices(e)) table.mark(v);
-  for (VertexId v : in.sing->singular_vertices()) table.mark(v);
-  // The links' vertices (every mesh vertex on a fine base complex), marked in parallel blocks.
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(in.bc->link_count()), 4096),
+    for (VertexId v : topo.edge_vertices(e)) table.mark_shared(v);
+  for (VertexId v : in.sing->singular_vertices()) table.mark_shared(v);
+  // The links' vertices: when every edge is on a link (a base complex as fine as the mesh), those
+  // are the hexes' vertices, marked from the hex list (the edges' ends are three loads apart);
+  // otherwise link by link, in parallel blocks.
+  if (in.bc->complex_edge_count() == topo.edge_count()) {
+    for (HexId h : topo.hexes())
+      for (std::uint32_t v : topo.hex_vertices(h)) table.mark_shared(VertexId(v));
+  } else {
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(in.bc->link_count()), 4096),
                     [&](const tbb::blocked_range<std::uint32_t>& r) {
                       for (std::uint32_t l = r.begin(); l < r.end(); ++l)
                         for (EdgeId e : in.bc->link_edges(LinkId(l)))
                           for (VertexId v : topo.edge_vertices(e)) table.mark_shared(v);
                     });
-  for (VertexId v : in.bc->corners()) table.mark(v);
+  }
+  for (VertexId v : in.bc->corners()) table.mark_shared(v);
 }
 
 // Boundary quads in face-id order, with (when analysed) their hex's component.
@@ -478,11 +488,11 @@ bool base_complex_is_mesh(const ExplorerInputs& in) {
   return true;
 }
 
+// Called when base_complex_is_mesh holds.
 std::optional<std::vector<std::uint32_t>> hex_complex_corners(const ExplorerInputs& in, const VertexTable& table,
                                                               const DualFaces& polygons) {
   const BaseComplex& bc = *in.bc;
   const Topology& topo = *in.topo;
-  if (!base_complex_is_mesh(in)) return std::nullopt;
   std::vector<std::uint32_t> corners;
   corners.reserve(8 * topo.hex_count());
   for (HexId h : topo.hexes())
@@ -881,17 +891,32 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 // The typed arrays of the page (`derived` gets which lists the page rebuilds from others).
 Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const ExplorerHeadStart::Work* early) {
-  const std::vector<FaceId> faces = boundary_faces(*in.topo);
+  std::optional<Probe> ppre; ppre.emplace(Probe{"pre"});
+  // The vertices the page draws (boundary and structure, marked side by side), the frame, and
+  // whether the page may rebuild the base complex from corners: four independent scans.
+  std::vector<FaceId> faces;
   VertexTable table(in.mesh->vertex_count());
-  for (FaceId f : faces)
-    for (VertexId v : in.topo->face_vertices(f)) table.mark(v);
-  if (in.analysed()) mark_structure(in, table);
+  Frame frame;
+  bool maybe_corners = false;
+  tbb::parallel_invoke(
+      [&] {
+        faces = boundary_faces(*in.topo);
+        for (FaceId f : faces)
+          for (VertexId v : in.topo->face_vertices(f)) table.mark_shared(v);
+      },
+      [&] {
+        if (in.analysed()) mark_structure(in, table);
+      },
+      [&] { frame = frame_of(*in.mesh); },
+      // The links are made at once unless the page may well rebuild them (then only if it cannot).
+      [&] { maybe_corners = in.analysed() && base_complex_is_mesh(in); });
   table.number();
   Arrays a, link_head, link_tail, duals, chords, rest;
-  a.frame = link_head.frame = link_tail.frame = duals.frame = chords.frame = rest.frame = frame_of(*in.mesh);
+  a.frame = link_head.frame = link_tail.frame = duals.frame = chords.frame = rest.frame = frame;
   // The first frame's arrays first (the page's first piece), then the others; sets made side by
   // side (they read the same inputs and nothing else) and joined in a fixed order.
   const auto first = [&] {
+    Probe pr{"first"};
     a.f32("points", table.points(*in.mesh));
     add_boundary(in, faces, table, a);
     add_check_elements(in, a);
@@ -902,17 +927,17 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
     a.end_first_frame();
     return a;
   }
+  ppre.reset();
   nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
   std::optional<DualFaces> made_here;
   if (early == nullptr) made_here.emplace(dual_faces(*in.duals));
   const DualFaces& polygons = early != nullptr ? early->polygons : *made_here;
   std::optional<std::vector<std::uint32_t>> corners;  // when the page rebuilds the base complex
-  // The links are made at once unless the page may well rebuild them (then only if it cannot).
-  const bool maybe_corners = base_complex_is_mesh(in);
   const auto links = [&] { add_links(*in.topo, *in.bc, table, link_head, link_tail); };
   tbb::parallel_invoke(first, [&] { if (!maybe_corners) links(); },
                        [&] {
-                         corners = hex_complex_corners(in, table, polygons);
+                         Probe pr{"duals"};
+                         {Probe pc{"hexcheck"}; if (maybe_corners) corners = hex_complex_corners(in, table, polygons);}
                          add_dual_surfaces(in, polygons, table, corners, duals, dual_flags);
                          // With the links from the dual faces, the page anchors each component at
                          // the mean of its links' dual-surface points; otherwise the centroids are sent.
@@ -921,6 +946,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
                        },
                        [&] { if (early == nullptr) add_chord_skeletons(*in.duals, polygons, chords); },
                        [&] {
+                         Probe pr{"rest"};
                          if (in.constraints != nullptr) add_constraints(in, table, rest);
                          add_fine_dual(in, table, rest);
                          add_sheet_lists(*in.sheets, *in.duals, in.derive, rest, rest_flags);
@@ -983,8 +1009,8 @@ ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_sta
   const ExplorerHeadStart::Work* early = head_start != nullptr && in.analysed() ? head_start->take(*in.duals) : nullptr;
   // The report's long lists are deferred: written straight into the payload (payload_head).
   auto deferred = std::make_shared<DeferredJson>();
-  tbb::parallel_invoke([&] { a = page_arrays(in, derived, early); },
-                       [&] { report = report_sections(in, p_derived, *deferred); });
+  {Probe pd{"data"}; tbb::parallel_invoke([&] { Probe pa{"arrays"}; a = page_arrays(in, derived, early); },
+                       [&] { Probe pr{"report"}; report = report_sections(in, p_derived, *deferred); });}
   if (in.analysed()) derived["relation_p_from_side_patches"] = p_derived;
   const Frame& f = a.frame;
   nlohmann::json meta = {{"format", "hexproof-explorer-7"}, {"title", in.title},  {"summary", lines_of(in.summary)},
@@ -1009,6 +1035,7 @@ namespace {
 // meta's deferred lists are written as the walk reaches them, in parallel chunks (the bytes
 // are those of nlohmann's dump() of the whole document).
 std::string payload_head(const ExplorerData& data) {
+  Probe ph{"head"};
   std::string head(4, '\0');
   if (data.deferred && !data.deferred->empty()) {
     std::ostringstream text;
@@ -1043,6 +1070,7 @@ std::vector<std::string> explorer_payload_pieces(const ExplorerData& data) {
     std::vector<std::string> out(begins.size() + 1);
     tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) {
       if (k == 0) {
+        Probe p0{"piece0"};
         out[0] = gzip_base64(payload_head(data).append(data.bytes, 0, first_bytes));
       } else {
         out[k] = gzip_base64(std::string_view(data.bytes).substr(begins[k - 1], kExplorerPieceBytes));

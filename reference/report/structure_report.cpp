@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "reference/mesh/errors.h"
 
@@ -38,10 +39,19 @@ nlohmann::json edge_pairs(const Topology& topo, auto edges) {
 
 // Irregular edges by (kind, valence), e.g. "boundary_1": 12.
 std::map<std::string, std::size_t> valence_histogram(const Topology& topo, const SingularityGraph& sing) {
-  std::map<std::string, std::size_t> h;
+  // Counted by (on the boundary, valence) first, named once per bin: a key string per edge was a
+  // millisecond on a 40k-edge singular graph.
+  std::vector<std::size_t> counts[2];
   for (EdgeId e : sing.irregular_edges()) {
-    ++h[std::string(topo.edge_on_boundary(e) ? "boundary_" : "interior_") + std::to_string(topo.edge_valence(e))];
+    std::vector<std::size_t>& c = counts[topo.edge_on_boundary(e) ? 1 : 0];
+    const std::size_t v = topo.edge_valence(e);
+    if (v >= c.size()) c.resize(v + 1, 0);
+    ++c[v];
   }
+  std::map<std::string, std::size_t> h;
+  for (int b = 0; b < 2; ++b)
+    for (std::size_t v = 0; v < counts[b].size(); ++v)
+      if (counts[b][v] > 0) h[std::string(b == 1 ? "boundary_" : "interior_") + std::to_string(v)] = counts[b][v];
   return h;
 }
 
