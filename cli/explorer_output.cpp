@@ -40,8 +40,9 @@ ExplorerInputs explorer_inputs(const AnalyzedMesh& m) {
 
 void explorer_head_start(AnalysisOptions& options, ExplorerHeadStart& head_start) {
   if (!explorer_available()) return;
-  options.beside_constraints = [&head_start](const DualSurfaceAnalyses& duals) -> std::function<void()> {
-    head_start.start(duals);
+  options.beside_constraints = [&head_start](const Topology& topo, const BaseComplex& bc,
+                                             const DualSurfaceAnalyses& duals) -> std::function<void()> {
+    head_start.start(topo, bc, duals);
     return [&head_start] { head_start.wait(); };
   };
 }

@@ -133,7 +133,7 @@ void run_structure_stages(Analysis::State& s) {
   // The work beside the constraints reads the dual surfaces: if the constraints throw, it must
   // end before they are freed.
   std::function<void()> wait_beside;
-  if (o.beside_constraints) wait_beside = o.beside_constraints(s.duals);
+  if (o.beside_constraints) wait_beside = o.beside_constraints(s.topo, s.bc, s.duals);
   struct WaitIfThrown {
     std::function<void()>& wait;
     ~WaitIfThrown() {

@@ -472,10 +472,7 @@ void add_dual_surface_lists(const ExplorerInputs& in, const DualFaces& faces, co
 // c), every link one edge (link l is edge l, which Topology numbers by its ends' sorted pair, as
 // the page does), each link's front its lower end, and the same sheets, dual vertices and polygons.
 // The cheap part of the test (before the arrays are made): the components and links.
-bool base_complex_is_mesh(const ExplorerInputs& in) {
-  if (!in.derive) return false;
-  const BaseComplex& bc = *in.bc;
-  const Topology& topo = *in.topo;
+bool base_complex_is_mesh(const Topology& topo, const BaseComplex& bc) {
   if (bc.component_count() != topo.hex_count() || bc.link_count() != topo.edge_count()) return false;
   for (ComponentId c : bc.components()) {
     const auto hexes = bc.component_hexes(c);
@@ -488,29 +485,37 @@ bool base_complex_is_mesh(const ExplorerInputs& in) {
   return true;
 }
 
-// Called when base_complex_is_mesh holds.
-std::optional<std::vector<std::uint32_t>> hex_complex_corners(const ExplorerInputs& in, const VertexTable& table,
-                                                              const DualFaces& polygons) {
-  const BaseComplex& bc = *in.bc;
-  const Topology& topo = *in.topo;
-  std::vector<std::uint32_t> corners;
-  corners.reserve(8 * topo.hex_count());
-  for (HexId h : topo.hexes())
-    for (std::uint32_t v : topo.hex_vertices(h)) {
-      if (table[VertexId(v)] == kNone) return std::nullopt;
-      corners.push_back(table[VertexId(v)]);
-    }
-  const HexComplexArrays got = hex_complex_arrays(corners, topo.hex_edges(), bc.link_count());
+// Whether the page's hex complex of the mesh's own corners gives back the analysis's links (their
+// ends), dual vertices and polygons. Called when base_complex_is_mesh holds. On mesh vertex ids:
+// the page's `points` ids number the drawn vertices in id order, so every end that is the smaller
+// of its two is so in both numberings.
+bool hex_complex_matches(const Topology& topo, const BaseComplex& bc, const DualSurfaceAnalyses& duals,
+                         const DualFaces& polygons) {
+  const HexComplexArrays got = hex_complex_arrays(topo.hex_vertices(), topo.hex_edges(), bc.link_count());
   for (LinkId l : bc.links()) {
-    if (got.link_ends[2 * l.value] != table[bc.link(l).front] || got.link_ends[2 * l.value + 1] != table[bc.link(l).back])
-      return std::nullopt;
+    if (got.link_ends[2 * l.value] != bc.link(l).front.value || got.link_ends[2 * l.value + 1] != bc.link(l).back.value)
+      return false;
   }
   std::vector<std::uint32_t> vertex_link;
-  for (const auto& analysis : *in.duals)
+  vertex_link.reserve(polygons.vertex_count);
+  for (const auto& analysis : duals)
     for (LinkId l : analysis->dual().vertex_link) vertex_link.push_back(l.value);
-  if (got.dual_vertex_link != vertex_link || got.face_offsets != polygons.offsets || got.face_points != polygons.points ||
-      got.face_component != polygons.component || got.sheet_faces != polygons.sheet_faces)
-    return std::nullopt;
+  return got.dual_vertex_link == vertex_link && got.face_offsets == polygons.offsets &&
+         got.face_points == polygons.points && got.face_component == polygons.component &&
+         got.sheet_faces == polygons.sheet_faces;
+}
+
+// Each component's 8 corners as `points` ids, when every one of them is drawn.
+std::optional<std::vector<std::uint32_t>> component_corners(const Topology& topo, const VertexTable& table) {
+  std::vector<std::uint32_t> corners(topo.hex_vertices().size());
+  std::atomic<bool> drawn = true;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, corners.size(), kEncodeBlock), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      corners[i] = table[VertexId(topo.hex_vertices()[i])];
+      if (corners[i] == kNone) drawn = false;
+    }
+  });
+  if (!drawn) return std::nullopt;
   return corners;
 }
 
@@ -801,6 +806,7 @@ struct ExplorerHeadStart::Work {
   std::exception_ptr error;
   DualFaces polygons;
   Arrays chords;
+  bool hex_complex_matches = false;  // hex_complex_matches, when base_complex_is_mesh
 };
 
 namespace {
@@ -909,7 +915,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
       },
       [&] { frame = frame_of(*in.mesh); },
       // The links are made at once unless the page may well rebuild them (then only if it cannot).
-      [&] { maybe_corners = in.analysed() && base_complex_is_mesh(in); });
+      [&] { maybe_corners = in.analysed() && in.derive && base_complex_is_mesh(*in.topo, *in.bc); });
   table.number();
   Arrays a, link_head, link_tail, duals, chords, rest;
   a.frame = link_head.frame = link_tail.frame = duals.frame = chords.frame = rest.frame = frame;
@@ -937,7 +943,10 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
   tbb::parallel_invoke(first, [&] { if (!maybe_corners) links(); },
                        [&] {
                          Probe pr{"duals"};
-                         {Probe pc{"hexcheck"}; if (maybe_corners) corners = hex_complex_corners(in, table, polygons);}
+                         {Probe pc{"hexcheck"};
+                         if (maybe_corners && (early != nullptr ? early->hex_complex_matches
+                                                                : hex_complex_matches(*in.topo, *in.bc, *in.duals, polygons)))
+                           corners = component_corners(*in.topo, table);}
                          add_dual_surfaces(in, polygons, table, corners, duals, dual_flags);
                          // With the links from the dual faces, the page anchors each component at
                          // the mean of its links' dual-surface points; otherwise the centroids are sent.
@@ -973,13 +982,17 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
 ExplorerHeadStart::ExplorerHeadStart() = default;
 ExplorerHeadStart::~ExplorerHeadStart() { wait(); }
 
-void ExplorerHeadStart::start(const DualSurfaceAnalyses& duals) {
+void ExplorerHeadStart::start(const Topology& topo, const BaseComplex& bc, const DualSurfaceAnalyses& duals) {
   if (work_) return;
   work_ = std::make_unique<Work>();
   work_->duals = &duals;
-  work_->group.run([w = work_.get()] {
+  work_->group.run([w = work_.get(), &topo, &bc] {
     w->polygons = dual_faces(*w->duals);
-    add_chord_skeletons(*w->duals, w->polygons, w->chords);
+    tbb::parallel_invoke([w] { add_chord_skeletons(*w->duals, w->polygons, w->chords); },
+                         [w, &topo, &bc] {
+                           w->hex_complex_matches = base_complex_is_mesh(topo, bc) &&
+                                                    hex_complex_matches(topo, bc, *w->duals, w->polygons);
+                         });
   });
 }
 

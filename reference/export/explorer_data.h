@@ -62,8 +62,9 @@ struct ExplorerData {
   std::shared_ptr<const DeferredJson> deferred;
 };
 
-// The part of the page that needs only the dual surfaces (their polygons and the chord
-// skeletons' codes: a third of the writing on fine base complexes), made on TBB's threads while
+// The part of the page that needs only the dual surfaces and the base complex (their polygons,
+// the chord skeletons' codes and the check of the hex complex: a third of the writing on fine
+// base complexes), made on TBB's threads while
 // the analysis goes on with the constraints (AnalysisOptions::beside_constraints, which uses
 // cores the constraints leave idle). explorer_data takes it instead of making it again.
 class ExplorerHeadStart {
@@ -72,8 +73,9 @@ class ExplorerHeadStart {
   ~ExplorerHeadStart();  // waits for the work
   ExplorerHeadStart(const ExplorerHeadStart&) = delete;
   ExplorerHeadStart& operator=(const ExplorerHeadStart&) = delete;
-  // Starts the work on `duals` (once; a second call is ignored).
-  void start(const DualSurfaceAnalyses& duals);
+  // Starts the work on `duals` (once; a second call is ignored). `topo` and `bc` are the
+  // analysis's, for the check that the page may rebuild the base complex from corners.
+  void start(const Topology& topo, const BaseComplex& bc, const DualSurfaceAnalyses& duals);
   // Waits for the work; an error it met is kept for explorer_data to throw.
   void wait() noexcept;
   struct Work;

@@ -78,6 +78,7 @@ class Topology {
   }
   FaceId hex_face(HexId h, int local_face) const { return FaceId(hex_faces_[6 * h.value + local_face]); }
   EdgeId hex_edge(HexId h, int local_edge) const { return EdgeId(hex_edges_[12 * h.value + local_edge]); }
+  std::span<const std::uint32_t> hex_vertices() const { return hex_vertices_; }  // 8 per hex
   std::span<const std::uint32_t> hex_faces() const { return hex_faces_; }
   std::span<const std::uint32_t> hex_edges() const { return hex_edges_; }
 

@@ -103,7 +103,8 @@ TEST(Analysis, WorkBesideTheConstraintsGetsTheDualSurfaces) {
   options.progress = [&](std::string_view stage, bool done) {
     if (!done) events.emplace_back(stage);
   };
-  options.beside_constraints = [&](const std::vector<std::unique_ptr<DualSurfaceAnalysis>>& duals) {
+  options.beside_constraints = [&](const Topology&, const BaseComplex&,
+                                   const std::vector<std::unique_ptr<DualSurfaceAnalysis>>& duals) {
     events.emplace_back("beside");
     seen = &duals;
     return std::function<void()>([&] { events.emplace_back("waited"); });

@@ -596,13 +596,13 @@ TEST(ExplorerData, AHeadStartGivesTheSameBytes) {
   const std::string plain = explorer_payload(explorer_data(inputs(*s, validation_with_hexes({}))));
   {
     ExplorerHeadStart head_start;
-    head_start.start(s->duals);
-    head_start.start(s->duals);  // a second start is ignored
+    head_start.start(s->a.topo, s->a.bc, s->duals);
+    head_start.start(s->a.topo, s->a.bc, s->duals);  // a second start is ignored
     EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})), &head_start)), plain);
   }
   const auto other = stages(make_grid(2, 1, 1));
   ExplorerHeadStart elsewhere;
-  elsewhere.start(other->duals);
+  elsewhere.start(other->a.topo, other->a.bc, other->duals);
   elsewhere.wait();
   EXPECT_EQ(elsewhere.take(s->duals), nullptr);
   EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})), &elsewhere)), plain);
