@@ -10,11 +10,6 @@
 
 using namespace hexproof::validators;
 
-#include <chrono>
-#include <cstdio>
-namespace probe_ns { struct Probe{const char*n;std::chrono::steady_clock::time_point t=std::chrono::steady_clock::now();~Probe(){std::fprintf(stderr,"probe %s %.4f\n",n,std::chrono::duration<double>(std::chrono::steady_clock::now()-t).count());}}; }
-using probe_ns::Probe;
-#include <optional>
 namespace hexproof::cli {
 
 ExplorerInputs explorer_inputs(const AnalyzedMesh& m) {
@@ -54,9 +49,7 @@ bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& pat
                  path.string().c_str());
     return false;
   }
-  std::optional<Probe> pin; pin.emplace(Probe{"inputs"});
   ExplorerInputs in = explorer_inputs(m);
-  pin.reset();
   in.derive = derive;
   write_explorer_page(explorer_template(), explorer_data(in, head_start), path);
   return true;

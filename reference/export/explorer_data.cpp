@@ -36,10 +36,6 @@
 #include "reference/report/sheets_report.h"
 #include "reference/report/structure_report.h"
 
-#include <chrono>
-#include <cstdio>
-namespace probe_ns { struct Probe{const char*n;std::chrono::steady_clock::time_point t=std::chrono::steady_clock::now();~Probe(){std::fprintf(stderr,"probe %s %.4f\n",n,std::chrono::duration<double>(std::chrono::steady_clock::now()-t).count());}}; }
-using probe_ns::Probe;
 namespace hexproof {
 namespace {
 
@@ -897,7 +893,6 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 // The typed arrays of the page (`derived` gets which lists the page rebuilds from others).
 Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const ExplorerHeadStart::Work* early) {
-  std::optional<Probe> ppre; ppre.emplace(Probe{"pre"});
   // The vertices the page draws (boundary and structure, marked side by side), the frame, and
   // whether the page may rebuild the base complex from corners: four independent scans.
   std::vector<FaceId> faces;
@@ -922,7 +917,6 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
   // The first frame's arrays first (the page's first piece), then the others; sets made side by
   // side (they read the same inputs and nothing else) and joined in a fixed order.
   const auto first = [&] {
-    Probe pr{"first"};
     a.f32("points", table.points(*in.mesh));
     add_boundary(in, faces, table, a);
     add_check_elements(in, a);
@@ -933,7 +927,6 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
     a.end_first_frame();
     return a;
   }
-  ppre.reset();
   nlohmann::json dual_flags = nlohmann::json::object(), rest_flags = nlohmann::json::object();
   std::optional<DualFaces> made_here;
   if (early == nullptr) made_here.emplace(dual_faces(*in.duals));
@@ -942,11 +935,9 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
   const auto links = [&] { add_links(*in.topo, *in.bc, table, link_head, link_tail); };
   tbb::parallel_invoke(first, [&] { if (!maybe_corners) links(); },
                        [&] {
-                         Probe pr{"duals"};
-                         {Probe pc{"hexcheck"};
                          if (maybe_corners && (early != nullptr ? early->hex_complex_matches
                                                                 : hex_complex_matches(*in.topo, *in.bc, *in.duals, polygons)))
-                           corners = component_corners(*in.topo, table);}
+                           corners = component_corners(*in.topo, table);
                          add_dual_surfaces(in, polygons, table, corners, duals, dual_flags);
                          // With the links from the dual faces, the page anchors each component at
                          // the mean of its links' dual-surface points; otherwise the centroids are sent.
@@ -955,7 +946,6 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
                        },
                        [&] { if (early == nullptr) add_chord_skeletons(*in.duals, polygons, chords); },
                        [&] {
-                         Probe pr{"rest"};
                          if (in.constraints != nullptr) add_constraints(in, table, rest);
                          add_fine_dual(in, table, rest);
                          add_sheet_lists(*in.sheets, *in.duals, in.derive, rest, rest_flags);
@@ -1022,8 +1012,8 @@ ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_sta
   const ExplorerHeadStart::Work* early = head_start != nullptr && in.analysed() ? head_start->take(*in.duals) : nullptr;
   // The report's long lists are deferred: written straight into the payload (payload_head).
   auto deferred = std::make_shared<DeferredJson>();
-  {Probe pd{"data"}; tbb::parallel_invoke([&] { Probe pa{"arrays"}; a = page_arrays(in, derived, early); },
-                       [&] { Probe pr{"report"}; report = report_sections(in, p_derived, *deferred); });}
+  tbb::parallel_invoke([&] { a = page_arrays(in, derived, early); },
+                       [&] { report = report_sections(in, p_derived, *deferred); });
   if (in.analysed()) derived["relation_p_from_side_patches"] = p_derived;
   const Frame& f = a.frame;
   nlohmann::json meta = {{"format", "hexproof-explorer-7"}, {"title", in.title},  {"summary", lines_of(in.summary)},
@@ -1048,7 +1038,6 @@ namespace {
 // meta's deferred lists are written as the walk reaches them, in parallel chunks (the bytes
 // are those of nlohmann's dump() of the whole document).
 std::string payload_head(const ExplorerData& data) {
-  Probe ph{"head"};
   std::string head(4, '\0');
   if (data.deferred && !data.deferred->empty()) {
     std::ostringstream text;
@@ -1083,7 +1072,6 @@ std::vector<std::string> explorer_payload_pieces(const ExplorerData& data) {
     std::vector<std::string> out(begins.size() + 1);
     tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) {
       if (k == 0) {
-        Probe p0{"piece0"};
         out[0] = gzip_base64(payload_head(data).append(data.bytes, 0, first_bytes));
       } else {
         out[k] = gzip_base64(std::string_view(data.bytes).substr(begins[k - 1], kExplorerPieceBytes));

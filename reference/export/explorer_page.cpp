@@ -5,10 +5,6 @@
 #include "reference/io/atomic_file.h"
 #include "reference/mesh/errors.h"
 
-#include <chrono>
-#include <cstdio>
-namespace probe_ns { struct Probe{const char*n;std::chrono::steady_clock::time_point t=std::chrono::steady_clock::now();~Probe(){std::fprintf(stderr,"probe %s %.4f\n",n,std::chrono::duration<double>(std::chrono::steady_clock::now()-t).count());}}; }
-using probe_ns::Probe;
 namespace hexproof {
 
 std::string explorer_page(std::string_view page_template, std::string_view payload) {
@@ -26,8 +22,7 @@ std::string explorer_page(std::string_view page_template, std::string_view paylo
 void write_explorer_page(std::string_view page_template, const ExplorerData& data, const std::filesystem::path& path) {
   const std::size_t at = page_template.find(kExplorerDataPlaceholder);
   if (at == std::string_view::npos) throw UsageError("explorer page template has no data placeholder");
-  std::vector<std::string> pieces; {Probe a{"pieces"}; pieces = explorer_payload_pieces(data);}
-  Probe b{"file"};
+  const std::vector<std::string> pieces = explorer_payload_pieces(data);
   if (path.has_parent_path()) io::make_output_folder(path.parent_path());
   io::AtomicFile file(path);
   file.write(page_template.substr(0, at));
