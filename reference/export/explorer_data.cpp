@@ -72,10 +72,14 @@ inline constexpr std::size_t kEncodeBlock = std::size_t{1} << 16;
 
 struct Arrays {
   nlohmann::json meta = nlohmann::json::object();
+  // The bytes so far: finished `segments` (`base` bytes in all, 4-aligned) then `bytes`, where
+  // new arrays go. Offsets count from the first segment's start.
+  std::vector<std::string> segments;
+  std::size_t base = 0;
   std::string bytes;
   Frame frame;
-  std::size_t first_end = 0;  // the end in `bytes` of the arrays the first frame draws
-  void end_first_frame() { first_end = bytes.size(); }
+  std::size_t first_end = 0;  // the end of the arrays the first frame draws
+  void end_first_frame() { first_end = base + bytes.size(); }
   // Only the low planes that hold a set bit are stored: `planes` in the meta (0 to 4). The
   // array's value k is value(k), which is computed twice (once for the planes needed, once to
   // store), in blocks on TBB's threads when the array is long (the bytes never depend on that).
@@ -90,7 +94,7 @@ struct Arrays {
         [](std::uint32_t x, std::uint32_t y) { return x | y; });
     const std::size_t planes = (std::bit_width(all) + 7) / 8;
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
-    meta[name] = {{"type", type},         {"count", n}, {"offset", bytes.size()},
+    meta[name] = {{"type", type},         {"count", n}, {"offset", base + bytes.size()},
                   {"encoding", encoding}, {"planes", planes}};
     const std::size_t at = bytes.size();
     bytes.resize(at + planes * n);
@@ -132,25 +136,28 @@ struct Arrays {
     words(name, "f32", "quantized", v.size(), [&](std::size_t i) { return zigzag(q[i] - (i >= 3 ? q[i - 3] : 0)); });
   }
   // Another set's arrays after these (each still 4-aligned): the same bytes as if they had been
-  // added here one by one, so sets made side by side join into a deterministic layout.
-  void append(const Arrays& other) {
+  // added here one by one, so sets made side by side join into a deterministic layout. The set's
+  // bytes become a segment of these as they are (no copy); new arrays go after them.
+  void append(Arrays&& other) {
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
-    const std::size_t shift = bytes.size();
-    for (const auto& [name, entry] : other.meta.items()) {
-      nlohmann::json& e = meta[name] = entry;
-      e["offset"] = entry.at("offset").get<std::size_t>() + shift;
+    const std::size_t shift = base + bytes.size();
+    for (auto& [name, entry] : other.meta.items()) {
+      entry["offset"] = entry.at("offset").get<std::size_t>() + shift;
+      meta[name] = std::move(entry);
     }
-    bytes += other.bytes;
+    segments.push_back(std::move(bytes));
+    for (std::string& segment : other.segments) segments.push_back(std::move(segment));
+    base = shift + other.base;
+    bytes = std::move(other.bytes);
   }
-  // Room for `others` after these, so that appending them copies each once.
-  void reserve_for(std::initializer_list<const Arrays*> others) {
-    std::size_t total = bytes.size();
-    for (const Arrays* o : others) total = (total + 3) / 4 * 4 + o->bytes.size();
-    bytes.reserve(total);
+  // The finished bytes, in segments.
+  std::vector<std::string> take_segments() && {
+    segments.push_back(std::move(bytes));
+    return std::move(segments);
   }
   void u8(const char* name, const std::vector<std::uint8_t>& v) {
     bytes.resize((bytes.size() + 3) / 4 * 4, '\0');
-    meta[name] = {{"type", "u8"}, {"count", v.size()}, {"offset", bytes.size()}, {"encoding", "plain"}, {"planes", 1}};
+    meta[name] = {{"type", "u8"}, {"count", v.size()}, {"offset", base + bytes.size()}, {"encoding", "plain"}, {"planes", 1}};
     bytes.append(reinterpret_cast<const char*>(v.data()), v.size());
   }
 };
@@ -534,7 +541,7 @@ void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const V
         corner_links_by_component(*in.duals, in.bc->component_count(), corner_offsets, corner_links);
         add_component_links(*in.bc, corner_offsets, corner_links, in.derive, component_links, flags);
       });
-  a.append(component_links);
+  a.append(std::move(component_links));
 }
 
 // The nodes of one dual surface's chord skeletons, in the order chord_skeletons numbers them
@@ -892,7 +899,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 
 // The typed arrays of the page (`derived` gets which lists the page rebuilds from others).
-Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const ExplorerHeadStart::Work* early) {
+Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, ExplorerHeadStart::Work* early) {
   // The vertices the page draws (boundary and structure, marked side by side), the frame, and
   // whether the page may rebuild the base complex from corners: four independent scans.
   std::vector<FaceId> faces;
@@ -954,14 +961,12 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, const Expl
   if (!corners && maybe_corners) links();
   // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends
   // with the links' offsets.
-  const Arrays& chord_arrays = early != nullptr ? early->chords : chords;
-  a.reserve_for({&link_head, &link_tail, &duals, &chord_arrays, &rest});
-  if (!corners) a.append(link_head);
+  if (!corners) a.append(std::move(link_head));
   a.end_first_frame();
-  if (!corners) a.append(link_tail);
-  a.append(duals);
-  a.append(chord_arrays);
-  a.append(rest);
+  if (!corners) a.append(std::move(link_tail));
+  a.append(std::move(duals));
+  a.append(early != nullptr ? std::move(early->chords) : std::move(chords));
+  a.append(std::move(rest));
   derived.update(dual_flags);
   derived.update(rest_flags);
   return a;
@@ -996,7 +1001,7 @@ void ExplorerHeadStart::wait() noexcept {
   work_->waited = true;
 }
 
-const ExplorerHeadStart::Work* ExplorerHeadStart::take(const DualSurfaceAnalyses& duals) {
+ExplorerHeadStart::Work* ExplorerHeadStart::take(const DualSurfaceAnalyses& duals) {
   wait();
   if (!work_ || work_->duals != &duals) return nullptr;
   if (work_->error) std::rethrow_exception(work_->error);
@@ -1009,7 +1014,7 @@ ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_sta
   Arrays a;
   nlohmann::json derived = nlohmann::json::object(), report;
   const bool p_derived = in.analysed() && in.derive && relation_p_from_side_patches(*in.sheets);
-  const ExplorerHeadStart::Work* early = head_start != nullptr && in.analysed() ? head_start->take(*in.duals) : nullptr;
+  ExplorerHeadStart::Work* early = head_start != nullptr && in.analysed() ? head_start->take(*in.duals) : nullptr;
   // The report's long lists are deferred: written straight into the payload (payload_head).
   auto deferred = std::make_shared<DeferredJson>();
   tbb::parallel_invoke([&] { a = page_arrays(in, derived, early); },
@@ -1020,7 +1025,8 @@ ExplorerData explorer_data(const ExplorerInputs& in, ExplorerHeadStart* head_sta
                          {"analysed", in.analysed()},        {"reason", in.reason}, {"report", std::move(report)},
                          {"frame", {{"origin", {f.origin[0], f.origin[1], f.origin[2]}}, {"step", f.step}}},
                          {"derived", std::move(derived)},    {"arrays", std::move(a.meta)}};
-  return {std::move(meta), std::move(a.bytes), a.first_end, std::move(deferred)};
+  const std::size_t first_end = a.first_end;
+  return {std::move(meta), std::move(a).take_segments(), first_end, std::move(deferred)};
 }
 
 nlohmann::json explorer_meta(const ExplorerData& data) {
@@ -1030,6 +1036,19 @@ nlohmann::json explorer_meta(const ExplorerData& data) {
   w.value(data.meta);
   w.finish();
   return nlohmann::json::parse(text.str());
+}
+
+std::size_t ExplorerData::byte_count() const {
+  std::size_t n = 0;
+  for (const std::string& segment : segments) n += segment.size();
+  return n;
+}
+
+std::string explorer_bytes(const ExplorerData& data) {
+  std::string out;
+  out.reserve(data.byte_count());
+  for (const std::string& segment : data.segments) out += segment;
+  return out;
 }
 
 namespace {
@@ -1051,52 +1070,74 @@ std::string payload_head(const ExplorerData& data) {
   const auto n = static_cast<std::uint32_t>(head.size() - 4);
   std::memcpy(head.data(), &n, 4);
   head.resize((head.size() + 3) / 4 * 4, '\0');
-  if (head.size() + data.bytes.size() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
+  if (head.size() + data.byte_count() > 0xFFFFFFF0u) throw std::length_error("explorer payload over 4 GB");
   return head;
 }
+
+// The packed payload (`head`, then the arrays' segments) as parts one after another, and a range
+// of it as one view: of a part when the range lies in one, else joined into `storage`.
+class PackedPayload {
+ public:
+  PackedPayload(std::string_view head, const std::vector<std::string>& segments) {
+    parts_.emplace_back(head);
+    for (const std::string& s : segments) parts_.emplace_back(s);
+    starts_.push_back(0);
+    for (std::string_view p : parts_) starts_.push_back(starts_.back() + p.size());
+  }
+  std::size_t size() const { return starts_.back(); }
+  std::string_view range(std::size_t begin, std::size_t end, std::string& storage) const {
+    std::size_t k = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), begin) - starts_.begin()) - 1;
+    if (k >= parts_.size()) return {};
+    if (end <= starts_[k + 1]) return parts_[k].substr(begin - starts_[k], end - begin);
+    storage.clear();
+    for (; k < parts_.size() && starts_[k] < end; ++k) {
+      const std::size_t from = std::max(begin, starts_[k]) - starts_[k], to = std::min(end, starts_[k + 1]) - starts_[k];
+      storage.append(parts_[k].substr(from, to - from));
+    }
+    return storage;
+  }
+
+ private:
+  std::vector<std::string_view> parts_;
+  std::vector<std::size_t> starts_;
+};
 
 std::string gzip_base64(std::string_view piece) { return io::base64_encode(gzip_each({piece}).front()); }
 
 }  // namespace
 
 std::vector<std::string> explorer_payload_pieces(const ExplorerData& data) {
-  // The packed payload is the head then the arrays' bytes; it is never put together: a piece
-  // inside either part is a view of it, and only a piece that straddles the two is copied.
-  const std::size_t first_bytes = std::min(data.first_bytes, data.bytes.size());
-  if (first_bytes < data.bytes.size() && data.bytes.size() >= kExplorerPieceBytes) {
+  // The packed payload is the head then the arrays' segments; it is never put together: a piece
+  // inside one part is a view of it, and only a piece that straddles two is copied.
+  const std::size_t bytes = data.byte_count();
+  const std::size_t first_bytes = std::min(data.first_bytes, bytes);
+  if (first_bytes < bytes && bytes >= kExplorerPieceBytes) {
     // Then the payload is more than a piece and the first piece ends inside the bytes: the
     // pieces after it are blocks of the bytes from first_bytes on, whatever the meta's length,
     // so they are deflated while the meta is still being written.
+    const PackedPayload arrays({}, data.segments);
     std::vector<std::size_t> begins;
-    for (std::size_t at = first_bytes; at < data.bytes.size(); at += kExplorerPieceBytes) begins.push_back(at);
+    for (std::size_t at = first_bytes; at < bytes; at += kExplorerPieceBytes) begins.push_back(at);
     std::vector<std::string> out(begins.size() + 1);
     tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) {
+      std::string storage;
       if (k == 0) {
-        out[0] = gzip_base64(payload_head(data).append(data.bytes, 0, first_bytes));
+        std::string piece = payload_head(data);
+        piece.append(arrays.range(0, first_bytes, storage));
+        out[0] = gzip_base64(piece);
       } else {
-        out[k] = gzip_base64(std::string_view(data.bytes).substr(begins[k - 1], kExplorerPieceBytes));
+        out[k] = gzip_base64(arrays.range(begins[k - 1], std::min(bytes, begins[k - 1] + kExplorerPieceBytes), storage));
       }
     });
     return out;
   }
   const std::string head = payload_head(data);
-  const std::size_t size = head.size() + data.bytes.size();
-  std::vector<std::size_t> ends = payload_cuts(size, head.size() + first_bytes, kExplorerPieceBytes);
-  ends.push_back(size);
+  const PackedPayload packed(head, data.segments);
+  std::vector<std::size_t> ends = payload_cuts(packed.size(), head.size() + first_bytes, kExplorerPieceBytes);
+  ends.push_back(packed.size());
+  std::vector<std::string> storage(ends.size());
   std::vector<std::string_view> pieces;
-  std::string straddling;
-  for (std::size_t k = 0, begin = 0; k < ends.size(); begin = ends[k++]) {
-    const std::size_t end = ends[k];
-    if (end <= head.size()) {
-      pieces.push_back(std::string_view(head).substr(begin, end - begin));
-    } else if (begin >= head.size()) {
-      pieces.push_back(std::string_view(data.bytes).substr(begin - head.size(), end - begin));
-    } else {
-      straddling = head.substr(begin);
-      straddling.append(data.bytes, 0, end - head.size());
-      pieces.push_back(straddling);  // at most one piece straddles
-    }
-  }
+  for (std::size_t k = 0, begin = 0; k < ends.size(); begin = ends[k++]) pieces.push_back(packed.range(begin, ends[k], storage[k]));
   std::vector<std::string> out = gzip_each(pieces);
   tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) { out[k] = io::base64_encode(out[k]); });
   return out;
@@ -1117,10 +1158,11 @@ std::vector<double> explorer_array(const ExplorerData& data, const std::string& 
   const auto n = entry.at("count").get<std::size_t>();
   const auto offset = entry.at("offset").get<std::size_t>();
   const auto planes = entry.at("planes").get<std::size_t>();
-  if (planes > 4 || offset + n * planes > data.bytes.size())
+  const std::string bytes = explorer_bytes(data);
+  if (planes > 4 || offset + n * planes > bytes.size())
     throw std::out_of_range("explorer array " + name + " past the end");
   std::vector<double> out(n);
-  const auto byte = [&](std::size_t at) { return static_cast<std::uint32_t>(static_cast<unsigned char>(data.bytes[at])); };
+  const auto byte = [&](std::size_t at) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at])); };
   const auto& frame = data.meta.at("frame");
   const double step = frame.at("step").get<double>();
   const std::size_t stride = entry.contains("stride") ? entry.at("stride").get<std::size_t>() : 1;

@@ -50,17 +50,22 @@ struct ExplorerInputs {
 // The blob: `meta` is {"format": "hexproof-explorer-7", "title", "summary": [lines],
 // "analysed", "reason", "report": {...JSON report sections...}, "frame": {"origin", "step"},
 // "arrays": {name: {"type": "f32"|"u32"|"u8", "count", "offset", "encoding":
-// "plain"|"delta"|"quantized"}}}; `bytes` holds the arrays, each at its 4-aligned offset, 4-byte
+// "plain"|"delta"|"quantized"}}}; `segments` hold the arrays, each at its 4-aligned offset, 4-byte
 // ones in byte planes (explorer_data.cpp, docs/explorer.md "Data"). Deterministic: the same inputs give the same bytes.
 // The report's long lists (the dual surfaces', the constraints' and the sheets' quality lists)
 // stand in `meta` as placeholders of `deferred`, whose writers read the analysis: it must
 // outlive the data until the payload is written. explorer_meta gives the whole meta.
 struct ExplorerData {
   nlohmann::json meta;
-  std::string bytes;
-  std::size_t first_bytes = 0;  // bytes[0, first_bytes): the arrays the page's first frame draws
+  // The arrays' bytes, in segments one after another (as the parts of the page were made; each
+  // but the last a multiple of 4 long): offsets count from the first one's start.
+  std::vector<std::string> segments;
+  std::size_t first_bytes = 0;  // bytes [0, first_bytes): the arrays the page's first frame draws
   std::shared_ptr<const DeferredJson> deferred;
+  std::size_t byte_count() const;
 };
+// The segments joined (for tests and tools).
+std::string explorer_bytes(const ExplorerData& data);
 
 // The part of the page that needs only the dual surfaces and the base complex (their polygons,
 // the chord skeletons' codes and the check of the hex complex: a third of the writing on fine
@@ -81,7 +86,7 @@ class ExplorerHeadStart {
   struct Work;
   // The finished work when it was made from `duals` (explorer_data's), else null. Waits first;
   // rethrows the work's error.
-  const Work* take(const DualSurfaceAnalyses& duals);
+  Work* take(const DualSurfaceAnalyses& duals);
 
  private:
   std::unique_ptr<Work> work_;

@@ -649,7 +649,7 @@ TEST(ExplorerPage, PayloadUnpacksToTheMetaAndArrays) {
   ASSERT_TRUE(d.deferred && !d.deferred->empty());
   EXPECT_NE(d.meta.dump(), meta.dump());  // placeholders in the meta itself
   EXPECT_EQ(raw.substr(4, n), meta.dump());
-  EXPECT_EQ(raw.substr((4 + n + 3) / 4 * 4), d.bytes);
+  EXPECT_EQ(raw.substr((4 + n + 3) / 4 * 4), explorer_bytes(d));
   EXPECT_THROW(explorer_page("<html>", payload), std::invalid_argument);
 }
 
@@ -659,7 +659,7 @@ TEST(ExplorerPage, LargePayloadSplitsAfterTheFirstFrameArrays) {
   const auto s = stages(make_grid(2, 1, 1));
   ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
   ASSERT_GT(d.first_bytes, 0u);
-  ASSERT_LE(d.first_bytes, d.bytes.size());
+  ASSERT_LE(d.first_bytes, d.byte_count());
   // The first frame's arrays come first: every one of them ends within first_bytes, and the
   // link chains (not drawn first on fine base complexes) start after.
   for (const char* name : {"points", "boundary_quads", "boundary_face_component", "curve_vertices", "singular_vertices",
@@ -672,16 +672,17 @@ TEST(ExplorerPage, LargePayloadSplitsAfterTheFirstFrameArrays) {
   EXPECT_GE(d.meta.at("arrays").at("link_vertices").at("offset").get<std::size_t>(), d.first_bytes);
   // Made large by a long title (in the meta, before the arrays) and arrays bytes after them.
   const std::size_t extra = 2 * kExplorerPieceBytes + 12345;
-  d.bytes.append(extra, '\x5a');
-  for (std::size_t i = d.bytes.size() - extra; i < d.bytes.size(); i += 7) d.bytes[i] = static_cast<char>(i * 31);
+  std::string& last = d.segments.back();
+  last.append(extra, '\x5a');
+  for (std::size_t i = last.size() - extra; i < last.size(); i += 7) last[i] = static_cast<char>(i * 31);
   std::size_t pieces = 0;
   const std::string payload = explorer_payload(d);
   const std::string raw = unpacked(payload, &pieces);
   std::uint32_t n = 0;
   std::memcpy(&n, raw.data(), 4);
   const std::size_t base = (4 + n + 3) / 4 * 4;
-  EXPECT_EQ(raw.substr(base), d.bytes);
-  EXPECT_EQ(pieces, 1 + (d.bytes.size() - d.first_bytes + kExplorerPieceBytes - 1) / kExplorerPieceBytes);
+  EXPECT_EQ(raw.substr(base), explorer_bytes(d));
+  EXPECT_EQ(pieces, 1 + (d.byte_count() - d.first_bytes + kExplorerPieceBytes - 1) / kExplorerPieceBytes);
   // The first piece is exactly the meta and the first frame's arrays.
   const std::string first = unpacked(payload.substr(0, payload.find('\n')));
   EXPECT_EQ(first.size(), base + d.first_bytes);
@@ -696,7 +697,7 @@ TEST(ExplorerPage, AMetaLongerThanAPieceIsCutToo) {
   std::string title(2 * kExplorerPieceBytes + 999, 'x');
   for (std::size_t i = 0; i < title.size(); i += 13) title[i] = static_cast<char>('a' + i % 26);
   d.meta["title"] = title;
-  d.first_bytes = d.bytes.size();
+  d.first_bytes = d.byte_count();
   std::size_t pieces = 0;
   const std::string raw = unpacked(explorer_payload(d), &pieces);
   std::uint32_t n = 0;
@@ -704,8 +705,8 @@ TEST(ExplorerPage, AMetaLongerThanAPieceIsCutToo) {
   ASSERT_GT(n, 2 * kExplorerPieceBytes);
   EXPECT_EQ(nlohmann::json::parse(raw.substr(4, n)), explorer_meta(d));
   const std::size_t base = (4 + n + 3) / 4 * 4;
-  EXPECT_EQ(raw.substr(base), d.bytes);
-  EXPECT_EQ(pieces, (base + d.bytes.size() + kExplorerPieceBytes - 1) / kExplorerPieceBytes);
+  EXPECT_EQ(raw.substr(base), explorer_bytes(d));
+  EXPECT_EQ(pieces, (base + d.byte_count() + kExplorerPieceBytes - 1) / kExplorerPieceBytes);
   EXPECT_EQ(explorer_payload_pieces(d).size(), pieces);
 }
 
@@ -713,7 +714,7 @@ TEST(ExplorerPage, AMetaLongerThanAPieceIsCutToo) {
 TEST(ExplorerPage, TheWrittenPageIsTheTemplateWithThePayload) {
   const auto s = stages(make_grid(2, 1, 1));
   ExplorerData d = explorer_data(inputs(*s, validation_with_hexes({})));
-  d.bytes.append(kExplorerPieceBytes + 77, '\x11');  // more than one piece
+  d.segments.back().append(kExplorerPieceBytes + 77, '\x11');  // more than one piece
   const std::string page_template = "<html><script>__HEXPROOF_EXPLORER_DATA__</script></html>\n";
   const std::filesystem::path path = testing::write_temp("explorer_page_folder", "").parent_path() / "written" / "page.html";
   write_explorer_page(page_template, d, path);
