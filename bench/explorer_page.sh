@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Size and speed of the explorer page on the octree meshes (#17's targets, figures in
 # docs/performance.md): per mesh the page's bytes per hex, the time `explore` spends writing it
-# against the analysis stages' time, and the time to the first frame in headless Chromium.
+# against the analysis stages' time, the whole `explore` command against the whole `analyze`
+# command, and the time to the first frame in headless Chromium.
 # A benchmark, not a test: it asserts nothing.
 # usage: bench/explorer_page.sh [HEXPROOF] [--large]   (--large adds a 510k-hex generated octree)
 # What one page's payload is made of, array by array: node explorer/test/payload_sizes.mjs PAGE.html

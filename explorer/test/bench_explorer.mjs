@@ -1,7 +1,9 @@
 // Size and speed of the explorer page (a benchmark, not a test; figures in docs/performance.md):
 // for each mesh, the page's bytes per hex, the time `explore` spends writing it against the time
-// of the analysis stages, the time to the first frame in headless Chromium and the time until
-// the whole page (matrix and panels too) is ready.
+// of the analysis stages (and the constraints stage's own time, beside which part of the page is
+// made), the whole `explore` command against the whole `analyze` command (medians of
+// HEXPROOF_BENCH_RUNS runs, 5 by default), the time to the first frame in headless Chromium and
+// the time until the whole page (matrix and panels too) is ready.
 //   node test/bench_explorer.mjs HEXPROOF WORK_DIR MESH...
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, statSync } from 'node:fs';
@@ -27,6 +29,22 @@ for (const mesh of meshes) {
     if (m[1].startsWith('write')) write += Number(m[2]);
     else if (!['read', 'topology', 'validate'].some((s) => m[1].startsWith(s))) analysis += Number(m[2]);
   }
+  // The page's cost as a user meets it: `explore` against `analyze` of the same mesh, each the
+  // whole command's wall time (median of `runs`), everything included (the work beside the
+  // constraints stage, what the analysis keeps for the page, the file).
+  const runs = Number(process.env.HEXPROOF_BENCH_RUNS || 5);
+  const wall = (args) => {
+    const times = [];
+    for (let k = 0; k < runs; ++k) {
+      const t = process.hrtime.bigint();
+      spawnSync(hexproof, args, { stdio: 'ignore' });
+      times.push(Number(process.hrtime.bigint() - t) / 1e9);
+    }
+    return times.sort((a, b) => a - b)[Math.floor(runs / 2)];
+  };
+  const analyzeCommand = wall(['analyze', mesh]);
+  const exploreCommand = wall(['explore', mesh, '-o', html]);
+  const constraints = Number(/^hexproof: constraints ([0-9.]+) s$/m.exec(r.stderr)?.[1] ?? NaN);
   const v = spawnSync(hexproof, ['validate', mesh], { encoding: 'utf8', maxBuffer: 1 << 26 });
   const hexes = Number(/mesh: (\d+) hexes/.exec(v.stdout)?.[1] ?? NaN);
   const bytes = statSync(html).size;
@@ -41,6 +59,9 @@ for (const mesh of meshes) {
   const firstFrame = script.firstFrame / 1000;
   await page.close();
   console.log(JSON.stringify({ mesh: basename(mesh), bytes, bytesPerHex: hexes ? bytes / hexes : null,
-    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, firstFrameSeconds: firstFrame, readySeconds: ready, scriptMs: script, load: os.loadavg()[0] }));
+    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, constraintsSeconds: constraints,
+    analyzeCommandSeconds: analyzeCommand, exploreCommandSeconds: exploreCommand,
+    commandShare: (exploreCommand - analyzeCommand) / analyzeCommand,
+    firstFrameSeconds: firstFrame, readySeconds: ready, scriptMs: script, load: os.loadavg()[0] }));
 }
 await context.close();
