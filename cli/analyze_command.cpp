@@ -102,7 +102,6 @@ Command add_analyze_command(CLI::App& app) {
             ExplorerHeadStart head_start;  // the --out page's dual-surface arrays, beside the constraints
             if (!a->out.empty()) explorer_head_start(options, head_start);
             const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress, a->input);
-            const WaitBeforeAnalysisGoes wait{head_start};
             const Analysis& an = m.analysis;
             const bool to_stdout = a->json == "-";
             if (!an.analysed()) {

@@ -54,7 +54,6 @@ Command add_explore_command(CLI::App& app) {
             AnalysisOptions options = analysis_options(a->profile, a->angle, a->no_tags);
             explorer_head_start(options, head_start);
             const AnalyzedMesh m = read_and_analyze(a->mesh, options, progress, a->input);
-            const WaitBeforeAnalysisGoes wait{head_start};
             progress.begin("write " + out.string());
             write_explorer_file(m, out, &head_start, !a->all_arrays);
             progress.end();

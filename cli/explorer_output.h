@@ -20,20 +20,9 @@ bool write_explorer_file(const AnalyzedMesh& m, const std::filesystem::path& pat
                          ExplorerHeadStart* head_start = nullptr, bool derive = true);
 
 // Sets `options` to make the page's dual-surface arrays in `head_start` beside the constraints
-// stage (a build without the explorer: nothing). `head_start` must be waited for (its wait(),
-// or write_explorer_file) before the analysis is destroyed; analyze waits for it when it throws.
+// stage (a build without the explorer: nothing). `head_start` must outlive the analysis, which
+// waits for the work when it goes.
 void explorer_head_start(AnalysisOptions& options, ExplorerHeadStart& head_start);
 
-// Waits for a head start when it goes: declared after the AnalyzedMesh, it goes before it.
-class WaitBeforeAnalysisGoes {
- public:
-  explicit WaitBeforeAnalysisGoes(ExplorerHeadStart& head_start) : head_start_(head_start) {}
-  WaitBeforeAnalysisGoes(const WaitBeforeAnalysisGoes&) = delete;
-  WaitBeforeAnalysisGoes& operator=(const WaitBeforeAnalysisGoes&) = delete;
-  ~WaitBeforeAnalysisGoes() { head_start_.wait(); }
-
- private:
-  ExplorerHeadStart& head_start_;
-};
 
 }  // namespace hexproof::cli

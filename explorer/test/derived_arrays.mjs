@@ -33,7 +33,8 @@ async function model(mesh, extra) {
   return m;
 }
 
-const same = (a, b) => a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
+// Element for element; a list that is not there on either side is a difference.
+const same = (a, b) => a != null && b != null && a.length === b.length && Array.from(a).every((x, i) => Object.is(x, b[i]));
 
 // The arrays the page may rebuild, and those it derives from them (dual and chord points).
 const kArrays = ['link_offsets', 'link_closed', 'link_vertices', 'link_edges', 'link_ends', 'dual_vertex_link',

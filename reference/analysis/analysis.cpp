@@ -32,6 +32,19 @@ struct Analysis::State {
   std::optional<SheetDecomposition> sheets;
   std::vector<std::unique_ptr<DualSurfaceAnalysis>> duals;
   std::optional<ConstraintReport> constraints;
+  // The wait of the work started beside the constraints stage (AnalysisOptions::beside_constraints),
+  // which reads the stages above: called before any of them goes.
+  std::function<void()> wait_beside;
+  State() = default;
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+  ~State() {
+    if (!wait_beside) return;
+    try {
+      wait_beside();
+    } catch (...) {  // a wait that throws must not end the program from a destructor
+    }
+  }
 };
 
 Analysis::Analysis(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -130,16 +143,7 @@ void run_structure_stages(Analysis::State& s) {
     s.duals = analyse_dual_surfaces(s.mesh, s.topo, s.bc, *s.sheets);
   }
   if (o.last_stage < AnalysisStage::kConstraints) return;
-  // The work beside the constraints reads the dual surfaces: if the constraints throw, it must
-  // end before they are freed.
-  std::function<void()> wait_beside;
-  if (o.beside_constraints) wait_beside = o.beside_constraints(s.topo, s.bc, s.duals);
-  struct WaitIfThrown {
-    std::function<void()>& wait;
-    ~WaitIfThrown() {
-      if (wait && std::uncaught_exceptions() > 0) wait();
-    }
-  } wait_if_thrown{wait_beside};
+  if (o.beside_constraints) s.wait_beside = o.beside_constraints(s.topo, s.bc, s.duals);
   StageScope scope(o, "constraints");
   ConstraintOptions c;
   c.features.angle_deg = o.constraint_angle_deg;

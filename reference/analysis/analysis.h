@@ -57,10 +57,12 @@ struct AnalysisOptions {
   // fraction of the current stage done, after each of its steps.
   std::function<void(double fraction)> stage_fraction;
   // Work on the dual surfaces to run beside the constraints stage (which uses the cores only in
-  // part): called with them (and the topology and base complex) once they are made, it starts that work on TBB's threads and returns
-  // a function that waits for it. analyze() calls that function only when a later step throws
-  // (the dual surfaces are freed then); otherwise the caller must wait before the Analysis goes.
-  // The explorer's chord arrays (cli/explore_command.cpp) are made this way.
+  // part): called with them (and the topology and base complex) once they are made, it starts
+  // that work on TBB's threads and returns a function that waits for it (and does not throw).
+  // The Analysis calls that function before its stages go (when it is destroyed, also when a
+  // later step throws), so the work never outlives what it reads; whatever the work writes to
+  // must outlive the Analysis. The explorer's chord arrays (cli/explore_command.cpp) are made
+  // this way.
   std::function<std::function<void()>(const Topology& topo, const BaseComplex& bc,
                                       const std::vector<std::unique_ptr<DualSurfaceAnalysis>>& duals)>
       beside_constraints;

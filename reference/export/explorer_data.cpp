@@ -805,7 +805,7 @@ bool relation_p_from_side_patches(const SheetDecomposition& d) {
 struct ExplorerHeadStart::Work {
   const DualSurfaceAnalyses* duals = nullptr;
   tbb::task_group group;
-  bool waited = false;
+  bool waited = false, taken = false;
   std::exception_ptr error;
   DualFaces polygons;
   Arrays chords;
@@ -961,6 +961,7 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, ExplorerHe
   if (!corners && maybe_corners) links();
   // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends
   // with the links' offsets.
+  if (early != nullptr) early->polygons = DualFaces{};  // used up (explorer_data takes the work once)
   if (!corners) a.append(std::move(link_head));
   a.end_first_frame();
   if (!corners) a.append(std::move(link_tail));
@@ -1003,8 +1004,9 @@ void ExplorerHeadStart::wait() noexcept {
 
 ExplorerHeadStart::Work* ExplorerHeadStart::take(const DualSurfaceAnalyses& duals) {
   wait();
-  if (!work_ || work_->duals != &duals) return nullptr;
+  if (!work_ || work_->duals != &duals || work_->taken) return nullptr;
   if (work_->error) std::rethrow_exception(work_->error);
+  work_->taken = true;
   return work_.get();
 }
 

@@ -84,8 +84,8 @@ class ExplorerHeadStart {
   // Waits for the work; an error it met is kept for explorer_data to throw.
   void wait() noexcept;
   struct Work;
-  // The finished work when it was made from `duals` (explorer_data's), else null. Waits first;
-  // rethrows the work's error.
+  // The finished work when it was made from `duals` (explorer_data's) and not taken before, else
+  // null. Waits first; rethrows the work's error. explorer_data uses the work up.
   Work* take(const DualSurfaceAnalyses& duals);
 
  private:

@@ -51,12 +51,17 @@ TEST(HugePageHeap, TheBinaryRunsWithTheTunableUnlessTurnedOff) {
 #if defined(HEXPROOF_SANITIZED_BUILD)
   const std::string restarted = "";  // the sanitizer's allocator stays in charge: no restart
 #else
-  // glibc (2.36) ends the variable after the first pair it takes, so the quote (up to the NUL)
-  // shows that pair alone; huge_page_tunables' test holds the whole value.
+  // glibc 2.36 ends the variable after the first pair it takes, so the quote (up to the NUL)
+  // shows that pair alone; later ones leave the value whole. Either way it starts with the
+  // huge-page pair; huge_page_tunables' test holds the whole value.
   const std::string restarted = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
 #endif
   // An empty environment: the restart's variable is then its first entry.
-  EXPECT_EQ(first_entry_seen(""), restarted);
+  const std::string seen = first_entry_seen("");
+  EXPECT_EQ(seen.substr(0, restarted.size()), restarted) << seen;
+  if (restarted.empty()) {
+    EXPECT_EQ(seen, "");
+  }
   EXPECT_EQ(first_entry_seen("HEXPROOF_HEAP_HUGE_PAGES=0"), "HEXPROOF_HEAP_HUGE_PAGES=0");
   EXPECT_EQ(first_entry_seen("GLIBC_TUNABLES=glibc.malloc.hugetlb=0"), "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
 }

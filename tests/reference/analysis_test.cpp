@@ -109,13 +109,21 @@ TEST(Analysis, WorkBesideTheConstraintsGetsTheDualSurfaces) {
     seen = &duals;
     return std::function<void()>([&] { events.emplace_back("waited"); });
   };
-  const Analysis a = analyze(l_shape(), options);
-  EXPECT_EQ(seen, &a.dual_surfaces());
-  ASSERT_GE(events.size(), 3u);
-  EXPECT_EQ(events[events.size() - 3], "dual surfaces, 2D base complexes, chords, main chords");
-  EXPECT_EQ(events[events.size() - 2], "beside");
-  EXPECT_EQ(events.back(), "constraints");
-  EXPECT_EQ(std::count(events.begin(), events.end(), "waited"), 0);
+  {
+    Analysis a = analyze(l_shape(), options);
+    EXPECT_EQ(seen, &a.dual_surfaces());
+    ASSERT_GE(events.size(), 3u);
+    EXPECT_EQ(events[events.size() - 3], "dual surfaces, 2D base complexes, chords, main chords");
+    EXPECT_EQ(events[events.size() - 2], "beside");
+    EXPECT_EQ(events.back(), "constraints");
+    // The caller reads the stages while the work may still run: no wait yet.
+    EXPECT_EQ(std::count(events.begin(), events.end(), "waited"), 0);
+    const Analysis moved = std::move(a);  // moving waits for nothing
+    EXPECT_EQ(std::count(events.begin(), events.end(), "waited"), 0);
+  }
+  // The analysis going waits for the work beside its constraints stage, once.
+  EXPECT_EQ(events.back(), "waited");
+  EXPECT_EQ(std::count(events.begin(), events.end(), "waited"), 1);
   // The constraints stage throws (here its progress call): the work is waited for before the
   // dual surfaces go.
   events.clear();

@@ -599,6 +599,15 @@ TEST(ExplorerData, AHeadStartGivesTheSameBytes) {
     head_start.start(s->a.topo, s->a.bc, s->duals);
     head_start.start(s->a.topo, s->a.bc, s->duals);  // a second start is ignored
     EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})), &head_start)), plain);
+    EXPECT_EQ(head_start.take(s->duals), nullptr);  // explorer_data took it (work is taken once)
+    // A second page from the same head start makes its arrays itself: the same bytes again.
+    EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})), &head_start)), plain);
+  }
+  {
+    ExplorerHeadStart head_start;
+    head_start.start(s->a.topo, s->a.bc, s->duals);
+    EXPECT_NE(head_start.take(s->duals), nullptr);
+    EXPECT_EQ(head_start.take(s->duals), nullptr);
   }
   const auto other = stages(make_grid(2, 1, 1));
   ExplorerHeadStart elsewhere;
