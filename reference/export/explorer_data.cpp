@@ -548,9 +548,11 @@ void add_dual_surfaces(const ExplorerInputs& in, const DualFaces& faces, const V
 // (per chord: its 2D links, then a hub per visit that is not a plain two-link crossing), each
 // as the dual-surface vertices it is made of: a 2D link's vertex chain (closed: back to its
 // front), whose arc-length midpoint it is, or a hub's component's face corners, whose mean it is.
-// `offsets` gets each node's end in `vertices` (CSR offsets when it starts as {0}).
-void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, std::vector<std::uint32_t>& offsets,
-                     std::vector<std::uint32_t>& vertices, std::vector<std::uint8_t>& hub) {
+ChordNodeLists chord_nodes(const DualSurfaceAnalysis& analysis) {
+  ChordNodeLists out;
+  std::vector<std::uint32_t>& offsets = out.offsets;
+  std::vector<std::uint32_t>& vertices = out.vertices;
+  std::vector<std::uint8_t>& hub = out.hub;
   const QuadBaseComplex& q = analysis.complex();
   const QuadChords& chords = analysis.chords().sheets();
   const PolygonSurface& surface = analysis.dual().surface;
@@ -561,8 +563,8 @@ void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, st
   for (ChordId k : chords.sheet_ids()) {
     for (QuadLinkId l : chords.links(k)) {
       const auto chain = q.link_vertices(l);
-      for (SurfaceVertexId v : chain) vertices.push_back(base + v.value);
-      if (q.link_closed(l) && !chain.empty()) vertices.push_back(base + chain[0].value);
+      for (SurfaceVertexId v : chain) vertices.push_back(v.value);
+      if (q.link_closed(l) && !chain.empty()) vertices.push_back(chain[0].value);
       node(false);
     }
     for (const ChordVisit& visit : chords.visits(k)) {
@@ -571,11 +573,12 @@ void add_chord_nodes(const DualSurfaceAnalysis& analysis, std::uint32_t base, st
         if (d >= q.component_directions(c) || chords.sheet_of(c, d) != k) continue;
         if (q.component_direction_links(c, d).size() == 2) continue;
         for (std::uint32_t f : q.component_faces(c))
-          for (std::uint32_t v : surface.face_vertices(f)) vertices.push_back(base + v);
+          for (std::uint32_t v : surface.face_vertices(f)) vertices.push_back(v);
         node(true);
       }
     }
   }
+  return out;
 }
 
 // One dual surface's chord polylines, numbered within the surface: its vertices and its
@@ -590,8 +593,7 @@ struct SurfaceChordLines {
 SurfaceChordLines surface_chord_lines(const DualSurfaceAnalysis& analysis) {
   const ChordSkeletons& k = analysis.skeletons();
   const auto& main = analysis.chords().main().main;
-  ChordNodeLists nodes;
-  add_chord_nodes(analysis, 0, nodes.offsets, nodes.vertices, nodes.hub);
+  const ChordNodeLists nodes = chord_nodes(analysis);
   if (nodes.hub.size() != k.points.size() / 3) throw InternalError("explorer: chord nodes out of step with the skeleton points");
   SurfaceChordLines out;
   std::vector<std::uint32_t> point_nodes;  // each polyline point's node, in line order
