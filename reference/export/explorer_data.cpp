@@ -18,6 +18,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #include <bit>
 
@@ -617,9 +618,9 @@ SurfaceChordLines surface_chord_lines(const DualSurfaceAnalysis& analysis) {
 // point. `chord_line_offsets` count those points. Coded surface by surface in parallel: a
 // surface's first point never goes "across" from the surface before's last (their vertices
 // differ), so this gives the codes of one pass over all surfaces' polygons together.
-void add_chord_skeletons(const DualSurfaceAnalyses& duals, const DualFaces& faces, Arrays& a) {
-  std::vector<SurfaceChordLines> parts(duals.size());
-  tbb::parallel_for(std::size_t{0}, duals.size(), [&](std::size_t s) { parts[s] = surface_chord_lines(*duals[s]); });
+// The surfaces' polylines one after another, shifted into the page's numbering, as arrays.
+void join_chord_lines(const DualSurfaceAnalyses& duals, const DualFaces& faces, const std::vector<SurfaceChordLines>& parts,
+                      Arrays& a) {
   std::size_t points = 0, sides = 0, lists = 0, list_vertices = 0, lines = 0;
   for (const SurfaceChordLines& p : parts) {
     points += p.codes.code.size(), sides += p.codes.sides.size(), lists += p.codes.list_offsets.size() - 1;
@@ -653,6 +654,27 @@ void add_chord_skeletons(const DualSurfaceAnalyses& duals, const DualFaces& face
   a.u32("chord_line_chord", line_chord);
   a.u8("chord_line_main", line_main);
 }
+
+// Codes the surfaces not coded yet (`done`), in parallel; with `stop`, the surfaces not begun
+// once it is set are left for later (the head start's work is taken when the page is written).
+void code_surfaces(const DualSurfaceAnalyses& duals, std::vector<SurfaceChordLines>& parts, std::vector<std::uint8_t>& done,
+                   const std::atomic<bool>* stop) {
+  parts.resize(duals.size());
+  done.resize(duals.size(), 0);
+  tbb::parallel_for(std::size_t{0}, duals.size(), [&](std::size_t s) {
+    if (done[s] != 0 || (stop != nullptr && stop->load(std::memory_order_relaxed))) return;
+    parts[s] = surface_chord_lines(*duals[s]);
+    done[s] = 1;
+  });
+}
+
+void add_chord_skeletons(const DualSurfaceAnalyses& duals, const DualFaces& faces, Arrays& a) {
+  std::vector<SurfaceChordLines> parts;
+  std::vector<std::uint8_t> done;
+  code_surfaces(duals, parts, done, nullptr);
+  join_chord_lines(duals, faces, parts, a);
+}
+
 
 // Where each listed offending element of a failed or warning check is: its centroid.
 void add_check_elements(const ExplorerInputs& in, Arrays& a) {
@@ -809,8 +831,12 @@ struct ExplorerHeadStart::Work {
   tbb::task_group group;
   bool waited = false, taken = false;
   std::exception_ptr error;
+  // Low priority: the head start takes only the cores the analysis leaves idle.
+  tbb::task_arena arena{tbb::task_arena::automatic, 0, tbb::task_arena::priority::low};
+  std::atomic<bool> stop{false};  // set when the page is written: no new surface is begun
   DualFaces polygons;
-  Arrays chords;
+  std::vector<SurfaceChordLines> chord_parts;
+  std::vector<std::uint8_t> chord_done;
   bool hex_complex_matches = false;  // hex_complex_matches, when base_complex_is_mesh
 };
 
@@ -953,7 +979,14 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, ExplorerHe
                          if (!dual_flags.at("component_links_from_dual_faces").get<bool>())
                            add_component_centroids(in, duals);
                        },
-                       [&] { if (early == nullptr) add_chord_skeletons(*in.duals, polygons, chords); },
+                       [&] {
+                         if (early == nullptr) {
+                           add_chord_skeletons(*in.duals, polygons, chords);
+                         } else {  // the surfaces the head start had not begun, then all of them joined
+                           code_surfaces(*in.duals, early->chord_parts, early->chord_done, nullptr);
+                           join_chord_lines(*in.duals, polygons, early->chord_parts, chords);
+                         }
+                       },
                        [&] {
                          if (in.constraints != nullptr) add_constraints(in, table, rest);
                          add_fine_dual(in, table, rest);
@@ -963,12 +996,15 @@ Arrays page_arrays(const ExplorerInputs& in, nlohmann::json& derived, ExplorerHe
   if (!corners && maybe_corners) links();
   // A fine base complex's first frame shows no link (explorer/src/state.js): what it draws ends
   // with the links' offsets.
-  if (early != nullptr) early->polygons = DualFaces{};  // used up (explorer_data takes the work once)
+  if (early != nullptr) {  // used up (explorer_data takes the work once)
+    early->polygons = DualFaces{};
+    early->chord_parts = {};
+  }
   if (!corners) a.append(std::move(link_head));
   a.end_first_frame();
   if (!corners) a.append(std::move(link_tail));
   a.append(std::move(duals));
-  a.append(early != nullptr ? std::move(early->chords) : std::move(chords));
+  a.append(std::move(chords));
   a.append(std::move(rest));
   derived.update(dual_flags);
   derived.update(rest_flags);
@@ -984,20 +1020,25 @@ void ExplorerHeadStart::start(const Topology& topo, const BaseComplex& bc, const
   if (work_) return;
   work_ = std::make_unique<Work>();
   work_->duals = &duals;
-  work_->group.run([w = work_.get(), &topo, &bc] {
-    w->polygons = dual_faces(*w->duals);
-    tbb::parallel_invoke([w] { add_chord_skeletons(*w->duals, w->polygons, w->chords); },
-                         [w, &topo, &bc] {
-                           w->hex_complex_matches = base_complex_is_mesh(topo, bc) &&
-                                                    hex_complex_matches(topo, bc, *w->duals, w->polygons);
-                         });
+  Work* w = work_.get();
+  w->arena.execute([w, &topo, &bc] {
+    w->group.run([w, &topo, &bc] {
+      w->polygons = dual_faces(*w->duals);
+      tbb::parallel_invoke([w] { code_surfaces(*w->duals, w->chord_parts, w->chord_done, &w->stop); },
+                           [w, &topo, &bc] {
+                             w->hex_complex_matches = base_complex_is_mesh(topo, bc) &&
+                                                      hex_complex_matches(topo, bc, *w->duals, w->polygons);
+                           });
+    });
   });
 }
 
 void ExplorerHeadStart::wait() noexcept {
   if (!work_ || work_->waited) return;
+  work_->stop = true;
+  Work* w = work_.get();
   try {
-    work_->group.wait();
+    w->arena.execute([w] { w->group.wait(); });
   } catch (...) {
     work_->error = std::current_exception();
   }

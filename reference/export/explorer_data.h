@@ -69,9 +69,9 @@ std::string explorer_bytes(const ExplorerData& data);
 
 // The part of the page that needs only the dual surfaces and the base complex (their polygons,
 // the chord skeletons' codes and the check of the hex complex: a third of the writing on fine
-// base complexes), made on TBB's threads while
-// the analysis goes on with the constraints (AnalysisOptions::beside_constraints, which uses
-// cores the constraints leave idle). explorer_data takes it instead of making it again.
+// base complexes), made while the analysis goes on with the constraints
+// (AnalysisOptions::beside_constraints), in a low-priority task arena so that it takes only the
+// cores the constraints leave idle. explorer_data takes what is done and makes the rest.
 class ExplorerHeadStart {
  public:
   ExplorerHeadStart();
@@ -81,7 +81,8 @@ class ExplorerHeadStart {
   // Starts the work on `duals` (once; a second call is ignored). `topo` and `bc` are the
   // analysis's, for the check that the page may rebuild the base complex from corners.
   void start(const Topology& topo, const BaseComplex& bc, const DualSurfaceAnalyses& duals);
-  // Waits for the work; an error it met is kept for explorer_data to throw.
+  // Stops the work (no new surface is begun: explorer_data codes the rest) and waits for what
+  // has begun; an error it met is kept for explorer_data to throw.
   void wait() noexcept;
   struct Work;
   // The finished work when it was made from `duals` (explorer_data's) and not taken before, else

@@ -609,6 +609,14 @@ TEST(ExplorerData, AHeadStartGivesTheSameBytes) {
     EXPECT_NE(head_start.take(s->duals), nullptr);
     EXPECT_EQ(head_start.take(s->duals), nullptr);
   }
+  // Stopped at once (the surfaces it had not begun are coded when the page is written): the
+  // split between the head start and the writing never shows in the bytes.
+  for (int round = 0; round < 3; ++round) {
+    ExplorerHeadStart head_start;
+    head_start.start(s->a.topo, s->a.bc, s->duals);
+    head_start.wait();
+    EXPECT_EQ(explorer_payload(explorer_data(inputs(*s, validation_with_hexes({})), &head_start)), plain);
+  }
   const auto other = stages(make_grid(2, 1, 1));
   ExplorerHeadStart elsewhere;
   elsewhere.start(other->a.topo, other->a.bc, other->duals);
