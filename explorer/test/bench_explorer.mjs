@@ -1,7 +1,7 @@
 // Size and speed of the explorer page (a benchmark, not a test; figures in docs/performance.md):
 // for each mesh, the page's bytes per hex, the time `explore` spends writing it against the time
 // of the analysis stages (and the constraints stage's own time, beside which part of the page is
-// made), the whole `explore` command against the whole `analyze` command (medians of
+// made), the whole `explore` command against the whole `analyze` command (all medians of
 // HEXPROOF_BENCH_RUNS runs, 5 by default), the time to the first frame in headless Chromium and
 // the time until the whole page (matrix and panels too) is ready.
 //   node test/bench_explorer.mjs HEXPROOF WORK_DIR MESH...
@@ -23,16 +23,29 @@ const context = await chromium.launchPersistentContext(mkdtempSync(join(work, 'c
 });
 for (const mesh of meshes) {
   const html = join(work, `${basename(mesh)}.html`);
-  const r = spawnSync(hexproof, ['explore', mesh, '-o', html, '--progress'], { encoding: 'utf8', maxBuffer: 1 << 26 });
-  let analysis = 0, write = 0;
-  for (const m of r.stderr.matchAll(/^hexproof: (.*) ([0-9.]+) s$/gm)) {
-    if (m[1].startsWith('write')) write += Number(m[2]);
-    else if (!['read', 'topology', 'validate'].some((s) => m[1].startsWith(s))) analysis += Number(m[2]);
+  const runs = Number(process.env.HEXPROOF_BENCH_RUNS || 5);
+  const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+  // The stage times of `runs` runs (this VM's runs differ by up to 2x on large meshes, as
+  // memory comes from the host cheaply or not): the median write and analysis sums and the
+  // median of the runs' shares.
+  const writes = [], analyses = [], constraintTimes = [];
+  let r = null;
+  for (let k = 0; k < runs; ++k) {
+    r = spawnSync(hexproof, ['explore', mesh, '-o', html, '--progress'], { encoding: 'utf8', maxBuffer: 1 << 26 });
+    let a = 0, w = 0;
+    for (const m of r.stderr.matchAll(/^hexproof: (.*) ([0-9.]+) s$/gm)) {
+      if (m[1].startsWith('write')) w += Number(m[2]);
+      else if (!['read', 'topology', 'validate'].some((s) => m[1].startsWith(s))) a += Number(m[2]);
+    }
+    writes.push(w), analyses.push(a);
+    constraintTimes.push(Number(/^hexproof: constraints ([0-9.]+) s$/m.exec(r.stderr)?.[1] ?? NaN));
   }
+  // The share run by run (a run's write against the same run's analysis), then its median.
+  const shares = writes.map((w, k) => w / analyses[k]);
+  const write = median(writes), analysis = median(analyses), writeShare = median(shares);
   // The page's cost as a user meets it: `explore` against `analyze` of the same mesh, each the
   // whole command's wall time (median of `runs`), everything included (the work beside the
   // constraints stage, what the analysis keeps for the page, the file).
-  const runs = Number(process.env.HEXPROOF_BENCH_RUNS || 5);
   const wall = (args) => {
     const times = [];
     for (let k = 0; k < runs; ++k) {
@@ -40,11 +53,11 @@ for (const mesh of meshes) {
       spawnSync(hexproof, args, { stdio: 'ignore' });
       times.push(Number(process.hrtime.bigint() - t) / 1e9);
     }
-    return times.sort((a, b) => a - b)[Math.floor(runs / 2)];
+    return median(times);
   };
   const analyzeCommand = wall(['analyze', mesh]);
   const exploreCommand = wall(['explore', mesh, '-o', html]);
-  const constraints = Number(/^hexproof: constraints ([0-9.]+) s$/m.exec(r.stderr)?.[1] ?? NaN);
+  const constraints = median(constraintTimes);
   const v = spawnSync(hexproof, ['validate', mesh], { encoding: 'utf8', maxBuffer: 1 << 26 });
   const hexes = Number(/mesh: (\d+) hexes/.exec(v.stdout)?.[1] ?? NaN);
   const bytes = statSync(html).size;
@@ -59,7 +72,7 @@ for (const mesh of meshes) {
   const firstFrame = script.firstFrame / 1000;
   await page.close();
   console.log(JSON.stringify({ mesh: basename(mesh), bytes, bytesPerHex: hexes ? bytes / hexes : null,
-    analysisSeconds: analysis, writeSeconds: write, writeShare: write / analysis, constraintsSeconds: constraints,
+    analysisSeconds: analysis, writeSeconds: write, writeShare, writeShares: shares, constraintsSeconds: constraints,
     analyzeCommandSeconds: analyzeCommand, exploreCommandSeconds: exploreCommand,
     commandShare: (exploreCommand - analyzeCommand) / analyzeCommand,
     firstFrameSeconds: firstFrame, readySeconds: ready, scriptMs: script, load: os.loadavg()[0] }));
