@@ -75,6 +75,12 @@ case "$mode" in
     # Only the harnesses: the rest of the tree is built and tested by the other two modes.
     cmake --build build-fuzz -j "$jobs" --target hexproof_fuzzers
     # Each fuzzer is one process on one core: run as many at once as there are cores.
-    ctest --test-dir build-fuzz --output-on-failure --no-tests=error -j "$jobs" -L fuzz
+    # A finding is printed again at the very end (CI keeps only the tail of the output): the
+    # fuzzer's report on a rerun of the input, and the input itself in base64 to turn into a test.
+    rm -f build-fuzz/fuzz/artifacts/*
+    if ! ctest --test-dir build-fuzz --output-on-failure --no-tests=error -j "$jobs" -L fuzz; then
+      bash scripts/fuzz_findings.sh build-fuzz/fuzz
+      exit 1
+    fi
     ;;
 esac

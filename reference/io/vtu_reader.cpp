@@ -617,7 +617,13 @@ std::vector<std::uint8_t> read_cell_types(const File& f, const PieceArrays& p) {
   std::vector<std::int64_t> ends;  // offsets[c]: one past the last id of cell c
   visit_ints(
       f, p.offsets, n_cells, [&] { ends.resize(n_cells); }, [&](std::uint64_t c, std::int64_t o) { ends[c] = o; });
-  const auto size_of = [&](std::uint64_t c) { return ends[c] - (c == 0 ? 0 : ends[c - 1]); };
+  const auto begin_of = [&](std::uint64_t c) { return c == 0 ? std::int64_t{0} : ends[c - 1]; };
+  // Cell c's id count; none when its offset is below the one before. The difference is taken
+  // unsigned: two far-apart offsets overflow a signed one.
+  const auto size_of = [&](std::uint64_t c) -> std::optional<std::uint64_t> {
+    if (ends[c] < begin_of(c)) return std::nullopt;
+    return static_cast<std::uint64_t>(ends[c]) - static_cast<std::uint64_t>(begin_of(c));
+  };
   std::vector<std::uint8_t> is_voxel;
   visit_ints(
       f, p.types, n_cells, [&] { is_voxel.resize(n_cells); },
@@ -632,11 +638,15 @@ std::vector<std::uint8_t> read_cell_types(const File& f, const PieceArrays& p) {
         is_voxel[c] = t == kVtkVoxel;
       });
   for (std::uint64_t c = 0; c < n_cells; ++c) {
-    if (size_of(c) != 8) {
+    const std::optional<std::uint64_t> size = size_of(c);
+    if (size != 8) {
       const std::int64_t t = is_voxel[c] ? kVtkVoxel : kVtkHexahedron;
-      f.fail_array(p.offsets, "cell " + std::to_string(c) + " (VTK type " + std::to_string(t) + ", " +
-                                  vtk_cell_type_name(t) + ") has " + std::to_string(size_of(c)) + " points (offset " +
-                                  std::to_string(ends[c]) + "), expected 8");
+      const std::string cell = "cell " + std::to_string(c) + " (VTK type " + std::to_string(t) + ", " +
+                               vtk_cell_type_name(t) + ")";
+      f.fail_array(p.offsets, size ? cell + " has " + std::to_string(*size) + " points (offset " +
+                                         std::to_string(ends[c]) + "), expected 8"
+                                   : cell + " has offset " + std::to_string(ends[c]) + ", below the offset " +
+                                         std::to_string(begin_of(c)) + " before it");
     }
   }
   return is_voxel;

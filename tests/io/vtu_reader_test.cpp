@@ -252,6 +252,19 @@ TEST(VtuReader, WrongOffsetsAndIndices) {
   expect_contains(read_error("offsets.vtu", text),
                   {"offsets.vtu:" + line_of(text, "Name=\"offsets\"") + ":",
                    "cell 1 (VTK type 12, hexahedron) has 7 points (offset 15), expected 8"});
+  // Offsets far apart: their difference overflows a signed 64-bit count (a fuzz finding).
+  std::string wide = vtu(testing::hex_ring(3));
+  wide.replace(wide.find("8 16 24", wide.find("Name=\"offsets\"")), 7, "-7212173954629238776 8620639042794402682 24");
+  expect_contains(read_error("wide.vtu", wide),
+                  {"wide.vtu:" + line_of(wide, "Name=\"offsets\"") + ":",
+                   "cell 0 (VTK type 12, hexahedron) has offset -7212173954629238776, below the offset 0 before it"});
+  wide.replace(wide.find("-7212173954629238776"), 20, "8");
+  expect_contains(read_error("wide.vtu", wide),
+                  {"cell 1 (VTK type 12, hexahedron) has 8620639042794402674 points (offset 8620639042794402682)"});
+  // Decreasing offsets are named as such, not as a negative point count.
+  std::string down = vtu(testing::hex_ring(3));
+  down.replace(down.find("8 16 24", down.find("Name=\"offsets\"")), 7, "8 4 24");
+  expect_contains(read_error("down.vtu", down), {"cell 1 (VTK type 12, hexahedron) has offset 4, below the offset 8 before it"});
   std::string range = vtu(testing::single_hex());
   const auto c = range.find("Name=\"connectivity\"");
   range.replace(range.find("0 1 2 3 4 5 6 7", c), 15, "0 1 2 3 4 5 6 8");
