@@ -46,10 +46,15 @@ foreach(reader medit vtk_legacy vtu ovm gzip)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dicts/${reader}.dict)
     set(dict_option -dict=${CMAKE_CURRENT_SOURCE_DIR}/dicts/${reader}.dict)
   endif()
+  # Inputs that once failed (fuzz/findings/<reader>/): fuzzed from again, so a fix stays one.
+  set(findings)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/findings/${reader})
+    set(findings ${CMAKE_CURRENT_SOURCE_DIR}/findings/${reader})
+  endif()
   add_test(NAME fuzz_${reader}
     COMMAND fuzz_${reader} -max_total_time=${HEXPROOF_FUZZ_SECONDS} -max_len=${HEXPROOF_FUZZ_MAX_LEN}
       -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 ${dict_option}
       -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${reader}-
-      ${work} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${reader} ${shipped})
+      ${work} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${reader} ${shipped} ${findings})
   set_tests_properties(fuzz_${reader} PROPERTIES LABELS fuzz TIMEOUT 0)
 endforeach()

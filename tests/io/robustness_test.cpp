@@ -3,9 +3,11 @@
 // fuzzers do this at random and at length; this keeps the simplest cases in the unit tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string_view>
 
 #include "io_test_util.h"
 #include "support/test_meshes.h"
@@ -20,6 +22,17 @@ struct Sample {
   std::string bytes;
 };
 
+// fuzz/seeds/<dir> and fuzz/findings/<dir> hold one reader's files each.
+constexpr std::pair<const char*, MeshFormat> kReaderDirs[] = {{"medit", MeshFormat::kMedit},
+                                                              {"vtk_legacy", MeshFormat::kVtkLegacy},
+                                                              {"vtu", MeshFormat::kVtu},
+                                                              {"ovm", MeshFormat::kOvm}};
+
+Sample sample_from(const std::filesystem::path& path, MeshFormat format) {
+  std::ifstream in(path, std::ios::binary);
+  return {path.filename().string(), format, {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}};
+}
+
 std::vector<Sample> samples() {
   const HexMesh m = testing::hex_ring(3);
   std::vector<Sample> out = {
@@ -30,18 +43,9 @@ std::vector<Sample> samples() {
   };
   // The fuzz seeds cover the other layouts (ASCII and 5.1 VTK, zlib and appended VTU, OVM).
   const auto seeds = testing::source_dir() / "fuzz" / "seeds";
-  const std::pair<const char*, MeshFormat> dirs[] = {{"medit", MeshFormat::kMedit},
-                                                     {"vtk_legacy", MeshFormat::kVtkLegacy},
-                                                     {"vtu", MeshFormat::kVtu},
-                                                     {"ovm", MeshFormat::kOvm}};
-  for (const auto& [dir, format] : dirs) {
+  for (const auto& [dir, format] : kReaderDirs) {
     if (!std::filesystem::is_directory(seeds / dir)) continue;
-    for (const auto& entry : std::filesystem::directory_iterator(seeds / dir)) {
-      std::ifstream in(entry.path(), std::ios::binary);
-      out.push_back({entry.path().filename().string(),
-                     format,
-                     {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}});
-    }
+    for (const auto& entry : std::filesystem::directory_iterator(seeds / dir)) out.push_back(sample_from(entry.path(), format));
   }
   return out;
 }
@@ -56,6 +60,23 @@ void read_or_parse_error(const std::string& bytes, const Sample& s, const std::s
   } catch (const std::exception& e) {
     ADD_FAILURE() << s.name << " " << what << ": " << e.what();
   }
+}
+
+// The inputs the fuzzers once failed on (fuzz/findings/<reader>/): each reads or gives a
+// ParseError now, which the sanitized build checks for the undefined behaviour they showed.
+TEST(Robustness, EachFuzzFindingReadsOrGivesParseError) {
+  const auto findings = testing::source_dir() / "fuzz" / "findings";
+  std::size_t n = 0;
+  for (const auto& [dir, format] : kReaderDirs) {
+    if (!std::filesystem::is_directory(findings / dir)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(findings / dir)) {
+      const Sample s = sample_from(entry.path(), format);
+      SCOPED_TRACE(s.name);
+      read_or_parse_error(s.bytes, s, "as found");
+      ++n;
+    }
+  }
+  EXPECT_GE(n, 1u);
 }
 
 TEST(Robustness, EveryTruncationReadsOrGivesParseError) {
@@ -81,6 +102,44 @@ TEST(Robustness, ByteChangesReadOrGiveParseError) {
       }
     }
   }
+}
+
+// Each integer written as text (a count, an id, an offset, an attribute value) set in turn to
+// the extremes of 32- and 64-bit integers: a reader that adds, subtracts or multiplies what it
+// read before checking it overflows here, which the sanitized build reports (a fuzz finding:
+// two far-apart vtu offsets overflowed their difference).
+TEST(Robustness, EachIntegerSetToAnExtremeReadsOrGivesParseError) {
+  const char* const extremes[] = {"-9223372036854775808", "9223372036854775807", "18446744073709551615",
+                                  "-4294967296",          "4294967296",          "-2147483649",
+                                  "2147483648",           "-1"};
+  const auto separator = [](char c) { return std::string_view(" \t\r\n\"'<>=", 8).find(c) != std::string_view::npos; };
+  const auto is_integer = [](std::string_view t) {
+    if (!t.empty() && t[0] == '-') t.remove_prefix(1);
+    return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  std::size_t swept = 0;
+  for (const Sample& s : samples()) {
+    if (s.bytes.rfind("\x1f\x8b", 0) == 0) continue;  // gzip: its integers are not text
+    SCOPED_TRACE(s.name);
+    for (std::size_t at = 0; at < s.bytes.size();) {
+      if (separator(s.bytes[at])) {
+        ++at;
+        continue;
+      }
+      std::size_t end = at;
+      while (end < s.bytes.size() && !separator(s.bytes[end])) ++end;
+      if (is_integer(std::string_view(s.bytes).substr(at, end - at))) {
+        ++swept;
+        for (const char* value : extremes) {
+          std::string damaged = s.bytes;
+          damaged.replace(at, end - at, value);
+          read_or_parse_error(damaged, s, "integer at byte " + std::to_string(at) + " set to " + value);
+        }
+      }
+      at = end;
+    }
+  }
+  EXPECT_GT(swept, 400u);  // the samples' text integers were found
 }
 
 TEST(Robustness, TruncatedTextErrorsNameALine) {
