@@ -2,6 +2,7 @@
 
 #include <tetgen.h>
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -12,7 +13,34 @@
 
 namespace hexproof::generators {
 
+double enclosed_volume(const TriangleSurface& surface) {
+  // The divergence theorem over the outward triangles: a sixth of each one's triple product.
+  double six_v = 0;
+  const auto p = [&](std::uint32_t i) { return &surface.points[3 * std::size_t{i}]; };
+  for (const auto& t : surface.triangles) {
+    const double *a = p(t[0]), *b = p(t[1]), *c = p(t[2]);
+    six_v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return std::abs(six_v) / 6;
+}
+
 HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
+  // Every tet holds at most the volume bound, so the solid needs at least volume / bound of
+  // them: refused here when their hexes could not be numbered, rather than after TetGen has
+  // spent the memory and the hours on them.
+  if (options.max_volume > 0) {
+    const double volume = enclosed_volume(surface);
+    const double least_hexes = 4 * volume / options.max_volume;
+    if (!(least_hexes <= static_cast<double>(kMaxHexes))) {
+      char text[256];
+      std::snprintf(text, sizeof text,
+                    "tetsplit: a volume bound of %g asks for at least %.3g tetrahedra in a solid of volume %g, "
+                    "more than hexproof's limit of %zu hexes allows (4 per tet); use a bound of at least %.3g",
+                    options.max_volume, least_hexes / 4, volume, kMaxHexes,
+                    1.001 * 4 * volume / static_cast<double>(kMaxHexes));  // rounded up, not down
+      throw UsageError(text);
+    }
+  }
   tetgenio in, out;  // tetgenio frees its arrays with delete[]: allocate them with new[]
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(surface.points.size() / 3);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "generators/surface_reader.h"
 #include "reference/mesh/errors.h"
 #include "support/test_meshes.h"
@@ -36,6 +38,26 @@ TEST(Tetsplit, VolumeBoundRefines) {
   const HexMesh coarse = tetsplit(sphere_surface(1));
   const HexMesh fine = tetsplit(sphere_surface(1), {1.414, 0.005});
   EXPECT_GT(fine.hex_count(), coarse.hex_count());
+}
+
+// A bound so small that the tets' hexes could not be numbered is refused before TetGen runs
+// (it would have spent hours and all the memory there is); a bound asking for a few tets runs.
+TEST(Tetsplit, AVolumeBoundAskingForTooManyTetsIsRefusedAtOnce) {
+  const TriangleSurface cube = read_surface(testing::write_temp(
+      "unit.off", "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                  "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n"));
+  EXPECT_NEAR(enclosed_volume(cube), 1.0, 1e-12);
+  EXPECT_NEAR(enclosed_volume(sphere_surface(3)), 4.0 / 3.0 * M_PI, 0.05);
+  try {
+    tetsplit(cube, {1.414, 1e-12});
+    ADD_FAILURE() << "not refused";
+  } catch (const UsageError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("a volume bound of 1e-12 asks for at least 1e+12 tetrahedra in a solid of volume 1"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("use a bound of at least 2.24e-08"), std::string::npos) << m;
+  }
+  EXPECT_GT(tetsplit(cube, {1.414, 0.05}).hex_count(), 4 * 20u);  // a bound at 20 tets is kept
 }
 
 TEST(Tetsplit, ReadsAnOffSurfaceWithCgal) {
