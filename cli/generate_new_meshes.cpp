@@ -124,7 +124,7 @@ Command add_tetsplit(CLI::App& generate) {
   add_shape(kind, a->shape);
   kind->add_option("--surface", a->surface, "A closed surface file instead (.off, .obj, .stl, read with CGAL)");
   kind->add_option("--max-volume", a->max_volume, "TetGen volume bound (0: none)")->check(CLI::NonNegativeNumber);
-  kind->add_option("--quality", a->quality, "TetGen radius-edge bound (0: no quality refinement)")
+  kind->add_option("--quality", a->quality, "TetGen radius-edge bound, 0 (no quality refinement) or at least 1")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   add_output(kind, a->out);

@@ -28,6 +28,16 @@ HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
   // Every tet holds at most the volume bound, so the solid needs at least volume / bound of
   // them: refused here when their hexes could not be numbered, rather than after TetGen has
   // spent the memory and the hours on them.
+  // Below 1 the bound can be out of reach, and TetGen then refines for ever (0.9 on the
+  // sphere never ends); its own guarantee starts at 2, and 1 is met in practice.
+  if (options.max_radius_edge > 0 && options.max_radius_edge < 1) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "tetsplit: a radius-edge bound of %g may never be met (TetGen would not stop); use 0 (no quality "
+                  "refinement) or at least 1",
+                  options.max_radius_edge);
+    throw UsageError(text);
+  }
   if (options.max_volume > 0) {
     const double volume = enclosed_volume(surface);
     const double least_hexes = 4 * volume / options.max_volume;

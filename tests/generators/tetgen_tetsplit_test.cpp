@@ -60,6 +60,14 @@ TEST(Tetsplit, AVolumeBoundAskingForTooManyTetsIsRefusedAtOnce) {
   EXPECT_GT(tetsplit(cube, {1.414, 0.05}).hex_count(), 4 * 20u);  // a bound at 20 tets is kept
 }
 
+// A radius-edge bound below 1 can be out of reach (TetGen refined the sphere for ever at 0.9):
+// refused; 1 itself and 0 (no quality refinement) run.
+TEST(Tetsplit, ARadiusEdgeBoundBelowOneIsRefused) {
+  EXPECT_THROW(tetsplit(sphere_surface(1), {0.9, 0}), UsageError);
+  EXPECT_GT(tetsplit(sphere_surface(1), {1.0, 0}).hex_count(), 0u);
+  EXPECT_GT(tetsplit(sphere_surface(1), {0.0, 0}).hex_count(), 0u);
+}
+
 TEST(Tetsplit, ReadsAnOffSurfaceWithCgal) {
   const auto path = testing::write_temp("cube.off",
                                         "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
