@@ -3,6 +3,11 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/run_hexproof.h"
 #include "support/test_meshes.h"
@@ -52,6 +57,24 @@ TEST(ExploreCli, UnreadableMeshIsTwoAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/nonexistent/none.mesh"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "p.html"));
+}
+
+// #17's size target, guarded: on genus3 (the largest shared-corpus octree mesh, 45k hexes)
+// the page carries at most 40 bytes per hex. The page's bytes are the same for the same build,
+// so this checks what the page carries, not a timing. genus3 sits close to the limit: an array
+// added to the page without making room shows here first. (A small mesh's page is mostly the
+// 280 KB of code; the target is for the octree meshes.)
+TEST(ExploreCli, TheOctreePageCarriesAtMostFortyBytesPerHex) {
+  if (!testing::shared_corpus_present()) GTEST_SKIP() << "shared corpus absent (" << testing::shared_corpus() << ")";
+  const std::string mesh = (testing::shared_corpus() / "2024_Tong_HybridOctreeHex/genus3.vtk").string();
+  const CliRun info = run_hexproof("validate " + mesh + " --json -", false);
+  ASSERT_EQ(info.exit_code, 0) << info.output.substr(0, 400);
+  const auto hexes = nlohmann::json::parse(info.output).at("mesh").at("hexes").get<std::uint64_t>();
+  ASSERT_GT(hexes, 40000u);
+  const auto page = fresh_dir("explore", "size") / "genus3.html";
+  const CliRun r = run_hexproof("explore " + mesh + " -o " + page.string(), false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_LE(std::filesystem::file_size(page), 40 * hexes) << hexes << " hexes";
 }
 
 TEST(ExploreCli, AnalyzeOutWritesTheExplorerAndReportLinksIt) {
