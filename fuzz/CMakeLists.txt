@@ -10,8 +10,10 @@ set(HEXPROOF_FUZZ_MAX_LEN 65536 CACHE STRING "Largest input in bytes the fuzzers
 
 set(hexproof_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
+# The surface readers (the polygon soup of generators/) read untrusted files too.
 file(GLOB hexproof_fuzz_io_sources CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/reference/io/*.cpp ${PROJECT_SOURCE_DIR}/reference/mesh/*.cpp)
+  ${PROJECT_SOURCE_DIR}/reference/io/*.cpp ${PROJECT_SOURCE_DIR}/reference/mesh/*.cpp
+  ${PROJECT_SOURCE_DIR}/generators/polygon_soup_reader.cpp)
 add_library(hexproof_io_fuzz STATIC ${hexproof_fuzz_io_sources})
 target_include_directories(hexproof_io_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(hexproof_io_fuzz PRIVATE -fsanitize=fuzzer-no-link ${hexproof_fuzz_sanitizers})
@@ -26,7 +28,7 @@ set(hexproof_fuzz_ext_ovm "ovm")
 
 # `hexproof_fuzzers` builds the harnesses alone: CI's fuzz step needs nothing else of the tree.
 add_custom_target(hexproof_fuzzers)
-foreach(reader medit vtk_legacy vtu ovm gzip)
+foreach(reader medit vtk_legacy vtu ovm gzip surface)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
   add_dependencies(hexproof_fuzzers fuzz_${reader})
   target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer ${hexproof_fuzz_sanitizers})

@@ -1,18 +1,15 @@
-// Medit files are read by reference/io's Medit reader; Wavefront .obj here. Both keep the line
-// of every quad so that an index error names it.
+// Medit files are read by reference/io's Medit reader, Wavefront .obj by the polygon soup
+// reader. Both keep the line of every quad so that an index error names it.
 #include "generators/quad_surface_reader.h"
 
 #include <array>
-#include <cerrno>
-#include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "generators/polygon_soup_reader.h"
+#include "reference/io/file_bytes.h"
 #include "reference/io/line_reader.h"
 #include "reference/io/medit_reader.h"
 #include "reference/mesh/errors.h"
@@ -21,18 +18,6 @@ namespace hexproof::generators {
 namespace {
 
 using u32 = std::uint32_t;
-
-std::string read_bytes(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
-  if (!file) throw ParseError::in_file(name, std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes;
-  char buffer[1 << 16];
-  std::size_t got;
-  while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) bytes.append(buffer, got);
-  if (std::ferror(file.get())) throw ParseError::in_file(name, std::string("read error: ") + std::strerror(errno));
-  return bytes;
-}
 
 struct RawQuads {
   std::vector<double> points;
@@ -87,64 +72,19 @@ RawQuads from_medit(std::string_view text, const std::string& path) {
   return raw;
 }
 
-RawQuads read_obj(std::string_view text, const std::string& path) {
+// The .obj soup (generators/polygon_soup_reader.h), whose faces must all be quadrilaterals.
+RawQuads from_obj(const PolygonSoup& soup) {
   RawQuads raw;
-  std::uint64_t line = 0;
-  std::size_t pos = 0;
-  std::vector<std::string_view> tokens;
-  while (pos < text.size()) {
-    ++line;
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view content = text.substr(pos, end - pos);
-    pos = end + 1;
-    if (const std::size_t hash = content.find('#'); hash != std::string_view::npos) content = content.substr(0, hash);
-    tokens.clear();
-    for (std::size_t i = 0; i < content.size();) {
-      while (i < content.size() && io::is_separator(content[i])) ++i;
-      const std::size_t start = i;
-      while (i < content.size() && !io::is_separator(content[i])) ++i;
-      if (i > start) tokens.push_back(content.substr(start, i - start));
+  raw.points = soup.points;
+  for (std::size_t p = 0; p < soup.polygon_count(); ++p) {
+    if (soup.size_of(p) != 4) {
+      throw ParseError::at_line(
+          soup.path, soup.where[p],
+          "a face with " + std::to_string(soup.size_of(p)) + " vertices; a sweep needs quadrilaterals only");
     }
-    if (tokens.empty()) continue;
-    if (tokens[0] == "v") {
-      if (tokens.size() < 4 || tokens.size() > 5) {
-        throw ParseError::at_line(path, line, "a vertex needs x y z (and optionally w)");
-      }
-      for (int k = 1; k <= 3; ++k) {
-        double x = 0;
-        if (io::parse_double(tokens[k], x) != io::DoubleParse::kOk || !std::isfinite(x)) {
-          throw ParseError::at_line(path, line, "expected a finite coordinate, found " + io::quoted(tokens[k]));
-        }
-        raw.points.push_back(x);
-      }
-    } else if (tokens[0] == "f") {
-      if (tokens.size() != 5) {
-        throw ParseError::at_line(
-            path, line,
-            "a face with " + std::to_string(tokens.size() - 1) + " vertices; a sweep needs quadrilaterals only");
-      }
-      std::array<std::int64_t, 4> q{};
-      const auto seen = static_cast<std::int64_t>(raw.points.size() / 3);
-      for (int k = 0; k < 4; ++k) {
-        const std::string_view t = tokens[k + 1];
-        const std::string_view index = t.substr(0, t.find('/'));
-        std::int64_t v = 0;
-        if (!io::parse_int64(index, v) || v == 0) {
-          throw ParseError::at_line(path, line, "expected a vertex index, found " + io::quoted(t));
-        }
-        // Positive indices are 1-based; negative ones count back from the last vertex read.
-        q[k] = v > 0 ? v - 1 : seen + v;
-        if (v > seen || q[k] < 0) {
-          throw ParseError::at_line(path, line,
-                                    "face references vertex " + std::string(index) + " but only " +
-                                        std::to_string(seen) + " vertices come before it");
-        }
-      }
-      raw.quads.push_back(q);
-      raw.lines.push_back(line);
-    }
-    // Texture coordinates, normals, groups, materials and the like do not change the surface.
+    const std::uint32_t* c = &soup.corners[soup.polygon_start[p]];
+    raw.quads.push_back({c[0], c[1], c[2], c[3]});
+    raw.lines.push_back(soup.where[p]);
   }
   return raw;
 }
@@ -154,9 +94,11 @@ RawQuads read_obj(std::string_view text, const std::string& path) {
 QuadSurface read_quad_surface(const std::filesystem::path& path) {
   const std::string name = path.string();
   const std::string ext = path.extension().string();
-  const std::string bytes = read_bytes(path);
-  if (io::iequals(ext, ".mesh")) return finish(from_medit(bytes, name), name);
-  if (io::iequals(ext, ".obj")) return finish(read_obj(bytes, name), name);
+  if (io::iequals(ext, ".mesh")) {
+    const detail::Buffer<char> bytes = io::read_file_bytes(path, "quad surface");
+    return finish(from_medit(std::string_view(bytes.data(), bytes.size()), name), name);
+  }
+  if (io::iequals(ext, ".obj")) return finish(from_obj(read_polygon_soup(path, SoupFormat::kObj)), name);
   throw ParseError::in_file(name, "unknown quad surface format " + io::quoted(ext) + " (expected .mesh or .obj)");
 }
 

@@ -19,7 +19,8 @@ double enclosed_volume(const TriangleSurface& surface) {
   const auto p = [&](std::uint32_t i) { return &surface.points[3 * std::size_t{i}]; };
   for (const auto& t : surface.triangles) {
     const double *a = p(t[0]), *b = p(t[1]), *c = p(t[2]);
-    six_v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    six_v +=
+        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return std::abs(six_v) / 6;
 }
@@ -84,8 +85,7 @@ HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
   try {
     tetrahedralize(sw.data(), &in, &out);
   } catch (int code) {
-    throw InputError("TetGen failed (code " + std::to_string(code) +
-                     "): the surface may be open or self-intersecting");
+    throw InputError("TetGen failed (code " + std::to_string(code) + "): the surface may be open or self-intersecting");
   }
   if (out.numberoftetrahedra <= 0) throw InputError("TetGen produced no tetrahedra");
   std::vector<double> points(out.pointlist, out.pointlist + 3 * out.numberofpoints);

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "reference/common/buffer.h"
+#include "reference/io/file_bytes.h"
 #include "reference/io/gzip.h"
 #include "reference/io/line_reader.h"
 #include "reference/io/medit_reader.h"
@@ -19,37 +20,6 @@
 
 namespace hexproof {
 namespace {
-
-// The whole file in a Buffer: no zero fill before the read overwrites it, and transparent huge
-// pages for a large file (a 65 MB binary VTK took 0.72 s to read, most of it zeroing and faulting
-// in 4 KiB pages, on a machine where page faults are dear).
-detail::Buffer<char> read_file(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ParseError::in_file(name, "is a directory, not a mesh file");
-  // Checked before open(): opening a FIFO with no writer blocks, and a device never ends.
-  struct stat st {};
-  if (::stat(name.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    throw ParseError::in_file(name, "is not a regular file (a device, FIFO or socket); hexproof reads mesh files");
-  }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
-  if (!file) throw ParseError::in_file(name, std::string("cannot open: ") + std::strerror(errno));
-  // One read of the whole file when its size is known (regular files), chunks otherwise.
-  detail::Buffer<char> bytes;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > 0) {
-    bytes.resize(static_cast<std::size_t>(size));
-    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file.get()));
-  }
-  char buffer[1 << 16];
-  while (!std::ferror(file.get())) {
-    const std::size_t got = std::fread(buffer, 1, sizeof buffer, file.get());
-    bytes.insert(bytes.end(), buffer, buffer + got);
-    if (got < sizeof buffer) break;
-  }
-  if (std::ferror(file.get())) throw ParseError::in_file(name, std::string("read error: ") + std::strerror(errno));
-  return bytes;
-}
 
 std::string_view skip_leading_space(std::string_view s) {
   std::size_t i = 0;
@@ -165,7 +135,7 @@ ReadResult read_mesh_file(const std::filesystem::path& path, const ReadOptions& 
   } catch (const ParseError& e) {
     unknown_extension = e;
   }
-  const detail::Buffer<char> file = read_file(path);
+  const detail::Buffer<char> file = io::read_file_bytes(path, "mesh");
   const std::string_view bytes(file.data(), file.size());
   if (!format) {
     if (io::is_gzip(bytes)) {

@@ -641,8 +641,8 @@ std::vector<std::uint8_t> read_cell_types(const File& f, const PieceArrays& p) {
     const std::optional<std::uint64_t> size = size_of(c);
     if (size != 8) {
       const std::int64_t t = is_voxel[c] ? kVtkVoxel : kVtkHexahedron;
-      const std::string cell = "cell " + std::to_string(c) + " (VTK type " + std::to_string(t) + ", " +
-                               vtk_cell_type_name(t) + ")";
+      const std::string cell =
+          "cell " + std::to_string(c) + " (VTK type " + std::to_string(t) + ", " + vtk_cell_type_name(t) + ")";
       f.fail_array(p.offsets, size ? cell + " has " + std::to_string(*size) + " points (offset " +
                                          std::to_string(ends[c]) + "), expected 8"
                                    : cell + " has offset " + std::to_string(ends[c]) + ", below the offset " +

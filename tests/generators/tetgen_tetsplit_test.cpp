@@ -43,9 +43,10 @@ TEST(Tetsplit, VolumeBoundRefines) {
 // A bound so small that the tets' hexes could not be numbered is refused before TetGen runs
 // (it would have spent hours and all the memory there is); a bound asking for a few tets runs.
 TEST(Tetsplit, AVolumeBoundAskingForTooManyTetsIsRefusedAtOnce) {
-  const TriangleSurface cube = read_surface(testing::write_temp(
-      "unit.off", "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                  "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n"));
+  const TriangleSurface cube =
+      read_surface(testing::write_temp("unit.off",
+                                       "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                                       "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n"));
   EXPECT_NEAR(enclosed_volume(cube), 1.0, 1e-12);
   EXPECT_NEAR(enclosed_volume(sphere_surface(3)), 4.0 / 3.0 * M_PI, 0.05);
   try {
@@ -54,7 +55,8 @@ TEST(Tetsplit, AVolumeBoundAskingForTooManyTetsIsRefusedAtOnce) {
   } catch (const UsageError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("a volume bound of 1e-12 asks for at least 1e+12 tetrahedra in a solid of volume 1"),
-              std::string::npos) << m;
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find("use a bound of at least 2.24e-08"), std::string::npos) << m;
   }
   EXPECT_GT(tetsplit(cube, {1.414, 0.05}).hex_count(), 4 * 20u);  // a bound at 20 tets is kept

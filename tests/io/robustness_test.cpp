@@ -10,8 +10,8 @@
 #include <string_view>
 
 #include "io_test_util.h"
-#include "support/test_meshes.h"
 #include "reference/io/gzip.h"
+#include "support/test_meshes.h"
 
 namespace hexproof {
 namespace {
@@ -45,7 +45,8 @@ std::vector<Sample> samples() {
   const auto seeds = testing::source_dir() / "fuzz" / "seeds";
   for (const auto& [dir, format] : kReaderDirs) {
     if (!std::filesystem::is_directory(seeds / dir)) continue;
-    for (const auto& entry : std::filesystem::directory_iterator(seeds / dir)) out.push_back(sample_from(entry.path(), format));
+    for (const auto& entry : std::filesystem::directory_iterator(seeds / dir))
+      out.push_back(sample_from(entry.path(), format));
   }
   return out;
 }
@@ -109,9 +110,8 @@ TEST(Robustness, ByteChangesReadOrGiveParseError) {
 // read before checking it overflows here, which the sanitized build reports (a fuzz finding:
 // two far-apart vtu offsets overflowed their difference).
 TEST(Robustness, EachIntegerSetToAnExtremeReadsOrGivesParseError) {
-  const char* const extremes[] = {"-9223372036854775808", "9223372036854775807", "18446744073709551615",
-                                  "-4294967296",          "4294967296",          "-2147483649",
-                                  "2147483648",           "-1"};
+  const char* const extremes[] = {"-9223372036854775808", "9223372036854775807", "18446744073709551615", "-4294967296",
+                                  "4294967296",           "-2147483649",         "2147483648",           "-1"};
   const auto separator = [](char c) { return std::string_view(" \t\r\n\"'<>=", 8).find(c) != std::string_view::npos; };
   const auto is_integer = [](std::string_view t) {
     if (!t.empty() && t[0] == '-') t.remove_prefix(1);

@@ -264,7 +264,8 @@ TEST(VtuReader, WrongOffsetsAndIndices) {
   // Decreasing offsets are named as such, not as a negative point count.
   std::string down = vtu(testing::hex_ring(3));
   down.replace(down.find("8 16 24", down.find("Name=\"offsets\"")), 7, "8 4 24");
-  expect_contains(read_error("down.vtu", down), {"cell 1 (VTK type 12, hexahedron) has offset 4, below the offset 8 before it"});
+  expect_contains(read_error("down.vtu", down),
+                  {"cell 1 (VTK type 12, hexahedron) has offset 4, below the offset 8 before it"});
   std::string range = vtu(testing::single_hex());
   const auto c = range.find("Name=\"connectivity\"");
   range.replace(range.find("0 1 2 3 4 5 6 7", c), 15, "0 1 2 3 4 5 6 8");

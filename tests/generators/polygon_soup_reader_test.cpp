@@ -1,0 +1,196 @@
+// The polygon soup reader (.off, .obj, .stl ASCII and binary): what each format's variants
+// read to, and that every error names the file and the line (binary STL: the byte).
+#include "generators/polygon_soup_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <bit>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reference/mesh/errors.h"
+
+namespace hexproof::generators {
+namespace {
+
+// The unit cube's 8 corners and its 6 outward quads (0-based), to write in every format.
+const double kCube[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+const int kQuads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+
+std::string cube_stl_ascii() {
+  std::string s = "solid cube\n";
+  for (const auto& q : kQuads) {
+    for (const auto& tri : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+      s += "  facet normal 0 0 0\n    outer loop\n";
+      for (int v : tri) {
+        s += "      vertex " + std::to_string(kCube[v][0]) + " " + std::to_string(kCube[v][1]) + " " +
+             std::to_string(kCube[v][2]) + "\n";
+      }
+      s += "    endloop\n  endfacet\n";
+    }
+  }
+  return s + "endsolid cube\n";
+}
+
+void put_u32(std::string& s, std::uint32_t u) {
+  for (int i = 0; i < 4; ++i) s += static_cast<char>(u >> (8 * i) & 0xFF);
+}
+
+// A binary STL whose 80-byte header starts with "solid", as many writers' do.
+std::string cube_stl_binary() {
+  std::string s = "solid written by a binary writer";
+  s.resize(80, ' ');
+  put_u32(s, 12);
+  for (const auto& q : kQuads) {
+    for (const auto& tri : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+      for (int k = 0; k < 3; ++k) put_u32(s, 0);  // the normal
+      for (int v : tri) {
+        for (int k = 0; k < 3; ++k) put_u32(s, std::bit_cast<std::uint32_t>(static_cast<float>(kCube[v][k])));
+      }
+      s += std::string(2, '\0');  // attribute bytes
+    }
+  }
+  return s;
+}
+
+std::string error_of(const std::string& bytes, const std::string& name, SoupFormat format) {
+  try {
+    read_polygon_soup(bytes, name, format);
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << name << " was read";
+  return {};
+}
+
+TEST(PolygonSoupReader, OffVariantsRead) {
+  // COFF with colours after each point and polygon, the counts on the keyword's line, comments.
+  const PolygonSoup s = read_polygon_soup(
+      "COFF 8 6 0 # a coloured cube\n0 0 0 255 0 0\n1 0 0 255 0 0\n1 1 0 0 0 0\n0 1 0 0 0 0\n"
+      "0 0 1 1 1 1\n1 0 1 1 1 1\n1 1 1 1 1 1\n0 1 1 1 1 1\n"
+      "# the quads\n4 0 3 2 1 255 0 0\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n",
+      "cube.off", SoupFormat::kOff);
+  EXPECT_EQ(s.point_count(), 8u);
+  ASSERT_EQ(s.polygon_count(), 6u);
+  EXPECT_EQ(s.size_of(0), 4u);
+  EXPECT_EQ(std::vector<std::uint32_t>(s.corners.begin(), s.corners.begin() + 4),
+            (std::vector<std::uint32_t>{0, 3, 2, 1}));
+  EXPECT_EQ(s.where[0], 11u);  // polygons keep their lines
+  EXPECT_EQ(s.where[5], 16u);
+  EXPECT_EQ(s.points[3 * 6 + 2], 1.0);
+}
+
+TEST(PolygonSoupReader, OffErrorsNameTheLine) {
+  const std::string head = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(error_of(head + "3 0 1 3\n", "far.off", SoupFormat::kOff),
+            "far.off:6: polygon 1 references point 3 but the file has 3 points");
+  EXPECT_EQ(error_of(head + "3 0 1 1\n", "rep.off", SoupFormat::kOff), "rep.off:6: polygon 1 repeats point 1");
+  EXPECT_EQ(error_of(head + "2 0 1\n", "two.off", SoupFormat::kOff),
+            "two.off:6: polygon 1 has 2 corners (at least 3 needed)");
+  EXPECT_EQ(error_of(head + "3 0 1 2\n3 0 1 2\n", "more.off", SoupFormat::kOff),
+            "more.off:7: more than the 1 polygons the header declares");
+  EXPECT_NE(
+      error_of("OFF\n3 1 0\n0 0 0\n1 inf 0\n", "inf.off", SoupFormat::kOff).find("inf.off:4: point y is not finite"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("OFF\n3000 1 0\n0 0 0\n", "count.off", SoupFormat::kOff).find("count.off:2: point count 3000 needs"),
+      std::string::npos);
+  EXPECT_EQ(error_of("OFF BINARY\n", "bin.off", SoupFormat::kOff),
+            "bin.off:1: binary OFF is not read; write the surface as ASCII OFF");
+  EXPECT_NE(error_of("4OFF\n", "4d.off", SoupFormat::kOff).find("4d.off:1: expected OFF"), std::string::npos);
+  EXPECT_EQ(error_of("OFF\n0 0 0\n", "empty.off", SoupFormat::kOff), "empty.off: no polygon in the file");
+}
+
+TEST(PolygonSoupReader, ObjFacesOfAnySizeWithEveryIndexForm) {
+  const PolygonSoup s = read_polygon_soup(
+      "# a square pyramid\nv 0 0 0\nv 1 0 0 1.0\nv 1 1 0 0.5 0.5 0.5\nv 0 1 0\nv 0.5 0.5 1\nvt 0 0\nvn 0 0 1\n"
+      "g sides\nf 1/1 4/1 3/1 2/1\nf 1//1 2//1 5//1\nf 2/1/1 3/1/1 5/1/1\nf -2 -4 -1\nf 4 1 5\nl 1 2\n",
+      "pyramid.obj", SoupFormat::kObj);
+  EXPECT_EQ(s.point_count(), 5u);
+  ASSERT_EQ(s.polygon_count(), 5u);
+  EXPECT_EQ(s.size_of(0), 4u);
+  EXPECT_EQ(s.size_of(1), 3u);
+  // "f -2 -4 -1" after 5 vertices: 4 2 5, 0-based 3 1 4.
+  EXPECT_EQ(std::vector<std::uint32_t>(s.corners.begin() + 10, s.corners.begin() + 13),
+            (std::vector<std::uint32_t>{3, 1, 4}));
+  EXPECT_EQ(s.where[3], 13u);
+  EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nf 1 2 3\n", "ahead.obj", SoupFormat::kObj),
+            "ahead.obj:3: face references vertex 3 but only 2 vertices come before it");
+  EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "back.obj", SoupFormat::kObj),
+            "back.obj:4: face references vertex -4 but only 3 vertices come before it");
+  EXPECT_EQ(error_of("v 0 0\n", "short.obj", SoupFormat::kObj),
+            "short.obj:1: a vertex needs x y z (then optionally w, or a colour r g b)");
+  EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", "word.obj", SoupFormat::kObj),
+            "word.obj:4: expected a vertex index, found 'x'");
+}
+
+TEST(PolygonSoupReader, StlAsciiAndBinaryGiveTheSameSoup) {
+  const PolygonSoup ascii = read_polygon_soup(cube_stl_ascii(), "cube.stl", SoupFormat::kStl);
+  const PolygonSoup binary = read_polygon_soup(cube_stl_binary(), "cube_b.stl", SoupFormat::kStl);
+  EXPECT_EQ(ascii.point_count(), 8u);  // corners at the same coordinates are one point
+  EXPECT_EQ(ascii.polygon_count(), 12u);
+  EXPECT_EQ(ascii.points, binary.points);
+  EXPECT_EQ(ascii.corners, binary.corners);
+  EXPECT_EQ(ascii.where[1], 9u);  // each facet's line
+  EXPECT_FALSE(ascii.byte_positions);
+  EXPECT_TRUE(binary.byte_positions);
+  EXPECT_EQ(binary.where[1], 84u + 50u);  // each triangle's byte offset
+  // Two solids in one file, upper case and CRLF line ends.
+  std::string twice = cube_stl_ascii() + cube_stl_ascii();
+  for (std::size_t at = twice.find("solid"); at != std::string::npos; at = twice.find("solid", at + 5)) {
+    twice.replace(at, 5, "SOLID");
+  }
+  std::string crlf;
+  for (char c : twice) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const PolygonSoup two = read_polygon_soup(crlf, "two.stl", SoupFormat::kStl);
+  EXPECT_EQ(two.point_count(), 8u);
+  EXPECT_EQ(two.polygon_count(), 24u);
+}
+
+TEST(PolygonSoupReader, StlErrorsNameTheLineOrTheByte) {
+  std::string ascii = cube_stl_ascii();
+  ascii.replace(ascii.find("endloop"), 7, "endlop");
+  EXPECT_EQ(error_of(ascii, "typo.stl", SoupFormat::kStl), "typo.stl:7: expected vertex or endloop, found 'endlop'");
+  std::string flat = cube_stl_ascii();
+  const std::size_t second = flat.find("vertex", flat.find("vertex") + 1);
+  flat.replace(second, flat.find('\n', second) - second, "vertex 0.000000 0.000000 0.000000");
+  EXPECT_EQ(error_of(flat, "flat.stl", SoupFormat::kStl), "flat.stl:2: polygon 1 repeats point (0, 0, 0)");
+  std::string cut = cube_stl_binary();
+  cut.pop_back();
+  EXPECT_EQ(error_of(cut, "cut.stl", SoupFormat::kStl),
+            "cut.stl: byte 80: binary STL header declares 12 triangles, which take 684 bytes, but the file has 683");
+  std::string nan = cube_stl_binary();
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(std::numeric_limits<float>::quiet_NaN());
+  std::memcpy(&nan[84 + 50 + 12 + 12 + 4], &bits, 4);  // triangle 2, corner 2, y
+  EXPECT_EQ(error_of(nan, "nan.stl", SoupFormat::kStl),
+            "nan.stl: byte 158: triangle 2 has a corner that is not finite");
+  EXPECT_EQ(error_of("hello", "tiny.stl", SoupFormat::kStl),
+            "tiny.stl: not an STL file: not ASCII STL (text starting with 'solid') and shorter than the 84-byte "
+            "header of a binary STL");
+}
+
+// Every prefix of each format's file reads or gives a ParseError, never anything else.
+TEST(PolygonSoupReader, EveryTruncationReadsOrGivesParseError) {
+  const std::pair<std::string, SoupFormat> files[] = {
+      {"OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", SoupFormat::kOff},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1/1 2/1 4/1\nf 2//1 3//1 4//1\nf -4 -1 -2\n", SoupFormat::kObj},
+      {cube_stl_ascii(), SoupFormat::kStl},
+      {cube_stl_binary(), SoupFormat::kStl}};
+  for (const auto& [bytes, format] : files) {
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+      try {
+        read_polygon_soup(bytes.substr(0, n), "cut", format);
+      } catch (const ParseError&) {
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "prefix " << n << ": " << e.what();
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hexproof::generators
