@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <iostream>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -22,6 +24,18 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
+
+// Sends std::cerr to a string while it lives.
+class CerrTo {
+ public:
+  explicit CerrTo(std::ostringstream& to) : old_(std::cerr.rdbuf(to.rdbuf())) {}
+  ~CerrTo() { std::cerr.rdbuf(old_); }
+  CerrTo(const CerrTo&) = delete;
+  CerrTo& operator=(const CerrTo&) = delete;
+
+ private:
+  std::streambuf* old_;
+};
 
 std::string point_text(const PolygonSoup& soup, std::uint32_t v) {
   char text[96];
@@ -100,11 +114,23 @@ TriangleSurface read_surface(const std::filesystem::path& path) {
       polygons.emplace_back(soup.corners.begin() + soup.polygon_start[p],
                             soup.corners.begin() + soup.polygon_start[p + 1]);
     }
-  } else if (!CGAL::IO::read_polygon_soup(path.string(), points, polygons) || points.empty()) {
-    // Other formats CGAL reads (.ply, .vtp, .ts ...), without line numbers.
-    throw ParseError::in_file(path.string(),
-                              "cannot read a surface (.off, .obj and .stl are read by hexproof, other "
-                              "formats such as .ply by CGAL, which could not read this one)");
+  } else {
+    // Other formats CGAL reads (.ply, .vtp, .ts ...), without line numbers. CGAL says what
+    // went wrong on std::cerr: that goes into the error instead.
+    std::ostringstream said;
+    bool read = false;
+    {
+      const CerrTo capture(said);
+      read = CGAL::IO::read_polygon_soup(path.string(), points, polygons);
+    }
+    if (!read || points.empty()) {
+      std::string why = said.str();
+      why = why.substr(0, why.find('\n'));
+      throw ParseError::in_file(path.string(),
+                                "cannot read a surface (.off, .obj and .stl are read by hexproof, other formats such "
+                                "as .ply by CGAL, which could not read this one" +
+                                    (why.empty() ? std::string() : ": " + why) + ")");
+    }
   }
   // Points where the surface is not a manifold (two cones touching at their tips) are doubled.
   PMP::orient_polygon_soup(points, polygons);
