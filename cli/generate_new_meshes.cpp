@@ -122,7 +122,8 @@ Command add_tetsplit(CLI::App& generate) {
   auto* kind =
       generate.add_subcommand("tetsplit", "A closed surface tetrahedralized with TetGen, each tet split into 4 hexes");
   add_shape(kind, a->shape);
-  kind->add_option("--surface", a->surface, "A closed surface file instead (.off, .obj, .stl, read with CGAL)");
+  kind->add_option("--surface", a->surface,
+                   "A closed surface file instead (.off, .obj, .stl; other formats CGAL reads, such as .ply)");
   kind->add_option("--max-volume", a->max_volume, "TetGen volume bound (0: none)")->check(CLI::NonNegativeNumber);
   kind->add_option("--quality", a->quality, "TetGen radius-edge bound, 0 (no quality refinement) or at least 1")
       ->check(CLI::NonNegativeNumber)
@@ -159,7 +160,8 @@ Command add_octree(CLI::App& generate) {
                                        "A box around a closed surface, its cells refined by thirds where they meet the "
                                        "surface, balanced and made conformal with transition templates");
   add_shape(kind, a->shape);
-  kind->add_option("--surface", a->surface, "A surface file instead (.off, .obj, .stl, read with CGAL)");
+  kind->add_option("--surface", a->surface,
+                   "A closed surface file instead (.off, .obj, .stl; other formats CGAL reads, such as .ply)");
   kind->add_option("--levels", a->options.levels, "Refinement levels (each cuts a cell into 3 x 3 x 3)")
       ->check(CLI::Range(0u, kMaxOctreeLevels))
       ->capture_default_str();

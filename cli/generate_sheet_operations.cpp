@@ -163,7 +163,8 @@ Command add_cut(CLI::App& generate) {
                               "Capture a closed triangle surface with new sheets: pillow the hexes inside it, "
                               "dice it into two sheets and move the quads between them onto it ([SJ08], mesh cutting)");
   add_input(kind, a->input);
-  kind->add_option("--surface", a->surface, "Closed surface (.off, .obj, .stl, read with CGAL)")->required();
+  kind->add_option("--surface", a->surface, "Closed surface (.off, .obj, .stl; other formats CGAL reads, such as .ply)")
+      ->required();
   kind->add_option("--layers", a->options.layers,
                    "New sheets: 2 dices the pillow and puts the quads between the two sheets on the surface, "
                    "1 puts the pillow's outer quads there")

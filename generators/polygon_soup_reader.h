@@ -29,17 +29,23 @@ struct PolygonSoup {
   std::string position_of(std::size_t p) const;
 };
 
+// Point v as "(x, y, z)", for messages.
+std::string point_text(const PolygonSoup& soup, std::uint32_t v);
+
 // The format a file name's extension names (.obj, .off, .stl, any case); false for another.
 bool soup_format_of(const std::filesystem::path& path, SoupFormat& format);
 
 // Reads a soup of polygons of 3 or more corners. Throws ParseError naming the file and the
-// line (or byte) of the problem: a malformed or non-finite number, a count the file cannot
-// hold, an index out of range, a polygon repeating a corner, binary OFF (not read), a binary
-// STL whose size does not match its triangle count, no polygon at all.
-// OBJ: "v x y z [w]" and "f" with 1-based or negative indices (a/b/c forms); other records are
-// skipped. OFF: [ST][C][N]OFF, counts, points (extra values on a point's line, such as colours,
-// are skipped), polygons "k i1 .. ik" (colours after them skipped), '#' comments. STL: ASCII
-// (one or more solids) or binary; corners at the same coordinates are one point.
+// line (or byte) of the problem: a malformed or non-finite number, a record short of numbers,
+// an index out of range, a polygon repeating a corner, binary OFF (not read), a binary STL
+// shorter than its triangle count, no polygon at all, more than 2^31 points or polygons.
+// OBJ: "v x y z [w | r g b [a]]" and "f" with 1-based (naming any vertex of the file) or
+// negative (counting back from the face) indices, in a/b/c forms too; other records skipped.
+// OFF: [ST][C][N]OFF, the counts (on the keyword's line, glued to it, or on the next), one
+// point per line (values past x y z, such as colours, skipped), one polygon "k i1 .. ik" per
+// line (a colour after it skipped), '#' comments. STL: ASCII (one or more solids, normals not
+// read) or binary (bytes after the counted triangles not read); corners at the same
+// coordinates are one point. A UTF-8 byte order mark is skipped.
 PolygonSoup read_polygon_soup(std::string_view bytes, const std::string& path, SoupFormat format);
 PolygonSoup read_polygon_soup(const std::filesystem::path& path, SoupFormat format);
 

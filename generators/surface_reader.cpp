@@ -25,7 +25,8 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 
-// Sends std::cerr to a string while it lives.
+// Sends std::cerr to a string while it lives. Surfaces are read on one thread (the Python
+// binding holds the GIL), so nothing else writes to std::cerr meanwhile.
 class CerrTo {
  public:
   explicit CerrTo(std::ostringstream& to) : old_(std::cerr.rdbuf(to.rdbuf())) {}
@@ -36,13 +37,6 @@ class CerrTo {
  private:
   std::streambuf* old_;
 };
-
-std::string point_text(const PolygonSoup& soup, std::uint32_t v) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%.9g, %.9g, %.9g)", soup.points[3 * std::size_t{v}],
-                soup.points[3 * std::size_t{v} + 1], soup.points[3 * std::size_t{v} + 2]);
-  return text;
-}
 
 // A closed surface has every edge on exactly two polygons. Otherwise an InputError at the first
 // polygon (in file order) with an edge on one polygon only, or else on three or more, saying how

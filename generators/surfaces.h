@@ -1,5 +1,5 @@
-// Closed triangle surfaces for the tet-split generator: built-in shapes, and user files read
-// with CGAL (.off, .obj, .stl).
+// Closed triangle surfaces for the tet-split generator: built-in shapes (user files are read by
+// generators/surface_reader.h).
 #pragma once
 
 #include <array>

@@ -2,6 +2,7 @@
 
 #include <tetgen.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -9,26 +10,41 @@
 #include <vector>
 
 #include "generators/tets_to_hexes.h"
+#include "reference/common/union_find.h"
 #include "reference/mesh/errors.h"
 
 namespace hexproof::generators {
 
-double enclosed_volume(const TriangleSurface& surface) {
-  // The divergence theorem over the outward triangles: a sixth of each one's triple product.
-  double six_v = 0;
+double largest_enclosed_volume(const TriangleSurface& surface) {
+  // The divergence theorem per connected piece: a sixth of the sum of its triangles' triple
+  // products. Each piece is taken on its own, since a piece facing inward would cancel another.
+  const std::size_t n = surface.points.size() / 3;
+  detail::UnionFind pieces(n);
+  for (const auto& t : surface.triangles) {
+    pieces.unite(t[0], t[1]);
+    pieces.unite(t[0], t[2]);
+  }
+  std::vector<double> six_v(n, 0.0);  // by the piece's root
   const auto p = [&](std::uint32_t i) { return &surface.points[3 * std::size_t{i}]; };
   for (const auto& t : surface.triangles) {
     const double *a = p(t[0]), *b = p(t[1]), *c = p(t[2]);
-    six_v +=
+    six_v[pieces.find(t[0])] +=
         a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
-  return std::abs(six_v) / 6;
+  double largest = 0;
+  for (double v : six_v) largest = std::max(largest, std::abs(v) / 6);
+  return largest;
 }
 
+namespace {
+// `value` rounded up to 3 significant digits, so that printing it with %.3g never gives less.
+double round_up_3_digits(double value) {
+  const double scale = std::pow(10.0, std::floor(std::log10(value)) - 2);
+  return std::ceil(value / scale) * scale;
+}
+}  // namespace
+
 HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
-  // Every tet holds at most the volume bound, so the solid needs at least volume / bound of
-  // them: refused here when their hexes could not be numbered, rather than after TetGen has
-  // spent the memory and the hours on them.
   // Below 1 the bound can be out of reach, and TetGen then refines for ever (0.9 on the
   // sphere never ends); its own guarantee starts at 2, and 1 is met in practice.
   if (options.max_radius_edge > 0 && options.max_radius_edge < 1) {
@@ -39,16 +55,20 @@ HexMesh tetsplit(const TriangleSurface& surface, const TetgenOptions& options) {
                   options.max_radius_edge);
     throw UsageError(text);
   }
+  // Every tet holds at most the volume bound, and the largest piece of the solid at least is
+  // meshed, so TetGen makes at least its volume / bound tets: refused here when their hexes
+  // could not be numbered, rather than after TetGen has spent the memory and the hours on them.
   if (options.max_volume > 0) {
-    const double volume = enclosed_volume(surface);
+    const double volume = largest_enclosed_volume(surface);
     const double least_hexes = 4 * volume / options.max_volume;
     if (!(least_hexes <= static_cast<double>(kMaxHexes))) {
       char text[256];
       std::snprintf(text, sizeof text,
                     "tetsplit: a volume bound of %g asks for at least %.3g tetrahedra in a solid of volume %g, "
-                    "more than hexproof's limit of %zu hexes allows (4 per tet); use a bound of at least %.3g",
+                    "more than hexproof's limit of %zu hexes allows (4 per tet); this check passes a bound of at "
+                    "least %.3g",
                     options.max_volume, least_hexes / 4, volume, kMaxHexes,
-                    1.001 * 4 * volume / static_cast<double>(kMaxHexes));  // rounded up, not down
+                    round_up_3_digits(4 * volume / static_cast<double>(kMaxHexes)));
       throw UsageError(text);
     }
   }

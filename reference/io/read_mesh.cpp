@@ -1,11 +1,6 @@
 // read_mesh and read_mesh_bytes: load the file, undo gzip, pick the reader.
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <memory>
 
 #include "reference/common/buffer.h"
 #include "reference/io/file_bytes.h"

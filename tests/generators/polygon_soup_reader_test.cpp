@@ -93,15 +93,23 @@ TEST(PolygonSoupReader, OffErrorsNameTheLine) {
             "two.off:6: polygon 1 has 2 corners (at least 3 needed)");
   EXPECT_EQ(error_of(head + "3 0 1 2\n3 0 1 2\n", "more.off", SoupFormat::kOff),
             "more.off:7: more than the 1 polygons the header declares");
-  EXPECT_NE(
-      error_of("OFF\n3 1 0\n0 0 0\n1 inf 0\n", "inf.off", SoupFormat::kOff).find("inf.off:4: point y is not finite"),
-      std::string::npos);
-  EXPECT_NE(
-      error_of("OFF\n3000 1 0\n0 0 0\n", "count.off", SoupFormat::kOff).find("count.off:2: point count 3000 needs"),
-      std::string::npos);
+  EXPECT_EQ(error_of("OFF\n3 1 0\n0 0 0\n1 inf 0\n", "inf.off", SoupFormat::kOff),
+            "inf.off:4: expected a finite coordinate, found 'inf'");
+  EXPECT_EQ(error_of("OFF\n3000 1 0\n0 0 0\n", "count.off", SoupFormat::kOff),
+            "count.off:3: unexpected end of file: the header declares 3000 points, the file holds 1");
+  // A record short of numbers is named at its own line, not where the numbers ran out.
+  EXPECT_EQ(error_of("OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "shortpt.off", SoupFormat::kOff),
+            "shortpt.off:4: a point needs x y z");
+  EXPECT_EQ(error_of(head + "3 0 1\n", "shortpoly.off", SoupFormat::kOff),
+            "shortpoly.off:6: polygon 1 declares 3 corners but its line holds 2 numbers");
+  EXPECT_EQ(error_of("OFF\n3\n", "onecount.off", SoupFormat::kOff), "onecount.off:2: expected the polygon count");
   EXPECT_EQ(error_of("OFF BINARY\n", "bin.off", SoupFormat::kOff),
             "bin.off:1: binary OFF is not read; write the surface as ASCII OFF");
-  EXPECT_NE(error_of("4OFF\n", "4d.off", SoupFormat::kOff).find("4d.off:1: expected OFF"), std::string::npos);
+  EXPECT_EQ(error_of("4OFF\n", "4d.off", SoupFormat::kOff),
+            "4d.off:1: expected OFF (or COFF, NOFF, STOFF...), found '4OFF' (4OFF and nOFF, other dimensions, are not "
+            "read)");
+  EXPECT_EQ(error_of("MESH\n", "word.off", SoupFormat::kOff),
+            "word.off:1: expected OFF (or COFF, NOFF, STOFF...), found 'MESH'");
   EXPECT_EQ(error_of("OFF\n0 0 0\n", "empty.off", SoupFormat::kOff), "empty.off: no polygon in the file");
 }
 
@@ -119,11 +127,14 @@ TEST(PolygonSoupReader, ObjFacesOfAnySizeWithEveryIndexForm) {
             (std::vector<std::uint32_t>{3, 1, 4}));
   EXPECT_EQ(s.where[3], 13u);
   EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nf 1 2 3\n", "ahead.obj", SoupFormat::kObj),
-            "ahead.obj:3: face references vertex 3 but only 2 vertices come before it");
+            "ahead.obj:3: polygon 1 references point 3 but the file has 2 points");
+  // A positive index may name a vertex that comes after the face.
+  const PolygonSoup later = read_polygon_soup("v 0 0 0\nf 1 2 3\nv 1 0 0\nv 0 1 0\n", "later.obj", SoupFormat::kObj);
+  EXPECT_EQ(later.corners, (std::vector<std::uint32_t>{0, 1, 2}));
   EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "back.obj", SoupFormat::kObj),
             "back.obj:4: face references vertex -4 but only 3 vertices come before it");
   EXPECT_EQ(error_of("v 0 0\n", "short.obj", SoupFormat::kObj),
-            "short.obj:1: a vertex needs x y z (then optionally w, or a colour r g b)");
+            "short.obj:1: a vertex needs x y z (then optionally w, or a colour r g b [a])");
   EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", "word.obj", SoupFormat::kObj),
             "word.obj:4: expected a vertex index, found 'x'");
 }
@@ -158,7 +169,7 @@ TEST(PolygonSoupReader, StlErrorsNameTheLineOrTheByte) {
   std::string flat = cube_stl_ascii();
   const std::size_t second = flat.find("vertex", flat.find("vertex") + 1);
   flat.replace(second, flat.find('\n', second) - second, "vertex 0.000000 0.000000 0.000000");
-  EXPECT_EQ(error_of(flat, "flat.stl", SoupFormat::kStl), "flat.stl:2: polygon 1 repeats point (0, 0, 0)");
+  EXPECT_EQ(error_of(flat, "flat.stl", SoupFormat::kStl), "flat.stl:5: polygon 1 repeats point (0, 0, 0)");
   std::string cut = cube_stl_binary();
   cut.pop_back();
   EXPECT_EQ(error_of(cut, "cut.stl", SoupFormat::kStl),
@@ -171,6 +182,47 @@ TEST(PolygonSoupReader, StlErrorsNameTheLineOrTheByte) {
   EXPECT_EQ(error_of("hello", "tiny.stl", SoupFormat::kStl),
             "tiny.stl: not an STL file: not ASCII STL (text starting with 'solid') and shorter than the 84-byte "
             "header of a binary STL");
+}
+
+// What real files carry that a strict reader would trip on: a UTF-8 byte order mark, counts
+// glued to the OFF keyword or without the edge count, NaN normals of degenerate STL facets,
+// bytes after a binary STL's triangles, a stray control byte in an ASCII STL.
+TEST(PolygonSoupReader, WhatRealFilesCarry) {
+  const std::string tet_off = "4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  const PolygonSoup off = read_polygon_soup("OFF\n" + tet_off, "tet.off", SoupFormat::kOff);
+  for (const std::string& variant :
+       {"OFF" + tet_off, "\xEF\xBB\xBFOFF\n" + tet_off, "OFF\n4 4\n" + tet_off.substr(tet_off.find('\n') + 1)}) {
+    const PolygonSoup v = read_polygon_soup(variant, "v.off", SoupFormat::kOff);
+    EXPECT_EQ(v.points, off.points) << variant;
+    EXPECT_EQ(v.corners, off.corners) << variant;
+  }
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  EXPECT_EQ(read_polygon_soup("\xEF\xBB\xBF" + obj, "bom.obj", SoupFormat::kObj).point_count(), 3u);
+  const PolygonSoup stl = read_polygon_soup(cube_stl_ascii(), "cube.stl", SoupFormat::kStl);
+  EXPECT_EQ(read_polygon_soup("\xEF\xBB\xBF" + cube_stl_ascii(), "bom.stl", SoupFormat::kStl).corners, stl.corners);
+  std::string nan_normals = cube_stl_ascii();
+  nan_normals.replace(nan_normals.find("normal 0 0 0"), 12, "normal nan nan nan");
+  EXPECT_EQ(read_polygon_soup(nan_normals, "nan.stl", SoupFormat::kStl).corners, stl.corners);
+  EXPECT_EQ(read_polygon_soup(cube_stl_binary() + "\n\n", "padded.stl", SoupFormat::kStl).corners, stl.corners);
+  const std::string ctrl_z = error_of(cube_stl_ascii() + "\x1a", "ctrlz.stl", SoupFormat::kStl);
+  EXPECT_EQ(ctrl_z.rfind("ctrlz.stl: byte 80: binary STL header declares", 0), 0u) << ctrl_z;
+  EXPECT_NE(ctrl_z.find("read as ASCII STL (it starts with 'solid'), it holds a control byte (26) at byte " +
+                        std::to_string(cube_stl_ascii().size())),
+            std::string::npos)
+      << ctrl_z;
+}
+
+// A polygon of 200k corners (the repeated-corner check once compared each corner with all the
+// polygon's others: 6 s here, 40 min for a 78 MB face).
+TEST(PolygonSoupReader, AHugePolygonIsRead) {
+  std::string obj;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) obj += "v " + std::to_string(i) + " 0 0\n";
+  obj += "f";
+  for (int i = 1; i <= n; ++i) obj += " " + std::to_string(i);
+  const PolygonSoup s = read_polygon_soup(obj + "\n", "big.obj", SoupFormat::kObj);
+  EXPECT_EQ(s.size_of(0), static_cast<std::size_t>(n));
+  EXPECT_EQ(error_of(obj + " 1\n", "rep.obj", SoupFormat::kObj), "rep.obj:200001: polygon 1 repeats point 1");
 }
 
 // Every prefix of each format's file reads or gives a ParseError, never anything else.

@@ -62,7 +62,7 @@ TEST(SurfaceReader, AnOpenSurfaceIsAnInputErrorNamingThePolygonAndTheEdge) {
                                        "the edge from (0, 0, 0) to (0, 1, 0) of polygon 1");
 }
 
-// A fourth triangle on an edge of a closed tetrahedron's: that edge lies on three polygons.
+// Two more triangles on an edge of a closed tetrahedron: that edge lies on four polygons.
 TEST(SurfaceReader, AnEdgeOnThreePolygonsIsRefusedByLine) {
   const auto fin = testing::write_temp("fin.off",
                                        "OFF\n6 6 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 -1 0\n2 2 2\n"

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <string_view>
 
+#include "generators/polygon_soup_reader.h"
 #include "io_test_util.h"
 #include "reference/io/gzip.h"
 #include "support/test_meshes.h"
@@ -63,7 +64,7 @@ void read_or_parse_error(const std::string& bytes, const Sample& s, const std::s
   }
 }
 
-// The inputs the fuzzers once failed on (fuzz/findings/<reader>/): each reads or gives a
+// The inputs the fuzzers once failed on (fuzz/findings/<reader>/, the surface fuzzer's too): each reads or gives a
 // ParseError now, which the sanitized build checks for the undefined behaviour they showed.
 TEST(Robustness, EachFuzzFindingReadsOrGivesParseError) {
   const auto findings = testing::source_dir() / "fuzz" / "findings";
@@ -74,6 +75,21 @@ TEST(Robustness, EachFuzzFindingReadsOrGivesParseError) {
       const Sample s = sample_from(entry.path(), format);
       SCOPED_TRACE(s.name);
       read_or_parse_error(s.bytes, s, "as found");
+      ++n;
+    }
+  }
+  // The surface fuzzer's findings (fuzz/findings/surface/), read as each surface format.
+  if (std::filesystem::is_directory(findings / "surface")) {
+    for (const auto& entry : std::filesystem::directory_iterator(findings / "surface")) {
+      const Sample s = sample_from(entry.path(), MeshFormat::kMedit);
+      for (auto format : {generators::SoupFormat::kOff, generators::SoupFormat::kObj, generators::SoupFormat::kStl}) {
+        try {
+          generators::read_polygon_soup(s.bytes, s.name, format);
+        } catch (const ParseError&) {
+        } catch (const std::exception& e) {
+          ADD_FAILURE() << s.name << ": " << e.what();
+        }
+      }
       ++n;
     }
   }

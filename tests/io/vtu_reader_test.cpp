@@ -252,15 +252,26 @@ TEST(VtuReader, WrongOffsetsAndIndices) {
   expect_contains(read_error("offsets.vtu", text),
                   {"offsets.vtu:" + line_of(text, "Name=\"offsets\"") + ":",
                    "cell 1 (VTK type 12, hexahedron) has 7 points (offset 15), expected 8"});
-  // Offsets far apart: their difference overflows a signed 64-bit count (a fuzz finding).
+  // Offsets whose difference overflows a signed 64-bit count (a fuzz finding): a wild offset
+  // after a valid one, and far-apart offsets of a cell whose type is not a hexahedron (its size
+  // is looked at for the message).
+  std::string wild = vtu(testing::hex_ring(3));
+  wild.replace(wild.find("8 16 24", wild.find("Name=\"offsets\"")), 7, "8 -9223372036854775808 24");
+  expect_contains(read_error("wild.vtu", wild),
+                  {"wild.vtu:" + line_of(wild, "Name=\"offsets\"") + ":",
+                   "cell 1 (VTK type 12, hexahedron) has offset -9223372036854775808, below the offset 8 before it"});
   std::string wide = vtu(testing::hex_ring(3));
-  wide.replace(wide.find("8 16 24", wide.find("Name=\"offsets\"")), 7, "-7212173954629238776 8620639042794402682 24");
+  wide.replace(wide.find("8 16 24", wide.find("Name=\"offsets\"")), 7, "-9000000000000000000 9000000000000000000 24");
+  wide.replace(wide.find("12 12 12", wide.find("Name=\"types\"")), 8, "12 10 12");
+  const std::string tetra = read_error("wide.vtu", wide);
+  expect_contains(tetra, {"cell 1 has VTK type 10 (tetra); hexproof reads only hexahedra (12) and voxels (11)"});
+  EXPECT_EQ(tetra.find("carries"), std::string::npos) << tetra;
+  wide.replace(wide.find("12 10 12", wide.find("Name=\"types\"")), 8, "12 12 12");
   expect_contains(read_error("wide.vtu", wide),
-                  {"wide.vtu:" + line_of(wide, "Name=\"offsets\"") + ":",
-                   "cell 0 (VTK type 12, hexahedron) has offset -7212173954629238776, below the offset 0 before it"});
-  wide.replace(wide.find("-7212173954629238776"), 20, "8");
+                  {"cell 0 (VTK type 12, hexahedron) has offset -9000000000000000000, below the offset 0 before it"});
+  wide.replace(wide.find("-9000000000000000000"), 20, "8");
   expect_contains(read_error("wide.vtu", wide),
-                  {"cell 1 (VTK type 12, hexahedron) has 8620639042794402674 points (offset 8620639042794402682)"});
+                  {"cell 1 (VTK type 12, hexahedron) has 8999999999999999992 points (offset 9000000000000000000)"});
   // Decreasing offsets are named as such, not as a negative point count.
   std::string down = vtu(testing::hex_ring(3));
   down.replace(down.find("8 16 24", down.find("Name=\"offsets\"")), 7, "8 4 24");
