@@ -181,14 +181,15 @@ PolygonSoup read_obj(std::string_view text, const std::string& path) {
   return soup.finish();
 }
 
-// [ST][C][N]OFF, the letters saying what a point's line carries past x y z (texture
-// coordinates, a colour, a normal; all skipped). Some writers glue the first count to the
-// keyword ("OFF4 4 0"): that count is returned in `glued`.
+// [ST][C][N]OFF (any case), the letters saying what a point's line carries past x y z
+// (texture coordinates, a colour, a normal; all skipped). Some writers glue the first count to
+// the keyword ("OFF4 4 0"): that count is returned in `glued`.
 bool split_off_keyword(std::string_view token, std::string_view& glued) {
-  const std::size_t at = token.find("OFF");
-  if (at == std::string_view::npos) return false;
+  std::size_t at = 0;
+  while (at + 3 <= token.size() && !io::iequals(token.substr(at, 3), "OFF")) ++at;
+  if (at + 3 > token.size()) return false;
   for (char c : token.substr(0, at)) {
-    if (c != 'S' && c != 'T' && c != 'C' && c != 'N') return false;
+    if (std::string_view("STCNstcn").find(c) == std::string_view::npos) return false;
   }
   glued = token.substr(at + 3);
   return glued.empty() || std::all_of(glued.begin(), glued.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -200,15 +201,18 @@ PolygonSoup read_off(std::string_view text, const std::string& path) {
   TokenLines lines(text);
   std::vector<std::string_view> tokens;
   if (!lines.next(tokens)) throw ParseError::in_file(path, "empty file: expected OFF");
+  // The keyword is optional (files without it start with the counts).
+  std::int64_t first_count = 0;
+  const bool keyword = !io::parse_int64(tokens[0], first_count);
   std::string_view glued;
-  if (!split_off_keyword(tokens[0], glued)) {
+  if (keyword && !split_off_keyword(tokens[0], glued)) {
     const bool other_dimension = tokens[0].ends_with("4OFF") || tokens[0].ends_with("nOFF");
     throw ParseError::at_line(path, lines.line(),
                               "expected OFF (or COFF, NOFF, STOFF...), found " + io::quoted(tokens[0]) +
                                   (other_dimension ? " (4OFF and nOFF, other dimensions, are not read)" : ""));
   }
   // The counts follow on the keyword's line, or on the next line.
-  std::vector<std::string_view> counts(tokens.begin() + 1, tokens.end());
+  std::vector<std::string_view> counts(tokens.begin() + (keyword ? 1 : 0), tokens.end());
   if (!glued.empty()) counts.insert(counts.begin(), glued);
   if (!counts.empty() && io::iequals(counts[0], "BINARY")) {
     throw ParseError::at_line(path, lines.line(), "binary OFF is not read; write the surface as ASCII OFF");

@@ -185,13 +185,14 @@ TEST(PolygonSoupReader, StlErrorsNameTheLineOrTheByte) {
 }
 
 // What real files carry that a strict reader would trip on: a UTF-8 byte order mark, counts
-// glued to the OFF keyword or without the edge count, NaN normals of degenerate STL facets,
+// glued to the OFF keyword, without the edge count or without the keyword at all, NaN normals of degenerate STL facets,
 // bytes after a binary STL's triangles, a stray control byte in an ASCII STL.
 TEST(PolygonSoupReader, WhatRealFilesCarry) {
   const std::string tet_off = "4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
   const PolygonSoup off = read_polygon_soup("OFF\n" + tet_off, "tet.off", SoupFormat::kOff);
   for (const std::string& variant :
-       {"OFF" + tet_off, "\xEF\xBB\xBFOFF\n" + tet_off, "OFF\n4 4\n" + tet_off.substr(tet_off.find('\n') + 1)}) {
+       {"OFF" + tet_off, "\xEF\xBB\xBFOFF\n" + tet_off, "OFF\n4 4\n" + tet_off.substr(tet_off.find('\n') + 1), tet_off,
+        "off\n" + tet_off}) {
     const PolygonSoup v = read_polygon_soup(variant, "v.off", SoupFormat::kOff);
     EXPECT_EQ(v.points, off.points) << variant;
     EXPECT_EQ(v.corners, off.corners) << variant;
