@@ -82,6 +82,7 @@ const Case kCases[] = {
     {"relabel", "in.mesh", "generate relabel IN -o OUT"},
     {"mirror_gz", "in.mesh.gz", "generate mirror IN -o OUT"},
     {"dice", "in.vtu", "generate dice --all IN -o OUT"},
+    {"explore", "in.mesh", "explore IN -o OUT"},
 };
 
 TEST(SameFile, EveryWriterRefusesEverySpellingOfItsInput) {
